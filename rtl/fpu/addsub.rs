@@ -1,0 +1,84 @@
+//! `AddCore` — significand addition/subtraction for add and sub.
+//!
+//! Combinational (pipeline stage S1). Inputs are two unpacked, finite,
+//! non-zero operands (see `unpack.rs`); `b` carries its effective sign
+//! (flipped for sub). The operand of larger magnitude is kept, the other is
+//! aligned to it with a right shift that ORs every bit shifted out into bit 0
+//! ("jamming"), and the two are added or subtracted in 32-bit words laid out
+//! as the rounder expects:
+//!
+//! `sig_o[27]` carry, `sig_o[26]` integer bit, `sig_o[25:3]` fraction,
+//! `sig_o[2:1]` guard bits, `sig_o[0]` sticky; value = `sig_o` · 2^(exp_o − 127 − 26).
+//!
+//! Two exact guard bits plus the sticky bit are enough for correct rounding:
+//! a cancellation of more than one bit can only happen for shifts ≤ 1, where
+//! nothing has been shifted out. An exact zero sum gets the sign +0 (round to
+//! nearest even).
+use rust_hdl::prelude::*;
+
+#[derive(LogicBlock, Default)]
+pub struct AddCore {
+    pub a_sign_i: Signal<In, Bit>,
+    pub a_exp_i: Signal<In, Bits<10>>,
+    pub a_sig_i: Signal<In, Bits<24>>,
+    pub b_sign_i: Signal<In, Bit>,
+    pub b_exp_i: Signal<In, Bits<10>>,
+    pub b_sig_i: Signal<In, Bits<24>>,
+    pub sign_o: Signal<Out, Bit>,
+    pub exp_o: Signal<Out, Bits<10>>,
+    pub sig_o: Signal<Out, Bits<28>>,
+    d: Signal<Local, Bits<10>>,
+    nd: Signal<Local, Bits<10>>,
+    swap: Signal<Local, Bit>,
+    shift: Signal<Local, Bits<10>>,
+    sh: Signal<Local, Bits<5>>,
+    big: Signal<Local, Bits<32>>,
+    small: Signal<Local, Bits<32>>,
+    aligned: Signal<Local, Bits<32>>,
+    mask: Signal<Local, Bits<32>>,
+    sum: Signal<Local, Bits<32>>,
+}
+
+impl Logic for AddCore {
+    #[hdl_gen]
+    fn update(&mut self) {
+        self.d.next = self.a_exp_i.val() - self.b_exp_i.val();
+        self.nd.next = self.b_exp_i.val() - self.a_exp_i.val();
+        // Swap when |a| < |b|: exponent difference negative, or equal
+        // exponents and a smaller significand.
+        self.swap.next = self.d.val().get_bit(9)
+            | (!self.d.val().any() & (self.a_sig_i.val() < self.b_sig_i.val()));
+        self.big.next = bit_cast::<32, 24>(self.a_sig_i.val()) << 3;
+        self.small.next = bit_cast::<32, 24>(self.b_sig_i.val()) << 3;
+        self.shift.next = self.d.val();
+        self.sign_o.next = self.a_sign_i.val();
+        self.exp_o.next = self.a_exp_i.val();
+        if self.swap.val() {
+            self.big.next = bit_cast::<32, 24>(self.b_sig_i.val()) << 3;
+            self.small.next = bit_cast::<32, 24>(self.a_sig_i.val()) << 3;
+            self.shift.next = self.nd.val();
+            self.sign_o.next = self.b_sign_i.val();
+            self.exp_o.next = self.b_exp_i.val();
+        }
+        // Shifts of 31 or more leave only the sticky bit.
+        self.sh.next = self.shift.val().get_bits::<5>(0);
+        if self.shift.val().get_bits::<5>(5).any() {
+            self.sh.next = 31.into();
+        }
+        self.mask.next = bits::<32>(1) << self.sh.val();
+        self.mask.next = self.mask.val() - 1;
+        self.aligned.next = self.small.val() >> self.sh.val();
+        if (self.small.val() & self.mask.val()).any() {
+            self.aligned.next = self.aligned.val() | 1;
+        }
+        if self.a_sign_i.val() == self.b_sign_i.val() {
+            self.sum.next = self.big.val() + self.aligned.val();
+        } else {
+            self.sum.next = self.big.val() - self.aligned.val();
+        }
+        self.sig_o.next = self.sum.val().get_bits::<28>(0);
+        if !self.sum.val().any() {
+            self.sign_o.next = false;
+        }
+    }
+}

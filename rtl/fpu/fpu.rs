@@ -1,0 +1,243 @@
+//! `Fpu` — the shared IEEE-754 binary32 floating-point unit (Verilog module `fpu`).
+//!
+//! Ports (SPEC §4): `clk`, `rst` (synchronous, active high), `start_i`,
+//! `op_i[2:0]`, `a_i[31:0]`, `b_i[31:0]` in; `result_o[31:0]`,
+//! `flags_o[4:0]` = `{NV, DZ, OF, UF, NX}`, `ready_o` out.
+//!
+//! | `op_i` | operation | latency L | accepts a new operation |
+//! |--------|-----------|-----------|-------------------------|
+//! | 0      | a + b     | 3         | every cycle (pipelined) |
+//! | 1      | a − b     | 3         | every cycle (pipelined) |
+//! | 2      | a × b     | 3         | every cycle (pipelined) |
+//! | 3      | a / b     | 16        | iterative: the next div ≥ 14 cycles after this one; other ops meanwhile |
+//! | 4      | compare   | 1         | every cycle |
+//! | 5‥7    | reserved  | 1         | result qNaN, flags NV |
+//!
+//! Latency L: with `start_i` high in cycle c (operands sampled at the end of
+//! c), `ready_o` is high in cycle c + L, and `result_o`/`flags_o` hold that
+//! result until the next result is produced. Compare returns
+//! `{28'b0, unordered, gt, eq, lt}`.
+//!
+//! Handshake. The simple rule of SPEC §4 always works: start an operation in
+//! the cycle `ready_o` is high or later. A host may also overlap operations,
+//! provided (1) no two results fall due in the same cycle (cycle c + L of
+//! each), and (2) a div starts ≥ 14 cycles after the previous div. Breaking
+//! (1) loses one of the results (priority: add/sub/mul, then div, then
+//! compare); testbenches check both rules every cycle.
+//!
+//! Pipeline (one stage a cycle):
+//!
+//! ```text
+//!  S0  a_i,b_i ─ Unpack×2 ─ Special ──────────────┐    Compare ── out regs (L=1)
+//!  S1  s1 regs ─ AddCore / MulCore ───────────────┤
+//!              └ Divider (14 cycles, 2 bits/cycle)┤
+//!  S2  s2 regs ─ Round (shared) ─────────────────── out regs (L=3; div L=16)
+//! ```
+//!
+//! All control state (`s1_valid`, `s2_valid`, the divider's `busy`, `ready`)
+//! is reset by `rst`; so are `result_o` and `flags_o` (to 0).
+use super::addsub::AddCore;
+use super::compare::Compare;
+use super::divide::Divider;
+use super::mul::MulCore;
+use super::round::Round;
+use super::special::Special;
+use super::unpack::Unpack;
+use rust_hdl::prelude::*;
+
+/// Operation codes of `op_i`.
+pub mod op {
+    pub const ADD: u8 = 0;
+    pub const SUB: u8 = 1;
+    pub const MUL: u8 = 2;
+    pub const DIV: u8 = 3;
+    pub const CMP: u8 = 4;
+}
+
+/// Latency in cycles per operation code (see the table above).
+pub const LATENCY: [u32; 8] = [3, 3, 3, 16, 1, 1, 1, 1];
+/// Minimum distance between the starts of two divisions.
+pub const DIV_INTERVAL: u32 = 14;
+
+#[derive(LogicBlock, Default)]
+pub struct Fpu {
+    pub clk: Signal<In, Clock>,
+    pub rst: Signal<In, Bit>,
+    /// Start an operation; `op_i`, `a_i`, `b_i` are sampled this cycle.
+    pub start_i: Signal<In, Bit>,
+    pub op_i: Signal<In, Bits<3>>,
+    pub a_i: Signal<In, Bits<32>>,
+    pub b_i: Signal<In, Bits<32>>,
+    /// Result bits (compare: `{28'b0, unordered, gt, eq, lt}`).
+    pub result_o: Signal<Out, Bits<32>>,
+    /// `{NV, DZ, OF, UF, NX}`.
+    pub flags_o: Signal<Out, Bits<5>>,
+    /// One-cycle pulse: `result_o`/`flags_o` hold a new result.
+    pub ready_o: Signal<Out, Bit>,
+    ua: Unpack,
+    ub: Unpack,
+    cmp: Compare,
+    special: Special,
+    add: AddCore,
+    mul: MulCore,
+    div: Divider,
+    round: Round,
+    // S0 → S1
+    s1_valid: DFF<Bit>,
+    s1_op: DFF<Bits<2>>,
+    s1_a_sign: DFF<Bit>,
+    s1_a_exp: DFF<Bits<10>>,
+    s1_a_sig: DFF<Bits<24>>,
+    s1_b_sign: DFF<Bit>,
+    s1_b_exp: DFF<Bits<10>>,
+    s1_b_sig: DFF<Bits<24>>,
+    s1_sp: DFF<Bit>,
+    s1_sp_bits: DFF<Bits<32>>,
+    s1_sp_flags: DFF<Bits<5>>,
+    // S1 → S2
+    s2_valid: DFF<Bit>,
+    s2_sign: DFF<Bit>,
+    s2_exp: DFF<Bits<10>>,
+    s2_sig: DFF<Bits<28>>,
+    s2_sp: DFF<Bit>,
+    s2_sp_bits: DFF<Bits<32>>,
+    s2_sp_flags: DFF<Bits<5>>,
+    // Output registers
+    result: DFF<Bits<32>>,
+    flags: DFF<Bits<5>>,
+    ready: DFF<Bit>,
+    b_eff: Signal<Local, Bits<32>>,
+}
+
+impl Logic for Fpu {
+    #[hdl_gen]
+    fn update(&mut self) {
+        dff_setup!(
+            self, clk, s1_valid, s1_op, s1_a_sign, s1_a_exp, s1_a_sig, s1_b_sign, s1_b_exp,
+            s1_b_sig, s1_sp, s1_sp_bits, s1_sp_flags, s2_valid, s2_sign, s2_exp, s2_sig, s2_sp,
+            s2_sp_bits, s2_sp_flags, result, flags, ready
+        );
+        self.div.clk.next = self.clk.val();
+        self.div.rst.next = self.rst.val();
+
+        // ---- S0: unpack, special cases, compare --------------------------
+        // b with its effective sign: flipped for sub.
+        self.b_eff.next = self.b_i.val();
+        if self.op_i.val() == 1 {
+            self.b_eff.next = self.b_i.val() ^ 0x8000_0000_u64;
+        }
+        self.ua.x_i.next = self.a_i.val();
+        self.ub.x_i.next = self.b_eff.val();
+        self.cmp.a_i.next = self.a_i.val();
+        self.cmp.b_i.next = self.b_i.val();
+        self.special.op_i.next = self.op_i.val();
+        self.special.a_i.next = self.a_i.val();
+        self.special.b_i.next = self.b_eff.val();
+        self.special.a_zero_i.next = self.ua.zero_o.val();
+        self.special.a_inf_i.next = self.ua.inf_o.val();
+        self.special.a_nan_i.next = self.ua.nan_o.val();
+        self.special.a_snan_i.next = self.ua.snan_o.val();
+        self.special.b_zero_i.next = self.ub.zero_o.val();
+        self.special.b_inf_i.next = self.ub.inf_o.val();
+        self.special.b_nan_i.next = self.ub.nan_o.val();
+        self.special.b_snan_i.next = self.ub.snan_o.val();
+
+        self.s1_valid.d.next = self.start_i.val() & (self.op_i.val() < 4);
+        if self.start_i.val() {
+            self.s1_op.d.next = self.op_i.val().get_bits::<2>(0);
+            self.s1_a_sign.d.next = self.ua.sign_o.val();
+            self.s1_a_exp.d.next = self.ua.exp_o.val();
+            self.s1_a_sig.d.next = self.ua.sig_o.val();
+            self.s1_b_sign.d.next = self.ub.sign_o.val();
+            self.s1_b_exp.d.next = self.ub.exp_o.val();
+            self.s1_b_sig.d.next = self.ub.sig_o.val();
+            self.s1_sp.d.next = self.special.sp_o.val();
+            self.s1_sp_bits.d.next = self.special.bits_o.val();
+            self.s1_sp_flags.d.next = self.special.flags_o.val();
+        }
+
+        // ---- S1: add/sub or mul core; the divider -------------------------
+        self.add.a_sign_i.next = self.s1_a_sign.q.val();
+        self.add.a_exp_i.next = self.s1_a_exp.q.val();
+        self.add.a_sig_i.next = self.s1_a_sig.q.val();
+        self.add.b_sign_i.next = self.s1_b_sign.q.val();
+        self.add.b_exp_i.next = self.s1_b_exp.q.val();
+        self.add.b_sig_i.next = self.s1_b_sig.q.val();
+        self.mul.a_sign_i.next = self.s1_a_sign.q.val();
+        self.mul.a_exp_i.next = self.s1_a_exp.q.val();
+        self.mul.a_sig_i.next = self.s1_a_sig.q.val();
+        self.mul.b_sign_i.next = self.s1_b_sign.q.val();
+        self.mul.b_exp_i.next = self.s1_b_exp.q.val();
+        self.mul.b_sig_i.next = self.s1_b_sig.q.val();
+        self.div.start_i.next = self.s1_valid.q.val() & (self.s1_op.q.val() == 3);
+        self.div.a_sig_i.next = self.s1_a_sig.q.val();
+        self.div.b_sig_i.next = self.s1_b_sig.q.val();
+        self.div.sign_i.next = self.s1_a_sign.q.val() ^ self.s1_b_sign.q.val();
+        self.div.exp_i.next = self.s1_a_exp.q.val() - self.s1_b_exp.q.val() + 126;
+        self.div.sp_i.next = self.s1_sp.q.val();
+        self.div.sp_bits_i.next = self.s1_sp_bits.q.val();
+        self.div.sp_flags_i.next = self.s1_sp_flags.q.val();
+
+        self.s2_valid.d.next = false;
+        if self.s1_valid.q.val() & (self.s1_op.q.val() != 3) {
+            self.s2_valid.d.next = true;
+            self.s2_sp.d.next = self.s1_sp.q.val();
+            self.s2_sp_bits.d.next = self.s1_sp_bits.q.val();
+            self.s2_sp_flags.d.next = self.s1_sp_flags.q.val();
+            if self.s1_op.q.val() == 2 {
+                self.s2_sign.d.next = self.mul.sign_o.val();
+                self.s2_exp.d.next = self.mul.exp_o.val();
+                self.s2_sig.d.next = self.mul.sig_o.val();
+            } else {
+                self.s2_sign.d.next = self.add.sign_o.val();
+                self.s2_exp.d.next = self.add.exp_o.val();
+                self.s2_sig.d.next = self.add.sig_o.val();
+            }
+        } else if self.div.done_o.val() {
+            self.s2_valid.d.next = true;
+            self.s2_sp.d.next = self.div.sp_o.val();
+            self.s2_sp_bits.d.next = self.div.sp_bits_o.val();
+            self.s2_sp_flags.d.next = self.div.sp_flags_o.val();
+            self.s2_sign.d.next = self.div.sign_o.val();
+            self.s2_exp.d.next = self.div.exp_o.val();
+            self.s2_sig.d.next = self.div.sig_o.val();
+        }
+
+        // ---- S2: the shared rounder; output registers ---------------------
+        self.round.sign_i.next = self.s2_sign.q.val();
+        self.round.exp_i.next = self.s2_exp.q.val();
+        self.round.sig_i.next = self.s2_sig.q.val();
+        self.round.sp_i.next = self.s2_sp.q.val();
+        self.round.sp_bits_i.next = self.s2_sp_bits.q.val();
+        self.round.sp_flags_i.next = self.s2_sp_flags.q.val();
+
+        self.ready.d.next = false;
+        if self.s2_valid.q.val() {
+            self.ready.d.next = true;
+            self.result.d.next = self.round.result_o.val();
+            self.flags.d.next = self.round.flags_o.val();
+        } else if self.start_i.val() & (self.op_i.val() >= 4) {
+            self.ready.d.next = true;
+            self.result.d.next = 0x7FC0_0000.into();
+            self.flags.d.next = 0x10.into();
+            if self.op_i.val() == 4 {
+                self.result.d.next = self.cmp.result_o.val();
+                self.flags.d.next = 0.into();
+                if self.cmp.nv_o.val() {
+                    self.flags.d.next = 0x10.into();
+                }
+            }
+        }
+
+        if self.rst.val() {
+            self.s1_valid.d.next = false;
+            self.s2_valid.d.next = false;
+            self.ready.d.next = false;
+            self.result.d.next = 0.into();
+            self.flags.d.next = 0.into();
+        }
+        self.result_o.next = self.result.q.val();
+        self.flags_o.next = self.flags.q.val();
+        self.ready_o.next = self.ready.q.val();
+    }
+}

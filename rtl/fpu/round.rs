@@ -1,0 +1,120 @@
+//! `Round` — the one rounding and packing stage shared by add, sub, mul, div.
+//!
+//! Combinational (pipeline stage S2). Input: sign, exponent `exp_i`
+//! (10-bit two's complement) and a 28-bit significand `sig_i` whose value is
+//! `sig_i · 2^(exp_i − 127 − 26)` (bit 27 may hold a carry; bit 0 is sticky),
+//! or a special-case result (`sp_i`) that passes through untouched.
+//!
+//! 1. Normalise: `y = (sig_i << 4) << lz` so `y[31]` is the integer bit, with
+//!    `e = exp_i + 1 − lz` its biased exponent (unbounded range).
+//! 2. Tiny results (`e ≤ 0`) are shifted right by `1 − e` (≤ 31), jamming
+//!    every bit shifted out into the sticky bit; their exponent field is 0.
+//! 3. Round to nearest even on `y[31:8]` with guard `y[7]` and sticky `y[6:0]`;
+//!    the increment carries from the fraction into the exponent field, which
+//!    turns a subnormal into the smallest normal, or an all-ones significand
+//!    into the next binade.
+//! 4. Overflow (`e ≥ 255`, or rounding up into 255) gives ±∞ with OF|NX.
+//!
+//! Flags `{NV, DZ, OF, UF, NX}`: NX when a guard or sticky bit was lost (or on
+//! overflow); UF when the result is tiny *after rounding* — it would be below
+//! 2^−126 even with an unbounded exponent — and inexact (the SoftFloat and
+//! x86 convention).
+use super::normalize::Normalize32;
+use rust_hdl::prelude::*;
+
+#[derive(LogicBlock, Default)]
+pub struct Round {
+    pub sign_i: Signal<In, Bit>,
+    pub exp_i: Signal<In, Bits<10>>,
+    pub sig_i: Signal<In, Bits<28>>,
+    pub sp_i: Signal<In, Bit>,
+    pub sp_bits_i: Signal<In, Bits<32>>,
+    pub sp_flags_i: Signal<In, Bits<5>>,
+    pub result_o: Signal<Out, Bits<32>>,
+    pub flags_o: Signal<Out, Bits<5>>,
+    norm: Normalize32,
+    y: Signal<Local, Bits<32>>,
+    e: Signal<Local, Bits<10>>,
+    e_le0: Signal<Local, Bit>,
+    e_ge255: Signal<Local, Bit>,
+    ds: Signal<Local, Bits<10>>,
+    sh: Signal<Local, Bits<5>>,
+    mask: Signal<Local, Bits<32>>,
+    yd: Signal<Local, Bits<32>>,
+    guard: Signal<Local, Bit>,
+    sticky: Signal<Local, Bit>,
+    em1: Signal<Local, Bits<8>>,
+    ebase: Signal<Local, Bits<32>>,
+    inc: Signal<Local, Bits<32>>,
+    pack: Signal<Local, Bits<32>>,
+    nx: Signal<Local, Bit>,
+    tiny: Signal<Local, Bit>,
+    of: Signal<Local, Bit>,
+    sign_word: Signal<Local, Bits<32>>,
+}
+
+impl Logic for Round {
+    #[hdl_gen]
+    fn update(&mut self) {
+        // 1. Normalise.
+        self.norm.x_i.next = bit_cast::<32, 28>(self.sig_i.val()) << 4;
+        self.y.next = self.norm.y_o.val();
+        self.e.next = self.exp_i.val() - bit_cast::<10, 5>(self.norm.lz_o.val()) + 1;
+        self.e_le0.next = self.e.val().get_bit(9) | !self.e.val().any();
+        self.e_ge255.next = !self.e.val().get_bit(9) & (self.e.val() >= 255);
+        // 2. Denormalise tiny results.
+        self.ds.next = 0.into();
+        if self.e_le0.val() {
+            self.ds.next = 1 - self.e.val();
+        }
+        self.sh.next = self.ds.val().get_bits::<5>(0);
+        if self.ds.val().get_bits::<5>(5).any() {
+            self.sh.next = 31.into();
+        }
+        self.mask.next = bits::<32>(1) << self.sh.val();
+        self.mask.next = self.mask.val() - 1;
+        self.yd.next = self.y.val() >> self.sh.val();
+        // 3. Round to nearest, ties to even.
+        self.guard.next = self.yd.val().get_bit(7);
+        self.sticky.next =
+            self.yd.val().get_bits::<7>(0).any() | (self.y.val() & self.mask.val()).any();
+        self.nx.next = self.guard.val() | self.sticky.val();
+        self.inc.next = 0.into();
+        if self.guard.val() & (self.sticky.val() | self.yd.val().get_bit(8)) {
+            self.inc.next = 1.into();
+        }
+        self.em1.next = self.e.val().get_bits::<8>(0) - 1;
+        self.ebase.next = 0.into();
+        if !self.e_le0.val() {
+            self.ebase.next = bit_cast::<32, 8>(self.em1.val()) << 23;
+        }
+        self.pack.next = self.ebase.val() + (self.yd.val() >> 8) + self.inc.val();
+        // 4. Overflow, tininess after rounding.
+        self.of.next = self.e_ge255.val() | self.pack.val().get_bits::<8>(23).all();
+        self.tiny.next = self.e_le0.val()
+            & !(!self.e.val().any() & self.y.val().get_bits::<24>(8).all() & self.y.val().get_bit(7));
+        self.sign_word.next = 0.into();
+        if self.sign_i.val() {
+            self.sign_word.next = 0x8000_0000_u64.into();
+        }
+        if self.sp_i.val() {
+            self.result_o.next = self.sp_bits_i.val();
+            self.flags_o.next = self.sp_flags_i.val();
+        } else if self.norm.zero_o.val() {
+            self.result_o.next = self.sign_word.val();
+            self.flags_o.next = 0.into();
+        } else if self.of.val() {
+            self.result_o.next = self.sign_word.val() | 0x7F80_0000;
+            self.flags_o.next = 0x05.into();
+        } else {
+            self.result_o.next = self.sign_word.val() | self.pack.val();
+            self.flags_o.next = 0.into();
+            if self.nx.val() {
+                self.flags_o.next = 0x01.into();
+                if self.tiny.val() {
+                    self.flags_o.next = 0x03.into();
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,8 @@
+//! raytri — RTL generator and verification harness for a ray–triangle
+//! intersection accelerator. See README.md for the layout.
+
+#[path = "../rtl/mod.rs"]
+pub mod rtl;
+
+#[path = "../sim/mod.rs"]
+pub mod sim;
