@@ -64,3 +64,15 @@ mod tests {
         );
     }
 }
+
+/// The standalone FPU, top module `fpu`.
+pub fn fpu_verilog() -> String {
+    let mut f = super::fpu::Fpu::default();
+    f.connect_all();
+    emit(&f, "fpu")
+}
+
+/// Every design `raytri verilog` writes, as (module/file name, Verilog text).
+pub fn all_designs() -> Vec<(&'static str, String)> {
+    vec![("fpu", fpu_verilog())]
+}

@@ -1,0 +1,2 @@
+//! One module per `raytri` subcommand.
+pub mod verilog;

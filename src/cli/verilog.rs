@@ -1,0 +1,25 @@
+//! `raytri verilog --out DIR`
+use anyhow::{Context, Result};
+use std::path::PathBuf;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Output directory (created if missing)
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+}
+
+pub fn run(a: Args) -> Result<()> {
+    std::fs::create_dir_all(&a.out)
+        .with_context(|| format!("cannot create {}", a.out.display()))?;
+    for (name, text) in raytri::rtl::emit::all_designs() {
+        let path = a.out.join(format!("{name}.v"));
+        std::fs::write(&path, text).with_context(|| format!("cannot write {}", path.display()))?;
+        println!("wrote {} ({} lines)", path.display(), text_lines(&path)?);
+    }
+    Ok(())
+}
+
+fn text_lines(p: &std::path::Path) -> Result<usize> {
+    Ok(std::fs::read_to_string(p)?.lines().count())
+}
