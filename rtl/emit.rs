@@ -72,7 +72,18 @@ pub fn fpu_verilog() -> String {
     emit(&f, "fpu")
 }
 
+/// The accelerator, top module `ray_triangle_intersection`, self-contained
+/// (its FPU and every other submodule included, prefixed with its name).
+pub fn accelerator_verilog() -> String {
+    let mut a = super::accel::RayTriangleIntersection::default();
+    a.connect_all();
+    emit(&a, "ray_triangle_intersection")
+}
+
 /// Every design `raytri verilog` writes, as (module/file name, Verilog text).
 pub fn all_designs() -> Vec<(&'static str, String)> {
-    vec![("fpu", fpu_verilog())]
+    vec![
+        ("ray_triangle_intersection", accelerator_verilog()),
+        ("fpu", fpu_verilog()),
+    ]
 }

@@ -4,4 +4,5 @@
 //! Nothing here depends on the golden model (`src/golden/`): the two are
 //! independent descriptions of the same arithmetic, compared by the tests.
 pub mod emit;
+pub mod accel;
 pub mod fpu;

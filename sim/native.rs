@@ -90,3 +90,9 @@ impl ClockedBlock for crate::rtl::fpu::Fpu {
         &mut self.clk
     }
 }
+
+impl ClockedBlock for crate::rtl::accel::RayTriangleIntersection {
+    fn clock(&mut self) -> &mut Signal<In, Clock> {
+        &mut self.clk
+    }
+}

@@ -32,8 +32,8 @@ pub struct AddCore {
     swap: Signal<Local, Bit>,
     shift: Signal<Local, Bits<10>>,
     sh: Signal<Local, Bits<5>>,
-    big: Signal<Local, Bits<32>>,
-    small: Signal<Local, Bits<32>>,
+    greater: Signal<Local, Bits<32>>,
+    lesser: Signal<Local, Bits<32>>,
     aligned: Signal<Local, Bits<32>>,
     mask: Signal<Local, Bits<32>>,
     sum: Signal<Local, Bits<32>>,
@@ -48,14 +48,14 @@ impl Logic for AddCore {
         // exponents and a smaller significand.
         self.swap.next = self.d.val().get_bit(9)
             | (!self.d.val().any() & (self.a_sig_i.val() < self.b_sig_i.val()));
-        self.big.next = bit_cast::<32, 24>(self.a_sig_i.val()) << 3;
-        self.small.next = bit_cast::<32, 24>(self.b_sig_i.val()) << 3;
+        self.greater.next = bit_cast::<32, 24>(self.a_sig_i.val()) << 3;
+        self.lesser.next = bit_cast::<32, 24>(self.b_sig_i.val()) << 3;
         self.shift.next = self.d.val();
         self.sign_o.next = self.a_sign_i.val();
         self.exp_o.next = self.a_exp_i.val();
         if self.swap.val() {
-            self.big.next = bit_cast::<32, 24>(self.b_sig_i.val()) << 3;
-            self.small.next = bit_cast::<32, 24>(self.a_sig_i.val()) << 3;
+            self.greater.next = bit_cast::<32, 24>(self.b_sig_i.val()) << 3;
+            self.lesser.next = bit_cast::<32, 24>(self.a_sig_i.val()) << 3;
             self.shift.next = self.nd.val();
             self.sign_o.next = self.b_sign_i.val();
             self.exp_o.next = self.b_exp_i.val();
@@ -67,14 +67,14 @@ impl Logic for AddCore {
         }
         self.mask.next = bits::<32>(1) << self.sh.val();
         self.mask.next = self.mask.val() - 1;
-        self.aligned.next = self.small.val() >> self.sh.val();
-        if (self.small.val() & self.mask.val()).any() {
+        self.aligned.next = self.lesser.val() >> self.sh.val();
+        if (self.lesser.val() & self.mask.val()).any() {
             self.aligned.next = self.aligned.val() | 1;
         }
         if self.a_sign_i.val() == self.b_sign_i.val() {
-            self.sum.next = self.big.val() + self.aligned.val();
+            self.sum.next = self.greater.val() + self.aligned.val();
         } else {
-            self.sum.next = self.big.val() - self.aligned.val();
+            self.sum.next = self.greater.val() - self.aligned.val();
         }
         self.sig_o.next = self.sum.val().get_bits::<28>(0);
         if !self.sum.val().any() {

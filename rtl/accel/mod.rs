@@ -1,0 +1,10 @@
+//! The intersection accelerator (Verilog module `ray_triangle_intersection`):
+//! the top with its FSM (`ray_triangle_intersection.rs`), the register file,
+//! and the program → schedule → microcode chain that it runs.
+pub mod microcode;
+pub mod program;
+pub mod ray_triangle_intersection;
+pub mod regfile;
+pub mod schedule;
+
+pub use ray_triangle_intersection::{default_schedule, RayTriangleIntersection, State};

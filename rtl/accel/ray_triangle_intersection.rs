@@ -1,0 +1,267 @@
+//! `RayTriangleIntersection` — the accelerator (Verilog module
+//! `ray_triangle_intersection`): one ray against one triangle, Möller–Trumbore
+//! in binary32 (SPEC §2), fed over a 32-bit serial protocol (SPEC §3).
+//!
+//! Ports: `clk`, `rst` (synchronous, active high), `data_av_i`,
+//! `data_i[31:0]` in; `done_o`, `collision_o`, `data_o[31:0]` out.
+//!
+//! Protocol. While loading, every rising edge with `data_av_i` high takes
+//! `data_i` as the next of 15 words (O.x O.y O.z D.x D.y D.z V0.x … V2.z);
+//! gaps are allowed. The next cycle with `data_av_i` high after the 15th word
+//! is the start strobe (its `data_i` is ignored). While computing
+//! `data_av_i` is ignored. `done_o` is high for exactly one cycle; from then
+//! until the next result (or `rst`) `collision_o` is 1 on a hit and `data_o`
+//! holds `t`, or `collision_o` is 0 and `data_o` is +∞ (`0x7F800000`) on a
+//! miss. The first word of the next transaction may be presented in the
+//! cycle `done_o` is high or any later cycle. `rst` in any cycle returns the
+//! unit to loading the first word with `done_o`, `collision_o`, `data_o` at 0.
+//!
+//! Latency, from the start strobe's cycle `s` to the cycle `done_o` is high:
+//! see `Schedule::exit_step` (`raytri info` prints the table); it is a
+//! constant per exit of the algorithm because the whole computation is a
+//! fixed microprogram.
+//!
+//! Structure (how it maps onto the thesis' blocks): the thesis'
+//! `rayTriangle_intersection` had one FPU behind a multiplexer and three
+//! vector units (`sub_vector`, `dot_product`, `cross_product`), each with its
+//! own FSM, sequenced by a 36-state top FSM. Here the three vector units are
+//! three small programs (`program.rs`) that one *sequencer* runs from a
+//! microcode ROM (`microcode.rs`), interleaved by a static scheduler
+//! (`schedule.rs`) so the FPU's pipeline overlaps independent operations; the
+//! multiplexer is the operand selection below, the vector units' operand
+//! registers are the register file (`regfile.rs`), and the top FSM is the
+//! three states of `State`.
+use super::microcode::{self, Microcode, PC_BITS};
+use super::program::moller_trumbore;
+use super::regfile::RegFile;
+use super::schedule::{schedule, Schedule};
+use crate::rtl::fpu::Fpu;
+use rust_hdl::prelude::*;
+use rust_hdl::widgets::prelude::ROM;
+use std::sync::OnceLock;
+
+/// The top FSM.
+#[derive(Copy, Clone, PartialEq, Eq, Debug, LogicState)]
+pub enum State {
+    /// Taking the 15 input words, one per cycle with `data_av_i` high.
+    Load,
+    /// All words in; the next `data_av_i` is the start strobe, and microcode
+    /// step 0 runs in that very cycle.
+    WaitStart,
+    /// Running microcode step `pc` (1, 2, …) every cycle until an exit.
+    Run,
+}
+
+/// The schedule and microcode of the default configuration (forwarding
+/// on), computed once.
+pub fn default_schedule() -> &'static (Schedule, Microcode) {
+    static S: OnceLock<(Schedule, Microcode)> = OnceLock::new();
+    S.get_or_init(|| {
+        let s = schedule(&moller_trumbore(), true);
+        let m = microcode::encode(&s);
+        (s, m)
+    })
+}
+
+#[derive(LogicBlock)]
+pub struct RayTriangleIntersection {
+    pub clk: Signal<In, Clock>,
+    pub rst: Signal<In, Bit>,
+    /// `data_i` holds a word (or, after the 15th, the start strobe).
+    pub data_av_i: Signal<In, Bit>,
+    pub data_i: Signal<In, Bits<32>>,
+    /// One-cycle pulse: the result is on `collision_o`/`data_o`.
+    pub done_o: Signal<Out, Bit>,
+    /// 1 on a hit.
+    pub collision_o: Signal<Out, Bit>,
+    /// `t` on a hit, +∞ on a miss.
+    pub data_o: Signal<Out, Bits<32>>,
+    pub fpu: Fpu,
+    pub rf: RegFile,
+    issue_rom: ROM<Bits<17>, PC_BITS>,
+    ctrl_rom: ROM<Bits<20>, PC_BITS>,
+    /// FSM state (invariant: one of `State`'s three values).
+    pub state: DFF<State>,
+    /// Next input word to load, 0‥14 (meaningful in `Load`).
+    word: DFF<Bits<4>>,
+    /// Microcode step executing this cycle (0 outside `Run`).
+    pub pc: DFF<Bits<PC_BITS>>,
+    /// Misses recorded per exit group {T, V, U, Parallel} (bit 0 = Parallel).
+    miss: DFF<Bits<4>>,
+    done: DFF<Bit>,
+    collision: DFF<Bit>,
+    data: DFF<Bits<32>>,
+    // Decoded microcode fields.
+    issue: Signal<Local, Bit>,
+    src_a: Signal<Local, Bits<6>>,
+    src_b: Signal<Local, Bits<6>>,
+    chk_mask: Signal<Local, Bits<4>>,
+    chk_group: Signal<Local, Bits<4>>,
+    exit_mask: Signal<Local, Bits<4>>,
+    miss_next: Signal<Local, Bits<4>>,
+    opa: Signal<Local, Bits<32>>,
+    opb: Signal<Local, Bits<32>>,
+}
+
+impl Default for RayTriangleIntersection {
+    fn default() -> Self {
+        let (_, m) = default_schedule();
+        let rom17 = |w: &[u32]| w.iter().map(|&x| Bits::<17>::from(x as u64)).collect::<Vec<_>>();
+        let rom20 = |w: &[u32]| w.iter().map(|&x| Bits::<20>::from(x as u64)).collect::<Vec<_>>();
+        Self {
+            clk: Default::default(),
+            rst: Default::default(),
+            data_av_i: Default::default(),
+            data_i: Default::default(),
+            done_o: Default::default(),
+            collision_o: Default::default(),
+            data_o: Default::default(),
+            fpu: Default::default(),
+            rf: Default::default(),
+            issue_rom: rom17(&m.issue).into_iter().into(),
+            ctrl_rom: rom20(&m.control).into_iter().into(),
+            state: Default::default(),
+            word: Default::default(),
+            pc: Default::default(),
+            miss: Default::default(),
+            done: Default::default(),
+            collision: Default::default(),
+            data: Default::default(),
+            issue: Default::default(),
+            src_a: Default::default(),
+            src_b: Default::default(),
+            chk_mask: Default::default(),
+            chk_group: Default::default(),
+            exit_mask: Default::default(),
+            miss_next: Default::default(),
+            opa: Default::default(),
+            opb: Default::default(),
+        }
+    }
+}
+
+impl Logic for RayTriangleIntersection {
+    #[hdl_gen]
+    fn update(&mut self) {
+        dff_setup!(self, clk, state, word, pc, miss, done, collision, data);
+        self.fpu.clk.next = self.clk.val();
+        self.fpu.rst.next = self.rst.val();
+        self.rf.clk.next = self.clk.val();
+
+        // Decode the microcode of step pc (field layout: microcode.rs).
+        self.issue_rom.address.next = self.pc.q.val();
+        self.ctrl_rom.address.next = self.pc.q.val();
+        self.issue.next = self.issue_rom.data.val().get_bit(0);
+        self.src_a.next = self.issue_rom.data.val().get_bits::<6>(4);
+        self.src_b.next = self.issue_rom.data.val().get_bits::<6>(11);
+        self.chk_mask.next = self.ctrl_rom.data.val().get_bits::<4>(6);
+        self.chk_group.next = self.ctrl_rom.data.val().get_bits::<4>(10);
+        self.exit_mask.next = self.ctrl_rom.data.val().get_bits::<4>(16);
+
+        // Operand multiplexers: register, constant or forwarded result.
+        self.rf.ra_i.next = self.src_a.val().get_bits::<5>(0);
+        self.rf.rb_i.next = self.src_b.val().get_bits::<5>(0);
+        self.opa.next = self.rf.rd_a_o.val();
+        if self.src_a.val() == 32 {
+            self.opa.next = 0.into();
+        } else if self.src_a.val() == 33 {
+            self.opa.next = 0x3F80_0000.into();
+        } else if self.src_a.val() == 34 {
+            self.opa.next = 0x33D6_BF95.into();
+        } else if self.src_a.val() == 35 {
+            self.opa.next = self.fpu.result_o.val();
+        }
+        if self.issue_rom.data.val().get_bit(10) {
+            self.opa.next = self.opa.val() & 0x7FFF_FFFF;
+        }
+        self.opb.next = self.rf.rd_b_o.val();
+        if self.src_b.val() == 32 {
+            self.opb.next = 0.into();
+        } else if self.src_b.val() == 33 {
+            self.opb.next = 0x3F80_0000.into();
+        } else if self.src_b.val() == 34 {
+            self.opb.next = 0x33D6_BF95.into();
+        } else if self.src_b.val() == 35 {
+            self.opb.next = self.fpu.result_o.val();
+        }
+        self.fpu.a_i.next = self.opa.val();
+        self.fpu.b_i.next = self.opb.val();
+        self.fpu.op_i.next = self.issue_rom.data.val().get_bits::<3>(1);
+        self.fpu.start_i.next = false;
+
+        // Checks of compare results, per exit group.
+        self.miss_next.next = self.miss.q.val();
+        if (self.fpu.result_o.val().get_bits::<4>(0) & self.chk_mask.val()).any() {
+            self.miss_next.next = self.miss.q.val() | self.chk_group.val();
+        }
+
+        // Register file write port: input words while loading, FPU results
+        // while running.
+        self.rf.we_i.next = false;
+        self.rf.wa_i.next = self.ctrl_rom.data.val().get_bits::<5>(1);
+        self.rf.wd_i.next = self.fpu.result_o.val();
+        self.done.d.next = false;
+
+        match self.state.q.val() {
+            State::Load => {
+                self.rf.wa_i.next = bit_cast::<5, 4>(self.word.q.val());
+                self.rf.wd_i.next = self.data_i.val();
+                if self.data_av_i.val() {
+                    self.rf.we_i.next = true;
+                    if self.word.q.val() == 14 {
+                        self.word.d.next = 0.into();
+                        self.state.d.next = State::WaitStart;
+                    } else {
+                        self.word.d.next = self.word.q.val() + 1;
+                    }
+                }
+            }
+            State::WaitStart => {
+                if self.data_av_i.val() {
+                    self.fpu.start_i.next = self.issue.val();
+                    self.miss.d.next = 0.into();
+                    self.pc.d.next = 1.into();
+                    self.state.d.next = State::Run;
+                }
+            }
+            State::Run => {
+                self.fpu.start_i.next = self.issue.val();
+                self.rf.we_i.next = self.ctrl_rom.data.val().get_bit(0);
+                self.miss.d.next = self.miss_next.val();
+                self.pc.d.next = self.pc.q.val() + 1;
+                if self.ctrl_rom.data.val().get_bit(14)
+                    & (self.miss_next.val() & self.exit_mask.val()).any()
+                {
+                    self.done.d.next = true;
+                    self.collision.d.next = false;
+                    self.data.d.next = 0x7F80_0000.into();
+                    self.pc.d.next = 0.into();
+                    self.state.d.next = State::Load;
+                } else if self.ctrl_rom.data.val().get_bit(15) {
+                    self.done.d.next = true;
+                    self.collision.d.next = true;
+                    self.data.d.next = self.rf.rd_a_o.val();
+                    self.pc.d.next = 0.into();
+                    self.state.d.next = State::Load;
+                }
+            }
+            _ => {
+                self.pc.d.next = 0.into();
+                self.state.d.next = State::Load;
+            }
+        }
+
+        if self.rst.val() {
+            self.state.d.next = State::Load;
+            self.word.d.next = 0.into();
+            self.pc.d.next = 0.into();
+            self.miss.d.next = 0.into();
+            self.done.d.next = false;
+            self.collision.d.next = false;
+            self.data.d.next = 0.into();
+        }
+        self.done_o.next = self.done.q.val();
+        self.collision_o.next = self.collision.q.val();
+        self.data_o.next = self.data.q.val();
+    }
+}

@@ -1,0 +1,406 @@
+//! Static list scheduling of the program (`program.rs`) onto the shared FPU,
+//! register allocation, and the microcode that the sequencer runs.
+//!
+//! Runs when the hardware is elaborated, not in hardware. The result is a
+//! table of *steps*, one per clock cycle of the `Run` phase: which FPU
+//! operation to start (and from which operands), which FPU result to write
+//! into which register, which compare result to test, and where the unit
+//! may exit. Because every step is fixed, the latency of each exit of the
+//! algorithm is a constant (`Schedule::exit_step`).
+//!
+//! Rules the scheduler obeys (those of `rtl/fpu/fpu.rs`):
+//! - at most one FPU start per step; an operation started at step `c` has its
+//!   result on `result_o` at step `c + L` (L from `FpuOp::latency`);
+//! - no two results due in the same step; a div ≥ `DIV_INTERVAL` steps after
+//!   another (there is only one here);
+//! - an operand is read from the register file from the step after its
+//!   result was due, or taken straight off `result_o` (forwarding) in the
+//!   step it is due.
+//!
+//! Operations are placed one at a time, each at its earliest legal step, in
+//! priority order: operations feeding an earlier exit first (so each early exit is
+//! as short as it can be), then the longest path (in cycles) to the end of
+//! the program, then program order. The `a` → `1/a` chain is the critical
+//! one; the rest fills the FPU's pipeline while the division runs.
+use super::program::{Check, Constant, ExitKind, FpuOp, Program, Src};
+use std::collections::BTreeMap;
+
+/// Registers in the register file; the 15 input words occupy 0‥14 at start.
+pub const NUM_REGS: usize = 32;
+
+/// An FPU operand as the sequencer selects it.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum Operand {
+    Reg(u8),
+    Const(Constant),
+    /// The FPU's `result_o` in this very step.
+    Forward,
+}
+
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Issue {
+    pub op: FpuOp,
+    pub a: Operand,
+    pub abs_a: bool,
+    pub b: Operand,
+    /// Program operation number (for listings).
+    pub id: usize,
+}
+
+/// One step (clock cycle) of the `Run` phase.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Step {
+    pub issue: Option<Issue>,
+    /// Write `result_o` into this register.
+    pub write: Option<u8>,
+    /// Test `result_o` (a compare result) and record a miss for its exit.
+    pub check: Option<Check>,
+    /// Exit here with a miss if any exit group up to this one has recorded one.
+    pub exit: Option<ExitKind>,
+    /// The last step: no miss recorded means a hit; `t` is read from `t_reg`.
+    pub last: bool,
+}
+
+#[derive(Clone, Debug)]
+pub struct Schedule {
+    pub steps: Vec<Step>,
+    /// Step at which each exit is decided (`Hit` and `T` share the last step).
+    pub exit_step: BTreeMap<ExitKind, u32>,
+    /// Register holding `t` at the last step.
+    pub t_reg: u8,
+    /// Issue step of every program operation.
+    pub issue_step: Vec<u32>,
+    /// Registers used in all (inputs included).
+    pub regs_used: usize,
+    pub names: Vec<String>,
+}
+
+fn op_index(s: Src) -> Option<usize> {
+    match s {
+        Src::Op(n) => Some(n),
+        _ => None,
+    }
+}
+
+/// Schedules `prog`. `forwarding` enables the `result_o` → operand bypass.
+pub fn schedule(prog: &Program, forwarding: bool) -> Schedule {
+    let n = prog.ops.len();
+    let lat: Vec<u32> = prog.ops.iter().map(|o| o.op.latency()).collect();
+    let mut consumers: Vec<Vec<usize>> = vec![vec![]; n];
+    for (i, o) in prog.ops.iter().enumerate() {
+        for s in [o.a, o.b] {
+            if let Some(p) = op_index(s) {
+                assert!(p < i, "program must be in dependency order");
+                consumers[p].push(i);
+            }
+        }
+    }
+    // Longest path to the end of the program, in cycles.
+    let hop = if forwarding { 0 } else { 1 };
+    let mut height = vec![0u32; n];
+    for i in (0..n).rev() {
+        let tail = consumers[i].iter().map(|&c| height[c] + hop).max().unwrap_or(0);
+        height[i] = lat[i] + tail;
+    }
+
+    // Exit class: the earliest exit an operation feeds.
+    let mut class = vec![ExitKind::Hit; n];
+    for i in (0..n).rev() {
+        let own = prog.ops[i].check.map(|c| c.exit).unwrap_or(ExitKind::Hit);
+        class[i] = consumers[i].iter().map(|&c| class[c]).fold(own, |a, b| a.min(b));
+    }
+
+    // Search over priority orders: start from three heuristic orders (exit
+    // class first; height first; the first exit's class first, then
+    // height), then deterministic random perturbations of them. Each order
+    // is placed greedily; the best by (sum of the four exit steps, hit step,
+    // first exit, U exit) wins — misses at U and V are the common case when
+    // rendering, so their latency counts as much as the worst case's.
+    let placer = Placer { prog, lat: &lat, hop };
+    let mut best: Option<(Vec<u32>, [u32; 4])> = None;
+    let mut consider = |keys: &[i64]| {
+        let issue = placer.place(&topological(keys, prog));
+        let e = exit_steps(prog, &issue, &lat);
+        let score = [e.iter().sum(), e[3], e[0], e[1]];
+        if best.as_ref().map_or(true, |(_, b)| score < *b) {
+            best = Some((issue, score));
+        }
+    };
+    let rank = |key: &dyn Fn(usize) -> (ExitKind, i64)| -> Vec<i64> {
+        let mut idx: Vec<usize> = (0..n).collect();
+        idx.sort_by_key(|&i| (key(i), i));
+        let mut r = vec![0i64; n];
+        for (k, &i) in idx.iter().enumerate() {
+            r[i] = k as i64 * 16;
+        }
+        r
+    };
+    let bases = [
+        rank(&|i| (class[i], -(height[i] as i64))),
+        rank(&|i| (ExitKind::Parallel, -(height[i] as i64))),
+        rank(&|i| (class[i].min(ExitKind::U), -(height[i] as i64))),
+    ];
+    let mut rng = 0x9E37_79B9_7F4A_7C15u64;
+    for base in &bases {
+        consider(base);
+        for _ in 0..SEARCH_ROUNDS {
+            let keys: Vec<i64> = base
+                .iter()
+                .map(|&k| {
+                    rng ^= rng << 13;
+                    rng ^= rng >> 7;
+                    rng ^= rng << 17;
+                    k + (rng % (16 * SEARCH_SPREAD)) as i64
+                })
+                .collect();
+            consider(&keys);
+        }
+    }
+    let issue: Vec<Option<u32>> = best.unwrap().0.into_iter().map(Some).collect();
+    let issue: Vec<u32> = issue.into_iter().map(Option::unwrap).collect();
+    let due: Vec<u32> = (0..n).map(|i| issue[i] + lat[i]).collect();
+
+    let e = exit_steps(prog, &issue, &lat);
+    let mut exit_step: BTreeMap<ExitKind, u32> = BTreeMap::new();
+    for (k, g) in [ExitKind::Parallel, ExitKind::U, ExitKind::V, ExitKind::T].into_iter().enumerate() {
+        exit_step.insert(g, e[k]);
+    }
+    exit_step.insert(ExitKind::Hit, e[3]);
+    let last = e[3];
+
+    // Last read of each value (the register file is read in the issue step).
+    let t_op = prog.t;
+    let mut last_read: Vec<Option<u32>> = vec![None; n];
+    let mut input_last_read = [0u32; 15];
+    for i in 0..n {
+        let o = &prog.ops[i];
+        for s in [o.a, o.b] {
+            match s {
+                Src::Op(p) if issue[i] > due[p] => {
+                    last_read[p] = Some(last_read[p].map_or(issue[i], |x: u32| x.max(issue[i])));
+                }
+                Src::Input(k) => {
+                    input_last_read[k as usize] = input_last_read[k as usize].max(issue[i]);
+                }
+                _ => {}
+            }
+        }
+    }
+    last_read[t_op] = Some(last);
+
+    // Register allocation: a register is free for a value due at step d (and
+    // written at the end of d) if its previous value was last read at ≤ d.
+    let mut free_at = [0u32; NUM_REGS];
+    for (k, &r) in input_last_read.iter().enumerate() {
+        free_at[k] = r;
+    }
+    let mut reg_of: Vec<Option<u8>> = vec![None; n];
+    let mut order: Vec<usize> = (0..n).filter(|&i| last_read[i].is_some()).collect();
+    order.sort_by_key(|&i| due[i]);
+    let mut regs_used = 15;
+    for i in order {
+        let r = (0..NUM_REGS)
+            .filter(|&r| r >= 15 || free_at[r] <= due[i])
+            .find(|&r| free_at[r] <= due[i] && (r < regs_used || r == regs_used))
+            .expect("out of registers");
+        regs_used = regs_used.max(r + 1);
+        reg_of[i] = Some(r as u8);
+        free_at[r] = last_read[i].unwrap();
+    }
+
+    let operand = |s: Src, at: u32, abs: bool| -> (Operand, bool) {
+        let o = match s {
+            Src::Input(k) => Operand::Reg(k),
+            Src::Const(c) => Operand::Const(c),
+            Src::Op(p) if due[p] == at => Operand::Forward,
+            Src::Op(p) => Operand::Reg(reg_of[p].expect("value kept in a register")),
+        };
+        (o, abs)
+    };
+    let mut steps = vec![Step::default(); last as usize + 1];
+    for i in 0..n {
+        let o = &prog.ops[i];
+        let (a, abs_a) = operand(o.a, issue[i], o.abs_a);
+        let (b, _) = operand(o.b, issue[i], false);
+        let s = &mut steps[issue[i] as usize];
+        assert!(s.issue.is_none());
+        s.issue = Some(Issue { op: o.op, a, abs_a, b, id: i });
+        let d = &mut steps[due[i] as usize];
+        if let Some(r) = reg_of[i] {
+            assert!(d.write.is_none());
+            d.write = Some(r);
+        }
+        if let Some(c) = o.check {
+            assert!(d.check.is_none());
+            d.check = Some(c);
+        }
+    }
+    for (&g, &s) in &exit_step {
+        if g == ExitKind::Hit {
+            continue;
+        }
+        let st = &mut steps[s as usize];
+        // Several exits decided in one step: the latest group decides (its
+        // mask covers every earlier group).
+        if st.exit.map_or(true, |e| e < g) {
+            st.exit = Some(g);
+        }
+    }
+    steps[last as usize].last = true;
+    Schedule {
+        steps,
+        exit_step,
+        t_reg: reg_of[t_op].unwrap(),
+        issue_step: issue,
+        regs_used,
+        names: prog.ops.iter().map(|o| o.name.clone()).collect(),
+    }
+}
+
+/// Random perturbation rounds per heuristic order, and how many places an
+/// operation may move (in units of the base order).
+const SEARCH_ROUNDS: usize = 3000;
+const SEARCH_SPREAD: u64 = 12;
+
+/// The order in which `keys` (lower first) place the operations, with every
+/// operation after its producers.
+fn topological(keys: &[i64], prog: &Program) -> Vec<usize> {
+    let n = keys.len();
+    let mut placed = vec![false; n];
+    let mut order = Vec::with_capacity(n);
+    while order.len() < n {
+        let next = (0..n)
+            .filter(|&i| !placed[i])
+            .filter(|&i| {
+                let o = &prog.ops[i];
+                [o.a, o.b].iter().all(|&s| op_index(s).map_or(true, |p| placed[p]))
+            })
+            .min_by_key(|&i| (keys[i], i))
+            .unwrap();
+        placed[next] = true;
+        order.push(next);
+    }
+    order
+}
+
+struct Placer<'a> {
+    prog: &'a Program,
+    lat: &'a [u32],
+    hop: u32,
+}
+
+impl Placer<'_> {
+    /// Places the operations in `order`, each at the first step where its
+    /// operands are ready, the issue slot is free, its result slot is free
+    /// and (for a div) the divider is free. Returns the issue steps.
+    fn place(&self, order: &[usize]) -> Vec<u32> {
+        let n = order.len();
+        let mut issue: Vec<Option<u32>> = vec![None; n];
+        let mut issue_taken = std::collections::BTreeSet::new();
+        let mut due_taken = std::collections::BTreeSet::new();
+        let mut divs: Vec<u32> = vec![];
+        for &i in order {
+            let o = &self.prog.ops[i];
+            let ready = [o.a, o.b]
+                .iter()
+                .filter_map(|&s| op_index(s))
+                .map(|p| issue[p].expect("topological order") + self.lat[p] + self.hop)
+                .max()
+                .unwrap_or(0);
+            let mut t = ready;
+            loop {
+                let div_ok = o.op != FpuOp::Div
+                    || divs.iter().all(|&d| t.abs_diff(d) >= crate::rtl::fpu::DIV_INTERVAL);
+                if !issue_taken.contains(&t) && !due_taken.contains(&(t + self.lat[i])) && div_ok {
+                    break;
+                }
+                t += 1;
+            }
+            issue[i] = Some(t);
+            issue_taken.insert(t);
+            due_taken.insert(t + self.lat[i]);
+            if o.op == FpuOp::Div {
+                divs.push(t);
+            }
+        }
+        issue.into_iter().map(Option::unwrap).collect()
+    }
+}
+
+/// Decision step of the exits Parallel, U, V, T: a group is decided when all
+/// its checks are in and every earlier group has been decided.
+fn exit_steps(prog: &Program, issue: &[u32], lat: &[u32]) -> [u32; 4] {
+    let mut out = [0u32; 4];
+    let mut prev = 0;
+    for (k, g) in [ExitKind::Parallel, ExitKind::U, ExitKind::V, ExitKind::T].into_iter().enumerate() {
+        let s = (0..prog.ops.len())
+            .filter(|&i| prog.ops[i].check.map(|c| c.exit) == Some(g))
+            .map(|i| issue[i] + lat[i])
+            .max()
+            .expect("every exit has a check");
+        prev = prev.max(s);
+        out[k] = prev;
+    }
+    out
+}
+
+impl Schedule {
+    /// A human-readable listing, one line per step.
+    pub fn listing(&self) -> String {
+        let mut s = String::new();
+        for (k, st) in self.steps.iter().enumerate() {
+            let mut parts = vec![];
+            if let Some(i) = &st.issue {
+                parts.push(format!(
+                    "start {:?} {}{:?}, {:?}  ({})",
+                    i.op,
+                    if i.abs_a { "|.|" } else { "" },
+                    i.a,
+                    i.b,
+                    self.names[i.id]
+                ));
+            }
+            if let Some(r) = st.write {
+                parts.push(format!("write r{r}"));
+            }
+            if let Some(c) = st.check {
+                parts.push(format!("check mask {:04b} → {:?}", c.mask, c.exit));
+            }
+            if let Some(e) = st.exit {
+                parts.push(format!("exit ≤{e:?}"));
+            }
+            if st.last {
+                parts.push(format!("last: hit, t = r{}", self.t_reg));
+            }
+            s.push_str(&format!("{k:3}: {}\n", parts.join("; ")));
+        }
+        s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rtl::accel::program::moller_trumbore;
+
+    #[test]
+    fn schedule_obeys_the_fpu_rules() {
+        for fwd in [false, true] {
+            let p = moller_trumbore();
+            let s = schedule(&p, fwd);
+            let mut due = BTreeMap::new();
+            for (i, &c) in s.issue_step.iter().enumerate() {
+                let d = c + p.ops[i].op.latency();
+                assert!(due.insert(d, i).is_none(), "two results due at step {d}");
+                for src in [p.ops[i].a, p.ops[i].b] {
+                    if let Src::Op(q) = src {
+                        let ready = s.issue_step[q] + p.ops[q].op.latency();
+                        assert!(c > ready || (fwd && c == ready), "{} too early", p.ops[i].name);
+                    }
+                }
+            }
+            assert!(s.regs_used <= NUM_REGS);
+            println!("forwarding {fwd}: {:?}\n{}", s.exit_step, s.listing());
+        }
+    }
+}
