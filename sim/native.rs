@@ -64,8 +64,11 @@ impl<B: ClockedBlock> Clocked<B> {
         panic!("design did not settle within {MAX_SETTLE} iterations (combinational loop?)");
     }
 
-    /// Ends the current cycle: settles the inputs, then a rising and a
-    /// falling clock edge. Registered outputs then show the next cycle.
+    /// Ends the current cycle: settles the inputs, then a rising clock edge
+    /// and its settling. Registered outputs then show the next cycle. The
+    /// falling edge is applied here too but settles together with the next
+    /// cycle's inputs (nothing in these designs acts on it), which saves a
+    /// third of the work.
     pub fn cycle(&mut self) {
         self.settle();
         self.trace(2 * self.cycle * HALF_PERIOD_PS);
@@ -73,7 +76,6 @@ impl<B: ClockedBlock> Clocked<B> {
         self.settle();
         self.trace((2 * self.cycle + 1) * HALF_PERIOD_PS);
         self.uut.clock().next = Clock { clk: false };
-        self.settle();
         self.cycle += 1;
     }
 

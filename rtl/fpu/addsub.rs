@@ -65,8 +65,8 @@ impl Logic for AddCore {
         if self.shift.val().get_bits::<5>(5).any() {
             self.sh.next = 31.into();
         }
-        self.mask.next = bits::<32>(1) << self.sh.val();
-        self.mask.next = self.mask.val() - 1;
+        // Bits shifted out: a thermometer mask decoded from sh (no adder).
+        self.mask.next = !(bits::<32>(0xFFFF_FFFF_u64) << self.sh.val());
         self.aligned.next = self.lesser.val() >> self.sh.val();
         if (self.lesser.val() & self.mask.val()).any() {
             self.aligned.next = self.aligned.val() | 1;

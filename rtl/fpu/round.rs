@@ -10,9 +10,9 @@
 //! 2. Tiny results (`e ≤ 0`) are shifted right by `1 − e` (≤ 31), jamming
 //!    every bit shifted out into the sticky bit; their exponent field is 0.
 //! 3. Round to nearest even on `y[31:8]` with guard `y[7]` and sticky `y[6:0]`;
-//!    the increment carries from the fraction into the exponent field, which
-//!    turns a subnormal into the smallest normal, or an all-ones significand
-//!    into the next binade.
+//!    the word `{exponent field, fraction}` is incremented once, so the carry
+//!    from the fraction into the exponent field turns a subnormal into the
+//!    smallest normal, or an all-ones significand into the next binade.
 //! 4. Overflow (`e ≥ 255`, or rounding up into 255) gives ±∞ with OF|NX.
 //!
 //! Flags `{NV, DZ, OF, UF, NX}`: NX when a guard or sticky bit was lost (or on
@@ -37,13 +37,15 @@ pub struct Round {
     e: Signal<Local, Bits<10>>,
     e_le0: Signal<Local, Bit>,
     e_ge255: Signal<Local, Bit>,
+    exp_p1: Signal<Local, Bits<10>>,
+    neg_exp: Signal<Local, Bits<10>>,
+    ds_raw: Signal<Local, Bits<10>>,
     ds: Signal<Local, Bits<10>>,
     sh: Signal<Local, Bits<5>>,
     mask: Signal<Local, Bits<32>>,
     yd: Signal<Local, Bits<32>>,
     guard: Signal<Local, Bit>,
     sticky: Signal<Local, Bit>,
-    em1: Signal<Local, Bits<8>>,
     ebase: Signal<Local, Bits<32>>,
     inc: Signal<Local, Bits<32>>,
     pack: Signal<Local, Bits<32>>,
@@ -59,20 +61,26 @@ impl Logic for Round {
         // 1. Normalise.
         self.norm.x_i.next = bit_cast::<32, 28>(self.sig_i.val()) << 4;
         self.y.next = self.norm.y_o.val();
-        self.e.next = self.exp_i.val() - bit_cast::<10, 5>(self.norm.lz_o.val()) + 1;
+        // e = exp + 1 − lz and 1 − e = lz − exp: the exp terms are formed
+        // while the leading-zero count is still settling, so one adder
+        // follows it on each path.
+        self.exp_p1.next = self.exp_i.val() + 1;
+        self.neg_exp.next = 0 - self.exp_i.val();
+        self.e.next = self.exp_p1.val() - bit_cast::<10, 5>(self.norm.lz_o.val());
+        self.ds_raw.next = self.neg_exp.val() + bit_cast::<10, 5>(self.norm.lz_o.val());
         self.e_le0.next = self.e.val().get_bit(9) | !self.e.val().any();
         self.e_ge255.next = !self.e.val().get_bit(9) & (self.e.val() >= 255);
         // 2. Denormalise tiny results.
         self.ds.next = 0.into();
         if self.e_le0.val() {
-            self.ds.next = 1 - self.e.val();
+            self.ds.next = self.ds_raw.val();
         }
         self.sh.next = self.ds.val().get_bits::<5>(0);
         if self.ds.val().get_bits::<5>(5).any() {
             self.sh.next = 31.into();
         }
-        self.mask.next = bits::<32>(1) << self.sh.val();
-        self.mask.next = self.mask.val() - 1;
+        // Bits shifted out: a thermometer mask decoded from sh (no adder).
+        self.mask.next = !(bits::<32>(0xFFFF_FFFF_u64) << self.sh.val());
         self.yd.next = self.y.val() >> self.sh.val();
         // 3. Round to nearest, ties to even.
         self.guard.next = self.yd.val().get_bit(7);
@@ -83,12 +91,15 @@ impl Logic for Round {
         if self.guard.val() & (self.sticky.val() | self.yd.val().get_bit(8)) {
             self.inc.next = 1.into();
         }
-        self.em1.next = self.e.val().get_bits::<8>(0) - 1;
+        // Exponent field and fraction side by side: a normal result has its
+        // integer bit at yd[31] (dropped), a tiny one has exponent field 0.
+        // The single increment carries into the exponent where needed.
         self.ebase.next = 0.into();
         if !self.e_le0.val() {
-            self.ebase.next = bit_cast::<32, 8>(self.em1.val()) << 23;
+            self.ebase.next = bit_cast::<32, 8>(self.e.val().get_bits::<8>(0)) << 23;
         }
-        self.pack.next = self.ebase.val() + (self.yd.val() >> 8) + self.inc.val();
+        self.pack.next = self.ebase.val() | bit_cast::<32, 23>(self.yd.val().get_bits::<23>(8));
+        self.pack.next = self.pack.val() + self.inc.val();
         // 4. Overflow, tininess after rounding.
         self.of.next = self.e_ge255.val() | self.pack.val().get_bits::<8>(23).all();
         self.tiny.next = self.e_le0.val()
