@@ -1,4 +1,10 @@
 //! Simulation harness: the native cycle-accurate driver of the Rust-HDL
 //! blocks (`native.rs`) and the runners of the emitted Verilog under Icarus
-//! and Verilator.
+//! and Verilator (`verilog.rs`, generic). For the FPU: stimulus
+//! (`fpu_cases.rs`), the drivers and protocol monitor (`fpu_driver.rs`, with
+//! the Verilog testbench `tb/fpu_tb.v`) and the scoreboard (`fpu_score.rs`).
+pub mod fpu_cases;
+pub mod fpu_driver;
+pub mod fpu_score;
 pub mod native;
+pub mod verilog;

@@ -1,0 +1,314 @@
+//! Runners of emitted Verilog under Icarus Verilog and Verilator.
+//!
+//! Generic: a [`Bench`] is a testbench top module plus its sources (given as
+//! text, so generated Verilog needs no file of its own). [`build`] compiles
+//! it once into a cache directory under `target/sim-cache/` keyed by a hash
+//! of everything that goes into the build (sources, defines, flags, tool
+//! version); [`Compiled::run`] runs it with plusargs. The bench talks to its
+//! caller through files named in plusargs (see `tb/fpu_tb.v`).
+//!
+//! - Icarus: `iverilog -g2005 -s TOP -o bench.vvp …`, run with `vvp -n`.
+//! - Verilator: `verilator --binary --timing -O3 --top-module TOP …` (a
+//!   self-contained executable; Verilator ≥ 5), with the lint waivers of
+//!   [`Bench::verilator_config`].
+//!
+//! A missing tool is an error naming the package to install ([`require`]).
+use anyhow::{anyhow, bail, Context, Result};
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::{Arc, Mutex, OnceLock};
+
+/// A Verilog simulator the harness can drive.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Simulator {
+    Icarus,
+    Verilator,
+}
+
+impl Simulator {
+    pub const ALL: [Simulator; 2] = [Simulator::Icarus, Simulator::Verilator];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Simulator::Icarus => "icarus",
+            Simulator::Verilator => "verilator",
+        }
+    }
+
+    /// Executables this simulator needs.
+    pub fn tools(self) -> &'static [&'static str] {
+        match self {
+            Simulator::Icarus => &["iverilog", "vvp"],
+            Simulator::Verilator => &["verilator", "make", "g++"],
+        }
+    }
+
+    /// Debian package providing the simulator.
+    pub fn package(self) -> &'static str {
+        match self {
+            Simulator::Icarus => "iverilog",
+            Simulator::Verilator => "verilator",
+        }
+    }
+}
+
+/// Finds `tool` on `PATH`.
+pub fn find_tool(tool: &str) -> Option<PathBuf> {
+    let path = std::env::var_os("PATH")?;
+    std::env::split_paths(&path).map(|d| d.join(tool)).find(|p| p.is_file())
+}
+
+/// Error unless every executable `sim` needs is on `PATH`; the message
+/// names the install command.
+pub fn require(sim: Simulator) -> Result<()> {
+    for t in sim.tools() {
+        if find_tool(t).is_none() {
+            bail!(
+                "`{t}` not found on PATH ({} needs it): install it with \
+                 `apt-get update && apt-get install -y {}` (or run ./test.sh as root)",
+                sim.name(),
+                if *t == "make" || *t == "g++" { "make g++" } else { sim.package() }
+            );
+        }
+    }
+    Ok(())
+}
+
+/// Error unless `tool` (e.g. `yosys`) is on `PATH`; `package` is its Debian package.
+pub fn require_tool(tool: &str, package: &str) -> Result<PathBuf> {
+    find_tool(tool).ok_or_else(|| {
+        anyhow!(
+            "`{tool}` not found on PATH: install it with `apt-get update && apt-get install -y {package}` \
+             (or run ./test.sh as root)"
+        )
+    })
+}
+
+/// Cargo's target directory: `$CARGO_TARGET_DIR`, else `target/` of this package.
+pub fn target_dir() -> PathBuf {
+    match std::env::var_os("CARGO_TARGET_DIR") {
+        Some(d) => PathBuf::from(d),
+        None => PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target"),
+    }
+}
+
+/// A testbench and the design it drives.
+#[derive(Clone, Debug, Default)]
+pub struct Bench {
+    /// Name of the cache entry (e.g. `fpu_tb`).
+    pub name: String,
+    /// Top module (the testbench).
+    pub top: String,
+    /// Verilog sources as (file name, text), compiled in this order.
+    pub sources: Vec<(String, String)>,
+    /// Verilator configuration files (lint waivers) as (file name, text).
+    pub verilator_config: Vec<(String, String)>,
+    /// Preprocessor defines (`NAME` or `NAME=VALUE`).
+    pub defines: Vec<String>,
+    /// Verilator: build with `--trace` (VCD) support; Icarus always has it.
+    pub trace: bool,
+}
+
+/// A built testbench.
+#[derive(Clone, Debug)]
+pub struct Compiled {
+    pub sim: Simulator,
+    /// The cache directory holding sources and build products.
+    pub dir: PathBuf,
+    exe: PathBuf,
+}
+
+fn fnv1a(h: &mut u64, bytes: &[u8]) {
+    for b in bytes {
+        *h ^= *b as u64;
+        *h = h.wrapping_mul(0x0000_0100_0000_01B3);
+    }
+    // Separator so that ("ab","c") and ("a","bc") differ.
+    *h ^= 0xFF;
+    *h = h.wrapping_mul(0x0000_0100_0000_01B3);
+}
+
+fn tool_version(sim: Simulator) -> String {
+    let (cmd, arg) = match sim {
+        Simulator::Icarus => ("iverilog", "-V"),
+        Simulator::Verilator => ("verilator", "--version"),
+    };
+    Command::new(cmd)
+        .arg(arg)
+        .output()
+        .map(|o| String::from_utf8_lossy(&o.stdout).lines().next().unwrap_or("").to_string())
+        .unwrap_or_default()
+}
+
+fn build_args(sim: Simulator, bench: &Bench) -> Vec<String> {
+    let mut args: Vec<String> = Vec::new();
+    match sim {
+        Simulator::Icarus => {
+            args.extend(["-g2005".into(), "-DTB_TRACE".into(), "-s".into(), bench.top.clone()]);
+            args.extend(bench.defines.iter().map(|d| format!("-D{d}")));
+            args.extend(["-o".into(), "bench.vvp".into()]);
+            args.extend(bench.sources.iter().map(|(n, _)| n.clone()));
+        }
+        Simulator::Verilator => {
+            args.extend(
+                ["--binary", "--timing", "-O3", "-j", "2", "--Mdir", "obj", "-o", "bench", "--top-module"]
+                    .map(String::from),
+            );
+            args.push(bench.top.clone());
+            if bench.trace {
+                args.extend(["--trace".into(), "-DTB_TRACE".into()]);
+            }
+            args.extend(bench.defines.iter().map(|d| format!("-D{d}")));
+            args.extend(bench.verilator_config.iter().map(|(n, _)| n.clone()));
+            args.extend(bench.sources.iter().map(|(n, _)| n.clone()));
+        }
+    }
+    args
+}
+
+/// One lock per cache entry: parallel tests of one process build it once.
+fn entry_lock(key: &Path) -> Arc<Mutex<()>> {
+    static LOCKS: OnceLock<Mutex<HashMap<PathBuf, Arc<Mutex<()>>>>> = OnceLock::new();
+    let mut m = LOCKS.get_or_init(Default::default).lock().unwrap();
+    m.entry(key.to_path_buf()).or_default().clone()
+}
+
+/// Builds `bench` for `sim`, or returns the cached build.
+pub fn build(sim: Simulator, bench: &Bench) -> Result<Compiled> {
+    require(sim)?;
+    let args = build_args(sim, bench);
+    let mut h = 0xCBF2_9CE4_8422_2325u64;
+    fnv1a(&mut h, tool_version(sim).as_bytes());
+    for a in &args {
+        fnv1a(&mut h, a.as_bytes());
+    }
+    for (n, t) in bench.sources.iter().chain(bench.verilator_config.iter()) {
+        fnv1a(&mut h, n.as_bytes());
+        fnv1a(&mut h, t.as_bytes());
+    }
+    let cache = target_dir().join("sim-cache").join(sim.name());
+    let dir = cache.join(format!("{}-{:016x}", bench.name, h));
+    let exe = match sim {
+        Simulator::Icarus => dir.join("bench.vvp"),
+        Simulator::Verilator => dir.join("obj").join("bench"),
+    };
+    let lock = entry_lock(&dir);
+    let _guard = lock.lock().unwrap_or_else(|e| e.into_inner());
+    let stamp = dir.join("built.ok");
+    if stamp.is_file() && exe.is_file() {
+        return Ok(Compiled { sim, dir, exe });
+    }
+    // Build in a private directory, then move it into place, so that a
+    // concurrent process never sees a half-built entry.
+    std::fs::create_dir_all(&cache).with_context(|| format!("cannot create {}", cache.display()))?;
+    let tmp = cache.join(format!(".{}-{:016x}.tmp{}", bench.name, h, std::process::id()));
+    let _ = std::fs::remove_dir_all(&tmp);
+    std::fs::create_dir_all(&tmp)?;
+    for (n, t) in bench.sources.iter().chain(bench.verilator_config.iter()) {
+        std::fs::write(tmp.join(n), t).with_context(|| format!("cannot write {n}"))?;
+    }
+    let tool = match sim {
+        Simulator::Icarus => "iverilog",
+        Simulator::Verilator => "verilator",
+    };
+    let out = Command::new(tool)
+        .args(&args)
+        .current_dir(&tmp)
+        .output()
+        .with_context(|| format!("cannot run {tool}"))?;
+    std::fs::write(tmp.join("build.log"), [&out.stdout[..], &out.stderr[..]].concat())?;
+    if !out.status.success() {
+        bail!(
+            "{tool} failed to build {} (log: {}):\n{}",
+            bench.name,
+            tmp.join("build.log").display(),
+            tail(&String::from_utf8_lossy(&out.stderr), 40)
+        );
+    }
+    std::fs::write(tmp.join("built.ok"), "")?;
+    if std::fs::rename(&tmp, &dir).is_err() {
+        // Another process finished the same build first: use it.
+        let _ = std::fs::remove_dir_all(&tmp);
+        if !stamp.is_file() {
+            bail!("cannot move {} into place", tmp.display());
+        }
+    }
+    Ok(Compiled { sim, dir, exe })
+}
+
+fn tail(s: &str, n: usize) -> String {
+    let lines: Vec<&str> = s.lines().collect();
+    lines[lines.len().saturating_sub(n)..].join("\n")
+}
+
+impl Compiled {
+    /// Runs the bench with `plusargs` (each without the leading `+`) in
+    /// `workdir`; returns its standard output. Fails on a non-zero exit.
+    pub fn run(&self, plusargs: &[String], workdir: &Path) -> Result<String> {
+        let mut cmd = match self.sim {
+            Simulator::Icarus => {
+                let mut c = Command::new("vvp");
+                c.arg("-n").arg(&self.exe);
+                c
+            }
+            Simulator::Verilator => Command::new(&self.exe),
+        };
+        cmd.args(plusargs.iter().map(|p| format!("+{p}"))).current_dir(workdir);
+        let out = cmd.output().with_context(|| format!("cannot run {}", self.exe.display()))?;
+        let stdout = String::from_utf8_lossy(&out.stdout).to_string();
+        if !out.status.success() {
+            bail!(
+                "{} bench {} exited with {}:\n{}\n{}",
+                self.sim.name(),
+                self.exe.display(),
+                out.status,
+                tail(&stdout, 20),
+                tail(&String::from_utf8_lossy(&out.stderr), 20)
+            );
+        }
+        Ok(stdout)
+    }
+}
+
+/// Verilog-2005 reserved words (IEEE 1364-2005 Annex B). An emitted
+/// identifier equal to one of them is a syntax error in Icarus and Verilator
+/// (Yosys accepts some, e.g. `small`).
+pub const RESERVED_WORDS: &[&str] = &[
+    "always", "and", "assign", "automatic", "begin", "buf", "bufif0", "bufif1", "case", "casex",
+    "casez", "cell", "cmos", "config", "deassign", "default", "defparam", "design", "disable",
+    "edge", "else", "end", "endcase", "endconfig", "endfunction", "endgenerate", "endmodule",
+    "endprimitive", "endspecify", "endtable", "endtask", "event", "for", "force", "forever",
+    "fork", "function", "generate", "genvar", "highz0", "highz1", "if", "ifnone", "incdir",
+    "include", "initial", "inout", "input", "instance", "integer", "join", "large", "liblist",
+    "library", "localparam", "macromodule", "medium", "module", "nand", "negedge", "nmos", "nor",
+    "noshowcancelled", "not", "notif0", "notif1", "or", "output", "parameter", "pmos", "posedge",
+    "primitive", "pull0", "pull1", "pulldown", "pullup", "pulsestyle_onevent",
+    "pulsestyle_ondetect", "rcmos", "real", "realtime", "reg", "release", "repeat", "rnmos",
+    "rpmos", "rtran", "rtranif0", "rtranif1", "scalared", "showcancelled", "signed", "small",
+    "specify", "specparam", "strong0", "strong1", "supply0", "supply1", "table", "task", "time",
+    "tran", "tranif0", "tranif1", "tri", "tri0", "tri1", "triand", "trior", "trireg", "unsigned",
+    "use", "uwire", "vectored", "wait", "wand", "weak0", "weak1", "while", "wire", "wor", "xnor",
+    "xor",
+];
+
+/// Declared names (`reg`/`wire`/port declarations) in `verilog` that are
+/// reserved words — i.e. identifiers a Rust-HDL signal name turned into a
+/// keyword. Returns (line number, name).
+pub fn reserved_word_declarations(verilog: &str) -> Vec<(usize, String)> {
+    let mut found = Vec::new();
+    for (i, line) in verilog.lines().enumerate() {
+        let t = line.trim_start();
+        let rest = ["reg ", "wire ", "input ", "output "].iter().find_map(|k| t.strip_prefix(k));
+        if let Some(rest) = rest {
+            // The declared name is the last identifier before ';'.
+            let decl = rest.split(';').next().unwrap_or("");
+            if let Some(name) = decl.split(|c: char| c.is_whitespace() || c == ']').filter(|s| !s.is_empty()).last() {
+                if RESERVED_WORDS.contains(&name) {
+                    found.push((i + 1, name.to_string()));
+                }
+            }
+        }
+    }
+    found
+}

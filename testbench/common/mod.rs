@@ -1,0 +1,94 @@
+//! Helpers shared by the testbenches: the external-tool policy, running a
+//! schedule on a backend and failing readably, and proptest strategies.
+#![allow(dead_code)]
+
+pub mod strategies;
+
+use raytri::sim::fpu_driver::{self, Backend, Schedule};
+use raytri::sim::fpu_score::{self, Report};
+use raytri::sim::verilog::{self, Simulator};
+use std::time::Instant;
+
+/// `true` when the environment variable `CI` is `true`.
+pub fn ci() -> bool {
+    std::env::var("CI").map_or(false, |v| v == "true")
+}
+
+/// Whether a test needing `what` (checked by `probe`) can run. A missing tool
+/// fails the test under `CI=true`; elsewhere the test is skipped loudly.
+pub fn tool_present(what: &str, probe: anyhow::Result<()>) -> bool {
+    match probe {
+        Ok(()) => true,
+        Err(e) => {
+            if ci() {
+                panic!("{what}: {e:#}\n(CI=true: a missing tool is a failure, not a skip)");
+            }
+            let msg = format!("SKIPPED {what}: {e:#} (set CI=true to make this a failure)");
+            eprintln!("{msg}");
+            println!("{msg}");
+            false
+        }
+    }
+}
+
+/// Whether `backend` can run here (see [`tool_present`]).
+pub fn backend_present(backend: Backend) -> bool {
+    match backend {
+        Backend::Native => true,
+        Backend::Verilog(sim) => tool_present(sim.name(), verilog::require(sim)),
+    }
+}
+
+/// Seed for the random sets: `RAYTRI_SEED` if set, else `default`.
+pub fn seed(default: u64) -> u64 {
+    match std::env::var("RAYTRI_SEED") {
+        Ok(s) => s.parse().unwrap_or_else(|_| panic!("RAYTRI_SEED={s:?} is not a number")),
+        Err(_) => default,
+    }
+}
+
+/// Runs `sched` on `backend`, checks the protocol, scores the results
+/// against the oracles, prints the vector counts, and on any failure writes
+/// a VCD of the first failing case and panics with a readable report.
+pub fn verify(set: &str, backend: Backend, sched: &Schedule) -> Report {
+    sched.check_legal().unwrap_or_else(|e| panic!("fpu {set}: illegal schedule: {e}"));
+    let t = Instant::now();
+    let log = fpu_driver::run(backend, sched, set, None)
+        .unwrap_or_else(|e| panic!("fpu {set} [{}]: run failed: {e:#}", backend.name()));
+    let checked = fpu_driver::check(sched, &log);
+    let rep = fpu_score::score(backend, sched, &checked);
+    let line = format!(
+        "fpu {set} [{}]: {} — {} vectors, {} mismatches, {} protocol errors ({} cycles, {:.1} s)",
+        backend.name(),
+        rep.counts(),
+        rep.total(),
+        rep.total_mismatches,
+        rep.total_protocol,
+        rep.cycles,
+        t.elapsed().as_secs_f64()
+    );
+    println!("{line}");
+    if !rep.ok() {
+        let vcds = fpu_score::write_mismatch_vcd(backend, sched, &rep, set, 16);
+        let mut msg = format!("{line}\n{}", rep.details());
+        for (p, reproduced) in vcds {
+            msg.push_str(&format!(
+                "VCD of the first failing case: {} ({})\n",
+                p.display(),
+                if reproduced { "reproduces in isolation" } else { "does NOT reproduce in isolation: context-dependent" }
+            ));
+        }
+        panic!("{msg}");
+    }
+    rep
+}
+
+/// The backend for a simulator name used in test names.
+pub fn backend(name: &str) -> Backend {
+    match name {
+        "native" => Backend::Native,
+        "icarus" => Backend::Verilog(Simulator::Icarus),
+        "verilator" => Backend::Verilog(Simulator::Verilator),
+        _ => panic!("unknown backend {name}"),
+    }
+}

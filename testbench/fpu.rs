@@ -1,0 +1,360 @@
+//! FPU verification (issue 2 §4): every test set runs on the native
+//! Rust-HDL simulation and on the emitted `fpu.v` under Icarus and
+//! Verilator, checked bit for bit (result and flags) against Berkeley
+//! SoftFloat, with the CPU's own `f32` results as a second oracle, and with
+//! the handshake checked every cycle (`sim/fpu_driver.rs`).
+//!
+//! Sets: `grid` (TestFloat level-1 style, all pairs, streamed per op),
+//! `random` (uniform bits and related pairs, all ops interleaved as densely
+//! as the overlap rules allow), `sequential` (the simple start-on-ready
+//! protocol with random idle gaps), `directed` (the cases of issue 2, plus
+//! resets mid-operation), proptest properties (native). Each run prints its
+//! vector count per op and simulator.
+//!
+//! Also: the oracles against each other, the monitor against injected
+//! faults, the emitted Verilog against reserved words, Yosys synthesis with
+//! no latch, and Verilator `--lint-only -Wall`.
+mod common;
+
+use common::{backend, backend_present, seed, strategies, tool_present, verify};
+use proptest::prelude::*;
+use raytri::golden::fpu_ref::{self, op};
+use raytri::sim::fpu_cases::{self, Case, OPS};
+use raytri::sim::fpu_driver::{self, Backend, Event, Issue, Schedule, When};
+use raytri::sim::fpu_score;
+use raytri::sim::verilog::{self, Simulator};
+use rand::rngs::StdRng;
+use rand::{Rng, SeedableRng};
+
+/// Random cases per op in the default run, per simulator.
+const RANDOM_PER_OP: usize = 20_000;
+/// Random cases per op through the sequential protocol.
+const SEQUENTIAL_PER_OP: usize = 1_000;
+
+/// The grid, one op after the other, each streamed at its documented rate.
+fn grid_schedule() -> Schedule {
+    let mut s = Schedule::default();
+    for op in OPS {
+        let mut part = Schedule::packed(&fpu_cases::grid(op));
+        part.issues[0].when = When::AfterReady(0);
+        s.extend(part);
+    }
+    s
+}
+
+fn random_schedule() -> Schedule {
+    Schedule::packed(&fpu_cases::random_mix(seed(1), &OPS, RANDOM_PER_OP))
+}
+
+/// Random cases (reserved op codes too) through the start-on-ready protocol,
+/// with random idle gaps after each result.
+fn sequential_schedule() -> Schedule {
+    let mut rng = StdRng::seed_from_u64(seed(2) ^ 0x5EC);
+    let ops = [0, 1, 2, 3, 4, 5, 6, 7];
+    let cases = fpu_cases::random_mix(seed(2), &ops, SEQUENTIAL_PER_OP);
+    let mut s = Schedule::sequential(&cases);
+    for is in s.issues.iter_mut() {
+        is.when = When::AfterReady([0, 0, 0, 1, 2, 5][rng.gen_range(0..6)]);
+    }
+    s
+}
+
+/// Directed cases sequentially, then streamed, then reset scenarios.
+fn directed_schedule() -> Schedule {
+    let cases: Vec<Case> = fpu_cases::directed().iter().map(|d| (d.op, d.a, d.b)).collect();
+    let mut s = Schedule::sequential(&cases);
+    let mut streamed = Schedule::packed(&cases);
+    streamed.issues[0].when = When::AfterReady(0);
+    s.extend(streamed);
+    let op = |when, op, a, b| Issue { when, op, a, b };
+    let rst = |after, cycles| Issue { when: When::Reset { after, cycles }, op: 0, a: 0, b: 0 };
+    let (one, three) = (0x3F80_0000, 0x4040_0000);
+    s.issues.extend([
+        // A division cut short by a reset: no result, outputs cleared.
+        op(When::AfterReady(0), op::DIV, one, three),
+        rst(5, 1),
+        // Then a normal operation, started right after the reset.
+        op(When::AfterReady(0), op::MUL, three, three),
+        // A full pipeline cut by a two-cycle reset: the results due in the
+        // reset cycle are delivered, the later ones are not.
+        op(When::AfterReady(0), op::ADD, one, one),
+        op(When::After(1), op::SUB, one, three),
+        op(When::After(1), op::MUL, three, three),
+        rst(1, 2),
+        op(When::AfterReady(3), op::CMP, one, three),
+        // Reset while a compare result is being held, then a division.
+        rst(4, 1),
+        op(When::AfterReady(0), op::DIV, three, one),
+        // Reset in the very cycle a division is due.
+        op(When::AfterReady(0), op::DIV, one, three),
+        rst(16, 1),
+        op(When::AfterReady(0), op::ADD, three, three),
+    ]);
+    s
+}
+
+macro_rules! per_backend {
+    ($set:ident, $schedule:expr) => {
+        mod $set {
+            use super::*;
+            fn run(name: &str) {
+                let be = backend(name);
+                if backend_present(be) {
+                    verify(stringify!($set), be, &$schedule);
+                }
+            }
+            #[test]
+            fn native() {
+                run("native")
+            }
+            #[test]
+            fn icarus() {
+                run("icarus")
+            }
+            #[test]
+            fn verilator() {
+                run("verilator")
+            }
+        }
+    };
+}
+
+per_backend!(grid, grid_schedule());
+per_backend!(random, random_schedule());
+per_backend!(sequential, sequential_schedule());
+per_backend!(directed, directed_schedule());
+
+#[test]
+fn grid_is_testfloat_level1_sized() {
+    for op in OPS {
+        let g = fpu_cases::grid(op);
+        assert!(g.len() >= 46_464, "grid of {} has {} cases < 46,464", fpu_ref::op_name(op), g.len());
+    }
+    let ops = fpu_cases::grid_operands();
+    // Every exponent and both signs present.
+    for &e in &fpu_cases::GRID_EXPONENTS {
+        for s in [0, 1] {
+            assert!(ops.iter().any(|&x| (x >> 23) & 0xFF == e && x >> 31 == s), "exponent {e} sign {s} missing");
+        }
+    }
+}
+
+#[test]
+fn directed_thesis_case_expected_by_oracles() {
+    // The subnormal product fpu100 got wrong: both oracles must give 0x80340138.
+    let (r, _) = fpu_ref::softfloat(op::MUL, 0xC180_0300, 0x0003_4000);
+    assert_eq!(r, 0x8034_0138, "softfloat gives {r:08x}");
+    assert_eq!(fpu_ref::cpu(op::MUL, 0xC180_0300, 0x0003_4000), 0x8034_0138);
+}
+
+/// The two oracles agree on every result, and SoftFloat's raw flag byte
+/// uses the SPEC's bit order, over the grid and random cases of every op.
+#[test]
+fn oracles_agree() {
+    let mut cases: Vec<Case> = OPS.iter().flat_map(|&op| fpu_cases::grid(op)).collect();
+    cases.extend(fpu_cases::random_mix(seed(3), &OPS, 100_000));
+    cases.extend(fpu_cases::directed().iter().map(|d| (d.op, d.a, d.b)));
+    let mut bad = Vec::new();
+    let mut layout_bad = Vec::new();
+    for &(op, a, b) in &cases {
+        let (sf, flags) = fpu_ref::softfloat(op, a, b);
+        let cpu = fpu_ref::cpu(op, a, b);
+        if sf != cpu {
+            bad.push(format!("{} {:08x} {:08x}: softfloat {sf:08x} cpu {cpu:08x}", fpu_ref::op_name(op), a, b));
+        }
+        if fpu_ref::is_nan(sf) && sf != fpu_ref::CANONICAL_NAN {
+            bad.push(format!("non-canonical NaN {sf:08x}"));
+        }
+        if op == op::CMP && flags & !fpu_ref::flag::NV != 0 {
+            bad.push(format!("compare raised {flags:02x}"));
+        }
+        if op == op::CMP && (flags != 0) != (fpu_ref::is_snan(a) || fpu_ref::is_snan(b)) {
+            bad.push(format!("compare {a:08x} {b:08x}: NV {flags:02x} not exactly for sNaN"));
+        }
+        if op < op::CMP && !fpu_ref::softfloat_raw_flags_match_spec(op, a, b) {
+            layout_bad.push(format!("{} {:08x} {:08x}", fpu_ref::op_name(op), a, b));
+        }
+    }
+    println!("oracles: softfloat and cpu compared on {} cases", cases.len());
+    assert!(bad.is_empty(), "{} oracle disagreements, first: {:?}", bad.len(), &bad[..bad.len().min(20)]);
+    assert!(layout_bad.is_empty(), "SoftFloat flag byte not in SPEC order: {:?}", &layout_bad[..layout_bad.len().min(20)]);
+}
+
+/// The monitor and scoreboard catch faults: a wrong bit, a missing or
+/// late pulse, a spurious pulse, an output change without ready_o, a
+/// truncated log, an empty run.
+#[test]
+fn monitor_detects_injected_faults() {
+    let cases: Vec<Case> = fpu_cases::directed().iter().map(|d| (d.op, d.a, d.b)).collect();
+    let sched = Schedule::sequential(&cases);
+    let log = fpu_driver::run_native(&sched, None).unwrap();
+    let good = fpu_score::score(Backend::Native, &sched, &fpu_driver::check(&sched, &log));
+    assert!(good.ok(), "{}", good.details());
+    let first_ready = log.events.iter().position(|e| matches!(e, Event::Ready { .. })).unwrap();
+    let verdict = |l: &fpu_driver::Log| fpu_score::score(Backend::Native, &sched, &fpu_driver::check(&sched, l));
+    let mutate = |f: &dyn Fn(&mut Vec<Event>)| {
+        let mut l = log.clone();
+        f(&mut l.events);
+        verdict(&l)
+    };
+    // A flipped result bit and a flipped flag.
+    let r = mutate(&|ev| {
+        if let Event::Ready { result, .. } = &mut ev[first_ready] {
+            *result ^= 1 << 7;
+        }
+    });
+    assert_eq!(r.total_mismatches, 1, "flipped result bit not caught");
+    let r = mutate(&|ev| {
+        if let Event::Ready { flags, .. } = &mut ev[first_ready] {
+            *flags ^= fpu_ref::flag::UF;
+        }
+    });
+    assert_eq!(r.total_mismatches, 1, "flipped flag not caught");
+    // A missing pulse.
+    let r = mutate(&|ev| {
+        ev.remove(first_ready);
+    });
+    assert!(!r.ok() && r.total_protocol >= 1, "missing ready_o not caught");
+    // A late pulse (one cycle after its due cycle).
+    let r = mutate(&|ev| {
+        if let Event::Ready { cycle, .. } = &mut ev[first_ready] {
+            *cycle += 1;
+        }
+    });
+    assert!(r.total_protocol >= 2, "late ready_o not caught");
+    // A spurious pulse in an idle cycle, and an output change without ready_o.
+    let end = match log.events.last() {
+        Some(Event::End { cycle, .. }) => *cycle,
+        _ => panic!("no end"),
+    };
+    let r = mutate(&|ev| ev.insert(ev.len() - 1, Event::Ready { cycle: end - 1, result: 0, flags: 0 }));
+    assert!(r.total_protocol >= 1, "spurious ready_o not caught");
+    let r = mutate(&|ev| ev.insert(ev.len() - 1, Event::Hold { cycle: end - 1, result: 1, flags: 0 }));
+    assert!(r.total_protocol >= 1, "hold violation not caught");
+    // A truncated log.
+    let r = mutate(&|ev| {
+        ev.pop();
+    });
+    assert!(!r.ok(), "truncated log not caught");
+    // A run that checks nothing fails.
+    let empty = Schedule::default();
+    let l = fpu_driver::run_native(&empty, None).unwrap();
+    assert!(!fpu_score::score(Backend::Native, &empty, &fpu_driver::check(&empty, &l)).ok());
+    // An illegal schedule (two results due in one cycle) is refused.
+    let clash = Schedule {
+        issues: vec![
+            Issue { when: When::AfterReady(0), op: op::ADD, a: 0, b: 0 },
+            Issue { when: When::After(2), op: op::CMP, a: 0, b: 0 },
+        ],
+    };
+    assert!(clash.check_legal().is_err());
+}
+
+/// The log and its text form round-trip (the Verilog benches write the text).
+#[test]
+fn log_text_round_trips() {
+    let sched = directed_schedule();
+    let log = fpu_driver::run_native(&sched, None).unwrap();
+    assert_eq!(fpu_driver::Log::parse(&log.to_text()).unwrap(), log);
+    assert!(fpu_driver::Log::parse("r 1 zz 00\n").is_err());
+}
+
+/// The three simulators produce the same log, line for line (same cycles,
+/// same values), on the directed schedule with resets.
+#[test]
+fn simulators_log_identically() {
+    let sched = directed_schedule();
+    let native = fpu_driver::run_native(&sched, None).unwrap();
+    for sim in Simulator::ALL {
+        if !backend_present(Backend::Verilog(sim)) {
+            continue;
+        }
+        let l = fpu_driver::run(Backend::Verilog(sim), &sched, "log-identity", None).unwrap();
+        assert_eq!(l.to_text(), native.to_text(), "{} log differs from native", sim.name());
+    }
+}
+
+fn native_ok(cases: &[Case], packed: bool) -> Result<(), TestCaseError> {
+    let sched = if packed { Schedule::packed(cases) } else { Schedule::sequential(cases) };
+    let log = fpu_driver::run_native(&sched, None).map_err(|e| TestCaseError::fail(format!("{e:#}")))?;
+    let rep = fpu_score::score(Backend::Native, &sched, &fpu_driver::check(&sched, &log));
+    prop_assert!(rep.ok(), "{}", rep.details());
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
+
+    /// Random and related pairs, start-on-ready protocol, native simulation.
+    #[test]
+    fn prop_native_sequential(cases in prop::collection::vec(strategies::case(), 1..24)) {
+        native_ok(&cases, false)?;
+    }
+
+    /// Random and related pairs, overlapped as densely as allowed, native simulation.
+    #[test]
+    fn prop_native_streamed(cases in prop::collection::vec(strategies::case(), 1..24)) {
+        native_ok(&cases, true)?;
+    }
+}
+
+/// No declared name in the emitted Verilog is a Verilog-2005 reserved word.
+#[test]
+fn emitted_verilog_has_no_reserved_words() {
+    let v = raytri::rtl::emit::fpu_verilog();
+    let bad = verilog::reserved_word_declarations(&v);
+    assert!(bad.is_empty(), "fpu.v declares reserved words (line, name): {bad:?}");
+    // The check itself works.
+    assert_eq!(verilog::reserved_word_declarations("  reg  [31:0] small;\n").len(), 1);
+}
+
+fn emitted_fpu_file(dir: &str) -> std::path::PathBuf {
+    let d = verilog::target_dir().join(dir);
+    std::fs::create_dir_all(&d).unwrap();
+    let p = d.join("fpu.v");
+    std::fs::write(&p, raytri::rtl::emit::fpu_verilog()).unwrap();
+    p
+}
+
+/// `yosys synth` of fpu.v: `check -assert` passes, no latch is inferred.
+#[test]
+fn yosys_synth_no_latch() {
+    if !tool_present("yosys", verilog::require_tool("yosys", "yosys").map(|_| ())) {
+        return;
+    }
+    let v = emitted_fpu_file("fpu-yosys");
+    let log = v.with_file_name("yosys.log");
+    let script = format!(
+        "read_verilog {}; synth -top fpu; check -assert; \
+         select -assert-none t:$dlatch t:$adlatch t:$dlatchsr t:$_DLATCH* t:$_DLATCHSR*; stat",
+        v.display()
+    );
+    let out = std::process::Command::new("yosys").args(["-q", "-l"]).arg(&log).arg("-p").arg(&script).output().unwrap();
+    let text = std::fs::read_to_string(&log).unwrap_or_default();
+    assert!(out.status.success(), "yosys failed (log {}):\n{}\n{}", log.display(), String::from_utf8_lossy(&out.stderr), text);
+    assert!(!text.contains("Latch inferred"), "yosys inferred a latch (log {})", log.display());
+    // The last count is the whole hierarchy.
+    let cells = text.lines().filter(|l| l.trim_start().starts_with("Number of cells")).last().unwrap_or("").trim().to_string();
+    println!("yosys synth fpu.v: check -assert ok, no latch; {cells} (log {})", log.display());
+}
+
+/// Verilator `--lint-only -Wall` on fpu.v with the waivers of `sim/verilator.vlt` is clean.
+#[test]
+fn verilator_lint_wall() {
+    if !tool_present("verilator", verilog::require_tool("verilator", "verilator").map(|_| ())) {
+        return;
+    }
+    let v = emitted_fpu_file("fpu-lint");
+    let vlt = v.with_file_name("verilator.vlt");
+    std::fs::write(&vlt, fpu_driver::VERILATOR_WAIVERS).unwrap();
+    let out = std::process::Command::new("verilator")
+        .args(["--lint-only", "-Wall", "--top-module", "fpu"])
+        .arg(&vlt)
+        .arg(&v)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success() && !err.contains("%Warning"), "verilator -Wall on fpu.v:\n{err}");
+    let waivers = fpu_driver::VERILATOR_WAIVERS.lines().filter(|l| l.starts_with("lint_off")).count();
+    println!("verilator --lint-only -Wall fpu.v: clean with {waivers} waivers (sim/verilator.vlt)");
+}
