@@ -33,7 +33,7 @@ pub struct AddCore {
     shift: Signal<Local, Bits<10>>,
     sh: Signal<Local, Bits<5>>,
     big: Signal<Local, Bits<32>>,
-    small: Signal<Local, Bits<32>>,
+    minor: Signal<Local, Bits<32>>,
     aligned: Signal<Local, Bits<32>>,
     mask: Signal<Local, Bits<32>>,
     sum: Signal<Local, Bits<32>>,
@@ -49,13 +49,13 @@ impl Logic for AddCore {
         self.swap.next = self.d.val().get_bit(9)
             | (!self.d.val().any() & (self.a_sig_i.val() < self.b_sig_i.val()));
         self.big.next = bit_cast::<32, 24>(self.a_sig_i.val()) << 3;
-        self.small.next = bit_cast::<32, 24>(self.b_sig_i.val()) << 3;
+        self.minor.next = bit_cast::<32, 24>(self.b_sig_i.val()) << 3;
         self.shift.next = self.d.val();
         self.sign_o.next = self.a_sign_i.val();
         self.exp_o.next = self.a_exp_i.val();
         if self.swap.val() {
             self.big.next = bit_cast::<32, 24>(self.b_sig_i.val()) << 3;
-            self.small.next = bit_cast::<32, 24>(self.a_sig_i.val()) << 3;
+            self.minor.next = bit_cast::<32, 24>(self.a_sig_i.val()) << 3;
             self.shift.next = self.nd.val();
             self.sign_o.next = self.b_sign_i.val();
             self.exp_o.next = self.b_exp_i.val();
@@ -67,8 +67,8 @@ impl Logic for AddCore {
         }
         self.mask.next = bits::<32>(1) << self.sh.val();
         self.mask.next = self.mask.val() - 1;
-        self.aligned.next = self.small.val() >> self.sh.val();
-        if (self.small.val() & self.mask.val()).any() {
+        self.aligned.next = self.minor.val() >> self.sh.val();
+        if (self.minor.val() & self.mask.val()).any() {
             self.aligned.next = self.aligned.val() | 1;
         }
         if self.a_sign_i.val() == self.b_sign_i.val() {
