@@ -12,8 +12,9 @@
 //! `data_av_i` is ignored. `done_o` is high for exactly one cycle; from then
 //! until the next result (or `rst`) `collision_o` is 1 on a hit and `data_o`
 //! holds `t`, or `collision_o` is 0 and `data_o` is +∞ (`0x7F800000`) on a
-//! miss. The first word of the next transaction may be presented in the
-//! cycle `done_o` is high or any later cycle. `rst` in any cycle returns the
+//! miss. `data_av_i` is still ignored in the cycle `done_o` is high; the
+//! first word of the next transaction may be presented in the cycle after
+//! it or any later cycle. `rst` in any cycle returns the
 //! unit to loading the first word with `done_o`, `collision_o`, `data_o` at 0.
 //!
 //! Latency, from the start strobe's cycle `s` to the cycle `done_o` is high:
@@ -30,7 +31,8 @@
 //! (`schedule.rs`) so the FPU's pipeline overlaps independent operations; the
 //! multiplexer is the operand selection below, the vector units' operand
 //! registers are the register file (`regfile.rs`), and the top FSM is the
-//! three states of `State`.
+//! four states of `State` (the thesis' 15 load states are the `word`
+//! counter of `Load`).
 use super::microcode::{self, Microcode, PC_BITS};
 use super::program::moller_trumbore;
 use super::regfile::RegFile;
@@ -50,6 +52,8 @@ pub enum State {
     WaitStart,
     /// Running microcode step `pc` (1, 2, …) every cycle until an exit.
     Run,
+    /// `done_o` is high; `data_av_i` is still ignored. Next: `Load`.
+    Done,
 }
 
 /// The schedule and microcode of the default configuration (forwarding
@@ -78,9 +82,10 @@ pub struct RayTriangleIntersection {
     pub data_o: Signal<Out, Bits<32>>,
     pub fpu: Fpu,
     pub rf: RegFile,
-    issue_rom: ROM<Bits<17>, PC_BITS>,
-    ctrl_rom: ROM<Bits<20>, PC_BITS>,
-    /// FSM state (invariant: one of `State`'s three values).
+    /// Microcode ROMs (layout: `microcode.rs`), addressed by `pc`.
+    pub issue_rom: ROM<Bits<17>, PC_BITS>,
+    pub ctrl_rom: ROM<Bits<20>, PC_BITS>,
+    /// FSM state (invariant: one of `State`'s four values).
     pub state: DFF<State>,
     /// Next input word to load, 0‥14 (meaningful in `Load`).
     word: DFF<Bits<4>>,
@@ -236,14 +241,17 @@ impl Logic for RayTriangleIntersection {
                     self.collision.d.next = false;
                     self.data.d.next = 0x7F80_0000.into();
                     self.pc.d.next = 0.into();
-                    self.state.d.next = State::Load;
+                    self.state.d.next = State::Done;
                 } else if self.ctrl_rom.data.val().get_bit(15) {
                     self.done.d.next = true;
                     self.collision.d.next = true;
                     self.data.d.next = self.rf.rd_a_o.val();
                     self.pc.d.next = 0.into();
-                    self.state.d.next = State::Load;
+                    self.state.d.next = State::Done;
                 }
+            }
+            State::Done => {
+                self.state.d.next = State::Load;
             }
             _ => {
                 self.pc.d.next = 0.into();

@@ -1,0 +1,318 @@
+//! Cycle-trace driver of the accelerator on every simulator.
+//!
+//! A [`Trace`] is the accelerator's inputs (`rst`, `data_av_i`, `data_i`)
+//! cycle by cycle. [`run`] plays it on the native Rust-HDL model, or on the
+//! emitted Verilog under Icarus or Verilator (`tb/rti_tb.v`), and returns a
+//! [`Log`] of the outputs in every cycle where `done_o` is high or any output
+//! changed, so the logs of the three simulators compare line for line.
+//!
+//! Cycle rules (shared with `tb/rti_tb.v`): in cycle n the outputs are
+//! sampled first, then the cycle's inputs are applied; the rising edge that
+//! ends cycle n samples them. The native run also checks per-cycle
+//! invariants of the design's internals ([`Native`]).
+use super::fpu_driver::Backend;
+use super::native::Clocked;
+use super::verilog::{self, Bench, Compiled, Simulator};
+use crate::rtl::accel::{RayTriangleIntersection, State};
+use crate::rtl::fpu::{DIV_INTERVAL, LATENCY};
+use anyhow::{bail, Context, Result};
+use std::collections::BTreeMap;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// The inputs of one cycle.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Default)]
+pub struct CycleIn {
+    pub rst: bool,
+    pub av: bool,
+    pub data: u32,
+}
+
+/// Inputs cycle by cycle, run-length encoded.
+#[derive(Clone, Debug, Default)]
+pub struct Trace {
+    runs: Vec<(CycleIn, u32)>,
+    cycles: u64,
+}
+
+impl Trace {
+    pub fn push(&mut self, c: CycleIn) {
+        self.push_n(c, 1);
+    }
+
+    pub fn push_n(&mut self, c: CycleIn, n: u32) {
+        if n == 0 {
+            return;
+        }
+        self.cycles += n as u64;
+        match self.runs.last_mut() {
+            Some((last, k)) if *last == c && *k < u32::MAX - n => *k += n,
+            _ => self.runs.push((c, n)),
+        }
+    }
+
+    /// Cycles in the trace.
+    pub fn cycles(&self) -> u64 {
+        self.cycles
+    }
+
+    /// Every cycle's inputs, in order.
+    pub fn iter(&self) -> impl Iterator<Item = CycleIn> + '_ {
+        self.runs.iter().flat_map(|&(c, n)| std::iter::repeat(c).take(n as usize))
+    }
+
+    /// The stimulus file of `tb/rti_tb.v`.
+    pub fn write(&self, w: &mut impl Write) -> std::io::Result<()> {
+        for (c, n) in &self.runs {
+            writeln!(w, "{:x} {:x} {:08x} {:x}", c.rst as u8, c.av as u8, c.data, n)?;
+        }
+        Ok(())
+    }
+}
+
+/// The accelerator's outputs in one cycle.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Default)]
+pub struct Outputs {
+    pub done: bool,
+    pub collision: bool,
+    pub data: u32,
+}
+
+/// Outputs of every cycle where `done_o` was high or an output changed
+/// (cycle 0 always), and the number of cycles run.
+#[derive(Clone, Debug, PartialEq, Eq, Default)]
+pub struct Log {
+    pub events: Vec<(u64, Outputs)>,
+    pub end: u64,
+}
+
+impl Log {
+    pub fn parse(text: &str) -> Result<Log> {
+        let mut log = Log::default();
+        let mut ended = false;
+        for (n, line) in text.lines().enumerate() {
+            let f: Vec<&str> = line.split_whitespace().collect();
+            let bad = || anyhow::anyhow!("bad log line {}: {line:?}", n + 1);
+            match f.as_slice() {
+                ["o", c, d, k, v] => log.events.push((
+                    c.parse().map_err(|_| bad())?,
+                    Outputs {
+                        done: *d == "1",
+                        collision: *k == "1",
+                        data: u32::from_str_radix(v, 16).map_err(|_| bad())?,
+                    },
+                )),
+                ["e", c] => {
+                    log.end = c.parse().map_err(|_| bad())?;
+                    ended = true;
+                }
+                _ => return Err(bad()),
+            }
+        }
+        if !ended {
+            bail!("log has no end line (the simulation did not finish)");
+        }
+        Ok(log)
+    }
+
+    pub fn to_text(&self) -> String {
+        let mut s = String::new();
+        for (c, o) in &self.events {
+            s.push_str(&format!("o {c} {} {} {:08x}\n", o.done as u8, o.collision as u8, o.data));
+        }
+        s.push_str(&format!("e {}\n", self.end));
+        s
+    }
+
+    /// The outputs of every cycle `0..=end`, expanded from the events (an
+    /// output holds its value until the next event).
+    pub fn expand(&self) -> Vec<Outputs> {
+        let mut out = Vec::with_capacity(self.end as usize + 1);
+        let mut cur = Outputs::default();
+        let mut k = 0;
+        for c in 0..=self.end {
+            while k < self.events.len() && self.events[k].0 == c {
+                cur = self.events[k].1;
+                k += 1;
+            }
+            out.push(cur);
+        }
+        out
+    }
+}
+
+/// A violation of a per-cycle invariant of the design's internals.
+#[derive(Clone, Debug)]
+pub struct Violation {
+    pub cycle: u64,
+    pub what: String,
+}
+
+/// Native run: the log plus the invariants checked every cycle:
+/// - the FPU is started only by the sequencer: in `Run`, or in `WaitStart`
+///   in the start-strobe cycle (the sequencer is its only client, so one
+///   unit owns it at a time by construction; this checks the FSM gates it);
+/// - the FPU's overlap rules (`rtl/fpu/fpu.rs`): no two results due in the
+///   same cycle, divisions `DIV_INTERVAL` apart;
+/// - every microcode write or check of `result_o` finds `ready_o` high (the
+///   value is the fresh result the schedule expects);
+/// - `pc` is 0 outside `Run` and within the program in `Run`; the word
+///   counter is 0 outside `Load` and below 15 in it.
+pub struct Native {
+    pub log: Log,
+    pub violations: Vec<Violation>,
+    pub fpu_starts: u64,
+}
+
+/// Plays `trace` on the native model; optionally writes a VCD of every signal.
+pub fn run_native(trace: &Trace, vcd: Option<&Path>) -> Result<Native> {
+    let mut sim = Clocked::new(RayTriangleIntersection::default());
+    if let Some(p) = vcd {
+        if let Some(d) = p.parent() {
+            std::fs::create_dir_all(d).ok();
+        }
+        let f = std::fs::File::create(p).with_context(|| format!("cannot create {}", p.display()))?;
+        sim.trace_to(Box::new(std::io::BufWriter::new(f)));
+    }
+    let steps = crate::rtl::accel::default_schedule().0.steps.len() as u64;
+    let mut log = Log::default();
+    let mut violations = vec![];
+    let mut due: BTreeMap<u64, u8> = BTreeMap::new();
+    let mut last_div: Option<u64> = None;
+    let mut prev = Outputs::default();
+    let mut starts = 0;
+    let mut cycle = 0u64;
+    let mut viol = |cycle: u64, what: String| violations.push(Violation { cycle, what });
+    let sample = |sim: &Clocked<RayTriangleIntersection>| Outputs {
+        done: sim.uut.done_o.val(),
+        collision: sim.uut.collision_o.val(),
+        data: sim.uut.data_o.val().to_u32(),
+    };
+    for inp in trace.iter() {
+        sim.settle();
+        let o = sample(&sim);
+        if cycle == 0 || o.done || o != prev {
+            log.events.push((cycle, o));
+        }
+        prev = o;
+        sim.uut.rst.next = inp.rst;
+        sim.uut.data_av_i.next = inp.av;
+        sim.uut.data_i.next = (inp.data as u64).into();
+        sim.settle();
+        // Invariants of this cycle.
+        let u = &sim.uut;
+        let state = u.state.q.val();
+        let pc = u.pc.q.val().index() as u64;
+        let start = u.fpu.start_i.val();
+        if start {
+            starts += 1;
+            let gated = state == State::Run || (state == State::WaitStart && inp.av);
+            if !gated {
+                viol(cycle, format!("FPU started in state {state:?}"));
+            }
+            let op = u.fpu.op_i.val().index() as u8;
+            let d = cycle + LATENCY[op as usize] as u64;
+            if let Some(other) = due.insert(d, op) {
+                viol(cycle, format!("op {op} result due at cycle {d} together with op {other}"));
+            }
+            if op == 3 {
+                if let Some(l) = last_div {
+                    if cycle - l < DIV_INTERVAL as u64 {
+                        viol(cycle, format!("div {} cycles after the previous one", cycle - l));
+                    }
+                }
+                last_div = Some(cycle);
+            }
+        }
+        if state == State::Run && !inp.rst {
+            let ctrl = u.ctrl_rom.data.val().to_u32();
+            let consumes = ctrl & 1 != 0 || (ctrl >> 6) & 0xF != 0;
+            if consumes && !u.fpu.ready_o.val() {
+                viol(cycle, format!("step {pc} uses result_o but ready_o is low"));
+            }
+            if pc == 0 || pc >= steps {
+                viol(cycle, format!("pc {pc} outside the program in Run"));
+            }
+        } else if state != State::Run && pc != 0 {
+            viol(cycle, format!("pc {pc} in state {state:?}"));
+        }
+        if inp.rst {
+            // The FPU is reset too: nothing it had in flight comes out.
+            due.clear();
+            last_div = None;
+        }
+        due.retain(|&d, _| d > cycle);
+        sim.cycle();
+        cycle += 1;
+    }
+    sim.settle();
+    let o = sample(&sim);
+    if cycle == 0 || o.done || o != prev {
+        log.events.push((cycle, o));
+    }
+    log.end = cycle;
+    sim.finish_trace();
+    Ok(Native { log, violations, fpu_starts: starts })
+}
+
+/// The accelerator testbench.
+pub const RTI_TB: &str = include_str!("tb/rti_tb.v");
+
+/// The testbench with the emitted `ray_triangle_intersection.v`.
+pub fn bench(trace: bool) -> Bench {
+    Bench {
+        name: "rti_tb".into(),
+        top: "rti_tb".into(),
+        sources: vec![
+            ("rti_tb.v".into(), RTI_TB.into()),
+            ("ray_triangle_intersection.v".into(), crate::rtl::emit::accelerator_verilog()),
+        ],
+        verilator_config: vec![("verilator.vlt".into(), super::fpu_driver::VERILATOR_WAIVERS.into())],
+        defines: if trace { vec!["TB_TRACE".into()] } else { vec![] },
+        trace,
+    }
+}
+
+/// Plays `trace` on `bench` (built for a simulator) in `workdir`.
+pub fn run_compiled(bench: &Compiled, trace: &Trace, workdir: &Path, vcd: Option<&Path>) -> Result<Log> {
+    std::fs::create_dir_all(workdir).with_context(|| format!("cannot create {}", workdir.display()))?;
+    let stim = workdir.join("stimulus.txt");
+    let out = workdir.join("log.txt");
+    {
+        let f = std::fs::File::create(&stim).with_context(|| format!("cannot create {}", stim.display()))?;
+        let mut w = std::io::BufWriter::new(f);
+        trace.write(&mut w)?;
+        w.flush()?;
+    }
+    let _ = std::fs::remove_file(&out);
+    let mut args = vec![format!("stim={}", stim.display()), format!("out={}", out.display())];
+    if let Some(v) = vcd {
+        args.push(format!("vcd={}", v.display()));
+    }
+    bench.run(&args, workdir)?;
+    let text = std::fs::read_to_string(&out)
+        .with_context(|| format!("{} bench wrote no log {}", bench.sim.name(), out.display()))?;
+    Log::parse(&text)
+}
+
+/// A directory for the files of one run, under `target/rti-runs/`.
+pub fn run_dir(name: &str) -> PathBuf {
+    verilog::target_dir().join("rti-runs").join(name)
+}
+
+/// Plays `trace` on `backend`. For the native model the invariant
+/// violations are returned too (empty for the Verilog simulators, whose
+/// ports are compared with the native run instead).
+pub fn run(backend: Backend, trace: &Trace, name: &str, vcd: Option<&Path>) -> Result<(Log, Vec<Violation>)> {
+    match backend {
+        Backend::Native => {
+            let n = run_native(trace, vcd)?;
+            Ok((n.log, n.violations))
+        }
+        Backend::Verilog(sim) => {
+            let b = verilog::build(sim, &bench(vcd.is_some() && sim == Simulator::Verilator))?;
+            let log = run_compiled(&b, trace, &run_dir(&format!("{name}-{}", sim.name())), vcd)?;
+            Ok((log, vec![]))
+        }
+    }
+}

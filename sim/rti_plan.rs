@@ -1,0 +1,272 @@
+//! Stimulus planning and scoreboard for the accelerator.
+//!
+//! [`plan`] turns a list of transactions (15 input words each) into a cycle
+//! [`Trace`] exercising the protocol of SPEC §3 — random gaps between words,
+//! random `data_av_i`/`data_i` noise while the unit computes, back-to-back
+//! transactions (first word in the cycle after `done_o`), `rst` mid-load and
+//! mid-computation followed by clean transactions — together with what the
+//! unit must do: for each transaction, the cycle `done_o` must be high and
+//! the outputs then, from a reference model (the golden model and its cycle
+//! model; passed in, so this harness does not depend on it).
+//!
+//! [`score`] checks a [`Log`] of any simulator against the plan, cycle by
+//! cycle: `done_o` is high exactly in the expected cycles, the outputs then
+//! match bit for bit, `collision_o`/`data_o` hold between results, and are 0
+//! from the cycle after a `rst` until the next result.
+use super::rti_driver::{CycleIn, Log, Outputs, Trace};
+use rand::Rng;
+
+/// What the reference model says of one transaction.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub struct Expected {
+    pub collision: bool,
+    pub data: u32,
+    /// Cycles from the start strobe to `done_o`.
+    pub latency: u32,
+    /// Name of the algorithm's exit (for reports).
+    pub exit: &'static str,
+}
+
+/// How a transaction went in the plan.
+#[derive(Clone, Debug)]
+pub struct Planned {
+    pub words: [u32; 15],
+    /// `None` if `rst` interrupted it.
+    pub start: Option<u64>,
+    pub done: Option<u64>,
+    pub expected: Expected,
+    /// Cycle of the interrupting `rst`, if any.
+    pub reset_at: Option<u64>,
+}
+
+/// Knobs of the stimulus.
+#[derive(Clone, Debug)]
+pub struct Options {
+    /// Probability of a gap before each word and before the start strobe.
+    pub gap_prob: f64,
+    /// Longest gap, in cycles.
+    pub max_gap: u32,
+    /// Random `data_av_i`/`data_i` while the unit computes and in the done cycle.
+    pub busy_noise: bool,
+    /// Probability that the next transaction starts in the cycle after `done_o`.
+    pub back_to_back_prob: f64,
+    /// Probability of a `rst` during the load of a transaction.
+    pub reset_load_prob: f64,
+    /// Probability of a `rst` while a transaction computes.
+    pub reset_run_prob: f64,
+}
+
+impl Options {
+    /// Words back to back, no noise, no reset: the plain protocol.
+    pub fn plain() -> Self {
+        Options {
+            gap_prob: 0.0,
+            max_gap: 0,
+            busy_noise: false,
+            back_to_back_prob: 1.0,
+            reset_load_prob: 0.0,
+            reset_run_prob: 0.0,
+        }
+    }
+
+    /// Everything the protocol allows, often.
+    pub fn stress() -> Self {
+        Options {
+            gap_prob: 0.25,
+            max_gap: 4,
+            busy_noise: true,
+            back_to_back_prob: 0.5,
+            reset_load_prob: 0.03,
+            reset_run_prob: 0.03,
+        }
+    }
+}
+
+pub struct Plan {
+    pub trace: Trace,
+    pub txns: Vec<Planned>,
+    /// Cycles in which `rst` is high.
+    pub resets: Vec<u64>,
+}
+
+fn idle(rng: &mut impl Rng, noise: bool) -> CycleIn {
+    if noise {
+        CycleIn { rst: false, av: rng.gen(), data: rng.gen() }
+    } else {
+        CycleIn { rst: false, av: false, data: 0 }
+    }
+}
+
+/// Maybe a gap: cycles with `data_av_i` low and `data_i` anything.
+fn gap(opt: &Options, rng: &mut impl Rng, t: &mut Trace) {
+    if opt.gap_prob > 0.0 && rng.gen_bool(opt.gap_prob) {
+        for _ in 0..rng.gen_range(1..=opt.max_gap.max(1)) {
+            t.push(CycleIn { rst: false, av: false, data: rng.gen() });
+        }
+    }
+}
+
+/// Plans `txns` under `opt`. Every transaction interrupted by a reset is
+/// followed by the next one; the plan always begins with one `rst` cycle and
+/// ends with a few idle cycles.
+pub fn plan(
+    txns: &[[u32; 15]],
+    model: &dyn Fn(&[u32; 15]) -> Expected,
+    opt: &Options,
+    rng: &mut impl Rng,
+) -> Plan {
+    let mut t = Trace::default();
+    let mut out = vec![];
+    let mut resets = vec![0];
+    t.push(CycleIn { rst: true, av: false, data: 0 });
+    for w in txns {
+        let e = model(w);
+        if !rng.gen_bool(opt.back_to_back_prob) {
+            gap(opt, rng, &mut t);
+        }
+        let reset_word = if opt.reset_load_prob > 0.0 && rng.gen_bool(opt.reset_load_prob) {
+            Some(rng.gen_range(0..=15))
+        } else {
+            None
+        };
+        let mut p = Planned { words: *w, start: None, done: None, expected: e, reset_at: None };
+        let mut aborted = false;
+        for k in 0..16 {
+            if reset_word == Some(k) {
+                p.reset_at = Some(t.cycles());
+                resets.push(t.cycles());
+                t.push(CycleIn { rst: true, av: rng.gen(), data: rng.gen() });
+                aborted = true;
+                break;
+            }
+            gap(opt, rng, &mut t);
+            if k < 15 {
+                t.push(CycleIn { rst: false, av: true, data: w[k] });
+            } else {
+                p.start = Some(t.cycles());
+                t.push(CycleIn { rst: false, av: true, data: rng.gen() });
+            }
+        }
+        if !aborted {
+            let s = p.start.unwrap();
+            let lat = e.latency as u64;
+            let reset_after = if opt.reset_run_prob > 0.0 && rng.gen_bool(opt.reset_run_prob) {
+                Some(rng.gen_range(1..=lat))
+            } else {
+                None
+            };
+            match reset_after {
+                Some(k) => {
+                    // Busy cycles s+1 … s+k−1, then rst in cycle s+k (which
+                    // may be the cycle done_o would have been high).
+                    for _ in 1..k {
+                        let c = idle(rng, opt.busy_noise);
+                        t.push(c);
+                    }
+                    p.reset_at = Some(t.cycles());
+                    resets.push(t.cycles());
+                    p.start = None;
+                    t.push(CycleIn { rst: true, av: rng.gen(), data: rng.gen() });
+                }
+                None => {
+                    // Cycles s+1 … s+lat: busy, then the done cycle, in which
+                    // data_av_i is still ignored.
+                    for _ in 1..=lat {
+                        let c = idle(rng, opt.busy_noise);
+                        t.push(c);
+                    }
+                    p.done = Some(s + lat);
+                }
+            }
+        }
+        out.push(p);
+    }
+    t.push_n(CycleIn::default(), 4);
+    Plan { trace: t, txns: out, resets }
+}
+
+/// A disagreement between a log and the plan.
+#[derive(Clone, Debug)]
+pub struct Failure {
+    pub cycle: u64,
+    pub what: String,
+    /// The transaction concerned, if any.
+    pub txn: Option<usize>,
+}
+
+/// Checks `log` against `plan` (see the module header). Returns every
+/// failure found, at most `limit`.
+pub fn score(plan: &Plan, log: &Log, limit: usize) -> Vec<Failure> {
+    let mut f = vec![];
+    let cycles = log.expand();
+    if log.end != plan.trace.cycles() {
+        f.push(Failure {
+            cycle: log.end,
+            what: format!("log ends at cycle {}, trace has {} cycles", log.end, plan.trace.cycles()),
+            txn: None,
+        });
+        return f;
+    }
+    let mut done_at = std::collections::BTreeMap::new();
+    for (i, p) in plan.txns.iter().enumerate() {
+        if let Some(d) = p.done {
+            done_at.insert(d, i);
+        }
+    }
+    let reset: std::collections::BTreeSet<u64> = plan.resets.iter().copied().collect();
+    let mut held: Option<Outputs> = None; // what collision/data must hold
+    for (c, o) in cycles.iter().enumerate() {
+        let c = c as u64;
+        if f.len() >= limit {
+            break;
+        }
+        if c > 0 && reset.contains(&(c - 1)) {
+            let zero = Outputs::default();
+            if *o != zero {
+                f.push(Failure { cycle: c, what: format!("outputs after rst are {o:?}, not 0"), txn: None });
+            }
+            held = Some(zero);
+            continue;
+        }
+        match done_at.get(&c) {
+            Some(&i) => {
+                let e = plan.txns[i].expected;
+                let want = Outputs { done: true, collision: e.collision, data: e.data };
+                if *o != want {
+                    f.push(Failure {
+                        cycle: c,
+                        what: if !o.done {
+                            format!("done_o low where the model expects it (latency {})", e.latency)
+                        } else {
+                            format!(
+                                "result collision {} data {:08x}, expected collision {} data {:08x}",
+                                o.collision as u8, o.data, e.collision as u8, e.data
+                            )
+                        },
+                        txn: Some(i),
+                    });
+                }
+                held = Some(Outputs { done: false, ..want });
+            }
+            None => {
+                if o.done {
+                    f.push(Failure { cycle: c, what: "done_o high where no result is due".into(), txn: None });
+                }
+                if let Some(h) = held {
+                    if o.collision != h.collision || o.data != h.data {
+                        f.push(Failure {
+                            cycle: c,
+                            what: format!(
+                                "collision_o/data_o changed to {} {:08x} without a result (held {} {:08x})",
+                                o.collision as u8, o.data, h.collision as u8, h.data
+                            ),
+                            txn: None,
+                        });
+                        held = Some(Outputs { done: false, ..*o });
+                    }
+                }
+            }
+        }
+    }
+    f
+}
