@@ -6,3 +6,7 @@ pub mod rtl;
 
 #[path = "../sim/mod.rs"]
 pub mod sim;
+
+pub mod golden;
+
+pub mod vectors;

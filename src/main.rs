@@ -21,12 +21,15 @@ struct Cli {
 enum Command {
     /// Write the synthesizable Verilog: DIR/ray_triangle_intersection.v and DIR/fpu.v
     Verilog(cli::verilog::Args),
+    /// Run a vector file through the golden model: one `<collision> <data_o> <latency>` line per case
+    Golden(cli::golden::Args),
 }
 
 fn main() {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Verilog(a) => cli::verilog::run(a),
+        Command::Golden(a) => cli::golden::run(a),
     };
     if let Err(e) = result {
         eprintln!("raytri: error: {e:#}");
