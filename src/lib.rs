@@ -10,3 +10,4 @@ pub mod sim;
 pub mod golden;
 
 pub mod vectors;
+pub mod render;

@@ -23,6 +23,10 @@ enum Command {
     Verilog(cli::verilog::Args),
     /// Run a vector file through the golden model: one `<collision> <data_o> <latency>` line per case
     Golden(cli::golden::Args),
+    /// Render a scene with every ray–triangle test on a model of the accelerator
+    Render(cli::render::Args),
+    /// Per-scene table: workload, golden-engine speed, accelerator cycles and speed, thesis' figures
+    Scenes(cli::scenes::Args),
 }
 
 fn main() {
@@ -30,6 +34,8 @@ fn main() {
     let result = match cli.command {
         Command::Verilog(a) => cli::verilog::run(a),
         Command::Golden(a) => cli::golden::run(a),
+        Command::Render(a) => cli::render::run(a),
+        Command::Scenes(a) => cli::scenes::run(a),
     };
     if let Err(e) = result {
         eprintln!("raytri: error: {e:#}");

@@ -179,6 +179,7 @@ proptest! {
     /// triangle and distances on both sides of the origin: away from the
     /// boundaries the exit agrees with the f64 solution, and t is close.
     #[test]
+    #[allow(clippy::manual_range_contains)]
     fn agrees_with_an_f64_solver_away_from_boundaries(
         v0 in vec3(-10.0..10.0), v1 in vec3(-10.0..10.0), v2 in vec3(-10.0..10.0),
         d in vec3(-1.0..1.0), bu in -0.5f32..1.5, bv in -0.5f32..1.5, dist in -5.0f32..5.0,

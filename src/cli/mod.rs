@@ -1,3 +1,5 @@
 //! One module per `raytri` subcommand.
 pub mod verilog;
 pub mod golden;
+pub mod render;
+pub mod scenes;

@@ -120,6 +120,8 @@ fn cross(a: Vec3, b: Vec3) -> Vec3 {
 }
 
 /// SPEC §2 on a ray (origin `o`, direction `d`) and a triangle `v0 v1 v2`.
+// The comparisons are written as SPEC §2 writes them (and as the RTL does them).
+#[allow(clippy::manual_range_contains)]
 pub fn intersect(o: Vec3, d: Vec3, v0: Vec3, v1: Vec3, v2: Vec3) -> Outcome {
     let edge1 = sub(v1, v0);
     let edge2 = sub(v2, v0);

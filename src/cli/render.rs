@@ -1,0 +1,106 @@
+//! `raytri render` — render a scene with every ray–triangle test on a chosen engine.
+use anyhow::Result;
+use raytri::render::{engine, scene, trace};
+use std::path::PathBuf;
+
+#[derive(clap::Args)]
+#[command(
+    about = "Render a scene with every ray–triangle test on a model of the accelerator",
+    long_about = "Renders one of the thesis' scenes (or any Wavefront OBJ file) with the thesis' \
+Whitted-style shading: ambient + diffuse + specular, shadow rays, reflections. Every ray–triangle test \
+goes through the chosen engine, in batches (one traversal round of one tile per batch); the ground \
+plane, shading and BVH traversal run on the host. The engines agree bit for bit, so they give \
+byte-identical images. Prints the rays traced, the ray–triangle tests (and what testing every ray \
+against every triangle would take), the time, and the accelerator's cycles from the cycle model."
+)]
+pub struct Args {
+    /// Scene: default, cube, teapot, bunny, or the path of an OBJ file
+    #[arg(long, default_value = "default", value_name = "NAME|FILE.obj")]
+    pub scene: String,
+    /// Engine that runs the ray–triangle tests
+    #[arg(long, value_enum, default_value = "golden")]
+    pub engine: engine::EngineKind,
+    /// Image width in pixels
+    #[arg(long, default_value_t = 400)]
+    pub width: u32,
+    /// Image height in pixels
+    #[arg(long, default_value_t = 300)]
+    pub height: u32,
+    /// Output PNG [default: target/render/SCENE-ENGINE.png]
+    #[arg(long, value_name = "FILE.png")]
+    pub out: Option<PathBuf>,
+    /// Worker threads [default: one per core; 1 for engines that cannot share the machine]
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Tile side in pixels: one batch holds one traversal round of one tile
+    #[arg(long, default_value_t = 32)]
+    pub tile: u32,
+    /// Test every ray against every triangle (as the thesis' software did) instead of using the BVH
+    #[arg(long)]
+    pub no_bvh: bool,
+    /// Folder of the shared meshes [default: $RAYTRI_MESHES, else ../shared/data/meshes]
+    #[arg(long, value_name = "DIR")]
+    pub meshes: Option<PathBuf>,
+    /// No progress bar
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+pub fn run(a: Args) -> Result<()> {
+    let scene = scene::load(&a.scene, a.meshes.as_deref())?;
+    let factory = engine::factory(a.engine)?;
+    let settings = trace::Settings {
+        width: a.width,
+        height: a.height,
+        tile: a.tile,
+        accel: if a.no_bvh { trace::Accel::None } else { trace::Accel::Bvh },
+        threads: a.threads,
+        progress: !a.quiet,
+    };
+    let r = trace::render(&scene, factory.as_ref(), &settings)?;
+    let out = a.out.unwrap_or_else(|| PathBuf::from(format!("target/render/{}-{}.png", scene.name, factory.name())));
+    trace::write_png(&r.image, &out)?;
+    let s = &r.stats;
+    let secs = r.elapsed.as_secs_f64();
+    println!("wrote {} ({}×{}, scene {}, engine {})", out.display(), a.width, a.height, scene.name, factory.name());
+    println!("triangles            {}", scene.triangles.len());
+    if r.bvh_nodes > 0 {
+        println!("BVH                  {} nodes, built in {:.3} s", r.bvh_nodes, r.build.as_secs_f64());
+    } else {
+        println!("BVH                  none (every ray against every triangle)");
+    }
+    for k in trace::RayKind::ALL {
+        let (rays, tests) = (s.rays[k as usize], s.tests[k as usize]);
+        println!(
+            "{:<20} {} rays, {} tests ({:.1} per ray)",
+            format!("{} rays", k.name()),
+            rays,
+            tests,
+            tests as f64 / rays.max(1) as f64
+        );
+    }
+    println!(
+        "tests                {} ({:.1} per ray, at most {} for one ray; every ray against every triangle: {})",
+        s.total_tests(),
+        s.total_tests() as f64 / s.total_rays().max(1) as f64,
+        s.max_tests_per_ray,
+        s.tests_all_pairs
+    );
+    let exits: Vec<String> = trace::exit_names().iter().zip(s.exits).map(|(n, c)| format!("{n} {c}")).collect();
+    println!("exits                {}", exits.join(", "));
+    println!("batches              {}", s.batches);
+    println!(
+        "time                 {:.3} s on {} thread(s): {:.0} rays/s, {:.0} tests/s",
+        secs,
+        r.threads,
+        s.total_rays() as f64 / secs,
+        s.total_tests() as f64 / secs
+    );
+    println!(
+        "accelerator          {} cycles ({} of latency + {} per test for the load)",
+        s.accelerator_cycles(),
+        s.latency_cycles,
+        raytri::golden::cycle::LOAD_CYCLES
+    );
+    Ok(())
+}

@@ -1,0 +1,211 @@
+//! `raytri scenes` — the thesis' Tables 5–8 redone: per scene, the workload,
+//! the golden engine's speed here, and the accelerator's cycles and speed.
+use anyhow::Result;
+use raytri::golden::cycle;
+use raytri::render::{engine, scene, thesis, trace};
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+/// Placeholder clock until synthesis reports this design's post-route Fmax:
+/// the thesis' 180 nm ASIC clock (SPEC §1).
+const PLACEHOLDER_MHZ: f64 = 250.0;
+
+#[derive(clap::Args)]
+#[command(
+    about = "Per-scene table: workload, golden-engine speed, accelerator cycles and speed, beside the thesis' figures",
+    long_about = "Renders each scene with the golden engine and prints a Markdown table: triangles, \
+rays traced, ray–triangle tests with the BVH and without (every ray against every triangle, as the \
+thesis' software), render time and rays/s on this machine, the accelerator's cycles (cycle model of \
+src/golden/cycle.rs: per test the 16-cycle serial load plus the exit's latency, tests back to back) \
+and its rays/s and frames/s at --clock-mhz, then the thesis' own figures (Tables 4, 5, 7, 8). \
+With --check-engine, each scene is also rendered small on that engine and its image and cycles are \
+compared with the golden engine and the cycle model."
+)]
+pub struct Args {
+    /// Scenes, comma separated
+    #[arg(long, value_delimiter = ',', default_value = "default,teapot,bunny,cube")]
+    pub scenes: Vec<String>,
+    /// Image width in pixels
+    #[arg(long, default_value_t = 400)]
+    pub width: u32,
+    /// Image height in pixels
+    #[arg(long, default_value_t = 300)]
+    pub height: u32,
+    /// Accelerator clock in MHz [default: 250, the thesis' ASIC clock, a placeholder until synthesis gives this design's Fmax]
+    #[arg(long)]
+    pub clock_mhz: Option<f64>,
+    /// Also render each scene small on this engine and check image and cycles against the golden engine
+    #[arg(long, value_enum)]
+    pub check_engine: Option<engine::EngineKind>,
+    /// Image size of the check, WxH
+    #[arg(long, default_value = "32x24", value_parser = parse_size)]
+    pub check_size: (u32, u32),
+    /// Worker threads for the golden engine [default: one per core]
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Folder of the shared meshes [default: $RAYTRI_MESHES, else ../shared/data/meshes]
+    #[arg(long, value_name = "DIR")]
+    pub meshes: Option<PathBuf>,
+}
+
+fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let (w, h) = s.split_once(['x', 'X']).ok_or("expected WxH, e.g. 32x24")?;
+    let w: u32 = w.parse().map_err(|_| format!("bad width {w:?}"))?;
+    let h: u32 = h.parse().map_err(|_| format!("bad height {h:?}"))?;
+    if w == 0 || h == 0 {
+        return Err("size must be at least 1x1".into());
+    }
+    Ok((w, h))
+}
+
+/// 1234567 → "1.23 M" style, for wide counts.
+fn si(x: f64) -> String {
+    let a = x.abs();
+    if a >= 1e9 {
+        format!("{:.2} G", x / 1e9)
+    } else if a >= 1e6 {
+        format!("{:.2} M", x / 1e6)
+    } else if a >= 1e4 {
+        format!("{:.1} k", x / 1e3)
+    } else if a >= 100.0 || x == x.trunc() {
+        format!("{x:.0}")
+    } else if a >= 0.01 {
+        format!("{x:.2}")
+    } else {
+        format!("{x:.2e}")
+    }
+}
+
+struct Measured {
+    name: String,
+    triangles: usize,
+    r: trace::Render,
+    check: String,
+}
+
+pub fn run(a: Args) -> Result<()> {
+    let mhz = a.clock_mhz.unwrap_or(PLACEHOLDER_MHZ);
+    anyhow::ensure!(mhz > 0.0 && mhz.is_finite(), "--clock-mhz must be a positive number");
+    let golden = engine::factory(engine::EngineKind::Golden)?;
+    let check = a.check_engine.map(|k| (k, engine::factory(k)));
+    let mut rows = Vec::new();
+    for name in &a.scenes {
+        let scene = scene::load(name, a.meshes.as_deref())?;
+        let settings = trace::Settings {
+            width: a.width,
+            height: a.height,
+            threads: a.threads,
+            progress: true,
+            ..trace::Settings::default()
+        };
+        let r = trace::render(&scene, golden.as_ref(), &settings)?;
+        let check_note = match &check {
+            None => "not run".to_string(),
+            Some((k, Err(e))) => format!("{k:?}: {e}"),
+            Some((k, Ok(f))) => {
+                let (w, h) = a.check_size;
+                let small = trace::Settings { width: w, height: h, ..settings.clone() };
+                let want = trace::render(&scene, golden.as_ref(), &small)?;
+                let got = trace::render(&scene, f.as_ref(), &small)?;
+                let same_image = want.image == got.image;
+                let same_cycles = want.stats.latency_cycles == got.stats.latency_cycles;
+                format!(
+                    "{k:?} {w}×{h}: image {}, cycles {} ({} model, {} engine)",
+                    if same_image { "identical" } else { "DIFFERS" },
+                    if same_cycles { "agree" } else { "DISAGREE" },
+                    want.stats.accelerator_cycles(),
+                    got.stats.accelerator_cycles()
+                )
+            }
+        };
+        rows.push(Measured { name: scene.name.clone(), triangles: scene.triangles.len(), r, check: check_note });
+    }
+    print!("{}", table(&rows, &a, mhz));
+    Ok(())
+}
+
+fn table(rows: &[Measured], a: &Args, mhz: f64) -> String {
+    let mut o = String::new();
+    let lat = cycle::LATENCY;
+    let _ = writeln!(o, "## Scenes rendered through the golden model ({}×{})\n", a.width, a.height);
+    let _ = writeln!(
+        o,
+        "| scene | triangles (thesis) | rays traced | ray–triangle tests, BVH | tests per ray | tests without BVH | golden time | golden rays/s | accelerator cycles | accelerator rays/s | accelerator frames/s |"
+    );
+    let _ = writeln!(o, "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+    for m in rows {
+        let s = &m.r.stats;
+        let secs = m.r.elapsed.as_secs_f64();
+        let hw_secs = s.accelerator_cycles() as f64 / (mhz * 1e6);
+        let thesis_tris = thesis::column(&m.name).map_or("–".into(), |c| si(thesis::TRIANGLES[c] as f64));
+        let _ = writeln!(
+            o,
+            "| {} | {} ({}) | {} | {} | {:.1} | {} | {:.3} s | {} | {} | {} | {} |",
+            m.name,
+            m.triangles,
+            thesis_tris,
+            s.total_rays(),
+            s.total_tests(),
+            s.total_tests() as f64 / s.total_rays().max(1) as f64,
+            s.tests_all_pairs,
+            secs,
+            si(s.total_rays() as f64 / secs),
+            s.accelerator_cycles(),
+            si(s.total_rays() as f64 / hw_secs),
+            si(1.0 / hw_secs),
+        );
+    }
+    let threads = rows.first().map_or(0, |m| m.r.threads);
+    let _ = writeln!(o);
+    let _ = writeln!(o, "- Golden engine: this machine, {threads} thread(s), BVH build excluded; rays = primary + reflection + shadow rays.");
+    let _ = writeln!(
+        o,
+        "- Tests without BVH: every traced ray against every triangle (shadow rays skip the triangle they start on), as the thesis' software."
+    );
+    let _ = writeln!(
+        o,
+        "- Accelerator: one unit, tests back to back, {} load cycles + the exit's latency per test (cycle model: parallel {}, u {}, v {}, t {}, hit {} cycles); host work (plane, shading, BVH) not counted.",
+        cycle::LOAD_CYCLES, lat.parallel, lat.u, lat.v, lat.t, lat.hit
+    );
+    if [lat.parallel, lat.u, lat.v, lat.t, lat.hit].iter().all(|&c| c == 0) {
+        let _ = writeln!(
+            o,
+            "- **The cycle model's latencies are not set yet (all 0, provisional): the accelerator columns count only the serial load.**"
+        );
+    }
+    if a.clock_mhz.is_none() {
+        let _ = writeln!(
+            o,
+            "- Clock: {mhz} MHz, a **placeholder** (the thesis' 180 nm ASIC clock, SPEC §1) until synthesis reports this design's post-route Fmax; set it with --clock-mhz."
+        );
+    } else {
+        let _ = writeln!(o, "- Clock: {mhz} MHz (--clock-mhz).");
+    }
+    for m in rows {
+        let _ = writeln!(o, "- Check of {} on another engine: {}.", m.name, m.check);
+    }
+    let _ = writeln!(o, "\n## The thesis' figures (Tables 5, 7, 8: time per frame, rays/s, frames/s)\n");
+    let _ = writeln!(o, "| processor | MHz | {} |", thesis::SCENES.map(|s| format!("{s}: ms / rays/s / FPS")).join(" | "));
+    let _ = writeln!(o, "|---|---:|---:|---:|---:|---:|");
+    for (i, r) in thesis::ROWS.iter().enumerate() {
+        let cells: Vec<String> = (0..4)
+            .map(|c| {
+                let mark = if thesis::GARBLED.contains(&(i, c)) { "†" } else { "" };
+                format!("{} / {} / {}{mark}", si(r.ms[c]), si(r.rays_per_s[c]), si(r.fps[c]))
+            })
+            .collect();
+        let _ = writeln!(o, "| {} | {} | {} |", r.processor, r.mhz, cells.join(" | "));
+    }
+    let _ = writeln!(o);
+    let _ = writeln!(
+        o,
+        "- Thesis triangles (Table 4): default {}, teapot {}, bunny {}, cube {}; its image sizes are not stated (its rays/s ÷ FPS gives about 47 k rays per frame for the default scene, 10 k for the others).",
+        thesis::TRIANGLES[0], thesis::TRIANGLES[1], thesis::TRIANGLES[2], thesis::TRIANGLES[3]
+    );
+    let _ = writeln!(
+        o,
+        "- † garbled in the thesis' text (\"490\", \"1E-8\"); value from Table 5's time. The thesis' accelerator itself (SPEC §1): {} MHz, {} cycles per hit, ≈{} per early miss.",
+        thesis::ASIC_MHZ, thesis::ASIC_WORST_CYCLES, thesis::ASIC_BEST_CYCLES
+    );
+    o
+}

@@ -1,0 +1,587 @@
+//! The wave tracer: Whitted-style shading after the thesis' software, with
+//! every ray–triangle test sent to an [`Engine`] in batches.
+//!
+//! The image is cut into square tiles; each tile is traced by one engine, in
+//! waves: all the tile's rays of one depth (primary rays, then reflections),
+//! then the shadow rays of the points they hit. Within a wave the BVH is
+//! traversed in *rounds*: each round every unfinished ray advances to its
+//! next leaf (near to far, skipping boxes beyond its closest hit so far) and
+//! the tests of all those leaves go to the engine as one batch.
+//!
+//! Shading, as `raytracing.py`: colour = ambient + diffuse·max(N·L, 0)·colour
+//! plus specular·max(N·H, 0)^k·light, with H halfway between the light and the
+//! viewer; a point in shadow ends its pixel's path (it adds nothing); else
+//! the path goes on with the mirror ray, weighted by the surface's
+//! reflection coefficient, up to `depth_max` rays. Triangles are shaded with
+//! their face normal turned toward the ray; the plane is intersected on the
+//! host in binary32.
+//!
+//! Determinism: a pixel's colour depends only on its own rays, and every
+//! closest-hit tie is broken by the lower triangle index, so the image does
+//! not depend on tile size, thread count, BVH or no BVH; the statistics are
+//! integer sums. Engines that agree bit for bit give byte-identical images.
+
+use super::bvh::Bvh;
+use super::engine::{Engine, EngineFactory, Exit, Request};
+use super::scene::{Material, Scene};
+use crate::golden::cycle;
+use anyhow::Result;
+use glam::Vec3;
+use rayon::prelude::*;
+use std::time::{Duration, Instant};
+
+/// How ray–triangle candidates are chosen.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Accel {
+    /// The BVH (binned SAH).
+    Bvh,
+    /// Every ray against every triangle, as the thesis' software did.
+    None,
+}
+
+/// Render settings.
+#[derive(Clone, Debug)]
+pub struct Settings {
+    pub width: u32,
+    pub height: u32,
+    /// Tile side in pixels: one engine traces one tile; a batch holds at most
+    /// one round of one tile.
+    pub tile: u32,
+    pub accel: Accel,
+    /// Worker threads (`None`: rayon's default, one per core).
+    pub threads: Option<usize>,
+    pub progress: bool,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings { width: 400, height: 300, tile: 32, accel: Accel::Bvh, threads: None, progress: false }
+    }
+}
+
+/// An 8-bit RGB image, rows top to bottom.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Image {
+    pub width: u32,
+    pub height: u32,
+    pub rgb: Vec<u8>,
+}
+
+/// Kinds of rays, for the counts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RayKind {
+    Primary = 0,
+    Reflection = 1,
+    Shadow = 2,
+}
+
+impl RayKind {
+    pub const ALL: [RayKind; 3] = [RayKind::Primary, RayKind::Reflection, RayKind::Shadow];
+    pub fn name(self) -> &'static str {
+        match self {
+            RayKind::Primary => "primary",
+            RayKind::Reflection => "reflection",
+            RayKind::Shadow => "shadow",
+        }
+    }
+}
+
+/// What a rendering did. All counts are exact integers.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Stats {
+    /// Rays traced, by [`RayKind`].
+    pub rays: [u64; 3],
+    /// Ray–triangle tests run, by [`RayKind`].
+    pub tests: [u64; 3],
+    /// Tests that testing every traced ray against every triangle would run
+    /// (shadow rays skip the triangle they start on).
+    pub tests_all_pairs: u64,
+    /// Tests by exit, in [`Exit::ALL`] order.
+    pub exits: [u64; 5],
+    /// Σ latency (start strobe to `done_o`) of every test, in cycles.
+    pub latency_cycles: u64,
+    /// Most tests any one ray needed.
+    pub max_tests_per_ray: u64,
+    /// Engine calls.
+    pub batches: u64,
+}
+
+impl Stats {
+    fn add(&mut self, o: &Stats) {
+        for k in 0..3 {
+            self.rays[k] += o.rays[k];
+            self.tests[k] += o.tests[k];
+        }
+        for k in 0..5 {
+            self.exits[k] += o.exits[k];
+        }
+        self.tests_all_pairs += o.tests_all_pairs;
+        self.latency_cycles += o.latency_cycles;
+        self.max_tests_per_ray = self.max_tests_per_ray.max(o.max_tests_per_ray);
+        self.batches += o.batches;
+    }
+
+    pub fn total_rays(&self) -> u64 {
+        self.rays.iter().sum()
+    }
+
+    pub fn total_tests(&self) -> u64 {
+        self.tests.iter().sum()
+    }
+
+    /// Cycles the accelerator is busy: per test, the serial load and start
+    /// strobe ([`cycle::LOAD_CYCLES`]) plus the latency, tests back to back.
+    pub fn accelerator_cycles(&self) -> u64 {
+        self.latency_cycles + cycle::LOAD_CYCLES as u64 * self.total_tests()
+    }
+}
+
+/// A rendered image and what it took.
+#[derive(Clone, Debug)]
+pub struct Render {
+    pub image: Image,
+    pub stats: Stats,
+    /// Wall time of the tracing (BVH build excluded).
+    pub elapsed: Duration,
+    /// Wall time of the BVH build.
+    pub build: Duration,
+    pub bvh_nodes: usize,
+    pub threads: usize,
+}
+
+/// The scene prepared for tracing.
+struct Prepared<'a> {
+    scene: &'a Scene,
+    bvh: Option<Bvh>,
+    /// Each triangle's 9 words V0.x … V2.z.
+    words: Vec<[u32; 9]>,
+    /// Each triangle's unit face normal (not yet facing the ray).
+    normals: Vec<Vec3>,
+}
+
+const NO_TRIANGLE: u32 = u32::MAX;
+/// Triangles per ray per round without a BVH.
+const FLAT_CHUNK: usize = 64;
+
+/// A ray to intersect with the triangles.
+#[derive(Clone, Copy, Debug)]
+struct Ray {
+    o: Vec3,
+    d: Vec3,
+    /// Only hits with `t < t_max` count.
+    t_max: f32,
+    /// Stop at the first hit (shadow rays).
+    any_hit: bool,
+    /// A triangle not to test (the one a shadow ray starts on).
+    exclude: u32,
+}
+
+struct Traversal {
+    stack: Vec<(u32, f32)>,
+    next: usize,
+    best_t: f32,
+    best_tri: u32,
+    done: bool,
+    tests: u64,
+}
+
+impl<'a> Prepared<'a> {
+    fn new(scene: &'a Scene, accel: Accel) -> Prepared<'a> {
+        let words = scene
+            .triangles
+            .iter()
+            .map(|t| {
+                let mut w = [0u32; 9];
+                for (k, p) in t.iter().enumerate() {
+                    w[3 * k] = p.x.to_bits();
+                    w[3 * k + 1] = p.y.to_bits();
+                    w[3 * k + 2] = p.z.to_bits();
+                }
+                w
+            })
+            .collect();
+        let normals = scene.triangles.iter().map(|t| (t[1] - t[0]).cross(t[2] - t[0]).normalize_or_zero()).collect();
+        let bvh = match accel {
+            Accel::Bvh => {
+                // Pad every box by 1e-5 of the scene's size (see bvh.rs).
+                let mut b = super::bvh::Aabb::EMPTY;
+                for t in &scene.triangles {
+                    for p in t {
+                        b.grow(*p);
+                    }
+                }
+                let size = b.extent().max_element().max(1e-30);
+                Some(Bvh::build(&scene.triangles, size * 1e-5))
+            }
+            Accel::None => None,
+        };
+        Prepared { scene, bvh, words, normals }
+    }
+
+    /// The closest (or, for `any_hit` rays, some) triangle hit of each ray:
+    /// `(t, triangle)`.
+    fn intersect(
+        &self,
+        rays: &[Ray],
+        kind: RayKind,
+        engine: &mut dyn Engine,
+        stats: &mut Stats,
+    ) -> Result<Vec<Option<(f32, u32)>>> {
+        let n_tris = self.words.len();
+        let mut states: Vec<Traversal> = rays
+            .iter()
+            .map(|r| {
+                let traced = r.o.is_finite() && r.d.is_finite() && n_tris > 0;
+                let mut stack = Vec::new();
+                if traced {
+                    stats.rays[kind as usize] += 1;
+                    let excluded = (r.exclude as usize) < n_tris;
+                    stats.tests_all_pairs += (n_tris - usize::from(excluded)) as u64;
+                    if let Some(bvh) = &self.bvh {
+                        if let Some(e) = bvh.nodes[0].bounds.entry(r.o, r.d, r.t_max) {
+                            stack.push((0u32, e));
+                        }
+                    }
+                }
+                let done = !traced || (self.bvh.is_some() && stack.is_empty());
+                Traversal { stack, next: 0, best_t: f32::INFINITY, best_tri: NO_TRIANGLE, done, tests: 0 }
+            })
+            .collect();
+        let mut batch: Vec<Request> = Vec::new();
+        let mut owner: Vec<(u32, u32)> = Vec::new();
+        loop {
+            batch.clear();
+            owner.clear();
+            for (i, (r, st)) in rays.iter().zip(states.iter_mut()).enumerate() {
+                if st.done {
+                    continue;
+                }
+                let before = batch.len();
+                macro_rules! emit {
+                    ($tri:expr) => {{
+                        let tri: u32 = $tri;
+                        if tri != r.exclude {
+                            batch.push(request(r, &self.words[tri as usize]));
+                            owner.push((i as u32, tri));
+                        }
+                    }};
+                }
+                match &self.bvh {
+                    Some(bvh) => loop {
+                        let Some((node, entry)) = st.stack.pop() else {
+                            st.done = true;
+                            break;
+                        };
+                        let limit = if r.any_hit { r.t_max } else { r.t_max.min(st.best_t) };
+                        if entry > limit {
+                            continue;
+                        }
+                        let n = bvh.nodes[node as usize];
+                        if n.is_leaf() {
+                            for &tri in &bvh.order[n.first as usize..(n.first + n.count) as usize] {
+                                emit!(tri);
+                            }
+                            if batch.len() > before {
+                                break;
+                            }
+                        } else {
+                            let (a, b) = (n.first, n.first + 1);
+                            let ea = bvh.nodes[a as usize].bounds.entry(r.o, r.d, limit);
+                            let eb = bvh.nodes[b as usize].bounds.entry(r.o, r.d, limit);
+                            // Push the far child first so the near one is visited first.
+                            match (ea, eb) {
+                                (Some(x), Some(y)) if x <= y => {
+                                    st.stack.push((b, y));
+                                    st.stack.push((a, x));
+                                }
+                                (Some(x), Some(y)) => {
+                                    st.stack.push((a, x));
+                                    st.stack.push((b, y));
+                                }
+                                (Some(x), None) => st.stack.push((a, x)),
+                                (None, Some(y)) => st.stack.push((b, y)),
+                                (None, None) => {}
+                            }
+                        }
+                    },
+                    None => {
+                        let end = (st.next + FLAT_CHUNK).min(n_tris);
+                        for tri in st.next..end {
+                            emit!(tri as u32);
+                        }
+                        st.next = end;
+                        if end == n_tris {
+                            st.done = true;
+                        }
+                    }
+                }
+                st.tests += (batch.len() - before) as u64;
+            }
+            if batch.is_empty() {
+                break;
+            }
+            let out = engine.run(&batch)?;
+            anyhow::ensure!(
+                out.len() == batch.len(),
+                "engine answered {} of {} ray–triangle tests",
+                out.len(),
+                batch.len()
+            );
+            stats.batches += 1;
+            stats.tests[kind as usize] += batch.len() as u64;
+            for (o, &(ray, tri)) in out.iter().zip(&owner) {
+                stats.exits[o.exit as usize] += 1;
+                stats.latency_cycles += o.cycles as u64;
+                if !o.collision {
+                    continue;
+                }
+                let (r, st) = (&rays[ray as usize], &mut states[ray as usize]);
+                let t = f32::from_bits(o.data_o);
+                if t < r.t_max && (t < st.best_t || (t == st.best_t && tri < st.best_tri)) {
+                    st.best_t = t;
+                    st.best_tri = tri;
+                    // Without a BVH every triangle is tested, as the software did.
+                    if r.any_hit && self.bvh.is_some() {
+                        st.done = true;
+                        st.stack.clear();
+                    }
+                }
+            }
+        }
+        for st in &states {
+            stats.max_tests_per_ray = stats.max_tests_per_ray.max(st.tests);
+        }
+        Ok(states.iter().map(|s| (s.best_tri != NO_TRIANGLE).then_some((s.best_t, s.best_tri))).collect())
+    }
+}
+
+/// The 15 words of a ray and a triangle.
+#[inline]
+fn request(r: &Ray, tri: &[u32; 9]) -> Request {
+    let mut w = [0u32; 15];
+    w[0] = r.o.x.to_bits();
+    w[1] = r.o.y.to_bits();
+    w[2] = r.o.z.to_bits();
+    w[3] = r.d.x.to_bits();
+    w[4] = r.d.y.to_bits();
+    w[5] = r.d.z.to_bits();
+    w[6..].copy_from_slice(tri);
+    w
+}
+
+/// x^k by squaring (the same operations on every build).
+fn powu(mut x: f32, mut k: u32) -> f32 {
+    let mut r = 1.0f32;
+    while k > 0 {
+        if k & 1 == 1 {
+            r *= x;
+        }
+        x *= x;
+        k >>= 1;
+    }
+    r
+}
+
+/// Distance along the ray to the plane, `+Inf` if it does not meet it ahead.
+fn plane_t(scene: &Scene, o: Vec3, d: Vec3) -> f32 {
+    let p = &scene.plane;
+    let denom = d.dot(p.normal);
+    if denom.abs() < 1e-6 {
+        return f32::INFINITY;
+    }
+    let t = (p.point - o).dot(p.normal) / denom;
+    if t < 0.0 {
+        f32::INFINITY
+    } else {
+        t
+    }
+}
+
+/// One pixel's path.
+#[derive(Clone, Copy)]
+struct Path {
+    color: Vec3,
+    weight: f32,
+    o: Vec3,
+    d: Vec3,
+    alive: bool,
+}
+
+/// A surface point a ray reached.
+struct Point {
+    path: usize,
+    m: Vec3,
+    n: Vec3,
+    material: Material,
+    tri: u32,
+}
+
+/// Trace the pixels of one tile; returns their RGB bytes row by row.
+#[allow(clippy::too_many_arguments)]
+fn trace_tile(
+    prep: &Prepared,
+    x0: u32,
+    y0: u32,
+    w: u32,
+    h: u32,
+    settings: &Settings,
+    engine: &mut dyn Engine,
+    stats: &mut Stats,
+) -> Result<Vec<u8>> {
+    let scene = prep.scene;
+    let sh = &scene.shading;
+    let mut paths: Vec<Path> = Vec::with_capacity((w * h) as usize);
+    for y in y0..y0 + h {
+        for x in x0..x0 + w {
+            let (o, d) = scene.camera.ray(x, y, settings.width, settings.height);
+            paths.push(Path { color: Vec3::ZERO, weight: 1.0, o, d, alive: true });
+        }
+    }
+    for depth in 0..sh.depth_max {
+        let live: Vec<usize> = (0..paths.len()).filter(|&i| paths[i].alive).collect();
+        if live.is_empty() {
+            break;
+        }
+        // Closest hit: triangles through the engine, limited by the plane.
+        let plane: Vec<f32> = live.iter().map(|&i| plane_t(scene, paths[i].o, paths[i].d)).collect();
+        let rays: Vec<Ray> = live
+            .iter()
+            .zip(&plane)
+            .map(|(&i, &tp)| Ray { o: paths[i].o, d: paths[i].d, t_max: tp, any_hit: false, exclude: NO_TRIANGLE })
+            .collect();
+        let kind = if depth == 0 { RayKind::Primary } else { RayKind::Reflection };
+        let hits = prep.intersect(&rays, kind, engine, stats)?;
+        let mut points = Vec::with_capacity(live.len());
+        for (k, &i) in live.iter().enumerate() {
+            let p = &paths[i];
+            let (t, n, material, tri) = match hits[k] {
+                Some((t, tri)) => (t, prep.normals[tri as usize], scene.material, tri),
+                None if plane[k].is_finite() => {
+                    let m = p.o + p.d * plane[k];
+                    (plane[k], scene.plane.normal, scene.plane.material_at(m), NO_TRIANGLE)
+                }
+                None => {
+                    paths[i].alive = false;
+                    continue;
+                }
+            };
+            let m = p.o + p.d * t;
+            let n = if n.dot(p.d) > 0.0 { -n } else { n };
+            points.push(Point { path: i, m, n, material, tri });
+        }
+        // Shadow rays toward the light.
+        let shadow: Vec<Ray> = points
+            .iter()
+            .map(|q| {
+                let o = q.m + q.n * sh.offset;
+                let to_l = scene.light - o;
+                Ray { o, d: to_l.normalize(), t_max: to_l.length(), any_hit: true, exclude: q.tri }
+            })
+            .collect();
+        let blocked = prep.intersect(&shadow, RayKind::Shadow, engine, stats)?;
+        for (q, b) in points.iter().zip(&blocked) {
+            let p = &mut paths[q.path];
+            if b.is_some() {
+                p.alive = false;
+                continue;
+            }
+            let to_l = (scene.light - q.m).normalize();
+            let to_o = -p.d;
+            let c = &q.material;
+            let mut col = Vec3::splat(sh.ambient);
+            col += c.color * (c.diffuse * q.n.dot(to_l).max(0.0));
+            col += sh.light_color * (c.specular * powu(q.n.dot((to_l + to_o).normalize()).max(0.0), sh.specular_k));
+            p.color += col * p.weight;
+            p.weight *= c.reflection;
+            p.o = q.m + q.n * sh.offset;
+            p.d = (p.d - q.n * (2.0 * p.d.dot(q.n))).normalize();
+        }
+    }
+    let mut rgb = Vec::with_capacity(paths.len() * 3);
+    for p in &paths {
+        for c in p.color.to_array() {
+            rgb.push((c.clamp(0.0, 1.0) * 255.0 + 0.5) as u8);
+        }
+    }
+    Ok(rgb)
+}
+
+/// Render `scene` with ray–triangle tests on engines from `factory`.
+pub fn render(scene: &Scene, factory: &dyn EngineFactory, settings: &Settings) -> Result<Render> {
+    anyhow::ensure!(settings.width > 0 && settings.height > 0, "image size must be at least 1×1");
+    anyhow::ensure!(settings.tile > 0, "tile size must be at least 1");
+    let t0 = Instant::now();
+    let prep = Prepared::new(scene, settings.accel);
+    let build = t0.elapsed();
+    let (w, h, ts) = (settings.width, settings.height, settings.tile);
+    let tiles: Vec<(u32, u32)> = (0..h.div_ceil(ts)).flat_map(|ty| (0..w.div_ceil(ts)).map(move |tx| (tx * ts, ty * ts))).collect();
+    let mut threads = settings.threads.unwrap_or_else(rayon::current_num_threads).max(1);
+    if let Some(m) = factory.max_parallel() {
+        threads = threads.min(m.max(1));
+    }
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build()?;
+    let bar = if settings.progress {
+        let b = indicatif::ProgressBar::new(tiles.len() as u64);
+        b.set_style(
+            indicatif::ProgressStyle::with_template("{prefix} [{bar:40}] {pos}/{len} tiles {elapsed_precise} (eta {eta})")
+                .expect("valid template")
+                .progress_chars("=> "),
+        );
+        b.set_prefix(format!("{} {}×{} {}", scene.name, w, h, factory.name()));
+        b
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    let t1 = Instant::now();
+    let results: Vec<Result<(Vec<u8>, Stats)>> = pool.install(|| {
+        tiles
+            .par_iter()
+            .map(|&(x0, y0)| {
+                let mut engine = factory.make()?;
+                let mut stats = Stats::default();
+                let (tw, th) = (ts.min(w - x0), ts.min(h - y0));
+                let rgb = trace_tile(&prep, x0, y0, tw, th, settings, engine.as_mut(), &mut stats)?;
+                bar.inc(1);
+                Ok((rgb, stats))
+            })
+            .collect()
+    });
+    bar.finish_and_clear();
+    let elapsed = t1.elapsed();
+    let mut image = Image { width: w, height: h, rgb: vec![0; (w * h * 3) as usize] };
+    let mut stats = Stats::default();
+    for (&(x0, y0), r) in tiles.iter().zip(results) {
+        let (rgb, s) = r?;
+        stats.add(&s);
+        let tw = ts.min(w - x0) as usize;
+        for (row, chunk) in rgb.chunks(tw * 3).enumerate() {
+            let start = (((y0 as usize + row) * w as usize) + x0 as usize) * 3;
+            image.rgb[start..start + tw * 3].copy_from_slice(chunk);
+        }
+    }
+    let bvh_nodes = prep.bvh.as_ref().map_or(0, |b| b.nodes.len());
+    Ok(Render { image, stats, elapsed, build, bvh_nodes, threads })
+}
+
+/// Write an image as PNG (8-bit RGB).
+pub fn write_png(image: &Image, path: &std::path::Path) -> Result<()> {
+    use anyhow::Context;
+    if let Some(dir) = path.parent() {
+        if !dir.as_os_str().is_empty() {
+            std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+        }
+    }
+    let file = std::fs::File::create(path).with_context(|| format!("cannot create {}", path.display()))?;
+    let mut enc = png::Encoder::new(std::io::BufWriter::new(file), image.width, image.height);
+    enc.set_color(png::ColorType::Rgb);
+    enc.set_depth(png::BitDepth::Eight);
+    let mut writer = enc.write_header().with_context(|| format!("cannot write {}", path.display()))?;
+    writer.write_image_data(&image.rgb).with_context(|| format!("cannot write {}", path.display()))?;
+    writer.finish().with_context(|| format!("cannot write {}", path.display()))?;
+    Ok(())
+}
+
+/// Exit names in the order of [`Stats::exits`].
+pub fn exit_names() -> [&'static str; 5] {
+    Exit::ALL.map(|e| e.name())
+}
