@@ -8,3 +8,5 @@ pub mod rtl;
 pub mod sim;
 
 pub mod golden;
+pub mod render;
+pub mod vectors;
