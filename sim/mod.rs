@@ -10,6 +10,7 @@ pub mod fpu_cases;
 pub mod fpu_driver;
 pub mod fpu_score;
 pub mod native;
+pub mod rti_cases;
 pub mod rti_driver;
 pub mod rti_plan;
 pub mod verilog;

@@ -31,12 +31,25 @@ pub struct Expected {
 #[derive(Clone, Debug)]
 pub struct Planned {
     pub words: [u32; 15],
-    /// `None` if `rst` interrupted it.
+    /// Start-strobe cycle; `None` if `rst` interrupted the transaction.
     pub start: Option<u64>,
+    /// Cycle `done_o` must be high; `None` if `rst` cancelled the result.
     pub done: Option<u64>,
     pub expected: Expected,
-    /// Cycle of the interrupting `rst`, if any.
-    pub reset_at: Option<u64>,
+    /// The `rst` that interrupted the transaction, if any: its cycle and
+    /// the phase it hit.
+    pub reset: Option<(u64, Phase)>,
+}
+
+/// Where in a transaction a `rst` came.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum Phase {
+    /// While loading words (or at the start strobe).
+    Load,
+    /// While computing: the result is cancelled.
+    Run,
+    /// In the cycle `done_o` is high: the result stands, then is cleared.
+    Done,
 }
 
 /// Knobs of the stimulus.
@@ -129,11 +142,12 @@ pub fn plan(
         } else {
             None
         };
-        let mut p = Planned { words: *w, start: None, done: None, expected: e, reset_at: None };
+        let mut p = Planned { words: *w, start: None, done: None, expected: e, reset: None };
         let mut aborted = false;
         for k in 0..16 {
             if reset_word == Some(k) {
-                p.reset_at = Some(t.cycles());
+                p.reset = Some((t.cycles(), Phase::Load));
+                p.start = None;
                 resets.push(t.cycles());
                 t.push(CycleIn { rst: true, av: rng.gen(), data: rng.gen() });
                 aborted = true;
@@ -151,21 +165,28 @@ pub fn plan(
             let s = p.start.unwrap();
             let lat = e.latency as u64;
             let reset_after = if opt.reset_run_prob > 0.0 && rng.gen_bool(opt.reset_run_prob) {
-                Some(rng.gen_range(1..=lat))
+                // One in five in the done cycle itself, the rest before it.
+                Some(if rng.gen_bool(0.2) { lat } else { rng.gen_range(1..lat) })
             } else {
                 None
             };
             match reset_after {
                 Some(k) => {
-                    // Busy cycles s+1 … s+k−1, then rst in cycle s+k (which
-                    // may be the cycle done_o would have been high).
+                    // Busy cycles s+1 … s+k−1, then rst in cycle s+k. Before
+                    // the done cycle (k < lat) it cancels the result; in the
+                    // done cycle itself (k = lat) done_o is already high (a
+                    // registered output) and the reset clears it afterwards.
                     for _ in 1..k {
                         let c = idle(rng, opt.busy_noise);
                         t.push(c);
                     }
-                    p.reset_at = Some(t.cycles());
+                    if k == lat {
+                        p.done = Some(s + lat);
+                        p.reset = Some((t.cycles(), Phase::Done));
+                    } else {
+                        p.reset = Some((t.cycles(), Phase::Run));
+                    }
                     resets.push(t.cycles());
-                    p.start = None;
                     t.push(CycleIn { rst: true, av: rng.gen(), data: rng.gen() });
                 }
                 None => {

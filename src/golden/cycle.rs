@@ -11,8 +11,11 @@ use super::model::Exit;
 /// Latency per exit, in cycles, from the start strobe's edge to the edge at
 /// which `done_o` is high (SPEC §3).
 ///
-/// provisional: set by the accelerator design
-pub const LATENCY: LatencyTable = LatencyTable { parallel: 0, u: 0, v: 0, t: 0, hit: 0 };
+/// This is the documented contract of the design (its static schedule, see
+/// `rtl/accel/schedule.rs`); `testbench/accel.rs` checks every simulated
+/// transaction against it, and fails if a change of the schedule changes a
+/// latency without this table being updated.
+pub const LATENCY: LatencyTable = LatencyTable { parallel: 29, u: 47, v: 63, t: 65, hit: 65 };
 
 /// One latency per exit.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -1,0 +1,279 @@
+//! The accelerator's testbench: the serial protocol driven on the native
+//! Rust-HDL model and on the emitted `ray_triangle_intersection.v` under
+//! Icarus and Verilator, every output bit and every latency checked against
+//! the golden model and its cycle model, cycle by cycle, and the three
+//! simulators' output logs compared line for line.
+//!
+//! Driver, monitor and scoreboard: `sim/rti_plan.rs` (gaps, noise while
+//! busy, back-to-back transactions, resets mid-load and mid-computation;
+//! `done_o` exactly once per transaction, outputs held, 0 after reset).
+//! Per-cycle invariants of the internals: `sim/rti_driver.rs`.
+//! Stimulus: `sim/rti_cases.rs` (directed categories) plus meshes and
+//! proptest here. Seeds: `RAYTRI_SEED`.
+mod common;
+
+use common::{backend_present, seed};
+use proptest::prelude::*;
+use rand::{rngs::StdRng, SeedableRng};
+use raytri::golden::{cycle, model};
+use raytri::sim::fpu_driver::Backend;
+use raytri::sim::rti_cases::{self, Words};
+use raytri::sim::rti_driver::{self, Log};
+use raytri::sim::rti_plan::{self, Expected, Options, Phase, Plan};
+use raytri::sim::verilog::Simulator;
+use std::collections::BTreeMap;
+use std::time::Instant;
+
+const BACKENDS: [Backend; 3] =
+    [Backend::Native, Backend::Verilog(Simulator::Icarus), Backend::Verilog(Simulator::Verilator)];
+
+/// The golden model and its cycle model: what the unit must answer.
+fn expected(w: &Words) -> Expected {
+    let o = model::intersect_words(w);
+    Expected { collision: o.collision(), data: o.data_o, latency: cycle::latency(o.exit), exit: o.exit.name() }
+}
+
+/// A request as hex and as floats, grouped O, D, V0, V1, V2.
+fn describe(w: &Words) -> String {
+    let names = ["O", "D", "V0", "V1", "V2"];
+    let mut s = String::new();
+    for (k, n) in names.iter().enumerate() {
+        let v = &w[3 * k..3 * k + 3];
+        s.push_str(&format!(
+            "  {n:2} = {:08x} {:08x} {:08x}  ({:e}, {:e}, {:e})\n",
+            v[0],
+            v[1],
+            v[2],
+            f32::from_bits(v[0]),
+            f32::from_bits(v[1]),
+            f32::from_bits(v[2])
+        ));
+    }
+    s
+}
+
+/// Writes a VCD of `w` alone (plain protocol, native model) under target/.
+fn failure_vcd(set: &str, w: &Words) -> String {
+    let mut rng = StdRng::seed_from_u64(0);
+    let p = rti_plan::plan(&[*w], &expected, &Options::plain(), &mut rng);
+    let path = raytri::sim::verilog::target_dir().join("rti-failures").join(format!("{set}.vcd"));
+    match rti_driver::run_native(&p.trace, Some(&path)) {
+        Ok(_) => path.display().to_string(),
+        Err(e) => format!("(could not write a VCD: {e:#})"),
+    }
+}
+
+/// Runs `plan` on every simulator; scores each log; compares the logs.
+/// Prints the counts; panics with a readable report on any failure.
+fn verify(set: &str, plan: &Plan) {
+    let mut native: Option<Log> = None;
+    let done = plan.txns.iter().filter(|p| p.done.is_some()).count();
+    for b in BACKENDS {
+        if !backend_present(b) {
+            continue;
+        }
+        let t = Instant::now();
+        let (log, viol) = rti_driver::run(b, &plan.trace, set, None)
+            .unwrap_or_else(|e| panic!("accel {set} [{}]: run failed: {e:#}", b.name()));
+        let fails = rti_plan::score(plan, &log, 20);
+        let mut msg = String::new();
+        for v in viol.iter().take(20) {
+            msg.push_str(&format!("  invariant, cycle {}: {}\n", v.cycle, v.what));
+        }
+        let mut first_txn = None;
+        for f in &fails {
+            msg.push_str(&format!("  cycle {}: {}\n", f.cycle, f.what));
+            if let Some(i) = f.txn {
+                let p = &plan.txns[i];
+                msg.push_str(&format!(
+                    "  transaction {i}, golden exit {} (latency {}), expected collision {} data {:08x} ({:e}):\n{}",
+                    p.expected.exit,
+                    p.expected.latency,
+                    p.expected.collision as u8,
+                    p.expected.data,
+                    f32::from_bits(p.expected.data),
+                    describe(&p.words)
+                ));
+                first_txn.get_or_insert(i);
+            }
+        }
+        if let Some(n) = &native {
+            if *n != log {
+                let a = n.to_text();
+                let c = log.to_text();
+                let (k, (x, y)) = a
+                    .lines()
+                    .zip(c.lines())
+                    .enumerate()
+                    .find(|(_, (x, y))| x != y)
+                    .unwrap_or((0, ("(length differs)", "")));
+                msg.push_str(&format!("  log differs from the native one at line {}: native {x:?}, {} {y:?}\n", k + 1, b.name()));
+            }
+        }
+        let line = format!(
+            "accel {set} [{}]: {} transactions ({} completed, {} interrupted by rst), {} cycles, {} failures, {} invariant violations ({:.1} s)",
+            b.name(),
+            plan.txns.len(),
+            done,
+            plan.txns.len() - done,
+            plan.trace.cycles(),
+            fails.len(),
+            viol.len(),
+            t.elapsed().as_secs_f64()
+        );
+        println!("{line}");
+        if !msg.is_empty() {
+            if let Some(i) = first_txn {
+                msg.push_str(&format!("  VCD of that transaction (native): {}\n", failure_vcd(set, &plan.txns[i].words)));
+            }
+            panic!("{line}\n{msg}");
+        }
+        if b == Backend::Native {
+            native = Some(log);
+        }
+    }
+}
+
+fn exits(txns: &[Words]) -> BTreeMap<&'static str, usize> {
+    let mut m = BTreeMap::new();
+    for w in txns {
+        *m.entry(model::intersect_words(w).exit.name()).or_insert(0) += 1;
+    }
+    m
+}
+
+#[test]
+fn latency_table_is_the_schedule() {
+    // The cycle model is the design's documented contract; the schedule
+    // decides step k in the start cycle + k, done_o follows one cycle later.
+    use raytri::rtl::accel::program::ExitKind;
+    let (s, _) = raytri::rtl::accel::default_schedule();
+    let pairs = [
+        (model::Exit::Parallel, ExitKind::Parallel),
+        (model::Exit::U, ExitKind::U),
+        (model::Exit::V, ExitKind::V),
+        (model::Exit::T, ExitKind::T),
+        (model::Exit::Hit, ExitKind::Hit),
+    ];
+    for (g, k) in pairs {
+        assert_eq!(cycle::latency(g), s.exit_step[&k] + 1, "latency of exit {g}");
+    }
+    assert!(cycle::latency(model::Exit::Hit) <= 150, "worst case over the 150-cycle budget");
+    println!("latency per exit: {:?}", cycle::LATENCY);
+}
+
+#[test]
+fn directed_categories_all_simulators() {
+    let mut rng = StdRng::seed_from_u64(seed(11));
+    let mut txns = vec![];
+    for c in rti_cases::CATEGORIES {
+        txns.extend(rti_cases::category(c, 150, &mut rng));
+    }
+    let cover = exits(&txns);
+    println!("directed: {} transactions, exits {cover:?}", txns.len());
+    for e in model::Exit::ALL {
+        let n = cover.get(e.name()).copied().unwrap_or(0);
+        assert!(n >= 50, "exit {e} reached by only {n} directed cases");
+    }
+    let plan = rti_plan::plan(&txns, &expected, &Options::plain(), &mut rng);
+    verify("directed", &plan);
+}
+
+#[test]
+fn protocol_stress_all_simulators() {
+    let mut rng = StdRng::seed_from_u64(seed(12));
+    let txns = rti_cases::random_mix(&mut rng, 1200);
+    let plan = rti_plan::plan(&txns, &expected, &Options::stress(), &mut rng);
+    let resets = |ph: Phase| plan.txns.iter().filter(|p| p.reset.map(|r| r.1) == Some(ph)).count();
+    let (load, run, done) = (resets(Phase::Load), resets(Phase::Run), resets(Phase::Done));
+    println!("stress: resets mid-load {load}, mid-computation {run}, in the done cycle {done}");
+    assert!(load >= 5 && run >= 5 && done >= 1, "too few resets: {load} mid-load, {run} mid-computation, {done} in the done cycle");
+    println!("stress: exits {:?}", exits(&txns));
+    verify("stress", &plan);
+}
+
+#[test]
+fn every_word_special_all_simulators() {
+    // A hit, an early miss and a u-miss, each with every word replaced in turn
+    // by NaN (quiet, signaling), ±Inf, ±0 and subnormals.
+    let bases = [
+        rti_cases::words([0.1, 0.1, -1.0], [0.0, 0.0, 1.0], [-0.1, 0.0, 0.2], [0.4, 0.0, -0.2], [0.15, 0.4, -0.1]),
+        rti_cases::words([0.1, 0.1, -1.0], [1.0, 0.0, 0.0], [0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]),
+        rti_cases::words([5.0, 0.1, -1.0], [0.0, 0.0, 1.0], [0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]),
+    ];
+    let mut txns = vec![];
+    for b in &bases {
+        txns.extend(rti_cases::each_word_special(b));
+    }
+    println!("special words: {} transactions, exits {:?}", txns.len(), exits(&txns));
+    let mut rng = StdRng::seed_from_u64(seed(13));
+    let plan = rti_plan::plan(&txns, &expected, &Options::stress(), &mut rng);
+    verify("special", &plan);
+}
+
+fn mesh_triangles(file: &str, max: usize, rng: &mut StdRng) -> Vec<([f32; 3], [f32; 3], [f32; 3])> {
+    use rand::seq::SliceRandom;
+    let path = raytri::render::scene::mesh_dir(None).join(file);
+    let mesh = raytri::render::obj::load(&path).unwrap_or_else(|e| panic!("cannot load {}: {e:#}", path.display()));
+    let mut tris: Vec<_> = mesh
+        .triangles
+        .iter()
+        .map(|t| {
+            let p = |i: u32| {
+                let v = mesh.positions[i as usize];
+                [v.x, v.y, v.z]
+            };
+            (p(t[0]), p(t[1]), p(t[2]))
+        })
+        .collect();
+    tris.shuffle(rng);
+    tris.truncate(max);
+    tris
+}
+
+#[test]
+fn mesh_rays_all_simulators() {
+    let mut rng = StdRng::seed_from_u64(seed(14));
+    let mut txns = vec![];
+    for (file, n, eye) in [
+        ("cube.obj", 12, [2.5, 1.9, 3.1]),
+        ("teapot.obj", 40, [0.0, 6.0, 9.0]),
+        ("stanford-bunny.obj", 40, [0.1, 0.25, 0.5]),
+    ] {
+        let tris = mesh_triangles(file, n, &mut rng);
+        txns.extend(rti_cases::aimed_at_mesh(&tris, eye));
+    }
+    println!("meshes: {} transactions, exits {:?}", txns.len(), exits(&txns));
+    let plan = rti_plan::plan(&txns, &expected, &Options::plain(), &mut rng);
+    verify("meshes", &plan);
+}
+
+fn geometry() -> impl Strategy<Value = Words> {
+    let f = || -100.0f32..100.0f32;
+    let v = move || [f(), f(), f()];
+    prop_oneof![
+        (v(), v(), v(), v(), v()).prop_map(|(o, d, a, b, c)| rti_cases::words(o, d, a, b, c)),
+        prop::array::uniform15(any::<u32>()),
+        (v(), v(), v(), v(), 0.0f32..1.0, 0.0f32..1.0).prop_map(|(o, a, b, c, u, w)| {
+            let w = w * (1.0 - u);
+            let p = [0, 1, 2].map(|i| a[i] + u * (b[i] - a[i]) + w * (c[i] - a[i]));
+            rti_cases::words(o, [0, 1, 2].map(|i| p[i] - o[i]), a, b, c)
+        }),
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
+    /// Native model against the golden model, one transaction at a time,
+    /// with shrinking towards a minimal failing request.
+    #[test]
+    fn native_matches_golden(w in geometry(), gaps in any::<u64>()) {
+        let mut rng = StdRng::seed_from_u64(gaps);
+        let opt = Options { reset_load_prob: 0.0, reset_run_prob: 0.0, ..Options::stress() };
+        let plan = rti_plan::plan(&[w], &expected, &opt, &mut rng);
+        let n = rti_driver::run_native(&plan.trace, None).unwrap();
+        let fails = rti_plan::score(&plan, &n.log, 5);
+        prop_assert!(fails.is_empty() && n.violations.is_empty(),
+            "{:?} {:?}\n{}", fails, n.violations.iter().map(|v| &v.what).collect::<Vec<_>>(), describe(&w));
+    }
+}
