@@ -227,6 +227,26 @@ fn cli_renders_a_png_of_the_asked_size() {
     let text = String::from_utf8_lossy(&run.stdout);
     assert!(text.contains(&format!("tests                {}", lib.stats.total_tests())), "{text}");
 
+    // The render's tests as a vector file: all of them when the limit allows, in a file the
+    // vector parser reads, with as many hits as the render's hit exits.
+    let vec = dir.join("cube.vec");
+    let run = raytri()
+        .args(["render", "--scene", "cube", "--width", "24", "--height", "18", "--quiet", "--dump-limit", "100000000", "--out"])
+        .arg(dir.join("cube2.png"))
+        .arg("--dump-vectors")
+        .arg(&vec)
+        .output()
+        .unwrap();
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let cases = raytri::vectors::parse(&std::fs::read(&vec).unwrap()).unwrap();
+    assert_eq!(cases.len() as u64, lib.stats.total_tests());
+    let hits = cases.iter().filter(|c| raytri::golden::model::intersect_words(c).collision()).count() as u64;
+    assert_eq!(hits, lib.stats.exits[4]);
+    let run = raytri().args(["render", "--scene", "cube", "--width", "24", "--height", "18", "--quiet", "--dump-limit", "10", "--out"])
+        .arg(dir.join("cube2.png")).arg("--dump-vectors").arg(&vec).output().unwrap();
+    assert!(run.status.success());
+    assert_eq!(raytri::vectors::parse(&std::fs::read(&vec).unwrap()).unwrap().len(), 10);
+
     // A user's OBJ file.
     let obj = dir.join("quad.obj");
     std::fs::write(&obj, "v 0 0 0\r\nv 1 0 0\r\nv 1 1 0\r\nv 0 1 0\r\nf 1 2 3 4\r\n").unwrap();
@@ -264,4 +284,25 @@ impl ParseKind for str {
     fn parse_kind(&self) -> EngineKind {
         <EngineKind as clap::ValueEnum>::from_str(self, false).unwrap()
     }
+}
+
+#[test]
+fn cli_scenes_table_reports_the_renders() {
+    let run = raytri()
+        .args(["scenes", "--scenes", "default,cube", "--width", "16", "--height", "12", "--clock-mhz", "100"])
+        .output()
+        .unwrap();
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let text = String::from_utf8_lossy(&run.stdout);
+    for name in ["default", "cube"] {
+        let s = render(&scene(name), &engine::Golden, &Settings { width: 16, height: 12, ..Settings::default() }).stats;
+        let row = text.lines().find(|l| l.starts_with(&format!("| {name} |"))).unwrap_or_else(|| panic!("{text}"));
+        let cells: Vec<&str> = row.split('|').map(str::trim).collect();
+        assert_eq!(cells[3], s.total_rays().to_string(), "{row}");
+        assert_eq!(cells[4], s.total_tests().to_string(), "{row}");
+        assert_eq!(cells[6], s.tests_all_pairs.to_string(), "{row}");
+        assert_eq!(cells[9], s.accelerator_cycles().to_string(), "{row}");
+    }
+    assert!(text.contains("Clock: 100 MHz"), "{text}");
+    assert!(text.contains("Intel Core i7-9750H"), "{text}");
 }

@@ -44,6 +44,49 @@ pub struct Args {
     /// No progress bar
     #[arg(long)]
     pub quiet: bool,
+    /// Also write the render's first ray–triangle tests as a vector file (SPEC §5), in the order
+    /// they were run (forces one thread)
+    #[arg(long, value_name = "FILE")]
+    pub dump_vectors: Option<PathBuf>,
+    /// How many tests --dump-vectors writes at most
+    #[arg(long, default_value_t = 10_000)]
+    pub dump_limit: usize,
+}
+
+/// Wraps an engine factory and keeps the first `limit` requests, in order.
+struct Recorder<'a> {
+    inner: &'a dyn engine::EngineFactory,
+    limit: usize,
+    kept: std::sync::Arc<std::sync::Mutex<Vec<engine::Request>>>,
+}
+
+struct Recording {
+    inner: Box<dyn engine::Engine>,
+    limit: usize,
+    kept: std::sync::Arc<std::sync::Mutex<Vec<engine::Request>>>,
+}
+
+impl engine::Engine for Recording {
+    fn run(&mut self, requests: &[engine::Request]) -> Result<Vec<engine::Outcome>> {
+        {
+            let mut kept = self.kept.lock().map_err(|_| anyhow::anyhow!("recorder poisoned"))?;
+            let room = self.limit.saturating_sub(kept.len());
+            kept.extend_from_slice(&requests[..room.min(requests.len())]);
+        }
+        self.inner.run(requests)
+    }
+}
+
+impl engine::EngineFactory for Recorder<'_> {
+    fn name(&self) -> &'static str {
+        self.inner.name()
+    }
+    fn make(&self) -> Result<Box<dyn engine::Engine>> {
+        Ok(Box::new(Recording { inner: self.inner.make()?, limit: self.limit, kept: self.kept.clone() }))
+    }
+    fn max_parallel(&self) -> Option<usize> {
+        Some(1)
+    }
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -57,7 +100,30 @@ pub fn run(a: Args) -> Result<()> {
         threads: a.threads,
         progress: !a.quiet,
     };
-    let r = trace::render(&scene, factory.as_ref(), &settings)?;
+    let recorder = Recorder { inner: factory.as_ref(), limit: a.dump_limit, kept: Default::default() };
+    let r = match &a.dump_vectors {
+        Some(_) => trace::render(&scene, &recorder, &settings)?,
+        None => trace::render(&scene, factory.as_ref(), &settings)?,
+    };
+    if let Some(path) = &a.dump_vectors {
+        use anyhow::Context;
+        let kept = recorder.kept.lock().map_err(|_| anyhow::anyhow!("recorder poisoned"))?;
+        let mut file = Vec::new();
+        let header = format!(
+            "{} ray–triangle tests of `raytri render --scene {} --width {} --height {}{}`, in the order they ran",
+            kept.len(),
+            a.scene,
+            a.width,
+            a.height,
+            if a.no_bvh { " --no-bvh" } else { "" }
+        );
+        raytri::vectors::write_cases(&mut file, &header, kept.iter().map(|c| (c, None)))?;
+        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+        }
+        std::fs::write(path, file).with_context(|| format!("cannot write {}", path.display()))?;
+        println!("wrote {} ({} vectors)", path.display(), kept.len());
+    }
     let out = a.out.unwrap_or_else(|| PathBuf::from(format!("target/render/{}-{}.png", scene.name, factory.name())));
     trace::write_png(&r.image, &out)?;
     let s = &r.stats;

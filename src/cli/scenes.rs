@@ -18,8 +18,8 @@ rays traced, ray–triangle tests with the BVH and without (every ray against ev
 thesis' software), render time and rays/s on this machine, the accelerator's cycles (cycle model of \
 src/golden/cycle.rs: per test the 16-cycle serial load plus the exit's latency, tests back to back) \
 and its rays/s and frames/s at --clock-mhz, then the thesis' own figures (Tables 4, 5, 7, 8). \
-With --check-engine, each scene is also rendered small on that engine and its image and cycles are \
-compared with the golden engine and the cycle model."
+Each scene is also rendered small (--check-size) on --check-engine (default sim) and its image and cycles are \
+compared with the golden engine and the cycle model (--no-check skips it)."
 )]
 pub struct Args {
     /// Scenes, comma separated
@@ -34,9 +34,12 @@ pub struct Args {
     /// Accelerator clock in MHz [default: 250, the thesis' ASIC clock, a placeholder until synthesis gives this design's Fmax]
     #[arg(long)]
     pub clock_mhz: Option<f64>,
-    /// Also render each scene small on this engine and check image and cycles against the golden engine
-    #[arg(long, value_enum)]
-    pub check_engine: Option<engine::EngineKind>,
+    /// Also render each scene small on this engine and check its image and cycles against the golden engine and the cycle model
+    #[arg(long, value_enum, default_value = "sim")]
+    pub check_engine: engine::EngineKind,
+    /// Skip that check
+    #[arg(long)]
+    pub no_check: bool,
     /// Image size of the check, WxH
     #[arg(long, default_value = "32x24", value_parser = parse_size)]
     pub check_size: (u32, u32),
@@ -69,8 +72,12 @@ fn si(x: f64) -> String {
         format!("{:.1} k", x / 1e3)
     } else if a >= 100.0 || x == x.trunc() {
         format!("{x:.0}")
-    } else if a >= 0.01 {
+    } else if a >= 1.0 {
         format!("{x:.2}")
+    } else if a >= 1e-3 {
+        // Three significant digits.
+        let decimals = (2.0 - a.log10().floor()) as usize;
+        format!("{x:.decimals$}")
     } else {
         format!("{x:.2e}")
     }
@@ -87,7 +94,7 @@ pub fn run(a: Args) -> Result<()> {
     let mhz = a.clock_mhz.unwrap_or(PLACEHOLDER_MHZ);
     anyhow::ensure!(mhz > 0.0 && mhz.is_finite(), "--clock-mhz must be a positive number");
     let golden = engine::factory(engine::EngineKind::Golden)?;
-    let check = a.check_engine.map(|k| (k, engine::factory(k)));
+    let check = (!a.no_check).then(|| (a.check_engine, engine::factory(a.check_engine)));
     let mut rows = Vec::new();
     for name in &a.scenes {
         let scene = scene::load(name, a.meshes.as_deref())?;
@@ -101,7 +108,7 @@ pub fn run(a: Args) -> Result<()> {
         let r = trace::render(&scene, golden.as_ref(), &settings)?;
         let check_note = match &check {
             None => "not run".to_string(),
-            Some((k, Err(e))) => format!("{k:?}: {e}"),
+            Some((k, Err(e))) => format!("not run ({k:?}: {e})"),
             Some((k, Ok(f))) => {
                 let (w, h) = a.check_size;
                 let small = trace::Settings { width: w, height: h, ..settings.clone() };
@@ -137,10 +144,10 @@ fn table(rows: &[Measured], a: &Args, mhz: f64) -> String {
         let s = &m.r.stats;
         let secs = m.r.elapsed.as_secs_f64();
         let hw_secs = s.accelerator_cycles() as f64 / (mhz * 1e6);
-        let thesis_tris = thesis::column(&m.name).map_or("–".into(), |c| si(thesis::TRIANGLES[c] as f64));
+        let thesis_tris = thesis::column(&m.name).map_or("–".into(), |c| thesis::TRIANGLES[c].to_string());
         let _ = writeln!(
             o,
-            "| {} | {} ({}) | {} | {} | {:.1} | {} | {:.3} s | {} | {} | {} | {} |",
+            "| {} | {} ({}) | {} | {} | {:.2} | {} | {:.3} s | {} | {} | {} | {} |",
             m.name,
             m.triangles,
             thesis_tris,
@@ -181,8 +188,12 @@ fn table(rows: &[Measured], a: &Args, mhz: f64) -> String {
     } else {
         let _ = writeln!(o, "- Clock: {mhz} MHz (--clock-mhz).");
     }
-    for m in rows {
-        let _ = writeln!(o, "- Check of {} on another engine: {}.", m.name, m.check);
+    if !rows.is_empty() && rows.iter().all(|m| m.check == rows[0].check) && rows[0].check.starts_with("not run") {
+        let _ = writeln!(o, "- Check on another engine: {}.", rows[0].check);
+    } else {
+        for m in rows {
+            let _ = writeln!(o, "- Check of {} on another engine: {}.", m.name, m.check);
+        }
     }
     let _ = writeln!(o, "\n## The thesis' figures (Tables 5, 7, 8: time per frame, rays/s, frames/s)\n");
     let _ = writeln!(o, "| processor | MHz | {} |", thesis::SCENES.map(|s| format!("{s}: ms / rays/s / FPS")).join(" | "));
@@ -191,7 +202,7 @@ fn table(rows: &[Measured], a: &Args, mhz: f64) -> String {
         let cells: Vec<String> = (0..4)
             .map(|c| {
                 let mark = if thesis::GARBLED.contains(&(i, c)) { "†" } else { "" };
-                format!("{} / {} / {}{mark}", si(r.ms[c]), si(r.rays_per_s[c]), si(r.fps[c]))
+                format!("{} / {} / {}{mark}", r.ms[c], si(r.rays_per_s[c]), si(r.fps[c]))
             })
             .collect();
         let _ = writeln!(o, "| {} | {} | {} |", r.processor, r.mhz, cells.join(" | "));
