@@ -82,7 +82,11 @@ impl fmt::Display for ParseError {
                 f,
                 "line {line}, word {word} \"{}\": expected exactly 8 hex digits, found {len} characters{}",
                 shown(text),
-                if text.starts_with("0x") || text.starts_with("0X") { " (write the digits without 0x)" } else { "" }
+                if text.starts_with("0x") || text.starts_with("0X") {
+                    " (write the digits without 0x)"
+                } else {
+                    ""
+                }
             ),
             ErrorKind::BadHexDigit { word, text, digit } => write!(
                 f,
@@ -112,7 +116,12 @@ fn content_lines(bytes: &[u8]) -> impl Iterator<Item = Result<(usize, Vec<&str>)
         let line = i + 1;
         let text = match std::str::from_utf8(raw) {
             Ok(t) => t,
-            Err(_) => return Some(Err(ParseError { line, kind: ErrorKind::NotUtf8 })),
+            Err(_) => {
+                return Some(Err(ParseError {
+                    line,
+                    kind: ErrorKind::NotUtf8,
+                }))
+            }
         };
         let text = match text.find('#') {
             Some(k) => &text[..k],
@@ -131,13 +140,24 @@ fn content_lines(bytes: &[u8]) -> impl Iterator<Item = Result<(usize, Vec<&str>)
 fn hex_word(line: usize, word: usize, text: &str) -> Result<u32, ParseError> {
     let len = text.chars().count();
     if len != 8 {
-        return Err(ParseError { line, kind: ErrorKind::WordLength { word, text: text.to_string(), len } });
+        return Err(ParseError {
+            line,
+            kind: ErrorKind::WordLength {
+                word,
+                text: text.to_string(),
+                len,
+            },
+        });
     }
     let mut value = 0u32;
     for c in text.chars() {
         let d = c.to_digit(16).ok_or_else(|| ParseError {
             line,
-            kind: ErrorKind::BadHexDigit { word, text: text.to_string(), digit: c },
+            kind: ErrorKind::BadHexDigit {
+                word,
+                text: text.to_string(),
+                digit: c,
+            },
         })?;
         value = (value << 4) | d;
     }
@@ -150,7 +170,10 @@ pub fn parse(bytes: &[u8]) -> Result<Vec<Case>, ParseError> {
     for item in content_lines(bytes) {
         let (line, words) = item?;
         if words.len() != WORDS_PER_CASE {
-            return Err(ParseError { line, kind: ErrorKind::WordCount { found: words.len() } });
+            return Err(ParseError {
+                line,
+                kind: ErrorKind::WordCount { found: words.len() },
+            });
         }
         let mut case = [0u32; WORDS_PER_CASE];
         for (k, w) in words.iter().enumerate() {
@@ -208,20 +231,39 @@ pub fn parse_outputs(bytes: &[u8]) -> Result<Vec<OutputLine>, ParseError> {
     for item in content_lines(bytes) {
         let (line, fields) = item?;
         if fields.len() != 3 {
-            return Err(ParseError { line, kind: ErrorKind::FieldCount { found: fields.len() } });
+            return Err(ParseError {
+                line,
+                kind: ErrorKind::FieldCount { found: fields.len() },
+            });
         }
         let collision = match fields[0] {
             "0" => false,
             "1" => true,
-            other => return Err(ParseError { line, kind: ErrorKind::BadCollision { text: other.to_string() } }),
+            other => {
+                return Err(ParseError {
+                    line,
+                    kind: ErrorKind::BadCollision {
+                        text: other.to_string(),
+                    },
+                })
+            }
         };
         let data_o = hex_word(line, 2, fields[1])?;
         let latency = fields[2]
             .parse::<u32>()
             .ok()
             .filter(|_| fields[2].bytes().all(|b| b.is_ascii_digit()))
-            .ok_or_else(|| ParseError { line, kind: ErrorKind::BadLatency { text: fields[2].to_string() } })?;
-        lines.push(OutputLine { collision, data_o, latency });
+            .ok_or_else(|| ParseError {
+                line,
+                kind: ErrorKind::BadLatency {
+                    text: fields[2].to_string(),
+                },
+            })?;
+        lines.push(OutputLine {
+            collision,
+            data_o,
+            latency,
+        });
     }
     Ok(lines)
 }
@@ -236,8 +278,21 @@ mod tests {
 
     fn expected_line_words() -> Case {
         [
-            0, 1, 0xa, 0xf, 0x7f80_0000, 0x7fc0_0000, 0x8000_0000, 0xffff_ffff, 0x3f80_0000, 0xbf80_0000, 2, 3, 4,
-            5, 0x1234_5678,
+            0,
+            1,
+            0xa,
+            0xf,
+            0x7f80_0000,
+            0x7fc0_0000,
+            0x8000_0000,
+            0xffff_ffff,
+            0x3f80_0000,
+            0xbf80_0000,
+            2,
+            3,
+            4,
+            5,
+            0x1234_5678,
         ]
     }
 
@@ -262,10 +317,22 @@ mod tests {
     fn too_few_and_too_many_words() {
         let short: Vec<&str> = LINE.split(' ').take(14).collect();
         let e = err(&format!("{LINE}\n\n{}\n", short.join(" ")));
-        assert_eq!(e, ParseError { line: 3, kind: ErrorKind::WordCount { found: 14 } });
+        assert_eq!(
+            e,
+            ParseError {
+                line: 3,
+                kind: ErrorKind::WordCount { found: 14 }
+            }
+        );
         assert!(e.to_string().starts_with("line 3: expected 15 words"), "{e}");
         let e = err(&format!("{LINE} 00000000\n"));
-        assert_eq!(e, ParseError { line: 1, kind: ErrorKind::WordCount { found: 16 } });
+        assert_eq!(
+            e,
+            ParseError {
+                line: 1,
+                kind: ErrorKind::WordCount { found: 16 }
+            }
+        );
     }
 
     #[test]
@@ -278,14 +345,38 @@ mod tests {
     #[test]
     fn wrong_word_length() {
         let e = err(&LINE.replacen("0000000a", "a", 1));
-        assert_eq!(e, ParseError { line: 1, kind: ErrorKind::WordLength { word: 3, text: "a".into(), len: 1 } });
+        assert_eq!(
+            e,
+            ParseError {
+                line: 1,
+                kind: ErrorKind::WordLength {
+                    word: 3,
+                    text: "a".into(),
+                    len: 1
+                }
+            }
+        );
         assert!(e.to_string().contains("word 3"), "{e}");
         let e = err(&LINE.replacen("12345678", "0x12345678", 1));
-        assert_eq!(e.kind, ErrorKind::WordLength { word: 15, text: "0x12345678".into(), len: 10 });
+        assert_eq!(
+            e.kind,
+            ErrorKind::WordLength {
+                word: 15,
+                text: "0x12345678".into(),
+                len: 10
+            }
+        );
         assert!(e.to_string().contains("without 0x"), "{e}");
         // Length counts characters, not bytes.
         let e = err(&LINE.replacen("12345678", "1234567é", 1));
-        assert_eq!(e.kind, ErrorKind::BadHexDigit { word: 15, text: "1234567é".into(), digit: 'é' });
+        assert_eq!(
+            e.kind,
+            ErrorKind::BadHexDigit {
+                word: 15,
+                text: "1234567é".into(),
+                digit: 'é'
+            }
+        );
     }
 
     #[test]
@@ -293,18 +384,34 @@ mod tests {
         let e = err(&format!("{LINE}\n{}", LINE.replacen("00000002", "0000g002", 1)));
         assert_eq!(
             e,
-            ParseError { line: 2, kind: ErrorKind::BadHexDigit { word: 11, text: "0000g002".into(), digit: 'g' } }
+            ParseError {
+                line: 2,
+                kind: ErrorKind::BadHexDigit {
+                    word: 11,
+                    text: "0000g002".into(),
+                    digit: 'g'
+                }
+            }
         );
         assert_eq!(e.to_string(), "line 2, word 11 \"0000g002\": 'g' is not a hex digit");
         // A sign is not a digit.
-        assert!(matches!(err(&LINE.replacen("00000003", "+0000003", 1)).kind, ErrorKind::BadHexDigit { digit: '+', .. }));
+        assert!(matches!(
+            err(&LINE.replacen("00000003", "+0000003", 1)).kind,
+            ErrorKind::BadHexDigit { digit: '+', .. }
+        ));
     }
 
     #[test]
     fn not_utf8() {
         let mut bytes = format!("{LINE}\n").into_bytes();
         bytes.extend_from_slice(b"\xff\xfe\n");
-        assert_eq!(parse(&bytes), Err(ParseError { line: 2, kind: ErrorKind::NotUtf8 }));
+        assert_eq!(
+            parse(&bytes),
+            Err(ParseError {
+                line: 2,
+                kind: ErrorKind::NotUtf8
+            })
+        );
     }
 
     #[test]
@@ -316,7 +423,10 @@ mod tests {
     #[test]
     fn long_garbage_is_shortened_in_the_message() {
         let garbage = "x".repeat(1000);
-        let e = err(&format!("{} {garbage}", LINE.split(' ').take(14).collect::<Vec<_>>().join(" ")));
+        let e = err(&format!(
+            "{} {garbage}",
+            LINE.split(' ').take(14).collect::<Vec<_>>().join(" ")
+        ));
         assert!(e.to_string().len() < 200, "{e}");
     }
 
@@ -326,7 +436,12 @@ mod tests {
         let mut b = a;
         b.reverse();
         let mut out = Vec::new();
-        write_cases(&mut out, "two cases\nsecond header line", [(&a, Some("first\nwith a line end")), (&b, None)]).unwrap();
+        write_cases(
+            &mut out,
+            "two cases\nsecond header line",
+            [(&a, Some("first\nwith a line end")), (&b, None)],
+        )
+        .unwrap();
         let text = String::from_utf8(out).unwrap();
         assert!(text.starts_with("# two cases\n# second header line\n"), "{text}");
         assert_eq!(parse(text.as_bytes()).unwrap(), vec![a, b]);
@@ -334,16 +449,39 @@ mod tests {
 
     #[test]
     fn output_lines_format_and_parse() {
-        let l = OutputLine { collision: true, data_o: 0x3e4c_cccd, latency: 796 };
+        let l = OutputLine {
+            collision: true,
+            data_o: 0x3e4c_cccd,
+            latency: 796,
+        };
         assert_eq!(l.to_string(), "1 3e4ccccd 796");
-        let m = OutputLine { collision: false, data_o: 0x7f80_0000, latency: 0 };
+        let m = OutputLine {
+            collision: false,
+            data_o: 0x7f80_0000,
+            latency: 0,
+        };
         let text = format!("# out\n{l}\r\n{m}\n");
         assert_eq!(parse_outputs(text.as_bytes()).unwrap(), vec![l, m]);
-        assert_eq!(parse_outputs(b"2 00000000 1").unwrap_err().kind, ErrorKind::BadCollision { text: "2".into() });
-        assert_eq!(parse_outputs(b"1 00000000").unwrap_err().kind, ErrorKind::FieldCount { found: 2 });
-        assert_eq!(parse_outputs(b"1 00000000 -1").unwrap_err().kind, ErrorKind::BadLatency { text: "-1".into() });
-        assert_eq!(parse_outputs(b"1 00000000 +1").unwrap_err().kind, ErrorKind::BadLatency { text: "+1".into() });
-        assert!(matches!(parse_outputs(b"1 0000000 1").unwrap_err().kind, ErrorKind::WordLength { word: 2, .. }));
+        assert_eq!(
+            parse_outputs(b"2 00000000 1").unwrap_err().kind,
+            ErrorKind::BadCollision { text: "2".into() }
+        );
+        assert_eq!(
+            parse_outputs(b"1 00000000").unwrap_err().kind,
+            ErrorKind::FieldCount { found: 2 }
+        );
+        assert_eq!(
+            parse_outputs(b"1 00000000 -1").unwrap_err().kind,
+            ErrorKind::BadLatency { text: "-1".into() }
+        );
+        assert_eq!(
+            parse_outputs(b"1 00000000 +1").unwrap_err().kind,
+            ErrorKind::BadLatency { text: "+1".into() }
+        );
+        assert!(matches!(
+            parse_outputs(b"1 0000000 1").unwrap_err().kind,
+            ErrorKind::WordLength { word: 2, .. }
+        ));
     }
 
     proptest! {
@@ -385,7 +523,11 @@ mod tests {
                 }
                 Err(e) => {
                     let line = damaged[..damaged.char_indices().nth(i).unwrap().0].matches('\n').count() + 1;
-                    prop_assert_eq!(e.line, line, "error line vs damaged line");
+                    // A line end put in splits the damaged line: the error is in either half.
+                    prop_assert!(
+                        e.line == line || (ch == '\n' && e.line == line + 1),
+                        "error at line {} for damage at line {}", e.line, line
+                    );
                 }
             }
         }

@@ -63,7 +63,10 @@ fn ray_through_the_thesis_triangle_centroid() {
 fn parallel_ray_misses_at_the_first_test() {
     // D = (1,0,0) lies in the plane: h = D × edge2 = (0,0,1), a = edge1·h = 0.
     assert_eq!(run(Vec3::new(-1.0, 0.25, 0.0), Vec3::X), miss(Exit::Parallel));
-    assert_eq!(run(Vec3::new(-1.0, 0.25, -1.0), Vec3::new(1.0, 1.0, 0.0)), miss(Exit::Parallel));
+    assert_eq!(
+        run(Vec3::new(-1.0, 0.25, -1.0), Vec3::new(1.0, 1.0, 0.0)),
+        miss(Exit::Parallel)
+    );
     // A triangle 1e-5 across: a = -1e-10, inside (-EPSILON, EPSILON) although
     // the ray goes through the triangle.
     let s = 1e-5f32;
@@ -81,7 +84,8 @@ fn u_outside_misses_at_the_u_test() {
 fn v_outside_misses_at_the_v_test() {
     assert_eq!(run(Vec3::new(0.25, -0.5, -1.0), DZ), miss(Exit::V)); // v = -0.5
     assert_eq!(run(Vec3::new(0.75, 0.75, -1.0), DZ), miss(Exit::V)); // u + v = 1.5
-    assert_eq!(run(Vec3::new(0.25, 0.25, 1.0), Vec3::new(0.0, 0.0, -1.0)).0, Exit::Hit); // from above
+    assert_eq!(run(Vec3::new(0.25, 0.25, 1.0), Vec3::new(0.0, 0.0, -1.0)).0, Exit::Hit);
+    // from above
 }
 
 #[test]
@@ -116,7 +120,10 @@ fn nan_inputs_miss_at_the_exit_the_order_implies() {
     assert_eq!(run(Vec3::new(nan, 0.25, -1.0), DZ), miss(Exit::T));
     // NaN in D.x: h = (-1, NaN, NaN), a = NaN fails both parallel comparisons,
     // and everything after is NaN: t test.
-    assert_eq!(run(Vec3::new(0.25, 0.25, -1.0), Vec3::new(nan, 0.0, 1.0)), miss(Exit::T));
+    assert_eq!(
+        run(Vec3::new(0.25, 0.25, -1.0), Vec3::new(nan, 0.0, 1.0)),
+        miss(Exit::T)
+    );
     // NaN in a vertex: edge1 = NaN, a = NaN: t test.
     let r = intersect(Vec3::new(0.25, 0.25, -1.0), DZ, V0, Vec3::new(nan, 0.0, 0.0), V2);
     assert_eq!((r.exit, r.data_o), miss(Exit::T));
@@ -137,7 +144,10 @@ fn infinite_inputs_miss_at_the_exit_the_order_implies() {
     // O.z = -Inf: s·h = (-0.25 + 0) + (-Inf·0 = NaN): u = NaN, and NaN onwards: t test.
     assert_eq!(run(Vec3::new(0.25, 0.25, -inf), DZ), miss(Exit::T));
     // D = (0, 0, Inf): h = (-Inf, 0·0 - Inf·0 = NaN, …): a = NaN: t test.
-    assert_eq!(run(Vec3::new(0.25, 0.25, -1.0), Vec3::new(0.0, 0.0, inf)), miss(Exit::T));
+    assert_eq!(
+        run(Vec3::new(0.25, 0.25, -1.0), Vec3::new(0.0, 0.0, inf)),
+        miss(Exit::T)
+    );
 }
 
 /// Cramer's rule in f64 on O + tD = V0 + u·edge1 + v·edge2, i.e.
@@ -236,7 +246,7 @@ fn cli_prints_one_line_per_case_in_order() {
     let cases = [
         to_words(Vec3::new(third, third, -2.5), DZ, V0, V1, V2), // hit at 2.5
         to_words(Vec3::new(-1.0, 0.25, 0.0), Vec3::X, V0, V1, V2), // parallel
-        to_words(Vec3::new(0.25, 0.25, 1.0), DZ, V0, V1, V2), // behind
+        to_words(Vec3::new(0.25, 0.25, 1.0), DZ, V0, V1, V2),    // behind
     ];
     let mut file = Vec::new();
     raytri::vectors::write_cases(&mut file, "three directed cases", cases.iter().map(|c| (c, None))).unwrap();
@@ -251,7 +261,10 @@ fn cli_prints_one_line_per_case_in_order() {
     assert_eq!((lines[1].collision, lines[1].data_o), (false, 0x7F80_0000));
     assert_eq!((lines[2].collision, lines[2].data_o), (false, 0x7F80_0000));
     use raytri::golden::cycle::latency;
-    assert_eq!([lines[0].latency, lines[1].latency, lines[2].latency], [latency(Exit::Hit), latency(Exit::Parallel), latency(Exit::T)]);
+    assert_eq!(
+        [lines[0].latency, lines[1].latency, lines[2].latency],
+        [latency(Exit::Hit), latency(Exit::Parallel), latency(Exit::T)]
+    );
 
     // Standard input gives the same output.
     use std::io::Write;
@@ -271,14 +284,29 @@ fn cli_prints_one_line_per_case_in_order() {
 fn cli_rejects_a_malformed_file_and_prints_nothing() {
     let good = raytri::vectors::format_case(&[0x3f80_0000; 15]);
     let path = tmp("bad.vec");
-    std::fs::write(&path, format!("{good}\n{good}\n# ok\n{}\n{good}\n", good.replacen("3f800000", "3f80000", 1))).unwrap();
+    std::fs::write(
+        &path,
+        format!(
+            "{good}\n{good}\n# ok\n{}\n{good}\n",
+            good.replacen("3f800000", "3f80000", 1)
+        ),
+    )
+    .unwrap();
     let out = raytri().args(["golden", "--vectors"]).arg(&path).output().unwrap();
     assert!(!out.status.success());
-    assert!(out.stdout.is_empty(), "printed {:?}", String::from_utf8_lossy(&out.stdout));
+    assert!(
+        out.stdout.is_empty(),
+        "printed {:?}",
+        String::from_utf8_lossy(&out.stdout)
+    );
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("line 4") && err.contains("word 1"), "{err}");
 
-    let out = raytri().args(["golden", "--vectors"]).arg(tmp("missing.vec")).output().unwrap();
+    let out = raytri()
+        .args(["golden", "--vectors"])
+        .arg(tmp("missing.vec"))
+        .output()
+        .unwrap();
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("cannot read"));
 }

@@ -14,7 +14,12 @@ fn scene(name: &str) -> Scene {
 }
 
 fn small(w: u32, h: u32) -> Settings {
-    Settings { width: w, height: h, tile: 8, ..Settings::default() }
+    Settings {
+        width: w,
+        height: h,
+        tile: 8,
+        ..Settings::default()
+    }
 }
 
 fn render(s: &Scene, f: &dyn EngineFactory, settings: &Settings) -> trace::Render {
@@ -23,34 +28,75 @@ fn render(s: &Scene, f: &dyn EngineFactory, settings: &Settings) -> trace::Rende
 
 /// Statistics that do not depend on how the image is cut into batches.
 fn counts(s: &trace::Stats) -> (Vec<u64>, Vec<u64>, u64, Vec<u64>, u64, u64) {
-    (s.rays.to_vec(), s.tests.to_vec(), s.tests_all_pairs, s.exits.to_vec(), s.latency_cycles, s.max_tests_per_ray)
+    (
+        s.rays.to_vec(),
+        s.tests.to_vec(),
+        s.tests_all_pairs,
+        s.exits.to_vec(),
+        s.latency_cycles,
+        s.max_tests_per_ray,
+    )
 }
 
 #[test]
 fn images_do_not_depend_on_threads_or_tiles() {
     for name in scene::BUILTIN {
         let s = scene(name);
-        let one = render(&s, &engine::Golden, &Settings { threads: Some(1), tile: 5, ..small(40, 30) });
-        let two = render(&s, &engine::Golden, &Settings { threads: Some(2), tile: 16, ..small(40, 30) });
+        let one = render(
+            &s,
+            &engine::Golden,
+            &Settings {
+                threads: Some(1),
+                tile: 5,
+                ..small(40, 30)
+            },
+        );
+        let two = render(
+            &s,
+            &engine::Golden,
+            &Settings {
+                threads: Some(2),
+                tile: 16,
+                ..small(40, 30)
+            },
+        );
         assert_eq!(one.image, two.image, "{name}");
         assert_eq!(counts(&one.stats), counts(&two.stats), "{name}");
-        assert!(one.stats.batches > two.stats.batches, "{name}: smaller tiles make more batches");
+        assert!(
+            one.stats.batches > two.stats.batches,
+            "{name}: smaller tiles make more batches"
+        );
     }
 }
 
 #[test]
 fn the_bvh_changes_the_tests_not_the_image() {
-    for (name, w, h) in [("default", 40, 30), ("cube", 40, 30), ("teapot", 32, 24), ("bunny", 16, 12)] {
+    for (name, w, h) in [
+        ("default", 40, 30),
+        ("cube", 40, 30),
+        ("teapot", 32, 24),
+        ("bunny", 16, 12),
+    ] {
         let s = scene(name);
         let bvh = render(&s, &engine::Golden, &small(w, h));
-        let all = render(&s, &engine::Golden, &Settings { accel: Accel::None, ..small(w, h) });
+        let all = render(
+            &s,
+            &engine::Golden,
+            &Settings {
+                accel: Accel::None,
+                ..small(w, h)
+            },
+        );
         assert_eq!(bvh.image, all.image, "{name}");
         assert_eq!(bvh.stats.rays, all.stats.rays, "{name}");
         // Without the BVH every ray meets every triangle: the count is the product.
         assert_eq!(all.stats.total_tests(), all.stats.tests_all_pairs, "{name}");
         assert_eq!(bvh.stats.tests_all_pairs, all.stats.tests_all_pairs, "{name}");
         if s.triangles.len() > 100 {
-            assert!(bvh.stats.total_tests() * 100 < all.stats.total_tests(), "{name}: the BVH should cut tests 100-fold");
+            assert!(
+                bvh.stats.total_tests() * 100 < all.stats.total_tests(),
+                "{name}: the BVH should cut tests 100-fold"
+            );
         }
     }
 }
@@ -73,9 +119,15 @@ fn every_available_engine_renders_the_golden_images() {
             let s = scene(name);
             let want = render(&s, &engine::Golden, &small(16, 12));
             let got = render(&s, f.as_ref(), &small(16, 12));
-            assert!(want.image == got.image, "{name}: engine {kind:?} gives a different image");
+            assert!(
+                want.image == got.image,
+                "{name}: engine {kind:?} gives a different image"
+            );
             assert_eq!(want.stats.exits, got.stats.exits, "{name}: engine {kind:?}");
-            assert_eq!(want.stats.latency_cycles, got.stats.latency_cycles, "{name}: {kind:?} cycles vs the cycle model");
+            assert_eq!(
+                want.stats.latency_cycles, got.stats.latency_cycles,
+                "{name}: {kind:?} cycles vs the cycle model"
+            );
             compared += 1;
         }
     }
@@ -89,7 +141,14 @@ struct AllMiss;
 impl Engine for AllMiss {
     fn run(&mut self, r: &[Request]) -> anyhow::Result<Vec<Outcome>> {
         assert!(!r.is_empty(), "empty batch");
-        Ok(r.iter().map(|_| Outcome { collision: false, data_o: 0x7F80_0000, exit: engine::Exit::U, cycles: 7 }).collect())
+        Ok(r.iter()
+            .map(|_| Outcome {
+                collision: false,
+                data_o: 0x7F80_0000,
+                exit: engine::Exit::U,
+                cycles: 7,
+            })
+            .collect())
     }
 }
 impl EngineFactory for AllMiss {
@@ -161,7 +220,10 @@ fn default_scene_shows_the_blue_triangle_and_its_shadow() {
     let t = s.triangles[0];
     let centroid = (t[0] + t[1] + t[2]) / 3.0;
     let c = pixel(&r.image, project(&s.camera, centroid, w, h));
-    assert!(c[2] > 2 * c[0].max(c[1]) && c[2] > 100, "triangle centroid pixel {c:?} is not blue");
+    assert!(
+        c[2] > 2 * c[0].max(c[1]) && c[2] > 100,
+        "triangle centroid pixel {c:?} is not blue"
+    );
     // The centroid's shadow: where the line from the light through it meets
     // the floor y = -0.5. A point in shadow adds nothing: exactly black
     // (a lit black square still has the ambient term).
@@ -174,7 +236,11 @@ fn default_scene_shows_the_blue_triangle_and_its_shadow() {
     let mut empty = s.clone();
     empty.triangles.clear();
     let r2 = render(&empty, &engine::Golden, &small(w, h));
-    assert!(pixel(&r2.image, p).iter().any(|&b| b >= 10), "{:?}", pixel(&r2.image, p));
+    assert!(
+        pixel(&r2.image, p).iter().any(|&b| b >= 10),
+        "{:?}",
+        pixel(&r2.image, p)
+    );
     assert_eq!(r2.stats.total_tests(), 0);
 }
 
@@ -211,7 +277,9 @@ fn cli_renders_a_png_of_the_asked_size() {
     let out = dir.join("cube.png");
     let _ = std::fs::remove_file(&out);
     let run = raytri()
-        .args(["render", "--scene", "cube", "--width", "24", "--height", "18", "--quiet", "--out"])
+        .args([
+            "render", "--scene", "cube", "--width", "24", "--height", "18", "--quiet", "--out",
+        ])
         .arg(&out)
         .output()
         .unwrap();
@@ -220,18 +288,36 @@ fn cli_renders_a_png_of_the_asked_size() {
     let mut reader = decoder.read_info().unwrap();
     let mut buf = vec![0; reader.output_buffer_size()];
     let info = reader.next_frame(&mut buf).unwrap();
-    assert_eq!((info.width, info.height, info.color_type), (24, 18, png::ColorType::Rgb));
+    assert_eq!(
+        (info.width, info.height, info.color_type),
+        (24, 18, png::ColorType::Rgb)
+    );
     // The same image as the library renders.
     let lib = render(&scene("cube"), &engine::Golden, &small(24, 18));
     assert_eq!(&buf[..info.buffer_size()], &lib.image.rgb[..]);
     let text = String::from_utf8_lossy(&run.stdout);
-    assert!(text.contains(&format!("tests                {}", lib.stats.total_tests())), "{text}");
+    assert!(
+        text.contains(&format!("tests                {}", lib.stats.total_tests())),
+        "{text}"
+    );
 
     // The render's tests as a vector file: all of them when the limit allows, in a file the
     // vector parser reads, with as many hits as the render's hit exits.
     let vec = dir.join("cube.vec");
     let run = raytri()
-        .args(["render", "--scene", "cube", "--width", "24", "--height", "18", "--quiet", "--dump-limit", "100000000", "--out"])
+        .args([
+            "render",
+            "--scene",
+            "cube",
+            "--width",
+            "24",
+            "--height",
+            "18",
+            "--quiet",
+            "--dump-limit",
+            "100000000",
+            "--out",
+        ])
         .arg(dir.join("cube2.png"))
         .arg("--dump-vectors")
         .arg(&vec)
@@ -240,37 +326,73 @@ fn cli_renders_a_png_of_the_asked_size() {
     assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
     let cases = raytri::vectors::parse(&std::fs::read(&vec).unwrap()).unwrap();
     assert_eq!(cases.len() as u64, lib.stats.total_tests());
-    let hits = cases.iter().filter(|c| raytri::golden::model::intersect_words(c).collision()).count() as u64;
+    let hits = cases
+        .iter()
+        .filter(|c| raytri::golden::model::intersect_words(c).collision())
+        .count() as u64;
     assert_eq!(hits, lib.stats.exits[4]);
-    let run = raytri().args(["render", "--scene", "cube", "--width", "24", "--height", "18", "--quiet", "--dump-limit", "10", "--out"])
-        .arg(dir.join("cube2.png")).arg("--dump-vectors").arg(&vec).output().unwrap();
+    let run = raytri()
+        .args([
+            "render",
+            "--scene",
+            "cube",
+            "--width",
+            "24",
+            "--height",
+            "18",
+            "--quiet",
+            "--dump-limit",
+            "10",
+            "--out",
+        ])
+        .arg(dir.join("cube2.png"))
+        .arg("--dump-vectors")
+        .arg(&vec)
+        .output()
+        .unwrap();
     assert!(run.status.success());
     assert_eq!(raytri::vectors::parse(&std::fs::read(&vec).unwrap()).unwrap().len(), 10);
 
     // A user's OBJ file.
     let obj = dir.join("quad.obj");
     std::fs::write(&obj, "v 0 0 0\r\nv 1 0 0\r\nv 1 1 0\r\nv 0 1 0\r\nf 1 2 3 4\r\n").unwrap();
-    let run = raytri().args(["render", "--width", "8", "--height", "6", "--quiet", "--scene"]).arg(&obj).arg("--out").arg(dir.join("quad.png")).output().unwrap();
+    let run = raytri()
+        .args(["render", "--width", "8", "--height", "6", "--quiet", "--scene"])
+        .arg(&obj)
+        .arg("--out")
+        .arg(dir.join("quad.png"))
+        .output()
+        .unwrap();
     assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
     assert!(String::from_utf8_lossy(&run.stdout).contains("triangles            2"));
 }
 
 #[test]
 fn cli_errors_are_clear() {
-    let run = raytri().args(["render", "--scene", "nope", "--quiet"]).output().unwrap();
+    let run = raytri()
+        .args(["render", "--scene", "nope", "--quiet"])
+        .output()
+        .unwrap();
     assert!(!run.status.success());
     assert!(String::from_utf8_lossy(&run.stderr).contains("unknown scene `nope`"));
     let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("render-cli");
     std::fs::create_dir_all(&dir).unwrap();
     let bad = dir.join("bad.obj");
     std::fs::write(&bad, "v 0 0 0\nv 1 0 0\nf 1 2 3\n").unwrap();
-    let run = raytri().args(["render", "--quiet", "--scene"]).arg(&bad).output().unwrap();
+    let run = raytri()
+        .args(["render", "--quiet", "--scene"])
+        .arg(&bad)
+        .output()
+        .unwrap();
     assert!(!run.status.success());
     let err = String::from_utf8_lossy(&run.stderr);
     assert!(err.contains("line 3") && err.contains("out of range"), "{err}");
     for kind in ["sim", "verilator"] {
         if engine::factory(kind.parse_kind()).is_err() {
-            let run = raytri().args(["render", "--quiet", "--engine", kind, "--width", "4", "--height", "3"]).output().unwrap();
+            let run = raytri()
+                .args(["render", "--quiet", "--engine", kind, "--width", "4", "--height", "3"])
+                .output()
+                .unwrap();
             assert!(!run.status.success());
             assert!(String::from_utf8_lossy(&run.stderr).contains("not available yet"));
         }
@@ -289,14 +411,36 @@ impl ParseKind for str {
 #[test]
 fn cli_scenes_table_reports_the_renders() {
     let run = raytri()
-        .args(["scenes", "--scenes", "default,cube", "--width", "16", "--height", "12", "--clock-mhz", "100"])
+        .args([
+            "scenes",
+            "--scenes",
+            "default,cube",
+            "--width",
+            "16",
+            "--height",
+            "12",
+            "--clock-mhz",
+            "100",
+        ])
         .output()
         .unwrap();
     assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
     let text = String::from_utf8_lossy(&run.stdout);
     for name in ["default", "cube"] {
-        let s = render(&scene(name), &engine::Golden, &Settings { width: 16, height: 12, ..Settings::default() }).stats;
-        let row = text.lines().find(|l| l.starts_with(&format!("| {name} |"))).unwrap_or_else(|| panic!("{text}"));
+        let s = render(
+            &scene(name),
+            &engine::Golden,
+            &Settings {
+                width: 16,
+                height: 12,
+                ..Settings::default()
+            },
+        )
+        .stats;
+        let row = text
+            .lines()
+            .find(|l| l.starts_with(&format!("| {name} |")))
+            .unwrap_or_else(|| panic!("{text}"));
         let cells: Vec<&str> = row.split('|').map(str::trim).collect();
         assert_eq!(cells[3], s.total_rays().to_string(), "{row}");
         assert_eq!(cells[4], s.total_tests().to_string(), "{row}");

@@ -27,7 +27,9 @@ pub fn run(a: Args) -> Result<()> {
     let name = a.vectors.display().to_string();
     let bytes = if name == "-" {
         let mut b = Vec::new();
-        std::io::stdin().read_to_end(&mut b).context("cannot read standard input")?;
+        std::io::stdin()
+            .read_to_end(&mut b)
+            .context("cannot read standard input")?;
         b
     } else {
         std::fs::read(&a.vectors).with_context(|| format!("cannot read {name}"))?
@@ -40,7 +42,11 @@ pub fn run(a: Args) -> Result<()> {
     let mut out = std::io::BufWriter::new(stdout.lock());
     for case in &cases {
         let r = model::intersect_words(case);
-        let line = OutputLine { collision: r.collision(), data_o: r.data_o, latency: cycle::latency(r.exit) };
+        let line = OutputLine {
+            collision: r.collision(),
+            data_o: r.data_o,
+            latency: cycle::latency(r.exit),
+        };
         if let Err(e) = writeln!(out, "{line}") {
             return quiet_on_broken_pipe(e);
         }

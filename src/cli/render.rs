@@ -82,7 +82,11 @@ impl engine::EngineFactory for Recorder<'_> {
         self.inner.name()
     }
     fn make(&self) -> Result<Box<dyn engine::Engine>> {
-        Ok(Box::new(Recording { inner: self.inner.make()?, limit: self.limit, kept: self.kept.clone() }))
+        Ok(Box::new(Recording {
+            inner: self.inner.make()?,
+            limit: self.limit,
+            kept: self.kept.clone(),
+        }))
     }
     fn max_parallel(&self) -> Option<usize> {
         Some(1)
@@ -96,11 +100,19 @@ pub fn run(a: Args) -> Result<()> {
         width: a.width,
         height: a.height,
         tile: a.tile,
-        accel: if a.no_bvh { trace::Accel::None } else { trace::Accel::Bvh },
+        accel: if a.no_bvh {
+            trace::Accel::None
+        } else {
+            trace::Accel::Bvh
+        },
         threads: a.threads,
         progress: !a.quiet,
     };
-    let recorder = Recorder { inner: factory.as_ref(), limit: a.dump_limit, kept: Default::default() };
+    let recorder = Recorder {
+        inner: factory.as_ref(),
+        limit: a.dump_limit,
+        kept: Default::default(),
+    };
     let r = match &a.dump_vectors {
         Some(_) => trace::render(&scene, &recorder, &settings)?,
         None => trace::render(&scene, factory.as_ref(), &settings)?,
@@ -124,14 +136,27 @@ pub fn run(a: Args) -> Result<()> {
         std::fs::write(path, file).with_context(|| format!("cannot write {}", path.display()))?;
         println!("wrote {} ({} vectors)", path.display(), kept.len());
     }
-    let out = a.out.unwrap_or_else(|| PathBuf::from(format!("target/render/{}-{}.png", scene.name, factory.name())));
+    let out = a
+        .out
+        .unwrap_or_else(|| PathBuf::from(format!("target/render/{}-{}.png", scene.name, factory.name())));
     trace::write_png(&r.image, &out)?;
     let s = &r.stats;
     let secs = r.elapsed.as_secs_f64();
-    println!("wrote {} ({}×{}, scene {}, engine {})", out.display(), a.width, a.height, scene.name, factory.name());
+    println!(
+        "wrote {} ({}×{}, scene {}, engine {})",
+        out.display(),
+        a.width,
+        a.height,
+        scene.name,
+        factory.name()
+    );
     println!("triangles            {}", scene.triangles.len());
     if r.bvh_nodes > 0 {
-        println!("BVH                  {} nodes, built in {:.3} s", r.bvh_nodes, r.build.as_secs_f64());
+        println!(
+            "BVH                  {} nodes, built in {:.3} s",
+            r.bvh_nodes,
+            r.build.as_secs_f64()
+        );
     } else {
         println!("BVH                  none (every ray against every triangle)");
     }
@@ -152,7 +177,11 @@ pub fn run(a: Args) -> Result<()> {
         s.max_tests_per_ray,
         s.tests_all_pairs
     );
-    let exits: Vec<String> = trace::exit_names().iter().zip(s.exits).map(|(n, c)| format!("{n} {c}")).collect();
+    let exits: Vec<String> = trace::exit_names()
+        .iter()
+        .zip(s.exits)
+        .map(|(n, c)| format!("{n} {c}"))
+        .collect();
     println!("exits                {}", exits.join(", "));
     println!("batches              {}", s.batches);
     println!(

@@ -111,7 +111,11 @@ pub fn run(a: Args) -> Result<()> {
             Some((k, Err(e))) => format!("not run ({k:?}: {e})"),
             Some((k, Ok(f))) => {
                 let (w, h) = a.check_size;
-                let small = trace::Settings { width: w, height: h, ..settings.clone() };
+                let small = trace::Settings {
+                    width: w,
+                    height: h,
+                    ..settings.clone()
+                };
                 let want = trace::render(&scene, golden.as_ref(), &small)?;
                 let got = trace::render(&scene, f.as_ref(), &small)?;
                 let same_image = want.image == got.image;
@@ -125,7 +129,12 @@ pub fn run(a: Args) -> Result<()> {
                 )
             }
         };
-        rows.push(Measured { name: scene.name.clone(), triangles: scene.triangles.len(), r, check: check_note });
+        rows.push(Measured {
+            name: scene.name.clone(),
+            triangles: scene.triangles.len(),
+            r,
+            check: check_note,
+        });
     }
     print!("{}", table(&rows, &a, mhz));
     Ok(())
@@ -134,7 +143,11 @@ pub fn run(a: Args) -> Result<()> {
 fn table(rows: &[Measured], a: &Args, mhz: f64) -> String {
     let mut o = String::new();
     let lat = cycle::LATENCY;
-    let _ = writeln!(o, "## Scenes rendered through the golden model ({}×{})\n", a.width, a.height);
+    let _ = writeln!(
+        o,
+        "## Scenes rendered through the golden model ({}×{})\n",
+        a.width, a.height
+    );
     let _ = writeln!(
         o,
         "| scene | triangles (thesis) | rays traced | ray–triangle tests, BVH | tests per ray | tests without BVH | golden time | golden rays/s | accelerator cycles | accelerator rays/s | accelerator frames/s |"
@@ -195,8 +208,15 @@ fn table(rows: &[Measured], a: &Args, mhz: f64) -> String {
             let _ = writeln!(o, "- Check of {} on another engine: {}.", m.name, m.check);
         }
     }
-    let _ = writeln!(o, "\n## The thesis' figures (Tables 5, 7, 8: time per frame, rays/s, frames/s)\n");
-    let _ = writeln!(o, "| processor | MHz | {} |", thesis::SCENES.map(|s| format!("{s}: ms / rays/s / FPS")).join(" | "));
+    let _ = writeln!(
+        o,
+        "\n## The thesis' figures (Tables 5, 7, 8: time per frame, rays/s, frames/s)\n"
+    );
+    let _ = writeln!(
+        o,
+        "| processor | MHz | {} |",
+        thesis::SCENES.map(|s| format!("{s}: ms / rays/s / FPS")).join(" | ")
+    );
     let _ = writeln!(o, "|---|---:|---:|---:|---:|---:|");
     for (i, r) in thesis::ROWS.iter().enumerate() {
         let cells: Vec<String> = (0..4)

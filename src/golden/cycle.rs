@@ -12,7 +12,13 @@ use super::model::Exit;
 /// which `done_o` is high (SPEC §3).
 ///
 /// provisional: set by the accelerator design
-pub const LATENCY: LatencyTable = LatencyTable { parallel: 0, u: 0, v: 0, t: 0, hit: 0 };
+pub const LATENCY: LatencyTable = LatencyTable {
+    parallel: 0,
+    u: 0,
+    v: 0,
+    t: 0,
+    hit: 0,
+};
 
 /// One latency per exit.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -90,7 +90,10 @@ impl Outcome {
     }
 
     fn miss(exit: Exit) -> Outcome {
-        Outcome { exit, data_o: MISS_DATA }
+        Outcome {
+            exit,
+            data_o: MISS_DATA,
+        }
     }
 }
 
@@ -112,11 +115,7 @@ fn dot(a: Vec3, b: Vec3) -> f32 {
 /// `cross(a, b) = (a.y*b.z - a.z*b.y, a.z*b.x - a.x*b.z, a.x*b.y - a.y*b.x)`
 #[inline]
 fn cross(a: Vec3, b: Vec3) -> Vec3 {
-    Vec3::new(
-        a.y * b.z - a.z * b.y,
-        a.z * b.x - a.x * b.z,
-        a.x * b.y - a.y * b.x,
-    )
+    Vec3::new(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x)
 }
 
 /// SPEC §2 on a ray (origin `o`, direction `d`) and a triangle `v0 v1 v2`.
@@ -143,7 +142,10 @@ pub fn intersect(o: Vec3, d: Vec3, v0: Vec3, v1: Vec3, v2: Vec3) -> Outcome {
     }
     let t = f * dot(edge2, q);
     if t > EPSILON {
-        Outcome { exit: Exit::Hit, data_o: t.to_bits() }
+        Outcome {
+            exit: Exit::Hit,
+            data_o: t.to_bits(),
+        }
     } else {
         Outcome::miss(Exit::T)
     }

@@ -31,7 +31,10 @@ pub struct Aabb {
 }
 
 impl Aabb {
-    pub const EMPTY: Aabb = Aabb { min: Vec3::splat(f32::INFINITY), max: Vec3::splat(f32::NEG_INFINITY) };
+    pub const EMPTY: Aabb = Aabb {
+        min: Vec3::splat(f32::INFINITY),
+        max: Vec3::splat(f32::NEG_INFINITY),
+    };
 
     pub fn grow(&mut self, p: Vec3) {
         self.min = self.min.min(p);
@@ -39,7 +42,10 @@ impl Aabb {
     }
 
     pub fn union(&self, o: &Aabb) -> Aabb {
-        Aabb { min: self.min.min(o.min), max: self.max.max(o.max) }
+        Aabb {
+            min: self.min.min(o.min),
+            max: self.max.max(o.max),
+        }
     }
 
     pub fn is_empty(&self) -> bool {
@@ -137,12 +143,25 @@ impl Bvh {
                 for p in t {
                     b.grow(*p);
                 }
-                let b = Aabb { min: b.min - Vec3::splat(pad), max: b.max + Vec3::splat(pad) };
-                Prim { bounds: b, centroid: b.center() }
+                let b = Aabb {
+                    min: b.min - Vec3::splat(pad),
+                    max: b.max + Vec3::splat(pad),
+                };
+                Prim {
+                    bounds: b,
+                    centroid: b.center(),
+                }
             })
             .collect();
-        let mut bvh = Bvh { nodes: Vec::with_capacity(2 * prims.len().max(1)), order: (0..prims.len() as u32).collect() };
-        bvh.nodes.push(Node { bounds: Aabb::EMPTY, first: 0, count: 0 });
+        let mut bvh = Bvh {
+            nodes: Vec::with_capacity(2 * prims.len().max(1)),
+            order: (0..prims.len() as u32).collect(),
+        };
+        bvh.nodes.push(Node {
+            bounds: Aabb::EMPTY,
+            first: 0,
+            count: 0,
+        });
         if prims.is_empty() {
             // An empty leaf with an empty box: every ray misses it.
             return bvh;
@@ -157,7 +176,11 @@ impl Bvh {
             }
             bvh.nodes[node].bounds = bounds;
             let n = end - start;
-            let split = if n > 1 { Self::best_split(&prims, &bvh.order[start..end], &bounds, &cbounds) } else { None };
+            let split = if n > 1 {
+                Self::best_split(&prims, &bvh.order[start..end], &bounds, &cbounds)
+            } else {
+                None
+            };
             let mid = match split {
                 Some((axis, pos, cost)) if cost < n as f32 || n > MAX_LEAF => {
                     let slice = &mut bvh.order[start..end];
@@ -179,8 +202,16 @@ impl Bvh {
                 }
             };
             let left = bvh.nodes.len();
-            bvh.nodes.push(Node { bounds: Aabb::EMPTY, first: 0, count: 0 });
-            bvh.nodes.push(Node { bounds: Aabb::EMPTY, first: 0, count: 0 });
+            bvh.nodes.push(Node {
+                bounds: Aabb::EMPTY,
+                first: 0,
+                count: 0,
+            });
+            bvh.nodes.push(Node {
+                bounds: Aabb::EMPTY,
+                first: 0,
+                count: 0,
+            });
             bvh.nodes[node].first = left as u32;
             bvh.nodes[node].count = 0;
             // Right first so the left subtree is built next (any order is deterministic).
@@ -227,7 +258,8 @@ impl Bvh {
                     continue;
                 }
                 let cost = TRAVERSAL_COST
-                    + (acc.half_area() * cnt as f32 + right_area[k] * right_count[k] as f32) / area.max(f32::MIN_POSITIVE);
+                    + (acc.half_area() * cnt as f32 + right_area[k] * right_count[k] as f32)
+                        / area.max(f32::MIN_POSITIVE);
                 if best.is_none_or(|b| cost < b.2) {
                     best = Some((axis, lo + (k + 1) as f32 / scale, cost));
                 }
@@ -299,20 +331,33 @@ mod tests {
     fn identical_centroids_still_split_into_small_leaves() {
         let tris = vec![tri(0.0, 0.0, 0.0); 37];
         let bvh = Bvh::build(&tris, 0.0);
-        assert!(bvh.nodes.iter().filter(|n| n.is_leaf()).all(|n| n.count as usize <= MAX_LEAF));
-        assert_eq!(bvh.nodes.iter().filter(|n| n.is_leaf()).map(|n| n.count).sum::<u32>(), 37);
+        assert!(bvh
+            .nodes
+            .iter()
+            .filter(|n| n.is_leaf())
+            .all(|n| n.count as usize <= MAX_LEAF));
+        assert_eq!(
+            bvh.nodes.iter().filter(|n| n.is_leaf()).map(|n| n.count).sum::<u32>(),
+            37
+        );
     }
 
     #[test]
     fn box_entry() {
-        let b = Aabb { min: Vec3::splat(-1.0), max: Vec3::splat(1.0) };
+        let b = Aabb {
+            min: Vec3::splat(-1.0),
+            max: Vec3::splat(1.0),
+        };
         assert_eq!(b.entry(Vec3::new(0.0, 0.0, -5.0), Vec3::Z, f32::INFINITY), Some(4.0));
         assert_eq!(b.entry(Vec3::new(0.0, 0.0, -5.0), Vec3::Z, 3.0), None); // beyond the limit
         assert_eq!(b.entry(Vec3::new(0.0, 0.0, 5.0), Vec3::Z, f32::INFINITY), None); // behind
         assert_eq!(b.entry(Vec3::ZERO, Vec3::Z, f32::INFINITY), Some(0.0)); // inside
         assert_eq!(b.entry(Vec3::new(2.0, 0.0, -5.0), Vec3::Z, f32::INFINITY), None); // parallel, outside
         assert_eq!(b.entry(Vec3::new(1.0, 1.0, -5.0), Vec3::Z, f32::INFINITY), Some(4.0)); // on an edge
-        assert_eq!(b.entry(Vec3::new(-3.0, -3.0, -3.0), Vec3::ONE, f32::INFINITY), Some(2.0));
+        assert_eq!(
+            b.entry(Vec3::new(-3.0, -3.0, -3.0), Vec3::ONE, f32::INFINITY),
+            Some(2.0)
+        );
         assert_eq!(Aabb::EMPTY.entry(Vec3::ZERO, Vec3::Z, f32::INFINITY), None);
         assert_eq!(Aabb::EMPTY.entry(Vec3::ZERO, Vec3::ONE, f32::INFINITY), None);
     }

@@ -10,8 +10,8 @@
 //! cycles; the image only depends on `collision_o`/`data_o`, so engines that
 //! agree bit for bit give byte-identical images.
 
-use crate::golden::{cycle, model};
 pub use crate::golden::model::Exit;
+use crate::golden::{cycle, model};
 use anyhow::Result;
 
 /// One ray–triangle test request: the 15 input words in SPEC §3 load order.
@@ -58,7 +58,12 @@ impl Engine for Golden {
             .iter()
             .map(|w| {
                 let r = model::intersect_words(w);
-                Outcome { collision: r.collision(), data_o: r.data_o, exit: r.exit, cycles: cycle::latency(r.exit) }
+                Outcome {
+                    collision: r.collision(),
+                    data_o: r.data_o,
+                    exit: r.exit,
+                    cycles: cycle::latency(r.exit),
+                }
             })
             .collect())
     }

@@ -48,7 +48,9 @@ fn shown(s: &str) -> String {
 
 /// Resolve a 1-based or negative OBJ index against `count` records read so far.
 fn resolve(text: &str, count: usize, what: &str) -> Result<usize, String> {
-    let i: i64 = text.parse().map_err(|_| format!("{what} index \"{}\" is not an integer", shown(text)))?;
+    let i: i64 = text
+        .parse()
+        .map_err(|_| format!("{what} index \"{}\" is not an integer", shown(text)))?;
     let n = count as i64;
     let k = if i > 0 {
         i - 1
@@ -78,7 +80,9 @@ pub fn parse(bytes: &[u8]) -> Result<Mesh, ObjError> {
             "v" => {
                 let mut c = [0f32; 3];
                 for (k, name) in ["x", "y", "z"].iter().enumerate() {
-                    let f = fields.next().ok_or_else(|| err(format!("vertex needs x y z, {name} is missing")))?;
+                    let f = fields
+                        .next()
+                        .ok_or_else(|| err(format!("vertex needs x y z, {name} is missing")))?;
                     let x: f32 = f
                         .parse()
                         .map_err(|_| err(format!("vertex {name} \"{}\" is not a number", shown(f))))?;
@@ -179,10 +183,16 @@ mod tests {
         assert!(err("v 0 0 0\nf -2 1 1\n").message.contains("out of range"));
         assert!(err("v 0 0 0\nf 1 1\n").message.contains("at least 3"));
         assert!(err("v 0 0 0\nf 1 a 1\n").message.contains("not an integer"));
-        assert!(err("v 0 0 0\nf 1/1 1 1\n").message.contains("texture coordinate index 1 out of range"));
-        assert!(err("v 0 0 0\nvn 0 0 1\nf 1//2 1 1\n").message.contains("normal index 2 out of range"));
+        assert!(err("v 0 0 0\nf 1/1 1 1\n")
+            .message
+            .contains("texture coordinate index 1 out of range"));
+        assert!(err("v 0 0 0\nvn 0 0 1\nf 1//2 1 1\n")
+            .message
+            .contains("normal index 2 out of range"));
         assert!(err("v 0 0 0\nf 1/// 1 1\n").message.contains("more than v/vt/vn"));
-        assert!(err("v 0 0 0\nf 99999999999999999999 1 1\n").message.contains("not an integer"));
+        assert!(err("v 0 0 0\nf 99999999999999999999 1 1\n")
+            .message
+            .contains("not an integer"));
         assert_eq!(parse(b"v 0 0 0\n\xff\n").unwrap_err().line, 2);
     }
 
@@ -190,9 +200,11 @@ mod tests {
     fn the_shared_meshes_load_with_their_documented_counts() {
         // Counts from ../shared/data/meshes/README.md.
         let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/meshes");
-        for (file, tris, verts) in
-            [("cube.obj", 12, 8), ("teapot.obj", 6320, 3644), ("stanford-bunny.obj", 69451, 35947)]
-        {
+        for (file, tris, verts) in [
+            ("cube.obj", 12, 8),
+            ("teapot.obj", 6320, 3644),
+            ("stanford-bunny.obj", 69451, 35947),
+        ] {
             let m = load(&dir.join(file)).unwrap();
             assert_eq!((m.triangles.len(), m.positions.len()), (tris, verts), "{file}");
         }

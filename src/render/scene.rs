@@ -44,8 +44,17 @@ pub struct Plane {
 impl Plane {
     pub fn material_at(&self, m: Vec3) -> Material {
         let cell = |c: f32| ((c * 2.0) as i64).rem_euclid(2);
-        let color = if cell(m.x) == cell(m.z) { self.colors[0] } else { self.colors[1] };
-        Material { color, diffuse: self.diffuse, specular: self.specular, reflection: self.reflection }
+        let color = if cell(m.x) == cell(m.z) {
+            self.colors[0]
+        } else {
+            self.colors[1]
+        };
+        Material {
+            color,
+            diffuse: self.diffuse,
+            specular: self.specular,
+            reflection: self.reflection,
+        }
     }
 }
 
@@ -71,7 +80,12 @@ impl Camera {
         let forward = (target - eye).normalize();
         let right = Vec3::Y.cross(forward).normalize();
         let up = forward.cross(right);
-        Camera { eye, center: eye + forward, right: right * (hfov_deg.to_radians() * 0.5).tan(), up }
+        Camera {
+            eye,
+            center: eye + forward,
+            right: right * (hfov_deg.to_radians() * 0.5).tan(),
+            up,
+        }
     }
 
     /// Origin and unit direction of the primary ray through pixel (`px`, `py`)
@@ -130,7 +144,13 @@ fn ground() -> Plane {
 const LIGHT: Vec3 = Vec3::new(5.0, 5.0, -10.0);
 
 fn shading() -> Shading {
-    Shading { ambient: 0.05, specular_k: 50, depth_max: 5, offset: 1e-4, light_color: Vec3::ONE }
+    Shading {
+        ambient: 0.05,
+        specular_k: 50,
+        depth_max: 5,
+        offset: 1e-4,
+        light_color: Vec3::ONE,
+    }
 }
 
 /// The default scene's camera: from the software's side and height
@@ -145,8 +165,17 @@ fn default_camera() -> Camera {
 pub fn default_scene() -> Scene {
     Scene {
         name: "default".into(),
-        triangles: vec![[Vec3::new(-0.1, 0.0, 0.2), Vec3::new(0.4, 0.0, -0.2), Vec3::new(0.15, 0.4, -0.1)]],
-        material: Material { color: Vec3::new(0.0, 0.0, 1.0), diffuse: 1.0, specular: 1.0, reflection: 0.5 },
+        triangles: vec![[
+            Vec3::new(-0.1, 0.0, 0.2),
+            Vec3::new(0.4, 0.0, -0.2),
+            Vec3::new(0.15, 0.4, -0.1),
+        ]],
+        material: Material {
+            color: Vec3::new(0.0, 0.0, 1.0),
+            diffuse: 1.0,
+            specular: 1.0,
+            reflection: 0.5,
+        },
         plane: ground(),
         light: LIGHT,
         camera: default_camera(),
@@ -160,7 +189,11 @@ pub fn default_scene() -> Scene {
 pub fn mesh_scene(name: &str, mesh: &Mesh, yaw_deg: f32, color: Vec3) -> Result<Scene> {
     anyhow::ensure!(!mesh.triangles.is_empty(), "{name}: the mesh has no faces");
     let (sin, cos) = yaw_deg.to_radians().sin_cos();
-    let turned: Vec<Vec3> = mesh.positions.iter().map(|p| Vec3::new(cos * p.x + sin * p.z, p.y, -sin * p.x + cos * p.z)).collect();
+    let turned: Vec<Vec3> = mesh
+        .positions
+        .iter()
+        .map(|p| Vec3::new(cos * p.x + sin * p.z, p.y, -sin * p.x + cos * p.z))
+        .collect();
     // Bounds of the vertices the faces use (OBJ files may carry unused ones).
     let (mut lo, mut hi) = (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY));
     for t in &mesh.triangles {
@@ -170,16 +203,30 @@ pub fn mesh_scene(name: &str, mesh: &Mesh, yaw_deg: f32, color: Vec3) -> Result<
         }
     }
     let size = (hi - lo).max_element();
-    anyhow::ensure!(size > 0.0 && size.is_finite(), "{name}: the mesh is a single point");
+    anyhow::ensure!(
+        size.is_finite(),
+        "{name}: the mesh is too large for binary32 arithmetic"
+    );
+    anyhow::ensure!(size > 0.0, "{name}: the mesh is a single point");
     let scale = 1.0 / size;
     let plane = ground();
     // Lift by 1e-3 so the mesh's bottom does not coincide with the floor.
-    let shift = Vec3::new(-(lo.x + hi.x) * 0.5 * scale, plane.point.y + 1e-3 - lo.y * scale, -(lo.z + hi.z) * 0.5 * scale);
+    let shift = Vec3::new(
+        -(lo.x + hi.x) * 0.5 * scale,
+        plane.point.y + 1e-3 - lo.y * scale,
+        -(lo.z + hi.z) * 0.5 * scale,
+    );
     let place = |p: Vec3| p * scale + shift;
     let triangles: Vec<[Vec3; 3]> = mesh
         .triangles
         .iter()
-        .map(|t| [place(turned[t[0] as usize]), place(turned[t[1] as usize]), place(turned[t[2] as usize])])
+        .map(|t| {
+            [
+                place(turned[t[0] as usize]),
+                place(turned[t[1] as usize]),
+                place(turned[t[2] as usize]),
+            ]
+        })
         .collect();
     let (lo, hi) = (place(lo), place(hi));
     let center = (lo + hi) * 0.5;
@@ -192,7 +239,12 @@ pub fn mesh_scene(name: &str, mesh: &Mesh, yaw_deg: f32, color: Vec3) -> Result<
     Ok(Scene {
         name: name.to_string(),
         triangles,
-        material: Material { color, diffuse: 1.0, specular: 1.0, reflection: 0.25 },
+        material: Material {
+            color,
+            diffuse: 1.0,
+            specular: 1.0,
+            reflection: 0.25,
+        },
         plane,
         light: LIGHT,
         camera: Camera::look_at(center + dir * dist, center, hfov),
@@ -222,9 +274,8 @@ pub fn mesh_dir(dir: Option<&Path>) -> PathBuf {
 pub fn load(name: &str, meshes: Option<&Path>) -> Result<Scene> {
     let builtin = |file: &str| -> Result<Mesh> {
         let path = mesh_dir(meshes).join(file);
-        obj::load(&path).with_context(|| {
-            format!("scene `{name}` needs {file} (give the folder with --meshes or $RAYTRI_MESHES)")
-        })
+        obj::load(&path)
+            .with_context(|| format!("scene `{name}` needs {file} (give the folder with --meshes or $RAYTRI_MESHES)"))
     };
     match name {
         "default" => Ok(default_scene()),
@@ -234,7 +285,10 @@ pub fn load(name: &str, meshes: Option<&Path>) -> Result<Scene> {
         file if file.ends_with(".obj") || Path::new(file).is_file() => {
             let path = Path::new(file);
             let mesh = obj::load(path)?;
-            let stem = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| file.into());
+            let stem = path
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_else(|| file.into());
             mesh_scene(&stem, &mesh, 0.0, Vec3::new(0.8, 0.8, 0.8))
         }
         other => anyhow::bail!(

@@ -55,7 +55,14 @@ pub struct Settings {
 
 impl Default for Settings {
     fn default() -> Self {
-        Settings { width: 400, height: 300, tile: 32, accel: Accel::Bvh, threads: None, progress: false }
+        Settings {
+            width: 400,
+            height: 300,
+            tile: 32,
+            accel: Accel::Bvh,
+            threads: None,
+            progress: false,
+        }
     }
 }
 
@@ -200,7 +207,11 @@ impl<'a> Prepared<'a> {
                 w
             })
             .collect();
-        let normals = scene.triangles.iter().map(|t| (t[1] - t[0]).cross(t[2] - t[0]).normalize_or_zero()).collect();
+        let normals = scene
+            .triangles
+            .iter()
+            .map(|t| (t[1] - t[0]).cross(t[2] - t[0]).normalize_or_zero())
+            .collect();
         let bvh = match accel {
             Accel::Bvh => {
                 // Pad every box by 1e-5 of the scene's size (see bvh.rs).
@@ -215,7 +226,12 @@ impl<'a> Prepared<'a> {
             }
             Accel::None => None,
         };
-        Prepared { scene, bvh, words, normals }
+        Prepared {
+            scene,
+            bvh,
+            words,
+            normals,
+        }
     }
 
     /// The closest (or, for `any_hit` rays, some) triangle hit of each ray:
@@ -244,7 +260,14 @@ impl<'a> Prepared<'a> {
                     }
                 }
                 let done = !traced || (self.bvh.is_some() && stack.is_empty());
-                Traversal { stack, next: 0, best_t: f32::INFINITY, best_tri: NO_TRIANGLE, done, tests: 0 }
+                Traversal {
+                    stack,
+                    next: 0,
+                    best_t: f32::INFINITY,
+                    best_tri: NO_TRIANGLE,
+                    done,
+                    tests: 0,
+                }
             })
             .collect();
         let mut batch: Vec<Request> = Vec::new();
@@ -351,7 +374,10 @@ impl<'a> Prepared<'a> {
         for st in &states {
             stats.max_tests_per_ray = stats.max_tests_per_ray.max(st.tests);
         }
-        Ok(states.iter().map(|s| (s.best_tri != NO_TRIANGLE).then_some((s.best_t, s.best_tri))).collect())
+        Ok(states
+            .iter()
+            .map(|s| (s.best_tri != NO_TRIANGLE).then_some((s.best_t, s.best_tri)))
+            .collect())
     }
 }
 
@@ -434,7 +460,13 @@ fn trace_tile(
     for y in y0..y0 + h {
         for x in x0..x0 + w {
             let (o, d) = scene.camera.ray(x, y, settings.width, settings.height);
-            paths.push(Path { color: Vec3::ZERO, weight: 1.0, o, d, alive: true });
+            paths.push(Path {
+                color: Vec3::ZERO,
+                weight: 1.0,
+                o,
+                d,
+                alive: true,
+            });
         }
     }
     for depth in 0..sh.depth_max {
@@ -447,9 +479,19 @@ fn trace_tile(
         let rays: Vec<Ray> = live
             .iter()
             .zip(&plane)
-            .map(|(&i, &tp)| Ray { o: paths[i].o, d: paths[i].d, t_max: tp, any_hit: false, exclude: NO_TRIANGLE })
+            .map(|(&i, &tp)| Ray {
+                o: paths[i].o,
+                d: paths[i].d,
+                t_max: tp,
+                any_hit: false,
+                exclude: NO_TRIANGLE,
+            })
             .collect();
-        let kind = if depth == 0 { RayKind::Primary } else { RayKind::Reflection };
+        let kind = if depth == 0 {
+            RayKind::Primary
+        } else {
+            RayKind::Reflection
+        };
         let hits = prep.intersect(&rays, kind, engine, stats)?;
         let mut points = Vec::with_capacity(live.len());
         for (k, &i) in live.iter().enumerate() {
@@ -467,7 +509,13 @@ fn trace_tile(
             };
             let m = p.o + p.d * t;
             let n = if n.dot(p.d) > 0.0 { -n } else { n };
-            points.push(Point { path: i, m, n, material, tri });
+            points.push(Point {
+                path: i,
+                m,
+                n,
+                material,
+                tri,
+            });
         }
         // Shadow rays toward the light.
         let shadow: Vec<Ray> = points
@@ -475,7 +523,13 @@ fn trace_tile(
             .map(|q| {
                 let o = q.m + q.n * sh.offset;
                 let to_l = scene.light - o;
-                Ray { o, d: to_l.normalize(), t_max: to_l.length(), any_hit: true, exclude: q.tri }
+                Ray {
+                    o,
+                    d: to_l.normalize(),
+                    t_max: to_l.length(),
+                    any_hit: true,
+                    exclude: q.tri,
+                }
             })
             .collect();
         let blocked = prep.intersect(&shadow, RayKind::Shadow, engine, stats)?;
@@ -508,13 +562,24 @@ fn trace_tile(
 
 /// Render `scene` with ray–triangle tests on engines from `factory`.
 pub fn render(scene: &Scene, factory: &dyn EngineFactory, settings: &Settings) -> Result<Render> {
-    anyhow::ensure!(settings.width > 0 && settings.height > 0, "image size must be at least 1×1");
+    anyhow::ensure!(
+        settings.width > 0 && settings.height > 0,
+        "image size must be at least 1×1"
+    );
+    anyhow::ensure!(
+        settings.width as u64 * settings.height as u64 <= 1 << 28,
+        "image of {}×{} pixels is too large (at most 2^28 pixels)",
+        settings.width,
+        settings.height
+    );
     anyhow::ensure!(settings.tile > 0, "tile size must be at least 1");
     let t0 = Instant::now();
     let prep = Prepared::new(scene, settings.accel);
     let build = t0.elapsed();
     let (w, h, ts) = (settings.width, settings.height, settings.tile);
-    let tiles: Vec<(u32, u32)> = (0..h.div_ceil(ts)).flat_map(|ty| (0..w.div_ceil(ts)).map(move |tx| (tx * ts, ty * ts))).collect();
+    let tiles: Vec<(u32, u32)> = (0..h.div_ceil(ts))
+        .flat_map(|ty| (0..w.div_ceil(ts)).map(move |tx| (tx * ts, ty * ts)))
+        .collect();
     let mut threads = settings.threads.unwrap_or_else(rayon::current_num_threads).max(1);
     if let Some(m) = factory.max_parallel() {
         threads = threads.min(m.max(1));
@@ -523,9 +588,11 @@ pub fn render(scene: &Scene, factory: &dyn EngineFactory, settings: &Settings) -
     let bar = if settings.progress {
         let b = indicatif::ProgressBar::new(tiles.len() as u64);
         b.set_style(
-            indicatif::ProgressStyle::with_template("{prefix} [{bar:40}] {pos}/{len} tiles {elapsed_precise} (eta {eta})")
-                .expect("valid template")
-                .progress_chars("=> "),
+            indicatif::ProgressStyle::with_template(
+                "{prefix} [{bar:40}] {pos}/{len} tiles {elapsed_precise} (eta {eta})",
+            )
+            .expect("valid template")
+            .progress_chars("=> "),
         );
         b.set_prefix(format!("{} {}×{} {}", scene.name, w, h, factory.name()));
         b
@@ -548,7 +615,11 @@ pub fn render(scene: &Scene, factory: &dyn EngineFactory, settings: &Settings) -
     });
     bar.finish_and_clear();
     let elapsed = t1.elapsed();
-    let mut image = Image { width: w, height: h, rgb: vec![0; (w * h * 3) as usize] };
+    let mut image = Image {
+        width: w,
+        height: h,
+        rgb: vec![0; (w * h * 3) as usize],
+    };
     let mut stats = Stats::default();
     for (&(x0, y0), r) in tiles.iter().zip(results) {
         let (rgb, s) = r?;
@@ -560,7 +631,14 @@ pub fn render(scene: &Scene, factory: &dyn EngineFactory, settings: &Settings) -
         }
     }
     let bvh_nodes = prep.bvh.as_ref().map_or(0, |b| b.nodes.len());
-    Ok(Render { image, stats, elapsed, build, bvh_nodes, threads })
+    Ok(Render {
+        image,
+        stats,
+        elapsed,
+        build,
+        bvh_nodes,
+        threads,
+    })
 }
 
 /// Write an image as PNG (8-bit RGB).
@@ -575,9 +653,15 @@ pub fn write_png(image: &Image, path: &std::path::Path) -> Result<()> {
     let mut enc = png::Encoder::new(std::io::BufWriter::new(file), image.width, image.height);
     enc.set_color(png::ColorType::Rgb);
     enc.set_depth(png::BitDepth::Eight);
-    let mut writer = enc.write_header().with_context(|| format!("cannot write {}", path.display()))?;
-    writer.write_image_data(&image.rgb).with_context(|| format!("cannot write {}", path.display()))?;
-    writer.finish().with_context(|| format!("cannot write {}", path.display()))?;
+    let mut writer = enc
+        .write_header()
+        .with_context(|| format!("cannot write {}", path.display()))?;
+    writer
+        .write_image_data(&image.rgb)
+        .with_context(|| format!("cannot write {}", path.display()))?;
+    writer
+        .finish()
+        .with_context(|| format!("cannot write {}", path.display()))?;
     Ok(())
 }
 
