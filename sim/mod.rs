@@ -13,4 +13,6 @@ pub mod native;
 pub mod rti_cases;
 pub mod rti_driver;
 pub mod rti_plan;
+pub mod rti_requests;
 pub mod verilog;
+pub mod wave;

@@ -21,6 +21,8 @@ struct Cli {
 enum Command {
     /// Write the synthesizable Verilog: DIR/ray_triangle_intersection.v and DIR/fpu.v
     Verilog(cli::verilog::Args),
+    /// Run vectors through the cycle-accurate simulation (no vectors: a built-in case, VCD and SVG)
+    Sim(cli::sim::Args),
     /// Run a vector file through the golden model: one `<collision> <data_o> <latency>` line per case
     Golden(cli::golden::Args),
     /// Render a scene with every ray–triangle test on a model of the accelerator
@@ -33,6 +35,7 @@ fn main() {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Verilog(a) => cli::verilog::run(a),
+        Command::Sim(a) => cli::sim::run(a),
         Command::Golden(a) => cli::golden::run(a),
         Command::Render(a) => cli::render::run(a),
         Command::Scenes(a) => cli::scenes::run(a),

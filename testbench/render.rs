@@ -101,17 +101,21 @@ fn the_bvh_changes_the_tests_not_the_image() {
     }
 }
 
-/// Every engine the build offers renders byte-identical images of every
-/// scene, with the same exits; `sim` and `verilator` join as soon as
-/// `engine::factory` offers them.
+/// The `sim` and `verilator` engines render byte-identical images of every
+/// scene to the golden engine's, with the same exits and cycle counts.
 #[test]
 fn every_available_engine_renders_the_golden_images() {
     let mut compared = 0;
     for kind in [EngineKind::Sim, EngineKind::Verilator] {
         let f = match engine::factory(kind) {
             Ok(f) => f,
+            // Only a missing simulator can make an engine unavailable: a
+            // failure under CI=true, a loud skip elsewhere.
+            Err(e) if std::env::var("CI").map_or(false, |v| v == "true") => {
+                panic!("engine {kind:?} unavailable under CI=true: {e:#}")
+            }
             Err(e) => {
-                eprintln!("NOT COMPARED: engine {kind:?}: {e}");
+                eprintln!("SKIPPED engine {kind:?}: {e:#} (set CI=true to make this a failure)");
                 continue;
             }
         };
@@ -131,9 +135,8 @@ fn every_available_engine_renders_the_golden_images() {
             compared += 1;
         }
     }
-    // The golden engine is always there.
-    assert!(engine::factory(EngineKind::Golden).is_ok());
-    eprintln!("compared {compared} scene renderings against the golden engine");
+    println!("compared {compared} scene renderings (16x12) against the golden engine");
+    assert!(compared >= scene::BUILTIN.len(), "the sim engine at least must be compared");
 }
 
 /// An engine that reports every test as a miss, and checks the batches.
@@ -387,25 +390,6 @@ fn cli_errors_are_clear() {
     assert!(!run.status.success());
     let err = String::from_utf8_lossy(&run.stderr);
     assert!(err.contains("line 3") && err.contains("out of range"), "{err}");
-    for kind in ["sim", "verilator"] {
-        if engine::factory(kind.parse_kind()).is_err() {
-            let run = raytri()
-                .args(["render", "--quiet", "--engine", kind, "--width", "4", "--height", "3"])
-                .output()
-                .unwrap();
-            assert!(!run.status.success());
-            assert!(String::from_utf8_lossy(&run.stderr).contains("not available yet"));
-        }
-    }
-}
-
-trait ParseKind {
-    fn parse_kind(&self) -> EngineKind;
-}
-impl ParseKind for str {
-    fn parse_kind(&self) -> EngineKind {
-        <EngineKind as clap::ValueEnum>::from_str(self, false).unwrap()
-    }
 }
 
 #[test]

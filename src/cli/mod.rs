@@ -3,3 +3,4 @@ pub mod verilog;
 pub mod golden;
 pub mod render;
 pub mod scenes;
+pub mod sim;

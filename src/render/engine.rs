@@ -1,6 +1,6 @@
-//! The engines that run the renderer's ray–triangle tests: the golden model
-//! now; the native cycle-accurate simulation (`sim`) and the emitted Verilog
-//! under Verilator (`verilator`) plug in behind the same trait.
+//! The engines that run the renderer's ray–triangle tests: the golden model,
+//! the native cycle-accurate simulation (`sim`) and the emitted Verilog
+//! under Verilator (`verilator`), behind one trait.
 //!
 //! The renderer hands an engine whole *batches* of tests — every test of one
 //! traversal round of one image tile — so an engine that has a fixed cost
@@ -92,17 +92,104 @@ pub enum EngineKind {
     Verilator,
 }
 
+/// The exit a simulating engine's answer corresponds to: a hit, or the miss
+/// whose latency the cycle model gives (the four miss exits have distinct
+/// latencies). An answer that matches no exit is an error.
+pub fn exit_of(collision: bool, latency: u32) -> Result<Exit> {
+    let exit = if collision {
+        Some(Exit::Hit)
+    } else {
+        [Exit::Parallel, Exit::U, Exit::V, Exit::T].into_iter().find(|&e| cycle::latency(e) == latency)
+    };
+    match exit {
+        Some(e) if cycle::latency(e) == latency => Ok(e),
+        _ => anyhow::bail!(
+            "the accelerator answered collision {} after {latency} cycles, which matches no exit of the \
+             cycle model {:?}",
+            collision as u8,
+            cycle::LATENCY
+        ),
+    }
+}
+
+fn outcomes(responses: Vec<crate::sim::rti_requests::Response>) -> Result<Vec<Outcome>> {
+    responses
+        .into_iter()
+        .map(|r| {
+            Ok(Outcome { collision: r.collision, data_o: r.data, exit: exit_of(r.collision, r.latency)?, cycles: r.latency })
+        })
+        .collect()
+}
+
+/// The native cycle-accurate simulation of the accelerator: every request
+/// through the serial protocol of a Rust-HDL model (one model per engine,
+/// so one per worker thread).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Sim;
+
+impl Engine for Sim {
+    fn run(&mut self, requests: &[Request]) -> Result<Vec<Outcome>> {
+        outcomes(crate::sim::rti_requests::run_native(requests, None)?)
+    }
+}
+
+impl EngineFactory for Sim {
+    fn name(&self) -> &'static str {
+        "sim"
+    }
+    fn make(&self) -> Result<Box<dyn Engine>> {
+        Ok(Box::new(Sim))
+    }
+    fn max_parallel(&self) -> Option<usize> {
+        None
+    }
+}
+
+/// The emitted Verilog under Verilator: each batch is one run of the request
+/// testbench (`sim/tb/rti_req_tb.v`), built once and cached under target/.
+pub struct Verilator {
+    bench: crate::sim::verilog::Compiled,
+}
+
+struct VerilatorRun {
+    bench: crate::sim::verilog::Compiled,
+    dir: std::path::PathBuf,
+}
+
+impl Verilator {
+    pub fn new() -> Result<Self> {
+        Ok(Verilator { bench: crate::sim::rti_requests::build(crate::sim::verilog::Simulator::Verilator, false)? })
+    }
+}
+
+impl Engine for VerilatorRun {
+    fn run(&mut self, requests: &[Request]) -> Result<Vec<Outcome>> {
+        outcomes(crate::sim::rti_requests::run_compiled(&self.bench, requests, &self.dir, None)?)
+    }
+}
+
+impl EngineFactory for Verilator {
+    fn name(&self) -> &'static str {
+        "verilator"
+    }
+    fn make(&self) -> Result<Box<dyn Engine>> {
+        static NEXT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+        let n = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let dir = crate::sim::verilog::target_dir()
+            .join("raytri")
+            .join(format!("render-verilator-{}-{n}", std::process::id()));
+        Ok(Box::new(VerilatorRun { bench: self.bench.clone(), dir }))
+    }
+    fn max_parallel(&self) -> Option<usize> {
+        None
+    }
+}
+
 /// The factory for an engine kind, or an error saying why it is not available.
 pub fn factory(kind: EngineKind) -> Result<Box<dyn EngineFactory>> {
     match kind {
         EngineKind::Golden => Ok(Box::new(Golden)),
-        EngineKind::Sim => anyhow::bail!(
-            "the `sim` engine (native cycle-accurate simulation) is not available yet: \
-             the accelerator is not in this build; use --engine golden"
-        ),
-        EngineKind::Verilator => anyhow::bail!(
-            "the `verilator` engine (emitted Verilog under Verilator) is not available yet: \
-             the accelerator is not in this build; use --engine golden"
-        ),
+        EngineKind::Sim => Ok(Box::new(Sim)),
+        EngineKind::Verilator => Ok(Box::new(Verilator::new()?)),
     }
 }

@@ -1,0 +1,140 @@
+//! Requests through the serial protocol, back to back, on every simulator —
+//! the engine of `raytri sim` and of the renderer's `sim` and `verilator`
+//! engines.
+//!
+//! Each request (15 input words) is sent one word per cycle, then the start
+//! strobe; the driver waits for `done_o` and sends the next request's first
+//! word in the cycle after it. It measures each latency (start strobe to
+//! `done_o`) itself: nothing here knows the design's latencies. The native
+//! driver and `tb/rti_req_tb.v` follow the same cycle rules (cycle 0 is a
+//! reset cycle; inputs are applied after sampling the outputs of a cycle).
+use super::native::Clocked;
+use super::verilog::{self, Bench, Compiled, Simulator};
+use crate::rtl::accel::RayTriangleIntersection;
+use anyhow::{bail, Context, Result};
+use std::io::Write;
+use std::path::Path;
+
+/// The accelerator's answer to one request.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub struct Response {
+    pub collision: bool,
+    pub data: u32,
+    /// Cycles from the start strobe to `done_o`.
+    pub latency: u32,
+}
+
+/// Cycles to wait for `done_o` before declaring the unit hung.
+pub const TIMEOUT: u32 = 1000;
+
+/// Native model, reactive driver. Optionally writes a VCD of every signal.
+pub fn run_native(reqs: &[[u32; 15]], vcd: Option<&Path>) -> Result<Vec<Response>> {
+    let mut sim = Clocked::new(RayTriangleIntersection::default());
+    if let Some(p) = vcd {
+        if let Some(d) = p.parent() {
+            std::fs::create_dir_all(d).ok();
+        }
+        let f = std::fs::File::create(p).with_context(|| format!("cannot create {}", p.display()))?;
+        sim.trace_to(Box::new(std::io::BufWriter::new(f)));
+    }
+    let set = |sim: &mut Clocked<RayTriangleIntersection>, rst: bool, av: bool, data: u32| {
+        sim.uut.rst.next = rst;
+        sim.uut.data_av_i.next = av;
+        sim.uut.data_i.next = (data as u64).into();
+        sim.cycle();
+    };
+    set(&mut sim, true, false, 0); // cycle 0
+    let mut out = Vec::with_capacity(reqs.len());
+    for (n, w) in reqs.iter().enumerate() {
+        for &x in w {
+            set(&mut sim, false, true, x);
+        }
+        set(&mut sim, false, true, 0); // start strobe
+        let mut waited = 1;
+        loop {
+            sim.settle();
+            if sim.uut.done_o.val() {
+                break;
+            }
+            if waited > TIMEOUT {
+                bail!("request {}: no done_o within {TIMEOUT} cycles of the start strobe", n + 1);
+            }
+            set(&mut sim, false, false, 0);
+            waited += 1;
+        }
+        out.push(Response {
+            collision: sim.uut.collision_o.val(),
+            data: sim.uut.data_o.val().to_u32(),
+            latency: waited,
+        });
+        set(&mut sim, false, false, 0); // the done cycle
+    }
+    sim.finish_trace();
+    Ok(out)
+}
+
+/// The request testbench.
+pub const RTI_REQ_TB: &str = include_str!("tb/rti_req_tb.v");
+
+/// The request testbench with the emitted `ray_triangle_intersection.v`.
+pub fn bench(trace: bool) -> Bench {
+    Bench {
+        name: "rti_req_tb".into(),
+        top: "rti_req_tb".into(),
+        sources: vec![
+            ("rti_req_tb.v".into(), RTI_REQ_TB.into()),
+            ("ray_triangle_intersection.v".into(), crate::rtl::emit::accelerator_verilog()),
+        ],
+        verilator_config: vec![("verilator.vlt".into(), super::fpu_driver::VERILATOR_WAIVERS.into())],
+        defines: if trace { vec!["TB_TRACE".into()] } else { vec![] },
+        trace,
+    }
+}
+
+/// Builds the request testbench for `sim` (cached under target/).
+pub fn build(sim: Simulator, trace: bool) -> Result<Compiled> {
+    verilog::require(sim)?;
+    verilog::build(sim, &bench(trace))
+}
+
+/// Runs `reqs` on a built request testbench in `workdir`.
+pub fn run_compiled(bench: &Compiled, reqs: &[[u32; 15]], workdir: &Path, vcd: Option<&Path>) -> Result<Vec<Response>> {
+    std::fs::create_dir_all(workdir).with_context(|| format!("cannot create {}", workdir.display()))?;
+    let vec_path = workdir.join("requests.txt");
+    let out_path = workdir.join("responses.txt");
+    {
+        let f = std::fs::File::create(&vec_path).with_context(|| format!("cannot create {}", vec_path.display()))?;
+        let mut w = std::io::BufWriter::new(f);
+        for r in reqs {
+            let line: Vec<String> = r.iter().map(|x| format!("{x:08x}")).collect();
+            writeln!(w, "{}", line.join(" "))?;
+        }
+        w.flush()?;
+    }
+    let _ = std::fs::remove_file(&out_path);
+    let mut args = vec![format!("vectors={}", vec_path.display()), format!("out={}", out_path.display())];
+    args.push(format!("timeout={TIMEOUT}"));
+    if let Some(v) = vcd {
+        args.push(format!("vcd={}", v.display()));
+    }
+    bench.run(&args, workdir)?;
+    let text = std::fs::read_to_string(&out_path)
+        .with_context(|| format!("{} bench wrote no {}", bench.sim.name(), out_path.display()))?;
+    let mut out = Vec::with_capacity(reqs.len());
+    for (n, line) in text.lines().enumerate() {
+        let f: Vec<&str> = line.split_whitespace().collect();
+        match f.as_slice() {
+            [c, d, l] => out.push(Response {
+                collision: *c == "1",
+                data: u32::from_str_radix(d, 16).with_context(|| format!("bad response line {line:?}"))?,
+                latency: l.parse().with_context(|| format!("bad response line {line:?}"))?,
+            }),
+            ["x", c] => bail!("request {}: no done_o within {TIMEOUT} cycles (cycle {c})", n + 1),
+            _ => bail!("bad response line {}: {line:?}", n + 1),
+        }
+    }
+    if out.len() != reqs.len() {
+        bail!("{} answered {} of {} requests", bench.sim.name(), out.len(), reqs.len());
+    }
+    Ok(out)
+}

@@ -1,0 +1,142 @@
+//! `raytri sim [--vectors FILE] [--vcd OUT.vcd] [--simulator …]` — run vectors
+//! through the cycle-accurate simulation of the accelerator, over its serial
+//! protocol, and print `<collision> <data_o> <latency>` per case.
+use anyhow::{Context, Result};
+use raytri::sim::rti_requests::{self, Response};
+use raytri::sim::verilog::Simulator;
+use raytri::vectors::{self, OutputLine};
+use std::io::{Read, Write};
+use std::path::{Path, PathBuf};
+
+#[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Which {
+    /// The Rust-HDL model, simulated natively
+    Native,
+    /// The emitted Verilog under Icarus Verilog
+    Icarus,
+    /// The emitted Verilog under Verilator
+    Verilator,
+}
+
+#[derive(clap::Args)]
+#[command(
+    about = "Run vectors through the cycle-accurate simulation of the accelerator",
+    long_about = "Sends each case of a vector file through the accelerator's serial protocol (SPEC §3) — \
+15 words, the start strobe, then the next case's first word in the cycle after done_o — and prints one \
+line per case, in input order: `<collision 0|1> <data_o as 8 hex digits> <latency in cycles>`, the \
+latency measured from the start strobe to done_o.\n\n\
+Without --vectors it runs one built-in case (a ray through the centroid of the thesis' default-scene \
+triangle), prints the result and the latency, and writes a VCD and an SVG picture of the transaction's \
+waveform under target/raytri/.\n\n\
+Vector file: one case per line, 15 words of exactly 8 hex digits separated by spaces (O.x O.y O.z D.x \
+D.y D.z V0.x … V2.z); `#` starts a comment; blank lines are skipped. A malformed line is an error \
+naming its line number, and nothing is printed."
+)]
+pub struct Args {
+    /// Vector file to run (`-` reads standard input)
+    #[arg(long, value_name = "FILE")]
+    pub vectors: Option<PathBuf>,
+    /// Write a VCD of every signal (native simulator) or of the testbench (Icarus, Verilator)
+    #[arg(long, value_name = "OUT.vcd")]
+    pub vcd: Option<PathBuf>,
+    /// Which simulation runs the accelerator
+    #[arg(long, value_enum, default_value = "native")]
+    pub simulator: Which,
+}
+
+/// The built-in case: a ray from (0, 0.35, −1) through the centroid of the
+/// thesis' default-scene triangle V0 (−0.1, 0, 0.2), V1 (0.4, 0, −0.2),
+/// V2 (0.15, 0.4, −0.1).
+pub fn default_case() -> [u32; 15] {
+    let v0 = [-0.1f32, 0.0, 0.2];
+    let v1 = [0.4f32, 0.0, -0.2];
+    let v2 = [0.15f32, 0.4, -0.1];
+    let o = [0.0f32, 0.35, -1.0];
+    let c = [0, 1, 2].map(|i| (v0[i] + v1[i] + v2[i]) / 3.0);
+    let d = [0, 1, 2].map(|i| c[i] - o[i]);
+    raytri::sim::rti_cases::words(o, d, v0, v1, v2)
+}
+
+fn run_on(which: Which, cases: &[[u32; 15]], vcd: Option<&Path>) -> Result<Vec<Response>> {
+    match which {
+        Which::Native => rti_requests::run_native(cases, vcd),
+        Which::Icarus | Which::Verilator => {
+            let s = if which == Which::Icarus { Simulator::Icarus } else { Simulator::Verilator };
+            let bench = rti_requests::build(s, vcd.is_some())?;
+            let dir = raytri::sim::verilog::target_dir().join("raytri").join(format!("sim-{}", s.name()));
+            let vcd = vcd.map(|p| std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf()));
+            rti_requests::run_compiled(&bench, cases, &dir, vcd.as_deref())
+        }
+    }
+}
+
+pub fn run(a: Args) -> Result<()> {
+    let Some(path) = &a.vectors else {
+        return run_default(&a);
+    };
+    let name = path.display().to_string();
+    let bytes = if name == "-" {
+        let mut b = Vec::new();
+        std::io::stdin().read_to_end(&mut b).context("cannot read standard input")?;
+        b
+    } else {
+        std::fs::read(path).with_context(|| format!("cannot read {name}"))?
+    };
+    let cases = vectors::parse(&bytes).map_err(|e| anyhow::anyhow!("{name}: {e}"))?;
+    if cases.is_empty() {
+        eprintln!("raytri: warning: {name} has no cases");
+    }
+    let responses = run_on(a.simulator, &cases, a.vcd.as_deref())?;
+    let stdout = std::io::stdout();
+    let mut out = std::io::BufWriter::new(stdout.lock());
+    for r in &responses {
+        let line = OutputLine { collision: r.collision, data_o: r.data, latency: r.latency };
+        if let Err(e) = writeln!(out, "{line}") {
+            if e.kind() == std::io::ErrorKind::BrokenPipe {
+                return Ok(());
+            }
+            return Err(e.into());
+        }
+    }
+    if let Some(v) = &a.vcd {
+        eprintln!("VCD written to {}", v.display());
+    }
+    Ok(())
+}
+
+fn run_default(a: &Args) -> Result<()> {
+    let dir = raytri::sim::verilog::target_dir().join("raytri");
+    let vcd = a.vcd.clone().unwrap_or_else(|| dir.join("sim-default.vcd"));
+    let case = default_case();
+    let r = run_on(a.simulator, &[case], Some(&vcd))?[0];
+    let g = raytri::golden::model::intersect_words(&case);
+    println!("built-in case: ray O = (0, 0.35, -1) through the centroid of the thesis' default-scene triangle");
+    for (k, n) in ["O", "D", "V0", "V1", "V2"].iter().enumerate() {
+        let v: Vec<String> = case[3 * k..3 * k + 3].iter().map(|x| format!("{x:08x} ({:e})", f32::from_bits(*x))).collect();
+        println!("  {n:2} {}", v.join("  "));
+    }
+    println!(
+        "result:  collision_o = {}, data_o = {:08x} (t = {:e}), latency {} cycles [{:?} simulation]",
+        r.collision as u8,
+        r.data,
+        f32::from_bits(r.data),
+        r.latency,
+        a.simulator
+    );
+    println!(
+        "golden:  collision {}, data {:08x}, exit {}, latency {} (cycle model) — {}",
+        g.collision() as u8,
+        g.data_o,
+        g.exit,
+        raytri::golden::cycle::latency(g.exit),
+        if r.collision == g.collision() && r.data == g.data_o { "agree" } else { "DISAGREE" }
+    );
+    println!("VCD: {} (open with `gtkwave {}`)", vcd.display(), vcd.display());
+    if a.simulator == Which::Native {
+        let svg = vcd.with_extension("svg");
+        for p in raytri::sim::wave::transaction_svg(&vcd, &svg, r.latency)? {
+            println!("waveform: {}", p.display());
+        }
+    }
+    Ok(())
+}
