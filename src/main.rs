@@ -23,6 +23,8 @@ enum Command {
     Verilog(cli::verilog::Args),
     /// Run vectors through the cycle-accurate simulation (no vectors: a built-in case, VCD and SVG)
     Sim(cli::sim::Args),
+    /// Soak the accelerator: millions of random transactions through Verilator, checked bit by bit
+    Soak(cli::soak::Args),
     /// Run a vector file through the golden model: one `<collision> <data_o> <latency>` line per case
     Golden(cli::golden::Args),
     /// Render a scene with every ray–triangle test on a model of the accelerator
@@ -36,6 +38,7 @@ fn main() {
     let result = match cli.command {
         Command::Verilog(a) => cli::verilog::run(a),
         Command::Sim(a) => cli::sim::run(a),
+        Command::Soak(a) => cli::soak::run(a),
         Command::Golden(a) => cli::golden::run(a),
         Command::Render(a) => cli::render::run(a),
         Command::Scenes(a) => cli::scenes::run(a),

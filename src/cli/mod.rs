@@ -4,3 +4,4 @@ pub mod golden;
 pub mod render;
 pub mod scenes;
 pub mod sim;
+pub mod soak;
