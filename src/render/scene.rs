@@ -252,7 +252,8 @@ pub fn mesh_scene(name: &str, mesh: &Mesh, yaw_deg: f32, color: Vec3) -> Result<
     })
 }
 
-/// Where the shared meshes are: `dir` if given, else `$RAYTRI_MESHES`, else
+/// Where the meshes are: `dir` if given, else `$RAYTRI_MESHES`, else the
+/// copy shipped in the repository (`data/meshes/`), else
 /// `../shared/data/meshes` beside the source tree, else beside the working
 /// directory.
 pub fn mesh_dir(dir: Option<&Path>) -> PathBuf {
@@ -261,6 +262,10 @@ pub fn mesh_dir(dir: Option<&Path>) -> PathBuf {
     }
     if let Some(d) = std::env::var_os("RAYTRI_MESHES") {
         return PathBuf::from(d);
+    }
+    let shipped = Path::new(env!("CARGO_MANIFEST_DIR")).join("data/meshes");
+    if shipped.is_dir() {
+        return shipped;
     }
     let beside_source = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/meshes");
     if beside_source.is_dir() {
