@@ -19,6 +19,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// The main job on a built-in default: Verilog, one transaction checked in every simulator, the default scene
+    Demo(cli::demo::Args),
     /// Write the synthesizable Verilog: DIR/ray_triangle_intersection.v and DIR/fpu.v
     Verilog(cli::verilog::Args),
     /// Run vectors through the cycle-accurate simulation (no vectors: a built-in case, VCD and SVG)
@@ -36,6 +38,7 @@ enum Command {
 fn main() {
     let cli = Cli::parse();
     let result = match cli.command {
+        Command::Demo(a) => cli::demo::run(a),
         Command::Verilog(a) => cli::verilog::run(a),
         Command::Sim(a) => cli::sim::run(a),
         Command::Soak(a) => cli::soak::run(a),

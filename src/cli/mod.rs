@@ -1,4 +1,5 @@
 //! One module per `raytri` subcommand.
+pub mod demo;
 pub mod verilog;
 pub mod golden;
 pub mod render;

@@ -57,7 +57,7 @@ pub fn default_case() -> [u32; 15] {
     raytri::sim::rti_cases::words(o, d, v0, v1, v2)
 }
 
-fn run_on(which: Which, cases: &[[u32; 15]], vcd: Option<&Path>) -> Result<Vec<Response>> {
+pub fn run_on(which: Which, cases: &[[u32; 15]], vcd: Option<&Path>) -> Result<Vec<Response>> {
     match which {
         Which::Native => rti_requests::run_native(cases, vcd),
         Which::Icarus | Which::Verilator => {
