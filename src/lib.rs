@@ -6,3 +6,5 @@ pub mod rtl;
 
 #[path = "../sim/mod.rs"]
 pub mod sim;
+
+pub mod synth;

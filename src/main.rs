@@ -21,12 +21,15 @@ struct Cli {
 enum Command {
     /// Write the synthesizable Verilog: DIR/ray_triangle_intersection.v and DIR/fpu.v
     Verilog(cli::verilog::Args),
+    /// Synthesize with Yosys and nextpnr-ice40; write DIR/report.md and DIR/report.json
+    Synth(cli::synth::Args),
 }
 
 fn main() {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Verilog(a) => cli::verilog::run(a),
+        Command::Synth(a) => cli::synth::run(a),
     };
     if let Err(e) = result {
         eprintln!("raytri: error: {e:#}");

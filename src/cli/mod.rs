@@ -1,2 +1,3 @@
 //! One module per `raytri` subcommand.
 pub mod verilog;
+pub mod synth;

@@ -1,0 +1,87 @@
+//! `raytri synth --out DIR` — the open synthesis flow and its report.
+use anyhow::{bail, Result};
+use raytri::synth;
+use std::path::PathBuf;
+
+#[derive(clap::Args)]
+#[command(
+    about = "Synthesize the emitted Verilog with Yosys and nextpnr-ice40; write DIR/report.md and DIR/report.json",
+    long_about = "Runs the open flow of synth/ on every design `raytri verilog` writes (or those given \
+with --design): Yosys generic synthesis (cell counts, `check -assert`, latches), ASIC-style area in \
+NAND2 equivalents on raytri's cell library synth/cells.lib (and Yosys' CMOS transistor estimate / 4), \
+a per-block breakdown from a hierarchical run, and iCE40 HX8K (ct256) synthesis, place and route with \
+nextpnr-ice40 (logic cells, RAMs, post-route Fmax and its critical path). Writes DIR/report.md, \
+DIR/report.json and every script, log and netlist under DIR/<design>/, with the exact commands. \
+Exits with an error if a bar is not met: ≤ 44,389 NAND2 equivalents, no latch, `check -assert` \
+clean, Fmax ≥ 25 MHz (median over the seeds). Needs yosys and nextpnr-ice40 \
+(sudo apt-get install yosys nextpnr-ice40)."
+)]
+pub struct Args {
+    /// Output directory (created if missing); nothing is written elsewhere
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Only this design (repeatable); default: every design `raytri verilog` writes
+    #[arg(long, value_name = "NAME")]
+    pub design: Vec<String>,
+    /// Number of nextpnr seeds (1..=N); Fmax is their median. 0 skips place and route
+    #[arg(long, value_name = "N", default_value_t = 3)]
+    pub seeds: u64,
+    /// Clock constraint for nextpnr (`--freq`), MHz
+    #[arg(long, value_name = "MHZ", default_value_t = synth::FMAX_BAR_MHZ)]
+    pub freq: f64,
+    /// Tool runs at once
+    #[arg(long, short = 'j', value_name = "N", default_value_t = 2)]
+    pub jobs: usize,
+    /// Write the report even if a bar is not met, and exit 0
+    #[arg(long)]
+    pub no_bars: bool,
+}
+
+pub fn run(a: Args) -> Result<()> {
+    if !(a.freq > 0.0 && a.freq.is_finite()) {
+        bail!("--freq must be a positive number of MHz, not {}", a.freq);
+    }
+    let opts = synth::Options {
+        out: a.out.clone(),
+        designs: a.design.clone(),
+        seeds: (1..=a.seeds).collect(),
+        freq_mhz: a.freq,
+        jobs: a.jobs.max(1),
+    };
+    let invocation = std::iter::once("raytri".to_string())
+        .chain(std::env::args().skip(1))
+        .collect::<Vec<_>>()
+        .join(" ");
+    let progress = synth::Progress::new(false);
+    let report = synth::run(&opts, &invocation, &progress);
+    progress.finish();
+    let report = report?;
+    for d in &report.designs {
+        let f = d
+            .fmax_median()
+            .map(|r| format!("{:.2} MHz (median of {} seeds)", r.fmax_mhz, d.pnr.len()))
+            .unwrap_or_else(|| "not run".into());
+        let lc = d.lc().map(|(u, t)| format!("{u}/{t}")).unwrap_or_else(|| "not run".into());
+        println!(
+            "{}: {:.0} NAND2 eq. (CMOS/4: {:.0}), {} latches, check -assert {}, iCE40 {} LCs, Fmax {}",
+            d.name,
+            d.nand2,
+            d.cmos_nand2(),
+            d.latches + d.latch_messages,
+            if d.check_assert { "clean" } else { "FAILED" },
+            lc,
+            f
+        );
+    }
+    println!("wrote {} and {}", a.out.join("report.md").display(), a.out.join("report.json").display());
+    let failed: Vec<String> = report
+        .bars()
+        .into_iter()
+        .filter(|b| !b.pass)
+        .map(|b| format!("{}: {} {} (value {:.2})", b.design, b.what, b.limit, b.value))
+        .collect();
+    if !failed.is_empty() && !a.no_bars {
+        bail!("bars not met (see {}):\n  {}", a.out.join("report.md").display(), failed.join("\n  "));
+    }
+    Ok(())
+}
