@@ -1,0 +1,67 @@
+//! Verilator `--lint-only -Wall` on every emitted design: clean, with the
+//! waivers of `synth/lint.vlt` (each with its reason) and no others.
+mod tools;
+
+use std::path::Path;
+use std::process::Command;
+
+fn waivers() -> std::path::PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("synth/lint.vlt")
+}
+
+#[test]
+fn verilator_lint_is_clean() {
+    let Some(_) = tools::tool_or_skip("verilator_lint_is_clean", "verilator") else { return };
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("lint");
+    std::fs::create_dir_all(&dir).unwrap();
+    let designs = raytri::rtl::emit::all_designs();
+    assert!(!designs.is_empty(), "all_designs() returned no design");
+    let mut failures = Vec::new();
+    for (name, text) in &designs {
+        let v = dir.join(format!("{name}.v"));
+        std::fs::write(&v, text).unwrap();
+        let out = Command::new("verilator")
+            .args(["--lint-only", "-Wall"])
+            .arg(waivers())
+            .args(["--top-module", name])
+            .arg(&v)
+            .output()
+            .expect("run verilator");
+        let msg = format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+        if !out.status.success() || msg.contains("%Warning") || msg.contains("%Error") {
+            failures.push(format!(
+                "{name} ({}): `verilator --lint-only -Wall {} --top-module {name} {}`:\n{msg}",
+                out.status,
+                waivers().display(),
+                v.display()
+            ));
+        } else {
+            eprintln!("lint: {name}: clean");
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "Verilator lint is not clean (fix the RTL, or add a waiver with its reason to synth/lint.vlt):\n{}",
+        failures.join("\n")
+    );
+}
+
+/// Every `lint_off` of the waiver file sits under a comment giving its reason.
+#[test]
+fn every_waiver_has_a_reason() {
+    let text = std::fs::read_to_string(waivers()).unwrap();
+    let mut reason = false;
+    let mut count = 0;
+    for (i, line) in text.lines().enumerate() {
+        let l = line.trim();
+        if l.starts_with("//") {
+            reason = true;
+        } else if l.starts_with("lint_off") {
+            count += 1;
+            assert!(reason, "synth/lint.vlt line {}: waiver without a reason comment above it: {l}", i + 1);
+        } else if l.is_empty() {
+            reason = false;
+        }
+    }
+    assert!(count > 0, "synth/lint.vlt has no waiver; then pass no file rather than an empty one");
+}
