@@ -5,8 +5,7 @@ use std::path::PathBuf;
 
 #[derive(clap::Args)]
 #[command(
-    about = "Synthesize the emitted Verilog with Yosys and nextpnr-ice40; write DIR/report.md and DIR/report.json",
-    long_about = "Runs the open flow of synth/ on every design `raytri verilog` writes (or those given \
+    after_help = "Runs the open flow of synth/ on every design `raytri verilog` writes (or those given \
 with --design): Yosys generic synthesis (cell counts, `check -assert`, latches), ASIC-style area in \
 NAND2 equivalents on raytri's cell library synth/cells.lib (and Yosys' CMOS transistor estimate / 4), \
 a per-block breakdown from a hierarchical run, and iCE40 HX8K (ct256) synthesis, place and route with \
@@ -14,7 +13,8 @@ nextpnr-ice40 (logic cells, RAMs, post-route Fmax and its critical path). Writes
 DIR/report.json and every script, log and netlist under DIR/<design>/, with the exact commands. \
 Exits with an error if a bar is not met: ≤ 44,389 NAND2 equivalents, no latch, `check -assert` \
 clean, Fmax ≥ 25 MHz (median over the seeds). Needs yosys and nextpnr-ice40 \
-(sudo apt-get install yosys nextpnr-ice40)."
+(sudo apt-get install yosys nextpnr-ice40). The flow and every output are described in \
+synth/README.md.\n\nExample: raytri synth --out target/synth --design fpu --seeds 1"
 )]
 pub struct Args {
     /// Output directory (created if missing); nothing is written elsewhere
