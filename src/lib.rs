@@ -7,4 +7,7 @@ pub mod rtl;
 #[path = "../sim/mod.rs"]
 pub mod sim;
 
+pub mod golden;
+pub mod render;
+pub mod vectors;
 pub mod synth;

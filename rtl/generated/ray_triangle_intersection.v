@@ -15,6 +15,7 @@ module ray_triangle_intersection(clk,rst,data_av_i,data_i,done_o,collision_o,dat
     localparam State$Load = 0;
     localparam State$WaitStart = 1;
     localparam State$Run = 2;
+    localparam State$Done = 3;
     
     // Stub signals
     reg  fpu$clk;
@@ -243,15 +244,19 @@ module ray_triangle_intersection(clk,rst,data_av_i,data_i,done_o,collision_o,dat
                         collision$d = 1'b0;
                         data$d = 32'h7f800000;
                         pc$d = 32'h0;
-                        state$d = State$Load;
+                        state$d = State$Done;
                     end
                     else if (ctrl_rom$data[32'hf]) begin
                         done$d = 1'b1;
                         collision$d = 1'b1;
                         data$d = rf$rd_a_o;
                         pc$d = 32'h0;
-                        state$d = State$Load;
+                        state$d = State$Done;
                     end
+                end
+            State$Done:
+                begin
+                    state$d = State$Load;
                 end
             default:
                 begin
@@ -982,8 +987,7 @@ module ray_triangle_intersection__fpu__add(a_sign_i,a_exp_i,a_sig_i,b_sign_i,b_e
         if (|shift[(32'h5)+:(5)]) begin
             sh = 32'h1f;
         end
-        mask = ((32'h1) & 32'hffffffff) << sh;
-        mask = mask - 32'h1;
+        mask = ~(((64'hffffffff) & 32'hffffffff) << sh);
         aligned = lesser >> sh;
         if (|(lesser & mask)) begin
             aligned = aligned | 32'h1;
@@ -1584,13 +1588,15 @@ module ray_triangle_intersection__fpu__round(sign_i,exp_i,sig_i,sp_i,sp_bits_i,s
     reg  [9:0] e;
     reg  e_le0;
     reg  e_ge255;
+    reg  [9:0] exp_p1;
+    reg  [9:0] neg_exp;
+    reg  [9:0] ds_raw;
     reg  [9:0] ds;
     reg  [4:0] sh;
     reg  [31:0] mask;
     reg  [31:0] yd;
     reg  guard;
     reg  sticky;
-    reg  [7:0] em1;
     reg  [31:0] ebase;
     reg  [31:0] inc;
     reg  [31:0] pack;
@@ -1611,19 +1617,21 @@ module ray_triangle_intersection__fpu__round(sign_i,exp_i,sig_i,sp_i,sp_bits_i,s
     always @(*) begin
         norm$x_i = ((sig_i) & 32'hffffffff) << 32'h4;
         y = norm$y_o;
-        e = exp_i - ((norm$lz_o) & 10'h3ff) + 32'h1;
+        exp_p1 = exp_i + 32'h1;
+        neg_exp = 32'h0 - exp_i;
+        e = exp_p1 - ((norm$lz_o) & 10'h3ff);
+        ds_raw = neg_exp + ((norm$lz_o) & 10'h3ff);
         e_le0 = e[32'h9] | ~|e;
         e_ge255 = ~e[32'h9] & (e >= 32'hff);
         ds = 32'h0;
         if (e_le0) begin
-            ds = 32'h1 - e;
+            ds = ds_raw;
         end
         sh = ds[(32'h0)+:(5)];
         if (|ds[(32'h5)+:(5)]) begin
             sh = 32'h1f;
         end
-        mask = ((32'h1) & 32'hffffffff) << sh;
-        mask = mask - 32'h1;
+        mask = ~(((64'hffffffff) & 32'hffffffff) << sh);
         yd = y >> sh;
         guard = yd[32'h7];
         sticky = |yd[(32'h0)+:(7)] | |(y & mask);
@@ -1632,12 +1640,12 @@ module ray_triangle_intersection__fpu__round(sign_i,exp_i,sig_i,sp_i,sp_bits_i,s
         if (guard & (sticky | yd[32'h8])) begin
             inc = 32'h1;
         end
-        em1 = e[(32'h0)+:(8)] - 32'h1;
         ebase = 32'h0;
         if (~e_le0) begin
-            ebase = ((em1) & 32'hffffffff) << 32'h17;
+            ebase = ((e[(32'h0)+:(8)]) & 32'hffffffff) << 32'h17;
         end
-        pack = ebase + (yd >> 32'h8) + inc;
+        pack = ebase | ((yd[(32'h8)+:(23)]) & 32'hffffffff);
+        pack = pack + inc;
         of = e_ge255 | &pack[(32'h17)+:(8)];
         tiny = e_le0 & ~(~|e & &y[(32'h8)+:(24)] & y[32'h7]);
         sign_word = 32'h0;
@@ -2606,6 +2614,7 @@ module ray_triangle_intersection__state(d,q,clock);
     localparam State$Load = 0;
     localparam State$WaitStart = 1;
     localparam State$Run = 2;
+    localparam State$Done = 3;
     
     // Update code (custom)
     initial begin
