@@ -10,3 +10,4 @@ pub mod sim;
 pub mod golden;
 pub mod render;
 pub mod vectors;
+pub mod synth;

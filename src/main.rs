@@ -33,6 +33,8 @@ enum Command {
     Render(cli::render::Args),
     /// Per-scene table: workload, golden-engine speed, accelerator cycles and speed, thesis' figures
     Scenes(cli::scenes::Args),
+    /// Synthesize with Yosys and nextpnr-ice40; write DIR/report.md and DIR/report.json
+    Synth(cli::synth::Args),
 }
 
 fn main() {
@@ -45,6 +47,7 @@ fn main() {
         Command::Golden(a) => cli::golden::run(a),
         Command::Render(a) => cli::render::run(a),
         Command::Scenes(a) => cli::scenes::run(a),
+        Command::Synth(a) => cli::synth::run(a),
     };
     if let Err(e) = result {
         eprintln!("raytri: error: {e:#}");

@@ -6,3 +6,4 @@ pub mod render;
 pub mod scenes;
 pub mod sim;
 pub mod soak;
+pub mod synth;
