@@ -110,7 +110,7 @@ pub struct RayTriangleIntersection {
 
 impl Default for RayTriangleIntersection {
     fn default() -> Self {
-        let (_, m) = default_schedule();
+        let (s, m) = default_schedule();
         let rom17 = |w: &[u32]| w.iter().map(|&x| Bits::<17>::from(x as u64)).collect::<Vec<_>>();
         let rom20 = |w: &[u32]| w.iter().map(|&x| Bits::<20>::from(x as u64)).collect::<Vec<_>>();
         Self {
@@ -122,7 +122,7 @@ impl Default for RayTriangleIntersection {
             collision_o: Default::default(),
             data_o: Default::default(),
             fpu: Default::default(),
-            rf: Default::default(),
+            rf: RegFile::new(s.regs_used),
             issue_rom: rom17(&m.issue).into_iter().into(),
             ctrl_rom: rom20(&m.control).into_iter().into(),
             state: Default::default(),

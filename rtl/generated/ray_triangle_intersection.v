@@ -2588,15 +2588,15 @@ module ray_triangle_intersection__rf(clk,ra_i,rb_i,rd_a_o,rd_b_o,we_i,wa_i,wd_i)
     input wire  [31:0] wd_i;
     
     // Update code (custom)
-    reg [31:0] mem [0:31];
+    reg [31:0] mem [0:17];
     
     always @(*) begin
-       rd_a_o = mem[ra_i];
-       rd_b_o = mem[rb_i];
+       rd_a_o = (ra_i < 6'd18) ? mem[ra_i] : 32'd0;
+       rd_b_o = (rb_i < 6'd18) ? mem[rb_i] : 32'd0;
     end
     
     always @(posedge clk) begin
-       if (we_i) begin
+       if (we_i && (wa_i < 6'd18)) begin
           mem[wa_i] <= wd_i;
        end
     end
