@@ -69,6 +69,10 @@ pub fn run_native(reqs: &[[u32; 15]], vcd: Option<&Path>) -> Result<Vec<Response
         });
         set(&mut sim, false, false, 0); // the done cycle
     }
+    // A few idle cycles, so a trace shows the outputs holding after done_o.
+    for _ in 0..4 {
+        set(&mut sim, false, false, 0);
+    }
     sim.finish_trace();
     Ok(out)
 }
