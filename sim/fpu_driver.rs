@@ -620,32 +620,44 @@ pub fn build_fpu_bench(sim: Simulator, trace: bool) -> Result<Compiled> {
     verilog::build(sim, &fpu_bench(trace))
 }
 
-/// Runs `sched` through `bench` (built by [`build_fpu_bench`]): writes the
-/// vector file under `workdir`, runs the simulator, parses its log.
-pub fn run_verilog(bench: &Compiled, sched: &Schedule, workdir: &Path, vcd: Option<&Path>) -> Result<Log> {
-    std::fs::create_dir_all(workdir).with_context(|| format!("cannot create {}", workdir.display()))?;
-    let vec_path = workdir.join("vectors.txt");
-    let out_path = workdir.join("log.txt");
-    {
-        let f = std::fs::File::create(&vec_path).with_context(|| format!("cannot create {}", vec_path.display()))?;
-        let mut w = std::io::BufWriter::new(f);
-        sched.write_vectors(&mut w)?;
-        w.flush()?;
+/// Writes the vector file of `sched` to `path`.
+pub fn write_vector_file(sched: &Schedule, path: &Path) -> Result<()> {
+    if let Some(d) = path.parent() {
+        std::fs::create_dir_all(d).with_context(|| format!("cannot create {}", d.display()))?;
     }
-    let _ = std::fs::remove_file(&out_path);
+    let f = std::fs::File::create(path).with_context(|| format!("cannot create {}", path.display()))?;
+    let mut w = std::io::BufWriter::new(f);
+    sched.write_vectors(&mut w)?;
+    w.flush()?;
+    Ok(())
+}
+
+/// Runs `bench` (built by [`build_fpu_bench`]) on an existing vector file;
+/// the log goes to `out_path`, which is parsed and returned.
+pub fn run_verilog_file(bench: &Compiled, vec_path: &Path, out_path: &Path, vcd: Option<&Path>) -> Result<Log> {
+    let workdir = out_path.parent().unwrap_or(Path::new("."));
+    let _ = std::fs::remove_file(out_path);
     let mut args = vec![format!("vectors={}", vec_path.display()), format!("out={}", out_path.display())];
     if let Some(v) = vcd {
         args.push(format!("vcd={}", v.display()));
     }
     bench.run(&args, workdir)?;
-    let text = std::fs::read_to_string(&out_path)
+    let text = std::fs::read_to_string(out_path)
         .with_context(|| format!("{} bench wrote no log {}", bench.sim.name(), out_path.display()))?;
     Log::parse(&text)
 }
 
+/// Runs `sched` through `bench` (built by [`build_fpu_bench`]): writes the
+/// vector file under `workdir`, runs the simulator, parses its log.
+pub fn run_verilog(bench: &Compiled, sched: &Schedule, workdir: &Path, vcd: Option<&Path>) -> Result<Log> {
+    let vec_path = workdir.join("vectors.txt");
+    write_vector_file(sched, &vec_path)?;
+    run_verilog_file(bench, &vec_path, &workdir.join("log.txt"), vcd)
+}
+
 /// A directory for the files of one run, under `target/fpu-runs/`.
 pub fn run_dir(name: &str) -> PathBuf {
-    verilog::target_dir().join("fpu-runs").join(name)
+    verilog::target_dir().join("fpu-runs").join(file_safe(name))
 }
 
 /// Runs `sched` on `backend`; `name` names its run directory (Verilog) and
@@ -658,4 +670,9 @@ pub fn run(backend: Backend, sched: &Schedule, name: &str, vcd: Option<&Path>) -
             run_verilog(&bench, sched, &run_dir(&format!("{name}-{}", sim.name())), vcd)
         }
     }
+}
+
+/// `name` with every character but letters, digits, `-`, `_` and `.` replaced by `-`.
+pub fn file_safe(name: &str) -> String {
+    name.chars().map(|c| if c.is_ascii_alphanumeric() || "-_.".contains(c) { c } else { '-' }).collect()
 }

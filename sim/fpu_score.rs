@@ -199,7 +199,7 @@ pub fn write_mismatch_vcd(backend: Backend, sched: &Schedule, rep: &Report, tag:
         backends.push(backend);
     }
     for be in backends {
-        let path = dir.join(format!("{tag}-{}-{}-{:08x}-{:08x}.vcd", be.name(), op_name(is.op), is.a, is.b));
+        let path = dir.join(fpu_driver::file_safe(&format!("{tag}-{}-{}-{:08x}-{:08x}.vcd", be.name(), op_name(is.op), is.a, is.b)));
         let reproduced = match fpu_driver::run(be, &window, &format!("mismatch-{tag}"), Some(&path)) {
             Ok(log) => {
                 let c = fpu_driver::check(&window, &log);

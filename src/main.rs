@@ -21,12 +21,18 @@ struct Cli {
 enum Command {
     /// Write the synthesizable Verilog: DIR/ray_triangle_intersection.v and DIR/fpu.v
     Verilog(cli::verilog::Args),
+    /// Long random verification of the FPU's Verilog against SoftFloat (default: 10 million cases per op, Verilator)
+    FpuSoak(cli::fpu_soak::Args),
+    /// Print the FPU's operations, latencies and overlap rules
+    Info(cli::info::Args),
 }
 
 fn main() {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Verilog(a) => cli::verilog::run(a),
+        Command::FpuSoak(a) => cli::fpu_soak::run(a),
+        Command::Info(a) => cli::info::run(a),
     };
     if let Err(e) = result {
         eprintln!("raytri: error: {e:#}");

@@ -4,7 +4,7 @@
 //! SoftFloat, with the CPU's own `f32` results as a second oracle, and with
 //! the handshake checked every cycle (`sim/fpu_driver.rs`).
 //!
-//! Sets: `grid` (TestFloat level-1 style, all pairs, streamed per op),
+//! Sets: `grid_<op>` (TestFloat level-1 style, all pairs, streamed),
 //! `random` (uniform bits and related pairs, all ops interleaved as densely
 //! as the overlap rules allow), `sequential` (the simple start-on-ready
 //! protocol with random idle gaps), `directed` (the cases of issue 2, plus
@@ -31,15 +31,9 @@ const RANDOM_PER_OP: usize = 20_000;
 /// Random cases per op through the sequential protocol.
 const SEQUENTIAL_PER_OP: usize = 1_000;
 
-/// The grid, one op after the other, each streamed at its documented rate.
-fn grid_schedule() -> Schedule {
-    let mut s = Schedule::default();
-    for op in OPS {
-        let mut part = Schedule::packed(&fpu_cases::grid(op));
-        part.issues[0].when = When::AfterReady(0);
-        s.extend(part);
-    }
-    s
+/// The grid of one op, streamed at its documented rate.
+fn grid_schedule(op: u8) -> Schedule {
+    Schedule::packed(&fpu_cases::grid(op))
 }
 
 fn random_schedule() -> Schedule {
@@ -94,13 +88,13 @@ fn directed_schedule() -> Schedule {
 }
 
 macro_rules! per_backend {
-    ($set:ident, $schedule:expr) => {
+    ($set:ident, $label:expr, $schedule:expr) => {
         mod $set {
             use super::*;
             fn run(name: &str) {
                 let be = backend(name);
                 if backend_present(be) {
-                    verify(stringify!($set), be, &$schedule);
+                    verify($label, be, &$schedule);
                 }
             }
             #[test]
@@ -119,10 +113,15 @@ macro_rules! per_backend {
     };
 }
 
-per_backend!(grid, grid_schedule());
-per_backend!(random, random_schedule());
-per_backend!(sequential, sequential_schedule());
-per_backend!(directed, directed_schedule());
+// The grid, one test per op and simulator (they balance over the cores).
+per_backend!(grid_add, "grid add", grid_schedule(op::ADD));
+per_backend!(grid_sub, "grid sub", grid_schedule(op::SUB));
+per_backend!(grid_mul, "grid mul", grid_schedule(op::MUL));
+per_backend!(grid_div, "grid div", grid_schedule(op::DIV));
+per_backend!(grid_cmp, "grid cmp", grid_schedule(op::CMP));
+per_backend!(random, "random", random_schedule());
+per_backend!(sequential, "sequential", sequential_schedule());
+per_backend!(directed, "directed", directed_schedule());
 
 #[test]
 fn grid_is_testfloat_level1_sized() {
@@ -250,6 +249,34 @@ fn monitor_detects_injected_faults() {
     assert!(clash.check_legal().is_err());
 }
 
+/// A mismatch report names op, operands (hex and float), expected and
+/// actual bits and flags, and a VCD of the case is written under target/.
+#[test]
+fn mismatch_report_is_readable_and_writes_vcd() {
+    let sched = Schedule::sequential(&[(op::ADD, 0x3F80_0000, 0x4000_0000), (op::MUL, 0xC180_0300, 0x0003_4000)]);
+    let mut log = fpu_driver::run_native(&sched, None).unwrap();
+    // Corrupt the second result as a faulty simulator would.
+    let second = log.events.iter().enumerate().filter(|(_, e)| matches!(e, Event::Ready { .. })).nth(1).unwrap().0;
+    if let Event::Ready { result, flags, .. } = &mut log.events[second] {
+        *result = 0x8034_0137;
+        *flags = fpu_ref::flag::NX;
+    }
+    let rep = fpu_score::score(Backend::Native, &sched, &fpu_driver::check(&sched, &log));
+    assert_eq!(rep.total_mismatches, 1);
+    let text = rep.details();
+    for needle in ["mul", "0xC1800300", "-1.6001", "0x00034000", "0x80340138", "0x80340137", "NX", "flags"] {
+        assert!(text.contains(needle), "report lacks {needle:?}:\n{text}");
+    }
+    let vcds = fpu_score::write_mismatch_vcd(Backend::Native, &sched, &rep, "selftest", 4);
+    assert_eq!(vcds.len(), 1, "no VCD written");
+    let (path, reproduced) = &vcds[0];
+    assert!(path.starts_with(raytri::sim::verilog::target_dir()), "VCD outside target/: {}", path.display());
+    let vcd = std::fs::read_to_string(path).unwrap();
+    assert!(vcd.contains("$enddefinitions") && vcd.contains("result_o"), "VCD {} looks empty", path.display());
+    // The design itself is right, so the isolated re-run does not reproduce the fault.
+    assert!(!reproduced);
+}
+
 /// The log and its text form round-trip (the Verilog benches write the text).
 #[test]
 fn log_text_round_trips() {
@@ -355,6 +382,21 @@ fn verilator_lint_wall() {
         .unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success() && !err.contains("%Warning"), "verilator -Wall on fpu.v:\n{err}");
+    // The testbench is clean too (it has no waiver), with and without tracing.
+    let tb = v.with_file_name("fpu_tb.v");
+    std::fs::write(&tb, fpu_driver::FPU_TB).unwrap();
+    for defines in [&[][..], &["-DTB_TRACE"][..]] {
+        let out = std::process::Command::new("verilator")
+            .args(["--lint-only", "-Wall", "--timing", "--top-module", "fpu_tb"])
+            .args(defines)
+            .arg(&vlt)
+            .arg(&tb)
+            .arg(&v)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(out.status.success() && !err.contains("%Warning"), "verilator -Wall {defines:?} on fpu_tb.v:\n{err}");
+    }
     let waivers = fpu_driver::VERILATOR_WAIVERS.lines().filter(|l| l.starts_with("lint_off")).count();
-    println!("verilator --lint-only -Wall fpu.v: clean with {waivers} waivers (sim/verilator.vlt)");
+    println!("verilator --lint-only -Wall: fpu.v clean with {waivers} waivers (sim/verilator.vlt, each with its reason); fpu_tb.v clean");
 }

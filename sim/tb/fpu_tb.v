@@ -47,20 +47,23 @@ module fpu_tb;
         .result_o(result_o), .flags_o(flags_o), .ready_o(ready_o)
     );
 
-    always #5 clk = ~clk;
+    always #5 clk <= ~clk;
 
     reg [1023:0] vec_path;
     reg [1023:0] out_path;
+`ifdef TB_TRACE
     reg [1023:0] vcd_path;
+`endif
     integer fin, fout, code;
     integer cycle, starts, readies, last_start, wait_from, idle, rst_left;
     integer tot_starts, tot_readies;
-    reg pending, eof, done, rst_prev;
-    reg [31:0] v_mode, v_gap, v_op, v_a, v_b;
+    reg pending, done, rst_prev;
+    reg [31:0] v_mode, v_gap, v_a, v_b;
+    reg [2:0] v_op;
     reg [31:0] held_r;
     reg [4:0] held_f;
 
-    // Reads the next issue into v_*; sets eof at the end of the file.
+    // Reads the next issue into v_*; clears `pending` at the end of the file.
     task next_issue;
         begin
             code = $fscanf(fin, "%h %h %h %h %h\n", v_mode, v_gap, v_op, v_a, v_b);
@@ -68,7 +71,6 @@ module fpu_tb;
                 pending = 1'b1;
             end else begin
                 pending = 1'b0;
-                eof = 1'b1;
             end
         end
     endtask
@@ -99,7 +101,7 @@ module fpu_tb;
             $finish;
         end
         cycle = 0; starts = 0; readies = 0; last_start = 0; wait_from = 0;
-        idle = 0; rst_left = 0; tot_starts = 0; tot_readies = 0; pending = 1'b0; eof = 1'b0; done = 1'b0;
+        idle = 0; rst_left = 0; tot_starts = 0; tot_readies = 0; pending = 1'b0; done = 1'b0;
         rst_prev = 1'b1; held_r = 32'd0; held_f = 5'd0;
         next_issue;
         // Two reset cycles before cycle 1.
@@ -166,7 +168,7 @@ module fpu_tb;
                     end
                 end
                 if (start_i) begin
-                    op_i = v_op[2:0];
+                    op_i = v_op;
                     a_i = v_a;
                     b_i = v_b;
                     starts = starts + 1;
