@@ -632,19 +632,50 @@ pub fn write_vector_file(sched: &Schedule, path: &Path) -> Result<()> {
     Ok(())
 }
 
+fn bench_args(vec_path: &Path, out_path: &Path, vcd: Option<&Path>) -> Vec<String> {
+    let mut args = vec![format!("vectors={}", vec_path.display()), format!("out={}", out_path.display())];
+    if let Some(v) = vcd {
+        args.push(format!("vcd={}", v.display()));
+    }
+    args
+}
+
+fn read_log(bench: &Compiled, out_path: &Path) -> Result<Log> {
+    let text = std::fs::read_to_string(out_path)
+        .with_context(|| format!("{} bench wrote no log {}", bench.sim.name(), out_path.display()))?;
+    Log::parse(&text)
+}
+
 /// Runs `bench` (built by [`build_fpu_bench`]) on an existing vector file;
 /// the log goes to `out_path`, which is parsed and returned.
 pub fn run_verilog_file(bench: &Compiled, vec_path: &Path, out_path: &Path, vcd: Option<&Path>) -> Result<Log> {
     let workdir = out_path.parent().unwrap_or(Path::new("."));
     let _ = std::fs::remove_file(out_path);
-    let mut args = vec![format!("vectors={}", vec_path.display()), format!("out={}", out_path.display())];
-    if let Some(v) = vcd {
-        args.push(format!("vcd={}", v.display()));
+    bench.run(&bench_args(vec_path, out_path, vcd), workdir)?;
+    read_log(bench, out_path)
+}
+
+/// A Verilog run started by [`spawn_verilog_file`].
+pub struct PendingRun {
+    child: std::process::Child,
+    out_path: PathBuf,
+}
+
+/// Starts `bench` on an existing vector file without waiting (so the caller
+/// can score the previous run meanwhile); finish with [`PendingRun::wait`].
+pub fn spawn_verilog_file(bench: &Compiled, vec_path: &Path, out_path: &Path) -> Result<PendingRun> {
+    let workdir = out_path.parent().unwrap_or(Path::new("."));
+    let _ = std::fs::remove_file(out_path);
+    let child = bench.spawn(&bench_args(vec_path, out_path, None), workdir)?;
+    Ok(PendingRun { child, out_path: out_path.to_path_buf() })
+}
+
+impl PendingRun {
+    /// Waits for the run and parses its log.
+    pub fn wait(self, bench: &Compiled) -> Result<Log> {
+        bench.wait(self.child)?;
+        read_log(bench, &self.out_path)
     }
-    bench.run(&args, workdir)?;
-    let text = std::fs::read_to_string(out_path)
-        .with_context(|| format!("{} bench wrote no log {}", bench.sim.name(), out_path.display()))?;
-    Log::parse(&text)
 }
 
 /// Runs `sched` through `bench` (built by [`build_fpu_bench`]): writes the

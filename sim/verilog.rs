@@ -243,9 +243,7 @@ fn tail(s: &str, n: usize) -> String {
 }
 
 impl Compiled {
-    /// Runs the bench with `plusargs` (each without the leading `+`) in
-    /// `workdir`; returns its standard output. Fails on a non-zero exit.
-    pub fn run(&self, plusargs: &[String], workdir: &Path) -> Result<String> {
+    fn command(&self, plusargs: &[String], workdir: &Path) -> Command {
         let mut cmd = match self.sim {
             Simulator::Icarus => {
                 let mut c = Command::new("vvp");
@@ -255,7 +253,32 @@ impl Compiled {
             Simulator::Verilator => Command::new(&self.exe),
         };
         cmd.args(plusargs.iter().map(|p| format!("+{p}"))).current_dir(workdir);
-        let out = cmd.output().with_context(|| format!("cannot run {}", self.exe.display()))?;
+        cmd
+    }
+
+    /// Runs the bench with `plusargs` (each without the leading `+`) in
+    /// `workdir`; returns its standard output. Fails on a non-zero exit.
+    pub fn run(&self, plusargs: &[String], workdir: &Path) -> Result<String> {
+        let out = self.command(plusargs, workdir).output().with_context(|| format!("cannot run {}", self.exe.display()))?;
+        self.finish(out)
+    }
+
+    /// Starts the bench like [`Compiled::run`] without waiting; finish with [`Compiled::wait`].
+    pub fn spawn(&self, plusargs: &[String], workdir: &Path) -> Result<std::process::Child> {
+        self.command(plusargs, workdir)
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .with_context(|| format!("cannot run {}", self.exe.display()))
+    }
+
+    /// Waits for a bench started by [`Compiled::spawn`]; as [`Compiled::run`].
+    pub fn wait(&self, child: std::process::Child) -> Result<String> {
+        let out = child.wait_with_output().with_context(|| format!("waiting for {}", self.exe.display()))?;
+        self.finish(out)
+    }
+
+    fn finish(&self, out: std::process::Output) -> Result<String> {
         let stdout = String::from_utf8_lossy(&out.stdout).to_string();
         if !out.status.success() {
             bail!(

@@ -8,8 +8,8 @@
 //! with the handshake monitored every cycle, and compares each result and
 //! flag set bit for bit with Berkeley SoftFloat (and the CPU's `f32`).
 //! Prints a progress bar, the throughput and every mismatch (the first
-//! 20 in full); exits with status 1 if there is any. The next chunk is
-//! generated while the simulator runs the current one.
+//! 20 in full); exits with status 1 if there is any. Three stages overlap:
+//! generating chunk k+1, simulating chunk k, scoring chunk k−1.
 use anyhow::{bail, Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use raytri::golden::fpu_ref::op_name;
@@ -120,8 +120,7 @@ pub fn run(a: Args) -> Result<()> {
     let mut cycles = 0u64;
     let mut first_failure: Option<(u64, Schedule, fpu_score::Report)> = None;
 
-    // Stage 1 (thread): generate chunk k+1 and write its vectors while
-    // stage 2 (here) simulates and scores chunk k.
+    // Stage 1 (a thread): generates chunk k+1 and writes its vectors.
     let (tx, rx) = std::sync::mpsc::sync_channel::<Result<Chunk>>(0);
     let gen_ops = ops.clone();
     let (seed, chunk, n, gen_dir) = (a.seed, a.chunk, a.ops, dir.clone());
@@ -139,12 +138,9 @@ pub fn run(a: Args) -> Result<()> {
             }
         }
     });
-    for msg in rx {
-        let c = msg?;
-        let log = match &bench {
-            Some(b) => fpu_driver::run_verilog_file(b, &c.vectors, &dir.join("log.txt"), None)?,
-            None => fpu_driver::run_native(&c.sched, None)?,
-        };
+    // Stage 2 (a child process): the simulator runs chunk k while stage 3
+    // (here) scores chunk k-1.
+    let mut score = |c: &Chunk, log: fpu_driver::Log| {
         let chk = fpu_driver::check(&c.sched, &log);
         let rep = fpu_score::score(backend, &c.sched, &chk);
         cycles += rep.cycles;
@@ -171,7 +167,31 @@ pub fn run(a: Args) -> Result<()> {
         if total_mismatches + total_protocol > 0 {
             pb.set_message(format!("{} MISMATCHES", total_mismatches + total_protocol));
         }
+    };
+    let mut running: Option<(Chunk, fpu_driver::PendingRun)> = None;
+    for msg in rx {
+        let c = msg?;
+        match &bench {
+            Some(b) => {
+                let out = dir.join(format!("log-{}.txt", c.index % 2));
+                let run = fpu_driver::spawn_verilog_file(b, &c.vectors, &out)?;
+                if let Some((prev, prun)) = running.take() {
+                    let log = prun.wait(b)?;
+                    score(&prev, log);
+                }
+                running = Some((c, run));
+            }
+            None => {
+                let log = fpu_driver::run_native(&c.sched, None)?;
+                score(&c, log);
+            }
+        }
     }
+    if let (Some(b), Some((prev, prun))) = (&bench, running.take()) {
+        let log = prun.wait(b)?;
+        score(&prev, log);
+    }
+    drop(score);
     producer.join().map_err(|_| anyhow::anyhow!("generator thread panicked"))?;
     pb.finish_and_clear();
     let secs = t0.elapsed().as_secs_f64();
