@@ -386,6 +386,7 @@ pub fn run_native(sched: &Schedule, vcd: Option<&Path>) -> Result<Log> {
     let (mut op_g, mut a_g, mut b_g) = (0u8, 0u32, 0u32);
     let (mut held_r, mut held_f) = (0u32, 0u8);
     let mut rst_prev = true;
+    let mut start_prev = false;
     let (mut starts, mut readies) = (0u64, 0u64);
     let mut cycle = 0u64;
     loop {
@@ -409,10 +410,12 @@ pub fn run_native(sched: &Schedule, vcd: Option<&Path>) -> Result<Log> {
                 held_f = flags;
             }
         }
-        // Garbage on the operand inputs unless starting (as the testbench).
-        op_g ^= 0b101;
-        a_g = !a_g;
-        b_g = b_g.rotate_left(1) ^ 0x5A5A_5A5A;
+        // The cycle after a start, the operand inputs become garbage (as the testbench).
+        if start_prev {
+            op_g ^= 0b101;
+            a_g = !a_g;
+            b_g = b_g.rotate_left(1) ^ 0x5A5A_5A5A;
+        }
         let mut start = false;
         let mut rst = false;
         match seq.step(cycle, ready) {
@@ -433,6 +436,7 @@ pub fn run_native(sched: &Schedule, vcd: Option<&Path>) -> Result<Log> {
             Action::Done => break,
         }
         rst_prev = rst;
+        start_prev = start;
         sim.uut.rst.next = rst;
         sim.uut.start_i.next = start;
         sim.uut.op_i.next = (op_g as u64).into();

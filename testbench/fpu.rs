@@ -277,6 +277,24 @@ fn mismatch_report_is_readable_and_writes_vcd() {
     assert!(!reproduced);
 }
 
+/// Streaming schedules issue at the documented rates: one a cycle for the
+/// pipelined ops, divisions DIV_INTERVAL apart.
+#[test]
+fn packed_schedules_stream_at_documented_rates() {
+    for op in [op::ADD, op::SUB, op::MUL, op::CMP] {
+        let s = Schedule::packed(&vec![(op, 0, 0); 10]);
+        assert!(s.issues.iter().all(|i| i.when == When::After(1)), "{}: {:?}", fpu_ref::op_name(op), s.issues);
+    }
+    let s = Schedule::packed(&vec![(op::DIV, 0, 0); 10]);
+    assert_eq!(s.issues[0].when, When::After(1));
+    assert!(s.issues[1..].iter().all(|i| i.when == When::After(raytri::rtl::fpu::DIV_INTERVAL)));
+    // Mixed: add in cycle 1 (due 4), compare in 2 (due 3); a compare in 3
+    // would be due with the add, so it waits until 4.
+    let s = Schedule::packed(&[(op::ADD, 0, 0), (op::CMP, 0, 0), (op::CMP, 0, 0)]);
+    assert_eq!(s.issues.iter().map(|i| i.when).collect::<Vec<_>>(), [When::After(1), When::After(1), When::After(2)]);
+    s.check_legal().unwrap();
+}
+
 /// The log and its text form round-trip (the Verilog benches write the text).
 #[test]
 fn log_text_round_trips() {

@@ -18,8 +18,9 @@
 // Cycle n is the n-th clock period after reset; everything is decided at
 // the falling edge in the middle of the period: first the outputs are
 // sampled, then the inputs for the rest of the period are set, and the
-// rising edge that ends period n samples them. While `start_i` is low the
-// operand inputs carry garbage (the host need not hold them).
+// rising edge that ends period n samples them. From the cycle after a
+// start until the next start the operand inputs carry garbage (the host
+// need not hold them).
 //
 // Log (out FILE), one line per event, cycle numbers in decimal:
 //   r <cycle> <result> <flags>   ready_o was high (result 8 hex, flags 2 hex)
@@ -132,11 +133,16 @@ module fpu_tb;
                 end
             end
             // ---- driver: inputs for the rest of this cycle ----------------
+            if (start_i) begin
+                // The cycle after a start: operands become garbage (and
+                // stay so until the next start; constant inputs keep idle
+                // cycles cheap to simulate).
+                op_i = op_i ^ 3'b101;
+                a_i = ~a_i;
+                b_i = {b_i[30:0], b_i[31]} ^ 32'h5A5A_5A5A;
+            end
             start_i = 1'b0;
             rst = 1'b0;
-            op_i = op_i ^ 3'b101;
-            a_i = ~a_i;
-            b_i = {b_i[30:0], b_i[31]} ^ 32'h5A5A_5A5A;
             if (rst_left > 0) begin
                 rst = 1'b1;
                 rst_left = rst_left - 1;
