@@ -218,7 +218,7 @@ pub fn random_case(rng: &mut impl Rng, op: u8) -> Case {
 /// `n` random cases of each op in `ops`, interleaved in random order.
 pub fn random_mix(seed: u64, ops: &[u8], n: usize) -> Vec<Case> {
     let mut rng = StdRng::seed_from_u64(seed);
-    let mut v: Vec<Case> = ops.iter().flat_map(|&op| std::iter::repeat((op, 0, 0)).take(n)).collect();
+    let mut v: Vec<Case> = ops.iter().flat_map(|&op| std::iter::repeat_n((op, 0, 0), n)).collect();
     // Fisher–Yates on the op order, then fill in operands.
     for i in (1..v.len()).rev() {
         let j = rng.gen_range(0..=i);

@@ -90,7 +90,7 @@ impl Schedule {
         for &(op, a, b) in cases {
             let mut s = t + 1;
             loop {
-                let div_ok = op != op::DIV || last_div.map_or(true, |d| s >= d + DIV_INTERVAL as u64);
+                let div_ok = op != op::DIV || last_div.is_none_or(|d| s >= d + DIV_INTERVAL as u64);
                 if div_ok && !due.contains(&(s + latency(op))) {
                     break;
                 }
@@ -282,7 +282,7 @@ fn nominal_timeline(s: &Schedule) -> Timeline {
     let mut cycle = 0;
     loop {
         cycle += 1;
-        let ready = due.remove(&cycle).map_or(false, |v| {
+        let ready = due.remove(&cycle).is_some_and(|v| {
             outstanding.retain(|i| !v.contains(i));
             true
         });

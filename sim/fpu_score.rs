@@ -70,7 +70,7 @@ impl Mismatch {
     pub fn describe(&self) -> String {
         let mut s = format!("{} a={} b={}\n", op_name(self.op), operand(self.a), operand(self.b));
         let (er, ef) = self.expected;
-        let _ = write!(s, "      expected {} flags {:05b} {}\n", result(self.op, er), ef, flags_str(ef));
+        let _ = writeln!(s, "      expected {} flags {:05b} {}", result(self.op, er), ef, flags_str(ef));
         match self.actual {
             Some((ar, af)) => {
                 let _ = write!(s, "      actual   {} flags {:05b} {}", result(self.op, ar), af, flags_str(af));

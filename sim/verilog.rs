@@ -326,7 +326,7 @@ pub fn reserved_word_declarations(verilog: &str) -> Vec<(usize, String)> {
         if let Some(rest) = rest {
             // The declared name is the last identifier before ';'.
             let decl = rest.split(';').next().unwrap_or("");
-            if let Some(name) = decl.split(|c: char| c.is_whitespace() || c == ']').filter(|s| !s.is_empty()).last() {
+            if let Some(name) = decl.split(|c: char| c.is_whitespace() || c == ']').rfind(|s| !s.is_empty()) {
                 if RESERVED_WORDS.contains(&name) {
                     found.push((i + 1, name.to_string()));
                 }

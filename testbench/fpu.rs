@@ -282,10 +282,10 @@ fn mismatch_report_is_readable_and_writes_vcd() {
 #[test]
 fn packed_schedules_stream_at_documented_rates() {
     for op in [op::ADD, op::SUB, op::MUL, op::CMP] {
-        let s = Schedule::packed(&vec![(op, 0, 0); 10]);
+        let s = Schedule::packed(&[(op, 0, 0); 10]);
         assert!(s.issues.iter().all(|i| i.when == When::After(1)), "{}: {:?}", fpu_ref::op_name(op), s.issues);
     }
-    let s = Schedule::packed(&vec![(op::DIV, 0, 0); 10]);
+    let s = Schedule::packed(&[(op::DIV, 0, 0); 10]);
     assert_eq!(s.issues[0].when, When::After(1));
     assert!(s.issues[1..].iter().all(|i| i.when == When::After(raytri::rtl::fpu::DIV_INTERVAL)));
     // Mixed: add in cycle 1 (due 4), compare in 2 (due 3); a compare in 3
@@ -379,7 +379,7 @@ fn yosys_synth_no_latch() {
     assert!(out.status.success(), "yosys failed (log {}):\n{}\n{}", log.display(), String::from_utf8_lossy(&out.stderr), text);
     assert!(!text.contains("Latch inferred"), "yosys inferred a latch (log {})", log.display());
     // The last count is the whole hierarchy.
-    let cells = text.lines().filter(|l| l.trim_start().starts_with("Number of cells")).last().unwrap_or("").trim().to_string();
+    let cells = text.lines().rfind(|l| l.trim_start().starts_with("Number of cells")).unwrap_or("").trim().to_string();
     println!("yosys synth fpu.v: check -assert ok, no latch; {cells} (log {})", log.display());
 }
 

@@ -144,8 +144,8 @@ pub fn run(a: Args) -> Result<()> {
         let chk = fpu_driver::check(&c.sched, &log);
         let rep = fpu_score::score(backend, &c.sched, &chk);
         cycles += rep.cycles;
-        for o in 0..8 {
-            checked[o] += rep.checked[o];
+        for (c, r) in checked.iter_mut().zip(rep.checked) {
+            *c += r;
         }
         total_mismatches += rep.total_mismatches;
         total_protocol += rep.total_protocol;
@@ -191,7 +191,6 @@ pub fn run(a: Args) -> Result<()> {
         let log = prun.wait(b)?;
         score(&prev, log);
     }
-    drop(score);
     producer.join().map_err(|_| anyhow::anyhow!("generator thread panicked"))?;
     pb.finish_and_clear();
     let secs = t0.elapsed().as_secs_f64();

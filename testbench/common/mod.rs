@@ -11,7 +11,7 @@ use std::time::Instant;
 
 /// `true` when the environment variable `CI` is `true`.
 pub fn ci() -> bool {
-    std::env::var("CI").map_or(false, |v| v == "true")
+    std::env::var("CI").is_ok_and(|v| v == "true")
 }
 
 /// Whether a test needing `what` (checked by `probe`) can run. A missing tool
