@@ -290,7 +290,7 @@ pub fn directed() -> Vec<Directed> {
         d(3, 0x0000_0001, 0x7F7F_FFFF, "min subnormal / max underflows to 0: UF|NX"),
         d(2, 0x7F7F_FFFF, 0x4000_0000, "max * 2 overflows: OF|NX"),
         d(0, 0x7F7F_FFFF, 0x7F7F_FFFF, "max + max overflows"),
-        d(0, 0x7F7F_FFFF, 0x7300_0000, "max + half ulp: tie to even stays max"),
+        d(0, 0x7F7F_FFFF, 0x7300_0000, "max + half ulp: a tie, to even = 2^128: overflows to Inf"),
         d(0, 0x7F7F_FFFF, 0x7300_0001, "max + just over half ulp overflows"),
         d(2, 0x0000_0001, 0x3F00_0000, "min subnormal / 2: tie to even gives +0, UF|NX"),
         d(2, 0x0000_0001, 0x3F40_0000, "min subnormal * 0.75 rounds up to min subnormal"),

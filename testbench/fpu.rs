@@ -343,6 +343,40 @@ proptest! {
     }
 }
 
+/// The Verilog path can fail: the emitted fpu.v with one rounding bug
+/// planted (ties no longer go to even) is caught by the directed cases
+/// under Icarus, with the bad case reported.
+#[test]
+fn verilog_path_detects_a_planted_bug() {
+    let sim = Simulator::Icarus;
+    if !backend_present(Backend::Verilog(sim)) {
+        return;
+    }
+    let good = raytri::rtl::emit::fpu_verilog();
+    // Mutation site: the rounder's round-up condition `guard & (sticky | lsb)`.
+    let site = "(guard & (sticky | yd[32'h8]))";
+    assert_eq!(
+        good.matches(site).count(),
+        1,
+        "mutation site {site:?} not found once in fpu.v: update this test to the rounder's emitted round-up condition"
+    );
+    let mut bench = fpu_driver::fpu_bench(false);
+    bench.name = "fpu_tb_mutant".into();
+    bench.sources[1].1 = good.replace(site, "(guard & sticky)");
+    let compiled = verilog::build(sim, &bench).unwrap();
+    let sched = directed_schedule();
+    let log = fpu_driver::run_verilog(&compiled, &sched, &fpu_driver::run_dir("mutant-icarus"), None).unwrap();
+    let rep = fpu_score::score(Backend::Verilog(sim), &sched, &fpu_driver::check(&sched, &log));
+    assert!(rep.total_mismatches > 0, "the planted rounding bug went unnoticed");
+    // A tie with an odd last bit: 0x00800003 / 2 must round up to 0x00400002.
+    assert!(
+        rep.mismatches.iter().any(|m| m.op == op::MUL && m.b == 0x0080_0003 && m.expected.0 == 0x0040_0002),
+        "{}",
+        rep.details()
+    );
+    println!("planted rounding bug in fpu.v: caught by {} of {} directed vectors (icarus)", rep.total_mismatches, rep.total());
+}
+
 /// No declared name in the emitted Verilog is a Verilog-2005 reserved word.
 #[test]
 fn emitted_verilog_has_no_reserved_words() {
