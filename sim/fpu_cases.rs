@@ -218,7 +218,7 @@ pub fn random_case(rng: &mut impl Rng, op: u8) -> Case {
 /// `n` random cases of each op in `ops`, interleaved in random order.
 pub fn random_mix(seed: u64, ops: &[u8], n: usize) -> Vec<Case> {
     let mut rng = StdRng::seed_from_u64(seed);
-    let mut v: Vec<Case> = ops.iter().flat_map(|&op| std::iter::repeat((op, 0, 0)).take(n)).collect();
+    let mut v: Vec<Case> = ops.iter().flat_map(|&op| std::iter::repeat_n((op, 0, 0), n)).collect();
     // Fisher–Yates on the op order, then fill in operands.
     for i in (1..v.len()).rev() {
         let j = rng.gen_range(0..=i);
@@ -290,7 +290,7 @@ pub fn directed() -> Vec<Directed> {
         d(3, 0x0000_0001, 0x7F7F_FFFF, "min subnormal / max underflows to 0: UF|NX"),
         d(2, 0x7F7F_FFFF, 0x4000_0000, "max * 2 overflows: OF|NX"),
         d(0, 0x7F7F_FFFF, 0x7F7F_FFFF, "max + max overflows"),
-        d(0, 0x7F7F_FFFF, 0x7300_0000, "max + half ulp: tie to even stays max"),
+        d(0, 0x7F7F_FFFF, 0x7300_0000, "max + half ulp: a tie, to even = 2^128: overflows to Inf"),
         d(0, 0x7F7F_FFFF, 0x7300_0001, "max + just over half ulp overflows"),
         d(2, 0x0000_0001, 0x3F00_0000, "min subnormal / 2: tie to even gives +0, UF|NX"),
         d(2, 0x0000_0001, 0x3F40_0000, "min subnormal * 0.75 rounds up to min subnormal"),

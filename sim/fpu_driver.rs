@@ -90,7 +90,7 @@ impl Schedule {
         for &(op, a, b) in cases {
             let mut s = t + 1;
             loop {
-                let div_ok = op != op::DIV || last_div.map_or(true, |d| s >= d + DIV_INTERVAL as u64);
+                let div_ok = op != op::DIV || last_div.is_none_or(|d| s >= d + DIV_INTERVAL as u64);
                 if div_ok && !due.contains(&(s + latency(op))) {
                     break;
                 }
@@ -282,7 +282,7 @@ fn nominal_timeline(s: &Schedule) -> Timeline {
     let mut cycle = 0;
     loop {
         cycle += 1;
-        let ready = due.remove(&cycle).map_or(false, |v| {
+        let ready = due.remove(&cycle).is_some_and(|v| {
             outstanding.retain(|i| !v.contains(i));
             true
         });
@@ -386,6 +386,7 @@ pub fn run_native(sched: &Schedule, vcd: Option<&Path>) -> Result<Log> {
     let (mut op_g, mut a_g, mut b_g) = (0u8, 0u32, 0u32);
     let (mut held_r, mut held_f) = (0u32, 0u8);
     let mut rst_prev = true;
+    let mut start_prev = false;
     let (mut starts, mut readies) = (0u64, 0u64);
     let mut cycle = 0u64;
     loop {
@@ -409,10 +410,12 @@ pub fn run_native(sched: &Schedule, vcd: Option<&Path>) -> Result<Log> {
                 held_f = flags;
             }
         }
-        // Garbage on the operand inputs unless starting (as the testbench).
-        op_g ^= 0b101;
-        a_g = !a_g;
-        b_g = b_g.rotate_left(1) ^ 0x5A5A_5A5A;
+        // The cycle after a start, the operand inputs become garbage (as the testbench).
+        if start_prev {
+            op_g ^= 0b101;
+            a_g = !a_g;
+            b_g = b_g.rotate_left(1) ^ 0x5A5A_5A5A;
+        }
         let mut start = false;
         let mut rst = false;
         match seq.step(cycle, ready) {
@@ -433,6 +436,7 @@ pub fn run_native(sched: &Schedule, vcd: Option<&Path>) -> Result<Log> {
             Action::Done => break,
         }
         rst_prev = rst;
+        start_prev = start;
         sim.uut.rst.next = rst;
         sim.uut.start_i.next = start;
         sim.uut.op_i.next = (op_g as u64).into();
@@ -598,8 +602,9 @@ impl Backend {
     }
 }
 
-/// Lint waivers for Verilator, each with its reason (`sim/verilator.vlt`).
-pub const VERILATOR_WAIVERS: &str = include_str!("verilator.vlt");
+/// Lint waivers for Verilator, each with its reason: the project's one
+/// waiver file, `synth/lint.vlt`.
+pub const VERILATOR_WAIVERS: &str = include_str!("../synth/lint.vlt");
 /// The FPU testbench.
 pub const FPU_TB: &str = include_str!("tb/fpu_tb.v");
 
@@ -620,32 +625,75 @@ pub fn build_fpu_bench(sim: Simulator, trace: bool) -> Result<Compiled> {
     verilog::build(sim, &fpu_bench(trace))
 }
 
-/// Runs `sched` through `bench` (built by [`build_fpu_bench`]): writes the
-/// vector file under `workdir`, runs the simulator, parses its log.
-pub fn run_verilog(bench: &Compiled, sched: &Schedule, workdir: &Path, vcd: Option<&Path>) -> Result<Log> {
-    std::fs::create_dir_all(workdir).with_context(|| format!("cannot create {}", workdir.display()))?;
-    let vec_path = workdir.join("vectors.txt");
-    let out_path = workdir.join("log.txt");
-    {
-        let f = std::fs::File::create(&vec_path).with_context(|| format!("cannot create {}", vec_path.display()))?;
-        let mut w = std::io::BufWriter::new(f);
-        sched.write_vectors(&mut w)?;
-        w.flush()?;
+/// Writes the vector file of `sched` to `path`.
+pub fn write_vector_file(sched: &Schedule, path: &Path) -> Result<()> {
+    if let Some(d) = path.parent() {
+        std::fs::create_dir_all(d).with_context(|| format!("cannot create {}", d.display()))?;
     }
-    let _ = std::fs::remove_file(&out_path);
+    let f = std::fs::File::create(path).with_context(|| format!("cannot create {}", path.display()))?;
+    let mut w = std::io::BufWriter::new(f);
+    sched.write_vectors(&mut w)?;
+    w.flush()?;
+    Ok(())
+}
+
+fn bench_args(vec_path: &Path, out_path: &Path, vcd: Option<&Path>) -> Vec<String> {
     let mut args = vec![format!("vectors={}", vec_path.display()), format!("out={}", out_path.display())];
     if let Some(v) = vcd {
         args.push(format!("vcd={}", v.display()));
     }
-    bench.run(&args, workdir)?;
-    let text = std::fs::read_to_string(&out_path)
+    args
+}
+
+fn read_log(bench: &Compiled, out_path: &Path) -> Result<Log> {
+    let text = std::fs::read_to_string(out_path)
         .with_context(|| format!("{} bench wrote no log {}", bench.sim.name(), out_path.display()))?;
     Log::parse(&text)
 }
 
+/// Runs `bench` (built by [`build_fpu_bench`]) on an existing vector file;
+/// the log goes to `out_path`, which is parsed and returned.
+pub fn run_verilog_file(bench: &Compiled, vec_path: &Path, out_path: &Path, vcd: Option<&Path>) -> Result<Log> {
+    let workdir = out_path.parent().unwrap_or(Path::new("."));
+    let _ = std::fs::remove_file(out_path);
+    bench.run(&bench_args(vec_path, out_path, vcd), workdir)?;
+    read_log(bench, out_path)
+}
+
+/// A Verilog run started by [`spawn_verilog_file`].
+pub struct PendingRun {
+    child: std::process::Child,
+    out_path: PathBuf,
+}
+
+/// Starts `bench` on an existing vector file without waiting (so the caller
+/// can score the previous run meanwhile); finish with [`PendingRun::wait`].
+pub fn spawn_verilog_file(bench: &Compiled, vec_path: &Path, out_path: &Path) -> Result<PendingRun> {
+    let workdir = out_path.parent().unwrap_or(Path::new("."));
+    let _ = std::fs::remove_file(out_path);
+    let child = bench.spawn(&bench_args(vec_path, out_path, None), workdir)?;
+    Ok(PendingRun { child, out_path: out_path.to_path_buf() })
+}
+
+impl PendingRun {
+    /// Waits for the run and parses its log.
+    pub fn wait(self, bench: &Compiled) -> Result<Log> {
+        bench.wait(self.child)?;
+        read_log(bench, &self.out_path)
+    }
+}
+
+/// Runs `sched` through `bench` (built by [`build_fpu_bench`]): writes the
+/// vector file under `workdir`, runs the simulator, parses its log.
+pub fn run_verilog(bench: &Compiled, sched: &Schedule, workdir: &Path, vcd: Option<&Path>) -> Result<Log> {
+    let vec_path = workdir.join("vectors.txt");
+    write_vector_file(sched, &vec_path)?;
+    run_verilog_file(bench, &vec_path, &workdir.join("log.txt"), vcd)
+}
+
 /// A directory for the files of one run, under `target/fpu-runs/`.
 pub fn run_dir(name: &str) -> PathBuf {
-    verilog::target_dir().join("fpu-runs").join(name)
+    verilog::target_dir().join("fpu-runs").join(file_safe(name))
 }
 
 /// Runs `sched` on `backend`; `name` names its run directory (Verilog) and
@@ -658,4 +706,9 @@ pub fn run(backend: Backend, sched: &Schedule, name: &str, vcd: Option<&Path>) -
             run_verilog(&bench, sched, &run_dir(&format!("{name}-{}", sim.name())), vcd)
         }
     }
+}
+
+/// `name` with every character but letters, digits, `-`, `_` and `.` replaced by `-`.
+pub fn file_safe(name: &str) -> String {
+    name.chars().map(|c| if c.is_ascii_alphanumeric() || "-_.".contains(c) { c } else { '-' }).collect()
 }

@@ -70,7 +70,7 @@ impl Mismatch {
     pub fn describe(&self) -> String {
         let mut s = format!("{} a={} b={}\n", op_name(self.op), operand(self.a), operand(self.b));
         let (er, ef) = self.expected;
-        let _ = write!(s, "      expected {} flags {:05b} {}\n", result(self.op, er), ef, flags_str(ef));
+        let _ = writeln!(s, "      expected {} flags {:05b} {}", result(self.op, er), ef, flags_str(ef));
         match self.actual {
             Some((ar, af)) => {
                 let _ = write!(s, "      actual   {} flags {:05b} {}", result(self.op, ar), af, flags_str(af));
@@ -199,7 +199,7 @@ pub fn write_mismatch_vcd(backend: Backend, sched: &Schedule, rep: &Report, tag:
         backends.push(backend);
     }
     for be in backends {
-        let path = dir.join(format!("{tag}-{}-{}-{:08x}-{:08x}.vcd", be.name(), op_name(is.op), is.a, is.b));
+        let path = dir.join(fpu_driver::file_safe(&format!("{tag}-{}-{}-{:08x}-{:08x}.vcd", be.name(), op_name(is.op), is.a, is.b)));
         let reproduced = match fpu_driver::run(be, &window, &format!("mismatch-{tag}"), Some(&path)) {
             Ok(log) => {
                 let c = fpu_driver::check(&window, &log);

@@ -35,6 +35,10 @@ enum Command {
     Scenes(cli::scenes::Args),
     /// Synthesize with Yosys and nextpnr-ice40; write DIR/report.md and DIR/report.json
     Synth(cli::synth::Args),
+    /// Long random verification of the FPU's Verilog against SoftFloat (default: 10 million cases per op, Verilator)
+    FpuSoak(cli::fpu_soak::Args),
+    /// Print the FPU's operations, latencies and overlap rules
+    Info(cli::info::Args),
 }
 
 fn main() {
@@ -48,6 +52,8 @@ fn main() {
         Command::Render(a) => cli::render::run(a),
         Command::Scenes(a) => cli::scenes::run(a),
         Command::Synth(a) => cli::synth::run(a),
+        Command::FpuSoak(a) => cli::fpu_soak::run(a),
+        Command::Info(a) => cli::info::run(a),
     };
     if let Err(e) = result {
         eprintln!("raytri: error: {e:#}");

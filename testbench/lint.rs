@@ -65,3 +65,36 @@ fn every_waiver_has_a_reason() {
     }
     assert!(count > 0, "synth/lint.vlt has no waiver; then pass no file rather than an empty one");
 }
+
+/// The accelerator's testbenches are lint-clean too, with no waiver of their
+/// own (those of `synth/lint.vlt` name only the design files), with and
+/// without tracing. (The FPU's testbench: `testbench/fpu.rs`.)
+#[test]
+fn accelerator_testbenches_lint_clean() {
+    let Some(_) = tools::tool_or_skip("accelerator_testbenches_lint_clean", "verilator") else { return };
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("lint-tb");
+    std::fs::create_dir_all(&dir).unwrap();
+    let design = dir.join("ray_triangle_intersection.v");
+    std::fs::write(&design, raytri::rtl::emit::accelerator_verilog()).unwrap();
+    let benches = [
+        ("rti_tb", raytri::sim::rti_driver::RTI_TB),
+        ("rti_req_tb", raytri::sim::rti_requests::RTI_REQ_TB),
+    ];
+    for (top, text) in benches {
+        let tb = dir.join(format!("{top}.v"));
+        std::fs::write(&tb, text).unwrap();
+        for defines in [&[][..], &["-DTB_TRACE"][..]] {
+            let out = Command::new("verilator")
+                .args(["--lint-only", "-Wall", "--timing", "--top-module", top])
+                .args(defines)
+                .arg(waivers())
+                .arg(&tb)
+                .arg(&design)
+                .output()
+                .expect("run verilator");
+            let msg = String::from_utf8_lossy(&out.stderr);
+            assert!(out.status.success() && !msg.contains("%Warning"), "verilator -Wall {defines:?} on {top}.v:\n{msg}");
+        }
+        eprintln!("lint: {top}: clean");
+    }
+}

@@ -30,11 +30,13 @@ module rti_req_tb;
         .done_o(done_o), .collision_o(collision_o), .data_o(data_o)
     );
 
-    always #5 clk = ~clk;
+    always #5 clk <= ~clk;
 
     reg [1023:0] vec_path;
     reg [1023:0] out_path;
+`ifdef TB_TRACE
     reg [1023:0] vcd_path;
+`endif
     integer fin, fout, code, k, cycle, strobe, timeout, waited;
     reg [31:0] word;
     reg [31:0] words [0:14];

@@ -35,13 +35,16 @@ module rti_tb;
         .done_o(done_o), .collision_o(collision_o), .data_o(data_o)
     );
 
-    always #5 clk = ~clk;
+    always #5 clk <= ~clk;
 
     reg [1023:0] stim_path;
     reg [1023:0] out_path;
+`ifdef TB_TRACE
     reg [1023:0] vcd_path;
+`endif
     integer fin, fout, code, cycle, left;
-    reg [31:0] v_rst, v_av, v_data, v_count;
+    reg [31:0] v_data, v_count;
+    reg [3:0] v_rst, v_av;
     reg prev_done, prev_col;
     reg [31:0] prev_data;
     reg eof;
@@ -90,8 +93,8 @@ module rti_tb;
                 end
             end
             if (!eof) begin
-                rst = v_rst[0];
-                data_av_i = v_av[0];
+                rst = (v_rst != 4'd0);
+                data_av_i = (v_av != 4'd0);
                 data_i = v_data;
                 left = left - 1;
                 cycle = cycle + 1;

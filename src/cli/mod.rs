@@ -1,5 +1,7 @@
 //! One module per `raytri` subcommand.
 pub mod demo;
+pub mod fpu_soak;
+pub mod info;
 pub mod verilog;
 pub mod golden;
 pub mod render;
