@@ -1,13 +1,25 @@
 //! `raytri info` — what the generated hardware is: the FPU's operations,
-//! latencies and overlap rules (from `rtl::fpu`, the table its header documents).
+//! latencies and overlap rules (from `rtl::fpu`, the table its header
+//! documents), and the accelerator's latency per exit and microprogram (from
+//! the schedule it is built with).
 use anyhow::Result;
 use raytri::golden::fpu_ref::op_name;
 use raytri::rtl::fpu::{DIV_INTERVAL, LATENCY};
 
 #[derive(clap::Args)]
-pub struct Args {}
+#[command(
+    about = "Print the FPU's latencies and rules and the accelerator's latency per exit",
+    long_about = "Prints the FPU's operations, latencies and overlap rules, and the accelerator's latency \
+per exit of the algorithm (from the static schedule it is built with; the cycle model of src/golden/cycle.rs \
+must agree, which testbench/accel.rs checks). --schedule also prints the microprogram, one line per cycle."
+)]
+pub struct Args {
+    /// Also print the accelerator's schedule, one line per cycle of the Run phase
+    #[arg(long)]
+    pub schedule: bool,
+}
 
-pub fn run(_a: Args) -> Result<()> {
+pub fn run(a: Args) -> Result<()> {
     println!("fpu (Verilog module `fpu`, rtl/fpu/fpu.rs): IEEE-754 binary32, round to nearest even,");
     println!("subnormals supported, canonical NaN 0x7FC00000, flags {{NV, DZ, OF, UF, NX}}");
     println!();
@@ -28,5 +40,30 @@ pub fn run(_a: Args) -> Result<()> {
     println!("held until the next result. Simple protocol (always works): start in the cycle");
     println!("ready_o is high or later. Overlapping is allowed if (1) no two results fall due in");
     println!("the same cycle and (2) divisions start >= {DIV_INTERVAL} cycles apart.");
+    println!();
+    let (s, _) = raytri::rtl::accel::default_schedule();
+    use raytri::rtl::accel::program::ExitKind;
+    println!("ray_triangle_intersection (rtl/accel/): latency from the start strobe to done_o,");
+    println!("by exit of the algorithm (SPEC §2); a back-to-back stream adds 16 load cycles each:");
+    for (name, k) in [
+        ("a in (-eps, eps)  (parallel)", ExitKind::Parallel),
+        ("u < 0 or u > 1", ExitKind::U),
+        ("v < 0 or u + v > 1", ExitKind::V),
+        ("t > eps false", ExitKind::T),
+        ("hit", ExitKind::Hit),
+    ] {
+        println!("  {name:<30} {:>3} cycles", s.exit_step[&k] + 1);
+    }
+    println!(
+        "  ({} FPU operations in {} steps, {} registers; the thesis: 796 cycles for a hit)",
+        s.issue_step.len(),
+        s.steps.len(),
+        s.regs_used
+    );
+    if a.schedule {
+        println!();
+        println!("schedule (step k runs in cycle start strobe + k; operands r<n> = register n):");
+        print!("{}", s.listing());
+    }
     Ok(())
 }
