@@ -614,7 +614,7 @@ pub fn fpu_bench(trace: bool) -> Bench {
         name: "fpu_tb".into(),
         top: "fpu_tb".into(),
         sources: vec![("fpu_tb.v".into(), FPU_TB.into()), ("fpu.v".into(), crate::rtl::emit::fpu_verilog())],
-        verilator_config: vec![("verilator.vlt".into(), VERILATOR_WAIVERS.into())],
+        verilator_config: vec![("lint.vlt".into(), VERILATOR_WAIVERS.into())],
         defines: vec![],
         trace,
     }

@@ -260,14 +260,21 @@ pub const RTI_TB: &str = include_str!("tb/rti_tb.v");
 
 /// The testbench with the emitted `ray_triangle_intersection.v`.
 pub fn bench(trace: bool) -> Bench {
+    accelerator_bench("rti_tb", RTI_TB, trace)
+}
+
+/// A testbench `top` (source `tb`, its module named `top`) with the emitted
+/// `ray_triangle_intersection.v` and the project's Verilator waivers;
+/// `trace` builds it with `-DTB_TRACE` (VCD support).
+pub fn accelerator_bench(top: &str, tb: &str, trace: bool) -> Bench {
     Bench {
-        name: "rti_tb".into(),
-        top: "rti_tb".into(),
+        name: top.into(),
+        top: top.into(),
         sources: vec![
-            ("rti_tb.v".into(), RTI_TB.into()),
+            (format!("{top}.v"), tb.into()),
             ("ray_triangle_intersection.v".into(), crate::rtl::emit::accelerator_verilog()),
         ],
-        verilator_config: vec![("verilator.vlt".into(), super::fpu_driver::VERILATOR_WAIVERS.into())],
+        verilator_config: vec![("lint.vlt".into(), super::fpu_driver::VERILATOR_WAIVERS.into())],
         defines: if trace { vec!["TB_TRACE".into()] } else { vec![] },
         trace,
     }

@@ -82,17 +82,7 @@ pub const RTI_REQ_TB: &str = include_str!("tb/rti_req_tb.v");
 
 /// The request testbench with the emitted `ray_triangle_intersection.v`.
 pub fn bench(trace: bool) -> Bench {
-    Bench {
-        name: "rti_req_tb".into(),
-        top: "rti_req_tb".into(),
-        sources: vec![
-            ("rti_req_tb.v".into(), RTI_REQ_TB.into()),
-            ("ray_triangle_intersection.v".into(), crate::rtl::emit::accelerator_verilog()),
-        ],
-        verilator_config: vec![("verilator.vlt".into(), super::fpu_driver::VERILATOR_WAIVERS.into())],
-        defines: if trace { vec!["TB_TRACE".into()] } else { vec![] },
-        trace,
-    }
+    super::rti_driver::accelerator_bench("rti_req_tb", RTI_REQ_TB, trace)
 }
 
 /// Builds the request testbench for `sim` (cached under target/).
