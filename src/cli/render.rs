@@ -38,7 +38,7 @@ pub struct Args {
     /// Test every ray against every triangle (as the thesis' software did) instead of using the BVH
     #[arg(long)]
     pub no_bvh: bool,
-    /// Folder of the shared meshes [default: $RAYTRI_MESHES, else ../shared/data/meshes]
+    /// Folder of the meshes [default: $RAYTRI_MESHES, else data/meshes of the source tree, else ../shared/data/meshes]
     #[arg(long, value_name = "DIR")]
     pub meshes: Option<PathBuf>,
     /// No progress bar

@@ -46,7 +46,7 @@ pub struct Args {
     /// Worker threads for the golden engine [default: one per core]
     #[arg(long)]
     pub threads: Option<usize>,
-    /// Folder of the shared meshes [default: $RAYTRI_MESHES, else ../shared/data/meshes]
+    /// Folder of the meshes [default: $RAYTRI_MESHES, else data/meshes of the source tree, else ../shared/data/meshes]
     #[arg(long, value_name = "DIR")]
     pub meshes: Option<PathBuf>,
 }

@@ -198,8 +198,8 @@ mod tests {
 
     #[test]
     fn the_shared_meshes_load_with_their_documented_counts() {
-        // Counts from ../shared/data/meshes/README.md.
-        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/meshes");
+        // Counts from data/meshes/README.md.
+        let dir = crate::render::scene::mesh_dir(None);
         for (file, tris, verts) in [
             ("cube.obj", 12, 8),
             ("teapot.obj", 6320, 3644),
