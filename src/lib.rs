@@ -7,6 +7,7 @@ pub mod rtl;
 #[path = "../sim/mod.rs"]
 pub mod sim;
 
+pub mod figures;
 pub mod golden;
 pub mod render;
 pub mod vectors;

@@ -35,6 +35,12 @@ enum Command {
     Scenes(cli::scenes::Args),
     /// Synthesize with Yosys and nextpnr-ice40; write DIR/report.md and DIR/report.json
     Synth(cli::synth::Args),
+    /// Throughput table: intersections/s = Fmax / cycles per exit, beside the thesis' figures and Table 11
+    Throughput(cli::throughput::Args),
+    /// Simulation speed of golden, native, Icarus, Verilator on the same vectors, answers checked against golden
+    Bench(cli::bench::Args),
+    /// Every figure from its command (synth, throughput, bench, scenes) into DIR/results.md and .json
+    Report(cli::report::Args),
 }
 
 fn main() {
@@ -48,6 +54,9 @@ fn main() {
         Command::Render(a) => cli::render::run(a),
         Command::Scenes(a) => cli::scenes::run(a),
         Command::Synth(a) => cli::synth::run(a),
+        Command::Throughput(a) => cli::throughput::run(a),
+        Command::Bench(a) => cli::bench::run(a),
+        Command::Report(a) => cli::report::run(a),
     };
     if let Err(e) = result {
         eprintln!("raytri: error: {e:#}");

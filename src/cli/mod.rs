@@ -1,9 +1,12 @@
 //! One module per `raytri` subcommand.
+pub mod bench;
 pub mod demo;
 pub mod verilog;
 pub mod golden;
 pub mod render;
+pub mod report;
 pub mod scenes;
 pub mod sim;
 pub mod soak;
 pub mod synth;
+pub mod throughput;

@@ -1,0 +1,356 @@
+//! `raytri report --out DIR` — every figure of the project, each from the
+//! command that makes it, into DIR/results.md and DIR/results.json.
+//!
+//! Each step runs this same program as a child process with the arguments
+//! printed above its table, so every table can be remade by pasting its
+//! command; the child's progress goes to the terminal, its standard output
+//! (the table) into the page.
+use anyhow::{bail, Context, Result};
+use raytri::figures::machine::{self, Machine};
+use raytri::figures::throughput::Clock;
+use serde_json::{json, Value};
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::Instant;
+
+#[derive(clap::Args)]
+#[command(
+    about = "Every figure from its command: synth, throughput, bench, scenes into DIR/results.md and .json",
+    long_about = "Runs, as child processes of this program, in this order:\n\n\
+  1. raytri synth --out DIR/synth --seeds N --no-bars      (skipped with --synth-report or --fmax-mhz)\n\
+  2. raytri throughput --synth-report DIR/synth/report.json --json DIR/throughput.json\n\
+  3. raytri bench --runs R --vectors V --json DIR/bench.json\n\
+  4. raytri scenes --clock-mhz FMAX\n\n\
+and writes DIR/results.md: each table under the exact command that produced it, when it ran and how long \
+it took, after a header with the date (UTC), the machine (nproc, CPU model from /proc/cpuinfo, memory, \
+kernel), the versions of the tools and the commit. DIR/results.json holds the same, with the JSON of \
+synth, throughput and bench. The README's results section is made from this page.\n\n\
+A full run takes about 15 minutes on 2 cores (synthesis about 5, the benchmark a few, the scenes a few). \
+Exits 1 if a step failed (the page is written anyway, with the failure in its section).",
+    after_help = "Examples:\n  raytri report --out target/report\n  \
+raytri report --out target/report --synth-report target/synth/report.json\n  \
+raytri report --out target/quick --fmax-mhz 30 --bench-vectors 50 --bench-runs 1 --scenes default,cube"
+)]
+pub struct Args {
+    /// Output directory (created if missing)
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Take an existing `raytri synth` report.json instead of running synthesis
+    #[arg(long, value_name = "FILE", conflicts_with = "fmax_mhz")]
+    pub synth_report: Option<PathBuf>,
+    /// No synthesis: compute the figures at this clock (MHz), said so on the page
+    #[arg(long, value_name = "MHZ")]
+    pub fmax_mhz: Option<f64>,
+    /// nextpnr seeds of the synthesis run (its Fmax is their median)
+    #[arg(long, default_value_t = 3, value_name = "N")]
+    pub seeds: u64,
+    /// `raytri bench --runs`
+    #[arg(long, default_value_t = 5, value_name = "N")]
+    pub bench_runs: usize,
+    /// `raytri bench --vectors`
+    #[arg(long, default_value_t = 2000, value_name = "N")]
+    pub bench_vectors: usize,
+    /// `raytri bench --engines` [default: all]
+    #[arg(long, value_delimiter = ',', value_name = "LIST")]
+    pub bench_engines: Vec<String>,
+    /// `raytri scenes --scenes` [default: all four]
+    #[arg(long, value_delimiter = ',', value_name = "LIST")]
+    pub scenes: Vec<String>,
+    /// `raytri scenes --width --height`, WxH [default: 400x300]
+    #[arg(long, value_name = "WxH")]
+    pub scenes_size: Option<String>,
+    /// `raytri scenes --no-check` (skip the small render on the native simulation)
+    #[arg(long)]
+    pub no_scene_check: bool,
+}
+
+/// One step: its command and what it gave.
+struct Step {
+    title: String,
+    /// Arguments after `raytri`.
+    args: Vec<String>,
+    started: String,
+    seconds: f64,
+    ok: bool,
+    /// What goes on the page.
+    markdown: String,
+    /// Its JSON file, if it wrote one.
+    json: Option<Value>,
+}
+
+impl Step {
+    fn command(&self) -> String {
+        std::iter::once("raytri".to_string()).chain(self.args.iter().map(|a| quote(a))).collect::<Vec<_>>().join(" ")
+    }
+}
+
+fn quote(a: &str) -> String {
+    if !a.is_empty() && a.chars().all(|c| c.is_ascii_alphanumeric() || "-_./,=:+".contains(c)) {
+        a.to_string()
+    } else {
+        format!("'{}'", a.replace('\'', "'\\''"))
+    }
+}
+
+fn s(p: &Path) -> String {
+    p.display().to_string()
+}
+
+/// Runs `raytri ARGS` (this executable); stdout captured, stderr to the terminal.
+fn run_child(title: &str, args: Vec<String>, json_file: Option<&Path>) -> Result<Step> {
+    let exe = std::env::current_exe().context("cannot find this program's executable")?;
+    let mut step = Step {
+        title: title.into(),
+        args,
+        started: machine::utc_now(),
+        seconds: 0.0,
+        ok: false,
+        markdown: String::new(),
+        json: None,
+    };
+    eprintln!("raytri report: == {title}: {}", step.command());
+    let t = Instant::now();
+    let out = Command::new(&exe)
+        .args(&step.args)
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::inherit())
+        .output()
+        .with_context(|| format!("cannot run {}", exe.display()))?;
+    step.seconds = t.elapsed().as_secs_f64();
+    step.ok = out.status.success();
+    step.markdown = String::from_utf8_lossy(&out.stdout).into_owned();
+    if !step.ok {
+        let _ = write!(
+            step.markdown,
+            "\n**This step FAILED ({}); its error is on the terminal that ran `raytri report`.**\n",
+            out.status
+        );
+    }
+    if let Some(p) = json_file {
+        step.json = std::fs::read_to_string(p).ok().and_then(|t| serde_json::from_str(&t).ok());
+    }
+    eprintln!("raytri report: {title}: {} in {:.1} s", if step.ok { "done" } else { "FAILED" }, step.seconds);
+    Ok(step)
+}
+
+/// The Summary and Bars sections of a `raytri synth` report.md.
+fn synth_sections(report_md: &str) -> String {
+    let start = report_md.find("## Summary").unwrap_or(0);
+    let rest = &report_md[start..];
+    let end = rest.find("\n## `").map_or(rest.len(), |i| i + 1);
+    rest[..end].to_string()
+}
+
+/// Headings one level down, to sit under the page's own.
+fn demote(md: &str) -> String {
+    md.lines().map(|l| if l.starts_with('#') { format!("#{l}\n") } else { format!("{l}\n") }).collect()
+}
+
+pub fn run(a: Args) -> Result<()> {
+    if let Some(f) = a.fmax_mhz {
+        Clock::given(f).context("--fmax-mhz")?;
+    }
+    std::fs::create_dir_all(&a.out).with_context(|| format!("cannot create {}", a.out.display()))?;
+    let started = machine::utc_now();
+    let t0 = Instant::now();
+    let invocation = std::iter::once("raytri".to_string())
+        .chain(std::env::args().skip(1).map(|x| quote(&x)))
+        .collect::<Vec<_>>()
+        .join(" ");
+    let mut steps: Vec<Step> = Vec::new();
+
+    // 1. Synthesis.
+    let synth_report: Option<PathBuf> = match (&a.synth_report, a.fmax_mhz) {
+        (Some(p), _) => {
+            if !p.is_file() {
+                bail!("--synth-report {}: no such file (make one with `raytri synth --out DIR`)", p.display());
+            }
+            Some(p.clone())
+        }
+        (None, Some(_)) => None,
+        (None, None) => {
+            let dir = a.out.join("synth");
+            let mut st = run_child(
+                "Synthesis",
+                vec!["synth".into(), "--out".into(), s(&dir), "--seeds".into(), a.seeds.to_string(), "--no-bars".into()],
+                Some(&dir.join("report.json")),
+            )?;
+            let md = std::fs::read_to_string(dir.join("report.md")).unwrap_or_default();
+            st.markdown = format!(
+                "{}\nThe full report, with the per-block breakdown, the critical paths and every tool command: `{}`.\n",
+                synth_sections(&md),
+                s(&dir.join("report.md"))
+            ) + if st.ok { "" } else { "\n**Synthesis FAILED; see the terminal.**\n" };
+            let ok = st.ok;
+            steps.push(st);
+            ok.then(|| dir.join("report.json"))
+        }
+    };
+    if let (Some(p), true) = (&a.synth_report, steps.is_empty()) {
+        // An existing report: its summary, with the command that made it.
+        let md_path = p.with_file_name("report.md");
+        let md = std::fs::read_to_string(&md_path).unwrap_or_default();
+        let json: Option<Value> = std::fs::read_to_string(p).ok().and_then(|t| serde_json::from_str(&t).ok());
+        let inv = json.as_ref().and_then(|j| j["invocation"].as_str()).unwrap_or("raytri synth").to_string();
+        let modified = std::fs::metadata(p)
+            .and_then(|m| m.modified())
+            .ok()
+            .and_then(|t| t.duration_since(std::time::UNIX_EPOCH).ok())
+            .map_or("unknown".into(), |d| machine::utc(d.as_secs()));
+        steps.push(Step {
+            title: "Synthesis (existing report)".into(),
+            args: inv.split_whitespace().skip(1).map(String::from).collect(),
+            started: format!("earlier (report written {modified})"),
+            seconds: json
+                .as_ref()
+                .and_then(|j| j["commands"].as_array())
+                .map_or(0.0, |c| c.iter().filter_map(|x| x["seconds"].as_f64()).sum()),
+            ok: json.is_some(),
+            markdown: format!(
+                "Taken from `{}` (given with --synth-report; not rerun by this report).\n\n{}\nFull report: `{}`.\n",
+                s(p),
+                synth_sections(&md),
+                s(&md_path)
+            ),
+            json,
+        });
+    }
+
+    // The clock for the scenes.
+    let clock = match (&synth_report, a.fmax_mhz) {
+        (Some(p), _) => Clock::from_synth_report(p).ok(),
+        (None, Some(f)) => Clock::given(f).ok(),
+        (None, None) => None,
+    };
+
+    // 2. Throughput.
+    let tj = a.out.join("throughput.json");
+    let mut targs = vec!["throughput".to_string()];
+    match (&synth_report, a.fmax_mhz) {
+        (Some(p), _) => targs.extend(["--synth-report".into(), s(p)]),
+        (None, Some(f)) => targs.extend(["--fmax-mhz".into(), f.to_string()]),
+        (None, None) => {}
+    }
+    if clock.is_some() {
+        targs.extend(["--json".into(), s(&tj)]);
+        let _ = std::fs::remove_file(&tj);
+        steps.push(run_child("Throughput", targs, Some(&tj))?);
+    } else {
+        steps.push(not_run("Throughput", targs, "no clock: the synthesis failed"));
+    }
+
+    // 3. Simulation speed.
+    let bj = a.out.join("bench.json");
+    let _ = std::fs::remove_file(&bj);
+    let mut bargs = vec![
+        "bench".to_string(),
+        "--runs".into(),
+        a.bench_runs.to_string(),
+        "--vectors".into(),
+        a.bench_vectors.to_string(),
+    ];
+    if !a.bench_engines.is_empty() {
+        bargs.extend(["--engines".into(), a.bench_engines.join(",")]);
+    }
+    bargs.extend(["--json".into(), s(&bj)]);
+    steps.push(run_child("Simulation speed", bargs, Some(&bj))?);
+
+    // 4. Scenes.
+    let mut sargs = vec!["scenes".to_string()];
+    if !a.scenes.is_empty() {
+        sargs.extend(["--scenes".into(), a.scenes.join(",")]);
+    }
+    if let Some(sz) = &a.scenes_size {
+        let (w, h) = sz.split_once(['x', 'X']).with_context(|| format!("--scenes-size {sz:?}: expected WxH"))?;
+        sargs.extend(["--width".into(), w.into(), "--height".into(), h.into()]);
+    }
+    if a.no_scene_check {
+        sargs.push("--no-check".into());
+    }
+    match &clock {
+        Some(c) => {
+            sargs.extend(["--clock-mhz".into(), c.mhz.to_string()]);
+            steps.push(run_child("Scenes", sargs, None)?);
+        }
+        None => steps.push(not_run("Scenes", sargs, "no clock: the synthesis failed")),
+    }
+
+    // The page.
+    let m = Machine::probe();
+    let tools = machine::tool_versions();
+    let commit = machine::commit();
+    let mut md = String::new();
+    let _ = writeln!(md, "# raytri results\n");
+    let _ = writeln!(
+        md,
+        "Made by `{invocation}`, started {started}, {:.0} s in all. Every table below is the output of the \
+         command above it, run by that report; paste a command to remake its table (`raytri` is \
+         `cargo run --release --` in this checkout). Nothing on this page was typed by hand.\n",
+        t0.elapsed().as_secs_f64()
+    );
+    let _ = writeln!(md, "- Machine: {}", m.line());
+    let _ = writeln!(md, "- Source: commit `{}`", commit.as_deref().unwrap_or("unknown (not a git checkout)"));
+    let _ = writeln!(md, "- Tools:");
+    for (t, v) in &tools {
+        let _ = writeln!(md, "  - `{t}`: {v}");
+    }
+    if a.fmax_mhz.is_some() {
+        let _ = writeln!(
+            md,
+            "- **Clock given by hand (--fmax-mhz {}): no synthesis ran; the rates are at that clock, not a measured Fmax.**",
+            a.fmax_mhz.unwrap_or_default()
+        );
+    }
+    let _ = writeln!(md);
+    for (i, st) in steps.iter().enumerate() {
+        let _ = writeln!(md, "## {}. {}\n", i + 1, st.title);
+        let _ = writeln!(md, "```sh\n{}\n```\n", st.command());
+        let _ = writeln!(
+            md,
+            "Ran {}{}{}.\n",
+            st.started,
+            if st.seconds > 0.0 { format!(", {:.1} s", st.seconds) } else { String::new() },
+            if st.ok { "" } else { ", **FAILED**" }
+        );
+        md.push_str(&demote(&st.markdown));
+        md.push('\n');
+    }
+    let md_path = a.out.join("results.md");
+    std::fs::write(&md_path, &md).with_context(|| format!("cannot write {}", md_path.display()))?;
+    let j = json!({
+        "invocation": invocation,
+        "started": started,
+        "seconds": t0.elapsed().as_secs_f64(),
+        "machine": m.to_json(),
+        "commit": commit,
+        "tools": tools.iter().map(|(t, v)| json!({"name": t, "version": v})).collect::<Vec<_>>(),
+        "clock_mhz": clock.as_ref().map(|c| c.mhz),
+        "clock_source": clock.as_ref().map(|c| c.source.clone()),
+        "steps": steps.iter().map(|st| json!({
+            "title": st.title, "command": st.command(), "started": st.started, "seconds": st.seconds,
+            "ok": st.ok, "markdown": st.markdown, "json": st.json,
+        })).collect::<Vec<_>>(),
+    });
+    let json_path = a.out.join("results.json");
+    super::throughput::write_json(&json_path, &j)?;
+    println!("wrote {} and {}", md_path.display(), json_path.display());
+    let failed: Vec<&str> = steps.iter().filter(|st| !st.ok).map(|st| st.title.as_str()).collect();
+    if !failed.is_empty() {
+        bail!("step(s) failed: {} (see {})", failed.join(", "), md_path.display());
+    }
+    Ok(())
+}
+
+fn not_run(title: &str, args: Vec<String>, why: &str) -> Step {
+    Step {
+        title: title.into(),
+        args,
+        started: "not run".into(),
+        seconds: 0.0,
+        ok: false,
+        markdown: format!("**Not run: {why}.**\n"),
+        json: None,
+    }
+}

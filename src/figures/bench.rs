@@ -1,0 +1,593 @@
+//! `raytri bench`: how fast each engine runs the same intersection requests
+//! — the golden model, the native Rust-HDL simulation, and the emitted
+//! Verilog under Icarus and Verilator — and whether they all answer alike.
+//!
+//! - Vectors: [`crate::sim::rti_cases::random_mix`] from a fixed seed (every
+//!   stimulus category of the accelerator's testbench, so every exit).
+//! - Each simulator runs them through the serial protocol, back to back
+//!   ([`crate::sim::rti_requests`]: `run_native`, the request testbench
+//!   `tb/rti_req_tb.v` under Icarus and Verilator); the golden model calls
+//!   [`crate::golden::model::intersect_words`] on each.
+//! - Build time (Icarus, Verilator) is measured apart: by default a cold
+//!   build into a fresh cache entry (removed afterwards); run times are the
+//!   median of N runs, each a whole pass over the vectors including the
+//!   simulator's start-up and its request/response files.
+//! - Every run of every engine is checked against the golden model, bit for
+//!   bit (`collision_o`, the 32 bits of `data_o`), and each simulator's
+//!   measured latencies against the cycle model ([`check`]).
+use crate::golden::{cycle, model};
+use crate::sim::rti_cases;
+use crate::sim::rti_requests::{self, Response};
+use crate::sim::verilog::{self, Compiled, Simulator};
+use anyhow::{bail, Context, Result};
+use rand::SeedableRng;
+use serde_json::{json, Value};
+use std::fmt::Write as _;
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+
+use super::{median, secs, si};
+
+/// One request: the 15 input words in SPEC §3 load order.
+pub type Words = [u32; 15];
+
+/// The benchmark's vectors: `n` requests of [`rti_cases::random_mix`] from `seed`.
+pub fn vectors(n: usize, seed: u64) -> Vec<Words> {
+    let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
+    rti_cases::random_mix(&mut rng, n)
+}
+
+/// The golden model's answer to each request; the latency is the cycle
+/// model's for the request's exit (what a simulator must measure).
+pub fn reference(reqs: &[Words]) -> Vec<Response> {
+    reqs.iter()
+        .map(|w| {
+            let o = model::intersect_words(w);
+            Response { collision: o.collision(), data: o.data_o, latency: cycle::latency(o.exit) }
+        })
+        .collect()
+}
+
+/// Tests by exit (golden model), in [`model::Exit::ALL`] order.
+pub fn exit_counts(reqs: &[Words]) -> [u64; 5] {
+    let mut c = [0u64; 5];
+    for w in reqs {
+        let e = model::intersect_words(w).exit;
+        c[model::Exit::ALL.iter().position(|&x| x == e).expect("an exit")] += 1;
+    }
+    c
+}
+
+// ---------------------------------------------------------------------------
+// Checking
+// ---------------------------------------------------------------------------
+
+/// One request whose answer differs from the expected one.
+#[derive(Clone, Debug)]
+pub struct Mismatch {
+    /// Index of the request (0-based).
+    pub index: usize,
+    pub words: Words,
+    pub expected: Response,
+    pub got: Response,
+}
+
+impl std::fmt::Display for Mismatch {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let w: Vec<String> = self.words.iter().map(|x| format!("{x:08x}")).collect();
+        write!(
+            f,
+            "request {} [{}] => {} {:08x} ({}) latency {}, expected {} {:08x} ({}) latency {}",
+            self.index + 1,
+            w.join(" "),
+            self.got.collision as u8,
+            self.got.data,
+            f32::from_bits(self.got.data),
+            self.got.latency,
+            self.expected.collision as u8,
+            self.expected.data,
+            f32::from_bits(self.expected.data),
+            self.expected.latency
+        )
+    }
+}
+
+/// The outcome of comparing an engine's answers with the golden model's.
+#[derive(Clone, Debug, Default)]
+pub struct Agreement {
+    /// Answers compared.
+    pub checked: usize,
+    /// The engine gave this many answers where `checked` were expected
+    /// (`None`: as many as requests).
+    pub count: Option<usize>,
+    /// Requests whose `collision_o` or `data_o` differ (bit for bit).
+    pub answers: Vec<Mismatch>,
+    /// Requests whose latency differs from the cycle model's (checked only
+    /// for engines that measure it).
+    pub latencies: Vec<Mismatch>,
+}
+
+impl Agreement {
+    pub fn ok(&self) -> bool {
+        self.count.is_none() && self.answers.is_empty() && self.latencies.is_empty()
+    }
+
+    /// A one-line verdict for the table.
+    pub fn summary(&self, latencies_checked: bool) -> String {
+        if let Some(n) = self.count {
+            return format!("**FAILED: {n} answers to {} requests**", self.checked);
+        }
+        let mut parts = Vec::new();
+        if self.answers.is_empty() {
+            parts.push(format!("all {} identical, bit for bit", self.checked));
+        } else {
+            parts.push(format!("**{} of {} DIFFER** (first: {})", self.answers.len(), self.checked, self.answers[0]));
+        }
+        if latencies_checked {
+            if self.latencies.is_empty() {
+                parts.push("latencies = cycle model".into());
+            } else {
+                parts.push(format!(
+                    "**{} latencies differ from the cycle model** (first: {})",
+                    self.latencies.len(),
+                    self.latencies[0]
+                ));
+            }
+        }
+        parts.join("; ")
+    }
+}
+
+/// Compares `got` with `expected` (the golden model's [`reference`]):
+/// `collision_o` and every bit of `data_o`, and, if `latencies`, the latency.
+pub fn check(reqs: &[Words], expected: &[Response], got: &[Response], latencies: bool) -> Agreement {
+    let mut a = Agreement { checked: expected.len(), ..Default::default() };
+    if got.len() != expected.len() {
+        a.count = Some(got.len());
+    }
+    for (i, (e, g)) in expected.iter().zip(got).enumerate() {
+        let m = || Mismatch { index: i, words: reqs[i], expected: *e, got: *g };
+        if e.collision != g.collision || e.data != g.data {
+            a.answers.push(m());
+        } else if latencies && e.latency != g.latency {
+            a.latencies.push(m());
+        }
+    }
+    a
+}
+
+// ---------------------------------------------------------------------------
+// Engines
+// ---------------------------------------------------------------------------
+
+/// How an engine's build went.
+#[derive(Clone, Copy, Debug)]
+pub enum Build {
+    /// Nothing to build (part of this program).
+    None,
+    /// A cold build, timed.
+    Cold(Duration),
+    /// Taken from the cache under target/sim-cache (time to get it, not a build time).
+    Cached(Duration),
+}
+
+/// Something that answers intersection requests.
+pub trait Engine {
+    /// Short name: `golden`, `native`, `icarus`, `verilator`.
+    fn name(&self) -> String;
+    /// What runs, for the table.
+    fn what(&self) -> String;
+    /// Whether it simulates clock cycles (and measures latencies).
+    fn simulates(&self) -> bool;
+    /// Error if it cannot run on this machine (a missing tool).
+    fn available(&self) -> Result<()> {
+        Ok(())
+    }
+    /// Builds what it needs.
+    fn build(&mut self) -> Result<Build>;
+    /// One answer per request, in order.
+    fn run(&mut self, reqs: &[Words]) -> Result<Vec<Response>>;
+    /// Removes what it built.
+    fn cleanup(&mut self) {}
+}
+
+/// The golden model.
+pub struct Golden;
+
+impl Engine for Golden {
+    fn name(&self) -> String {
+        "golden".into()
+    }
+    fn what(&self) -> String {
+        "golden model (src/golden, binary32 in Rust), no cycles".into()
+    }
+    fn simulates(&self) -> bool {
+        false
+    }
+    fn build(&mut self) -> Result<Build> {
+        Ok(Build::None)
+    }
+    fn run(&mut self, reqs: &[Words]) -> Result<Vec<Response>> {
+        Ok(reference(std::hint::black_box(reqs)))
+    }
+}
+
+/// The native Rust-HDL simulation through the serial protocol.
+pub struct Native;
+
+impl Engine for Native {
+    fn name(&self) -> String {
+        "native".into()
+    }
+    fn what(&self) -> String {
+        "Rust-HDL native simulation (`run_native`), serial protocol".into()
+    }
+    fn simulates(&self) -> bool {
+        true
+    }
+    fn build(&mut self) -> Result<Build> {
+        Ok(Build::None)
+    }
+    fn run(&mut self, reqs: &[Words]) -> Result<Vec<Response>> {
+        rti_requests::run_native(reqs, None)
+    }
+}
+
+/// The emitted Verilog under Icarus or Verilator: the request testbench.
+pub struct Verilog {
+    pub sim: Simulator,
+    /// Build into a fresh cache entry (timed, removed afterwards) instead of
+    /// taking the cached build.
+    pub cold: bool,
+    compiled: Option<Compiled>,
+    workdir: PathBuf,
+    remove: Option<PathBuf>,
+}
+
+impl Verilog {
+    pub fn new(sim: Simulator, cold: bool) -> Verilog {
+        let workdir = verilog::target_dir().join("raytri").join(format!("bench-{}-{}", sim.name(), std::process::id()));
+        Verilog { sim, cold, compiled: None, workdir, remove: None }
+    }
+}
+
+impl Engine for Verilog {
+    fn name(&self) -> String {
+        self.sim.name().into()
+    }
+    fn what(&self) -> String {
+        match self.sim {
+            Simulator::Icarus => "emitted Verilog, Icarus `vvp`, request testbench".into(),
+            Simulator::Verilator => "emitted Verilog, Verilator `--binary -O3`, request testbench".into(),
+        }
+    }
+    fn simulates(&self) -> bool {
+        true
+    }
+    fn available(&self) -> Result<()> {
+        verilog::require(self.sim)
+    }
+    fn build(&mut self) -> Result<Build> {
+        if !self.cold {
+            let t = Instant::now();
+            self.compiled = Some(rti_requests::build(self.sim, false)?);
+            return Ok(Build::Cached(t.elapsed()));
+        }
+        let mut b = rti_requests::bench(false);
+        let nonce = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_nanos());
+        b.name = format!("{}-bench-cold-{}-{nonce}", b.name, std::process::id());
+        let t = Instant::now();
+        let c = verilog::build(self.sim, &b)?;
+        let dt = t.elapsed();
+        self.remove = Some(c.dir.clone());
+        self.compiled = Some(c);
+        Ok(Build::Cold(dt))
+    }
+    fn run(&mut self, reqs: &[Words]) -> Result<Vec<Response>> {
+        let c = self.compiled.as_ref().context("internal: run before build")?;
+        rti_requests::run_compiled(c, reqs, &self.workdir, None)
+    }
+    fn cleanup(&mut self) {
+        if let Some(d) = self.remove.take() {
+            let _ = std::fs::remove_dir_all(d);
+        }
+        let _ = std::fs::remove_dir_all(&self.workdir);
+    }
+}
+
+/// The engines the command line knows, in the table's order.
+pub const ENGINES: [&str; 4] = ["golden", "native", "icarus", "verilator"];
+
+/// The engine called `name` (one of [`ENGINES`]).
+pub fn engine(name: &str, cold: bool) -> Result<Box<dyn Engine>> {
+    Ok(match name {
+        "golden" => Box::new(Golden),
+        "native" => Box::new(Native),
+        "icarus" => Box::new(Verilog::new(Simulator::Icarus, cold)),
+        "verilator" => Box::new(Verilog::new(Simulator::Verilator, cold)),
+        other => bail!("unknown engine `{other}`; the engines are: {}", ENGINES.join(", ")),
+    })
+}
+
+// ---------------------------------------------------------------------------
+// Measuring
+// ---------------------------------------------------------------------------
+
+/// What an engine did.
+#[derive(Clone, Debug)]
+pub enum Outcome {
+    /// It ran every run.
+    Ran {
+        build: Build,
+        /// Wall time of each run, seconds.
+        runs: Vec<f64>,
+        /// Clock cycles simulated in one run (simulators).
+        cycles: Option<u64>,
+        /// The first run that disagreed with the golden model, else the last.
+        agreement: Agreement,
+    },
+    /// It cannot run here (e.g. a missing tool): why.
+    Unavailable(String),
+    /// It failed (build or run): the error.
+    Failed(String),
+}
+
+/// One engine's row.
+#[derive(Clone, Debug)]
+pub struct EngineResult {
+    pub name: String,
+    pub what: String,
+    pub simulates: bool,
+    pub outcome: Outcome,
+}
+
+impl EngineResult {
+    /// Median run time, seconds.
+    pub fn median_secs(&self) -> Option<f64> {
+        match &self.outcome {
+            Outcome::Ran { runs, .. } => median(runs),
+            _ => None,
+        }
+    }
+    /// Intersections per second at the median run time.
+    pub fn per_s(&self, n: usize) -> Option<f64> {
+        self.median_secs().map(|s| n as f64 / s)
+    }
+    pub fn agrees(&self) -> bool {
+        matches!(&self.outcome, Outcome::Ran { agreement, .. } if agreement.ok())
+    }
+}
+
+/// Clock cycles a request stream takes on the request testbench: the reset
+/// cycle, then per request the 16 load cycles and the measured latency
+/// (the next request starts in the cycle after `done_o`).
+pub fn simulated_cycles(got: &[Response]) -> u64 {
+    1 + got.iter().map(|r| cycle::LOAD_CYCLES as u64 + r.latency as u64).sum::<u64>()
+}
+
+/// Builds `engine` and runs `reqs` through it `runs` times, checking every
+/// run against `expected`. `say` gets progress lines.
+pub fn measure(
+    engine: &mut dyn Engine,
+    reqs: &[Words],
+    expected: &[Response],
+    runs: usize,
+    say: &dyn Fn(&str),
+) -> EngineResult {
+    let name = engine.name();
+    let mut res = EngineResult {
+        name: name.clone(),
+        what: engine.what(),
+        simulates: engine.simulates(),
+        outcome: Outcome::Unavailable(String::new()),
+    };
+    if let Err(e) = engine.available() {
+        res.outcome = Outcome::Unavailable(format!("{e:#}"));
+        say(&format!("{name}: not run: {e:#}"));
+        return res;
+    }
+    res.outcome = (|| -> Result<Outcome> {
+        say(&format!("{name}: building…"));
+        let build = engine.build()?;
+        match build {
+            Build::Cold(d) => say(&format!("{name}: built in {}", secs(d.as_secs_f64()))),
+            Build::Cached(d) => say(&format!("{name}: cached build ({})", secs(d.as_secs_f64()))),
+            Build::None => {}
+        }
+        let mut times = Vec::new();
+        let mut agreement: Option<Agreement> = None;
+        let mut cycles = None;
+        for k in 0..runs.max(1) {
+            let t = Instant::now();
+            let got = engine.run(reqs)?;
+            let dt = t.elapsed().as_secs_f64();
+            times.push(dt);
+            let a = check(reqs, expected, &got, engine.simulates());
+            if engine.simulates() {
+                cycles = Some(simulated_cycles(&got));
+            }
+            say(&format!(
+                "{name}: run {}/{}: {} ({}/s){}",
+                k + 1,
+                runs.max(1),
+                secs(dt),
+                si(reqs.len() as f64 / dt),
+                if a.ok() { String::new() } else { format!(" — {}", a.summary(engine.simulates())) }
+            ));
+            if agreement.as_ref().is_none_or(|x| x.ok()) {
+                agreement = Some(a);
+            }
+        }
+        Ok(Outcome::Ran { build, runs: times, cycles, agreement: agreement.expect("at least one run") })
+    })()
+    .unwrap_or_else(|e| {
+        say(&format!("{name}: FAILED: {e:#}"));
+        Outcome::Failed(format!("{e:#}"))
+    });
+    engine.cleanup();
+    res
+}
+
+/// What `raytri bench` measured.
+#[derive(Clone, Debug)]
+pub struct Bench {
+    pub vectors: usize,
+    pub seed: u64,
+    pub runs: usize,
+    /// Exit mix of the vectors (golden model).
+    pub exits: [u64; 5],
+    pub results: Vec<EngineResult>,
+}
+
+/// Runs `engines` on `n` vectors from `seed`, `runs` times each.
+pub fn run(engines: &mut [Box<dyn Engine>], n: usize, seed: u64, runs: usize, say: &dyn Fn(&str)) -> Bench {
+    let reqs = vectors(n, seed);
+    let expected = reference(&reqs);
+    let results = engines.iter_mut().map(|e| measure(e.as_mut(), &reqs, &expected, runs, say)).collect();
+    Bench { vectors: n, seed, runs, exits: exit_counts(&reqs), results }
+}
+
+impl Bench {
+    /// Every engine that ran agreed with the golden model.
+    pub fn all_agree(&self) -> bool {
+        self.results.iter().all(|r| !matches!(r.outcome, Outcome::Ran { .. }) || r.agrees())
+    }
+    /// Engines that failed.
+    pub fn failed(&self) -> Vec<&EngineResult> {
+        self.results.iter().filter(|r| matches!(r.outcome, Outcome::Failed(_))).collect()
+    }
+    /// Engines that could not run here.
+    pub fn unavailable(&self) -> Vec<&EngineResult> {
+        self.results.iter().filter(|r| matches!(r.outcome, Outcome::Unavailable(_))).collect()
+    }
+
+    fn rates(&self) -> Vec<f64> {
+        self.results.iter().filter_map(|r| r.per_s(self.vectors)).collect()
+    }
+
+    pub fn to_markdown(&self) -> String {
+        let mut o = String::new();
+        let rates = self.rates();
+        let slowest = rates.iter().copied().fold(f64::INFINITY, f64::min);
+        let fastest = rates.iter().copied().fold(0.0, f64::max);
+        let _ = writeln!(o, "## Simulation speed: {} requests, median of {} run(s)\n", self.vectors, self.runs);
+        let _ = writeln!(
+            o,
+            "| engine | what runs | build (apart) | run time, median (min – max) | intersections/s | simulated cycles/s | speed ÷ slowest | fastest ÷ speed | answers vs golden |"
+        );
+        let _ = writeln!(o, "|---|---|---:|---:|---:|---:|---:|---:|---|");
+        for r in &self.results {
+            match &r.outcome {
+                Outcome::Ran { build, runs, cycles, agreement } => {
+                    let m = median(runs).expect("runs");
+                    let lo = runs.iter().copied().fold(f64::INFINITY, f64::min);
+                    let hi = runs.iter().copied().fold(0.0, f64::max);
+                    let rate = self.vectors as f64 / m;
+                    let b = match build {
+                        Build::None => "–".to_string(),
+                        Build::Cold(d) => format!("{} (cold)", secs(d.as_secs_f64())),
+                        Build::Cached(d) => format!("cached ({})", secs(d.as_secs_f64())),
+                    };
+                    let verdict = if r.name == "golden" {
+                        "reference".to_string()
+                    } else {
+                        agreement.summary(r.simulates)
+                    };
+                    let _ = writeln!(
+                        o,
+                        "| {} | {} | {b} | {} ({} – {}) | {}/s | {} | {:.1} | {:.1} | {verdict} |",
+                        r.name,
+                        r.what,
+                        secs(m),
+                        secs(lo),
+                        secs(hi),
+                        si(rate),
+                        cycles.map_or("–".into(), |c| format!("{}/s", si(c as f64 / m))),
+                        rate / slowest,
+                        fastest / rate,
+                    );
+                }
+                Outcome::Unavailable(why) => {
+                    let _ = writeln!(o, "| {} | {} | – | **not run: {}** | – | – | – | – | – |", r.name, r.what, one_line(why));
+                }
+                Outcome::Failed(e) => {
+                    let _ = writeln!(o, "| {} | {} | – | **FAILED: {}** | – | – | – | – | – |", r.name, r.what, one_line(e));
+                }
+            }
+        }
+        let _ = writeln!(o);
+        let exits: Vec<String> =
+            model::Exit::ALL.iter().zip(self.exits).map(|(e, n)| format!("{} {n}", e.name())).collect();
+        let _ = writeln!(
+            o,
+            "Method: the same {} requests for every engine: `raytri::sim::rti_cases::random_mix` with seed {} \
+             (every stimulus category of the accelerator's testbench; by exit: {}). The simulators get them through the \
+             serial protocol, back to back (15 words, the start strobe, the next request in the cycle after `done_o`): \
+             `run_native` for the Rust-HDL model, the request testbench `sim/tb/rti_req_tb.v` for Icarus and Verilator. \
+             A run is one pass over all requests, wall time, including the simulator's start-up and its request and \
+             response files; the table gives the median of {} run(s). Build time (Icarus: `iverilog`; Verilator: \
+             `verilator --binary -O3` and the C++ compile) is measured apart, {}. Simulated cycles = 1 reset cycle + \
+             Σ (16 load + measured latency). Every run of every engine is compared with the golden model bit for bit \
+             (`collision_o` and the 32 bits of `data_o`), and each simulator's measured latencies with the cycle \
+             model: {}.",
+            self.vectors,
+            self.seed,
+            exits.join(", "),
+            self.runs,
+            if self.results.iter().any(|r| matches!(r.outcome, Outcome::Ran { build: Build::Cached(_), .. })) {
+                "except where marked cached (taken from target/sim-cache)"
+            } else {
+                "from a cold cache entry"
+            },
+            if self.all_agree() && self.failed().is_empty() {
+                let ran = self.results.iter().filter(|r| matches!(r.outcome, Outcome::Ran { .. })).count();
+                format!("**the {ran} engines that ran agree on every answer**")
+            } else {
+                "**DISAGREEMENT or FAILURE, see the table**".to_string()
+            }
+        );
+        o
+    }
+
+    pub fn to_json(&self) -> Value {
+        json!({
+            "vectors": self.vectors,
+            "seed": self.seed,
+            "generator": "raytri::sim::rti_cases::random_mix",
+            "runs": self.runs,
+            "exits": model::Exit::ALL.iter().zip(self.exits).map(|(e, n)| (e.name().to_string(), json!(n))).collect::<serde_json::Map<_, _>>(),
+            "all_agree": self.all_agree(),
+            "engines": self.results.iter().map(|r| {
+                let mut v = json!({"name": r.name, "what": r.what});
+                match &r.outcome {
+                    Outcome::Ran { build, runs, cycles, agreement } => {
+                        let m = median(runs).expect("runs");
+                        v["status"] = json!("ran");
+                        v["build_seconds"] = match build {
+                            Build::None => Value::Null,
+                            Build::Cold(d) | Build::Cached(d) => json!(d.as_secs_f64()),
+                        };
+                        v["build"] = json!(match build { Build::None => "none", Build::Cold(_) => "cold", Build::Cached(_) => "cached" });
+                        v["run_seconds"] = json!(runs);
+                        v["median_seconds"] = json!(m);
+                        v["intersections_per_s"] = json!(self.vectors as f64 / m);
+                        v["cycles_per_run"] = json!(cycles);
+                        v["cycles_per_s"] = json!(cycles.map(|c| c as f64 / m));
+                        v["answers_differ"] = json!(agreement.answers.len());
+                        v["latencies_differ"] = json!(agreement.latencies.len());
+                        v["answer_count_wrong"] = json!(agreement.count);
+                        v["agrees"] = json!(agreement.ok());
+                        v["first_mismatch"] = json!(agreement.answers.first().or(agreement.latencies.first()).map(|m| m.to_string()));
+                    }
+                    Outcome::Unavailable(why) => { v["status"] = json!("unavailable"); v["reason"] = json!(why); }
+                    Outcome::Failed(e) => { v["status"] = json!("failed"); v["error"] = json!(e); }
+                }
+                v
+            }).collect::<Vec<_>>(),
+        })
+    }
+}
+
+fn one_line(s: &str) -> String {
+    s.lines().next().unwrap_or("").replace('|', "\\|")
+}

@@ -1,0 +1,623 @@
+//! `raytri throughput`: how many intersections per second one accelerator
+//! unit completes, from its clock and its cycle counts.
+//!
+//! ```text
+//! compute-bound  intersections/s = Fmax / latency
+//! stream-bound   intersections/s = Fmax / (LOAD_CYCLES + latency)
+//! ```
+//!
+//! - *latency*: cycles from the start strobe to `done_o`, per exit of the
+//!   algorithm, from the cycle model [`crate::golden::cycle`] (the design's
+//!   static schedule; `testbench/accel.rs` checks every simulated
+//!   transaction against it);
+//! - *load*: the serial protocol (SPEC §3) takes the 15 input words one per
+//!   cycle and then the start strobe, and the next request's first word may
+//!   come in the cycle after `done_o`; so a unit fed back to back completes
+//!   one intersection every `16 + latency` cycles — the bound of one unit's
+//!   stream. The compute-bound figure is that of the datapath alone (as if
+//!   the operands were already in place);
+//! - *Fmax*: the post-route Fmax of `raytri synth` (median over nextpnr
+//!   seeds, iCE40 HX8K) or a clock given by hand.
+//!
+//! Rows: best (the earliest exit), worst (the longest exit, the hit), every
+//! exit, and the mean over a scene's ray–triangle tests: the scene rendered
+//! with the golden engine, its tests counted by exit, the rate
+//! `tests / Σ cycles` (= Fmax / mean latency — the rate of that workload,
+//! not the mean of the per-exit rates).
+//!
+//! Beside them: the thesis' accelerator (SPEC §1) and its Table 11 of
+//! rays/s, cited as the thesis printed them.
+use crate::golden::cycle;
+use crate::golden::model::Exit;
+use crate::render::{engine, scene, thesis, trace};
+use anyhow::{anyhow, bail, Context, Result};
+use serde_json::{json, Value};
+use std::fmt::Write as _;
+use std::path::Path;
+
+use super::si;
+
+// ---------------------------------------------------------------------------
+// The thesis' figures (citations, not measurements of this project)
+// ---------------------------------------------------------------------------
+
+/// The thesis' accelerator, chapter 5.1.1 (180 nm IBM CMRF7SF).
+pub mod thesis_asic {
+    /// Clock, MHz.
+    pub const MHZ: f64 = super::thesis::ASIC_MHZ;
+    /// Worst case (hit): cycles, µs, intersections/s as printed.
+    pub const WORST_CYCLES: u64 = super::thesis::ASIC_WORST_CYCLES;
+    pub const WORST_US: f64 = 3.18;
+    pub const WORST_PER_S: f64 = 314.1e3;
+    /// Best case (early miss): cycles (≈, from 1.86 µs at 250 MHz), µs, intersections/s as printed.
+    pub const BEST_CYCLES: u64 = super::thesis::ASIC_BEST_CYCLES;
+    pub const BEST_US: f64 = 1.86;
+    pub const BEST_PER_S: f64 = 537.8e3;
+    /// Area in gate equivalents, mm², power in mW.
+    pub const GATE_EQUIVALENTS: f64 = 44_389.0;
+    pub const AREA_MM2: f64 = 0.67;
+    pub const POWER_MW: f64 = 129.73;
+}
+
+/// One row of the thesis' Table 11 ("Comparação do desempenho médio, em
+/// rays/sec, e a Figure-of-Merit dos trabalhos").
+#[derive(Clone, Copy, Debug)]
+pub struct Table11Row {
+    pub item: u32,
+    pub work: &'static str,
+    /// Rays/s as printed (a mean over the work's scenes for some items).
+    pub rays_per_s: f64,
+    /// As printed: "10G", "227M", …
+    pub printed: &'static str,
+    /// The thesis' Figure-of-Merit (formula 4.1), as printed; `None`: "-".
+    pub fom: Option<&'static str>,
+}
+
+/// Table 11 of the thesis, in its order. Items 6–9 are the thesis' own:
+/// its VHDL accelerator (at its best case, one ray counted as one
+/// ray–triangle test, the rest of the ray tracer assumed infinitely fast),
+/// the i7 and two Xtensa configurations running its software.
+pub const TABLE_11: [Table11Row; 9] = [
+    Table11Row { item: 1, work: "NVIDIA RTX (NVIDIA, 2018)", rays_per_s: 10e9, printed: "10G", fom: Some("1,35E-4") },
+    Table11Row { item: 2, work: "Woop & Slusallek 2006, DRPU8 ASIC estimate", rays_per_s: 227e6, printed: "227M", fom: None },
+    Table11Row { item: 3, work: "RT Engine (Yan et al., 2022)", rays_per_s: 92.7e6, printed: "92,7M", fom: None },
+    Table11Row { item: 4, work: "Gao et al., 2014, best case", rays_per_s: 43.5e6, printed: "43,5M", fom: Some("3,96E-4") },
+    Table11Row { item: 5, work: "Park et al., 2008 (FPGA)", rays_per_s: 1.36e6, printed: "1,36M", fom: None },
+    Table11Row { item: 6, work: "the thesis' VHDL implementation (250 MHz, 180 nm)", rays_per_s: 538e3, printed: "538K", fom: Some("1,58E-5") },
+    Table11Row { item: 7, work: "Intel Core i7-9750H (the thesis' software)", rays_per_s: 420e3, printed: "420K", fom: Some("3,93E-17") },
+    Table11Row { item: 8, work: "Xtensa Max-Desempenho (the thesis' software)", rays_per_s: 108e3, printed: "108K", fom: Some("1,04E-12") },
+    Table11Row { item: 9, work: "Xtensa Equilibrado (the thesis' software)", rays_per_s: 102e3, printed: "102K", fom: Some("2,52E-11") },
+];
+
+// ---------------------------------------------------------------------------
+// Inputs: the clock and the scene's exit mix
+// ---------------------------------------------------------------------------
+
+/// The clock the figures are computed at, and where it came from.
+#[derive(Clone, Debug)]
+pub struct Clock {
+    pub mhz: f64,
+    /// How it was obtained, for the caption.
+    pub source: String,
+    /// The synthesis figures, when the clock came from a synth report.
+    pub synth: Option<SynthSummary>,
+}
+
+impl Clock {
+    /// A clock given by hand (`--fmax-mhz`).
+    pub fn given(mhz: f64) -> Result<Clock> {
+        if !(mhz > 0.0 && mhz.is_finite()) {
+            bail!("the clock must be a positive number of MHz, not {mhz}");
+        }
+        Ok(Clock { mhz, source: format!("{mhz} MHz, given with --fmax-mhz (not measured here)"), synth: None })
+    }
+
+    /// The accelerator's post-route Fmax from a `raytri synth` report.
+    pub fn from_synth_report(path: &Path) -> Result<Clock> {
+        let s = SynthSummary::read(path, ACCELERATOR)?;
+        let mhz = s.fmax_mhz.ok_or_else(|| {
+            anyhow!(
+                "{}: design `{ACCELERATOR}` has no Fmax (synthesized with --seeds 0?); \
+                 rerun `raytri synth --out DIR` with at least one seed",
+                path.display()
+            )
+        })?;
+        Ok(Clock {
+            mhz,
+            source: format!(
+                "{mhz:.2} MHz, post-route Fmax of `{ACCELERATOR}` on iCE40 {} (nextpnr-ice40, median of {} seed(s)) \
+                 from {} (made by `{}`)",
+                s.device,
+                s.seeds.len(),
+                path.display(),
+                s.invocation
+            ),
+            synth: Some(s),
+        })
+    }
+}
+
+/// The accelerator's top module, as `raytri synth` names the design.
+pub const ACCELERATOR: &str = "ray_triangle_intersection";
+
+/// What a `raytri synth` report (`report.json`) says about one design.
+#[derive(Clone, Debug)]
+pub struct SynthSummary {
+    pub design: String,
+    pub invocation: String,
+    pub device: String,
+    /// Median post-route Fmax, MHz (`None` if place and route did not run).
+    pub fmax_mhz: Option<f64>,
+    /// (seed, Fmax MHz) of every nextpnr run.
+    pub seeds: Vec<(u64, f64)>,
+    /// Logic cells of the median run: (used, available).
+    pub lcs: Option<(u64, u64)>,
+    /// NAND2 equivalents on synth/cells.lib, and Yosys' CMOS transistors / 4.
+    pub nand2: f64,
+    pub cmos_nand2: f64,
+}
+
+impl SynthSummary {
+    /// Reads design `design` from a `raytri synth` report.json.
+    pub fn read(path: &Path, design: &str) -> Result<SynthSummary> {
+        let text = std::fs::read_to_string(path).with_context(|| {
+            format!("cannot read the synthesis report {} (make one with `raytri synth --out DIR`)", path.display())
+        })?;
+        let v: Value = serde_json::from_str(&text)
+            .with_context(|| format!("{} is not JSON (is it the report.json of `raytri synth`?)", path.display()))?;
+        let designs = v["designs"]
+            .as_array()
+            .ok_or_else(|| anyhow!("{}: no `designs` list: not a `raytri synth` report.json", path.display()))?;
+        let d = designs.iter().find(|d| d["name"] == design).ok_or_else(|| {
+            let names: Vec<&str> = designs.iter().filter_map(|d| d["name"].as_str()).collect();
+            anyhow!("{}: no design `{design}` (it has: {})", path.display(), names.join(", "))
+        })?;
+        let ice = &d["ice40"];
+        let num = |x: &Value, what: &str| x.as_f64().ok_or_else(|| anyhow!("{}: `{what}` missing", path.display()));
+        let seeds: Vec<(u64, f64)> = ice["runs"]
+            .as_array()
+            .map(|a| a.iter().filter_map(|r| Some((r["seed"].as_u64()?, r["fmax_mhz"].as_f64()?))).collect())
+            .unwrap_or_default();
+        let median_seed = ice["median_seed"].as_u64();
+        let lcs = ice["runs"].as_array().and_then(|a| {
+            let r = a.iter().find(|r| r["seed"].as_u64() == median_seed)?;
+            let u = &r["utilization"]["ICESTORM_LC"];
+            Some((u["used"].as_u64()?, u["available"].as_u64()?))
+        });
+        Ok(SynthSummary {
+            design: design.to_string(),
+            invocation: v["invocation"].as_str().unwrap_or("raytri synth").to_string(),
+            device: format!(
+                "{} {}",
+                ice["device"].as_str().unwrap_or("?").to_uppercase(),
+                ice["package"].as_str().unwrap_or("")
+            )
+            .trim()
+            .to_string(),
+            fmax_mhz: ice["fmax_median_mhz"].as_f64(),
+            seeds,
+            lcs,
+            nand2: num(&d["asic"]["nand2_equivalents"], "asic.nand2_equivalents")?,
+            cmos_nand2: num(&d["asic"]["cmos_nand2_equivalents"], "asic.cmos_nand2_equivalents")?,
+        })
+    }
+}
+
+/// How a scene's ray–triangle tests end: tests per exit.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ExitMix {
+    /// What was counted, e.g. "the default scene at 400×300 (BVH)".
+    pub label: String,
+    /// A short name for the row, e.g. "BVH".
+    pub short: String,
+    /// The command that renders the same workload.
+    pub command: String,
+    /// Tests by exit, in [`Exit::ALL`] order.
+    pub counts: [u64; 5],
+    /// Rays traced (primary + reflection + shadow).
+    pub rays: u64,
+}
+
+impl ExitMix {
+    pub fn tests(&self) -> u64 {
+        self.counts.iter().sum()
+    }
+
+    /// Σ latency over the tests, in cycles (cycle model).
+    pub fn latency_cycles(&self) -> u64 {
+        Exit::ALL.iter().zip(self.counts).map(|(&e, n)| n * cycle::latency(e) as u64).sum()
+    }
+
+    /// Mean latency per test, cycles.
+    pub fn mean_latency(&self) -> f64 {
+        self.latency_cycles() as f64 / self.tests() as f64
+    }
+}
+
+/// Renders `scene` at `width`×`height` with the golden engine and counts
+/// its ray–triangle tests by exit: with the BVH (`accel = Bvh`, what
+/// `raytri render` does by default: only rays that reach a triangle's box
+/// test it), or every ray against every triangle (`None`, as the thesis'
+/// software did).
+pub fn scene_mix(
+    scene_name: &str,
+    width: u32,
+    height: u32,
+    accel: trace::Accel,
+    meshes: Option<&Path>,
+) -> Result<ExitMix> {
+    let sc = scene::load(scene_name, meshes)?;
+    let settings = trace::Settings { width, height, accel, progress: false, ..trace::Settings::default() };
+    let r = trace::render(&sc, &engine::Golden, &settings)?;
+    let (how, short, flag) = match accel {
+        trace::Accel::Bvh => ("BVH", "BVH", ""),
+        trace::Accel::None => ("every ray against every triangle", "all pairs", " --no-bvh"),
+    };
+    let mix = ExitMix {
+        label: format!("the {} scene at {width}×{height} ({how})", sc.name),
+        short: format!("{}, {short}", sc.name),
+        command: format!("raytri render --scene {scene_name} --width {width} --height {height}{flag}"),
+        counts: r.stats.exits,
+        rays: r.stats.total_rays(),
+    };
+    if mix.tests() == 0 {
+        bail!("{} ran no ray–triangle test: no mean to take", mix.label);
+    }
+    // The renderer sums the engine's latencies; with the golden engine they
+    // are the cycle model's, so they must agree with the exit counts.
+    if r.stats.latency_cycles != mix.latency_cycles() {
+        bail!(
+            "internal: the render counted {} latency cycles, its exit counts give {}",
+            r.stats.latency_cycles,
+            mix.latency_cycles()
+        );
+    }
+    Ok(mix)
+}
+
+// ---------------------------------------------------------------------------
+// The figures
+// ---------------------------------------------------------------------------
+
+/// One row of the throughput table.
+#[derive(Clone, Debug)]
+pub struct Row {
+    /// "best", "worst", "mean", or the exit's name.
+    pub case: String,
+    /// What the row is, in words.
+    pub what: String,
+    /// Latency, cycles (a mean for the scene row).
+    pub latency: f64,
+}
+
+impl Row {
+    /// Cycles one back-to-back transaction occupies the unit.
+    pub fn stream_cycles(&self) -> f64 {
+        cycle::LOAD_CYCLES as f64 + self.latency
+    }
+    /// Intersections/s at `mhz`, latency only.
+    pub fn compute_per_s(&self, mhz: f64) -> f64 {
+        mhz * 1e6 / self.latency
+    }
+    /// Intersections/s at `mhz`, load + latency.
+    pub fn stream_per_s(&self, mhz: f64) -> f64 {
+        mhz * 1e6 / self.stream_cycles()
+    }
+}
+
+/// The exits with the smallest and largest latency.
+fn extremes() -> (Vec<Exit>, Vec<Exit>) {
+    let lo = Exit::ALL.iter().map(|&e| cycle::latency(e)).min().expect("five exits");
+    let hi = Exit::ALL.iter().map(|&e| cycle::latency(e)).max().expect("five exits");
+    let pick = |l: u32| Exit::ALL.iter().copied().filter(|&e| cycle::latency(e) == l).collect();
+    (pick(lo), pick(hi))
+}
+
+fn names(v: &[Exit]) -> String {
+    v.iter().map(|e| e.name()).collect::<Vec<_>>().join(", ")
+}
+
+/// Best, worst, the mean over each scene workload, then every exit.
+pub fn rows(mixes: &[ExitMix]) -> Vec<Row> {
+    let (best, worst) = extremes();
+    let mut out = vec![
+        Row {
+            case: "best".into(),
+            what: format!("earliest exit ({})", names(&best)),
+            latency: cycle::latency(best[0]) as f64,
+        },
+        Row {
+            case: "worst".into(),
+            what: if worst.contains(&Exit::Hit) && worst.len() > 1 {
+                let others: Vec<Exit> = worst.iter().copied().filter(|&e| e != Exit::Hit).collect();
+                format!("longest exit: the hit ({} as long)", names(&others))
+            } else {
+                format!("longest exit ({})", names(&worst))
+            },
+            latency: cycle::latency(worst[0]) as f64,
+        },
+    ];
+    for m in mixes {
+        out.push(Row {
+            case: format!("mean ({})", m.short),
+            what: format!("mean over the {} ray–triangle tests of {}", m.tests(), m.label),
+            latency: m.mean_latency(),
+        });
+    }
+    for e in Exit::ALL {
+        out.push(Row { case: e.name().into(), what: exit_text(e).into(), latency: cycle::latency(e) as f64 });
+    }
+    out
+}
+
+fn exit_text(e: Exit) -> &'static str {
+    match e {
+        Exit::Parallel => "miss: ray parallel to the plane (−EPSILON < a < EPSILON)",
+        Exit::U => "miss: u < 0 or u > 1",
+        Exit::V => "miss: v < 0 or u + v > 1",
+        Exit::T => "miss: t ≤ EPSILON (behind the origin)",
+        Exit::Hit => "hit",
+    }
+}
+
+/// Everything `raytri throughput` prints.
+#[derive(Clone, Debug)]
+pub struct Throughput {
+    pub clock: Clock,
+    /// The scene workloads of the mean rows.
+    pub mixes: Vec<ExitMix>,
+    pub rows: Vec<Row>,
+}
+
+impl Throughput {
+    pub fn new(clock: Clock, mixes: Vec<ExitMix>) -> Throughput {
+        let rows = rows(&mixes);
+        Throughput { clock, mixes, rows }
+    }
+
+    fn row(&self, case: &str) -> Option<&Row> {
+        self.rows.iter().find(|r| r.case == case)
+    }
+
+    /// The Markdown tables with their captions.
+    pub fn to_markdown(&self) -> String {
+        let f = self.clock.mhz;
+        let mut o = String::new();
+        let _ = writeln!(o, "## Throughput of one accelerator unit at {f:.2} MHz\n");
+        let _ = writeln!(
+            o,
+            "| case | exit | latency (cycles) | compute-bound: Fmax / latency | load + latency (cycles) | \
+             **stream-bound: Fmax / (16 + latency)** | time per intersection, stream | stream-bound at the thesis' {} MHz |",
+            thesis_asic::MHZ
+        );
+        let _ = writeln!(o, "|---|---|---:|---:|---:|---:|---:|---:|");
+        for r in &self.rows {
+            let lat = if r.latency.fract() == 0.0 { format!("{:.0}", r.latency) } else { format!("{:.2}", r.latency) };
+            let st = if r.stream_cycles().fract() == 0.0 {
+                format!("{:.0}", r.stream_cycles())
+            } else {
+                format!("{:.2}", r.stream_cycles())
+            };
+            let bold = matches!(r.case.as_str(), "best" | "worst") || r.case.starts_with("mean");
+            let b = if bold { "**" } else { "" };
+            let _ = writeln!(
+                o,
+                "| {b}{}{b} | {} | {lat} | {}/s | {st} | {b}{}/s{b} | {:.3} µs | {}/s |",
+                r.case,
+                r.what,
+                si(r.compute_per_s(f)),
+                si(r.stream_per_s(f)),
+                r.stream_cycles() / f,
+                si(r.stream_per_s(thesis_asic::MHZ)),
+            );
+        }
+        let _ = writeln!(o);
+        let _ = writeln!(o, "{}", self.caption());
+
+        // Beside the thesis' accelerator.
+        let _ = writeln!(o, "\n## Beside the thesis' accelerator\n");
+        let _ = writeln!(
+            o,
+            "| case | thesis: cycles | thesis: time | thesis: intersections/s | this design: load + latency (cycles) | \
+             this design: time at {f:.2} MHz | this design: intersections/s at {f:.2} MHz | this design at {} MHz | cycles: thesis ÷ this design |",
+            thesis_asic::MHZ
+        );
+        let _ = writeln!(o, "|---|---:|---:|---:|---:|---:|---:|---:|---:|");
+        let pairs = [
+            ("best (early miss)", "best", format!("≈{}", thesis_asic::BEST_CYCLES), thesis_asic::BEST_CYCLES, thesis_asic::BEST_US, thesis_asic::BEST_PER_S),
+            ("worst (hit)", "worst", thesis_asic::WORST_CYCLES.to_string(), thesis_asic::WORST_CYCLES, thesis_asic::WORST_US, thesis_asic::WORST_PER_S),
+        ];
+        for (label, case, cyc_txt, cyc, us, per_s) in pairs {
+            let r = self.row(case).expect("best and worst rows");
+            let _ = writeln!(
+                o,
+                "| {label} | {cyc_txt} | {us} µs | {}/s | {:.0} | {:.3} µs | {}/s | {}/s | {:.1} |",
+                si(per_s),
+                r.stream_cycles(),
+                r.stream_cycles() / f,
+                si(r.stream_per_s(f)),
+                si(r.stream_per_s(thesis_asic::MHZ)),
+                cyc as f64 / r.stream_cycles(),
+            );
+        }
+        let _ = writeln!(o);
+        let _ = writeln!(
+            o,
+            "Thesis (chapter 5.1.1, cited): {} MHz in 180 nm (IBM CMRF7SF), {} gate equivalents, {} mm², {} mW; \
+             hit: {} cycles = {} µs ({}/s), of which cross_product 2 × 131, dot_product 4 × 72, sub_vector 3 × 35, \
+             the rest the top FSM (whose 36 states include the 15 load states; the thesis does not say whether its \
+             cycle counts include the load, so this design's column counts it: load + latency). \
+             This design: the clock above.{}",
+            thesis_asic::MHZ,
+            fmt_int(thesis_asic::GATE_EQUIVALENTS),
+            thesis_asic::AREA_MM2,
+            thesis_asic::POWER_MW,
+            thesis_asic::WORST_CYCLES,
+            thesis_asic::WORST_US,
+            si(thesis_asic::WORST_PER_S),
+            match self.clock.synth.as_ref() {
+                Some(s) => format!(
+                    " Area from the same synthesis report: {} NAND2 equivalents on synth/cells.lib (CMOS transistors / 4: {}){}. \
+                     The columns at {} MHz show the cycle counts at the thesis' clock: this design was not built in 180 nm.",
+                    fmt_int(s.nand2),
+                    fmt_int(s.cmos_nand2),
+                    s.lcs.map(|(u, a)| format!(", {u} of {a} iCE40 logic cells")).unwrap_or_default(),
+                    thesis_asic::MHZ
+                ),
+                None => format!(
+                    " The columns at {} MHz show the cycle counts at the thesis' clock: this design was not built in 180 nm.",
+                    thesis_asic::MHZ
+                ),
+            }
+        );
+
+        // Beside Table 11.
+        let _ = writeln!(o, "\n## Beside the thesis' Table 11 (rays/s)\n");
+        let _ = writeln!(o, "| Table 11 item | work | rays/s | FoM (thesis) |");
+        let _ = writeln!(o, "|---:|---|---:|---:|");
+        let mut entries: Vec<(f64, String)> = TABLE_11
+            .iter()
+            .map(|t| {
+                (
+                    t.rays_per_s,
+                    format!("| {} | {} | {} ({}/s) | {} |", t.item, t.work, t.printed, si(t.rays_per_s), t.fom.unwrap_or("–")),
+                )
+            })
+            .collect();
+        for r in &self.rows {
+            let case = r.case.as_str();
+            if matches!(case, "best" | "worst") || case.starts_with("mean") {
+                let rate = r.stream_per_s(f);
+                entries.push((
+                    rate,
+                    format!(
+                        "| – | **raytri, this design, {case}** ({}), stream-bound at {f:.2} MHz | **{}/s** | – |",
+                        r.what,
+                        si(rate)
+                    ),
+                ));
+            }
+        }
+        entries.sort_by(|a, b| b.0.total_cmp(&a.0));
+        for (_, line) in entries {
+            let _ = writeln!(o, "{line}");
+        }
+        let _ = writeln!(o);
+        let _ = writeln!(
+            o,
+            "Table 11 rows: the thesis' figures as it printed them (its sources: item 1 the maker's figure, \
+             2 the mean of the DRPU8 ASIC's Table 3 (FPS × rays per scene), 3 its Table 7, 4 the best case of its \
+             Table 1, 5 the mean of its Table 1; items 6–9 the thesis' own). Item 6, like the raytri rows, counts \
+             one ray as one ray–triangle test with the rest of the ray tracer assumed infinitely fast (the \
+             thesis' assumption, chapter 5.1.1); it is the thesis' best case. Sorted by rays/s."
+        );
+        o
+    }
+
+    /// The caption of the throughput table: the method.
+    pub fn caption(&self) -> String {
+        let lat = cycle::LATENCY;
+        let mut c = format!(
+            "Method: intersections/s = Fmax / cycles per intersection. Fmax: {}. \
+             Latency per exit (cycles from the start strobe to `done_o`): the cycle model src/golden/cycle.rs \
+             (parallel {}, u {}, v {}, t {}, hit {}), the design's static schedule, which testbench/accel.rs checks \
+             against every simulated transaction. **Compute-bound** = Fmax / latency: the datapath alone, as if the \
+             15 operands were already loaded. **Stream-bound** = Fmax / ({} + latency): the serial protocol takes the \
+             15 words one per cycle plus the start strobe, and the next request's first word may come in the cycle \
+             after `done_o`, so these {} load cycles bound one unit's stream of back-to-back intersections.",
+            self.clock.source,
+            lat.parallel,
+            lat.u,
+            lat.v,
+            lat.t,
+            lat.hit,
+            cycle::LOAD_CYCLES,
+            cycle::LOAD_CYCLES
+        );
+        for m in &self.mixes {
+            let parts: Vec<String> =
+                Exit::ALL.iter().zip(m.counts).map(|(e, n)| format!("{} {}", e.name(), n)).collect();
+            let _ = write!(
+                c,
+                " Mean ({}): {}, rendered with the golden engine (`{}`): its {} rays (primary, reflection, shadow) \
+                 ran {} ray–triangle tests, by exit {}.",
+                m.short,
+                m.label,
+                m.command,
+                m.rays,
+                m.tests(),
+                parts.join(", ")
+            );
+        }
+        if !self.mixes.is_empty() {
+            c.push_str(
+                " A mean row weights each exit's latency by its count of tests: rate = tests / Σ cycles \
+                 (Fmax / mean latency), the rate of that workload, not the mean of the per-exit rates. With the BVH, \
+                 only rays that reach the triangle's bounding box test it; every ray against every triangle is what \
+                 the thesis' software did.",
+            );
+        }
+        c
+    }
+
+    pub fn to_json(&self) -> Value {
+        let f = self.clock.mhz;
+        json!({
+            "clock_mhz": f,
+            "clock_source": self.clock.source,
+            "load_cycles": cycle::LOAD_CYCLES,
+            "latency_by_exit": Exit::ALL.iter().map(|&e| (e.name().to_string(), json!(cycle::latency(e)))).collect::<serde_json::Map<_, _>>(),
+            "synth": self.clock.synth.as_ref().map(|s| json!({
+                "design": s.design, "invocation": s.invocation, "device": s.device,
+                "fmax_median_mhz": s.fmax_mhz, "seeds": s.seeds.iter().map(|(k, m)| json!({"seed": k, "fmax_mhz": m})).collect::<Vec<_>>(),
+                "logic_cells": s.lcs.map(|(u, a)| json!({"used": u, "available": a})),
+                "nand2_equivalents": s.nand2, "cmos_nand2_equivalents": s.cmos_nand2,
+            })),
+            "scenes": self.mixes.iter().map(|m| json!({
+                "label": m.label, "short": m.short, "command": m.command, "rays": m.rays, "tests": m.tests(),
+                "tests_by_exit": Exit::ALL.iter().zip(m.counts).map(|(e, n)| (e.name().to_string(), json!(n))).collect::<serde_json::Map<_, _>>(),
+                "mean_latency": m.mean_latency(),
+            })).collect::<Vec<_>>(),
+            "rows": self.rows.iter().map(|r| json!({
+                "case": r.case, "what": r.what, "latency_cycles": r.latency,
+                "stream_cycles": r.stream_cycles(),
+                "compute_bound_per_s": r.compute_per_s(f),
+                "stream_bound_per_s": r.stream_per_s(f),
+                "stream_bound_per_s_at_thesis_clock": r.stream_per_s(thesis_asic::MHZ),
+            })).collect::<Vec<_>>(),
+            "thesis": {
+                "mhz": thesis_asic::MHZ,
+                "worst": {"cycles": thesis_asic::WORST_CYCLES, "us": thesis_asic::WORST_US, "per_s": thesis_asic::WORST_PER_S},
+                "best": {"cycles_approx": thesis_asic::BEST_CYCLES, "us": thesis_asic::BEST_US, "per_s": thesis_asic::BEST_PER_S},
+                "gate_equivalents": thesis_asic::GATE_EQUIVALENTS, "area_mm2": thesis_asic::AREA_MM2, "power_mw": thesis_asic::POWER_MW,
+                "table_11": TABLE_11.iter().map(|t| json!({"item": t.item, "work": t.work, "rays_per_s": t.rays_per_s, "printed": t.printed, "fom": t.fom})).collect::<Vec<_>>(),
+            },
+            "caption": self.caption(),
+        })
+    }
+}
+
+fn fmt_int(x: f64) -> String {
+    let s = format!("{:.0}", x);
+    let (sign, digits) = s.strip_prefix('-').map_or(("", s.as_str()), |d| ("-", d));
+    let mut out = String::new();
+    for (i, ch) in digits.chars().enumerate() {
+        if i > 0 && (digits.len() - i) % 3 == 0 {
+            out.push(',');
+        }
+        out.push(ch);
+    }
+    format!("{sign}{out}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn thousands_separators() {
+        assert_eq!(fmt_int(44_389.0), "44,389");
+        assert_eq!(fmt_int(999.0), "999");
+        assert_eq!(fmt_int(1_234_567.4), "1,234,567");
+    }
+}
