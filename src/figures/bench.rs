@@ -269,9 +269,13 @@ impl Engine for Verilog {
     }
     fn build(&mut self) -> Result<Build> {
         if !self.cold {
-            let t = Instant::now();
-            self.compiled = Some(rti_requests::build(self.sim, false)?);
-            return Ok(Build::Cached(t.elapsed()));
+            let (t, start) = (Instant::now(), std::time::SystemTime::now());
+            let c = rti_requests::build(self.sim, false)?;
+            let dt = t.elapsed();
+            // An empty cache entry was built now: that is a cold build.
+            let fresh = std::fs::metadata(c.dir.join("built.ok")).and_then(|m| m.modified()).is_ok_and(|m| m >= start);
+            self.compiled = Some(c);
+            return Ok(if fresh { Build::Cold(dt) } else { Build::Cached(dt) });
         }
         let mut b = rti_requests::bench(false);
         let nonce = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_nanos());
@@ -495,7 +499,7 @@ impl Bench {
                     };
                     let _ = writeln!(
                         o,
-                        "| {} | {} | {b} | {} ({} – {}) | {}/s | {} | {:.1} | {:.1} | {verdict} |",
+                        "| {} | {} | {b} | {} ({} – {}) | {}/s | {} | {} | {} | {verdict} |",
                         r.name,
                         r.what,
                         secs(m),
@@ -503,8 +507,8 @@ impl Bench {
                         secs(hi),
                         si(rate),
                         cycles.map_or("–".into(), |c| format!("{}/s", si(c as f64 / m))),
-                        rate / slowest,
-                        fastest / rate,
+                        ratio(rate / slowest),
+                        ratio(fastest / rate),
                     );
                 }
                 Outcome::Unavailable(why) => {
@@ -585,6 +589,17 @@ impl Bench {
                 v
             }).collect::<Vec<_>>(),
         })
+    }
+}
+
+/// A ratio: "1.00", "12.3", "4,567".
+fn ratio(x: f64) -> String {
+    if x >= 100.0 {
+        super::thousands(x)
+    } else if x >= 10.0 {
+        format!("{x:.1}")
+    } else {
+        format!("{x:.2}")
     }
 }
 

@@ -39,6 +39,20 @@ pub fn si(x: f64) -> String {
     format!("{v:.digits$}{p}").trim_end().to_string()
 }
 
+/// 44389.4 → "44,389": rounded to an integer, with thousands separators.
+pub fn thousands(x: f64) -> String {
+    let s = format!("{:.0}", x);
+    let (sign, digits) = s.strip_prefix('-').map_or(("", s.as_str()), |d| ("-", d));
+    let mut out = String::new();
+    for (i, ch) in digits.chars().enumerate() {
+        if i > 0 && (digits.len() - i) % 3 == 0 {
+            out.push(',');
+        }
+        out.push(ch);
+    }
+    format!("{sign}{out}")
+}
+
 /// A duration in seconds as "12.3 ms", "4.56 s", "789 µs".
 pub fn secs(s: f64) -> String {
     if s >= 100.0 {
@@ -73,6 +87,14 @@ mod tests {
         assert_eq!(median(&[3.0, 1.0, 2.0]), Some(2.0));
         assert_eq!(median(&[4.0, 1.0, 3.0, 2.0]), Some(2.5));
         assert_eq!(median(&[]), None);
+    }
+
+    #[test]
+    fn thousands_separators() {
+        assert_eq!(thousands(44_389.0), "44,389");
+        assert_eq!(thousands(999.0), "999");
+        assert_eq!(thousands(1_234_567.4), "1,234,567");
+        assert_eq!(thousands(-1234.0), "-1,234");
     }
 
     #[test]

@@ -35,7 +35,7 @@ use serde_json::{json, Value};
 use std::fmt::Write as _;
 use std::path::Path;
 
-use super::si;
+use super::{si, thousands};
 
 // ---------------------------------------------------------------------------
 // The thesis' figures (citations, not measurements of this project)
@@ -449,7 +449,7 @@ impl Throughput {
              cycle counts include the load, so this design's column counts it: load + latency). \
              This design: the clock above.{}",
             thesis_asic::MHZ,
-            fmt_int(thesis_asic::GATE_EQUIVALENTS),
+            thousands(thesis_asic::GATE_EQUIVALENTS),
             thesis_asic::AREA_MM2,
             thesis_asic::POWER_MW,
             thesis_asic::WORST_CYCLES,
@@ -459,8 +459,8 @@ impl Throughput {
                 Some(s) => format!(
                     " Area from the same synthesis report: {} NAND2 equivalents on synth/cells.lib (CMOS transistors / 4: {}){}. \
                      The columns at {} MHz show the cycle counts at the thesis' clock: this design was not built in 180 nm.",
-                    fmt_int(s.nand2),
-                    fmt_int(s.cmos_nand2),
+                    thousands(s.nand2),
+                    thousands(s.cmos_nand2),
                     s.lcs.map(|(u, a)| format!(", {u} of {a} iCE40 logic cells")).unwrap_or_default(),
                     thesis_asic::MHZ
                 ),
@@ -597,27 +597,15 @@ impl Throughput {
     }
 }
 
-fn fmt_int(x: f64) -> String {
-    let s = format!("{:.0}", x);
-    let (sign, digits) = s.strip_prefix('-').map_or(("", s.as_str()), |d| ("-", d));
-    let mut out = String::new();
-    for (i, ch) in digits.chars().enumerate() {
-        if i > 0 && (digits.len() - i) % 3 == 0 {
-            out.push(',');
-        }
-        out.push(ch);
-    }
-    format!("{sign}{out}")
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
-    fn thousands_separators() {
-        assert_eq!(fmt_int(44_389.0), "44,389");
-        assert_eq!(fmt_int(999.0), "999");
-        assert_eq!(fmt_int(1_234_567.4), "1,234,567");
+    fn extremes_are_the_shortest_and_longest_exits() {
+        let (best, worst) = extremes();
+        let lat: Vec<u32> = Exit::ALL.iter().map(|&e| cycle::latency(e)).collect();
+        assert!(best.iter().all(|&e| cycle::latency(e) == *lat.iter().min().unwrap()));
+        assert!(worst.contains(&Exit::Hit), "the hit runs every step of the algorithm");
     }
 }

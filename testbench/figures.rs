@@ -1,0 +1,362 @@
+//! The figures' commands: `raytri throughput` (its arithmetic against an
+//! independent calculation from the cycle model), `raytri bench` (a tiny run
+//! on every available engine, and a checker that catches wrong engines) and
+//! `raytri report` (a tiny configuration writes its pages, each table under
+//! a command that remakes it).
+mod common;
+
+use raytri::figures::bench::{self, Build, Engine, Outcome, Words};
+use raytri::figures::throughput::{self, Clock, ExitMix, SynthSummary, Throughput};
+use raytri::golden::cycle;
+use raytri::golden::model::Exit;
+use raytri::render::{engine, scene, trace};
+use raytri::sim::rti_requests::Response;
+use raytri::sim::verilog::{self, Simulator};
+use std::path::PathBuf;
+use std::process::Command;
+
+fn out_dir(name: &str) -> PathBuf {
+    let d = verilog::target_dir().join("figures-test").join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn raytri(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_raytri")).args(args).output().expect("run raytri")
+}
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-12 * a.abs().max(b.abs())
+}
+
+// ---------------------------------------------------------------------------
+// Throughput
+// ---------------------------------------------------------------------------
+
+#[test]
+fn throughput_rates_match_an_independent_calculation() {
+    let mhz = 31.25;
+    let hz = mhz * 1e6;
+    // A workload with every exit, counts chosen by hand.
+    let counts = [3u64, 5, 7, 11, 13];
+    let mix = ExitMix {
+        label: "a hand-made mix".into(),
+        short: "hand".into(),
+        command: "none".into(),
+        counts,
+        rays: 40,
+    };
+    let t = Throughput::new(Clock::given(mhz).unwrap(), vec![mix]);
+    let row = |case: &str| t.rows.iter().find(|r| r.case == case).unwrap_or_else(|| panic!("no row {case}"));
+
+    // Independently: the transaction costs of the cycle model.
+    let lat = |e: Exit| cycle::latency(e) as f64;
+    let trans = |e: Exit| cycle::transaction_cycles(e) as f64;
+    let best = Exit::ALL.into_iter().min_by_key(|&e| cycle::latency(e)).unwrap();
+    for (case, e) in [("best", best), ("worst", Exit::Hit)] {
+        let r = row(case);
+        assert!(close(r.compute_per_s(mhz), hz / lat(e)), "{case} compute-bound");
+        assert!(close(r.stream_per_s(mhz), hz / trans(e)), "{case} stream-bound");
+    }
+    for e in Exit::ALL {
+        let r = row(e.name());
+        assert!(close(r.compute_per_s(mhz), hz / lat(e)), "{e} compute-bound");
+        assert!(close(r.stream_per_s(mhz), hz / trans(e)), "{e} stream-bound");
+    }
+    // The mean of a workload: tests over the time they take back to back.
+    let tests: u64 = counts.iter().sum();
+    let busy: f64 = Exit::ALL.iter().zip(counts).map(|(&e, n)| n as f64 * trans(e)).sum::<f64>() / hz;
+    let compute: f64 = Exit::ALL.iter().zip(counts).map(|(&e, n)| n as f64 * lat(e)).sum::<f64>() / hz;
+    let m = row("mean (hand)");
+    assert!(close(m.stream_per_s(mhz), tests as f64 / busy), "mean stream-bound {}", m.stream_per_s(mhz));
+    assert!(close(m.compute_per_s(mhz), tests as f64 / compute), "mean compute-bound");
+
+    // The JSON carries the same numbers, the page the same figures.
+    let j = t.to_json();
+    let worst = j["rows"].as_array().unwrap().iter().find(|r| r["case"] == "worst").unwrap();
+    assert!(close(worst["stream_bound_per_s"].as_f64().unwrap(), hz / trans(Exit::Hit)));
+    assert_eq!(j["clock_mhz"].as_f64(), Some(mhz));
+    let md = t.to_markdown();
+    assert!(md.contains(&format!("**{}/s**", raytri::figures::si(hz / trans(Exit::Hit)))), "{md}");
+    assert!(md.contains("Fmax / (16 + latency)"), "the caption states the method");
+    assert!(md.contains("Table 11") && md.contains("227M") && md.contains("538K"), "Table 11 is beside");
+    assert!(md.contains("796"), "the thesis' worst case is beside");
+}
+
+#[test]
+fn scene_mix_counts_the_renders_tests() {
+    let (w, h) = (80, 60);
+    let mix = throughput::scene_mix("default", w, h, trace::Accel::Bvh, None).unwrap();
+    let settings = trace::Settings { width: w, height: h, progress: false, ..trace::Settings::default() };
+    let r = trace::render(&scene::load("default", None).unwrap(), &engine::Golden, &settings).unwrap();
+    assert_eq!(mix.tests(), r.stats.total_tests());
+    assert_eq!(mix.counts, r.stats.exits);
+    assert_eq!(mix.latency_cycles(), r.stats.latency_cycles);
+    assert!(mix.tests() > 0);
+    let all = throughput::scene_mix("default", w, h, trace::Accel::None, None).unwrap();
+    assert!(all.tests() >= mix.tests(), "every ray against every triangle tests at least what the BVH lets through");
+}
+
+#[test]
+fn synth_report_is_read_and_bad_ones_are_named() {
+    let d = out_dir("synth-report");
+    let p = d.join("report.json");
+    let report = serde_json::json!({
+        "invocation": "raytri synth --out x",
+        "designs": [
+            {"name": "fpu", "asic": {"nand2_equivalents": 1.0, "cmos_nand2_equivalents": 1.0}, "ice40": {}},
+            {"name": "ray_triangle_intersection",
+             "asic": {"nand2_equivalents": 19486.3, "cmos_nand2_equivalents": 19942.0},
+             "ice40": {"device": "hx8k", "package": "ct256", "fmax_median_mhz": 27.5, "median_seed": 2,
+                       "runs": [{"seed": 1, "fmax_mhz": 26.0, "utilization": {"ICESTORM_LC": {"used": 1, "available": 7680}}},
+                                {"seed": 2, "fmax_mhz": 27.5, "utilization": {"ICESTORM_LC": {"used": 5435, "available": 7680}}},
+                                {"seed": 3, "fmax_mhz": 29.0, "utilization": {"ICESTORM_LC": {"used": 3, "available": 7680}}}]}}
+        ]
+    });
+    std::fs::write(&p, report.to_string()).unwrap();
+    let c = Clock::from_synth_report(&p).unwrap();
+    assert_eq!(c.mhz, 27.5);
+    let s = c.synth.unwrap();
+    assert_eq!(s.lcs, Some((5435, 7680)), "logic cells of the median seed");
+    assert_eq!(s.seeds.len(), 3);
+    assert!(c.source.contains("median of 3 seed(s)") && c.source.contains("raytri synth --out x"), "{}", c.source);
+    // No such design, no Fmax, not a report, no file.
+    assert!(format!("{:#}", SynthSummary::read(&p, "nope").unwrap_err()).contains("no design `nope`"));
+    let mut no_fmax = report.clone();
+    no_fmax["designs"][1]["ice40"] = serde_json::json!({});
+    std::fs::write(&p, no_fmax.to_string()).unwrap();
+    assert!(format!("{:#}", Clock::from_synth_report(&p).unwrap_err()).contains("no Fmax"));
+    std::fs::write(&p, "{}").unwrap();
+    assert!(format!("{:#}", Clock::from_synth_report(&p).unwrap_err()).contains("not a `raytri synth` report"));
+    assert!(format!("{:#}", Clock::from_synth_report(&d.join("none.json")).unwrap_err()).contains("cannot read"));
+    assert!(Clock::given(0.0).is_err() && Clock::given(f64::NAN).is_err());
+}
+
+#[test]
+fn throughput_command_needs_a_clock_and_writes_json() {
+    let o = raytri(&["throughput"]);
+    assert!(!o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("--synth-report") && err.contains("--fmax-mhz"), "{err}");
+
+    let d = out_dir("throughput-cmd");
+    let j = d.join("t.json");
+    let o = raytri(&["throughput", "--fmax-mhz", "40", "--width", "40", "--height", "30", "--json", j.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let md = String::from_utf8_lossy(&o.stdout);
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&j).unwrap()).unwrap();
+    let best = &v["rows"][0];
+    assert_eq!(best["case"], "best");
+    let want = 40e6 / (cycle::LOAD_CYCLES as f64 + Exit::ALL.iter().map(|&e| cycle::latency(e)).min().unwrap() as f64);
+    assert!(close(best["stream_bound_per_s"].as_f64().unwrap(), want));
+    assert!(md.contains(&format!("**{}/s**", raytri::figures::si(want))), "{md}");
+}
+
+// ---------------------------------------------------------------------------
+// Bench
+// ---------------------------------------------------------------------------
+
+#[test]
+fn bench_on_a_tiny_set_agrees_on_every_available_engine() {
+    let mut engines: Vec<Box<dyn Engine>> = vec![Box::new(bench::Golden), Box::new(bench::Native)];
+    let mut cold_dirs = Vec::new();
+    for sim in Simulator::ALL {
+        if common::tool_present(sim.name(), verilog::require(sim)) {
+            // Icarus builds cold in a moment; Verilator's build is shared with the other tests.
+            engines.push(Box::new(bench::Verilog::new(sim, sim == Simulator::Icarus)));
+            cold_dirs.push(sim);
+        }
+    }
+    let n = 20;
+    let b = bench::run(&mut engines, n, 7, 1, &|_| {});
+    assert_eq!(b.results.len(), engines.len());
+    let reqs = bench::vectors(n, 7);
+    let expected = bench::reference(&reqs);
+    for r in &b.results {
+        match &r.outcome {
+            Outcome::Ran { runs, cycles, agreement, build } => {
+                assert_eq!(runs.len(), 1);
+                assert!(agreement.ok(), "{}: {}", r.name, agreement.summary(true));
+                assert_eq!(agreement.checked, n);
+                if r.simulates {
+                    assert_eq!(*cycles, Some(bench::simulated_cycles(&expected)), "{}", r.name);
+                }
+                if r.name == "icarus" {
+                    assert!(matches!(build, Build::Cold(_)), "icarus was asked for a cold build");
+                }
+            }
+            other => panic!("{}: {other:?}", r.name),
+        }
+    }
+    assert!(b.all_agree());
+    let md = b.to_markdown();
+    assert!(md.contains("agree on every answer"), "{md}");
+    // The cold build's cache entry is gone.
+    let cache = verilog::target_dir().join("sim-cache").join("icarus");
+    if cold_dirs.contains(&Simulator::Icarus) {
+        let left = std::fs::read_dir(&cache).unwrap().filter_map(|e| e.ok()).any(|e| {
+            let name = e.file_name().to_string_lossy().into_owned();
+            name.contains(&format!("-bench-cold-{}-", std::process::id()))
+        });
+        assert!(!left, "the cold build under {} was not removed", cache.display());
+    }
+}
+
+/// The golden model with chosen answers spoiled.
+struct Wrong {
+    flip_data: usize,
+    flip_collision: usize,
+    late: Option<usize>,
+    drop_last: bool,
+}
+
+impl Engine for Wrong {
+    fn name(&self) -> String {
+        "wrong".into()
+    }
+    fn what(&self) -> String {
+        "a deliberately wrong engine".into()
+    }
+    fn simulates(&self) -> bool {
+        true
+    }
+    fn build(&mut self) -> anyhow::Result<Build> {
+        Ok(Build::None)
+    }
+    fn run(&mut self, reqs: &[Words]) -> anyhow::Result<Vec<Response>> {
+        let mut r = bench::reference(reqs);
+        r[self.flip_data].data ^= 1;
+        r[self.flip_collision].collision ^= true;
+        if let Some(k) = self.late {
+            r[k].latency += 1;
+        }
+        if self.drop_last {
+            r.pop();
+        }
+        Ok(r)
+    }
+}
+
+/// An engine whose tool is missing.
+struct Missing;
+
+impl Engine for Missing {
+    fn name(&self) -> String {
+        "missing".into()
+    }
+    fn what(&self) -> String {
+        "needs a tool that is not there".into()
+    }
+    fn simulates(&self) -> bool {
+        true
+    }
+    fn available(&self) -> anyhow::Result<()> {
+        anyhow::bail!("`no-such-simulator` not found on PATH")
+    }
+    fn build(&mut self) -> anyhow::Result<Build> {
+        unreachable!("not available")
+    }
+    fn run(&mut self, _: &[Words]) -> anyhow::Result<Vec<Response>> {
+        unreachable!("not available")
+    }
+}
+
+#[test]
+fn bench_check_catches_a_wrong_engine() {
+    let mut engines: Vec<Box<dyn Engine>> = vec![
+        Box::new(bench::Golden),
+        Box::new(Wrong { flip_data: 3, flip_collision: 11, late: Some(5), drop_last: false }),
+        Box::new(Wrong { flip_data: 0, flip_collision: 0, late: None, drop_last: true }),
+        Box::new(Missing),
+    ];
+    let b = bench::run(&mut engines, 20, 3, 2, &|_| {});
+    assert!(!b.all_agree());
+    match &b.results[1].outcome {
+        Outcome::Ran { agreement, .. } => {
+            assert!(!agreement.ok());
+            let idx: Vec<usize> = agreement.answers.iter().map(|m| m.index).collect();
+            assert_eq!(idx, vec![3, 11], "both spoiled answers, nothing else");
+            assert_eq!(agreement.latencies.iter().map(|m| m.index).collect::<Vec<_>>(), vec![5]);
+            assert_eq!(agreement.count, None);
+            assert!(agreement.summary(true).contains("2 of 20 DIFFER"), "{}", agreement.summary(true));
+        }
+        other => panic!("{other:?}"),
+    }
+    match &b.results[2].outcome {
+        Outcome::Ran { agreement, .. } => assert_eq!(agreement.count, Some(19), "a missing answer is caught"),
+        other => panic!("{other:?}"),
+    }
+    match &b.results[3].outcome {
+        Outcome::Unavailable(why) => assert!(why.contains("no-such-simulator")),
+        other => panic!("{other:?}"),
+    }
+    let md = b.to_markdown();
+    assert!(md.contains("DIFFER") && md.contains("not run: `no-such-simulator`"), "{md}");
+    assert!(!md.contains("agree on every answer"));
+    assert_eq!(b.to_json()["all_agree"], false);
+    assert_eq!(b.unavailable().len(), 1);
+}
+
+#[test]
+fn bench_command_rejects_unknown_engines() {
+    let o = raytri(&["bench", "--engines", "golden,spice"]);
+    assert!(!o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("unknown engine `spice`") && err.contains("verilator"), "{err}");
+}
+
+// ---------------------------------------------------------------------------
+// Report
+// ---------------------------------------------------------------------------
+
+#[test]
+fn report_on_a_tiny_config_writes_its_pages_and_each_command_remakes_its_table() {
+    let d = out_dir("report");
+    let o = raytri(&[
+        "report",
+        "--out",
+        d.to_str().unwrap(),
+        "--fmax-mhz",
+        "30",
+        "--bench-vectors",
+        "8",
+        "--bench-runs",
+        "1",
+        "--bench-engines",
+        "golden,native",
+        "--scenes",
+        "default,cube",
+        "--scenes-size",
+        "24x18",
+        "--no-scene-check",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let md = std::fs::read_to_string(d.join("results.md")).unwrap();
+    let j: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(d.join("results.json")).unwrap()).unwrap();
+    // The header: machine, tools, clock by hand.
+    assert!(md.contains("nproc ") && md.contains("`verilator`") && md.contains("`rustc`"), "{md}");
+    assert!(md.contains("Clock given by hand (--fmax-mhz 30)"));
+    assert_eq!(j["clock_mhz"].as_f64(), Some(30.0));
+    let steps = j["steps"].as_array().unwrap();
+    let titles: Vec<&str> = steps.iter().map(|s| s["title"].as_str().unwrap()).collect();
+    assert_eq!(titles, ["Throughput", "Simulation speed", "Scenes"]);
+    for s in steps {
+        assert_eq!(s["ok"], true, "{s}");
+        let cmd = s["command"].as_str().unwrap();
+        assert!(md.contains(&format!("```sh\n{cmd}\n```")), "the page shows `{cmd}`");
+    }
+    assert!(steps[0]["json"]["rows"].is_array() && steps[1]["json"]["all_agree"] == true);
+    assert!(md.contains("### Throughput of one accelerator unit at 30.00 MHz"));
+    assert!(md.contains("### Simulation speed: 8 requests"));
+    assert!(md.contains("### Scenes rendered through the golden model (24×18)"));
+
+    // The throughput table is deterministic: its command remakes it exactly.
+    let cmd = steps[0]["command"].as_str().unwrap();
+    let args: Vec<&str> = cmd.split_whitespace().skip(1).collect();
+    assert_eq!(args[0], "throughput");
+    let again = raytri(&args);
+    assert!(again.status.success());
+    let shown = steps[0]["markdown"].as_str().unwrap();
+    assert_eq!(String::from_utf8_lossy(&again.stdout), shown, "`{cmd}` remakes the table on the page");
+}
