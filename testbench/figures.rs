@@ -175,8 +175,9 @@ fn bench_on_a_tiny_set_agrees_on_every_available_engine() {
     let expected = bench::reference(&reqs);
     for r in &b.results {
         match &r.outcome {
-            Outcome::Ran { runs, cycles, agreement, build } => {
+            Outcome::Ran { runs, cycles, agreement, build, startup } => {
                 assert_eq!(runs.len(), 1);
+                assert!(startup.is_some(), "{}: the one-request run", r.name);
                 assert!(agreement.ok(), "{}: {}", r.name, agreement.summary(true));
                 assert_eq!(agreement.checked, n);
                 if r.simulates {

@@ -327,6 +327,9 @@ pub enum Outcome {
         runs: Vec<f64>,
         /// Clock cycles simulated in one run (simulators).
         cycles: Option<u64>,
+        /// Median wall time of runs of the first request alone, seconds:
+        /// the engine's start-up (process, model, files) plus one request.
+        startup: Option<f64>,
         /// The first run that disagreed with the golden model, else the last.
         agreement: Agreement,
     },
@@ -422,7 +425,23 @@ pub fn measure(
                 agreement = Some(a);
             }
         }
-        Ok(Outcome::Ran { build, runs: times, cycles, agreement: agreement.expect("at least one run") })
+        // Start-up: the same runs on the first request alone.
+        let mut startup = None;
+        if reqs.len() > 1 {
+            let mut t1 = Vec::new();
+            for _ in 0..runs.max(1) {
+                let t = Instant::now();
+                let got = engine.run(&reqs[..1])?;
+                t1.push(t.elapsed().as_secs_f64());
+                let a = check(&reqs[..1], &expected[..1], &got, engine.simulates());
+                if !a.ok() && agreement.as_ref().is_none_or(|x| x.ok()) {
+                    agreement = Some(a);
+                }
+            }
+            startup = median(&t1);
+            say(&format!("{name}: one request alone: {} (median of {})", secs(startup.unwrap_or(0.0)), t1.len()));
+        }
+        Ok(Outcome::Ran { build, runs: times, cycles, startup, agreement: agreement.expect("at least one run") })
     })()
     .unwrap_or_else(|e| {
         say(&format!("{name}: FAILED: {e:#}"));
@@ -477,13 +496,18 @@ impl Bench {
         let _ = writeln!(o, "## Simulation speed: {} requests, median of {} run(s)\n", self.vectors, self.runs);
         let _ = writeln!(
             o,
-            "| engine | what runs | build (apart) | run time, median (min – max) | intersections/s | simulated cycles/s | speed ÷ slowest | fastest ÷ speed | answers vs golden |"
+            "| engine | what runs | build (apart) | run time, median (min – max) | intersections/s | simulated cycles/s | speed ÷ slowest | fastest ÷ speed | one request alone (start-up) | intersections/s less start-up | answers vs golden |"
         );
-        let _ = writeln!(o, "|---|---|---:|---:|---:|---:|---:|---:|---|");
+        let _ = writeln!(o, "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|");
         for r in &self.results {
             match &r.outcome {
-                Outcome::Ran { build, runs, cycles, agreement } => {
+                Outcome::Ran { build, runs, cycles, startup, agreement } => {
                     let m = median(runs).expect("runs");
+                    let (one, steady) = match startup {
+                        Some(s1) if m > *s1 => (secs(*s1), format!("{}/s", si((self.vectors - 1) as f64 / (m - s1)))),
+                        Some(s1) => (secs(*s1), "–".into()),
+                        None => ("–".into(), "–".into()),
+                    };
                     let lo = runs.iter().copied().fold(f64::INFINITY, f64::min);
                     let hi = runs.iter().copied().fold(0.0, f64::max);
                     let rate = self.vectors as f64 / m;
@@ -499,7 +523,7 @@ impl Bench {
                     };
                     let _ = writeln!(
                         o,
-                        "| {} | {} | {b} | {} ({} – {}) | {}/s | {} | {} | {} | {verdict} |",
+                        "| {} | {} | {b} | {} ({} – {}) | {}/s | {} | {} | {} | {one} | {steady} | {verdict} |",
                         r.name,
                         r.what,
                         secs(m),
@@ -512,10 +536,10 @@ impl Bench {
                     );
                 }
                 Outcome::Unavailable(why) => {
-                    let _ = writeln!(o, "| {} | {} | – | **not run: {}** | – | – | – | – | – |", r.name, r.what, one_line(why));
+                    let _ = writeln!(o, "| {} | {} | – | **not run: {}** | – | – | – | – | – | – | – |", r.name, r.what, one_line(why));
                 }
                 Outcome::Failed(e) => {
-                    let _ = writeln!(o, "| {} | {} | – | **FAILED: {}** | – | – | – | – | – |", r.name, r.what, one_line(e));
+                    let _ = writeln!(o, "| {} | {} | – | **FAILED: {}** | – | – | – | – | – | – | – |", r.name, r.what, one_line(e));
                 }
             }
         }
@@ -529,7 +553,9 @@ impl Bench {
              serial protocol, back to back (15 words, the start strobe, the next request in the cycle after `done_o`): \
              `run_native` for the Rust-HDL model, the request testbench `sim/tb/rti_req_tb.v` for Icarus and Verilator. \
              A run is one pass over all requests, wall time, including the simulator's start-up and its request and \
-             response files; the table gives the median of {} run(s). Build time (Icarus: `iverilog`; Verilator: \
+             response files; the table gives the median of {} run(s). *One request alone*: the median of as many runs \
+             of the first request by itself — the engine's fixed cost per run (process start, model construction, \
+             files); *less start-up* = (requests − 1) / (median run − that), the rate a longer run approaches. Build time (Icarus: `iverilog`; Verilator: \
              `verilator --binary -O3` and the C++ compile) is measured apart, {}. Simulated cycles = 1 reset cycle + \
              Σ (16 load + measured latency). Every run of every engine is compared with the golden model bit for bit \
              (`collision_o` and the 32 bits of `data_o`), and each simulator's measured latencies with the cycle \
@@ -564,9 +590,10 @@ impl Bench {
             "engines": self.results.iter().map(|r| {
                 let mut v = json!({"name": r.name, "what": r.what});
                 match &r.outcome {
-                    Outcome::Ran { build, runs, cycles, agreement } => {
+                    Outcome::Ran { build, runs, cycles, startup, agreement } => {
                         let m = median(runs).expect("runs");
                         v["status"] = json!("ran");
+                        v["one_request_seconds"] = json!(startup);
                         v["build_seconds"] = match build {
                             Build::None => Value::Null,
                             Build::Cold(d) | Build::Cached(d) => json!(d.as_secs_f64()),
