@@ -227,10 +227,14 @@ impl Engine for Wrong {
     }
     fn run(&mut self, reqs: &[Words]) -> anyhow::Result<Vec<Response>> {
         let mut r = bench::reference(reqs);
-        r[self.flip_data].data ^= 1;
-        r[self.flip_collision].collision ^= true;
-        if let Some(k) = self.late {
-            r[k].latency += 1;
+        if let Some(x) = r.get_mut(self.flip_data) {
+            x.data ^= 1;
+        }
+        if let Some(x) = r.get_mut(self.flip_collision) {
+            x.collision ^= true;
+        }
+        if let Some(x) = self.late.and_then(|k| r.get_mut(k)) {
+            x.latency += 1;
         }
         if self.drop_last {
             r.pop();
