@@ -23,7 +23,10 @@ fn out_dir(name: &str) -> PathBuf {
 }
 
 fn raytri(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_raytri")).args(args).output().expect("run raytri")
+    Command::new(env!("CARGO_BIN_EXE_raytri"))
+        .args(args)
+        .output()
+        .expect("run raytri")
 }
 
 fn close(a: f64, b: f64) -> bool {
@@ -48,7 +51,12 @@ fn throughput_rates_match_an_independent_calculation() {
         rays: 40,
     };
     let t = Throughput::new(Clock::given(mhz).unwrap(), vec![mix]);
-    let row = |case: &str| t.rows.iter().find(|r| r.case == case).unwrap_or_else(|| panic!("no row {case}"));
+    let row = |case: &str| {
+        t.rows
+            .iter()
+            .find(|r| r.case == case)
+            .unwrap_or_else(|| panic!("no row {case}"))
+    };
 
     // Independently: the transaction costs of the cycle model.
     let lat = |e: Exit| cycle::latency(e) as f64;
@@ -66,21 +74,52 @@ fn throughput_rates_match_an_independent_calculation() {
     }
     // The mean of a workload: tests over the time they take back to back.
     let tests: u64 = counts.iter().sum();
-    let busy: f64 = Exit::ALL.iter().zip(counts).map(|(&e, n)| n as f64 * trans(e)).sum::<f64>() / hz;
-    let compute: f64 = Exit::ALL.iter().zip(counts).map(|(&e, n)| n as f64 * lat(e)).sum::<f64>() / hz;
+    let busy: f64 = Exit::ALL
+        .iter()
+        .zip(counts)
+        .map(|(&e, n)| n as f64 * trans(e))
+        .sum::<f64>()
+        / hz;
+    let compute: f64 = Exit::ALL
+        .iter()
+        .zip(counts)
+        .map(|(&e, n)| n as f64 * lat(e))
+        .sum::<f64>()
+        / hz;
     let m = row("mean (hand)");
-    assert!(close(m.stream_per_s(mhz), tests as f64 / busy), "mean stream-bound {}", m.stream_per_s(mhz));
-    assert!(close(m.compute_per_s(mhz), tests as f64 / compute), "mean compute-bound");
+    assert!(
+        close(m.stream_per_s(mhz), tests as f64 / busy),
+        "mean stream-bound {}",
+        m.stream_per_s(mhz)
+    );
+    assert!(
+        close(m.compute_per_s(mhz), tests as f64 / compute),
+        "mean compute-bound"
+    );
 
     // The JSON carries the same numbers, the page the same figures.
     let j = t.to_json();
-    let worst = j["rows"].as_array().unwrap().iter().find(|r| r["case"] == "worst").unwrap();
-    assert!(close(worst["stream_bound_per_s"].as_f64().unwrap(), hz / trans(Exit::Hit)));
+    let worst = j["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["case"] == "worst")
+        .unwrap();
+    assert!(close(
+        worst["stream_bound_per_s"].as_f64().unwrap(),
+        hz / trans(Exit::Hit)
+    ));
     assert_eq!(j["clock_mhz"].as_f64(), Some(mhz));
     let md = t.to_markdown();
-    assert!(md.contains(&format!("**{}/s**", raytri::figures::si(hz / trans(Exit::Hit)))), "{md}");
+    assert!(
+        md.contains(&format!("**{}/s**", raytri::figures::si(hz / trans(Exit::Hit)))),
+        "{md}"
+    );
     assert!(md.contains("Fmax / (16 + latency)"), "the caption states the method");
-    assert!(md.contains("Table 11") && md.contains("227M") && md.contains("538K"), "Table 11 is beside");
+    assert!(
+        md.contains("Table 11") && md.contains("227M") && md.contains("538K"),
+        "Table 11 is beside"
+    );
     assert!(md.contains("796"), "the thesis' worst case is beside");
 }
 
@@ -88,14 +127,22 @@ fn throughput_rates_match_an_independent_calculation() {
 fn scene_mix_counts_the_renders_tests() {
     let (w, h) = (80, 60);
     let mix = throughput::scene_mix("default", w, h, trace::Accel::Bvh, None).unwrap();
-    let settings = trace::Settings { width: w, height: h, progress: false, ..trace::Settings::default() };
+    let settings = trace::Settings {
+        width: w,
+        height: h,
+        progress: false,
+        ..trace::Settings::default()
+    };
     let r = trace::render(&scene::load("default", None).unwrap(), &engine::Golden, &settings).unwrap();
     assert_eq!(mix.tests(), r.stats.total_tests());
     assert_eq!(mix.counts, r.stats.exits);
     assert_eq!(mix.latency_cycles(), r.stats.latency_cycles);
     assert!(mix.tests() > 0);
     let all = throughput::scene_mix("default", w, h, trace::Accel::None, None).unwrap();
-    assert!(all.tests() >= mix.tests(), "every ray against every triangle tests at least what the BVH lets through");
+    assert!(
+        all.tests() >= mix.tests(),
+        "every ray against every triangle tests at least what the BVH lets through"
+    );
 }
 
 #[test]
@@ -120,7 +167,11 @@ fn synth_report_is_read_and_bad_ones_are_named() {
     let s = c.synth.unwrap();
     assert_eq!(s.lcs, Some((5435, 7680)), "logic cells of the median seed");
     assert_eq!(s.seeds.len(), 3);
-    assert!(c.source.contains("median of 3 seed(s)") && c.source.contains("raytri synth --out x"), "{}", c.source);
+    assert!(
+        c.source.contains("median of 3 seed(s)") && c.source.contains("raytri synth --out x"),
+        "{}",
+        c.source
+    );
     // No such design, no Fmax, not a report, no file.
     assert!(format!("{:#}", SynthSummary::read(&p, "nope").unwrap_err()).contains("no design `nope`"));
     let mut no_fmax = report.clone();
@@ -142,7 +193,17 @@ fn throughput_command_needs_a_clock_and_writes_json() {
 
     let d = out_dir("throughput-cmd");
     let j = d.join("t.json");
-    let o = raytri(&["throughput", "--fmax-mhz", "40", "--width", "40", "--height", "30", "--json", j.to_str().unwrap()]);
+    let o = raytri(&[
+        "throughput",
+        "--fmax-mhz",
+        "40",
+        "--width",
+        "40",
+        "--height",
+        "30",
+        "--json",
+        j.to_str().unwrap(),
+    ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let md = String::from_utf8_lossy(&o.stdout);
     let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&j).unwrap()).unwrap();
@@ -175,7 +236,13 @@ fn bench_on_a_tiny_set_agrees_on_every_available_engine() {
     let expected = bench::reference(&reqs);
     for r in &b.results {
         match &r.outcome {
-            Outcome::Ran { runs, cycles, agreement, build, startup } => {
+            Outcome::Ran {
+                runs,
+                cycles,
+                agreement,
+                build,
+                startup,
+            } => {
                 assert_eq!(runs.len(), 1);
                 assert!(startup.is_some(), "{}: the one-request run", r.name);
                 assert!(agreement.ok(), "{}: {}", r.name, agreement.summary(true));
@@ -271,8 +338,18 @@ impl Engine for Missing {
 fn bench_check_catches_a_wrong_engine() {
     let mut engines: Vec<Box<dyn Engine>> = vec![
         Box::new(bench::Golden),
-        Box::new(Wrong { flip_data: 3, flip_collision: 11, late: Some(5), drop_last: false }),
-        Box::new(Wrong { flip_data: 0, flip_collision: 0, late: None, drop_last: true }),
+        Box::new(Wrong {
+            flip_data: 3,
+            flip_collision: 11,
+            late: Some(5),
+            drop_last: false,
+        }),
+        Box::new(Wrong {
+            flip_data: 0,
+            flip_collision: 0,
+            late: None,
+            drop_last: true,
+        }),
         Box::new(Missing),
     ];
     let b = bench::run(&mut engines, 20, 3, 2, &|_| {});
@@ -284,7 +361,11 @@ fn bench_check_catches_a_wrong_engine() {
             assert_eq!(idx, vec![3, 11], "both spoiled answers, nothing else");
             assert_eq!(agreement.latencies.iter().map(|m| m.index).collect::<Vec<_>>(), vec![5]);
             assert_eq!(agreement.count, None);
-            assert!(agreement.summary(true).contains("2 of 20 DIFFER"), "{}", agreement.summary(true));
+            assert!(
+                agreement.summary(true).contains("2 of 20 DIFFER"),
+                "{}",
+                agreement.summary(true)
+            );
         }
         other => panic!("{other:?}"),
     }
@@ -297,7 +378,10 @@ fn bench_check_catches_a_wrong_engine() {
         other => panic!("{other:?}"),
     }
     let md = b.to_markdown();
-    assert!(md.contains("DIFFER") && md.contains("not run: `no-such-simulator`"), "{md}");
+    assert!(
+        md.contains("DIFFER") && md.contains("not run: `no-such-simulator`"),
+        "{md}"
+    );
     assert!(!md.contains("agree on every answer"));
     assert_eq!(b.to_json()["all_agree"], false);
     assert_eq!(b.unavailable().len(), 1);
@@ -308,7 +392,10 @@ fn bench_command_rejects_unknown_engines() {
     let o = raytri(&["bench", "--engines", "golden,spice"]);
     assert!(!o.status.success());
     let err = String::from_utf8_lossy(&o.stderr);
-    assert!(err.contains("unknown engine `spice`") && err.contains("verilator"), "{err}");
+    assert!(
+        err.contains("unknown engine `spice`") && err.contains("verilator"),
+        "{err}"
+    );
 }
 
 // ---------------------------------------------------------------------------
@@ -340,7 +427,10 @@ fn report_on_a_tiny_config_writes_its_pages_and_each_command_remakes_its_table()
     let md = std::fs::read_to_string(d.join("results.md")).unwrap();
     let j: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(d.join("results.json")).unwrap()).unwrap();
     // The header: machine, tools, clock by hand.
-    assert!(md.contains("nproc ") && md.contains("`verilator`") && md.contains("`rustc`"), "{md}");
+    assert!(
+        md.contains("nproc ") && md.contains("`verilator`") && md.contains("`rustc`"),
+        "{md}"
+    );
     assert!(md.contains("Clock given by hand (--fmax-mhz 30)"));
     assert_eq!(j["clock_mhz"].as_f64(), Some(30.0));
     let steps = j["steps"].as_array().unwrap();
@@ -363,5 +453,9 @@ fn report_on_a_tiny_config_writes_its_pages_and_each_command_remakes_its_table()
     let again = raytri(&args);
     assert!(again.status.success());
     let shown = steps[0]["markdown"].as_str().unwrap();
-    assert_eq!(String::from_utf8_lossy(&again.stdout), shown, "`{cmd}` remakes the table on the page");
+    assert_eq!(
+        String::from_utf8_lossy(&again.stdout),
+        shown,
+        "`{cmd}` remakes the table on the page"
+    );
 }

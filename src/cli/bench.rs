@@ -52,14 +52,24 @@ pub fn run(a: Args) -> Result<()> {
     if a.vectors == 0 {
         bail!("--vectors must be at least 1");
     }
-    let mut engines = a.engines.iter().map(|n| bench::engine(n.trim(), !a.cached_build)).collect::<Result<Vec<_>>>()?;
+    let mut engines = a
+        .engines
+        .iter()
+        .map(|n| bench::engine(n.trim(), !a.cached_build))
+        .collect::<Result<Vec<_>>>()?;
     let quiet = a.quiet;
     let say = move |s: &str| {
         if !quiet {
             eprintln!("raytri bench: {s}");
         }
     };
-    say(&format!("{} requests (seed {}), {} run(s) per engine: {}", a.vectors, a.seed, a.runs, a.engines.join(", ")));
+    say(&format!(
+        "{} requests (seed {}), {} run(s) per engine: {}",
+        a.vectors,
+        a.seed,
+        a.runs,
+        a.engines.join(", ")
+    ));
     let b = bench::run(&mut engines, a.vectors, a.seed, a.runs, &say);
     print!("{}", b.to_markdown());
     if let Some(p) = &a.json {
@@ -76,7 +86,10 @@ pub fn run(a: Args) -> Result<()> {
     let ci = std::env::var("CI").is_ok_and(|v| v == "true");
     for r in b.unavailable() {
         if ci {
-            problems.push(format!("{} could not run (CI=true: a missing tool is a failure)", r.name));
+            problems.push(format!(
+                "{} could not run (CI=true: a missing tool is a failure)",
+                r.name
+            ));
         } else {
             eprintln!("raytri bench: note: {} could not run here (see its row)", r.name);
         }

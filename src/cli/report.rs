@@ -81,7 +81,10 @@ struct Step {
 
 impl Step {
     fn command(&self) -> String {
-        std::iter::once("raytri".to_string()).chain(self.args.iter().map(|a| quote(a))).collect::<Vec<_>>().join(" ")
+        std::iter::once("raytri".to_string())
+            .chain(self.args.iter().map(|a| quote(a)))
+            .collect::<Vec<_>>()
+            .join(" ")
     }
 }
 
@@ -129,9 +132,15 @@ fn run_child(title: &str, args: Vec<String>, json_file: Option<&Path>) -> Result
         );
     }
     if let Some(p) = json_file {
-        step.json = std::fs::read_to_string(p).ok().and_then(|t| serde_json::from_str(&t).ok());
+        step.json = std::fs::read_to_string(p)
+            .ok()
+            .and_then(|t| serde_json::from_str(&t).ok());
     }
-    eprintln!("raytri report: {title}: {} in {:.1} s", if step.ok { "done" } else { "FAILED" }, step.seconds);
+    eprintln!(
+        "raytri report: {title}: {} in {:.1} s",
+        if step.ok { "done" } else { "FAILED" },
+        step.seconds
+    );
     Ok(step)
 }
 
@@ -145,7 +154,15 @@ fn synth_sections(report_md: &str) -> String {
 
 /// Headings one level down, to sit under the page's own.
 fn demote(md: &str) -> String {
-    md.lines().map(|l| if l.starts_with('#') { format!("#{l}\n") } else { format!("{l}\n") }).collect()
+    md.lines()
+        .map(|l| {
+            if l.starts_with('#') {
+                format!("#{l}\n")
+            } else {
+                format!("{l}\n")
+            }
+        })
+        .collect()
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -165,7 +182,10 @@ pub fn run(a: Args) -> Result<()> {
     let synth_report: Option<PathBuf> = match (&a.synth_report, a.fmax_mhz) {
         (Some(p), _) => {
             if !p.is_file() {
-                bail!("--synth-report {}: no such file (make one with `raytri synth --out DIR`)", p.display());
+                bail!(
+                    "--synth-report {}: no such file (make one with `raytri synth --out DIR`)",
+                    p.display()
+                );
             }
             Some(p.clone())
         }
@@ -174,7 +194,14 @@ pub fn run(a: Args) -> Result<()> {
             let dir = a.out.join("synth");
             let mut st = run_child(
                 "Synthesis",
-                vec!["synth".into(), "--out".into(), s(&dir), "--seeds".into(), a.seeds.to_string(), "--no-bars".into()],
+                vec![
+                    "synth".into(),
+                    "--out".into(),
+                    s(&dir),
+                    "--seeds".into(),
+                    a.seeds.to_string(),
+                    "--no-bars".into(),
+                ],
                 Some(&dir.join("report.json")),
             )?;
             let md = std::fs::read_to_string(dir.join("report.md")).unwrap_or_default();
@@ -182,7 +209,11 @@ pub fn run(a: Args) -> Result<()> {
                 "{}\nThe full report, with the per-block breakdown, the critical paths and every tool command: `{}`.\n",
                 synth_sections(&md),
                 s(&dir.join("report.md"))
-            ) + if st.ok { "" } else { "\n**Synthesis FAILED; see the terminal.**\n" };
+            ) + if st.ok {
+                ""
+            } else {
+                "\n**Synthesis FAILED; see the terminal.**\n"
+            };
             let ok = st.ok;
             steps.push(st);
             ok.then(|| dir.join("report.json"))
@@ -192,8 +223,14 @@ pub fn run(a: Args) -> Result<()> {
         // An existing report: its summary, with the command that made it.
         let md_path = p.with_file_name("report.md");
         let md = std::fs::read_to_string(&md_path).unwrap_or_default();
-        let json: Option<Value> = std::fs::read_to_string(p).ok().and_then(|t| serde_json::from_str(&t).ok());
-        let inv = json.as_ref().and_then(|j| j["invocation"].as_str()).unwrap_or("raytri synth").to_string();
+        let json: Option<Value> = std::fs::read_to_string(p)
+            .ok()
+            .and_then(|t| serde_json::from_str(&t).ok());
+        let inv = json
+            .as_ref()
+            .and_then(|j| j["invocation"].as_str())
+            .unwrap_or("raytri synth")
+            .to_string();
         let modified = std::fs::metadata(p)
             .and_then(|m| m.modified())
             .ok()
@@ -263,7 +300,9 @@ pub fn run(a: Args) -> Result<()> {
         sargs.extend(["--scenes".into(), a.scenes.join(",")]);
     }
     if let Some(sz) = &a.scenes_size {
-        let (w, h) = sz.split_once(['x', 'X']).with_context(|| format!("--scenes-size {sz:?}: expected WxH"))?;
+        let (w, h) = sz
+            .split_once(['x', 'X'])
+            .with_context(|| format!("--scenes-size {sz:?}: expected WxH"))?;
         sargs.extend(["--width".into(), w.into(), "--height".into(), h.into()]);
     }
     if a.no_scene_check {
@@ -291,7 +330,11 @@ pub fn run(a: Args) -> Result<()> {
         t0.elapsed().as_secs_f64()
     );
     let _ = writeln!(md, "- Machine: {}", m.line());
-    let _ = writeln!(md, "- Source: commit `{}`", commit.as_deref().unwrap_or("unknown (not a git checkout)"));
+    let _ = writeln!(
+        md,
+        "- Source: commit `{}`",
+        commit.as_deref().unwrap_or("unknown (not a git checkout)")
+    );
     let _ = writeln!(md, "- Tools:");
     for (t, v) in &tools {
         let _ = writeln!(md, "  - `{t}`: {v}");
@@ -311,7 +354,11 @@ pub fn run(a: Args) -> Result<()> {
             md,
             "Ran {}{}{}.\n",
             st.started,
-            if st.seconds > 0.0 { format!(", {:.1} s", st.seconds) } else { String::new() },
+            if st.seconds > 0.0 {
+                format!(", {:.1} s", st.seconds)
+            } else {
+                String::new()
+            },
             if st.ok { "" } else { ", **FAILED**" }
         );
         md.push_str(&demote(&st.markdown));

@@ -66,7 +66,13 @@ pub fn run(a: Args) -> Result<()> {
     );
     let mut mixes = Vec::new();
     for accel in [Accel::Bvh, Accel::None] {
-        mixes.push(throughput::scene_mix(&a.scene, a.width, a.height, accel, a.meshes.as_deref())?);
+        mixes.push(throughput::scene_mix(
+            &a.scene,
+            a.width,
+            a.height,
+            accel,
+            a.meshes.as_deref(),
+        )?);
     }
     let t = Throughput::new(clock, mixes);
     print!("{}", t.to_markdown());
@@ -82,5 +88,6 @@ pub fn write_json(path: &std::path::Path, v: &serde_json::Value) -> Result<()> {
     if let Some(d) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(d).with_context(|| format!("cannot create {}", d.display()))?;
     }
-    std::fs::write(path, serde_json::to_string_pretty(v)? + "\n").with_context(|| format!("cannot write {}", path.display()))
+    std::fs::write(path, serde_json::to_string_pretty(v)? + "\n")
+        .with_context(|| format!("cannot write {}", path.display()))
 }

@@ -43,7 +43,11 @@ pub fn reference(reqs: &[Words]) -> Vec<Response> {
     reqs.iter()
         .map(|w| {
             let o = model::intersect_words(w);
-            Response { collision: o.collision(), data: o.data_o, latency: cycle::latency(o.exit) }
+            Response {
+                collision: o.collision(),
+                data: o.data_o,
+                latency: cycle::latency(o.exit),
+            }
         })
         .collect()
 }
@@ -121,7 +125,12 @@ impl Agreement {
         if self.answers.is_empty() {
             parts.push(format!("all {} identical, bit for bit", self.checked));
         } else {
-            parts.push(format!("**{} of {} DIFFER** (first: {})", self.answers.len(), self.checked, self.answers[0]));
+            parts.push(format!(
+                "**{} of {} DIFFER** (first: {})",
+                self.answers.len(),
+                self.checked,
+                self.answers[0]
+            ));
         }
         if latencies_checked {
             if self.latencies.is_empty() {
@@ -141,12 +150,20 @@ impl Agreement {
 /// Compares `got` with `expected` (the golden model's [`reference`]):
 /// `collision_o` and every bit of `data_o`, and, if `latencies`, the latency.
 pub fn check(reqs: &[Words], expected: &[Response], got: &[Response], latencies: bool) -> Agreement {
-    let mut a = Agreement { checked: expected.len(), ..Default::default() };
+    let mut a = Agreement {
+        checked: expected.len(),
+        ..Default::default()
+    };
     if got.len() != expected.len() {
         a.count = Some(got.len());
     }
     for (i, (e, g)) in expected.iter().zip(got).enumerate() {
-        let m = || Mismatch { index: i, words: reqs[i], expected: *e, got: *g };
+        let m = || Mismatch {
+            index: i,
+            words: reqs[i],
+            expected: *e,
+            got: *g,
+        };
         if e.collision != g.collision || e.data != g.data {
             a.answers.push(m());
         } else if latencies && e.latency != g.latency {
@@ -246,8 +263,16 @@ pub struct Verilog {
 
 impl Verilog {
     pub fn new(sim: Simulator, cold: bool) -> Verilog {
-        let workdir = verilog::target_dir().join("raytri").join(format!("bench-{}-{}", sim.name(), std::process::id()));
-        Verilog { sim, cold, compiled: None, workdir, remove: None }
+        let workdir = verilog::target_dir()
+            .join("raytri")
+            .join(format!("bench-{}-{}", sim.name(), std::process::id()));
+        Verilog {
+            sim,
+            cold,
+            compiled: None,
+            workdir,
+            remove: None,
+        }
     }
 }
 
@@ -273,12 +298,16 @@ impl Engine for Verilog {
             let c = rti_requests::build(self.sim, false)?;
             let dt = t.elapsed();
             // An empty cache entry was built now: that is a cold build.
-            let fresh = std::fs::metadata(c.dir.join("built.ok")).and_then(|m| m.modified()).is_ok_and(|m| m >= start);
+            let fresh = std::fs::metadata(c.dir.join("built.ok"))
+                .and_then(|m| m.modified())
+                .is_ok_and(|m| m >= start);
             self.compiled = Some(c);
             return Ok(if fresh { Build::Cold(dt) } else { Build::Cached(dt) });
         }
         let mut b = rti_requests::bench(false);
-        let nonce = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_nanos());
+        let nonce = std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(0, |d| d.as_nanos());
         b.name = format!("{}-bench-cold-{}-{nonce}", b.name, std::process::id());
         let t = Instant::now();
         let c = verilog::build(self.sim, &b)?;
@@ -369,7 +398,10 @@ impl EngineResult {
 /// cycle, then per request the 16 load cycles and the measured latency
 /// (the next request starts in the cycle after `done_o`).
 pub fn simulated_cycles(got: &[Response]) -> u64 {
-    1 + got.iter().map(|r| cycle::LOAD_CYCLES as u64 + r.latency as u64).sum::<u64>()
+    1 + got
+        .iter()
+        .map(|r| cycle::LOAD_CYCLES as u64 + r.latency as u64)
+        .sum::<u64>()
 }
 
 /// Builds `engine` and runs `reqs` through it `runs` times, checking every
@@ -419,7 +451,11 @@ pub fn measure(
                 runs.max(1),
                 secs(dt),
                 si(reqs.len() as f64 / dt),
-                if a.ok() { String::new() } else { format!(" — {}", a.summary(engine.simulates())) }
+                if a.ok() {
+                    String::new()
+                } else {
+                    format!(" — {}", a.summary(engine.simulates()))
+                }
             ));
             if agreement.as_ref().is_none_or(|x| x.ok()) {
                 agreement = Some(a);
@@ -439,9 +475,19 @@ pub fn measure(
                 }
             }
             startup = median(&t1);
-            say(&format!("{name}: one request alone: {} (median of {})", secs(startup.unwrap_or(0.0)), t1.len()));
+            say(&format!(
+                "{name}: one request alone: {} (median of {})",
+                secs(startup.unwrap_or(0.0)),
+                t1.len()
+            ));
         }
-        Ok(Outcome::Ran { build, runs: times, cycles, startup, agreement: agreement.expect("at least one run") })
+        Ok(Outcome::Ran {
+            build,
+            runs: times,
+            cycles,
+            startup,
+            agreement: agreement.expect("at least one run"),
+        })
     })()
     .unwrap_or_else(|e| {
         say(&format!("{name}: FAILED: {e:#}"));
@@ -466,22 +512,39 @@ pub struct Bench {
 pub fn run(engines: &mut [Box<dyn Engine>], n: usize, seed: u64, runs: usize, say: &dyn Fn(&str)) -> Bench {
     let reqs = vectors(n, seed);
     let expected = reference(&reqs);
-    let results = engines.iter_mut().map(|e| measure(e.as_mut(), &reqs, &expected, runs, say)).collect();
-    Bench { vectors: n, seed, runs, exits: exit_counts(&reqs), results }
+    let results = engines
+        .iter_mut()
+        .map(|e| measure(e.as_mut(), &reqs, &expected, runs, say))
+        .collect();
+    Bench {
+        vectors: n,
+        seed,
+        runs,
+        exits: exit_counts(&reqs),
+        results,
+    }
 }
 
 impl Bench {
     /// Every engine that ran agreed with the golden model.
     pub fn all_agree(&self) -> bool {
-        self.results.iter().all(|r| !matches!(r.outcome, Outcome::Ran { .. }) || r.agrees())
+        self.results
+            .iter()
+            .all(|r| !matches!(r.outcome, Outcome::Ran { .. }) || r.agrees())
     }
     /// Engines that failed.
     pub fn failed(&self) -> Vec<&EngineResult> {
-        self.results.iter().filter(|r| matches!(r.outcome, Outcome::Failed(_))).collect()
+        self.results
+            .iter()
+            .filter(|r| matches!(r.outcome, Outcome::Failed(_)))
+            .collect()
     }
     /// Engines that could not run here.
     pub fn unavailable(&self) -> Vec<&EngineResult> {
-        self.results.iter().filter(|r| matches!(r.outcome, Outcome::Unavailable(_))).collect()
+        self.results
+            .iter()
+            .filter(|r| matches!(r.outcome, Outcome::Unavailable(_)))
+            .collect()
     }
 
     fn rates(&self) -> Vec<f64> {
@@ -493,7 +556,11 @@ impl Bench {
         let rates = self.rates();
         let slowest = rates.iter().copied().fold(f64::INFINITY, f64::min);
         let fastest = rates.iter().copied().fold(0.0, f64::max);
-        let _ = writeln!(o, "## Simulation speed: {} requests, median of {} run(s)\n", self.vectors, self.runs);
+        let _ = writeln!(
+            o,
+            "## Simulation speed: {} requests, median of {} run(s)\n",
+            self.vectors, self.runs
+        );
         let _ = writeln!(
             o,
             "| engine | what runs | build (apart) | run time, median (min – max) | intersections/s | simulated cycles/s | speed ÷ slowest | fastest ÷ speed | one request alone (start-up) | intersections/s less start-up | answers vs golden |"
@@ -501,7 +568,13 @@ impl Bench {
         let _ = writeln!(o, "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|");
         for r in &self.results {
             match &r.outcome {
-                Outcome::Ran { build, runs, cycles, startup, agreement } => {
+                Outcome::Ran {
+                    build,
+                    runs,
+                    cycles,
+                    startup,
+                    agreement,
+                } => {
                     let m = median(runs).expect("runs");
                     let (one, steady) = match startup {
                         Some(s1) if m > *s1 => (secs(*s1), format!("{}/s", si((self.vectors - 1) as f64 / (m - s1)))),
@@ -536,16 +609,31 @@ impl Bench {
                     );
                 }
                 Outcome::Unavailable(why) => {
-                    let _ = writeln!(o, "| {} | {} | – | **not run: {}** | – | – | – | – | – | – | – |", r.name, r.what, one_line(why));
+                    let _ = writeln!(
+                        o,
+                        "| {} | {} | – | **not run: {}** | – | – | – | – | – | – | – |",
+                        r.name,
+                        r.what,
+                        one_line(why)
+                    );
                 }
                 Outcome::Failed(e) => {
-                    let _ = writeln!(o, "| {} | {} | – | **FAILED: {}** | – | – | – | – | – | – | – |", r.name, r.what, one_line(e));
+                    let _ = writeln!(
+                        o,
+                        "| {} | {} | – | **FAILED: {}** | – | – | – | – | – | – | – |",
+                        r.name,
+                        r.what,
+                        one_line(e)
+                    );
                 }
             }
         }
         let _ = writeln!(o);
-        let exits: Vec<String> =
-            model::Exit::ALL.iter().zip(self.exits).map(|(e, n)| format!("{} {n}", e.name())).collect();
+        let exits: Vec<String> = model::Exit::ALL
+            .iter()
+            .zip(self.exits)
+            .map(|(e, n)| format!("{} {n}", e.name()))
+            .collect();
         let _ = writeln!(
             o,
             "Method: the same {} requests for every engine: `raytri::sim::rti_cases::random_mix` with seed {} \

@@ -33,8 +33,15 @@ impl Machine {
             Some(kb / (1024.0 * 1024.0))
         });
         let release = std::fs::read_to_string("/proc/sys/kernel/osrelease").unwrap_or_default();
-        let os = format!("{} {}", std::env::consts::OS, release.trim()).trim().to_string();
-        Machine { nproc, cpu, mem_gib, os }
+        let os = format!("{} {}", std::env::consts::OS, release.trim())
+            .trim()
+            .to_string();
+        Machine {
+            nproc,
+            cpu,
+            mem_gib,
+            os,
+        }
     }
 
     /// One line: "2 × AMD EPYC (nproc 2), 23.5 GiB, linux 6.1".
@@ -57,7 +64,11 @@ impl Machine {
 /// `None` if it cannot run.
 pub fn first_line(cmd: &str, args: &[&str]) -> Option<String> {
     let out = Command::new(cmd).args(args).stdin(Stdio::null()).output().ok()?;
-    let text = format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    let text = format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
     text.lines().map(str::trim).find(|l| !l.is_empty()).map(str::to_string)
 }
 
@@ -74,7 +85,10 @@ pub fn tool_versions() -> Vec<(String, String)> {
     ];
     let mut out = vec![("raytri".to_string(), env!("CARGO_PKG_VERSION").to_string())];
     for (t, args) in tools {
-        out.push((t.to_string(), first_line(t, args).unwrap_or_else(|| "not found on PATH".into())));
+        out.push((
+            t.to_string(),
+            first_line(t, args).unwrap_or_else(|| "not found on PATH".into()),
+        ));
     }
     out
 }
@@ -89,7 +103,9 @@ pub fn commit() -> Option<String> {
         .stderr(Stdio::null())
         .output()
         .ok()?;
-    out.status.success().then(|| String::from_utf8_lossy(&out.stdout).trim().to_string())
+    out.status
+        .success()
+        .then(|| String::from_utf8_lossy(&out.stdout).trim().to_string())
 }
 
 /// The date and time now, UTC, as `YYYY-MM-DD HH:MM:SS UTC`.
@@ -103,7 +119,12 @@ pub fn utc(secs: u64) -> String {
     let days = (secs / 86_400) as i64;
     let rem = secs % 86_400;
     let (y, m, d) = civil_from_days(days);
-    format!("{y:04}-{m:02}-{d:02} {:02}:{:02}:{:02} UTC", rem / 3600, rem % 3600 / 60, rem % 60)
+    format!(
+        "{y:04}-{m:02}-{d:02} {:02}:{:02}:{:02} UTC",
+        rem / 3600,
+        rem % 3600 / 60,
+        rem % 60
+    )
 }
 
 /// Days since 1970-01-01 → (year, month, day), proleptic Gregorian

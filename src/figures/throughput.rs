@@ -78,15 +78,69 @@ pub struct Table11Row {
 /// ray–triangle test, the rest of the ray tracer assumed infinitely fast),
 /// the i7 and two Xtensa configurations running its software.
 pub const TABLE_11: [Table11Row; 9] = [
-    Table11Row { item: 1, work: "NVIDIA RTX (NVIDIA, 2018)", rays_per_s: 10e9, printed: "10G", fom: Some("1,35E-4") },
-    Table11Row { item: 2, work: "Woop & Slusallek 2006, DRPU8 ASIC estimate", rays_per_s: 227e6, printed: "227M", fom: None },
-    Table11Row { item: 3, work: "RT Engine (Yan et al., 2022)", rays_per_s: 92.7e6, printed: "92,7M", fom: None },
-    Table11Row { item: 4, work: "Gao et al., 2014, best case", rays_per_s: 43.5e6, printed: "43,5M", fom: Some("3,96E-4") },
-    Table11Row { item: 5, work: "Park et al., 2008 (FPGA)", rays_per_s: 1.36e6, printed: "1,36M", fom: None },
-    Table11Row { item: 6, work: "the thesis' VHDL implementation (250 MHz, 180 nm)", rays_per_s: 538e3, printed: "538K", fom: Some("1,58E-5") },
-    Table11Row { item: 7, work: "Intel Core i7-9750H (the thesis' software)", rays_per_s: 420e3, printed: "420K", fom: Some("3,93E-17") },
-    Table11Row { item: 8, work: "Xtensa Max-Desempenho (the thesis' software)", rays_per_s: 108e3, printed: "108K", fom: Some("1,04E-12") },
-    Table11Row { item: 9, work: "Xtensa Equilibrado (the thesis' software)", rays_per_s: 102e3, printed: "102K", fom: Some("2,52E-11") },
+    Table11Row {
+        item: 1,
+        work: "NVIDIA RTX (NVIDIA, 2018)",
+        rays_per_s: 10e9,
+        printed: "10G",
+        fom: Some("1,35E-4"),
+    },
+    Table11Row {
+        item: 2,
+        work: "Woop & Slusallek 2006, DRPU8 ASIC estimate",
+        rays_per_s: 227e6,
+        printed: "227M",
+        fom: None,
+    },
+    Table11Row {
+        item: 3,
+        work: "RT Engine (Yan et al., 2022)",
+        rays_per_s: 92.7e6,
+        printed: "92,7M",
+        fom: None,
+    },
+    Table11Row {
+        item: 4,
+        work: "Gao et al., 2014, best case",
+        rays_per_s: 43.5e6,
+        printed: "43,5M",
+        fom: Some("3,96E-4"),
+    },
+    Table11Row {
+        item: 5,
+        work: "Park et al., 2008 (FPGA)",
+        rays_per_s: 1.36e6,
+        printed: "1,36M",
+        fom: None,
+    },
+    Table11Row {
+        item: 6,
+        work: "the thesis' VHDL implementation (250 MHz, 180 nm)",
+        rays_per_s: 538e3,
+        printed: "538K",
+        fom: Some("1,58E-5"),
+    },
+    Table11Row {
+        item: 7,
+        work: "Intel Core i7-9750H (the thesis' software)",
+        rays_per_s: 420e3,
+        printed: "420K",
+        fom: Some("3,93E-17"),
+    },
+    Table11Row {
+        item: 8,
+        work: "Xtensa Max-Desempenho (the thesis' software)",
+        rays_per_s: 108e3,
+        printed: "108K",
+        fom: Some("1,04E-12"),
+    },
+    Table11Row {
+        item: 9,
+        work: "Xtensa Equilibrado (the thesis' software)",
+        rays_per_s: 102e3,
+        printed: "102K",
+        fom: Some("2,52E-11"),
+    },
 ];
 
 // ---------------------------------------------------------------------------
@@ -109,7 +163,11 @@ impl Clock {
         if !(mhz > 0.0 && mhz.is_finite()) {
             bail!("the clock must be a positive number of MHz, not {mhz}");
         }
-        Ok(Clock { mhz, source: format!("{mhz} MHz, given with --fmax-mhz (not measured here)"), synth: None })
+        Ok(Clock {
+            mhz,
+            source: format!("{mhz} MHz, given with --fmax-mhz (not measured here)"),
+            synth: None,
+        })
     }
 
     /// The accelerator's post-route Fmax from a `raytri synth` report.
@@ -161,22 +219,43 @@ impl SynthSummary {
     /// Reads design `design` from a `raytri synth` report.json.
     pub fn read(path: &Path, design: &str) -> Result<SynthSummary> {
         let text = std::fs::read_to_string(path).with_context(|| {
-            format!("cannot read the synthesis report {} (make one with `raytri synth --out DIR`)", path.display())
+            format!(
+                "cannot read the synthesis report {} (make one with `raytri synth --out DIR`)",
+                path.display()
+            )
         })?;
-        let v: Value = serde_json::from_str(&text)
-            .with_context(|| format!("{} is not JSON (is it the report.json of `raytri synth`?)", path.display()))?;
-        let designs = v["designs"]
-            .as_array()
-            .ok_or_else(|| anyhow!("{}: no `designs` list: not a `raytri synth` report.json", path.display()))?;
+        let v: Value = serde_json::from_str(&text).with_context(|| {
+            format!(
+                "{} is not JSON (is it the report.json of `raytri synth`?)",
+                path.display()
+            )
+        })?;
+        let designs = v["designs"].as_array().ok_or_else(|| {
+            anyhow!(
+                "{}: no `designs` list: not a `raytri synth` report.json",
+                path.display()
+            )
+        })?;
         let d = designs.iter().find(|d| d["name"] == design).ok_or_else(|| {
             let names: Vec<&str> = designs.iter().filter_map(|d| d["name"].as_str()).collect();
-            anyhow!("{}: no design `{design}` (it has: {})", path.display(), names.join(", "))
+            anyhow!(
+                "{}: no design `{design}` (it has: {})",
+                path.display(),
+                names.join(", ")
+            )
         })?;
         let ice = &d["ice40"];
-        let num = |x: &Value, what: &str| x.as_f64().ok_or_else(|| anyhow!("{}: `{what}` missing", path.display()));
+        let num = |x: &Value, what: &str| {
+            x.as_f64()
+                .ok_or_else(|| anyhow!("{}: `{what}` missing", path.display()))
+        };
         let seeds: Vec<(u64, f64)> = ice["runs"]
             .as_array()
-            .map(|a| a.iter().filter_map(|r| Some((r["seed"].as_u64()?, r["fmax_mhz"].as_f64()?))).collect())
+            .map(|a| {
+                a.iter()
+                    .filter_map(|r| Some((r["seed"].as_u64()?, r["fmax_mhz"].as_f64()?)))
+                    .collect()
+            })
             .unwrap_or_default();
         let median_seed = ice["median_seed"].as_u64();
         let lcs = ice["runs"].as_array().and_then(|a| {
@@ -225,7 +304,11 @@ impl ExitMix {
 
     /// Σ latency over the tests, in cycles (cycle model).
     pub fn latency_cycles(&self) -> u64 {
-        Exit::ALL.iter().zip(self.counts).map(|(&e, n)| n * cycle::latency(e) as u64).sum()
+        Exit::ALL
+            .iter()
+            .zip(self.counts)
+            .map(|(&e, n)| n * cycle::latency(e) as u64)
+            .sum()
     }
 
     /// Mean latency per test, cycles.
@@ -247,7 +330,13 @@ pub fn scene_mix(
     meshes: Option<&Path>,
 ) -> Result<ExitMix> {
     let sc = scene::load(scene_name, meshes)?;
-    let settings = trace::Settings { width, height, accel, progress: false, ..trace::Settings::default() };
+    let settings = trace::Settings {
+        width,
+        height,
+        accel,
+        progress: false,
+        ..trace::Settings::default()
+    };
     let r = trace::render(&sc, &engine::Golden, &settings)?;
     let (how, short, flag) = match accel {
         trace::Accel::Bvh => ("BVH", "BVH", ""),
@@ -345,7 +434,11 @@ pub fn rows(mixes: &[ExitMix]) -> Vec<Row> {
         });
     }
     for e in Exit::ALL {
-        out.push(Row { case: e.name().into(), what: exit_text(e).into(), latency: cycle::latency(e) as f64 });
+        out.push(Row {
+            case: e.name().into(),
+            what: exit_text(e).into(),
+            latency: cycle::latency(e) as f64,
+        });
     }
     out
 }
@@ -392,7 +485,11 @@ impl Throughput {
         );
         let _ = writeln!(o, "|---|---|---:|---:|---:|---:|---:|---:|");
         for r in &self.rows {
-            let lat = if r.latency.fract() == 0.0 { format!("{:.0}", r.latency) } else { format!("{:.2}", r.latency) };
+            let lat = if r.latency.fract() == 0.0 {
+                format!("{:.0}", r.latency)
+            } else {
+                format!("{:.2}", r.latency)
+            };
             let st = if r.stream_cycles().fract() == 0.0 {
                 format!("{:.0}", r.stream_cycles())
             } else {
@@ -424,8 +521,22 @@ impl Throughput {
         );
         let _ = writeln!(o, "|---|---:|---:|---:|---:|---:|---:|---:|---:|");
         let pairs = [
-            ("best (early miss)", "best", format!("≈{}", thesis_asic::BEST_CYCLES), thesis_asic::BEST_CYCLES, thesis_asic::BEST_US, thesis_asic::BEST_PER_S),
-            ("worst (hit)", "worst", thesis_asic::WORST_CYCLES.to_string(), thesis_asic::WORST_CYCLES, thesis_asic::WORST_US, thesis_asic::WORST_PER_S),
+            (
+                "best (early miss)",
+                "best",
+                format!("≈{}", thesis_asic::BEST_CYCLES),
+                thesis_asic::BEST_CYCLES,
+                thesis_asic::BEST_US,
+                thesis_asic::BEST_PER_S,
+            ),
+            (
+                "worst (hit)",
+                "worst",
+                thesis_asic::WORST_CYCLES.to_string(),
+                thesis_asic::WORST_CYCLES,
+                thesis_asic::WORST_US,
+                thesis_asic::WORST_PER_S,
+            ),
         ];
         for (label, case, cyc_txt, cyc, us, per_s) in pairs {
             let r = self.row(case).expect("best and worst rows");
@@ -480,7 +591,14 @@ impl Throughput {
             .map(|t| {
                 (
                     t.rays_per_s,
-                    format!("| {} | {} | {} ({}/s) | {} |", t.item, t.work, t.printed, si(t.rays_per_s), t.fom.unwrap_or("–")),
+                    format!(
+                        "| {} | {} | {} ({}/s) | {} |",
+                        t.item,
+                        t.work,
+                        t.printed,
+                        si(t.rays_per_s),
+                        t.fom.unwrap_or("–")
+                    ),
                 )
             })
             .collect();
@@ -535,8 +653,11 @@ impl Throughput {
             cycle::LOAD_CYCLES
         );
         for m in &self.mixes {
-            let parts: Vec<String> =
-                Exit::ALL.iter().zip(m.counts).map(|(e, n)| format!("{} {}", e.name(), n)).collect();
+            let parts: Vec<String> = Exit::ALL
+                .iter()
+                .zip(m.counts)
+                .map(|(e, n)| format!("{} {}", e.name(), n))
+                .collect();
             let _ = write!(
                 c,
                 " Mean ({}): {}, rendered with the golden engine (`{}`): its {} rays (primary, reflection, shadow) \
