@@ -443,6 +443,26 @@ fn report_on_a_tiny_config_writes_its_pages_and_each_command_remakes_its_table()
     }
     assert!(steps[0]["json"]["rows"].is_array() && steps[1]["json"]["all_agree"] == true);
     assert!(md.contains("### Throughput of one accelerator unit at 30.00 MHz"));
+    // The summary: each figure with the command it comes from.
+    let worst = steps[0]["json"]["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["case"] == "worst")
+        .unwrap()
+        .clone();
+    let line = md
+        .lines()
+        .find(|l| l.starts_with("| Intersections/s, worst, stream-bound"))
+        .expect("a summary row for the worst case");
+    assert!(
+        line.contains(&raytri::figures::si(worst["stream_bound_per_s"].as_f64().unwrap())),
+        "{line}"
+    );
+    assert!(line.contains(steps[0]["command"].as_str().unwrap()), "{line}");
+    assert!(md
+        .lines()
+        .any(|l| l.starts_with("| Simulation speed, native") && l.contains("answers = golden")));
     assert!(md.contains("### Simulation speed: 8 requests"));
     assert!(md.contains("### Scenes rendered through the golden model (24×18)"));
 

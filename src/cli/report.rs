@@ -170,6 +170,7 @@ pub fn run(a: Args) -> Result<()> {
         Clock::given(f).context("--fmax-mhz")?;
     }
     std::fs::create_dir_all(&a.out).with_context(|| format!("cannot create {}", a.out.display()))?;
+    let m = Machine::probe();
     let started = machine::utc_now();
     let t0 = Instant::now();
     let invocation = std::iter::once("raytri".to_string())
@@ -240,10 +241,7 @@ pub fn run(a: Args) -> Result<()> {
             title: "Synthesis (existing report)".into(),
             args: inv.split_whitespace().skip(1).map(String::from).collect(),
             started: format!("earlier (report written {modified})"),
-            seconds: json
-                .as_ref()
-                .and_then(|j| j["commands"].as_array())
-                .map_or(0.0, |c| c.iter().filter_map(|x| x["seconds"].as_f64()).sum()),
+            seconds: 0.0,
             ok: json.is_some(),
             markdown: format!(
                 "Taken from `{}` (given with --synth-report; not rerun by this report).\n\n{}\nFull report: `{}`.\n",
@@ -310,14 +308,20 @@ pub fn run(a: Args) -> Result<()> {
     }
     match &clock {
         Some(c) => {
-            sargs.extend(["--clock-mhz".into(), c.mhz.to_string()]);
+            // Four decimals: within 0.0005 MHz of the Fmax, and a command a person can type.
+            sargs.extend([
+                "--clock-mhz".into(),
+                format!("{:.4}", c.mhz)
+                    .trim_end_matches('0')
+                    .trim_end_matches('.')
+                    .to_string(),
+            ]);
             steps.push(run_child("Scenes", sargs, None)?);
         }
         None => steps.push(not_run("Scenes", sargs, "no clock: the synthesis failed")),
     }
 
     // The page.
-    let m = Machine::probe();
     let tools = machine::tool_versions();
     let commit = machine::commit();
     let mut md = String::new();
@@ -347,6 +351,7 @@ pub fn run(a: Args) -> Result<()> {
         );
     }
     let _ = writeln!(md);
+    md.push_str(&summary(&steps, synth_report.as_deref()));
     for (i, st) in steps.iter().enumerate() {
         let _ = writeln!(md, "## {}. {}\n", i + 1, st.title);
         let _ = writeln!(md, "```sh\n{}\n```\n", st.command());
@@ -400,4 +405,124 @@ fn not_run(title: &str, args: Vec<String>, why: &str) -> Step {
         markdown: format!("**Not run: {why}.**\n"),
         json: None,
     }
+}
+
+/// The headline figures, each with the section and command it comes from,
+/// read from the steps' JSON (nothing typed).
+fn summary(steps: &[Step], synth_report: Option<&Path>) -> String {
+    use raytri::figures::throughput::{thesis_asic, SynthSummary, ACCELERATOR};
+    use raytri::figures::{si, thousands};
+    let mut rows: Vec<[String; 4]> = Vec::new();
+    let sec = |title: &str| {
+        steps
+            .iter()
+            .position(|s| s.title.starts_with(title))
+            .map(|i| (i + 1, &steps[i]))
+    };
+    if let (Some(p), Some((i, st))) = (synth_report, sec("Synthesis")) {
+        if let Ok(s) = SynthSummary::read(p, ACCELERATOR) {
+            let src = format!("§{i} `{}`", st.command());
+            if let Some(f) = s.fmax_mhz {
+                rows.push([
+                    format!(
+                        "Fmax, iCE40 {}, post-route, median of {} seed(s)",
+                        s.device,
+                        s.seeds.len()
+                    ),
+                    format!("{f:.2} MHz"),
+                    format!("{} MHz (180 nm ASIC)", thesis_asic::MHZ),
+                    src.clone(),
+                ]);
+            }
+            rows.push([
+                "Area, NAND2 equivalents (synth/cells.lib; CMOS transistors / 4)".into(),
+                format!("{} ({})", thousands(s.nand2), thousands(s.cmos_nand2)),
+                format!("{} gate equivalents", thousands(thesis_asic::GATE_EQUIVALENTS)),
+                src.clone(),
+            ]);
+            if let Some((u, a)) = s.lcs {
+                rows.push(["iCE40 logic cells".into(), format!("{u} / {a}"), "–".into(), src]);
+            }
+        }
+    }
+    if let Some((i, st)) = sec("Throughput") {
+        if let Some(j) = &st.json {
+            let src = format!("§{i} `{}`", st.command());
+            let lat = &j["latency_by_exit"];
+            rows.push([
+                "Latency per exit, cycles (+ 16 load cycles per intersection)".into(),
+                ["parallel", "u", "v", "t", "hit"]
+                    .iter()
+                    .map(|e| format!("{e} {}", lat[e]))
+                    .collect::<Vec<_>>()
+                    .join(", "),
+                format!(
+                    "hit {}, early miss ≈{} (load not stated)",
+                    thesis_asic::WORST_CYCLES,
+                    thesis_asic::BEST_CYCLES
+                ),
+                src.clone(),
+            ]);
+            let mhz = j["clock_mhz"].as_f64().unwrap_or(0.0);
+            for r in j["rows"].as_array().into_iter().flatten() {
+                let case = r["case"].as_str().unwrap_or("");
+                if !(case == "best" || case == "worst" || case.starts_with("mean")) {
+                    continue;
+                }
+                let thesis = match case {
+                    "best" => format!("{}/s", si(thesis_asic::BEST_PER_S)),
+                    "worst" => format!("{}/s", si(thesis_asic::WORST_PER_S)),
+                    _ => "–".into(),
+                };
+                rows.push([
+                    format!("Intersections/s, {case}, stream-bound (compute-bound) at {mhz:.2} MHz"),
+                    format!(
+                        "{}/s ({}/s)",
+                        si(r["stream_bound_per_s"].as_f64().unwrap_or(0.0)),
+                        si(r["compute_bound_per_s"].as_f64().unwrap_or(0.0))
+                    ),
+                    thesis,
+                    src.clone(),
+                ]);
+            }
+        }
+    }
+    if let Some((i, st)) = sec("Simulation speed") {
+        if let Some(j) = &st.json {
+            let src = format!("§{i} `{}`", st.command());
+            for e in j["engines"].as_array().into_iter().flatten() {
+                let name = e["name"].as_str().unwrap_or("?");
+                let value = match e["status"].as_str() {
+                    Some("ran") => format!(
+                        "{}/s{}{}",
+                        si(e["intersections_per_s"].as_f64().unwrap_or(0.0)),
+                        e["cycles_per_s"]
+                            .as_f64()
+                            .map(|c| format!(", {} cycles/s", si(c)))
+                            .unwrap_or_default(),
+                        if name == "golden" {
+                            " (the reference)"
+                        } else if e["agrees"] == true {
+                            ", answers = golden, bit for bit"
+                        } else {
+                            ", **answers DIFFER from golden**"
+                        }
+                    ),
+                    Some(s) => format!("**{s}**"),
+                    None => "?".into(),
+                };
+                rows.push([format!("Simulation speed, {name}"), value, "–".into(), src.clone()]);
+            }
+        }
+    }
+    if rows.is_empty() {
+        return String::new();
+    }
+    let mut o =
+        String::from("## Summary\n\n| figure | this design | the thesis (cited) | made by |\n|---|---:|---:|---|\n");
+    for r in rows {
+        let _ = writeln!(o, "| {} | {} | {} | {} |", r[0], r[1], r[2], r[3]);
+    }
+    o.push_str("\nEach figure is read from the JSON of the command in its row (section §N below).\n\n");
+    o
 }

@@ -15,6 +15,9 @@ pub struct Machine {
     pub mem_gib: Option<f64>,
     /// `uname -sr`-like: OS and kernel release.
     pub os: String,
+    /// The 1, 5 and 15 minute load averages of /proc/loadavg when probed
+    /// (other work on the machine slows a benchmark down).
+    pub load: Option<String>,
 }
 
 impl Machine {
@@ -36,27 +39,35 @@ impl Machine {
         let os = format!("{} {}", std::env::consts::OS, release.trim())
             .trim()
             .to_string();
+        let load = std::fs::read_to_string("/proc/loadavg")
+            .ok()
+            .map(|l| l.split_whitespace().take(3).collect::<Vec<_>>().join(" "));
         Machine {
             nproc,
             cpu,
             mem_gib,
             os,
+            load,
         }
     }
 
-    /// One line: "2 × AMD EPYC (nproc 2), 23.5 GiB, linux 6.1".
+    /// One line: "nproc 2, CPU AMD EPYC, 23.5 GiB memory, linux 6.1, load average 0.50 0.40 0.30".
     pub fn line(&self) -> String {
         format!(
-            "nproc {}, CPU {}, {}memory, {}",
+            "nproc {}, CPU {}, {}memory, {}{}",
             self.nproc,
             self.cpu,
             self.mem_gib.map(|g| format!("{g:.1} GiB ")).unwrap_or_default(),
-            self.os
+            self.os,
+            self.load
+                .as_ref()
+                .map(|l| format!(", load average {l} (1, 5, 15 min) at the start"))
+                .unwrap_or_default()
         )
     }
 
     pub fn to_json(&self) -> Value {
-        json!({"nproc": self.nproc, "cpu": self.cpu, "mem_gib": self.mem_gib, "os": self.os})
+        json!({"nproc": self.nproc, "cpu": self.cpu, "mem_gib": self.mem_gib, "os": self.os, "load_average": self.load})
     }
 }
 
