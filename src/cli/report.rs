@@ -26,7 +26,7 @@ and writes DIR/results.md: each table under the exact command that produced it, 
 it took, after a header with the date (UTC), the machine (nproc, CPU model from /proc/cpuinfo, memory, \
 kernel), the versions of the tools and the commit. DIR/results.json holds the same, with the JSON of \
 synth, throughput and bench. The README's results section is made from this page.\n\n\
-A full run takes about 15 minutes on 2 cores (synthesis about 5, the benchmark a few, the scenes a few). \
+A full run takes about 10 minutes on 2 cores (synthesis about 5, the benchmark about 4, the scenes under 1). \
 Exits 1 if a step failed (the page is written anyway, with the failure in its section).",
     after_help = "Examples:\n  raytri report --out target/report\n  \
 raytri report --out target/report --synth-report target/synth/report.json\n  \
