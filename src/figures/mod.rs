@@ -61,8 +61,10 @@ pub fn secs(s: f64) -> String {
         format!("{s:.2} s")
     } else if s >= 1e-3 {
         format!("{:.1} ms", s * 1e3)
-    } else {
+    } else if s >= 1e-6 {
         format!("{:.1} µs", s * 1e6)
+    } else {
+        format!("{:.0} ns", s * 1e9)
     }
 }
 
@@ -91,6 +93,15 @@ mod tests {
         assert_eq!(median(&[3.0, 1.0, 2.0]), Some(2.0));
         assert_eq!(median(&[4.0, 1.0, 3.0, 2.0]), Some(2.5));
         assert_eq!(median(&[]), None);
+    }
+
+    #[test]
+    fn durations() {
+        assert_eq!(secs(123.4), "123 s");
+        assert_eq!(secs(1.5), "1.50 s");
+        assert_eq!(secs(0.0123), "12.3 ms");
+        assert_eq!(secs(2.5e-5), "25.0 µs");
+        assert_eq!(secs(4.2e-8), "42 ns");
     }
 
     #[test]
