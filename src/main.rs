@@ -39,6 +39,12 @@ enum Command {
     FpuSoak(cli::fpu_soak::Args),
     /// Print the FPU's operations, latencies and overlap rules
     Info(cli::info::Args),
+    /// Throughput table: intersections/s = Fmax / cycles per exit, beside the thesis' figures and Table 11
+    Throughput(cli::throughput::Args),
+    /// Simulation speed of golden, native, Icarus, Verilator on the same vectors, answers checked against golden
+    Bench(cli::bench::Args),
+    /// Every figure from its command (synth, throughput, bench, scenes) into DIR/results.md and .json
+    Report(cli::report::Args),
 }
 
 fn main() {
@@ -54,6 +60,9 @@ fn main() {
         Command::Synth(a) => cli::synth::run(a),
         Command::FpuSoak(a) => cli::fpu_soak::run(a),
         Command::Info(a) => cli::info::run(a),
+        Command::Throughput(a) => cli::throughput::run(a),
+        Command::Bench(a) => cli::bench::run(a),
+        Command::Report(a) => cli::report::run(a),
     };
     if let Err(e) = result {
         eprintln!("raytri: error: {e:#}");

@@ -1,0 +1,122 @@
+//! The project's published figures, each made by a command anyone can rerun
+//! (issue 4 §2):
+//!
+//! - [`throughput`] — `raytri throughput`: intersections/s = Fmax / cycles,
+//!   per exit of the algorithm, best, worst and the mean over a scene's
+//!   ray–triangle tests, beside the thesis' accelerator and its Table 11;
+//! - [`bench`] — `raytri bench`: simulation speed of the golden model, the
+//!   native Rust-HDL simulation, Icarus and Verilator on the same vectors,
+//!   with a bit-for-bit check of every engine's answers against the golden
+//!   model;
+//! - [`machine`] — what a report says about where it was made: date,
+//!   machine, tool versions, commit.
+//!
+//! `raytri report` (src/cli/report.rs) runs them all and writes the results
+//! page the README's figures are taken from.
+pub mod bench;
+pub mod machine;
+pub mod throughput;
+
+/// 1234567 → "1.23 M": a rate with an SI prefix and three significant digits.
+pub fn si(x: f64) -> String {
+    let a = x.abs();
+    let (v, p) = if a >= 1e9 {
+        (x / 1e9, " G")
+    } else if a >= 1e6 {
+        (x / 1e6, " M")
+    } else if a >= 1e3 {
+        (x / 1e3, " k")
+    } else {
+        (x, " ")
+    };
+    let digits = if v.abs() >= 100.0 {
+        0
+    } else if v.abs() >= 10.0 {
+        1
+    } else {
+        2
+    };
+    format!("{v:.digits$}{p}").trim_end().to_string()
+}
+
+/// 44389.4 → "44,389": rounded to an integer, with thousands separators.
+pub fn thousands(x: f64) -> String {
+    let s = format!("{:.0}", x);
+    let (sign, digits) = s.strip_prefix('-').map_or(("", s.as_str()), |d| ("-", d));
+    let mut out = String::new();
+    for (i, ch) in digits.chars().enumerate() {
+        if i > 0 && (digits.len() - i) % 3 == 0 {
+            out.push(',');
+        }
+        out.push(ch);
+    }
+    format!("{sign}{out}")
+}
+
+/// A duration in seconds as "12.3 ms", "4.56 s", "789 µs".
+pub fn secs(s: f64) -> String {
+    if s >= 100.0 {
+        format!("{s:.0} s")
+    } else if s >= 1.0 {
+        format!("{s:.2} s")
+    } else if s >= 1e-3 {
+        format!("{:.1} ms", s * 1e3)
+    } else if s >= 1e-6 {
+        format!("{:.1} µs", s * 1e6)
+    } else {
+        format!("{:.0} ns", s * 1e9)
+    }
+}
+
+/// Median of `v` (the mean of the two middle values for an even count).
+/// `None` for an empty slice.
+pub fn median(v: &[f64]) -> Option<f64> {
+    if v.is_empty() {
+        return None;
+    }
+    let mut s = v.to_vec();
+    s.sort_by(f64::total_cmp);
+    let n = s.len();
+    Some(if n % 2 == 1 {
+        s[n / 2]
+    } else {
+        (s[n / 2 - 1] + s[n / 2]) / 2.0
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn median_of_odd_and_even_counts() {
+        assert_eq!(median(&[3.0, 1.0, 2.0]), Some(2.0));
+        assert_eq!(median(&[4.0, 1.0, 3.0, 2.0]), Some(2.5));
+        assert_eq!(median(&[]), None);
+    }
+
+    #[test]
+    fn durations() {
+        assert_eq!(secs(123.4), "123 s");
+        assert_eq!(secs(1.5), "1.50 s");
+        assert_eq!(secs(0.0123), "12.3 ms");
+        assert_eq!(secs(2.5e-5), "25.0 µs");
+        assert_eq!(secs(4.2e-8), "42 ns");
+    }
+
+    #[test]
+    fn thousands_separators() {
+        assert_eq!(thousands(44_389.0), "44,389");
+        assert_eq!(thousands(999.0), "999");
+        assert_eq!(thousands(1_234_567.4), "1,234,567");
+        assert_eq!(thousands(-1234.0), "-1,234");
+    }
+
+    #[test]
+    fn si_prefixes() {
+        assert_eq!(si(537_800.0), "538 k");
+        assert_eq!(si(1_360_000.0), "1.36 M");
+        assert_eq!(si(10e9), "10.0 G");
+        assert_eq!(si(42.0), "42.0");
+    }
+}
