@@ -37,7 +37,7 @@ enum Command {
     Synth(cli::synth::Args),
     /// Long random verification of the FPU's Verilog against SoftFloat (default: 10 million cases per op, Verilator)
     FpuSoak(cli::fpu_soak::Args),
-    /// Print the FPU's operations, latencies and overlap rules
+    /// Print the FPU's latencies and rules and the accelerator's latency per exit (--schedule: its microprogram)
     Info(cli::info::Args),
     /// Throughput table: intersections/s = Fmax / cycles per exit, beside the thesis' figures and Table 11
     Throughput(cli::throughput::Args),

@@ -21,7 +21,8 @@ use std::time::Instant;
   1. raytri synth --out DIR/synth --seeds N --no-bars      (skipped with --synth-report or --fmax-mhz)\n\
   2. raytri throughput --synth-report DIR/synth/report.json --json DIR/throughput.json\n\
   3. raytri bench --runs R --vectors V --json DIR/bench.json\n\
-  4. raytri scenes --clock-mhz FMAX\n\n\
+  4. raytri scenes --clock-mhz FMAX\n\
+  5. raytri render --scene S --out DIR/img/S.png … and raytri sim --vcd DIR/img/transaction.vcd (the pictures)\n\n\
 and writes DIR/results.md: each table under the exact command that produced it, when it ran and how long \
 it took, after a header with the date (UTC), the machine (nproc, CPU model from /proc/cpuinfo, memory, \
 kernel), the versions of the tools and the commit. DIR/results.json holds the same, with the JSON of \
@@ -63,6 +64,9 @@ pub struct Args {
     /// `raytri scenes --no-check` (skip the small render on the native simulation)
     #[arg(long)]
     pub no_scene_check: bool,
+    /// Skip the pictures (DIR/img/: the scenes rendered with the golden engine, a waveform)
+    #[arg(long)]
+    pub no_pictures: bool,
 }
 
 /// One step: its command and what it gave.
@@ -319,6 +323,48 @@ pub fn run(a: Args) -> Result<()> {
             steps.push(run_child("Scenes", sargs, None)?);
         }
         None => steps.push(not_run("Scenes", sargs, "no clock: the synthesis failed")),
+    }
+
+    // 5. Pictures: the four scenes (golden engine) and one transaction's waveform.
+    if !a.no_pictures {
+        let img = a.out.join("img");
+        std::fs::create_dir_all(&img).with_context(|| format!("cannot create {}", img.display()))?;
+        let scenes: Vec<String> = if a.scenes.is_empty() {
+            ["default", "cube", "teapot", "bunny"].map(String::from).to_vec()
+        } else {
+            a.scenes.clone()
+        };
+        for sc in scenes {
+            let png = img.join(format!("{sc}.png"));
+            let args = vec![
+                "render".into(),
+                "--scene".into(),
+                sc.clone(),
+                "--engine".into(),
+                "golden".into(),
+                "--width".into(),
+                "400".into(),
+                "--height".into(),
+                "300".into(),
+                "--out".into(),
+                s(&png),
+            ];
+            let mut st = run_child(&format!("Picture: the {sc} scene"), args, None)?;
+            st.markdown = format!("![{sc}](img/{sc}.png)\n\n```text\n{}```\n", st.markdown);
+            steps.push(st);
+        }
+        let vcd = img.join("transaction.vcd");
+        let mut st = run_child(
+            "Picture: one transaction's waveform",
+            vec!["sim".into(), "--vcd".into(), s(&vcd)],
+            None,
+        )?;
+        st.markdown = format!(
+            "```text\n{}```\n\n![the end of the transaction](img/transaction-done.svg)\n\n\
+             The load: `img/transaction-load.svg`; the whole transaction: `img/transaction.svg`.\n",
+            st.markdown
+        );
+        steps.push(st);
     }
 
     // The page.
