@@ -435,7 +435,22 @@ fn report_on_a_tiny_config_writes_its_pages_and_each_command_remakes_its_table()
     assert_eq!(j["clock_mhz"].as_f64(), Some(30.0));
     let steps = j["steps"].as_array().unwrap();
     let titles: Vec<&str> = steps.iter().map(|s| s["title"].as_str().unwrap()).collect();
-    assert_eq!(titles, ["Throughput", "Simulation speed", "Scenes"]);
+    assert_eq!(
+        titles,
+        [
+            "Throughput",
+            "Simulation speed",
+            "Scenes",
+            "Picture: the default scene",
+            "Picture: the cube scene",
+            "Picture: one transaction's waveform"
+        ]
+    );
+    for f in ["img/default.png", "img/cube.png", "img/transaction.svg", "img/transaction-done.svg"] {
+        let p = d.join(f);
+        assert!(std::fs::metadata(&p).map_or(false, |m| m.len() > 0), "{} written", p.display());
+        assert!(md.contains(&format!("]({f})")) || f.ends_with("transaction.svg"), "the page shows {f}");
+    }
     for s in steps {
         assert_eq!(s["ok"], true, "{s}");
         let cmd = s["command"].as_str().unwrap();
