@@ -67,6 +67,10 @@ pub struct Args {
     /// Skip the pictures (DIR/img/: the scenes rendered with the golden engine, a waveform)
     #[arg(long)]
     pub no_pictures: bool,
+    /// Also put the summary table into FILE (e.g. README.md), between the lines
+    /// `<!-- results:begin -->` and `<!-- results:end -->`
+    #[arg(long, value_name = "FILE")]
+    pub readme: Option<PathBuf>,
 }
 
 /// One step: its command and what it gave.
@@ -434,6 +438,16 @@ pub fn run(a: Args) -> Result<()> {
     let json_path = a.out.join("results.json");
     super::throughput::write_json(&json_path, &j)?;
     println!("wrote {} and {}", md_path.display(), json_path.display());
+    if let Some(r) = &a.readme {
+        let text = std::fs::read_to_string(r).with_context(|| format!("cannot read {}", r.display()))?;
+        let page = md_path.display().to_string();
+        let block = raytri::figures::readme_block(&md, &page).context("results.md has no summary")?;
+        let new = raytri::figures::replace_block(&text, &block).with_context(|| {
+            format!("{} has no `{}` … `{}` block to replace", r.display(), raytri::figures::README_BEGIN, raytri::figures::README_END)
+        })?;
+        std::fs::write(r, new).with_context(|| format!("cannot write {}", r.display()))?;
+        println!("updated the results block of {}", r.display());
+    }
     let failed: Vec<&str> = steps.iter().filter(|st| !st.ok).map(|st| st.title.as_str()).collect();
     if !failed.is_empty() {
         bail!("step(s) failed: {} (see {})", failed.join(", "), md_path.display());

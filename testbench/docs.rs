@@ -1,0 +1,47 @@
+//! The README's figures are the project's own: its results block is the
+//! summary `raytri report` wrote into `docs/results.md`, and its latency
+//! tables are the design's (the cycle model and the FPU header's table).
+use std::path::Path;
+
+fn read(p: &str) -> String {
+    std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join(p)).unwrap_or_else(|e| panic!("{p}: {e}"))
+}
+
+#[test]
+fn readme_results_block_is_the_report_summary() {
+    let readme = read("README.md");
+    let page = read("docs/results.md");
+    let want = raytri::figures::readme_block(&page, "docs/results.md").expect("docs/results.md has a summary");
+    assert!(
+        readme.contains(&want),
+        "README.md's results block differs from docs/results.md's summary; refresh both with \
+         `cargo run --release -- report --out docs --synth-report target/synth/report.json --readme README.md`\n\
+         expected block:\n{want}"
+    );
+}
+
+#[test]
+fn readme_latency_tables_are_the_design_ones() {
+    use raytri::golden::{cycle, model::Exit};
+    let readme = read("README.md");
+    let rows = [
+        ("| `a` in (−ε, ε): parallel |", Exit::Parallel),
+        ("| `u < 0 or u > 1` |", Exit::U),
+        ("| `v < 0 or u + v > 1` |", Exit::V),
+        ("| `t > ε` false |", Exit::T),
+        ("| hit |", Exit::Hit),
+    ];
+    for (start, e) in rows {
+        let line = readme.lines().find(|l| l.starts_with(start)).unwrap_or_else(|| panic!("README row {start}"));
+        let lat: u32 = line.split('|').nth(2).unwrap().trim().parse().unwrap();
+        assert_eq!(lat, cycle::latency(e), "README latency of exit {e}: {line}");
+    }
+    for (code, &l) in raytri::rtl::fpu::LATENCY.iter().enumerate().take(5) {
+        let line = readme
+            .lines()
+            .find(|x| x.starts_with(&format!("| {code} |")))
+            .unwrap_or_else(|| panic!("README FPU row for op {code}"));
+        let lat: u32 = line.split('|').nth(3).unwrap().trim().parse().unwrap();
+        assert_eq!(lat, l, "README latency of FPU op {code}: {line}");
+    }
+}
