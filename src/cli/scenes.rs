@@ -31,9 +31,12 @@ pub struct Args {
     /// Image height in pixels
     #[arg(long, default_value_t = 300)]
     pub height: u32,
-    /// Accelerator clock in MHz [default: 250, the thesis' ASIC clock, a placeholder until synthesis gives this design's Fmax]
-    #[arg(long)]
+    /// Accelerator clock in MHz [default: the Fmax of --synth-report; without either, 250, the thesis' ASIC clock, stated as a placeholder]
+    #[arg(long, conflicts_with = "synth_report")]
     pub clock_mhz: Option<f64>,
+    /// Take the clock from a `raytri synth` report.json: the accelerator's post-route Fmax
+    #[arg(long, value_name = "FILE")]
+    pub synth_report: Option<std::path::PathBuf>,
     /// Also render each scene small on this engine and check its image and cycles against the golden engine and the cycle model
     #[arg(long, value_enum, default_value = "sim")]
     pub check_engine: engine::EngineKind,
@@ -91,7 +94,11 @@ struct Measured {
 }
 
 pub fn run(a: Args) -> Result<()> {
-    let mhz = a.clock_mhz.unwrap_or(PLACEHOLDER_MHZ);
+    let from_report = match &a.synth_report {
+        Some(p) => Some(raytri::figures::throughput::Clock::from_synth_report(p)?),
+        None => None,
+    };
+    let mhz = a.clock_mhz.or(from_report.as_ref().map(|c| c.mhz)).unwrap_or(PLACEHOLDER_MHZ);
     anyhow::ensure!(mhz > 0.0 && mhz.is_finite(), "--clock-mhz must be a positive number");
     let golden = engine::factory(engine::EngineKind::Golden)?;
     let check = (!a.no_check).then(|| (a.check_engine, engine::factory(a.check_engine)));
@@ -193,7 +200,10 @@ fn table(rows: &[Measured], a: &Args, mhz: f64) -> String {
             "- **The cycle model's latencies are not set yet (all 0, provisional): the accelerator columns count only the serial load.**"
         );
     }
-    if a.clock_mhz.is_none() {
+    let from_report = a.synth_report.as_deref().and_then(|p| raytri::figures::throughput::Clock::from_synth_report(p).ok());
+    if let Some(c) = &from_report {
+        let _ = writeln!(o, "- Clock: {} (--synth-report).", c.source);
+    } else if a.clock_mhz.is_none() {
         let _ = writeln!(
             o,
             "- Clock: {mhz} MHz, a **placeholder** (the thesis' 180 nm ASIC clock, SPEC §1) until synthesis reports this design's post-route Fmax; set it with --clock-mhz."
