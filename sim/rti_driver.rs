@@ -94,14 +94,22 @@ impl Log {
             let f: Vec<&str> = line.split_whitespace().collect();
             let bad = || anyhow::anyhow!("bad log line {}: {line:?}", n + 1);
             match f.as_slice() {
-                ["o", c, d, k, v] => log.events.push((
-                    c.parse().map_err(|_| bad())?,
-                    Outputs {
-                        done: *d == "1",
-                        collision: *k == "1",
-                        data: u32::from_str_radix(v, 16).map_err(|_| bad())?,
-                    },
-                )),
+                ["o", c, d, k, v] => {
+                    // Exactly 0 or 1: an x or z on a port is a failure, not a 0.
+                    let bit = |s: &str| match s {
+                        "0" => Ok(false),
+                        "1" => Ok(true),
+                        _ => Err(anyhow::anyhow!("log line {}: output is {s:?}, not 0 or 1: {line:?}", n + 1)),
+                    };
+                    log.events.push((
+                        c.parse().map_err(|_| bad())?,
+                        Outputs {
+                            done: bit(d)?,
+                            collision: bit(k)?,
+                            data: u32::from_str_radix(v, 16).map_err(|_| bad())?,
+                        },
+                    ))
+                }
                 ["e", c] => {
                     log.end = c.parse().map_err(|_| bad())?;
                     ended = true;
@@ -267,12 +275,18 @@ pub fn bench(trace: bool) -> Bench {
 /// `ray_triangle_intersection.v` and the project's Verilator waivers;
 /// `trace` builds it with `-DTB_TRACE` (VCD support).
 pub fn accelerator_bench(top: &str, tb: &str, trace: bool) -> Bench {
+    accelerator_bench_with(top, tb, &crate::rtl::emit::accelerator_verilog(), trace)
+}
+
+/// [`accelerator_bench`] with the design's Verilog given (e.g. a variant of
+/// the emitted file); the cache entry is named after `top`, keyed by content.
+pub fn accelerator_bench_with(top: &str, tb: &str, design: &str, trace: bool) -> Bench {
     Bench {
         name: top.into(),
         top: top.into(),
         sources: vec![
             (format!("{top}.v"), tb.into()),
-            ("ray_triangle_intersection.v".into(), crate::rtl::emit::accelerator_verilog()),
+            ("ray_triangle_intersection.v".into(), design.into()),
         ],
         verilator_config: vec![("lint.vlt".into(), super::fpu_driver::VERILATOR_WAIVERS.into())],
         defines: if trace { vec!["TB_TRACE".into()] } else { vec![] },

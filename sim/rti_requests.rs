@@ -119,7 +119,11 @@ pub fn run_compiled(bench: &Compiled, reqs: &[[u32; 15]], workdir: &Path, vcd: O
         let f: Vec<&str> = line.split_whitespace().collect();
         match f.as_slice() {
             [c, d, l] => out.push(Response {
-                collision: *c == "1",
+                collision: match *c {
+                    "0" => false,
+                    "1" => true,
+                    _ => bail!("response {}: collision_o is {c:?}, not 0 or 1 ({line:?})", n + 1),
+                },
                 data: u32::from_str_radix(d, 16).with_context(|| format!("bad response line {line:?}"))?,
                 latency: l.parse().with_context(|| format!("bad response line {line:?}"))?,
             }),

@@ -277,3 +277,82 @@ proptest! {
             "{:?} {:?}\n{}", fails, n.violations.iter().map(|v| &v.what).collect::<Vec<_>>(), describe(&w));
     }
 }
+
+/// `text` without its `initial begin … end` blocks (Rust-HDL's DFFs have
+/// one each; ASIC flows ignore them).
+fn strip_initial_blocks(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(a) = rest.find("initial begin") {
+        out.push_str(&rest[..a]);
+        let after = &rest[a..];
+        // The block's `end`: the first line after it that is `end` alone.
+        let mut e = None;
+        let mut pos = 0;
+        for line in after.split_inclusive('\n') {
+            pos += line.len();
+            if line.trim() == "end" {
+                e = Some(pos);
+                break;
+            }
+        }
+        rest = &after[e.expect("initial block without end")..];
+    }
+    out.push_str(rest);
+    out
+}
+
+/// SPEC §3: all control state is reset by `rst`, not by `initial` blocks.
+/// The emitted Verilog with every `initial` block removed starts with every
+/// register at x under Icarus (four-valued); after the plan's first `rst`
+/// cycle it must behave exactly as the native model, under protocol stress.
+#[test]
+fn no_initial_blocks_needed_icarus() {
+    let b = Backend::Verilog(Simulator::Icarus);
+    if !backend_present(b) {
+        return;
+    }
+    let design = raytri::rtl::emit::accelerator_verilog();
+    let stripped = strip_initial_blocks(&design);
+    let removed = design.matches("initial begin").count();
+    assert!(removed > 10 && !stripped.contains("initial"), "removed {removed} initial blocks");
+    let mut rng = StdRng::seed_from_u64(seed(15));
+    let txns = rti_cases::random_mix(&mut rng, 300);
+    let plan = rti_plan::plan(&txns, &expected, &Options::stress(), &mut rng);
+    let bench = raytri::sim::verilog::build(
+        Simulator::Icarus,
+        &rti_driver::accelerator_bench_with("rti_tb", rti_driver::RTI_TB, &stripped, false),
+    )
+    .unwrap_or_else(|e| panic!("icarus build without initial blocks: {e:#}"));
+    // Cycle 0 comes before the first reset edge: there the outputs are x.
+    // The log's cycle-0 line is replaced by zeros and every later line must
+    // hold only 0/1 (Log::parse rejects x and z); from cycle 1 on, the
+    // outputs must be those of the native model, cycle for cycle.
+    let dir = rti_driver::run_dir("no-initial-icarus");
+    std::fs::create_dir_all(&dir).unwrap();
+    let stim = dir.join("stimulus.txt");
+    let mut f = std::io::BufWriter::new(std::fs::File::create(&stim).unwrap());
+    plan.trace.write(&mut f).unwrap();
+    drop(f);
+    let out = dir.join("log.txt");
+    bench
+        .run(&[format!("stim={}", stim.display()), format!("out={}", out.display())], &dir)
+        .unwrap_or_else(|e| panic!("run without initial blocks: {e:#}"));
+    let text = std::fs::read_to_string(&out).unwrap();
+    let (first, rest) = text.split_once('\n').unwrap();
+    assert!(first.starts_with("o 0 "), "{first}");
+    let log = Log::parse(&format!("o 0 0 0 00000000\n{rest}")).unwrap_or_else(|e| panic!("{e:#}"));
+    let fails = rti_plan::score(&plan, &log, 20);
+    let native = rti_driver::run_native(&plan.trace, None).unwrap().log;
+    let same = native.expand()[1..] == log.expand()[1..];
+    println!(
+        "accel without {removed} initial blocks [icarus]: {} transactions, cycle 0 outputs {first:?}, {} failures, \
+         outputs from cycle 1 {} the native ones",
+        plan.txns.len(),
+        fails.len(),
+        if same { "equal" } else { "DIFFER from" }
+    );
+    assert!(fails.is_empty(), "{:?}", &fails[..fails.len().min(5)]);
+    assert!(same, "outputs without initial blocks differ from the native ones");
+}
+

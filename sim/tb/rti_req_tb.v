@@ -99,12 +99,12 @@ module rti_req_tb;
                 cycle = cycle + 1;
                 data_av_i = 1'b0;
                 waited = 0;
-                while (!done_o && waited < timeout) begin
+                while (done_o !== 1'b1 && waited < timeout) begin
                     @(negedge clk);
                     cycle = cycle + 1;
                     waited = waited + 1;
                 end
-                if (!done_o) begin
+                if (done_o !== 1'b1) begin
                     $fwrite(fout, "x %0d\n", cycle);
                     running = 1'b0;
                 end else begin

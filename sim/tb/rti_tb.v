@@ -76,8 +76,10 @@ module rti_tb;
         while (!eof) begin
             @(negedge clk);
             // Sample the outputs of this cycle.
-            if (cycle == 0 || done_o || done_o != prev_done || collision_o != prev_col
-                || data_o != prev_data) begin
+            // Case inequality (!==): an output going to x or z is a change
+            // too, and is logged as such (the driver rejects non-0/1 values).
+            if (cycle == 0 || done_o !== 1'b0 || done_o !== prev_done || collision_o !== prev_col
+                || data_o !== prev_data) begin
                 $fwrite(fout, "o %0d %0d %0d %08h\n", cycle, done_o, collision_o, data_o);
             end
             prev_done = done_o;

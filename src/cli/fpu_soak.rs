@@ -92,7 +92,8 @@ pub fn run(a: Args) -> Result<()> {
         }
         Backend::Native => None,
     };
-    let dir = fpu_driver::run_dir(&format!("soak-{}", backend.name()));
+    // This process's own directory (concurrent soaks must not share files).
+    let dir = fpu_driver::run_dir(&format!("soak-{}-{}", backend.name(), std::process::id()));
     std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
     let chunks = a.ops.div_ceil(a.chunk);
     let total = a.ops * ops.len() as u64;

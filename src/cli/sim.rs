@@ -63,9 +63,15 @@ pub fn run_on(which: Which, cases: &[[u32; 15]], vcd: Option<&Path>) -> Result<V
         Which::Icarus | Which::Verilator => {
             let s = if which == Which::Icarus { Simulator::Icarus } else { Simulator::Verilator };
             let bench = rti_requests::build(s, vcd.is_some())?;
-            let dir = raytri::sim::verilog::target_dir().join("raytri").join(format!("sim-{}", s.name()));
+            // A directory of this process's own: concurrent runs must not
+            // read each other's files. Removed after a successful run.
+            let dir = raytri::sim::verilog::target_dir()
+                .join("raytri")
+                .join(format!("sim-{}-{}", s.name(), std::process::id()));
             let vcd = vcd.map(|p| std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf()));
-            rti_requests::run_compiled(&bench, cases, &dir, vcd.as_deref())
+            let r = rti_requests::run_compiled(&bench, cases, &dir, vcd.as_deref())?;
+            let _ = std::fs::remove_dir_all(&dir);
+            Ok(r)
         }
     }
 }

@@ -46,7 +46,8 @@ pub fn run(a: Args) -> Result<()> {
     let t_build = Instant::now();
     let bench = verilog::build(Simulator::Verilator, &rti_driver::bench(false))?;
     eprintln!("Verilator build: {:.1} s (cached under {})", t_build.elapsed().as_secs_f64(), bench.dir.display());
-    let dir = rti_driver::run_dir("soak");
+    // This process's own directory (concurrent soaks must not share files).
+    let dir = rti_driver::run_dir(&format!("soak-{}", std::process::id()));
     let bar = ProgressBar::new(a.transactions);
     bar.set_style(
         ProgressStyle::with_template("{bar:40} {pos}/{len} transactions, {per_sec}, ETA {eta} {msg}")
