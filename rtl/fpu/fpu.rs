@@ -31,7 +31,7 @@
 //!  S0  a_i,b_i ─ Unpack×2 ─ Special ──────────────┐    Compare ── out regs (L=1)
 //!  S1  s1 regs ─ AddCore / MulCore ───────────────┤
 //!              └ Divider (14 cycles, 2 bits/cycle)┤
-//!  S2  s2 regs ─ Round (shared) ─────────────────── out regs (L=3; div L=16)
+//!  S2  s2 regs ─ Round (shared; exponent facts from RoundPrep in S1) ─ out regs (L=3; div 16)
 //! ```
 //!
 //! All control state (`s1_valid`, `s2_valid`, the divider's `busy`, `ready`)
@@ -41,6 +41,7 @@ use super::compare::Compare;
 use super::divide::Divider;
 use super::mul::MulCore;
 use super::round::Round;
+use super::round_prep::RoundPrep;
 use super::special::Special;
 use super::unpack::Unpack;
 use rust_hdl::prelude::*;
@@ -82,6 +83,9 @@ pub struct Fpu {
     mul: MulCore,
     div: Divider,
     round: Round,
+    prep0: RoundPrep,
+    prep1: RoundPrep,
+    prep2: RoundPrep,
     // S0 → S1
     s1_valid: DFF<Bit>,
     s1_op: DFF<Bits<2>>,
@@ -102,11 +106,15 @@ pub struct Fpu {
     s2_sp: DFF<Bit>,
     s2_sp_bits: DFF<Bits<32>>,
     s2_sp_flags: DFF<Bits<5>>,
+    s2_c0: DFF<Bits<16>>,
+    s2_c1: DFF<Bits<16>>,
+    s2_c2: DFF<Bits<16>>,
     // Output registers
     result: DFF<Bits<32>>,
     flags: DFF<Bits<5>>,
     ready: DFF<Bit>,
     b_eff: Signal<Local, Bits<32>>,
+    s2_exp_in: Signal<Local, Bits<10>>,
 }
 
 impl Logic for Fpu {
@@ -115,7 +123,7 @@ impl Logic for Fpu {
         dff_setup!(
             self, clk, s1_valid, s1_op, s1_a_sign, s1_a_exp, s1_a_sig, s1_b_sign, s1_b_exp,
             s1_b_sig, s1_sp, s1_sp_bits, s1_sp_flags, s2_valid, s2_sign, s2_exp, s2_sig, s2_sp,
-            s2_sp_bits, s2_sp_flags, result, flags, ready
+            s2_sp_bits, s2_sp_flags, s2_c0, s2_c1, s2_c2, result, flags, ready
         );
         self.div.clk.next = self.clk.val();
         self.div.rst.next = self.rst.val();
@@ -179,6 +187,7 @@ impl Logic for Fpu {
         self.div.sp_flags_i.next = self.s1_sp_flags.q.val();
 
         self.s2_valid.d.next = false;
+        self.s2_exp_in.next = self.s2_exp.q.val();
         if self.s1_valid.q.val() & (self.s1_op.q.val() != 3) {
             self.s2_valid.d.next = true;
             self.s2_sp.d.next = self.s1_sp.q.val();
@@ -186,11 +195,11 @@ impl Logic for Fpu {
             self.s2_sp_flags.d.next = self.s1_sp_flags.q.val();
             if self.s1_op.q.val() == 2 {
                 self.s2_sign.d.next = self.mul.sign_o.val();
-                self.s2_exp.d.next = self.mul.exp_o.val();
+                self.s2_exp_in.next = self.mul.exp_o.val();
                 self.s2_sig.d.next = self.mul.sig_o.val();
             } else {
                 self.s2_sign.d.next = self.add.sign_o.val();
-                self.s2_exp.d.next = self.add.exp_o.val();
+                self.s2_exp_in.next = self.add.exp_o.val();
                 self.s2_sig.d.next = self.add.sig_o.val();
             }
         } else if self.div.done_o.val() {
@@ -199,9 +208,18 @@ impl Logic for Fpu {
             self.s2_sp_bits.d.next = self.div.sp_bits_o.val();
             self.s2_sp_flags.d.next = self.div.sp_flags_o.val();
             self.s2_sign.d.next = self.div.sign_o.val();
-            self.s2_exp.d.next = self.div.exp_o.val();
+            self.s2_exp_in.next = self.div.exp_o.val();
             self.s2_sig.d.next = self.div.sig_o.val();
         }
+
+        // The rounder's exponent arithmetic for the value entering S2.
+        self.s2_exp.d.next = self.s2_exp_in.val();
+        self.prep0.e_i.next = self.s2_exp_in.val() + 1;
+        self.prep1.e_i.next = self.s2_exp_in.val();
+        self.prep2.e_i.next = self.s2_exp_in.val() - 1;
+        self.s2_c0.d.next = self.prep0.w_o.val();
+        self.s2_c1.d.next = self.prep1.w_o.val();
+        self.s2_c2.d.next = self.prep2.w_o.val();
 
         // ---- S2: the shared rounder; output registers ---------------------
         self.round.sign_i.next = self.s2_sign.q.val();
@@ -210,6 +228,9 @@ impl Logic for Fpu {
         self.round.sp_i.next = self.s2_sp.q.val();
         self.round.sp_bits_i.next = self.s2_sp_bits.q.val();
         self.round.sp_flags_i.next = self.s2_sp_flags.q.val();
+        self.round.c0_i.next = self.s2_c0.q.val();
+        self.round.c1_i.next = self.s2_c1.q.val();
+        self.round.c2_i.next = self.s2_c2.q.val();
 
         self.ready.d.next = false;
         if self.s2_valid.q.val() {

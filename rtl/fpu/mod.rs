@@ -3,7 +3,7 @@
 //! `fpu.rs` is the top (Verilog module `fpu`) and documents ports, latencies
 //! and handshake; the parts in pipeline order are `unpack.rs` (with
 //! `normalize.rs`), `special.rs`, `compare.rs`, `addsub.rs`, `mul.rs`,
-//! `divide.rs` and the shared `round.rs`.
+//! `divide.rs` and the shared `round.rs` (with `round_prep.rs`).
 pub mod addsub;
 pub mod compare;
 pub mod divide;
@@ -11,6 +11,7 @@ pub mod fpu;
 pub mod mul;
 pub mod normalize;
 pub mod round;
+pub mod round_prep;
 pub mod special;
 pub mod unpack;
 

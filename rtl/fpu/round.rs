@@ -5,8 +5,15 @@
 //! `sig_i · 2^(exp_i − 127 − 26)` (bit 27 may hold a carry; bit 0 is sticky),
 //! or a special-case result (`sp_i`) that passes through untouched.
 //!
-//! 1. Normalise: `y = (sig_i << 4) << lz` so `y[31]` is the integer bit, with
-//!    `e = exp_i + 1 − lz` its biased exponent (unbounded range).
+//! Two paths, chosen by the three top bits of `sig_i` (near/far split, as in
+//! fast FPU adders), so the leading-zero count is never in series with the
+//! rounding:
+//!
+//! *Far* (one of `sig_i[27:25]` set: every mul and div, and add/sub with at
+//! most one bit of cancellation — which may be inexact):
+//! 1. Normalise by at most two bits: `y = (sig_i << 4)`, `<< 5` or `<< 6`, so
+//!    `y[31]` is the integer bit, with `e = exp_i + 1`, `exp_i` or `exp_i − 1`
+//!    its biased exponent.
 //! 2. Tiny results (`e ≤ 0`) are shifted right by `1 − e` (≤ 31), jamming
 //!    every bit shifted out into the sticky bit; their exponent field is 0.
 //! 3. Round to nearest even on `y[31:8]` with guard `y[7]` and sticky `y[6:0]`;
@@ -14,6 +21,14 @@
 //!    from the fraction into the exponent field turns a subnormal into the
 //!    smallest normal, or an all-ones significand into the next binade.
 //! 4. Overflow (`e ≥ 255`, or rounding up into 255) gives ±∞ with OF|NX.
+//!
+//! *Near* (`sig_i[27:25]` clear: add/sub with a cancellation of two bits or
+//! more, possible only when the operands' exponents differ by at most one,
+//! so nothing was shifted out and the result fits 24 bits — it is exact):
+//! `y = (sig_i << 4) << lz` (the leading-zero count), `e = exp_i + 1 − lz`.
+//! A result below 2^−126 is exactly representable as a subnormal, whose
+//! fraction is `(sig_i << 4) << exp_i` (or `>> −exp_i`): the normalising and
+//! the denormalising shift combined. No rounding, no flag.
 //!
 //! Flags `{NV, DZ, OF, UF, NX}`: NX when a guard or sticky bit was lost (or on
 //! overflow); UF when the result is tiny *after rounding* — it would be below
@@ -30,17 +45,22 @@ pub struct Round {
     pub sp_i: Signal<In, Bit>,
     pub sp_bits_i: Signal<In, Bits<32>>,
     pub sp_flags_i: Signal<In, Bits<5>>,
+    /// `RoundPrep` words for the far path's `e = exp_i + 1 − k`, k = 0, 1, 2.
+    pub c0_i: Signal<In, Bits<16>>,
+    pub c1_i: Signal<In, Bits<16>>,
+    pub c2_i: Signal<In, Bits<16>>,
     pub result_o: Signal<Out, Bits<32>>,
     pub flags_o: Signal<Out, Bits<5>>,
     norm: Normalize32,
+    x: Signal<Local, Bits<32>>,
+    near: Signal<Local, Bit>,
+    exp_p1: Signal<Local, Bits<8>>,
+    neg_exp: Signal<Local, Bits<5>>,
+    // Far path
     y: Signal<Local, Bits<32>>,
-    e: Signal<Local, Bits<10>>,
+    c: Signal<Local, Bits<16>>,
     e_le0: Signal<Local, Bit>,
     e_ge255: Signal<Local, Bit>,
-    exp_p1: Signal<Local, Bits<10>>,
-    neg_exp: Signal<Local, Bits<10>>,
-    ds_raw: Signal<Local, Bits<10>>,
-    ds: Signal<Local, Bits<10>>,
     sh: Signal<Local, Bits<5>>,
     mask: Signal<Local, Bits<32>>,
     yd: Signal<Local, Bits<32>>,
@@ -52,37 +72,43 @@ pub struct Round {
     nx: Signal<Local, Bit>,
     tiny: Signal<Local, Bit>,
     of: Signal<Local, Bit>,
+    // Near path
+    e_n: Signal<Local, Bits<8>>,
+    near_sub: Signal<Local, Bit>,
+    sub_sh: Signal<Local, Bits<5>>,
+    y_sub: Signal<Local, Bits<32>>,
+    pack_n: Signal<Local, Bits<32>>,
     sign_word: Signal<Local, Bits<32>>,
 }
 
 impl Logic for Round {
     #[hdl_gen]
     fn update(&mut self) {
-        // 1. Normalise.
-        self.norm.x_i.next = bit_cast::<32, 28>(self.sig_i.val()) << 4;
-        self.y.next = self.norm.y_o.val();
-        // e = exp + 1 − lz and 1 − e = lz − exp: the exp terms are formed
-        // while the leading-zero count is still settling, so one adder
-        // follows it on each path.
-        self.exp_p1.next = self.exp_i.val() + 1;
-        self.neg_exp.next = 0 - self.exp_i.val();
-        self.e.next = self.exp_p1.val() - bit_cast::<10, 5>(self.norm.lz_o.val());
-        self.ds_raw.next = self.neg_exp.val() + bit_cast::<10, 5>(self.norm.lz_o.val());
-        self.e_le0.next = self.e.val().get_bit(9) | !self.e.val().any();
-        self.e_ge255.next = !self.e.val().get_bit(9) & (self.e.val() >= 255);
-        // 2. Denormalise tiny results.
-        self.ds.next = 0.into();
-        if self.e_le0.val() {
-            self.ds.next = self.ds_raw.val();
+        self.x.next = bit_cast::<32, 28>(self.sig_i.val()) << 4;
+        self.near.next = !self.sig_i.val().get_bits::<3>(25).any();
+        self.exp_p1.next = self.exp_i.val().get_bits::<8>(0) + 1;
+        self.neg_exp.next = 0 - self.exp_i.val().get_bits::<5>(0);
+
+        // ---- Far path: normalise by at most two bits; the exponent facts
+        // for each case come precomputed (round_prep.rs).
+        self.y.next = self.x.val();
+        self.c.next = self.c0_i.val();
+        if !self.sig_i.val().get_bit(27) {
+            if self.sig_i.val().get_bit(26) {
+                self.y.next = self.x.val() << 1;
+                self.c.next = self.c1_i.val();
+            } else {
+                self.y.next = self.x.val() << 2;
+                self.c.next = self.c2_i.val();
+            }
         }
-        self.sh.next = self.ds.val().get_bits::<5>(0);
-        if self.ds.val().get_bits::<5>(5).any() {
-            self.sh.next = 31.into();
-        }
+        self.e_le0.next = self.c.val().get_bit(8);
+        self.e_ge255.next = self.c.val().get_bit(9);
+        self.sh.next = self.c.val().get_bits::<5>(11);
         // Bits shifted out: a thermometer mask decoded from sh (no adder).
         self.mask.next = !(bits::<32>(0xFFFF_FFFF_u64) << self.sh.val());
         self.yd.next = self.y.val() >> self.sh.val();
-        // 3. Round to nearest, ties to even.
+        // Round to nearest, ties to even.
         self.guard.next = self.yd.val().get_bit(7);
         self.sticky.next =
             self.yd.val().get_bits::<7>(0).any() | (self.y.val() & self.mask.val()).any();
@@ -96,14 +122,35 @@ impl Logic for Round {
         // The single increment carries into the exponent where needed.
         self.ebase.next = 0.into();
         if !self.e_le0.val() {
-            self.ebase.next = bit_cast::<32, 8>(self.e.val().get_bits::<8>(0)) << 23;
+            self.ebase.next = bit_cast::<32, 8>(self.c.val().get_bits::<8>(0)) << 23;
         }
         self.pack.next = self.ebase.val() | bit_cast::<32, 23>(self.yd.val().get_bits::<23>(8));
         self.pack.next = self.pack.val() + self.inc.val();
-        // 4. Overflow, tininess after rounding.
+        // Overflow, tininess after rounding.
         self.of.next = self.e_ge255.val() | self.pack.val().get_bits::<8>(23).all();
         self.tiny.next = self.e_le0.val()
-            & !(!self.e.val().any() & self.y.val().get_bits::<24>(8).all() & self.y.val().get_bit(7));
+            & !(self.c.val().get_bit(10) & self.y.val().get_bits::<24>(8).all() & self.y.val().get_bit(7));
+
+        // ---- Near path: exact; full normalisation, or straight to subnormal.
+        self.norm.x_i.next = self.x.val();
+        self.e_n.next = self.exp_p1.val() - bit_cast::<8, 5>(self.norm.lz_o.val());
+        // exp < lz  ⇔  e_n ≤ 0: the result is subnormal.
+        self.near_sub.next =
+            self.exp_i.val().get_bit(9) | (self.exp_i.val() < bit_cast::<10, 5>(self.norm.lz_o.val()));
+        // Only used when subnormal, where −22 ≤ exp ≤ 26.
+        self.sub_sh.next = self.exp_i.val().get_bits::<5>(0);
+        self.y_sub.next = self.x.val() << self.sub_sh.val();
+        if self.exp_i.val().get_bit(9) {
+            self.sub_sh.next = self.neg_exp.val();
+            self.y_sub.next = self.x.val() >> self.sub_sh.val();
+        }
+        self.pack_n.next = (bit_cast::<32, 8>(self.e_n.val()) << 23)
+            | bit_cast::<32, 23>(self.norm.y_o.val().get_bits::<23>(8));
+        if self.near_sub.val() {
+            self.pack_n.next = bit_cast::<32, 23>(self.y_sub.val().get_bits::<23>(8));
+        }
+
+        // ---- Result.
         self.sign_word.next = 0.into();
         if self.sign_i.val() {
             self.sign_word.next = 0x8000_0000_u64.into();
@@ -111,8 +158,11 @@ impl Logic for Round {
         if self.sp_i.val() {
             self.result_o.next = self.sp_bits_i.val();
             self.flags_o.next = self.sp_flags_i.val();
-        } else if self.norm.zero_o.val() {
+        } else if !self.sig_i.val().any() {
             self.result_o.next = self.sign_word.val();
+            self.flags_o.next = 0.into();
+        } else if self.near.val() {
+            self.result_o.next = self.sign_word.val() | self.pack_n.val();
             self.flags_o.next = 0.into();
         } else if self.of.val() {
             self.result_o.next = self.sign_word.val() | 0x7F80_0000;

@@ -533,8 +533,17 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
     reg  round$sp_i;
     reg  [31:0] round$sp_bits_i;
     reg  [4:0] round$sp_flags_i;
+    reg  [15:0] round$c0_i;
+    reg  [15:0] round$c1_i;
+    reg  [15:0] round$c2_i;
     wire  [31:0] round$result_o;
     wire  [4:0] round$flags_o;
+    reg  [9:0] prep0$e_i;
+    wire  [15:0] prep0$w_o;
+    reg  [9:0] prep1$e_i;
+    wire  [15:0] prep1$w_o;
+    reg  [9:0] prep2$e_i;
+    wire  [15:0] prep2$w_o;
     reg  s1_valid$d;
     wire  s1_valid$q;
     reg  s1_valid$clock;
@@ -589,6 +598,15 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
     reg  [4:0] s2_sp_flags$d;
     wire  [4:0] s2_sp_flags$q;
     reg  s2_sp_flags$clock;
+    reg  [15:0] s2_c0$d;
+    wire  [15:0] s2_c0$q;
+    reg  s2_c0$clock;
+    reg  [15:0] s2_c1$d;
+    wire  [15:0] s2_c1$q;
+    reg  s2_c1$clock;
+    reg  [15:0] s2_c2$d;
+    wire  [15:0] s2_c2$q;
+    reg  s2_c2$clock;
     reg  [31:0] result$d;
     wire  [31:0] result$q;
     reg  result$clock;
@@ -601,6 +619,7 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
     
     // Local signals
     reg  [31:0] b_eff;
+    reg  [9:0] s2_exp_in;
     
     // Sub module instances
     ray_triangle_intersection__fpu__ua ua(
@@ -694,8 +713,23 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
         .sp_i(round$sp_i),
         .sp_bits_i(round$sp_bits_i),
         .sp_flags_i(round$sp_flags_i),
+        .c0_i(round$c0_i),
+        .c1_i(round$c1_i),
+        .c2_i(round$c2_i),
         .result_o(round$result_o),
         .flags_o(round$flags_o)
+    );
+    ray_triangle_intersection__fpu__prep0 prep0(
+        .e_i(prep0$e_i),
+        .w_o(prep0$w_o)
+    );
+    ray_triangle_intersection__fpu__prep1 prep1(
+        .e_i(prep1$e_i),
+        .w_o(prep1$w_o)
+    );
+    ray_triangle_intersection__fpu__prep2 prep2(
+        .e_i(prep2$e_i),
+        .w_o(prep2$w_o)
     );
     ray_triangle_intersection__fpu__s1_valid s1_valid(
         .d(s1_valid$d),
@@ -787,6 +821,21 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
         .q(s2_sp_flags$q),
         .clock(s2_sp_flags$clock)
     );
+    ray_triangle_intersection__fpu__s2_c0 s2_c0(
+        .d(s2_c0$d),
+        .q(s2_c0$q),
+        .clock(s2_c0$clock)
+    );
+    ray_triangle_intersection__fpu__s2_c1 s2_c1(
+        .d(s2_c1$d),
+        .q(s2_c1$q),
+        .clock(s2_c1$clock)
+    );
+    ray_triangle_intersection__fpu__s2_c2 s2_c2(
+        .d(s2_c2$d),
+        .q(s2_c2$q),
+        .clock(s2_c2$clock)
+    );
     ray_triangle_intersection__fpu__result result(
         .d(result$d),
         .q(result$q),
@@ -823,6 +872,9 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
         s2_sp$clock = clk;
         s2_sp_bits$clock = clk;
         s2_sp_flags$clock = clk;
+        s2_c0$clock = clk;
+        s2_c1$clock = clk;
+        s2_c2$clock = clk;
         result$clock = clk;
         flags$clock = clk;
         ready$clock = clk;
@@ -844,6 +896,9 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
         s2_sp$d = s2_sp$q;
         s2_sp_bits$d = s2_sp_bits$q;
         s2_sp_flags$d = s2_sp_flags$q;
+        s2_c0$d = s2_c0$q;
+        s2_c1$d = s2_c1$q;
+        s2_c2$d = s2_c2$q;
         result$d = result$q;
         flags$d = flags$q;
         ready$d = ready$q;
@@ -902,6 +957,7 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
         div$sp_bits_i = s1_sp_bits$q;
         div$sp_flags_i = s1_sp_flags$q;
         s2_valid$d = 1'b0;
+        s2_exp_in = s2_exp$q;
         if (s1_valid$q & (s1_op$q != 32'h3)) begin
             s2_valid$d = 1'b1;
             s2_sp$d = s1_sp$q;
@@ -909,12 +965,12 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
             s2_sp_flags$d = s1_sp_flags$q;
             if (s1_op$q == 32'h2) begin
                 s2_sign$d = mul$sign_o;
-                s2_exp$d = mul$exp_o;
+                s2_exp_in = mul$exp_o;
                 s2_sig$d = mul$sig_o;
             end
             else begin
                 s2_sign$d = add$sign_o;
-                s2_exp$d = add$exp_o;
+                s2_exp_in = add$exp_o;
                 s2_sig$d = add$sig_o;
             end
         end
@@ -924,15 +980,25 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
             s2_sp_bits$d = div$sp_bits_o;
             s2_sp_flags$d = div$sp_flags_o;
             s2_sign$d = div$sign_o;
-            s2_exp$d = div$exp_o;
+            s2_exp_in = div$exp_o;
             s2_sig$d = div$sig_o;
         end
+        s2_exp$d = s2_exp_in;
+        prep0$e_i = s2_exp_in + 32'h1;
+        prep1$e_i = s2_exp_in;
+        prep2$e_i = s2_exp_in - 32'h1;
+        s2_c0$d = prep0$w_o;
+        s2_c1$d = prep1$w_o;
+        s2_c2$d = prep2$w_o;
         round$sign_i = s2_sign$q;
         round$exp_i = s2_exp$q;
         round$sig_i = s2_sig$q;
         round$sp_i = s2_sp$q;
         round$sp_bits_i = s2_sp_bits$q;
         round$sp_flags_i = s2_sp_flags$q;
+        round$c0_i = s2_c0$q;
+        round$c1_i = s2_c1$q;
+        round$c2_i = s2_c2$q;
         ready$d = 1'b0;
         if (s2_valid$q) begin
             ready$d = 1'b1;
@@ -1552,6 +1618,99 @@ module ray_triangle_intersection__fpu__mul(a_sign_i,a_exp_i,a_sig_i,b_sign_i,b_e
 endmodule // ray_triangle_intersection__fpu__mul
 
 
+module ray_triangle_intersection__fpu__prep0(e_i,w_o);
+    
+    // Module arguments
+    input wire  [9:0] e_i;
+    output reg  [15:0] w_o;
+    
+    // Local signals
+    reg  [9:0] d;
+    
+    // Update code
+    always @(*) begin
+        d = 32'h1 - e_i;
+        w_o = ((e_i[(32'h0)+:(8)]) & 16'hffff);
+        if (e_i[32'h9] | ~|e_i) begin
+            w_o = w_o | 32'h100;
+            w_o = w_o | (((d[(32'h0)+:(5)]) & 16'hffff) << 32'hb);
+            if (|d[(32'h5)+:(5)]) begin
+                w_o = w_o | 32'hf800;
+            end
+        end
+        if (~e_i[32'h9] & (e_i >= 32'hff)) begin
+            w_o = w_o | 32'h200;
+        end
+        if (~|e_i) begin
+            w_o = w_o | 32'h400;
+        end
+    end
+    
+endmodule // ray_triangle_intersection__fpu__prep0
+
+
+module ray_triangle_intersection__fpu__prep1(e_i,w_o);
+    
+    // Module arguments
+    input wire  [9:0] e_i;
+    output reg  [15:0] w_o;
+    
+    // Local signals
+    reg  [9:0] d;
+    
+    // Update code
+    always @(*) begin
+        d = 32'h1 - e_i;
+        w_o = ((e_i[(32'h0)+:(8)]) & 16'hffff);
+        if (e_i[32'h9] | ~|e_i) begin
+            w_o = w_o | 32'h100;
+            w_o = w_o | (((d[(32'h0)+:(5)]) & 16'hffff) << 32'hb);
+            if (|d[(32'h5)+:(5)]) begin
+                w_o = w_o | 32'hf800;
+            end
+        end
+        if (~e_i[32'h9] & (e_i >= 32'hff)) begin
+            w_o = w_o | 32'h200;
+        end
+        if (~|e_i) begin
+            w_o = w_o | 32'h400;
+        end
+    end
+    
+endmodule // ray_triangle_intersection__fpu__prep1
+
+
+module ray_triangle_intersection__fpu__prep2(e_i,w_o);
+    
+    // Module arguments
+    input wire  [9:0] e_i;
+    output reg  [15:0] w_o;
+    
+    // Local signals
+    reg  [9:0] d;
+    
+    // Update code
+    always @(*) begin
+        d = 32'h1 - e_i;
+        w_o = ((e_i[(32'h0)+:(8)]) & 16'hffff);
+        if (e_i[32'h9] | ~|e_i) begin
+            w_o = w_o | 32'h100;
+            w_o = w_o | (((d[(32'h0)+:(5)]) & 16'hffff) << 32'hb);
+            if (|d[(32'h5)+:(5)]) begin
+                w_o = w_o | 32'hf800;
+            end
+        end
+        if (~e_i[32'h9] & (e_i >= 32'hff)) begin
+            w_o = w_o | 32'h200;
+        end
+        if (~|e_i) begin
+            w_o = w_o | 32'h400;
+        end
+    end
+    
+endmodule // ray_triangle_intersection__fpu__prep2
+
+
 module ray_triangle_intersection__fpu__ready(d,q,clock);
     
     // Module arguments
@@ -1590,7 +1749,7 @@ module ray_triangle_intersection__fpu__result(d,q,clock);
 endmodule // ray_triangle_intersection__fpu__result
 
 
-module ray_triangle_intersection__fpu__round(sign_i,exp_i,sig_i,sp_i,sp_bits_i,sp_flags_i,result_o,flags_o);
+module ray_triangle_intersection__fpu__round(sign_i,exp_i,sig_i,sp_i,sp_bits_i,sp_flags_i,c0_i,c1_i,c2_i,result_o,flags_o);
     
     // Module arguments
     input wire  sign_i;
@@ -1599,6 +1758,9 @@ module ray_triangle_intersection__fpu__round(sign_i,exp_i,sig_i,sp_i,sp_bits_i,s
     input wire  sp_i;
     input wire  [31:0] sp_bits_i;
     input wire  [4:0] sp_flags_i;
+    input wire  [15:0] c0_i;
+    input wire  [15:0] c1_i;
+    input wire  [15:0] c2_i;
     output reg  [31:0] result_o;
     output reg  [4:0] flags_o;
     
@@ -1609,14 +1771,14 @@ module ray_triangle_intersection__fpu__round(sign_i,exp_i,sig_i,sp_i,sp_bits_i,s
     wire  norm$zero_o;
     
     // Local signals
+    reg  [31:0] x;
+    reg  near;
+    reg  [7:0] exp_p1;
+    reg  [4:0] neg_exp;
     reg  [31:0] y;
-    reg  [9:0] e;
+    reg  [15:0] c;
     reg  e_le0;
     reg  e_ge255;
-    reg  [9:0] exp_p1;
-    reg  [9:0] neg_exp;
-    reg  [9:0] ds_raw;
-    reg  [9:0] ds;
     reg  [4:0] sh;
     reg  [31:0] mask;
     reg  [31:0] yd;
@@ -1628,6 +1790,11 @@ module ray_triangle_intersection__fpu__round(sign_i,exp_i,sig_i,sp_i,sp_bits_i,s
     reg  nx;
     reg  tiny;
     reg  of;
+    reg  [7:0] e_n;
+    reg  near_sub;
+    reg  [4:0] sub_sh;
+    reg  [31:0] y_sub;
+    reg  [31:0] pack_n;
     reg  [31:0] sign_word;
     
     // Sub module instances
@@ -1640,22 +1807,25 @@ module ray_triangle_intersection__fpu__round(sign_i,exp_i,sig_i,sp_i,sp_bits_i,s
     
     // Update code
     always @(*) begin
-        norm$x_i = ((sig_i) & 32'hffffffff) << 32'h4;
-        y = norm$y_o;
-        exp_p1 = exp_i + 32'h1;
-        neg_exp = 32'h0 - exp_i;
-        e = exp_p1 - ((norm$lz_o) & 10'h3ff);
-        ds_raw = neg_exp + ((norm$lz_o) & 10'h3ff);
-        e_le0 = e[32'h9] | ~|e;
-        e_ge255 = ~e[32'h9] & (e >= 32'hff);
-        ds = 32'h0;
-        if (e_le0) begin
-            ds = ds_raw;
+        x = ((sig_i) & 32'hffffffff) << 32'h4;
+        near = ~|sig_i[(32'h19)+:(3)];
+        exp_p1 = exp_i[(32'h0)+:(8)] + 32'h1;
+        neg_exp = 32'h0 - exp_i[(32'h0)+:(5)];
+        y = x;
+        c = c0_i;
+        if (~sig_i[32'h1b]) begin
+            if (sig_i[32'h1a]) begin
+                y = x << 32'h1;
+                c = c1_i;
+            end
+            else begin
+                y = x << 32'h2;
+                c = c2_i;
+            end
         end
-        sh = ds[(32'h0)+:(5)];
-        if (|ds[(32'h5)+:(5)]) begin
-            sh = 32'h1f;
-        end
+        e_le0 = c[32'h8];
+        e_ge255 = c[32'h9];
+        sh = c[(32'hb)+:(5)];
         mask = ~(((64'hffffffff) & 32'hffffffff) << sh);
         yd = y >> sh;
         guard = yd[32'h7];
@@ -1667,12 +1837,25 @@ module ray_triangle_intersection__fpu__round(sign_i,exp_i,sig_i,sp_i,sp_bits_i,s
         end
         ebase = 32'h0;
         if (~e_le0) begin
-            ebase = ((e[(32'h0)+:(8)]) & 32'hffffffff) << 32'h17;
+            ebase = ((c[(32'h0)+:(8)]) & 32'hffffffff) << 32'h17;
         end
         pack = ebase | ((yd[(32'h8)+:(23)]) & 32'hffffffff);
         pack = pack + inc;
         of = e_ge255 | &pack[(32'h17)+:(8)];
-        tiny = e_le0 & ~(~|e & &y[(32'h8)+:(24)] & y[32'h7]);
+        tiny = e_le0 & ~(c[32'ha] & &y[(32'h8)+:(24)] & y[32'h7]);
+        norm$x_i = x;
+        e_n = exp_p1 - ((norm$lz_o) & 8'hff);
+        near_sub = exp_i[32'h9] | (exp_i < ((norm$lz_o) & 10'h3ff));
+        sub_sh = exp_i[(32'h0)+:(5)];
+        y_sub = x << sub_sh;
+        if (exp_i[32'h9]) begin
+            sub_sh = neg_exp;
+            y_sub = x >> sub_sh;
+        end
+        pack_n = (((e_n) & 32'hffffffff) << 32'h17) | ((norm$y_o[(32'h8)+:(23)]) & 32'hffffffff);
+        if (near_sub) begin
+            pack_n = ((y_sub[(32'h8)+:(23)]) & 32'hffffffff);
+        end
         sign_word = 32'h0;
         if (sign_i) begin
             sign_word = 64'h80000000;
@@ -1681,8 +1864,12 @@ module ray_triangle_intersection__fpu__round(sign_i,exp_i,sig_i,sp_i,sp_bits_i,s
             result_o = sp_bits_i;
             flags_o = sp_flags_i;
         end
-        else if (norm$zero_o) begin
+        else if (~|sig_i) begin
             result_o = sign_word;
+            flags_o = 32'h0;
+        end
+        else if (near) begin
+            result_o = sign_word | pack_n;
             flags_o = 32'h0;
         end
         else if (of) begin
@@ -1981,6 +2168,63 @@ module ray_triangle_intersection__fpu__s1_valid(d,q,clock);
     end
           
 endmodule // ray_triangle_intersection__fpu__s1_valid
+
+
+module ray_triangle_intersection__fpu__s2_c0(d,q,clock);
+    
+    // Module arguments
+    input wire  [15:0] d;
+    output reg  [15:0] q;
+    input wire  clock;
+    
+    // Update code (custom)
+    initial begin
+       q = 16'h0;
+    end
+    
+    always @(posedge clock) begin
+       q <= d;
+    end
+          
+endmodule // ray_triangle_intersection__fpu__s2_c0
+
+
+module ray_triangle_intersection__fpu__s2_c1(d,q,clock);
+    
+    // Module arguments
+    input wire  [15:0] d;
+    output reg  [15:0] q;
+    input wire  clock;
+    
+    // Update code (custom)
+    initial begin
+       q = 16'h0;
+    end
+    
+    always @(posedge clock) begin
+       q <= d;
+    end
+          
+endmodule // ray_triangle_intersection__fpu__s2_c1
+
+
+module ray_triangle_intersection__fpu__s2_c2(d,q,clock);
+    
+    // Module arguments
+    input wire  [15:0] d;
+    output reg  [15:0] q;
+    input wire  clock;
+    
+    // Update code (custom)
+    initial begin
+       q = 16'h0;
+    end
+    
+    always @(posedge clock) begin
+       q <= d;
+    end
+          
+endmodule // ray_triangle_intersection__fpu__s2_c2
 
 
 module ray_triangle_intersection__fpu__s2_exp(d,q,clock);
