@@ -162,8 +162,8 @@ pub struct Violation {
 ///   unit owns it at a time by construction; this checks the FSM gates it);
 /// - the FPU's overlap rules (`rtl/fpu/fpu.rs`): no two results due in the
 ///   same cycle, divisions `DIV_INTERVAL` apart;
-/// - every microcode write or check of `result_o` finds `ready_o` high (the
-///   value is the fresh result the schedule expects);
+/// - every microcode write, check or forwarded operand of `result_o` finds
+///   `ready_o` high (the value is the fresh result the schedule expects);
 /// - `pc` is 0 outside `Run` and within the program in `Run`; the word
 ///   counter is 0 outside `Load` and below 15 in it.
 pub struct Native {
@@ -234,7 +234,11 @@ pub fn run_native(trace: &Trace, vcd: Option<&Path>) -> Result<Native> {
         }
         if state == State::Run && !inp.rst {
             let ctrl = u.ctrl_rom.data.val().to_u32();
-            let consumes = ctrl & 1 != 0 || (ctrl >> 6) & 0xF != 0;
+            let iw = u.issue_rom.data.val().to_u32();
+            let forwards = iw & 1 != 0
+                && ((iw >> 4) & 0x3F == crate::rtl::accel::microcode::SRC_FORWARD
+                    || (iw >> 11) & 0x3F == crate::rtl::accel::microcode::SRC_FORWARD);
+            let consumes = ctrl & 1 != 0 || (ctrl >> 6) & 0xF != 0 || forwards;
             if consumes && !u.fpu.ready_o.val() {
                 viol(cycle, format!("step {pc} uses result_o but ready_o is low"));
             }
@@ -243,6 +247,10 @@ pub fn run_native(trace: &Trace, vcd: Option<&Path>) -> Result<Native> {
             }
         } else if state != State::Run && pc != 0 {
             viol(cycle, format!("pc {pc} in state {state:?}"));
+        }
+        let word = u.word.q.val().index();
+        if (state == State::Load && word > 14) || (state != State::Load && word != 0) {
+            viol(cycle, format!("word counter {word} in state {state:?}"));
         }
         if inp.rst {
             // The FPU is reset too: nothing it had in flight comes out.

@@ -119,6 +119,15 @@ fn gap(opt: &Options, rng: &mut impl Rng, t: &mut Trace) {
     }
 }
 
+/// `rst` for 1 to 3 cycles (random `data_av_i`/`data_i` meanwhile); records
+/// the cycles in `resets`.
+fn reset(rng: &mut impl Rng, t: &mut Trace, resets: &mut Vec<u64>) {
+    for _ in 0..rng.gen_range(1..=3) {
+        resets.push(t.cycles());
+        t.push(CycleIn { rst: true, av: rng.gen(), data: rng.gen() });
+    }
+}
+
 /// Plans `txns` under `opt`. Every transaction interrupted by a reset is
 /// followed by the next one; the plan always begins with one `rst` cycle and
 /// ends with a few idle cycles.
@@ -148,8 +157,7 @@ pub fn plan(
             if reset_word == Some(k) {
                 p.reset = Some((t.cycles(), Phase::Load));
                 p.start = None;
-                resets.push(t.cycles());
-                t.push(CycleIn { rst: true, av: rng.gen(), data: rng.gen() });
+                reset(rng, &mut t, &mut resets);
                 aborted = true;
                 break;
             }
@@ -186,8 +194,7 @@ pub fn plan(
                     } else {
                         p.reset = Some((t.cycles(), Phase::Run));
                     }
-                    resets.push(t.cycles());
-                    t.push(CycleIn { rst: true, av: rng.gen(), data: rng.gen() });
+                    reset(rng, &mut t, &mut resets);
                 }
                 None => {
                     // Cycles s+1 … s+lat: busy, then the done cycle, in which

@@ -18,32 +18,21 @@ struct Cli {
 }
 
 #[derive(Subcommand)]
+/// One subcommand per job; each one's help (`raytri help NAME`) comes from
+/// its own `Args` in src/cli/.
 enum Command {
-    /// The main job on a built-in default: Verilog, one transaction checked in every simulator, the default scene
     Demo(cli::demo::Args),
-    /// Write the synthesizable Verilog: DIR/ray_triangle_intersection.v and DIR/fpu.v
     Verilog(cli::verilog::Args),
-    /// Run vectors through the cycle-accurate simulation (no vectors: a built-in case, VCD and SVG)
     Sim(cli::sim::Args),
-    /// Soak the accelerator: millions of random transactions through Verilator, checked bit by bit
     Soak(cli::soak::Args),
-    /// Run a vector file through the golden model: one `<collision> <data_o> <latency>` line per case
     Golden(cli::golden::Args),
-    /// Render a scene with every ray–triangle test on a model of the accelerator
     Render(cli::render::Args),
-    /// Per-scene table: workload, golden-engine speed, accelerator cycles and speed, thesis' figures
     Scenes(cli::scenes::Args),
-    /// Synthesize with Yosys and nextpnr-ice40; write DIR/report.md and DIR/report.json
     Synth(cli::synth::Args),
-    /// Long random verification of the FPU's Verilog against SoftFloat (default: 10 million cases per op, Verilator)
     FpuSoak(cli::fpu_soak::Args),
-    /// Print the FPU's latencies and rules and the accelerator's latency per exit (--schedule: its microprogram)
     Info(cli::info::Args),
-    /// Throughput table: intersections/s = Fmax / cycles per exit, beside the thesis' figures and Table 11
     Throughput(cli::throughput::Args),
-    /// Simulation speed of golden, native, Icarus, Verilator on the same vectors, answers checked against golden
     Bench(cli::bench::Args),
-    /// Every figure from its command (synth, throughput, bench, scenes) into DIR/results.md and .json
     Report(cli::report::Args),
 }
 

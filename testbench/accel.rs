@@ -263,7 +263,7 @@ fn geometry() -> impl Strategy<Value = Words> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 400, failure_persistence: None, ..ProptestConfig::default() })]
     /// Native model against the golden model, one transaction at a time,
     /// with shrinking towards a minimal failing request.
     #[test]

@@ -107,18 +107,19 @@ fn the_bvh_changes_the_tests_not_the_image() {
 fn every_available_engine_renders_the_golden_images() {
     let mut compared = 0;
     for kind in [EngineKind::Sim, EngineKind::Verilator] {
-        let f = match engine::factory(kind) {
-            Ok(f) => f,
-            // Only a missing simulator can make an engine unavailable: a
-            // failure under CI=true, a loud skip elsewhere.
-            Err(e) if std::env::var("CI").map_or(false, |v| v == "true") => {
-                panic!("engine {kind:?} unavailable under CI=true: {e:#}")
-            }
-            Err(e) => {
+        // A missing Verilator is a failure under CI=true and a loud skip
+        // elsewhere; any other reason the engine cannot be made (a failed
+        // build) is a failure.
+        if kind == EngineKind::Verilator {
+            if let Err(e) = raytri::sim::verilog::require(raytri::sim::verilog::Simulator::Verilator) {
+                if std::env::var("CI").map_or(false, |v| v == "true") {
+                    panic!("engine {kind:?} unavailable under CI=true: {e:#}");
+                }
                 eprintln!("SKIPPED engine {kind:?}: {e:#} (set CI=true to make this a failure)");
                 continue;
             }
-        };
+        }
+        let f = engine::factory(kind).unwrap_or_else(|e| panic!("engine {kind:?}: {e:#}"));
         for name in scene::BUILTIN {
             let s = scene(name);
             let want = render(&s, &engine::Golden, &small(16, 12));

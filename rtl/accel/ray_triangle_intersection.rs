@@ -87,8 +87,8 @@ pub struct RayTriangleIntersection {
     pub ctrl_rom: ROM<Bits<20>, PC_BITS>,
     /// FSM state (invariant: one of `State`'s four values).
     pub state: DFF<State>,
-    /// Next input word to load, 0‥14 (meaningful in `Load`).
-    word: DFF<Bits<4>>,
+    /// Next input word to load: 0‥14 in `Load`, 0 elsewhere (invariant).
+    pub word: DFF<Bits<4>>,
     /// Microcode step executing this cycle (0 outside `Run`).
     pub pc: DFF<Bits<PC_BITS>>,
     /// Misses recorded per exit group {T, V, U, Parallel} (bit 0 = Parallel).

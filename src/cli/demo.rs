@@ -33,13 +33,18 @@ pub fn run(_: Args) -> Result<()> {
             continue;
         }
         let r = sim::run_on(which, &[case], None)?[0];
+        let agree =
+            r.collision == g.collision() && r.data == g.data_o && r.latency == cycle::latency(g.exit);
         println!(
-            "result: collision_o = {}, data_o = {:08x}, latency {} cycles — {} the golden model",
+            "result: collision_o = {}, data_o = {:08x}, latency {} cycles — {} the golden model and its cycle model",
             r.collision as u8,
             r.data,
             r.latency,
-            if r.collision == g.collision() && r.data == g.data_o { "agrees with" } else { "DISAGREES with" }
+            if agree { "agrees with" } else { "DISAGREES with" }
         );
+        if !agree {
+            anyhow::bail!("{} disagrees with the golden model", s.name());
+        }
     }
 
     println!("\n== 3. Latency per exit (start strobe to done_o; thesis: 796 cycles for a hit)");

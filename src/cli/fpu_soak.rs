@@ -38,6 +38,14 @@ pub enum SimArg {
 }
 
 #[derive(clap::Args)]
+#[command(
+    about = "Long random verification of the FPU's Verilog against SoftFloat (default: 10 million cases per op, Verilator)",
+    long_about = "Runs N random cases per operation (fully random bits and the related-pair and \
+near-boundary generators of sim/fpu_cases.rs) through the emitted fpu.v on a simulator (Verilator \
+by default, the fastest), results and flags compared bit for bit with Berkeley SoftFloat (and results \
+with the CPU), with a progress bar. Prints the mismatches (or 0) and the throughput, writes a VCD of \
+the first failure, and exits 1 on any failure."
+)]
 pub struct Args {
     /// Random cases per operation
     #[arg(long, value_name = "N", default_value_t = 10_000_000)]

@@ -314,19 +314,17 @@ pub fn run(a: Args) -> Result<()> {
     if a.no_scene_check {
         sargs.push("--no-check".into());
     }
-    match &clock {
-        Some(c) => {
-            // Four decimals: within 0.0005 MHz of the Fmax, and a command a person can type.
-            sargs.extend([
-                "--clock-mhz".into(),
-                format!("{:.4}", c.mhz)
-                    .trim_end_matches('0')
-                    .trim_end_matches('.')
-                    .to_string(),
-            ]);
+    match (&clock, &synth_report) {
+        // The clock straight from the synthesis report, as its Fmax.
+        (Some(_), Some(p)) => {
+            sargs.extend(["--synth-report".into(), s(p)]);
             steps.push(run_child("Scenes", sargs, None)?);
         }
-        None => steps.push(not_run("Scenes", sargs, "no clock: the synthesis failed")),
+        (Some(c), None) => {
+            sargs.extend(["--clock-mhz".into(), c.mhz.to_string()]);
+            steps.push(run_child("Scenes", sargs, None)?);
+        }
+        (None, _) => steps.push(not_run("Scenes", sargs, "no clock: the synthesis failed")),
     }
 
     // 5. Pictures: the four scenes (golden engine) and one transaction's waveform.

@@ -157,7 +157,7 @@ fn table(rows: &[Measured], a: &Args, mhz: f64) -> String {
     );
     let _ = writeln!(
         o,
-        "| scene | triangles (thesis) | rays traced | ray–triangle tests, BVH | tests per ray | tests without BVH | golden time | golden rays/s | accelerator cycles | accelerator rays/s | accelerator frames/s |"
+        "| scene | triangles (thesis) | rays traced | ray–triangle tests, BVH | tests per ray | tests without BVH | golden time | golden rays/s | accelerator cycles (BVH) | accelerator rays/s (BVH) | accelerator frames/s (BVH) |"
     );
     let _ = writeln!(o, "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
     for m in rows {
@@ -191,22 +191,16 @@ fn table(rows: &[Measured], a: &Args, mhz: f64) -> String {
     );
     let _ = writeln!(
         o,
-        "- Accelerator: one unit, tests back to back, {} load cycles + the exit's latency per test (cycle model: parallel {}, u {}, v {}, t {}, hit {} cycles); host work (plane, shading, BVH) not counted.",
+        "- Accelerator: one unit, tests back to back, {} load cycles + the exit's latency per test (cycle model: parallel {}, u {}, v {}, t {}, hit {} cycles); host work (plane, shading, BVH) not counted. The accelerator columns count the tests this BVH leaves (the thesis' software tested every ray against every triangle: compare the two test columns).",
         cycle::LOAD_CYCLES, lat.parallel, lat.u, lat.v, lat.t, lat.hit
     );
-    if [lat.parallel, lat.u, lat.v, lat.t, lat.hit].iter().all(|&c| c == 0) {
-        let _ = writeln!(
-            o,
-            "- **The cycle model's latencies are not set yet (all 0, provisional): the accelerator columns count only the serial load.**"
-        );
-    }
     let from_report = a.synth_report.as_deref().and_then(|p| raytri::figures::throughput::Clock::from_synth_report(p).ok());
     if let Some(c) = &from_report {
         let _ = writeln!(o, "- Clock: {} (--synth-report).", c.source);
     } else if a.clock_mhz.is_none() {
         let _ = writeln!(
             o,
-            "- Clock: {mhz} MHz, a **placeholder** (the thesis' 180 nm ASIC clock, SPEC §1) until synthesis reports this design's post-route Fmax; set it with --clock-mhz."
+            "- Clock: {mhz} MHz, a **placeholder** (the thesis' 180 nm ASIC clock, SPEC §1) until synthesis reports this design's post-route Fmax; set it with --synth-report FILE (a `raytri synth` report.json) or --clock-mhz."
         );
     } else {
         let _ = writeln!(o, "- Clock: {mhz} MHz (--clock-mhz).");

@@ -59,9 +59,25 @@ pub fn default_case() -> [u32; 15] {
 
 pub fn run_on(which: Which, cases: &[[u32; 15]], vcd: Option<&Path>) -> Result<Vec<Response>> {
     match which {
+        // Long runs without a VCD go in chunks, with a progress bar (each
+        // transaction is independent: chunks change nothing in the answers).
+        Which::Native if vcd.is_none() && cases.len() > 400 => {
+            let bar = indicatif::ProgressBar::new(cases.len() as u64);
+            bar.set_style(
+                indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} cases, {per_sec}, ETA {eta}").unwrap(),
+            );
+            let mut out = Vec::with_capacity(cases.len());
+            for chunk in cases.chunks(200) {
+                out.extend(rti_requests::run_native(chunk, None)?);
+                bar.inc(chunk.len() as u64);
+            }
+            bar.finish_and_clear();
+            Ok(out)
+        }
         Which::Native => rti_requests::run_native(cases, vcd),
         Which::Icarus | Which::Verilator => {
             let s = if which == Which::Icarus { Simulator::Icarus } else { Simulator::Verilator };
+            eprintln!("building the {} testbench of ray_triangle_intersection.v (cached under target/sim-cache/)…", s.name());
             let bench = rti_requests::build(s, vcd.is_some())?;
             // A directory of this process's own: concurrent runs must not
             // read each other's files. Removed after a successful run.
@@ -129,13 +145,15 @@ fn run_default(a: &Args) -> Result<()> {
         r.latency,
         a.simulator
     );
+    let model_latency = raytri::golden::cycle::latency(g.exit);
+    let agree = r.collision == g.collision() && r.data == g.data_o && r.latency == model_latency;
     println!(
         "golden:  collision {}, data {:08x}, exit {}, latency {} (cycle model) — {}",
         g.collision() as u8,
         g.data_o,
         g.exit,
-        raytri::golden::cycle::latency(g.exit),
-        if r.collision == g.collision() && r.data == g.data_o { "agree" } else { "DISAGREE" }
+        model_latency,
+        if agree { "agree" } else { "DISAGREE" }
     );
     println!("VCD: {} (open with `gtkwave {}`)", vcd.display(), vcd.display());
     if a.simulator == Which::Native {
@@ -143,6 +161,9 @@ fn run_default(a: &Args) -> Result<()> {
         for p in raytri::sim::wave::transaction_svg(&vcd, &svg, r.latency)? {
             println!("waveform: {}", p.display());
         }
+    }
+    if !agree {
+        anyhow::bail!("the simulation disagrees with the golden model and its cycle model");
     }
     Ok(())
 }

@@ -5,6 +5,7 @@ use std::path::PathBuf;
 
 #[derive(clap::Args)]
 #[command(
+    about = "Synthesize with Yosys and nextpnr-ice40; write DIR/report.md and DIR/report.json",
     after_help = "Runs the open flow of synth/ on every design `raytri verilog` writes (or those given \
 with --design): Yosys generic synthesis (cell counts, `check -assert`, latches), ASIC-style area in \
 NAND2 equivalents on raytri's cell library synth/cells.lib (and Yosys' CMOS transistor estimate / 4), \

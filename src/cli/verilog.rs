@@ -3,6 +3,14 @@ use anyhow::{Context, Result};
 use std::path::PathBuf;
 
 #[derive(clap::Args)]
+#[command(
+    about = "Write the synthesizable Verilog: DIR/ray_triangle_intersection.v and DIR/fpu.v",
+    long_about = "Writes DIR/ray_triangle_intersection.v (the accelerator with every submodule, \
+self-contained; top module ray_triangle_intersection) and DIR/fpu.v (the FPU alone, top module fpu), \
+each with a header comment giving its ports, protocol and latencies. Both pass Yosys `synth` with no \
+latch and `check -assert`, and compile under Icarus (-g2005) and Verilator (the tests check it). \
+`raytri verilog --out rtl/generated` refreshes the committed copy."
+)]
 pub struct Args {
     /// Output directory (created if missing)
     #[arg(long, value_name = "DIR")]

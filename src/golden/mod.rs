@@ -18,13 +18,15 @@ mod tests {
             ("cycle.rs", include_str!("cycle.rs")),
             ("fpu_ref.rs", include_str!("fpu_ref.rs")),
         ];
-        let forbidden = ["crate::rtl", "crate::sim", "raytri::rtl", "raytri::sim", "rust_hdl"];
+        // Any identifier `rtl`, `sim` or `rust_hdl` outside comments (a path
+        // segment in any form: `crate::rtl`, `super::super::sim`, `{rtl::…}`).
+        let forbidden = ["rtl", "sim", "rust_hdl"];
         for (name, text) in sources {
-            for line in text.lines().filter(|l| !l.trim_start().starts_with("//")) {
-                for f in forbidden {
-                    // This test's own list is the one allowed mention.
-                    if line.contains(f) && !line.contains("let forbidden") {
-                        panic!("src/golden/{name} uses `{f}`: {line}");
+            for line in text.lines() {
+                let code = line.split("//").next().unwrap_or("");
+                for tok in code.split(|c: char| !(c.is_alphanumeric() || c == '_')) {
+                    if forbidden.contains(&tok) && !code.contains("let forbidden") {
+                        panic!("src/golden/{name} names `{tok}`: {line}");
                     }
                 }
             }

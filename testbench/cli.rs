@@ -1,0 +1,117 @@
+//! The command line of SPEC §5, end to end: `raytri verilog --out DIR`,
+//! `raytri sim --vectors FILE` on every simulator against `raytri golden`,
+//! malformed input, and `raytri sim` on its built-in case.
+mod common;
+
+use common::backend_present;
+use rand::{rngs::StdRng, SeedableRng};
+use raytri::sim::fpu_driver::Backend;
+use raytri::sim::rti_cases;
+use raytri::sim::verilog::Simulator;
+use std::path::PathBuf;
+use std::process::Command;
+
+fn raytri() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_raytri"))
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli").join(name);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+#[test]
+fn verilog_writes_both_self_contained_files() {
+    let dir = tmp("verilog");
+    let o = raytri().args(["verilog", "--out"]).arg(&dir).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for (file, top) in [("ray_triangle_intersection.v", "ray_triangle_intersection"), ("fpu.v", "fpu")] {
+        let text = std::fs::read_to_string(dir.join(file)).unwrap();
+        assert!(text.starts_with(&format!("// {top} - ")), "{file} starts with its header comment");
+        assert!(text.contains(&format!("\nmodule {top}(")), "{file} defines module {top}");
+        assert!(!text.contains("top$"), "{file} has no top$ module names");
+    }
+}
+
+/// A vector file with comments, blank lines, CRLF and upper-case hex.
+fn vector_file(cases: &[[u32; 15]]) -> String {
+    let mut s = String::from("# raytri cli test\n\n");
+    for (i, c) in cases.iter().enumerate() {
+        let words: Vec<String> = c.iter().map(|w| format!("{w:08X}")).collect();
+        let eol = if i % 3 == 0 { "\r\n" } else { "\n" };
+        s.push_str(&format!("{}  # case {i}{eol}", words.join(" ")));
+        if i % 7 == 0 {
+            s.push_str("   \n# a comment line\n");
+        }
+    }
+    s
+}
+
+#[test]
+fn sim_prints_what_golden_prints_on_every_simulator() {
+    let mut rng = StdRng::seed_from_u64(21);
+    let cases = rti_cases::random_mix(&mut rng, 60);
+    let dir = tmp("sim");
+    let file = dir.join("cases.txt");
+    std::fs::write(&file, vector_file(&cases)).unwrap();
+    let golden = raytri().args(["golden", "--vectors"]).arg(&file).output().unwrap();
+    assert!(golden.status.success(), "{}", String::from_utf8_lossy(&golden.stderr));
+    let want = String::from_utf8(golden.stdout).unwrap();
+    assert_eq!(want.lines().count(), cases.len());
+    for line in want.lines() {
+        let f: Vec<&str> = line.split(' ').collect();
+        assert!(
+            f.len() == 3 && (f[0] == "0" || f[0] == "1") && f[1].len() == 8 && f[2].parse::<u32>().is_ok(),
+            "SPEC §5 output line: {line:?}"
+        );
+    }
+    for (name, b) in [
+        ("native", Backend::Native),
+        ("icarus", Backend::Verilog(Simulator::Icarus)),
+        ("verilator", Backend::Verilog(Simulator::Verilator)),
+    ] {
+        if !backend_present(b) {
+            continue;
+        }
+        let o = raytri().args(["sim", "--simulator", name, "--vectors"]).arg(&file).output().unwrap();
+        assert!(o.status.success(), "sim --simulator {name}: {}", String::from_utf8_lossy(&o.stderr));
+        assert_eq!(String::from_utf8(o.stdout).unwrap(), want, "raytri sim --simulator {name} vs raytri golden");
+        println!("cli: raytri sim --simulator {name}: {} cases, output identical to raytri golden", cases.len());
+    }
+}
+
+#[test]
+fn sim_rejects_a_malformed_line_and_prints_nothing() {
+    let mut rng = StdRng::seed_from_u64(22);
+    let cases = rti_cases::random_mix(&mut rng, 3);
+    let mut text = vector_file(&cases);
+    let bad_line = text.lines().count() + 1;
+    text.push_str("3f800000 3f800000 xyz\n");
+    let file = tmp("bad").join("bad.txt");
+    std::fs::write(&file, text).unwrap();
+    for cmd in ["sim", "golden"] {
+        let o = raytri().args([cmd, "--vectors"]).arg(&file).output().unwrap();
+        assert!(!o.status.success(), "{cmd} accepted a malformed file");
+        assert!(o.stdout.is_empty(), "{cmd} printed lines before failing");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(err.contains(&format!("line {bad_line}")), "{cmd}: {err}");
+    }
+}
+
+#[test]
+fn sim_without_vectors_runs_the_built_in_case() {
+    let dir = tmp("default");
+    let vcd = dir.join("default.vcd");
+    let o = raytri().args(["sim", "--vcd"]).arg(&vcd).output().unwrap();
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{out}{}", String::from_utf8_lossy(&o.stderr));
+    let hit = raytri::golden::cycle::latency(raytri::golden::model::Exit::Hit);
+    assert!(
+        out.contains("collision_o = 1") && out.contains(&format!("latency {hit} cycles")) && out.contains("agree"),
+        "{out}"
+    );
+    for f in ["default.vcd", "default.svg", "default-load.svg", "default-done.svg"] {
+        assert!(std::fs::metadata(dir.join(f)).map_or(false, |m| m.len() > 1000), "{f} written");
+    }
+}
