@@ -2,7 +2,8 @@
 //!
 //! Combinational (pipeline stage S1). Inputs are two unpacked, finite,
 //! non-zero operands (see `unpack.rs`); `b` carries its effective sign
-//! (flipped for sub). The operand of larger magnitude is kept, the other is
+//! (flipped for sub); `swap_i` says whether |a| < |b| (compared a stage
+//! earlier on the raw words). The operand of larger magnitude is kept, the other is
 //! aligned to it with a right shift that ORs every bit shifted out into bit 0
 //! ("jamming"), and the two are added or subtracted in 32-bit words laid out
 //! as the rounder expects:
@@ -24,6 +25,8 @@ pub struct AddCore {
     pub b_sign_i: Signal<In, Bit>,
     pub b_exp_i: Signal<In, Bits<10>>,
     pub b_sig_i: Signal<In, Bits<24>>,
+    /// |a| < |b| (from S0: `a[30:0] < b[30:0]` of the raw operands).
+    pub swap_i: Signal<In, Bit>,
     pub sign_o: Signal<Out, Bit>,
     pub exp_o: Signal<Out, Bits<10>>,
     pub sig_o: Signal<Out, Bits<28>>,
@@ -44,10 +47,9 @@ impl Logic for AddCore {
     fn update(&mut self) {
         self.d.next = self.a_exp_i.val() - self.b_exp_i.val();
         self.nd.next = self.b_exp_i.val() - self.a_exp_i.val();
-        // Swap when |a| < |b|: exponent difference negative, or equal
-        // exponents and a smaller significand.
-        self.swap.next = self.d.val().get_bit(9)
-            | (!self.d.val().any() & (self.a_sig_i.val() < self.b_sig_i.val()));
+        // Swap when |a| < |b|: decided a stage early (swap_i), from the raw
+        // operands, whose 31-bit magnitudes order like the values.
+        self.swap.next = self.swap_i.val();
         self.greater.next = bit_cast::<32, 24>(self.a_sig_i.val()) << 3;
         self.lesser.next = bit_cast::<32, 24>(self.b_sig_i.val()) << 3;
         self.shift.next = self.d.val();

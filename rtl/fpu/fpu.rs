@@ -98,6 +98,8 @@ pub struct Fpu {
     s1_sp: DFF<Bit>,
     s1_sp_bits: DFF<Bits<32>>,
     s1_sp_flags: DFF<Bits<5>>,
+    /// |a| < |b|, for the add core (raw magnitudes order like the values).
+    s1_swap: DFF<Bit>,
     // S1 → S2
     s2_valid: DFF<Bit>,
     s2_sign: DFF<Bit>,
@@ -122,7 +124,7 @@ impl Logic for Fpu {
     fn update(&mut self) {
         dff_setup!(
             self, clk, s1_valid, s1_op, s1_a_sign, s1_a_exp, s1_a_sig, s1_b_sign, s1_b_exp,
-            s1_b_sig, s1_sp, s1_sp_bits, s1_sp_flags, s2_valid, s2_sign, s2_exp, s2_sig, s2_sp,
+            s1_b_sig, s1_sp, s1_sp_bits, s1_sp_flags, s1_swap, s2_valid, s2_sign, s2_exp, s2_sig, s2_sp,
             s2_sp_bits, s2_sp_flags, s2_c0, s2_c1, s2_c2, result, flags, ready
         );
         self.div.clk.next = self.clk.val();
@@ -162,6 +164,7 @@ impl Logic for Fpu {
             self.s1_sp.d.next = self.special.sp_o.val();
             self.s1_sp_bits.d.next = self.special.bits_o.val();
             self.s1_sp_flags.d.next = self.special.flags_o.val();
+            self.s1_swap.d.next = self.a_i.val().get_bits::<31>(0) < self.b_i.val().get_bits::<31>(0);
         }
 
         // ---- S1: add/sub or mul core; the divider -------------------------
@@ -171,6 +174,7 @@ impl Logic for Fpu {
         self.add.b_sign_i.next = self.s1_b_sign.q.val();
         self.add.b_exp_i.next = self.s1_b_exp.q.val();
         self.add.b_sig_i.next = self.s1_b_sig.q.val();
+        self.add.swap_i.next = self.s1_swap.q.val();
         self.mul.a_sign_i.next = self.s1_a_sign.q.val();
         self.mul.a_exp_i.next = self.s1_a_exp.q.val();
         self.mul.a_sig_i.next = self.s1_a_sig.q.val();

@@ -81,6 +81,7 @@ module fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flags_o,ready_o);
     reg  add$b_sign_i;
     reg  [9:0] add$b_exp_i;
     reg  [23:0] add$b_sig_i;
+    reg  add$swap_i;
     wire  add$sign_o;
     wire  [9:0] add$exp_o;
     wire  [27:0] add$sig_o;
@@ -161,6 +162,9 @@ module fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flags_o,ready_o);
     reg  [4:0] s1_sp_flags$d;
     wire  [4:0] s1_sp_flags$q;
     reg  s1_sp_flags$clock;
+    reg  s1_swap$d;
+    wire  s1_swap$q;
+    reg  s1_swap$clock;
     reg  s2_valid$d;
     wire  s2_valid$q;
     reg  s2_valid$clock;
@@ -255,6 +259,7 @@ module fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flags_o,ready_o);
         .b_sign_i(add$b_sign_i),
         .b_exp_i(add$b_exp_i),
         .b_sig_i(add$b_sig_i),
+        .swap_i(add$swap_i),
         .sign_o(add$sign_o),
         .exp_o(add$exp_o),
         .sig_o(add$sig_o)
@@ -370,6 +375,11 @@ module fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flags_o,ready_o);
         .q(s1_sp_flags$q),
         .clock(s1_sp_flags$clock)
     );
+    fpu__s1_swap s1_swap(
+        .d(s1_swap$d),
+        .q(s1_swap$q),
+        .clock(s1_swap$clock)
+    );
     fpu__s2_valid s2_valid(
         .d(s2_valid$d),
         .q(s2_valid$q),
@@ -449,6 +459,7 @@ module fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flags_o,ready_o);
         s1_sp$clock = clk;
         s1_sp_bits$clock = clk;
         s1_sp_flags$clock = clk;
+        s1_swap$clock = clk;
         s2_valid$clock = clk;
         s2_sign$clock = clk;
         s2_exp$clock = clk;
@@ -473,6 +484,7 @@ module fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flags_o,ready_o);
         s1_sp$d = s1_sp$q;
         s1_sp_bits$d = s1_sp_bits$q;
         s1_sp_flags$d = s1_sp_flags$q;
+        s1_swap$d = s1_swap$q;
         s2_valid$d = s2_valid$q;
         s2_sign$d = s2_sign$q;
         s2_exp$d = s2_exp$q;
@@ -519,6 +531,7 @@ module fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flags_o,ready_o);
             s1_sp$d = special$sp_o;
             s1_sp_bits$d = special$bits_o;
             s1_sp_flags$d = special$flags_o;
+            s1_swap$d = a_i[(32'h0)+:(31)] < b_i[(32'h0)+:(31)];
         end
         add$a_sign_i = s1_a_sign$q;
         add$a_exp_i = s1_a_exp$q;
@@ -526,6 +539,7 @@ module fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flags_o,ready_o);
         add$b_sign_i = s1_b_sign$q;
         add$b_exp_i = s1_b_exp$q;
         add$b_sig_i = s1_b_sig$q;
+        add$swap_i = s1_swap$q;
         mul$a_sign_i = s1_a_sign$q;
         mul$a_exp_i = s1_a_exp$q;
         mul$a_sig_i = s1_a_sig$q;
@@ -616,7 +630,7 @@ module fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flags_o,ready_o);
 endmodule // fpu
 
 
-module fpu__add(a_sign_i,a_exp_i,a_sig_i,b_sign_i,b_exp_i,b_sig_i,sign_o,exp_o,sig_o);
+module fpu__add(a_sign_i,a_exp_i,a_sig_i,b_sign_i,b_exp_i,b_sig_i,swap_i,sign_o,exp_o,sig_o);
     
     // Module arguments
     input wire  a_sign_i;
@@ -625,6 +639,7 @@ module fpu__add(a_sign_i,a_exp_i,a_sig_i,b_sign_i,b_exp_i,b_sig_i,sign_o,exp_o,s
     input wire  b_sign_i;
     input wire  [9:0] b_exp_i;
     input wire  [23:0] b_sig_i;
+    input wire  swap_i;
     output reg  sign_o;
     output reg  [9:0] exp_o;
     output reg  [27:0] sig_o;
@@ -645,7 +660,7 @@ module fpu__add(a_sign_i,a_exp_i,a_sig_i,b_sign_i,b_exp_i,b_sig_i,sign_o,exp_o,s
     always @(*) begin
         d = a_exp_i - b_exp_i;
         nd = b_exp_i - a_exp_i;
-        swap = d[32'h9] | (~|d & (a_sig_i < b_sig_i));
+        swap = swap_i;
         greater = ((a_sig_i) & 32'hffffffff) << 32'h3;
         lesser = ((b_sig_i) & 32'hffffffff) << 32'h3;
         shift = d;
@@ -1733,6 +1748,25 @@ module fpu__s1_sp_flags(d,q,clock);
     end
           
 endmodule // fpu__s1_sp_flags
+
+
+module fpu__s1_swap(d,q,clock);
+    
+    // Module arguments
+    input wire  d;
+    output reg  q;
+    input wire  clock;
+    
+    // Update code (custom)
+    initial begin
+       q = 1'h0;
+    end
+    
+    always @(posedge clock) begin
+       q <= d;
+    end
+          
+endmodule // fpu__s1_swap
 
 
 module fpu__s1_valid(d,q,clock);

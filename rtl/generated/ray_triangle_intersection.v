@@ -497,6 +497,7 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
     reg  add$b_sign_i;
     reg  [9:0] add$b_exp_i;
     reg  [23:0] add$b_sig_i;
+    reg  add$swap_i;
     wire  add$sign_o;
     wire  [9:0] add$exp_o;
     wire  [27:0] add$sig_o;
@@ -577,6 +578,9 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
     reg  [4:0] s1_sp_flags$d;
     wire  [4:0] s1_sp_flags$q;
     reg  s1_sp_flags$clock;
+    reg  s1_swap$d;
+    wire  s1_swap$q;
+    reg  s1_swap$clock;
     reg  s2_valid$d;
     wire  s2_valid$q;
     reg  s2_valid$clock;
@@ -671,6 +675,7 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
         .b_sign_i(add$b_sign_i),
         .b_exp_i(add$b_exp_i),
         .b_sig_i(add$b_sig_i),
+        .swap_i(add$swap_i),
         .sign_o(add$sign_o),
         .exp_o(add$exp_o),
         .sig_o(add$sig_o)
@@ -786,6 +791,11 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
         .q(s1_sp_flags$q),
         .clock(s1_sp_flags$clock)
     );
+    ray_triangle_intersection__fpu__s1_swap s1_swap(
+        .d(s1_swap$d),
+        .q(s1_swap$q),
+        .clock(s1_swap$clock)
+    );
     ray_triangle_intersection__fpu__s2_valid s2_valid(
         .d(s2_valid$d),
         .q(s2_valid$q),
@@ -865,6 +875,7 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
         s1_sp$clock = clk;
         s1_sp_bits$clock = clk;
         s1_sp_flags$clock = clk;
+        s1_swap$clock = clk;
         s2_valid$clock = clk;
         s2_sign$clock = clk;
         s2_exp$clock = clk;
@@ -889,6 +900,7 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
         s1_sp$d = s1_sp$q;
         s1_sp_bits$d = s1_sp_bits$q;
         s1_sp_flags$d = s1_sp_flags$q;
+        s1_swap$d = s1_swap$q;
         s2_valid$d = s2_valid$q;
         s2_sign$d = s2_sign$q;
         s2_exp$d = s2_exp$q;
@@ -935,6 +947,7 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
             s1_sp$d = special$sp_o;
             s1_sp_bits$d = special$bits_o;
             s1_sp_flags$d = special$flags_o;
+            s1_swap$d = a_i[(32'h0)+:(31)] < b_i[(32'h0)+:(31)];
         end
         add$a_sign_i = s1_a_sign$q;
         add$a_exp_i = s1_a_exp$q;
@@ -942,6 +955,7 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
         add$b_sign_i = s1_b_sign$q;
         add$b_exp_i = s1_b_exp$q;
         add$b_sig_i = s1_b_sig$q;
+        add$swap_i = s1_swap$q;
         mul$a_sign_i = s1_a_sign$q;
         mul$a_exp_i = s1_a_exp$q;
         mul$a_sig_i = s1_a_sig$q;
@@ -1032,7 +1046,7 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
 endmodule // ray_triangle_intersection__fpu
 
 
-module ray_triangle_intersection__fpu__add(a_sign_i,a_exp_i,a_sig_i,b_sign_i,b_exp_i,b_sig_i,sign_o,exp_o,sig_o);
+module ray_triangle_intersection__fpu__add(a_sign_i,a_exp_i,a_sig_i,b_sign_i,b_exp_i,b_sig_i,swap_i,sign_o,exp_o,sig_o);
     
     // Module arguments
     input wire  a_sign_i;
@@ -1041,6 +1055,7 @@ module ray_triangle_intersection__fpu__add(a_sign_i,a_exp_i,a_sig_i,b_sign_i,b_e
     input wire  b_sign_i;
     input wire  [9:0] b_exp_i;
     input wire  [23:0] b_sig_i;
+    input wire  swap_i;
     output reg  sign_o;
     output reg  [9:0] exp_o;
     output reg  [27:0] sig_o;
@@ -1061,7 +1076,7 @@ module ray_triangle_intersection__fpu__add(a_sign_i,a_exp_i,a_sig_i,b_sign_i,b_e
     always @(*) begin
         d = a_exp_i - b_exp_i;
         nd = b_exp_i - a_exp_i;
-        swap = d[32'h9] | (~|d & (a_sig_i < b_sig_i));
+        swap = swap_i;
         greater = ((a_sig_i) & 32'hffffffff) << 32'h3;
         lesser = ((b_sig_i) & 32'hffffffff) << 32'h3;
         shift = d;
@@ -2149,6 +2164,25 @@ module ray_triangle_intersection__fpu__s1_sp_flags(d,q,clock);
     end
           
 endmodule // ray_triangle_intersection__fpu__s1_sp_flags
+
+
+module ray_triangle_intersection__fpu__s1_swap(d,q,clock);
+    
+    // Module arguments
+    input wire  d;
+    output reg  q;
+    input wire  clock;
+    
+    // Update code (custom)
+    initial begin
+       q = 1'h0;
+    end
+    
+    always @(posedge clock) begin
+       q <= d;
+    end
+          
+endmodule // ray_triangle_intersection__fpu__s1_swap
 
 
 module ray_triangle_intersection__fpu__s1_valid(d,q,clock);
