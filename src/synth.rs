@@ -410,6 +410,21 @@ pub struct DesignReport {
     pub ice40_cells: BTreeMap<String, u64>,
     pub port_bits: u64,
     pub pnr: Vec<PnrRun>,
+    /// FNV-1a (64-bit, hex) of the Verilog synthesized: ties the figures to
+    /// one version of the design (`design_hash`).
+    pub verilog_hash: String,
+}
+
+/// FNV-1a, 64-bit, as 16 hex digits: the fingerprint of a design's Verilog
+/// in the synthesis report (and the results page), so a stale report can be
+/// told from a current one.
+pub fn design_hash(verilog: &str) -> String {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in verilog.bytes() {
+        h ^= b as u64;
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    format!("{h:016x}")
 }
 
 impl DesignReport {
@@ -503,6 +518,7 @@ impl Report {
             .map(|d| {
                 json!({
                     "name": d.name,
+                    "verilog_fnv1a64": d.verilog_hash,
                     "generic": {
                         "cells_by_type": d.generic_cells,
                         "cells": d.generic_cells.values().sum::<u64>(),
@@ -854,6 +870,8 @@ fn condense(net: &str) -> String {
 fn collect(out: &Path, name: &str, areas: &BTreeMap<String, f64>) -> Result<DesignReport> {
     let dir = out.join(name);
     let mut d = DesignReport { name: name.to_string(), ..Default::default() };
+    let v = dir.join(format!("{name}.v"));
+    d.verilog_hash = design_hash(&std::fs::read_to_string(&v).with_context(|| format!("cannot read {}", v.display()))?);
     // generic
     let g = stat_cells(&read_json(&dir.join("generic_stat.json"))?)?;
     d.generic_cells = g.get(name).cloned().ok_or_else(|| anyhow!("generic_stat.json: no module {name}"))?;

@@ -45,3 +45,27 @@ fn readme_latency_tables_are_the_design_ones() {
         assert_eq!(lat, l, "README latency of FPU op {code}: {line}");
     }
 }
+
+/// The results page's synthesis figures are of the design as it is now:
+/// the fingerprints of the Verilog it synthesized equal today's emission.
+#[test]
+fn results_page_is_of_the_current_design() {
+    let page = read("docs/results.md");
+    let line = page
+        .lines()
+        .find(|l| l.starts_with("- Synthesized Verilog (FNV-1a 64 of each file): "))
+        .expect("docs/results.md names the Verilog it synthesized");
+    for (name, text) in raytri::rtl::emit::all_designs() {
+        let h = raytri::synth::design_hash(&text);
+        assert!(
+            line.contains(&format!("`{name}` {h}")),
+            "docs/results.md is of another version of {name}.v (now {h}): {line}\n\
+             remake it: `cargo run --release -- synth --out target/synth && cargo run --release -- report \
+             --out docs --synth-report target/synth/report.json --readme README.md`"
+        );
+    }
+    let lat = raytri::golden::cycle::LATENCY;
+    let row = format!("parallel {}, u {}, v {}, t {}, hit {}", lat.parallel, lat.u, lat.v, lat.t, lat.hit);
+    assert!(page.contains(&row), "docs/results.md's latencies are not the cycle model's ({row})");
+}
+

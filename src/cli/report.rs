@@ -73,6 +73,10 @@ pub struct Args {
     pub readme: Option<PathBuf>,
 }
 
+/// The header line of the results page that fingerprints the synthesized
+/// Verilog (see `raytri::synth::design_hash`).
+pub const DESIGNS_LINE: &str = "Synthesized Verilog (FNV-1a 64 of each file): ";
+
 /// One step: its command and what it gave.
 struct Step {
     title: String,
@@ -390,6 +394,21 @@ pub fn run(a: Args) -> Result<()> {
     let _ = writeln!(md, "- Tools:");
     for (t, v) in &tools {
         let _ = writeln!(md, "  - `{t}`: {v}");
+    }
+    // Which Verilog the synthesis figures are of (testbench/docs.rs compares
+    // these fingerprints with the design as it is now).
+    if let Some(p) = &synth_report {
+        let designs: Vec<String> = std::fs::read_to_string(p)
+            .ok()
+            .and_then(|t| serde_json::from_str::<Value>(&t).ok())
+            .and_then(|j| j["designs"].as_array().cloned())
+            .unwrap_or_default()
+            .iter()
+            .filter_map(|d| Some(format!("`{}` {}", d["name"].as_str()?, d["verilog_fnv1a64"].as_str()?)))
+            .collect();
+        if !designs.is_empty() {
+            let _ = writeln!(md, "- {DESIGNS_LINE}{}", designs.join(", "));
+        }
     }
     if a.fmax_mhz.is_some() {
         let _ = writeln!(
