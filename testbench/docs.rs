@@ -36,6 +36,17 @@ fn readme_latency_tables_are_the_design_ones() {
         let lat: u32 = line.split('|').nth(2).unwrap().trim().parse().unwrap();
         assert_eq!(lat, cycle::latency(e), "README latency of exit {e}: {line}");
     }
+    let (s, _) = raytri::rtl::accel::default_schedule();
+    assert!(
+        readme.contains(&format!("{}-word register file", s.regs_used)),
+        "README's register-file size is not the schedule's ({} words)",
+        s.regs_used
+    );
+    assert!(
+        readme.contains(&format!("divisions are {}\ncycles apart", raytri::rtl::fpu::DIV_INTERVAL))
+            || readme.contains(&format!("divisions are {} cycles apart", raytri::rtl::fpu::DIV_INTERVAL)),
+        "README's division interval is not the FPU's"
+    );
     for (code, &l) in raytri::rtl::fpu::LATENCY.iter().enumerate().take(5) {
         let line = readme
             .lines()
