@@ -85,11 +85,19 @@ pub fn require_tool(tool: &str, package: &str) -> Result<PathBuf> {
     })
 }
 
-/// Cargo's target directory: `$CARGO_TARGET_DIR`, else `target/` of this package.
+/// Where simulator builds, failure VCDs and other work files go:
+/// `$CARGO_TARGET_DIR`, else `target/` of this package's source tree, else
+/// (a `raytri` binary copied away from its checkout) `raytri-target/` in the
+/// system's temporary directory.
 pub fn target_dir() -> PathBuf {
-    match std::env::var_os("CARGO_TARGET_DIR") {
-        Some(d) => PathBuf::from(d),
-        None => PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target"),
+    if let Some(d) = std::env::var_os("CARGO_TARGET_DIR") {
+        return PathBuf::from(d);
+    }
+    let source = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    if source.join("Cargo.toml").is_file() {
+        source.join("target")
+    } else {
+        std::env::temp_dir().join("raytri-target")
     }
 }
 
