@@ -1,6 +1,6 @@
 //! Verilator `--lint-only -Wall` on every emitted design: clean, with the
 //! waivers of `synth/lint.vlt` (each with its reason) and no others.
-mod tools;
+mod common;
 
 use std::path::Path;
 use std::process::Command;
@@ -11,7 +11,9 @@ fn waivers() -> std::path::PathBuf {
 
 #[test]
 fn verilator_lint_is_clean() {
-    let Some(_) = tools::tool_or_skip("verilator_lint_is_clean", "verilator") else { return };
+    if !common::tool_present("verilator_lint_is_clean", raytri::synth::require_tool("verilator").map(|_| ())) {
+        return;
+    }
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("lint");
     std::fs::create_dir_all(&dir).unwrap();
     let designs = raytri::rtl::emit::all_designs();
@@ -71,7 +73,9 @@ fn every_waiver_has_a_reason() {
 /// without tracing. (The FPU's testbench: `testbench/fpu.rs`.)
 #[test]
 fn accelerator_testbenches_lint_clean() {
-    let Some(_) = tools::tool_or_skip("accelerator_testbenches_lint_clean", "verilator") else { return };
+    if !common::tool_present("accelerator_testbenches_lint_clean", raytri::synth::require_tool("verilator").map(|_| ())) {
+        return;
+    }
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("lint-tb");
     std::fs::create_dir_all(&dir).unwrap();
     let design = dir.join("ray_triangle_intersection.v");

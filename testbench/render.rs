@@ -3,6 +3,8 @@
 //! picture's geometry (triangle, shadow) from an independent projection, and
 //! the `raytri render` command line.
 
+mod common;
+
 use glam::Vec3;
 use raytri::render::engine::{self, Engine, EngineFactory, EngineKind, Outcome, Request};
 use raytri::render::scene::{self, Camera, Scene};
@@ -111,11 +113,8 @@ fn every_available_engine_renders_the_golden_images() {
         // elsewhere; any other reason the engine cannot be made (a failed
         // build) is a failure.
         if kind == EngineKind::Verilator {
-            if let Err(e) = raytri::sim::verilog::require(raytri::sim::verilog::Simulator::Verilator) {
-                if std::env::var("CI").map_or(false, |v| v == "true") {
-                    panic!("engine {kind:?} unavailable under CI=true: {e:#}");
-                }
-                eprintln!("SKIPPED engine {kind:?}: {e:#} (set CI=true to make this a failure)");
+            let verilator = raytri::sim::verilog::Simulator::Verilator;
+            if !common::tool_present("the verilator engine", raytri::sim::verilog::require(verilator)) {
                 continue;
             }
         }

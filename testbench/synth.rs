@@ -2,7 +2,7 @@
 //! nextpnr seed, into `target/tmp/` (never the source tree), failing on a
 //! regression of any bar: a latch, `check -assert`, more than 44,389 NAND2
 //! equivalents, or Fmax on iCE40 HX8K below 25 MHz.
-mod tools;
+mod common;
 
 use raytri::synth;
 use std::path::Path;
@@ -11,8 +11,12 @@ use std::process::Command;
 #[test]
 fn synthesis_meets_the_bars() {
     let test = "synthesis_meets_the_bars";
-    let Some(_) = tools::tool_or_skip(test, "yosys") else { return };
-    let Some(_) = tools::tool_or_skip(test, "nextpnr-ice40") else { return };
+    if !common::tool_present(test, raytri::synth::require_tool("yosys").map(|_| ())) {
+        return;
+    }
+    if !common::tool_present(test, raytri::synth::require_tool("nextpnr-ice40").map(|_| ())) {
+        return;
+    }
     let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join("synth");
     let opts = synth::Options {
         out: out.clone(),
@@ -81,7 +85,9 @@ fn missing_tool_is_a_clear_error() {
 /// An unknown --design is rejected with the list of designs.
 #[test]
 fn unknown_design_is_a_clear_error() {
-    let Some(_) = tools::tool_or_skip("unknown_design_is_a_clear_error", "yosys") else { return };
+    if !common::tool_present("unknown_design_is_a_clear_error", raytri::synth::require_tool("yosys").map(|_| ())) {
+        return;
+    }
     let out = Command::new(env!("CARGO_BIN_EXE_raytri"))
         .args(["synth", "--seeds", "0", "--design", "nosuch", "--out"])
         .arg(Path::new(env!("CARGO_TARGET_TMPDIR")).join("synth-nosuch"))
