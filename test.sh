@@ -1,13 +1,13 @@
 #!/bin/sh
-# The test command of raytri (README "Testing"; .ci/run calls exactly this).
+# The test command of raytri (README "Set-up"; .ci/run calls exactly this).
 #
-# 1. Installs what is missing: the EDA tools (yosys, iverilog, verilator,
-#    nextpnr-ice40) with apt-get when run as root; a C/C++ toolchain and make
-#    (build-essential) if absent, because Verilator compiles C++ and the
-#    SoftFloat oracle is C. (Rust itself must be there: cargo on PATH or in
-#    ~/.cargo/bin.)
-# 2. Runs every test: `cargo test --release` (all test binaries), printing
-#    the vector counts per op and simulator (`--show-output`).
+# 1. Installs what is missing: the Debian package of every command in
+#    tools.tsv (the one list of the tools the tests use: EDA tools, the C/C++
+#    toolchain, cmake for SoftFloat's build) with apt-get when run as root.
+#    Rust itself must be there: cargo on PATH or in ~/.cargo/bin.
+# 2. Runs every test: `cargo test --release --features softfloat` (all test
+#    binaries; the feature builds Berkeley SoftFloat, the FPU tests' oracle),
+#    printing the vector counts per op and simulator (`--show-output`).
 #
 # Under CI=true a tool still missing after step 1 is fatal (the tests also
 # fail, never skip, on a missing tool under CI=true). Elsewhere the tests
@@ -15,34 +15,34 @@
 set -eu
 cd "$(dirname "$0")"
 
+# "command package" for every row of tools.tsv whose command is not on PATH.
 tools_missing() {
-    m=""
-    for t in yosys iverilog vvp verilator nextpnr-ice40 make cc g++; do
-        command -v "$t" >/dev/null 2>&1 || m="$m $t"
+    grep -v '^#' tools.tsv | while IFS="$(printf '\t')" read -r cmd pkg _flag _why; do
+        [ -n "$cmd" ] || continue
+        command -v "$cmd" >/dev/null 2>&1 || echo "$cmd $pkg"
     done
-    echo "$m"
 }
 
 missing=$(tools_missing)
 if [ -n "$missing" ]; then
-    echo "test.sh: missing:$missing"
+    echo "test.sh: missing:" $(echo "$missing" | cut -d' ' -f1)
+    pkgs=$(echo "$missing" | cut -d' ' -f2 | sort -u | tr '\n' ' ')
     if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
-        pkgs="yosys iverilog verilator nextpnr-ice40"
-        case "$missing" in *make*|*cc*|*g++*) pkgs="$pkgs build-essential" ;; esac
         export DEBIAN_FRONTEND=noninteractive
         apt-get update
-        apt-get install -y $pkgs
+        apt-get install -y --no-install-recommends $pkgs
     else
         echo "test.sh: not root (or no apt-get): install them with"
-        echo "  apt-get update; apt-get install -y yosys iverilog verilator nextpnr-ice40 build-essential"
+        echo "  apt-get update && apt-get install -y $pkgs"
     fi
     missing=$(tools_missing)
     if [ -n "$missing" ]; then
+        still=$(echo "$missing" | cut -d' ' -f1 | tr '\n' ' ')
         if [ "${CI:-}" = true ]; then
-            echo "test.sh: FATAL (CI=true): still missing:$missing" >&2
+            echo "test.sh: FATAL (CI=true): still missing: $still" >&2
             exit 1
         fi
-        echo "test.sh: WARNING: still missing:$missing — the tests that need them will be SKIPPED" >&2
+        echo "test.sh: WARNING: still missing: $still— the tests that need them will be SKIPPED" >&2
     fi
 fi
 
@@ -54,4 +54,4 @@ if ! command -v cargo >/dev/null 2>&1; then
     exit 1
 fi
 
-exec cargo test --release -- --show-output
+exec cargo test --release --features softfloat -- --show-output

@@ -13,7 +13,7 @@
 //!   [`Bench::verilator_config`].
 //!
 //! A missing tool is an error naming the package to install ([`require`]).
-use anyhow::{anyhow, bail, Context, Result};
+use anyhow::{bail, Context, Result};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -43,46 +43,20 @@ impl Simulator {
             Simulator::Verilator => &["verilator", "make", "g++"],
         }
     }
-
-    /// Debian package providing the simulator.
-    pub fn package(self) -> &'static str {
-        match self {
-            Simulator::Icarus => "iverilog",
-            Simulator::Verilator => "verilator",
-        }
-    }
 }
 
-/// Finds `tool` on `PATH`.
+/// Finds `tool` on `PATH` (see [`crate::tools`]).
 pub fn find_tool(tool: &str) -> Option<PathBuf> {
-    let path = std::env::var_os("PATH")?;
-    std::env::split_paths(&path).map(|d| d.join(tool)).find(|p| p.is_file())
+    crate::tools::find(tool)
 }
 
 /// Error unless every executable `sim` needs is on `PATH`; the message
-/// names the install command.
+/// names the install command ([`crate::tools::require`]).
 pub fn require(sim: Simulator) -> Result<()> {
     for t in sim.tools() {
-        if find_tool(t).is_none() {
-            bail!(
-                "`{t}` not found on PATH ({} needs it): install it with \
-                 `apt-get update && apt-get install -y {}` (or run ./test.sh as root)",
-                sim.name(),
-                if *t == "make" || *t == "g++" { "make g++" } else { sim.package() }
-            );
-        }
+        crate::tools::require(t).with_context(|| format!("{} cannot run", sim.name()))?;
     }
     Ok(())
-}
-
-/// Error unless `tool` (e.g. `yosys`) is on `PATH`; `package` is its Debian package.
-pub fn require_tool(tool: &str, package: &str) -> Result<PathBuf> {
-    find_tool(tool).ok_or_else(|| {
-        anyhow!(
-            "`{tool}` not found on PATH: install it with `apt-get update && apt-get install -y {package}` \
-             (or run ./test.sh as root)"
-        )
-    })
 }
 
 /// Where simulator builds, failure VCDs and other work files go:

@@ -12,3 +12,4 @@ pub mod golden;
 pub mod render;
 pub mod vectors;
 pub mod synth;
+pub mod tools;

@@ -58,43 +58,15 @@ pub struct Tool {
     pub version: String,
 }
 
-/// The Debian/Ubuntu install command for a tool this project uses.
+/// The install command for a tool this project uses ([`crate::tools`]).
 pub fn install_hint(name: &str) -> String {
-    let pkg = match name {
-        "iverilog" => "iverilog",
-        other => other,
-    };
-    format!("sudo apt-get install {pkg}")
+    crate::tools::install_hint(name)
 }
 
 /// Finds `name` on `PATH` and asks its version; a clear error with the
 /// install command if it is missing.
 pub fn require_tool(name: &str) -> Result<Tool> {
-    let flag = match name {
-        "yosys" => "-V",
-        "iverilog" => "-V",
-        _ => "--version",
-    };
-    let out = match Command::new(name).arg(flag).stdin(Stdio::null()).output() {
-        Ok(o) => o,
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => bail!(
-            "`{name}` is not installed (not found on PATH); install it with `{}`",
-            install_hint(name)
-        ),
-        Err(e) => return Err(e).with_context(|| format!("cannot run `{name} {flag}`")),
-    };
-    let text = format!(
-        "{}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let version = text
-        .lines()
-        .map(str::trim)
-        .find(|l| !l.is_empty())
-        .unwrap_or("(no version printed)")
-        .to_string();
-    Ok(Tool { name: name.to_string(), version })
+    Ok(Tool { name: name.to_string(), version: crate::tools::version(name)? })
 }
 
 // ---------------------------------------------------------------------------

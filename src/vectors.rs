@@ -272,6 +272,7 @@ pub fn parse_outputs(bytes: &[u8]) -> Result<Vec<OutputLine>, ParseError> {
 mod tests {
     use super::*;
     use proptest::prelude::*;
+    use proptest::test_runner::FileFailurePersistence;
 
     const LINE: &str = "00000000 00000001 0000000a 0000000F 7f800000 7FC00000 80000000 ffffffff \
                         3f800000 bf800000 00000002 00000003 00000004 00000005 12345678";
@@ -485,7 +486,7 @@ mod tests {
     }
 
     proptest! {
-        #![proptest_config(ProptestConfig { cases: 2000, failure_persistence: None, ..ProptestConfig::default() })]
+        #![proptest_config(ProptestConfig { cases: 2000, failure_persistence: Some(Box::new(FileFailurePersistence::Direct("testbench/proptest-regressions/vectors.txt"))), ..ProptestConfig::default() })]
 
         #[test]
         fn never_panics_on_bytes(bytes in proptest::collection::vec(any::<u8>(), 0..400)) {

@@ -14,6 +14,7 @@ mod common;
 
 use common::{backend_present, seed};
 use proptest::prelude::*;
+use proptest::test_runner::FileFailurePersistence;
 use rand::{rngs::StdRng, SeedableRng};
 use raytri::golden::{cycle, model};
 use raytri::sim::fpu_driver::Backend;
@@ -263,7 +264,7 @@ fn geometry() -> impl Strategy<Value = Words> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 400, failure_persistence: None, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 400, failure_persistence: Some(Box::new(FileFailurePersistence::Direct("testbench/proptest-regressions/accel.txt"))), ..ProptestConfig::default() })]
     /// Native model against the golden model, one transaction at a time,
     /// with shrinking towards a minimal failing request.
     #[test]

@@ -18,13 +18,14 @@ mod common;
 
 use common::{backend, backend_present, seed, strategies, tool_present, verify};
 use proptest::prelude::*;
+use proptest::test_runner::FileFailurePersistence;
+use rand::rngs::StdRng;
+use rand::{Rng, SeedableRng};
 use raytri::golden::fpu_ref::{self, op};
 use raytri::sim::fpu_cases::{self, Case, OPS};
 use raytri::sim::fpu_driver::{self, Backend, Event, Issue, Schedule, When};
 use raytri::sim::fpu_score;
 use raytri::sim::verilog::{self, Simulator};
-use rand::rngs::StdRng;
-use rand::{Rng, SeedableRng};
 
 /// Random cases per op in the default run, per simulator.
 const RANDOM_PER_OP: usize = 20_000;
@@ -36,8 +37,12 @@ fn grid_schedule(op: u8) -> Schedule {
     Schedule::packed(&fpu_cases::grid(op))
 }
 
+fn random_cases() -> Vec<Case> {
+    fpu_cases::random_mix(seed(1), &OPS, RANDOM_PER_OP)
+}
+
 fn random_schedule() -> Schedule {
-    Schedule::packed(&fpu_cases::random_mix(seed(1), &OPS, RANDOM_PER_OP))
+    Schedule::packed(&random_cases())
 }
 
 /// Random cases (reserved op codes too) through the start-on-ready protocol,
@@ -61,7 +66,12 @@ fn directed_schedule() -> Schedule {
     streamed.issues[0].when = When::AfterReady(0);
     s.extend(streamed);
     let op = |when, op, a, b| Issue { when, op, a, b };
-    let rst = |after, cycles| Issue { when: When::Reset { after, cycles }, op: 0, a: 0, b: 0 };
+    let rst = |after, cycles| Issue {
+        when: When::Reset { after, cycles },
+        op: 0,
+        a: 0,
+        b: 0,
+    };
     let (one, three) = (0x3F80_0000, 0x4040_0000);
     s.issues.extend([
         // A division cut short by a reset: no result, outputs cleared.
@@ -89,37 +99,60 @@ fn directed_schedule() -> Schedule {
 
 macro_rules! per_backend {
     ($set:ident, $label:expr, $schedule:expr) => {
+        per_backend!($set, $label, $schedule, $label, $schedule);
+    };
+    ($set:ident, $label:expr, $schedule:expr, sampled $icarus_schedule:expr) => {
+        per_backend!(
+            $set,
+            $label,
+            $schedule,
+            concat!($label, " (Icarus sample: every 8th case)"),
+            $icarus_schedule
+        );
+    };
+    ($set:ident, $label:expr, $schedule:expr, $icarus_label:expr, $icarus_schedule:expr) => {
         mod $set {
             use super::*;
-            fn run(name: &str) {
+            fn run(name: &str, label: &str, sched: fn() -> Schedule) {
                 let be = backend(name);
                 if backend_present(be) {
-                    verify($label, be, &$schedule);
+                    verify(label, be, &sched());
                 }
             }
             #[test]
             fn native() {
-                run("native")
+                run("native", $label, || $schedule)
             }
             #[test]
             fn icarus() {
-                run("icarus")
+                run("icarus", $icarus_label, || $icarus_schedule)
             }
             #[test]
             fn verilator() {
-                run("verilator")
+                run("verilator", $label, || $schedule)
             }
         }
     };
 }
 
+/// Icarus runs every `ICARUS_STRIDE`-th case of the grids and of the random
+/// set, in their order (it simulates ~200× slower than Verilator; the full
+/// grid of div alone took 453 s). Native and Verilator run every case; the
+/// sequential and directed sets run in full everywhere. The counts are
+/// printed with each run.
+const ICARUS_STRIDE: usize = 8; // also in the macro's label
+
+fn icarus_sample(cases: Vec<Case>) -> Vec<Case> {
+    cases.into_iter().step_by(ICARUS_STRIDE).collect()
+}
+
 // The grid, one test per op and simulator (they balance over the cores).
-per_backend!(grid_add, "grid add", grid_schedule(op::ADD));
-per_backend!(grid_sub, "grid sub", grid_schedule(op::SUB));
-per_backend!(grid_mul, "grid mul", grid_schedule(op::MUL));
-per_backend!(grid_div, "grid div", grid_schedule(op::DIV));
-per_backend!(grid_cmp, "grid cmp", grid_schedule(op::CMP));
-per_backend!(random, "random", random_schedule());
+per_backend!(grid_add, "grid add", grid_schedule(op::ADD), sampled Schedule::packed(&icarus_sample(fpu_cases::grid(op::ADD))));
+per_backend!(grid_sub, "grid sub", grid_schedule(op::SUB), sampled Schedule::packed(&icarus_sample(fpu_cases::grid(op::SUB))));
+per_backend!(grid_mul, "grid mul", grid_schedule(op::MUL), sampled Schedule::packed(&icarus_sample(fpu_cases::grid(op::MUL))));
+per_backend!(grid_div, "grid div", grid_schedule(op::DIV), sampled Schedule::packed(&icarus_sample(fpu_cases::grid(op::DIV))));
+per_backend!(grid_cmp, "grid cmp", grid_schedule(op::CMP), sampled Schedule::packed(&icarus_sample(fpu_cases::grid(op::CMP))));
+per_backend!(random, "random", random_schedule(), sampled Schedule::packed(&icarus_sample(random_cases())));
 per_backend!(sequential, "sequential", sequential_schedule());
 per_backend!(directed, "directed", directed_schedule());
 
@@ -127,13 +160,21 @@ per_backend!(directed, "directed", directed_schedule());
 fn grid_is_testfloat_level1_sized() {
     for op in OPS {
         let g = fpu_cases::grid(op);
-        assert!(g.len() >= 46_464, "grid of {} has {} cases < 46,464", fpu_ref::op_name(op), g.len());
+        assert!(
+            g.len() >= 46_464,
+            "grid of {} has {} cases < 46,464",
+            fpu_ref::op_name(op),
+            g.len()
+        );
     }
     let ops = fpu_cases::grid_operands();
     // Every exponent and both signs present.
     for &e in &fpu_cases::GRID_EXPONENTS {
         for s in [0, 1] {
-            assert!(ops.iter().any(|&x| (x >> 23) & 0xFF == e && x >> 31 == s), "exponent {e} sign {s} missing");
+            assert!(
+                ops.iter().any(|&x| (x >> 23) & 0xFF == e && x >> 31 == s),
+                "exponent {e} sign {s} missing"
+            );
         }
     }
 }
@@ -159,7 +200,12 @@ fn oracles_agree() {
         let (sf, flags) = fpu_ref::softfloat(op, a, b);
         let cpu = fpu_ref::cpu(op, a, b);
         if sf != cpu {
-            bad.push(format!("{} {:08x} {:08x}: softfloat {sf:08x} cpu {cpu:08x}", fpu_ref::op_name(op), a, b));
+            bad.push(format!(
+                "{} {:08x} {:08x}: softfloat {sf:08x} cpu {cpu:08x}",
+                fpu_ref::op_name(op),
+                a,
+                b
+            ));
         }
         if fpu_ref::is_nan(sf) && sf != fpu_ref::CANONICAL_NAN {
             bad.push(format!("non-canonical NaN {sf:08x}"));
@@ -175,8 +221,17 @@ fn oracles_agree() {
         }
     }
     println!("oracles: softfloat and cpu compared on {} cases", cases.len());
-    assert!(bad.is_empty(), "{} oracle disagreements, first: {:?}", bad.len(), &bad[..bad.len().min(20)]);
-    assert!(layout_bad.is_empty(), "SoftFloat flag byte not in SPEC order: {:?}", &layout_bad[..layout_bad.len().min(20)]);
+    assert!(
+        bad.is_empty(),
+        "{} oracle disagreements, first: {:?}",
+        bad.len(),
+        &bad[..bad.len().min(20)]
+    );
+    assert!(
+        layout_bad.is_empty(),
+        "SoftFloat flag byte not in SPEC order: {:?}",
+        &layout_bad[..layout_bad.len().min(20)]
+    );
 }
 
 /// The monitor and scoreboard catch faults: a wrong bit, a missing or
@@ -189,7 +244,11 @@ fn monitor_detects_injected_faults() {
     let log = fpu_driver::run_native(&sched, None).unwrap();
     let good = fpu_score::score(Backend::Native, &sched, &fpu_driver::check(&sched, &log));
     assert!(good.ok(), "{}", good.details());
-    let first_ready = log.events.iter().position(|e| matches!(e, Event::Ready { .. })).unwrap();
+    let first_ready = log
+        .events
+        .iter()
+        .position(|e| matches!(e, Event::Ready { .. }))
+        .unwrap();
     let verdict = |l: &fpu_driver::Log| fpu_score::score(Backend::Native, &sched, &fpu_driver::check(&sched, l));
     let mutate = |f: &dyn Fn(&mut Vec<Event>)| {
         let mut l = log.clone();
@@ -226,9 +285,27 @@ fn monitor_detects_injected_faults() {
         Some(Event::End { cycle, .. }) => *cycle,
         _ => panic!("no end"),
     };
-    let r = mutate(&|ev| ev.insert(ev.len() - 1, Event::Ready { cycle: end - 1, result: 0, flags: 0 }));
+    let r = mutate(&|ev| {
+        ev.insert(
+            ev.len() - 1,
+            Event::Ready {
+                cycle: end - 1,
+                result: 0,
+                flags: 0,
+            },
+        )
+    });
     assert!(r.total_protocol >= 1, "spurious ready_o not caught");
-    let r = mutate(&|ev| ev.insert(ev.len() - 1, Event::Hold { cycle: end - 1, result: 1, flags: 0 }));
+    let r = mutate(&|ev| {
+        ev.insert(
+            ev.len() - 1,
+            Event::Hold {
+                cycle: end - 1,
+                result: 1,
+                flags: 0,
+            },
+        )
+    });
     assert!(r.total_protocol >= 1, "hold violation not caught");
     // A truncated log.
     let r = mutate(&|ev| {
@@ -242,8 +319,18 @@ fn monitor_detects_injected_faults() {
     // An illegal schedule (two results due in one cycle) is refused.
     let clash = Schedule {
         issues: vec![
-            Issue { when: When::AfterReady(0), op: op::ADD, a: 0, b: 0 },
-            Issue { when: When::After(2), op: op::CMP, a: 0, b: 0 },
+            Issue {
+                when: When::AfterReady(0),
+                op: op::ADD,
+                a: 0,
+                b: 0,
+            },
+            Issue {
+                when: When::After(2),
+                op: op::CMP,
+                a: 0,
+                b: 0,
+            },
         ],
     };
     assert!(clash.check_legal().is_err());
@@ -256,7 +343,14 @@ fn mismatch_report_is_readable_and_writes_vcd() {
     let sched = Schedule::sequential(&[(op::ADD, 0x3F80_0000, 0x4000_0000), (op::MUL, 0xC180_0300, 0x0003_4000)]);
     let mut log = fpu_driver::run_native(&sched, None).unwrap();
     // Corrupt the second result as a faulty simulator would.
-    let second = log.events.iter().enumerate().filter(|(_, e)| matches!(e, Event::Ready { .. })).nth(1).unwrap().0;
+    let second = log
+        .events
+        .iter()
+        .enumerate()
+        .filter(|(_, e)| matches!(e, Event::Ready { .. }))
+        .nth(1)
+        .unwrap()
+        .0;
     if let Event::Ready { result, flags, .. } = &mut log.events[second] {
         *result = 0x8034_0137;
         *flags = fpu_ref::flag::NX;
@@ -264,15 +358,32 @@ fn mismatch_report_is_readable_and_writes_vcd() {
     let rep = fpu_score::score(Backend::Native, &sched, &fpu_driver::check(&sched, &log));
     assert_eq!(rep.total_mismatches, 1);
     let text = rep.details();
-    for needle in ["mul", "0xC1800300", "-1.6001", "0x00034000", "0x80340138", "0x80340137", "NX", "flags"] {
+    for needle in [
+        "mul",
+        "0xC1800300",
+        "-1.6001",
+        "0x00034000",
+        "0x80340138",
+        "0x80340137",
+        "NX",
+        "flags",
+    ] {
         assert!(text.contains(needle), "report lacks {needle:?}:\n{text}");
     }
     let vcds = fpu_score::write_mismatch_vcd(Backend::Native, &sched, &rep, "selftest", 4);
     assert_eq!(vcds.len(), 1, "no VCD written");
     let (path, reproduced) = &vcds[0];
-    assert!(path.starts_with(raytri::sim::verilog::target_dir()), "VCD outside target/: {}", path.display());
+    assert!(
+        path.starts_with(raytri::sim::verilog::target_dir()),
+        "VCD outside target/: {}",
+        path.display()
+    );
     let vcd = std::fs::read_to_string(path).unwrap();
-    assert!(vcd.contains("$enddefinitions") && vcd.contains("result_o"), "VCD {} looks empty", path.display());
+    assert!(
+        vcd.contains("$enddefinitions") && vcd.contains("result_o"),
+        "VCD {} looks empty",
+        path.display()
+    );
     // The design itself is right, so the isolated re-run does not reproduce the fault.
     assert!(!reproduced);
 }
@@ -283,15 +394,25 @@ fn mismatch_report_is_readable_and_writes_vcd() {
 fn packed_schedules_stream_at_documented_rates() {
     for op in [op::ADD, op::SUB, op::MUL, op::CMP] {
         let s = Schedule::packed(&[(op, 0, 0); 10]);
-        assert!(s.issues.iter().all(|i| i.when == When::After(1)), "{}: {:?}", fpu_ref::op_name(op), s.issues);
+        assert!(
+            s.issues.iter().all(|i| i.when == When::After(1)),
+            "{}: {:?}",
+            fpu_ref::op_name(op),
+            s.issues
+        );
     }
     let s = Schedule::packed(&[(op::DIV, 0, 0); 10]);
     assert_eq!(s.issues[0].when, When::After(1));
-    assert!(s.issues[1..].iter().all(|i| i.when == When::After(raytri::rtl::fpu::DIV_INTERVAL)));
+    assert!(s.issues[1..]
+        .iter()
+        .all(|i| i.when == When::After(raytri::rtl::fpu::DIV_INTERVAL)));
     // Mixed: add in cycle 1 (due 4), compare in 2 (due 3); a compare in 3
     // would be due with the add, so it waits until 4.
     let s = Schedule::packed(&[(op::ADD, 0, 0), (op::CMP, 0, 0), (op::CMP, 0, 0)]);
-    assert_eq!(s.issues.iter().map(|i| i.when).collect::<Vec<_>>(), [When::After(1), When::After(1), When::After(2)]);
+    assert_eq!(
+        s.issues.iter().map(|i| i.when).collect::<Vec<_>>(),
+        [When::After(1), When::After(1), When::After(2)]
+    );
     s.check_legal().unwrap();
 }
 
@@ -320,7 +441,11 @@ fn simulators_log_identically() {
 }
 
 fn native_ok(cases: &[Case], packed: bool) -> Result<(), TestCaseError> {
-    let sched = if packed { Schedule::packed(cases) } else { Schedule::sequential(cases) };
+    let sched = if packed {
+        Schedule::packed(cases)
+    } else {
+        Schedule::sequential(cases)
+    };
     let log = fpu_driver::run_native(&sched, None).map_err(|e| TestCaseError::fail(format!("{e:#}")))?;
     let rep = fpu_score::score(Backend::Native, &sched, &fpu_driver::check(&sched, &log));
     prop_assert!(rep.ok(), "{}", rep.details());
@@ -328,7 +453,7 @@ fn native_ok(cases: &[Case], packed: bool) -> Result<(), TestCaseError> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 400, failure_persistence: Some(Box::new(FileFailurePersistence::Direct("testbench/proptest-regressions/fpu.txt"))), ..ProptestConfig::default() })]
 
     /// Random and related pairs, start-on-ready protocol, native simulation.
     #[test]
@@ -370,11 +495,17 @@ fn verilog_path_detects_a_planted_bug() {
     assert!(rep.total_mismatches > 0, "the planted rounding bug went unnoticed");
     // A tie with an odd last bit: 0x00800003 / 2 must round up to 0x00400002.
     assert!(
-        rep.mismatches.iter().any(|m| m.op == op::MUL && m.b == 0x0080_0003 && m.expected.0 == 0x0040_0002),
+        rep.mismatches
+            .iter()
+            .any(|m| m.op == op::MUL && m.b == 0x0080_0003 && m.expected.0 == 0x0040_0002),
         "{}",
         rep.details()
     );
-    println!("planted rounding bug in fpu.v: caught by {} of {} directed vectors (icarus)", rep.total_mismatches, rep.total());
+    println!(
+        "planted rounding bug in fpu.v: caught by {} of {} directed vectors (icarus)",
+        rep.total_mismatches,
+        rep.total()
+    );
 }
 
 /// No declared name in the emitted Verilog is a Verilog-2005 reserved word.
@@ -398,7 +529,7 @@ fn emitted_fpu_file(dir: &str) -> std::path::PathBuf {
 /// `yosys synth` of fpu.v: `check -assert` passes, no latch is inferred.
 #[test]
 fn yosys_synth_no_latch() {
-    if !tool_present("yosys", verilog::require_tool("yosys", "yosys").map(|_| ())) {
+    if !tool_present("yosys", raytri::tools::require("yosys").map(|_| ())) {
         return;
     }
     let v = emitted_fpu_file("fpu-yosys");
@@ -408,19 +539,43 @@ fn yosys_synth_no_latch() {
          select -assert-none t:$dlatch t:$adlatch t:$dlatchsr t:$_DLATCH* t:$_DLATCHSR*; stat",
         v.display()
     );
-    let out = std::process::Command::new("yosys").args(["-q", "-l"]).arg(&log).arg("-p").arg(&script).output().unwrap();
+    let out = std::process::Command::new("yosys")
+        .args(["-q", "-l"])
+        .arg(&log)
+        .arg("-p")
+        .arg(&script)
+        .output()
+        .unwrap();
     let text = std::fs::read_to_string(&log).unwrap_or_default();
-    assert!(out.status.success(), "yosys failed (log {}):\n{}\n{}", log.display(), String::from_utf8_lossy(&out.stderr), text);
-    assert!(!text.contains("Latch inferred"), "yosys inferred a latch (log {})", log.display());
+    assert!(
+        out.status.success(),
+        "yosys failed (log {}):\n{}\n{}",
+        log.display(),
+        String::from_utf8_lossy(&out.stderr),
+        text
+    );
+    assert!(
+        !text.contains("Latch inferred"),
+        "yosys inferred a latch (log {})",
+        log.display()
+    );
     // The last count is the whole hierarchy.
-    let cells = text.lines().rfind(|l| l.trim_start().starts_with("Number of cells")).unwrap_or("").trim().to_string();
-    println!("yosys synth fpu.v: check -assert ok, no latch; {cells} (log {})", log.display());
+    let cells = text
+        .lines()
+        .rfind(|l| l.trim_start().starts_with("Number of cells"))
+        .unwrap_or("")
+        .trim()
+        .to_string();
+    println!(
+        "yosys synth fpu.v: check -assert ok, no latch; {cells} (log {})",
+        log.display()
+    );
 }
 
 /// Verilator `--lint-only -Wall` on fpu.v with the waivers of `synth/lint.vlt` is clean.
 #[test]
 fn verilator_lint_wall() {
-    if !tool_present("verilator", verilog::require_tool("verilator", "verilator").map(|_| ())) {
+    if !tool_present("verilator", raytri::tools::require("verilator").map(|_| ())) {
         return;
     }
     let v = emitted_fpu_file("fpu-lint");
@@ -433,7 +588,10 @@ fn verilator_lint_wall() {
         .output()
         .unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(out.status.success() && !err.contains("%Warning"), "verilator -Wall on fpu.v:\n{err}");
+    assert!(
+        out.status.success() && !err.contains("%Warning"),
+        "verilator -Wall on fpu.v:\n{err}"
+    );
     // The testbench is clean too (it has no waiver), with and without tracing.
     let tb = v.with_file_name("fpu_tb.v");
     std::fs::write(&tb, fpu_driver::FPU_TB).unwrap();
@@ -447,8 +605,14 @@ fn verilator_lint_wall() {
             .output()
             .unwrap();
         let err = String::from_utf8_lossy(&out.stderr);
-        assert!(out.status.success() && !err.contains("%Warning"), "verilator -Wall {defines:?} on fpu_tb.v:\n{err}");
+        assert!(
+            out.status.success() && !err.contains("%Warning"),
+            "verilator -Wall {defines:?} on fpu_tb.v:\n{err}"
+        );
     }
-    let waivers = fpu_driver::VERILATOR_WAIVERS.lines().filter(|l| l.starts_with("lint_off")).count();
+    let waivers = fpu_driver::VERILATOR_WAIVERS
+        .lines()
+        .filter(|l| l.starts_with("lint_off"))
+        .count();
     println!("verilator --lint-only -Wall: fpu.v clean with {waivers} waivers (synth/lint.vlt, each with its reason); fpu_tb.v clean");
 }

@@ -7,6 +7,7 @@
 
 use glam::Vec3;
 use proptest::prelude::*;
+use proptest::test_runner::FileFailurePersistence;
 use raytri::golden::model::{intersect, intersect_words, to_words, Exit, EPSILON, MISS_DATA};
 use std::process::Command;
 
@@ -181,7 +182,7 @@ proptest! {
     #![proptest_config(ProptestConfig {
         cases: 20_000,
         max_global_rejects: 100_000,
-        failure_persistence: None,
+        failure_persistence: Some(Box::new(FileFailurePersistence::Direct("testbench/proptest-regressions/golden.txt"))),
         ..ProptestConfig::default()
     })]
 

@@ -77,7 +77,7 @@ fn missing_tool_is_a_clear_error() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!out.status.success(), "raytri synth succeeded without yosys on PATH");
     assert!(
-        err.contains("`yosys` is not installed") && err.contains("apt-get install yosys"),
+        err.contains("`yosys` is not installed") && err.contains("apt-get install -y yosys"),
         "unclear error without yosys: {err}"
     );
 }

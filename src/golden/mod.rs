@@ -17,6 +17,7 @@ mod tests {
             ("model.rs", include_str!("model.rs")),
             ("cycle.rs", include_str!("cycle.rs")),
             ("fpu_ref.rs", include_str!("fpu_ref.rs")),
+            ("fpu_ref/softfloat.rs", include_str!("fpu_ref/softfloat.rs")),
         ];
         // Any identifier `rtl`, `sim` or `rust_hdl` outside comments (a path
         // segment in any form: `crate::rtl`, `super::super::sim`, `{rtl::…}`).

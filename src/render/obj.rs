@@ -141,6 +141,7 @@ pub fn load(path: &std::path::Path) -> anyhow::Result<Mesh> {
 mod tests {
     use super::*;
     use proptest::prelude::*;
+    use proptest::test_runner::FileFailurePersistence;
 
     #[test]
     fn reads_a_quad_with_all_face_syntaxes_crlf_and_comments() {
@@ -211,7 +212,7 @@ mod tests {
     }
 
     proptest! {
-        #![proptest_config(ProptestConfig { cases: 3000, failure_persistence: None, ..ProptestConfig::default() })]
+        #![proptest_config(ProptestConfig { cases: 3000, failure_persistence: Some(Box::new(FileFailurePersistence::Direct("testbench/proptest-regressions/obj.txt"))), ..ProptestConfig::default() })]
 
         #[test]
         fn never_panics_on_bytes(bytes in proptest::collection::vec(any::<u8>(), 0..400)) {

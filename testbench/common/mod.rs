@@ -4,9 +4,13 @@
 
 pub mod strategies;
 
-use raytri::sim::fpu_driver::{self, Backend, Schedule};
+use raytri::sim::fpu_driver::Backend;
+#[cfg(feature = "softfloat")]
+use raytri::sim::fpu_driver::{self, Schedule};
+#[cfg(feature = "softfloat")]
 use raytri::sim::fpu_score::{self, Report};
 use raytri::sim::verilog::{self, Simulator};
+#[cfg(feature = "softfloat")]
 use std::time::Instant;
 
 /// `true` when the environment variable `CI` is `true`.
@@ -42,16 +46,23 @@ pub fn backend_present(backend: Backend) -> bool {
 /// Seed for the random sets: `RAYTRI_SEED` if set, else `default`.
 pub fn seed(default: u64) -> u64 {
     match std::env::var("RAYTRI_SEED") {
-        Ok(s) => s.parse().unwrap_or_else(|_| panic!("RAYTRI_SEED={s:?} is not a number")),
+        Ok(s) => s
+            .parse()
+            .unwrap_or_else(|_| panic!("RAYTRI_SEED={s:?} is not a number")),
         Err(_) => default,
     }
 }
 
+/// (Needs the SoftFloat oracle: cargo feature `softfloat`.)
+///
 /// Runs `sched` on `backend`, checks the protocol, scores the results
 /// against the oracles, prints the vector counts, and on any failure writes
 /// a VCD of the first failing case and panics with a readable report.
+#[cfg(feature = "softfloat")]
 pub fn verify(set: &str, backend: Backend, sched: &Schedule) -> Report {
-    sched.check_legal().unwrap_or_else(|e| panic!("fpu {set}: illegal schedule: {e}"));
+    sched
+        .check_legal()
+        .unwrap_or_else(|e| panic!("fpu {set}: illegal schedule: {e}"));
     let t = Instant::now();
     let log = fpu_driver::run(backend, sched, set, None)
         .unwrap_or_else(|e| panic!("fpu {set} [{}]: run failed: {e:#}", backend.name()));
@@ -75,7 +86,11 @@ pub fn verify(set: &str, backend: Backend, sched: &Schedule) -> Report {
             msg.push_str(&format!(
                 "VCD of the first failing case: {} ({})\n",
                 p.display(),
-                if reproduced { "reproduces in isolation" } else { "does NOT reproduce in isolation: context-dependent" }
+                if reproduced {
+                    "reproduces in isolation"
+                } else {
+                    "does NOT reproduce in isolation: context-dependent"
+                }
             ));
         }
         panic!("{msg}");

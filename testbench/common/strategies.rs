@@ -36,7 +36,11 @@ pub fn related_pair(op: u8) -> impl Strategy<Value = (u32, u32)> {
         // b a few ulps from a (as bits), either order.
         (any::<u32>(), 1u32..4, any::<bool>(), any::<bool>()).prop_map(|(a, d, up, swap)| {
             let b = if up { a.wrapping_add(d) } else { a.wrapping_sub(d) };
-            if swap { (b, a) } else { (a, b) }
+            if swap {
+                (b, a)
+            } else {
+                (a, b)
+            }
         }),
         // Exponents a few apart.
         (0u32..2, 0i64..=254, fraction(), 0u32..2, -28i64..=28, fraction())

@@ -1,0 +1,133 @@
+//! The external tools: one list (`tools.tsv` at the top of the checkout,
+//! which `./test.sh` installs from), and the one place that finds them on
+//! `PATH` and says how to install a missing one.
+//!
+//! [`require`] refuses a command that is not in the list: a test or command
+//! cannot depend on a tool the install step does not know about.
+use anyhow::{anyhow, bail, Context, Result};
+use std::path::PathBuf;
+use std::process::{Command, Stdio};
+
+/// The list as shipped (`tools.tsv`).
+pub const LIST: &str = include_str!("../tools.tsv");
+
+/// One row of `tools.tsv`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Entry {
+    /// The executable looked up on `PATH`.
+    pub command: &'static str,
+    /// The Debian package that provides it.
+    pub package: &'static str,
+    /// The flag that makes it print its version.
+    pub version_flag: &'static str,
+    /// What needs it.
+    pub purpose: &'static str,
+}
+
+/// Every row of the list, in its order.
+pub fn entries() -> Vec<Entry> {
+    LIST.lines()
+        .filter(|l| !l.trim().is_empty() && !l.starts_with('#'))
+        .map(|l| {
+            let f: Vec<&'static str> = l.split('\t').collect();
+            assert!(f.len() == 4, "tools.tsv: a row needs 4 tab-separated fields: {l:?}");
+            Entry {
+                command: f[0],
+                package: f[1],
+                version_flag: f[2],
+                purpose: f[3],
+            }
+        })
+        .collect()
+}
+
+/// The row of `command`; panics if it is not listed (a programming error:
+/// add the tool to `tools.tsv`, so that `./test.sh` installs it).
+pub fn entry(command: &str) -> Entry {
+    entries()
+        .into_iter()
+        .find(|e| e.command == command)
+        .unwrap_or_else(|| panic!("`{command}` is not in tools.tsv: list it there so that ./test.sh installs it"))
+}
+
+/// How to install `command` on Debian.
+pub fn install_hint(command: &str) -> String {
+    format!(
+        "apt-get update && apt-get install -y {} (or run ./test.sh as root)",
+        entry(command).package
+    )
+}
+
+/// `command` on `PATH`, if it is there.
+pub fn find(command: &str) -> Option<PathBuf> {
+    let path = std::env::var_os("PATH")?;
+    std::env::split_paths(&path)
+        .map(|d| d.join(command))
+        .find(|p| p.is_file())
+}
+
+/// `command` on `PATH`, or an error naming what needs it and how to install it.
+pub fn require(command: &str) -> Result<PathBuf> {
+    let e = entry(command);
+    find(command).ok_or_else(|| {
+        anyhow!(
+            "`{command}` is not installed (not found on PATH; {} needs it): install it with `{}`",
+            e.purpose,
+            install_hint(command)
+        )
+    })
+}
+
+/// The first line `command` prints for its version flag.
+pub fn version(command: &str) -> Result<String> {
+    let path = require(command)?;
+    let flag = entry(command).version_flag;
+    let out = Command::new(&path)
+        .arg(flag)
+        .stdin(Stdio::null())
+        .output()
+        .with_context(|| format!("cannot run `{command} {flag}`"))?;
+    let text = format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    match text.lines().map(str::trim).find(|l| !l.is_empty()) {
+        Some(l) => Ok(l.to_string()),
+        None if out.status.success() => Ok("(no version printed)".to_string()),
+        None => bail!("`{command} {flag}` failed with {}", out.status),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn list_is_well_formed() {
+        let e = entries();
+        assert!(e.len() >= 9, "tools.tsv has {} rows", e.len());
+        for (i, a) in e.iter().enumerate() {
+            assert!(
+                !a.command.is_empty() && !a.package.is_empty() && a.version_flag.starts_with('-'),
+                "{a:?}"
+            );
+            assert!(
+                e[..i].iter().all(|b| b.command != a.command),
+                "{} listed twice",
+                a.command
+            );
+        }
+    }
+
+    #[test]
+    fn hint_names_the_package() {
+        assert!(install_hint("vvp").contains("apt-get install -y iverilog"));
+    }
+
+    #[test]
+    #[should_panic(expected = "not in tools.tsv")]
+    fn unlisted_tool_is_refused() {
+        let _ = require("no-such-tool-anywhere");
+    }
+}
