@@ -1,5 +1,6 @@
-//! The synthesis check CI runs: `raytri synth` on every design with one
-//! nextpnr seed, into `target/tmp/` (never the source tree), failing on a
+//! The synthesis check CI runs: `raytri synth` on the accelerator (the FPU
+//! is inside it; `fpu.v` alone is checked for latches by testbench/fpu.rs and
+//! synthesized by `raytri synth`) with one nextpnr seed, into `target/tmp/` (never the source tree), failing on a
 //! regression of any bar: a latch, `check -assert`, more than 44,389 NAND2
 //! equivalents, or Fmax on iCE40 HX8K below 25 MHz.
 mod common;
@@ -7,6 +8,9 @@ mod common;
 use raytri::synth;
 use std::path::Path;
 use std::process::Command;
+
+/// The design CI synthesizes.
+const ACCEL: &str = "ray_triangle_intersection";
 
 #[test]
 fn synthesis_meets_the_bars() {
@@ -20,19 +24,18 @@ fn synthesis_meets_the_bars() {
     let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join("synth");
     let opts = synth::Options {
         out: out.clone(),
-        designs: vec![],
+        designs: vec![ACCEL.to_string()],
         seeds: vec![1],
         freq_mhz: synth::FMAX_BAR_MHZ,
         jobs: 2,
     };
-    let report = synth::run(&opts, "testbench/synth.rs (raytri synth --seeds 1)", &synth::Progress::new(false))
+    let report = synth::run(&opts, "testbench/synth.rs (raytri synth --design ray_triangle_intersection --seeds 1)", &synth::Progress::new(false))
         .unwrap_or_else(|e| panic!("the synthesis flow failed: {e:#}"));
 
-    // Every design was synthesized, placed and routed.
-    let names: Vec<&str> = raytri::rtl::emit::all_designs().iter().map(|(n, _)| *n).collect::<Vec<_>>().clone();
-    let names: Vec<String> = names.iter().map(|s| s.to_string()).collect();
+    // The accelerator was synthesized, placed and routed.
+    assert!(raytri::rtl::emit::all_designs().iter().any(|(n, _)| *n == ACCEL), "{ACCEL} is not a design");
     let got: Vec<String> = report.designs.iter().map(|d| d.name.clone()).collect();
-    assert_eq!(got, names, "the report must cover every design of all_designs()");
+    assert_eq!(got, [ACCEL], "the report must cover the design asked for");
     for d in &report.designs {
         assert_eq!(d.pnr.len(), 1, "{}: nextpnr did not run", d.name);
         assert!(d.nand2 > 0.0 && d.transistors > 0, "{}: no area measured", d.name);
