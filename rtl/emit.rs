@@ -166,6 +166,24 @@ pub fn accelerator_header() -> String {
     )
 }
 
+/// The accelerator's microprogram as `raytri info --schedule` prints it,
+/// with a header: `raytri verilog` writes it beside the Verilog
+/// (`ray_triangle_intersection.schedule.txt`), so that a change of the
+/// schedule shows in the diff of `rtl/generated/` like a change of the RTL.
+pub fn schedule_listing() -> String {
+    let (s, _) = crate::rtl::accel::default_schedule();
+    format!(
+        "# The microprogram of ray_triangle_intersection (rtl/accel/schedule.rs), one line per\n\
+         # cycle of the Run phase: step k runs in cycle start strobe + k; operands r<n> = register n.\n\
+         # {} FPU operations in {} steps, {} registers. Written by `raytri verilog`; the same as\n\
+         # `raytri info --schedule`.\n{}",
+        s.issue_step.len(),
+        s.steps.len(),
+        s.regs_used,
+        s.listing()
+    )
+}
+
 /// Every design `raytri verilog` writes, as (module/file name, Verilog text).
 pub fn all_designs() -> Vec<(&'static str, String)> {
     vec![

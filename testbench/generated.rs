@@ -1,7 +1,8 @@
 //! The committed copy of the emitted Verilog (`rtl/generated/NAME.v`) is
 //! exactly what the generator writes today, with no stale file beside it:
 //! users without Rust take those files, reviewers see every hardware
-//! change in the diff. Refresh with
+//! change in the diff. The schedule listing beside it
+//! (`ray_triangle_intersection.schedule.txt`) likewise. Refresh with
 //! `cargo run --release -- verilog --out rtl/generated`.
 use std::path::Path;
 
@@ -35,6 +36,15 @@ fn committed_verilog_matches_the_generator() {
             }
             Ok(_) => {}
         }
+    }
+    // The schedule listing beside it, as `raytri info --schedule` prints it.
+    let listing = dir.join("ray_triangle_intersection.schedule.txt");
+    match std::fs::read_to_string(&listing) {
+        Err(e) => problems.push(format!("{}: cannot read ({e})", listing.display())),
+        Ok(committed) if committed != raytri::rtl::emit::schedule_listing() => {
+            problems.push(format!("{}: differs from the schedule the generator builds", listing.display()))
+        }
+        Ok(_) => {}
     }
     let entries = std::fs::read_dir(&dir).unwrap_or_else(|e| panic!("cannot list {}: {e}", dir.display()));
     for entry in entries {

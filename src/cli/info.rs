@@ -62,8 +62,7 @@ pub fn run(a: Args) -> Result<()> {
     );
     if a.schedule {
         println!();
-        println!("schedule (step k runs in cycle start strobe + k; operands r<n> = register n):");
-        print!("{}", s.listing());
+        print!("{}", raytri::rtl::emit::schedule_listing());
     }
     Ok(())
 }
