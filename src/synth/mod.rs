@@ -1,0 +1,302 @@
+//! The open synthesis flow behind `raytri synth` (see `synth/README.md`).
+//!
+//! For every design of [`crate::rtl::emit::all_designs`] it writes the
+//! emitted Verilog into `DIR/<design>/`, runs the scripts of `synth/` there
+//! with Yosys and nextpnr-ice40, and gathers what they print into a
+//! [`Report`] (`DIR/report.md`, `DIR/report.json`):
+//!
+//! | step      | script         | what it gives                                        |
+//! |-----------|----------------|------------------------------------------------------|
+//! | `generic` | `generic.ys`   | generic cell counts, `check -assert`, latches        |
+//! | `asic`    | `asic.ys`      | flat area in NAND2 equivalents on `synth/cells.lib`  |
+//! | `cmos`    | `cmos.ys`      | `stat -tech cmos` transistors / 4 (second method)    |
+//! | `hier`    | `hier.ys`      | the same mapping with the hierarchy kept: per block  |
+//! | `ice40`   | `ice40.ys`     | `synth_ice40` cells and the netlist for nextpnr      |
+//! | `pnr-sN`  | (command line) | nextpnr-ice40 HX8K ct256, seed N: LCs, Fmax, path    |
+//!
+//! Every command is recorded with its working directory, so the report can
+//! be reproduced by hand. Nothing is written outside `DIR`.
+use anyhow::{bail, Context, Result};
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+mod exec;
+mod parse;
+mod report;
+use exec::*;
+pub use exec::{CommandRun, Progress};
+pub use parse::liberty_areas;
+use parse::*;
+pub use report::*;
+
+/// Area bar: the thesis' 44,389 gate equivalents (SPEC §1).
+pub const NAND2_BAR: f64 = 44_389.0;
+/// Fmax bar on iCE40 HX8K, post-route, in MHz.
+pub const FMAX_BAR_MHZ: f64 = 25.0;
+/// The nextpnr device and package.
+pub const DEVICE: &str = "hx8k";
+pub const PACKAGE: &str = "ct256";
+
+/// The cell library (areas in NAND2 equivalents) and its Verilog models.
+pub const CELLS_LIB: &str = include_str!("../../synth/cells.lib");
+pub const CELLS_V: &str = include_str!("../../synth/cells.v");
+/// The Yosys scripts, with `{top}` standing for the top module.
+pub const SCRIPTS: [(&str, &str); 5] = [
+    ("generic", include_str!("../../synth/generic.ys")),
+    ("asic", include_str!("../../synth/asic.ys")),
+    ("cmos", include_str!("../../synth/cmos.ys")),
+    ("hier", include_str!("../../synth/hier.ys")),
+    ("ice40", include_str!("../../synth/ice40.ys")),
+];
+
+// ---------------------------------------------------------------------------
+// Tools
+// ---------------------------------------------------------------------------
+
+/// An external program found on `PATH`, with the version it reports.
+#[derive(Clone, Debug)]
+pub struct Tool {
+    pub name: String,
+    pub version: String,
+}
+
+/// The install command for a tool this project uses ([`crate::tools`]).
+pub fn install_hint(name: &str) -> String {
+    crate::tools::install_hint(name)
+}
+
+/// Finds `name` on `PATH` and asks its version; a clear error with the
+/// install command if it is missing.
+pub fn require_tool(name: &str) -> Result<Tool> {
+    Ok(Tool {
+        name: name.to_string(),
+        version: crate::tools::version(name)?,
+    })
+}
+
+// ---------------------------------------------------------------------------
+// Options and progress
+// ---------------------------------------------------------------------------
+
+/// What `raytri synth` runs.
+#[derive(Clone, Debug)]
+pub struct Options {
+    /// Output directory; everything is written below it.
+    pub out: PathBuf,
+    /// Designs to run (names of `all_designs()`); empty = all.
+    pub designs: Vec<String>,
+    /// nextpnr seeds; the reported Fmax is their median. Empty = no nextpnr.
+    pub seeds: Vec<u64>,
+    /// Clock constraint given to nextpnr (`--freq`), MHz.
+    pub freq_mhz: f64,
+    /// Steps run at once.
+    pub jobs: usize,
+}
+
+// ---------------------------------------------------------------------------
+// The flow
+// ---------------------------------------------------------------------------
+
+fn yosys_step(out: &Path, design: &str, step: &str, progress: &Progress) -> Result<CommandRun> {
+    let label = format!("{design}/{step}");
+    progress.start(&label);
+    let argv = strs(&["yosys", "-q", "-l", &format!("{step}.log"), "-s", &format!("{step}.ys")]);
+    let r = run_cmd(out, design, step, &argv, &format!("{step}.log"), progress, &label);
+    match &r {
+        Ok(c) => progress.done(&label, &format!("done in {:.1} s", c.seconds)),
+        Err(_) => progress.done(&label, "FAILED"),
+    }
+    r
+}
+
+fn pnr_step(out: &Path, design: &str, seed: u64, freq: f64, progress: &Progress) -> Result<(CommandRun, PnrRun)> {
+    let step = format!("pnr-s{seed}");
+    let label = format!("{design}/{step}");
+    progress.start(&label);
+    let log = format!("nextpnr_seed{seed}.log");
+    let report = format!("nextpnr_seed{seed}.json");
+    let argv = vec![
+        "nextpnr-ice40".to_string(),
+        format!("--{DEVICE}"),
+        "--package".into(),
+        PACKAGE.into(),
+        "--json".into(),
+        format!("{design}_ice40.json"),
+        "--freq".into(),
+        fmt_num(freq),
+        "--seed".into(),
+        seed.to_string(),
+        "--timing-allow-fail".into(),
+        "--report".into(),
+        report.clone(),
+        "-l".into(),
+        log.clone(),
+    ];
+    let r = run_cmd(out, design, &step, &argv, &log, progress, &label);
+    let c = match r {
+        Ok(c) => c,
+        Err(e) => {
+            progress.done(&label, "FAILED");
+            return Err(e);
+        }
+    };
+    let run = parse_pnr(&out.join(design).join(&report), seed, &log)?;
+    progress.done(
+        &label,
+        &format!("done in {:.1} s, Fmax {:.2} MHz", c.seconds, run.fmax_mhz),
+    );
+    Ok((c, run))
+}
+
+/// Runs the whole flow into `opts.out` and writes `report.md` and
+/// `report.json` there. Returns the report (bars are not enforced here).
+pub fn run(opts: &Options, invocation: &str, progress: &Progress) -> Result<Report> {
+    let mut tools = vec![require_tool("yosys")?];
+    if !opts.seeds.is_empty() {
+        tools.push(require_tool("nextpnr-ice40")?);
+    }
+    let all = crate::rtl::emit::all_designs();
+    let names: Vec<&str> = all.iter().map(|(n, _)| *n).collect();
+    for d in &opts.designs {
+        if !names.contains(&d.as_str()) {
+            bail!("unknown design `{d}`; the designs are: {}", names.join(", "));
+        }
+    }
+    let designs: Vec<(&str, String)> = all
+        .into_iter()
+        .filter(|(n, _)| opts.designs.is_empty() || opts.designs.iter().any(|d| d == n))
+        .collect();
+    let out = &opts.out;
+    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+    std::fs::write(out.join("cells.lib"), CELLS_LIB)?;
+    std::fs::write(out.join("cells.v"), CELLS_V)?;
+    let areas = liberty_areas(CELLS_LIB);
+    for (name, text) in &designs {
+        let dir = out.join(name);
+        std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
+        std::fs::write(dir.join(format!("{name}.v")), text)?;
+        for (step, script) in SCRIPTS {
+            std::fs::write(dir.join(format!("{step}.ys")), script.replace("{top}", name))?;
+        }
+    }
+    progress.line(&format!(
+        "{} design(s): {}; {} Yosys steps, {} nextpnr runs, {} at a time; outputs in {}",
+        designs.len(),
+        designs.iter().map(|d| d.0).collect::<Vec<_>>().join(", "),
+        designs.len() * SCRIPTS.len(),
+        designs.len() * opts.seeds.len(),
+        opts.jobs.max(1),
+        out.display()
+    ));
+
+    // Phase 1: the Yosys steps. Phase 2: nextpnr (needs ice40's netlist).
+    let mut jobs1: Vec<(String, String)> = Vec::new();
+    for (name, _) in &designs {
+        for (step, _) in SCRIPTS {
+            jobs1.push((name.to_string(), step.to_string()));
+        }
+    }
+    let r1 = pool(opts.jobs, &jobs1, |(d, s)| yosys_step(out, d, s, progress))?;
+    let mut commands = Vec::new();
+    for r in r1 {
+        commands.push(r?);
+    }
+    let mut jobs2: Vec<(String, u64)> = Vec::new();
+    for (name, _) in &designs {
+        for &seed in &opts.seeds {
+            jobs2.push((name.to_string(), seed));
+        }
+    }
+    let r2 = pool(opts.jobs, &jobs2, |(d, seed)| {
+        pnr_step(out, d, *seed, opts.freq_mhz, progress)
+    })?;
+    let mut reports = Vec::new();
+    for (name, _) in &designs {
+        reports.push(collect(out, name, &areas)?);
+    }
+    for (job, r) in jobs2.iter().zip(r2) {
+        let (c, run) = r?;
+        commands.push(c);
+        if let Some(d) = reports.iter_mut().find(|d| d.name == job.0) {
+            d.pnr.push(run);
+        }
+    }
+    let report = Report {
+        invocation: invocation.to_string(),
+        tools,
+        options: opts.clone(),
+        designs: reports,
+        commands,
+        areas,
+    };
+    std::fs::write(out.join("report.md"), report.to_markdown())?;
+    std::fs::write(
+        out.join("report.json"),
+        serde_json::to_string_pretty(&report.to_json())? + "\n",
+    )?;
+    Ok(report)
+}
+
+/// Runs `f` on every job, `n` at a time (a rayon pool of `n` threads);
+/// results in job order.
+fn pool<J: Sync, R: Send>(n: usize, jobs: &[J], f: impl Fn(&J) -> R + Sync + Send) -> Result<Vec<R>> {
+    use rayon::prelude::*;
+    let threads = rayon::ThreadPoolBuilder::new()
+        .num_threads(n.max(1))
+        .build()
+        .context("cannot start the job pool")?;
+    Ok(threads.install(|| jobs.par_iter().with_max_len(1).map(&f).collect()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::collections::BTreeMap;
+
+    #[test]
+    fn liberty_areas_reads_every_cell() {
+        let a = liberty_areas(CELLS_LIB);
+        assert_eq!(a.get("NAND2"), Some(&1.0));
+        assert_eq!(a.get("DFF"), Some(&5.6667));
+        for c in [
+            "INV", "BUF", "NOR2", "AOI21", "OAI21", "AOI22", "OAI22", "XOR2", "XNOR2", "MUX2",
+        ] {
+            assert!(a.contains_key(c), "{c} missing from cells.lib");
+        }
+        // Every cell of the library has a Verilog model.
+        for c in a.keys() {
+            assert!(CELLS_V.contains(&format!("module {c} ")), "{c} missing from cells.v");
+        }
+    }
+
+    #[test]
+    fn condense_cuts_lut_suffixes() {
+        assert_eq!(condense("round.mask_SB_LUT4_O_I3[4]"), "round.mask…");
+        assert_eq!(condense("round.inc_SB_CARRY_I0_CO[1]"), "round.inc…");
+        assert_eq!(condense("round.sig_i[16]"), "round.sig_i");
+    }
+
+    #[test]
+    fn breakdown_counts_register_modules_in_their_parent() {
+        let mut cells = BTreeMap::new();
+        let m = |v: &[(&str, u64)]| v.iter().map(|(a, b)| (a.to_string(), *b)).collect::<BTreeMap<_, _>>();
+        cells.insert("t".to_string(), m(&[("NAND2", 3), ("t__r", 1), ("t__b", 1)]));
+        cells.insert("t__r".to_string(), m(&[("DFF", 2)]));
+        cells.insert("t__b".to_string(), m(&[("INV", 3), ("DFF", 1)]));
+        let lib = liberty_areas(CELLS_LIB);
+        let area: BTreeMap<String, f64> = [
+            ("t".to_string(), 3.0),
+            ("t__r".to_string(), 2.0 * 5.6667),
+            ("t__b".to_string(), 3.0 * 0.6667 + 5.6667),
+        ]
+        .into_iter()
+        .collect();
+        let b = breakdown("t", &cells, &area, &lib).unwrap();
+        assert_eq!(b.len(), 2);
+        assert_eq!((b[0].path.as_str(), b[0].flops), ("t", 2));
+        assert!((b[0].logic - 3.0).abs() < 1e-9);
+        assert!((b[0].total - (3.0 + 2.0 * 5.6667 + 3.0 * 0.6667 + 5.6667)).abs() < 1e-9);
+        assert_eq!((b[1].path.as_str(), b[1].flops, b[1].depth), ("t.b", 1, 1));
+        assert!((b[1].logic - 2.0001).abs() < 1e-9);
+    }
+}
