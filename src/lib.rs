@@ -8,6 +8,7 @@ pub mod rtl;
 pub mod sim;
 
 pub mod figures;
+pub mod formal;
 pub mod golden;
 pub mod render;
 pub mod vectors;

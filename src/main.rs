@@ -34,6 +34,7 @@ enum Command {
     Throughput(cli::throughput::Args),
     Bench(cli::bench::Args),
     Report(cli::report::Args),
+    Formal(cli::formal::Args),
 }
 
 fn main() {
@@ -52,6 +53,7 @@ fn main() {
         Command::Throughput(a) => cli::throughput::run(a),
         Command::Bench(a) => cli::bench::run(a),
         Command::Report(a) => cli::report::run(a),
+        Command::Formal(a) => cli::formal::run(a),
     };
     if let Err(e) = result {
         eprintln!("raytri: error: {e:#}");

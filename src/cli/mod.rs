@@ -1,6 +1,7 @@
 //! One module per `raytri` subcommand.
 pub mod bench;
 pub mod demo;
+pub mod formal;
 pub mod fpu_soak;
 pub mod info;
 pub mod verilog;

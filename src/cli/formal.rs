@@ -1,0 +1,73 @@
+//! `raytri formal --out DIR` — proofs of the protocol, the sequencer and the
+//! FPU's handshake (Yosys + ABC PDR), with a report and counterexample traces.
+use anyhow::{bail, Result};
+use raytri::formal::{self, Design, Group, Options};
+use std::path::PathBuf;
+
+#[derive(clap::Args)]
+#[command(
+    about = "Prove the protocol, sequencer and FPU-handshake properties; write DIR/report.md and DIR/report.json",
+    after_help = "Emits the accelerator's Verilog (DIR/rtl/ray_triangle_intersection.v), the accelerator with its \
+FPU cut onto ports (DIR/rtl/rti_cut.v) and the property harness (DIR/rtl/formal_harness.sv: SystemVerilog \
+immediate assertions and covers around the design, an abstract FPU with the real one's handshake timing, a \
+two-copy harness for the noise property, the real FPU beside the abstract one). Yosys turns each property \
+into an AIGER model (read_verilog -formal, flatten, write_aiger; the design's initial values removed: any \
+power-up state, rst in the first cycle); ABC's `pdr` proves each assertion unbounded (`bmc3` to --depth if \
+PDR gives up within --timeout: reported as bounded); each cover is searched with `bmc3` to --depth. A failed \
+assertion's counterexample and each cover's witness are written as DIR/traces/NAME.vcd with a GTKWave save \
+file DIR/traces/NAME.gtkw (relative paths) opening it on the ports. Needs yosys and yosys-abc (Debian: \
+`sudo apt-get install yosys`). Exits with an error if a property is not proved or a cover not reached.\n\n\
+Groups: port (SPEC section 3, FPU abstracted), inside (sequencer and handshake, FPU abstracted), fpu (the \
+real FPU), cover.\n\nExample: raytri formal --out target/formal --group port"
+)]
+pub struct Args {
+    /// Output directory (created if missing)
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// BMC depth in cycles: for covers, and for assertions PDR does not decide
+    #[arg(long, value_name = "N", default_value_t = 100)]
+    pub depth: u32,
+    /// Only this group (repeatable): port, inside, fpu, cover; default: all
+    #[arg(long, value_name = "NAME")]
+    pub group: Vec<String>,
+    /// Only this property (repeatable), e.g. p_done_pulse; default: every one of the groups
+    #[arg(long, value_name = "NAME")]
+    pub prop: Vec<String>,
+    /// PDR time limit per property, seconds
+    #[arg(long, value_name = "SECS", default_value_t = 300)]
+    pub timeout: u32,
+}
+
+pub fn run(a: Args) -> Result<()> {
+    if a.depth == 0 {
+        bail!("--depth must be at least 1 cycle");
+    }
+    if a.timeout == 0 {
+        bail!("--timeout must be at least 1 second");
+    }
+    let groups = a.group.iter().map(|g| Group::parse(g)).collect::<Result<Vec<_>>>()?;
+    let opts = Options { out: a.out.clone(), design: Design::default_design(), groups, props: a.prop.clone(), depth: a.depth, pdr_timeout: a.timeout };
+    let invocation = std::iter::once("raytri".to_string()).chain(std::env::args().skip(1)).collect::<Vec<_>>().join(" ");
+    let report = formal::run(&opts, &invocation, &|l| eprintln!("raytri formal: {l}"))?;
+    let bad: Vec<String> = report
+        .results
+        .iter()
+        .filter(|r| !r.outcome.ok())
+        .map(|r| {
+            let trace = r.vcd.as_ref().map(|p| format!(", trace {}", p.display())).unwrap_or_default();
+            format!("{}: {}{trace}", r.prop.name, r.outcome.text())
+        })
+        .collect();
+    println!(
+        "{} of {} properties proved or covers reached in {:.1} s; wrote {} and {}",
+        report.results.len() - bad.len(),
+        report.results.len(),
+        report.seconds,
+        a.out.join("report.md").display(),
+        a.out.join("report.json").display()
+    );
+    if !bad.is_empty() {
+        bail!("not proved:\n  {}", bad.join("\n  "));
+    }
+    Ok(())
+}

@@ -1,0 +1,165 @@
+//! Formal verification (`raytri formal`, `src/formal/`): the port properties
+//! of SPEC §3 proved unbounded on the emitted Verilog, and a planted bug
+//! caught with a counterexample trace. The properties inside, the real
+//! FPU's and the covers run with `raytri formal --out DIR` (or
+//! `cargo test --release --test formal -- --ignored`).
+mod common;
+
+use raytri::formal::{self, Design, Group, Options, Outcome, Report};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+fn tools() -> bool {
+    common::tool_present("yosys + yosys-abc (formal flow)", formal::require_tools().map(|_| ()))
+}
+
+fn out_dir(name: &str) -> PathBuf {
+    let d = raytri::sim::verilog::target_dir().join("formal-test").join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+fn run(name: &str, design: Design, groups: Vec<Group>, props: Vec<String>) -> Report {
+    let opts = Options { out: out_dir(name), design, groups, props, depth: 100, pdr_timeout: 300 };
+    let t = Instant::now();
+    let r = formal::run(&opts, &format!("cargo test --test formal {name}"), &|l| println!("formal {name}: {l}"))
+        .unwrap_or_else(|e| panic!("formal {name}: the flow failed: {e:#}"));
+    println!("formal {name}: {:.1} s, report {}", t.elapsed().as_secs_f64(), opts.out.join("report.md").display());
+    for x in &r.results {
+        println!("  {:<24} {:<28} {:<22} {:>7.2} s", x.prop.name, x.outcome.text(), x.engine, x.seconds);
+    }
+    r
+}
+
+/// The seven port properties of issue 11 / SPEC §3.
+const PORT: [&str; 7] = [
+    "p_done_pulse",
+    "p_reset_outputs",
+    "p_done_after_load",
+    "p_noise_ignored",
+    "p_exit_latency",
+    "p_result_hold",
+    "p_miss_inf",
+];
+
+#[test]
+fn port_properties_proved_unbounded() {
+    if !tools() {
+        return;
+    }
+    let r = run("port", Design::default_design(), vec![Group::Port], vec![]);
+    let names: Vec<&str> = r.results.iter().map(|x| x.prop.name.as_str()).collect();
+    assert_eq!(names.len(), PORT.len(), "port group is {names:?}");
+    for n in PORT {
+        let x = r.get(n).unwrap_or_else(|| panic!("{n} not run"));
+        assert_eq!(x.outcome, Outcome::Proved, "{n}: {} ({})", x.outcome.text(), x.prop.statement);
+        assert_eq!(x.engine, "abc pdr");
+    }
+    // The report files say the same.
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(r.out.join("report.json")).unwrap()).unwrap();
+    let props = json["properties"].as_array().unwrap();
+    assert_eq!(props.len(), PORT.len());
+    assert!(props.iter().all(|p| p["result"] == "proved"), "{json}");
+    let md = std::fs::read_to_string(r.out.join("report.md")).unwrap();
+    for n in PORT {
+        assert!(md.contains(&format!("| `{n}` |")), "report.md lacks {n}");
+    }
+}
+
+/// The emitted Verilog with `done_o` held two cycles: the `Done` state sets
+/// `done` again, so `done_o` stays high in the following `Load` cycle.
+fn hold_done_two_cycles(v: &str) -> String {
+    let top = v.find("module ray_triangle_intersection(").expect("top module");
+    let done = top + v[top..].find("State$Done:").expect("Done state in the top's case");
+    let load = "state$d = State$Load;";
+    let at = done + v[done..].find(load).expect("Done -> Load") + load.len();
+    assert!(at < top + v[top..].find("endmodule // ray_triangle_intersection\n").unwrap());
+    format!("{} done$d = 1'b1; // planted bug{}", &v[..at], &v[at..])
+}
+
+/// Values of the 1-bit VCD variable `name` at each rising edge of `clk`.
+fn sample_at_rising_edges(vcd: &str, clk: &str, name: &str) -> Vec<bool> {
+    let id_of = |n: &str| -> String {
+        vcd.lines()
+            .find_map(|l| {
+                let f: Vec<&str> = l.split_whitespace().collect();
+                (f.len() >= 6 && f[0] == "$var" && f[4] == n).then(|| f[3].to_string())
+            })
+            .unwrap_or_else(|| panic!("no {n} in the VCD"))
+    };
+    let (c, s) = (id_of(clk), id_of(name));
+    let (mut clk_v, mut sig_v, mut out) = (false, false, vec![]);
+    for l in vcd.lines().skip_while(|l| !l.starts_with("$enddefinitions")) {
+        // `0id`, `1id`, or (as Yosys' sim writes them) `b0 id`, `b1 id`.
+        let (v, id) = match l.chars().next() {
+            Some('0') => (false, &l[1..]),
+            Some('1') => (true, &l[1..]),
+            Some('b') => match l[1..].split_once(' ') {
+                Some((bits, id)) => (bits.ends_with('1'), id.trim()),
+                None => continue,
+            },
+            _ => continue,
+        };
+        if id == s {
+            sig_v = v;
+        }
+        if id == c {
+            if v && !clk_v {
+                out.push(sig_v);
+            }
+            clk_v = v;
+        }
+    }
+    out
+}
+
+#[test]
+fn planted_bug_caught_with_a_trace() {
+    if !tools() {
+        return;
+    }
+    let mut d = Design::default_design();
+    let good = d.verilog.clone();
+    d.verilog = hold_done_two_cycles(&good);
+    assert_ne!(d.verilog, good);
+    d.name = "default with a planted bug (done_o held two cycles)".into();
+    let r = run("planted-bug", d, vec![], vec!["p_done_pulse".into(), "p_result_hold".into()]);
+    let x = r.get("p_done_pulse").unwrap();
+    let Outcome::Failed { cycles } = x.outcome else {
+        panic!("p_done_pulse on the planted bug: {} — the bug was not caught", x.outcome.text())
+    };
+    // The bug cannot show before a transaction: 1 reset + 15 words + strobe + the shortest exit.
+    let shortest = Design::default_design().exits.iter().map(|e| e.latency).min().unwrap();
+    assert!(cycles > 16 + shortest, "counterexample of {cycles} cycles is too short to be a transaction");
+    // Holding done_o leaves the result registers alone: that property still holds.
+    assert_eq!(r.get("p_result_hold").unwrap().outcome, Outcome::Proved);
+    // The trace: a VCD with done_o high at two consecutive rising edges, and a
+    // GTKWave file that opens it by a relative path.
+    let vcd = x.vcd.as_ref().expect("a VCD of the counterexample");
+    println!("counterexample: {} (gtkwave {})", vcd.display(), x.gtkw.as_ref().unwrap().display());
+    let text = std::fs::read_to_string(vcd).unwrap();
+    let done = sample_at_rising_edges(&text, "dut.clk", "dut.done_o");
+    assert!(done.windows(2).any(|w| w[0] && w[1]), "done_o never high twice in a row in {}: {done:?}", vcd.display());
+    let gtkw = std::fs::read_to_string(x.gtkw.as_ref().unwrap()).unwrap();
+    let name = vcd.file_name().unwrap().to_str().unwrap();
+    assert!(gtkw.contains(&format!("[dumpfile] \"{name}\"")), "{gtkw}");
+    assert!(gtkw.contains("formal_port.dut.done_o"));
+    assert!(Path::new(vcd).starts_with(&r.out));
+}
+
+/// Everything `raytri formal` proves (about 1.5 min): not in the default run.
+#[test]
+#[ignore]
+fn everything_proved_and_covered() {
+    if !tools() {
+        return;
+    }
+    let r = run("all", Design::default_design(), vec![], vec![]);
+    let bad: Vec<String> =
+        r.results.iter().filter(|x| !x.outcome.ok()).map(|x| format!("{}: {}", x.prop.name, x.outcome.text())).collect();
+    assert!(bad.is_empty(), "{bad:?}");
+    for x in r.results.iter().filter(|x| x.prop.cover) {
+        assert!(x.vcd.as_ref().is_some_and(|p| p.exists()), "{}: no witness trace", x.prop.name);
+    }
+}
