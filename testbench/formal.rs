@@ -163,3 +163,41 @@ fn everything_proved_and_covered() {
         assert!(x.vcd.as_ref().is_some_and(|p| p.exists()), "{}: no witness trace", x.prop.name);
     }
 }
+
+/// README's "Proofs" section lists every property of the flow, and its
+/// figures are the design's (no tool needed).
+#[test]
+fn readme_proofs_section_is_the_flow() {
+    let readme = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md")).unwrap();
+    let at = readme.find("\n## Proofs\n").expect("README has a Proofs section");
+    let sec = &readme[at + 1..];
+    let sec = &sec[..sec[3..].find("\n## ").map_or(sec.len(), |i| i + 3)];
+    let d = Design::default_design();
+    for p in formal::properties(&d) {
+        let listed = if p.cover {
+            // by name, or by a prefix pattern such as `c_exit_*`
+            sec.contains(&format!("`{}`", p.name))
+                || p.name.match_indices('_').any(|(i, _)| sec.contains(&format!("`{}*`", &p.name[..=i])))
+        } else {
+            sec.contains(&format!("| `{}` |", p.name))
+        };
+        assert!(listed, "README's Proofs section does not list {}", p.name);
+    }
+    let mut lats: Vec<u32> = d.exits.iter().map(|e| e.latency).collect();
+    lats.dedup();
+    let lats = lats.iter().map(|l| l.to_string()).collect::<Vec<_>>().join(", ");
+    let fpu = d.fpu_latency.iter().map(|l| l.to_string()).collect::<Vec<_>>().join(", ");
+    let hit = d.exits.iter().find(|e| e.hit).unwrap().latency;
+    for want in [
+        format!("after the strobe ({lats})"),
+        format!("for every op ({fpu})"),
+        format!("at least {} cycles apart", d.div_interval),
+        format!("word counter 0‥{}", d.words - 1),
+        format!("`pc` 1‥{} in `Run`", d.steps - 1),
+        format!("only after {} words", d.words),
+        // a hit's witness: the forced reset, the words, the strobe, the latency
+        format!("the hit needs\n{}", 1 + d.words + 1 + hit),
+    ] {
+        assert!(sec.contains(&want), "README's Proofs section lacks `{want}` (the design's figure)");
+    }
+}

@@ -545,9 +545,13 @@ module formal_fpu(
         .result_o(result_o), .flags_o(flags_o), .ready_o(ready_o)
     );
     reg past_rst = 1'b1, past_ready = 1'b0;
+    reg [31:0] past_result = 0;
+    reg [4:0] past_flags = 0;
     always @(posedge clk) begin
         past_rst <= rst_eff;
         past_ready <= ready_o;
+        past_result <= result_o;
+        past_flags <= flags_o;
     end
 
     always @* begin
@@ -556,6 +560,8 @@ module formal_fpu(
             u_fpu_latency: assert (ready_o == m_ready);
             // the cycle after rst: ready_o, result_o, flags_o are 0
             u_fpu_reset: assert (!past_rst || (!ready_o && (result_o == 32'h0) && (flags_o == 5'h0)));
+            // result_o, flags_o change only with ready_o (or rst): what the abstract model assumes
+            u_fpu_hold: assert (past_rst || ready_o || ((result_o == past_result) && (flags_o == past_flags)));
         end
         `RAYTRI_COVER(c_fpu_div_ready, !init && ready_o && div_due)
         `RAYTRI_COVER(c_fpu_back_to_back, !init && ready_o && past_ready && !past_rst)

@@ -282,6 +282,13 @@ pub fn properties(d: &Design) -> Vec<Prop> {
         ),
     );
     add("u_fpu_reset", Fpu, Harness::Fpu, false, "the cycle after `rst`, the FPU's `ready_o`, `result_o`, `flags_o` are 0".into());
+    add(
+        "u_fpu_hold",
+        Fpu,
+        Harness::Fpu,
+        false,
+        "the real FPU's `result_o`/`flags_o` change only with `ready_o` or after `rst` (as the abstract model's)".into(),
+    );
     for e in &d.exits {
         add(
             &format!("c_exit_{}", e.name),
