@@ -417,15 +417,15 @@ fn rel(out: &Path, p: &Path) -> String {
     p.strip_prefix(out).unwrap_or(p).display().to_string()
 }
 
-/// A tool's first output line.
+/// A tool's first output line (the tool looked up through [`crate::tools`],
+/// which names the install command when it is missing).
 fn version(argv: &[&str]) -> Result<String> {
-    let o = Command::new(argv[0]).args(&argv[1..]).stdin(Stdio::null()).output().map_err(|e| {
-        if e.kind() == std::io::ErrorKind::NotFound {
-            anyhow!("`{}` is not installed (not found on PATH); it comes with Debian's yosys: `sudo apt-get install yosys`", argv[0])
-        } else {
-            anyhow!("cannot run `{}`: {e}", argv.join(" "))
-        }
-    })?;
+    let path = crate::tools::require(argv[0])?;
+    let o = Command::new(path)
+        .args(&argv[1..])
+        .stdin(Stdio::null())
+        .output()
+        .map_err(|e| anyhow!("cannot run `{}`: {e}", argv.join(" ")))?;
     let text = String::from_utf8_lossy(&o.stdout);
     Ok(text
         .lines()
