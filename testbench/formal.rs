@@ -1,8 +1,7 @@
 //! Formal verification (`raytri formal`, `src/formal/`): the port properties
 //! of SPEC §3 proved unbounded on the emitted Verilog, and a planted bug
-//! caught with a counterexample trace. The properties inside, the real
-//! FPU's and the covers run with `raytri formal --out DIR` (or
-//! `cargo test --release --test formal -- --ignored`).
+//! caught with a counterexample trace; then the properties inside, the real
+//! FPU's and the covers (`raytri formal --out DIR` runs them all).
 mod common;
 
 use raytri::formal::{self, Design, Group, Options, Outcome, Report};
@@ -148,14 +147,16 @@ fn planted_bug_caught_with_a_trace() {
     assert!(Path::new(vcd).starts_with(&r.out));
 }
 
-/// Everything `raytri formal` proves (about 1.5 min): not in the default run.
+/// The rest of what `raytri formal` proves: the properties inside, the real
+/// FPU's, and every cover reached (so that nothing above holds vacuously).
 #[test]
-#[ignore]
-fn everything_proved_and_covered() {
+fn inside_fpu_and_covers() {
     if !tools() {
         return;
     }
-    let r = run("all", Design::default_design(), vec![], vec![]);
+    let r = run("rest", Design::default_design(), vec![Group::Inside, Group::Fpu, Group::Cover], vec![]);
+    assert!(r.results.iter().any(|x| x.prop.cover), "no cover ran");
+    assert!(r.results.iter().any(|x| !x.prop.cover), "no property ran");
     let bad: Vec<String> =
         r.results.iter().filter(|x| !x.outcome.ok()).map(|x| format!("{}: {}", x.prop.name, x.outcome.text())).collect();
     assert!(bad.is_empty(), "{bad:?}");
