@@ -12,6 +12,16 @@ use std::io::Write;
 /// Blocks with a clock input the driver can toggle.
 pub trait ClockedBlock: Block {
     fn clock(&mut self) -> &mut Signal<In, Clock>;
+    /// An input other than the clock was given a new value (`next`) that
+    /// the design has not seen yet.
+    fn inputs_changed(&self) -> bool;
+}
+
+/// `next` differs from the value the design sees, for each input signal.
+macro_rules! any_input_changed {
+    ($self: ident, $($port: ident),+) => {
+        $($self.$port.next != $self.$port.val())||+
+    };
 }
 
 /// Half a clock period in the VCD time base (picoseconds): 10 ns cycles.
@@ -22,6 +32,9 @@ const MAX_SETTLE: usize = 1000;
 pub struct Clocked<B: ClockedBlock> {
     pub uut: B,
     cycle: u64,
+    passes: u64,
+    /// The last settle converged and the clock has not moved since.
+    settled: bool,
     vcd: Option<VCDProbe<Box<dyn Write>>>,
 }
 
@@ -30,7 +43,7 @@ impl<B: ClockedBlock> Clocked<B> {
     pub fn new(mut uut: B) -> Self {
         uut.connect_all();
         check_all(&uut).expect("Rust-HDL structural check failed");
-        let mut s = Clocked { uut, cycle: 0, vcd: None };
+        let mut s = Clocked { uut, cycle: 0, passes: 0, settled: false, vcd: None };
         s.uut.clock().next = Clock { clk: false };
         s.settle();
         s
@@ -53,30 +66,65 @@ impl<B: ClockedBlock> Clocked<B> {
         self.cycle
     }
 
+    /// Passes over the whole hierarchy (`update_all`) so far: the cost of
+    /// the simulation.
+    pub fn passes(&self) -> u64 {
+        self.passes
+    }
+
     /// Propagates the inputs the caller set through the combinational logic.
+    /// Free when the design is settled and no input changed.
     pub fn settle(&mut self) {
+        if self.settled && !self.uut.inputs_changed() {
+            return;
+        }
         for _ in 0..MAX_SETTLE {
-            self.uut.update_all();
-            if !self.uut.has_changed() {
+            if !self.pass() {
+                self.settled = true;
                 return;
             }
         }
         panic!("design did not settle within {MAX_SETTLE} iterations (combinational loop?)");
     }
 
-    /// Ends the current cycle: settles the inputs, then a rising clock edge
-    /// and its settling. Registered outputs then show the next cycle. The
-    /// falling edge is applied here too but settles together with the next
-    /// cycle's inputs (nothing in these designs acts on it), which saves a
-    /// third of the work.
+    /// Ends the current cycle: settles the inputs the caller set, then
+    /// applies a rising clock edge and settles it. Registered outputs then
+    /// show the next cycle.
+    ///
+    /// The falling edge costs nothing when not tracing: the clock input is
+    /// raised for one settling pass and lowered again, so the rising edge
+    /// travels down the hierarchy (Rust-HDL hands a clock on one level per
+    /// pass) with the falling edge one pass behind it. Every flip-flop still
+    /// sees one rising edge, in the same pass as with a full half period
+    /// (nothing in these designs acts on a falling edge or reads a clock as
+    /// data), and the design ends the cycle settled with the clock low. A
+    /// separate falling edge would cost a quarter of the passes of a cycle.
+    /// When tracing, the clock stays high until the next cycle's inputs, so
+    /// the VCD shows a clock of 10 ns period.
     pub fn cycle(&mut self) {
         self.settle();
-        self.trace(2 * self.cycle * HALF_PERIOD_PS);
-        self.uut.clock().next = Clock { clk: true };
-        self.settle();
-        self.trace((2 * self.cycle + 1) * HALF_PERIOD_PS);
-        self.uut.clock().next = Clock { clk: false };
+        self.settled = false;
+        if self.vcd.is_some() {
+            self.trace(2 * self.cycle * HALF_PERIOD_PS);
+            self.uut.clock().next = Clock { clk: true };
+            self.settle();
+            self.trace((2 * self.cycle + 1) * HALF_PERIOD_PS);
+            // Settled together with the next cycle's inputs.
+            self.uut.clock().next = Clock { clk: false };
+        } else {
+            self.uut.clock().next = Clock { clk: true };
+            self.pass();
+            self.uut.clock().next = Clock { clk: false };
+            self.settle();
+        }
         self.cycle += 1;
+    }
+
+    /// One pass over the hierarchy; true if a signal changed.
+    fn pass(&mut self) -> bool {
+        self.passes += 1;
+        self.uut.update_all();
+        self.uut.has_changed()
     }
 
     fn trace(&mut self, t: u64) {
@@ -91,10 +139,16 @@ impl ClockedBlock for crate::rtl::fpu::Fpu {
     fn clock(&mut self) -> &mut Signal<In, Clock> {
         &mut self.clk
     }
+    fn inputs_changed(&self) -> bool {
+        any_input_changed!(self, rst, start_i, op_i, a_i, b_i)
+    }
 }
 
 impl ClockedBlock for crate::rtl::accel::RayTriangleIntersection {
     fn clock(&mut self) -> &mut Signal<In, Clock> {
         &mut self.clk
+    }
+    fn inputs_changed(&self) -> bool {
+        any_input_changed!(self, rst, data_av_i, data_i)
     }
 }

@@ -38,22 +38,30 @@ use super::program::moller_trumbore;
 use super::regfile::RegFile;
 use super::schedule::{schedule, Schedule};
 use crate::rtl::fpu::Fpu;
-use rust_hdl::prelude::*;
+use crate::rtl::prelude::*;
 use rust_hdl::widgets::prelude::ROM;
 use std::sync::OnceLock;
 
-/// The top FSM.
-#[derive(Copy, Clone, PartialEq, Eq, Debug, LogicState)]
-pub enum State {
-    /// Taking the 15 input words, one per cycle with `data_av_i` high.
-    Load,
-    /// All words in; the next `data_av_i` is the start strobe, and microcode
-    /// step 0 runs in that very cycle.
-    WaitStart,
-    /// Running microcode step `pc` (1, 2, …) every cycle until an exit.
-    Run,
-    /// `done_o` is high; `data_av_i` is still ignored. Next: `Load`.
-    Done,
+pub use fsm::State;
+
+/// The FSM's state type. Its own module because `LogicState` expands to code
+/// naming Rust-HDL's own `Bits`, which the block files shadow.
+mod fsm {
+    use rust_hdl::prelude::*;
+
+    /// The top FSM.
+    #[derive(Copy, Clone, PartialEq, Eq, Debug, LogicState)]
+    pub enum State {
+        /// Taking the 15 input words, one per cycle with `data_av_i` high.
+        Load,
+        /// All words in; the next `data_av_i` is the start strobe, and microcode
+        /// step 0 runs in that very cycle.
+        WaitStart,
+        /// Running microcode step `pc` (1, 2, …) every cycle until an exit.
+        Run,
+        /// `done_o` is high; `data_av_i` is still ignored. Next: `Load`.
+        Done,
+    }
 }
 
 /// The schedule and microcode of the default configuration (forwarding
@@ -89,8 +97,9 @@ pub struct RayTriangleIntersection {
     pub state: DFF<State>,
     /// Next input word to load: 0‥14 in `Load`, 0 elsewhere (invariant).
     pub word: DFF<Bits<4>>,
-    /// Microcode step executing this cycle (0 outside `Run`).
-    pub pc: DFF<Bits<PC_BITS>>,
+    /// Microcode step executing this cycle (0 outside `Run`). Rust-HDL's own
+    /// `Bits` type, because it addresses Rust-HDL's `ROM` widget.
+    pub pc: DFF<HdlBits<PC_BITS>>,
     /// Misses recorded per exit group {T, V, U, Parallel} (bit 0 = Parallel).
     miss: DFF<Bits<4>>,
     done: DFF<Bit>,

@@ -4,7 +4,7 @@
 //! `result_o = {28'b0, unordered, gt, eq, lt}`: exactly one of the four bits
 //! is set. Any NaN operand gives `unordered`; −0 equals +0. `nv_o` (invalid)
 //! is raised only for a signaling-NaN operand (quiet predicate).
-use rust_hdl::prelude::*;
+use crate::rtl::prelude::*;
 
 #[derive(LogicBlock, Default)]
 pub struct Compare {

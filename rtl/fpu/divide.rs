@@ -15,7 +15,7 @@
 //!
 //! Special-case results ride along unchanged (`sp_*`), so every division has
 //! the same latency. A `start_i` while busy restarts the unit.
-use rust_hdl::prelude::*;
+use crate::rtl::prelude::*;
 
 #[derive(LogicBlock, Default)]
 pub struct Divider {

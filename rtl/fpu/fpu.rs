@@ -44,7 +44,7 @@ use super::round::Round;
 use super::round_prep::RoundPrep;
 use super::special::Special;
 use super::unpack::Unpack;
-use rust_hdl::prelude::*;
+use crate::rtl::prelude::*;
 
 /// Operation codes of `op_i`.
 pub mod op {

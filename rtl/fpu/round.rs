@@ -35,7 +35,7 @@
 //! 2^−126 even with an unbounded exponent — and inexact (the SoftFloat and
 //! x86 convention).
 use super::normalize::Normalize32;
-use rust_hdl::prelude::*;
+use crate::rtl::prelude::*;
 
 #[derive(LogicBlock, Default)]
 pub struct Round {

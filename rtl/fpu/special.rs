@@ -21,7 +21,7 @@
 //! | div     | x / ∞                        | ±0                | – |
 //! | div     | x / 0 (x finite, non-zero)   | ±∞                | DZ |
 //! | div     | 0 / x                        | ±0                | – |
-use rust_hdl::prelude::*;
+use crate::rtl::prelude::*;
 
 #[derive(LogicBlock, Default)]
 pub struct Special {

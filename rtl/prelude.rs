@@ -1,0 +1,5 @@
+//! What every block file imports: Rust-HDL's prelude, with this crate's
+//! fast `Bits` ([`super::bits`]) and its `bits`/`bit_cast` in place of
+//! Rust-HDL's (explicit imports shadow the glob).
+pub use super::bits::{bit_cast, bits, Bits, HdlBits};
+pub use rust_hdl::prelude::*;
