@@ -111,6 +111,7 @@ impl<B: ClockedBlock> Clocked<B> {
             self.trace((2 * self.cycle + 1) * HALF_PERIOD_PS);
             // Settled together with the next cycle's inputs.
             self.uut.clock().next = Clock { clk: false };
+            self.settled = false;
         } else {
             self.uut.clock().next = Clock { clk: true };
             self.pass();
