@@ -29,6 +29,19 @@ const HALF_PERIOD_PS: u64 = 5_000;
 /// Settling iterations before the design is declared not to converge.
 const MAX_SETTLE: usize = 1000;
 
+/// Settles a block (combinational, or clocked with its clock held): passes
+/// over its hierarchy until no signal changes. Returns the passes; panics if
+/// it does not converge.
+pub fn settle<B: Block>(uut: &mut B) -> u64 {
+    for k in 1..=MAX_SETTLE {
+        uut.update_all();
+        if !uut.has_changed() {
+            return k as u64;
+        }
+    }
+    panic!("design did not settle within {MAX_SETTLE} iterations (combinational loop?)");
+}
+
 pub struct Clocked<B: ClockedBlock> {
     pub uut: B,
     cycle: u64,
@@ -78,13 +91,8 @@ impl<B: ClockedBlock> Clocked<B> {
         if self.settled && !self.uut.inputs_changed() {
             return;
         }
-        for _ in 0..MAX_SETTLE {
-            if !self.pass() {
-                self.settled = true;
-                return;
-            }
-        }
-        panic!("design did not settle within {MAX_SETTLE} iterations (combinational loop?)");
+        self.passes += settle(&mut self.uut);
+        self.settled = true;
     }
 
     /// Ends the current cycle: settles the inputs the caller set, then
@@ -142,6 +150,15 @@ impl ClockedBlock for crate::rtl::fpu::Fpu {
     }
     fn inputs_changed(&self) -> bool {
         any_input_changed!(self, rst, start_i, op_i, a_i, b_i)
+    }
+}
+
+impl ClockedBlock for crate::rtl::fpu::divide::Divider {
+    fn clock(&mut self) -> &mut Signal<In, Clock> {
+        &mut self.clk
+    }
+    fn inputs_changed(&self) -> bool {
+        any_input_changed!(self, rst, start_i, a_sig_i, b_sig_i, sign_i, exp_i, sp_i, sp_bits_i, sp_flags_i)
     }
 }
 

@@ -37,7 +37,7 @@ use super::microcode::{self, Microcode, PC_BITS};
 use super::program::moller_trumbore;
 use super::regfile::RegFile;
 use super::schedule::{schedule, Schedule};
-use crate::rtl::fpu::Fpu;
+use crate::rtl::fpu::{code, Fpu};
 use crate::rtl::prelude::*;
 use rust_hdl::widgets::prelude::ROM;
 use std::sync::OnceLock;
@@ -115,7 +115,17 @@ pub struct RayTriangleIntersection {
     miss_next: Signal<Local, Bits<4>>,
     opa: Signal<Local, Bits<32>>,
     opb: Signal<Local, Bits<32>>,
+    /// The microcode's constant operands (`SRC_ONE`, `SRC_EPSILON`) and the
+    /// miss answer.
+    one: Param<ONE, 32>,
+    epsilon: Param<EPSILON, 32>,
+    pos_inf: Param<{ code::INF }, 32>,
 }
+
+/// 1.0 as binary32.
+pub const ONE: u64 = 0x3F80_0000;
+/// EPSILON of SPEC §2: 1e-7 as binary32.
+pub const EPSILON: u64 = 0x33D6_BF95;
 
 impl Default for RayTriangleIntersection {
     fn default() -> Self {
@@ -150,6 +160,9 @@ impl Default for RayTriangleIntersection {
             miss_next: Default::default(),
             opa: Default::default(),
             opb: Default::default(),
+            one: Default::default(),
+            epsilon: Default::default(),
+            pos_inf: Default::default(),
         }
     }
 }
@@ -179,9 +192,9 @@ impl Logic for RayTriangleIntersection {
         if self.src_a.val() == 32 {
             self.opa.next = 0.into();
         } else if self.src_a.val() == 33 {
-            self.opa.next = 0x3F80_0000.into();
+            self.opa.next = self.one.val();
         } else if self.src_a.val() == 34 {
-            self.opa.next = 0x33D6_BF95.into();
+            self.opa.next = self.epsilon.val();
         } else if self.src_a.val() == 35 {
             self.opa.next = self.fpu.result_o.val();
         }
@@ -192,9 +205,9 @@ impl Logic for RayTriangleIntersection {
         if self.src_b.val() == 32 {
             self.opb.next = 0.into();
         } else if self.src_b.val() == 33 {
-            self.opb.next = 0x3F80_0000.into();
+            self.opb.next = self.one.val();
         } else if self.src_b.val() == 34 {
-            self.opb.next = 0x33D6_BF95.into();
+            self.opb.next = self.epsilon.val();
         } else if self.src_b.val() == 35 {
             self.opb.next = self.fpu.result_o.val();
         }
@@ -248,7 +261,7 @@ impl Logic for RayTriangleIntersection {
                 {
                     self.done.d.next = true;
                     self.collision.d.next = false;
-                    self.data.d.next = 0x7F80_0000.into();
+                    self.data.d.next = self.pos_inf.val();
                     self.pc.d.next = 0.into();
                     self.state.d.next = State::Done;
                 } else if self.ctrl_rom.data.val().get_bit(15) {

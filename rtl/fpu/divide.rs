@@ -1,10 +1,12 @@
 //! `Divider` — iterative significand division for div, 2 quotient bits a cycle.
 //!
 //! Restoring radix-2 division, two steps per clock. Started by `start_i`
-//! (the cycle the operation sits in pipeline stage S1), it runs 14 cycles —
-//! the first with `start_i` high, then 13 with `busy_o` high — and in the
-//! last one raises `done_o` for one cycle with the result on its outputs,
-//! which the FPU forwards to the shared rounder.
+//! (the cycle the operation sits in pipeline stage S1), it runs
+//! [`DIV_CYCLES`] = 14 cycles — the first with `start_i` high, then 13 with
+//! `busy_o` high — and in the last one raises `done_o` for one cycle with the
+//! result on its outputs, which the FPU forwards to the shared rounder. The
+//! FPU's division latency and interval (`fpu.rs`) and the counter's last
+//! value below are derived from `DIV_CYCLES`.
 //!
 //! With normalised significands `a, b ∈ [2^23, 2^24)` and partial remainder
 //! `r₀ = a`, each step takes `q = (r ≥ b)`, `r ← 2·(r − q·b)`; the
@@ -16,6 +18,18 @@
 //! Special-case results ride along unchanged (`sp_*`), so every division has
 //! the same latency. A `start_i` while busy restarts the unit.
 use crate::rtl::prelude::*;
+
+/// Quotient bits produced: 24 of the significand, 2 guard bits, and bit 27
+/// for a ≥ b (`sig_o` layout above).
+pub const QUOTIENT_BITS: u32 = 28;
+/// Quotient bits per cycle (restoring steps per clock).
+pub const BITS_PER_CYCLE: u32 = 2;
+/// Cycles of one division, the first one included.
+pub const DIV_CYCLES: u32 = QUOTIENT_BITS / BITS_PER_CYCLE;
+/// Value of `cnt` in the last cycle.
+const LAST_COUNT: u64 = DIV_CYCLES as u64 - 1;
+const _: () = assert!(LAST_COUNT < 16, "cnt is 4 bits wide");
+const _: () = assert!(QUOTIENT_BITS % BITS_PER_CYCLE == 0 && BITS_PER_CYCLE == 2, "the update below does 2 steps");
 
 #[derive(LogicBlock, Default)]
 pub struct Divider {
@@ -40,6 +54,12 @@ pub struct Divider {
     pub sp_o: Signal<Out, Bit>,
     pub sp_bits_o: Signal<Out, Bits<32>>,
     pub sp_flags_o: Signal<Out, Bits<5>>,
+    // Invariants: `busy` is high from the cycle after a start until the last
+    // cycle (cnt = LAST_COUNT), and low after a reset; `cnt` counts the
+    // cycles of the division, 1 in the cycle after the start. While busy,
+    // `rem` is the partial remainder r < 2·dvs (26 bits suffice), `dvs` the
+    // divisor b ∈ [2^23, 2^24), `quo` the quotient bits so far, two per
+    // cycle; `sign`…`sp_flags` hold the operation's other fields unchanged.
     busy: DFF<Bit>,
     cnt: DFF<Bits<4>>,
     rem: DFF<Bits<26>>,
@@ -58,6 +78,7 @@ pub struct Divider {
     r1: Signal<Local, Bits<26>>,
     r2: Signal<Local, Bits<26>>,
     q_next: Signal<Local, Bits<28>>,
+    last_count: Param<LAST_COUNT, 4>,
 }
 
 impl Logic for Divider {
@@ -95,7 +116,7 @@ impl Logic for Divider {
         self.quo.d.next = self.q_next.val();
         self.dvs.d.next = self.d_in.val();
         // Control
-        self.done_o.next = self.busy.q.val() & (self.cnt.q.val() == 13) & !self.start_i.val();
+        self.done_o.next = self.busy.q.val() & (self.cnt.q.val() == self.last_count.val()) & !self.start_i.val();
         if self.start_i.val() {
             self.busy.d.next = true;
             self.cnt.d.next = 1.into();
@@ -106,7 +127,7 @@ impl Logic for Divider {
             self.sp_flags.d.next = self.sp_flags_i.val();
         } else if self.busy.q.val() {
             self.cnt.d.next = self.cnt.q.val() + 1;
-            if self.cnt.q.val() == 13 {
+            if self.cnt.q.val() == self.last_count.val() {
                 self.busy.d.next = false;
             }
         }

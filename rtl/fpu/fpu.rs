@@ -38,7 +38,7 @@
 //! is reset by `rst`; so are `result_o` and `flags_o` (to 0).
 use super::addsub::AddCore;
 use super::compare::Compare;
-use super::divide::Divider;
+use super::divide::{Divider, DIV_CYCLES};
 use super::mul::MulCore;
 use super::round::Round;
 use super::round_prep::RoundPrep;
@@ -55,10 +55,36 @@ pub mod op {
     pub const CMP: u8 = 4;
 }
 
-/// Latency in cycles per operation code (see the table above).
-pub const LATENCY: [u32; 8] = [3, 3, 3, 16, 1, 1, 1, 1];
-/// Minimum distance between the starts of two divisions.
-pub const DIV_INTERVAL: u32 = 14;
+/// Special result words (SPEC §4), for `Param` fields of the blocks.
+pub mod code {
+    /// The canonical quiet NaN, every NaN result.
+    pub const QNAN: u64 = 0x7FC0_0000;
+    /// +∞ (OR the sign bit in for −∞).
+    pub const INF: u64 = 0x7F80_0000;
+}
+
+/// Bits of `flags_o` = `{NV, DZ, OF, UF, NX}` (SPEC §4), for `Param` fields.
+pub mod flag {
+    /// Invalid operation.
+    pub const NV: u64 = 0x10;
+    /// Division by zero.
+    pub const DZ: u64 = 0x08;
+    /// Overflow.
+    pub const OF: u64 = 0x04;
+    /// Underflow (tiny after rounding and inexact).
+    pub const UF: u64 = 0x02;
+    /// Inexact.
+    pub const NX: u64 = 0x01;
+}
+
+/// Latency in cycles per operation code (see the table above): S0, S1, S2
+/// and the output register for add/sub/mul; S0, the divider's
+/// `DIV_CYCLES` (its last one stands in for S1), S2 and the output
+/// register for div.
+pub const LATENCY: [u32; 8] = [3, 3, 3, DIV_CYCLES + 2, 1, 1, 1, 1];
+/// Minimum distance between the starts of two divisions: the divider takes
+/// a new one in the cycle after its last.
+pub const DIV_INTERVAL: u32 = DIV_CYCLES;
 
 #[derive(LogicBlock, Default)]
 pub struct Fpu {
@@ -86,35 +112,55 @@ pub struct Fpu {
     prep0: RoundPrep,
     prep1: RoundPrep,
     prep2: RoundPrep,
-    // S0 → S1
+    // S0 → S1. Invariant: s1_valid is high in the cycle after an add, sub,
+    // mul or div started (never after a reset cycle); the other s1 registers
+    // then hold that operation, and are don't-care while it is low.
     s1_valid: DFF<Bit>,
+    /// `op_i[1:0]`: 0 add, 1 sub, 2 mul, 3 div.
     s1_op: DFF<Bits<2>>,
+    /// Unpacked a and b (`unpack.rs`); b with its effective sign (flipped
+    /// for sub). Meaningful only when `s1_sp` is low: both finite, non-zero.
     s1_a_sign: DFF<Bit>,
     s1_a_exp: DFF<Bits<10>>,
+    /// Bit 23 set (normalised) whenever `s1_sp` is low.
     s1_a_sig: DFF<Bits<24>>,
     s1_b_sign: DFF<Bit>,
     s1_b_exp: DFF<Bits<10>>,
     s1_b_sig: DFF<Bits<24>>,
+    /// A special case applies: the result is `s1_sp_bits` with `s1_sp_flags`
+    /// and the arithmetic below is discarded (`special.rs`).
     s1_sp: DFF<Bit>,
     s1_sp_bits: DFF<Bits<32>>,
     s1_sp_flags: DFF<Bits<5>>,
     /// |a| < |b|, for the add core (raw magnitudes order like the values).
     s1_swap: DFF<Bit>,
-    // S1 → S2
+    // S1 → S2. Invariant: s2_valid is high exactly in the cycle after an
+    // add/sub/mul was in S1 or the divider raised `done_o` (they never
+    // coincide: the overlap rule (1) of the header); then the s2 registers
+    // hold one value in the rounder's layout (`addsub.rs`):
+    // `s2_sig · 2^(s2_exp − 127 − 26)`, bit 0 sticky, or a special case.
     s2_valid: DFF<Bit>,
     s2_sign: DFF<Bit>,
     s2_exp: DFF<Bits<10>>,
+    /// Zero only for an exact zero sum. One of bits 27‥25 is set for every
+    /// mul and div and for add/sub with at most one bit of cancellation;
+    /// otherwise the value is exact and fits 24 bits (`round.rs`, near path).
     s2_sig: DFF<Bits<28>>,
     s2_sp: DFF<Bit>,
     s2_sp_bits: DFF<Bits<32>>,
     s2_sp_flags: DFF<Bits<5>>,
+    /// `RoundPrep` words of `s2_exp + 1`, `s2_exp`, `s2_exp − 1` (always
+    /// those of the value in `s2_exp`).
     s2_c0: DFF<Bits<16>>,
     s2_c1: DFF<Bits<16>>,
     s2_c2: DFF<Bits<16>>,
-    // Output registers
+    // Output registers. Invariant: `ready` is high for one cycle per result;
+    // `result`/`flags` change only together with it (or on reset, to 0).
     result: DFF<Bits<32>>,
     flags: DFF<Bits<5>>,
     ready: DFF<Bit>,
+    qnan: Param<{ code::QNAN }, 32>,
+    nv_flag: Param<{ flag::NV }, 5>,
     b_eff: Signal<Local, Bits<32>>,
     s2_exp_in: Signal<Local, Bits<10>>,
 }
@@ -243,13 +289,13 @@ impl Logic for Fpu {
             self.flags.d.next = self.round.flags_o.val();
         } else if self.start_i.val() & (self.op_i.val() >= 4) {
             self.ready.d.next = true;
-            self.result.d.next = 0x7FC0_0000.into();
-            self.flags.d.next = 0x10.into();
+            self.result.d.next = self.qnan.val();
+            self.flags.d.next = self.nv_flag.val();
             if self.op_i.val() == 4 {
                 self.result.d.next = self.cmp.result_o.val();
                 self.flags.d.next = 0.into();
                 if self.cmp.nv_o.val() {
-                    self.flags.d.next = 0x10.into();
+                    self.flags.d.next = self.nv_flag.val();
                 }
             }
         }

@@ -15,4 +15,5 @@ pub mod round_prep;
 pub mod special;
 pub mod unpack;
 
-pub use fpu::{op, Fpu, DIV_INTERVAL, LATENCY};
+pub use divide::DIV_CYCLES;
+pub use fpu::{code, flag, op, Fpu, DIV_INTERVAL, LATENCY};

@@ -35,6 +35,7 @@
 //! 2^−126 even with an unbounded exponent — and inexact (the SoftFloat and
 //! x86 convention).
 use super::normalize::Normalize32;
+use super::fpu::{code, flag};
 use crate::rtl::prelude::*;
 
 #[derive(LogicBlock, Default)]
@@ -79,6 +80,10 @@ pub struct Round {
     y_sub: Signal<Local, Bits<32>>,
     pack_n: Signal<Local, Bits<32>>,
     sign_word: Signal<Local, Bits<32>>,
+    pos_inf: Param<{ code::INF }, 32>,
+    of_flag: Param<{ flag::OF }, 5>,
+    uf_flag: Param<{ flag::UF }, 5>,
+    nx_flag: Param<{ flag::NX }, 5>,
 }
 
 impl Logic for Round {
@@ -165,15 +170,15 @@ impl Logic for Round {
             self.result_o.next = self.sign_word.val() | self.pack_n.val();
             self.flags_o.next = 0.into();
         } else if self.of.val() {
-            self.result_o.next = self.sign_word.val() | 0x7F80_0000;
-            self.flags_o.next = 0x05.into();
+            self.result_o.next = self.sign_word.val() | self.pos_inf.val();
+            self.flags_o.next = self.of_flag.val() | self.nx_flag.val();
         } else {
             self.result_o.next = self.sign_word.val() | self.pack.val();
             self.flags_o.next = 0.into();
             if self.nx.val() {
-                self.flags_o.next = 0x01.into();
+                self.flags_o.next = self.nx_flag.val();
                 if self.tiny.val() {
-                    self.flags_o.next = 0x03.into();
+                    self.flags_o.next = self.uf_flag.val() | self.nx_flag.val();
                 }
             }
         }

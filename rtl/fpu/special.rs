@@ -21,6 +21,7 @@
 //! | div     | x / ∞                        | ±0                | – |
 //! | div     | x / 0 (x finite, non-zero)   | ±∞                | DZ |
 //! | div     | 0 / x                        | ±0                | – |
+use super::fpu::{code, flag};
 use crate::rtl::prelude::*;
 
 #[derive(LogicBlock, Default)]
@@ -45,6 +46,10 @@ pub struct Special {
     sa: Signal<Local, Bit>,
     sb: Signal<Local, Bit>,
     sx: Signal<Local, Bits<32>>,
+    qnan: Param<{ code::QNAN }, 32>,
+    pos_inf: Param<{ code::INF }, 32>,
+    nv_flag: Param<{ flag::NV }, 5>,
+    dz_flag: Param<{ flag::DZ }, 5>,
 }
 
 impl Logic for Special {
@@ -62,16 +67,16 @@ impl Logic for Special {
         self.flags_o.next = 0.into();
         if self.a_nan_i.val() | self.b_nan_i.val() {
             self.sp_o.next = true;
-            self.bits_o.next = 0x7FC0_0000.into();
+            self.bits_o.next = self.qnan.val();
             if self.a_snan_i.val() | self.b_snan_i.val() {
-                self.flags_o.next = 0x10.into();
+                self.flags_o.next = self.nv_flag.val();
             }
         } else if self.op_i.val() < 2 {
             // add / sub
             if self.a_inf_i.val() & self.b_inf_i.val() & (self.sa.val() ^ self.sb.val()) {
                 self.sp_o.next = true;
-                self.bits_o.next = 0x7FC0_0000.into();
-                self.flags_o.next = 0x10.into();
+                self.bits_o.next = self.qnan.val();
+                self.flags_o.next = self.nv_flag.val();
             } else if self.a_inf_i.val() {
                 self.sp_o.next = true;
                 self.bits_o.next = self.a_i.val();
@@ -92,11 +97,11 @@ impl Logic for Special {
             // mul
             if (self.a_inf_i.val() & self.b_zero_i.val()) | (self.a_zero_i.val() & self.b_inf_i.val()) {
                 self.sp_o.next = true;
-                self.bits_o.next = 0x7FC0_0000.into();
-                self.flags_o.next = 0x10.into();
+                self.bits_o.next = self.qnan.val();
+                self.flags_o.next = self.nv_flag.val();
             } else if self.a_inf_i.val() | self.b_inf_i.val() {
                 self.sp_o.next = true;
-                self.bits_o.next = self.sx.val() | 0x7F80_0000;
+                self.bits_o.next = self.sx.val() | self.pos_inf.val();
             } else if self.a_zero_i.val() | self.b_zero_i.val() {
                 self.sp_o.next = true;
                 self.bits_o.next = self.sx.val();
@@ -105,18 +110,18 @@ impl Logic for Special {
             // div
             if (self.a_inf_i.val() & self.b_inf_i.val()) | (self.a_zero_i.val() & self.b_zero_i.val()) {
                 self.sp_o.next = true;
-                self.bits_o.next = 0x7FC0_0000.into();
-                self.flags_o.next = 0x10.into();
+                self.bits_o.next = self.qnan.val();
+                self.flags_o.next = self.nv_flag.val();
             } else if self.a_inf_i.val() {
                 self.sp_o.next = true;
-                self.bits_o.next = self.sx.val() | 0x7F80_0000;
+                self.bits_o.next = self.sx.val() | self.pos_inf.val();
             } else if self.b_inf_i.val() {
                 self.sp_o.next = true;
                 self.bits_o.next = self.sx.val();
             } else if self.b_zero_i.val() {
                 self.sp_o.next = true;
-                self.bits_o.next = self.sx.val() | 0x7F80_0000;
-                self.flags_o.next = 0x08.into();
+                self.bits_o.next = self.sx.val() | self.pos_inf.val();
+                self.flags_o.next = self.dz_flag.val();
             } else if self.a_zero_i.val() {
                 self.sp_o.next = true;
                 self.bits_o.next = self.sx.val();

@@ -40,6 +40,10 @@ module fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flags_o,ready_o);
     output reg  [4:0] flags_o;
     output reg  ready_o;
     
+    // Constant declarations
+    localparam  qnan = 32'h7fc00000;
+    localparam  nv_flag = 5'b10000;
+    
     // Stub signals
     reg  [31:0] ua$x_i;
     wire  ua$sign_o;
@@ -605,13 +609,13 @@ module fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flags_o,ready_o);
         end
         else if (start_i & (op_i >= 32'h4)) begin
             ready$d = 1'b1;
-            result$d = 32'h7fc00000;
-            flags$d = 32'h10;
+            result$d = qnan;
+            flags$d = nv_flag;
             if (op_i == 32'h4) begin
                 result$d = cmp$result_o;
                 flags$d = 32'h0;
                 if (cmp$nv_o) begin
-                    flags$d = 32'h10;
+                    flags$d = nv_flag;
                 end
             end
         end
@@ -783,6 +787,9 @@ module fpu__div(clk,rst,start_i,a_sig_i,b_sig_i,sign_i,exp_i,sp_i,sp_bits_i,sp_f
     output reg  [31:0] sp_bits_o;
     output reg  [4:0] sp_flags_o;
     
+    // Constant declarations
+    localparam  last_count = 4'hd;
+    
     // Stub signals
     reg  busy$d;
     wire  busy$q;
@@ -927,7 +934,7 @@ module fpu__div(clk,rst,start_i,a_sig_i,b_sig_i,sign_i,exp_i,sp_i,sp_bits_i,sp_f
         rem$d = r2;
         quo$d = q_next;
         dvs$d = d_in;
-        done_o = busy$q & (cnt$q == 32'hd) & ~start_i;
+        done_o = busy$q & (cnt$q == last_count) & ~start_i;
         if (start_i) begin
             busy$d = 1'b1;
             cnt$d = 32'h1;
@@ -939,7 +946,7 @@ module fpu__div(clk,rst,start_i,a_sig_i,b_sig_i,sign_i,exp_i,sp_i,sp_bits_i,sp_f
         end
         else if (busy$q) begin
             cnt$d = cnt$q + 32'h1;
-            if (cnt$q == 32'hd) begin
+            if (cnt$q == last_count) begin
                 busy$d = 1'b0;
             end
         end
@@ -1363,6 +1370,12 @@ module fpu__round(sign_i,exp_i,sig_i,sp_i,sp_bits_i,sp_flags_i,c0_i,c1_i,c2_i,re
     output reg  [31:0] result_o;
     output reg  [4:0] flags_o;
     
+    // Constant declarations
+    localparam  pos_inf = 32'h7f800000;
+    localparam  of_flag = 5'b100;
+    localparam  uf_flag = 5'b10;
+    localparam  nx_flag = 5'b1;
+    
     // Stub signals
     reg  [31:0] norm$x_i;
     wire  [31:0] norm$y_o;
@@ -1472,16 +1485,16 @@ module fpu__round(sign_i,exp_i,sig_i,sp_i,sp_bits_i,sp_flags_i,c0_i,c1_i,c2_i,re
             flags_o = 32'h0;
         end
         else if (of) begin
-            result_o = sign_word | 32'h7f800000;
-            flags_o = 32'h5;
+            result_o = sign_word | pos_inf;
+            flags_o = of_flag | nx_flag;
         end
         else begin
             result_o = sign_word | pack;
             flags_o = 32'h0;
             if (nx) begin
-                flags_o = 32'h1;
+                flags_o = nx_flag;
                 if (tiny) begin
-                    flags_o = 32'h3;
+                    flags_o = uf_flag | nx_flag;
                 end
             end
         end
@@ -1996,6 +2009,12 @@ module fpu__special(op_i,a_i,b_i,a_zero_i,a_inf_i,a_nan_i,a_snan_i,b_zero_i,b_in
     output reg  [31:0] bits_o;
     output reg  [4:0] flags_o;
     
+    // Constant declarations
+    localparam  qnan = 32'h7fc00000;
+    localparam  pos_inf = 32'h7f800000;
+    localparam  nv_flag = 5'b10000;
+    localparam  dz_flag = 5'b1000;
+    
     // Local signals
     reg  sa;
     reg  sb;
@@ -2014,16 +2033,16 @@ module fpu__special(op_i,a_i,b_i,a_zero_i,a_inf_i,a_nan_i,a_snan_i,b_zero_i,b_in
         flags_o = 32'h0;
         if (a_nan_i | b_nan_i) begin
             sp_o = 1'b1;
-            bits_o = 32'h7fc00000;
+            bits_o = qnan;
             if (a_snan_i | b_snan_i) begin
-                flags_o = 32'h10;
+                flags_o = nv_flag;
             end
         end
         else if (op_i < 32'h2) begin
             if (a_inf_i & b_inf_i & (sa ^ sb)) begin
                 sp_o = 1'b1;
-                bits_o = 32'h7fc00000;
-                flags_o = 32'h10;
+                bits_o = qnan;
+                flags_o = nv_flag;
             end
             else if (a_inf_i) begin
                 sp_o = 1'b1;
@@ -2049,12 +2068,12 @@ module fpu__special(op_i,a_i,b_i,a_zero_i,a_inf_i,a_nan_i,a_snan_i,b_zero_i,b_in
         else if (op_i == 32'h2) begin
             if ((a_inf_i & b_zero_i) | (a_zero_i & b_inf_i)) begin
                 sp_o = 1'b1;
-                bits_o = 32'h7fc00000;
-                flags_o = 32'h10;
+                bits_o = qnan;
+                flags_o = nv_flag;
             end
             else if (a_inf_i | b_inf_i) begin
                 sp_o = 1'b1;
-                bits_o = sx | 32'h7f800000;
+                bits_o = sx | pos_inf;
             end
             else if (a_zero_i | b_zero_i) begin
                 sp_o = 1'b1;
@@ -2064,12 +2083,12 @@ module fpu__special(op_i,a_i,b_i,a_zero_i,a_inf_i,a_nan_i,a_snan_i,b_zero_i,b_in
         else begin
             if ((a_inf_i & b_inf_i) | (a_zero_i & b_zero_i)) begin
                 sp_o = 1'b1;
-                bits_o = 32'h7fc00000;
-                flags_o = 32'h10;
+                bits_o = qnan;
+                flags_o = nv_flag;
             end
             else if (a_inf_i) begin
                 sp_o = 1'b1;
-                bits_o = sx | 32'h7f800000;
+                bits_o = sx | pos_inf;
             end
             else if (b_inf_i) begin
                 sp_o = 1'b1;
@@ -2077,8 +2096,8 @@ module fpu__special(op_i,a_i,b_i,a_zero_i,a_inf_i,a_nan_i,a_snan_i,b_zero_i,b_in
             end
             else if (b_zero_i) begin
                 sp_o = 1'b1;
-                bits_o = sx | 32'h7f800000;
-                flags_o = 32'h8;
+                bits_o = sx | pos_inf;
+                flags_o = dz_flag;
             end
             else if (a_zero_i) begin
                 sp_o = 1'b1;

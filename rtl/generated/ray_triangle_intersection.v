@@ -36,6 +36,11 @@ module ray_triangle_intersection(clk,rst,data_av_i,data_i,done_o,collision_o,dat
     output reg  collision_o;
     output reg  [31:0] data_o;
     
+    // Constant declarations
+    localparam  one = 32'h3f800000;
+    localparam  epsilon = 32'h33d6bf95;
+    localparam  pos_inf = 32'h7f800000;
+    
     // Enums
     localparam State$Load = 0;
     localparam State$WaitStart = 1;
@@ -197,10 +202,10 @@ module ray_triangle_intersection(clk,rst,data_av_i,data_i,done_o,collision_o,dat
             opa = 32'h0;
         end
         else if (src_a == 32'h21) begin
-            opa = 32'h3f800000;
+            opa = one;
         end
         else if (src_a == 32'h22) begin
-            opa = 32'h33d6bf95;
+            opa = epsilon;
         end
         else if (src_a == 32'h23) begin
             opa = fpu$result_o;
@@ -213,10 +218,10 @@ module ray_triangle_intersection(clk,rst,data_av_i,data_i,done_o,collision_o,dat
             opb = 32'h0;
         end
         else if (src_b == 32'h21) begin
-            opb = 32'h3f800000;
+            opb = one;
         end
         else if (src_b == 32'h22) begin
-            opb = 32'h33d6bf95;
+            opb = epsilon;
         end
         else if (src_b == 32'h23) begin
             opb = fpu$result_o;
@@ -267,7 +272,7 @@ module ray_triangle_intersection(clk,rst,data_av_i,data_i,done_o,collision_o,dat
                     if (ctrl_rom$data[32'he] & |(miss_next & exit_mask)) begin
                         done$d = 1'b1;
                         collision$d = 1'b0;
-                        data$d = 32'h7f800000;
+                        data$d = pos_inf;
                         pc$d = 32'h0;
                         state$d = State$Done;
                     end
@@ -455,6 +460,10 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
     output reg  [31:0] result_o;
     output reg  [4:0] flags_o;
     output reg  ready_o;
+    
+    // Constant declarations
+    localparam  qnan = 32'h7fc00000;
+    localparam  nv_flag = 5'b10000;
     
     // Stub signals
     reg  [31:0] ua$x_i;
@@ -1021,13 +1030,13 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
         end
         else if (start_i & (op_i >= 32'h4)) begin
             ready$d = 1'b1;
-            result$d = 32'h7fc00000;
-            flags$d = 32'h10;
+            result$d = qnan;
+            flags$d = nv_flag;
             if (op_i == 32'h4) begin
                 result$d = cmp$result_o;
                 flags$d = 32'h0;
                 if (cmp$nv_o) begin
-                    flags$d = 32'h10;
+                    flags$d = nv_flag;
                 end
             end
         end
@@ -1199,6 +1208,9 @@ module ray_triangle_intersection__fpu__div(clk,rst,start_i,a_sig_i,b_sig_i,sign_
     output reg  [31:0] sp_bits_o;
     output reg  [4:0] sp_flags_o;
     
+    // Constant declarations
+    localparam  last_count = 4'hd;
+    
     // Stub signals
     reg  busy$d;
     wire  busy$q;
@@ -1343,7 +1355,7 @@ module ray_triangle_intersection__fpu__div(clk,rst,start_i,a_sig_i,b_sig_i,sign_
         rem$d = r2;
         quo$d = q_next;
         dvs$d = d_in;
-        done_o = busy$q & (cnt$q == 32'hd) & ~start_i;
+        done_o = busy$q & (cnt$q == last_count) & ~start_i;
         if (start_i) begin
             busy$d = 1'b1;
             cnt$d = 32'h1;
@@ -1355,7 +1367,7 @@ module ray_triangle_intersection__fpu__div(clk,rst,start_i,a_sig_i,b_sig_i,sign_
         end
         else if (busy$q) begin
             cnt$d = cnt$q + 32'h1;
-            if (cnt$q == 32'hd) begin
+            if (cnt$q == last_count) begin
                 busy$d = 1'b0;
             end
         end
@@ -1779,6 +1791,12 @@ module ray_triangle_intersection__fpu__round(sign_i,exp_i,sig_i,sp_i,sp_bits_i,s
     output reg  [31:0] result_o;
     output reg  [4:0] flags_o;
     
+    // Constant declarations
+    localparam  pos_inf = 32'h7f800000;
+    localparam  of_flag = 5'b100;
+    localparam  uf_flag = 5'b10;
+    localparam  nx_flag = 5'b1;
+    
     // Stub signals
     reg  [31:0] norm$x_i;
     wire  [31:0] norm$y_o;
@@ -1888,16 +1906,16 @@ module ray_triangle_intersection__fpu__round(sign_i,exp_i,sig_i,sp_i,sp_bits_i,s
             flags_o = 32'h0;
         end
         else if (of) begin
-            result_o = sign_word | 32'h7f800000;
-            flags_o = 32'h5;
+            result_o = sign_word | pos_inf;
+            flags_o = of_flag | nx_flag;
         end
         else begin
             result_o = sign_word | pack;
             flags_o = 32'h0;
             if (nx) begin
-                flags_o = 32'h1;
+                flags_o = nx_flag;
                 if (tiny) begin
-                    flags_o = 32'h3;
+                    flags_o = uf_flag | nx_flag;
                 end
             end
         end
@@ -2412,6 +2430,12 @@ module ray_triangle_intersection__fpu__special(op_i,a_i,b_i,a_zero_i,a_inf_i,a_n
     output reg  [31:0] bits_o;
     output reg  [4:0] flags_o;
     
+    // Constant declarations
+    localparam  qnan = 32'h7fc00000;
+    localparam  pos_inf = 32'h7f800000;
+    localparam  nv_flag = 5'b10000;
+    localparam  dz_flag = 5'b1000;
+    
     // Local signals
     reg  sa;
     reg  sb;
@@ -2430,16 +2454,16 @@ module ray_triangle_intersection__fpu__special(op_i,a_i,b_i,a_zero_i,a_inf_i,a_n
         flags_o = 32'h0;
         if (a_nan_i | b_nan_i) begin
             sp_o = 1'b1;
-            bits_o = 32'h7fc00000;
+            bits_o = qnan;
             if (a_snan_i | b_snan_i) begin
-                flags_o = 32'h10;
+                flags_o = nv_flag;
             end
         end
         else if (op_i < 32'h2) begin
             if (a_inf_i & b_inf_i & (sa ^ sb)) begin
                 sp_o = 1'b1;
-                bits_o = 32'h7fc00000;
-                flags_o = 32'h10;
+                bits_o = qnan;
+                flags_o = nv_flag;
             end
             else if (a_inf_i) begin
                 sp_o = 1'b1;
@@ -2465,12 +2489,12 @@ module ray_triangle_intersection__fpu__special(op_i,a_i,b_i,a_zero_i,a_inf_i,a_n
         else if (op_i == 32'h2) begin
             if ((a_inf_i & b_zero_i) | (a_zero_i & b_inf_i)) begin
                 sp_o = 1'b1;
-                bits_o = 32'h7fc00000;
-                flags_o = 32'h10;
+                bits_o = qnan;
+                flags_o = nv_flag;
             end
             else if (a_inf_i | b_inf_i) begin
                 sp_o = 1'b1;
-                bits_o = sx | 32'h7f800000;
+                bits_o = sx | pos_inf;
             end
             else if (a_zero_i | b_zero_i) begin
                 sp_o = 1'b1;
@@ -2480,12 +2504,12 @@ module ray_triangle_intersection__fpu__special(op_i,a_i,b_i,a_zero_i,a_inf_i,a_n
         else begin
             if ((a_inf_i & b_inf_i) | (a_zero_i & b_zero_i)) begin
                 sp_o = 1'b1;
-                bits_o = 32'h7fc00000;
-                flags_o = 32'h10;
+                bits_o = qnan;
+                flags_o = nv_flag;
             end
             else if (a_inf_i) begin
                 sp_o = 1'b1;
-                bits_o = sx | 32'h7f800000;
+                bits_o = sx | pos_inf;
             end
             else if (b_inf_i) begin
                 sp_o = 1'b1;
@@ -2493,8 +2517,8 @@ module ray_triangle_intersection__fpu__special(op_i,a_i,b_i,a_zero_i,a_inf_i,a_n
             end
             else if (b_zero_i) begin
                 sp_o = 1'b1;
-                bits_o = sx | 32'h7f800000;
-                flags_o = 32'h8;
+                bits_o = sx | pos_inf;
+                flags_o = dz_flag;
             end
             else if (a_zero_i) begin
                 sp_o = 1'b1;
