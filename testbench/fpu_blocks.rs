@@ -143,34 +143,41 @@ fn unpack_classifies_and_keeps_the_value() {
     assert!(finite > 40_000, "only {finite} finite operands");
 }
 
+/// Gives a core (`AddCore` or `MulCore`, same operand ports) the unpacked
+/// `a` and `b`.
+macro_rules! set_operands {
+    ($core: expr, $a: expr, $b: expr) => {{
+        let (sa, ea, ma) = unpacked($a);
+        let (sb, eb, mb) = unpacked($b);
+        $core.a_sign_i.next = sa;
+        $core.a_exp_i.next = exp10(ea).into();
+        $core.a_sig_i.next = (ma as u64).into();
+        $core.b_sign_i.next = sb;
+        $core.b_exp_i.next = exp10(eb).into();
+        $core.b_sig_i.next = (mb as u64).into();
+    }};
+}
+
+/// A core's settled output: (sign, exp, sig).
+macro_rules! core_output {
+    ($core: expr) => {{
+        settle($core);
+        ($core.sign_o.val(), from_exp10($core.exp_o.val().to_u32()), $core.sig_o.val().to_u32())
+    }};
+}
+
 /// The add core's output for `op` (ADD or SUB) on `a`, `b`: (sign, exp, sig).
 fn add_core(core: &mut AddCore, op: u8, a: u32, b: u32) -> (bool, i32, u32) {
     let b_eff = if op == op::SUB { b ^ 0x8000_0000 } else { b };
-    let (sa, ea, ma) = unpacked(a);
-    let (sb, eb, mb) = unpacked(b_eff);
-    core.a_sign_i.next = sa;
-    core.a_exp_i.next = exp10(ea).into();
-    core.a_sig_i.next = (ma as u64).into();
-    core.b_sign_i.next = sb;
-    core.b_exp_i.next = exp10(eb).into();
-    core.b_sig_i.next = (mb as u64).into();
+    set_operands!(core, a, b_eff);
     core.swap_i.next = f32::from_bits(a).abs() < f32::from_bits(b).abs();
-    settle(core);
-    (core.sign_o.val(), from_exp10(core.exp_o.val().to_u32()), core.sig_o.val().to_u32())
+    core_output!(core)
 }
 
 /// The mul core's output on `a`, `b`: (sign, exp, sig).
 fn mul_core(core: &mut MulCore, a: u32, b: u32) -> (bool, i32, u32) {
-    let (sa, ea, ma) = unpacked(a);
-    let (sb, eb, mb) = unpacked(b);
-    core.a_sign_i.next = sa;
-    core.a_exp_i.next = exp10(ea).into();
-    core.a_sig_i.next = (ma as u64).into();
-    core.b_sign_i.next = sb;
-    core.b_exp_i.next = exp10(eb).into();
-    core.b_sig_i.next = (mb as u64).into();
-    settle(core);
-    (core.sign_o.val(), from_exp10(core.exp_o.val().to_u32()), core.sig_o.val().to_u32())
+    set_operands!(core, a, b);
+    core_output!(core)
 }
 
 #[test]
