@@ -17,9 +17,9 @@ every engine is compared with the golden model bit for bit (collision_o, data_o)
 latencies with the cycle model; the table says whether they agree.\n\n\
 A simulator that is not installed gets a `not run` row with the install command. Exit status: 1 if an engine \
 failed or disagreed with the golden model, or (with CI=true) if one could not run; else 0.\n\n\
-Time, on 2 cores: the native simulation runs about 200 requests/s, Icarus about 65/s, Verilator about \
-15,000/s, so the default (2000 requests, 5 runs, plus as many one-request runs) takes about 4 minutes, \
-with the cold Verilator build (about 10 s).",
+Time, on 2 cores: the native simulation runs about 1,500 requests/s, Icarus about 65/s, Verilator about \
+15,000/s, so the default (2000 requests, 5 runs, plus as many one-request runs) takes about 3 minutes, \
+nearly all of it Icarus, with the cold Verilator build (about 10 s).",
     after_help = "Example: raytri bench --vectors 200 --runs 3 --engines golden,native,verilator --json target/bench.json"
 )]
 pub struct Args {
