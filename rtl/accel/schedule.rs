@@ -263,23 +263,34 @@ const SEARCH_ROUNDS: usize = 3000;
 const SEARCH_SPREAD: u64 = 12;
 
 /// The order in which `keys` (lower first) place the operations, with every
-/// operation after its producers.
+/// operation after its producers: of the operations whose producers are all
+/// placed, the one of lowest (key, index) goes next (Kahn's algorithm with a
+/// priority queue).
 fn topological(keys: &[i64], prog: &Program) -> Vec<usize> {
+    use std::cmp::Reverse;
+    use std::collections::BinaryHeap;
     let n = keys.len();
-    let mut placed = vec![false; n];
-    let mut order = Vec::with_capacity(n);
-    while order.len() < n {
-        let next = (0..n)
-            .filter(|&i| !placed[i])
-            .filter(|&i| {
-                let o = &prog.ops[i];
-                [o.a, o.b].iter().all(|&s| op_index(s).map_or(true, |p| placed[p]))
-            })
-            .min_by_key(|&i| (keys[i], i))
-            .unwrap();
-        placed[next] = true;
-        order.push(next);
+    let mut waiting = vec![0u32; n];
+    let mut consumers: Vec<Vec<usize>> = vec![vec![]; n];
+    for (i, o) in prog.ops.iter().enumerate() {
+        for p in [o.a, o.b].into_iter().filter_map(op_index) {
+            waiting[i] += 1;
+            consumers[p].push(i);
+        }
     }
+    let mut ready: BinaryHeap<Reverse<(i64, usize)>> =
+        (0..n).filter(|&i| waiting[i] == 0).map(|i| Reverse((keys[i], i))).collect();
+    let mut order = Vec::with_capacity(n);
+    while let Some(Reverse((_, i))) = ready.pop() {
+        order.push(i);
+        for &c in &consumers[i] {
+            waiting[c] -= 1;
+            if waiting[c] == 0 {
+                ready.push(Reverse((keys[c], c)));
+            }
+        }
+    }
+    assert_eq!(order.len(), n, "program must be in dependency order");
     order
 }
 
@@ -296,8 +307,16 @@ impl Placer<'_> {
     fn place(&self, order: &[usize]) -> Vec<u32> {
         let n = order.len();
         let mut issue: Vec<Option<u32>> = vec![None; n];
-        let mut issue_taken = std::collections::BTreeSet::new();
-        let mut due_taken = std::collections::BTreeSet::new();
+        // Steps whose issue slot / result slot is taken.
+        let mut issue_taken: Vec<bool> = vec![];
+        let mut due_taken: Vec<bool> = vec![];
+        let taken = |v: &Vec<bool>, t: u32| v.get(t as usize).copied().unwrap_or(false);
+        let take = |v: &mut Vec<bool>, t: u32| {
+            if v.len() <= t as usize {
+                v.resize(t as usize + 1, false);
+            }
+            v[t as usize] = true;
+        };
         let mut divs: Vec<u32> = vec![];
         for &i in order {
             let o = &self.prog.ops[i];
@@ -311,14 +330,14 @@ impl Placer<'_> {
             loop {
                 let div_ok = o.op != FpuOp::Div
                     || divs.iter().all(|&d| t.abs_diff(d) >= crate::rtl::fpu::DIV_INTERVAL);
-                if !issue_taken.contains(&t) && !due_taken.contains(&(t + self.lat[i])) && div_ok {
+                if !taken(&issue_taken, t) && !taken(&due_taken, t + self.lat[i]) && div_ok {
                     break;
                 }
                 t += 1;
             }
             issue[i] = Some(t);
-            issue_taken.insert(t);
-            due_taken.insert(t + self.lat[i]);
+            take(&mut issue_taken, t);
+            take(&mut due_taken, t + self.lat[i]);
             if o.op == FpuOp::Div {
                 divs.push(t);
             }
