@@ -37,23 +37,31 @@ use super::microcode::{self, Microcode, PC_BITS};
 use super::program::moller_trumbore;
 use super::regfile::RegFile;
 use super::schedule::{schedule, Schedule};
-use crate::rtl::fpu::Fpu;
-use rust_hdl::prelude::*;
+use crate::rtl::fpu::{code, Fpu};
+use crate::rtl::prelude::*;
 use rust_hdl::widgets::prelude::ROM;
 use std::sync::OnceLock;
 
-/// The top FSM.
-#[derive(Copy, Clone, PartialEq, Eq, Debug, LogicState)]
-pub enum State {
-    /// Taking the 15 input words, one per cycle with `data_av_i` high.
-    Load,
-    /// All words in; the next `data_av_i` is the start strobe, and microcode
-    /// step 0 runs in that very cycle.
-    WaitStart,
-    /// Running microcode step `pc` (1, 2, …) every cycle until an exit.
-    Run,
-    /// `done_o` is high; `data_av_i` is still ignored. Next: `Load`.
-    Done,
+pub use fsm::State;
+
+/// The FSM's state type. Its own module because `LogicState` expands to code
+/// naming Rust-HDL's own `Bits`, which the block files shadow.
+mod fsm {
+    use rust_hdl::prelude::*;
+
+    /// The top FSM.
+    #[derive(Copy, Clone, PartialEq, Eq, Debug, LogicState)]
+    pub enum State {
+        /// Taking the 15 input words, one per cycle with `data_av_i` high.
+        Load,
+        /// All words in; the next `data_av_i` is the start strobe, and microcode
+        /// step 0 runs in that very cycle.
+        WaitStart,
+        /// Running microcode step `pc` (1, 2, …) every cycle until an exit.
+        Run,
+        /// `done_o` is high; `data_av_i` is still ignored. Next: `Load`.
+        Done,
+    }
 }
 
 /// The schedule and microcode of the default configuration (forwarding
@@ -89,8 +97,9 @@ pub struct RayTriangleIntersection {
     pub state: DFF<State>,
     /// Next input word to load: 0‥14 in `Load`, 0 elsewhere (invariant).
     pub word: DFF<Bits<4>>,
-    /// Microcode step executing this cycle (0 outside `Run`).
-    pub pc: DFF<Bits<PC_BITS>>,
+    /// Microcode step executing this cycle (0 outside `Run`). Rust-HDL's own
+    /// `Bits` type, because it addresses Rust-HDL's `ROM` widget.
+    pub pc: DFF<HdlBits<PC_BITS>>,
     /// Misses recorded per exit group {T, V, U, Parallel} (bit 0 = Parallel).
     miss: DFF<Bits<4>>,
     done: DFF<Bit>,
@@ -106,7 +115,17 @@ pub struct RayTriangleIntersection {
     miss_next: Signal<Local, Bits<4>>,
     opa: Signal<Local, Bits<32>>,
     opb: Signal<Local, Bits<32>>,
+    /// The microcode's constant operands (`SRC_ONE`, `SRC_EPSILON`) and the
+    /// miss answer.
+    one: Param<ONE, 32>,
+    epsilon: Param<EPSILON, 32>,
+    pos_inf: Param<{ code::INF }, 32>,
 }
+
+/// 1.0 as binary32.
+pub const ONE: u64 = 0x3F80_0000;
+/// EPSILON of SPEC §2: 1e-7 as binary32.
+pub const EPSILON: u64 = 0x33D6_BF95;
 
 impl Default for RayTriangleIntersection {
     fn default() -> Self {
@@ -141,6 +160,9 @@ impl Default for RayTriangleIntersection {
             miss_next: Default::default(),
             opa: Default::default(),
             opb: Default::default(),
+            one: Default::default(),
+            epsilon: Default::default(),
+            pos_inf: Default::default(),
         }
     }
 }
@@ -170,9 +192,9 @@ impl Logic for RayTriangleIntersection {
         if self.src_a.val() == 32 {
             self.opa.next = 0.into();
         } else if self.src_a.val() == 33 {
-            self.opa.next = 0x3F80_0000.into();
+            self.opa.next = self.one.val();
         } else if self.src_a.val() == 34 {
-            self.opa.next = 0x33D6_BF95.into();
+            self.opa.next = self.epsilon.val();
         } else if self.src_a.val() == 35 {
             self.opa.next = self.fpu.result_o.val();
         }
@@ -183,9 +205,9 @@ impl Logic for RayTriangleIntersection {
         if self.src_b.val() == 32 {
             self.opb.next = 0.into();
         } else if self.src_b.val() == 33 {
-            self.opb.next = 0x3F80_0000.into();
+            self.opb.next = self.one.val();
         } else if self.src_b.val() == 34 {
-            self.opb.next = 0x33D6_BF95.into();
+            self.opb.next = self.epsilon.val();
         } else if self.src_b.val() == 35 {
             self.opb.next = self.fpu.result_o.val();
         }
@@ -239,7 +261,7 @@ impl Logic for RayTriangleIntersection {
                 {
                     self.done.d.next = true;
                     self.collision.d.next = false;
-                    self.data.d.next = 0x7F80_0000.into();
+                    self.data.d.next = self.pos_inf.val();
                     self.pc.d.next = 0.into();
                     self.state.d.next = State::Done;
                 } else if self.ctrl_rom.data.val().get_bit(15) {
