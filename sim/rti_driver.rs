@@ -12,6 +12,7 @@
 //! invariants of the design's internals ([`Native`]).
 use super::fpu_driver::Backend;
 use super::native::Clocked;
+use super::verilated::{self, PortId};
 use super::verilog::{self, Bench, Compiled, Simulator};
 use crate::rtl::accel::{RayTriangleIntersection, State};
 use crate::rtl::fpu::{DIV_INTERVAL, LATENCY};
@@ -19,6 +20,7 @@ use anyhow::{bail, Context, Result};
 use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 /// The inputs of one cycle.
 #[derive(Copy, Clone, Debug, PartialEq, Eq, Default)]
@@ -156,6 +158,161 @@ pub struct Violation {
     pub what: String,
 }
 
+/// The accelerator's ports, cycle by cycle: what a cycle-level driver
+/// needs of a simulator. In each cycle the outputs are sampled first
+/// ([`Ports::outputs`]), then the cycle's inputs applied and the cycle ended
+/// by a rising edge ([`Ports::cycle`]).
+pub trait Ports {
+    /// The outputs of the current cycle, before its inputs apply.
+    fn outputs(&mut self) -> Outputs;
+    /// Applies `inp` and ends the cycle (rising edge).
+    fn cycle(&mut self, inp: CycleIn);
+}
+
+/// The monitor of the outputs: plays `trace` on `dut` and logs every cycle
+/// where `done_o` is high or an output changed (cycle 0 always).
+pub fn play(dut: &mut impl Ports, trace: &Trace) -> Log {
+    let mut log = Log::default();
+    let mut prev = Outputs::default();
+    let mut cycle = 0u64;
+    for inp in trace.iter() {
+        let o = dut.outputs();
+        if cycle == 0 || o.done || o != prev {
+            log.events.push((cycle, o));
+        }
+        prev = o;
+        dut.cycle(inp);
+        cycle += 1;
+    }
+    let o = dut.outputs();
+    if cycle == 0 || o.done || o != prev {
+        log.events.push((cycle, o));
+    }
+    log.end = cycle;
+    log
+}
+
+/// The native Rust-HDL model behind [`Ports`], optionally with the monitor
+/// of its internals ([`Native`]) and a VCD of every signal.
+pub struct NativePorts {
+    sim: Clocked<RayTriangleIntersection>,
+    monitor: Option<Invariants>,
+}
+
+impl NativePorts {
+    /// A fresh model; `invariants` checks the internals every cycle; `vcd`
+    /// traces every signal.
+    pub fn new(invariants: bool, vcd: Option<&Path>) -> Result<NativePorts> {
+        let mut sim = Clocked::new(RayTriangleIntersection::default());
+        if let Some(p) = vcd {
+            if let Some(d) = p.parent() {
+                std::fs::create_dir_all(d).ok();
+            }
+            let f = std::fs::File::create(p).with_context(|| format!("cannot create {}", p.display()))?;
+            sim.trace_to(Box::new(std::io::BufWriter::new(f)));
+        }
+        let monitor = invariants.then(|| Invariants {
+            steps: crate::rtl::accel::default_schedule().0.steps.len() as u64,
+            ..Default::default()
+        });
+        Ok(NativePorts { sim, monitor })
+    }
+
+    /// Stops the VCD; returns the invariant violations and FPU starts.
+    pub fn finish(mut self) -> (Vec<Violation>, u64) {
+        self.sim.finish_trace();
+        self.monitor.map_or((vec![], 0), |m| (m.violations, m.starts))
+    }
+}
+
+impl Ports for NativePorts {
+    fn outputs(&mut self) -> Outputs {
+        self.sim.settle();
+        let u = &self.sim.uut;
+        Outputs { done: u.done_o.val(), collision: u.collision_o.val(), data: u.data_o.val().to_u32() }
+    }
+
+    fn cycle(&mut self, inp: CycleIn) {
+        let u = &mut self.sim.uut;
+        u.rst.next = inp.rst;
+        u.data_av_i.next = inp.av;
+        u.data_i.next = (inp.data as u64).into();
+        if let Some(m) = &mut self.monitor {
+            self.sim.settle();
+            m.check(&self.sim.uut, inp);
+        }
+        self.sim.cycle();
+    }
+}
+
+/// State of the invariant monitor (see [`Native`]).
+#[derive(Default)]
+struct Invariants {
+    steps: u64,
+    cycle: u64,
+    due: BTreeMap<u64, u8>,
+    last_div: Option<u64>,
+    starts: u64,
+    violations: Vec<Violation>,
+}
+
+impl Invariants {
+    /// The invariants of this cycle, its inputs applied and settled.
+    fn check(&mut self, u: &RayTriangleIntersection, inp: CycleIn) {
+        let cycle = self.cycle;
+        let mut viol = |what: String| self.violations.push(Violation { cycle, what });
+        let state = u.state.q.val();
+        let pc = u.pc.q.val().index() as u64;
+        if u.fpu.start_i.val() {
+            self.starts += 1;
+            let gated = state == State::Run || (state == State::WaitStart && inp.av);
+            if !gated {
+                viol(format!("FPU started in state {state:?}"));
+            }
+            let op = u.fpu.op_i.val().index() as u8;
+            let d = cycle + LATENCY[op as usize] as u64;
+            if let Some(other) = self.due.insert(d, op) {
+                viol(format!("op {op} result due at cycle {d} together with op {other}"));
+            }
+            if op == 3 {
+                if let Some(l) = self.last_div {
+                    if cycle - l < DIV_INTERVAL as u64 {
+                        viol(format!("div {} cycles after the previous one", cycle - l));
+                    }
+                }
+                self.last_div = Some(cycle);
+            }
+        }
+        if state == State::Run && !inp.rst {
+            let ctrl = u.ctrl_rom.data.val().to_u32();
+            let iw = u.issue_rom.data.val().to_u32();
+            let forwards = iw & 1 != 0
+                && ((iw >> 4) & 0x3F == crate::rtl::accel::microcode::SRC_FORWARD
+                    || (iw >> 11) & 0x3F == crate::rtl::accel::microcode::SRC_FORWARD);
+            let consumes = ctrl & 1 != 0 || (ctrl >> 6) & 0xF != 0 || forwards;
+            if consumes && !u.fpu.ready_o.val() {
+                viol(format!("step {pc} uses result_o but ready_o is low"));
+            }
+            if pc == 0 || pc >= self.steps {
+                viol(format!("pc {pc} outside the program in Run"));
+            }
+        } else if state != State::Run && pc != 0 {
+            viol(format!("pc {pc} in state {state:?}"));
+        }
+        let word = u.word.q.val().index();
+        if (state == State::Load && word > 14) || (state != State::Load && word != 0) {
+            viol(format!("word counter {word} in state {state:?}"));
+        }
+        if inp.rst {
+            // The FPU is reset too: nothing it had in flight comes out.
+            self.due.clear();
+            self.last_div = None;
+        }
+        self.due.retain(|&d, _| d > cycle);
+        self.cycle += 1;
+    }
+}
+
 /// Native run: the log plus the invariants checked every cycle:
 /// - the FPU is started only by the sequencer: in `Run`, or in `WaitStart`
 ///   in the start-strobe cycle (the sequencer is its only client, so one
@@ -174,101 +331,80 @@ pub struct Native {
 
 /// Plays `trace` on the native model; optionally writes a VCD of every signal.
 pub fn run_native(trace: &Trace, vcd: Option<&Path>) -> Result<Native> {
-    let mut sim = Clocked::new(RayTriangleIntersection::default());
-    if let Some(p) = vcd {
-        if let Some(d) = p.parent() {
-            std::fs::create_dir_all(d).ok();
+    let mut dut = NativePorts::new(true, vcd)?;
+    let log = play(&mut dut, trace);
+    let (violations, fpu_starts) = dut.finish();
+    Ok(Native { log, violations, fpu_starts })
+}
+
+/// The emitted `ray_triangle_intersection.v`, Verilated in process
+/// ([`super::verilated`]) behind [`Ports`].
+pub struct VerilatedPorts {
+    m: verilated::Model,
+    clk: PortId,
+    rst: PortId,
+    av: PortId,
+    data_i: PortId,
+    done: PortId,
+    collision: PortId,
+    data_o: PortId,
+}
+
+/// The in-process Verilator build of the emitted accelerator (cached).
+pub fn verilated_library(trace: bool) -> Result<Arc<verilated::Library>> {
+    verilated::build(&Bench {
+        name: "ray_triangle_intersection".into(),
+        top: "ray_triangle_intersection".into(),
+        sources: vec![("ray_triangle_intersection.v".into(), crate::rtl::emit::accelerator_verilog())],
+        verilator_config: vec![("lint.vlt".into(), super::fpu_driver::VERILATOR_WAIVERS.into())],
+        defines: vec![],
+        trace,
+    })
+}
+
+impl VerilatedPorts {
+    /// A fresh model of `lib` (from [`verilated_library`]); `vcd` traces it
+    /// (a library built with trace support).
+    pub fn new(lib: &Arc<verilated::Library>, vcd: Option<&Path>) -> Result<VerilatedPorts> {
+        let mut m = lib.model();
+        if let Some(p) = vcd {
+            m.trace_to(p)?;
         }
-        let f = std::fs::File::create(p).with_context(|| format!("cannot create {}", p.display()))?;
-        sim.trace_to(Box::new(std::io::BufWriter::new(f)));
+        Ok(VerilatedPorts {
+            clk: m.port("clk")?,
+            rst: m.port("rst")?,
+            av: m.port("data_av_i")?,
+            data_i: m.port("data_i")?,
+            done: m.port("done_o")?,
+            collision: m.port("collision_o")?,
+            data_o: m.port("data_o")?,
+            m,
+        })
     }
-    let steps = crate::rtl::accel::default_schedule().0.steps.len() as u64;
-    let mut log = Log::default();
-    let mut violations = vec![];
-    let mut due: BTreeMap<u64, u8> = BTreeMap::new();
-    let mut last_div: Option<u64> = None;
-    let mut prev = Outputs::default();
-    let mut starts = 0;
-    let mut cycle = 0u64;
-    let mut viol = |cycle: u64, what: String| violations.push(Violation { cycle, what });
-    let sample = |sim: &Clocked<RayTriangleIntersection>| Outputs {
-        done: sim.uut.done_o.val(),
-        collision: sim.uut.collision_o.val(),
-        data: sim.uut.data_o.val().to_u32(),
-    };
-    for inp in trace.iter() {
-        sim.settle();
-        let o = sample(&sim);
-        if cycle == 0 || o.done || o != prev {
-            log.events.push((cycle, o));
-        }
-        prev = o;
-        sim.uut.rst.next = inp.rst;
-        sim.uut.data_av_i.next = inp.av;
-        sim.uut.data_i.next = (inp.data as u64).into();
-        sim.settle();
-        // Invariants of this cycle.
-        let u = &sim.uut;
-        let state = u.state.q.val();
-        let pc = u.pc.q.val().index() as u64;
-        let start = u.fpu.start_i.val();
-        if start {
-            starts += 1;
-            let gated = state == State::Run || (state == State::WaitStart && inp.av);
-            if !gated {
-                viol(cycle, format!("FPU started in state {state:?}"));
-            }
-            let op = u.fpu.op_i.val().index() as u8;
-            let d = cycle + LATENCY[op as usize] as u64;
-            if let Some(other) = due.insert(d, op) {
-                viol(cycle, format!("op {op} result due at cycle {d} together with op {other}"));
-            }
-            if op == 3 {
-                if let Some(l) = last_div {
-                    if cycle - l < DIV_INTERVAL as u64 {
-                        viol(cycle, format!("div {} cycles after the previous one", cycle - l));
-                    }
-                }
-                last_div = Some(cycle);
-            }
-        }
-        if state == State::Run && !inp.rst {
-            let ctrl = u.ctrl_rom.data.val().to_u32();
-            let iw = u.issue_rom.data.val().to_u32();
-            let forwards = iw & 1 != 0
-                && ((iw >> 4) & 0x3F == crate::rtl::accel::microcode::SRC_FORWARD
-                    || (iw >> 11) & 0x3F == crate::rtl::accel::microcode::SRC_FORWARD);
-            let consumes = ctrl & 1 != 0 || (ctrl >> 6) & 0xF != 0 || forwards;
-            if consumes && !u.fpu.ready_o.val() {
-                viol(cycle, format!("step {pc} uses result_o but ready_o is low"));
-            }
-            if pc == 0 || pc >= steps {
-                viol(cycle, format!("pc {pc} outside the program in Run"));
-            }
-        } else if state != State::Run && pc != 0 {
-            viol(cycle, format!("pc {pc} in state {state:?}"));
-        }
-        let word = u.word.q.val().index();
-        if (state == State::Load && word > 14) || (state != State::Load && word != 0) {
-            viol(cycle, format!("word counter {word} in state {state:?}"));
-        }
-        if inp.rst {
-            // The FPU is reset too: nothing it had in flight comes out.
-            due.clear();
-            last_div = None;
-        }
-        due.retain(|&d, _| d > cycle);
-        sim.cycle();
-        cycle += 1;
+
+    /// Flushes and closes the VCD, if any.
+    pub fn finish(&mut self) {
+        self.m.finish_trace();
     }
-    sim.settle();
-    let o = sample(&sim);
-    if cycle == 0 || o.done || o != prev {
-        log.events.push((cycle, o));
+}
+
+impl Ports for VerilatedPorts {
+    #[inline]
+    fn outputs(&mut self) -> Outputs {
+        Outputs {
+            done: self.m.get(self.done) != 0,
+            collision: self.m.get(self.collision) != 0,
+            data: self.m.get(self.data_o) as u32,
+        }
     }
-    log.end = cycle;
-    sim.finish_trace();
-    Ok(Native { log, violations, fpu_starts: starts })
+
+    #[inline]
+    fn cycle(&mut self, inp: CycleIn) {
+        self.m.set(self.rst, inp.rst as u64);
+        self.m.set(self.av, inp.av as u64);
+        self.m.set(self.data_i, inp.data as u64);
+        self.m.cycle(self.clk);
+    }
 }
 
 /// The accelerator testbench.

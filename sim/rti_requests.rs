@@ -8,73 +8,70 @@
 //! `done_o`) itself: nothing here knows the design's latencies. The native
 //! driver and `tb/rti_req_tb.v` follow the same cycle rules (cycle 0 is a
 //! reset cycle; inputs are applied after sampling the outputs of a cycle).
-use super::native::Clocked;
+use super::rti_driver::{CycleIn, NativePorts, Ports, VerilatedPorts};
+use super::verilated::Library;
 use super::verilog::{self, Bench, Compiled, Simulator};
-use crate::rtl::accel::RayTriangleIntersection;
+pub use crate::spec::{Request, Response};
 use anyhow::{bail, Context, Result};
 use std::io::Write;
 use std::path::Path;
-
-/// The accelerator's answer to one request.
-#[derive(Copy, Clone, Debug, PartialEq, Eq)]
-pub struct Response {
-    pub collision: bool,
-    pub data: u32,
-    /// Cycles from the start strobe to `done_o`.
-    pub latency: u32,
-}
+use std::sync::Arc;
 
 /// Cycles to wait for `done_o` before declaring the unit hung.
 pub const TIMEOUT: u32 = 1000;
 
-/// Native model, reactive driver. Optionally writes a VCD of every signal.
-pub fn run_native(reqs: &[[u32; 15]], vcd: Option<&Path>) -> Result<Vec<Response>> {
-    let mut sim = Clocked::new(RayTriangleIntersection::default());
-    if let Some(p) = vcd {
-        if let Some(d) = p.parent() {
-            std::fs::create_dir_all(d).ok();
-        }
-        let f = std::fs::File::create(p).with_context(|| format!("cannot create {}", p.display()))?;
-        sim.trace_to(Box::new(std::io::BufWriter::new(f)));
-    }
-    let set = |sim: &mut Clocked<RayTriangleIntersection>, rst: bool, av: bool, data: u32| {
-        sim.uut.rst.next = rst;
-        sim.uut.data_av_i.next = av;
-        sim.uut.data_i.next = (data as u64).into();
-        sim.cycle();
-    };
-    set(&mut sim, true, false, 0); // cycle 0
+/// The reactive request driver, on any simulator's [`Ports`]: cycle 0 is a
+/// reset cycle; each request is sent one word per cycle, then the start
+/// strobe; the driver waits for `done_o` (at most [`TIMEOUT`] cycles) and
+/// sends the next request's first word in the cycle after it; a few idle
+/// cycles end the run.
+pub fn drive(dut: &mut impl Ports, reqs: &[Request]) -> Result<Vec<Response>> {
+    let word = |data| CycleIn { rst: false, av: true, data };
+    let idle = CycleIn::default();
+    dut.cycle(CycleIn { rst: true, av: false, data: 0 }); // cycle 0
     let mut out = Vec::with_capacity(reqs.len());
     for (n, w) in reqs.iter().enumerate() {
         for &x in w {
-            set(&mut sim, false, true, x);
+            dut.cycle(word(x));
         }
-        set(&mut sim, false, true, 0); // start strobe
+        dut.cycle(word(0)); // start strobe
         let mut waited = 1;
-        loop {
-            sim.settle();
-            if sim.uut.done_o.val() {
-                break;
+        let o = loop {
+            let o = dut.outputs();
+            if o.done {
+                break o;
             }
             if waited > TIMEOUT {
                 bail!("request {}: no done_o within {TIMEOUT} cycles of the start strobe", n + 1);
             }
-            set(&mut sim, false, false, 0);
+            dut.cycle(idle);
             waited += 1;
-        }
-        out.push(Response {
-            collision: sim.uut.collision_o.val(),
-            data: sim.uut.data_o.val().to_u32(),
-            latency: waited,
-        });
-        set(&mut sim, false, false, 0); // the done cycle
+        };
+        out.push(Response { collision: o.collision, data: o.data, latency: waited });
+        dut.cycle(idle); // the done cycle
     }
     // A few idle cycles, so a trace shows the outputs holding after done_o.
     for _ in 0..4 {
-        set(&mut sim, false, false, 0);
+        dut.cycle(idle);
     }
-    sim.finish_trace();
     Ok(out)
+}
+
+/// Native model, reactive driver. Optionally writes a VCD of every signal.
+pub fn run_native(reqs: &[Request], vcd: Option<&Path>) -> Result<Vec<Response>> {
+    let mut dut = NativePorts::new(false, vcd)?;
+    let out = drive(&mut dut, reqs);
+    dut.finish();
+    out
+}
+
+/// The emitted Verilog Verilated in process ([`rti_driver::verilated_library`]),
+/// reactive driver; `vcd` needs a library built with trace support.
+pub fn run_verilated(lib: &Arc<Library>, reqs: &[Request], vcd: Option<&Path>) -> Result<Vec<Response>> {
+    let mut dut = VerilatedPorts::new(lib, vcd)?;
+    let out = drive(&mut dut, reqs);
+    dut.finish();
+    out
 }
 
 /// The request testbench.
@@ -92,7 +89,7 @@ pub fn build(sim: Simulator, trace: bool) -> Result<Compiled> {
 }
 
 /// Runs `reqs` on a built request testbench in `workdir`.
-pub fn run_compiled(bench: &Compiled, reqs: &[[u32; 15]], workdir: &Path, vcd: Option<&Path>) -> Result<Vec<Response>> {
+pub fn run_compiled(bench: &Compiled, reqs: &[Request], workdir: &Path, vcd: Option<&Path>) -> Result<Vec<Response>> {
     std::fs::create_dir_all(workdir).with_context(|| format!("cannot create {}", workdir.display()))?;
     let vec_path = workdir.join("requests.txt");
     let out_path = workdir.join("responses.txt");

@@ -138,15 +138,10 @@ fn fnv1a(h: &mut u64, bytes: &[u8]) {
 }
 
 fn tool_version(sim: Simulator) -> String {
-    let (cmd, arg) = match sim {
-        Simulator::Icarus => ("iverilog", "-V"),
-        Simulator::Verilator => ("verilator", "--version"),
-    };
-    Command::new(cmd)
-        .arg(arg)
-        .output()
-        .map(|o| String::from_utf8_lossy(&o.stdout).lines().next().unwrap_or("").to_string())
-        .unwrap_or_default()
+    match sim {
+        Simulator::Icarus => version_of("iverilog", "-V"),
+        Simulator::Verilator => version_of("verilator", "--version"),
+    }
 }
 
 fn build_args(sim: Simulator, bench: &Bench) -> Vec<String> {
@@ -182,58 +177,43 @@ fn entry_lock(key: &Path) -> Arc<Mutex<()>> {
     m.entry(key.to_path_buf()).or_default().clone()
 }
 
-/// Builds `bench` for `sim`, or returns the cached build.
-pub fn build(sim: Simulator, bench: &Bench) -> Result<Compiled> {
-    require(sim)?;
-    let args = build_args(sim, bench);
-    let mut h = 0xCBF2_9CE4_8422_2325u64;
-    fnv1a(&mut h, tool_version(sim).as_bytes());
-    for a in &args {
-        fnv1a(&mut h, a.as_bytes());
+/// FNV-1a hash of the parts of a build: the key of its cache entry.
+#[derive(Clone, Copy, Debug)]
+pub struct BuildKey(u64);
+
+impl Default for BuildKey {
+    fn default() -> Self {
+        BuildKey(0xCBF2_9CE4_8422_2325)
     }
-    for (n, t) in bench.sources.iter().chain(bench.verilator_config.iter()) {
-        fnv1a(&mut h, n.as_bytes());
-        fnv1a(&mut h, t.as_bytes());
+}
+
+impl BuildKey {
+    /// Adds one part (separated from the next, so ("ab","c") and ("a","bc") differ).
+    pub fn add(&mut self, bytes: &[u8]) -> &mut Self {
+        fnv1a(&mut self.0, bytes);
+        self
     }
-    let cache = target_dir().join("sim-cache").join(sim.name());
-    let dir = cache.join(format!("{}-{:016x}", bench.name, h));
-    let exe = match sim {
-        Simulator::Icarus => dir.join("bench.vvp"),
-        Simulator::Verilator => dir.join("obj").join("bench"),
-    };
+}
+
+/// A build cached in `target/sim-cache/KIND/NAME-KEY/`: returns that
+/// directory, after `make` has filled it if it was not there (`make` gets a
+/// private directory, moved into place once it returns `Ok`, so a concurrent
+/// process never sees a half-built entry; a `built.ok` stamp marks a
+/// complete one). Parallel callers in one process build an entry once.
+pub fn cached_build(kind: &str, name: &str, key: BuildKey, make: impl FnOnce(&Path) -> Result<()>) -> Result<PathBuf> {
+    let cache = target_dir().join("sim-cache").join(kind);
+    let dir = cache.join(format!("{name}-{:016x}", key.0));
     let lock = entry_lock(&dir);
     let _guard = lock.lock().unwrap_or_else(|e| e.into_inner());
     let stamp = dir.join("built.ok");
-    if stamp.is_file() && exe.is_file() {
-        return Ok(Compiled { sim, dir, exe });
+    if stamp.is_file() {
+        return Ok(dir);
     }
-    // Build in a private directory, then move it into place, so that a
-    // concurrent process never sees a half-built entry.
     std::fs::create_dir_all(&cache).with_context(|| format!("cannot create {}", cache.display()))?;
-    let tmp = cache.join(format!(".{}-{:016x}.tmp{}", bench.name, h, std::process::id()));
+    let tmp = cache.join(format!(".{name}-{:016x}.tmp{}", key.0, std::process::id()));
     let _ = std::fs::remove_dir_all(&tmp);
     std::fs::create_dir_all(&tmp)?;
-    for (n, t) in bench.sources.iter().chain(bench.verilator_config.iter()) {
-        std::fs::write(tmp.join(n), t).with_context(|| format!("cannot write {n}"))?;
-    }
-    let tool = match sim {
-        Simulator::Icarus => "iverilog",
-        Simulator::Verilator => "verilator",
-    };
-    let out = Command::new(tool)
-        .args(&args)
-        .current_dir(&tmp)
-        .output()
-        .with_context(|| format!("cannot run {tool}"))?;
-    std::fs::write(tmp.join("build.log"), [&out.stdout[..], &out.stderr[..]].concat())?;
-    if !out.status.success() {
-        bail!(
-            "{tool} failed to build {} (log: {}):\n{}",
-            bench.name,
-            tmp.join("build.log").display(),
-            tail(&String::from_utf8_lossy(&out.stderr), 40)
-        );
-    }
+    make(&tmp)?;
     std::fs::write(tmp.join("built.ok"), "")?;
     if std::fs::rename(&tmp, &dir).is_err() {
         // Another process finished the same build first: use it.
@@ -242,6 +222,74 @@ pub fn build(sim: Simulator, bench: &Bench) -> Result<Compiled> {
             bail!("cannot move {} into place", tmp.display());
         }
     }
+    Ok(dir)
+}
+
+/// Writes the sources and configuration files of `bench` into `dir`.
+pub fn write_sources(bench: &Bench, dir: &Path) -> Result<()> {
+    for (n, t) in bench.sources.iter().chain(bench.verilator_config.iter()) {
+        std::fs::write(dir.join(n), t).with_context(|| format!("cannot write {n}"))?;
+    }
+    Ok(())
+}
+
+/// Adds the sources and configuration files of `bench` to `key`.
+pub fn key_sources(bench: &Bench, key: &mut BuildKey) {
+    for (n, t) in bench.sources.iter().chain(bench.verilator_config.iter()) {
+        key.add(n.as_bytes()).add(t.as_bytes());
+    }
+}
+
+/// Runs `tool` with `args` in `dir`, its output saved to `dir/log`; an error
+/// (with the output's tail) if it fails.
+pub fn run_tool(tool: &str, args: &[String], dir: &Path, log: &str, what: &str) -> Result<()> {
+    let out = Command::new(tool)
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .with_context(|| format!("cannot run {tool}"))?;
+    std::fs::write(dir.join(log), [&out.stdout[..], &out.stderr[..]].concat())?;
+    if !out.status.success() {
+        bail!(
+            "{tool} failed to build {what} (log: {}):\n{}",
+            dir.join(log).display(),
+            tail(&String::from_utf8_lossy(&[&out.stdout[..], &out.stderr[..]].concat()), 40)
+        );
+    }
+    Ok(())
+}
+
+/// Version line of `tool` (`tool arg`), or empty: part of build keys.
+pub fn version_of(tool: &str, arg: &str) -> String {
+    Command::new(tool)
+        .arg(arg)
+        .output()
+        .map(|o| String::from_utf8_lossy(&o.stdout).lines().next().unwrap_or("").to_string())
+        .unwrap_or_default()
+}
+
+/// Builds `bench` for `sim`, or returns the cached build.
+pub fn build(sim: Simulator, bench: &Bench) -> Result<Compiled> {
+    require(sim)?;
+    let args = build_args(sim, bench);
+    let mut key = BuildKey::default();
+    key.add(tool_version(sim).as_bytes());
+    for a in &args {
+        key.add(a.as_bytes());
+    }
+    key_sources(bench, &mut key);
+    let tool = match sim {
+        Simulator::Icarus => "iverilog",
+        Simulator::Verilator => "verilator",
+    };
+    let dir = cached_build(sim.name(), &bench.name, key, |tmp| {
+        write_sources(bench, tmp)?;
+        run_tool(tool, &args, tmp, "build.log", &bench.name)
+    })?;
+    let exe = match sim {
+        Simulator::Icarus => dir.join("bench.vvp"),
+        Simulator::Verilator => dir.join("obj").join("bench"),
+    };
     Ok(Compiled { sim, dir, exe })
 }
 

@@ -10,5 +10,6 @@ pub mod sim;
 pub mod figures;
 pub mod golden;
 pub mod render;
+pub mod spec;
 pub mod vectors;
 pub mod synth;

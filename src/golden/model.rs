@@ -20,6 +20,7 @@
 //! This module depends on nothing of the design under test (`crate::rtl`,
 //! `crate::sim`): it is the independent reference the RTL is checked against.
 
+use crate::spec::Request;
 use glam::Vec3;
 
 /// `1e-7` rounded to binary32: the bits `0x33D6BF95` (SPEC §2).
@@ -29,7 +30,7 @@ pub const EPSILON: f32 = f32::from_bits(0x33D6_BF95);
 pub const MISS_DATA: u32 = 0x7F80_0000;
 
 /// Number of 32-bit words of one intersection request (SPEC §3 load order).
-pub const WORDS: usize = 15;
+pub use crate::spec::WORDS;
 
 /// Which line of SPEC §2 ended the algorithm. Each exit has its own,
 /// deterministic latency in the accelerator (see [`super::cycle`]).
@@ -153,13 +154,13 @@ pub fn intersect(o: Vec3, d: Vec3, v0: Vec3, v1: Vec3, v2: Vec3) -> Outcome {
 
 /// SPEC §2 on the 15 input words in the load order of SPEC §3:
 /// `O.x O.y O.z D.x D.y D.z V0.x V0.y V0.z V1.x V1.y V1.z V2.x V2.y V2.z`.
-pub fn intersect_words(w: &[u32; WORDS]) -> Outcome {
+pub fn intersect_words(w: &Request) -> Outcome {
     let v = |i: usize| Vec3::new(f32::from_bits(w[i]), f32::from_bits(w[i + 1]), f32::from_bits(w[i + 2]));
     intersect(v(0), v(3), v(6), v(9), v(12))
 }
 
 /// The 15 input words of a ray and a triangle, in the load order of SPEC §3.
-pub fn to_words(o: Vec3, d: Vec3, v0: Vec3, v1: Vec3, v2: Vec3) -> [u32; WORDS] {
+pub fn to_words(o: Vec3, d: Vec3, v0: Vec3, v1: Vec3, v2: Vec3) -> Request {
     let mut w = [0u32; WORDS];
     for (k, p) in [o, d, v0, v1, v2].iter().enumerate() {
         w[3 * k] = p.x.to_bits();

@@ -1,0 +1,580 @@
+//! Verilator in process: a Verilog top, Verilated into a C++ model,
+//! compiled into a shared library and driven from Rust cycle by cycle —
+//! no testbench, no vector files, no per-cycle text.
+//!
+//! # API (generic: any top whose ports are at most 64 bits wide)
+//!
+//! ```no_run
+//! use raytri::sim::{verilated, verilog::Bench};
+//! # fn main() -> anyhow::Result<()> {
+//! let bench = Bench {
+//!     name: "board".into(),             // cache entry name
+//!     top: "board_top".into(),          // the Verilog top module = the model
+//!     sources: vec![("board_top.v".into(), String::from("module board_top(…); …"))],
+//!     verilator_config: vec![],         // lint waivers (`.vlt`), if any
+//!     defines: vec![],
+//!     trace: false,                     // true: VCD support (`trace_to`)
+//! };
+//! let lib = verilated::build(&bench)?;  // cached under target/sim-cache/verilated/
+//! let mut m = lib.model();              // one model; as many as you like, one per thread
+//! let clk = m.port("clk")?;             // a port by name (error if absent)
+//! let rx = m.port("uart_rx")?;
+//! let tx = m.port("uart_tx")?;
+//! m.set(rx, 1);                         // inputs: the value, masked to the port's width
+//! m.cycle(clk);                         // one clock cycle: falling edge + eval, rising edge + eval
+//! let bit = m.get(tx);                  // outputs after the rising edge
+//! m.eval();                             // or drive any edge yourself with set + eval
+//! # let _ = bit; Ok(()) }
+//! ```
+//!
+//! - [`build`] Verilates `bench.top` (`verilator --cc -O3 --x-assign fast
+//!   --x-initial fast`, `--trace` if `bench.trace`), generates the C shim
+//!   below from the model's port list, compiles everything with `g++ -O3`
+//!   into `libmodel.so` and loads it; the build is cached in
+//!   `target/sim-cache/verilated/NAME-HASH/`, keyed by the sources, flags,
+//!   Verilator's version and the shim's, and loaded once per process.
+//! - [`Model`] is one instance (its own `VerilatedContext`): `Send`, so
+//!   parallel threads each drive their own. `initial` blocks have run when
+//!   [`Library::model`] returns.
+//! - [`Model::cycle`] is the cycle rule of the harness' native driver
+//!   (`sim/native.rs`): the inputs set before it are seen at the rising edge
+//!   that ends the cycle; registered outputs then show the next cycle.
+//! - [`Model::trace_to`] (a `trace: true` build) writes a VCD; each
+//!   [`Model::cycle`] then dumps both edges, 10 ns per cycle.
+//!
+//! The C ABI of the shim (all `extern "C"`, `h` a model handle):
+//! `rtv_abi()`, `rtv_port_count()`, `rtv_port_name(i)`, `rtv_port_width(i)`,
+//! `rtv_port_dir(i)` (0 in, 1 out, 2 inout), `rtv_new()`, `rtv_free(h)`,
+//! `rtv_set(h, i, u64)`, `rtv_get(h, i) -> u64`, `rtv_eval(h)`,
+//! `rtv_cycle(h, clk)`, `rtv_trace_open(h, path) -> int`,
+//! `rtv_trace_dump(h, time_ps)`, `rtv_trace_close(h)`.
+use super::verilog::{self, Bench, BuildKey, Simulator};
+use anyhow::{anyhow, bail, Context, Result};
+use std::collections::HashMap;
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::{Arc, Mutex, OnceLock};
+
+/// Version of the shim below: part of the build key.
+const ABI: u32 = 1;
+
+/// Direction of a port.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Dir {
+    In,
+    Out,
+    InOut,
+}
+
+/// A port of the model.
+#[derive(Clone, Debug)]
+pub struct Port {
+    pub name: String,
+    pub width: u32,
+    pub dir: Dir,
+}
+
+/// A port, looked up once by name ([`Model::port`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PortId(u32);
+
+type NewFn = unsafe extern "C" fn() -> *mut c_void;
+type FreeFn = unsafe extern "C" fn(*mut c_void);
+type SetFn = unsafe extern "C" fn(*mut c_void, u32, u64);
+type GetFn = unsafe extern "C" fn(*mut c_void, u32) -> u64;
+type CycleFn = unsafe extern "C" fn(*mut c_void, u32);
+type SetTimeFn = unsafe extern "C" fn(*mut c_void, u64);
+type OpenFn = unsafe extern "C" fn(*mut c_void, *const c_char) -> c_int;
+
+/// A built and loaded model library.
+pub struct Library {
+    /// The cache directory of the build.
+    pub dir: PathBuf,
+    /// Built with VCD support.
+    pub traced: bool,
+    ports: Vec<Port>,
+    new: NewFn,
+    free: FreeFn,
+    set: SetFn,
+    get: GetFn,
+    eval: FreeFn,
+    cycle: CycleFn,
+    trace_open: OpenFn,
+    trace_dump: SetTimeFn,
+    trace_close: FreeFn,
+    // Last: the functions above point into it.
+    _lib: libloading::Library,
+}
+
+impl Library {
+    /// The model's ports, in declaration order.
+    pub fn ports(&self) -> &[Port] {
+        &self.ports
+    }
+
+    /// A new instance, `initial` blocks run.
+    pub fn model(self: &Arc<Self>) -> Model {
+        // SAFETY: `new` comes from this library, which the model keeps alive.
+        let h = unsafe { (self.new)() };
+        assert!(!h.is_null(), "rtv_new failed");
+        Model { lib: self.clone(), h, time: 0, tracing: false }
+    }
+}
+
+/// One instance of a Verilated model.
+pub struct Model {
+    lib: Arc<Library>,
+    h: *mut c_void,
+    time: u64,
+    tracing: bool,
+}
+
+// SAFETY: each model has its own VerilatedContext and is used by one thread
+// at a time (`&mut self`); Verilator 5 supports models of distinct contexts
+// on distinct threads.
+unsafe impl Send for Model {}
+
+/// Half a clock period in the VCD time base (picoseconds), as `sim/native.rs`.
+const HALF_PERIOD_PS: u64 = 5_000;
+
+impl Model {
+    /// The port called `name`.
+    pub fn port(&self, name: &str) -> Result<PortId> {
+        self.lib.ports.iter().position(|p| p.name == name).map(|i| PortId(i as u32)).ok_or_else(|| {
+            let names: Vec<&str> = self.lib.ports.iter().map(|p| p.name.as_str()).collect();
+            anyhow!("the model has no port `{name}` (ports: {})", names.join(", "))
+        })
+    }
+
+    /// The model's ports.
+    pub fn ports(&self) -> &[Port] {
+        &self.lib.ports
+    }
+
+    /// Sets input `p` to `v` (masked to its width); seen at the next eval.
+    #[inline]
+    pub fn set(&mut self, p: PortId, v: u64) {
+        // SAFETY: `h` is live; the shim ignores indices out of range.
+        unsafe { (self.lib.set)(self.h, p.0, v) }
+    }
+
+    /// The value of port `p` after the last eval.
+    #[inline]
+    pub fn get(&self, p: PortId) -> u64 {
+        // SAFETY: as `set`.
+        unsafe { (self.lib.get)(self.h, p.0) }
+    }
+
+    /// Evaluates the model (settles it after inputs changed).
+    #[inline]
+    pub fn eval(&mut self) {
+        // SAFETY: as `set`.
+        unsafe { (self.lib.eval)(self.h) }
+    }
+
+    /// One clock cycle on `clk`: `clk` low and eval (the inputs set before
+    /// apply), then `clk` high and eval (the rising edge). With a trace
+    /// open both edges are dumped.
+    #[inline]
+    pub fn cycle(&mut self, clk: PortId) {
+        if self.tracing {
+            self.set(clk, 0);
+            self.eval();
+            self.dump();
+            self.set(clk, 1);
+            self.eval();
+            self.dump();
+        } else {
+            // SAFETY: as `set`.
+            unsafe { (self.lib.cycle)(self.h, clk.0) }
+        }
+    }
+
+    /// Dumps the signals at the current time; time advances half a period.
+    fn dump(&mut self) {
+        // SAFETY: as `set` (a no-op in a build without trace support).
+        unsafe { (self.lib.trace_dump)(self.h, self.time) };
+        self.time += HALF_PERIOD_PS;
+    }
+
+    /// Starts a VCD of every signal at `path` (needs a `trace: true` build).
+    pub fn trace_to(&mut self, path: &Path) -> Result<()> {
+        if !self.lib.traced {
+            bail!("this Verilated model was built without trace support (Bench::trace)");
+        }
+        if let Some(d) = path.parent() {
+            std::fs::create_dir_all(d).with_context(|| format!("cannot create {}", d.display()))?;
+        }
+        let c = CString::new(path.to_string_lossy().as_bytes()).context("VCD path with a NUL byte")?;
+        // SAFETY: as `set`; `c` outlives the call (the shim copies it).
+        let ok = unsafe { (self.lib.trace_open)(self.h, c.as_ptr()) };
+        if ok != 0 {
+            bail!("cannot open the VCD {}", path.display());
+        }
+        self.tracing = true;
+        self.time = 0;
+        self.dump();
+        Ok(())
+    }
+
+    /// Flushes and closes the VCD, if one is open.
+    pub fn finish_trace(&mut self) {
+        if self.tracing {
+            // SAFETY: as `set`.
+            unsafe { (self.lib.trace_close)(self.h) };
+            self.tracing = false;
+        }
+    }
+}
+
+impl Drop for Model {
+    fn drop(&mut self) {
+        self.finish_trace();
+        // SAFETY: `h` came from `rtv_new` of this library and is freed once.
+        unsafe { (self.lib.free)(self.h) }
+    }
+}
+
+/// Verilator's flags of the fast path (the C++ compile adds `-O3`).
+pub const VERILATOR_FLAGS: &[&str] = &["--cc", "-O3", "--x-assign", "fast", "--x-initial", "fast", "--noassert"];
+
+fn verilator_args(bench: &Bench) -> Vec<String> {
+    let mut a: Vec<String> = VERILATOR_FLAGS.iter().map(|s| s.to_string()).collect();
+    a.extend(["--prefix", "Vmodel", "--Mdir", "obj", "--top-module"].map(String::from));
+    a.push(bench.top.clone());
+    if bench.trace {
+        a.push("--trace".into());
+    }
+    a.extend(bench.defines.iter().map(|d| format!("-D{d}")));
+    a.extend(bench.verilator_config.iter().map(|(n, _)| n.clone()));
+    a.extend(bench.sources.iter().map(|(n, _)| n.clone()));
+    a
+}
+
+/// Libraries loaded by this process, by build directory.
+fn loaded() -> &'static Mutex<HashMap<PathBuf, Arc<Library>>> {
+    static L: OnceLock<Mutex<HashMap<PathBuf, Arc<Library>>>> = OnceLock::new();
+    L.get_or_init(Default::default)
+}
+
+/// Builds (or takes from the cache) and loads the model of `bench.top`.
+pub fn build(bench: &Bench) -> Result<Arc<Library>> {
+    verilog::require(Simulator::Verilator)?;
+    let args = verilator_args(bench);
+    let mut key = BuildKey::default();
+    key.add(verilog::version_of("verilator", "--version").as_bytes())
+        .add(verilog::version_of("g++", "--version").as_bytes())
+        .add(&ABI.to_le_bytes())
+        .add(SHIM.as_bytes());
+    for a in &args {
+        key.add(a.as_bytes());
+    }
+    verilog::key_sources(bench, &mut key);
+    let dir = verilog::cached_build("verilated", &bench.name, key, |tmp| {
+        verilog::write_sources(bench, tmp)?;
+        verilog::run_tool("verilator", &args, tmp, "verilate.log", &bench.name)?;
+        compile(tmp, bench.trace)
+    })?;
+    let mut map = loaded().lock().unwrap_or_else(|e| e.into_inner());
+    if let Some(l) = map.get(&dir) {
+        return Ok(l.clone());
+    }
+    let lib = Arc::new(load(&dir, bench.trace)?);
+    map.insert(dir, lib.clone());
+    Ok(lib)
+}
+
+/// The ports declared in Verilator's model header (`VL_IN8(&clk,0,0);` …).
+fn parse_ports(header: &str) -> Result<Vec<Port>> {
+    let mut ports = vec![];
+    for line in header.lines() {
+        let t = line.trim();
+        let Some(rest) = t.strip_prefix("VL_") else { continue };
+        let (kind, rest) = match rest.split_once("(&") {
+            Some(x) => x,
+            None => continue,
+        };
+        let dir = if kind.starts_with("INOUT") {
+            Dir::InOut
+        } else if kind.starts_with("IN") {
+            Dir::In
+        } else if kind.starts_with("OUT") {
+            Dir::Out
+        } else {
+            continue;
+        };
+        let f: Vec<&str> = rest.trim_end_matches(';').trim_end_matches(')').split(',').collect();
+        if f.len() < 3 {
+            bail!("cannot read the port declaration {t:?}");
+        }
+        if kind.ends_with('W') {
+            bail!("port `{}` is wider than 64 bits: the in-process binding takes at most 64", f[0]);
+        }
+        let msb: u32 = f[1].trim().parse().with_context(|| format!("port line {t:?}"))?;
+        let lsb: u32 = f[2].trim().parse().with_context(|| format!("port line {t:?}"))?;
+        ports.push(Port { name: f[0].trim().to_string(), width: msb - lsb + 1, dir });
+    }
+    if ports.is_empty() {
+        bail!("no ports found in the Verilated model header");
+    }
+    Ok(ports)
+}
+
+/// The C++ shim, with `@PORTS@` (the port table), `@SET@` and `@GET@`
+/// (the switch cases) filled in per model.
+const SHIM: &str = r#"// Generated by raytri (sim/verilated.rs): the C ABI of one Verilated model.
+#include "Vmodel.h"
+#include "verilated.h"
+#if VM_TRACE
+#include "verilated_vcd_c.h"
+#endif
+#include <cstdint>
+#include <memory>
+
+namespace {
+struct PortInfo { const char* name; uint32_t width; uint32_t dir; };
+const PortInfo PORTS[] = {
+@PORTS@
+};
+const uint32_t NPORTS = sizeof(PORTS) / sizeof(PORTS[0]);
+struct Handle {
+    std::unique_ptr<VerilatedContext> ctx;
+    std::unique_ptr<Vmodel> m;
+#if VM_TRACE
+    std::unique_ptr<VerilatedVcdC> vcd;
+#endif
+};
+inline uint64_t mask(uint32_t w) { return w >= 64 ? ~0ull : ((1ull << w) - 1); }
+}
+
+extern "C" {
+uint32_t rtv_abi() { return @ABI@; }
+uint32_t rtv_port_count() { return NPORTS; }
+const char* rtv_port_name(uint32_t i) { return i < NPORTS ? PORTS[i].name : nullptr; }
+uint32_t rtv_port_width(uint32_t i) { return i < NPORTS ? PORTS[i].width : 0; }
+uint32_t rtv_port_dir(uint32_t i) { return i < NPORTS ? PORTS[i].dir : 0; }
+void* rtv_new() {
+    Handle* h = new Handle;
+    h->ctx.reset(new VerilatedContext);
+#if VM_TRACE
+    h->ctx->traceEverOn(true);
+#endif
+    h->m.reset(new Vmodel(h->ctx.get(), "TOP"));
+    h->m->eval();
+    return h;
+}
+void rtv_free(void* p) {
+    Handle* h = static_cast<Handle*>(p);
+#if VM_TRACE
+    if (h->vcd) h->vcd->close();
+#endif
+    h->m->final();
+    delete h;
+}
+void rtv_set(void* p, uint32_t i, uint64_t v) {
+    Vmodel* m = static_cast<Handle*>(p)->m.get();
+    switch (i) {
+@SET@
+    default: break;
+    }
+}
+uint64_t rtv_get(void* p, uint32_t i) {
+    Vmodel* m = static_cast<Handle*>(p)->m.get();
+    switch (i) {
+@GET@
+    default: return 0;
+    }
+}
+void rtv_eval(void* p) { static_cast<Handle*>(p)->m->eval(); }
+void rtv_cycle(void* p, uint32_t clk) {
+    Handle* h = static_cast<Handle*>(p);
+    rtv_set(p, clk, 0);
+    h->m->eval();
+    rtv_set(p, clk, 1);
+    h->m->eval();
+}
+int rtv_trace_open(void* p, const char* path) {
+#if VM_TRACE
+    Handle* h = static_cast<Handle*>(p);
+    h->vcd.reset(new VerilatedVcdC);
+    h->m->trace(h->vcd.get(), 99);
+    h->vcd->open(path);
+    return h->vcd->isOpen() ? 0 : -1;
+#else
+    (void)p; (void)path;
+    return -1;
+#endif
+}
+void rtv_trace_dump(void* p, uint64_t t) {
+#if VM_TRACE
+    Handle* h = static_cast<Handle*>(p);
+    if (h->vcd) h->vcd->dump(t);
+#else
+    (void)p; (void)t;
+#endif
+}
+void rtv_trace_close(void* p) {
+#if VM_TRACE
+    Handle* h = static_cast<Handle*>(p);
+    if (h->vcd) { h->vcd->close(); h->vcd.reset(); }
+#else
+    (void)p;
+#endif
+}
+}
+"#;
+
+fn shim(ports: &[Port]) -> String {
+    let mut table = String::new();
+    let mut set = String::new();
+    let mut get = String::new();
+    for (i, p) in ports.iter().enumerate() {
+        let dir = match p.dir {
+            Dir::In => 0,
+            Dir::Out => 1,
+            Dir::InOut => 2,
+        };
+        table.push_str(&format!("    {{\"{}\", {}, {dir}}},\n", p.name, p.width));
+        if p.dir != Dir::Out {
+            set.push_str(&format!("    case {i}: m->{} = v & mask({}); break;\n", p.name, p.width));
+        }
+        get.push_str(&format!("    case {i}: return m->{};\n", p.name));
+    }
+    SHIM.replace("@PORTS@", &table).replace("@SET@", &set).replace("@GET@", &get).replace("@ABI@", &ABI.to_string())
+}
+
+/// Generates the shim and compiles the Verilated model with it into
+/// `dir/libmodel.so` (`g++ -O3 -fPIC`, two compiles at a time).
+fn compile(dir: &Path, trace: bool) -> Result<()> {
+    let header = std::fs::read_to_string(dir.join("obj/Vmodel.h")).context("Verilator wrote no obj/Vmodel.h")?;
+    let ports = parse_ports(&header)?;
+    std::fs::write(dir.join("obj/rtv_shim.cpp"), shim(&ports))?;
+    let root = Command::new("verilator")
+        .args(["--getenv", "VERILATOR_ROOT"])
+        .output()
+        .context("cannot run verilator --getenv VERILATOR_ROOT")?;
+    let root = PathBuf::from(String::from_utf8_lossy(&root.stdout).trim());
+    let inc = root.join("include");
+    let mut srcs: Vec<PathBuf> = std::fs::read_dir(dir.join("obj"))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "cpp"))
+        .collect();
+    srcs.sort();
+    for f in ["verilated.cpp", "verilated_threads.cpp"] {
+        srcs.push(inc.join(f));
+    }
+    if trace {
+        srcs.push(inc.join("verilated_vcd_c.cpp"));
+    }
+    let t = if trace { "1" } else { "0" };
+    let flags: Vec<String> = [
+        "-O3",
+        "-fPIC",
+        "-std=gnu++17",
+        "-faligned-new",
+        "-w",
+        "-DVM_COVERAGE=0",
+        "-DVM_SC=0",
+        "-DVM_TRACE_FST=0",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .chain([
+        format!("-DVM_TRACE={t}"),
+        format!("-DVM_TRACE_VCD={t}"),
+        format!("-I{}", dir.join("obj").display()),
+        format!("-I{}", inc.display()),
+        format!("-I{}", inc.join("vltstd").display()),
+    ])
+    .collect();
+    let objs: Vec<PathBuf> = (0..srcs.len()).map(|i| dir.join(format!("obj/o{i}.o"))).collect();
+    let jobs = std::thread::available_parallelism().map_or(2, |n| n.get()).min(2);
+    let mut log = String::new();
+    for (chunk_s, chunk_o) in srcs.chunks(jobs).zip(objs.chunks(jobs)) {
+        let children: Vec<_> = chunk_s
+            .iter()
+            .zip(chunk_o)
+            .map(|(s, o)| {
+                Command::new("g++")
+                    .args(&flags)
+                    .arg("-c")
+                    .arg(s)
+                    .arg("-o")
+                    .arg(o)
+                    .stderr(std::process::Stdio::piped())
+                    .spawn()
+                    .map(|child| (s.clone(), child))
+            })
+            .collect();
+        for c in children {
+            let (s, child) = c.context("cannot run g++")?;
+            let out = child.wait_with_output().context("waiting for g++")?;
+            log.push_str(&String::from_utf8_lossy(&out.stderr));
+            if !out.status.success() {
+                std::fs::write(dir.join("compile.log"), &log)?;
+                bail!("g++ failed on {} (log: {})", s.display(), dir.join("compile.log").display());
+            }
+        }
+    }
+    let mut link: Vec<String> = vec!["-shared".into(), "-o".into(), "libmodel.so".into()];
+    link.extend(objs.iter().map(|o| o.display().to_string()));
+    link.push("-lpthread".into());
+    verilog::run_tool("g++", &link, dir, "link.log", "libmodel.so")?;
+    std::fs::write(dir.join("compile.log"), log)?;
+    Ok(())
+}
+
+fn load(dir: &Path, traced: bool) -> Result<Library> {
+    let path = dir.join("libmodel.so");
+    // SAFETY: the library is our own build; its initialisers are Verilator's.
+    let lib = unsafe { libloading::Library::new(&path) }.with_context(|| format!("cannot load {}", path.display()))?;
+    macro_rules! sym {
+        ($name:literal, $t:ty) => {{
+            // SAFETY: the shim defines the symbol with this signature.
+            let s: libloading::Symbol<$t> =
+                unsafe { lib.get(concat!($name, "\0").as_bytes()) }.with_context(|| format!("{}: no {}", path.display(), $name))?;
+            *s
+        }};
+    }
+    let abi = sym!("rtv_abi", unsafe extern "C" fn() -> u32);
+    // SAFETY: a function of the shim without arguments.
+    let v = unsafe { abi() };
+    if v != ABI {
+        bail!("{}: shim ABI {v}, this program expects {ABI}", path.display());
+    }
+    let count = sym!("rtv_port_count", unsafe extern "C" fn() -> u32);
+    let name = sym!("rtv_port_name", unsafe extern "C" fn(u32) -> *const c_char);
+    let width = sym!("rtv_port_width", unsafe extern "C" fn(u32) -> u32);
+    let dir_of = sym!("rtv_port_dir", unsafe extern "C" fn(u32) -> u32);
+    let mut ports = vec![];
+    // SAFETY: the shim's port table is static; names are NUL-terminated.
+    unsafe {
+        for i in 0..count() {
+            ports.push(Port {
+                name: CStr::from_ptr(name(i)).to_string_lossy().into_owned(),
+                width: width(i),
+                dir: match dir_of(i) {
+                    0 => Dir::In,
+                    1 => Dir::Out,
+                    _ => Dir::InOut,
+                },
+            });
+        }
+    }
+    Ok(Library {
+        dir: dir.to_path_buf(),
+        traced,
+        ports,
+        new: sym!("rtv_new", NewFn),
+        free: sym!("rtv_free", FreeFn),
+        set: sym!("rtv_set", SetFn),
+        get: sym!("rtv_get", GetFn),
+        eval: sym!("rtv_eval", FreeFn),
+        cycle: sym!("rtv_cycle", CycleFn),
+        trace_open: sym!("rtv_trace_open", OpenFn),
+        trace_dump: sym!("rtv_trace_dump", SetTimeFn),
+        trace_close: sym!("rtv_trace_close", FreeFn),
+        _lib: lib,
+    })
+}

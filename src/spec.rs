@@ -1,0 +1,21 @@
+//! The contract's transaction types (SPEC §3), shared by every layer: the
+//! golden model, the harness, the renderer and the figures.
+
+/// Words of one request.
+pub const WORDS: usize = 15;
+
+/// One ray–triangle request: the 15 input words in SPEC §3 load order,
+/// `O.x O.y O.z D.x D.y D.z V0.x V0.y V0.z V1.x V1.y V1.z V2.x V2.y V2.z`.
+pub type Request = [u32; WORDS];
+
+/// The accelerator's answer to one request, as its ports show it.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub struct Response {
+    /// `collision_o`.
+    pub collision: bool,
+    /// `data_o`: `t` on a hit, `+Inf` (`0x7F800000`) on a miss.
+    pub data: u32,
+    /// Cycles from the start strobe to `done_o` (measured by a simulator;
+    /// the cycle model's for the golden model).
+    pub latency: u32,
+}
