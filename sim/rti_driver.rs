@@ -350,16 +350,27 @@ pub struct VerilatedPorts {
     data_o: PortId,
 }
 
-/// The in-process Verilator build of the emitted accelerator (cached).
+/// The in-process Verilator build of the emitted accelerator, with VCD
+/// support if `trace` (cached under target/, loaded once per process).
 pub fn verilated_library(trace: bool) -> Result<Arc<verilated::Library>> {
-    verilated::build(&Bench {
+    static LIBS: std::sync::Mutex<[Option<Arc<verilated::Library>>; 2]> = std::sync::Mutex::new([None, None]);
+    let mut libs = LIBS.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some(l) = &libs[trace as usize] {
+        return Ok(l.clone());
+    }
+    let lib = verilated::build(&Bench {
         name: "ray_triangle_intersection".into(),
         top: "ray_triangle_intersection".into(),
         sources: vec![("ray_triangle_intersection.v".into(), crate::rtl::emit::accelerator_verilog())],
-        verilator_config: vec![("lint.vlt".into(), super::fpu_driver::VERILATOR_WAIVERS.into())],
+        verilator_config: vec![
+            ("lint.vlt".into(), super::fpu_driver::VERILATOR_WAIVERS.into()),
+            ("schedule.vlt".into(), verilated::ISOLATE_ASSIGNMENTS.into()),
+        ],
         defines: vec![],
         trace,
-    })
+    })?;
+    libs[trace as usize] = Some(lib.clone());
+    Ok(lib)
 }
 
 impl VerilatedPorts {
