@@ -6,6 +6,7 @@
 //! For the accelerator: the cycle-trace drivers with the native invariant
 //! monitor (`rti_driver.rs`, testbench `tb/rti_tb.v`) and the stimulus
 //! planner and scoreboard (`rti_plan.rs`).
+pub mod dut;
 pub mod fpu_cases;
 pub mod fpu_driver;
 pub mod fpu_score;

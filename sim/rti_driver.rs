@@ -10,10 +10,9 @@
 //! sampled first, then the cycle's inputs are applied; the rising edge that
 //! ends cycle n samples them. The native run also checks per-cycle
 //! invariants of the design's internals ([`Native`]).
-use super::fpu_driver::Backend;
 use super::native::Clocked;
 use super::verilated::{self, PortId};
-use super::verilog::{self, Bench, Compiled, Simulator};
+use super::verilog::{self, Bench, Compiled};
 use crate::rtl::accel::{RayTriangleIntersection, State};
 use crate::rtl::fpu::{DIV_INTERVAL, LATENCY};
 use anyhow::{bail, Context, Result};
@@ -350,15 +349,9 @@ pub struct VerilatedPorts {
     data_o: PortId,
 }
 
-/// The in-process Verilator build of the emitted accelerator, with VCD
-/// support if `trace` (cached under target/, loaded once per process).
-pub fn verilated_library(trace: bool) -> Result<Arc<verilated::Library>> {
-    static LIBS: std::sync::Mutex<[Option<Arc<verilated::Library>>; 2]> = std::sync::Mutex::new([None, None]);
-    let mut libs = LIBS.lock().unwrap_or_else(|e| e.into_inner());
-    if let Some(l) = &libs[trace as usize] {
-        return Ok(l.clone());
-    }
-    let lib = verilated::build(&Bench {
+/// The emitted accelerator as an in-process Verilator model (no testbench).
+pub fn verilated_bench(trace: bool) -> Bench {
+    Bench {
         name: "ray_triangle_intersection".into(),
         top: "ray_triangle_intersection".into(),
         sources: vec![("ray_triangle_intersection.v".into(), crate::rtl::emit::accelerator_verilog())],
@@ -368,7 +361,18 @@ pub fn verilated_library(trace: bool) -> Result<Arc<verilated::Library>> {
         ],
         defines: vec![],
         trace,
-    })?;
+    }
+}
+
+/// The in-process Verilator build of the emitted accelerator, with VCD
+/// support if `trace` (cached under target/, loaded once per process).
+pub fn verilated_library(trace: bool) -> Result<Arc<verilated::Library>> {
+    static LIBS: std::sync::Mutex<[Option<Arc<verilated::Library>>; 2]> = std::sync::Mutex::new([None, None]);
+    let mut libs = LIBS.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some(l) = &libs[trace as usize] {
+        return Ok(l.clone());
+    }
+    let lib = verilated::build(&verilated_bench(trace))?;
     libs[trace as usize] = Some(lib.clone());
     Ok(lib)
 }
@@ -474,21 +478,4 @@ pub fn run_compiled(bench: &Compiled, trace: &Trace, workdir: &Path, vcd: Option
 /// A directory for the files of one run, under `target/rti-runs/`.
 pub fn run_dir(name: &str) -> PathBuf {
     verilog::target_dir().join("rti-runs").join(name)
-}
-
-/// Plays `trace` on `backend`. For the native model the invariant
-/// violations are returned too (empty for the Verilog simulators, whose
-/// ports are compared with the native run instead).
-pub fn run(backend: Backend, trace: &Trace, name: &str, vcd: Option<&Path>) -> Result<(Log, Vec<Violation>)> {
-    match backend {
-        Backend::Native => {
-            let n = run_native(trace, vcd)?;
-            Ok((n.log, n.violations))
-        }
-        Backend::Verilog(sim) => {
-            let b = verilog::build(sim, &bench(vcd.is_some() && sim == Simulator::Verilator))?;
-            let log = run_compiled(&b, trace, &run_dir(&format!("{name}-{}", sim.name())), vcd)?;
-            Ok((log, vec![]))
-        }
-    }
 }

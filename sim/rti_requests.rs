@@ -8,14 +8,12 @@
 //! `done_o`) itself: nothing here knows the design's latencies. The native
 //! driver and `tb/rti_req_tb.v` follow the same cycle rules (cycle 0 is a
 //! reset cycle; inputs are applied after sampling the outputs of a cycle).
-use super::rti_driver::{CycleIn, NativePorts, Ports, VerilatedPorts};
-use super::verilated::Library;
-use super::verilog::{self, Bench, Compiled, Simulator};
+use super::rti_driver::{CycleIn, NativePorts, Ports};
+use super::verilog::{Bench, Compiled};
 pub use crate::spec::{Request, Response};
 use anyhow::{bail, Context, Result};
 use std::io::Write;
 use std::path::Path;
-use std::sync::Arc;
 
 /// Cycles to wait for `done_o` before declaring the unit hung.
 pub const TIMEOUT: u32 = 1000;
@@ -65,27 +63,12 @@ pub fn run_native(reqs: &[Request], vcd: Option<&Path>) -> Result<Vec<Response>>
     out
 }
 
-/// The emitted Verilog Verilated in process ([`rti_driver::verilated_library`]),
-/// reactive driver; `vcd` needs a library built with trace support.
-pub fn run_verilated(lib: &Arc<Library>, reqs: &[Request], vcd: Option<&Path>) -> Result<Vec<Response>> {
-    let mut dut = VerilatedPorts::new(lib, vcd)?;
-    let out = drive(&mut dut, reqs);
-    dut.finish();
-    out
-}
-
 /// The request testbench.
 pub const RTI_REQ_TB: &str = include_str!("tb/rti_req_tb.v");
 
 /// The request testbench with the emitted `ray_triangle_intersection.v`.
 pub fn bench(trace: bool) -> Bench {
     super::rti_driver::accelerator_bench("rti_req_tb", RTI_REQ_TB, trace)
-}
-
-/// Builds the request testbench for `sim` (cached under target/).
-pub fn build(sim: Simulator, trace: bool) -> Result<Compiled> {
-    verilog::require(sim)?;
-    verilog::build(sim, &bench(trace))
 }
 
 /// Runs `reqs` on a built request testbench in `workdir`.

@@ -12,29 +12,26 @@
 //! proptest here. Seeds: `RAYTRI_SEED`.
 mod common;
 
-use common::{backend_present, seed};
+use common::{present, seed};
 use proptest::prelude::*;
-use rand::{rngs::StdRng, SeedableRng};
+use rand::{rngs::StdRng, Rng, SeedableRng};
 use raytri::golden::{cycle, model};
-use raytri::sim::fpu_driver::Backend;
-use raytri::sim::rti_cases::{self, Words};
+use raytri::sim::dut::{Backend, Request};
+use raytri::sim::rti_cases;
 use raytri::sim::rti_driver::{self, Log};
 use raytri::sim::rti_plan::{self, Expected, Options, Phase, Plan};
 use raytri::sim::verilog::Simulator;
 use std::collections::BTreeMap;
 use std::time::Instant;
 
-const BACKENDS: [Backend; 3] =
-    [Backend::Native, Backend::Verilog(Simulator::Icarus), Backend::Verilog(Simulator::Verilator)];
-
 /// The golden model and its cycle model: what the unit must answer.
-fn expected(w: &Words) -> Expected {
+fn expected(w: &Request) -> Expected {
     let o = model::intersect_words(w);
     Expected { collision: o.collision(), data: o.data_o, latency: cycle::latency(o.exit), exit: o.exit.name() }
 }
 
 /// A request as hex and as floats, grouped O, D, V0, V1, V2.
-fn describe(w: &Words) -> String {
+fn describe(w: &Request) -> String {
     let names = ["O", "D", "V0", "V1", "V2"];
     let mut s = String::new();
     for (k, n) in names.iter().enumerate() {
@@ -53,7 +50,7 @@ fn describe(w: &Words) -> String {
 }
 
 /// Writes a VCD of `w` alone (plain protocol, native model) under target/.
-fn failure_vcd(set: &str, w: &Words) -> String {
+fn failure_vcd(set: &str, w: &Request) -> String {
     let mut rng = StdRng::seed_from_u64(0);
     let p = rti_plan::plan(&[*w], &expected, &Options::plain(), &mut rng);
     let path = raytri::sim::verilog::target_dir().join("rti-failures").join(format!("{set}.vcd"));
@@ -68,13 +65,16 @@ fn failure_vcd(set: &str, w: &Words) -> String {
 fn verify(set: &str, plan: &Plan) {
     let mut native: Option<Log> = None;
     let done = plan.txns.iter().filter(|p| p.done.is_some()).count();
-    for b in BACKENDS {
-        if !backend_present(b) {
+    for b in Backend::SIMULATORS {
+        if !present(b) {
             continue;
         }
         let t = Instant::now();
-        let (log, viol) = rti_driver::run(b, &plan.trace, set, None)
-            .unwrap_or_else(|e| panic!("accel {set} [{}]: run failed: {e:#}", b.name()));
+        let played = b
+            .open()
+            .and_then(|mut dut| dut.play(&plan.trace))
+            .unwrap_or_else(|e| panic!("accel {set} [{b}]: run failed: {e:#}"));
+        let (log, viol) = (played.log, played.violations);
         let fails = rti_plan::score(plan, &log, 20);
         let mut msg = String::new();
         for v in viol.iter().take(20) {
@@ -134,7 +134,7 @@ fn verify(set: &str, plan: &Plan) {
     }
 }
 
-fn exits(txns: &[Words]) -> BTreeMap<&'static str, usize> {
+fn exits(txns: &[Request]) -> BTreeMap<&'static str, usize> {
     let mut m = BTreeMap::new();
     for w in txns {
         *m.entry(model::intersect_words(w).exit.name()).or_insert(0) += 1;
@@ -248,7 +248,7 @@ fn mesh_rays_all_simulators() {
     verify("meshes", &plan);
 }
 
-fn geometry() -> impl Strategy<Value = Words> {
+fn geometry() -> impl Strategy<Value = Request> {
     let f = || -100.0f32..100.0f32;
     let v = move || [f(), f(), f()];
     prop_oneof![
@@ -308,8 +308,7 @@ fn strip_initial_blocks(text: &str) -> String {
 /// cycle it must behave exactly as the native model, under protocol stress.
 #[test]
 fn no_initial_blocks_needed_icarus() {
-    let b = Backend::Verilog(Simulator::Icarus);
-    if !backend_present(b) {
+    if !present(Backend::Icarus) {
         return;
     }
     let design = raytri::rtl::emit::accelerator_verilog();
@@ -356,3 +355,56 @@ fn no_initial_blocks_needed_icarus() {
     assert!(same, "outputs without initial blocks differ from the native ones");
 }
 
+
+/// The in-process Verilator binding on a top of its own (not the
+/// accelerator): ports by name with their widths, inputs masked to their
+/// width, one `cycle` per rising edge, 1-bit and 64-bit ports, a clear error
+/// for an unknown port; and its answers against a Rust model of the counter.
+#[test]
+fn verilated_binding_drives_any_top() {
+    use raytri::sim::verilated::{self, Dir};
+    if !present(Backend::Verilator) {
+        return;
+    }
+    let top = "module counter_top(input wire clk, input wire rst, input wire en, input wire [2:0] step,\n\
+               input wire [63:0] load, input wire ld, output reg [63:0] count, output wire odd);\n\
+               initial count = 64'd5;\n\
+               assign odd = count[0];\n\
+               always @(posedge clk) begin\n\
+                 if (rst) count <= 64'd0; else if (ld) count <= load; else if (en) count <= count + {61'd0, step};\n\
+               end\nendmodule\n";
+    let bench = raytri::sim::verilog::Bench {
+        name: "counter_top".into(),
+        top: "counter_top".into(),
+        sources: vec![("counter_top.v".into(), top.into())],
+        ..Default::default()
+    };
+    let lib = verilated::build(&bench).unwrap_or_else(|e| panic!("{e:#}"));
+    let names: Vec<(String, u32, Dir)> = lib.ports().iter().map(|p| (p.name.clone(), p.width, p.dir)).collect();
+    println!("verilated counter_top ports: {names:?}");
+    for (n, w, d) in [("clk", 1, Dir::In), ("step", 3, Dir::In), ("load", 64, Dir::In), ("count", 64, Dir::Out), ("odd", 1, Dir::Out)] {
+        assert!(names.contains(&(n.to_string(), w, d)), "port {n}: {names:?}");
+    }
+    let mut m = lib.model();
+    let err = m.port("nope").unwrap_err().to_string();
+    assert!(err.contains("no port `nope`") && err.contains("count"), "{err}");
+    let [clk, rst, en, step, load, ld, count, odd] =
+        ["clk", "rst", "en", "step", "load", "ld", "count", "odd"].map(|n| m.port(n).unwrap());
+    assert_eq!(m.get(count), 5, "initial blocks have run");
+    let mut rng = StdRng::seed_from_u64(seed(16));
+    let mut want: u64 = 5;
+    for i in 0..5000 {
+        let (r, e, s, l, v): (bool, bool, u64, bool, u64) =
+            (rng.gen_bool(0.02), rng.gen(), rng.gen::<u64>(), rng.gen_bool(0.05), rng.gen());
+        m.set(rst, r as u64);
+        m.set(en, e as u64);
+        m.set(step, s); // masked to 3 bits
+        m.set(ld, l as u64);
+        m.set(load, v);
+        m.cycle(clk);
+        want = if r { 0 } else if l { v } else if e { want.wrapping_add(s & 7) } else { want };
+        assert_eq!(m.get(count), want, "cycle {i}");
+        assert_eq!(m.get(odd), want & 1, "cycle {i}");
+    }
+    assert!(m.trace_to(std::path::Path::new("/dev/null")).is_err(), "an untraced build refuses a VCD");
+}

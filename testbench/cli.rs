@@ -3,11 +3,10 @@
 //! malformed input, and `raytri sim` on its built-in case.
 mod common;
 
-use common::backend_present;
+use common::present;
 use rand::{rngs::StdRng, SeedableRng};
-use raytri::sim::fpu_driver::Backend;
+use raytri::sim::dut::Backend;
 use raytri::sim::rti_cases;
-use raytri::sim::verilog::Simulator;
 use std::path::PathBuf;
 use std::process::Command;
 
@@ -66,12 +65,9 @@ fn sim_prints_what_golden_prints_on_every_simulator() {
             "SPEC §5 output line: {line:?}"
         );
     }
-    for (name, b) in [
-        ("native", Backend::Native),
-        ("icarus", Backend::Verilog(Simulator::Icarus)),
-        ("verilator", Backend::Verilog(Simulator::Verilator)),
-    ] {
-        if !backend_present(b) {
+    for b in Backend::SIMULATORS {
+        let name = b.name();
+        if !present(b) {
             continue;
         }
         let o = raytri().args(["sim", "--simulator", name, "--vectors"]).arg(&file).output().unwrap();

@@ -5,13 +5,13 @@
 //! a command that remakes it).
 mod common;
 
-use raytri::figures::bench::{self, Build, Engine, Outcome, Words};
+use raytri::figures::bench::{self, Build, Outcome};
 use raytri::figures::throughput::{self, Clock, ExitMix, SynthSummary, Throughput};
 use raytri::golden::cycle;
 use raytri::golden::model::Exit;
-use raytri::render::{engine, scene, trace};
-use raytri::sim::rti_requests::Response;
-use raytri::sim::verilog::{self, Simulator};
+use raytri::render::{scene, trace};
+use raytri::sim::dut::{Backend, Dut, OpenDut, Options, Request, Response, WithOptions};
+use raytri::sim::verilog;
 use std::path::PathBuf;
 use std::process::Command;
 
@@ -133,7 +133,7 @@ fn scene_mix_counts_the_renders_tests() {
         progress: false,
         ..trace::Settings::default()
     };
-    let r = trace::render(&scene::load("default", None).unwrap(), &engine::Golden, &settings).unwrap();
+    let r = trace::render(&scene::load("default", None).unwrap(), &Backend::Golden.opener(), &settings).unwrap();
     assert_eq!(mix.tests(), r.stats.total_tests());
     assert_eq!(mix.counts, r.stats.exits);
     assert_eq!(mix.latency_cycles(), r.stats.latency_cycles);
@@ -220,17 +220,16 @@ fn throughput_command_needs_a_clock_and_writes_json() {
 
 #[test]
 fn bench_on_a_tiny_set_agrees_on_every_available_engine() {
-    let mut engines: Vec<Box<dyn Engine>> = vec![Box::new(bench::Golden), Box::new(bench::Native)];
-    let mut cold_dirs = Vec::new();
-    for sim in Simulator::ALL {
-        if common::tool_present(sim.name(), verilog::require(sim)) {
+    let mut engines = vec![Backend::Golden.opener(), Backend::Native.opener()];
+    for sim in [Backend::Icarus, Backend::Verilator] {
+        if common::present(sim) {
             // Icarus builds cold in a moment; Verilator's build is shared with the other tests.
-            engines.push(Box::new(bench::Verilog::new(sim, sim == Simulator::Icarus)));
-            cold_dirs.push(sim);
+            engines.push(WithOptions(sim, Options { cold: sim == Backend::Icarus, ..Options::default() }));
         }
     }
     let n = 20;
-    let b = bench::run(&mut engines, n, 7, 1, &|_| {});
+    let refs: Vec<&dyn OpenDut> = engines.iter().map(|e| e as _).collect();
+    let b = bench::run(&refs, n, 7, 1, &|_| {});
     assert_eq!(b.results.len(), engines.len());
     let reqs = bench::vectors(n, 7);
     let expected = bench::reference(&reqs);
@@ -238,12 +237,14 @@ fn bench_on_a_tiny_set_agrees_on_every_available_engine() {
         match &r.outcome {
             Outcome::Ran {
                 runs,
+                cpu,
                 cycles,
                 agreement,
                 build,
                 startup,
             } => {
                 assert_eq!(runs.len(), 1);
+                assert!(cpu.len() == 1 && cpu[0] >= 0.0, "{}: CPU time {cpu:?}", r.name);
                 assert!(startup.is_some(), "{}: the one-request run", r.name);
                 assert!(agreement.ok(), "{}: {}", r.name, agreement.summary(true));
                 assert_eq!(agreement.checked, n);
@@ -262,16 +263,17 @@ fn bench_on_a_tiny_set_agrees_on_every_available_engine() {
     assert!(md.contains("agree on every answer"), "{md}");
     // The cold build's cache entry is gone.
     let cache = verilog::target_dir().join("sim-cache").join("icarus");
-    if cold_dirs.contains(&Simulator::Icarus) {
+    if engines.iter().any(|e| e.0 == Backend::Icarus) {
         let left = std::fs::read_dir(&cache).unwrap().filter_map(|e| e.ok()).any(|e| {
             let name = e.file_name().to_string_lossy().into_owned();
-            name.contains(&format!("-bench-cold-{}-", std::process::id()))
+            name.contains(&format!("-cold-{}-", std::process::id()))
         });
         assert!(!left, "the cold build under {} was not removed", cache.display());
     }
 }
 
 /// The golden model with chosen answers spoiled.
+#[derive(Clone, Copy)]
 struct Wrong {
     flip_data: usize,
     flip_collision: usize,
@@ -279,20 +281,11 @@ struct Wrong {
     drop_last: bool,
 }
 
-impl Engine for Wrong {
+impl Dut for Wrong {
     fn name(&self) -> String {
         "wrong".into()
     }
-    fn what(&self) -> String {
-        "a deliberately wrong engine".into()
-    }
-    fn simulates(&self) -> bool {
-        true
-    }
-    fn build(&mut self) -> anyhow::Result<Build> {
-        Ok(Build::None)
-    }
-    fn run(&mut self, reqs: &[Words]) -> anyhow::Result<Vec<Response>> {
+    fn run(&mut self, reqs: &[Request]) -> anyhow::Result<Vec<Response>> {
         let mut r = bench::reference(reqs);
         if let Some(x) = r.get_mut(self.flip_data) {
             x.data ^= 1;
@@ -310,49 +303,42 @@ impl Engine for Wrong {
     }
 }
 
+impl OpenDut for Wrong {
+    fn name(&self) -> String {
+        "wrong".into()
+    }
+    fn what(&self) -> String {
+        "a deliberately wrong engine".into()
+    }
+    fn open(&self) -> anyhow::Result<Box<dyn Dut>> {
+        Ok(Box::new(*self))
+    }
+}
+
 /// An engine whose tool is missing.
 struct Missing;
 
-impl Engine for Missing {
+impl OpenDut for Missing {
     fn name(&self) -> String {
         "missing".into()
     }
     fn what(&self) -> String {
         "needs a tool that is not there".into()
     }
-    fn simulates(&self) -> bool {
-        true
-    }
     fn available(&self) -> anyhow::Result<()> {
         anyhow::bail!("`no-such-simulator` not found on PATH")
     }
-    fn build(&mut self) -> anyhow::Result<Build> {
-        unreachable!("not available")
-    }
-    fn run(&mut self, _: &[Words]) -> anyhow::Result<Vec<Response>> {
+    fn open(&self) -> anyhow::Result<Box<dyn Dut>> {
         unreachable!("not available")
     }
 }
 
 #[test]
 fn bench_check_catches_a_wrong_engine() {
-    let mut engines: Vec<Box<dyn Engine>> = vec![
-        Box::new(bench::Golden),
-        Box::new(Wrong {
-            flip_data: 3,
-            flip_collision: 11,
-            late: Some(5),
-            drop_last: false,
-        }),
-        Box::new(Wrong {
-            flip_data: 0,
-            flip_collision: 0,
-            late: None,
-            drop_last: true,
-        }),
-        Box::new(Missing),
-    ];
-    let b = bench::run(&mut engines, 20, 3, 2, &|_| {});
+    let golden = Backend::Golden.opener();
+    let spoiled = Wrong { flip_data: 3, flip_collision: 11, late: Some(5), drop_last: false };
+    let short = Wrong { flip_data: 0, flip_collision: 0, late: None, drop_last: true };
+    let b = bench::run(&[&golden, &spoiled, &short, &Missing], 20, 3, 2, &|_| {});
     assert!(!b.all_agree());
     match &b.results[1].outcome {
         Outcome::Ran { agreement, .. } => {
@@ -393,7 +379,7 @@ fn bench_command_rejects_unknown_engines() {
     assert!(!o.status.success());
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(
-        err.contains("unknown engine `spice`") && err.contains("verilator"),
+        err.contains("unknown back end `spice`") && err.contains("verilator"),
         "{err}"
     );
 }

@@ -6,7 +6,8 @@
 mod common;
 
 use glam::Vec3;
-use raytri::render::engine::{self, Engine, EngineFactory, EngineKind, Outcome, Request};
+use raytri::golden::{cycle, model::Exit};
+use raytri::sim::dut::{Backend, Dut, OpenDut, Request, Response};
 use raytri::render::scene::{self, Camera, Scene};
 use raytri::render::trace::{self, Accel, Settings};
 use std::process::Command;
@@ -24,7 +25,12 @@ fn small(w: u32, h: u32) -> Settings {
     }
 }
 
-fn render(s: &Scene, f: &dyn EngineFactory, settings: &Settings) -> trace::Render {
+/// The golden model as the renderer's engine.
+fn golden() -> impl OpenDut {
+    Backend::Golden.opener()
+}
+
+fn render(s: &Scene, f: &dyn OpenDut, settings: &Settings) -> trace::Render {
     trace::render(s, f, settings).unwrap_or_else(|e| panic!("{}: {e:#}", s.name))
 }
 
@@ -46,7 +52,7 @@ fn images_do_not_depend_on_threads_or_tiles() {
         let s = scene(name);
         let one = render(
             &s,
-            &engine::Golden,
+            &golden(),
             &Settings {
                 threads: Some(1),
                 tile: 5,
@@ -55,7 +61,7 @@ fn images_do_not_depend_on_threads_or_tiles() {
         );
         let two = render(
             &s,
-            &engine::Golden,
+            &golden(),
             &Settings {
                 threads: Some(2),
                 tile: 16,
@@ -80,10 +86,10 @@ fn the_bvh_changes_the_tests_not_the_image() {
         ("bunny", 16, 12),
     ] {
         let s = scene(name);
-        let bvh = render(&s, &engine::Golden, &small(w, h));
+        let bvh = render(&s, &golden(), &small(w, h));
         let all = render(
             &s,
-            &engine::Golden,
+            &golden(),
             &Settings {
                 accel: Accel::None,
                 ..small(w, h)
@@ -103,26 +109,25 @@ fn the_bvh_changes_the_tests_not_the_image() {
     }
 }
 
-/// The `sim` and `verilator` engines render byte-identical images of every
-/// scene to the golden engine's, with the same exits and cycle counts.
+/// The `native` and `verilator` engines render byte-identical images of
+/// every scene to the golden engine's, with the same exits and cycle counts.
+/// (Icarus, one process per batch, is checked on the same requests by
+/// `testbench/accel.rs` and `raytri bench`.)
 #[test]
 fn every_available_engine_renders_the_golden_images() {
     let mut compared = 0;
-    for kind in [EngineKind::Sim, EngineKind::Verilator] {
+    for kind in [Backend::Native, Backend::Verilator] {
         // A missing Verilator is a failure under CI=true and a loud skip
         // elsewhere; any other reason the engine cannot be made (a failed
         // build) is a failure.
-        if kind == EngineKind::Verilator {
-            let verilator = raytri::sim::verilog::Simulator::Verilator;
-            if !common::tool_present("the verilator engine", raytri::sim::verilog::require(verilator)) {
-                continue;
-            }
+        if !common::present(kind) {
+            continue;
         }
-        let f = engine::factory(kind).unwrap_or_else(|e| panic!("engine {kind:?}: {e:#}"));
+        let f = kind.opener();
         for name in scene::BUILTIN {
             let s = scene(name);
-            let want = render(&s, &engine::Golden, &small(16, 12));
-            let got = render(&s, f.as_ref(), &small(16, 12));
+            let want = render(&s, &golden(), &small(16, 12));
+            let got = render(&s, &f, &small(16, 12));
             assert!(
                 want.image == got.image,
                 "{name}: engine {kind:?} gives a different image"
@@ -139,62 +144,78 @@ fn every_available_engine_renders_the_golden_images() {
     assert!(compared >= scene::BUILTIN.len(), "the sim engine at least must be compared");
 }
 
-/// An engine that reports every test as a miss, and checks the batches.
+/// An engine that reports every test as a u-miss, and checks the batches.
 struct AllMiss;
-impl Engine for AllMiss {
-    fn run(&mut self, r: &[Request]) -> anyhow::Result<Vec<Outcome>> {
+impl Dut for AllMiss {
+    fn name(&self) -> String {
+        "all-miss".into()
+    }
+    fn run(&mut self, r: &[Request]) -> anyhow::Result<Vec<Response>> {
         assert!(!r.is_empty(), "empty batch");
         Ok(r.iter()
-            .map(|_| Outcome {
-                collision: false,
-                data_o: 0x7F80_0000,
-                exit: engine::Exit::U,
-                cycles: 7,
-            })
+            .map(|_| Response { collision: false, data: 0x7F80_0000, latency: cycle::latency(Exit::U) })
             .collect())
     }
 }
-impl EngineFactory for AllMiss {
-    fn name(&self) -> &'static str {
-        "all-miss"
+impl OpenDut for AllMiss {
+    fn name(&self) -> String {
+        "all-miss".into()
     }
-    fn make(&self) -> anyhow::Result<Box<dyn Engine>> {
+    fn open(&self) -> anyhow::Result<Box<dyn Dut>> {
         Ok(Box::new(AllMiss))
-    }
-    fn max_parallel(&self) -> Option<usize> {
-        Some(1)
     }
 }
 
 /// An engine that answers one test short.
 struct Short;
-impl Engine for Short {
-    fn run(&mut self, r: &[Request]) -> anyhow::Result<Vec<Outcome>> {
-        engine::Golden.run(&r[1..])
+impl Dut for Short {
+    fn name(&self) -> String {
+        "short".into()
+    }
+    fn run(&mut self, r: &[Request]) -> anyhow::Result<Vec<Response>> {
+        Backend::Golden.open()?.run(&r[1..])
     }
 }
-impl EngineFactory for Short {
-    fn name(&self) -> &'static str {
-        "short"
+impl OpenDut for Short {
+    fn name(&self) -> String {
+        "short".into()
     }
-    fn make(&self) -> anyhow::Result<Box<dyn Engine>> {
+    fn open(&self) -> anyhow::Result<Box<dyn Dut>> {
         Ok(Box::new(Short))
     }
-    fn max_parallel(&self) -> Option<usize> {
-        None
+}
+
+/// An engine whose answer matches no exit of the cycle model.
+struct NoExit;
+impl Dut for NoExit {
+    fn name(&self) -> String {
+        "no-exit".into()
+    }
+    fn run(&mut self, r: &[Request]) -> anyhow::Result<Vec<Response>> {
+        Ok(r.iter().map(|_| Response { collision: false, data: 0x7F80_0000, latency: 7 }).collect())
+    }
+}
+impl OpenDut for NoExit {
+    fn name(&self) -> String {
+        "no-exit".into()
+    }
+    fn open(&self) -> anyhow::Result<Box<dyn Dut>> {
+        Ok(Box::new(NoExit))
     }
 }
 
 #[test]
 fn the_picture_comes_from_the_engine() {
     let s = scene("default");
-    let golden = render(&s, &engine::Golden, &small(40, 30));
+    let golden = render(&s, &golden(), &small(40, 30));
     let blind = render(&s, &AllMiss, &small(40, 30));
     assert_ne!(golden.image, blind.image);
-    assert_eq!(blind.stats.latency_cycles, 7 * blind.stats.total_tests());
-    assert_eq!(blind.threads, 1, "max_parallel is honoured");
+    assert_eq!(blind.stats.latency_cycles, cycle::latency(Exit::U) as u64 * blind.stats.total_tests());
+    assert_eq!(blind.stats.exits[Exit::U as usize], blind.stats.total_tests());
     let e = trace::render(&s, &Short, &small(8, 6)).unwrap_err();
     assert!(e.to_string().contains("answered"), "{e}");
+    let e = trace::render(&s, &NoExit, &small(8, 6)).unwrap_err();
+    assert!(format!("{e:#}").contains("matches no exit"), "{e:#}");
 }
 
 /// The pixel whose ray goes through world point `p` (independent of
@@ -219,7 +240,7 @@ fn pixel(img: &trace::Image, (x, y): (u32, u32)) -> [u8; 3] {
 fn default_scene_shows_the_blue_triangle_and_its_shadow() {
     let s = scene("default");
     let (w, h) = (200, 150);
-    let r = render(&s, &engine::Golden, &small(w, h));
+    let r = render(&s, &golden(), &small(w, h));
     let t = s.triangles[0];
     let centroid = (t[0] + t[1] + t[2]) / 3.0;
     let c = pixel(&r.image, project(&s.camera, centroid, w, h));
@@ -238,7 +259,7 @@ fn default_scene_shows_the_blue_triangle_and_its_shadow() {
     // The same floor point with the triangle removed is lit.
     let mut empty = s.clone();
     empty.triangles.clear();
-    let r2 = render(&empty, &engine::Golden, &small(w, h));
+    let r2 = render(&empty, &golden(), &small(w, h));
     assert!(
         pixel(&r2.image, p).iter().any(|&b| b >= 10),
         "{:?}",
@@ -296,7 +317,7 @@ fn cli_renders_a_png_of_the_asked_size() {
         (24, 18, png::ColorType::Rgb)
     );
     // The same image as the library renders.
-    let lib = render(&scene("cube"), &engine::Golden, &small(24, 18));
+    let lib = render(&scene("cube"), &golden(), &small(24, 18));
     assert_eq!(&buf[..info.buffer_size()], &lib.image.rgb[..]);
     let text = String::from_utf8_lossy(&run.stdout);
     assert!(
@@ -413,7 +434,7 @@ fn cli_scenes_table_reports_the_renders() {
     for name in ["default", "cube"] {
         let s = render(
             &scene(name),
-            &engine::Golden,
+            &golden(),
             &Settings {
                 width: 16,
                 height: 12,

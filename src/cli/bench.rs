@@ -53,11 +53,12 @@ pub fn run(a: Args) -> Result<()> {
     if a.vectors == 0 {
         bail!("--vectors must be at least 1");
     }
-    let mut engines = a
+    let engines = a
         .engines
         .iter()
         .map(|n| bench::engine(n.trim(), !a.cached_build))
         .collect::<Result<Vec<_>>>()?;
+    let engines: Vec<&dyn raytri::sim::dut::OpenDut> = engines.iter().map(|e| e as _).collect();
     let quiet = a.quiet;
     let say = move |s: &str| {
         if !quiet {
@@ -71,7 +72,7 @@ pub fn run(a: Args) -> Result<()> {
         a.runs,
         a.engines.join(", ")
     ));
-    let b = bench::run(&mut engines, a.vectors, a.seed, a.runs, &say);
+    let b = bench::run(&engines, a.vectors, a.seed, a.runs, &say);
     print!("{}", b.to_markdown());
     if let Some(p) = &a.json {
         write_json(p, &b.to_json())?;

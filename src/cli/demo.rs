@@ -3,7 +3,8 @@
 use super::{render, sim, verilog};
 use anyhow::Result;
 use raytri::golden::cycle;
-use raytri::sim::verilog::{require, target_dir, Simulator};
+use raytri::sim::dut::Backend;
+use raytri::sim::verilog::target_dir;
 
 #[derive(clap::Args)]
 #[command(
@@ -23,16 +24,16 @@ pub fn run(_: Args) -> Result<()> {
     verilog::run(verilog::Args { out: out.join("verilog") })?;
 
     println!("\n== 2. The built-in transaction, native simulation");
-    sim::run(sim::Args { vectors: None, vcd: None, simulator: sim::Which::Native })?;
+    sim::run(sim::Args { vectors: None, vcd: None, simulator: Backend::Native })?;
     let case = sim::default_case();
     let g = raytri::golden::model::intersect_words(&case);
-    for (which, s) in [(sim::Which::Icarus, Simulator::Icarus), (sim::Which::Verilator, Simulator::Verilator)] {
-        println!("\n== 2b. The same transaction on the emitted Verilog, {}", s.name());
-        if let Err(e) = require(s) {
+    for s in [Backend::Icarus, Backend::Verilator] {
+        println!("\n== 2b. The same transaction on the emitted Verilog, {s}");
+        if let Err(e) = s.available() {
             println!("skipped: {e:#}");
             continue;
         }
-        let r = sim::run_on(which, &[case], None)?[0];
+        let r = sim::run_on(s, &[case], None)?[0];
         let agree =
             r.collision == g.collision() && r.data == g.data_o && r.latency == cycle::latency(g.exit);
         println!(
@@ -55,7 +56,7 @@ pub fn run(_: Args) -> Result<()> {
     println!("\n== 4. The thesis' default scene, every ray–triangle test on the golden model");
     render::run(render::Args {
         scene: "default".into(),
-        engine: raytri::render::engine::EngineKind::Golden,
+        engine: raytri::sim::dut::Backend::Golden,
         width: 400,
         height: 300,
         out: Some(out.join("default.png")),

@@ -1,6 +1,7 @@
 //! `raytri render` — render a scene with every ray–triangle test on a chosen engine.
 use anyhow::Result;
-use raytri::render::{engine, scene, trace};
+use raytri::render::{scene, trace};
+use raytri::sim::dut::{Backend, Dut, OpenDut, Request, Response};
 use std::path::PathBuf;
 
 #[derive(clap::Args)]
@@ -8,8 +9,10 @@ use std::path::PathBuf;
     about = "Render a scene with every ray–triangle test on a model of the accelerator",
     long_about = "Renders one of the thesis' scenes (or any Wavefront OBJ file) with the thesis' \
 Whitted-style shading: ambient + diffuse + specular, shadow rays, reflections. Every ray–triangle test \
-goes through the chosen engine, in batches (one traversal round of one tile per batch); the ground \
-plane, shading and BVH traversal run on the host. The engines agree bit for bit, so they give \
+goes through the chosen engine, in batches (one traversal round of one tile per batch): the golden \
+model, the native Rust-HDL simulation (`native`, alias `sim`), or the emitted Verilog under Icarus or \
+Verilator (in process); the ground plane, shading and BVH traversal run on the host. The engines agree \
+bit for bit, so they give \
 byte-identical images. Prints the rays traced, the ray–triangle tests (and what testing every ray \
 against every triangle would take), the time, and the accelerator's cycles from the cycle model."
 )]
@@ -19,7 +22,7 @@ pub struct Args {
     pub scene: String,
     /// Engine that runs the ray–triangle tests
     #[arg(long, value_enum, default_value = "golden")]
-    pub engine: engine::EngineKind,
+    pub engine: Backend,
     /// Image width in pixels
     #[arg(long, default_value_t = 400)]
     pub width: u32,
@@ -29,7 +32,7 @@ pub struct Args {
     /// Output PNG [default: target/render/SCENE-ENGINE.png]
     #[arg(long, value_name = "FILE.png")]
     pub out: Option<PathBuf>,
-    /// Worker threads [default: one per core; 1 for engines that cannot share the machine]
+    /// Worker threads [default: one per core]
     #[arg(long)]
     pub threads: Option<usize>,
     /// Tile side in pixels: one batch holds one traversal round of one tile
@@ -53,21 +56,24 @@ pub struct Args {
     pub dump_limit: usize,
 }
 
-/// Wraps an engine factory and keeps the first `limit` requests, in order.
+/// Wraps a DUT opener and keeps the first `limit` requests, in order.
 struct Recorder<'a> {
-    inner: &'a dyn engine::EngineFactory,
+    inner: &'a dyn OpenDut,
     limit: usize,
-    kept: std::sync::Arc<std::sync::Mutex<Vec<engine::Request>>>,
+    kept: std::sync::Arc<std::sync::Mutex<Vec<Request>>>,
 }
 
 struct Recording {
-    inner: Box<dyn engine::Engine>,
+    inner: Box<dyn Dut>,
     limit: usize,
-    kept: std::sync::Arc<std::sync::Mutex<Vec<engine::Request>>>,
+    kept: std::sync::Arc<std::sync::Mutex<Vec<Request>>>,
 }
 
-impl engine::Engine for Recording {
-    fn run(&mut self, requests: &[engine::Request]) -> Result<Vec<engine::Outcome>> {
+impl Dut for Recording {
+    fn name(&self) -> String {
+        self.inner.name()
+    }
+    fn run(&mut self, requests: &[Request]) -> Result<Vec<Response>> {
         {
             let mut kept = self.kept.lock().map_err(|_| anyhow::anyhow!("recorder poisoned"))?;
             let room = self.limit.saturating_sub(kept.len());
@@ -77,25 +83,19 @@ impl engine::Engine for Recording {
     }
 }
 
-impl engine::EngineFactory for Recorder<'_> {
-    fn name(&self) -> &'static str {
+impl OpenDut for Recorder<'_> {
+    fn name(&self) -> String {
         self.inner.name()
     }
-    fn make(&self) -> Result<Box<dyn engine::Engine>> {
-        Ok(Box::new(Recording {
-            inner: self.inner.make()?,
-            limit: self.limit,
-            kept: self.kept.clone(),
-        }))
-    }
-    fn max_parallel(&self) -> Option<usize> {
-        Some(1)
+    fn open(&self) -> Result<Box<dyn Dut>> {
+        Ok(Box::new(Recording { inner: self.inner.open()?, limit: self.limit, kept: self.kept.clone() }))
     }
 }
 
 pub fn run(a: Args) -> Result<()> {
     let scene = scene::load(&a.scene, a.meshes.as_deref())?;
-    let factory = engine::factory(a.engine)?;
+    a.engine.available()?;
+    let factory = a.engine.opener();
     let settings = trace::Settings {
         width: a.width,
         height: a.height,
@@ -105,17 +105,18 @@ pub fn run(a: Args) -> Result<()> {
         } else {
             trace::Accel::Bvh
         },
-        threads: a.threads,
+        // The recorder keeps the tests in the order they ran: one thread.
+        threads: if a.dump_vectors.is_some() { Some(1) } else { a.threads },
         progress: !a.quiet,
     };
     let recorder = Recorder {
-        inner: factory.as_ref(),
+        inner: &factory,
         limit: a.dump_limit,
         kept: Default::default(),
     };
     let r = match &a.dump_vectors {
         Some(_) => trace::render(&scene, &recorder, &settings)?,
-        None => trace::render(&scene, factory.as_ref(), &settings)?,
+        None => trace::render(&scene, &factory, &settings)?,
     };
     if let Some(path) = &a.dump_vectors {
         use anyhow::Context;

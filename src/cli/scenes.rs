@@ -2,7 +2,8 @@
 //! the golden engine's speed here, and the accelerator's cycles and speed.
 use anyhow::Result;
 use raytri::golden::cycle;
-use raytri::render::{engine, scene, thesis, trace};
+use raytri::render::{scene, thesis, trace};
+use raytri::sim::dut::{Backend, OpenDut};
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
@@ -38,8 +39,8 @@ pub struct Args {
     #[arg(long, value_name = "FILE")]
     pub synth_report: Option<std::path::PathBuf>,
     /// Also render each scene small on this engine and check its image and cycles against the golden engine and the cycle model
-    #[arg(long, value_enum, default_value = "sim")]
-    pub check_engine: engine::EngineKind,
+    #[arg(long, value_enum, default_value = "native")]
+    pub check_engine: Backend,
     /// Skip that check
     #[arg(long)]
     pub no_check: bool,
@@ -100,8 +101,8 @@ pub fn run(a: Args) -> Result<()> {
     };
     let mhz = a.clock_mhz.or(from_report.as_ref().map(|c| c.mhz)).unwrap_or(PLACEHOLDER_MHZ);
     anyhow::ensure!(mhz > 0.0 && mhz.is_finite(), "--clock-mhz must be a positive number");
-    let golden = engine::factory(engine::EngineKind::Golden)?;
-    let check = (!a.no_check).then(|| (a.check_engine, engine::factory(a.check_engine)));
+    let golden = Backend::Golden.opener();
+    let check = (!a.no_check).then(|| (a.check_engine, a.check_engine.available().map(|()| a.check_engine.opener())));
     let mut rows = Vec::new();
     for name in &a.scenes {
         let scene = scene::load(name, a.meshes.as_deref())?;
@@ -112,10 +113,10 @@ pub fn run(a: Args) -> Result<()> {
             progress: true,
             ..trace::Settings::default()
         };
-        let r = trace::render(&scene, golden.as_ref(), &settings)?;
+        let r = trace::render(&scene, &golden, &settings)?;
         let check_note = match &check {
             None => "not run".to_string(),
-            Some((k, Err(e))) => format!("not run ({k:?}: {e})"),
+            Some((k, Err(e))) => format!("not run ({k}: {e})"),
             Some((k, Ok(f))) => {
                 let (w, h) = a.check_size;
                 let small = trace::Settings {
@@ -123,12 +124,12 @@ pub fn run(a: Args) -> Result<()> {
                     height: h,
                     ..settings.clone()
                 };
-                let want = trace::render(&scene, golden.as_ref(), &small)?;
-                let got = trace::render(&scene, f.as_ref(), &small)?;
+                let want = trace::render(&scene, &golden, &small)?;
+                let got = trace::render(&scene, f as &dyn OpenDut, &small)?;
                 let same_image = want.image == got.image;
                 let same_cycles = want.stats.latency_cycles == got.stats.latency_cycles;
                 format!(
-                    "{k:?} {w}×{h}: image {}, cycles {} ({} model, {} engine)",
+                    "{k} {w}×{h}: image {}, cycles {} ({} model, {} engine)",
                     if same_image { "identical" } else { "DIFFERS" },
                     if same_cycles { "agree" } else { "DISAGREE" },
                     want.stats.accelerator_cycles(),

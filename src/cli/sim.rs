@@ -2,21 +2,10 @@
 //! through the cycle-accurate simulation of the accelerator, over its serial
 //! protocol, and print `<collision> <data_o> <latency>` per case.
 use anyhow::{Context, Result};
-use raytri::sim::rti_requests::{self, Response};
-use raytri::sim::verilog::Simulator;
+use raytri::sim::dut::{Backend, Options, Request, Response};
 use raytri::vectors::{self, OutputLine};
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
-
-#[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
-pub enum Which {
-    /// The Rust-HDL model, simulated natively
-    Native,
-    /// The emitted Verilog under Icarus Verilog
-    Icarus,
-    /// The emitted Verilog under Verilator
-    Verilator,
-}
 
 #[derive(clap::Args)]
 #[command(
@@ -36,18 +25,18 @@ pub struct Args {
     /// Vector file to run (`-` reads standard input)
     #[arg(long, value_name = "FILE")]
     pub vectors: Option<PathBuf>,
-    /// Write a VCD of every signal (native simulator) or of the testbench (Icarus, Verilator)
+    /// Write a VCD of every signal (native simulator, Verilator) or of the testbench (Icarus)
     #[arg(long, value_name = "OUT.vcd")]
     pub vcd: Option<PathBuf>,
     /// Which simulation runs the accelerator
     #[arg(long, value_enum, default_value = "native")]
-    pub simulator: Which,
+    pub simulator: Backend,
 }
 
 /// The built-in case: a ray from (0, 0.35, −1) through the centroid of the
 /// thesis' default-scene triangle V0 (−0.1, 0, 0.2), V1 (0.4, 0, −0.2),
 /// V2 (0.15, 0.4, −0.1).
-pub fn default_case() -> [u32; 15] {
+pub fn default_case() -> Request {
     let v0 = [-0.1f32, 0.0, 0.2];
     let v1 = [0.4f32, 0.0, -0.2];
     let v2 = [0.15f32, 0.4, -0.1];
@@ -57,39 +46,28 @@ pub fn default_case() -> [u32; 15] {
     raytri::sim::rti_cases::words(o, d, v0, v1, v2)
 }
 
-pub fn run_on(which: Which, cases: &[[u32; 15]], vcd: Option<&Path>) -> Result<Vec<Response>> {
-    match which {
-        // Long runs without a VCD go in chunks, with a progress bar (each
-        // transaction is independent: chunks change nothing in the answers).
-        Which::Native if vcd.is_none() && cases.len() > 400 => {
-            let bar = indicatif::ProgressBar::new(cases.len() as u64);
-            bar.set_style(
-                indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} cases, {per_sec}, ETA {eta}").unwrap(),
-            );
-            let mut out = Vec::with_capacity(cases.len());
-            for chunk in cases.chunks(200) {
-                out.extend(rti_requests::run_native(chunk, None)?);
-                bar.inc(chunk.len() as u64);
-            }
-            bar.finish_and_clear();
-            Ok(out)
-        }
-        Which::Native => rti_requests::run_native(cases, vcd),
-        Which::Icarus | Which::Verilator => {
-            let s = if which == Which::Icarus { Simulator::Icarus } else { Simulator::Verilator };
-            eprintln!("building the {} testbench of ray_triangle_intersection.v (cached under target/sim-cache/)…", s.name());
-            let bench = rti_requests::build(s, vcd.is_some())?;
-            // A directory of this process's own: concurrent runs must not
-            // read each other's files. Removed after a successful run.
-            let dir = raytri::sim::verilog::target_dir()
-                .join("raytri")
-                .join(format!("sim-{}-{}", s.name(), std::process::id()));
-            let vcd = vcd.map(|p| std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf()));
-            let r = rti_requests::run_compiled(&bench, cases, &dir, vcd.as_deref())?;
-            let _ = std::fs::remove_dir_all(&dir);
-            Ok(r)
-        }
+/// Answers `cases` on `backend`, over the serial protocol (a VCD of the run
+/// if `vcd`). Long runs without a VCD go in chunks, with a progress bar
+/// (each transaction is independent: chunks change nothing in the answers).
+pub fn run_on(backend: Backend, cases: &[Request], vcd: Option<&Path>) -> Result<Vec<Response>> {
+    backend.available()?;
+    if backend.simulator().is_some() {
+        eprintln!("building ray_triangle_intersection.v for {backend} (cached under target/sim-cache/)…");
     }
+    let vcd = vcd.map(|p| std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf()));
+    let mut dut = backend.open_with(&Options { vcd: vcd.clone(), cold: false })?;
+    if vcd.is_some() || cases.len() <= 400 || backend == Backend::Icarus {
+        return dut.run(cases);
+    }
+    let bar = indicatif::ProgressBar::new(cases.len() as u64);
+    bar.set_style(indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} cases, {per_sec}, ETA {eta}").unwrap());
+    let mut out = Vec::with_capacity(cases.len());
+    for chunk in cases.chunks(if backend == Backend::Native { 200 } else { 20_000 }) {
+        out.extend(dut.run(chunk)?);
+        bar.inc(chunk.len() as u64);
+    }
+    bar.finish_and_clear();
+    Ok(out)
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -138,7 +116,7 @@ fn run_default(a: &Args) -> Result<()> {
         println!("  {n:2} {}", v.join("  "));
     }
     println!(
-        "result:  collision_o = {}, data_o = {:08x} (t = {:e}), latency {} cycles [{:?} simulation]",
+        "result:  collision_o = {}, data_o = {:08x} (t = {:e}), latency {} cycles [{} simulation]",
         r.collision as u8,
         r.data,
         f32::from_bits(r.data),
@@ -156,7 +134,7 @@ fn run_default(a: &Args) -> Result<()> {
         if agree { "agree" } else { "DISAGREE" }
     );
     println!("VCD: {} (open with `gtkwave {}`)", vcd.display(), vcd.display());
-    if a.simulator == Which::Native {
+    if a.simulator == Backend::Native {
         let svg = vcd.with_extension("svg");
         for p in raytri::sim::wave::transaction_svg(&vcd, &svg, r.latency)? {
             println!("waveform: {}", p.display());

@@ -4,56 +4,45 @@
 //!
 //! - Vectors: [`crate::sim::rti_cases::random_mix`] from a fixed seed (every
 //!   stimulus category of the accelerator's testbench, so every exit).
-//! - Each simulator runs them through the serial protocol, back to back
-//!   ([`crate::sim::rti_requests`]: `run_native`, the request testbench
-//!   `tb/rti_req_tb.v` under Icarus and Verilator); the golden model calls
-//!   [`crate::golden::model::intersect_words`] on each.
+//! - Every engine is a [`crate::sim::dut::Dut`] opened from its
+//!   [`Backend`]; each simulator runs the vectors through the serial
+//!   protocol, back to back (the Rust driver on the native and the Verilated
+//!   model, the request testbench `tb/rti_req_tb.v` under Icarus); the
+//!   golden model calls [`crate::golden::model::intersect_words`] on each.
 //! - Build time (Icarus, Verilator) is measured apart: by default a cold
 //!   build into a fresh cache entry (removed afterwards); run times are the
 //!   median of N runs, each a whole pass over the vectors including the
-//!   simulator's start-up and its request/response files.
+//!   simulator's start-up (and Icarus' request/response files), with the
+//!   CPU time of each run beside it ([`cpu_seconds`]).
 //! - Every run of every engine is checked against the golden model, bit for
 //!   bit (`collision_o`, the 32 bits of `data_o`), and each simulator's
 //!   measured latencies against the cycle model ([`check`]).
 use crate::golden::{cycle, model};
+use crate::sim::dut::{self, Backend, OpenDut, Options, WithOptions};
 use crate::sim::rti_cases;
-use crate::sim::rti_requests::{self, Response};
-use crate::sim::verilog::{self, Compiled, Simulator};
-use anyhow::{bail, Context, Result};
+pub use crate::spec::{Request, Response};
+use anyhow::Result;
 use rand::SeedableRng;
 use serde_json::{json, Value};
 use std::fmt::Write as _;
-use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
 use super::{median, secs, si};
 
-/// One request: the 15 input words in SPEC §3 load order.
-pub type Words = [u32; 15];
-
 /// The benchmark's vectors: `n` requests of [`rti_cases::random_mix`] from `seed`.
-pub fn vectors(n: usize, seed: u64) -> Vec<Words> {
+pub fn vectors(n: usize, seed: u64) -> Vec<Request> {
     let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
     rti_cases::random_mix(&mut rng, n)
 }
 
 /// The golden model's answer to each request; the latency is the cycle
 /// model's for the request's exit (what a simulator must measure).
-pub fn reference(reqs: &[Words]) -> Vec<Response> {
-    reqs.iter()
-        .map(|w| {
-            let o = model::intersect_words(w);
-            Response {
-                collision: o.collision(),
-                data: o.data_o,
-                latency: cycle::latency(o.exit),
-            }
-        })
-        .collect()
+pub fn reference(reqs: &[Request]) -> Vec<Response> {
+    dut::golden(reqs)
 }
 
 /// Tests by exit (golden model), in [`model::Exit::ALL`] order.
-pub fn exit_counts(reqs: &[Words]) -> [u64; 5] {
+pub fn exit_counts(reqs: &[Request]) -> [u64; 5] {
     let mut c = [0u64; 5];
     for w in reqs {
         let e = model::intersect_words(w).exit;
@@ -71,7 +60,7 @@ pub fn exit_counts(reqs: &[Words]) -> [u64; 5] {
 pub struct Mismatch {
     /// Index of the request (0-based).
     pub index: usize,
-    pub words: Words,
+    pub words: Request,
     pub expected: Response,
     pub got: Response,
 }
@@ -149,7 +138,7 @@ impl Agreement {
 
 /// Compares `got` with `expected` (the golden model's [`reference`]):
 /// `collision_o` and every bit of `data_o`, and, if `latencies`, the latency.
-pub fn check(reqs: &[Words], expected: &[Response], got: &[Response], latencies: bool) -> Agreement {
+pub fn check(reqs: &[Request], expected: &[Response], got: &[Response], latencies: bool) -> Agreement {
     let mut a = Agreement {
         checked: expected.len(),
         ..Default::default()
@@ -188,158 +177,28 @@ pub enum Build {
     Cached(Duration),
 }
 
-/// Something that answers intersection requests.
-pub trait Engine {
-    /// Short name: `golden`, `native`, `icarus`, `verilator`.
-    fn name(&self) -> String;
-    /// What runs, for the table.
-    fn what(&self) -> String;
-    /// Whether it simulates clock cycles (and measures latencies).
-    fn simulates(&self) -> bool;
-    /// Error if it cannot run on this machine (a missing tool).
-    fn available(&self) -> Result<()> {
-        Ok(())
-    }
-    /// Builds what it needs.
-    fn build(&mut self) -> Result<Build>;
-    /// One answer per request, in order.
-    fn run(&mut self, reqs: &[Words]) -> Result<Vec<Response>>;
-    /// Removes what it built.
-    fn cleanup(&mut self) {}
+/// The back ends the command line knows, in the table's order.
+pub const ENGINES: [Backend; 4] = Backend::ALL;
+
+/// The engine called `name` (a [`Backend`] name); `cold` builds Icarus and
+/// Verilator into a fresh cache entry (removed afterwards).
+pub fn engine(name: &str, cold: bool) -> Result<WithOptions> {
+    Ok(WithOptions(Backend::parse(name)?, Options { cold, ..Options::default() }))
 }
 
-/// The golden model.
-pub struct Golden;
-
-impl Engine for Golden {
-    fn name(&self) -> String {
-        "golden".into()
+/// CPU time of this thread and of the child processes it waited for, in
+/// seconds: the work of one engine run, on one core, whatever else the
+/// machine is doing.
+pub fn cpu_seconds() -> f64 {
+    // SAFETY: plain system calls writing into local structs.
+    unsafe {
+        let mut t: libc::timespec = std::mem::zeroed();
+        libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut t);
+        let mut r: libc::rusage = std::mem::zeroed();
+        libc::getrusage(libc::RUSAGE_CHILDREN, &mut r);
+        let tv = |v: libc::timeval| v.tv_sec as f64 + v.tv_usec as f64 * 1e-6;
+        t.tv_sec as f64 + t.tv_nsec as f64 * 1e-9 + tv(r.ru_utime) + tv(r.ru_stime)
     }
-    fn what(&self) -> String {
-        "golden model (src/golden, binary32 in Rust), no cycles".into()
-    }
-    fn simulates(&self) -> bool {
-        false
-    }
-    fn build(&mut self) -> Result<Build> {
-        Ok(Build::None)
-    }
-    fn run(&mut self, reqs: &[Words]) -> Result<Vec<Response>> {
-        Ok(reference(std::hint::black_box(reqs)))
-    }
-}
-
-/// The native Rust-HDL simulation through the serial protocol.
-pub struct Native;
-
-impl Engine for Native {
-    fn name(&self) -> String {
-        "native".into()
-    }
-    fn what(&self) -> String {
-        "Rust-HDL native simulation (`run_native`), serial protocol".into()
-    }
-    fn simulates(&self) -> bool {
-        true
-    }
-    fn build(&mut self) -> Result<Build> {
-        Ok(Build::None)
-    }
-    fn run(&mut self, reqs: &[Words]) -> Result<Vec<Response>> {
-        rti_requests::run_native(reqs, None)
-    }
-}
-
-/// The emitted Verilog under Icarus or Verilator: the request testbench.
-pub struct Verilog {
-    pub sim: Simulator,
-    /// Build into a fresh cache entry (timed, removed afterwards) instead of
-    /// taking the cached build.
-    pub cold: bool,
-    compiled: Option<Compiled>,
-    workdir: PathBuf,
-    remove: Option<PathBuf>,
-}
-
-impl Verilog {
-    pub fn new(sim: Simulator, cold: bool) -> Verilog {
-        let workdir = verilog::target_dir()
-            .join("raytri")
-            .join(format!("bench-{}-{}", sim.name(), std::process::id()));
-        Verilog {
-            sim,
-            cold,
-            compiled: None,
-            workdir,
-            remove: None,
-        }
-    }
-}
-
-impl Engine for Verilog {
-    fn name(&self) -> String {
-        self.sim.name().into()
-    }
-    fn what(&self) -> String {
-        match self.sim {
-            Simulator::Icarus => "emitted Verilog, Icarus `vvp`, request testbench".into(),
-            Simulator::Verilator => "emitted Verilog, Verilator `--binary -O3`, request testbench".into(),
-        }
-    }
-    fn simulates(&self) -> bool {
-        true
-    }
-    fn available(&self) -> Result<()> {
-        verilog::require(self.sim)
-    }
-    fn build(&mut self) -> Result<Build> {
-        if !self.cold {
-            let (t, start) = (Instant::now(), std::time::SystemTime::now());
-            let c = rti_requests::build(self.sim, false)?;
-            let dt = t.elapsed();
-            // An empty cache entry was built now: that is a cold build.
-            let fresh = std::fs::metadata(c.dir.join("built.ok"))
-                .and_then(|m| m.modified())
-                .is_ok_and(|m| m >= start);
-            self.compiled = Some(c);
-            return Ok(if fresh { Build::Cold(dt) } else { Build::Cached(dt) });
-        }
-        let mut b = rti_requests::bench(false);
-        let nonce = std::time::SystemTime::now()
-            .duration_since(std::time::UNIX_EPOCH)
-            .map_or(0, |d| d.as_nanos());
-        b.name = format!("{}-bench-cold-{}-{nonce}", b.name, std::process::id());
-        let t = Instant::now();
-        let c = verilog::build(self.sim, &b)?;
-        let dt = t.elapsed();
-        self.remove = Some(c.dir.clone());
-        self.compiled = Some(c);
-        Ok(Build::Cold(dt))
-    }
-    fn run(&mut self, reqs: &[Words]) -> Result<Vec<Response>> {
-        let c = self.compiled.as_ref().context("internal: run before build")?;
-        rti_requests::run_compiled(c, reqs, &self.workdir, None)
-    }
-    fn cleanup(&mut self) {
-        if let Some(d) = self.remove.take() {
-            let _ = std::fs::remove_dir_all(d);
-        }
-        let _ = std::fs::remove_dir_all(&self.workdir);
-    }
-}
-
-/// The engines the command line knows, in the table's order.
-pub const ENGINES: [&str; 4] = ["golden", "native", "icarus", "verilator"];
-
-/// The engine called `name` (one of [`ENGINES`]).
-pub fn engine(name: &str, cold: bool) -> Result<Box<dyn Engine>> {
-    Ok(match name {
-        "golden" => Box::new(Golden),
-        "native" => Box::new(Native),
-        "icarus" => Box::new(Verilog::new(Simulator::Icarus, cold)),
-        "verilator" => Box::new(Verilog::new(Simulator::Verilator, cold)),
-        other => bail!("unknown engine `{other}`; the engines are: {}", ENGINES.join(", ")),
-    })
 }
 
 // ---------------------------------------------------------------------------
@@ -354,6 +213,8 @@ pub enum Outcome {
         build: Build,
         /// Wall time of each run, seconds.
         runs: Vec<f64>,
+        /// CPU time of each run (this thread and its child processes), seconds.
+        cpu: Vec<f64>,
         /// Clock cycles simulated in one run (simulators).
         cycles: Option<u64>,
         /// Median wall time of runs of the first request alone, seconds:
@@ -404,11 +265,11 @@ pub fn simulated_cycles(got: &[Response]) -> u64 {
         .sum::<u64>()
 }
 
-/// Builds `engine` and runs `reqs` through it `runs` times, checking every
-/// run against `expected`. `say` gets progress lines.
+/// Opens (builds) `engine` and runs `reqs` through it `runs` times,
+/// checking every run against `expected`. `say` gets progress lines.
 pub fn measure(
-    engine: &mut dyn Engine,
-    reqs: &[Words],
+    engine: &dyn OpenDut,
+    reqs: &[Request],
     expected: &[Response],
     runs: usize,
     say: &dyn Fn(&str),
@@ -427,30 +288,40 @@ pub fn measure(
     }
     res.outcome = (|| -> Result<Outcome> {
         say(&format!("{name}: building…"));
-        let build = engine.build()?;
+        let (t, since) = (Instant::now(), std::time::SystemTime::now());
+        let mut dut = engine.open()?;
+        let dt = t.elapsed();
+        let build = match dut.build_dir() {
+            None => Build::None,
+            Some(d) if dut::built_since(&d, since) => Build::Cold(dt),
+            Some(_) => Build::Cached(dt),
+        };
         match build {
             Build::Cold(d) => say(&format!("{name}: built in {}", secs(d.as_secs_f64()))),
             Build::Cached(d) => say(&format!("{name}: cached build ({})", secs(d.as_secs_f64()))),
             Build::None => {}
         }
         let mut times = Vec::new();
+        let mut cpu = Vec::new();
         let mut agreement: Option<Agreement> = None;
         let mut cycles = None;
         for k in 0..runs.max(1) {
-            let t = Instant::now();
-            let got = engine.run(reqs)?;
+            let (t, c) = (Instant::now(), cpu_seconds());
+            let got = dut.run(reqs)?;
             let dt = t.elapsed().as_secs_f64();
             times.push(dt);
+            cpu.push(cpu_seconds() - c);
             let a = check(reqs, expected, &got, engine.simulates());
             if engine.simulates() {
                 cycles = Some(simulated_cycles(&got));
             }
             say(&format!(
-                "{name}: run {}/{}: {} ({}/s){}",
+                "{name}: run {}/{}: {} ({}/s; CPU {}){}",
                 k + 1,
                 runs.max(1),
                 secs(dt),
                 si(reqs.len() as f64 / dt),
+                secs(cpu[k]),
                 if a.ok() {
                     String::new()
                 } else {
@@ -467,7 +338,7 @@ pub fn measure(
             let mut t1 = Vec::new();
             for _ in 0..runs.max(1) {
                 let t = Instant::now();
-                let got = engine.run(&reqs[..1])?;
+                let got = dut.run(&reqs[..1])?;
                 t1.push(t.elapsed().as_secs_f64());
                 let a = check(&reqs[..1], &expected[..1], &got, engine.simulates());
                 if !a.ok() && agreement.as_ref().is_none_or(|x| x.ok()) {
@@ -484,6 +355,7 @@ pub fn measure(
         Ok(Outcome::Ran {
             build,
             runs: times,
+            cpu,
             cycles,
             startup,
             agreement: agreement.expect("at least one run"),
@@ -493,7 +365,6 @@ pub fn measure(
         say(&format!("{name}: FAILED: {e:#}"));
         Outcome::Failed(format!("{e:#}"))
     });
-    engine.cleanup();
     res
 }
 
@@ -509,13 +380,10 @@ pub struct Bench {
 }
 
 /// Runs `engines` on `n` vectors from `seed`, `runs` times each.
-pub fn run(engines: &mut [Box<dyn Engine>], n: usize, seed: u64, runs: usize, say: &dyn Fn(&str)) -> Bench {
+pub fn run(engines: &[&dyn OpenDut], n: usize, seed: u64, runs: usize, say: &dyn Fn(&str)) -> Bench {
     let reqs = vectors(n, seed);
     let expected = reference(&reqs);
-    let results = engines
-        .iter_mut()
-        .map(|e| measure(e.as_mut(), &reqs, &expected, runs, say))
-        .collect();
+    let results = engines.iter().map(|e| measure(*e, &reqs, &expected, runs, say)).collect();
     Bench {
         vectors: n,
         seed,
@@ -563,19 +431,21 @@ impl Bench {
         );
         let _ = writeln!(
             o,
-            "| engine | what runs | build (apart) | run time, median (min – max) | intersections/s | simulated cycles/s | speed ÷ slowest | fastest ÷ speed | one request alone (start-up) | intersections/s less start-up | answers vs golden |"
+            "| engine | what runs | build (apart) | run time, median (min – max) | intersections/s | simulated cycles/s | CPU time, median | intersections per CPU second (one core) | speed ÷ slowest | fastest ÷ speed | one request alone (start-up) | intersections/s less start-up | answers vs golden |"
         );
-        let _ = writeln!(o, "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|");
+        let _ = writeln!(o, "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|");
         for r in &self.results {
             match &r.outcome {
                 Outcome::Ran {
                     build,
                     runs,
+                    cpu,
                     cycles,
                     startup,
                     agreement,
                 } => {
                     let m = median(runs).expect("runs");
+                    let c = median(cpu).expect("runs");
                     let (one, steady) = match startup {
                         Some(s1) if m > *s1 => (secs(*s1), format!("{}/s", si((self.vectors - 1) as f64 / (m - s1)))),
                         Some(s1) => (secs(*s1), "–".into()),
@@ -596,7 +466,7 @@ impl Bench {
                     };
                     let _ = writeln!(
                         o,
-                        "| {} | {} | {b} | {} ({} – {}) | {}/s | {} | {} | {} | {one} | {steady} | {verdict} |",
+                        "| {} | {} | {b} | {} ({} – {}) | {}/s | {} | {} | {} | {} | {} | {one} | {steady} | {verdict} |",
                         r.name,
                         r.what,
                         secs(m),
@@ -604,6 +474,8 @@ impl Bench {
                         secs(hi),
                         si(rate),
                         cycles.map_or("–".into(), |c| format!("{}/s", si(c as f64 / m))),
+                        secs(c),
+                        if c > 0.0 { format!("{}/s", si(self.vectors as f64 / c)) } else { "–".into() },
                         ratio(rate / slowest),
                         ratio(fastest / rate),
                     );
@@ -611,7 +483,7 @@ impl Bench {
                 Outcome::Unavailable(why) => {
                     let _ = writeln!(
                         o,
-                        "| {} | {} | – | **not run: {}** | – | – | – | – | – | – | – |",
+                        "| {} | {} | – | **not run: {}** | – | – | – | – | – | – | – | – | – |",
                         r.name,
                         r.what,
                         one_line(why)
@@ -620,7 +492,7 @@ impl Bench {
                 Outcome::Failed(e) => {
                     let _ = writeln!(
                         o,
-                        "| {} | {} | – | **FAILED: {}** | – | – | – | – | – | – | – |",
+                        "| {} | {} | – | **FAILED: {}** | – | – | – | – | – | – | – | – | – |",
                         r.name,
                         r.what,
                         one_line(e)
@@ -639,12 +511,14 @@ impl Bench {
             "Method: the same {} requests for every engine: `raytri::sim::rti_cases::random_mix` with seed {} \
              (every stimulus category of the accelerator's testbench; by exit: {}). The simulators get them through the \
              serial protocol, back to back (15 words, the start strobe, the next request in the cycle after `done_o`): \
-             `run_native` for the Rust-HDL model, the request testbench `sim/tb/rti_req_tb.v` for Icarus and Verilator. \
-             A run is one pass over all requests, wall time, including the simulator's start-up and its request and \
-             response files; the table gives the median of {} run(s). *One request alone*: the median of as many runs \
+             the Rust driver `rti_requests::drive` for the Rust-HDL model and for the Verilated model (in process, \
+             through `sim/verilated.rs`), the request testbench `sim/tb/rti_req_tb.v` for Icarus (request and response \
+             files). A run is one pass over all requests, wall time, including the simulator's start-up (and, for \
+             Icarus, its files); the table gives the median of {} run(s). *CPU time*: the run's CPU time on this \
+             thread and its child processes (one core; what the engine costs, whatever else the machine runs). *One request alone*: the median of as many runs \
              of the first request by itself — the engine's fixed cost per run (process start, model construction, \
              files); *less start-up* = (requests − 1) / (median run − that), the rate a longer run approaches. Build time (Icarus: `iverilog`; Verilator: \
-             `verilator --binary -O3` and the C++ compile) is measured apart, {}. Simulated cycles = 1 reset cycle + \
+             `verilator --cc -O3` and the `g++ -O3` compile of the model's shared library) is measured apart, {}. Simulated cycles = 1 reset cycle + \
              Σ (16 load + measured latency). Every run of every engine is compared with the golden model bit for bit \
              (`collision_o` and the 32 bits of `data_o`), and each simulator's measured latencies with the cycle \
              model: {}.",
@@ -678,8 +552,10 @@ impl Bench {
             "engines": self.results.iter().map(|r| {
                 let mut v = json!({"name": r.name, "what": r.what});
                 match &r.outcome {
-                    Outcome::Ran { build, runs, cycles, startup, agreement } => {
+                    Outcome::Ran { build, runs, cpu, cycles, startup, agreement } => {
                         let m = median(runs).expect("runs");
+                        v["cpu_seconds"] = json!(cpu);
+                        v["intersections_per_cpu_s"] = json!(median(cpu).filter(|c| *c > 0.0).map(|c| self.vectors as f64 / c));
                         v["status"] = json!("ran");
                         v["one_request_seconds"] = json!(startup);
                         v["build_seconds"] = match build {

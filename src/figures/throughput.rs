@@ -29,7 +29,8 @@
 //! rays/s, cited as the thesis printed them.
 use crate::golden::cycle;
 use crate::golden::model::Exit;
-use crate::render::{engine, scene, thesis, trace};
+use crate::render::{scene, thesis, trace};
+use crate::sim::dut::Backend;
 use anyhow::{anyhow, bail, Context, Result};
 use serde_json::{json, Value};
 use std::fmt::Write as _;
@@ -337,7 +338,7 @@ pub fn scene_mix(
         progress: false,
         ..trace::Settings::default()
     };
-    let r = trace::render(&sc, &engine::Golden, &settings)?;
+    let r = trace::render(&sc, &Backend::Golden.opener(), &settings)?;
     let (how, short, flag) = match accel {
         trace::Accel::Bvh => ("BVH", "BVH", ""),
         trace::Accel::None => ("every ray against every triangle", "all pairs", " --no-bvh"),

@@ -55,3 +55,23 @@ pub fn latency(exit: Exit) -> u32 {
 pub fn transaction_cycles(exit: Exit) -> u32 {
     LOAD_CYCLES + latency(exit)
 }
+
+/// The exit an answer of the accelerator corresponds to: a hit, or the miss
+/// whose latency the cycle model gives (the four miss exits have distinct
+/// latencies). An answer that matches no exit is an error.
+pub fn exit_of(collision: bool, latency_cycles: u32) -> anyhow::Result<Exit> {
+    let exit = if collision {
+        Some(Exit::Hit)
+    } else {
+        [Exit::Parallel, Exit::U, Exit::V, Exit::T].into_iter().find(|&e| latency(e) == latency_cycles)
+    };
+    match exit {
+        Some(e) if latency(e) == latency_cycles => Ok(e),
+        _ => anyhow::bail!(
+            "the accelerator answered collision {} after {latency_cycles} cycles, which matches no exit of the \
+             cycle model {:?}",
+            collision as u8,
+            LATENCY
+        ),
+    }
+}

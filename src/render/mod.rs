@@ -1,17 +1,16 @@
 //! The thesis' scenes rendered through a model of the accelerator: every
-//! ray–triangle test goes through an [`engine::Engine`] (the golden model,
-//! the native simulation, or the Verilog under Verilator), so the picture is
+//! ray–triangle test goes through a [`crate::sim::dut::Dut`] (the golden
+//! model, the native simulation, or the Verilog under Icarus or Verilator,
+//! in batches: one traversal round of one tile per call), so the picture is
 //! made by the hardware's arithmetic, and the tests counted give the
 //! hardware's throughput on a real workload.
 //!
 //! - `obj`: Wavefront OBJ loader;
 //! - `scene`: the scenes (default, cube, teapot, bunny, any OBJ file);
 //! - `bvh`: binned-SAH bounding volume hierarchy;
-//! - `engine`: the batch engine interface and the golden engine;
 //! - `trace`: the wave tracer, shading, statistics, PNG output;
 //! - `thesis`: the thesis' published figures, for comparison.
 pub mod bvh;
-pub mod engine;
 pub mod obj;
 pub mod scene;
 pub mod thesis;

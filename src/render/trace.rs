@@ -1,5 +1,5 @@
 //! The wave tracer: Whitted-style shading after the thesis' software, with
-//! every ray–triangle test sent to an [`Engine`] in batches.
+//! every ray–triangle test sent to an [`Dut`] in batches.
 //!
 //! The image is cut into square tiles; each tile is traced by one engine, in
 //! waves: all the tile's rays of one depth (primary rays, then reflections),
@@ -22,7 +22,10 @@
 //! integer sums. Engines that agree bit for bit give byte-identical images.
 
 use super::bvh::Bvh;
-use super::engine::{Engine, EngineFactory, Exit, Request};
+use crate::golden::cycle::exit_of;
+use crate::golden::model::Exit;
+use crate::sim::dut::{Dut, OpenDut};
+use crate::spec::Request;
 use super::scene::{Material, Scene};
 use crate::golden::cycle;
 use anyhow::Result;
@@ -240,7 +243,7 @@ impl<'a> Prepared<'a> {
         &self,
         rays: &[Ray],
         kind: RayKind,
-        engine: &mut dyn Engine,
+        engine: &mut dyn Dut,
         stats: &mut Stats,
     ) -> Result<Vec<Option<(f32, u32)>>> {
         let n_tris = self.words.len();
@@ -353,13 +356,13 @@ impl<'a> Prepared<'a> {
             stats.batches += 1;
             stats.tests[kind as usize] += batch.len() as u64;
             for (o, &(ray, tri)) in out.iter().zip(&owner) {
-                stats.exits[o.exit as usize] += 1;
-                stats.latency_cycles += o.cycles as u64;
+                stats.exits[exit_of(o.collision, o.latency)? as usize] += 1;
+                stats.latency_cycles += o.latency as u64;
                 if !o.collision {
                     continue;
                 }
                 let (r, st) = (&rays[ray as usize], &mut states[ray as usize]);
-                let t = f32::from_bits(o.data_o);
+                let t = f32::from_bits(o.data);
                 if t < r.t_max && (t < st.best_t || (t == st.best_t && tri < st.best_tri)) {
                     st.best_t = t;
                     st.best_tri = tri;
@@ -451,7 +454,7 @@ fn trace_tile(
     w: u32,
     h: u32,
     settings: &Settings,
-    engine: &mut dyn Engine,
+    engine: &mut dyn Dut,
     stats: &mut Stats,
 ) -> Result<Vec<u8>> {
     let scene = prep.scene;
@@ -560,8 +563,9 @@ fn trace_tile(
     Ok(rgb)
 }
 
-/// Render `scene` with ray–triangle tests on engines from `factory`.
-pub fn render(scene: &Scene, factory: &dyn EngineFactory, settings: &Settings) -> Result<Render> {
+/// Render `scene` with ray–triangle tests on DUTs from `factory`, one per
+/// tile in flight.
+pub fn render(scene: &Scene, factory: &dyn OpenDut, settings: &Settings) -> Result<Render> {
     anyhow::ensure!(
         settings.width > 0 && settings.height > 0,
         "image size must be at least 1×1"
@@ -580,10 +584,7 @@ pub fn render(scene: &Scene, factory: &dyn EngineFactory, settings: &Settings) -
     let tiles: Vec<(u32, u32)> = (0..h.div_ceil(ts))
         .flat_map(|ty| (0..w.div_ceil(ts)).map(move |tx| (tx * ts, ty * ts)))
         .collect();
-    let mut threads = settings.threads.unwrap_or_else(rayon::current_num_threads).max(1);
-    if let Some(m) = factory.max_parallel() {
-        threads = threads.min(m.max(1));
-    }
+    let threads = settings.threads.unwrap_or_else(rayon::current_num_threads).max(1);
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build()?;
     let bar = if settings.progress {
         let b = indicatif::ProgressBar::new(tiles.len() as u64);
@@ -604,7 +605,7 @@ pub fn render(scene: &Scene, factory: &dyn EngineFactory, settings: &Settings) -
         tiles
             .par_iter()
             .map(|&(x0, y0)| {
-                let mut engine = factory.make()?;
+                let mut engine = factory.open()?;
                 let mut stats = Stats::default();
                 let (tw, th) = (ts.min(w - x0), ts.min(h - y0));
                 let rgb = trace_tile(&prep, x0, y0, tw, th, settings, engine.as_mut(), &mut stats)?;

@@ -31,6 +31,11 @@ pub fn tool_present(what: &str, probe: anyhow::Result<()>) -> bool {
     }
 }
 
+/// Whether the accelerator's back end `b` can run here (see [`tool_present`]).
+pub fn present(b: raytri::sim::dut::Backend) -> bool {
+    tool_present(b.name(), b.available())
+}
+
 /// Whether `backend` can run here (see [`tool_present`]).
 pub fn backend_present(backend: Backend) -> bool {
     match backend {

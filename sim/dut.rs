@@ -1,0 +1,378 @@
+//! One interface to every back end of the accelerator: [`Dut`], opened from
+//! a [`Backend`] (or anything else that implements [`OpenDut`]).
+//!
+//! - Transactions: [`Dut::run`] sends requests ([`Request`], the 15 words)
+//!   back to back over the serial protocol and answers each with a
+//!   [`Response`] (`collision_o`, `data_o`, the latency it measured). The
+//!   golden model answers from `src/golden`, its latencies from the cycle
+//!   model.
+//! - Cycle-level stimulus: [`Dut::play`] plays a [`Trace`] (inputs cycle by
+//!   cycle) and returns the [`Log`] of the outputs, which the scoreboard
+//!   (`rti_plan::score`) checks; the native model adds the violations of
+//!   its internal invariants. Only simulators have cycles.
+//!
+//! The back ends:
+//!
+//! | [`Backend`] | runs | how |
+//! |---|---|---|
+//! | `golden` | `src/golden` | a function call per request |
+//! | `native` | the Rust-HDL model | `sim/native.rs`, in process |
+//! | `icarus` | the emitted Verilog under Icarus | the testbenches `tb/rti_req_tb.v` and `tb/rti_tb.v`, request/stimulus and response/log files |
+//! | `verilator` | the emitted Verilog under Verilator | Verilated in process (`sim/verilated.rs`), driven cycle by cycle from Rust |
+//!
+//! The native model and Verilator are driven by the same Rust drivers
+//! (`rti_requests::drive`, `rti_driver::play`) through [`rti_driver::Ports`].
+use super::rti_driver::{self, Log, Trace, Violation};
+use super::rti_requests;
+use super::verilog::{self, Compiled, Simulator};
+use crate::golden::{cycle, model};
+pub use crate::spec::{Request, Response};
+use anyhow::{bail, Result};
+use std::path::{Path, PathBuf};
+
+/// The back ends of the accelerator.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, clap::ValueEnum)]
+pub enum Backend {
+    /// The golden model (src/golden), latencies from the cycle model
+    Golden,
+    /// The Rust-HDL model, simulated natively
+    #[value(alias = "sim")]
+    Native,
+    /// The emitted Verilog under Icarus Verilog (file-based testbenches)
+    Icarus,
+    /// The emitted Verilog, Verilated and driven in process
+    Verilator,
+}
+
+impl Backend {
+    /// Every back end, the golden model first.
+    pub const ALL: [Backend; 4] = [Backend::Golden, Backend::Native, Backend::Icarus, Backend::Verilator];
+    /// The back ends that simulate clock cycles.
+    pub const SIMULATORS: [Backend; 3] = [Backend::Native, Backend::Icarus, Backend::Verilator];
+
+    /// The name the command line uses.
+    pub fn name(self) -> &'static str {
+        match self {
+            Backend::Golden => "golden",
+            Backend::Native => "native",
+            Backend::Icarus => "icarus",
+            Backend::Verilator => "verilator",
+        }
+    }
+
+    /// The back end called `name` (as [`Backend::name`]; `sim` is `native`).
+    pub fn parse(name: &str) -> Result<Backend> {
+        <Backend as clap::ValueEnum>::from_str(name.trim(), true).map_err(|_| {
+            let all: Vec<&str> = Backend::ALL.iter().map(|b| b.name()).collect();
+            anyhow::anyhow!("unknown back end `{name}`; the back ends are: {}", all.join(", "))
+        })
+    }
+
+    /// What runs, in a few words.
+    pub fn what(self) -> &'static str {
+        match self {
+            Backend::Golden => "golden model (src/golden, binary32 in Rust), no cycles",
+            Backend::Native => "Rust-HDL native simulation, serial protocol",
+            Backend::Icarus => "emitted Verilog, Icarus `vvp`, request testbench (files)",
+            Backend::Verilator => "emitted Verilog, Verilator `--cc -O3` in process, serial protocol",
+        }
+    }
+
+    /// Whether it simulates clock cycles (and measures latencies).
+    pub fn simulates(self) -> bool {
+        self != Backend::Golden
+    }
+
+    /// The Verilog simulator behind it, if any.
+    pub fn simulator(self) -> Option<Simulator> {
+        match self {
+            Backend::Icarus => Some(Simulator::Icarus),
+            Backend::Verilator => Some(Simulator::Verilator),
+            _ => None,
+        }
+    }
+
+    /// Error (naming the install command) if a tool it needs is missing.
+    pub fn available(self) -> Result<()> {
+        match self.simulator() {
+            Some(s) => verilog::require(s),
+            None => Ok(()),
+        }
+    }
+
+    /// This back end as an [`OpenDut`] (default options).
+    pub fn opener(self) -> WithOptions {
+        WithOptions(self, Options::default())
+    }
+
+    /// Opens a DUT with the default options (cached builds, no VCD).
+    pub fn open(self) -> Result<Box<dyn Dut>> {
+        self.open_with(&Options::default())
+    }
+
+    /// Opens a DUT; builds what it needs (cached under target/).
+    pub fn open_with(self, opt: &Options) -> Result<Box<dyn Dut>> {
+        Ok(match self {
+            Backend::Golden => Box::new(Golden),
+            Backend::Native => Box::new(Native { vcd: opt.vcd.clone() }),
+            Backend::Icarus => Box::new(Icarus::new(opt)?),
+            Backend::Verilator => Box::new(Verilator::new(opt)?),
+        })
+    }
+}
+
+impl std::fmt::Display for Backend {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// How to open a DUT.
+#[derive(Clone, Debug, Default)]
+pub struct Options {
+    /// Write a VCD of every run to this file (the last run's stays).
+    pub vcd: Option<PathBuf>,
+    /// Build into a fresh cache entry, removed when the DUT is dropped
+    /// (to time a cold build), instead of the cached build.
+    pub cold: bool,
+}
+
+/// The accelerator (or a model of it).
+pub trait Dut: Send {
+    /// The back end's name.
+    fn name(&self) -> String;
+    /// One response per request, the requests sent back to back over the
+    /// serial protocol from a reset (SPEC §3).
+    fn run(&mut self, reqs: &[Request]) -> Result<Vec<Response>>;
+    /// Plays `trace` from power-on and logs the outputs.
+    fn play(&mut self, trace: &Trace) -> Result<Played> {
+        let _ = trace;
+        bail!("{} has no clock cycles: it cannot play a cycle trace", self.name())
+    }
+    /// The cache directory of its build, if it built one.
+    fn build_dir(&self) -> Option<PathBuf> {
+        None
+    }
+}
+
+/// What [`Dut::play`] saw.
+#[derive(Clone, Debug, Default)]
+pub struct Played {
+    pub log: Log,
+    /// Violations of the design's internal invariants (native model only:
+    /// the others show their ports alone).
+    pub violations: Vec<Violation>,
+}
+
+/// Something that opens DUTs: a [`Backend`] ([`Backend::opener`],
+/// [`WithOptions`]), or a test's own model. The
+/// renderer opens one per image tile in flight, `raytri bench` one per
+/// engine.
+pub trait OpenDut: Sync {
+    /// Name, as the command line spells it.
+    fn name(&self) -> String;
+    /// What runs, for tables.
+    fn what(&self) -> String {
+        self.name()
+    }
+    /// Whether it simulates clock cycles (its latencies are measured).
+    fn simulates(&self) -> bool {
+        true
+    }
+    /// Error if it cannot run here (a missing tool).
+    fn available(&self) -> Result<()> {
+        Ok(())
+    }
+    /// A new DUT (building what it needs: this call is the build time).
+    fn open(&self) -> Result<Box<dyn Dut>>;
+}
+
+/// A back end with options (e.g. a cold build).
+#[derive(Clone, Debug)]
+pub struct WithOptions(pub Backend, pub Options);
+
+impl OpenDut for WithOptions {
+    fn name(&self) -> String {
+        self.0.name().into()
+    }
+    fn what(&self) -> String {
+        self.0.what().into()
+    }
+    fn simulates(&self) -> bool {
+        self.0.simulates()
+    }
+    fn available(&self) -> Result<()> {
+        self.0.available()
+    }
+    fn open(&self) -> Result<Box<dyn Dut>> {
+        self.0.open_with(&self.1)
+    }
+}
+
+/// The golden model's answer to each request; the latency is the cycle
+/// model's for the request's exit (what a simulator must measure).
+pub fn golden(reqs: &[Request]) -> Vec<Response> {
+    reqs.iter()
+        .map(|w| {
+            let o = model::intersect_words(w);
+            Response { collision: o.collision(), data: o.data_o, latency: cycle::latency(o.exit) }
+        })
+        .collect()
+}
+
+/// The golden model.
+pub struct Golden;
+
+impl Dut for Golden {
+    fn name(&self) -> String {
+        "golden".into()
+    }
+    fn run(&mut self, reqs: &[Request]) -> Result<Vec<Response>> {
+        Ok(golden(reqs))
+    }
+}
+
+/// The native Rust-HDL model: a fresh model per call.
+pub struct Native {
+    vcd: Option<PathBuf>,
+}
+
+impl Dut for Native {
+    fn name(&self) -> String {
+        "native".into()
+    }
+    fn run(&mut self, reqs: &[Request]) -> Result<Vec<Response>> {
+        rti_requests::run_native(reqs, self.vcd.as_deref())
+    }
+    fn play(&mut self, trace: &Trace) -> Result<Played> {
+        let n = rti_driver::run_native(trace, self.vcd.as_deref())?;
+        Ok(Played { log: n.log, violations: n.violations })
+    }
+}
+
+/// A directory of this DUT's own under `target/raytri/` (concurrent DUTs
+/// must not share files).
+fn private_dir(what: &str) -> PathBuf {
+    static NEXT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let n = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    verilog::target_dir().join("raytri").join(format!("{what}-{}-{n}", std::process::id()))
+}
+
+/// A fresh cache entry name for a cold build.
+fn cold_name(name: &str) -> String {
+    let nonce = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_nanos());
+    format!("{name}-cold-{}-{nonce}", std::process::id())
+}
+
+/// The emitted Verilog under Icarus: the request testbench for
+/// [`Dut::run`], the cycle-trace testbench for [`Dut::play`] (built on
+/// first use), each run through files in a directory of its own.
+pub struct Icarus {
+    req: Compiled,
+    trace: Option<Compiled>,
+    vcd: Option<PathBuf>,
+    dir: PathBuf,
+    remove: Option<PathBuf>,
+}
+
+impl Icarus {
+    fn new(opt: &Options) -> Result<Icarus> {
+        verilog::require(Simulator::Icarus)?;
+        let mut b = rti_requests::bench(false);
+        if opt.cold {
+            b.name = cold_name(&b.name);
+        }
+        let req = verilog::build(Simulator::Icarus, &b)?;
+        let vcd = opt.vcd.as_ref().map(|p| std::path::absolute(p).unwrap_or_else(|_| p.clone()));
+        Ok(Icarus { remove: opt.cold.then(|| req.dir.clone()), req, trace: None, vcd, dir: private_dir("icarus") })
+    }
+}
+
+impl Dut for Icarus {
+    fn name(&self) -> String {
+        "icarus".into()
+    }
+    fn run(&mut self, reqs: &[Request]) -> Result<Vec<Response>> {
+        rti_requests::run_compiled(&self.req, reqs, &self.dir, self.vcd.as_deref())
+    }
+    fn play(&mut self, trace: &Trace) -> Result<Played> {
+        if self.trace.is_none() {
+            self.trace = Some(verilog::build(Simulator::Icarus, &rti_driver::bench(false))?);
+        }
+        let b = self.trace.as_ref().expect("built");
+        let log = rti_driver::run_compiled(b, trace, &self.dir, self.vcd.as_deref())?;
+        Ok(Played { log, violations: vec![] })
+    }
+    fn build_dir(&self) -> Option<PathBuf> {
+        Some(self.req.dir.clone())
+    }
+}
+
+impl Drop for Icarus {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.dir);
+        if let Some(d) = self.remove.take() {
+            let _ = std::fs::remove_dir_all(d);
+        }
+    }
+}
+
+/// The emitted Verilog, Verilated in process: a fresh model per call.
+pub struct Verilator {
+    lib: std::sync::Arc<super::verilated::Library>,
+    vcd: Option<PathBuf>,
+    remove: Option<PathBuf>,
+}
+
+impl Verilator {
+    fn new(opt: &Options) -> Result<Verilator> {
+        let trace = opt.vcd.is_some();
+        let lib = if opt.cold {
+            let mut b = rti_driver::verilated_bench(trace);
+            b.name = cold_name(&b.name);
+            super::verilated::build(&b)?
+        } else {
+            rti_driver::verilated_library(trace)?
+        };
+        Ok(Verilator { remove: opt.cold.then(|| lib.dir.clone()), lib, vcd: opt.vcd.clone() })
+    }
+
+    fn ports(&self) -> Result<rti_driver::VerilatedPorts> {
+        rti_driver::VerilatedPorts::new(&self.lib, self.vcd.as_deref())
+    }
+}
+
+impl Dut for Verilator {
+    fn name(&self) -> String {
+        "verilator".into()
+    }
+    fn run(&mut self, reqs: &[Request]) -> Result<Vec<Response>> {
+        let mut p = self.ports()?;
+        let out = rti_requests::drive(&mut p, reqs);
+        p.finish();
+        out
+    }
+    fn play(&mut self, trace: &Trace) -> Result<Played> {
+        let mut p = self.ports()?;
+        let log = rti_driver::play(&mut p, trace);
+        p.finish();
+        Ok(Played { log, violations: vec![] })
+    }
+    fn build_dir(&self) -> Option<PathBuf> {
+        Some(self.lib.dir.clone())
+    }
+}
+
+impl Drop for Verilator {
+    fn drop(&mut self) {
+        if let Some(d) = self.remove.take() {
+            let _ = std::fs::remove_dir_all(d);
+        }
+    }
+}
+
+/// Whether `dir`'s build was made at or after `since` (a cold build) rather
+/// than taken from the cache.
+pub fn built_since(dir: &Path, since: std::time::SystemTime) -> bool {
+    std::fs::metadata(dir.join("built.ok")).and_then(|m| m.modified()).is_ok_and(|m| m >= since)
+}
