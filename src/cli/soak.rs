@@ -1,22 +1,26 @@
-//! `raytri soak` — a long randomized run of the accelerator through Verilator.
+//! `raytri soak` — a long randomized run of the accelerator, on every core.
 use anyhow::{bail, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use rand::{rngs::StdRng, SeedableRng};
 use raytri::golden::{cycle, model};
+use raytri::sim::dut::{Backend, Request};
 use raytri::sim::rti_cases;
-use raytri::sim::rti_driver;
 use raytri::sim::rti_plan::{self, Expected, Options};
-use raytri::sim::verilog::{self, Simulator};
+use rayon::prelude::*;
+use std::sync::Mutex;
 use std::time::Instant;
 
 #[derive(clap::Args)]
 #[command(
-    about = "Soak the accelerator: millions of random transactions through Verilator",
+    about = "Soak the accelerator: millions of random transactions, in process under Verilator, on every core",
     long_about = "Runs N random transactions — every stimulus category of sim/rti_cases.rs, mixed — through \
-the emitted Verilog under Verilator (the fastest simulator), with the full protocol stress of the \
-testbench (random gaps, data_av_i/data_i noise while busy, back-to-back transactions, resets in every \
-phase), in chunks. Every output bit and every latency is checked, cycle by cycle, against the golden \
-model and its cycle model. Prints the mismatches (or 0) and the throughput; exits 1 on any mismatch."
+the emitted Verilog Verilated in process (default; or another simulator, --backend), with the full protocol \
+stress of the testbench (random gaps, data_av_i/data_i noise while busy, back-to-back transactions, resets \
+in every phase), in chunks spread over every core (rayon; --threads). Every output bit and every latency \
+is checked, cycle by cycle, by the Rust scoreboard (sim/rti_plan.rs) against the golden model and its \
+cycle model. Chunk k draws its transactions from its own generator, seeded by (--seed, k): the run is \
+reproducible whatever the number of threads. Prints the mismatches (or 0) and the throughput; exits 1 on \
+any mismatch."
 )]
 pub struct Args {
     /// Transactions to run
@@ -25,83 +29,130 @@ pub struct Args {
     /// Random seed (the run is reproducible from it)
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// Transactions per Verilator run
+    /// Transactions per chunk (one cycle trace, one DUT run)
     #[arg(long, default_value_t = 20_000)]
     pub chunk: u64,
     /// Plain protocol only (no gaps, noise or resets)
     #[arg(long)]
     pub plain: bool,
+    /// Which simulator runs the accelerator (native, icarus, verilator)
+    #[arg(long, value_enum, default_value = "verilator")]
+    pub backend: Backend,
+    /// Worker threads [default: one per core]
+    #[arg(long)]
+    pub threads: Option<usize>,
 }
 
-fn expected(w: &[u32; 15]) -> Expected {
+fn expected(w: &Request) -> Expected {
     let o = model::intersect_words(w);
     Expected { collision: o.collision(), data: o.data_o, latency: cycle::latency(o.exit), exit: o.exit.name() }
+}
+
+/// The generator of chunk `k` of a soak seeded `seed`.
+fn chunk_rng(seed: u64, k: u64) -> StdRng {
+    StdRng::seed_from_u64(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ k.wrapping_add(1).wrapping_mul(0xD1B5_4A32_D192_ED03))
+}
+
+/// What one chunk found.
+#[derive(Default)]
+struct Tally {
+    cycles: u64,
+    completed: u64,
+    failures: usize,
+    exits: std::collections::BTreeMap<&'static str, u64>,
 }
 
 pub fn run(a: Args) -> Result<()> {
     if a.chunk == 0 {
         bail!("--chunk must be at least 1");
     }
-    verilog::require(Simulator::Verilator)?;
+    if !a.backend.simulates() {
+        bail!("--backend {}: the soak checks cycles; choose native, icarus or verilator", a.backend);
+    }
+    a.backend.available()?;
     let t_build = Instant::now();
-    let bench = verilog::build(Simulator::Verilator, &rti_driver::bench(false))?;
-    eprintln!("Verilator build: {:.1} s (cached under {})", t_build.elapsed().as_secs_f64(), bench.dir.display());
-    // This process's own directory (concurrent soaks must not share files).
-    let dir = rti_driver::run_dir(&format!("soak-{}", std::process::id()));
+    drop(a.backend.open()?); // builds (or takes from the cache) before the clock starts
+    eprintln!("{} build: {:.1} s (cached under target/sim-cache/)", a.backend, t_build.elapsed().as_secs_f64());
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(a.threads.unwrap_or(0)).build()?;
     let bar = ProgressBar::new(a.transactions);
     bar.set_style(
-        ProgressStyle::with_template("{bar:40} {pos}/{len} transactions, {per_sec}, ETA {eta} {msg}")
-            .unwrap(),
+        ProgressStyle::with_template("{bar:40} {pos}/{len} transactions, {per_sec}, ETA {eta} {msg}").unwrap(),
     );
     let opt = if a.plain { Options::plain() } else { Options::stress() };
-    let mut rng = StdRng::seed_from_u64(a.seed);
-    let (mut done, mut cycles, mut failures, mut completed) = (0u64, 0u64, 0usize, 0u64);
-    let mut exits = std::collections::BTreeMap::new();
+    let chunks = a.transactions.div_ceil(a.chunk);
+    let shown = Mutex::new(0usize);
+    let failures_so_far = std::sync::atomic::AtomicUsize::new(0);
     let t = Instant::now();
-    let mut shown = 0;
-    while done < a.transactions {
-        let n = a.chunk.min(a.transactions - done) as usize;
-        let txns = rti_cases::random_mix(&mut rng, n);
-        let plan = rti_plan::plan(&txns, &expected, &opt, &mut rng);
-        let log = rti_driver::run_compiled(&bench, &plan.trace, &dir, None)?;
-        let fails = rti_plan::score(&plan, &log, 20);
-        for f in &fails {
-            if shown < 20 {
-                bar.println(format!("MISMATCH chunk at transaction {done}, cycle {}: {}", f.cycle, f.what));
-                if let Some(i) = f.txn {
-                    let w: Vec<String> = plan.txns[i].words.iter().map(|x| format!("{x:08x}")).collect();
-                    bar.println(format!("  case: {}", w.join(" ")));
+    let tallies: Vec<Result<Tally>> = pool.install(|| {
+        (0..chunks)
+            .into_par_iter()
+            .map(|k| {
+                let first = k * a.chunk;
+                let n = a.chunk.min(a.transactions - first) as usize;
+                let mut rng = chunk_rng(a.seed, k);
+                let txns = rti_cases::random_mix(&mut rng, n);
+                let plan = rti_plan::plan(&txns, &expected, &opt, &mut rng);
+                let played = a.backend.open()?.play(&plan.trace)?;
+                let fails = rti_plan::score(&plan, &played.log, 20);
+                let mut tally = Tally { cycles: plan.trace.cycles(), failures: fails.len(), ..Default::default() };
+                for v in &played.violations {
+                    bar.println(format!("INVARIANT chunk {k} (seed {}), cycle {}: {}", a.seed, v.cycle, v.what));
                 }
-                shown += 1;
-            }
-        }
-        failures += fails.len();
-        for p in &plan.txns {
-            if p.done.is_some() {
-                completed += 1;
-                *exits.entry(p.expected.exit).or_insert(0u64) += 1;
-            }
-        }
-        cycles += plan.trace.cycles();
-        done += n as u64;
-        bar.set_position(done);
-        bar.set_message(format!("{failures} mismatches"));
-    }
+                tally.failures += played.violations.len();
+                for f in &fails {
+                    let mut s = shown.lock().unwrap_or_else(|e| e.into_inner());
+                    if *s < 20 {
+                        bar.println(format!("MISMATCH chunk {k} (transactions from {first}), cycle {}: {}", f.cycle, f.what));
+                        if let Some(i) = f.txn {
+                            let w: Vec<String> = plan.txns[i].words.iter().map(|x| format!("{x:08x}")).collect();
+                            bar.println(format!("  case: {}", w.join(" ")));
+                        }
+                        *s += 1;
+                    }
+                }
+                for p in &plan.txns {
+                    if p.done.is_some() {
+                        tally.completed += 1;
+                        *tally.exits.entry(p.expected.exit).or_insert(0) += 1;
+                    }
+                }
+                let total = failures_so_far.fetch_add(tally.failures, std::sync::atomic::Ordering::Relaxed) + tally.failures;
+                bar.inc(n as u64);
+                bar.set_message(format!("{total} mismatches"));
+                Ok(tally)
+            })
+            .collect()
+    });
     bar.finish();
     let secs = t.elapsed().as_secs_f64();
+    let mut sum = Tally::default();
+    for r in tallies {
+        let r = r?;
+        sum.cycles += r.cycles;
+        sum.completed += r.completed;
+        sum.failures += r.failures;
+        for (e, n) in r.exits {
+            *sum.exits.entry(e).or_insert(0) += n;
+        }
+    }
+    let done = a.transactions;
     println!(
-        "soak: {done} transactions ({completed} completed, {} interrupted by rst), seed {}, {} protocol, \
-         {cycles} cycles through Verilator in {secs:.1} s ({:.0} transactions/s, {:.2} M cycles/s)",
-        done - completed,
+        "soak: {done} transactions ({} completed, {} interrupted by rst), seed {}, {} protocol, {} cycles through {} \
+         on {} thread(s) in {secs:.1} s ({:.0} transactions/s, {:.2} M cycles/s)",
+        sum.completed,
+        done - sum.completed,
         a.seed,
         if a.plain { "plain" } else { "stressed" },
+        sum.cycles,
+        a.backend,
+        pool.current_num_threads(),
         done as f64 / secs,
-        cycles as f64 / secs / 1e6
+        sum.cycles as f64 / secs / 1e6
     );
-    println!("exits of the completed transactions: {exits:?}");
-    println!("mismatches: {failures}");
-    if failures > 0 {
-        bail!("{failures} mismatches");
+    println!("exits of the completed transactions: {:?}", sum.exits);
+    println!("mismatches: {}", sum.failures);
+    if sum.failures > 0 {
+        bail!("{} mismatches", sum.failures);
     }
     Ok(())
 }
