@@ -9,7 +9,7 @@
 //! case actually takes is decided by the golden model, not here.
 use rand::Rng;
 
-pub type Words = [u32; 15];
+use crate::spec::Request;
 
 /// EPSILON of SPEC §2.
 const EPS: f32 = 1e-7;
@@ -30,7 +30,7 @@ fn cross(a: V, b: V) -> V {
 }
 
 /// The 15 words of origin, direction and vertices.
-pub fn words(o: V, d: V, v0: V, v1: V, v2: V) -> Words {
+pub fn words(o: V, d: V, v0: V, v1: V, v2: V) -> Request {
     let mut w = [0u32; 15];
     for (k, p) in [o, d, v0, v1, v2].iter().enumerate() {
         for j in 0..3 {
@@ -51,7 +51,7 @@ fn triangle(rng: &mut impl Rng) -> (V, V, V) {
 }
 
 /// A ray from a random origin through the point `v0 + u·e1 + v·e2`.
-fn aimed(rng: &mut impl Rng, tri: (V, V, V), u: f32, v: f32) -> Words {
+fn aimed(rng: &mut impl Rng, tri: (V, V, V), u: f32, v: f32) -> Request {
     let (v0, v1, v2) = tri;
     let p = add(v0, add(scale(sub(v1, v0), u), scale(sub(v2, v0), v)));
     let o = add(p, rv(rng, 6.0));
@@ -63,7 +63,7 @@ fn aimed(rng: &mut impl Rng, tri: (V, V, V), u: f32, v: f32) -> Words {
 }
 
 /// The categories, each a list of requests.
-pub fn category(name: &str, n: usize, rng: &mut impl Rng) -> Vec<Words> {
+pub fn category(name: &str, n: usize, rng: &mut impl Rng) -> Vec<Request> {
     (0..n).map(|_| one(name, rng)).collect()
 }
 
@@ -82,7 +82,7 @@ pub const CATEGORIES: &[&str] = &[
 ];
 
 /// One request of category `name`.
-pub fn one(name: &str, rng: &mut impl Rng) -> Words {
+pub fn one(name: &str, rng: &mut impl Rng) -> Request {
     match name {
         "random-geometry" => {
             let (v0, v1, v2) = triangle(rng);
@@ -190,7 +190,7 @@ pub fn one(name: &str, rng: &mut impl Rng) -> Words {
 }
 
 /// Every input word of `base` replaced in turn by each special value.
-pub fn each_word_special(base: &Words) -> Vec<Words> {
+pub fn each_word_special(base: &Request) -> Vec<Request> {
     const SPECIAL: [u32; 8] =
         [0x7FC0_0000, 0x7F80_0001, 0x7F80_0000, 0xFF80_0000, 0x0000_0000, 0x8000_0000, 0x0000_0001, 0x8040_0000];
     let mut out = vec![];
@@ -206,7 +206,7 @@ pub fn each_word_special(base: &Words) -> Vec<Words> {
 
 /// Rays aimed at the centroid, the vertices and the edge midpoints of each
 /// triangle `(v0, v1, v2)`, from `eye`.
-pub fn aimed_at_mesh(tris: &[(V, V, V)], eye: V) -> Vec<Words> {
+pub fn aimed_at_mesh(tris: &[(V, V, V)], eye: V) -> Vec<Request> {
     let mut out = vec![];
     for &(v0, v1, v2) in tris {
         let pts = [
@@ -226,6 +226,6 @@ pub fn aimed_at_mesh(tris: &[(V, V, V)], eye: V) -> Vec<Words> {
 }
 
 /// A random mix of every category (for soaks).
-pub fn random_mix(rng: &mut impl Rng, n: usize) -> Vec<Words> {
+pub fn random_mix(rng: &mut impl Rng, n: usize) -> Vec<Request> {
     (0..n).map(|_| one(CATEGORIES[rng.gen_range(0..CATEGORIES.len())], rng)).collect()
 }

@@ -14,6 +14,7 @@
 //! match bit for bit, `collision_o`/`data_o` hold between results, and are 0
 //! from the cycle after a `rst` until the next result.
 use super::rti_driver::{CycleIn, Log, Outputs, Trace};
+use crate::spec::Request;
 use rand::Rng;
 
 /// What the reference model says of one transaction.
@@ -30,7 +31,7 @@ pub struct Expected {
 /// How a transaction went in the plan.
 #[derive(Clone, Debug)]
 pub struct Planned {
-    pub words: [u32; 15],
+    pub words: Request,
     /// Start-strobe cycle; `None` if `rst` interrupted the transaction.
     pub start: Option<u64>,
     /// Cycle `done_o` must be high; `None` if `rst` cancelled the result.
@@ -132,8 +133,8 @@ fn reset(rng: &mut impl Rng, t: &mut Trace, resets: &mut Vec<u64>) {
 /// followed by the next one; the plan always begins with one `rst` cycle and
 /// ends with a few idle cycles.
 pub fn plan(
-    txns: &[[u32; 15]],
-    model: &dyn Fn(&[u32; 15]) -> Expected,
+    txns: &[Request],
+    model: &dyn Fn(&Request) -> Expected,
     opt: &Options,
     rng: &mut impl Rng,
 ) -> Plan {

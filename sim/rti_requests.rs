@@ -10,7 +10,7 @@
 //! reset cycle; inputs are applied after sampling the outputs of a cycle).
 use super::rti_driver::{CycleIn, NativePorts, Ports};
 use super::verilog::{Bench, Compiled};
-pub use crate::spec::{Request, Response};
+use crate::spec::{Request, Response};
 use anyhow::{bail, Context, Result};
 use std::io::Write;
 use std::path::Path;

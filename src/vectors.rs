@@ -22,11 +22,7 @@
 use std::fmt;
 use std::io::{self, Write};
 
-/// One case: the 15 input words in load order.
-pub type Case = [u32; 15];
-
-/// Words per case.
-pub const WORDS_PER_CASE: usize = 15;
+use crate::spec::{Request, WORDS};
 
 /// A malformed line: its 1-based number and what is wrong with it.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -76,7 +72,7 @@ impl fmt::Display for ParseError {
             ErrorKind::NotUtf8 => write!(f, "line {line}: not valid UTF-8"),
             ErrorKind::WordCount { found } => write!(
                 f,
-                "line {line}: expected {WORDS_PER_CASE} words (O.x O.y O.z D.x D.y D.z V0.x … V2.z), found {found}"
+                "line {line}: expected {WORDS} words (O.x O.y O.z D.x D.y D.z V0.x … V2.z), found {found}"
             ),
             ErrorKind::WordLength { word, text, len } => write!(
                 f,
@@ -165,17 +161,17 @@ fn hex_word(line: usize, word: usize, text: &str) -> Result<u32, ParseError> {
 }
 
 /// Parse a whole vector file. Returns every case, or the first malformed line.
-pub fn parse(bytes: &[u8]) -> Result<Vec<Case>, ParseError> {
+pub fn parse(bytes: &[u8]) -> Result<Vec<Request>, ParseError> {
     let mut cases = Vec::new();
     for item in content_lines(bytes) {
         let (line, words) = item?;
-        if words.len() != WORDS_PER_CASE {
+        if words.len() != WORDS {
             return Err(ParseError {
                 line,
                 kind: ErrorKind::WordCount { found: words.len() },
             });
         }
-        let mut case = [0u32; WORDS_PER_CASE];
+        let mut case = [0u32; WORDS];
         for (k, w) in words.iter().enumerate() {
             case[k] = hex_word(line, k + 1, w)?;
         }
@@ -185,7 +181,7 @@ pub fn parse(bytes: &[u8]) -> Result<Vec<Case>, ParseError> {
 }
 
 /// One case as a vector-file line (no line end).
-pub fn format_case(case: &Case) -> String {
+pub fn format_case(case: &Request) -> String {
     let words: Vec<String> = case.iter().map(|w| format!("{w:08x}")).collect();
     words.join(" ")
 }
@@ -195,7 +191,7 @@ pub fn format_case(case: &Case) -> String {
 pub fn write_cases<'a, W: Write>(
     out: &mut W,
     header: &str,
-    cases: impl IntoIterator<Item = (&'a Case, Option<&'a str>)>,
+    cases: impl IntoIterator<Item = (&'a Request, Option<&'a str>)>,
 ) -> io::Result<()> {
     for h in header.lines() {
         writeln!(out, "# {h}")?;
@@ -276,7 +272,7 @@ mod tests {
     const LINE: &str = "00000000 00000001 0000000a 0000000F 7f800000 7FC00000 80000000 ffffffff \
                         3f800000 bf800000 00000002 00000003 00000004 00000005 12345678";
 
-    fn expected_line_words() -> Case {
+    fn expected_line_words() -> Request {
         [
             0,
             1,
@@ -309,8 +305,8 @@ mod tests {
 
     #[test]
     fn empty_input_has_no_cases() {
-        assert_eq!(parse(b"").unwrap(), Vec::<Case>::new());
-        assert_eq!(parse(b"# only a comment\n\n").unwrap(), Vec::<Case>::new());
+        assert_eq!(parse(b"").unwrap(), Vec::<Request>::new());
+        assert_eq!(parse(b"# only a comment\n\n").unwrap(), Vec::<Request>::new());
     }
 
     #[test]

@@ -34,7 +34,7 @@ fn verilog_writes_both_self_contained_files() {
 }
 
 /// A vector file with comments, blank lines, CRLF and upper-case hex.
-fn vector_file(cases: &[[u32; 15]]) -> String {
+fn vector_file(cases: &[raytri::spec::Request]) -> String {
     let mut s = String::from("# raytri cli test\n\n");
     for (i, c) in cases.iter().enumerate() {
         let words: Vec<String> = c.iter().map(|w| format!("{w:08X}")).collect();

@@ -153,7 +153,7 @@ fn infinite_inputs_miss_at_the_exit_the_order_implies() {
 /// Cramer's rule in f64 on O + tD = V0 + u·edge1 + v·edge2, i.e.
 /// [-D | edge1 | edge2] (t, u, v)ᵀ = O - V0. A formulation independent of
 /// the model's operation order.
-fn solve_f64(w: &[u32; 15]) -> (f64, f64, f64, f64) {
+fn solve_f64(w: &raytri::spec::Request) -> (f64, f64, f64, f64) {
     let g = |i: usize| f32::from_bits(w[i]) as f64;
     let p = |i: usize| [g(i), g(i + 1), g(i + 2)];
     let (o, d, v0, v1, v2) = (p(0), p(3), p(6), p(9), p(12));

@@ -20,7 +20,7 @@
 use crate::golden::{cycle, model};
 use crate::sim::dut::{self, Backend, OpenDut, Options, WithOptions};
 use crate::sim::rti_cases;
-pub use crate::spec::{Request, Response};
+use crate::spec::{Request, Response};
 use anyhow::Result;
 use rand::SeedableRng;
 use serde_json::{json, Value};

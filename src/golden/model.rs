@@ -20,7 +20,7 @@
 //! This module depends on nothing of the design under test (`crate::rtl`,
 //! `crate::sim`): it is the independent reference the RTL is checked against.
 
-use crate::spec::Request;
+use crate::spec::{Request, WORDS};
 use glam::Vec3;
 
 /// `1e-7` rounded to binary32: the bits `0x33D6BF95` (SPEC §2).
@@ -28,9 +28,6 @@ pub const EPSILON: f32 = f32::from_bits(0x33D6_BF95);
 
 /// `data_o` on a miss: `+Inf`.
 pub const MISS_DATA: u32 = 0x7F80_0000;
-
-/// Number of 32-bit words of one intersection request (SPEC §3 load order).
-pub use crate::spec::WORDS;
 
 /// Which line of SPEC §2 ended the algorithm. Each exit has its own,
 /// deterministic latency in the accelerator (see [`super::cycle`]).
