@@ -341,12 +341,12 @@ pub fn run_native(trace: &Trace, vcd: Option<&Path>) -> Result<Native> {
 pub struct VerilatedPorts {
     m: verilated::Model,
     clk: PortId,
-    rst: PortId,
-    av: PortId,
-    data_i: PortId,
-    done: PortId,
-    collision: PortId,
-    data_o: PortId,
+    /// `rst`, `data_av_i`, `data_i`.
+    ins: [PortId; 3],
+    /// `done_o`, `collision_o`, `data_o`.
+    outs: [PortId; 3],
+    /// The outputs after the last cycle.
+    now: [u64; 3],
 }
 
 /// The emitted accelerator as an in-process Verilator model (no testbench).
@@ -385,14 +385,12 @@ impl VerilatedPorts {
         if let Some(p) = vcd {
             m.trace_to(p)?;
         }
+        let outs = [m.port("done_o")?, m.port("collision_o")?, m.port("data_o")?];
         Ok(VerilatedPorts {
             clk: m.port("clk")?,
-            rst: m.port("rst")?,
-            av: m.port("data_av_i")?,
-            data_i: m.port("data_i")?,
-            done: m.port("done_o")?,
-            collision: m.port("collision_o")?,
-            data_o: m.port("data_o")?,
+            ins: [m.port("rst")?, m.port("data_av_i")?, m.port("data_i")?],
+            now: outs.map(|p| m.get(p)),
+            outs,
             m,
         })
     }
@@ -406,19 +404,13 @@ impl VerilatedPorts {
 impl Ports for VerilatedPorts {
     #[inline]
     fn outputs(&mut self) -> Outputs {
-        Outputs {
-            done: self.m.get(self.done) != 0,
-            collision: self.m.get(self.collision) != 0,
-            data: self.m.get(self.data_o) as u32,
-        }
+        Outputs { done: self.now[0] != 0, collision: self.now[1] != 0, data: self.now[2] as u32 }
     }
 
     #[inline]
     fn cycle(&mut self, inp: CycleIn) {
-        self.m.set(self.rst, inp.rst as u64);
-        self.m.set(self.av, inp.av as u64);
-        self.m.set(self.data_i, inp.data as u64);
-        self.m.cycle(self.clk);
+        let v = [inp.rst as u64, inp.av as u64, inp.data as u64];
+        self.m.step(self.clk, &self.ins, &v, &self.outs, &mut self.now);
     }
 }
 
