@@ -1,8 +1,10 @@
 //! The accelerator's testbench: the serial protocol driven on the native
 //! Rust-HDL model and on the emitted `ray_triangle_intersection.v` under
-//! Icarus and Verilator, every output bit and every latency checked against
-//! the golden model and its cycle model, cycle by cycle, and the three
-//! simulators' output logs compared line for line.
+//! Verilator (in process) and Icarus (a sample of every set, every third
+//! transaction, [`ICARUS_EVERY`]), every output bit and every latency
+//! checked against the golden model and its cycle model, cycle by cycle, and
+//! the simulators' output logs compared line for line (Verilator's with the
+//! native model's, Icarus' with Verilator's on its sample).
 //!
 //! Driver, monitor and scoreboard: `sim/rti_plan.rs` (gaps, noise while
 //! busy, back-to-back transactions, resets mid-load and mid-computation;
@@ -60,78 +62,104 @@ fn failure_vcd(set: &str, w: &Request) -> String {
     }
 }
 
-/// Runs `plan` on every simulator; scores each log; compares the logs.
-/// Prints the counts; panics with a readable report on any failure.
-fn verify(set: &str, plan: &Plan) {
-    let mut native: Option<Log> = None;
+/// Icarus runs every `ICARUS_EVERY`-th transaction of each set (a sample,
+/// planned with the same protocol options; 3 is prime to the 8 special
+/// values per word of the special-words set, so the sample has them all):
+/// it is several times slower than the native model and 1,000 times slower
+/// than Verilator, which run every set in full and check the same emitted
+/// Verilog.
+const ICARUS_EVERY: usize = 3;
+
+/// Icarus' sample of `txns`, planned under `opt`.
+fn icarus_sample(txns: &[Request], opt: &Options, rng: &mut StdRng) -> Plan {
+    let s: Vec<Request> = txns.iter().step_by(ICARUS_EVERY).copied().collect();
+    rti_plan::plan(&s, &expected, opt, rng)
+}
+
+/// Runs `plan` on `b`, scores its log and compares it with `reference`'s
+/// log of the same plan, if any. Prints the counts; panics with a readable
+/// report on any failure. `None` if `b` cannot run here.
+fn check_on(set: &str, b: Backend, plan: &Plan, reference: Option<(Backend, &Log)>) -> Option<Log> {
+    if !present(b) {
+        return None;
+    }
     let done = plan.txns.iter().filter(|p| p.done.is_some()).count();
-    for b in Backend::SIMULATORS {
-        if !present(b) {
-            continue;
-        }
-        let t = Instant::now();
-        let played = b
-            .open()
-            .and_then(|mut dut| dut.play(&plan.trace))
-            .unwrap_or_else(|e| panic!("accel {set} [{b}]: run failed: {e:#}"));
-        let (log, viol) = (played.log, played.violations);
-        let fails = rti_plan::score(plan, &log, 20);
-        let mut msg = String::new();
-        for v in viol.iter().take(20) {
-            msg.push_str(&format!("  invariant, cycle {}: {}\n", v.cycle, v.what));
-        }
-        let mut first_txn = None;
-        for f in &fails {
-            msg.push_str(&format!("  cycle {}: {}\n", f.cycle, f.what));
-            if let Some(i) = f.txn {
-                let p = &plan.txns[i];
-                msg.push_str(&format!(
-                    "  transaction {i}, golden exit {} (latency {}), expected collision {} data {:08x} ({:e}):\n{}",
-                    p.expected.exit,
-                    p.expected.latency,
-                    p.expected.collision as u8,
-                    p.expected.data,
-                    f32::from_bits(p.expected.data),
-                    describe(&p.words)
-                ));
-                first_txn.get_or_insert(i);
-            }
-        }
-        if let Some(n) = &native {
-            if *n != log {
-                let a = n.to_text();
-                let c = log.to_text();
-                let (k, (x, y)) = a
-                    .lines()
-                    .zip(c.lines())
-                    .enumerate()
-                    .find(|(_, (x, y))| x != y)
-                    .unwrap_or((0, ("(length differs)", "")));
-                msg.push_str(&format!("  log differs from the native one at line {}: native {x:?}, {} {y:?}\n", k + 1, b.name()));
-            }
-        }
-        let line = format!(
-            "accel {set} [{}]: {} transactions ({} completed, {} interrupted by rst), {} cycles, {} failures, {} invariant violations ({:.1} s)",
-            b.name(),
-            plan.txns.len(),
-            done,
-            plan.txns.len() - done,
-            plan.trace.cycles(),
-            fails.len(),
-            viol.len(),
-            t.elapsed().as_secs_f64()
-        );
-        println!("{line}");
-        if !msg.is_empty() {
-            if let Some(i) = first_txn {
-                msg.push_str(&format!("  VCD of that transaction (native): {}\n", failure_vcd(set, &plan.txns[i].words)));
-            }
-            panic!("{line}\n{msg}");
-        }
-        if b == Backend::Native {
-            native = Some(log);
+    let t = Instant::now();
+    let played = b
+        .open()
+        .and_then(|mut dut| dut.play(&plan.trace))
+        .unwrap_or_else(|e| panic!("accel {set} [{b}]: run failed: {e:#}"));
+    let (log, viol) = (played.log, played.violations);
+    let fails = rti_plan::score(plan, &log, 20);
+    let mut msg = String::new();
+    for v in viol.iter().take(20) {
+        msg.push_str(&format!("  invariant, cycle {}: {}\n", v.cycle, v.what));
+    }
+    let mut first_txn = None;
+    for f in &fails {
+        msg.push_str(&format!("  cycle {}: {}\n", f.cycle, f.what));
+        if let Some(i) = f.txn {
+            let p = &plan.txns[i];
+            msg.push_str(&format!(
+                "  transaction {i}, golden exit {} (latency {}), expected collision {} data {:08x} ({:e}):\n{}",
+                p.expected.exit,
+                p.expected.latency,
+                p.expected.collision as u8,
+                p.expected.data,
+                f32::from_bits(p.expected.data),
+                describe(&p.words)
+            ));
+            first_txn.get_or_insert(i);
         }
     }
+    if let Some((rb, r)) = reference {
+        if *r != log {
+            let a = r.to_text();
+            let c = log.to_text();
+            let (k, (x, y)) = a
+                .lines()
+                .zip(c.lines())
+                .enumerate()
+                .find(|(_, (x, y))| x != y)
+                .unwrap_or((0, ("(length differs)", "")));
+            msg.push_str(&format!("  log differs from the {rb} one at line {}: {rb} {x:?}, {b} {y:?}\n", k + 1));
+        }
+    }
+    let line = format!(
+        "accel {set} [{b}]: {} transactions ({} completed, {} interrupted by rst), {} cycles, {} failures, {} invariant violations{} ({:.1} s)",
+        plan.txns.len(),
+        done,
+        plan.txns.len() - done,
+        plan.trace.cycles(),
+        fails.len(),
+        viol.len(),
+        reference.map_or(String::new(), |(rb, _)| format!(", log = {rb}'s")),
+        t.elapsed().as_secs_f64()
+    );
+    println!("{line}");
+    if !msg.is_empty() {
+        if let Some(i) = first_txn {
+            msg.push_str(&format!("  VCD of that transaction (native): {}\n", failure_vcd(set, &plan.txns[i].words)));
+        }
+        panic!("{line}\n{msg}");
+    }
+    Some(log)
+}
+
+/// Runs `plan` on the native model and on Verilator, and Icarus' `sample`
+/// of the same set on Icarus; scores every log; compares Verilator's log
+/// with the native one, and Icarus' with Verilator's (else the native
+/// model's) log of the sample.
+fn verify(set: &str, plan: &Plan, sample: &Plan) {
+    let native = check_on(set, Backend::Native, plan, None).expect("the native model always runs");
+    let verilator = check_on(set, Backend::Verilator, plan, Some((Backend::Native, &native)));
+    if !present(Backend::Icarus) {
+        return;
+    }
+    let reference = if verilator.is_some() { Backend::Verilator } else { Backend::Native };
+    let mut dut = reference.open().unwrap_or_else(|e| panic!("accel {set}-sample [{reference}]: {e:#}"));
+    let r = dut.play(&sample.trace).unwrap_or_else(|e| panic!("accel {set}-sample [{reference}]: {e:#}")).log;
+    check_on(&format!("{set}-sample"), Backend::Icarus, sample, Some((reference, &r)));
 }
 
 fn exits(txns: &[Request]) -> BTreeMap<&'static str, usize> {
@@ -176,7 +204,7 @@ fn directed_categories_all_simulators() {
         assert!(n >= 50, "exit {e} reached by only {n} directed cases");
     }
     let plan = rti_plan::plan(&txns, &expected, &Options::plain(), &mut rng);
-    verify("directed", &plan);
+    verify("directed", &plan, &icarus_sample(&txns, &Options::plain(), &mut rng));
 }
 
 #[test]
@@ -189,7 +217,7 @@ fn protocol_stress_all_simulators() {
     println!("stress: resets mid-load {load}, mid-computation {run}, in the done cycle {done}");
     assert!(load >= 5 && run >= 5 && done >= 1, "too few resets: {load} mid-load, {run} mid-computation, {done} in the done cycle");
     println!("stress: exits {:?}", exits(&txns));
-    verify("stress", &plan);
+    verify("stress", &plan, &icarus_sample(&txns, &Options::stress(), &mut rng));
 }
 
 #[test]
@@ -208,7 +236,7 @@ fn every_word_special_all_simulators() {
     println!("special words: {} transactions, exits {:?}", txns.len(), exits(&txns));
     let mut rng = StdRng::seed_from_u64(seed(13));
     let plan = rti_plan::plan(&txns, &expected, &Options::stress(), &mut rng);
-    verify("special", &plan);
+    verify("special", &plan, &icarus_sample(&txns, &Options::stress(), &mut rng));
 }
 
 fn mesh_triangles(file: &str, max: usize, rng: &mut StdRng) -> Vec<([f32; 3], [f32; 3], [f32; 3])> {
@@ -245,7 +273,7 @@ fn mesh_rays_all_simulators() {
     }
     println!("meshes: {} transactions, exits {:?}", txns.len(), exits(&txns));
     let plan = rti_plan::plan(&txns, &expected, &Options::plain(), &mut rng);
-    verify("meshes", &plan);
+    verify("meshes", &plan, &icarus_sample(&txns, &Options::plain(), &mut rng));
 }
 
 fn geometry() -> impl Strategy<Value = Request> {
