@@ -18,6 +18,7 @@
 //! reset, and no result for operations a reset cancelled. It returns each
 //! operation's result and flags for the scoreboard.
 use crate::rtl::fpu::{op, Fpu, DIV_INTERVAL, LATENCY};
+use crate::sim::dut::Backend;
 use crate::sim::native::Clocked;
 use crate::sim::verilog::{self, Bench, Compiled, Simulator};
 use anyhow::{bail, Context, Result};
@@ -581,27 +582,6 @@ pub fn check(sched: &Schedule, log: &Log) -> Checked {
     out
 }
 
-/// Where a schedule runs.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Backend {
-    /// The Rust-HDL model, simulated natively.
-    Native,
-    /// The emitted `fpu.v` under a Verilog simulator.
-    Verilog(Simulator),
-}
-
-impl Backend {
-    pub const ALL: [Backend; 3] =
-        [Backend::Native, Backend::Verilog(Simulator::Icarus), Backend::Verilog(Simulator::Verilator)];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Backend::Native => "native",
-            Backend::Verilog(s) => s.name(),
-        }
-    }
-}
-
 /// Lint waivers for Verilator, each with its reason: the project's one
 /// waiver file, `synth/lint.vlt`.
 pub const VERILATOR_WAIVERS: &str = include_str!("../synth/lint.vlt");
@@ -696,15 +676,18 @@ pub fn run_dir(name: &str) -> PathBuf {
     verilog::target_dir().join("fpu-runs").join(file_safe(name))
 }
 
-/// Runs `sched` on `backend`; `name` names its run directory (Verilog) and
-/// `vcd` optionally requests a waveform (Verilator: a traced build is made).
+/// Runs `sched` on `backend` (the FPU under the Verilog simulators goes
+/// through the file-based testbench `tb/fpu_tb.v`); `name` names its run
+/// directory (Verilog) and `vcd` optionally requests a waveform (Verilator:
+/// a traced build is made).
 pub fn run(backend: Backend, sched: &Schedule, name: &str, vcd: Option<&Path>) -> Result<Log> {
-    match backend {
-        Backend::Native => run_native(sched, vcd),
-        Backend::Verilog(sim) => {
+    match (backend, backend.simulator()) {
+        (Backend::Native, _) => run_native(sched, vcd),
+        (_, Some(sim)) => {
             let bench = build_fpu_bench(sim, vcd.is_some() && sim == Simulator::Verilator)?;
             run_verilog(&bench, sched, &run_dir(&format!("{name}-{}", sim.name())), vcd)
         }
+        _ => bail!("the FPU runs on a simulator (native, icarus, verilator), not on {backend}: its oracles are in src/golden/fpu_ref.rs"),
     }
 }
 

@@ -6,7 +6,8 @@
 //! `f32` result must agree with SoftFloat's on every case (else the case is
 //! an oracle disagreement, also a failure).
 use crate::golden::fpu_ref::{self, flags_str, op_name};
-use crate::sim::fpu_driver::{self, Backend, Checked, ProtocolError, Schedule, When};
+use crate::sim::dut::Backend;
+use crate::sim::fpu_driver::{self, Checked, ProtocolError, Schedule, When};
 use std::fmt::Write as _;
 use std::path::PathBuf;
 

@@ -1,11 +1,15 @@
-//! Simulation harness: the native cycle-accurate driver of the Rust-HDL
-//! blocks (`native.rs`) and the runners of the emitted Verilog under Icarus
-//! and Verilator (`verilog.rs`, generic). For the FPU: stimulus
-//! (`fpu_cases.rs`), the drivers and protocol monitor (`fpu_driver.rs`, with
-//! the Verilog testbench `tb/fpu_tb.v`) and the scoreboard (`fpu_score.rs`).
-//! For the accelerator: the cycle-trace drivers with the native invariant
-//! monitor (`rti_driver.rs`, testbench `tb/rti_tb.v`) and the stimulus
-//! planner and scoreboard (`rti_plan.rs`).
+//! Simulation harness: one interface to every back end of the accelerator
+//! (`dut.rs`: golden, native, Icarus, Verilator), the native cycle-accurate
+//! driver of the Rust-HDL blocks (`native.rs`), Verilator in process
+//! (`verilated.rs`, generic over any top) and the testbench runners of the
+//! emitted Verilog under Icarus and Verilator (`verilog.rs`, generic). For
+//! the FPU: stimulus (`fpu_cases.rs`), the drivers and protocol monitor
+//! (`fpu_driver.rs`, with the Verilog testbench `tb/fpu_tb.v`) and the
+//! scoreboard (`fpu_score.rs`). For the accelerator: stimulus
+//! (`rti_cases.rs`), the request driver (`rti_requests.rs`), the cycle-trace
+//! driver, output monitor and native invariant monitor on the native and the
+//! Verilated model (`rti_driver.rs`; testbench `tb/rti_tb.v` for Icarus) and
+//! the stimulus planner and scoreboard (`rti_plan.rs`).
 pub mod dut;
 pub mod fpu_cases;
 pub mod fpu_driver;

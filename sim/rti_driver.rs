@@ -1,10 +1,13 @@
 //! Cycle-trace driver of the accelerator on every simulator.
 //!
 //! A [`Trace`] is the accelerator's inputs (`rst`, `data_av_i`, `data_i`)
-//! cycle by cycle. [`run`] plays it on the native Rust-HDL model, or on the
-//! emitted Verilog under Icarus or Verilator (`tb/rti_tb.v`), and returns a
-//! [`Log`] of the outputs in every cycle where `done_o` is high or any output
-//! changed, so the logs of the three simulators compare line for line.
+//! cycle by cycle. [`play`] plays it on any simulator's [`Ports`] — the
+//! native Rust-HDL model ([`NativePorts`]) or the emitted Verilog Verilated
+//! in process ([`VerilatedPorts`]) — and returns a [`Log`] of the outputs in
+//! every cycle where `done_o` is high or any output changed;
+//! [`run_compiled`] does the same on a built testbench (`tb/rti_tb.v`,
+//! Icarus) through files; so the logs of every simulator compare line for
+//! line. (One entry for all of them: `super::dut::Dut::play`.)
 //!
 //! Cycle rules (shared with `tb/rti_tb.v`): in cycle n the outputs are
 //! sampled first, then the cycle's inputs are applied; the rising edge that

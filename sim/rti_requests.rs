@@ -1,6 +1,7 @@
-//! Requests through the serial protocol, back to back, on every simulator —
-//! the engine of `raytri sim` and of the renderer's `sim` and `verilator`
-//! engines.
+//! Requests through the serial protocol, back to back, on every simulator:
+//! [`drive`] on any [`Ports`] (the native and the Verilated model),
+//! [`run_compiled`] on the request testbench `tb/rti_req_tb.v` (Icarus).
+//! One entry for all of them: `super::dut::Dut::run`.
 //!
 //! Each request (15 input words) is sent one word per cycle, then the start
 //! strobe; the driver waits for `done_o` and sends the next request's first

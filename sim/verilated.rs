@@ -24,6 +24,9 @@
 //! m.cycle(clk);                         // one clock cycle: falling edge + eval, rising edge + eval
 //! let bit = m.get(tx);                  // outputs after the rising edge
 //! m.eval();                             // or drive any edge yourself with set + eval
+//! let mut now = [0u64; 1];              // the fast path: inputs, cycle, outputs in one call
+//! m.step(clk, &[rx], &[0], &[tx], &mut now);
+//! for p in lib.ports() { println!("{} {:?} {} bits", p.name, p.dir, p.width); }
 //! # let _ = bit; Ok(()) }
 //! ```
 //!
@@ -51,7 +54,8 @@
 //! `rtv_abi()`, `rtv_port_count()`, `rtv_port_name(i)`, `rtv_port_width(i)`,
 //! `rtv_port_dir(i)` (0 in, 1 out, 2 inout), `rtv_new()`, `rtv_free(h)`,
 //! `rtv_set(h, i, u64)`, `rtv_get(h, i) -> u64`, `rtv_eval(h)`,
-//! `rtv_cycle(h, clk)`, `rtv_trace_open(h, path) -> int`,
+//! `rtv_cycle(h, clk)`, `rtv_step(h, clk, n_in, in_ports, in_values,
+//! n_out, out_ports, out_values)`, `rtv_trace_open(h, path) -> int`,
 //! `rtv_trace_dump(h, time_ps)`, `rtv_trace_close(h)`.
 use super::verilog::{self, Bench, BuildKey, Simulator};
 use anyhow::{anyhow, bail, Context, Result};

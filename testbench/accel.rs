@@ -51,12 +51,14 @@ fn describe(w: &Request) -> String {
     s
 }
 
-/// Writes a VCD of `w` alone (plain protocol, native model) under target/.
-fn failure_vcd(set: &str, w: &Request) -> String {
+/// Writes a VCD of `w` alone (plain protocol) on `b` under target/ (the
+/// Verilated model with a traced build); returns its path or why not.
+fn failure_vcd(set: &str, b: Backend, w: &Request) -> String {
     let mut rng = StdRng::seed_from_u64(0);
     let p = rti_plan::plan(&[*w], &expected, &Options::plain(), &mut rng);
-    let path = raytri::sim::verilog::target_dir().join("rti-failures").join(format!("{set}.vcd"));
-    match rti_driver::run_native(&p.trace, Some(&path)) {
+    let path = raytri::sim::verilog::target_dir().join("rti-failures").join(format!("{set}-{b}.vcd"));
+    let opt = raytri::sim::dut::Options { vcd: Some(path.clone()), cold: false };
+    match b.open_with(&opt).and_then(|mut dut| dut.play(&p.trace)) {
         Ok(_) => path.display().to_string(),
         Err(e) => format!("(could not write a VCD: {e:#})"),
     }
@@ -139,7 +141,12 @@ fn check_on(set: &str, b: Backend, plan: &Plan, reference: Option<(Backend, &Log
     println!("{line}");
     if !msg.is_empty() {
         if let Some(i) = first_txn {
-            msg.push_str(&format!("  VCD of that transaction (native): {}\n", failure_vcd(set, &plan.txns[i].words)));
+            for vb in [Backend::Native, b] {
+                msg.push_str(&format!("  VCD of that transaction ({vb}): {}\n", failure_vcd(set, vb, &plan.txns[i].words)));
+                if b == Backend::Native {
+                    break;
+                }
+            }
         }
         panic!("{line}\n{msg}");
     }
@@ -435,4 +442,24 @@ fn verilated_binding_drives_any_top() {
         assert_eq!(m.get(odd), want & 1, "cycle {i}");
     }
     assert!(m.trace_to(std::path::Path::new("/dev/null")).is_err(), "an untraced build refuses a VCD");
+}
+
+/// The failure VCDs: the Verilated model, built with trace support, writes a
+/// VCD of one transaction with the ports and both edges of every cycle.
+#[test]
+fn verilator_writes_a_failure_vcd() {
+    if !present(Backend::Verilator) {
+        return;
+    }
+    let w = rti_cases::words([0.1, 0.1, -1.0], [0.0, 0.0, 1.0], [-0.1, 0.0, 0.2], [0.4, 0.0, -0.2], [0.15, 0.4, -0.1]);
+    let path = failure_vcd("selftest", Backend::Verilator, &w);
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    for port in ["clk", "rst", "data_av_i", "data_i", "done_o", "collision_o", "data_o"] {
+        assert!(text.contains(&format!(" {port} ")), "{path} has no signal {port}");
+    }
+    let mut rng = StdRng::seed_from_u64(0);
+    let cycles = rti_plan::plan(&[w], &expected, &Options::plain(), &mut rng).trace.cycles();
+    let stamps = text.lines().filter(|l| l.starts_with('#')).count() as u64;
+    assert_eq!(stamps, 2 * cycles + 1, "{path}: time stamps (both edges of {cycles} cycles and time 0)");
+    println!("verilator failure VCD: {path}, {cycles} cycles");
 }

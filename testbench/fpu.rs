@@ -1,6 +1,7 @@
 //! FPU verification (issue 2 §4): every test set runs on the native
-//! Rust-HDL simulation and on the emitted `fpu.v` under Icarus and
-//! Verilator, checked bit for bit (result and flags) against Berkeley
+//! Rust-HDL simulation and on the emitted `fpu.v` under Verilator, and a
+//! sample of it (every seventh case, [`ICARUS_EVERY`]) under Icarus,
+//! checked bit for bit (result and flags) against Berkeley
 //! SoftFloat, with the CPU's own `f32` results as a second oracle, and with
 //! the handshake checked every cycle (`sim/fpu_driver.rs`).
 //!
@@ -16,11 +17,12 @@
 //! no latch, and Verilator `--lint-only -Wall`.
 mod common;
 
-use common::{backend, backend_present, seed, strategies, tool_present, verify};
+use common::{present, seed, strategies, tool_present, verify};
 use proptest::prelude::*;
 use raytri::golden::fpu_ref::{self, op};
 use raytri::sim::fpu_cases::{self, Case, OPS};
-use raytri::sim::fpu_driver::{self, Backend, Event, Issue, Schedule, When};
+use raytri::sim::dut::Backend;
+use raytri::sim::fpu_driver::{self, Event, Issue, Schedule, When};
 use raytri::sim::fpu_score;
 use raytri::sim::verilog::{self, Simulator};
 use rand::rngs::StdRng;
@@ -87,27 +89,52 @@ fn directed_schedule() -> Schedule {
     s
 }
 
+/// Icarus runs every `ICARUS_EVERY`-th case of each set (a documented
+/// sample; the directed set, with its resets, in full): it is 10 to 100
+/// times slower than the native model and Verilator, which run every set in
+/// full on the same emitted `fpu.v`. 7 is prime to the grid's side, so the
+/// sample takes every operand in both positions.
+const ICARUS_EVERY: usize = 7;
+
+/// Icarus' sample of `s`: every `ICARUS_EVERY`-th operation, re-packed as
+/// densely as the overlap rules allow if `s` was packed, with its own start
+/// rule otherwise; a schedule with resets is kept whole.
+fn icarus_sample(s: Schedule) -> Schedule {
+    if s.issues.iter().any(|i| !i.is_op()) {
+        return s;
+    }
+    let picked: Vec<Issue> = s.issues.iter().step_by(ICARUS_EVERY).copied().collect();
+    if picked.iter().any(|i| matches!(i.when, When::After(_))) {
+        Schedule::packed(&picked.iter().map(|i| (i.op, i.a, i.b)).collect::<Vec<_>>())
+    } else {
+        Schedule { issues: picked }
+    }
+}
+
 macro_rules! per_backend {
     ($set:ident, $label:expr, $schedule:expr) => {
         mod $set {
             use super::*;
-            fn run(name: &str) {
-                let be = backend(name);
-                if backend_present(be) {
-                    verify($label, be, &$schedule);
+            fn run(be: Backend) {
+                if present(be) {
+                    if be == Backend::Icarus {
+                        verify(&format!("{}-sample", $label), be, &icarus_sample($schedule));
+                    } else {
+                        verify($label, be, &$schedule);
+                    }
                 }
             }
             #[test]
             fn native() {
-                run("native")
+                run(Backend::Native)
             }
             #[test]
             fn icarus() {
-                run("icarus")
+                run(Backend::Icarus)
             }
             #[test]
             fn verilator() {
-                run("verilator")
+                run(Backend::Verilator)
             }
         }
     };
@@ -130,6 +157,7 @@ fn grid_is_testfloat_level1_sized() {
         assert!(g.len() >= 46_464, "grid of {} has {} cases < 46,464", fpu_ref::op_name(op), g.len());
     }
     let ops = fpu_cases::grid_operands();
+    assert_ne!(ops.len() % ICARUS_EVERY, 0, "Icarus' sample stride must be prime to the grid's side");
     // Every exponent and both signs present.
     for &e in &fpu_cases::GRID_EXPONENTS {
         for s in [0, 1] {
@@ -310,12 +338,12 @@ fn log_text_round_trips() {
 fn simulators_log_identically() {
     let sched = directed_schedule();
     let native = fpu_driver::run_native(&sched, None).unwrap();
-    for sim in Simulator::ALL {
-        if !backend_present(Backend::Verilog(sim)) {
+    for sim in [Backend::Icarus, Backend::Verilator] {
+        if !present(sim) {
             continue;
         }
-        let l = fpu_driver::run(Backend::Verilog(sim), &sched, "log-identity", None).unwrap();
-        assert_eq!(l.to_text(), native.to_text(), "{} log differs from native", sim.name());
+        let l = fpu_driver::run(sim, &sched, "log-identity", None).unwrap();
+        assert_eq!(l.to_text(), native.to_text(), "{sim} log differs from native");
     }
 }
 
@@ -349,7 +377,7 @@ proptest! {
 #[test]
 fn verilog_path_detects_a_planted_bug() {
     let sim = Simulator::Icarus;
-    if !backend_present(Backend::Verilog(sim)) {
+    if !present(Backend::Icarus) {
         return;
     }
     let good = raytri::rtl::emit::fpu_verilog();
@@ -366,7 +394,7 @@ fn verilog_path_detects_a_planted_bug() {
     let compiled = verilog::build(sim, &bench).unwrap();
     let sched = directed_schedule();
     let log = fpu_driver::run_verilog(&compiled, &sched, &fpu_driver::run_dir("mutant-icarus"), None).unwrap();
-    let rep = fpu_score::score(Backend::Verilog(sim), &sched, &fpu_driver::check(&sched, &log));
+    let rep = fpu_score::score(Backend::Icarus, &sched, &fpu_driver::check(&sched, &log));
     assert!(rep.total_mismatches > 0, "the planted rounding bug went unnoticed");
     // A tie with an odd last bit: 0x00800003 / 2 must round up to 0x00400002.
     assert!(

@@ -9,17 +9,19 @@ use std::path::PathBuf;
 #[command(
     about = "Simulation speed: golden model, native Rust-HDL, Icarus, Verilator on the same vectors, checked against golden",
     long_about = "Runs the same random intersection requests (raytri::sim::rti_cases::random_mix, fixed seed) \
-through the golden model, the native Rust-HDL simulation, and the emitted Verilog under Icarus and Verilator \
-(the simulators through the serial protocol, back to back), and prints a Markdown table: build time (apart; \
+through the golden model, the native Rust-HDL simulation, and the emitted Verilog under Icarus (request \
+testbench, files) and Verilator (in process) — the simulators through the serial protocol, back to back, and prints a Markdown table: build time (apart; \
 by default a cold build into a fresh cache entry, removed afterwards), the median run time of --runs runs, \
 intersections/s, simulated clock cycles/s, and the ratios to the slowest and the fastest engine. Every run of \
 every engine is compared with the golden model bit for bit (collision_o, data_o) and each simulator's \
 latencies with the cycle model; the table says whether they agree.\n\n\
 A simulator that is not installed gets a `not run` row with the install command. Exit status: 1 if an engine \
 failed or disagreed with the golden model, or (with CI=true) if one could not run; else 0.\n\n\
-Time, on 2 cores: the native simulation runs about 200 requests/s, Icarus about 65/s, Verilator about \
-15,000/s, so the default (2000 requests, 5 runs, plus as many one-request runs) takes about 4 minutes, \
-with the cold Verilator build (about 10 s).",
+Each run's CPU time (this thread and its child processes) is given beside its wall time: the engine's \
+cost on one core, whatever else the machine runs.\n\n\
+Time, on 2 cores: the native simulation runs about 230 requests/s, Icarus about 65/s, Verilator (in \
+process) about 100,000/s, so the default (2000 requests, 5 runs, plus as many one-request runs) takes \
+about 4 minutes, with the cold Verilator build (about 15-30 s).",
     after_help = "Example: raytri bench --vectors 200 --runs 3 --engines golden,native,verilator --json target/bench.json"
 )]
 pub struct Args {

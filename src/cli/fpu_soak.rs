@@ -14,9 +14,9 @@ use anyhow::{bail, Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use raytri::golden::fpu_ref::op_name;
 use raytri::sim::fpu_cases::{self, OPS};
-use raytri::sim::fpu_driver::{self, Backend, Schedule};
+use raytri::sim::dut::Backend;
+use raytri::sim::fpu_driver::{self, Schedule};
 use raytri::sim::fpu_score::{self, Mismatch, KEEP};
-use raytri::sim::verilog::Simulator;
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -28,13 +28,6 @@ pub enum OpArg {
     Div,
     Cmp,
     All,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
-pub enum SimArg {
-    Verilator,
-    Icarus,
-    Native,
 }
 
 #[derive(clap::Args)]
@@ -56,9 +49,9 @@ pub struct Args {
     /// Operation to soak (all = the five operations interleaved)
     #[arg(long, value_enum, default_value_t = OpArg::All)]
     pub op: OpArg,
-    /// Simulator
-    #[arg(long, value_enum, default_value_t = SimArg::Verilator)]
-    pub sim: SimArg,
+    /// Simulator (native, icarus, verilator)
+    #[arg(long, value_enum, default_value_t = Backend::Verilator)]
+    pub sim: Backend,
     /// Cases per operation and simulator run
     #[arg(long, value_name = "N", default_value_t = 200_000)]
     pub chunk: u64,
@@ -88,17 +81,16 @@ pub fn run(a: Args) -> Result<()> {
         OpArg::Cmp => vec![4],
         OpArg::All => OPS.to_vec(),
     };
-    let backend = match a.sim {
-        SimArg::Verilator => Backend::Verilog(Simulator::Verilator),
-        SimArg::Icarus => Backend::Verilog(Simulator::Icarus),
-        SimArg::Native => Backend::Native,
-    };
-    let bench = match backend {
-        Backend::Verilog(sim) => {
+    let backend = a.sim;
+    if !backend.simulates() {
+        bail!("--sim {backend}: the FPU soak runs on a simulator (native, icarus, verilator)");
+    }
+    let bench = match backend.simulator() {
+        Some(sim) => {
             eprintln!("building the {} testbench of fpu.v (cached under target/sim-cache/)…", sim.name());
             Some(fpu_driver::build_fpu_bench(sim, false)?)
         }
-        Backend::Native => None,
+        None => None,
     };
     // This process's own directory (concurrent soaks must not share files).
     let dir = fpu_driver::run_dir(&format!("soak-{}-{}", backend.name(), std::process::id()));

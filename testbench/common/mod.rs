@@ -4,9 +4,9 @@
 
 pub mod strategies;
 
-use raytri::sim::fpu_driver::{self, Backend, Schedule};
+use raytri::sim::dut::Backend;
+use raytri::sim::fpu_driver::{self, Schedule};
 use raytri::sim::fpu_score::{self, Report};
-use raytri::sim::verilog::{self, Simulator};
 use std::time::Instant;
 
 /// `true` when the environment variable `CI` is `true`.
@@ -31,17 +31,9 @@ pub fn tool_present(what: &str, probe: anyhow::Result<()>) -> bool {
     }
 }
 
-/// Whether the accelerator's back end `b` can run here (see [`tool_present`]).
-pub fn present(b: raytri::sim::dut::Backend) -> bool {
+/// Whether back end `b` can run here (see [`tool_present`]).
+pub fn present(b: Backend) -> bool {
     tool_present(b.name(), b.available())
-}
-
-/// Whether `backend` can run here (see [`tool_present`]).
-pub fn backend_present(backend: Backend) -> bool {
-    match backend {
-        Backend::Native => true,
-        Backend::Verilog(sim) => tool_present(sim.name(), verilog::require(sim)),
-    }
 }
 
 /// Seed for the random sets: `RAYTRI_SEED` if set, else `default`.
@@ -86,14 +78,4 @@ pub fn verify(set: &str, backend: Backend, sched: &Schedule) -> Report {
         panic!("{msg}");
     }
     rep
-}
-
-/// The backend for a simulator name used in test names.
-pub fn backend(name: &str) -> Backend {
-    match name {
-        "native" => Backend::Native,
-        "icarus" => Backend::Verilog(Simulator::Icarus),
-        "verilator" => Backend::Verilog(Simulator::Verilator),
-        _ => panic!("unknown backend {name}"),
-    }
 }
