@@ -11,6 +11,7 @@ pub mod figures;
 pub mod formal;
 pub mod golden;
 pub mod render;
+pub mod spec;
 pub mod vectors;
 pub mod synth;
 pub mod tools;

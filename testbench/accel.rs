@@ -1,8 +1,10 @@
 //! The accelerator's testbench: the serial protocol driven on the native
 //! Rust-HDL model and on the emitted `ray_triangle_intersection.v` under
-//! Icarus and Verilator, every output bit and every latency checked against
-//! the golden model and its cycle model, cycle by cycle, and the three
-//! simulators' output logs compared line for line.
+//! Verilator (in process) and Icarus (a sample of every set, every third
+//! transaction, [`ICARUS_EVERY`]), every output bit and every latency
+//! checked against the golden model and its cycle model, cycle by cycle, and
+//! the simulators' output logs compared line for line (Verilator's with the
+//! native model's, Icarus' with Verilator's on its sample).
 //!
 //! Driver, monitor and scoreboard: `sim/rti_plan.rs` (gaps, noise while
 //! busy, back-to-back transactions, resets mid-load and mid-computation;
@@ -12,30 +14,27 @@
 //! proptest here. Seeds: `RAYTRI_SEED`.
 mod common;
 
-use common::{backend_present, seed};
+use common::{present, seed};
 use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
-use rand::{rngs::StdRng, SeedableRng};
+use rand::{rngs::StdRng, Rng, SeedableRng};
 use raytri::golden::{cycle, model};
-use raytri::sim::fpu_driver::Backend;
-use raytri::sim::rti_cases::{self, Words};
+use raytri::sim::dut::{Backend, Request};
+use raytri::sim::rti_cases;
 use raytri::sim::rti_driver::{self, Log};
 use raytri::sim::rti_plan::{self, Expected, Options, Phase, Plan};
 use raytri::sim::verilog::Simulator;
 use std::collections::BTreeMap;
 use std::time::Instant;
 
-const BACKENDS: [Backend; 3] =
-    [Backend::Native, Backend::Verilog(Simulator::Icarus), Backend::Verilog(Simulator::Verilator)];
-
 /// The golden model and its cycle model: what the unit must answer.
-fn expected(w: &Words) -> Expected {
+fn expected(w: &Request) -> Expected {
     let o = model::intersect_words(w);
     Expected { collision: o.collision(), data: o.data_o, latency: cycle::latency(o.exit), exit: o.exit.name() }
 }
 
 /// A request as hex and as floats, grouped O, D, V0, V1, V2.
-fn describe(w: &Words) -> String {
+fn describe(w: &Request) -> String {
     let names = ["O", "D", "V0", "V1", "V2"];
     let mut s = String::new();
     for (k, n) in names.iter().enumerate() {
@@ -53,89 +52,125 @@ fn describe(w: &Words) -> String {
     s
 }
 
-/// Writes a VCD of `w` alone (plain protocol, native model) under target/.
-fn failure_vcd(set: &str, w: &Words) -> String {
+/// Writes a VCD of `w` alone (plain protocol) on `b` under target/ (the
+/// Verilated model with a traced build); returns its path or why not.
+fn failure_vcd(set: &str, b: Backend, w: &Request) -> String {
     let mut rng = StdRng::seed_from_u64(0);
     let p = rti_plan::plan(&[*w], &expected, &Options::plain(), &mut rng);
-    let path = raytri::sim::verilog::target_dir().join("rti-failures").join(format!("{set}.vcd"));
-    match rti_driver::run_native(&p.trace, Some(&path)) {
+    let path = raytri::sim::verilog::target_dir().join("rti-failures").join(format!("{set}-{b}.vcd"));
+    let opt = raytri::sim::dut::Options { vcd: Some(path.clone()), cold: false };
+    match b.open_with(&opt).and_then(|mut dut| dut.play(&p.trace)) {
         Ok(_) => path.display().to_string(),
         Err(e) => format!("(could not write a VCD: {e:#})"),
     }
 }
 
-/// Runs `plan` on every simulator; scores each log; compares the logs.
-/// Prints the counts; panics with a readable report on any failure.
-fn verify(set: &str, plan: &Plan) {
-    let mut native: Option<Log> = None;
-    let done = plan.txns.iter().filter(|p| p.done.is_some()).count();
-    for b in BACKENDS {
-        if !backend_present(b) {
-            continue;
-        }
-        let t = Instant::now();
-        let (log, viol) = rti_driver::run(b, &plan.trace, set, None)
-            .unwrap_or_else(|e| panic!("accel {set} [{}]: run failed: {e:#}", b.name()));
-        let fails = rti_plan::score(plan, &log, 20);
-        let mut msg = String::new();
-        for v in viol.iter().take(20) {
-            msg.push_str(&format!("  invariant, cycle {}: {}\n", v.cycle, v.what));
-        }
-        let mut first_txn = None;
-        for f in &fails {
-            msg.push_str(&format!("  cycle {}: {}\n", f.cycle, f.what));
-            if let Some(i) = f.txn {
-                let p = &plan.txns[i];
-                msg.push_str(&format!(
-                    "  transaction {i}, golden exit {} (latency {}), expected collision {} data {:08x} ({:e}):\n{}",
-                    p.expected.exit,
-                    p.expected.latency,
-                    p.expected.collision as u8,
-                    p.expected.data,
-                    f32::from_bits(p.expected.data),
-                    describe(&p.words)
-                ));
-                first_txn.get_or_insert(i);
-            }
-        }
-        if let Some(n) = &native {
-            if *n != log {
-                let a = n.to_text();
-                let c = log.to_text();
-                let (k, (x, y)) = a
-                    .lines()
-                    .zip(c.lines())
-                    .enumerate()
-                    .find(|(_, (x, y))| x != y)
-                    .unwrap_or((0, ("(length differs)", "")));
-                msg.push_str(&format!("  log differs from the native one at line {}: native {x:?}, {} {y:?}\n", k + 1, b.name()));
-            }
-        }
-        let line = format!(
-            "accel {set} [{}]: {} transactions ({} completed, {} interrupted by rst), {} cycles, {} failures, {} invariant violations ({:.1} s)",
-            b.name(),
-            plan.txns.len(),
-            done,
-            plan.txns.len() - done,
-            plan.trace.cycles(),
-            fails.len(),
-            viol.len(),
-            t.elapsed().as_secs_f64()
-        );
-        println!("{line}");
-        if !msg.is_empty() {
-            if let Some(i) = first_txn {
-                msg.push_str(&format!("  VCD of that transaction (native): {}\n", failure_vcd(set, &plan.txns[i].words)));
-            }
-            panic!("{line}\n{msg}");
-        }
-        if b == Backend::Native {
-            native = Some(log);
-        }
-    }
+/// Icarus runs every `ICARUS_EVERY`-th transaction of each set (a sample,
+/// planned with the same protocol options; 3 is prime to the 8 special
+/// values per word of the special-words set, so the sample has them all):
+/// it is several times slower than the native model and 1,000 times slower
+/// than Verilator, which run every set in full and check the same emitted
+/// Verilog.
+const ICARUS_EVERY: usize = 3;
+
+/// Icarus' sample of `txns`, planned under `opt`.
+fn icarus_sample(txns: &[Request], opt: &Options, rng: &mut StdRng) -> Plan {
+    let s: Vec<Request> = txns.iter().step_by(ICARUS_EVERY).copied().collect();
+    rti_plan::plan(&s, &expected, opt, rng)
 }
 
-fn exits(txns: &[Words]) -> BTreeMap<&'static str, usize> {
+/// Runs `plan` on `b`, scores its log and compares it with `reference`'s
+/// log of the same plan, if any. Prints the counts; panics with a readable
+/// report on any failure. `None` if `b` cannot run here.
+fn check_on(set: &str, b: Backend, plan: &Plan, reference: Option<(Backend, &Log)>) -> Option<Log> {
+    if !present(b) {
+        return None;
+    }
+    let done = plan.txns.iter().filter(|p| p.done.is_some()).count();
+    let t = Instant::now();
+    let played = b
+        .open()
+        .and_then(|mut dut| dut.play(&plan.trace))
+        .unwrap_or_else(|e| panic!("accel {set} [{b}]: run failed: {e:#}"));
+    let (log, viol) = (played.log, played.violations);
+    let fails = rti_plan::score(plan, &log, 20);
+    let mut msg = String::new();
+    for v in viol.iter().take(20) {
+        msg.push_str(&format!("  invariant, cycle {}: {}\n", v.cycle, v.what));
+    }
+    let mut first_txn = None;
+    for f in &fails {
+        msg.push_str(&format!("  cycle {}: {}\n", f.cycle, f.what));
+        if let Some(i) = f.txn {
+            let p = &plan.txns[i];
+            msg.push_str(&format!(
+                "  transaction {i}, golden exit {} (latency {}), expected collision {} data {:08x} ({:e}):\n{}",
+                p.expected.exit,
+                p.expected.latency,
+                p.expected.collision as u8,
+                p.expected.data,
+                f32::from_bits(p.expected.data),
+                describe(&p.words)
+            ));
+            first_txn.get_or_insert(i);
+        }
+    }
+    if let Some((rb, r)) = reference {
+        if *r != log {
+            let a = r.to_text();
+            let c = log.to_text();
+            let (k, (x, y)) = a
+                .lines()
+                .zip(c.lines())
+                .enumerate()
+                .find(|(_, (x, y))| x != y)
+                .unwrap_or((0, ("(length differs)", "")));
+            msg.push_str(&format!("  log differs from the {rb} one at line {}: {rb} {x:?}, {b} {y:?}\n", k + 1));
+        }
+    }
+    let line = format!(
+        "accel {set} [{b}]: {} transactions ({} completed, {} interrupted by rst), {} cycles, {} failures, {} invariant violations{} ({:.1} s)",
+        plan.txns.len(),
+        done,
+        plan.txns.len() - done,
+        plan.trace.cycles(),
+        fails.len(),
+        viol.len(),
+        reference.map_or(String::new(), |(rb, _)| format!(", log = {rb}'s")),
+        t.elapsed().as_secs_f64()
+    );
+    println!("{line}");
+    if !msg.is_empty() {
+        if let Some(i) = first_txn {
+            for vb in [Backend::Native, b] {
+                msg.push_str(&format!("  VCD of that transaction ({vb}): {}\n", failure_vcd(set, vb, &plan.txns[i].words)));
+                if b == Backend::Native {
+                    break;
+                }
+            }
+        }
+        panic!("{line}\n{msg}");
+    }
+    Some(log)
+}
+
+/// Runs `plan` on the native model and on Verilator, and Icarus' `sample`
+/// of the same set on Icarus; scores every log; compares Verilator's log
+/// with the native one, and Icarus' with Verilator's (else the native
+/// model's) log of the sample.
+fn verify(set: &str, plan: &Plan, sample: &Plan) {
+    let native = check_on(set, Backend::Native, plan, None).expect("the native model always runs");
+    let verilator = check_on(set, Backend::Verilator, plan, Some((Backend::Native, &native)));
+    if !present(Backend::Icarus) {
+        return;
+    }
+    let reference = if verilator.is_some() { Backend::Verilator } else { Backend::Native };
+    let mut dut = reference.open().unwrap_or_else(|e| panic!("accel {set}-sample [{reference}]: {e:#}"));
+    let r = dut.play(&sample.trace).unwrap_or_else(|e| panic!("accel {set}-sample [{reference}]: {e:#}")).log;
+    check_on(&format!("{set}-sample"), Backend::Icarus, sample, Some((reference, &r)));
+}
+
+fn exits(txns: &[Request]) -> BTreeMap<&'static str, usize> {
     let mut m = BTreeMap::new();
     for w in txns {
         *m.entry(model::intersect_words(w).exit.name()).or_insert(0) += 1;
@@ -177,7 +212,7 @@ fn directed_categories_all_simulators() {
         assert!(n >= 50, "exit {e} reached by only {n} directed cases");
     }
     let plan = rti_plan::plan(&txns, &expected, &Options::plain(), &mut rng);
-    verify("directed", &plan);
+    verify("directed", &plan, &icarus_sample(&txns, &Options::plain(), &mut rng));
 }
 
 #[test]
@@ -190,7 +225,7 @@ fn protocol_stress_all_simulators() {
     println!("stress: resets mid-load {load}, mid-computation {run}, in the done cycle {done}");
     assert!(load >= 5 && run >= 5 && done >= 1, "too few resets: {load} mid-load, {run} mid-computation, {done} in the done cycle");
     println!("stress: exits {:?}", exits(&txns));
-    verify("stress", &plan);
+    verify("stress", &plan, &icarus_sample(&txns, &Options::stress(), &mut rng));
 }
 
 #[test]
@@ -209,7 +244,7 @@ fn every_word_special_all_simulators() {
     println!("special words: {} transactions, exits {:?}", txns.len(), exits(&txns));
     let mut rng = StdRng::seed_from_u64(seed(13));
     let plan = rti_plan::plan(&txns, &expected, &Options::stress(), &mut rng);
-    verify("special", &plan);
+    verify("special", &plan, &icarus_sample(&txns, &Options::stress(), &mut rng));
 }
 
 fn mesh_triangles(file: &str, max: usize, rng: &mut StdRng) -> Vec<([f32; 3], [f32; 3], [f32; 3])> {
@@ -246,10 +281,10 @@ fn mesh_rays_all_simulators() {
     }
     println!("meshes: {} transactions, exits {:?}", txns.len(), exits(&txns));
     let plan = rti_plan::plan(&txns, &expected, &Options::plain(), &mut rng);
-    verify("meshes", &plan);
+    verify("meshes", &plan, &icarus_sample(&txns, &Options::plain(), &mut rng));
 }
 
-fn geometry() -> impl Strategy<Value = Words> {
+fn geometry() -> impl Strategy<Value = Request> {
     let f = || -100.0f32..100.0f32;
     let v = move || [f(), f(), f()];
     prop_oneof![
@@ -309,8 +344,7 @@ fn strip_initial_blocks(text: &str) -> String {
 /// cycle it must behave exactly as the native model, under protocol stress.
 #[test]
 fn no_initial_blocks_needed_icarus() {
-    let b = Backend::Verilog(Simulator::Icarus);
-    if !backend_present(b) {
+    if !present(Backend::Icarus) {
         return;
     }
     let design = raytri::rtl::emit::accelerator_verilog();
@@ -357,3 +391,76 @@ fn no_initial_blocks_needed_icarus() {
     assert!(same, "outputs without initial blocks differ from the native ones");
 }
 
+
+/// The in-process Verilator binding on a top of its own (not the
+/// accelerator): ports by name with their widths, inputs masked to their
+/// width, one `cycle` per rising edge, 1-bit and 64-bit ports, a clear error
+/// for an unknown port; and its answers against a Rust model of the counter.
+#[test]
+fn verilated_binding_drives_any_top() {
+    use raytri::sim::verilated::{self, Dir};
+    if !present(Backend::Verilator) {
+        return;
+    }
+    let top = "module counter_top(input wire clk, input wire rst, input wire en, input wire [2:0] step,\n\
+               input wire [63:0] load, input wire ld, output reg [63:0] count, output wire odd);\n\
+               initial count = 64'd5;\n\
+               assign odd = count[0];\n\
+               always @(posedge clk) begin\n\
+                 if (rst) count <= 64'd0; else if (ld) count <= load; else if (en) count <= count + {61'd0, step};\n\
+               end\nendmodule\n";
+    let bench = raytri::sim::verilog::Bench {
+        name: "counter_top".into(),
+        top: "counter_top".into(),
+        sources: vec![("counter_top.v".into(), top.into())],
+        ..Default::default()
+    };
+    let lib = verilated::build(&bench).unwrap_or_else(|e| panic!("{e:#}"));
+    let names: Vec<(String, u32, Dir)> = lib.ports().iter().map(|p| (p.name.clone(), p.width, p.dir)).collect();
+    println!("verilated counter_top ports: {names:?}");
+    for (n, w, d) in [("clk", 1, Dir::In), ("step", 3, Dir::In), ("load", 64, Dir::In), ("count", 64, Dir::Out), ("odd", 1, Dir::Out)] {
+        assert!(names.contains(&(n.to_string(), w, d)), "port {n}: {names:?}");
+    }
+    let mut m = lib.model();
+    let err = m.port("nope").unwrap_err().to_string();
+    assert!(err.contains("no port `nope`") && err.contains("count"), "{err}");
+    let [clk, rst, en, step, load, ld, count, odd] =
+        ["clk", "rst", "en", "step", "load", "ld", "count", "odd"].map(|n| m.port(n).unwrap());
+    assert_eq!(m.get(count), 5, "initial blocks have run");
+    let mut rng = StdRng::seed_from_u64(seed(16));
+    let mut want: u64 = 5;
+    for i in 0..5000 {
+        let (r, e, s, l, v): (bool, bool, u64, bool, u64) =
+            (rng.gen_bool(0.02), rng.gen(), rng.gen::<u64>(), rng.gen_bool(0.05), rng.gen());
+        m.set(rst, r as u64);
+        m.set(en, e as u64);
+        m.set(step, s); // masked to 3 bits
+        m.set(ld, l as u64);
+        m.set(load, v);
+        m.cycle(clk);
+        want = if r { 0 } else if l { v } else if e { want.wrapping_add(s & 7) } else { want };
+        assert_eq!(m.get(count), want, "cycle {i}");
+        assert_eq!(m.get(odd), want & 1, "cycle {i}");
+    }
+    assert!(m.trace_to(std::path::Path::new("/dev/null")).is_err(), "an untraced build refuses a VCD");
+}
+
+/// The failure VCDs: the Verilated model, built with trace support, writes a
+/// VCD of one transaction with the ports and both edges of every cycle.
+#[test]
+fn verilator_writes_a_failure_vcd() {
+    if !present(Backend::Verilator) {
+        return;
+    }
+    let w = rti_cases::words([0.1, 0.1, -1.0], [0.0, 0.0, 1.0], [-0.1, 0.0, 0.2], [0.4, 0.0, -0.2], [0.15, 0.4, -0.1]);
+    let path = failure_vcd("selftest", Backend::Verilator, &w);
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    for port in ["clk", "rst", "data_av_i", "data_i", "done_o", "collision_o", "data_o"] {
+        assert!(text.contains(&format!(" {port} ")), "{path} has no signal {port}");
+    }
+    let mut rng = StdRng::seed_from_u64(0);
+    let cycles = rti_plan::plan(&[w], &expected, &Options::plain(), &mut rng).trace.cycles();
+    let stamps = text.lines().filter(|l| l.starts_with('#')).count() as u64;
+    assert_eq!(stamps, 2 * cycles + 1, "{path}: time stamps (both edges of {cycles} cycles and time 0)");
+    println!("verilator failure VCD: {path}, {cycles} cycles");
+}

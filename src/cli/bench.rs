@@ -9,17 +9,19 @@ use std::path::PathBuf;
 #[command(
     about = "Simulation speed: golden model, native Rust-HDL, Icarus, Verilator on the same vectors, checked against golden",
     long_about = "Runs the same random intersection requests (raytri::sim::rti_cases::random_mix, fixed seed) \
-through the golden model, the native Rust-HDL simulation, and the emitted Verilog under Icarus and Verilator \
-(the simulators through the serial protocol, back to back), and prints a Markdown table: build time (apart; \
+through the golden model, the native Rust-HDL simulation, and the emitted Verilog under Icarus (request \
+testbench, files) and Verilator (in process) — the simulators through the serial protocol, back to back, and prints a Markdown table: build time (apart; \
 by default a cold build into a fresh cache entry, removed afterwards), the median run time of --runs runs, \
 intersections/s, simulated clock cycles/s, and the ratios to the slowest and the fastest engine. Every run of \
 every engine is compared with the golden model bit for bit (collision_o, data_o) and each simulator's \
 latencies with the cycle model; the table says whether they agree.\n\n\
 A simulator that is not installed gets a `not run` row with the install command. Exit status: 1 if an engine \
 failed or disagreed with the golden model, or (with CI=true) if one could not run; else 0.\n\n\
-Time, on 2 cores: the native simulation runs about 1,500 requests/s, Icarus about 65/s, Verilator about \
-15,000/s, so the default (2000 requests, 5 runs, plus as many one-request runs) takes about 3 minutes, \
-nearly all of it Icarus, with the cold Verilator build (about 10 s).",
+Each run's CPU time (this thread and its child processes) is given beside its wall time: the engine's \
+cost on one core, whatever else the machine runs.\n\n\
+Time, on 2 cores: the native simulation runs about 1,500 requests/s, Icarus about 65/s, Verilator (in \
+process) about 100,000/s, so the default (2000 requests, 5 runs, plus as many one-request runs) takes \
+about 3 minutes, nearly all of it Icarus, with the cold Verilator build (about 15-30 s).",
     after_help = "Example: raytri bench --vectors 200 --runs 3 --engines golden,native,verilator --json target/bench.json"
 )]
 pub struct Args {
@@ -53,11 +55,12 @@ pub fn run(a: Args) -> Result<()> {
     if a.vectors == 0 {
         bail!("--vectors must be at least 1");
     }
-    let mut engines = a
+    let engines = a
         .engines
         .iter()
         .map(|n| bench::engine(n.trim(), !a.cached_build))
         .collect::<Result<Vec<_>>>()?;
+    let engines: Vec<&dyn raytri::sim::dut::OpenDut> = engines.iter().map(|e| e as _).collect();
     let quiet = a.quiet;
     let say = move |s: &str| {
         if !quiet {
@@ -71,7 +74,7 @@ pub fn run(a: Args) -> Result<()> {
         a.runs,
         a.engines.join(", ")
     ));
-    let b = bench::run(&mut engines, a.vectors, a.seed, a.runs, &say);
+    let b = bench::run(&engines, a.vectors, a.seed, a.runs, &say);
     print!("{}", b.to_markdown());
     if let Some(p) = &a.json {
         write_json(p, &b.to_json())?;

@@ -4,12 +4,11 @@
 
 pub mod strategies;
 
-use raytri::sim::fpu_driver::Backend;
+use raytri::sim::dut::Backend;
 #[cfg(feature = "softfloat")]
 use raytri::sim::fpu_driver::{self, Schedule};
 #[cfg(feature = "softfloat")]
 use raytri::sim::fpu_score::{self, Report};
-use raytri::sim::verilog::{self, Simulator};
 #[cfg(feature = "softfloat")]
 use std::time::Instant;
 
@@ -35,20 +34,15 @@ pub fn tool_present(what: &str, probe: anyhow::Result<()>) -> bool {
     }
 }
 
-/// Whether `backend` can run here (see [`tool_present`]).
-pub fn backend_present(backend: Backend) -> bool {
-    match backend {
-        Backend::Native => true,
-        Backend::Verilog(sim) => tool_present(sim.name(), verilog::require(sim)),
-    }
+/// Whether back end `b` can run here (see [`tool_present`]).
+pub fn present(b: Backend) -> bool {
+    tool_present(b.name(), b.available())
 }
 
 /// Seed for the random sets: `RAYTRI_SEED` if set, else `default`.
 pub fn seed(default: u64) -> u64 {
     match std::env::var("RAYTRI_SEED") {
-        Ok(s) => s
-            .parse()
-            .unwrap_or_else(|_| panic!("RAYTRI_SEED={s:?} is not a number")),
+        Ok(s) => s.parse().unwrap_or_else(|_| panic!("RAYTRI_SEED={s:?} is not a number")),
         Err(_) => default,
     }
 }
@@ -60,9 +54,7 @@ pub fn seed(default: u64) -> u64 {
 /// a VCD of the first failing case and panics with a readable report.
 #[cfg(feature = "softfloat")]
 pub fn verify(set: &str, backend: Backend, sched: &Schedule) -> Report {
-    sched
-        .check_legal()
-        .unwrap_or_else(|e| panic!("fpu {set}: illegal schedule: {e}"));
+    sched.check_legal().unwrap_or_else(|e| panic!("fpu {set}: illegal schedule: {e}"));
     let t = Instant::now();
     let log = fpu_driver::run(backend, sched, set, None)
         .unwrap_or_else(|e| panic!("fpu {set} [{}]: run failed: {e:#}", backend.name()));
@@ -86,24 +78,10 @@ pub fn verify(set: &str, backend: Backend, sched: &Schedule) -> Report {
             msg.push_str(&format!(
                 "VCD of the first failing case: {} ({})\n",
                 p.display(),
-                if reproduced {
-                    "reproduces in isolation"
-                } else {
-                    "does NOT reproduce in isolation: context-dependent"
-                }
+                if reproduced { "reproduces in isolation" } else { "does NOT reproduce in isolation: context-dependent" }
             ));
         }
         panic!("{msg}");
     }
     rep
-}
-
-/// The backend for a simulator name used in test names.
-pub fn backend(name: &str) -> Backend {
-    match name {
-        "native" => Backend::Native,
-        "icarus" => Backend::Verilog(Simulator::Icarus),
-        "verilator" => Backend::Verilog(Simulator::Verilator),
-        _ => panic!("unknown backend {name}"),
-    }
 }
