@@ -22,8 +22,8 @@
 //! Use: the RTL files import [`crate::rtl::prelude`] (Rust-HDL's prelude
 //! with this `Bits`, [`bits`] and [`bit_cast`] in place of its own). Widths
 //! above 32 do not compile (the blocks never need them; split wide values).
-//! Rust-HDL's widgets that fix their own `Bits` type (the `ROM` address) take
-//! `rust_hdl::core::bits::Bits` ([`HdlBits`]).
+//! A Rust-HDL widget whose ports fix Rust-HDL's own type would take
+//! [`HdlBits`] (none does today: the microcode ROM is `MicrocodeRom`).
 use rust_hdl::core::ast::VerilogLiteral;
 use rust_hdl::core::synth::{Synth, VCDValue};
 use rust_hdl::core::type_descriptor::{TypeDescriptor, TypeKind};

@@ -210,7 +210,7 @@ pub fn run_native(trace: &Trace, vcd: Option<&Path>) -> Result<Native> {
         // Invariants of this cycle.
         let u = &sim.uut;
         let state = u.state.q.val();
-        let pc = u.pc.q.val().index() as u64;
+        let pc = u.ucode.pc_o.val().index() as u64;
         let start = u.fpu.start_i.val();
         if start {
             starts += 1;
@@ -233,8 +233,8 @@ pub fn run_native(trace: &Trace, vcd: Option<&Path>) -> Result<Native> {
             }
         }
         if state == State::Run && !inp.rst {
-            let ctrl = u.ctrl_rom.data.val().to_u32();
-            let iw = u.issue_rom.data.val().to_u32();
+            let ctrl = u.ucode.ctrl_o.val().to_u32();
+            let iw = u.ucode.issue_o.val().to_u32();
             let forwards = iw & 1 != 0
                 && ((iw >> 4) & 0x3F == crate::rtl::accel::microcode::SRC_FORWARD
                     || (iw >> 11) & 0x3F == crate::rtl::accel::microcode::SRC_FORWARD);

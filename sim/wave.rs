@@ -32,7 +32,7 @@ pub const SIGNALS: &[&str] = &[
     "uut.data_av_i",
     "uut.data_i",
     "uut.state.q",
-    "uut.pc.q",
+    "uut.ucode.pc_o",
     "uut.fpu.start_i",
     "uut.fpu.op_i",
     "uut.fpu.ready_o",

@@ -2,6 +2,7 @@
 //! the top with its FSM (`ray_triangle_intersection.rs`), the register file,
 //! and the program → schedule → microcode chain that it runs.
 pub mod microcode;
+pub mod microcode_rom;
 pub mod program;
 pub mod ray_triangle_intersection;
 pub mod regfile;

@@ -33,13 +33,13 @@
 //! registers are the register file (`regfile.rs`), and the top FSM is the
 //! four states of `State` (the thesis' 15 load states are the `word`
 //! counter of `Load`).
-use super::microcode::{self, Microcode, PC_BITS};
+use super::microcode::{self, Microcode};
+use super::microcode_rom::MicrocodeRom;
 use super::program::moller_trumbore;
 use super::regfile::RegFile;
 use super::schedule::{schedule, Schedule};
 use crate::rtl::fpu::{code, Fpu};
 use crate::rtl::prelude::*;
-use rust_hdl::widgets::prelude::ROM;
 use std::sync::OnceLock;
 
 pub use fsm::State;
@@ -90,16 +90,13 @@ pub struct RayTriangleIntersection {
     pub data_o: Signal<Out, Bits<32>>,
     pub fpu: Fpu,
     pub rf: RegFile,
-    /// Microcode ROMs (layout: `microcode.rs`), addressed by `pc`.
-    pub issue_rom: ROM<Bits<17>, PC_BITS>,
-    pub ctrl_rom: ROM<Bits<20>, PC_BITS>,
+    /// The microcode step `pc` executing this cycle (0 outside `Run`:
+    /// invariant) and its ROM words (layout: `microcode.rs`).
+    pub ucode: MicrocodeRom,
     /// FSM state (invariant: one of `State`'s four values).
     pub state: DFF<State>,
     /// Next input word to load: 0‥14 in `Load`, 0 elsewhere (invariant).
     pub word: DFF<Bits<4>>,
-    /// Microcode step executing this cycle (0 outside `Run`). Rust-HDL's own
-    /// `Bits` type, because it addresses Rust-HDL's `ROM` widget.
-    pub pc: DFF<HdlBits<PC_BITS>>,
     /// Misses recorded per exit group {T, V, U, Parallel} (bit 0 = Parallel).
     miss: DFF<Bits<4>>,
     done: DFF<Bit>,
@@ -130,8 +127,6 @@ pub const EPSILON: u64 = 0x33D6_BF95;
 impl Default for RayTriangleIntersection {
     fn default() -> Self {
         let (s, m) = default_schedule();
-        let rom17 = |w: &[u32]| w.iter().map(|&x| Bits::<17>::from(x as u64)).collect::<Vec<_>>();
-        let rom20 = |w: &[u32]| w.iter().map(|&x| Bits::<20>::from(x as u64)).collect::<Vec<_>>();
         Self {
             clk: Default::default(),
             rst: Default::default(),
@@ -142,11 +137,9 @@ impl Default for RayTriangleIntersection {
             data_o: Default::default(),
             fpu: Default::default(),
             rf: RegFile::new(s.regs_used),
-            issue_rom: rom17(&m.issue).into_iter().into(),
-            ctrl_rom: rom20(&m.control).into_iter().into(),
+            ucode: MicrocodeRom::new(m),
             state: Default::default(),
             word: Default::default(),
-            pc: Default::default(),
             miss: Default::default(),
             done: Default::default(),
             collision: Default::default(),
@@ -170,20 +163,20 @@ impl Default for RayTriangleIntersection {
 impl Logic for RayTriangleIntersection {
     #[hdl_gen]
     fn update(&mut self) {
-        dff_setup!(self, clk, state, word, pc, miss, done, collision, data);
+        dff_setup!(self, clk, state, word, miss, done, collision, data);
         self.fpu.clk.next = self.clk.val();
         self.fpu.rst.next = self.rst.val();
         self.rf.clk.next = self.clk.val();
+        self.ucode.clk.next = self.clk.val();
+        self.ucode.pc_d_i.next = self.ucode.pc_o.val();
 
         // Decode the microcode of step pc (field layout: microcode.rs).
-        self.issue_rom.address.next = self.pc.q.val();
-        self.ctrl_rom.address.next = self.pc.q.val();
-        self.issue.next = self.issue_rom.data.val().get_bit(0);
-        self.src_a.next = self.issue_rom.data.val().get_bits::<6>(4);
-        self.src_b.next = self.issue_rom.data.val().get_bits::<6>(11);
-        self.chk_mask.next = self.ctrl_rom.data.val().get_bits::<4>(6);
-        self.chk_group.next = self.ctrl_rom.data.val().get_bits::<4>(10);
-        self.exit_mask.next = self.ctrl_rom.data.val().get_bits::<4>(16);
+        self.issue.next = self.ucode.issue_o.val().get_bit(0);
+        self.src_a.next = self.ucode.issue_o.val().get_bits::<6>(4);
+        self.src_b.next = self.ucode.issue_o.val().get_bits::<6>(11);
+        self.chk_mask.next = self.ucode.ctrl_o.val().get_bits::<4>(6);
+        self.chk_group.next = self.ucode.ctrl_o.val().get_bits::<4>(10);
+        self.exit_mask.next = self.ucode.ctrl_o.val().get_bits::<4>(16);
 
         // Operand multiplexers: register, constant or forwarded result.
         self.rf.ra_i.next = self.src_a.val().get_bits::<5>(0);
@@ -198,7 +191,7 @@ impl Logic for RayTriangleIntersection {
         } else if self.src_a.val() == 35 {
             self.opa.next = self.fpu.result_o.val();
         }
-        if self.issue_rom.data.val().get_bit(10) {
+        if self.ucode.issue_o.val().get_bit(10) {
             self.opa.next = self.opa.val() & 0x7FFF_FFFF;
         }
         self.opb.next = self.rf.rd_b_o.val();
@@ -213,7 +206,7 @@ impl Logic for RayTriangleIntersection {
         }
         self.fpu.a_i.next = self.opa.val();
         self.fpu.b_i.next = self.opb.val();
-        self.fpu.op_i.next = self.issue_rom.data.val().get_bits::<3>(1);
+        self.fpu.op_i.next = self.ucode.issue_o.val().get_bits::<3>(1);
         self.fpu.start_i.next = false;
 
         // Checks of compare results, per exit group.
@@ -225,7 +218,7 @@ impl Logic for RayTriangleIntersection {
         // Register file write port: input words while loading, FPU results
         // while running.
         self.rf.we_i.next = false;
-        self.rf.wa_i.next = self.ctrl_rom.data.val().get_bits::<5>(1);
+        self.rf.wa_i.next = self.ucode.ctrl_o.val().get_bits::<5>(1);
         self.rf.wd_i.next = self.fpu.result_o.val();
         self.done.d.next = false;
 
@@ -247,28 +240,28 @@ impl Logic for RayTriangleIntersection {
                 if self.data_av_i.val() {
                     self.fpu.start_i.next = self.issue.val();
                     self.miss.d.next = 0.into();
-                    self.pc.d.next = 1.into();
+                    self.ucode.pc_d_i.next = 1.into();
                     self.state.d.next = State::Run;
                 }
             }
             State::Run => {
                 self.fpu.start_i.next = self.issue.val();
-                self.rf.we_i.next = self.ctrl_rom.data.val().get_bit(0);
+                self.rf.we_i.next = self.ucode.ctrl_o.val().get_bit(0);
                 self.miss.d.next = self.miss_next.val();
-                self.pc.d.next = self.pc.q.val() + 1;
-                if self.ctrl_rom.data.val().get_bit(14)
+                self.ucode.pc_d_i.next = self.ucode.pc_o.val() + 1;
+                if self.ucode.ctrl_o.val().get_bit(14)
                     & (self.miss_next.val() & self.exit_mask.val()).any()
                 {
                     self.done.d.next = true;
                     self.collision.d.next = false;
                     self.data.d.next = self.pos_inf.val();
-                    self.pc.d.next = 0.into();
+                    self.ucode.pc_d_i.next = 0.into();
                     self.state.d.next = State::Done;
-                } else if self.ctrl_rom.data.val().get_bit(15) {
+                } else if self.ucode.ctrl_o.val().get_bit(15) {
                     self.done.d.next = true;
                     self.collision.d.next = true;
                     self.data.d.next = self.rf.rd_a_o.val();
-                    self.pc.d.next = 0.into();
+                    self.ucode.pc_d_i.next = 0.into();
                     self.state.d.next = State::Done;
                 }
             }
@@ -276,7 +269,7 @@ impl Logic for RayTriangleIntersection {
                 self.state.d.next = State::Load;
             }
             _ => {
-                self.pc.d.next = 0.into();
+                self.ucode.pc_d_i.next = 0.into();
                 self.state.d.next = State::Load;
             }
         }
@@ -284,7 +277,7 @@ impl Logic for RayTriangleIntersection {
         if self.rst.val() {
             self.state.d.next = State::Load;
             self.word.d.next = 0.into();
-            self.pc.d.next = 0.into();
+            self.ucode.pc_d_i.next = 0.into();
             self.miss.d.next = 0.into();
             self.done.d.next = false;
             self.collision.d.next = false;

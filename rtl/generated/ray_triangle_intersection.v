@@ -65,19 +65,17 @@ module ray_triangle_intersection(clk,rst,data_av_i,data_i,done_o,collision_o,dat
     reg  rf$we_i;
     reg  [4:0] rf$wa_i;
     reg  [31:0] rf$wd_i;
-    reg  [6:0] issue_rom$address;
-    wire  [16:0] issue_rom$data;
-    reg  [6:0] ctrl_rom$address;
-    wire  [19:0] ctrl_rom$data;
+    reg  ucode$clk;
+    reg  [6:0] ucode$pc_d_i;
+    wire  [6:0] ucode$pc_o;
+    wire  [16:0] ucode$issue_o;
+    wire  [19:0] ucode$ctrl_o;
     reg  [1:0] state$d;
     wire  [1:0] state$q;
     reg  state$clock;
     reg  [3:0] word$d;
     wire  [3:0] word$q;
     reg  word$clock;
-    reg  [6:0] pc$d;
-    wire  [6:0] pc$q;
-    reg  pc$clock;
     reg  [3:0] miss$d;
     wire  [3:0] miss$q;
     reg  miss$clock;
@@ -124,13 +122,12 @@ module ray_triangle_intersection(clk,rst,data_av_i,data_i,done_o,collision_o,dat
         .wa_i(rf$wa_i),
         .wd_i(rf$wd_i)
     );
-    ray_triangle_intersection__issue_rom issue_rom(
-        .address(issue_rom$address),
-        .data(issue_rom$data)
-    );
-    ray_triangle_intersection__ctrl_rom ctrl_rom(
-        .address(ctrl_rom$address),
-        .data(ctrl_rom$data)
+    ray_triangle_intersection__ucode ucode(
+        .clk(ucode$clk),
+        .pc_d_i(ucode$pc_d_i),
+        .pc_o(ucode$pc_o),
+        .issue_o(ucode$issue_o),
+        .ctrl_o(ucode$ctrl_o)
     );
     ray_triangle_intersection__state state(
         .d(state$d),
@@ -141,11 +138,6 @@ module ray_triangle_intersection(clk,rst,data_av_i,data_i,done_o,collision_o,dat
         .d(word$d),
         .q(word$q),
         .clock(word$clock)
-    );
-    ray_triangle_intersection__pc pc(
-        .d(pc$d),
-        .q(pc$q),
-        .clock(pc$clock)
     );
     ray_triangle_intersection__miss miss(
         .d(miss$d),
@@ -172,14 +164,12 @@ module ray_triangle_intersection(clk,rst,data_av_i,data_i,done_o,collision_o,dat
     always @(*) begin
         state$clock = clk;
         word$clock = clk;
-        pc$clock = clk;
         miss$clock = clk;
         done$clock = clk;
         collision$clock = clk;
         data$clock = clk;
         state$d = state$q;
         word$d = word$q;
-        pc$d = pc$q;
         miss$d = miss$q;
         done$d = done$q;
         collision$d = collision$q;
@@ -187,14 +177,14 @@ module ray_triangle_intersection(clk,rst,data_av_i,data_i,done_o,collision_o,dat
         fpu$clk = clk;
         fpu$rst = rst;
         rf$clk = clk;
-        issue_rom$address = pc$q;
-        ctrl_rom$address = pc$q;
-        issue = issue_rom$data[32'h0];
-        src_a = issue_rom$data[(32'h4)+:(6)];
-        src_b = issue_rom$data[(32'hb)+:(6)];
-        chk_mask = ctrl_rom$data[(32'h6)+:(4)];
-        chk_group = ctrl_rom$data[(32'ha)+:(4)];
-        exit_mask = ctrl_rom$data[(32'h10)+:(4)];
+        ucode$clk = clk;
+        ucode$pc_d_i = ucode$pc_o;
+        issue = ucode$issue_o[32'h0];
+        src_a = ucode$issue_o[(32'h4)+:(6)];
+        src_b = ucode$issue_o[(32'hb)+:(6)];
+        chk_mask = ucode$ctrl_o[(32'h6)+:(4)];
+        chk_group = ucode$ctrl_o[(32'ha)+:(4)];
+        exit_mask = ucode$ctrl_o[(32'h10)+:(4)];
         rf$ra_i = src_a[(32'h0)+:(5)];
         rf$rb_i = src_b[(32'h0)+:(5)];
         opa = rf$rd_a_o;
@@ -210,7 +200,7 @@ module ray_triangle_intersection(clk,rst,data_av_i,data_i,done_o,collision_o,dat
         else if (src_a == 32'h23) begin
             opa = fpu$result_o;
         end
-        if (issue_rom$data[32'ha]) begin
+        if (ucode$issue_o[32'ha]) begin
             opa = opa & 32'h7fffffff;
         end
         opb = rf$rd_b_o;
@@ -228,14 +218,14 @@ module ray_triangle_intersection(clk,rst,data_av_i,data_i,done_o,collision_o,dat
         end
         fpu$a_i = opa;
         fpu$b_i = opb;
-        fpu$op_i = issue_rom$data[(32'h1)+:(3)];
+        fpu$op_i = ucode$issue_o[(32'h1)+:(3)];
         fpu$start_i = 1'b0;
         miss_next = miss$q;
         if (|(fpu$result_o[(32'h0)+:(4)] & chk_mask)) begin
             miss_next = miss$q | chk_group;
         end
         rf$we_i = 1'b0;
-        rf$wa_i = ctrl_rom$data[(32'h1)+:(5)];
+        rf$wa_i = ucode$ctrl_o[(32'h1)+:(5)];
         rf$wd_i = fpu$result_o;
         done$d = 1'b0;
         case (state$q)
@@ -259,28 +249,28 @@ module ray_triangle_intersection(clk,rst,data_av_i,data_i,done_o,collision_o,dat
                     if (data_av_i) begin
                         fpu$start_i = issue;
                         miss$d = 32'h0;
-                        pc$d = 32'h1;
+                        ucode$pc_d_i = 32'h1;
                         state$d = State$Run;
                     end
                 end
             State$Run:
                 begin
                     fpu$start_i = issue;
-                    rf$we_i = ctrl_rom$data[32'h0];
+                    rf$we_i = ucode$ctrl_o[32'h0];
                     miss$d = miss_next;
-                    pc$d = pc$q + 32'h1;
-                    if (ctrl_rom$data[32'he] & |(miss_next & exit_mask)) begin
+                    ucode$pc_d_i = ucode$pc_o + 32'h1;
+                    if (ucode$ctrl_o[32'he] & |(miss_next & exit_mask)) begin
                         done$d = 1'b1;
                         collision$d = 1'b0;
                         data$d = pos_inf;
-                        pc$d = 32'h0;
+                        ucode$pc_d_i = 32'h0;
                         state$d = State$Done;
                     end
-                    else if (ctrl_rom$data[32'hf]) begin
+                    else if (ucode$ctrl_o[32'hf]) begin
                         done$d = 1'b1;
                         collision$d = 1'b1;
                         data$d = rf$rd_a_o;
-                        pc$d = 32'h0;
+                        ucode$pc_d_i = 32'h0;
                         state$d = State$Done;
                     end
                 end
@@ -290,14 +280,14 @@ module ray_triangle_intersection(clk,rst,data_av_i,data_i,done_o,collision_o,dat
                 end
             default:
                 begin
-                    pc$d = 32'h0;
+                    ucode$pc_d_i = 32'h0;
                     state$d = State$Load;
                 end
         endcase
         if (rst) begin
             state$d = State$Load;
             word$d = 32'h0;
-            pc$d = 32'h0;
+            ucode$pc_d_i = 32'h0;
             miss$d = 32'h0;
             done$d = 1'b0;
             collision$d = 1'b0;
@@ -328,86 +318,6 @@ module ray_triangle_intersection__collision(d,q,clock);
     end
           
 endmodule // ray_triangle_intersection__collision
-
-
-module ray_triangle_intersection__ctrl_rom(address,data);
-    
-    // Module arguments
-    input wire  [6:0] address;
-    output reg  [19:0] data;
-    
-    // Update code (custom)
-    always @*
-    case (address)
-        7'b0: data = 20'h0;
-      7'b1: data = 20'h0;
-      7'b10: data = 20'h0;
-      7'b11: data = 20'h19;
-      7'b100: data = 20'h1b;
-      7'b101: data = 20'h1d;
-      7'b110: data = 20'h1f;
-      7'b111: data = 20'h13;
-      7'b1000: data = 20'h0;
-      7'b1001: data = 20'h13;
-      7'b1010: data = 20'h15;
-      7'b1011: data = 20'h21;
-      7'b1100: data = 20'h0;
-      7'b1101: data = 20'h1f;
-      7'b1110: data = 20'h17;
-      7'b1111: data = 20'h23;
-      7'b10000: data = 20'h0;
-      7'b10001: data = 20'h5;
-      7'b10010: data = 20'h0;
-      7'b10011: data = 20'h11;
-      7'b10100: data = 20'h11;
-      7'b10101: data = 20'h3;
-      7'b10110: data = 20'h0;
-      7'b10111: data = 20'h1;
-      7'b11000: data = 20'h3;
-      7'b11001: data = 20'hd;
-      7'b11010: data = 20'hf;
-      7'b11011: data = 20'hd;
-      7'b11100: data = 20'h14440;
-      7'b11101: data = 20'h0;
-      7'b11110: data = 20'h0;
-      7'b11111: data = 20'h3;
-      7'b100000: data = 20'h0;
-      7'b100001: data = 20'h1;
-      7'b100010: data = 20'hd;
-      7'b100011: data = 20'h5;
-      7'b100100: data = 20'h1;
-      7'b100101: data = 20'h0;
-      7'b100110: data = 20'h3;
-      7'b100111: data = 20'h1;
-      7'b101000: data = 20'h3;
-      7'b101001: data = 20'h5;
-      7'b101010: data = 20'h7;
-      7'b101011: data = 20'hd;
-      7'b101100: data = 20'hf;
-      7'b101101: data = 20'h840;
-      7'b101110: data = 20'h34900;
-      7'b101111: data = 20'h0;
-      7'b110000: data = 20'h0;
-      7'b110001: data = 20'h0;
-      7'b110010: data = 20'h3;
-      7'b110011: data = 20'h1;
-      7'b110100: data = 20'h0;
-      7'b110101: data = 20'h0;
-      7'b110110: data = 20'h1;
-      7'b110111: data = 20'h0;
-      7'b111000: data = 20'h0;
-      7'b111001: data = 20'h0;
-      7'b111010: data = 20'h1;
-      7'b111011: data = 20'h1;
-      7'b111100: data = 20'h1040;
-      7'b111101: data = 20'h0;
-      7'b111110: data = 20'h75100;
-      7'b111111: data = 20'h1;
-      7'b1000000: data = 20'hfe2c0;
-      default: data = 20'h0;
-    endcase
-            
-endmodule // ray_triangle_intersection__ctrl_rom
 
 
 module ray_triangle_intersection__data(d,q,clock);
@@ -2784,86 +2694,6 @@ module ray_triangle_intersection__fpu__ub__norm(x_i,y_o,lz_o,zero_o);
 endmodule // ray_triangle_intersection__fpu__ub__norm
 
 
-module ray_triangle_intersection__issue_rom(address,data);
-    
-    // Module arguments
-    input wire  [6:0] address;
-    output reg  [16:0] data;
-    
-    // Update code (custom)
-    always @*
-    case (address)
-        7'b0: data = 17'b11000011000011;
-      7'b1: data = 17'b100000011100011;
-      7'b10: data = 17'b11100011010011;
-      7'b11: data = 17'b10001100001010101;
-      7'b100: data = 17'b10001100001000101;
-      7'b101: data = 17'b10001100001010101;
-      7'b110: data = 17'b111000000110101;
-      7'b111: data = 17'b11000010010011;
-      7'b1000: data = 17'b10001100010010011;
-      7'b1001: data = 17'b110100000110101;
-      7'b1010: data = 17'b11100010100011;
-      7'b1011: data = 17'b10001100010100101;
-      7'b1100: data = 17'b10001100011110011;
-      7'b1101: data = 17'b110000001000101;
-      7'b1110: data = 17'b100000010110011;
-      7'b1111: data = 17'b10001100011110101;
-      7'b10000: data = 17'b10001100010010011;
-      7'b10001: data = 17'b100000000100011;
-      7'b10010: data = 17'b10001100010110001;
-      7'b10011: data = 17'b10001100000100101;
-      7'b10100: data = 17'b100001000110101;
-      7'b10101: data = 17'b11100000010011;
-      7'b10110: data = 17'b10001100000010001;
-      7'b10111: data = 17'b11000000000011;
-      7'b11000: data = 17'b1000101000110101;
-      7'b11001: data = 17'b10001101000010111;
-      7'b11010: data = 17'b1000001000110101;
-      7'b11011: data = 17'b10001010001101001;
-      7'b11100: data = 17'b1000000010101;
-      7'b11101: data = 17'b11001000110001;
-      7'b11110: data = 17'b101000000010101;
-      7'b11111: data = 17'b111100001110101;
-      7'b100000: data = 17'b1000110001;
-      7'b100001: data = 17'b101000010000101;
-      7'b100010: data = 17'b111100010000101;
-      7'b100011: data = 17'b1000001110101;
-      7'b100100: data = 17'b1100011;
-      7'b100101: data = 17'b10001100000010011;
-      7'b100110: data = 17'b0;
-      7'b100111: data = 17'b100000000011;
-      7'b101000: data = 17'b10001100000110101;
-      7'b101001: data = 17'b1001000110101;
-      7'b101010: data = 17'b0;
-      7'b101011: data = 17'b0;
-      7'b101100: data = 17'b10000001000111001;
-      7'b101101: data = 17'b10000100001111001;
-      7'b101110: data = 17'b1100001000101;
-      7'b101111: data = 17'b1010101;
-      7'b110000: data = 17'b100011000101;
-      7'b110001: data = 17'b10001100001100001;
-      7'b110010: data = 17'b1100011100101;
-      7'b110011: data = 17'b11010101;
-      7'b110100: data = 17'b101000110001;
-      7'b110101: data = 17'b10001100000000001;
-      7'b110110: data = 17'b0;
-      7'b110111: data = 17'b10001100000100101;
-      7'b111000: data = 17'b1000110001;
-      7'b111001: data = 17'b0;
-      7'b111010: data = 17'b10001100001110001;
-      7'b111011: data = 17'b10000000000001001;
-      7'b111100: data = 17'b100101;
-      7'b111101: data = 17'b10000101000111001;
-      7'b111110: data = 17'b0;
-      7'b111111: data = 17'b10001001000111001;
-      7'b1000000: data = 17'b0;
-      default: data = 17'b0;
-    endcase
-            
-endmodule // ray_triangle_intersection__issue_rom
-
-
 module ray_triangle_intersection__miss(d,q,clock);
     
     // Module arguments
@@ -2881,25 +2711,6 @@ module ray_triangle_intersection__miss(d,q,clock);
     end
           
 endmodule // ray_triangle_intersection__miss
-
-
-module ray_triangle_intersection__pc(d,q,clock);
-    
-    // Module arguments
-    input wire  [6:0] d;
-    output reg  [6:0] q;
-    input wire  clock;
-    
-    // Update code (custom)
-    initial begin
-       q = 7'h0;
-    end
-    
-    always @(posedge clock) begin
-       q <= d;
-    end
-          
-endmodule // ray_triangle_intersection__pc
 
 
 module ray_triangle_intersection__rf(clk,ra_i,rb_i,rd_a_o,rd_b_o,we_i,wa_i,wd_i);
@@ -2953,6 +2764,97 @@ module ray_triangle_intersection__state(d,q,clock);
     end
           
 endmodule // ray_triangle_intersection__state
+
+
+module ray_triangle_intersection__ucode(clk,pc_d_i,pc_o,issue_o,ctrl_o);
+    
+    // Module arguments
+    input wire  clk;
+    input wire  [6:0] pc_d_i;
+    output reg  [6:0] pc_o;
+    output reg  [16:0] issue_o;
+    output reg  [19:0] ctrl_o;
+    
+    // Update code (custom)
+    initial begin
+       pc_o = 7'd0;
+    end
+    
+    always @(posedge clk) begin
+       pc_o <= pc_d_i;
+    end
+    
+    always @(*) begin
+       case (pc_o)
+        7'd0: begin issue_o = 17'h30c3; ctrl_o = 20'h0; end
+        7'd1: begin issue_o = 17'h40e3; ctrl_o = 20'h0; end
+        7'd2: begin issue_o = 17'h38d3; ctrl_o = 20'h0; end
+        7'd3: begin issue_o = 17'h11855; ctrl_o = 20'h19; end
+        7'd4: begin issue_o = 17'h11845; ctrl_o = 20'h1b; end
+        7'd5: begin issue_o = 17'h11855; ctrl_o = 20'h1d; end
+        7'd6: begin issue_o = 17'h7035; ctrl_o = 20'h1f; end
+        7'd7: begin issue_o = 17'h3093; ctrl_o = 20'h13; end
+        7'd8: begin issue_o = 17'h11893; ctrl_o = 20'h0; end
+        7'd9: begin issue_o = 17'h6835; ctrl_o = 20'h13; end
+        7'd10: begin issue_o = 17'h38a3; ctrl_o = 20'h15; end
+        7'd11: begin issue_o = 17'h118a5; ctrl_o = 20'h21; end
+        7'd12: begin issue_o = 17'h118f3; ctrl_o = 20'h0; end
+        7'd13: begin issue_o = 17'h6045; ctrl_o = 20'h1f; end
+        7'd14: begin issue_o = 17'h40b3; ctrl_o = 20'h17; end
+        7'd15: begin issue_o = 17'h118f5; ctrl_o = 20'h23; end
+        7'd16: begin issue_o = 17'h11893; ctrl_o = 20'h0; end
+        7'd17: begin issue_o = 17'h4023; ctrl_o = 20'h5; end
+        7'd18: begin issue_o = 17'h118b1; ctrl_o = 20'h0; end
+        7'd19: begin issue_o = 17'h11825; ctrl_o = 20'h11; end
+        7'd20: begin issue_o = 17'h4235; ctrl_o = 20'h11; end
+        7'd21: begin issue_o = 17'h3813; ctrl_o = 20'h3; end
+        7'd22: begin issue_o = 17'h11811; ctrl_o = 20'h0; end
+        7'd23: begin issue_o = 17'h3003; ctrl_o = 20'h1; end
+        7'd24: begin issue_o = 17'h8a35; ctrl_o = 20'h3; end
+        7'd25: begin issue_o = 17'h11a17; ctrl_o = 20'hd; end
+        7'd26: begin issue_o = 17'h8235; ctrl_o = 20'hf; end
+        7'd27: begin issue_o = 17'h11469; ctrl_o = 20'hd; end
+        7'd28: begin issue_o = 17'h1015; ctrl_o = 20'h14440; end
+        7'd29: begin issue_o = 17'h3231; ctrl_o = 20'h0; end
+        7'd30: begin issue_o = 17'h5015; ctrl_o = 20'h0; end
+        7'd31: begin issue_o = 17'h7875; ctrl_o = 20'h3; end
+        7'd32: begin issue_o = 17'h231; ctrl_o = 20'h0; end
+        7'd33: begin issue_o = 17'h5085; ctrl_o = 20'h1; end
+        7'd34: begin issue_o = 17'h7885; ctrl_o = 20'hd; end
+        7'd35: begin issue_o = 17'h1075; ctrl_o = 20'h5; end
+        7'd36: begin issue_o = 17'h63; ctrl_o = 20'h1; end
+        7'd37: begin issue_o = 17'h11813; ctrl_o = 20'h0; end
+        7'd38: begin issue_o = 17'h0; ctrl_o = 20'h3; end
+        7'd39: begin issue_o = 17'h803; ctrl_o = 20'h1; end
+        7'd40: begin issue_o = 17'h11835; ctrl_o = 20'h3; end
+        7'd41: begin issue_o = 17'h1235; ctrl_o = 20'h5; end
+        7'd42: begin issue_o = 17'h0; ctrl_o = 20'h7; end
+        7'd43: begin issue_o = 17'h0; ctrl_o = 20'hd; end
+        7'd44: begin issue_o = 17'h10239; ctrl_o = 20'hf; end
+        7'd45: begin issue_o = 17'h10879; ctrl_o = 20'h840; end
+        7'd46: begin issue_o = 17'h1845; ctrl_o = 20'h34900; end
+        7'd47: begin issue_o = 17'h55; ctrl_o = 20'h0; end
+        7'd48: begin issue_o = 17'h8c5; ctrl_o = 20'h0; end
+        7'd49: begin issue_o = 17'h11861; ctrl_o = 20'h0; end
+        7'd50: begin issue_o = 17'h18e5; ctrl_o = 20'h3; end
+        7'd51: begin issue_o = 17'hd5; ctrl_o = 20'h1; end
+        7'd52: begin issue_o = 17'ha31; ctrl_o = 20'h0; end
+        7'd53: begin issue_o = 17'h11801; ctrl_o = 20'h0; end
+        7'd54: begin issue_o = 17'h0; ctrl_o = 20'h1; end
+        7'd55: begin issue_o = 17'h11825; ctrl_o = 20'h0; end
+        7'd56: begin issue_o = 17'h231; ctrl_o = 20'h0; end
+        7'd57: begin issue_o = 17'h0; ctrl_o = 20'h0; end
+        7'd58: begin issue_o = 17'h11871; ctrl_o = 20'h1; end
+        7'd59: begin issue_o = 17'h10009; ctrl_o = 20'h1; end
+        7'd60: begin issue_o = 17'h25; ctrl_o = 20'h1040; end
+        7'd61: begin issue_o = 17'h10a39; ctrl_o = 20'h0; end
+        7'd62: begin issue_o = 17'h0; ctrl_o = 20'h75100; end
+        7'd63: begin issue_o = 17'h11239; ctrl_o = 20'h1; end
+        7'd64: begin issue_o = 17'h0; ctrl_o = 20'hfe2c0; end
+        default: begin issue_o = 17'h0; ctrl_o = 20'h0; end
+       endcase
+    end
+endmodule // ray_triangle_intersection__ucode
 
 
 module ray_triangle_intersection__word(d,q,clock);
