@@ -264,7 +264,7 @@ impl Invariants {
         let cycle = self.cycle;
         let mut viol = |what: String| self.violations.push(Violation { cycle, what });
         let state = u.state.q.val();
-        let pc = u.pc.q.val().index() as u64;
+        let pc = u.ucode.pc_o.val().index() as u64;
         if u.fpu.start_i.val() {
             self.starts += 1;
             let gated = state == State::Run || (state == State::WaitStart && inp.av);
@@ -286,8 +286,8 @@ impl Invariants {
             }
         }
         if state == State::Run && !inp.rst {
-            let ctrl = u.ctrl_rom.data.val().to_u32();
-            let iw = u.issue_rom.data.val().to_u32();
+            let ctrl = u.ucode.ctrl_o.val().to_u32();
+            let iw = u.ucode.issue_o.val().to_u32();
             let forwards = iw & 1 != 0
                 && ((iw >> 4) & 0x3F == crate::rtl::accel::microcode::SRC_FORWARD
                     || (iw >> 11) & 0x3F == crate::rtl::accel::microcode::SRC_FORWARD);
