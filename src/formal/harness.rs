@@ -30,6 +30,8 @@ use anyhow::{anyhow, bail, Result};
 
 /// Name of the cut accelerator module (FPU on ports) in `rti_cut.v`.
 pub const CUT_TOP: &str = "rti_cut";
+/// The step register `pc` in the emitted Verilog (the microcode block's output).
+const PC: &str = "ucode$pc_o";
 
 /// The accelerator's top module of `d.verilog`, renamed [`CUT_TOP`], with the
 /// FPU instance removed: its inputs become outputs `fpu_start_o`, `fpu_op_o`,
@@ -54,7 +56,7 @@ pub fn cut_top(d: &Design) -> Result<String> {
     let inst_head = format!("    {top}__fpu fpu(");
     let i = body.find(&inst_head).ok_or_else(|| anyhow!("module {top}: no FPU instance `{}`", inst_head.trim()))?;
     let j = i + body[i..].find(");").ok_or_else(|| anyhow!("module {top}: FPU instance not closed"))? + 2;
-    for w in ["fpu$start_i", "fpu$op_i", "fpu$a_i", "fpu$b_i", "fpu$result_o", "fpu$flags_o", "fpu$ready_o", "state$q", "pc$q", "word$q"] {
+    for w in ["fpu$start_i", "fpu$op_i", "fpu$a_i", "fpu$b_i", "fpu$result_o", "fpu$flags_o", "fpu$ready_o", "state$q", PC, "word$q"] {
         if !body.contains(w) {
             bail!("module {top}: no signal `{w}`");
         }
@@ -90,7 +92,7 @@ pub fn cut_top(d: &Design) -> Result<String> {
          \x20   assign fpu$flags_o = fpu_flags_i;\n\
          \x20   assign fpu$ready_o = fpu_ready_i;\n\
          \x20   assign state_o = state$q;\n\
-         \x20   assign pc_o = pc$q;\n\
+         \x20   assign pc_o = ucode$pc_o;\n\
          \x20   assign word_o = word$q;\n",
     );
     out.push_str(&body[j..]);
@@ -98,13 +100,14 @@ pub fn cut_top(d: &Design) -> Result<String> {
     Ok(out)
 }
 
-/// Width of the emitted `pc` register (`wire  [N-1:0] pc$q;`).
+/// Width of the emitted `pc` register (`wire  [N-1:0] ucode$pc_o;`: the step
+/// register lives in the microcode block).
 fn pc_bits(d: &Design) -> Result<usize> {
     let decl = d
         .verilog
         .lines()
-        .find(|l| l.trim_end().ends_with("] pc$q;"))
-        .ok_or_else(|| anyhow!("no `pc$q` declaration in the Verilog"))?;
+        .find(|l| l.trim_end().ends_with(&format!("] {PC};")))
+        .ok_or_else(|| anyhow!("no `{PC}` declaration in the Verilog"))?;
     let msb = decl.split('[').nth(1).and_then(|r| r.split(':').next()).and_then(|n| n.trim().parse::<usize>().ok());
     let msb = msb.ok_or_else(|| anyhow!("cannot read the width of `{}`", decl.trim()))?;
     if (1usize << (msb + 1)) < d.steps {
