@@ -16,7 +16,7 @@ power-up state, rst in the first cycle); ABC's `pdr` proves each assertion unbou
 PDR gives up within --timeout: reported as bounded); each cover is searched with `bmc3` to --depth. A failed \
 assertion's counterexample and each cover's witness are written as DIR/traces/NAME.vcd with a GTKWave save \
 file DIR/traces/NAME.gtkw (relative paths) opening it on the ports. Needs yosys and yosys-abc (Debian: \
-`sudo apt-get install yosys`). Exits with an error if a property is not proved or a cover not reached.\n\n\
+`apt-get install -y yosys`). Exits with an error if a property is not proved or a cover not reached.\n\n\
 Groups: port (SPEC section 3, FPU abstracted), inside (sequencer and handshake, FPU abstracted), fpu (the \
 real FPU), cover.\n\nExample: raytri formal --out target/formal --group port"
 )]

@@ -14,7 +14,7 @@ nextpnr-ice40 (logic cells, RAMs, post-route Fmax and its critical path). Writes
 DIR/report.json and every script, log and netlist under DIR/<design>/, with the exact commands. \
 Exits with an error if a bar is not met: ≤ 44,389 NAND2 equivalents, no latch, `check -assert` \
 clean, Fmax ≥ 25 MHz (median over the seeds). Needs yosys and nextpnr-ice40 \
-(sudo apt-get install yosys nextpnr-ice40). The flow and every output are described in \
+(apt-get install -y yosys nextpnr-ice40, or ./test.sh as root). The flow and every output are described in \
 synth/README.md.\n\nExample: raytri synth --out target/synth --design fpu --seeds 1"
 )]
 pub struct Args {
