@@ -6,3 +6,4 @@
 pub mod emit;
 pub mod accel;
 pub mod fpu;
+pub mod board;
