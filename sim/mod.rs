@@ -14,5 +14,6 @@ pub mod rti_cases;
 pub mod rti_driver;
 pub mod rti_plan;
 pub mod rti_requests;
+pub mod uart_line;
 pub mod verilog;
 pub mod wave;

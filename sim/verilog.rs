@@ -280,6 +280,17 @@ impl Compiled {
             .with_context(|| format!("cannot run {}", self.exe.display()))
     }
 
+    /// Starts the bench like [`Compiled::spawn`] with its standard input
+    /// piped too, for benches that talk to their caller (`tb/uart_line_tb.v`).
+    pub fn spawn_piped(&self, plusargs: &[String], workdir: &Path) -> Result<std::process::Child> {
+        self.command(plusargs, workdir)
+            .stdin(std::process::Stdio::piped())
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::inherit())
+            .spawn()
+            .with_context(|| format!("cannot run {}", self.exe.display()))
+    }
+
     /// Waits for a bench started by [`Compiled::spawn`]; as [`Compiled::run`].
     pub fn wait(&self, child: std::process::Child) -> Result<String> {
         let out = child.wait_with_output().with_context(|| format!("waiting for {}", self.exe.display()))?;

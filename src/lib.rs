@@ -9,6 +9,8 @@ pub mod sim;
 
 pub mod figures;
 pub mod golden;
+pub mod host;
 pub mod render;
 pub mod vectors;
 pub mod synth;
+pub mod bitstream;

@@ -122,10 +122,17 @@ pub struct Progress {
     bar: indicatif::ProgressBar,
     running: Mutex<BTreeMap<String, String>>,
     quiet: bool,
+    /// Printed before each line: the command's name.
+    prefix: &'static str,
 }
 
 impl Progress {
     pub fn new(quiet: bool) -> Self {
+        Self::named(quiet, "raytri synth")
+    }
+
+    /// A progress display whose lines start with `prefix`.
+    pub fn named(quiet: bool, prefix: &'static str) -> Self {
         let bar = if quiet {
             indicatif::ProgressBar::hidden()
         } else {
@@ -137,7 +144,7 @@ impl Progress {
             b.enable_steady_tick(Duration::from_millis(250));
             b
         };
-        Progress { bar, running: Mutex::new(BTreeMap::new()), quiet }
+        Progress { bar, running: Mutex::new(BTreeMap::new()), quiet, prefix }
     }
     fn refresh(&self) {
         let r = self.running.lock().unwrap();
@@ -147,17 +154,17 @@ impl Progress {
             .collect();
         self.bar.set_message(msg.join(" | "));
     }
-    fn start(&self, label: &str) {
+    pub(crate) fn start(&self, label: &str) {
         self.running.lock().unwrap().insert(label.to_string(), String::new());
         self.refresh();
     }
-    fn phase(&self, label: &str, phase: &str) {
+    pub(crate) fn phase(&self, label: &str, phase: &str) {
         if let Some(v) = self.running.lock().unwrap().get_mut(label) {
             *v = phase.to_string();
         }
         self.refresh();
     }
-    fn done(&self, label: &str, line: &str) {
+    pub(crate) fn done(&self, label: &str, line: &str) {
         self.running.lock().unwrap().remove(label);
         self.refresh();
         self.line(&format!("{label}: {line}"));
@@ -165,7 +172,7 @@ impl Progress {
     /// Prints one line above the spinner.
     pub fn line(&self, s: &str) {
         if !self.quiet {
-            self.bar.suspend(|| eprintln!("raytri synth: {s}"));
+            self.bar.suspend(|| eprintln!("{}: {s}", self.prefix));
         }
     }
     pub fn finish(&self) {
@@ -200,7 +207,7 @@ fn tail(path: &Path, n: usize) -> String {
 }
 
 /// Runs `argv` in `out/cwd`; for nextpnr, streams its log to `progress`.
-fn run_cmd(
+pub(crate) fn run_cmd(
     out: &Path,
     cwd: &str,
     step: &str,

@@ -27,7 +27,7 @@ pub enum RxState {
     Idle,
     /// In the start bit, up to its middle.
     Start,
-    /// Sampling the 8 data bits (`bit` counts them).
+    /// Sampling the 8 data bits (`nbit` counts them).
     Data,
     /// Up to the middle of the stop bit.
     Stop,
@@ -56,7 +56,7 @@ pub struct UartRx {
     /// Cycles into the current bit: 0‥clocks_per_bit-1.
     count: DFF<Bits<16>>,
     /// Data bits taken so far in `Data`: 0‥7.
-    bit: DFF<Bits<3>>,
+    nbit: DFF<Bits<3>>,
     /// The byte being received, shifted in from the top (LSB first).
     shift: DFF<Bits<8>>,
     data: DFF<Bits<8>>,
@@ -78,7 +78,7 @@ impl UartRx {
             half: Constant::new(((clocks_per_bit / 2) as u64).into()),
             state: Default::default(),
             count: Default::default(),
-            bit: Default::default(),
+            nbit: Default::default(),
             shift: Default::default(),
             data: Default::default(),
             valid: Default::default(),
@@ -90,7 +90,7 @@ impl UartRx {
 impl Logic for UartRx {
     #[hdl_gen]
     fn update(&mut self) {
-        dff_setup!(self, clk, state, count, bit, shift, data, valid, frame_err);
+        dff_setup!(self, clk, state, count, nbit, shift, data, valid, frame_err);
         self.valid.d.next = false;
         self.frame_err.d.next = false;
         self.count.d.next = self.count.q.val() + 1;
@@ -105,7 +105,7 @@ impl Logic for UartRx {
             RxState::Start => {
                 if self.count.q.val() == self.half.val() {
                     self.count.d.next = 0.into();
-                    self.bit.d.next = 0.into();
+                    self.nbit.d.next = 0.into();
                     if self.rx_i.val() {
                         self.state.d.next = RxState::Idle;
                     } else {
@@ -120,8 +120,8 @@ impl Logic for UartRx {
                     if self.rx_i.val() {
                         self.shift.d.next = (self.shift.q.val() >> 1) | 0x80;
                     }
-                    self.bit.d.next = self.bit.q.val() + 1;
-                    if self.bit.q.val() == 7 {
+                    self.nbit.d.next = self.nbit.q.val() + 1;
+                    if self.nbit.q.val() == 7 {
                         self.state.d.next = RxState::Stop;
                     }
                 }
@@ -153,7 +153,7 @@ impl Logic for UartRx {
         if self.rst.val() {
             self.state.d.next = RxState::Idle;
             self.count.d.next = 0.into();
-            self.bit.d.next = 0.into();
+            self.nbit.d.next = 0.into();
             self.valid.d.next = false;
             self.frame_err.d.next = false;
         }

@@ -28,12 +28,12 @@ pub struct UartTx {
     pub tx_o: Signal<Out, Bit>,
     /// `clocks_per_bit - 1`.
     last: Constant<Bits<16>>,
-    /// Sending (invariant: `bit` and `count` are 0 when not).
+    /// Sending (invariant: `nbit` and `count` are 0 when not).
     busy: DFF<Bit>,
     /// Cycles into the current bit: 0‥clocks_per_bit-1.
     count: DFF<Bits<16>>,
     /// Bits of the frame sent so far: 0‥9.
-    bit: DFF<Bits<4>>,
+    nbit: DFF<Bits<4>>,
     /// The frame still to send, bit 0 on the line: {stop, data, start}
     /// shifted right once per bit.
     frame: DFF<Bits<10>>,
@@ -54,7 +54,7 @@ impl UartTx {
             last: Constant::new(((clocks_per_bit - 1) as u64).into()),
             busy: Default::default(),
             count: Default::default(),
-            bit: Default::default(),
+            nbit: Default::default(),
             frame: Default::default(),
             tx_n: Default::default(),
         }
@@ -64,16 +64,16 @@ impl UartTx {
 impl Logic for UartTx {
     #[hdl_gen]
     fn update(&mut self) {
-        dff_setup!(self, clk, busy, count, bit, frame, tx_n);
+        dff_setup!(self, clk, busy, count, nbit, frame, tx_n);
         if self.busy.q.val() {
             self.count.d.next = self.count.q.val() + 1;
             if self.count.q.val() == self.last.val() {
                 self.count.d.next = 0.into();
-                self.bit.d.next = self.bit.q.val() + 1;
+                self.nbit.d.next = self.nbit.q.val() + 1;
                 self.frame.d.next = self.frame.q.val() >> 1;
                 self.tx_n.d.next = !self.frame.q.val().get_bit(1);
-                if self.bit.q.val() == 9 {
-                    self.bit.d.next = 0.into();
+                if self.nbit.q.val() == 9 {
+                    self.nbit.d.next = 0.into();
                     self.busy.d.next = false;
                     self.tx_n.d.next = false;
                 }
@@ -83,13 +83,13 @@ impl Logic for UartTx {
             self.frame.d.next = (bit_cast::<10, 8>(self.data_i.val()) << 1) | 0x200;
             self.busy.d.next = true;
             self.count.d.next = 0.into();
-            self.bit.d.next = 0.into();
+            self.nbit.d.next = 0.into();
             self.tx_n.d.next = true;
         }
         if self.rst.val() {
             self.busy.d.next = false;
             self.count.d.next = 0.into();
-            self.bit.d.next = 0.into();
+            self.nbit.d.next = 0.into();
             self.tx_n.d.next = false;
         }
         self.busy_o.next = self.busy.q.val();

@@ -54,7 +54,7 @@ module uart_line_tb;
         $fflush;
         running = 1'b1;
         while (running) begin
-            code = $fscanf(fin, "%d %d\n", level, n);
+            code = $fscanf(fin, "%d %d", level, n);
             if (code != 2) begin
                 running = 1'b0;
             end else begin

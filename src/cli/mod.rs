@@ -1,5 +1,6 @@
 //! One module per `raytri` subcommand.
 pub mod bench;
+pub mod bitstream;
 pub mod demo;
 pub mod fpu_soak;
 pub mod info;
