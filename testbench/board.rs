@@ -110,3 +110,331 @@ fn uart_loopback_verilog_equals_native_event_for_event() {
         println!("uart loopback: {} = native, {} events over {} cycles", sim.name(), got.len(), v.now().cycle);
     }
 }
+
+// ---------------------------------------------------------------------------
+// The board top
+// ---------------------------------------------------------------------------
+
+use raytri::host::driver::{Answer, Driver};
+use raytri::host::frame::{self, Reply};
+use raytri::host::line::{SerialLine, SimLine};
+use raytri::render::engine::Request;
+use std::time::{Duration, Instant};
+
+fn link() -> LinkConfig {
+    LinkConfig::new(CPB)
+}
+
+fn requests(n: usize, seed: u64) -> Vec<Request> {
+    let mut rng = rand::rngs::StdRng::seed_from_u64(common::seed(seed));
+    raytri::sim::rti_cases::random_mix(&mut rng, n)
+}
+
+/// A hit and a miss of the default scene's triangle.
+fn two_requests() -> Vec<Request> {
+    use glam::Vec3;
+    let (v0, v1, v2) = (Vec3::new(-1.0, -1.0, 0.0), Vec3::new(1.0, -1.0, 0.0), Vec3::new(0.0, 1.0, 0.0));
+    vec![
+        model::to_words(Vec3::new(0.1, 0.0, -2.0), Vec3::new(0.0, 0.0, 1.0), v0, v1, v2),
+        model::to_words(Vec3::new(3.0, 0.0, -2.0), Vec3::new(0.0, 0.0, 1.0), v0, v1, v2),
+    ]
+}
+
+fn bytes(segs: &mut Vec<Segment>, b: &[u8]) {
+    for &x in b {
+        uart::encode(x, CPB as u64, segs);
+    }
+}
+
+/// The board top under Verilator behind a simulated line, or `None` (a
+/// loud skip; a failure under CI=true) without Verilator.
+fn verilator_line(name: &str) -> Option<SimLine<uart_line::Verilog>> {
+    if !common::tool_present("the board top under Verilator", raytri::sim::verilog::require(Simulator::Verilator)) {
+        return None;
+    }
+    let bench = uart_line::board_bench(&link(), false);
+    let v = uart_line::Verilog::start(Simulator::Verilator, &bench, &work(name), None).unwrap_or_else(|e| panic!("{e:#}"));
+    Some(SimLine::new(v, link(), board::BOARD_CLOCK_HZ))
+}
+
+fn check_answers(reqs: &[Request], got: &[Answer]) -> [usize; 5] {
+    assert_eq!(reqs.len(), got.len());
+    let mut exits = [0usize; 5];
+    for (i, (r, a)) in reqs.iter().zip(got).enumerate() {
+        let g = model::intersect_words(r);
+        let words: Vec<String> = r.iter().map(|w| format!("{w:08x}")).collect();
+        assert_eq!(
+            (a.collision, a.data, a.latency),
+            (g.collision(), g.data_o, cycle::latency(g.exit)),
+            "test {i} [{}]: board (collision, data_o, latency) vs golden, exit {:?}",
+            words.join(" "),
+            g.exit
+        );
+        exits[g.exit as usize] += 1;
+    }
+    exits
+}
+
+/// The board top's emitted Verilog under Verilator equals its native
+/// model event for event, through good frames, a bad checksum, a short
+/// frame (time-out), a bad sync byte, a framing error and a break; and
+/// the native replies decode to the golden answers.
+#[test]
+fn board_top_verilog_equals_native_event_for_event() {
+    let l = link();
+    let reqs = two_requests();
+    let quiet = l.timeout_cycles as u64 + 50;
+    let mut s = Vec::new();
+    uart::push(&mut s, true, 40);
+    bytes(&mut s, &frame::encode(&reqs[0]));
+    bytes(&mut s, &frame::encode(&reqs[1]));
+    uart::push(&mut s, true, 100 * CPB as u64);
+    let mut bad = frame::encode(&reqs[0]);
+    bad[61] ^= 0x01;
+    bytes(&mut s, &bad);
+    uart::push(&mut s, true, quiet);
+    bytes(&mut s, &frame::encode(&reqs[1])[..9]);
+    uart::push(&mut s, true, l.timeout_cycles as u64 + quiet);
+    bytes(&mut s, &[0x00]);
+    uart::push(&mut s, true, quiet);
+    bytes(&mut s, &frame::encode(&reqs[0])[..5]);
+    uart::push(&mut s, false, 10 * CPB as u64);
+    uart::push(&mut s, true, quiet);
+    uart::push(&mut s, false, 2 * l.break_cycles as u64);
+    uart::push(&mut s, true, 100);
+    bytes(&mut s, &frame::encode(&reqs[0]));
+    uart::push(&mut s, true, 100 * CPB as u64);
+
+    let t = Instant::now();
+    let mut native = Native::new(BoardTop::new(&l));
+    let want = play(&mut native, &s);
+    let end = native.now().cycle;
+    let native_s = t.elapsed().as_secs_f64();
+    let replies: Vec<u8> = decode(&want, end)
+        .into_iter()
+        .map(|d| match d {
+            Decoded::Byte(b) => b,
+            other => panic!("native uart_tx: {other:?}"),
+        })
+        .collect();
+    let reply = |c: &[u8]| frame::decode(c.try_into().expect("7 bytes")).unwrap_or_else(|e| panic!("{e:#}"));
+    let ans = |q: &Request| {
+        let g = model::intersect_words(q);
+        Reply::Answer { collision: g.collision(), data: g.data_o, latency: cycle::latency(g.exit) as u8 }
+    };
+    let refused = |code, received| Reply::Refused { code, received };
+    let expect = [
+        ans(&reqs[0]),
+        ans(&reqs[1]),
+        refused(frame::ERR_CHECKSUM, 62),
+        refused(frame::ERR_TIMEOUT, 9),
+        refused(frame::ERR_SYNC, 0),
+        refused(frame::ERR_FRAMING, 5),
+    ];
+    let n = frame::REPLY_BYTES;
+    assert!(replies.len() > (expect.len() + 1) * n, "too few reply bytes: {replies:02x?}");
+    let r: Vec<Reply> = replies[..expect.len() * n].chunks(n).map(reply).collect();
+    assert_eq!(r, expect, "native replies");
+    // The break's first zero byte is a framing error; the reset the break
+    // makes cuts its reply short. Then the frame after the break.
+    let cut = &replies[expect.len() * n..replies.len() - n];
+    assert!(!cut.is_empty() && cut.len() < n && cut[0] == frame::STATUS_ERROR, "the cut reply: {cut:02x?}");
+    assert_eq!(reply(&replies[replies.len() - n..]), ans(&reqs[0]), "the frame after the break");
+    let r = replies.len() / n;
+
+    if common::tool_present("verilator", raytri::sim::verilog::require(Simulator::Verilator)) {
+        let bench = uart_line::board_bench(&l, false);
+        let mut v = uart_line::Verilog::start(Simulator::Verilator, &bench, &work("board-x"), None).unwrap_or_else(|e| panic!("{e:#}"));
+        let got = play(&mut v, &s);
+        if let Some(i) = (0..want.len().max(got.len())).find(|&i| want.get(i) != got.get(i)) {
+            panic!("board top: verilator differs from native at event {i}: native {:?}, verilator {:?}", want.get(i), got.get(i));
+        }
+        assert_eq!(v.now().cycle, end);
+        println!(
+            "board top: verilator = native, {} events over {end} cycles ({} replies; native {native_s:.1} s)",
+            got.len(),
+            r
+        );
+    }
+}
+
+/// Random tests of every category through the host driver, the simulated
+/// line and the board top under Verilator: every answer equals the golden
+/// model's, latency included; no retry.
+#[test]
+fn uart_sim_answers_equal_the_golden_model() {
+    let Some(line) = verilator_line("golden") else { return };
+    let mut d = Driver::new(line, Duration::ZERO);
+    let reqs = requests(150, 12);
+    let t = Instant::now();
+    let got = d.run(&reqs).unwrap_or_else(|e| panic!("{e:#}"));
+    let wall = t.elapsed().as_secs_f64();
+    let exits = check_answers(&reqs, &got);
+    assert_eq!(d.stats.retries, 0, "no retry on a clean line: {:?}", d.stats.problems);
+    let line_s = d.stats.line_time.as_secs_f64();
+    let rate = reqs.len() as f64 / line_s;
+    let limit = d.line.baud() / (frame::REQUEST_BYTES as f64 * 10.0);
+    assert!(rate > 0.9 * limit && rate <= limit * 1.001, "{rate:.0} tests/s against a link limit of {limit:.0}");
+    println!(
+        "uart-sim: {} tests = golden (exits parallel/u/v/t/hit {exits:?}), {} cycles = {:.2} ms simulated: {rate:.0} tests/s \
+         at {:.0} baud (link limit {limit:.0}); {wall:.1} s wall",
+        reqs.len(),
+        d.line.cycles(),
+        line_s * 1e3,
+        d.line.baud()
+    );
+}
+
+/// Expects exactly one reply, `want`, then silence for the bridge's quiet
+/// period; then the next good frame works and clears the error LED.
+fn refused_then_recovers(d: &mut Driver<SimLine<uart_line::Verilog>>, what: &str, want: Reply) {
+    let l = link();
+    let byte_t = d.byte_time(1);
+    let quiet = byte_t * 3 + Duration::from_secs_f64(l.timeout_cycles as f64 / board::BOARD_CLOCK_HZ as f64);
+    let r = d.read_reply(quiet * 2 + d.byte_time(frame::REQUEST_BYTES)).unwrap_or_else(|e| panic!("{what}: {e:#}"));
+    assert_eq!(r, want, "{what}");
+    assert!(d.line.leds & 0x08 != 0, "{what}: the error LED is on");
+    // The rest of what was sent, then the bridge's quiet period.
+    let mut buf = [0u8; 64];
+    let mut n = 0;
+    while !d.line.is_idle() && n == 0 {
+        n = d.line.recv(&mut buf, Duration::ZERO).unwrap();
+    }
+    if n == 0 {
+        n = d.line.recv(&mut buf, quiet * 2).unwrap();
+    }
+    assert_eq!(n, 0, "{what}: exactly one reply, then silence; got more: {:02x?}", &buf[..n]);
+    let reqs = two_requests();
+    let got = d.run(&reqs).unwrap_or_else(|e| panic!("{what}: the next good frames: {e:#}"));
+    check_answers(&reqs, &got);
+    assert_eq!(d.stats.retries, 0, "{what}: {:?}", d.stats.problems);
+    assert!(d.line.leds & 0x08 == 0, "{what}: a result clears the error LED");
+    println!("bad frame, {what}: {want} — then silence, and the next frames answer right");
+}
+
+#[test]
+fn bad_frames_get_one_error_reply_and_the_next_good_frame_works() {
+    let Some(line) = verilator_line("bad") else { return };
+    let mut d = Driver::new(line, Duration::ZERO);
+    let good = frame::encode(&two_requests()[0]);
+    // Not a sync byte.
+    d.line.send(&[0x5A]).unwrap();
+    refused_then_recovers(&mut d, "a bad sync byte", Reply::Refused { code: frame::ERR_SYNC, received: 0 });
+    // A framing error after 10 payload bytes: the byte's stop bit is low.
+    d.line.send(&good[..11]).unwrap();
+    let mut s = Vec::new();
+    uart::push(&mut s, false, 10 * CPB as u64);
+    uart::push(&mut s, true, CPB as u64);
+    d.line.send_levels(&s);
+    refused_then_recovers(&mut d, "a framing error", Reply::Refused { code: frame::ERR_FRAMING, received: 11 });
+    // A short frame: 31 bytes, then nothing.
+    d.line.send(&good[..31]).unwrap();
+    refused_then_recovers(&mut d, "a short frame", Reply::Refused { code: frame::ERR_TIMEOUT, received: 31 });
+    // A wrong checksum.
+    let mut bad = good;
+    bad[61] = bad[61].wrapping_add(1);
+    d.line.send(&bad).unwrap();
+    refused_then_recovers(&mut d, "a bad checksum", Reply::Refused { code: frame::ERR_CHECKSUM, received: 62 });
+    // A payload byte flipped (the checksum catches it).
+    let mut bad = good;
+    bad[20] ^= 0x10;
+    d.line.send(&bad).unwrap();
+    refused_then_recovers(&mut d, "a flipped payload bit", Reply::Refused { code: frame::ERR_CHECKSUM, received: 62 });
+    // Garbage: 300 random bytes, back to back.
+    let mut rng = rand::rngs::StdRng::seed_from_u64(7);
+    let mut junk: Vec<u8> = (0..300).map(|_| rng.gen()).collect();
+    junk[0] = 0x00;
+    d.line.send(&junk).unwrap();
+    refused_then_recovers(&mut d, "300 bytes of garbage", Reply::Refused { code: frame::ERR_SYNC, received: 0 });
+}
+
+/// A break in the middle of a frame resets the board (the LED shows it);
+/// the half-loaded accelerator starts over, and the next frame works.
+#[test]
+fn a_break_mid_frame_resets_the_board_and_the_next_frame_works() {
+    let Some(line) = verilator_line("break") else { return };
+    let mut d = Driver::new(line, Duration::ZERO);
+    let reqs = two_requests();
+    let first = d.run(&reqs[..1]).unwrap_or_else(|e| panic!("{e:#}"));
+    check_answers(&reqs[..1], &first);
+    // Half of a frame: SYNC and 7 of the 15 words.
+    let f = frame::encode(&reqs[1]);
+    d.line.send(&f[..29]).unwrap();
+    d.line.flush().unwrap();
+    assert!(d.line.leds & 0x02 != 0, "mid-frame, the busy LED is on");
+    d.line.leds_seen = 0;
+    d.reset().unwrap_or_else(|e| panic!("{e:#}"));
+    assert!(d.line.leds_seen & 0x10 != 0, "the break held the board in reset (leds[4])");
+    assert!(d.line.leds & 0x12 == 0, "after the break: not in reset, not busy (leds {:08b})", d.line.leds);
+    let got = d.run(&reqs).unwrap_or_else(|e| panic!("after the break: {e:#}"));
+    check_answers(&reqs, &got);
+    assert_eq!(d.stats.retries, 0);
+    println!("a break after 29 of 62 bytes: reset seen on leds[4]; the next 2 frames answer right");
+}
+
+// ---------------------------------------------------------------------------
+// The host's errors
+// ---------------------------------------------------------------------------
+
+/// A line that answers with fixed bytes (or nothing), for the driver's errors.
+struct Canned {
+    /// Bytes the line answers with, over and over (nothing if empty).
+    reply: Vec<u8>,
+    at: usize,
+    clock: Duration,
+    breaks: usize,
+}
+
+impl SerialLine for Canned {
+    fn send(&mut self, _: &[u8]) -> anyhow::Result<()> {
+        Ok(())
+    }
+    fn recv(&mut self, buf: &mut [u8], timeout: Duration) -> anyhow::Result<usize> {
+        if self.reply.is_empty() {
+            self.clock += timeout;
+            return Ok(0);
+        }
+        let n = buf.len().min(self.reply.len() - self.at);
+        buf[..n].copy_from_slice(&self.reply[self.at..self.at + n]);
+        self.at = (self.at + n) % self.reply.len();
+        Ok(n)
+    }
+    fn send_break(&mut self, _: Duration) -> anyhow::Result<()> {
+        self.breaks += 1;
+        Ok(())
+    }
+    fn baud(&self) -> f64 {
+        115_200.0
+    }
+    fn clock(&self) -> Duration {
+        self.clock
+    }
+    fn describe(&self) -> String {
+        "a canned line".into()
+    }
+}
+
+#[test]
+fn the_host_names_a_missing_port_a_time_out_and_garbage() {
+    let e = raytri::host::line::PortLine::open("/dev/ttyRAYTRI-missing", 115_200).err().expect("no such port");
+    assert!(format!("{e:#}").contains("does not exist"), "{e:#}");
+
+    let mut d = Driver::new(Canned { reply: vec![], at: 0, clock: Duration::ZERO, breaks: 0 }, Duration::from_millis(1));
+    let e = d.run(&two_requests()).err().expect("a mute line must fail");
+    let msg = format!("{e:#}");
+    assert!(msg.contains("time-out") && msg.contains("test 1 of 2"), "{msg}");
+    assert_eq!(d.line.breaks, d.retries as usize, "a reset (break) before every retry");
+
+    let junk = b"Hello from another bitstream! ".to_vec();
+    let mut d = Driver::new(Canned { reply: junk, at: 0, clock: Duration::ZERO, breaks: 0 }, Duration::from_millis(1));
+    let e = d.run(&two_requests()).err().expect("garbage must fail");
+    let msg = format!("{e:#}");
+    assert!(msg.contains("garbage on the line: reply [48 65 6c 6c 6f 20 66]"), "{msg}");
+    assert!(msg.contains("does not go quiet"), "{msg}");
+    let mut junk = [0x13u8, 1, 2, 3, 4, 5, 0];
+    junk[6] = frame::checksum(&junk[..6]);
+    let mut d = Driver::new(Canned { reply: junk.to_vec(), at: 0, clock: Duration::ZERO, breaks: 0 }, Duration::from_millis(1));
+    let e = d.run(&two_requests()).err().expect("garbage must fail");
+    assert!(format!("{e:#}").contains("not a status ('H', 'M' or 'E')"), "{e:#}");
+    println!("missing port, time-out and garbage: clear errors, e.g. {msg:?}");
+}

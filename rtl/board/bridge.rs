@@ -133,7 +133,7 @@ pub struct Bridge {
     pub state: DFF<BridgeState>,
     /// A received byte not yet taken (the receiver holds no byte itself).
     pending: DFF<Bit>,
-    byte: DFF<Bits<8>>,
+    rx_byte: DFF<Bits<8>>,
     /// Payload bytes taken: 0‥60 (0 outside `Payload`/`Check`).
     count: DFF<Bits<6>>,
     /// Sum of the payload bytes so far, modulo 256.
@@ -202,7 +202,7 @@ impl Bridge {
             k_err_checksum: Constant::new((ERR_CHECKSUM as u64).into()),
             state: Default::default(),
             pending: Default::default(),
-            byte: Default::default(),
+            rx_byte: Default::default(),
             count: Default::default(),
             sum: Default::default(),
             word: Default::default(),
@@ -236,7 +236,7 @@ impl Logic for Bridge {
     #[hdl_gen]
     fn update(&mut self) {
         dff_setup!(
-            self, clk, state, pending, byte, count, sum, word, quiet, lat, acc_rst, acc_av, acc_word, hit, err,
+            self, clk, state, pending, rx_byte, count, sum, word, quiet, lat, acc_rst, acc_av, acc_word, hit, err,
             sending, idx, r_status, r_data, r_lat, r_sum
         );
         self.go.next = false;
@@ -249,7 +249,7 @@ impl Logic for Bridge {
         self.acc_rst.d.next = false;
         self.acc_av.d.next = false;
         self.quiet.d.next = self.quiet.q.val() + 1;
-        self.next_word.next = (self.word.q.val() << 8) | bit_cast::<32, 8>(self.byte.q.val());
+        self.next_word.next = (self.word.q.val() << 8) | bit_cast::<32, 8>(self.rx_byte.q.val());
 
         // Request side.
         match self.state.q.val() {
@@ -257,7 +257,7 @@ impl Logic for Bridge {
                 self.quiet.d.next = 0.into();
                 if self.pending.q.val() {
                     self.pending.d.next = false;
-                    if self.byte.q.val() == self.k_sync.val() {
+                    if self.rx_byte.q.val() == self.k_sync.val() {
                         self.count.d.next = 0.into();
                         self.sum.d.next = 0.into();
                         self.state.d.next = BridgeState::Payload;
@@ -272,7 +272,7 @@ impl Logic for Bridge {
                     self.pending.d.next = false;
                     self.quiet.d.next = 0.into();
                     self.word.d.next = self.next_word.val();
-                    self.sum.d.next = self.sum.q.val() + self.byte.q.val();
+                    self.sum.d.next = self.sum.q.val() + self.rx_byte.q.val();
                     self.count.d.next = self.count.q.val() + 1;
                     if self.count.q.val().get_bits::<2>(0) == 3 {
                         self.acc_av.d.next = true;
@@ -290,7 +290,7 @@ impl Logic for Bridge {
             BridgeState::Check => {
                 if self.pending.q.val() {
                     self.pending.d.next = false;
-                    if self.byte.q.val() == self.sum.q.val() {
+                    if self.rx_byte.q.val() == self.sum.q.val() {
                         self.acc_av.d.next = true;
                         self.lat.d.next = 0.into();
                         self.state.d.next = BridgeState::WaitDone;
@@ -359,10 +359,10 @@ impl Logic for Bridge {
             self.quiet.d.next = 0.into();
             self.state.d.next = BridgeState::Discard;
         }
-        // The receiver's byte waits in `byte` until the FSM takes it.
+        // The receiver's byte waits in `rx_byte` until the FSM takes it.
         if self.rx_valid_i.val() {
             self.pending.d.next = true;
-            self.byte.d.next = self.rx_data_i.val();
+            self.rx_byte.d.next = self.rx_data_i.val();
         }
 
         // Reply side: bytes status, d[31:24] … d[7:0], latency, sum.

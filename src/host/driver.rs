@@ -50,6 +50,9 @@ pub struct Stats {
     pub line_time: Duration,
 }
 
+/// Bytes discarded after a break before the line counts as babbling.
+const DRAIN_LIMIT: usize = 4096;
+
 pub struct Driver<L: SerialLine> {
     pub line: L,
     /// Requests sent before the first reply is awaited.
@@ -84,8 +87,22 @@ impl<L: SerialLine> Driver<L> {
         self.line.send_break(Duration::from_secs_f64(bit * 2.0 * BREAK_BITS as f64))?;
         let quiet = self.byte_time(4) + self.slack;
         let mut buf = [0u8; 256];
-        while self.line.recv(&mut buf, quiet)? > 0 {}
-        Ok(())
+        let mut drained = 0;
+        loop {
+            let n = self.line.recv(&mut buf, quiet)?;
+            if n == 0 {
+                return Ok(());
+            }
+            drained += n;
+            if drained > DRAIN_LIMIT {
+                anyhow::bail!(
+                    "garbage on the line: {} does not go quiet after a break ({drained} bytes and counting, e.g. \
+                     {:02x?}): not the raytri bitstream, or the wrong port?",
+                    self.line.describe(),
+                    &buf[..n.min(16)]
+                );
+            }
+        }
     }
 
     /// Reads one reply, waiting at most `timeout` for each byte.
@@ -123,10 +140,14 @@ impl<L: SerialLine> Driver<L> {
                     self.stats.problems.push(what.clone());
                     tries += 1;
                     if tries > self.retries {
-                        anyhow::bail!("{what} (the board was reset and the tests resent {} times)", self.retries);
+                        anyhow::bail!(
+                            "{what} (the board was reset and the tests resent {} times; every problem: {})",
+                            self.retries,
+                            self.stats.problems.join("; ")
+                        );
                     }
                     self.stats.retries += 1;
-                    self.reset().context("resetting the board after a link problem")?;
+                    self.reset().with_context(|| format!("resetting the board after {what}"))?;
                 }
                 Err(e) => return Err(e),
             }

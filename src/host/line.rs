@@ -89,6 +89,9 @@ impl SerialLine for PortLine {
     }
 }
 
+/// Bit times a simulated line idles before its first byte.
+pub const POWER_ON_IDLE_BITS: u64 = 4;
+
 /// Bytes' worth of line the simulated line drives between decodes.
 const CHUNK_BYTES: u64 = 16;
 
@@ -105,21 +108,29 @@ pub struct SimLine<D: PinDut> {
     events: Vec<Event>,
     /// `leds` as of now.
     pub leds: u8,
+    /// Every `leds` bit that has been high since this was last cleared.
+    pub leds_seen: u8,
 }
 
 impl<D: PinDut> SimLine<D> {
+    /// A line to `dut`, idle (high) for its first [`POWER_ON_IDLE_BITS`]
+    /// bit times: a board is configured well before a host sends, and the
+    /// board top holds itself in reset for its first cycles.
     pub fn new(dut: D, link: LinkConfig, clock_hz: u32) -> Self {
         let now = dut.now();
-        SimLine {
+        let mut line = SimLine {
             decoder: Decoder::new(link.clocks_per_bit as u64, now.tx),
             leds: now.leds,
+            leds_seen: now.leds,
             dut,
             link,
             clock_hz,
             queue: VecDeque::new(),
             got: VecDeque::new(),
             events: Vec::new(),
-        }
+        };
+        line.push(true, POWER_ON_IDLE_BITS * link.clocks_per_bit as u64);
+        line
     }
 
     /// Cycles simulated so far.
@@ -168,6 +179,7 @@ impl<D: PinDut> SimLine<D> {
         for e in &self.events {
             self.decoder.change(e.cycle, e.tx);
             self.leds = e.leds;
+            self.leds_seen |= e.leds;
         }
         self.decoder.advance(self.dut.now().cycle);
         let mut out = Vec::new();
@@ -182,6 +194,11 @@ impl<D: PinDut> SimLine<D> {
             }
         }
         Ok(())
+    }
+
+    /// Whether everything queued has been driven.
+    pub fn is_idle(&self) -> bool {
+        self.queue.is_empty()
     }
 
     /// Runs the simulation until everything queued has been driven.
