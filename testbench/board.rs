@@ -438,3 +438,73 @@ fn the_host_names_a_missing_port_a_time_out_and_garbage() {
     assert!(format!("{e:#}").contains("not a status ('H', 'M' or 'E')"), "{e:#}");
     println!("missing port, time-out and garbage: clear errors, e.g. {msg:?}");
 }
+
+// ---------------------------------------------------------------------------
+// Renders through the simulated board, and the command line
+// ---------------------------------------------------------------------------
+
+/// `uart-sim` renders the default scene and the cube byte-identical to the
+/// golden engine, with the same exits and latencies (measured by the
+/// simulated board's bridge).
+#[test]
+fn uart_sim_renders_the_golden_images() {
+    use raytri::render::engine::{self, EngineFactory};
+    use raytri::render::{scene, trace};
+    if !common::tool_present("the uart-sim engine", raytri::sim::verilog::require(Simulator::Verilator)) {
+        return;
+    }
+    let f = engine::UartSim::new(engine::UART_SIM_BAUD).unwrap_or_else(|e| panic!("{e:#}"));
+    let settings = trace::Settings { width: 16, height: 12, tile: 8, progress: false, ..trace::Settings::default() };
+    for name in ["default", "cube"] {
+        let s = scene::load(name, None).unwrap_or_else(|e| panic!("{e:#}"));
+        let want = trace::render(&s, &engine::Golden, &settings).unwrap_or_else(|e| panic!("{e:#}"));
+        let t = Instant::now();
+        let got = trace::render(&s, &f, &settings).unwrap_or_else(|e| panic!("{name} on {}: {e:#}", f.name()));
+        let secs = t.elapsed().as_secs_f64();
+        assert!(want.image == got.image, "{name}: uart-sim gives a different image");
+        assert_eq!(want.stats.exits, got.stats.exits, "{name}: exits");
+        assert_eq!(want.stats.latency_cycles, got.stats.latency_cycles, "{name}: latencies vs the cycle model");
+        assert!(got.stats.total_tests() > 0);
+        println!(
+            "uart-sim render of {name} 16x12: image identical to golden, {} tests (exits {:?}) in {secs:.1} s",
+            got.stats.total_tests(),
+            got.stats.exits
+        );
+    }
+}
+
+fn raytri(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_raytri")).args(args).output().expect("run raytri")
+}
+
+#[test]
+fn the_fpga_command_checks_the_simulated_board_and_names_a_missing_port() {
+    let dir = work("cli");
+    std::fs::create_dir_all(&dir).unwrap();
+    let vec = dir.join("v.txt");
+    let cases: Vec<String> = requests(12, 5).iter().map(|r| r.iter().map(|w| format!("{w:08x}")).collect::<Vec<_>>().join(" ")).collect();
+    std::fs::write(&vec, cases.join("\n") + "\n").unwrap();
+    let v = vec.to_str().unwrap();
+
+    let o = raytri(&["fpga", "--port", "/dev/ttyRAYTRI-missing", "--vectors", v]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success() && err.contains("does not exist"), "{err}");
+    let o = raytri(&["render", "--engine", "fpga", "--width", "4", "--height", "3"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success() && err.contains("needs the board's serial port"), "{err}");
+    let o = raytri(&["fpga", "--port", "sim", "--baud", "7000000", "--vectors", v]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success() && err.contains("too fast"), "{err}");
+
+    if !common::tool_present("raytri fpga --port sim", raytri::sim::verilog::require(Simulator::Verilator)) {
+        return;
+    }
+    let o = raytri(&["fpga", "--port", "sim", "--baud", "1000000", "--vectors", v]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    let out = String::from_utf8_lossy(&o.stdout);
+    let golden = raytri(&["golden", "--vectors", v]);
+    assert_eq!(out, String::from_utf8_lossy(&golden.stdout), "raytri fpga --port sim prints what raytri golden prints");
+    assert!(err.contains("12 = golden, 0 mismatches") && err.contains("link limit: 1613 tests/s"), "{err}");
+    println!("{err}");
+}

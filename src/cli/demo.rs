@@ -66,6 +66,8 @@ pub fn run(_: Args) -> Result<()> {
         quiet: true,
         dump_vectors: None,
         dump_limit: 0,
+        port: None,
+        baud: None,
     })?;
     println!("\nNext: `raytri render --scene teapot`, `raytri sim --vectors FILE`, `raytri soak`, `./test.sh`.");
     Ok(())

@@ -48,6 +48,12 @@ pub struct Args {
     /// they were run (forces one thread)
     #[arg(long, value_name = "FILE")]
     pub dump_vectors: Option<PathBuf>,
+    /// The board's serial port (engine fpga), e.g. /dev/ttyUSB1 (the FT2232H's channel B)
+    #[arg(long, value_name = "PORT")]
+    pub port: Option<String>,
+    /// The link's baud rate (engines fpga and uart-sim) [default: 115200 for fpga, 1000000 for uart-sim]
+    #[arg(long)]
+    pub baud: Option<u32>,
     /// How many tests --dump-vectors writes at most
     #[arg(long, default_value_t = 10_000)]
     pub dump_limit: usize,
@@ -95,7 +101,12 @@ impl engine::EngineFactory for Recorder<'_> {
 
 pub fn run(a: Args) -> Result<()> {
     let scene = scene::load(&a.scene, a.meshes.as_deref())?;
-    let factory = engine::factory(a.engine)?;
+    if a.port.is_some() && a.engine != engine::EngineKind::Fpga {
+        anyhow::bail!("--port is for --engine fpga");
+    }
+    let default_baud = if a.engine == engine::EngineKind::UartSim { engine::UART_SIM_BAUD } else { raytri::rtl::board::DEFAULT_BAUD };
+    let board = engine::BoardOptions { port: a.port.clone(), baud: a.baud.unwrap_or(default_baud) };
+    let factory = engine::factory_with(a.engine, &board)?;
     let settings = trace::Settings {
         width: a.width,
         height: a.height,

@@ -1,6 +1,8 @@
 //! The engines that run the renderer's ray–triangle tests: the golden model,
-//! the native cycle-accurate simulation (`sim`) and the emitted Verilog
-//! under Verilator (`verilator`), behind one trait.
+//! the native cycle-accurate simulation (`sim`), the emitted Verilog
+//! under Verilator (`verilator`), the board top under Verilator behind a
+//! simulated serial line (`uart-sim`) and the board itself (`fpga`), behind
+//! one trait.
 //!
 //! The renderer hands an engine whole *batches* of tests — every test of one
 //! traversal round of one image tile — so an engine that has a fixed cost
@@ -90,7 +92,32 @@ pub enum EngineKind {
     Sim,
     /// The emitted Verilog under Verilator
     Verilator,
+    /// The board top (UART bridge and accelerator) under Verilator, driven by the host driver through a simulated serial line, bit by bit
+    UartSim,
+    /// The board itself, over a serial port (--port)
+    Fpga,
 }
+
+/// Where the board engines (`uart-sim`, `fpga`) find their board.
+#[derive(Clone, Debug)]
+pub struct BoardOptions {
+    /// The serial port of the board (`fpga`).
+    pub port: Option<String>,
+    /// The link's baud rate (`fpga`: the port's; `uart-sim`: the simulated
+    /// board's clocks per bit are 12 MHz ÷ baud).
+    pub baud: u32,
+}
+
+impl Default for BoardOptions {
+    fn default() -> Self {
+        BoardOptions { port: None, baud: crate::rtl::board::DEFAULT_BAUD }
+    }
+}
+
+/// The baud rate of the `uart-sim` engine when none is given: 1 Mbaud,
+/// 12 clocks per bit at 12 MHz (a rate the FT2232H makes), so that a
+/// simulated render is quick.
+pub const UART_SIM_BAUD: u32 = 1_000_000;
 
 /// The exit a simulating engine's answer corresponds to: a hit, or the miss
 /// whose latency the cycle model gives (the four miss exits have distinct
@@ -185,11 +212,124 @@ impl EngineFactory for Verilator {
     }
 }
 
+/// Answers from the board (or its simulation) as outcomes: the exit from
+/// the latency the bridge measured.
+fn board_outcomes(answers: Vec<crate::host::driver::Answer>) -> Result<Vec<Outcome>> {
+    answers
+        .into_iter()
+        .map(|a| Ok(Outcome { collision: a.collision, data_o: a.data, exit: exit_of(a.collision, a.latency)?, cycles: a.latency }))
+        .collect()
+}
+
+type SimBoard = crate::host::driver::Driver<crate::host::line::SimLine<crate::sim::uart_line::Verilog>>;
+
+/// The board top under Verilator behind a simulated serial line: every
+/// request is a UART frame, bit by bit, at the simulated baud, through the
+/// same host driver as the `fpga` engine (one simulated board per engine).
+pub struct UartSim {
+    link: crate::rtl::board::LinkConfig,
+    bench: crate::sim::verilog::Bench,
+}
+
+impl UartSim {
+    pub fn new(baud: u32) -> Result<Self> {
+        use crate::rtl::board::{LinkConfig, BOARD_CLOCK_HZ};
+        let link = LinkConfig::for_baud(BOARD_CLOCK_HZ, baud)?;
+        let bench = crate::sim::uart_line::board_bench(&link, false);
+        // Build once now (cached), so that a missing tool fails here.
+        crate::sim::verilog::build(crate::sim::verilog::Simulator::Verilator, &bench)?;
+        Ok(UartSim { link, bench })
+    }
+
+    /// A simulated board with its driver (no slack: the simulated line has no USB).
+    pub fn board(&self) -> Result<SimBoard> {
+        static NEXT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+        let n = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let dir = crate::sim::verilog::target_dir().join("raytri").join(format!("uart-sim-{}-{n}", std::process::id()));
+        let v = crate::sim::uart_line::Verilog::start(crate::sim::verilog::Simulator::Verilator, &self.bench, &dir, None)?;
+        let line = crate::host::line::SimLine::new(v, self.link, crate::rtl::board::BOARD_CLOCK_HZ);
+        Ok(crate::host::driver::Driver::new(line, std::time::Duration::ZERO))
+    }
+}
+
+struct UartSimRun(SimBoard);
+
+impl Engine for UartSimRun {
+    fn run(&mut self, requests: &[Request]) -> Result<Vec<Outcome>> {
+        board_outcomes(self.0.run(requests)?)
+    }
+}
+
+impl EngineFactory for UartSim {
+    fn name(&self) -> &'static str {
+        "uart-sim"
+    }
+    fn make(&self) -> Result<Box<dyn Engine>> {
+        Ok(Box::new(UartSimRun(self.board()?)))
+    }
+    fn max_parallel(&self) -> Option<usize> {
+        None
+    }
+}
+
+type PortBoard = crate::host::driver::Driver<crate::host::line::PortLine>;
+
+/// The board over a serial port; one port, so one engine at a time, all
+/// sharing the open port.
+pub struct Fpga {
+    board: std::sync::Arc<std::sync::Mutex<PortBoard>>,
+}
+
+/// Time added to the link's own when waiting for the board's reply: the
+/// FT2232H's USB latency timer (16 ms by default on Linux) and scheduling.
+pub const USB_SLACK: std::time::Duration = std::time::Duration::from_millis(100);
+
+impl Fpga {
+    /// Opens `port` at `baud` and resets the board (a break).
+    pub fn open(port: &str, baud: u32) -> Result<Self> {
+        let line = crate::host::line::PortLine::open(port, baud)?;
+        let mut d = crate::host::driver::Driver::new(line, USB_SLACK);
+        d.reset()?;
+        Ok(Fpga { board: std::sync::Arc::new(std::sync::Mutex::new(d)) })
+    }
+}
+
+struct FpgaRun(std::sync::Arc<std::sync::Mutex<PortBoard>>);
+
+impl Engine for FpgaRun {
+    fn run(&mut self, requests: &[Request]) -> Result<Vec<Outcome>> {
+        let mut d = self.0.lock().map_err(|_| anyhow::anyhow!("the board's driver panicked"))?;
+        board_outcomes(d.run(requests)?)
+    }
+}
+
+impl EngineFactory for Fpga {
+    fn name(&self) -> &'static str {
+        "fpga"
+    }
+    fn make(&self) -> Result<Box<dyn Engine>> {
+        Ok(Box::new(FpgaRun(self.board.clone())))
+    }
+    fn max_parallel(&self) -> Option<usize> {
+        Some(1)
+    }
+}
+
 /// The factory for an engine kind, or an error saying why it is not available.
 pub fn factory(kind: EngineKind) -> Result<Box<dyn EngineFactory>> {
+    factory_with(kind, &BoardOptions::default())
+}
+
+/// [`factory`] with the board engines' options.
+pub fn factory_with(kind: EngineKind, board: &BoardOptions) -> Result<Box<dyn EngineFactory>> {
     match kind {
         EngineKind::Golden => Ok(Box::new(Golden)),
         EngineKind::Sim => Ok(Box::new(Sim)),
         EngineKind::Verilator => Ok(Box::new(Verilator::new()?)),
+        EngineKind::UartSim => Ok(Box::new(UartSim::new(board.baud)?)),
+        EngineKind::Fpga => match &board.port {
+            Some(p) => Ok(Box::new(Fpga::open(p, board.baud)?)),
+            None => anyhow::bail!("the fpga engine needs the board's serial port: --port /dev/ttyUSB1"),
+        },
     }
 }
