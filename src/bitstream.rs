@@ -27,6 +27,8 @@ pub const BOARDS: &[&str] = &["hx8k-breakout"];
 pub struct Bitstream {
     pub bin: PathBuf,
     pub link: LinkConfig,
+    /// The baud rate asked for, and the one the clocks per bit give.
+    pub requested_baud: u32,
     pub baud: f64,
     pub clock_mhz: f64,
     /// Logic cells used and available.
@@ -193,6 +195,7 @@ pub fn run(board_name: &str, baud: u32, out: &Path, progress: &Progress) -> Resu
     let b = Bitstream {
         bin,
         link,
+        requested_baud: baud,
         baud: baud_actual,
         clock_mhz,
         lcs,
@@ -203,22 +206,27 @@ pub fn run(board_name: &str, baud: u32, out: &Path, progress: &Progress) -> Resu
     };
     std::fs::write(out.join("timing.md"), report_md(&b))?;
     std::fs::write(out.join("bitstream.json"), serde_json::to_string_pretty(&report_json(&b))? + "\n")?;
-    if fmax < clock_mhz || fmax_icetime < clock_mhz {
+    check_timing(clock_mhz, fmax, fmax_icetime)
+        .with_context(|| format!("reports: {}, {}", work.join("nextpnr.log").display(), work.join("icetime.txt").display()))?;
+    Ok(b)
+}
+
+/// An error unless both Fmax figures reach the clock.
+pub fn check_timing(clock_mhz: f64, fmax_nextpnr_mhz: f64, fmax_icetime_mhz: f64) -> Result<()> {
+    if fmax_nextpnr_mhz < clock_mhz || fmax_icetime_mhz < clock_mhz {
         bail!(
-            "timing not met at the board's {clock_mhz} MHz clock: nextpnr Fmax {fmax:.2} MHz, icetime {fmax_icetime:.2} \
-             MHz (reports: {}, {})",
-            work.join("nextpnr.log").display(),
-            work.join("icetime.txt").display()
+            "timing not met at the board's {clock_mhz} MHz clock: nextpnr Fmax {fmax_nextpnr_mhz:.2} MHz, icetime \
+             {fmax_icetime_mhz:.2} MHz; the bitstream would not run reliably"
         );
     }
-    Ok(b)
+    Ok(())
 }
 
 fn report_md(b: &Bitstream) -> String {
     let ok = |f: f64| if f >= b.clock_mhz { "met" } else { "NOT MET" };
     let mut s = format!(
         "# raytri bitstream: iCE40-HX8K Breakout Board\n\n\
-         Made by `raytri bitstream --board hx8k-breakout --baud {:.0}`; flash with `iceprog raytri.bin`.\n\n\
+         Made by `raytri bitstream --board hx8k-breakout --baud {}`; flash with `iceprog raytri.bin`.\n\n\
          | figure | value |\n|---|---:|\n\
          | clock | {} MHz (the board's oscillator, no PLL) |\n\
          | logic cells | {} / {} |\n\
@@ -227,7 +235,7 @@ fn report_md(b: &Bitstream) -> String {
          | link | {} clocks per bit = {:.0} baud, 8N1 |\n\
          | link limit | {:.0} tests/s |\n\
          | accelerator limit at {} MHz | {:.0}–{:.0} tests/s |\n\n",
-        b.baud,
+        b.requested_baud,
         b.clock_mhz,
         b.lcs.0,
         b.lcs.1,

@@ -508,3 +508,80 @@ fn the_fpga_command_checks_the_simulated_board_and_names_a_missing_port() {
     assert!(err.contains("12 = golden, 0 mismatches") && err.contains("link limit: 1613 tests/s"), "{err}");
     println!("{err}");
 }
+
+// ---------------------------------------------------------------------------
+// The bitstream
+// ---------------------------------------------------------------------------
+
+/// `raytri bitstream`'s flow (one nextpnr run): the bitstream is written,
+/// is an iCE40 bitstream, and timing holds at the board's 12 MHz by
+/// nextpnr and by icetime; the report carries the figures.
+#[test]
+fn the_bitstream_is_produced_and_meets_timing() {
+    for t in ["yosys", "nextpnr-ice40", "icepack", "icetime"] {
+        let probe = raytri::synth::require_tool(t).map(|_| ());
+        if !common::tool_present(&format!("raytri bitstream ({t})"), probe) {
+            return;
+        }
+    }
+    let out = work("bitstream");
+    let progress = raytri::synth::Progress::named(true, "raytri bitstream");
+    let t = Instant::now();
+    let b = raytri::bitstream::run("hx8k-breakout", board::DEFAULT_BAUD, &out, &progress).unwrap_or_else(|e| panic!("{e:#}"));
+    let bin = std::fs::read(out.join("raytri.bin")).expect("DIR/raytri.bin");
+    // iCE40 bitstreams start (after 0xFF padding) with the preamble 7EAA997E.
+    assert!(bin.windows(4).take(16).any(|w| w == [0x7E, 0xAA, 0x99, 0x7E]), "no iCE40 preamble in raytri.bin");
+    assert!(b.fmax_nextpnr_mhz >= 12.0 && b.fmax_icetime_mhz >= 12.0, "{b:?}");
+    assert!(b.lcs.0 > 5000 && b.lcs.0 <= b.lcs.1, "LCs {:?}: the accelerator alone is ~5900", b.lcs);
+    assert_eq!(b.link.clocks_per_bit, 104);
+    let md = std::fs::read_to_string(out.join("timing.md")).expect("timing.md");
+    assert!(md.contains(&format!("| logic cells | {} / {} |", b.lcs.0, b.lcs.1)), "{md}");
+    assert!(md.contains("(met)") && !md.contains("NOT MET"), "{md}");
+    let j: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("bitstream.json")).unwrap()).unwrap();
+    assert_eq!(j["timing_met"], true);
+    // The check that fails a run: figures below the clock.
+    let e = raytri::bitstream::check_timing(12.0, 11.9, 40.0).unwrap_err();
+    assert!(format!("{e}").contains("timing not met at the board's 12 MHz clock"), "{e}");
+    assert!(raytri::bitstream::check_timing(12.0, 40.0, 11.0).is_err());
+    println!(
+        "bitstream: {} bytes, {} / {} LCs, Fmax nextpnr {:.2} MHz, icetime {:.2} MHz at a 12 MHz clock ({:.0} s)",
+        bin.len(),
+        b.lcs.0,
+        b.lcs.1,
+        b.fmax_nextpnr_mhz,
+        b.fmax_icetime_mhz,
+        t.elapsed().as_secs_f64()
+    );
+}
+
+/// The README's "On the board" figures are the design's constants.
+#[test]
+fn the_readme_framing_figures_are_the_design_ones() {
+    use raytri::rtl::board::bridge;
+    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let i = readme.find("## On the board").expect("README section \"On the board\"");
+    let sec = &readme[i..];
+    let sec = &sec[..sec[3..].find("\n## ").map_or(sec.len(), |j| j + 3)];
+    let flat = sec.split_whitespace().collect::<Vec<_>>().join(" ");
+    for want in [
+        format!("| request | {} |", bridge::REQUEST_BYTES),
+        format!("| reply | {} |", bridge::REPLY_BYTES),
+        format!("`0x{:X}`", bridge::SYNC),
+        format!("the sum of those {} bytes", bridge::PAYLOAD_BYTES),
+        format!("no byte for {} bit times", board::TIMEOUT_BITS),
+        format!("quiet for {} bit times", board::TIMEOUT_BITS),
+        format!("the line low for {} bit times", board::BREAK_BITS),
+        format!("{} bytes × 10 bits", bridge::REQUEST_BYTES),
+        format!("baud ÷ {} tests/s", bridge::REQUEST_BYTES * 10),
+        format!("the {}-byte replies", bridge::REPLY_BYTES),
+        format!("needs {} clocks per bit", board::MIN_CLOCKS_PER_BIT),
+        format!("at most {:.1} Mbaud", (board::BOARD_CLOCK_HZ / board::MIN_CLOCKS_PER_BIT) as f64 / 1e6),
+        format!("{} clocks per bit)", board::BOARD_CLOCK_HZ / raytri::render::engine::UART_SIM_BAUD),
+        format!("{} a byte other than", bridge::ERR_SYNC),
+        format!("{} a framing error", bridge::ERR_FRAMING),
+        format!("{} a short frame", bridge::ERR_TIMEOUT),
+        format!("{} a bad checksum", bridge::ERR_CHECKSUM),
+    ] {
+        assert!(flat.contains(&want), "README \"On the board\" should say {want:?}");
+    }
+}
