@@ -20,7 +20,7 @@ pub struct Args {}
 pub fn run(_: Args) -> Result<()> {
     let out = target_dir().join("raytri");
     println!("== 1. Verilog");
-    verilog::run(verilog::Args { out: out.join("verilog") })?;
+    verilog::run(verilog::Args { out: out.join("verilog"), board: false, baud: raytri::rtl::board::DEFAULT_BAUD })?;
 
     println!("\n== 2. The built-in transaction, native simulation");
     sim::run(sim::Args { vectors: None, vcd: None, simulator: sim::Which::Native })?;

@@ -9,18 +9,33 @@ use std::path::PathBuf;
 self-contained; top module ray_triangle_intersection) and DIR/fpu.v (the FPU alone, top module fpu), \
 each with a header comment giving its ports, protocol and latencies. Both pass Yosys `synth` with no \
 latch and `check -assert`, and compile under Icarus (-g2005) and Verilator (the tests check it). \
-`raytri verilog --out rtl/generated` refreshes the committed copy."
+`raytri verilog --out rtl/generated` refreshes the committed copy.\n\n\
+With --board, writes DIR/raytri_hx8k.v instead: the board top for the iCE40-HX8K Breakout Board (the \
+accelerator behind its UART bridge, rtl/board/) at --baud; `raytri verilog --board --out \
+rtl/generated/board` refreshes the copy the FuseSoC core's board target uses."
 )]
 pub struct Args {
     /// Output directory (created if missing)
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
+    /// Write the board top (raytri_hx8k.v) instead of the two designs
+    #[arg(long)]
+    pub board: bool,
+    /// The board top's baud rate (with --board)
+    #[arg(long, default_value_t = raytri::rtl::board::DEFAULT_BAUD, requires = "board")]
+    pub baud: u32,
 }
 
 pub fn run(a: Args) -> Result<()> {
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("cannot create {}", a.out.display()))?;
-    for (name, text) in raytri::rtl::emit::all_designs() {
+    let designs = if a.board {
+        let link = raytri::rtl::board::LinkConfig::for_baud(raytri::rtl::board::BOARD_CLOCK_HZ, a.baud)?;
+        vec![(raytri::rtl::board::board_top::MODULE, raytri::rtl::board::board_verilog(&link))]
+    } else {
+        raytri::rtl::emit::all_designs()
+    };
+    for (name, text) in designs {
         let path = a.out.join(format!("{name}.v"));
         std::fs::write(&path, text).with_context(|| format!("cannot write {}", path.display()))?;
         println!("wrote {} ({} lines)", path.display(), text_lines(&path)?);
