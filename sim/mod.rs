@@ -9,6 +9,7 @@
 pub mod fpu_cases;
 pub mod fpu_driver;
 pub mod fpu_score;
+pub mod gtkw;
 pub mod native;
 pub mod rti_cases;
 pub mod rti_driver;

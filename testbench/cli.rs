@@ -115,3 +115,56 @@ fn sim_without_vectors_runs_the_built_in_case() {
         assert!(std::fs::metadata(dir.join(f)).map_or(false, |m| m.len() > 1000), "{f} written");
     }
 }
+
+/// `raytri sim` writes a GTKWave save file beside every VCD, on every
+/// simulator, with and without vectors: the dump file named relative to
+/// it, and every signal it lists — the ports, the FSM state, the word
+/// counter and `pc`, the FPU's handshake — a variable of that VCD.
+#[test]
+fn sim_writes_a_gtkwave_save_file_beside_every_vcd() {
+    let dir = tmp("gtkw");
+    let vectors = dir.join("one.txt");
+    let case: Vec<String> = rti_cases::random_mix(&mut StdRng::seed_from_u64(4), 1)[0].iter().map(|w| format!("{w:08x}")).collect();
+    std::fs::write(&vectors, case.join(" ") + "\n").unwrap();
+    let mut checked = 0;
+    for b in [Backend::Native, Backend::Verilog(Simulator::Icarus), Backend::Verilog(Simulator::Verilator)] {
+        if !backend_present(b) {
+            continue;
+        }
+        let name = b.name();
+        for with_vectors in [false, true] {
+            let vcd = dir.join(format!("{name}-{with_vectors}.vcd"));
+            let mut cmd = raytri();
+            cmd.args(["sim", "--simulator", name, "--vcd"]).arg(&vcd);
+            if with_vectors {
+                cmd.arg("--vectors").arg(&vectors);
+            }
+            let o = cmd.output().unwrap();
+            assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+            let save = std::fs::read_to_string(vcd.with_extension("gtkw")).expect("a .gtkw beside the VCD");
+            let vcd_text = std::fs::read_to_string(&vcd).unwrap();
+            let header = &vcd_text[..vcd_text.find("$enddefinitions").expect("VCD header")];
+            let file = vcd.file_name().unwrap().to_str().unwrap();
+            assert!(save.contains(&format!("[dumpfile] \"{file}\"\n")), "{name}: relative dumpfile:\n{save}");
+            assert!(!save.contains('/'), "{name}: no path in the save file:\n{save}");
+            let signals: Vec<&str> = save.lines().filter(|l| !l.starts_with(['@', '[', '-'])).collect();
+            for s in &signals {
+                let leaf = s.rsplit('.').next().unwrap();
+                let leaf = leaf.split('[').next().unwrap();
+                assert!(header.contains(&format!(" {leaf} ")), "{name}: {s} is not a variable of {}", vcd.display());
+            }
+            for heading in ["-Ports", "-FSM", "-FPU handshake"] {
+                assert!(save.contains(heading), "{name}: {heading}");
+            }
+            for want in ["data_av_i", "data_i", "done_o", "collision_o", "data_o", "state", "pc", "start_i", "op_i", "ready_o", "result_o"] {
+                assert!(
+                    signals.iter().any(|s| s.split('[').next().unwrap().rsplit(['.', '$']).any(|p| p == want)),
+                    "{name}: no {want} in the save file"
+                );
+            }
+            checked += 1;
+        }
+    }
+    println!("{checked} GTKWave save files checked");
+    assert!(checked >= 2, "the native simulator at least");
+}

@@ -121,7 +121,8 @@ pub fn run(a: Args) -> Result<()> {
         }
     }
     if let Some(v) = &a.vcd {
-        eprintln!("VCD written to {}", v.display());
+        let save = raytri::sim::gtkw::write_for(v)?;
+        eprintln!("VCD written to {} (open with `gtkwave {}`)", v.display(), save.display());
     }
     Ok(())
 }
@@ -155,7 +156,8 @@ fn run_default(a: &Args) -> Result<()> {
         model_latency,
         if agree { "agree" } else { "DISAGREE" }
     );
-    println!("VCD: {} (open with `gtkwave {}`)", vcd.display(), vcd.display());
+    let save = raytri::sim::gtkw::write_for(&vcd)?;
+    println!("VCD: {} (open with `gtkwave {}`: ports, FSM, pc, FPU handshake)", vcd.display(), save.display());
     if a.simulator == Which::Native {
         let svg = vcd.with_extension("svg");
         for p in raytri::sim::wave::transaction_svg(&vcd, &svg, r.latency)? {

@@ -245,7 +245,8 @@ impl UartSim {
     pub fn board(&self) -> Result<SimBoard> {
         static NEXT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
         let n = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-        let dir = crate::sim::verilog::target_dir().join("raytri").join(format!("uart-sim-{}-{n}", std::process::id()));
+        let dir = crate::sim::verilog::target_dir().join("raytri").join("uart-sim");
+        let _ = n;
         let v = crate::sim::uart_line::Verilog::start(crate::sim::verilog::Simulator::Verilator, &self.bench, &dir, None)?;
         let line = crate::host::line::SimLine::new(v, self.link, crate::rtl::board::BOARD_CLOCK_HZ);
         Ok(crate::host::driver::Driver::new(line, std::time::Duration::ZERO))
