@@ -46,41 +46,30 @@ pub trait PinBlock: ClockedBlock {
     fn leds(&self) -> u8;
 }
 
-impl PinBlock for BoardTop {
-    fn set_rx(&mut self, level: bool) {
-        self.uart_rx.next = level;
-    }
-    fn tx(&self) -> bool {
-        self.uart_tx.val()
-    }
-    fn leds(&self) -> u8 {
-        self.leds.val().to_u8()
-    }
+/// The pins and the clock of a block with the board's port names.
+macro_rules! board_pins {
+    ($($t:ty),*) => {$(
+        impl PinBlock for $t {
+            fn set_rx(&mut self, level: bool) {
+                self.uart_rx.next = level;
+            }
+            fn tx(&self) -> bool {
+                self.uart_tx.val()
+            }
+            fn leds(&self) -> u8 {
+                self.leds.val().to_u8()
+            }
+        }
+
+        impl ClockedBlock for $t {
+            fn clock(&mut self) -> &mut Signal<In, Clock> {
+                &mut self.clk
+            }
+        }
+    )*};
 }
 
-impl PinBlock for UartLoopback {
-    fn set_rx(&mut self, level: bool) {
-        self.uart_rx.next = level;
-    }
-    fn tx(&self) -> bool {
-        self.uart_tx.val()
-    }
-    fn leds(&self) -> u8 {
-        self.leds.val().to_u8()
-    }
-}
-
-impl ClockedBlock for BoardTop {
-    fn clock(&mut self) -> &mut Signal<In, Clock> {
-        &mut self.clk
-    }
-}
-
-impl ClockedBlock for UartLoopback {
-    fn clock(&mut self) -> &mut Signal<In, Clock> {
-        &mut self.clk
-    }
-}
+board_pins!(BoardTop, UartLoopback);
 
 /// The native Rust-HDL model.
 pub struct Native<B: PinBlock> {
