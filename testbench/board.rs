@@ -357,6 +357,7 @@ fn a_break_mid_frame_resets_the_board_and_the_next_frame_works() {
     let reqs = two_requests();
     let first = d.run(&reqs[..1]).unwrap_or_else(|e| panic!("{e:#}"));
     check_answers(&reqs[..1], &first);
+    assert!(first[0].collision && d.line.leds & 0x04 != 0, "a hit lights the last-hit LED");
     // Half of a frame: SYNC and 7 of the 15 words.
     let f = frame::encode(&reqs[1]);
     d.line.send(&f[..29]).unwrap();
@@ -369,6 +370,7 @@ fn a_break_mid_frame_resets_the_board_and_the_next_frame_works() {
     let got = d.run(&reqs).unwrap_or_else(|e| panic!("after the break: {e:#}"));
     check_answers(&reqs, &got);
     assert_eq!(d.stats.retries, 0);
+    assert!(!got[1].collision && d.line.leds & 0x04 == 0, "a miss puts the last-hit LED out");
     println!("a break after 29 of 62 bytes: reset seen on leds[4]; the next 2 frames answer right");
 }
 

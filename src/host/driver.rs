@@ -50,6 +50,10 @@ pub struct Stats {
     pub line_time: Duration,
 }
 
+/// Requests in flight: enough that replies held back by the FT2232H's
+/// latency timer (16 ms by default) do not stall the link at 1 Mbaud.
+pub const WINDOW: usize = 32;
+
 /// Bytes discarded after a break before the line counts as babbling.
 const DRAIN_LIMIT: usize = 4096;
 
@@ -66,7 +70,7 @@ pub struct Driver<L: SerialLine> {
 
 impl<L: SerialLine> Driver<L> {
     pub fn new(line: L, slack: Duration) -> Self {
-        Driver { line, window: 8, retries: 2, slack, stats: Stats::default() }
+        Driver { line, window: WINDOW, retries: 2, slack, stats: Stats::default() }
     }
 
     /// Time of `bytes` bytes on the line (10 bits each).
