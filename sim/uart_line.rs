@@ -129,8 +129,20 @@ pub fn waivers(file: &str) -> String {
         }
         out.push('\n');
     }
+    out.push_str(
+        "// WIDTH, DECLFILENAME: as for the accelerator, on the loopback fixture (a\n\
+         // board-pin file without the accelerator).\n",
+    );
     for rule in ["WIDTH", "DECLFILENAME"] {
         out.push_str(&format!("lint_off -rule {rule} -file \"*{file}\"\n"));
+    }
+    out.push_str(
+        "// UNUSEDPARAM: as for the accelerator's State, Rust-HDL declares a\n\
+         // localparam per variant of the UART receiver's and the bridge's FSM\n\
+         // enums but compares the state registers with literal values.\n",
+    );
+    for e in ["RxState", "BridgeState"] {
+        out.push_str(&format!("lint_off -rule UNUSEDPARAM -file \"*{file}\" -match \"*'{e}$*\"\n"));
     }
     out
 }

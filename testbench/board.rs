@@ -288,11 +288,21 @@ fn uart_sim_answers_equal_the_golden_model() {
 /// Expects exactly one reply, `want`, then silence for the bridge's quiet
 /// period; then the next good frame works and clears the error LED.
 fn refused_then_recovers(d: &mut Driver<SimLine<uart_line::Verilog>>, what: &str, want: Reply) {
+    refused_like_then_recovers(d, what, &format!("{want}"), |r| *r == want)
+}
+
+/// [`refused_then_recovers`] for a reply `ok` accepts.
+fn refused_like_then_recovers(
+    d: &mut Driver<SimLine<uart_line::Verilog>>,
+    what: &str,
+    want: &str,
+    ok: impl Fn(&Reply) -> bool,
+) {
     let l = link();
     let byte_t = d.byte_time(1);
     let quiet = byte_t * 3 + Duration::from_secs_f64(l.timeout_cycles as f64 / board::BOARD_CLOCK_HZ as f64);
     let r = d.read_reply(quiet * 2 + d.byte_time(frame::REQUEST_BYTES)).unwrap_or_else(|e| panic!("{what}: {e:#}"));
-    assert_eq!(r, want, "{what}");
+    assert!(ok(&r), "{what}: got {r}, want {want}");
     assert!(d.line.leds & 0x08 != 0, "{what}: the error LED is on");
     // The rest of what was sent, then the bridge's quiet period.
     let mut buf = [0u8; 64];
@@ -309,7 +319,7 @@ fn refused_then_recovers(d: &mut Driver<SimLine<uart_line::Verilog>>, what: &str
     check_answers(&reqs, &got);
     assert_eq!(d.stats.retries, 0, "{what}: {:?}", d.stats.problems);
     assert!(d.line.leds & 0x08 == 0, "{what}: a result clears the error LED");
-    println!("bad frame, {what}: {want} — then silence, and the next frames answer right");
+    println!("bad frame, {what}: {r} — then silence, and the next frames answer right");
 }
 
 #[test]
@@ -346,6 +356,15 @@ fn bad_frames_get_one_error_reply_and_the_next_good_frame_works() {
     junk[0] = 0x00;
     d.line.send(&junk).unwrap();
     refused_then_recovers(&mut d, "300 bytes of garbage", Reply::Refused { code: frame::ERR_SYNC, received: 0 });
+    // A host at the wrong baud rate: a whole frame at 9 clocks per bit (33 % fast).
+    let mut s = Vec::new();
+    for &b in &good {
+        uart::encode(b, 9, &mut s);
+    }
+    d.line.send_levels(&s);
+    refused_like_then_recovers(&mut d, "a frame at the wrong baud rate", "a sync or framing error", |r| {
+        matches!(r, Reply::Refused { code: frame::ERR_SYNC | frame::ERR_FRAMING, .. })
+    });
 }
 
 /// A break in the middle of a frame resets the board (the LED shows it);
@@ -585,5 +604,42 @@ fn the_readme_framing_figures_are_the_design_ones() {
         format!("{} a bad checksum", bridge::ERR_CHECKSUM),
     ] {
         assert!(flat.contains(&want), "README \"On the board\" should say {want:?}");
+    }
+}
+
+/// Verilator `--lint-only -Wall` on the board top and on the loopback
+/// fixture is clean with the waivers of `uart_line::waivers` (the
+/// project's `synth/lint.vlt` under the board file's name, plus the FSM
+/// enums' parameters), each with its reason.
+#[test]
+fn the_board_verilog_is_lint_clean() {
+    if !common::tool_present("verilator", raytri::sim::verilog::require(Simulator::Verilator)) {
+        return;
+    }
+    let dir = work("lint");
+    std::fs::create_dir_all(&dir).unwrap();
+    for (module, text) in [
+        (board::board_top::MODULE, board::board_verilog(&link())),
+        (board::LOOPBACK_MODULE, board::loopback_verilog(CPB)),
+    ] {
+        let file = format!("{module}.v");
+        std::fs::write(dir.join(&file), text).unwrap();
+        let waivers = uart_line::waivers(&file);
+        let lines: Vec<&str> = waivers.lines().collect();
+        for (i, l) in lines.iter().enumerate() {
+            if l.starts_with("lint_off") {
+                let reason = lines[..i].iter().rev().take_while(|p| !p.trim().is_empty()).any(|p| p.starts_with("//"));
+                assert!(reason, "waiver without a reason above it: {l}");
+            }
+        }
+        std::fs::write(dir.join("lint.vlt"), &waivers).unwrap();
+        let o = std::process::Command::new("verilator")
+            .args(["--lint-only", "-Wall", "lint.vlt", "--top-module", module, &file])
+            .current_dir(&dir)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(o.status.success() && !err.contains("%Warning"), "{module}: verilator -Wall:\n{err}");
+        println!("verilator --lint-only -Wall: {file} clean");
     }
 }

@@ -54,7 +54,7 @@ impl Logic for UartLoopback {
         self.tx.rst.next = false;
         self.rx.rx_i.next = !self.rx_n2.q.val();
         self.tx.data_i.next = self.rx.data_o.val();
-        self.tx.start_i.next = self.rx.valid_o.val();
+        self.tx.start_i.next = self.rx.valid_o.val() & !self.tx.busy_o.val();
         if self.rx.valid_o.val() {
             self.count.d.next = self.count.q.val() + 1;
         }
