@@ -640,6 +640,19 @@ fn the_board_verilog_is_lint_clean() {
             .unwrap();
         let err = String::from_utf8_lossy(&o.stderr);
         assert!(o.status.success() && !err.contains("%Warning"), "{module}: verilator -Wall:\n{err}");
-        println!("verilator --lint-only -Wall: {file} clean");
+        // The pin testbench around it, with no waiver of its own.
+        std::fs::write(dir.join("uart_line_tb.v"), uart_line::UART_LINE_TB).unwrap();
+        for trace in [&[][..], &["-DTB_TRACE"][..]] {
+            let o = std::process::Command::new("verilator")
+                .args(["--lint-only", "-Wall", "--timing", "--top-module", "uart_line_tb", &format!("-DDUT={module}")])
+                .args(trace)
+                .args(["lint.vlt", "uart_line_tb.v", &file])
+                .current_dir(&dir)
+                .output()
+                .unwrap();
+            let err = String::from_utf8_lossy(&o.stderr);
+            assert!(o.status.success() && !err.contains("%Warning"), "uart_line_tb {trace:?} on {module}: verilator -Wall:\n{err}");
+        }
+        println!("verilator --lint-only -Wall: {file} clean, and uart_line_tb.v around it");
     }
 }

@@ -58,7 +58,7 @@ module uart_line_tb;
             if (code != 2) begin
                 running = 1'b0;
             end else begin
-                uart_rx = level[0];
+                uart_rx = (level != 0);
                 for (i = 0; i < n; i = i + 1) begin
                     #4 clk = 1'b1;
                     #1;
