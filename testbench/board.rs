@@ -528,6 +528,16 @@ fn the_fpga_command_checks_the_simulated_board_and_names_a_missing_port() {
     assert_eq!(out, String::from_utf8_lossy(&golden.stdout), "raytri fpga --port sim prints what raytri golden prints");
     assert!(err.contains("12 = golden, 0 mismatches") && err.contains("link limit: 1613 tests/s"), "{err}");
     println!("{err}");
+
+    // raytri render --engine uart-sim gives the golden engine's bytes.
+    let mut pngs = Vec::new();
+    for e in ["golden", "uart-sim"] {
+        let png = dir.join(format!("default-{e}.png"));
+        let o = raytri(&["render", "--scene", "default", "--engine", e, "--width", "16", "--height", "12", "--quiet", "--out", png.to_str().unwrap()]);
+        assert!(o.status.success(), "render --engine {e}: {}", String::from_utf8_lossy(&o.stderr));
+        pngs.push(std::fs::read(&png).unwrap());
+    }
+    assert!(pngs[0] == pngs[1], "raytri render --engine uart-sim: not the golden engine's PNG");
 }
 
 // ---------------------------------------------------------------------------
