@@ -3,7 +3,8 @@
 #
 # 1. Installs what is missing: the Debian package of every command in
 #    tools.tsv (the one list of the tools the tests use: EDA tools, the C/C++
-#    toolchain, cmake for SoftFloat's build) with apt-get when run as root.
+#    toolchain, cmake for SoftFloat's build) with apt-get when run as root,
+#    and its Python tools (fusesoc) with pip into target/venv.
 #    Rust itself must be there: cargo on PATH or in ~/.cargo/bin.
 # 2. Runs every test: `cargo test --release --features softfloat` (all test
 #    binaries; the feature builds Berkeley SoftFloat, the FPU tests' oracle),
@@ -15,25 +16,48 @@
 set -eu
 cd "$(dirname "$0")"
 
-# "command package" for every row of tools.tsv whose command is not on PATH.
+# The virtual environment of the Python tools (pypi:NAME rows), as
+# src/tools.rs finds it.
+VENV="${CARGO_TARGET_DIR:-target}/venv"
+
+# "command package" for every row of tools.tsv whose command is missing.
 tools_missing() {
     grep -v '^#' tools.tsv | while IFS="$(printf '\t')" read -r cmd pkg _flag _why; do
         [ -n "$cmd" ] || continue
-        command -v "$cmd" >/dev/null 2>&1 || echo "$cmd $pkg"
+        command -v "$cmd" >/dev/null 2>&1 || [ -x "$VENV/bin/$cmd" ] || echo "$cmd $pkg"
     done
 }
 
 missing=$(tools_missing)
 if [ -n "$missing" ]; then
     echo "test.sh: missing:" $(echo "$missing" | cut -d' ' -f1)
-    pkgs=$(echo "$missing" | cut -d' ' -f2 | sort -u | tr '\n' ' ')
-    if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
-        export DEBIAN_FRONTEND=noninteractive
-        apt-get update
-        apt-get install -y --no-install-recommends $pkgs
-    else
-        echo "test.sh: not root (or no apt-get): install them with"
-        echo "  apt-get update && apt-get install -y $pkgs"
+    debs=$(echo "$missing" | cut -d' ' -f2 | grep -v '^pypi:' | sort -u | tr '\n' ' ')
+    pips=$(echo "$missing" | cut -d' ' -f2 | grep '^pypi:' | sed 's/^pypi://' | sort -u | tr '\n' ' ')
+    root=false
+    if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then root=true; fi
+    if [ -n "$debs" ]; then
+        if $root; then
+            export DEBIAN_FRONTEND=noninteractive
+            apt-get update
+            apt-get install -y --no-install-recommends $debs
+        else
+            echo "test.sh: not root (or no apt-get): install them with"
+            echo "  apt-get update && apt-get install -y $debs"
+        fi
+    fi
+    if [ -n "$pips" ]; then
+        if [ ! -x "$VENV/bin/pip" ] && ! python3 -m venv "$VENV" && $root; then
+            # Debian's python3 keeps venv in a package of its own.
+            export DEBIAN_FRONTEND=noninteractive
+            apt-get update && apt-get install -y --no-install-recommends python3-venv
+            rm -rf "$VENV"
+            python3 -m venv "$VENV"
+        fi
+        if [ -x "$VENV/bin/pip" ]; then
+            "$VENV/bin/pip" install --quiet $pips
+        else
+            echo "test.sh: cannot make the virtual environment $VENV for: $pips"
+        fi
     fi
     missing=$(tools_missing)
     if [ -n "$missing" ]; then

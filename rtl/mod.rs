@@ -11,3 +11,4 @@ pub mod emit;
 pub mod fpu;
 pub mod param;
 pub mod prelude;
+pub mod board;

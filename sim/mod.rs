@@ -16,11 +16,13 @@ pub mod fpu_cases;
 pub mod fpu_driver;
 #[cfg(feature = "softfloat")]
 pub mod fpu_score;
+pub mod gtkw;
 pub mod native;
 pub mod rti_cases;
 pub mod rti_driver;
 pub mod rti_plan;
 pub mod rti_requests;
 pub mod verilated;
+pub mod uart_line;
 pub mod verilog;
 pub mod wave;

@@ -92,7 +92,9 @@ pub fn version(command: &str) -> Result<String> {
         String::from_utf8_lossy(&out.stdout),
         String::from_utf8_lossy(&out.stderr)
     );
-    match text.lines().map(str::trim).find(|l| !l.is_empty()) {
+    // (Tools without a version flag print their usage; an "invalid option"
+    // complaint before it is not a version.)
+    match text.lines().map(str::trim).find(|l| !l.is_empty() && !l.contains("invalid option")) {
         Some(l) => Ok(l.to_string()),
         None if out.status.success() => Ok("(no version printed)".to_string()),
         None => bail!("`{command} {flag}` failed with {}", out.status),
@@ -123,6 +125,7 @@ mod tests {
     #[test]
     fn hint_names_the_package() {
         assert!(install_hint("vvp").contains("apt-get install -y iverilog"));
+        assert!(install_hint("fusesoc").contains("/bin/pip install fusesoc"));
     }
 
     #[test]

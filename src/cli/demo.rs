@@ -21,7 +21,7 @@ pub struct Args {}
 pub fn run(_: Args) -> Result<()> {
     let out = target_dir().join("raytri");
     println!("== 1. Verilog");
-    verilog::run(verilog::Args { out: out.join("verilog") })?;
+    verilog::run(verilog::Args { out: out.join("verilog"), board: false, baud: raytri::rtl::board::DEFAULT_BAUD })?;
 
     println!("\n== 2. The built-in transaction, native simulation");
     sim::run(sim::Args { vectors: None, vcd: None, simulator: Backend::Native })?;
@@ -56,7 +56,7 @@ pub fn run(_: Args) -> Result<()> {
     println!("\n== 4. The thesis' default scene, every ray–triangle test on the golden model");
     render::run(render::Args {
         scene: "default".into(),
-        engine: raytri::sim::dut::Backend::Golden,
+        engine: render::Engine::Golden,
         width: 400,
         height: 300,
         out: Some(out.join("default.png")),
@@ -67,6 +67,8 @@ pub fn run(_: Args) -> Result<()> {
         quiet: true,
         dump_vectors: None,
         dump_limit: 0,
+        port: None,
+        baud: None,
     })?;
     println!("\nNext: `raytri render --scene teapot`, `raytri sim --vectors FILE`, `raytri soak`, `./test.sh`.");
     Ok(())

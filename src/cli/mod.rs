@@ -1,7 +1,9 @@
 //! One module per `raytri` subcommand.
 pub mod bench;
+pub mod bitstream;
 pub mod demo;
 pub mod formal;
+pub mod fpga;
 pub mod fpu_soak;
 pub mod info;
 pub mod verilog;

@@ -1,8 +1,40 @@
 //! `raytri render` — render a scene with every ray–triangle test on a chosen engine.
 use anyhow::Result;
 use raytri::render::{scene, trace};
+use raytri::host::engines;
 use raytri::sim::dut::{Backend, Dut, OpenDut, Request, Response};
 use std::path::PathBuf;
+
+/// The engines: every back end of the accelerator, and the board.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Engine {
+    /// The golden model (src/golden), latencies from the cycle model
+    Golden,
+    /// The Rust-HDL model, simulated natively
+    #[value(alias = "sim")]
+    Native,
+    /// The emitted Verilog under Icarus Verilog
+    Icarus,
+    /// The emitted Verilog, Verilated and driven in process
+    Verilator,
+    /// The board top (UART bridge and accelerator) under Verilator, driven by the host driver through a simulated serial line, bit by bit
+    UartSim,
+    /// The board itself, over a serial port (--port)
+    Fpga,
+}
+
+impl Engine {
+    /// The accelerator's back end, or `None` for the board engines.
+    fn backend(self) -> Option<Backend> {
+        match self {
+            Engine::Golden => Some(Backend::Golden),
+            Engine::Native => Some(Backend::Native),
+            Engine::Icarus => Some(Backend::Icarus),
+            Engine::Verilator => Some(Backend::Verilator),
+            Engine::UartSim | Engine::Fpga => None,
+        }
+    }
+}
 
 #[derive(clap::Args)]
 #[command(
@@ -22,7 +54,7 @@ pub struct Args {
     pub scene: String,
     /// Engine that runs the ray–triangle tests
     #[arg(long, value_enum, default_value = "golden")]
-    pub engine: Backend,
+    pub engine: Engine,
     /// Image width in pixels
     #[arg(long, default_value_t = 400)]
     pub width: u32,
@@ -51,6 +83,12 @@ pub struct Args {
     /// they were run (forces one thread)
     #[arg(long, value_name = "FILE")]
     pub dump_vectors: Option<PathBuf>,
+    /// The board's serial port (engine fpga), e.g. /dev/ttyUSB1 (the FT2232H's channel B)
+    #[arg(long, value_name = "PORT")]
+    pub port: Option<String>,
+    /// The link's baud rate (engines fpga and uart-sim) [default: 115200 for fpga, 1000000 for uart-sim]
+    #[arg(long)]
+    pub baud: Option<u32>,
     /// How many tests --dump-vectors writes at most
     #[arg(long, default_value_t = 10_000)]
     pub dump_limit: usize,
@@ -94,8 +132,22 @@ impl OpenDut for Recorder<'_> {
 
 pub fn run(a: Args) -> Result<()> {
     let scene = scene::load(&a.scene, a.meshes.as_deref())?;
-    a.engine.available()?;
-    let factory = a.engine.opener();
+    if a.port.is_some() && a.engine != Engine::Fpga {
+        anyhow::bail!("--port is for --engine fpga");
+    }
+    let default_baud = if a.engine == Engine::UartSim { engines::UART_SIM_BAUD } else { raytri::rtl::board::DEFAULT_BAUD };
+    let baud = a.baud.unwrap_or(default_baud);
+    let factory: Box<dyn OpenDut> = match a.engine.backend() {
+        Some(b) => {
+            b.available()?;
+            Box::new(b.opener())
+        }
+        None if a.engine == Engine::UartSim => Box::new(engines::UartSim::new(baud)?),
+        None => match &a.port {
+            Some(p) => Box::new(engines::Fpga::open(p, baud)?),
+            None => anyhow::bail!("the fpga engine needs the board's serial port: --port /dev/ttyUSB1"),
+        },
+    };
     let settings = trace::Settings {
         width: a.width,
         height: a.height,
@@ -110,13 +162,13 @@ pub fn run(a: Args) -> Result<()> {
         progress: !a.quiet,
     };
     let recorder = Recorder {
-        inner: &factory,
+        inner: factory.as_ref(),
         limit: a.dump_limit,
         kept: Default::default(),
     };
     let r = match &a.dump_vectors {
         Some(_) => trace::render(&scene, &recorder, &settings)?,
-        None => trace::render(&scene, &factory, &settings)?,
+        None => trace::render(&scene, factory.as_ref(), &settings)?,
     };
     if let Some(path) = &a.dump_vectors {
         use anyhow::Context;

@@ -16,10 +16,17 @@ pub struct Progress {
     bar: indicatif::ProgressBar,
     running: Mutex<BTreeMap<String, String>>,
     quiet: bool,
+    /// Printed before each line: the command's name.
+    prefix: &'static str,
 }
 
 impl Progress {
     pub fn new(quiet: bool) -> Self {
+        Self::named(quiet, "raytri synth")
+    }
+
+    /// A progress display whose lines start with `prefix`.
+    pub fn named(quiet: bool, prefix: &'static str) -> Self {
         let bar = if quiet {
             indicatif::ProgressBar::hidden()
         } else {
@@ -35,6 +42,7 @@ impl Progress {
             bar,
             running: Mutex::new(BTreeMap::new()),
             quiet,
+            prefix,
         }
     }
     pub(crate) fn refresh(&self) {
@@ -63,7 +71,7 @@ impl Progress {
     /// Prints one line above the spinner.
     pub fn line(&self, s: &str) {
         if !self.quiet {
-            self.bar.suspend(|| eprintln!("raytri synth: {s}"));
+            self.bar.suspend(|| eprintln!("{}: {s}", self.prefix));
         }
     }
     pub fn finish(&self) {

@@ -24,6 +24,7 @@ mod exec;
 mod parse;
 mod report;
 use exec::*;
+pub(crate) use exec::run_cmd;
 pub use exec::{CommandRun, Progress};
 pub use parse::liberty_areas;
 use parse::*;
