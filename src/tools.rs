@@ -50,20 +50,35 @@ pub fn entry(command: &str) -> Entry {
         .unwrap_or_else(|| panic!("`{command}` is not in tools.tsv: list it there so that ./test.sh installs it"))
 }
 
-/// How to install `command` on Debian.
-pub fn install_hint(command: &str) -> String {
-    format!(
-        "apt-get update && apt-get install -y {} (or run ./test.sh as root)",
-        entry(command).package
-    )
+impl Entry {
+    /// The PyPI package, for a Python tool (`pypi:NAME`).
+    pub fn pypi(&self) -> Option<&'static str> {
+        self.package.strip_prefix("pypi:")
+    }
 }
 
-/// `command` on `PATH`, if it is there.
+/// The virtual environment `./test.sh` installs the Python tools into.
+pub fn venv() -> PathBuf {
+    crate::sim::verilog::target_dir().join("venv")
+}
+
+/// How to install `command`: with apt-get, or for a Python tool with pip
+/// into [`venv`].
+pub fn install_hint(command: &str) -> String {
+    let e = entry(command);
+    match e.pypi() {
+        Some(p) => format!("python3 -m venv {v} && {v}/bin/pip install {p}", v = venv().display()),
+        None => format!("apt-get update && apt-get install -y {}", e.package),
+    }
+}
+
+/// `command` on `PATH` (or, for a Python tool, in [`venv`]), if it is there.
 pub fn find(command: &str) -> Option<PathBuf> {
-    let path = std::env::var_os("PATH")?;
-    std::env::split_paths(&path)
-        .map(|d| d.join(command))
-        .find(|p| p.is_file())
+    let mut dirs: Vec<PathBuf> = std::env::var_os("PATH").map(|p| std::env::split_paths(&p).collect()).unwrap_or_default();
+    if entries().iter().any(|e| e.command == command && e.pypi().is_some()) {
+        dirs.push(venv().join("bin"));
+    }
+    dirs.into_iter().map(|d| d.join(command)).find(|p| p.is_file())
 }
 
 /// `command` on `PATH`, or an error naming what needs it and how to install it.
@@ -71,7 +86,8 @@ pub fn require(command: &str) -> Result<PathBuf> {
     let e = entry(command);
     find(command).ok_or_else(|| {
         anyhow!(
-            "`{command}` is not installed (not found on PATH; {} needs it): install it with `{}`",
+            "`{command}` is not installed (not found on PATH; needed for {}): install it with `{}` \
+             (or run ./test.sh as root, which installs every tool of tools.tsv)",
             e.purpose,
             install_hint(command)
         )
