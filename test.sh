@@ -6,7 +6,8 @@
 #    toolchain, cmake for SoftFloat's build) with apt-get when run as root,
 #    and its Python tools (fusesoc) with pip into target/venv.
 #    Rust itself must be there: cargo on PATH or in ~/.cargo/bin.
-# 2. Runs every test: `cargo test --release --features softfloat` (all test
+# 2. Runs every test: `cargo test --release --features softfloat
+#    --no-fail-fast` (all test
 #    binaries; the feature builds Berkeley SoftFloat, the FPU tests' oracle),
 #    printing the vector counts per op and simulator (`--show-output`).
 #
@@ -31,7 +32,7 @@ tools_missing() {
 missing=$(tools_missing)
 if [ -n "$missing" ]; then
     echo "test.sh: missing:" $(echo "$missing" | cut -d' ' -f1)
-    debs=$(echo "$missing" | cut -d' ' -f2 | grep -v '^pypi:' | sort -u | tr '\n' ' ')
+    debs=$(echo "$missing" | cut -d' ' -f2 | grep -v '^pypi:' | tr ',' '\n' | sort -u | tr '\n' ' ')
     pips=$(echo "$missing" | cut -d' ' -f2 | grep '^pypi:' | sed 's/^pypi://' | sort -u | tr '\n' ' ')
     root=false
     if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then root=true; fi
@@ -78,4 +79,4 @@ if ! command -v cargo >/dev/null 2>&1; then
     exit 1
 fi
 
-exec cargo test --release --features softfloat -- --show-output
+exec cargo test --release --features softfloat --no-fail-fast -- --show-output
