@@ -7,6 +7,7 @@ pub mod rtl;
 #[path = "../sim/mod.rs"]
 pub mod sim;
 
+pub mod config;
 pub mod figures;
 pub mod formal;
 pub mod golden;

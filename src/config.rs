@@ -1,0 +1,162 @@
+//! The generator's configurations: what may change between two builds of the
+//! accelerator, and the named presets (in the style of cvfpu's
+//! `FPU_CFG`/`FPU_IMPL` pairs: one typed struct, a few named values).
+//!
+//! Every configuration keeps the arithmetic of SPEC §2 bit for bit and the
+//! ports and protocol of SPEC §3; only latency, area and Fmax move. The
+//! scheduler, the FPU, the cycle model and the testbench take their
+//! latencies and rules from a [`Config`], never from constants of their own.
+use anyhow::{bail, Result};
+
+/// Quotient bits the divider produces: 24 significand bits, guard, round,
+/// and two more for the sticky bit and normalisation.
+pub const QUOTIENT_BITS: u32 = 28;
+
+/// How the microcode issues the program's FPU operations.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Scheduling {
+    /// A static list schedule: the vector units' operations overlap on the
+    /// pipelined FPU, as many in flight as its rules allow.
+    List,
+    /// The thesis' schedule: one FPU operation in flight at a time, each
+    /// vector unit's operations in program order, as the thesis' FSMs did.
+    Sequential,
+}
+
+/// The shared FPU's parameters.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct FpuConfig {
+    /// Cycles from `start_i` to `ready_o` for add, sub and mul: 3 (S0 unpack,
+    /// S1 add core / significand product, S2 round) or 4 (the significand
+    /// product split over two stages).
+    pub depth: u32,
+    /// Quotient bits the divider retires per cycle: 1, 2 or 4.
+    pub div_bits: u32,
+}
+
+impl FpuConfig {
+    /// Cycles the divider iterates for one quotient.
+    pub const fn div_cycles(&self) -> u32 {
+        QUOTIENT_BITS / self.div_bits
+    }
+
+    /// Latency in cycles of FPU operation `op` (SPEC §4 codes: 0 add, 1 sub,
+    /// 2 mul, 3 div, 4 compare, 5‥7 reserved): `start_i` in cycle c,
+    /// `ready_o` in cycle c + latency.
+    pub const fn latency(&self, op: u8) -> u32 {
+        match op {
+            0..=2 => self.depth,
+            // S0, the divider's cycles (its last stands in for S1), the
+            // stages after S1, the output register.
+            3 => self.div_cycles() + self.depth - 1,
+            _ => 1,
+        }
+    }
+
+    /// Minimum distance between the starts of two divisions: the divider
+    /// takes a new one in the cycle after its last.
+    pub const fn div_interval(&self) -> u32 {
+        self.div_cycles()
+    }
+}
+
+/// One configuration of the generator.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Config {
+    /// The preset's name (`--config NAME`).
+    pub name: &'static str,
+    /// What it is for, in a few words.
+    pub summary: &'static str,
+    /// The shared FPU.
+    pub fpu: FpuConfig,
+    /// The `result_o` → operand bypass: an operation may take a result in
+    /// the cycle it appears, instead of one cycle later from the register file.
+    pub forwarding: bool,
+    /// How the microcode issues the program's operations.
+    pub scheduling: Scheduling,
+    /// A separate comparator, so that compares take no FPU issue slot.
+    pub comparator: bool,
+}
+
+/// Today's design: a 3-stage FPU, a 2-bits-a-cycle divider, forwarding on.
+pub const DEFAULT: Config = Config {
+    name: "default",
+    summary: "3-stage FPU, 2-bit divider, forwarding, list schedule",
+    fpu: FpuConfig { depth: 3, div_bits: 2 },
+    forwarding: true,
+    scheduling: Scheduling::List,
+    comparator: false,
+};
+
+/// Least area.
+pub const SMALL: Config = Config {
+    name: "small",
+    summary: "least area: 1-bit divider, no forwarding",
+    fpu: FpuConfig { depth: 3, div_bits: 1 },
+    forwarding: false,
+    scheduling: Scheduling::List,
+    comparator: false,
+};
+
+/// Highest throughput.
+pub const FAST: Config = Config {
+    name: "fast",
+    summary: "highest throughput: 4-stage FPU (split product), 4-bit divider, forwarding",
+    fpu: FpuConfig { depth: 4, div_bits: 4 },
+    forwarding: true,
+    scheduling: Scheduling::List,
+    comparator: false,
+};
+
+/// The thesis' sequential schedule on today's FPU: the baseline that shows
+/// what the scheduler buys.
+pub const THESIS: Config = Config {
+    name: "thesis",
+    summary: "the thesis' schedule: one FPU operation at a time, program order",
+    fpu: FpuConfig { depth: 3, div_bits: 2 },
+    forwarding: false,
+    scheduling: Scheduling::Sequential,
+    comparator: false,
+};
+
+/// Every preset, `default` first.
+pub const PRESETS: [Config; 4] = [DEFAULT, SMALL, FAST, THESIS];
+
+/// The preset called `name`.
+pub fn preset(name: &str) -> Result<Config> {
+    match PRESETS.iter().find(|c| c.name.eq_ignore_ascii_case(name.trim())) {
+        Some(c) => Ok(*c),
+        None => {
+            let all: Vec<&str> = PRESETS.iter().map(|c| c.name).collect();
+            bail!("unknown configuration `{name}`; the presets are: {}", all.join(", "))
+        }
+    }
+}
+
+impl Default for Config {
+    fn default() -> Config {
+        DEFAULT
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_matches_the_fpu_table() {
+        // SPEC §4's table: add/sub/mul 3, div 16 with an interval of 14, compare 1.
+        let f = DEFAULT.fpu;
+        assert_eq!([0, 1, 2, 3, 4, 5].map(|op| f.latency(op)), [3, 3, 3, 16, 1, 1]);
+        assert_eq!(f.div_interval(), 14);
+    }
+
+    #[test]
+    fn presets_are_found_by_name_and_unknown_names_are_refused() {
+        for c in PRESETS {
+            assert_eq!(preset(c.name).unwrap(), c);
+        }
+        let err = preset("huge").unwrap_err().to_string();
+        assert!(err.contains("default, small, fast, thesis"), "{err}");
+    }
+}
