@@ -165,6 +165,16 @@ pub struct Fpu {
     s2_exp_in: Signal<Local, Bits<10>>,
 }
 
+impl Fpu {
+    /// The FPU of configuration `cfg` (see [`crate::config::FpuConfig`]).
+    /// Only the default FPU (depth 3, 2 quotient bits a cycle) is built so
+    /// far; any other is refused.
+    pub fn new(cfg: crate::config::FpuConfig) -> Fpu {
+        assert_eq!(cfg, crate::config::DEFAULT.fpu, "only the default FPU is built so far: {cfg:?}");
+        Fpu::default()
+    }
+}
+
 impl Logic for Fpu {
     #[hdl_gen]
     fn update(&mut self) {
