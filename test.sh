@@ -18,7 +18,7 @@ set -eu
 cd "$(dirname "$0")"
 
 # The virtual environment of the Python tools (pypi:NAME rows), as
-# src/tools.rs finds it.
+# tools/lib.rs finds it.
 VENV="${CARGO_TARGET_DIR:-target}/venv"
 
 # "command package" for every row of tools.tsv whose command is missing.
@@ -79,4 +79,4 @@ if ! command -v cargo >/dev/null 2>&1; then
     exit 1
 fi
 
-exec cargo test --release --features softfloat --no-fail-fast -- --show-output
+exec cargo test --release --workspace --features softfloat --no-fail-fast -- --show-output

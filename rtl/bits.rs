@@ -19,7 +19,7 @@
 //! on random operands. The type descriptor, VCD values and Verilog literals
 //! are Rust-HDL's own.
 //!
-//! Use: the RTL files import [`crate::rtl::prelude`] (Rust-HDL's prelude
+//! Use: the RTL files import [`crate::prelude`] (Rust-HDL's prelude
 //! with this `Bits`, [`bits`] and [`bit_cast`] in place of its own). Widths
 //! above 32 do not compile (the blocks never need them; split wide values).
 //! A Rust-HDL widget whose ports fix Rust-HDL's own type would take
@@ -41,7 +41,7 @@ pub struct Bits<const N: usize>(u32);
 
 impl<const N: usize> Bits<N> {
     /// Compile-time check of the width (evaluated wherever the type is built).
-    const WIDTH_OK: () = assert!(N >= 1 && N <= 32, "crate::rtl::bits::Bits is for widths 1..=32");
+    const WIDTH_OK: () = assert!(N >= 1 && N <= 32, "crate::bits::Bits is for widths 1..=32");
     const MASK: u32 = {
         let () = Self::WIDTH_OK;
         if N >= 32 {
@@ -339,6 +339,7 @@ mod tests {
     //! Each operation against Rust-HDL's own `Bits`, on random operands.
     use super::{bit_cast, Bits, HdlBits, Literal};
     use proptest::prelude::*;
+    use proptest::test_runner::FileFailurePersistence;
     use rust_hdl::core::synth::Synth;
 
     fn ours<const N: usize>(x: u64) -> Bits<N> {
@@ -393,7 +394,7 @@ mod tests {
     }
 
     proptest! {
-        #![proptest_config(ProptestConfig::with_cases(2000))]
+        #![proptest_config(ProptestConfig { cases: 2000, failure_persistence: Some(Box::new(FileFailurePersistence::Direct(concat!(env!("CARGO_MANIFEST_DIR"), "/../testbench/proptest-regressions/bits.txt")))), ..ProptestConfig::default() })]
         #[test]
         fn every_operation_matches_rust_hdl(a: u64, b: u64, s in 0u64..70, i in 0usize..32) {
             check::<1>(a, b, s, i);

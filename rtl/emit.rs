@@ -171,7 +171,7 @@ pub fn accelerator_header() -> String {
 /// (`ray_triangle_intersection.schedule.txt`), so that a change of the
 /// schedule shows in the diff of `rtl/generated/` like a change of the RTL.
 pub fn schedule_listing() -> String {
-    let (s, _) = crate::rtl::accel::default_schedule();
+    let (s, _) = crate::accel::default_schedule();
     format!(
         "# The microprogram of ray_triangle_intersection (rtl/accel/schedule.rs), one line per\n\
          # cycle of the Run phase: step k runs in cycle start strobe + k; operands r<n> = register n.\n\

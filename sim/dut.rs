@@ -4,7 +4,7 @@
 //! - Transactions: [`Dut::run`] sends requests ([`Request`], the 15 words)
 //!   back to back over the serial protocol and answers each with a
 //!   [`Response`] (`collision_o`, `data_o`, the latency it measured). The
-//!   golden model answers from `src/golden`, its latencies from the cycle
+//!   golden model answers from `golden/`, its latencies from the cycle
 //!   model.
 //! - Cycle-level stimulus: [`Dut::play`] plays a [`Trace`] (inputs cycle by
 //!   cycle) and returns the [`Log`] of the outputs, which the scoreboard
@@ -15,7 +15,7 @@
 //!
 //! | [`Backend`] | runs | how |
 //! |---|---|---|
-//! | `golden` | `src/golden` | a function call per request |
+//! | `golden` | `golden/` | a function call per request |
 //! | `native` | the Rust-HDL model | `sim/native.rs`, in process |
 //! | `icarus` | the emitted Verilog under Icarus | the testbenches `tb/rti_req_tb.v` and `tb/rti_tb.v`, request/stimulus and response/log files |
 //! | `verilator` | the emitted Verilog under Verilator | Verilated in process (`sim/verilated.rs`), driven cycle by cycle from Rust |
@@ -25,15 +25,15 @@
 use super::rti_driver::{self, Log, Trace, Violation};
 use super::rti_requests;
 use super::verilog::{self, Compiled, Simulator};
-use crate::golden::{cycle, model};
-pub use crate::spec::{Request, Response};
+use raytri_golden::{cycle, model};
+pub use raytri_spec::{Request, Response};
 use anyhow::{bail, Result};
 use std::path::{Path, PathBuf};
 
 /// The back ends of the accelerator.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, clap::ValueEnum)]
 pub enum Backend {
-    /// The golden model (src/golden), latencies from the cycle model
+    /// The golden model (golden/), latencies from the cycle model
     Golden,
     /// The Rust-HDL model, simulated natively
     #[value(alias = "sim")]
@@ -71,7 +71,7 @@ impl Backend {
     /// What runs, in a few words.
     pub fn what(self) -> &'static str {
         match self {
-            Backend::Golden => "golden model (src/golden, binary32 in Rust), no cycles",
+            Backend::Golden => "golden model (golden/, binary32 in Rust), no cycles",
             Backend::Native => "Rust-HDL native simulation, serial protocol",
             Backend::Icarus => "emitted Verilog, Icarus `vvp`, request testbench (files)",
             Backend::Verilator => "emitted Verilog, Verilator `--cc -O3` in process, serial protocol",

@@ -17,10 +17,10 @@
 //! latency table), none elsewhere, outputs held between results, cleared by
 //! reset, and no result for operations a reset cancelled. It returns each
 //! operation's result and flags for the scoreboard.
-use crate::rtl::fpu::{op, Fpu, DIV_INTERVAL, LATENCY};
-use crate::sim::dut::Backend;
-use crate::sim::native::Clocked;
-use crate::sim::verilog::{self, Bench, Compiled, Simulator};
+use raytri_rtl::fpu::{op, Fpu, DIV_INTERVAL, LATENCY};
+use crate::dut::Backend;
+use crate::native::Clocked;
+use crate::verilog::{self, Bench, Compiled, Simulator};
 use anyhow::{bail, Context, Result};
 use std::collections::HashMap;
 use std::fmt::Write as _;
@@ -593,7 +593,7 @@ pub fn fpu_bench(trace: bool) -> Bench {
     Bench {
         name: "fpu_tb".into(),
         top: "fpu_tb".into(),
-        sources: vec![("fpu_tb.v".into(), FPU_TB.into()), ("fpu.v".into(), crate::rtl::emit::fpu_verilog())],
+        sources: vec![("fpu_tb.v".into(), FPU_TB.into()), ("fpu.v".into(), raytri_rtl::emit::fpu_verilog())],
         verilator_config: vec![("lint.vlt".into(), VERILATOR_WAIVERS.into())],
         defines: vec![],
         trace,
@@ -687,7 +687,7 @@ pub fn run(backend: Backend, sched: &Schedule, name: &str, vcd: Option<&Path>) -
             let bench = build_fpu_bench(sim, vcd.is_some() && sim == Simulator::Verilator)?;
             run_verilog(&bench, sched, &run_dir(&format!("{name}-{}", sim.name())), vcd)
         }
-        _ => bail!("the FPU runs on a simulator (native, icarus, verilator), not on {backend}: its oracles are in src/golden/fpu_ref.rs"),
+        _ => bail!("the FPU runs on a simulator (native, icarus, verilator), not on {backend}: its oracles are in golden/fpu_ref.rs"),
     }
 }
 

@@ -5,9 +5,9 @@
 //! Expected values come from SoftFloat (result and flags); the CPU's own
 //! `f32` result must agree with SoftFloat's on every case (else the case is
 //! an oracle disagreement, also a failure).
-use crate::golden::fpu_ref::{self, flags_str, op_name};
-use crate::sim::dut::Backend;
-use crate::sim::fpu_driver::{self, Checked, ProtocolError, Schedule, When};
+use raytri_golden::fpu_ref::{self, flags_str, op_name};
+use crate::dut::Backend;
+use crate::fpu_driver::{self, Checked, ProtocolError, Schedule, When};
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
@@ -193,7 +193,7 @@ pub fn write_mismatch_vcd(backend: Backend, sched: &Schedule, rep: &Report, tag:
     }
     let window = Schedule { issues };
     let is = sched.issues[idx];
-    let dir = crate::sim::verilog::target_dir().join("fpu-mismatch");
+    let dir = crate::verilog::target_dir().join("fpu-mismatch");
     let mut out = Vec::new();
     let mut backends = vec![Backend::Native];
     if backend != Backend::Native {

@@ -144,7 +144,7 @@ impl<B: ClockedBlock> Clocked<B> {
     }
 }
 
-impl ClockedBlock for crate::rtl::fpu::Fpu {
+impl ClockedBlock for raytri_rtl::fpu::Fpu {
     fn clock(&mut self) -> &mut Signal<In, Clock> {
         &mut self.clk
     }
@@ -153,7 +153,7 @@ impl ClockedBlock for crate::rtl::fpu::Fpu {
     }
 }
 
-impl ClockedBlock for crate::rtl::fpu::divide::Divider {
+impl ClockedBlock for raytri_rtl::fpu::divide::Divider {
     fn clock(&mut self) -> &mut Signal<In, Clock> {
         &mut self.clk
     }
@@ -162,7 +162,7 @@ impl ClockedBlock for crate::rtl::fpu::divide::Divider {
     }
 }
 
-impl ClockedBlock for crate::rtl::accel::RayTriangleIntersection {
+impl ClockedBlock for raytri_rtl::accel::RayTriangleIntersection {
     fn clock(&mut self) -> &mut Signal<In, Clock> {
         &mut self.clk
     }

@@ -9,7 +9,7 @@
 //! case actually takes is decided by the golden model, not here.
 use rand::Rng;
 
-use crate::spec::Request;
+use raytri_spec::Request;
 
 /// EPSILON of SPEC §2.
 const EPS: f32 = 1e-7;

@@ -16,8 +16,8 @@
 use super::native::Clocked;
 use super::verilated::{self, PortId};
 use super::verilog::{self, Bench, Compiled};
-use crate::rtl::accel::{RayTriangleIntersection, State};
-use crate::rtl::fpu::{DIV_INTERVAL, LATENCY};
+use raytri_rtl::accel::{RayTriangleIntersection, State};
+use raytri_rtl::fpu::{DIV_INTERVAL, LATENCY};
 use anyhow::{bail, Context, Result};
 use std::collections::BTreeMap;
 use std::io::Write;
@@ -214,7 +214,7 @@ impl NativePorts {
             sim.trace_to(Box::new(std::io::BufWriter::new(f)));
         }
         let monitor = invariants.then(|| Invariants {
-            steps: crate::rtl::accel::default_schedule().0.steps.len() as u64,
+            steps: raytri_rtl::accel::default_schedule().0.steps.len() as u64,
             ..Default::default()
         });
         Ok(NativePorts { sim, monitor })
@@ -289,8 +289,8 @@ impl Invariants {
             let ctrl = u.ucode.ctrl_o.val().to_u32();
             let iw = u.ucode.issue_o.val().to_u32();
             let forwards = iw & 1 != 0
-                && ((iw >> 4) & 0x3F == crate::rtl::accel::microcode::SRC_FORWARD
-                    || (iw >> 11) & 0x3F == crate::rtl::accel::microcode::SRC_FORWARD);
+                && ((iw >> 4) & 0x3F == raytri_rtl::accel::microcode::SRC_FORWARD
+                    || (iw >> 11) & 0x3F == raytri_rtl::accel::microcode::SRC_FORWARD);
             let consumes = ctrl & 1 != 0 || (ctrl >> 6) & 0xF != 0 || forwards;
             if consumes && !u.fpu.ready_o.val() {
                 viol(format!("step {pc} uses result_o but ready_o is low"));
@@ -357,7 +357,7 @@ pub fn verilated_bench(trace: bool) -> Bench {
     Bench {
         name: "ray_triangle_intersection".into(),
         top: "ray_triangle_intersection".into(),
-        sources: vec![("ray_triangle_intersection.v".into(), crate::rtl::emit::accelerator_verilog())],
+        sources: vec![("ray_triangle_intersection.v".into(), raytri_rtl::emit::accelerator_verilog())],
         verilator_config: vec![
             ("lint.vlt".into(), super::fpu_driver::VERILATOR_WAIVERS.into()),
             ("schedule.vlt".into(), verilated::ISOLATE_ASSIGNMENTS.into()),
@@ -429,7 +429,7 @@ pub fn bench(trace: bool) -> Bench {
 /// `ray_triangle_intersection.v` and the project's Verilator waivers;
 /// `trace` builds it with `-DTB_TRACE` (VCD support).
 pub fn accelerator_bench(top: &str, tb: &str, trace: bool) -> Bench {
-    accelerator_bench_with(top, tb, &crate::rtl::emit::accelerator_verilog(), trace)
+    accelerator_bench_with(top, tb, &raytri_rtl::emit::accelerator_verilog(), trace)
 }
 
 /// [`accelerator_bench`] with the design's Verilog given (e.g. a variant of

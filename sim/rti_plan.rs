@@ -14,7 +14,7 @@
 //! match bit for bit, `collision_o`/`data_o` hold between results, and are 0
 //! from the cycle after a `rst` until the next result.
 use super::rti_driver::{CycleIn, Log, Outputs, Trace};
-use crate::spec::Request;
+use raytri_spec::Request;
 use rand::Rng;
 
 /// What the reference model says of one transaction.

@@ -11,7 +11,7 @@
 //! reset cycle; inputs are applied after sampling the outputs of a cycle).
 use super::rti_driver::{CycleIn, NativePorts, Ports};
 use super::verilog::{Bench, Compiled};
-use crate::spec::{Request, Response};
+use raytri_spec::{Request, Response};
 use anyhow::{bail, Context, Result};
 use std::io::Write;
 use std::path::Path;

@@ -9,11 +9,11 @@
 //! cycle k is the state after the k-th rising edge; the level held in a
 //! command is seen by the edges of its cycles. So the same commands give
 //! the same events on every simulator — the gate of the emitted Verilog —
-//! and a host-side UART (`src/host/uart.rs`) turns bytes into levels and
+//! and a host-side UART (`sim/host/uart.rs`) turns bytes into levels and
 //! output levels back into bytes, bit for bit at the simulated baud.
 use super::native::{ClockedBlock, Clocked};
 use super::verilog::{self, Bench, Simulator};
-use crate::rtl::board::{self, BoardTop, LinkConfig, UartLoopback};
+use raytri_rtl::board::{self, BoardTop, LinkConfig, UartLoopback};
 use anyhow::{bail, Context, Result};
 use rust_hdl::prelude::*;
 use std::io::{BufRead, BufReader, BufWriter, Write};

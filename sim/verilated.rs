@@ -5,7 +5,7 @@
 //! # API (generic: any top whose ports are at most 64 bits wide)
 //!
 //! ```no_run
-//! use raytri::sim::{verilated, verilog::Bench};
+//! use crate::{verilated, verilog::Bench};
 //! # fn main() -> anyhow::Result<()> {
 //! let bench = Bench {
 //!     name: "board".into(),             // cache entry name

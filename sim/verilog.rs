@@ -48,35 +48,21 @@ impl Simulator {
     }
 }
 
-/// Finds `tool` on `PATH` (see [`crate::tools`]).
+/// Finds `tool` on `PATH` (see [`raytri_tools`]).
 pub fn find_tool(tool: &str) -> Option<PathBuf> {
-    crate::tools::find(tool)
+    raytri_tools::find(tool)
 }
 
 /// Error unless every executable `sim` needs is on `PATH`; the message
-/// names the install command ([`crate::tools::require`]).
+/// names the install command ([`raytri_tools::require`]).
 pub fn require(sim: Simulator) -> Result<()> {
     for t in sim.tools() {
-        crate::tools::require(t).with_context(|| format!("{} cannot run", sim.name()))?;
+        raytri_tools::require(t).with_context(|| format!("{} cannot run", sim.name()))?;
     }
     Ok(())
 }
 
-/// Where simulator builds, failure VCDs and other work files go:
-/// `$CARGO_TARGET_DIR`, else `target/` of this package's source tree, else
-/// (a `raytri` binary copied away from its checkout) `raytri-target/` in the
-/// system's temporary directory.
-pub fn target_dir() -> PathBuf {
-    if let Some(d) = std::env::var_os("CARGO_TARGET_DIR") {
-        return PathBuf::from(d);
-    }
-    let source = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    if source.join("Cargo.toml").is_file() {
-        source.join("target")
-    } else {
-        std::env::temp_dir().join("raytri-target")
-    }
-}
+pub use raytri_tools::target_dir;
 
 /// A testbench and the design it drives.
 #[derive(Clone, Debug, Default)]

@@ -1,20 +1,9 @@
 //! raytri — RTL generator and verification harness for a ray–triangle
-//! intersection accelerator. See README.md for the layout.
-
-#[path = "../rtl/mod.rs"]
-pub mod rtl;
-
-#[path = "../sim/mod.rs"]
-pub mod sim;
-
-pub mod config;
+//! intersection accelerator: the command line's library, the renderer of
+//! the thesis' scenes (`render`) and the figures (`figures`). The roles are
+//! the workspace's crates (see README.md): `raytri_spec` (the contract),
+//! `raytri_golden` (the reference), `raytri_rtl` (the hardware),
+//! `raytri_sim` (the harness), `raytri_flow` (synthesis, proofs, bitstream)
+//! and `raytri_tools` (the external tools).
 pub mod figures;
-pub mod formal;
-pub mod golden;
-pub mod host;
 pub mod render;
-pub mod spec;
-pub mod vectors;
-pub mod synth;
-pub mod tools;
-pub mod bitstream;

@@ -18,12 +18,12 @@ use common::{present, seed};
 use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
 use rand::{rngs::StdRng, Rng, SeedableRng};
-use raytri::golden::{cycle, model};
-use raytri::sim::dut::{Backend, Request};
-use raytri::sim::rti_cases;
-use raytri::sim::rti_driver::{self, Log};
-use raytri::sim::rti_plan::{self, Expected, Options, Phase, Plan};
-use raytri::sim::verilog::Simulator;
+use raytri_golden::{cycle, model};
+use raytri_sim::dut::{Backend, Request};
+use raytri_sim::rti_cases;
+use raytri_sim::rti_driver::{self, Log};
+use raytri_sim::rti_plan::{self, Expected, Options, Phase, Plan};
+use raytri_sim::verilog::Simulator;
 use std::collections::BTreeMap;
 use std::time::Instant;
 
@@ -57,8 +57,8 @@ fn describe(w: &Request) -> String {
 fn failure_vcd(set: &str, b: Backend, w: &Request) -> String {
     let mut rng = StdRng::seed_from_u64(0);
     let p = rti_plan::plan(&[*w], &expected, &Options::plain(), &mut rng);
-    let path = raytri::sim::verilog::target_dir().join("rti-failures").join(format!("{set}-{b}.vcd"));
-    let opt = raytri::sim::dut::Options { vcd: Some(path.clone()), cold: false };
+    let path = raytri_sim::verilog::target_dir().join("rti-failures").join(format!("{set}-{b}.vcd"));
+    let opt = raytri_sim::dut::Options { vcd: Some(path.clone()), cold: false };
     match b.open_with(&opt).and_then(|mut dut| dut.play(&p.trace)) {
         Ok(_) => path.display().to_string(),
         Err(e) => format!("(could not write a VCD: {e:#})"),
@@ -182,8 +182,8 @@ fn exits(txns: &[Request]) -> BTreeMap<&'static str, usize> {
 fn latency_table_is_the_schedule() {
     // The cycle model is the design's documented contract; the schedule
     // decides step k in the start cycle + k, done_o follows one cycle later.
-    use raytri::rtl::accel::program::ExitKind;
-    let (s, _) = raytri::rtl::accel::default_schedule();
+    use raytri_rtl::accel::program::ExitKind;
+    let (s, _) = raytri_rtl::accel::default_schedule();
     let pairs = [
         (model::Exit::Parallel, ExitKind::Parallel),
         (model::Exit::U, ExitKind::U),
@@ -347,14 +347,14 @@ fn no_initial_blocks_needed_icarus() {
     if !present(Backend::Icarus) {
         return;
     }
-    let design = raytri::rtl::emit::accelerator_verilog();
+    let design = raytri_rtl::emit::accelerator_verilog();
     let stripped = strip_initial_blocks(&design);
     let removed = design.matches("initial begin").count();
     assert!(removed > 10 && !stripped.contains("initial"), "removed {removed} initial blocks");
     let mut rng = StdRng::seed_from_u64(seed(15));
     let txns = rti_cases::random_mix(&mut rng, 300);
     let plan = rti_plan::plan(&txns, &expected, &Options::stress(), &mut rng);
-    let bench = raytri::sim::verilog::build(
+    let bench = raytri_sim::verilog::build(
         Simulator::Icarus,
         &rti_driver::accelerator_bench_with("rti_tb", rti_driver::RTI_TB, &stripped, false),
     )
@@ -398,7 +398,7 @@ fn no_initial_blocks_needed_icarus() {
 /// for an unknown port; and its answers against a Rust model of the counter.
 #[test]
 fn verilated_binding_drives_any_top() {
-    use raytri::sim::verilated::{self, Dir};
+    use raytri_sim::verilated::{self, Dir};
     if !present(Backend::Verilator) {
         return;
     }
@@ -409,7 +409,7 @@ fn verilated_binding_drives_any_top() {
                always @(posedge clk) begin\n\
                  if (rst) count <= 64'd0; else if (ld) count <= load; else if (en) count <= count + {61'd0, step};\n\
                end\nendmodule\n";
-    let bench = raytri::sim::verilog::Bench {
+    let bench = raytri_sim::verilog::Bench {
         name: "counter_top".into(),
         top: "counter_top".into(),
         sources: vec![("counter_top.v".into(), top.into())],

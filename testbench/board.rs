@@ -6,18 +6,18 @@
 
 mod common;
 
-use raytri::golden::{cycle, model};
-use raytri::host::uart::{self, Decoded, Decoder, Segment};
-use raytri::rtl::board::{self, BoardTop, LinkConfig, UartLoopback};
-use raytri::sim::uart_line::{self, Event, Native, PinDut};
-use raytri::sim::verilog::Simulator;
+use raytri_golden::{cycle, model};
+use raytri_sim::host::uart::{self, Decoded, Decoder, Segment};
+use raytri_rtl::board::{self, BoardTop, LinkConfig, UartLoopback};
+use raytri_sim::uart_line::{self, Event, Native, PinDut};
+use raytri_sim::verilog::Simulator;
 use rand::{Rng, SeedableRng};
 
 /// The simulations' link: 12 clocks per bit (1 Mbaud at 12 MHz).
 const CPB: u32 = 12;
 
 fn work(name: &str) -> std::path::PathBuf {
-    raytri::sim::verilog::target_dir().join("board-tests").join(format!("{name}-{}", std::process::id()))
+    raytri_sim::verilog::target_dir().join("board-tests").join(format!("{name}-{}", std::process::id()))
 }
 
 fn play(dut: &mut dyn PinDut, segs: &[Segment]) -> Vec<Event> {
@@ -97,7 +97,7 @@ fn uart_loopback_verilog_equals_native_event_for_event() {
     let want = play(&mut native, &segs);
     assert!(want.len() > 100, "the stimulus should make the outputs move");
     for sim in Simulator::ALL {
-        if !common::tool_present(sim.name(), raytri::sim::verilog::require(sim)) {
+        if !common::tool_present(sim.name(), raytri_sim::verilog::require(sim)) {
             continue;
         }
         let bench = uart_line::loopback_bench(CPB, false);
@@ -115,10 +115,10 @@ fn uart_loopback_verilog_equals_native_event_for_event() {
 // The board top
 // ---------------------------------------------------------------------------
 
-use raytri::host::driver::{Answer, Driver};
-use raytri::host::frame::{self, Reply};
-use raytri::host::line::{SerialLine, SimLine};
-use raytri::spec::Request;
+use raytri_sim::host::driver::{Answer, Driver};
+use raytri_sim::host::frame::{self, Reply};
+use raytri_sim::host::line::{SerialLine, SimLine};
+use raytri_spec::Request;
 use std::time::{Duration, Instant};
 
 fn link() -> LinkConfig {
@@ -127,7 +127,7 @@ fn link() -> LinkConfig {
 
 fn requests(n: usize, seed: u64) -> Vec<Request> {
     let mut rng = rand::rngs::StdRng::seed_from_u64(common::seed(seed));
-    raytri::sim::rti_cases::random_mix(&mut rng, n)
+    raytri_sim::rti_cases::random_mix(&mut rng, n)
 }
 
 /// A hit and a miss of the default scene's triangle.
@@ -149,7 +149,7 @@ fn bytes(segs: &mut Vec<Segment>, b: &[u8]) {
 /// The board top under Verilator behind a simulated line, or `None` (a
 /// loud skip; a failure under CI=true) without Verilator.
 fn verilator_line(name: &str) -> Option<SimLine<uart_line::Verilog>> {
-    if !common::tool_present("the board top under Verilator", raytri::sim::verilog::require(Simulator::Verilator)) {
+    if !common::tool_present("the board top under Verilator", raytri_sim::verilog::require(Simulator::Verilator)) {
         return None;
     }
     let bench = uart_line::board_bench(&link(), false);
@@ -242,7 +242,7 @@ fn board_top_verilog_equals_native_event_for_event() {
     assert_eq!(reply(&replies[replies.len() - n..]), ans(&reqs[0]), "the frame after the break");
     let r = replies.len() / n;
 
-    if common::tool_present("verilator", raytri::sim::verilog::require(Simulator::Verilator)) {
+    if common::tool_present("verilator", raytri_sim::verilog::require(Simulator::Verilator)) {
         let bench = uart_line::board_bench(&l, false);
         let mut v = uart_line::Verilog::start(Simulator::Verilator, &bench, &work("board-x"), None).unwrap_or_else(|e| panic!("{e:#}"));
         let got = play(&mut v, &s);
@@ -437,7 +437,7 @@ impl SerialLine for Canned {
 
 #[test]
 fn the_host_names_a_missing_port_a_time_out_and_garbage() {
-    let e = raytri::host::line::PortLine::open("/dev/ttyRAYTRI-missing", 115_200).err().expect("no such port");
+    let e = raytri_sim::host::line::PortLine::open("/dev/ttyRAYTRI-missing", 115_200).err().expect("no such port");
     assert!(format!("{e:#}").contains("does not exist"), "{e:#}");
 
     let mut d = Driver::new(Canned { reply: vec![], at: 0, clock: Duration::ZERO, breaks: 0 }, Duration::from_millis(1));
@@ -469,10 +469,10 @@ fn the_host_names_a_missing_port_a_time_out_and_garbage() {
 /// simulated board's bridge).
 #[test]
 fn uart_sim_renders_the_golden_images() {
-    use raytri::host::engines;
+    use raytri_sim::host::engines;
     use raytri::render::{scene, trace};
-    use raytri::sim::dut::{Backend, OpenDut};
-    if !common::tool_present("the uart-sim engine", raytri::sim::verilog::require(Simulator::Verilator)) {
+    use raytri_sim::dut::{Backend, OpenDut};
+    if !common::tool_present("the uart-sim engine", raytri_sim::verilog::require(Simulator::Verilator)) {
         return;
     }
     let f = engines::UartSim::new(engines::UART_SIM_BAUD).unwrap_or_else(|e| panic!("{e:#}"));
@@ -518,7 +518,7 @@ fn the_fpga_command_checks_the_simulated_board_and_names_a_missing_port() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(!o.status.success() && err.contains("too fast"), "{err}");
 
-    if !common::tool_present("raytri fpga --port sim", raytri::sim::verilog::require(Simulator::Verilator)) {
+    if !common::tool_present("raytri fpga --port sim", raytri_sim::verilog::require(Simulator::Verilator)) {
         return;
     }
     let o = raytri(&["fpga", "--port", "sim", "--baud", "1000000", "--vectors", v]);
@@ -551,15 +551,15 @@ fn the_fpga_command_checks_the_simulated_board_and_names_a_missing_port() {
 #[test]
 fn the_bitstream_is_produced_and_meets_timing() {
     for t in ["yosys", "nextpnr-ice40", "icepack", "icetime"] {
-        let probe = raytri::synth::require_tool(t).map(|_| ());
+        let probe = raytri_flow::synth::require_tool(t).map(|_| ());
         if !common::tool_present(&format!("raytri bitstream ({t})"), probe) {
             return;
         }
     }
     let out = work("bitstream");
-    let progress = raytri::synth::Progress::named(true, "raytri bitstream");
+    let progress = raytri_flow::synth::Progress::named(true, "raytri bitstream");
     let t = Instant::now();
-    let b = raytri::bitstream::run("hx8k-breakout", board::DEFAULT_BAUD, &out, &progress).unwrap_or_else(|e| panic!("{e:#}"));
+    let b = raytri_flow::bitstream::run("hx8k-breakout", board::DEFAULT_BAUD, &out, &progress).unwrap_or_else(|e| panic!("{e:#}"));
     let bin = std::fs::read(out.join("raytri.bin")).expect("DIR/raytri.bin");
     // iCE40 bitstreams start (after 0xFF padding) with the preamble 7EAA997E.
     assert!(bin.windows(4).take(16).any(|w| w == [0x7E, 0xAA, 0x99, 0x7E]), "no iCE40 preamble in raytri.bin");
@@ -572,9 +572,9 @@ fn the_bitstream_is_produced_and_meets_timing() {
     let j: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("bitstream.json")).unwrap()).unwrap();
     assert_eq!(j["timing_met"], true);
     // The check that fails a run: figures below the clock.
-    let e = raytri::bitstream::check_timing(12.0, 11.9, 40.0).unwrap_err();
+    let e = raytri_flow::bitstream::check_timing(12.0, 11.9, 40.0).unwrap_err();
     assert!(format!("{e}").contains("timing not met at the board's 12 MHz clock"), "{e}");
-    assert!(raytri::bitstream::check_timing(12.0, 40.0, 11.0).is_err());
+    assert!(raytri_flow::bitstream::check_timing(12.0, 40.0, 11.0).is_err());
     println!(
         "bitstream: {} bytes, {} / {} LCs, Fmax nextpnr {:.2} MHz, icetime {:.2} MHz at a 12 MHz clock ({:.0} s)",
         bin.len(),
@@ -589,7 +589,7 @@ fn the_bitstream_is_produced_and_meets_timing() {
 /// The README's "On the board" figures are the design's constants.
 #[test]
 fn the_readme_framing_figures_are_the_design_ones() {
-    use raytri::rtl::board::bridge;
+    use raytri_rtl::board::bridge;
     let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
     let i = readme.find("## On the board").expect("README section \"On the board\"");
     let sec = &readme[i..];
@@ -608,7 +608,7 @@ fn the_readme_framing_figures_are_the_design_ones() {
         format!("the {}-byte replies", bridge::REPLY_BYTES),
         format!("needs {} clocks per bit", board::MIN_CLOCKS_PER_BIT),
         format!("at most {:.1} Mbaud", (board::BOARD_CLOCK_HZ / board::MIN_CLOCKS_PER_BIT) as f64 / 1e6),
-        format!("{} clocks per bit)", board::BOARD_CLOCK_HZ / raytri::host::engines::UART_SIM_BAUD),
+        format!("{} clocks per bit)", board::BOARD_CLOCK_HZ / raytri_sim::host::engines::UART_SIM_BAUD),
         format!("{} a byte other than", bridge::ERR_SYNC),
         format!("{} a framing error", bridge::ERR_FRAMING),
         format!("{} a short frame", bridge::ERR_TIMEOUT),
@@ -624,7 +624,7 @@ fn the_readme_framing_figures_are_the_design_ones() {
 /// enums' parameters), each with its reason.
 #[test]
 fn the_board_verilog_is_lint_clean() {
-    if !common::tool_present("verilator", raytri::sim::verilog::require(Simulator::Verilator)) {
+    if !common::tool_present("verilator", raytri_sim::verilog::require(Simulator::Verilator)) {
         return;
     }
     let dir = work("lint");

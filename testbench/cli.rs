@@ -5,8 +5,8 @@ mod common;
 
 use common::present;
 use rand::{rngs::StdRng, SeedableRng};
-use raytri::sim::dut::Backend;
-use raytri::sim::rti_cases;
+use raytri_sim::dut::Backend;
+use raytri_sim::rti_cases;
 use std::path::PathBuf;
 use std::process::Command;
 
@@ -34,7 +34,7 @@ fn verilog_writes_both_self_contained_files() {
 }
 
 /// A vector file with comments, blank lines, CRLF and upper-case hex.
-fn vector_file(cases: &[raytri::spec::Request]) -> String {
+fn vector_file(cases: &[raytri_spec::Request]) -> String {
     let mut s = String::from("# raytri cli test\n\n");
     for (i, c) in cases.iter().enumerate() {
         let words: Vec<String> = c.iter().map(|w| format!("{w:08X}")).collect();
@@ -102,7 +102,7 @@ fn sim_without_vectors_runs_the_built_in_case() {
     let o = raytri().args(["sim", "--vcd"]).arg(&vcd).output().unwrap();
     let out = String::from_utf8_lossy(&o.stdout);
     assert!(o.status.success(), "{out}{}", String::from_utf8_lossy(&o.stderr));
-    let hit = raytri::golden::cycle::latency(raytri::golden::model::Exit::Hit);
+    let hit = raytri_golden::cycle::latency(raytri_golden::model::Exit::Hit);
     assert!(
         out.contains("collision_o = 1") && out.contains(&format!("latency {hit} cycles")) && out.contains("agree"),
         "{out}"

@@ -22,7 +22,7 @@ fn readme_results_block_is_the_report_summary() {
 
 #[test]
 fn readme_latency_tables_are_the_design_ones() {
-    use raytri::golden::{cycle, model::Exit};
+    use raytri_golden::{cycle, model::Exit};
     let readme = read("README.md");
     let rows = [
         ("| `a` in (−ε, ε): parallel |", Exit::Parallel),
@@ -36,18 +36,18 @@ fn readme_latency_tables_are_the_design_ones() {
         let lat: u32 = line.split('|').nth(2).unwrap().trim().parse().unwrap();
         assert_eq!(lat, cycle::latency(e), "README latency of exit {e}: {line}");
     }
-    let (s, _) = raytri::rtl::accel::default_schedule();
+    let (s, _) = raytri_rtl::accel::default_schedule();
     assert!(
         readme.contains(&format!("{}-word register file", s.regs_used)),
         "README's register-file size is not the schedule's ({} words)",
         s.regs_used
     );
     assert!(
-        readme.contains(&format!("divisions are {}\ncycles apart", raytri::rtl::fpu::DIV_INTERVAL))
-            || readme.contains(&format!("divisions are {} cycles apart", raytri::rtl::fpu::DIV_INTERVAL)),
+        readme.contains(&format!("divisions are {}\ncycles apart", raytri_rtl::fpu::DIV_INTERVAL))
+            || readme.contains(&format!("divisions are {} cycles apart", raytri_rtl::fpu::DIV_INTERVAL)),
         "README's division interval is not the FPU's"
     );
-    for (code, &l) in raytri::rtl::fpu::LATENCY.iter().enumerate().take(5) {
+    for (code, &l) in raytri_rtl::fpu::LATENCY.iter().enumerate().take(5) {
         let line = readme
             .lines()
             .find(|x| x.starts_with(&format!("| {code} |")))
@@ -66,8 +66,8 @@ fn results_page_is_of_the_current_design() {
         .lines()
         .find(|l| l.starts_with("- Synthesized Verilog (FNV-1a 64 of each file): "))
         .expect("docs/results.md names the Verilog it synthesized");
-    for (name, text) in raytri::rtl::emit::all_designs() {
-        let h = raytri::synth::design_hash(&text);
+    for (name, text) in raytri_rtl::emit::all_designs() {
+        let h = raytri_flow::synth::design_hash(&text);
         assert!(
             line.contains(&format!("`{name}` {h}")),
             "docs/results.md is of another version of {name}.v (now {h}): {line}\n\
@@ -75,7 +75,7 @@ fn results_page_is_of_the_current_design() {
              --out docs --synth-report target/synth/report.json --readme README.md`"
         );
     }
-    let lat = raytri::golden::cycle::LATENCY;
+    let lat = raytri_golden::cycle::LATENCY;
     let row = format!("parallel {}, u {}, v {}, t {}, hit {}", lat.parallel, lat.u, lat.v, lat.t, lat.hit);
     assert!(page.contains(&row), "docs/results.md's latencies are not the cycle model's ({row})");
 }

@@ -7,11 +7,11 @@ mod common;
 
 use raytri::figures::bench::{self, Build, Outcome};
 use raytri::figures::throughput::{self, Clock, ExitMix, SynthSummary, Throughput};
-use raytri::golden::cycle;
-use raytri::golden::model::Exit;
+use raytri_golden::cycle;
+use raytri_golden::model::Exit;
 use raytri::render::{scene, trace};
-use raytri::sim::dut::{Backend, Dut, OpenDut, Options, Request, Response, WithOptions};
-use raytri::sim::verilog;
+use raytri_sim::dut::{Backend, Dut, OpenDut, Options, Request, Response, WithOptions};
+use raytri_sim::verilog;
 use std::path::PathBuf;
 use std::process::Command;
 

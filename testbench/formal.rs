@@ -1,10 +1,10 @@
-//! Formal verification (`raytri formal`, `src/formal/`): the port properties
+//! Formal verification (`raytri formal`, `flow/formal/`): the port properties
 //! of SPEC §3 proved unbounded on the emitted Verilog, and a planted bug
 //! caught with a counterexample trace; then the properties inside, the real
 //! FPU's and the covers (`raytri formal --out DIR` runs them all).
 mod common;
 
-use raytri::formal::{self, Design, Group, Options, Outcome, Report};
+use raytri_flow::formal::{self, Design, Group, Options, Outcome, Report};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -13,7 +13,7 @@ fn tools() -> bool {
 }
 
 fn out_dir(name: &str) -> PathBuf {
-    let d = raytri::sim::verilog::target_dir().join("formal-test").join(name);
+    let d = raytri_sim::verilog::target_dir().join("formal-test").join(name);
     let _ = std::fs::remove_dir_all(&d);
     d
 }

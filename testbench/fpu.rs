@@ -20,12 +20,12 @@ mod common;
 use common::{present, seed, strategies, tool_present, verify};
 use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
-use raytri::golden::fpu_ref::{self, op};
-use raytri::sim::fpu_cases::{self, Case, OPS};
-use raytri::sim::dut::Backend;
-use raytri::sim::fpu_driver::{self, Event, Issue, Schedule, When};
-use raytri::sim::fpu_score;
-use raytri::sim::verilog::{self, Simulator};
+use raytri_golden::fpu_ref::{self, op};
+use raytri_sim::fpu_cases::{self, Case, OPS};
+use raytri_sim::dut::Backend;
+use raytri_sim::fpu_driver::{self, Event, Issue, Schedule, When};
+use raytri_sim::fpu_score;
+use raytri_sim::verilog::{self, Simulator};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 
@@ -299,7 +299,7 @@ fn mismatch_report_is_readable_and_writes_vcd() {
     let vcds = fpu_score::write_mismatch_vcd(Backend::Native, &sched, &rep, "selftest", 4);
     assert_eq!(vcds.len(), 1, "no VCD written");
     let (path, reproduced) = &vcds[0];
-    assert!(path.starts_with(raytri::sim::verilog::target_dir()), "VCD outside target/: {}", path.display());
+    assert!(path.starts_with(raytri_sim::verilog::target_dir()), "VCD outside target/: {}", path.display());
     let vcd = std::fs::read_to_string(path).unwrap();
     assert!(vcd.contains("$enddefinitions") && vcd.contains("result_o"), "VCD {} looks empty", path.display());
     // The design itself is right, so the isolated re-run does not reproduce the fault.
@@ -316,7 +316,7 @@ fn packed_schedules_stream_at_documented_rates() {
     }
     let s = Schedule::packed(&[(op::DIV, 0, 0); 10]);
     assert_eq!(s.issues[0].when, When::After(1));
-    assert!(s.issues[1..].iter().all(|i| i.when == When::After(raytri::rtl::fpu::DIV_INTERVAL)));
+    assert!(s.issues[1..].iter().all(|i| i.when == When::After(raytri_rtl::fpu::DIV_INTERVAL)));
     // Mixed: add in cycle 1 (due 4), compare in 2 (due 3); a compare in 3
     // would be due with the add, so it waits until 4.
     let s = Schedule::packed(&[(op::ADD, 0, 0), (op::CMP, 0, 0), (op::CMP, 0, 0)]);
@@ -381,7 +381,7 @@ fn verilog_path_detects_a_planted_bug() {
     if !present(Backend::Icarus) {
         return;
     }
-    let good = raytri::rtl::emit::fpu_verilog();
+    let good = raytri_rtl::emit::fpu_verilog();
     // Mutation site: the rounder's round-up condition `guard & (sticky | lsb)`.
     let site = "(guard & (sticky | yd[32'h8]))";
     assert_eq!(
@@ -409,7 +409,7 @@ fn verilog_path_detects_a_planted_bug() {
 /// No declared name in the emitted Verilog is a Verilog-2005 reserved word.
 #[test]
 fn emitted_verilog_has_no_reserved_words() {
-    let v = raytri::rtl::emit::fpu_verilog();
+    let v = raytri_rtl::emit::fpu_verilog();
     let bad = verilog::reserved_word_declarations(&v);
     assert!(bad.is_empty(), "fpu.v declares reserved words (line, name): {bad:?}");
     // The check itself works.
@@ -420,14 +420,14 @@ fn emitted_fpu_file(dir: &str) -> std::path::PathBuf {
     let d = verilog::target_dir().join(dir);
     std::fs::create_dir_all(&d).unwrap();
     let p = d.join("fpu.v");
-    std::fs::write(&p, raytri::rtl::emit::fpu_verilog()).unwrap();
+    std::fs::write(&p, raytri_rtl::emit::fpu_verilog()).unwrap();
     p
 }
 
 /// `yosys synth` of fpu.v: `check -assert` passes, no latch is inferred.
 #[test]
 fn yosys_synth_no_latch() {
-    if !tool_present("yosys", raytri::tools::require("yosys").map(|_| ())) {
+    if !tool_present("yosys", raytri_tools::require("yosys").map(|_| ())) {
         return;
     }
     let v = emitted_fpu_file("fpu-yosys");
@@ -449,7 +449,7 @@ fn yosys_synth_no_latch() {
 /// Verilator `--lint-only -Wall` on fpu.v with the waivers of `synth/lint.vlt` is clean.
 #[test]
 fn verilator_lint_wall() {
-    if !tool_present("verilator", raytri::tools::require("verilator").map(|_| ())) {
+    if !tool_present("verilator", raytri_tools::require("verilator").map(|_| ())) {
         return;
     }
     let v = emitted_fpu_file("fpu-lint");

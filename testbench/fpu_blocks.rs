@@ -1,5 +1,5 @@
 //! Each FPU sub-block on its own (issue 9 §5), on the native Rust-HDL
-//! simulation, against the golden FPU oracles of `src/golden/fpu_ref.rs`:
+//! simulation, against the golden FPU oracles of `golden/fpu_ref.rs`:
 //!
 //! - `Unpack`: the class bits, and the exact value of every finite operand
 //!   (the host CPU's own decoding of the binary32 word);
@@ -19,16 +19,16 @@
 //! in `fpu.rs`.
 mod common;
 
-use raytri::golden::fpu_ref::{self, op};
-use raytri::rtl::fpu::addsub::AddCore;
-use raytri::rtl::fpu::divide::Divider;
-use raytri::rtl::fpu::mul::MulCore;
-use raytri::rtl::fpu::round::Round;
-use raytri::rtl::fpu::round_prep::RoundPrep;
-use raytri::rtl::fpu::unpack::Unpack;
-use raytri::rtl::fpu::DIV_CYCLES;
-use raytri::sim::fpu_cases::{self, PAIR_KINDS, SPECIALS};
-use raytri::sim::native::{settle, Clocked};
+use raytri_golden::fpu_ref::{self, op};
+use raytri_rtl::fpu::addsub::AddCore;
+use raytri_rtl::fpu::divide::Divider;
+use raytri_rtl::fpu::mul::MulCore;
+use raytri_rtl::fpu::round::Round;
+use raytri_rtl::fpu::round_prep::RoundPrep;
+use raytri_rtl::fpu::unpack::Unpack;
+use raytri_rtl::fpu::DIV_CYCLES;
+use raytri_sim::fpu_cases::{self, PAIR_KINDS, SPECIALS};
+use raytri_sim::native::{settle, Clocked};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 

@@ -7,8 +7,8 @@
 
 mod common;
 
-use raytri::golden::{cycle, model};
-use raytri::vectors::OutputLine;
+use raytri_golden::{cycle, model};
+use raytri_spec::vectors::OutputLine;
 use rand::SeedableRng;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -20,11 +20,11 @@ fn generated() -> PathBuf {
 }
 
 fn fusesoc_present() -> bool {
-    common::tool_present("fusesoc", raytri::tools::require("fusesoc").map(|_| ()))
+    common::tool_present("fusesoc", raytri_tools::require("fusesoc").map(|_| ()))
 }
 
 fn fusesoc(work: &Path, args: &[&str]) -> String {
-    let out = Command::new(raytri::tools::require("fusesoc").expect("fusesoc"))
+    let out = Command::new(raytri_tools::require("fusesoc").expect("fusesoc"))
         .arg("--cores-root")
         .arg(generated())
         .args(args)
@@ -45,7 +45,7 @@ fn the_fusesoc_core_lints_simulates_and_sets_up_the_board() {
     if !fusesoc_present() {
         return;
     }
-    let work = raytri::sim::verilog::target_dir().join("fusesoc-test").join(std::process::id().to_string());
+    let work = raytri_sim::verilog::target_dir().join("fusesoc-test").join(std::process::id().to_string());
     let _ = std::fs::remove_dir_all(&work);
     std::fs::create_dir_all(&work).unwrap();
     let info = fusesoc(&work, &["core-info", CORE]);
@@ -53,12 +53,12 @@ fn the_fusesoc_core_lints_simulates_and_sets_up_the_board() {
         assert!(info.contains(&format!("\n{t} ")), "target {t} missing:\n{info}");
     }
     for t in ["lint", "lint_fpu"] {
-        if common::tool_present("verilator", raytri::sim::verilog::require(raytri::sim::verilog::Simulator::Verilator)) {
+        if common::tool_present("verilator", raytri_sim::verilog::require(raytri_sim::verilog::Simulator::Verilator)) {
             fusesoc(&work, &["run", "--target", t, CORE]);
         }
     }
     let mut rng = rand::rngs::StdRng::seed_from_u64(common::seed(3));
-    let cases = raytri::sim::rti_cases::random_mix(&mut rng, 40);
+    let cases = raytri_sim::rti_cases::random_mix(&mut rng, 40);
     let vec = work.join("vectors.txt");
     let lines: Vec<String> = cases.iter().map(|c| c.iter().map(|w| format!("{w:08x}")).collect::<Vec<_>>().join(" ")).collect();
     std::fs::write(&vec, lines.join("\n") + "\n").unwrap();
@@ -69,8 +69,8 @@ fn the_fusesoc_core_lints_simulates_and_sets_up_the_board() {
             OutputLine { collision: g.collision(), data_o: g.data_o, latency: cycle::latency(g.exit) }.to_string()
         })
         .collect();
-    for sim in raytri::sim::verilog::Simulator::ALL {
-        if !common::tool_present(sim.name(), raytri::sim::verilog::require(sim)) {
+    for sim in raytri_sim::verilog::Simulator::ALL {
+        if !common::tool_present(sim.name(), raytri_sim::verilog::require(sim)) {
             continue;
         }
         let out = work.join(format!("answers-{}.txt", sim.name()));
@@ -93,7 +93,7 @@ fn the_fusesoc_core_lints_simulates_and_sets_up_the_board() {
 /// the generator writes.
 #[test]
 fn the_committed_board_verilog_matches_the_generator() {
-    use raytri::rtl::board;
+    use raytri_rtl::board;
     let link = board::LinkConfig::for_baud(board::BOARD_CLOCK_HZ, board::DEFAULT_BAUD).unwrap();
     let path = generated().join("board").join(format!("{}.v", board::board_top::MODULE));
     let committed = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));

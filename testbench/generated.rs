@@ -11,7 +11,7 @@ const REFRESH: &str = "cargo run --release -- verilog --out rtl/generated";
 #[test]
 fn committed_verilog_matches_the_generator() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("rtl/generated");
-    let designs = raytri::rtl::emit::all_designs();
+    let designs = raytri_rtl::emit::all_designs();
     assert!(!designs.is_empty(), "all_designs() returned no design");
     let mut problems = Vec::new();
     for (name, text) in &designs {
@@ -41,7 +41,7 @@ fn committed_verilog_matches_the_generator() {
     let listing = dir.join("ray_triangle_intersection.schedule.txt");
     match std::fs::read_to_string(&listing) {
         Err(e) => problems.push(format!("{}: cannot read ({e})", listing.display())),
-        Ok(committed) if committed != raytri::rtl::emit::schedule_listing() => {
+        Ok(committed) if committed != raytri_rtl::emit::schedule_listing() => {
             problems.push(format!("{}: differs from the schedule the generator builds", listing.display()))
         }
         Ok(_) => {}

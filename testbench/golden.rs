@@ -8,7 +8,7 @@
 use glam::Vec3;
 use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
-use raytri::golden::model::{intersect, intersect_words, to_words, Exit, EPSILON, MISS_DATA};
+use raytri_golden::model::{intersect, intersect_words, to_words, Exit, EPSILON, MISS_DATA};
 use std::process::Command;
 
 /// The right triangle V0 (0,0,0), V1 (1,0,0), V2 (0,1,0) in the plane z = 0.
@@ -154,7 +154,7 @@ fn infinite_inputs_miss_at_the_exit_the_order_implies() {
 /// Cramer's rule in f64 on O + tD = V0 + u·edge1 + v·edge2, i.e.
 /// [-D | edge1 | edge2] (t, u, v)ᵀ = O - V0. A formulation independent of
 /// the model's operation order.
-fn solve_f64(w: &raytri::spec::Request) -> (f64, f64, f64, f64) {
+fn solve_f64(w: &raytri_spec::Request) -> (f64, f64, f64, f64) {
     let g = |i: usize| f32::from_bits(w[i]) as f64;
     let p = |i: usize| [g(i), g(i + 1), g(i + 2)];
     let (o, d, v0, v1, v2) = (p(0), p(3), p(6), p(9), p(12));
@@ -250,18 +250,18 @@ fn cli_prints_one_line_per_case_in_order() {
         to_words(Vec3::new(0.25, 0.25, 1.0), DZ, V0, V1, V2),    // behind
     ];
     let mut file = Vec::new();
-    raytri::vectors::write_cases(&mut file, "three directed cases", cases.iter().map(|c| (c, None))).unwrap();
+    raytri_spec::vectors::write_cases(&mut file, "three directed cases", cases.iter().map(|c| (c, None))).unwrap();
     file.extend_from_slice(b"\n# trailing comment\n");
     let path = tmp("three.vec");
     std::fs::write(&path, &file).unwrap();
     let out = raytri().args(["golden", "--vectors"]).arg(&path).output().unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    let lines = raytri::vectors::parse_outputs(&out.stdout).unwrap();
+    let lines = raytri_spec::vectors::parse_outputs(&out.stdout).unwrap();
     assert_eq!(lines.len(), 3);
     assert_eq!((lines[0].collision, lines[0].data_o), (true, 2.5f32.to_bits()));
     assert_eq!((lines[1].collision, lines[1].data_o), (false, 0x7F80_0000));
     assert_eq!((lines[2].collision, lines[2].data_o), (false, 0x7F80_0000));
-    use raytri::golden::cycle::latency;
+    use raytri_golden::cycle::latency;
     assert_eq!(
         [lines[0].latency, lines[1].latency, lines[2].latency],
         [latency(Exit::Hit), latency(Exit::Parallel), latency(Exit::T)]
@@ -283,7 +283,7 @@ fn cli_prints_one_line_per_case_in_order() {
 
 #[test]
 fn cli_rejects_a_malformed_file_and_prints_nothing() {
-    let good = raytri::vectors::format_case(&[0x3f80_0000; 15]);
+    let good = raytri_spec::vectors::format_case(&[0x3f80_0000; 15]);
     let path = tmp("bad.vec");
     std::fs::write(
         &path,

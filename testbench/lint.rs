@@ -11,12 +11,12 @@ fn waivers() -> std::path::PathBuf {
 
 #[test]
 fn verilator_lint_is_clean() {
-    if !common::tool_present("verilator_lint_is_clean", raytri::synth::require_tool("verilator").map(|_| ())) {
+    if !common::tool_present("verilator_lint_is_clean", raytri_flow::synth::require_tool("verilator").map(|_| ())) {
         return;
     }
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("lint");
     std::fs::create_dir_all(&dir).unwrap();
-    let designs = raytri::rtl::emit::all_designs();
+    let designs = raytri_rtl::emit::all_designs();
     assert!(!designs.is_empty(), "all_designs() returned no design");
     let mut failures = Vec::new();
     for (name, text) in &designs {
@@ -73,16 +73,16 @@ fn every_waiver_has_a_reason() {
 /// without tracing. (The FPU's testbench: `testbench/fpu.rs`.)
 #[test]
 fn accelerator_testbenches_lint_clean() {
-    if !common::tool_present("accelerator_testbenches_lint_clean", raytri::synth::require_tool("verilator").map(|_| ())) {
+    if !common::tool_present("accelerator_testbenches_lint_clean", raytri_flow::synth::require_tool("verilator").map(|_| ())) {
         return;
     }
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("lint-tb");
     std::fs::create_dir_all(&dir).unwrap();
     let design = dir.join("ray_triangle_intersection.v");
-    std::fs::write(&design, raytri::rtl::emit::accelerator_verilog()).unwrap();
+    std::fs::write(&design, raytri_rtl::emit::accelerator_verilog()).unwrap();
     let benches = [
-        ("rti_tb", raytri::sim::rti_driver::RTI_TB),
-        ("rti_req_tb", raytri::sim::rti_requests::RTI_REQ_TB),
+        ("rti_tb", raytri_sim::rti_driver::RTI_TB),
+        ("rti_req_tb", raytri_sim::rti_requests::RTI_REQ_TB),
     ];
     for (top, text) in benches {
         let tb = dir.join(format!("{top}.v"));

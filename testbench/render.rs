@@ -6,8 +6,8 @@
 mod common;
 
 use glam::Vec3;
-use raytri::golden::{cycle, model::Exit};
-use raytri::sim::dut::{Backend, Dut, OpenDut, Request, Response};
+use raytri_golden::{cycle, model::Exit};
+use raytri_sim::dut::{Backend, Dut, OpenDut, Request, Response};
 use raytri::render::scene::{self, Camera, Scene};
 use raytri::render::trace::{self, Accel, Settings};
 use std::process::Command;
@@ -348,11 +348,11 @@ fn cli_renders_a_png_of_the_asked_size() {
         .output()
         .unwrap();
     assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
-    let cases = raytri::vectors::parse(&std::fs::read(&vec).unwrap()).unwrap();
+    let cases = raytri_spec::vectors::parse(&std::fs::read(&vec).unwrap()).unwrap();
     assert_eq!(cases.len() as u64, lib.stats.total_tests());
     let hits = cases
         .iter()
-        .filter(|c| raytri::golden::model::intersect_words(c).collision())
+        .filter(|c| raytri_golden::model::intersect_words(c).collision())
         .count() as u64;
     assert_eq!(hits, lib.stats.exits[4]);
     let run = raytri()
@@ -375,7 +375,7 @@ fn cli_renders_a_png_of_the_asked_size() {
         .output()
         .unwrap();
     assert!(run.status.success());
-    assert_eq!(raytri::vectors::parse(&std::fs::read(&vec).unwrap()).unwrap().len(), 10);
+    assert_eq!(raytri_spec::vectors::parse(&std::fs::read(&vec).unwrap()).unwrap().len(), 10);
 
     // A user's OBJ file.
     let obj = dir.join("quad.obj");

@@ -55,6 +55,71 @@ fn metadata(features: &[&str]) -> Value {
     serde_json::from_slice(&out.stdout).expect("cargo metadata prints JSON")
 }
 
+/// The package ids `from` reaches through normal and build dependencies
+/// (transitively, `from` included; no dev-dependencies).
+fn reach(meta: &Value, from: &str) -> HashSet<String> {
+    let nodes: HashMap<&str, &Value> = meta["resolve"]["nodes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|n| (n["id"].as_str().unwrap(), n))
+        .collect();
+    let mut seen: HashSet<String> = HashSet::new();
+    let mut todo = vec![from.to_string()];
+    while let Some(id) = todo.pop() {
+        if !seen.insert(id.clone()) {
+            continue;
+        }
+        for d in nodes[id.as_str()]["deps"].as_array().unwrap() {
+            let kinds = d["dep_kinds"].as_array().unwrap();
+            if kinds.iter().any(|k| k["kind"].is_null() || k["kind"] == "build") {
+                todo.push(d["pkg"].as_str().unwrap().to_string());
+            }
+        }
+    }
+    seen
+}
+
+/// The names of the packages that workspace member `member` reaches.
+fn reached_by(meta: &Value, member: &str) -> BTreeSet<String> {
+    let packages = meta["packages"].as_array().unwrap();
+    let name_of = |id: &str| -> String {
+        packages.iter().find(|p| p["id"] == id).map(|p| p["name"].as_str().unwrap().to_string()).unwrap()
+    };
+    let id = packages
+        .iter()
+        .find(|p| p["name"] == member)
+        .unwrap_or_else(|| panic!("no workspace member {member}"))["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    reach(meta, &id).iter().map(|i| name_of(i)).collect()
+}
+
+/// The roles stay apart: the golden models reach neither Rust-HDL nor the
+/// RTL nor the harness, and the RTL does not reach the golden models, so
+/// neither can take its answers from the other. The compiler enforces it
+/// (a crate can only name what its manifest depends on); this keeps the
+/// manifests honest.
+#[test]
+fn golden_and_rtl_are_independent() {
+    let meta = metadata(&["softfloat"]);
+    let golden = reached_by(&meta, "raytri-golden");
+    for forbidden in ["rust-hdl", "raytri-rtl", "raytri-sim", "raytri-flow"] {
+        assert!(!golden.contains(forbidden), "raytri-golden reaches {forbidden}: {golden:?}");
+    }
+    let rtl = reached_by(&meta, "raytri-rtl");
+    assert!(rtl.contains("rust-hdl"), "the walk is broken: raytri-rtl does not reach rust-hdl");
+    for forbidden in ["raytri-golden", "raytri-sim", "raytri-flow"] {
+        assert!(!rtl.contains(forbidden), "raytri-rtl reaches {forbidden}: {rtl:?}");
+    }
+    println!(
+        "setup: raytri-golden reaches {} packages, none of them rust-hdl or the RTL; raytri-rtl reaches {}, not the golden models",
+        golden.len(),
+        rtl.len()
+    );
+}
+
 /// The packages the `raytri` binary's build reaches (normal and build
 /// dependencies, transitively; no dev-dependencies), each with the tools a
 /// new machine lacks that its build step runs.
@@ -65,29 +130,11 @@ fn offenders(meta: &Value) -> (usize, Vec<String>) {
         .iter()
         .map(|p| (p["id"].as_str().unwrap(), p))
         .collect();
-    let nodes: HashMap<&str, &Value> = meta["resolve"]["nodes"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|n| (n["id"].as_str().unwrap(), n))
-        .collect();
     let root = meta["resolve"]["root"].as_str().expect("a root package");
-    let mut seen: HashSet<&str> = HashSet::new();
-    let mut todo = vec![root];
-    while let Some(id) = todo.pop() {
-        if !seen.insert(id) {
-            continue;
-        }
-        for d in nodes[id]["deps"].as_array().unwrap() {
-            let kinds = d["dep_kinds"].as_array().unwrap();
-            if kinds.iter().any(|k| k["kind"].is_null() || k["kind"] == "build") {
-                todo.push(d["pkg"].as_str().unwrap());
-            }
-        }
-    }
+    let seen = reach(meta, root);
     let mut found = BTreeSet::new();
     for id in &seen {
-        let p = packages[id];
+        let p = packages[id.as_str()];
         let name = p["name"].as_str().unwrap();
         // Build dependencies of this package on a tool-wrapping crate.
         for d in p["dependencies"].as_array().unwrap() {
@@ -145,7 +192,7 @@ fn the_check_sees_cmake_under_the_softfloat_feature() {
     println!("setup: under --features softfloat the check flags: {}", bad.join("; "));
 }
 
-/// `./test.sh` installs from `tools.tsv`, the list `raytri::tools` looks up:
+/// `./test.sh` installs from `tools.tsv`, the list `raytri_tools` looks up:
 /// the script really reads that file and builds with the oracle on.
 #[test]
 fn test_script_installs_from_the_tool_list() {
@@ -155,6 +202,6 @@ fn test_script_installs_from_the_tool_list() {
         script.contains("--features softfloat"),
         "test.sh does not build the SoftFloat oracle"
     );
-    let cmake = raytri::tools::entry("cmake");
+    let cmake = raytri_tools::entry("cmake");
     assert_eq!(cmake.package, "cmake");
 }

@@ -5,7 +5,7 @@
 //! equivalents, or Fmax on iCE40 HX8K below 25 MHz.
 mod common;
 
-use raytri::synth;
+use raytri_flow::synth;
 use std::path::Path;
 use std::process::Command;
 
@@ -15,10 +15,10 @@ const ACCEL: &str = "ray_triangle_intersection";
 #[test]
 fn synthesis_meets_the_bars() {
     let test = "synthesis_meets_the_bars";
-    if !common::tool_present(test, raytri::synth::require_tool("yosys").map(|_| ())) {
+    if !common::tool_present(test, raytri_flow::synth::require_tool("yosys").map(|_| ())) {
         return;
     }
-    if !common::tool_present(test, raytri::synth::require_tool("nextpnr-ice40").map(|_| ())) {
+    if !common::tool_present(test, raytri_flow::synth::require_tool("nextpnr-ice40").map(|_| ())) {
         return;
     }
     let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join("synth");
@@ -33,7 +33,7 @@ fn synthesis_meets_the_bars() {
         .unwrap_or_else(|e| panic!("the synthesis flow failed: {e:#}"));
 
     // The accelerator was synthesized, placed and routed.
-    assert!(raytri::rtl::emit::all_designs().iter().any(|(n, _)| *n == ACCEL), "{ACCEL} is not a design");
+    assert!(raytri_rtl::emit::all_designs().iter().any(|(n, _)| *n == ACCEL), "{ACCEL} is not a design");
     let got: Vec<String> = report.designs.iter().map(|d| d.name.clone()).collect();
     assert_eq!(got, [ACCEL], "the report must cover the design asked for");
     for d in &report.designs {
@@ -88,7 +88,7 @@ fn missing_tool_is_a_clear_error() {
 /// An unknown --design is rejected with the list of designs.
 #[test]
 fn unknown_design_is_a_clear_error() {
-    if !common::tool_present("unknown_design_is_a_clear_error", raytri::synth::require_tool("yosys").map(|_| ())) {
+    if !common::tool_present("unknown_design_is_a_clear_error", raytri_flow::synth::require_tool("yosys").map(|_| ())) {
         return;
     }
     let out = Command::new(env!("CARGO_BIN_EXE_raytri"))

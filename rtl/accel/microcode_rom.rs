@@ -16,7 +16,7 @@
 //! and Verilator proves the two equal. Like the `DFF` widget, the register
 //! has an `initial` value, which nothing relies on (`rst` resets it).
 use super::microcode::{Microcode, PC_BITS};
-use crate::rtl::prelude::*;
+use crate::prelude::*;
 
 /// Width of an issue word.
 pub const ISSUE_BITS: usize = 17;

@@ -25,7 +25,7 @@ pub enum FpuOp {
 impl FpuOp {
     /// Latency in cycles, from `rtl::fpu::LATENCY`.
     pub fn latency(self) -> u32 {
-        crate::rtl::fpu::LATENCY[self as usize]
+        crate::fpu::LATENCY[self as usize]
     }
 }
 

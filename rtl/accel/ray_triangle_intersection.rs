@@ -38,8 +38,8 @@ use super::microcode_rom::MicrocodeRom;
 use super::program::moller_trumbore;
 use super::regfile::RegFile;
 use super::schedule::{schedule, Schedule};
-use crate::rtl::fpu::{code, Fpu};
-use crate::rtl::prelude::*;
+use crate::fpu::{code, Fpu};
+use crate::prelude::*;
 use std::sync::OnceLock;
 
 pub use fsm::State;

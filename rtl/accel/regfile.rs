@@ -14,7 +14,7 @@
 //! flops plus read multiplexers after synthesis; no reset — data, not
 //! control state), and the cross-simulation of the whole accelerator against
 //! Icarus and Verilator proves the model and the Verilog equal.
-use crate::rtl::prelude::*;
+use crate::prelude::*;
 
 #[derive(LogicBlock)]
 pub struct RegFile {

@@ -329,7 +329,7 @@ impl Placer<'_> {
             let mut t = ready;
             loop {
                 let div_ok = o.op != FpuOp::Div
-                    || divs.iter().all(|&d| t.abs_diff(d) >= crate::rtl::fpu::DIV_INTERVAL);
+                    || divs.iter().all(|&d| t.abs_diff(d) >= crate::fpu::DIV_INTERVAL);
                 if !taken(&issue_taken, t) && !taken(&due_taken, t + self.lat[i]) && div_ok {
                     break;
                 }
@@ -400,7 +400,7 @@ impl Schedule {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::rtl::accel::program::moller_trumbore;
+    use crate::accel::program::moller_trumbore;
 
     #[test]
     fn schedule_obeys_the_fpu_rules() {

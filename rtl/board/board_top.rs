@@ -28,8 +28,8 @@
 //! refused frame until the next result), `leds[4]` in reset (power-on or
 //! break), `leds[7:5]` off.
 use super::{Bridge, LinkConfig, UartRx, UartTx};
-use crate::rtl::accel::RayTriangleIntersection;
-use crate::rtl::prelude::*;
+use crate::accel::RayTriangleIntersection;
+use crate::prelude::*;
 
 /// The Verilog module name of the board top.
 pub const MODULE: &str = "raytri_hx8k";

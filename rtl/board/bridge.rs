@@ -59,7 +59,7 @@
 //! or a quiet period is in progress; `hit_o` shows the last result's
 //! `collision_o`; `err_o` is high from an error until the next result.
 use super::LinkConfig;
-use crate::rtl::prelude::*;
+use crate::prelude::*;
 
 /// The first byte of every request.
 pub const SYNC: u8 = 0xA5;

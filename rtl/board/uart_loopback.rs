@@ -9,7 +9,7 @@
 //! `BoardTop`; a byte received while the previous echo is still being sent
 //! is not echoed (the count still shows it).
 use super::{UartRx, UartTx};
-use crate::rtl::prelude::*;
+use crate::prelude::*;
 
 #[derive(LogicBlock)]
 pub struct UartLoopback {

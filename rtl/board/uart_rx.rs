@@ -18,7 +18,7 @@
 //! high again at its middle is a glitch and is ignored. The receiver looks
 //! for the next start bit from the middle of the stop bit on, so a sender
 //! up to half a bit per frame faster is still received.
-use crate::rtl::prelude::*;
+use crate::prelude::*;
 
 /// The receiver's FSM.
 /// The FSM's states (in a module of its own: `LogicState` expands to

@@ -13,7 +13,7 @@
 //! is low again, so the stop bit of back-to-back bytes lasts one cycle
 //! longer than the others. `rst` returns the line to idle
 //! (high) in the next cycle, cutting a byte short.
-use crate::rtl::prelude::*;
+use crate::prelude::*;
 
 #[derive(LogicBlock)]
 pub struct UartTx {

@@ -15,7 +15,7 @@
 //! a cancellation of more than one bit can only happen for shifts ≤ 1, where
 //! nothing has been shifted out. An exact zero sum gets the sign +0 (round to
 //! nearest even).
-use crate::rtl::prelude::*;
+use crate::prelude::*;
 
 #[derive(LogicBlock, Default)]
 pub struct AddCore {

@@ -4,7 +4,7 @@
 //! `result_o = {28'b0, unordered, gt, eq, lt}`: exactly one of the four bits
 //! is set. Any NaN operand gives `unordered`; −0 equals +0. `nv_o` (invalid)
 //! is raised only for a signaling-NaN operand (quiet predicate).
-use crate::rtl::prelude::*;
+use crate::prelude::*;
 
 #[derive(LogicBlock, Default)]
 pub struct Compare {

@@ -17,7 +17,7 @@
 //!
 //! Special-case results ride along unchanged (`sp_*`), so every division has
 //! the same latency. A `start_i` while busy restarts the unit.
-use crate::rtl::prelude::*;
+use crate::prelude::*;
 
 /// Quotient bits produced: 24 of the significand, 2 guard bits, and bit 27
 /// for a ≥ b (`sig_o` layout above).

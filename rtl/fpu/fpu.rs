@@ -44,7 +44,7 @@ use super::round::Round;
 use super::round_prep::RoundPrep;
 use super::special::Special;
 use super::unpack::Unpack;
-use crate::rtl::prelude::*;
+use crate::prelude::*;
 
 /// Operation codes of `op_i`.
 pub mod op {
@@ -166,11 +166,11 @@ pub struct Fpu {
 }
 
 impl Fpu {
-    /// The FPU of configuration `cfg` (see [`crate::config::FpuConfig`]).
+    /// The FPU of configuration `cfg` (see [`raytri_spec::config::FpuConfig`]).
     /// Only the default FPU (depth 3, 2 quotient bits a cycle) is built so
     /// far; any other is refused.
-    pub fn new(cfg: crate::config::FpuConfig) -> Fpu {
-        assert_eq!(cfg, crate::config::DEFAULT.fpu, "only the default FPU is built so far: {cfg:?}");
+    pub fn new(cfg: raytri_spec::config::FpuConfig) -> Fpu {
+        assert_eq!(cfg, raytri_spec::config::DEFAULT.fpu, "only the default FPU is built so far: {cfg:?}");
         Fpu::default()
     }
 }

@@ -13,7 +13,7 @@
 //! With both significands normalised (bit 23 set), P ∈ [2^46, 2^48). The
 //! output uses the rounder's layout (`addsub.rs`): `sig_o = P[47:20]` with
 //! every lower bit ORed into `sig_o[0]`; `exp_o = ea + eb − 127`.
-use crate::rtl::prelude::*;
+use crate::prelude::*;
 
 #[derive(LogicBlock, Default)]
 pub struct MulCore {

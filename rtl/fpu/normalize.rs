@@ -7,7 +7,7 @@
 //!
 //! Used by the unpacker (normalising subnormal significands) and by the
 //! rounder (normalising after cancellation in add/sub).
-use crate::rtl::prelude::*;
+use crate::prelude::*;
 
 #[derive(LogicBlock, Default)]
 pub struct Normalize32 {

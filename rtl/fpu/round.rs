@@ -36,7 +36,7 @@
 //! x86 convention).
 use super::normalize::Normalize32;
 use super::fpu::{code, flag};
-use crate::rtl::prelude::*;
+use crate::prelude::*;
 
 #[derive(LogicBlock, Default)]
 pub struct Round {

@@ -14,7 +14,7 @@
 //! | 9     | `ge255`  | `e ≥ 255`: overflow |
 //! | 10    | `ez`     | `e = 0` |
 //! | 15:11 | `sh`     | denormalising shift `min(1 − e, 31)` when `le0`, else 0 |
-use crate::rtl::prelude::*;
+use crate::prelude::*;
 
 #[derive(LogicBlock, Default)]
 pub struct RoundPrep {

@@ -22,7 +22,7 @@
 //! | div     | x / 0 (x finite, non-zero)   | ±∞                | DZ |
 //! | div     | 0 / x                        | ±0                | – |
 use super::fpu::{code, flag};
-use crate::rtl::prelude::*;
+use crate::prelude::*;
 
 #[derive(LogicBlock, Default)]
 pub struct Special {

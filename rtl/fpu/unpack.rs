@@ -16,7 +16,7 @@
 //! `inf_o`; then `zero_o`; `sign_o`/`exp_o`/`sig_o` are meaningful only when
 //! none of them is set (`sign_o` is also meaningful for ±∞ and ±0).
 use super::normalize::Normalize32;
-use crate::rtl::prelude::*;
+use crate::prelude::*;
 
 #[derive(LogicBlock, Default)]
 pub struct Unpack {

@@ -8,7 +8,7 @@ use std::path::PathBuf;
 #[derive(clap::Args)]
 #[command(
     about = "Simulation speed: golden model, native Rust-HDL, Icarus, Verilator on the same vectors, checked against golden",
-    long_about = "Runs the same random intersection requests (raytri::sim::rti_cases::random_mix, fixed seed) \
+    long_about = "Runs the same random intersection requests (raytri_sim::rti_cases::random_mix, fixed seed) \
 through the golden model, the native Rust-HDL simulation, and the emitted Verilog under Icarus (request \
 testbench, files) and Verilator (in process) — the simulators through the serial protocol, back to back, and prints a Markdown table: build time (apart; \
 by default a cold build into a fresh cache entry, removed afterwards), the median run time of --runs runs, \
@@ -60,7 +60,7 @@ pub fn run(a: Args) -> Result<()> {
         .iter()
         .map(|n| bench::engine(n.trim(), !a.cached_build))
         .collect::<Result<Vec<_>>>()?;
-    let engines: Vec<&dyn raytri::sim::dut::OpenDut> = engines.iter().map(|e| e as _).collect();
+    let engines: Vec<&dyn raytri_sim::dut::OpenDut> = engines.iter().map(|e| e as _).collect();
     let quiet = a.quiet;
     let say = move |s: &str| {
         if !quiet {

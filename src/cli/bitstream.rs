@@ -1,8 +1,8 @@
 //! `raytri bitstream --board hx8k-breakout [--baud B] --out DIR`.
 use anyhow::Result;
 use clap::Parser;
-use raytri::bitstream;
-use raytri::rtl::board::DEFAULT_BAUD;
+use raytri_flow::bitstream;
+use raytri_rtl::board::DEFAULT_BAUD;
 use std::path::PathBuf;
 
 #[derive(Parser)]
@@ -28,7 +28,7 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> Result<()> {
-    let progress = raytri::synth::Progress::named(a.quiet, "raytri bitstream");
+    let progress = raytri_flow::synth::Progress::named(a.quiet, "raytri bitstream");
     let r = bitstream::run(&a.board, a.baud, &a.out, &progress);
     progress.finish();
     let b = r?;

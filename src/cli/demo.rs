@@ -2,9 +2,9 @@
 //! check it on one transaction in every simulator, render the default scene.
 use super::{render, sim, verilog};
 use anyhow::Result;
-use raytri::golden::cycle;
-use raytri::sim::dut::Backend;
-use raytri::sim::verilog::target_dir;
+use raytri_golden::cycle;
+use raytri_sim::dut::Backend;
+use raytri_sim::verilog::target_dir;
 
 #[derive(clap::Args)]
 #[command(
@@ -21,12 +21,12 @@ pub struct Args {}
 pub fn run(_: Args) -> Result<()> {
     let out = target_dir().join("raytri");
     println!("== 1. Verilog");
-    verilog::run(verilog::Args { out: out.join("verilog"), board: false, baud: raytri::rtl::board::DEFAULT_BAUD })?;
+    verilog::run(verilog::Args { out: out.join("verilog"), board: false, baud: raytri_rtl::board::DEFAULT_BAUD })?;
 
     println!("\n== 2. The built-in transaction, native simulation");
     sim::run(sim::Args { vectors: None, vcd: None, simulator: Backend::Native })?;
     let case = sim::default_case();
-    let g = raytri::golden::model::intersect_words(&case);
+    let g = raytri_golden::model::intersect_words(&case);
     for s in [Backend::Icarus, Backend::Verilator] {
         println!("\n== 2b. The same transaction on the emitted Verilog, {s}");
         if let Err(e) = s.available() {
@@ -49,7 +49,7 @@ pub fn run(_: Args) -> Result<()> {
     }
 
     println!("\n== 3. Latency per exit (start strobe to done_o; thesis: 796 cycles for a hit)");
-    for e in raytri::golden::model::Exit::ALL {
+    for e in raytri_golden::model::Exit::ALL {
         println!("  {:9} {:3} cycles", e.name(), cycle::latency(e));
     }
 

@@ -1,7 +1,7 @@
 //! `raytri formal --out DIR` — proofs of the protocol, the sequencer and the
 //! FPU's handshake (Yosys + ABC PDR), with a report and counterexample traces.
 use anyhow::{bail, Result};
-use raytri::formal::{self, Design, Group, Options};
+use raytri_flow::formal::{self, Design, Group, Options};
 use std::path::PathBuf;
 
 #[derive(clap::Args)]

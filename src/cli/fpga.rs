@@ -1,13 +1,13 @@
 //! `raytri fpga --port PORT [--baud B] --vectors FILE` — tests through the
 //! board, checked against the golden model.
 use anyhow::{Context, Result};
-use raytri::golden::{cycle, model};
-use raytri::host::driver::{Answer, Driver, Stats};
-use raytri::host::line::SerialLine;
-use raytri::host::engines;
-use raytri::spec::Request;
-use raytri::rtl::board::{self, LinkConfig};
-use raytri::vectors::{self, OutputLine};
+use raytri_golden::{cycle, model};
+use raytri_sim::host::driver::{Answer, Driver, Stats};
+use raytri_sim::host::line::SerialLine;
+use raytri_sim::host::engines;
+use raytri_spec::Request;
+use raytri_rtl::board::{self, LinkConfig};
+use raytri_spec::vectors::{self, OutputLine};
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -66,7 +66,7 @@ pub fn run(a: Args) -> Result<()> {
         let (ans, st) = drive(&mut d, &cases, a.quiet)?;
         (ans, st, d.line.describe())
     } else {
-        let line = raytri::host::line::PortLine::open(&a.port, a.baud)?;
+        let line = raytri_sim::host::line::PortLine::open(&a.port, a.baud)?;
         let mut d = Driver::new(line, engines::USB_SLACK);
         d.reset().with_context(|| format!("resetting the board on {}", a.port))?;
         let (ans, st) = drive(&mut d, &cases, a.quiet)?;
@@ -91,7 +91,7 @@ pub fn run(a: Args) -> Result<()> {
     let secs = stats.line_time.as_secs_f64();
     let rate = cases.len() as f64 / secs.max(1e-12);
     let baud = link.baud(board::BOARD_CLOCK_HZ);
-    let tp = raytri::bitstream::throughput(baud, board::BOARD_CLOCK_HZ as f64);
+    let tp = raytri_flow::bitstream::throughput(baud, board::BOARD_CLOCK_HZ as f64);
     eprintln!(
         "raytri fpga: {} tests on {line}: {} = golden, {mismatches} mismatches; {} resets after link problems",
         cases.len(),

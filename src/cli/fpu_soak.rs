@@ -15,7 +15,7 @@
 //! the cargo feature `softfloat` (its build needs CMake); the default binary
 //! says how to get one.
 use anyhow::Result;
-use raytri::sim::dut::Backend;
+use raytri_sim::dut::Backend;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum OpArg {
@@ -79,10 +79,10 @@ mod soak {
     use super::*;
     use anyhow::{bail, Context, Result};
     use indicatif::{ProgressBar, ProgressStyle};
-    use raytri::golden::fpu_ref::op_name;
-    use raytri::sim::fpu_cases::{self, OPS};
-    use raytri::sim::fpu_driver::{self, Schedule};
-    use raytri::sim::fpu_score::{self, Mismatch, KEEP};
+    use raytri_golden::fpu_ref::op_name;
+    use raytri_sim::fpu_cases::{self, OPS};
+    use raytri_sim::fpu_driver::{self, Schedule};
+    use raytri_sim::fpu_score::{self, Mismatch, KEEP};
     use std::path::PathBuf;
     use std::time::Instant;
 

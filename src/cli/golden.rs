@@ -1,8 +1,8 @@
 //! `raytri golden --vectors FILE` — run a vector file (SPEC §5) through the
 //! golden model and print `<collision> <data_o> <latency>` per case.
 use anyhow::{Context, Result};
-use raytri::golden::{cycle, model};
-use raytri::vectors::{self, OutputLine};
+use raytri_golden::{cycle, model};
+use raytri_spec::vectors::{self, OutputLine};
 use std::io::{Read, Write};
 use std::path::PathBuf;
 
@@ -11,7 +11,7 @@ use std::path::PathBuf;
     about = "Run a vector file through the golden model",
     long_about = "Runs each case of a vector file through the golden model (SPEC §2) and prints one line \
 per case, in input order: `<collision 0|1> <data_o as 8 hex digits> <latency in cycles>`. The latency \
-comes from the cycle model (src/golden/cycle.rs).\n\n\
+comes from the cycle model (golden/cycle.rs).\n\n\
 Vector file: one case per line, 15 words of exactly 8 hex digits separated by spaces, in the load order \
 O.x O.y O.z D.x D.y D.z V0.x V0.y V0.z V1.x V1.y V1.z V2.x V2.y V2.z; `#` starts a comment; blank \
 lines are skipped. The whole file is checked before anything is printed: a malformed line is reported \

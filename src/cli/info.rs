@@ -3,14 +3,14 @@
 //! documents), and the accelerator's latency per exit and microprogram (from
 //! the schedule it is built with).
 use anyhow::Result;
-use raytri::golden::fpu_ref::op_name;
-use raytri::rtl::fpu::{DIV_INTERVAL, LATENCY};
+use raytri_golden::fpu_ref::op_name;
+use raytri_rtl::fpu::{DIV_INTERVAL, LATENCY};
 
 #[derive(clap::Args)]
 #[command(
     about = "Print the FPU's latencies and rules and the accelerator's latency per exit",
     long_about = "Prints the FPU's operations, latencies and overlap rules, and the accelerator's latency \
-per exit of the algorithm (from the static schedule it is built with; the cycle model of src/golden/cycle.rs \
+per exit of the algorithm (from the static schedule it is built with; the cycle model of golden/cycle.rs \
 must agree, which testbench/accel.rs checks). --schedule also prints the microprogram, one line per cycle."
 )]
 pub struct Args {
@@ -41,8 +41,8 @@ pub fn run(a: Args) -> Result<()> {
     println!("ready_o is high or later. Overlapping is allowed if (1) no two results fall due in");
     println!("the same cycle and (2) divisions start >= {DIV_INTERVAL} cycles apart.");
     println!();
-    let (s, _) = raytri::rtl::accel::default_schedule();
-    use raytri::rtl::accel::program::ExitKind;
+    let (s, _) = raytri_rtl::accel::default_schedule();
+    use raytri_rtl::accel::program::ExitKind;
     println!("ray_triangle_intersection (rtl/accel/): latency from the start strobe to done_o,");
     println!("by exit of the algorithm (SPEC §2); a back-to-back stream adds 16 load cycles each:");
     for (name, k) in [
@@ -62,7 +62,7 @@ pub fn run(a: Args) -> Result<()> {
     );
     if a.schedule {
         println!();
-        print!("{}", raytri::rtl::emit::schedule_listing());
+        print!("{}", raytri_rtl::emit::schedule_listing());
     }
     Ok(())
 }

@@ -1,14 +1,14 @@
 //! `raytri render` — render a scene with every ray–triangle test on a chosen engine.
 use anyhow::Result;
 use raytri::render::{scene, trace};
-use raytri::host::engines;
-use raytri::sim::dut::{Backend, Dut, OpenDut, Request, Response};
+use raytri_sim::host::engines;
+use raytri_sim::dut::{Backend, Dut, OpenDut, Request, Response};
 use std::path::PathBuf;
 
 /// The engines: every back end of the accelerator, and the board.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum Engine {
-    /// The golden model (src/golden), latencies from the cycle model
+    /// The golden model (golden/), latencies from the cycle model
     Golden,
     /// The Rust-HDL model, simulated natively
     #[value(alias = "sim")]
@@ -135,7 +135,7 @@ pub fn run(a: Args) -> Result<()> {
     if a.port.is_some() && a.engine != Engine::Fpga {
         anyhow::bail!("--port is for --engine fpga");
     }
-    let default_baud = if a.engine == Engine::UartSim { engines::UART_SIM_BAUD } else { raytri::rtl::board::DEFAULT_BAUD };
+    let default_baud = if a.engine == Engine::UartSim { engines::UART_SIM_BAUD } else { raytri_rtl::board::DEFAULT_BAUD };
     let baud = a.baud.unwrap_or(default_baud);
     let factory: Box<dyn OpenDut> = match a.engine.backend() {
         Some(b) => {
@@ -182,7 +182,7 @@ pub fn run(a: Args) -> Result<()> {
             a.height,
             if a.no_bvh { " --no-bvh" } else { "" }
         );
-        raytri::vectors::write_cases(&mut file, &header, kept.iter().map(|c| (c, None)))?;
+        raytri_spec::vectors::write_cases(&mut file, &header, kept.iter().map(|c| (c, None)))?;
         if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
             std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
         }
@@ -248,7 +248,7 @@ pub fn run(a: Args) -> Result<()> {
         "accelerator          {} cycles ({} of latency + {} per test for the load)",
         s.accelerator_cycles(),
         s.latency_cycles,
-        raytri::golden::cycle::LOAD_CYCLES
+        raytri_golden::cycle::LOAD_CYCLES
     );
     Ok(())
 }

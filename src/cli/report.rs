@@ -74,7 +74,7 @@ pub struct Args {
 }
 
 /// The header line of the results page that fingerprints the synthesized
-/// Verilog (see `raytri::synth::design_hash`).
+/// Verilog (see `raytri_flow::synth::design_hash`).
 pub const DESIGNS_LINE: &str = "Synthesized Verilog (FNV-1a 64 of each file): ";
 
 /// One step: its command and what it gave.

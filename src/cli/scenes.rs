@@ -1,9 +1,9 @@
 //! `raytri scenes` — the thesis' Tables 5–8 redone: per scene, the workload,
 //! the golden engine's speed here, and the accelerator's cycles and speed.
 use anyhow::Result;
-use raytri::golden::cycle;
+use raytri_golden::cycle;
 use raytri::render::{scene, thesis, trace};
-use raytri::sim::dut::{Backend, OpenDut};
+use raytri_sim::dut::{Backend, OpenDut};
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
@@ -17,7 +17,7 @@ const PLACEHOLDER_MHZ: f64 = 250.0;
     long_about = "Renders each scene with the golden engine and prints a Markdown table: triangles, \
 rays traced, ray–triangle tests with the BVH and without (every ray against every triangle, as the \
 thesis' software), render time and rays/s on this machine, the accelerator's cycles (cycle model of \
-src/golden/cycle.rs: per test the 16-cycle serial load plus the exit's latency, tests back to back) \
+golden/cycle.rs: per test the 16-cycle serial load plus the exit's latency, tests back to back) \
 and its rays/s and frames/s at --clock-mhz, then the thesis' own figures (Tables 4, 5, 7, 8). \
 Each scene is also rendered small (--check-size) on --check-engine (default sim) and its image and cycles are \
 compared with the golden engine and the cycle model (--no-check skips it)."

@@ -2,8 +2,8 @@
 //! through the cycle-accurate simulation of the accelerator, over its serial
 //! protocol, and print `<collision> <data_o> <latency>` per case.
 use anyhow::{Context, Result};
-use raytri::sim::dut::{Backend, Options, Request, Response};
-use raytri::vectors::{self, OutputLine};
+use raytri_sim::dut::{Backend, Options, Request, Response};
+use raytri_spec::vectors::{self, OutputLine};
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
@@ -43,7 +43,7 @@ pub fn default_case() -> Request {
     let o = [0.0f32, 0.35, -1.0];
     let c = [0, 1, 2].map(|i| (v0[i] + v1[i] + v2[i]) / 3.0);
     let d = [0, 1, 2].map(|i| c[i] - o[i]);
-    raytri::sim::rti_cases::words(o, d, v0, v1, v2)
+    raytri_sim::rti_cases::words(o, d, v0, v1, v2)
 }
 
 /// Answers `cases` on `backend`, over the serial protocol (a VCD of the run
@@ -99,18 +99,18 @@ pub fn run(a: Args) -> Result<()> {
         }
     }
     if let Some(v) = &a.vcd {
-        let save = raytri::sim::gtkw::write_for(v)?;
+        let save = raytri_sim::gtkw::write_for(v)?;
         eprintln!("VCD written to {} (open with `gtkwave {}`)", v.display(), save.display());
     }
     Ok(())
 }
 
 fn run_default(a: &Args) -> Result<()> {
-    let dir = raytri::sim::verilog::target_dir().join("raytri");
+    let dir = raytri_sim::verilog::target_dir().join("raytri");
     let vcd = a.vcd.clone().unwrap_or_else(|| dir.join("sim-default.vcd"));
     let case = default_case();
     let r = run_on(a.simulator, &[case], Some(&vcd))?[0];
-    let g = raytri::golden::model::intersect_words(&case);
+    let g = raytri_golden::model::intersect_words(&case);
     println!("built-in case: ray O = (0, 0.35, -1) through the centroid of the thesis' default-scene triangle");
     for (k, n) in ["O", "D", "V0", "V1", "V2"].iter().enumerate() {
         let v: Vec<String> = case[3 * k..3 * k + 3].iter().map(|x| format!("{x:08x} ({:e})", f32::from_bits(*x))).collect();
@@ -124,7 +124,7 @@ fn run_default(a: &Args) -> Result<()> {
         r.latency,
         a.simulator
     );
-    let model_latency = raytri::golden::cycle::latency(g.exit);
+    let model_latency = raytri_golden::cycle::latency(g.exit);
     let agree = r.collision == g.collision() && r.data == g.data_o && r.latency == model_latency;
     println!(
         "golden:  collision {}, data {:08x}, exit {}, latency {} (cycle model) — {}",
@@ -134,11 +134,11 @@ fn run_default(a: &Args) -> Result<()> {
         model_latency,
         if agree { "agree" } else { "DISAGREE" }
     );
-    let save = raytri::sim::gtkw::write_for(&vcd)?;
+    let save = raytri_sim::gtkw::write_for(&vcd)?;
     println!("VCD: {} (open with `gtkwave {}`: ports, FSM, pc, FPU handshake)", vcd.display(), save.display());
     if a.simulator == Backend::Native {
         let svg = vcd.with_extension("svg");
-        for p in raytri::sim::wave::transaction_svg(&vcd, &svg, r.latency)? {
+        for p in raytri_sim::wave::transaction_svg(&vcd, &svg, r.latency)? {
             println!("waveform: {}", p.display());
         }
     }

@@ -2,10 +2,10 @@
 use anyhow::{bail, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use rand::{rngs::StdRng, SeedableRng};
-use raytri::golden::{cycle, model};
-use raytri::sim::dut::{Backend, Request};
-use raytri::sim::rti_cases;
-use raytri::sim::rti_plan::{self, Expected, Options};
+use raytri_golden::{cycle, model};
+use raytri_sim::dut::{Backend, Request};
+use raytri_sim::rti_cases;
+use raytri_sim::rti_plan::{self, Expected, Options};
 use rayon::prelude::*;
 use std::sync::Mutex;
 use std::time::Instant;

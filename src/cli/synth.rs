@@ -1,6 +1,6 @@
 //! `raytri synth --out DIR` — the open synthesis flow and its report.
 use anyhow::{bail, Result};
-use raytri::synth;
+use raytri_flow::synth;
 use std::path::PathBuf;
 
 #[derive(clap::Args)]

@@ -10,7 +10,7 @@ use std::path::PathBuf;
     about = "Throughput table: intersections/s = Fmax / cycles per exit, best, worst, scene mean, beside the thesis",
     long_about = "Prints a Markdown table of one accelerator unit's throughput: for the best case (the \
 earliest exit), the worst (the longest, the hit), the mean over a scene's ray–triangle tests, and every \
-exit of the algorithm, the latency (cycle model src/golden/cycle.rs) and two rates:\n\n\
+exit of the algorithm, the latency (cycle model golden/cycle.rs) and two rates:\n\n\
   compute-bound  = Fmax / latency           (the datapath alone)\n\
   stream-bound   = Fmax / (16 + latency)    (one unit fed back to back: the serial protocol's\n\
                                              15 load cycles + start strobe precede every computation)\n\n\

@@ -23,7 +23,7 @@ pub struct Args {
     #[arg(long)]
     pub board: bool,
     /// The board top's baud rate (with --board)
-    #[arg(long, default_value_t = raytri::rtl::board::DEFAULT_BAUD, requires = "board")]
+    #[arg(long, default_value_t = raytri_rtl::board::DEFAULT_BAUD, requires = "board")]
     pub baud: u32,
 }
 
@@ -34,10 +34,10 @@ pub fn run(a: Args) -> Result<()> {
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("cannot create {}", a.out.display()))?;
     let designs = if a.board {
-        let link = raytri::rtl::board::LinkConfig::for_baud(raytri::rtl::board::BOARD_CLOCK_HZ, a.baud)?;
-        vec![(raytri::rtl::board::board_top::MODULE, raytri::rtl::board::board_verilog(&link))]
+        let link = raytri_rtl::board::LinkConfig::for_baud(raytri_rtl::board::BOARD_CLOCK_HZ, a.baud)?;
+        vec![(raytri_rtl::board::board_top::MODULE, raytri_rtl::board::board_verilog(&link))]
     } else {
-        raytri::rtl::emit::all_designs()
+        raytri_rtl::emit::all_designs()
     };
     for (name, text) in designs {
         let path = a.out.join(format!("{name}.v"));
@@ -46,7 +46,7 @@ pub fn run(a: Args) -> Result<()> {
     }
     if !a.board {
         let path = a.out.join(SCHEDULE_FILE);
-        std::fs::write(&path, raytri::rtl::emit::schedule_listing())
+        std::fs::write(&path, raytri_rtl::emit::schedule_listing())
             .with_context(|| format!("cannot write {}", path.display()))?;
         println!("wrote {} (the microprogram, as `raytri info --schedule` lists it)", path.display());
     }

@@ -2,13 +2,13 @@
 //! — the golden model, the native Rust-HDL simulation, and the emitted
 //! Verilog under Icarus and Verilator — and whether they all answer alike.
 //!
-//! - Vectors: [`crate::sim::rti_cases::random_mix`] from a fixed seed (every
+//! - Vectors: [`raytri_sim::rti_cases::random_mix`] from a fixed seed (every
 //!   stimulus category of the accelerator's testbench, so every exit).
-//! - Every engine is a [`crate::sim::dut::Dut`] opened from its
+//! - Every engine is a [`raytri_sim::dut::Dut`] opened from its
 //!   [`Backend`]; each simulator runs the vectors through the serial
 //!   protocol, back to back (the Rust driver on the native and the Verilated
 //!   model, the request testbench `tb/rti_req_tb.v` under Icarus); the
-//!   golden model calls [`crate::golden::model::intersect_words`] on each.
+//!   golden model calls [`raytri_golden::model::intersect_words`] on each.
 //! - Build time (Icarus, Verilator) is measured apart: by default a cold
 //!   build into a fresh cache entry (removed afterwards); run times are the
 //!   median of N runs, each a whole pass over the vectors including the
@@ -17,10 +17,10 @@
 //! - Every run of every engine is checked against the golden model, bit for
 //!   bit (`collision_o`, the 32 bits of `data_o`), and each simulator's
 //!   measured latencies against the cycle model ([`check`]).
-use crate::golden::{cycle, model};
-use crate::sim::dut::{self, Backend, OpenDut, Options, WithOptions};
-use crate::sim::rti_cases;
-use crate::spec::{Request, Response};
+use raytri_golden::{cycle, model};
+use raytri_sim::dut::{self, Backend, OpenDut, Options, WithOptions};
+use raytri_sim::rti_cases;
+use raytri_spec::{Request, Response};
 use anyhow::Result;
 use rand::SeedableRng;
 use serde_json::{json, Value};
@@ -508,7 +508,7 @@ impl Bench {
             .collect();
         let _ = writeln!(
             o,
-            "Method: the same {} requests for every engine: `raytri::sim::rti_cases::random_mix` with seed {} \
+            "Method: the same {} requests for every engine: `raytri_sim::rti_cases::random_mix` with seed {} \
              (every stimulus category of the accelerator's testbench; by exit: {}). The simulators get them through the \
              serial protocol, back to back (15 words, the start strobe, the next request in the cycle after `done_o`): \
              the Rust driver `rti_requests::drive` for the Rust-HDL model and for the Verilated model (in process, \
@@ -545,7 +545,7 @@ impl Bench {
         json!({
             "vectors": self.vectors,
             "seed": self.seed,
-            "generator": "raytri::sim::rti_cases::random_mix",
+            "generator": "raytri_sim::rti_cases::random_mix",
             "runs": self.runs,
             "exits": model::Exit::ALL.iter().zip(self.exits).map(|(e, n)| (e.name().to_string(), json!(n))).collect::<serde_json::Map<_, _>>(),
             "all_agree": self.all_agree(),

@@ -7,7 +7,7 @@
 //! ```
 //!
 //! - *latency*: cycles from the start strobe to `done_o`, per exit of the
-//!   algorithm, from the cycle model [`crate::golden::cycle`] (the design's
+//!   algorithm, from the cycle model [`raytri_golden::cycle`] (the design's
 //!   static schedule; `testbench/accel.rs` checks every simulated
 //!   transaction against it);
 //! - *load*: the serial protocol (SPEC §3) takes the 15 input words one per
@@ -27,10 +27,10 @@
 //!
 //! Beside them: the thesis' accelerator (SPEC §1) and its Table 11 of
 //! rays/s, cited as the thesis printed them.
-use crate::golden::cycle;
-use crate::golden::model::Exit;
+use raytri_golden::cycle;
+use raytri_golden::model::Exit;
 use crate::render::{scene, thesis, trace};
-use crate::sim::dut::Backend;
+use raytri_sim::dut::Backend;
 use anyhow::{anyhow, bail, Context, Result};
 use serde_json::{json, Value};
 use std::fmt::Write as _;
@@ -638,7 +638,7 @@ impl Throughput {
         let lat = cycle::LATENCY;
         let mut c = format!(
             "Method: intersections/s = Fmax / cycles per intersection. Fmax: {}. \
-             Latency per exit (cycles from the start strobe to `done_o`): the cycle model src/golden/cycle.rs \
+             Latency per exit (cycles from the start strobe to `done_o`): the cycle model golden/cycle.rs \
              (parallel {}, u {}, v {}, t {}, hit {}), the design's static schedule, which testbench/accel.rs checks \
              against every simulated transaction. **Compute-bound** = Fmax / latency: the datapath alone, as if the \
              15 operands were already loaded. **Stream-bound** = Fmax / ({} + latency): the serial protocol takes the \

@@ -1,5 +1,5 @@
 //! The thesis' scenes rendered through a model of the accelerator: every
-//! ray–triangle test goes through a [`crate::sim::dut::Dut`] (the golden
+//! ray–triangle test goes through a [`raytri_sim::dut::Dut`] (the golden
 //! model, the native simulation, or the Verilog under Icarus or Verilator,
 //! in batches: one traversal round of one tile per call), so the picture is
 //! made by the hardware's arithmetic, and the tests counted give the

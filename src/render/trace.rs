@@ -22,12 +22,12 @@
 //! integer sums. Engines that agree bit for bit give byte-identical images.
 
 use super::bvh::Bvh;
-use crate::golden::cycle::exit_of;
-use crate::golden::model::Exit;
-use crate::sim::dut::{Dut, OpenDut};
-use crate::spec::Request;
+use raytri_golden::cycle::exit_of;
+use raytri_golden::model::Exit;
+use raytri_sim::dut::{Dut, OpenDut};
+use raytri_spec::Request;
 use super::scene::{Material, Scene};
-use crate::golden::cycle;
+use raytri_golden::cycle;
 use anyhow::Result;
 use glam::Vec3;
 use rayon::prelude::*;

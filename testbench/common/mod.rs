@@ -4,11 +4,11 @@
 
 pub mod strategies;
 
-use raytri::sim::dut::Backend;
+use raytri_sim::dut::Backend;
 #[cfg(feature = "softfloat")]
-use raytri::sim::fpu_driver::{self, Schedule};
+use raytri_sim::fpu_driver::{self, Schedule};
 #[cfg(feature = "softfloat")]
-use raytri::sim::fpu_score::{self, Report};
+use raytri_sim::fpu_score::{self, Report};
 #[cfg(feature = "softfloat")]
 use std::time::Instant;
 

@@ -20,7 +20,7 @@ pub fn fraction() -> impl Strategy<Value = u32> {
 
 /// Special values: ±0, ±Inf, NaNs (quiet and signaling), extremes.
 pub fn special() -> impl Strategy<Value = u32> {
-    prop::sample::select(raytri::sim::fpu_cases::SPECIALS.to_vec())
+    prop::sample::select(raytri_sim::fpu_cases::SPECIALS.to_vec())
 }
 
 /// An operand pair for `op` (codes as in SPEC §4).

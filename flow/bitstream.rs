@@ -9,9 +9,9 @@
 //! `DIR/timing.md` and `DIR/bitstream.json`, with every command and log in
 //! `DIR/work/`. Fails, naming the figures, when either tool's Fmax is below
 //! the board's clock.
-use crate::golden::cycle;
-use crate::golden::model::Exit;
-use crate::rtl::board::{self, bridge, LinkConfig, BOARD_CLOCK_HZ};
+use raytri_golden::cycle;
+use raytri_golden::model::Exit;
+use raytri_rtl::board::{self, bridge, LinkConfig, BOARD_CLOCK_HZ};
 use crate::synth::{self, CommandRun, Progress};
 use anyhow::{anyhow, bail, Context, Result};
 use serde_json::{json, Value};

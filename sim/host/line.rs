@@ -3,8 +3,8 @@
 //! ([`SimLine`]) that drives a board-pin design (`sim/uart_line.rs`) bit
 //! by bit at the simulated baud, through the host's UART (`uart.rs`).
 use super::uart::{self, Decoded, Decoder, Segment};
-use crate::rtl::board::LinkConfig;
-use crate::sim::uart_line::{Event, PinDut};
+use raytri_rtl::board::LinkConfig;
+use crate::uart_line::{Event, PinDut};
 use anyhow::{bail, Context, Result};
 use std::collections::VecDeque;
 use std::time::{Duration, Instant};

@@ -1,7 +1,7 @@
 //! Requests and replies of the board link, as defined in the header of
 //! `rtl/board/bridge.rs` (whose constants this uses).
-use crate::spec::Request;
-pub use crate::rtl::board::bridge::{
+use raytri_spec::Request;
+pub use raytri_rtl::board::bridge::{
     ERR_CHECKSUM, ERR_FRAMING, ERR_SYNC, ERR_TIMEOUT, PAYLOAD_BYTES, REPLY_BYTES, REQUEST_BYTES, STATUS_ERROR,
     STATUS_HIT, STATUS_MISS, SYNC,
 };

@@ -12,8 +12,8 @@
 //! fails at once.
 use super::frame::{self, Reply, REPLY_BYTES, REQUEST_BYTES};
 use super::line::SerialLine;
-use crate::spec::Request;
-use crate::rtl::board::BREAK_BITS;
+use raytri_spec::Request;
+use raytri_rtl::board::BREAK_BITS;
 use anyhow::{Context, Result};
 use std::time::Duration;
 

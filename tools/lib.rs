@@ -59,7 +59,7 @@ impl Entry {
 
 /// The virtual environment `./test.sh` installs the Python tools into.
 pub fn venv() -> PathBuf {
-    crate::sim::verilog::target_dir().join("venv")
+    target_dir().join("venv")
 }
 
 /// How to install `command`: with apt-get, or for a Python tool with pip
@@ -150,4 +150,26 @@ mod tests {
     fn unlisted_tool_is_refused() {
         let _ = require("no-such-tool-anywhere");
     }
+}
+
+/// Where simulator builds, failure VCDs, the Python venv and other work files
+/// go: `$CARGO_TARGET_DIR`, else `target/` of the workspace's source tree,
+/// else (a `raytri` binary copied away from its checkout) `raytri-target/` in
+/// the system's temporary directory.
+pub fn target_dir() -> PathBuf {
+    if let Some(d) = std::env::var_os("CARGO_TARGET_DIR") {
+        return PathBuf::from(d);
+    }
+    let root = workspace_root();
+    if root.join("Cargo.toml").is_file() {
+        root.join("target")
+    } else {
+        std::env::temp_dir().join("raytri-target")
+    }
+}
+
+/// The workspace's source tree (this crate's parent directory).
+pub fn workspace_root() -> PathBuf {
+    let here = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    here.parent().map(|p| p.to_path_buf()).unwrap_or(here)
 }

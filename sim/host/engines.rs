@@ -4,9 +4,9 @@
 //! a serial port). Both go through the same host driver ([`super::driver`]).
 use super::driver::{Answer, Driver};
 use super::line::{PortLine, SimLine};
-use crate::rtl::board::{LinkConfig, BOARD_CLOCK_HZ};
-use crate::sim::dut::{Dut, OpenDut, Request, Response};
-use crate::sim::verilog::{self, Bench, Simulator};
+use raytri_rtl::board::{LinkConfig, BOARD_CLOCK_HZ};
+use crate::dut::{Dut, OpenDut, Request, Response};
+use crate::verilog::{self, Bench, Simulator};
 use anyhow::Result;
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
@@ -26,7 +26,7 @@ fn responses(answers: Vec<Answer>) -> Vec<Response> {
     answers.into_iter().map(|a| Response { collision: a.collision, data: a.data, latency: a.latency }).collect()
 }
 
-type SimBoard = Driver<SimLine<crate::sim::uart_line::Verilog>>;
+type SimBoard = Driver<SimLine<crate::uart_line::Verilog>>;
 
 /// Opens simulated boards: the board top under Verilator behind a simulated
 /// serial line (one simulated board per DUT).
@@ -38,7 +38,7 @@ pub struct UartSim {
 impl UartSim {
     pub fn new(baud: u32) -> Result<Self> {
         let link = LinkConfig::for_baud(BOARD_CLOCK_HZ, baud)?;
-        let bench = crate::sim::uart_line::board_bench(&link, false);
+        let bench = crate::uart_line::board_bench(&link, false);
         // Build once now (cached), so that a missing tool fails here.
         verilog::build(Simulator::Verilator, &bench)?;
         Ok(UartSim { link, bench })
@@ -47,7 +47,7 @@ impl UartSim {
     /// A simulated board with its driver (no slack: the simulated line has no USB).
     pub fn board(&self) -> Result<SimBoard> {
         let dir = verilog::target_dir().join("raytri").join("uart-sim");
-        let v = crate::sim::uart_line::Verilog::start(Simulator::Verilator, &self.bench, &dir, None)?;
+        let v = crate::uart_line::Verilog::start(Simulator::Verilator, &self.bench, &dir, None)?;
         let line = SimLine::new(v, self.link, BOARD_CLOCK_HZ);
         Ok(Driver::new(line, Duration::ZERO))
     }

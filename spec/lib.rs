@@ -1,5 +1,10 @@
 //! The contract's transaction types (SPEC §3), shared by every layer: the
-//! golden model, the harness, the renderer and the figures.
+//! golden model, the harness, the renderer and the figures; the vector file
+//! format (`vectors`, SPEC §5) and the generator's configurations
+//! (`config`).
+
+pub mod config;
+pub mod vectors;
 
 /// Words of one request.
 pub const WORDS: usize = 15;

@@ -22,7 +22,7 @@
 //! | 4  | compare   | `{28'b0, unordered, gt, eq, lt}`, one bit set | NV only for a signaling NaN |
 //! | 5‥7| reserved  | `0x7FC00000`                             | NV |
 //!
-//! This module must not use `crate::rtl`: it is what the RTL is checked
+//! This module must not use `raytri_rtl`: it is what the RTL is checked
 //! against.
 #[cfg(feature = "softfloat")]
 mod softfloat;

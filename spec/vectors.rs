@@ -22,7 +22,7 @@
 use std::fmt;
 use std::io::{self, Write};
 
-use crate::spec::{Request, WORDS};
+use crate::{Request, WORDS};
 
 /// A malformed line: its 1-based number and what is wrong with it.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -482,7 +482,7 @@ mod tests {
     }
 
     proptest! {
-        #![proptest_config(ProptestConfig { cases: 2000, failure_persistence: Some(Box::new(FileFailurePersistence::Direct("testbench/proptest-regressions/vectors.txt"))), ..ProptestConfig::default() })]
+        #![proptest_config(ProptestConfig { cases: 2000, failure_persistence: Some(Box::new(FileFailurePersistence::Direct(concat!(env!("CARGO_MANIFEST_DIR"), "/../testbench/proptest-regressions/vectors.txt")))), ..ProptestConfig::default() })]
 
         #[test]
         fn never_panics_on_bytes(bytes in proptest::collection::vec(any::<u8>(), 0..400)) {

@@ -3,7 +3,7 @@
 //! the blocks' bit-vector type (`bits.rs`) and named constants (`param.rs`),
 //! imported through `prelude.rs`.
 //!
-//! Nothing here depends on the golden model (`src/golden/`): the two are
+//! Nothing here depends on the golden model (`golden/`): the two are
 //! independent descriptions of the same arithmetic, compared by the tests.
 pub mod accel;
 pub mod bits;

@@ -26,8 +26,8 @@
 //! counters), and on these models it takes well under a second per property.
 pub mod harness;
 
-use crate::golden::cycle;
-use crate::golden::model::Exit;
+use raytri_golden::cycle;
+use raytri_golden::model::Exit;
 use anyhow::{anyhow, bail, Context, Result};
 use serde_json::{json, Value};
 use std::fmt::Write as _;
@@ -59,7 +59,7 @@ pub struct Design {
     pub verilog: String,
     /// Its top module.
     pub top: String,
-    /// Exit latencies, from the golden cycle model (`src/golden/cycle.rs`).
+    /// Exit latencies, from the golden cycle model (`golden/cycle.rs`).
     pub exits: Vec<ExitSpec>,
     /// Microcode steps (`pc` runs 1‥steps−1 in `Run`), from the schedule.
     pub steps: usize,
@@ -75,8 +75,8 @@ pub struct Design {
 impl Design {
     /// The default design: its Verilog, the schedule it runs, the cycle model.
     pub fn default_design() -> Design {
-        use crate::rtl::accel::schedule::Operand;
-        let (s, _) = crate::rtl::accel::default_schedule();
+        use raytri_rtl::accel::schedule::Operand;
+        let (s, _) = raytri_rtl::accel::default_schedule();
         let consumes = s
             .steps
             .iter()
@@ -98,13 +98,13 @@ impl Design {
         .collect();
         Design {
             name: "default".into(),
-            verilog: crate::rtl::emit::accelerator_verilog(),
+            verilog: raytri_rtl::emit::accelerator_verilog(),
             top: "ray_triangle_intersection".into(),
             exits,
             steps: s.steps.len(),
             consumes,
-            fpu_latency: crate::rtl::fpu::LATENCY,
-            div_interval: crate::rtl::fpu::DIV_INTERVAL,
+            fpu_latency: raytri_rtl::fpu::LATENCY,
+            div_interval: raytri_rtl::fpu::DIV_INTERVAL,
             words: cycle::LOAD_CYCLES - 1,
         }
     }
@@ -417,10 +417,10 @@ fn rel(out: &Path, p: &Path) -> String {
     p.strip_prefix(out).unwrap_or(p).display().to_string()
 }
 
-/// A tool's first output line (the tool looked up through [`crate::tools`],
+/// A tool's first output line (the tool looked up through [`raytri_tools`],
 /// which names the install command when it is missing).
 fn version(argv: &[&str]) -> Result<String> {
-    let path = crate::tools::require(argv[0])?;
+    let path = raytri_tools::require(argv[0])?;
     let o = Command::new(path)
         .args(&argv[1..])
         .stdin(Stdio::null())

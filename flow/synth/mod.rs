@@ -1,6 +1,6 @@
 //! The open synthesis flow behind `raytri synth` (see `synth/README.md`).
 //!
-//! For every design of [`crate::rtl::emit::all_designs`] it writes the
+//! For every design of [`raytri_rtl::emit::all_designs`] it writes the
 //! emitted Verilog into `DIR/<design>/`, runs the scripts of `synth/` there
 //! with Yosys and nextpnr-ice40, and gathers what they print into a
 //! [`Report`] (`DIR/report.md`, `DIR/report.json`):
@@ -61,9 +61,9 @@ pub struct Tool {
     pub version: String,
 }
 
-/// The install command for a tool this project uses ([`crate::tools`]).
+/// The install command for a tool this project uses ([`raytri_tools`]).
 pub fn install_hint(name: &str) -> String {
-    crate::tools::install_hint(name)
+    raytri_tools::install_hint(name)
 }
 
 /// Finds `name` on `PATH` and asks its version; a clear error with the
@@ -71,7 +71,7 @@ pub fn install_hint(name: &str) -> String {
 pub fn require_tool(name: &str) -> Result<Tool> {
     Ok(Tool {
         name: name.to_string(),
-        version: crate::tools::version(name)?,
+        version: raytri_tools::version(name)?,
     })
 }
 
@@ -156,7 +156,7 @@ pub fn run(opts: &Options, invocation: &str, progress: &Progress) -> Result<Repo
     if !opts.seeds.is_empty() {
         tools.push(require_tool("nextpnr-ice40")?);
     }
-    let all = crate::rtl::emit::all_designs();
+    let all = raytri_rtl::emit::all_designs();
     let names: Vec<&str> = all.iter().map(|(n, _)| *n).collect();
     for d in &opts.designs {
         if !names.contains(&d.as_str()) {

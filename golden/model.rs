@@ -17,10 +17,10 @@
 //! fails both halves of the `u` test, and so on, so a NaN that reaches `t`
 //! misses at the last test ([`Exit::T`]).
 //!
-//! This module depends on nothing of the design under test (`crate::rtl`,
-//! `crate::sim`): it is the independent reference the RTL is checked against.
+//! This module depends on nothing of the design under test (`raytri_rtl`,
+//! `raytri_sim`): it is the independent reference the RTL is checked against.
 
-use crate::spec::{Request, WORDS};
+use raytri_spec::{Request, WORDS};
 use glam::Vec3;
 
 /// `1e-7` rounded to binary32: the bits `0x33D6BF95` (SPEC §2).

@@ -10,13 +10,16 @@
 //! (`rti_cases.rs`), the request driver (`rti_requests.rs`), the cycle-trace
 //! driver, output monitor and native invariant monitor on the native and the
 //! Verilated model (`rti_driver.rs`; testbench `tb/rti_tb.v` for Icarus) and
-//! the stimulus planner and scoreboard (`rti_plan.rs`).
+//! the stimulus planner and scoreboard (`rti_plan.rs`). The board as a DUT:
+//! the host's side of its UART link (`host/`) and the simulated serial line
+//! (`uart_line.rs`).
 pub mod dut;
 pub mod fpu_cases;
 pub mod fpu_driver;
 #[cfg(feature = "softfloat")]
 pub mod fpu_score;
 pub mod gtkw;
+pub mod host;
 pub mod native;
 pub mod rti_cases;
 pub mod rti_driver;
