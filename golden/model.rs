@@ -26,8 +26,8 @@ use glam::Vec3;
 /// `1e-7` rounded to binary32: the bits `0x33D6BF95` (SPEC §2).
 pub const EPSILON: f32 = f32::from_bits(0x33D6_BF95);
 
-/// `data_o` on a miss: `+Inf`.
-pub const MISS_DATA: u32 = 0x7F80_0000;
+/// `data_o` on a miss: `+Inf` (SPEC §3).
+pub use raytri_spec::MISS_DATA;
 
 /// Which line of SPEC §2 ended the algorithm. Each exit has its own,
 /// deterministic latency in the accelerator (see [`super::cycle`]).

@@ -589,6 +589,8 @@ fn compile(dir: &Path, trace: bool) -> Result<()> {
         "-fvisibility=hidden",
         "-fno-semantic-interposition",
         "-fno-plt",
+        // Built on the machine that runs it: its own instruction set.
+        "-march=native",
         "-std=gnu++17",
         "-faligned-new",
         "-w",

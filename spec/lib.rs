@@ -1,9 +1,10 @@
 //! The contract's transaction types (SPEC §3), shared by every layer: the
 //! golden model, the harness, the renderer and the figures; the vector file
 //! format (`vectors`, SPEC §5) and the generator's configurations
-//! (`config`).
+//! (`config`), the FPU's codes (`fpu`, SPEC §4).
 
 pub mod config;
+pub mod fpu;
 pub mod vectors;
 
 /// Words of one request.
@@ -24,3 +25,6 @@ pub struct Response {
     /// the cycle model's for the golden model).
     pub latency: u32,
 }
+
+/// `data_o` on a miss: `+Inf` (SPEC §3).
+pub const MISS_DATA: u32 = fpu::INF;

@@ -46,35 +46,32 @@ use super::special::Special;
 use super::unpack::Unpack;
 use crate::prelude::*;
 
-/// Operation codes of `op_i`.
-pub mod op {
-    pub const ADD: u8 = 0;
-    pub const SUB: u8 = 1;
-    pub const MUL: u8 = 2;
-    pub const DIV: u8 = 3;
-    pub const CMP: u8 = 4;
-}
+/// Operation codes of `op_i` (SPEC §4; defined in `raytri_spec::fpu`).
+pub use raytri_spec::fpu::op;
 
-/// Special result words (SPEC §4), for `Param` fields of the blocks.
+/// Special result words (SPEC §4, from `raytri_spec::fpu`), as the `u64`
+/// values of `Param` fields.
 pub mod code {
     /// The canonical quiet NaN, every NaN result.
-    pub const QNAN: u64 = 0x7FC0_0000;
+    pub const QNAN: u64 = raytri_spec::fpu::CANONICAL_NAN as u64;
     /// +∞ (OR the sign bit in for −∞).
-    pub const INF: u64 = 0x7F80_0000;
+    pub const INF: u64 = raytri_spec::fpu::INF as u64;
 }
 
-/// Bits of `flags_o` = `{NV, DZ, OF, UF, NX}` (SPEC §4), for `Param` fields.
+/// Bits of `flags_o` = `{NV, DZ, OF, UF, NX}` (SPEC §4, from
+/// `raytri_spec::fpu::flag`), as the `u64` values of `Param` fields.
 pub mod flag {
+    use raytri_spec::fpu::flag;
     /// Invalid operation.
-    pub const NV: u64 = 0x10;
+    pub const NV: u64 = flag::NV as u64;
     /// Division by zero.
-    pub const DZ: u64 = 0x08;
+    pub const DZ: u64 = flag::DZ as u64;
     /// Overflow.
-    pub const OF: u64 = 0x04;
+    pub const OF: u64 = flag::OF as u64;
     /// Underflow (tiny after rounding and inexact).
-    pub const UF: u64 = 0x02;
+    pub const UF: u64 = flag::UF as u64;
     /// Inexact.
-    pub const NX: u64 = 0x01;
+    pub const NX: u64 = flag::NX as u64;
 }
 
 /// Latency in cycles per operation code (see the table above): S0, S1, S2
