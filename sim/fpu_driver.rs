@@ -594,6 +594,7 @@ pub fn fpu_bench(trace: bool) -> Bench {
         name: "fpu_tb".into(),
         top: "fpu_tb".into(),
         sources: vec![("fpu_tb.v".into(), FPU_TB.into()), ("fpu.v".into(), raytri_rtl::emit::fpu_verilog())],
+        includes: verilog::includes(&[verilog::TB_FILES_VH]),
         verilator_config: vec![("lint.vlt".into(), VERILATOR_WAIVERS.into())],
         defines: vec![],
         trace,

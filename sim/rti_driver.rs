@@ -358,6 +358,7 @@ pub fn verilated_bench(trace: bool) -> Bench {
         name: "ray_triangle_intersection".into(),
         top: "ray_triangle_intersection".into(),
         sources: vec![("ray_triangle_intersection.v".into(), raytri_rtl::emit::accelerator_verilog())],
+        includes: vec![],
         verilator_config: vec![
             ("lint.vlt".into(), super::fpu_driver::VERILATOR_WAIVERS.into()),
             ("schedule.vlt".into(), verilated::ISOLATE_ASSIGNMENTS.into()),
@@ -442,6 +443,7 @@ pub fn accelerator_bench_with(top: &str, tb: &str, design: &str, trace: bool) ->
             (format!("{top}.v"), tb.into()),
             ("ray_triangle_intersection.v".into(), design.into()),
         ],
+        includes: verilog::includes(&[verilog::TB_FILES_VH, verilog::RTI_DUT_VH]),
         verilator_config: vec![("lint.vlt".into(), super::fpu_driver::VERILATOR_WAIVERS.into())],
         defines: if trace { vec!["TB_TRACE".into()] } else { vec![] },
         trace,
@@ -460,7 +462,7 @@ pub fn run_compiled(bench: &Compiled, trace: &Trace, workdir: &Path, vcd: Option
         w.flush()?;
     }
     let _ = std::fs::remove_file(&out);
-    let mut args = vec![format!("stim={}", stim.display()), format!("out={}", out.display())];
+    let mut args = vec![format!("vectors={}", stim.display()), format!("out={}", out.display())];
     if let Some(v) = vcd {
         args.push(format!("vcd={}", v.display()));
     }

@@ -157,6 +157,7 @@ pub fn bench(module: &str, verilog: String, trace: bool) -> Bench {
         name: format!("uart_line_{module}"),
         top: "uart_line_tb".into(),
         sources: vec![("uart_line_tb.v".into(), UART_LINE_TB.into()), (file.clone(), verilog)],
+        includes: vec![],
         verilator_config: vec![("lint.vlt".into(), waivers(&file))],
         defines: {
             let mut d = vec![format!("DUT={module}")];

@@ -297,7 +297,7 @@ pub const VERILATOR_FLAGS: &[&str] = &["--cc", "-O3", "--x-assign", "fast", "--x
 
 fn verilator_args(bench: &Bench) -> Vec<String> {
     let mut a: Vec<String> = VERILATOR_FLAGS.iter().map(|s| s.to_string()).collect();
-    a.extend(["--prefix", "Vmodel", "--Mdir", "obj", "--top-module"].map(String::from));
+    a.extend(["--prefix", "Vmodel", "--Mdir", "obj", "-I.", "--top-module"].map(String::from));
     a.push(bench.top.clone());
     if bench.trace {
         a.push("--trace".into());

@@ -64,6 +64,18 @@ pub fn require(sim: Simulator) -> Result<()> {
 
 pub use raytri_tools::target_dir;
 
+/// The testbenches' shared preamble (`tb/tb_files.vh`: the clock, the
+/// +vectors/+out files and the VCD), included by every file-driven bench.
+pub const TB_FILES_VH: (&str, &str) = ("tb_files.vh", include_str!("tb/tb_files.vh"));
+/// The accelerator's ports and instance (`tb/rti_dut.vh`), included by its
+/// two testbenches.
+pub const RTI_DUT_VH: (&str, &str) = ("rti_dut.vh", include_str!("tb/rti_dut.vh"));
+
+/// `files` as a bench's [`Bench::includes`].
+pub fn includes(files: &[(&str, &str)]) -> Vec<(String, String)> {
+    files.iter().map(|(n, t)| (n.to_string(), t.to_string())).collect()
+}
+
 /// A testbench and the design it drives.
 #[derive(Clone, Debug, Default)]
 pub struct Bench {
@@ -73,6 +85,9 @@ pub struct Bench {
     pub top: String,
     /// Verilog sources as (file name, text), compiled in this order.
     pub sources: Vec<(String, String)>,
+    /// Files the sources `include` (file name, text): written beside them,
+    /// found through `-I.`, not compiled on their own.
+    pub includes: Vec<(String, String)>,
     /// Verilator configuration files (lint waivers) as (file name, text).
     pub verilator_config: Vec<(String, String)>,
     /// Preprocessor defines (`NAME` or `NAME=VALUE`).
@@ -111,7 +126,7 @@ fn build_args(sim: Simulator, bench: &Bench) -> Vec<String> {
     let mut args: Vec<String> = Vec::new();
     match sim {
         Simulator::Icarus => {
-            args.extend(["-g2005".into(), "-DTB_TRACE".into(), "-s".into(), bench.top.clone()]);
+            args.extend(["-g2005".into(), "-DTB_TRACE".into(), "-I.".into(), "-s".into(), bench.top.clone()]);
             args.extend(bench.defines.iter().map(|d| format!("-D{d}")));
             args.extend(["-o".into(), "bench.vvp".into()]);
             args.extend(bench.sources.iter().map(|(n, _)| n.clone()));
@@ -121,7 +136,7 @@ fn build_args(sim: Simulator, bench: &Bench) -> Vec<String> {
                 ["--binary", "--timing", "-O3", "-j", "2", "--Mdir", "obj", "-o", "bench", "--top-module"]
                     .map(String::from),
             );
-            args.push(bench.top.clone());
+            args.extend([bench.top.clone(), "-I.".into()]);
             if bench.trace {
                 args.extend(["--trace".into(), "-DTB_TRACE".into()]);
             }
@@ -190,7 +205,7 @@ pub fn cached_build(kind: &str, name: &str, key: BuildKey, make: impl FnOnce(&Pa
 
 /// Writes the sources and configuration files of `bench` into `dir`.
 pub fn write_sources(bench: &Bench, dir: &Path) -> Result<()> {
-    for (n, t) in bench.sources.iter().chain(bench.verilator_config.iter()) {
+    for (n, t) in bench.sources.iter().chain(&bench.includes).chain(&bench.verilator_config) {
         std::fs::write(dir.join(n), t).with_context(|| format!("cannot write {n}"))?;
     }
     Ok(())
@@ -198,9 +213,33 @@ pub fn write_sources(bench: &Bench, dir: &Path) -> Result<()> {
 
 /// Adds the sources and configuration files of `bench` to `key`.
 pub fn key_sources(bench: &Bench, key: &mut BuildKey) {
-    for (n, t) in bench.sources.iter().chain(bench.verilator_config.iter()) {
+    for (n, t) in bench.sources.iter().chain(&bench.includes).chain(&bench.verilator_config) {
         key.add(n.as_bytes()).add(t.as_bytes());
     }
+}
+
+/// Verilator `--lint-only -Wall --timing` on `bench` (its sources,
+/// includes and waiver files, written into `dir`; `-DTB_TRACE` as well when
+/// the bench is traced): `Ok` with the command line when it is clean, an
+/// error with Verilator's messages when it warns or fails.
+pub fn lint(bench: &Bench, dir: &Path) -> Result<String> {
+    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    write_sources(bench, dir)?;
+    let mut args: Vec<String> = ["--lint-only", "-Wall", "--timing", "-I.", "--top-module"].map(String::from).to_vec();
+    args.push(bench.top.clone());
+    let mut defines = bench.defines.clone();
+    if bench.trace && !defines.iter().any(|d| d == "TB_TRACE") {
+        defines.push("TB_TRACE".into());
+    }
+    args.extend(defines.iter().map(|d| format!("-D{d}")));
+    args.extend(bench.verilator_config.iter().chain(&bench.sources).map(|(n, _)| n.clone()));
+    let out = Command::new("verilator").args(&args).current_dir(dir).output().context("cannot run verilator")?;
+    let msg = format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    let line = format!("verilator {} (in {})", args.join(" "), dir.display());
+    if !out.status.success() || msg.contains("%Warning") || msg.contains("%Error") {
+        bail!("{line}:\n{msg}");
+    }
+    Ok(line)
 }
 
 /// Runs `tool` with `args` in `dir`, its output saved to `dir/log`; an error

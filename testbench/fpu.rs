@@ -13,11 +13,11 @@
 //! vector count per op and simulator.
 //!
 //! Also: the oracles against each other, the monitor against injected
-//! faults, the emitted Verilog against reserved words, Yosys synthesis with
-//! no latch, and Verilator `--lint-only -Wall`.
+//! faults, the emitted Verilog against reserved words. (Lint: `lint.rs`;
+//! latches and `check -assert`: the synthesis bars, `synth.rs`.)
 mod common;
 
-use common::{present, seed, strategies, tool_present, verify};
+use common::{present, seed, strategies, verify};
 use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
 use raytri_golden::fpu_ref::{self, op};
@@ -416,68 +416,3 @@ fn emitted_verilog_has_no_reserved_words() {
     assert_eq!(verilog::reserved_word_declarations("  reg  [31:0] small;\n").len(), 1);
 }
 
-fn emitted_fpu_file(dir: &str) -> std::path::PathBuf {
-    let d = verilog::target_dir().join(dir);
-    std::fs::create_dir_all(&d).unwrap();
-    let p = d.join("fpu.v");
-    std::fs::write(&p, raytri_rtl::emit::fpu_verilog()).unwrap();
-    p
-}
-
-/// `yosys synth` of fpu.v: `check -assert` passes, no latch is inferred.
-#[test]
-fn yosys_synth_no_latch() {
-    if !tool_present("yosys", raytri_tools::require("yosys").map(|_| ())) {
-        return;
-    }
-    let v = emitted_fpu_file("fpu-yosys");
-    let log = v.with_file_name("yosys.log");
-    let script = format!(
-        "read_verilog {}; synth -top fpu; check -assert; \
-         select -assert-none t:$dlatch t:$adlatch t:$dlatchsr t:$_DLATCH* t:$_DLATCHSR*; stat",
-        v.display()
-    );
-    let out = std::process::Command::new("yosys").args(["-q", "-l"]).arg(&log).arg("-p").arg(&script).output().unwrap();
-    let text = std::fs::read_to_string(&log).unwrap_or_default();
-    assert!(out.status.success(), "yosys failed (log {}):\n{}\n{}", log.display(), String::from_utf8_lossy(&out.stderr), text);
-    assert!(!text.contains("Latch inferred"), "yosys inferred a latch (log {})", log.display());
-    // The last count is the whole hierarchy.
-    let cells = text.lines().rfind(|l| l.trim_start().starts_with("Number of cells")).unwrap_or("").trim().to_string();
-    println!("yosys synth fpu.v: check -assert ok, no latch; {cells} (log {})", log.display());
-}
-
-/// Verilator `--lint-only -Wall` on fpu.v with the waivers of `synth/lint.vlt` is clean.
-#[test]
-fn verilator_lint_wall() {
-    if !tool_present("verilator", raytri_tools::require("verilator").map(|_| ())) {
-        return;
-    }
-    let v = emitted_fpu_file("fpu-lint");
-    let vlt = v.with_file_name("verilator.vlt");
-    std::fs::write(&vlt, fpu_driver::VERILATOR_WAIVERS).unwrap();
-    let out = std::process::Command::new("verilator")
-        .args(["--lint-only", "-Wall", "--top-module", "fpu"])
-        .arg(&vlt)
-        .arg(&v)
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(out.status.success() && !err.contains("%Warning"), "verilator -Wall on fpu.v:\n{err}");
-    // The testbench is clean too (it has no waiver), with and without tracing.
-    let tb = v.with_file_name("fpu_tb.v");
-    std::fs::write(&tb, fpu_driver::FPU_TB).unwrap();
-    for defines in [&[][..], &["-DTB_TRACE"][..]] {
-        let out = std::process::Command::new("verilator")
-            .args(["--lint-only", "-Wall", "--timing", "--top-module", "fpu_tb"])
-            .args(defines)
-            .arg(&vlt)
-            .arg(&tb)
-            .arg(&v)
-            .output()
-            .unwrap();
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert!(out.status.success() && !err.contains("%Warning"), "verilator -Wall {defines:?} on fpu_tb.v:\n{err}");
-    }
-    let waivers = fpu_driver::VERILATOR_WAIVERS.lines().filter(|l| l.starts_with("lint_off")).count();
-    println!("verilator --lint-only -Wall: fpu.v clean with {waivers} waivers (synth/lint.vlt, each with its reason); fpu_tb.v clean");
-}

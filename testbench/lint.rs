@@ -1,104 +1,127 @@
-//! Verilator `--lint-only -Wall` on every emitted design: clean, with the
-//! waivers of `synth/lint.vlt` (each with its reason) and no others.
+//! Verilator `--lint-only -Wall` on every emitted design and every Verilog
+//! testbench around it, with and without tracing: clean, with the waivers of
+//! `synth/lint.vlt` (each with its reason) and no others. The one lint test
+//! of the project (`raytri_sim::verilog::lint` runs it).
 mod common;
 
+use raytri_rtl::board;
+use raytri_sim::verilog::{self, Bench, Simulator};
+use raytri_sim::{fpu_driver, rti_driver, rti_requests, uart_line};
 use std::path::Path;
-use std::process::Command;
 
-fn waivers() -> std::path::PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("synth/lint.vlt")
+/// Clocks per UART bit of the board designs linted (any legal value).
+const CPB: u32 = 12;
+
+/// Each design alone, with the project's waivers.
+fn designs() -> Vec<Bench> {
+    let waivers = ("lint.vlt".to_string(), fpu_driver::VERILATOR_WAIVERS.to_string());
+    let mut out: Vec<Bench> = raytri_rtl::emit::all_designs()
+        .into_iter()
+        .map(|(name, text)| Bench {
+            name: name.into(),
+            top: name.into(),
+            sources: vec![(format!("{name}.v"), text)],
+            verilator_config: vec![waivers.clone()],
+            ..Bench::default()
+        })
+        .collect();
+    // The board top and the loopback fixture, under the board files' waivers.
+    for (module, text) in [
+        (board::board_top::MODULE, board::board_verilog(&board::LinkConfig::new(CPB))),
+        (board::LOOPBACK_MODULE, board::loopback_verilog(CPB)),
+    ] {
+        let file = format!("{module}.v");
+        out.push(Bench {
+            name: module.into(),
+            top: module.into(),
+            sources: vec![(file.clone(), text)],
+            verilator_config: vec![("lint.vlt".into(), uart_line::waivers(&file))],
+            ..Bench::default()
+        });
+    }
+    out
+}
+
+/// Every testbench with the design it drives, untraced and traced.
+fn testbenches() -> Vec<Bench> {
+    let mut out = Vec::new();
+    for trace in [false, true] {
+        out.push(fpu_driver::fpu_bench(trace));
+        out.push(rti_driver::bench(trace));
+        out.push(rti_requests::bench(trace));
+        out.push(uart_line::bench(
+            board::board_top::MODULE,
+            board::board_verilog(&board::LinkConfig::new(CPB)),
+            trace,
+        ));
+        out.push(uart_line::bench(board::LOOPBACK_MODULE, board::loopback_verilog(CPB), trace));
+    }
+    out
 }
 
 #[test]
-fn verilator_lint_is_clean() {
-    if !common::tool_present("verilator_lint_is_clean", raytri_flow::synth::require_tool("verilator").map(|_| ())) {
+fn every_design_and_testbench_is_lint_clean() {
+    if !common::tool_present("verilator lint", verilog::require(Simulator::Verilator)) {
         return;
     }
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("lint");
-    std::fs::create_dir_all(&dir).unwrap();
-    let designs = raytri_rtl::emit::all_designs();
-    assert!(!designs.is_empty(), "all_designs() returned no design");
+    let root = Path::new(env!("CARGO_TARGET_TMPDIR")).join("lint");
+    let benches: Vec<Bench> = designs().into_iter().chain(testbenches()).collect();
+    assert!(benches.len() >= 4 + 10, "only {} benches to lint", benches.len());
     let mut failures = Vec::new();
-    for (name, text) in &designs {
-        let v = dir.join(format!("{name}.v"));
-        std::fs::write(&v, text).unwrap();
-        let out = Command::new("verilator")
-            .args(["--lint-only", "-Wall"])
-            .arg(waivers())
-            .args(["--top-module", name])
-            .arg(&v)
-            .output()
-            .expect("run verilator");
-        let msg = format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
-        if !out.status.success() || msg.contains("%Warning") || msg.contains("%Error") {
-            failures.push(format!(
-                "{name} ({}): `verilator --lint-only -Wall {} --top-module {name} {}`:\n{msg}",
-                out.status,
-                waivers().display(),
-                v.display()
-            ));
-        } else {
-            eprintln!("lint: {name}: clean");
+    for b in &benches {
+        let dir = root.join(format!("{}{}", b.name, if b.trace { "-trace" } else { "" }));
+        match verilog::lint(b, &dir) {
+            Ok(cmd) => println!("lint: {} ({}): clean: {cmd}", b.top, if b.trace { "TB_TRACE" } else { "untraced" }),
+            Err(e) => failures.push(format!("{e:#}")),
         }
     }
     assert!(
         failures.is_empty(),
-        "Verilator lint is not clean (fix the RTL, or add a waiver with its reason to synth/lint.vlt):\n{}",
+        "Verilator lint is not clean (fix the RTL or the testbench, or add a waiver with its reason to synth/lint.vlt):\n{}",
         failures.join("\n")
     );
+    println!("lint: {} designs and testbenches clean under verilator --lint-only -Wall", benches.len());
 }
 
-/// Every `lint_off` of the waiver file sits under a comment giving its reason.
+/// The check can fail: a testbench that reads an undriven signal warns.
 #[test]
-fn every_waiver_has_a_reason() {
-    let text = std::fs::read_to_string(waivers()).unwrap();
-    let mut reason = false;
-    let mut count = 0;
-    for (i, line) in text.lines().enumerate() {
-        let l = line.trim();
-        if l.starts_with("//") {
-            reason = true;
-        } else if l.starts_with("lint_off") {
-            count += 1;
-            assert!(reason, "synth/lint.vlt line {}: waiver without a reason comment above it: {l}", i + 1);
-        } else if l.is_empty() {
-            reason = false;
-        }
-    }
-    assert!(count > 0, "synth/lint.vlt has no waiver; then pass no file rather than an empty one");
-}
-
-/// The accelerator's testbenches are lint-clean too, with no waiver of their
-/// own (those of `synth/lint.vlt` name only the design files), with and
-/// without tracing. (The FPU's testbench: `testbench/fpu.rs`.)
-#[test]
-fn accelerator_testbenches_lint_clean() {
-    if !common::tool_present("accelerator_testbenches_lint_clean", raytri_flow::synth::require_tool("verilator").map(|_| ())) {
+fn lint_flags_a_planted_warning() {
+    if !common::tool_present("verilator lint", verilog::require(Simulator::Verilator)) {
         return;
     }
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("lint-tb");
-    std::fs::create_dir_all(&dir).unwrap();
-    let design = dir.join("ray_triangle_intersection.v");
-    std::fs::write(&design, raytri_rtl::emit::accelerator_verilog()).unwrap();
-    let benches = [
-        ("rti_tb", raytri_sim::rti_driver::RTI_TB),
-        ("rti_req_tb", raytri_sim::rti_requests::RTI_REQ_TB),
+    let b = Bench {
+        name: "planted".into(),
+        top: "planted".into(),
+        sources: vec![("planted.v".into(), "module planted(output [3:0] y);\n    wire [7:0] w;\n    assign y = w;\nendmodule\n".into())],
+        ..Bench::default()
+    };
+    let err = verilog::lint(&b, &Path::new(env!("CARGO_TARGET_TMPDIR")).join("lint-planted")).unwrap_err();
+    assert!(format!("{err:#}").contains("%Warning"), "{err:#}");
+}
+
+/// Every `lint_off` of a waiver file sits under a comment giving its reason:
+/// the project's `synth/lint.vlt` and the board files' version of it.
+#[test]
+fn every_waiver_has_a_reason() {
+    let files = [
+        ("synth/lint.vlt".to_string(), fpu_driver::VERILATOR_WAIVERS.to_string()),
+        ("uart_line::waivers".to_string(), uart_line::waivers(&format!("{}.v", board::board_top::MODULE))),
     ];
-    for (top, text) in benches {
-        let tb = dir.join(format!("{top}.v"));
-        std::fs::write(&tb, text).unwrap();
-        for defines in [&[][..], &["-DTB_TRACE"][..]] {
-            let out = Command::new("verilator")
-                .args(["--lint-only", "-Wall", "--timing", "--top-module", top])
-                .args(defines)
-                .arg(waivers())
-                .arg(&tb)
-                .arg(&design)
-                .output()
-                .expect("run verilator");
-            let msg = String::from_utf8_lossy(&out.stderr);
-            assert!(out.status.success() && !msg.contains("%Warning"), "verilator -Wall {defines:?} on {top}.v:\n{msg}");
+    for (name, text) in files {
+        let mut reason = false;
+        let mut count = 0;
+        for (i, line) in text.lines().enumerate() {
+            let l = line.trim();
+            if l.starts_with("//") {
+                reason = true;
+            } else if l.starts_with("lint_off") {
+                count += 1;
+                assert!(reason, "{name} line {}: waiver without a reason comment above it: {l}", i + 1);
+            } else if l.is_empty() {
+                reason = false;
+            }
         }
-        eprintln!("lint: {top}: clean");
+        assert!(count > 0, "{name} has no waiver; then pass no file rather than an empty one");
+        println!("lint: {name}: {count} waivers, each with its reason");
     }
 }

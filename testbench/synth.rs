@@ -1,6 +1,6 @@
 //! The synthesis check CI runs: `raytri synth` on the accelerator (the FPU
-//! is inside it; `fpu.v` alone is checked for latches by testbench/fpu.rs and
-//! synthesized by `raytri synth`) with one nextpnr seed, into `target/tmp/` (never the source tree), failing on a
+//! is inside it, flattened, so a latch or a `check -assert` problem of the
+//! FPU shows here; `raytri synth` reports `fpu.v` alone too) with one nextpnr seed, into `target/tmp/` (never the source tree), failing on a
 //! regression of any bar: a latch, `check -assert`, more than 44,389 NAND2
 //! equivalents, or Fmax on iCE40 HX8K below 25 MHz.
 mod common;

@@ -48,14 +48,9 @@ module fpu_tb;
         .result_o(result_o), .flags_o(flags_o), .ready_o(ready_o)
     );
 
-    always #5 clk <= ~clk;
+`include "tb_files.vh"
 
-    reg [1023:0] vec_path;
-    reg [1023:0] out_path;
-`ifdef TB_TRACE
-    reg [1023:0] vcd_path;
-`endif
-    integer fin, fout, code;
+    integer code;
     integer cycle, starts, readies, last_start, wait_from, idle, rst_left;
     integer tot_starts, tot_readies;
     reg pending, done, rst_prev;
@@ -77,30 +72,7 @@ module fpu_tb;
     endtask
 
     initial begin
-        if (!$value$plusargs("vectors=%s", vec_path)) begin
-            $display("fpu_tb: missing +vectors=FILE");
-            $finish;
-        end
-        if (!$value$plusargs("out=%s", out_path)) begin
-            $display("fpu_tb: missing +out=FILE");
-            $finish;
-        end
-`ifdef TB_TRACE
-        if ($value$plusargs("vcd=%s", vcd_path)) begin
-            $dumpfile(vcd_path);
-            $dumpvars(0, fpu_tb);
-        end
-`endif
-        fin = $fopen(vec_path, "r");
-        if (fin == 0) begin
-            $display("fpu_tb: cannot open %0s", vec_path);
-            $finish;
-        end
-        fout = $fopen(out_path, "w");
-        if (fout == 0) begin
-            $display("fpu_tb: cannot create %0s", out_path);
-            $finish;
-        end
+        open_files;
         cycle = 0; starts = 0; readies = 0; last_start = 0; wait_from = 0;
         idle = 0; rst_left = 0; tot_starts = 0; tot_readies = 0; pending = 1'b0; done = 1'b0;
         rst_prev = 1'b1; held_r = 32'd0; held_f = 5'd0;

@@ -17,55 +17,20 @@
 `timescale 1ns / 1ps
 
 module rti_req_tb;
-    reg clk = 1'b0;
     reg rst = 1'b1;
-    reg data_av_i = 1'b0;
-    reg [31:0] data_i = 32'd0;
-    wire done_o;
-    wire collision_o;
-    wire [31:0] data_o;
+`include "rti_dut.vh"
+`include "tb_files.vh"
 
-    ray_triangle_intersection dut (
-        .clk(clk), .rst(rst), .data_av_i(data_av_i), .data_i(data_i),
-        .done_o(done_o), .collision_o(collision_o), .data_o(data_o)
-    );
-
-    always #5 clk <= ~clk;
-
-    reg [1023:0] vec_path;
-    reg [1023:0] out_path;
-`ifdef TB_TRACE
-    reg [1023:0] vcd_path;
-`endif
-    integer fin, fout, code, k, cycle, strobe, timeout, waited;
+    integer code, k, cycle, strobe, timeout, waited;
     reg [31:0] word;
     reg [31:0] words [0:14];
     reg running;
 
     initial begin
-        if (!$value$plusargs("vectors=%s", vec_path)) begin
-            $display("rti_req_tb: missing +vectors=FILE");
-            $finish;
-        end
-        if (!$value$plusargs("out=%s", out_path)) begin
-            $display("rti_req_tb: missing +out=FILE");
-            $finish;
-        end
+        open_files;
         if (!$value$plusargs("timeout=%d", timeout)) begin
             timeout = 1000;
         end
-`ifdef TB_TRACE
-        if ($value$plusargs("vcd=%s", vcd_path)) begin
-            $dumpfile(vcd_path);
-            $dumpvars(0, rti_req_tb);
-        end
-`endif
-        fin = $fopen(vec_path, "r");
-        if (fin == 0) begin
-            $display("rti_req_tb: cannot open the vector file");
-            $finish;
-        end
-        fout = $fopen(out_path, "w");
         cycle = 0;
         // Cycle 0: reset.
         @(negedge clk);

@@ -2,7 +2,7 @@
 // for Icarus (`iverilog -g2005`) and Verilator (`--binary --timing`).
 // Plain Verilog-2005.
 //
-// Usage: +stim=FILE +out=FILE [+vcd=FILE (only when compiled with
+// Usage: +vectors=FILE (the stimulus) +out=FILE [+vcd=FILE (only when compiled with
 // -DTB_TRACE)]. Written and read by `sim/rti_driver.rs`, whose native
 // driver follows the same cycle rules, so the logs compare line for line.
 //
@@ -22,27 +22,11 @@
 `timescale 1ns / 1ps
 
 module rti_tb;
-    reg clk = 1'b0;
     reg rst = 1'b0;
-    reg data_av_i = 1'b0;
-    reg [31:0] data_i = 32'd0;
-    wire done_o;
-    wire collision_o;
-    wire [31:0] data_o;
+`include "rti_dut.vh"
+`include "tb_files.vh"
 
-    ray_triangle_intersection dut (
-        .clk(clk), .rst(rst), .data_av_i(data_av_i), .data_i(data_i),
-        .done_o(done_o), .collision_o(collision_o), .data_o(data_o)
-    );
-
-    always #5 clk <= ~clk;
-
-    reg [1023:0] stim_path;
-    reg [1023:0] out_path;
-`ifdef TB_TRACE
-    reg [1023:0] vcd_path;
-`endif
-    integer fin, fout, code, cycle, left;
+    integer code, cycle, left;
     reg [31:0] v_data, v_count;
     reg [3:0] v_rst, v_av;
     reg prev_done, prev_col;
@@ -50,26 +34,7 @@ module rti_tb;
     reg eof;
 
     initial begin
-        if (!$value$plusargs("stim=%s", stim_path)) begin
-            $display("rti_tb: missing +stim=FILE");
-            $finish;
-        end
-        if (!$value$plusargs("out=%s", out_path)) begin
-            $display("rti_tb: missing +out=FILE");
-            $finish;
-        end
-`ifdef TB_TRACE
-        if ($value$plusargs("vcd=%s", vcd_path)) begin
-            $dumpfile(vcd_path);
-            $dumpvars(0, rti_tb);
-        end
-`endif
-        fin = $fopen(stim_path, "r");
-        if (fin == 0) begin
-            $display("rti_tb: cannot open stimulus file");
-            $finish;
-        end
-        fout = $fopen(out_path, "w");
+        open_files;
         cycle = 0;
         left = 0;
         eof = 1'b0;
