@@ -176,11 +176,12 @@ pub fn schedule_listing() -> String {
         "# The microprogram of ray_triangle_intersection (rtl/accel/schedule.rs), one line per\n\
          # cycle of the Run phase: step k runs in cycle start strobe + k; operands r<n> = register n.\n\
          # {} FPU operations in {} steps, {} registers. Written by `raytri verilog`; the same as\n\
-         # `raytri info --schedule`.\n{}",
+         # `raytri info --schedule`.\n{}\n# The microcode words' fields (rtl/accel/microcode.rs), bits and meaning:\n{}",
         s.issue_step.len(),
         s.steps.len(),
         s.regs_used,
-        s.listing()
+        s.listing(),
+        crate::accel::microcode::field_table().lines().map(|l| format!("# {l}\n")).collect::<String>()
     )
 }
 

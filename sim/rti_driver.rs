@@ -286,12 +286,10 @@ impl Invariants {
             }
         }
         if state == State::Run && !inp.rst {
-            let ctrl = u.ucode.ctrl_o.val().to_u32();
-            let iw = u.ucode.issue_o.val().to_u32();
-            let forwards = iw & 1 != 0
-                && ((iw >> 4) & 0x3F == raytri_rtl::accel::microcode::SRC_FORWARD
-                    || (iw >> 11) & 0x3F == raytri_rtl::accel::microcode::SRC_FORWARD);
-            let consumes = ctrl & 1 != 0 || (ctrl >> 6) & 0xF != 0 || forwards;
+            let m = &u.ucode;
+            let fwd = raytri_rtl::accel::microcode::SRC_FORWARD;
+            let forwards = m.issue_o.val() && (m.src_a_o.val().to_u32() == fwd || m.src_b_o.val().to_u32() == fwd);
+            let consumes = m.we_o.val() || m.chk_mask_o.val().any() || forwards;
             if consumes && !u.fpu.ready_o.val() {
                 viol(format!("step {pc} uses result_o but ready_o is low"));
             }

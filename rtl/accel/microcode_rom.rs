@@ -15,14 +15,17 @@
 //! as in the model; the cross-simulation of the accelerator against Icarus
 //! and Verilator proves the two equal. Like the `DFF` widget, the register
 //! has an `initial` value, which nothing relies on (`rst` resets it).
-use super::microcode::{Microcode, PC_BITS};
+use super::microcode::{self as mc, Field, Microcode, Word, CTRL_BITS, ISSUE_BITS, PC_BITS};
 use crate::prelude::*;
 
-/// Width of an issue word.
-pub const ISSUE_BITS: usize = 17;
-/// Width of a control word.
-pub const CTRL_BITS: usize = 20;
+/// Width of field `f`'s port.
+const fn w(f: Field) -> usize {
+    f.width as usize
+}
 
+/// The step register and the ROMs; one output port per microcode field
+/// (`NAME_o` for field `NAME` of [`mc::ISSUE_FIELDS`] and
+/// [`mc::CONTROL_FIELDS`]), unpacked with that table.
 #[derive(LogicBlock)]
 pub struct MicrocodeRom {
     pub clk: Signal<In, Clock>,
@@ -30,10 +33,20 @@ pub struct MicrocodeRom {
     pub pc_d_i: Signal<In, Bits<PC_BITS>>,
     /// Step executing this cycle.
     pub pc_o: Signal<Out, Bits<PC_BITS>>,
-    /// Issue word of step `pc_o`.
-    pub issue_o: Signal<Out, Bits<ISSUE_BITS>>,
-    /// Control word of step `pc_o`.
-    pub ctrl_o: Signal<Out, Bits<CTRL_BITS>>,
+    // The issue word of step `pc_o`.
+    pub issue_o: Signal<Out, Bit>,
+    pub op_o: Signal<Out, Bits<{ w(mc::OP) }>>,
+    pub src_a_o: Signal<Out, Bits<{ w(mc::SRC_A) }>>,
+    pub abs_a_o: Signal<Out, Bit>,
+    pub src_b_o: Signal<Out, Bits<{ w(mc::SRC_B) }>>,
+    // The control word of step `pc_o`.
+    pub we_o: Signal<Out, Bit>,
+    pub waddr_o: Signal<Out, Bits<{ w(mc::WADDR) }>>,
+    pub chk_mask_o: Signal<Out, Bits<{ w(mc::CHK_MASK) }>>,
+    pub chk_group_o: Signal<Out, Bits<{ w(mc::CHK_GROUP) }>>,
+    pub exit_o: Signal<Out, Bit>,
+    pub last_o: Signal<Out, Bit>,
+    pub exit_mask_o: Signal<Out, Bits<{ w(mc::EXIT_MASK) }>>,
     _issue: Vec<u32>,
     _ctrl: Vec<u32>,
 }
@@ -48,7 +61,17 @@ impl MicrocodeRom {
             pc_d_i: Default::default(),
             pc_o: Default::default(),
             issue_o: Default::default(),
-            ctrl_o: Default::default(),
+            op_o: Default::default(),
+            src_a_o: Default::default(),
+            abs_a_o: Default::default(),
+            src_b_o: Default::default(),
+            we_o: Default::default(),
+            waddr_o: Default::default(),
+            chk_mask_o: Default::default(),
+            chk_group_o: Default::default(),
+            exit_o: Default::default(),
+            last_o: Default::default(),
+            exit_mask_o: Default::default(),
             _issue: m.issue.clone(),
             _ctrl: m.control.clone(),
         }
@@ -61,14 +84,37 @@ impl Logic for MicrocodeRom {
             self.pc_o.next = self.pc_d_i.val();
         }
         let a = self.pc_o.val().index();
-        self.issue_o.next = (self._issue.get(a).copied().unwrap_or(0) as u64).into();
-        self.ctrl_o.next = (self._ctrl.get(a).copied().unwrap_or(0) as u64).into();
+        let iw = self._issue.get(a).copied().unwrap_or(0);
+        let cw = self._ctrl.get(a).copied().unwrap_or(0);
+        let bits = |f: Field| -> u64 { f.get(if f.word == Word::Issue { iw } else { cw }) as u64 };
+        self.issue_o.next = bits(mc::ISSUE) != 0;
+        self.op_o.next = bits(mc::OP).into();
+        self.src_a_o.next = bits(mc::SRC_A).into();
+        self.abs_a_o.next = bits(mc::ABS_A) != 0;
+        self.src_b_o.next = bits(mc::SRC_B).into();
+        self.we_o.next = bits(mc::WE) != 0;
+        self.waddr_o.next = bits(mc::WADDR).into();
+        self.chk_mask_o.next = bits(mc::CHK_MASK).into();
+        self.chk_group_o.next = bits(mc::CHK_GROUP).into();
+        self.exit_o.next = bits(mc::EXIT) != 0;
+        self.last_o.next = bits(mc::LAST) != 0;
+        self.exit_mask_o.next = bits(mc::EXIT_MASK).into();
     }
 
     fn connect(&mut self) {
         self.pc_o.connect();
         self.issue_o.connect();
-        self.ctrl_o.connect();
+        self.op_o.connect();
+        self.src_a_o.connect();
+        self.abs_a_o.connect();
+        self.src_b_o.connect();
+        self.we_o.connect();
+        self.waddr_o.connect();
+        self.chk_mask_o.connect();
+        self.chk_group_o.connect();
+        self.exit_o.connect();
+        self.last_o.connect();
+        self.exit_mask_o.connect();
     }
 
     fn hdl(&self) -> Verilog {
@@ -77,14 +123,23 @@ impl Logic for MicrocodeRom {
             .iter()
             .zip(&self._ctrl)
             .enumerate()
-            .map(|(k, (i, c))| {
-                format!(
-                    "    {PC_BITS}'d{k}: begin issue_o = {ISSUE_BITS}'h{i:x}; ctrl_o = {CTRL_BITS}'h{c:x}; end\n"
-                )
+            .map(|(k, (i, c))| format!("    {PC_BITS}'d{k}: begin iw = {ISSUE_BITS}'h{i:x}; cw = {CTRL_BITS}'h{c:x}; end\n"))
+            .collect();
+        // One assignment per field, from the table.
+        let fields: String = mc::ISSUE_FIELDS
+            .iter()
+            .chain(&mc::CONTROL_FIELDS)
+            .map(|f| {
+                let word = if f.word == Word::Issue { "iw" } else { "cw" };
+                let bits = if f.width == 1 { format!("{}", f.lsb) } else { format!("{}:{}", f.msb(), f.lsb) };
+                format!("   {}_o = {word}[{bits}];\n", f.name)
             })
             .collect();
         Verilog::Custom(format!(
             "\
+reg [{}:0] iw;
+reg [{}:0] cw;
+
 initial begin
    pc_o = {PC_BITS}'d0;
 end
@@ -95,10 +150,12 @@ end
 
 always @(*) begin
    case (pc_o)
-{cases}    default: begin issue_o = {ISSUE_BITS}'h0; ctrl_o = {CTRL_BITS}'h0; end
+{cases}    default: begin iw = {ISSUE_BITS}'h0; cw = {CTRL_BITS}'h0; end
    endcase
-end
-"
+{fields}end
+",
+            ISSUE_BITS - 1,
+            CTRL_BITS - 1
         ))
     }
 

@@ -102,13 +102,6 @@ pub struct RayTriangleIntersection {
     done: DFF<Bit>,
     collision: DFF<Bit>,
     data: DFF<Bits<32>>,
-    // Decoded microcode fields.
-    issue: Signal<Local, Bit>,
-    src_a: Signal<Local, Bits<6>>,
-    src_b: Signal<Local, Bits<6>>,
-    chk_mask: Signal<Local, Bits<4>>,
-    chk_group: Signal<Local, Bits<4>>,
-    exit_mask: Signal<Local, Bits<4>>,
     miss_next: Signal<Local, Bits<4>>,
     opa: Signal<Local, Bits<32>>,
     opb: Signal<Local, Bits<32>>,
@@ -144,12 +137,6 @@ impl Default for RayTriangleIntersection {
             done: Default::default(),
             collision: Default::default(),
             data: Default::default(),
-            issue: Default::default(),
-            src_a: Default::default(),
-            src_b: Default::default(),
-            chk_mask: Default::default(),
-            chk_group: Default::default(),
-            exit_mask: Default::default(),
             miss_next: Default::default(),
             opa: Default::default(),
             opb: Default::default(),
@@ -170,55 +157,49 @@ impl Logic for RayTriangleIntersection {
         self.ucode.clk.next = self.clk.val();
         self.ucode.pc_d_i.next = self.ucode.pc_o.val();
 
-        // Decode the microcode of step pc (field layout: microcode.rs).
-        self.issue.next = self.ucode.issue_o.val().get_bit(0);
-        self.src_a.next = self.ucode.issue_o.val().get_bits::<6>(4);
-        self.src_b.next = self.ucode.issue_o.val().get_bits::<6>(11);
-        self.chk_mask.next = self.ucode.ctrl_o.val().get_bits::<4>(6);
-        self.chk_group.next = self.ucode.ctrl_o.val().get_bits::<4>(10);
-        self.exit_mask.next = self.ucode.ctrl_o.val().get_bits::<4>(16);
-
+        // The microcode fields of step pc come from the ROM's ports, one per
+        // field (layout: the table of microcode.rs).
         // Operand multiplexers: register, constant or forwarded result.
-        self.rf.ra_i.next = self.src_a.val().get_bits::<5>(0);
-        self.rf.rb_i.next = self.src_b.val().get_bits::<5>(0);
+        self.rf.ra_i.next = self.ucode.src_a_o.val().get_bits::<5>(0);
+        self.rf.rb_i.next = self.ucode.src_b_o.val().get_bits::<5>(0);
         self.opa.next = self.rf.rd_a_o.val();
-        if self.src_a.val() == 32 {
+        if self.ucode.src_a_o.val() == 32 {
             self.opa.next = 0.into();
-        } else if self.src_a.val() == 33 {
+        } else if self.ucode.src_a_o.val() == 33 {
             self.opa.next = self.one.val();
-        } else if self.src_a.val() == 34 {
+        } else if self.ucode.src_a_o.val() == 34 {
             self.opa.next = self.epsilon.val();
-        } else if self.src_a.val() == 35 {
+        } else if self.ucode.src_a_o.val() == 35 {
             self.opa.next = self.fpu.result_o.val();
         }
-        if self.ucode.issue_o.val().get_bit(10) {
+        if self.ucode.abs_a_o.val() {
             self.opa.next = self.opa.val() & 0x7FFF_FFFF;
         }
         self.opb.next = self.rf.rd_b_o.val();
-        if self.src_b.val() == 32 {
+        if self.ucode.src_b_o.val() == 32 {
             self.opb.next = 0.into();
-        } else if self.src_b.val() == 33 {
+        } else if self.ucode.src_b_o.val() == 33 {
             self.opb.next = self.one.val();
-        } else if self.src_b.val() == 34 {
+        } else if self.ucode.src_b_o.val() == 34 {
             self.opb.next = self.epsilon.val();
-        } else if self.src_b.val() == 35 {
+        } else if self.ucode.src_b_o.val() == 35 {
             self.opb.next = self.fpu.result_o.val();
         }
         self.fpu.a_i.next = self.opa.val();
         self.fpu.b_i.next = self.opb.val();
-        self.fpu.op_i.next = self.ucode.issue_o.val().get_bits::<3>(1);
+        self.fpu.op_i.next = self.ucode.op_o.val();
         self.fpu.start_i.next = false;
 
         // Checks of compare results, per exit group.
         self.miss_next.next = self.miss.q.val();
-        if (self.fpu.result_o.val().get_bits::<4>(0) & self.chk_mask.val()).any() {
-            self.miss_next.next = self.miss.q.val() | self.chk_group.val();
+        if (self.fpu.result_o.val().get_bits::<4>(0) & self.ucode.chk_mask_o.val()).any() {
+            self.miss_next.next = self.miss.q.val() | self.ucode.chk_group_o.val();
         }
 
         // Register file write port: input words while loading, FPU results
         // while running.
         self.rf.we_i.next = false;
-        self.rf.wa_i.next = self.ucode.ctrl_o.val().get_bits::<5>(1);
+        self.rf.wa_i.next = self.ucode.waddr_o.val();
         self.rf.wd_i.next = self.fpu.result_o.val();
         self.done.d.next = false;
 
@@ -238,26 +219,26 @@ impl Logic for RayTriangleIntersection {
             }
             State::WaitStart => {
                 if self.data_av_i.val() {
-                    self.fpu.start_i.next = self.issue.val();
+                    self.fpu.start_i.next = self.ucode.issue_o.val();
                     self.miss.d.next = 0.into();
                     self.ucode.pc_d_i.next = 1.into();
                     self.state.d.next = State::Run;
                 }
             }
             State::Run => {
-                self.fpu.start_i.next = self.issue.val();
-                self.rf.we_i.next = self.ucode.ctrl_o.val().get_bit(0);
+                self.fpu.start_i.next = self.ucode.issue_o.val();
+                self.rf.we_i.next = self.ucode.we_o.val();
                 self.miss.d.next = self.miss_next.val();
                 self.ucode.pc_d_i.next = self.ucode.pc_o.val() + 1;
-                if self.ucode.ctrl_o.val().get_bit(14)
-                    & (self.miss_next.val() & self.exit_mask.val()).any()
+                if self.ucode.exit_o.val()
+                    & (self.miss_next.val() & self.ucode.exit_mask_o.val()).any()
                 {
                     self.done.d.next = true;
                     self.collision.d.next = false;
                     self.data.d.next = self.pos_inf.val();
                     self.ucode.pc_d_i.next = 0.into();
                     self.state.d.next = State::Done;
-                } else if self.ucode.ctrl_o.val().get_bit(15) {
+                } else if self.ucode.last_o.val() {
                     self.done.d.next = true;
                     self.collision.d.next = true;
                     self.data.d.next = self.rf.rd_a_o.val();

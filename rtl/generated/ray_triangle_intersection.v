@@ -68,8 +68,18 @@ module ray_triangle_intersection(clk,rst,data_av_i,data_i,done_o,collision_o,dat
     reg  ucode$clk;
     reg  [6:0] ucode$pc_d_i;
     wire  [6:0] ucode$pc_o;
-    wire  [16:0] ucode$issue_o;
-    wire  [19:0] ucode$ctrl_o;
+    wire  ucode$issue_o;
+    wire  [2:0] ucode$op_o;
+    wire  [5:0] ucode$src_a_o;
+    wire  ucode$abs_a_o;
+    wire  [5:0] ucode$src_b_o;
+    wire  ucode$we_o;
+    wire  [4:0] ucode$waddr_o;
+    wire  [3:0] ucode$chk_mask_o;
+    wire  [3:0] ucode$chk_group_o;
+    wire  ucode$exit_o;
+    wire  ucode$last_o;
+    wire  [3:0] ucode$exit_mask_o;
     reg  [1:0] state$d;
     wire  [1:0] state$q;
     reg  state$clock;
@@ -90,12 +100,6 @@ module ray_triangle_intersection(clk,rst,data_av_i,data_i,done_o,collision_o,dat
     reg  data$clock;
     
     // Local signals
-    reg  issue;
-    reg  [5:0] src_a;
-    reg  [5:0] src_b;
-    reg  [3:0] chk_mask;
-    reg  [3:0] chk_group;
-    reg  [3:0] exit_mask;
     reg  [3:0] miss_next;
     reg  [31:0] opa;
     reg  [31:0] opb;
@@ -127,7 +131,17 @@ module ray_triangle_intersection(clk,rst,data_av_i,data_i,done_o,collision_o,dat
         .pc_d_i(ucode$pc_d_i),
         .pc_o(ucode$pc_o),
         .issue_o(ucode$issue_o),
-        .ctrl_o(ucode$ctrl_o)
+        .op_o(ucode$op_o),
+        .src_a_o(ucode$src_a_o),
+        .abs_a_o(ucode$abs_a_o),
+        .src_b_o(ucode$src_b_o),
+        .we_o(ucode$we_o),
+        .waddr_o(ucode$waddr_o),
+        .chk_mask_o(ucode$chk_mask_o),
+        .chk_group_o(ucode$chk_group_o),
+        .exit_o(ucode$exit_o),
+        .last_o(ucode$last_o),
+        .exit_mask_o(ucode$exit_mask_o)
     );
     ray_triangle_intersection__state state(
         .d(state$d),
@@ -179,53 +193,47 @@ module ray_triangle_intersection(clk,rst,data_av_i,data_i,done_o,collision_o,dat
         rf$clk = clk;
         ucode$clk = clk;
         ucode$pc_d_i = ucode$pc_o;
-        issue = ucode$issue_o[32'h0];
-        src_a = ucode$issue_o[(32'h4)+:(6)];
-        src_b = ucode$issue_o[(32'hb)+:(6)];
-        chk_mask = ucode$ctrl_o[(32'h6)+:(4)];
-        chk_group = ucode$ctrl_o[(32'ha)+:(4)];
-        exit_mask = ucode$ctrl_o[(32'h10)+:(4)];
-        rf$ra_i = src_a[(32'h0)+:(5)];
-        rf$rb_i = src_b[(32'h0)+:(5)];
+        rf$ra_i = ucode$src_a_o[(32'h0)+:(5)];
+        rf$rb_i = ucode$src_b_o[(32'h0)+:(5)];
         opa = rf$rd_a_o;
-        if (src_a == 32'h20) begin
+        if (ucode$src_a_o == 32'h20) begin
             opa = 32'h0;
         end
-        else if (src_a == 32'h21) begin
+        else if (ucode$src_a_o == 32'h21) begin
             opa = one;
         end
-        else if (src_a == 32'h22) begin
+        else if (ucode$src_a_o == 32'h22) begin
             opa = epsilon;
         end
-        else if (src_a == 32'h23) begin
+        else if (ucode$src_a_o == 32'h23) begin
             opa = fpu$result_o;
         end
-        if (ucode$issue_o[32'ha]) begin
+        if (ucode$abs_a_o) begin
             opa = opa & 32'h7fffffff;
         end
         opb = rf$rd_b_o;
-        if (src_b == 32'h20) begin
+        if (ucode$src_b_o == 32'h20) begin
             opb = 32'h0;
         end
-        else if (src_b == 32'h21) begin
+        else if (ucode$src_b_o == 32'h21) begin
             opb = one;
         end
-        else if (src_b == 32'h22) begin
+        else if (ucode$src_b_o == 32'h22) begin
             opb = epsilon;
         end
-        else if (src_b == 32'h23) begin
+        else if (ucode$src_b_o == 32'h23) begin
             opb = fpu$result_o;
         end
         fpu$a_i = opa;
         fpu$b_i = opb;
-        fpu$op_i = ucode$issue_o[(32'h1)+:(3)];
+        fpu$op_i = ucode$op_o;
         fpu$start_i = 1'b0;
         miss_next = miss$q;
-        if (|(fpu$result_o[(32'h0)+:(4)] & chk_mask)) begin
-            miss_next = miss$q | chk_group;
+        if (|(fpu$result_o[(32'h0)+:(4)] & ucode$chk_mask_o)) begin
+            miss_next = miss$q | ucode$chk_group_o;
         end
         rf$we_i = 1'b0;
-        rf$wa_i = ucode$ctrl_o[(32'h1)+:(5)];
+        rf$wa_i = ucode$waddr_o;
         rf$wd_i = fpu$result_o;
         done$d = 1'b0;
         case (state$q)
@@ -247,7 +255,7 @@ module ray_triangle_intersection(clk,rst,data_av_i,data_i,done_o,collision_o,dat
             State$WaitStart:
                 begin
                     if (data_av_i) begin
-                        fpu$start_i = issue;
+                        fpu$start_i = ucode$issue_o;
                         miss$d = 32'h0;
                         ucode$pc_d_i = 32'h1;
                         state$d = State$Run;
@@ -255,18 +263,18 @@ module ray_triangle_intersection(clk,rst,data_av_i,data_i,done_o,collision_o,dat
                 end
             State$Run:
                 begin
-                    fpu$start_i = issue;
-                    rf$we_i = ucode$ctrl_o[32'h0];
+                    fpu$start_i = ucode$issue_o;
+                    rf$we_i = ucode$we_o;
                     miss$d = miss_next;
                     ucode$pc_d_i = ucode$pc_o + 32'h1;
-                    if (ucode$ctrl_o[32'he] & |(miss_next & exit_mask)) begin
+                    if (ucode$exit_o & |(miss_next & ucode$exit_mask_o)) begin
                         done$d = 1'b1;
                         collision$d = 1'b0;
                         data$d = pos_inf;
                         ucode$pc_d_i = 32'h0;
                         state$d = State$Done;
                     end
-                    else if (ucode$ctrl_o[32'hf]) begin
+                    else if (ucode$last_o) begin
                         done$d = 1'b1;
                         collision$d = 1'b1;
                         data$d = rf$rd_a_o;
@@ -2766,16 +2774,29 @@ module ray_triangle_intersection__state(d,q,clock);
 endmodule // ray_triangle_intersection__state
 
 
-module ray_triangle_intersection__ucode(clk,pc_d_i,pc_o,issue_o,ctrl_o);
+module ray_triangle_intersection__ucode(clk,pc_d_i,pc_o,issue_o,op_o,src_a_o,abs_a_o,src_b_o,we_o,waddr_o,chk_mask_o,chk_group_o,exit_o,last_o,exit_mask_o);
     
     // Module arguments
     input wire  clk;
     input wire  [6:0] pc_d_i;
     output reg  [6:0] pc_o;
-    output reg  [16:0] issue_o;
-    output reg  [19:0] ctrl_o;
+    output reg  issue_o;
+    output reg  [2:0] op_o;
+    output reg  [5:0] src_a_o;
+    output reg  abs_a_o;
+    output reg  [5:0] src_b_o;
+    output reg  we_o;
+    output reg  [4:0] waddr_o;
+    output reg  [3:0] chk_mask_o;
+    output reg  [3:0] chk_group_o;
+    output reg  exit_o;
+    output reg  last_o;
+    output reg  [3:0] exit_mask_o;
     
     // Update code (custom)
+    reg [16:0] iw;
+    reg [19:0] cw;
+    
     initial begin
        pc_o = 7'd0;
     end
@@ -2786,73 +2807,85 @@ module ray_triangle_intersection__ucode(clk,pc_d_i,pc_o,issue_o,ctrl_o);
     
     always @(*) begin
        case (pc_o)
-        7'd0: begin issue_o = 17'h30c3; ctrl_o = 20'h0; end
-        7'd1: begin issue_o = 17'h40e3; ctrl_o = 20'h0; end
-        7'd2: begin issue_o = 17'h38d3; ctrl_o = 20'h0; end
-        7'd3: begin issue_o = 17'h11855; ctrl_o = 20'h19; end
-        7'd4: begin issue_o = 17'h11845; ctrl_o = 20'h1b; end
-        7'd5: begin issue_o = 17'h11855; ctrl_o = 20'h1d; end
-        7'd6: begin issue_o = 17'h7035; ctrl_o = 20'h1f; end
-        7'd7: begin issue_o = 17'h3093; ctrl_o = 20'h13; end
-        7'd8: begin issue_o = 17'h11893; ctrl_o = 20'h0; end
-        7'd9: begin issue_o = 17'h6835; ctrl_o = 20'h13; end
-        7'd10: begin issue_o = 17'h38a3; ctrl_o = 20'h15; end
-        7'd11: begin issue_o = 17'h118a5; ctrl_o = 20'h21; end
-        7'd12: begin issue_o = 17'h118f3; ctrl_o = 20'h0; end
-        7'd13: begin issue_o = 17'h6045; ctrl_o = 20'h1f; end
-        7'd14: begin issue_o = 17'h40b3; ctrl_o = 20'h17; end
-        7'd15: begin issue_o = 17'h118f5; ctrl_o = 20'h23; end
-        7'd16: begin issue_o = 17'h11893; ctrl_o = 20'h0; end
-        7'd17: begin issue_o = 17'h4023; ctrl_o = 20'h5; end
-        7'd18: begin issue_o = 17'h118b1; ctrl_o = 20'h0; end
-        7'd19: begin issue_o = 17'h11825; ctrl_o = 20'h11; end
-        7'd20: begin issue_o = 17'h4235; ctrl_o = 20'h11; end
-        7'd21: begin issue_o = 17'h3813; ctrl_o = 20'h3; end
-        7'd22: begin issue_o = 17'h11811; ctrl_o = 20'h0; end
-        7'd23: begin issue_o = 17'h3003; ctrl_o = 20'h1; end
-        7'd24: begin issue_o = 17'h8a35; ctrl_o = 20'h3; end
-        7'd25: begin issue_o = 17'h11a17; ctrl_o = 20'hd; end
-        7'd26: begin issue_o = 17'h8235; ctrl_o = 20'hf; end
-        7'd27: begin issue_o = 17'h11469; ctrl_o = 20'hd; end
-        7'd28: begin issue_o = 17'h1015; ctrl_o = 20'h14440; end
-        7'd29: begin issue_o = 17'h3231; ctrl_o = 20'h0; end
-        7'd30: begin issue_o = 17'h5015; ctrl_o = 20'h0; end
-        7'd31: begin issue_o = 17'h7875; ctrl_o = 20'h3; end
-        7'd32: begin issue_o = 17'h231; ctrl_o = 20'h0; end
-        7'd33: begin issue_o = 17'h5085; ctrl_o = 20'h1; end
-        7'd34: begin issue_o = 17'h7885; ctrl_o = 20'hd; end
-        7'd35: begin issue_o = 17'h1075; ctrl_o = 20'h5; end
-        7'd36: begin issue_o = 17'h63; ctrl_o = 20'h1; end
-        7'd37: begin issue_o = 17'h11813; ctrl_o = 20'h0; end
-        7'd38: begin issue_o = 17'h0; ctrl_o = 20'h3; end
-        7'd39: begin issue_o = 17'h803; ctrl_o = 20'h1; end
-        7'd40: begin issue_o = 17'h11835; ctrl_o = 20'h3; end
-        7'd41: begin issue_o = 17'h1235; ctrl_o = 20'h5; end
-        7'd42: begin issue_o = 17'h0; ctrl_o = 20'h7; end
-        7'd43: begin issue_o = 17'h0; ctrl_o = 20'hd; end
-        7'd44: begin issue_o = 17'h10239; ctrl_o = 20'hf; end
-        7'd45: begin issue_o = 17'h10879; ctrl_o = 20'h840; end
-        7'd46: begin issue_o = 17'h1845; ctrl_o = 20'h34900; end
-        7'd47: begin issue_o = 17'h55; ctrl_o = 20'h0; end
-        7'd48: begin issue_o = 17'h8c5; ctrl_o = 20'h0; end
-        7'd49: begin issue_o = 17'h11861; ctrl_o = 20'h0; end
-        7'd50: begin issue_o = 17'h18e5; ctrl_o = 20'h3; end
-        7'd51: begin issue_o = 17'hd5; ctrl_o = 20'h1; end
-        7'd52: begin issue_o = 17'ha31; ctrl_o = 20'h0; end
-        7'd53: begin issue_o = 17'h11801; ctrl_o = 20'h0; end
-        7'd54: begin issue_o = 17'h0; ctrl_o = 20'h1; end
-        7'd55: begin issue_o = 17'h11825; ctrl_o = 20'h0; end
-        7'd56: begin issue_o = 17'h231; ctrl_o = 20'h0; end
-        7'd57: begin issue_o = 17'h0; ctrl_o = 20'h0; end
-        7'd58: begin issue_o = 17'h11871; ctrl_o = 20'h1; end
-        7'd59: begin issue_o = 17'h10009; ctrl_o = 20'h1; end
-        7'd60: begin issue_o = 17'h25; ctrl_o = 20'h1040; end
-        7'd61: begin issue_o = 17'h10a39; ctrl_o = 20'h0; end
-        7'd62: begin issue_o = 17'h0; ctrl_o = 20'h75100; end
-        7'd63: begin issue_o = 17'h11239; ctrl_o = 20'h1; end
-        7'd64: begin issue_o = 17'h0; ctrl_o = 20'hfe2c0; end
-        default: begin issue_o = 17'h0; ctrl_o = 20'h0; end
+        7'd0: begin iw = 17'h30c3; cw = 20'h0; end
+        7'd1: begin iw = 17'h40e3; cw = 20'h0; end
+        7'd2: begin iw = 17'h38d3; cw = 20'h0; end
+        7'd3: begin iw = 17'h11855; cw = 20'h19; end
+        7'd4: begin iw = 17'h11845; cw = 20'h1b; end
+        7'd5: begin iw = 17'h11855; cw = 20'h1d; end
+        7'd6: begin iw = 17'h7035; cw = 20'h1f; end
+        7'd7: begin iw = 17'h3093; cw = 20'h13; end
+        7'd8: begin iw = 17'h11893; cw = 20'h0; end
+        7'd9: begin iw = 17'h6835; cw = 20'h13; end
+        7'd10: begin iw = 17'h38a3; cw = 20'h15; end
+        7'd11: begin iw = 17'h118a5; cw = 20'h21; end
+        7'd12: begin iw = 17'h118f3; cw = 20'h0; end
+        7'd13: begin iw = 17'h6045; cw = 20'h1f; end
+        7'd14: begin iw = 17'h40b3; cw = 20'h17; end
+        7'd15: begin iw = 17'h118f5; cw = 20'h23; end
+        7'd16: begin iw = 17'h11893; cw = 20'h0; end
+        7'd17: begin iw = 17'h4023; cw = 20'h5; end
+        7'd18: begin iw = 17'h118b1; cw = 20'h0; end
+        7'd19: begin iw = 17'h11825; cw = 20'h11; end
+        7'd20: begin iw = 17'h4235; cw = 20'h11; end
+        7'd21: begin iw = 17'h3813; cw = 20'h3; end
+        7'd22: begin iw = 17'h11811; cw = 20'h0; end
+        7'd23: begin iw = 17'h3003; cw = 20'h1; end
+        7'd24: begin iw = 17'h8a35; cw = 20'h3; end
+        7'd25: begin iw = 17'h11a17; cw = 20'hd; end
+        7'd26: begin iw = 17'h8235; cw = 20'hf; end
+        7'd27: begin iw = 17'h11469; cw = 20'hd; end
+        7'd28: begin iw = 17'h1015; cw = 20'h14440; end
+        7'd29: begin iw = 17'h3231; cw = 20'h0; end
+        7'd30: begin iw = 17'h5015; cw = 20'h0; end
+        7'd31: begin iw = 17'h7875; cw = 20'h3; end
+        7'd32: begin iw = 17'h231; cw = 20'h0; end
+        7'd33: begin iw = 17'h5085; cw = 20'h1; end
+        7'd34: begin iw = 17'h7885; cw = 20'hd; end
+        7'd35: begin iw = 17'h1075; cw = 20'h5; end
+        7'd36: begin iw = 17'h63; cw = 20'h1; end
+        7'd37: begin iw = 17'h11813; cw = 20'h0; end
+        7'd38: begin iw = 17'h0; cw = 20'h3; end
+        7'd39: begin iw = 17'h803; cw = 20'h1; end
+        7'd40: begin iw = 17'h11835; cw = 20'h3; end
+        7'd41: begin iw = 17'h1235; cw = 20'h5; end
+        7'd42: begin iw = 17'h0; cw = 20'h7; end
+        7'd43: begin iw = 17'h0; cw = 20'hd; end
+        7'd44: begin iw = 17'h10239; cw = 20'hf; end
+        7'd45: begin iw = 17'h10879; cw = 20'h840; end
+        7'd46: begin iw = 17'h1845; cw = 20'h34900; end
+        7'd47: begin iw = 17'h55; cw = 20'h0; end
+        7'd48: begin iw = 17'h8c5; cw = 20'h0; end
+        7'd49: begin iw = 17'h11861; cw = 20'h0; end
+        7'd50: begin iw = 17'h18e5; cw = 20'h3; end
+        7'd51: begin iw = 17'hd5; cw = 20'h1; end
+        7'd52: begin iw = 17'ha31; cw = 20'h0; end
+        7'd53: begin iw = 17'h11801; cw = 20'h0; end
+        7'd54: begin iw = 17'h0; cw = 20'h1; end
+        7'd55: begin iw = 17'h11825; cw = 20'h0; end
+        7'd56: begin iw = 17'h231; cw = 20'h0; end
+        7'd57: begin iw = 17'h0; cw = 20'h0; end
+        7'd58: begin iw = 17'h11871; cw = 20'h1; end
+        7'd59: begin iw = 17'h10009; cw = 20'h1; end
+        7'd60: begin iw = 17'h25; cw = 20'h1040; end
+        7'd61: begin iw = 17'h10a39; cw = 20'h0; end
+        7'd62: begin iw = 17'h0; cw = 20'h75100; end
+        7'd63: begin iw = 17'h11239; cw = 20'h1; end
+        7'd64: begin iw = 17'h0; cw = 20'hfe2c0; end
+        default: begin iw = 17'h0; cw = 20'h0; end
        endcase
+       issue_o = iw[0];
+       op_o = iw[3:1];
+       src_a_o = iw[9:4];
+       abs_a_o = iw[10];
+       src_b_o = iw[16:11];
+       we_o = cw[0];
+       waddr_o = cw[5:1];
+       chk_mask_o = cw[9:6];
+       chk_group_o = cw[13:10];
+       exit_o = cw[14];
+       last_o = cw[15];
+       exit_mask_o = cw[19:16];
     end
 endmodule // ray_triangle_intersection__ucode
 
