@@ -1,10 +1,11 @@
 //! The contract's transaction types (SPEC §3), shared by every layer: the
 //! golden model, the harness, the renderer and the figures; the vector file
 //! format (`vectors`, SPEC §5) and the generator's configurations
-//! (`config`), the FPU's codes (`fpu`, SPEC §4).
+//! (`config`), the FPU's codes (`fpu`, SPEC §4), the thesis' cited figures (`thesis`).
 
 pub mod config;
 pub mod fpu;
+pub mod thesis;
 pub mod vectors;
 
 /// Words of one request.

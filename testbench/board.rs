@@ -495,9 +495,7 @@ fn uart_sim_renders_the_golden_images() {
     }
 }
 
-fn raytri(args: &[&str]) -> std::process::Output {
-    std::process::Command::new(env!("CARGO_BIN_EXE_raytri")).args(args).output().expect("run raytri")
-}
+use common::run_raytri as raytri;
 
 #[test]
 fn the_fpga_command_checks_the_simulated_board_and_names_a_missing_port() {

@@ -8,11 +8,8 @@ use rand::{rngs::StdRng, SeedableRng};
 use raytri_sim::dut::Backend;
 use raytri_sim::rti_cases;
 use std::path::PathBuf;
-use std::process::Command;
 
-fn raytri() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_raytri"))
-}
+use common::raytri;
 
 fn tmp(name: &str) -> PathBuf {
     let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli").join(name);

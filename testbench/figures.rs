@@ -13,7 +13,6 @@ use raytri::render::{scene, trace};
 use raytri_sim::dut::{Backend, Dut, OpenDut, Options, Request, Response, WithOptions};
 use raytri_sim::verilog;
 use std::path::PathBuf;
-use std::process::Command;
 
 fn out_dir(name: &str) -> PathBuf {
     let d = verilog::target_dir().join("figures-test").join(name);
@@ -22,12 +21,7 @@ fn out_dir(name: &str) -> PathBuf {
     d
 }
 
-fn raytri(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_raytri"))
-        .args(args)
-        .output()
-        .expect("run raytri")
-}
+use common::run_raytri as raytri;
 
 fn close(a: f64, b: f64) -> bool {
     (a - b).abs() <= 1e-12 * a.abs().max(b.abs())

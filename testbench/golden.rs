@@ -5,11 +5,12 @@
 //! are worked out by hand (in the comments), the property test solves the
 //! same system by Cramer's rule in f64.
 
+mod common;
+
 use glam::Vec3;
 use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
 use raytri_golden::model::{intersect, intersect_words, to_words, Exit, EPSILON, MISS_DATA};
-use std::process::Command;
 
 /// The right triangle V0 (0,0,0), V1 (1,0,0), V2 (0,1,0) in the plane z = 0.
 /// With D = (0,0,1): edge1 = (1,0,0), edge2 = (0,1,0), h = D × edge2 = (-1,0,0),
@@ -231,9 +232,7 @@ proptest! {
 
 // ---- the command line ------------------------------------------------------
 
-fn raytri() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_raytri"))
-}
+use common::raytri;
 
 fn tmp(name: &str) -> std::path::PathBuf {
     let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("golden-cli");

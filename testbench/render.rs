@@ -10,7 +10,6 @@ use raytri_golden::{cycle, model::Exit};
 use raytri_sim::dut::{Backend, Dut, OpenDut, Request, Response};
 use raytri::render::scene::{self, Camera, Scene};
 use raytri::render::trace::{self, Accel, Settings};
-use std::process::Command;
 
 fn scene(name: &str) -> Scene {
     scene::load(name, None).unwrap_or_else(|e| panic!("{e:#}"))
@@ -290,9 +289,7 @@ fn the_shared_meshes_make_their_scenes() {
 
 // ---- the command line ------------------------------------------------------
 
-fn raytri() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_raytri"))
-}
+use common::raytri;
 
 #[test]
 fn cli_renders_a_png_of_the_asked_size() {

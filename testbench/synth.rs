@@ -7,7 +7,6 @@ mod common;
 
 use raytri_flow::synth;
 use std::path::Path;
-use std::process::Command;
 
 /// The design CI synthesizes.
 const ACCEL: &str = "ray_triangle_intersection";
@@ -71,7 +70,7 @@ fn synthesis_meets_the_bars() {
 fn missing_tool_is_a_clear_error() {
     let empty = Path::new(env!("CARGO_TARGET_TMPDIR")).join("empty-path");
     std::fs::create_dir_all(&empty).unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_raytri"))
+    let out = common::raytri()
         .args(["synth", "--out"])
         .arg(Path::new(env!("CARGO_TARGET_TMPDIR")).join("synth-no-tools"))
         .env("PATH", &empty)
@@ -91,7 +90,7 @@ fn unknown_design_is_a_clear_error() {
     if !common::tool_present("unknown_design_is_a_clear_error", raytri_flow::synth::require_tool("yosys").map(|_| ())) {
         return;
     }
-    let out = Command::new(env!("CARGO_BIN_EXE_raytri"))
+    let out = common::raytri()
         .args(["synth", "--seeds", "0", "--design", "nosuch", "--out"])
         .arg(Path::new(env!("CARGO_TARGET_TMPDIR")).join("synth-nosuch"))
         .output()

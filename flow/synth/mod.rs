@@ -31,7 +31,7 @@ use parse::*;
 pub use report::*;
 
 /// Area bar: the thesis' 44,389 gate equivalents (SPEC §1).
-pub const NAND2_BAR: f64 = 44_389.0;
+pub const NAND2_BAR: f64 = raytri_spec::thesis::asic::GATE_EQUIVALENTS;
 /// Fmax bar on iCE40 HX8K, post-route, in MHz.
 pub const FMAX_BAR_MHZ: f64 = 25.0;
 /// The nextpnr device and package.

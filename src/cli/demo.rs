@@ -48,7 +48,7 @@ pub fn run(_: Args) -> Result<()> {
         }
     }
 
-    println!("\n== 3. Latency per exit (start strobe to done_o; thesis: 796 cycles for a hit)");
+    println!("\n== 3. Latency per exit (start strobe to done_o; thesis: {} cycles for a hit)", raytri_spec::thesis::ASIC_WORST_CYCLES);
     for e in raytri_golden::model::Exit::ALL {
         println!("  {:9} {:3} cycles", e.name(), cycle::latency(e));
     }

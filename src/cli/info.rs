@@ -55,10 +55,11 @@ pub fn run(a: Args) -> Result<()> {
         println!("  {name:<30} {:>3} cycles", s.exit_step[&k] + 1);
     }
     println!(
-        "  ({} FPU operations in {} steps, {} registers; the thesis: 796 cycles for a hit)",
+        "  ({} FPU operations in {} steps, {} registers; the thesis: {} cycles for a hit)",
         s.issue_step.len(),
         s.steps.len(),
-        s.regs_used
+        s.regs_used,
+        raytri_spec::thesis::ASIC_WORST_CYCLES
     );
     if a.schedule {
         println!();

@@ -2,14 +2,15 @@
 //! the golden engine's speed here, and the accelerator's cycles and speed.
 use anyhow::Result;
 use raytri_golden::cycle;
-use raytri::render::{scene, thesis, trace};
+use raytri::render::{scene, trace};
+use raytri_spec::thesis;
 use raytri_sim::dut::{Backend, OpenDut};
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
 /// Placeholder clock until synthesis reports this design's post-route Fmax:
 /// the thesis' 180 nm ASIC clock (SPEC §1).
-const PLACEHOLDER_MHZ: f64 = 250.0;
+const PLACEHOLDER_MHZ: f64 = thesis::ASIC_MHZ;
 
 #[derive(clap::Args)]
 #[command(

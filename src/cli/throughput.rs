@@ -17,7 +17,7 @@ exit of the algorithm, the latency (cycle model golden/cycle.rs) and two rates:\
 The scene means render the scene (default: the thesis' default scene at 400×300) with the golden engine \
 (well under a second for the default scene), once with the BVH and once testing every ray against every \
 triangle (as the thesis' software), and weight each exit's latency by its count of ray–triangle tests. \
-Then the thesis' accelerator (250 MHz, 180 nm: 796 cycles per hit, ≈465 per early miss) and its Table 11 \
+Then the thesis' accelerator (its 180 nm clock and cycles per hit and per early miss, cited) and its Table 11 \
 of rays/s, beside this design's rates.\n\n\
 The clock is required, and nothing long runs silently: give --synth-report with the report.json of \
 `raytri synth --out DIR` (about 5 minutes; the accelerator's post-route Fmax, median of the nextpnr seeds), \

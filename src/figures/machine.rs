@@ -83,23 +83,17 @@ pub fn first_line(cmd: &str, args: &[&str]) -> Option<String> {
     text.lines().map(str::trim).find(|l| !l.is_empty()).map(str::to_string)
 }
 
-/// The version of every tool the figures use: (tool, version or "not found").
+/// The version of every tool the figures use: raytri, the Rust toolchain,
+/// and every tool of `tools.tsv` (`raytri_tools`: the one list), as (tool,
+/// version or why not).
 pub fn tool_versions() -> Vec<(String, String)> {
-    let tools: [(&str, &[&str]); 7] = [
-        ("rustc", &["--version"]),
-        ("cargo", &["--version"]),
-        ("yosys", &["-V"]),
-        ("nextpnr-ice40", &["--version"]),
-        ("iverilog", &["-V"]),
-        ("verilator", &["--version"]),
-        ("g++", &["--version"]),
-    ];
     let mut out = vec![("raytri".to_string(), env!("CARGO_PKG_VERSION").to_string())];
-    for (t, args) in tools {
-        out.push((
-            t.to_string(),
-            first_line(t, args).unwrap_or_else(|| "not found on PATH".into()),
-        ));
+    for t in ["rustc", "cargo"] {
+        out.push((t.to_string(), first_line(t, &["--version"]).unwrap_or_else(|| "not found on PATH".into())));
+    }
+    for e in raytri_tools::entries() {
+        let v = raytri_tools::version(e.command).unwrap_or_else(|_| "not found".into());
+        out.push((e.command.to_string(), v));
     }
     out
 }

@@ -29,7 +29,7 @@
 //! rays/s, cited as the thesis printed them.
 use raytri_golden::cycle;
 use raytri_golden::model::Exit;
-use crate::render::{scene, thesis, trace};
+use crate::render::{scene, trace};
 use raytri_sim::dut::Backend;
 use anyhow::{anyhow, bail, Context, Result};
 use serde_json::{json, Value};
@@ -38,111 +38,8 @@ use std::path::Path;
 
 use super::{si, thousands};
 
-// ---------------------------------------------------------------------------
-// The thesis' figures (citations, not measurements of this project)
-// ---------------------------------------------------------------------------
-
-/// The thesis' accelerator, chapter 5.1.1 (180 nm IBM CMRF7SF).
-pub mod thesis_asic {
-    /// Clock, MHz.
-    pub const MHZ: f64 = super::thesis::ASIC_MHZ;
-    /// Worst case (hit): cycles, µs, intersections/s as printed.
-    pub const WORST_CYCLES: u64 = super::thesis::ASIC_WORST_CYCLES;
-    pub const WORST_US: f64 = 3.18;
-    pub const WORST_PER_S: f64 = 314.1e3;
-    /// Best case (early miss): cycles (≈, from 1.86 µs at 250 MHz), µs, intersections/s as printed.
-    pub const BEST_CYCLES: u64 = super::thesis::ASIC_BEST_CYCLES;
-    pub const BEST_US: f64 = 1.86;
-    pub const BEST_PER_S: f64 = 537.8e3;
-    /// Area in gate equivalents, mm², power in mW.
-    pub const GATE_EQUIVALENTS: f64 = 44_389.0;
-    pub const AREA_MM2: f64 = 0.67;
-    pub const POWER_MW: f64 = 129.73;
-}
-
-/// One row of the thesis' Table 11 ("Comparação do desempenho médio, em
-/// rays/sec, e a Figure-of-Merit dos trabalhos").
-#[derive(Clone, Copy, Debug)]
-pub struct Table11Row {
-    pub item: u32,
-    pub work: &'static str,
-    /// Rays/s as printed (a mean over the work's scenes for some items).
-    pub rays_per_s: f64,
-    /// As printed: "10G", "227M", …
-    pub printed: &'static str,
-    /// The thesis' Figure-of-Merit (formula 4.1), as printed; `None`: "-".
-    pub fom: Option<&'static str>,
-}
-
-/// Table 11 of the thesis, in its order. Items 6–9 are the thesis' own:
-/// its VHDL accelerator (at its best case, one ray counted as one
-/// ray–triangle test, the rest of the ray tracer assumed infinitely fast),
-/// the i7 and two Xtensa configurations running its software.
-pub const TABLE_11: [Table11Row; 9] = [
-    Table11Row {
-        item: 1,
-        work: "NVIDIA RTX (NVIDIA, 2018)",
-        rays_per_s: 10e9,
-        printed: "10G",
-        fom: Some("1,35E-4"),
-    },
-    Table11Row {
-        item: 2,
-        work: "Woop & Slusallek 2006, DRPU8 ASIC estimate",
-        rays_per_s: 227e6,
-        printed: "227M",
-        fom: None,
-    },
-    Table11Row {
-        item: 3,
-        work: "RT Engine (Yan et al., 2022)",
-        rays_per_s: 92.7e6,
-        printed: "92,7M",
-        fom: None,
-    },
-    Table11Row {
-        item: 4,
-        work: "Gao et al., 2014, best case",
-        rays_per_s: 43.5e6,
-        printed: "43,5M",
-        fom: Some("3,96E-4"),
-    },
-    Table11Row {
-        item: 5,
-        work: "Park et al., 2008 (FPGA)",
-        rays_per_s: 1.36e6,
-        printed: "1,36M",
-        fom: None,
-    },
-    Table11Row {
-        item: 6,
-        work: "the thesis' VHDL implementation (250 MHz, 180 nm)",
-        rays_per_s: 538e3,
-        printed: "538K",
-        fom: Some("1,58E-5"),
-    },
-    Table11Row {
-        item: 7,
-        work: "Intel Core i7-9750H (the thesis' software)",
-        rays_per_s: 420e3,
-        printed: "420K",
-        fom: Some("3,93E-17"),
-    },
-    Table11Row {
-        item: 8,
-        work: "Xtensa Max-Desempenho (the thesis' software)",
-        rays_per_s: 108e3,
-        printed: "108K",
-        fom: Some("1,04E-12"),
-    },
-    Table11Row {
-        item: 9,
-        work: "Xtensa Equilibrado (the thesis' software)",
-        rays_per_s: 102e3,
-        printed: "102K",
-        fom: Some("2,52E-11"),
-    },
-];
+/// The thesis' figures, cited (one home: `raytri_spec::thesis`).
+pub use raytri_spec::thesis::{self, asic as thesis_asic, Table11Row, TABLE_11};
 
 // ---------------------------------------------------------------------------
 // Inputs: the clock and the scene's exit mix

@@ -9,9 +9,7 @@
 //! - `scene`: the scenes (default, cube, teapot, bunny, any OBJ file);
 //! - `bvh`: binned-SAH bounding volume hierarchy;
 //! - `trace`: the wave tracer, shading, statistics, PNG output;
-//! - `thesis`: the thesis' published figures, for comparison.
 pub mod bvh;
 pub mod obj;
 pub mod scene;
-pub mod thesis;
 pub mod trace;

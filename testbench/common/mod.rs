@@ -12,6 +12,17 @@ use raytri_sim::fpu_score::{self, Report};
 #[cfg(feature = "softfloat")]
 use std::time::Instant;
 
+/// The `raytri` binary of this build, to add arguments to: the one way the
+/// tests run the command line.
+pub fn raytri() -> std::process::Command {
+    std::process::Command::new(env!("CARGO_BIN_EXE_raytri"))
+}
+
+/// Runs `raytri ARGS` to the end and returns what it printed.
+pub fn run_raytri(args: &[&str]) -> std::process::Output {
+    raytri().args(args).output().expect("run raytri")
+}
+
 /// `true` when the environment variable `CI` is `true`.
 pub fn ci() -> bool {
     std::env::var("CI").is_ok_and(|v| v == "true")
