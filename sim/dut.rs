@@ -25,6 +25,7 @@
 use super::rti_driver::{self, Log, Trace, Violation};
 use super::rti_requests;
 use super::verilog::{self, Compiled, Simulator};
+use crate::config::Config;
 use crate::golden::{cycle, model};
 pub use crate::spec::{Request, Response};
 use anyhow::{bail, Result};
@@ -110,11 +111,12 @@ impl Backend {
         self.open_with(&Options::default())
     }
 
-    /// Opens a DUT; builds what it needs (cached under target/).
+    /// Opens a DUT of configuration `opt.config`; builds what it needs
+    /// (cached under target/).
     pub fn open_with(self, opt: &Options) -> Result<Box<dyn Dut>> {
         Ok(match self {
-            Backend::Golden => Box::new(Golden),
-            Backend::Native => Box::new(Native { vcd: opt.vcd.clone() }),
+            Backend::Golden => Box::new(Golden { config: opt.config }),
+            Backend::Native => Box::new(Native { vcd: opt.vcd.clone(), config: opt.config }),
             Backend::Icarus => Box::new(Icarus::new(opt)?),
             Backend::Verilator => Box::new(Verilator::new(opt)?),
         })
@@ -135,6 +137,10 @@ pub struct Options {
     /// Build into a fresh cache entry, removed when the DUT is dropped
     /// (to time a cold build), instead of the cached build.
     pub cold: bool,
+    /// The accelerator's configuration: native builds it, Icarus and
+    /// Verilator compile its emitted Verilog, golden answers with its cycle
+    /// model's latencies.
+    pub config: Config,
 }
 
 /// The accelerator (or a model of it).
@@ -210,31 +216,41 @@ impl OpenDut for WithOptions {
 }
 
 /// The golden model's answer to each request; the latency is the cycle
-/// model's for the request's exit (what a simulator must measure).
+/// model's for the request's exit (what a simulator must measure), in the
+/// default configuration.
 pub fn golden(reqs: &[Request]) -> Vec<Response> {
+    golden_for(&crate::config::DEFAULT, reqs)
+}
+
+/// [`golden`] with the latencies of configuration `cfg`'s cycle model.
+pub fn golden_for(cfg: &Config, reqs: &[Request]) -> Vec<Response> {
+    let table = cycle::latency_table(cfg);
     reqs.iter()
         .map(|w| {
             let o = model::intersect_words(w);
-            Response { collision: o.collision(), data: o.data_o, latency: cycle::latency(o.exit) }
+            Response { collision: o.collision(), data: o.data_o, latency: table.of(o.exit) }
         })
         .collect()
 }
 
-/// The golden model.
-pub struct Golden;
+/// The golden model, with the cycle model of a configuration.
+pub struct Golden {
+    config: Config,
+}
 
 impl Dut for Golden {
     fn name(&self) -> String {
         "golden".into()
     }
     fn run(&mut self, reqs: &[Request]) -> Result<Vec<Response>> {
-        Ok(golden(reqs))
+        Ok(golden_for(&self.config, reqs))
     }
 }
 
 /// The native Rust-HDL model: a fresh model per call.
 pub struct Native {
     vcd: Option<PathBuf>,
+    config: Config,
 }
 
 impl Dut for Native {
@@ -242,10 +258,10 @@ impl Dut for Native {
         "native".into()
     }
     fn run(&mut self, reqs: &[Request]) -> Result<Vec<Response>> {
-        rti_requests::run_native(reqs, self.vcd.as_deref())
+        rti_requests::run_native(&self.config, reqs, self.vcd.as_deref())
     }
     fn play(&mut self, trace: &Trace) -> Result<Played> {
-        let n = rti_driver::run_native(trace, self.vcd.as_deref())?;
+        let n = rti_driver::run_native(&self.config, trace, self.vcd.as_deref())?;
         Ok(Played { log: n.log, violations: n.violations })
     }
 }
@@ -268,6 +284,7 @@ fn cold_name(name: &str) -> String {
 /// [`Dut::run`], the cycle-trace testbench for [`Dut::play`] (built on
 /// first use), each run through files in a directory of its own.
 pub struct Icarus {
+    config: Config,
     req: Compiled,
     trace: Option<Compiled>,
     vcd: Option<PathBuf>,
@@ -278,13 +295,20 @@ pub struct Icarus {
 impl Icarus {
     fn new(opt: &Options) -> Result<Icarus> {
         verilog::require(Simulator::Icarus)?;
-        let mut b = rti_requests::bench(false);
+        let mut b = rti_requests::bench(&opt.config, false);
         if opt.cold {
             b.name = cold_name(&b.name);
         }
         let req = verilog::build(Simulator::Icarus, &b)?;
         let vcd = opt.vcd.as_ref().map(|p| std::path::absolute(p).unwrap_or_else(|_| p.clone()));
-        Ok(Icarus { remove: opt.cold.then(|| req.dir.clone()), req, trace: None, vcd, dir: private_dir("icarus") })
+        Ok(Icarus {
+            config: opt.config,
+            remove: opt.cold.then(|| req.dir.clone()),
+            req,
+            trace: None,
+            vcd,
+            dir: private_dir("icarus"),
+        })
     }
 }
 
@@ -297,7 +321,7 @@ impl Dut for Icarus {
     }
     fn play(&mut self, trace: &Trace) -> Result<Played> {
         if self.trace.is_none() {
-            self.trace = Some(verilog::build(Simulator::Icarus, &rti_driver::bench(false))?);
+            self.trace = Some(verilog::build(Simulator::Icarus, &rti_driver::bench(&self.config, false))?);
         }
         let b = self.trace.as_ref().expect("built");
         let log = rti_driver::run_compiled(b, trace, &self.dir, self.vcd.as_deref())?;
@@ -328,11 +352,11 @@ impl Verilator {
     fn new(opt: &Options) -> Result<Verilator> {
         let trace = opt.vcd.is_some();
         let lib = if opt.cold {
-            let mut b = rti_driver::verilated_bench(trace);
+            let mut b = rti_driver::verilated_bench(&opt.config, trace);
             b.name = cold_name(&b.name);
             super::verilated::build(&b)?
         } else {
-            rti_driver::verilated_library(trace)?
+            rti_driver::verilated_library(&opt.config, trace)?
         };
         Ok(Verilator { remove: opt.cold.then(|| lib.dir.clone()), lib, vcd: opt.vcd.clone() })
     }

@@ -17,7 +17,7 @@ use super::native::Clocked;
 use super::verilated::{self, PortId};
 use super::verilog::{self, Bench, Compiled};
 use crate::rtl::accel::{RayTriangleIntersection, State};
-use crate::rtl::fpu::{DIV_INTERVAL, LATENCY};
+use crate::config::Config;
 use anyhow::{bail, Context, Result};
 use std::collections::BTreeMap;
 use std::io::Write;
@@ -202,10 +202,10 @@ pub struct NativePorts {
 }
 
 impl NativePorts {
-    /// A fresh model; `invariants` checks the internals every cycle; `vcd`
-    /// traces every signal.
-    pub fn new(invariants: bool, vcd: Option<&Path>) -> Result<NativePorts> {
-        let mut sim = Clocked::new(RayTriangleIntersection::default());
+    /// A fresh model of configuration `cfg`; `invariants` checks the
+    /// internals every cycle; `vcd` traces every signal.
+    pub fn new(cfg: &Config, invariants: bool, vcd: Option<&Path>) -> Result<NativePorts> {
+        let mut sim = Clocked::new(RayTriangleIntersection::new(cfg));
         if let Some(p) = vcd {
             if let Some(d) = p.parent() {
                 std::fs::create_dir_all(d).ok();
@@ -214,7 +214,10 @@ impl NativePorts {
             sim.trace_to(Box::new(std::io::BufWriter::new(f)));
         }
         let monitor = invariants.then(|| Invariants {
-            steps: crate::rtl::accel::default_schedule().0.steps.len() as u64,
+            // ROM entries: the steps, or fewer if run-length coded.
+            steps: crate::rtl::accel::schedule_of(cfg).1.issue.len() as u64,
+            latency: (0..8).map(|op| cfg.fpu.latency(op) as u64).collect(),
+            div_interval: cfg.fpu.div_interval() as u64,
             ..Default::default()
         });
         Ok(NativePorts { sim, monitor })
@@ -251,6 +254,9 @@ impl Ports for NativePorts {
 #[derive(Default)]
 struct Invariants {
     steps: u64,
+    /// The FPU's latency per operation code and its division interval.
+    latency: Vec<u64>,
+    div_interval: u64,
     cycle: u64,
     due: BTreeMap<u64, u8>,
     last_div: Option<u64>,
@@ -272,13 +278,13 @@ impl Invariants {
                 viol(format!("FPU started in state {state:?}"));
             }
             let op = u.fpu.op_i.val().index() as u8;
-            let d = cycle + LATENCY[op as usize] as u64;
+            let d = cycle + self.latency[op as usize];
             if let Some(other) = self.due.insert(d, op) {
                 viol(format!("op {op} result due at cycle {d} together with op {other}"));
             }
             if op == 3 {
                 if let Some(l) = self.last_div {
-                    if cycle - l < DIV_INTERVAL as u64 {
+                    if cycle - l < self.div_interval {
                         viol(format!("div {} cycles after the previous one", cycle - l));
                     }
                 }
@@ -331,9 +337,10 @@ pub struct Native {
     pub fpu_starts: u64,
 }
 
-/// Plays `trace` on the native model; optionally writes a VCD of every signal.
-pub fn run_native(trace: &Trace, vcd: Option<&Path>) -> Result<Native> {
-    let mut dut = NativePorts::new(true, vcd)?;
+/// Plays `trace` on the native model of configuration `cfg`; optionally
+/// writes a VCD of every signal.
+pub fn run_native(cfg: &Config, trace: &Trace, vcd: Option<&Path>) -> Result<Native> {
+    let mut dut = NativePorts::new(cfg, true, vcd)?;
     let log = play(&mut dut, trace);
     let (violations, fpu_starts) = dut.finish();
     Ok(Native { log, violations, fpu_starts })
@@ -352,12 +359,23 @@ pub struct VerilatedPorts {
     now: [u64; 3],
 }
 
-/// The emitted accelerator as an in-process Verilator model (no testbench).
-pub fn verilated_bench(trace: bool) -> Bench {
+/// The name of a cache entry of configuration `cfg`'s build of `name`: the
+/// name itself for the default configuration, `name-CONFIG` otherwise.
+pub fn cache_name(cfg: &Config, name: &str) -> String {
+    if *cfg == crate::config::DEFAULT {
+        name.into()
+    } else {
+        format!("{name}-{}", cfg.name)
+    }
+}
+
+/// The emitted accelerator of configuration `cfg` as an in-process
+/// Verilator model (no testbench).
+pub fn verilated_bench(cfg: &Config, trace: bool) -> Bench {
     Bench {
-        name: "ray_triangle_intersection".into(),
+        name: cache_name(cfg, "ray_triangle_intersection"),
         top: "ray_triangle_intersection".into(),
-        sources: vec![("ray_triangle_intersection.v".into(), crate::rtl::emit::accelerator_verilog())],
+        sources: vec![("ray_triangle_intersection.v".into(), crate::rtl::emit::accelerator_verilog_for(cfg))],
         verilator_config: vec![
             ("lint.vlt".into(), super::fpu_driver::VERILATOR_WAIVERS.into()),
             ("schedule.vlt".into(), verilated::ISOLATE_ASSIGNMENTS.into()),
@@ -367,16 +385,19 @@ pub fn verilated_bench(trace: bool) -> Bench {
     }
 }
 
-/// The in-process Verilator build of the emitted accelerator, with VCD
-/// support if `trace` (cached under target/, loaded once per process).
-pub fn verilated_library(trace: bool) -> Result<Arc<verilated::Library>> {
-    static LIBS: std::sync::Mutex<[Option<Arc<verilated::Library>>; 2]> = std::sync::Mutex::new([None, None]);
+/// The in-process Verilator build of the emitted accelerator of
+/// configuration `cfg`, with VCD support if `trace` (cached under target/,
+/// loaded once per process).
+pub fn verilated_library(cfg: &Config, trace: bool) -> Result<Arc<verilated::Library>> {
+    type Libs = std::collections::HashMap<(Config, bool), Arc<verilated::Library>>;
+    static LIBS: std::sync::Mutex<Option<Libs>> = std::sync::Mutex::new(None);
     let mut libs = LIBS.lock().unwrap_or_else(|e| e.into_inner());
-    if let Some(l) = &libs[trace as usize] {
+    let libs = libs.get_or_insert_with(Default::default);
+    if let Some(l) = libs.get(&(*cfg, trace)) {
         return Ok(l.clone());
     }
-    let lib = verilated::build(&verilated_bench(trace))?;
-    libs[trace as usize] = Some(lib.clone());
+    let lib = verilated::build(&verilated_bench(cfg, trace))?;
+    libs.insert((*cfg, trace), lib.clone());
     Ok(lib)
 }
 
@@ -420,16 +441,20 @@ impl Ports for VerilatedPorts {
 /// The accelerator testbench.
 pub const RTI_TB: &str = include_str!("tb/rti_tb.v");
 
-/// The testbench with the emitted `ray_triangle_intersection.v`.
-pub fn bench(trace: bool) -> Bench {
-    accelerator_bench("rti_tb", RTI_TB, trace)
+/// The testbench with the emitted `ray_triangle_intersection.v` of
+/// configuration `cfg`.
+pub fn bench(cfg: &Config, trace: bool) -> Bench {
+    accelerator_bench(cfg, "rti_tb", RTI_TB, trace)
 }
 
 /// A testbench `top` (source `tb`, its module named `top`) with the emitted
 /// `ray_triangle_intersection.v` and the project's Verilator waivers;
 /// `trace` builds it with `-DTB_TRACE` (VCD support).
-pub fn accelerator_bench(top: &str, tb: &str, trace: bool) -> Bench {
-    accelerator_bench_with(top, tb, &crate::rtl::emit::accelerator_verilog(), trace)
+/// The cache entry is named after `top` and the configuration.
+pub fn accelerator_bench(cfg: &Config, top: &str, tb: &str, trace: bool) -> Bench {
+    let mut b = accelerator_bench_with(top, tb, &crate::rtl::emit::accelerator_verilog_for(cfg), trace);
+    b.name = cache_name(cfg, top);
+    b
 }
 
 /// [`accelerator_bench`] with the design's Verilog given (e.g. a variant of

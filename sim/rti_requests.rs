@@ -11,6 +11,7 @@
 //! reset cycle; inputs are applied after sampling the outputs of a cycle).
 use super::rti_driver::{CycleIn, NativePorts, Ports};
 use super::verilog::{Bench, Compiled};
+use crate::config::Config;
 use crate::spec::{Request, Response};
 use anyhow::{bail, Context, Result};
 use std::io::Write;
@@ -56,9 +57,10 @@ pub fn drive(dut: &mut impl Ports, reqs: &[Request]) -> Result<Vec<Response>> {
     Ok(out)
 }
 
-/// Native model, reactive driver. Optionally writes a VCD of every signal.
-pub fn run_native(reqs: &[Request], vcd: Option<&Path>) -> Result<Vec<Response>> {
-    let mut dut = NativePorts::new(false, vcd)?;
+/// Native model of configuration `cfg`, reactive driver. Optionally writes
+/// a VCD of every signal.
+pub fn run_native(cfg: &Config, reqs: &[Request], vcd: Option<&Path>) -> Result<Vec<Response>> {
+    let mut dut = NativePorts::new(cfg, false, vcd)?;
     let out = drive(&mut dut, reqs);
     dut.finish();
     out
@@ -67,9 +69,10 @@ pub fn run_native(reqs: &[Request], vcd: Option<&Path>) -> Result<Vec<Response>>
 /// The request testbench.
 pub const RTI_REQ_TB: &str = include_str!("tb/rti_req_tb.v");
 
-/// The request testbench with the emitted `ray_triangle_intersection.v`.
-pub fn bench(trace: bool) -> Bench {
-    super::rti_driver::accelerator_bench("rti_req_tb", RTI_REQ_TB, trace)
+/// The request testbench with the emitted `ray_triangle_intersection.v` of
+/// configuration `cfg`.
+pub fn bench(cfg: &Config, trace: bool) -> Bench {
+    super::rti_driver::accelerator_bench(cfg, "rti_req_tb", RTI_REQ_TB, trace)
 }
 
 /// Runs `reqs` on a built request testbench in `workdir`.

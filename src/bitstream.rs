@@ -51,9 +51,10 @@ pub struct Throughput {
     pub accel_worst: f64,
 }
 
-/// The throughput limits of a link at `baud` with the board's clock.
+/// The throughput limits of a link at `baud` with the board's clock (the
+/// board carries the default configuration's accelerator).
 pub fn throughput(baud: f64, clock_hz: f64) -> Throughput {
-    let per = |e: Exit| clock_hz / cycle::transaction_cycles(e) as f64;
+    let per = |e: Exit| clock_hz / cycle::transaction_cycles(&crate::config::DEFAULT, e) as f64;
     Throughput {
         link: baud / (bridge::REQUEST_BYTES as f64 * 10.0),
         accel_best: per(Exit::Parallel),

@@ -55,14 +55,31 @@ fn src(o: Operand) -> u32 {
     }
 }
 
-/// The two ROM images, one word per step.
+/// The two ROM images, one word per entry, and the idle steps before each.
+///
+/// A schedule of at most `2^PC_BITS` steps is stored one entry per step,
+/// `hold` all 0 (the list schedules: one ROM word per cycle of `Run`). A
+/// longer one (the sequential schedules, whose steps are mostly waits for the
+/// one operation in flight) is *run-length coded*: only the steps that do
+/// something are entries, and `hold[k]` counts the idle steps before entry
+/// `k`, during which the ROM puts out 0 words and keeps `pc` (see
+/// `microcode_rom.rs`). The cycle-by-cycle behaviour is the schedule's
+/// either way.
 pub struct Microcode {
     pub issue: Vec<u32>,
     pub control: Vec<u32>,
+    pub hold: Vec<u32>,
+}
+
+impl Microcode {
+    /// Whether the ROM is run-length coded (some `hold` is not 0).
+    pub fn coded(&self) -> bool {
+        self.hold.iter().any(|&h| h != 0)
+    }
 }
 
 pub fn encode(s: &Schedule) -> Microcode {
-    assert!(s.steps.len() <= 1 << PC_BITS, "program longer than the ROM");
+    let coded = s.steps.len() > 1 << PC_BITS;
     let first = &s.steps[0];
     assert!(
         first.write.is_none() && first.check.is_none() && first.exit.is_none(),
@@ -70,7 +87,15 @@ pub fn encode(s: &Schedule) -> Microcode {
     );
     let mut issue = vec![];
     let mut control = vec![];
+    let mut hold = vec![];
+    let mut idle = 0;
     for st in &s.steps {
+        if coded && *st == super::schedule::Step::default() {
+            idle += 1;
+            continue;
+        }
+        hold.push(idle);
+        idle = 0;
         let mut w = 0u32;
         if let Some(i) = &st.issue {
             w |= 1;
@@ -101,7 +126,11 @@ pub fn encode(s: &Schedule) -> Microcode {
         }
         control.push(c);
     }
-    Microcode { issue, control }
+    // Coded, `pc` + 1 must not wrap to 0 (the ROM holds only while the top
+    // asks for a step other than 0).
+    assert!(issue.len() < 1 << PC_BITS, "program longer than the ROM, even run-length coded");
+    assert_eq!(hold[0], 0, "step 0 runs in the start cycle");
+    Microcode { issue, control, hold }
 }
 
 /// Opcode of an issue word (for monitors and listings).

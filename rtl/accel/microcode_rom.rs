@@ -15,6 +15,14 @@
 //! as in the model; the cross-simulation of the accelerator against Icarus
 //! and Verilator proves the two equal. Like the `DFF` widget, the register
 //! has an `initial` value, which nothing relies on (`rst` resets it).
+//!
+//! Run-length coded microcode (`Microcode::hold`, the sequential
+//! schedules): entering entry `k` (the top asks for `pc_d_i = k`) loads a
+//! hold counter with `hold[k]`; while it is not 0 the ROM puts out 0 words
+//! (idle steps), counts down and keeps `pc_o`, unless the top asks for step
+//! 0 (reset, exit, not running), which it always takes at once. Entry `k`'s
+//! words come out in the cycle after the counter reaches 0. A plain
+//! microcode (every `hold` 0) emits exactly the ROM above, with no counter.
 use super::microcode::{Microcode, PC_BITS};
 use crate::rtl::prelude::*;
 
@@ -36,11 +44,21 @@ pub struct MicrocodeRom {
     pub ctrl_o: Signal<Out, Bits<CTRL_BITS>>,
     _issue: Vec<u32>,
     _ctrl: Vec<u32>,
+    /// Idle steps before each entry (all 0: not coded).
+    _hold: Vec<u32>,
+    /// The hold counter (coded microcode only).
+    _wait: u32,
+}
+
+/// Width of the hold counter for `hold`.
+fn hold_bits(hold: &[u32]) -> u32 {
+    32 - hold.iter().copied().max().unwrap_or(0).leading_zeros()
 }
 
 impl MicrocodeRom {
     pub fn new(m: &Microcode) -> Self {
         assert_eq!(m.issue.len(), m.control.len(), "one issue and one control word per step");
+        assert_eq!(m.issue.len(), m.hold.len(), "one hold count per step");
         assert!(m.issue.len() <= 1 << PC_BITS, "program longer than the ROM");
         assert!(m.issue.iter().all(|&w| w >> ISSUE_BITS == 0) && m.control.iter().all(|&w| w >> CTRL_BITS == 0));
         Self {
@@ -51,6 +69,8 @@ impl MicrocodeRom {
             ctrl_o: Default::default(),
             _issue: m.issue.clone(),
             _ctrl: m.control.clone(),
+            _hold: m.hold.clone(),
+            _wait: 0,
         }
     }
 }
@@ -58,11 +78,21 @@ impl MicrocodeRom {
 impl Logic for MicrocodeRom {
     fn update(&mut self) {
         if self.clk.pos_edge() {
-            self.pc_o.next = self.pc_d_i.val();
+            if self._wait != 0 && self.pc_d_i.val().any() {
+                self._wait -= 1;
+            } else {
+                self.pc_o.next = self.pc_d_i.val();
+                self._wait = self._hold.get(self.pc_d_i.val().index()).copied().unwrap_or(0);
+            }
         }
         let a = self.pc_o.val().index();
-        self.issue_o.next = (self._issue.get(a).copied().unwrap_or(0) as u64).into();
-        self.ctrl_o.next = (self._ctrl.get(a).copied().unwrap_or(0) as u64).into();
+        let (i, c) = if self._wait != 0 {
+            (0, 0)
+        } else {
+            (self._issue.get(a).copied().unwrap_or(0), self._ctrl.get(a).copied().unwrap_or(0))
+        };
+        self.issue_o.next = (i as u64).into();
+        self.ctrl_o.next = (c as u64).into();
     }
 
     fn connect(&mut self) {
@@ -83,6 +113,9 @@ impl Logic for MicrocodeRom {
                 )
             })
             .collect();
+        if self._hold.iter().any(|&h| h != 0) {
+            return self.coded_hdl(&cases);
+        }
         Verilog::Custom(format!(
             "\
 initial begin
@@ -109,5 +142,58 @@ end
             inputs: vec!["pc_d_i".into()],
             outputs: vec!["pc_o".into()],
         }]
+    }
+}
+
+impl MicrocodeRom {
+    /// The Verilog of a run-length coded microcode: the ROM `cases` behind
+    /// the hold counter.
+    fn coded_hdl(&self, cases: &str) -> Verilog {
+        let w = hold_bits(&self._hold);
+        let holds: String = self
+            ._hold
+            .iter()
+            .enumerate()
+            .filter(|(_, &h)| h != 0)
+            .map(|(k, h)| format!("    {PC_BITS}'d{k}: hold_d = {w}'d{h};\n"))
+            .collect();
+        Verilog::Custom(format!(
+            "\
+reg [{wm}:0] hold_q;
+reg [{wm}:0] hold_d;
+
+initial begin
+   pc_o = {PC_BITS}'d0;
+   hold_q = {w}'d0;
+end
+
+always @(*) begin
+   case (pc_d_i)
+{holds}    default: hold_d = {w}'d0;
+   endcase
+end
+
+always @(posedge clk) begin
+   if ((hold_q != {w}'d0) && (pc_d_i != {PC_BITS}'d0)) begin
+      hold_q <= hold_q - {w}'d1;
+   end else begin
+      pc_o <= pc_d_i;
+      hold_q <= hold_d;
+   end
+end
+
+always @(*) begin
+   if (hold_q != {w}'d0) begin
+      issue_o = {ISSUE_BITS}'h0;
+      ctrl_o = {CTRL_BITS}'h0;
+   end else begin
+      case (pc_o)
+{cases}       default: begin issue_o = {ISSUE_BITS}'h0; ctrl_o = {CTRL_BITS}'h0; end
+      endcase
+   end
+end
+",
+            wm = w - 1
+        ))
     }
 }

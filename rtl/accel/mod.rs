@@ -8,4 +8,4 @@ pub mod ray_triangle_intersection;
 pub mod regfile;
 pub mod schedule;
 
-pub use ray_triangle_intersection::{default_schedule, RayTriangleIntersection, State};
+pub use ray_triangle_intersection::{default_schedule, schedule_of, RayTriangleIntersection, State};

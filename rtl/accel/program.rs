@@ -23,9 +23,10 @@ pub enum FpuOp {
 }
 
 impl FpuOp {
-    /// Latency in cycles, from `rtl::fpu::LATENCY`.
-    pub fn latency(self) -> u32 {
-        crate::rtl::fpu::LATENCY[self as usize]
+    /// Latency in cycles on the FPU of configuration `fpu`
+    /// ([`crate::config::FpuConfig::latency`]).
+    pub fn latency(self, fpu: &crate::config::FpuConfig) -> u32 {
+        fpu.latency(self as u8)
     }
 }
 

@@ -38,6 +38,7 @@ use super::microcode_rom::MicrocodeRom;
 use super::program::moller_trumbore;
 use super::regfile::RegFile;
 use super::schedule::{schedule, Schedule};
+use crate::config::Config;
 use crate::rtl::fpu::{code, Fpu};
 use crate::rtl::prelude::*;
 use std::sync::OnceLock;
@@ -64,15 +65,24 @@ mod fsm {
     }
 }
 
-/// The schedule and microcode of the default configuration (forwarding
-/// on), computed once.
-pub fn default_schedule() -> &'static (Schedule, Microcode) {
-    static S: OnceLock<(Schedule, Microcode)> = OnceLock::new();
-    S.get_or_init(|| {
-        let s = schedule(&moller_trumbore(), true);
+/// The schedule and microcode of configuration `cfg`, computed once per
+/// configuration (the list scheduler's search takes a moment).
+pub fn schedule_of(cfg: &Config) -> &'static (Schedule, Microcode) {
+    use std::collections::HashMap;
+    use std::sync::Mutex;
+    static S: OnceLock<Mutex<HashMap<Config, &'static (Schedule, Microcode)>>> = OnceLock::new();
+    let mut map = S.get_or_init(Default::default).lock().unwrap_or_else(|e| e.into_inner());
+    map.entry(*cfg).or_insert_with(|| {
+        let s = schedule(&moller_trumbore(), cfg);
         let m = microcode::encode(&s);
-        (s, m)
+        Box::leak(Box::new((s, m)))
     })
+}
+
+/// The schedule and microcode of the default configuration (forwarding
+/// on, list schedule).
+pub fn default_schedule() -> &'static (Schedule, Microcode) {
+    schedule_of(&crate::config::DEFAULT)
 }
 
 #[derive(LogicBlock)]
@@ -125,8 +135,19 @@ pub const ONE: u64 = 0x3F80_0000;
 pub const EPSILON: u64 = 0x33D6_BF95;
 
 impl Default for RayTriangleIntersection {
+    /// The default configuration's design ([`crate::config::DEFAULT`]).
     fn default() -> Self {
-        let (s, m) = default_schedule();
+        Self::new(&crate::config::DEFAULT)
+    }
+}
+
+impl RayTriangleIntersection {
+    /// The accelerator of configuration `cfg`: its FPU
+    /// (`Fpu::new(cfg.fpu)`), and the microcode of its schedule
+    /// ([`schedule_of`]: the FPU's latencies and division interval, its
+    /// forwarding and scheduling). Panics if the FPU of `cfg` is not built.
+    pub fn new(cfg: &Config) -> Self {
+        let (s, m) = schedule_of(cfg);
         Self {
             clk: Default::default(),
             rst: Default::default(),
@@ -135,7 +156,7 @@ impl Default for RayTriangleIntersection {
             done_o: Default::default(),
             collision_o: Default::default(),
             data_o: Default::default(),
-            fpu: Default::default(),
+            fpu: Fpu::new(cfg.fpu),
             rf: RegFile::new(s.regs_used),
             ucode: MicrocodeRom::new(m),
             state: Default::default(),

@@ -23,6 +23,7 @@
 //! the program, then program order. The `a` → `1/a` chain is the critical
 //! one; the rest fills the FPU's pipeline while the division runs.
 use super::program::{Check, Constant, ExitKind, FpuOp, Program, Src};
+use crate::config::{Config, Scheduling};
 use std::collections::BTreeMap;
 
 /// Registers in the register file; the 15 input words occupy 0‥14 at start.
@@ -82,82 +83,18 @@ fn op_index(s: Src) -> Option<usize> {
     }
 }
 
-/// Schedules `prog`. `forwarding` enables the `result_o` → operand bypass.
-pub fn schedule(prog: &Program, forwarding: bool) -> Schedule {
+/// Schedules `prog` for configuration `cfg`: its FPU's latencies and
+/// division interval, its forwarding (the `result_o` → operand bypass) and
+/// its scheduling ([`Scheduling::List`]: [`list_issue`];
+/// [`Scheduling::Sequential`]: [`sequential_issue`]).
+pub fn schedule(prog: &Program, cfg: &Config) -> Schedule {
     let n = prog.ops.len();
-    let lat: Vec<u32> = prog.ops.iter().map(|o| o.op.latency()).collect();
-    let mut consumers: Vec<Vec<usize>> = vec![vec![]; n];
-    for (i, o) in prog.ops.iter().enumerate() {
-        for s in [o.a, o.b] {
-            if let Some(p) = op_index(s) {
-                assert!(p < i, "program must be in dependency order");
-                consumers[p].push(i);
-            }
-        }
-    }
-    // Longest path to the end of the program, in cycles.
-    let hop = if forwarding { 0 } else { 1 };
-    let mut height = vec![0u32; n];
-    for i in (0..n).rev() {
-        let tail = consumers[i].iter().map(|&c| height[c] + hop).max().unwrap_or(0);
-        height[i] = lat[i] + tail;
-    }
-
-    // Exit class: the earliest exit an operation feeds.
-    let mut class = vec![ExitKind::Hit; n];
-    for i in (0..n).rev() {
-        let own = prog.ops[i].check.map(|c| c.exit).unwrap_or(ExitKind::Hit);
-        class[i] = consumers[i].iter().map(|&c| class[c]).fold(own, |a, b| a.min(b));
-    }
-
-    // Search over priority orders: start from three heuristic orders (exit
-    // class first; height first; the first exit's class first, then
-    // height), then deterministic random perturbations of them. Each order
-    // is placed greedily; the best by (sum of the four exit steps, hit step,
-    // first exit, U exit) wins — misses at U and V are the common case when
-    // rendering, so their latency counts as much as the worst case's.
-    let placer = Placer { prog, lat: &lat, hop };
-    let mut best: Option<(Vec<u32>, [u32; 4])> = None;
-    let mut consider = |keys: &[i64]| {
-        let issue = placer.place(&topological(keys, prog));
-        let e = exit_steps(prog, &issue, &lat);
-        let score = [e.iter().sum(), e[3], e[0], e[1]];
-        if best.as_ref().map_or(true, |(_, b)| score < *b) {
-            best = Some((issue, score));
-        }
+    let lat: Vec<u32> = prog.ops.iter().map(|o| o.op.latency(&cfg.fpu)).collect();
+    let hop = if cfg.forwarding { 0 } else { 1 };
+    let issue = match cfg.scheduling {
+        Scheduling::List => list_issue(prog, &lat, hop, cfg.fpu.div_interval()),
+        Scheduling::Sequential => sequential_issue(&lat, hop),
     };
-    let rank = |key: &dyn Fn(usize) -> (ExitKind, i64)| -> Vec<i64> {
-        let mut idx: Vec<usize> = (0..n).collect();
-        idx.sort_by_key(|&i| (key(i), i));
-        let mut r = vec![0i64; n];
-        for (k, &i) in idx.iter().enumerate() {
-            r[i] = k as i64 * 16;
-        }
-        r
-    };
-    let bases = [
-        rank(&|i| (class[i], -(height[i] as i64))),
-        rank(&|i| (ExitKind::Parallel, -(height[i] as i64))),
-        rank(&|i| (class[i].min(ExitKind::U), -(height[i] as i64))),
-    ];
-    let mut rng = 0x9E37_79B9_7F4A_7C15u64;
-    for base in &bases {
-        consider(base);
-        for _ in 0..SEARCH_ROUNDS {
-            let keys: Vec<i64> = base
-                .iter()
-                .map(|&k| {
-                    rng ^= rng << 13;
-                    rng ^= rng >> 7;
-                    rng ^= rng << 17;
-                    k + (rng % (16 * SEARCH_SPREAD)) as i64
-                })
-                .collect();
-            consider(&keys);
-        }
-    }
-    let issue: Vec<Option<u32>> = best.unwrap().0.into_iter().map(Some).collect();
-    let issue: Vec<u32> = issue.into_iter().map(Option::unwrap).collect();
     let due: Vec<u32> = (0..n).map(|i| issue[i] + lat[i]).collect();
 
     let e = exit_steps(prog, &issue, &lat);
@@ -257,6 +194,103 @@ pub fn schedule(prog: &Program, forwarding: bool) -> Schedule {
     }
 }
 
+/// The list schedule: the issue step of every operation of `prog` (latencies
+/// `lat`; `hop` 0 with forwarding, else 1; divisions `div_interval` apart).
+///
+/// Operations are placed one at a time, each at its earliest legal step, in
+/// priority order (see the module's header), over a deterministic search
+/// of priority orders.
+pub fn list_issue(prog: &Program, lat: &[u32], hop: u32, div_interval: u32) -> Vec<u32> {
+    let n = prog.ops.len();
+    let mut consumers: Vec<Vec<usize>> = vec![vec![]; n];
+    for (i, o) in prog.ops.iter().enumerate() {
+        for s in [o.a, o.b] {
+            if let Some(p) = op_index(s) {
+                assert!(p < i, "program must be in dependency order");
+                consumers[p].push(i);
+            }
+        }
+    }
+    // Longest path to the end of the program, in cycles.
+    let mut height = vec![0u32; n];
+    for i in (0..n).rev() {
+        let tail = consumers[i].iter().map(|&c| height[c] + hop).max().unwrap_or(0);
+        height[i] = lat[i] + tail;
+    }
+
+    // Exit class: the earliest exit an operation feeds.
+    let mut class = vec![ExitKind::Hit; n];
+    for i in (0..n).rev() {
+        let own = prog.ops[i].check.map(|c| c.exit).unwrap_or(ExitKind::Hit);
+        class[i] = consumers[i].iter().map(|&c| class[c]).fold(own, |a, b| a.min(b));
+    }
+
+    // Search over priority orders: start from three heuristic orders (exit
+    // class first; height first; the first exit's class first, then
+    // height), then deterministic random perturbations of them. Each order
+    // is placed greedily; the best by (sum of the four exit steps, hit step,
+    // first exit, U exit) wins — misses at U and V are the common case when
+    // rendering, so their latency counts as much as the worst case's.
+    let placer = Placer { prog, lat, hop, div_interval };
+    let mut best: Option<(Vec<u32>, [u32; 4])> = None;
+    let mut consider = |keys: &[i64]| {
+        let issue = placer.place(&topological(keys, prog));
+        let e = exit_steps(prog, &issue, lat);
+        let score = [e.iter().sum(), e[3], e[0], e[1]];
+        if best.as_ref().map_or(true, |(_, b)| score < *b) {
+            best = Some((issue, score));
+        }
+    };
+    let rank = |key: &dyn Fn(usize) -> (ExitKind, i64)| -> Vec<i64> {
+        let mut idx: Vec<usize> = (0..n).collect();
+        idx.sort_by_key(|&i| (key(i), i));
+        let mut r = vec![0i64; n];
+        for (k, &i) in idx.iter().enumerate() {
+            r[i] = k as i64 * 16;
+        }
+        r
+    };
+    let bases = [
+        rank(&|i| (class[i], -(height[i] as i64))),
+        rank(&|i| (ExitKind::Parallel, -(height[i] as i64))),
+        rank(&|i| (class[i].min(ExitKind::U), -(height[i] as i64))),
+    ];
+    let mut rng = 0x9E37_79B9_7F4A_7C15u64;
+    for base in &bases {
+        consider(base);
+        for _ in 0..SEARCH_ROUNDS {
+            let keys: Vec<i64> = base
+                .iter()
+                .map(|&k| {
+                    rng ^= rng << 13;
+                    rng ^= rng >> 7;
+                    rng ^= rng << 17;
+                    k + (rng % (16 * SEARCH_SPREAD)) as i64
+                })
+                .collect();
+            consider(&keys);
+        }
+    }
+    best.unwrap().0
+}
+
+/// The thesis' schedule: one FPU operation in flight at a time, every
+/// operation in program order (each vector unit's, and the units in the
+/// order of SPEC §2), as the thesis' FSMs ran them. Operation 0 starts at
+/// step 0; each next one starts when the previous result is due (with
+/// forwarding, taking it off `result_o`) or, without forwarding, one step
+/// later (from the register file): `issue[i+1] = issue[i] + lat[i] + hop`.
+/// Only one division is in flight at a time by construction.
+pub fn sequential_issue(lat: &[u32], hop: u32) -> Vec<u32> {
+    let mut issue = Vec::with_capacity(lat.len());
+    let mut t = 0;
+    for &l in lat {
+        issue.push(t);
+        t += l + hop;
+    }
+    issue
+}
+
 /// Random perturbation rounds per heuristic order, and how many places an
 /// operation may move (in units of the base order).
 const SEARCH_ROUNDS: usize = 3000;
@@ -298,6 +332,7 @@ struct Placer<'a> {
     prog: &'a Program,
     lat: &'a [u32],
     hop: u32,
+    div_interval: u32,
 }
 
 impl Placer<'_> {
@@ -329,7 +364,7 @@ impl Placer<'_> {
             let mut t = ready;
             loop {
                 let div_ok = o.op != FpuOp::Div
-                    || divs.iter().all(|&d| t.abs_diff(d) >= crate::rtl::fpu::DIV_INTERVAL);
+                    || divs.iter().all(|&d| t.abs_diff(d) >= self.div_interval);
                 if !taken(&issue_taken, t) && !taken(&due_taken, t + self.lat[i]) && div_ok {
                     break;
                 }
@@ -400,26 +435,57 @@ impl Schedule {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::config::{DEFAULT, PRESETS};
     use crate::rtl::accel::program::moller_trumbore;
+
+    /// Every preset, and each with forwarding flipped, in both schedulings.
+    fn configs() -> Vec<Config> {
+        let mut v = vec![];
+        for c in PRESETS {
+            for forwarding in [c.forwarding, !c.forwarding] {
+                for scheduling in [Scheduling::List, Scheduling::Sequential] {
+                    v.push(Config { forwarding, scheduling, ..c });
+                }
+            }
+        }
+        v
+    }
 
     #[test]
     fn schedule_obeys_the_fpu_rules() {
-        for fwd in [false, true] {
-            let p = moller_trumbore();
-            let s = schedule(&p, fwd);
+        let p = moller_trumbore();
+        for cfg in configs() {
+            let f = &cfg.fpu;
+            let fwd = cfg.forwarding;
+            let s = schedule(&p, &cfg);
             let mut due = BTreeMap::new();
+            let mut divs = vec![];
             for (i, &c) in s.issue_step.iter().enumerate() {
-                let d = c + p.ops[i].op.latency();
-                assert!(due.insert(d, i).is_none(), "two results due at step {d}");
+                let d = c + p.ops[i].op.latency(f);
+                assert!(due.insert(d, i).is_none(), "{cfg:?}: two results due at step {d}");
+                if p.ops[i].op == FpuOp::Div {
+                    divs.push(c);
+                }
                 for src in [p.ops[i].a, p.ops[i].b] {
                     if let Src::Op(q) = src {
-                        let ready = s.issue_step[q] + p.ops[q].op.latency();
-                        assert!(c > ready || (fwd && c == ready), "{} too early", p.ops[i].name);
+                        let ready = s.issue_step[q] + p.ops[q].op.latency(f);
+                        assert!(c > ready || (fwd && c == ready), "{cfg:?}: {} too early", p.ops[i].name);
                     }
                 }
             }
+            for w in divs.windows(2) {
+                assert!(w[1] - w[0] >= f.div_interval(), "{cfg:?}: divisions too close");
+            }
+            if cfg.scheduling == Scheduling::Sequential {
+                // One operation in flight at a time, in program order.
+                for i in 1..p.ops.len() {
+                    let prev_due = s.issue_step[i - 1] + p.ops[i - 1].op.latency(f);
+                    assert!(s.issue_step[i] >= prev_due, "{cfg:?}: {} overlaps", p.ops[i].name);
+                }
+            }
             assert!(s.regs_used <= NUM_REGS);
-            println!("forwarding {fwd}: {:?}\n{}", s.exit_step, s.listing());
+            println!("{} forwarding {fwd} {:?}: {:?}", cfg.name, cfg.scheduling, s.exit_step);
         }
+        println!("{}", schedule(&p, &DEFAULT).listing());
     }
 }

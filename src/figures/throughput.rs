@@ -27,6 +27,7 @@
 //!
 //! Beside them: the thesis' accelerator (SPEC §1) and its Table 11 of
 //! rays/s, cited as the thesis printed them.
+use crate::config::Config;
 use crate::golden::cycle;
 use crate::golden::model::Exit;
 use crate::render::{scene, thesis, trace};
@@ -303,18 +304,18 @@ impl ExitMix {
         self.counts.iter().sum()
     }
 
-    /// Σ latency over the tests, in cycles (cycle model).
-    pub fn latency_cycles(&self) -> u64 {
+    /// Σ latency over the tests, in cycles (cycle model of `cfg`).
+    pub fn latency_cycles(&self, cfg: &Config) -> u64 {
         Exit::ALL
             .iter()
             .zip(self.counts)
-            .map(|(&e, n)| n * cycle::latency(e) as u64)
+            .map(|(&e, n)| n * cycle::latency(cfg, e) as u64)
             .sum()
     }
 
-    /// Mean latency per test, cycles.
-    pub fn mean_latency(&self) -> f64 {
-        self.latency_cycles() as f64 / self.tests() as f64
+    /// Mean latency per test on `cfg`, cycles.
+    pub fn mean_latency(&self, cfg: &Config) -> f64 {
+        self.latency_cycles(cfg) as f64 / self.tests() as f64
     }
 }
 
@@ -355,11 +356,11 @@ pub fn scene_mix(
     }
     // The renderer sums the engine's latencies; with the golden engine they
     // are the cycle model's, so they must agree with the exit counts.
-    if r.stats.latency_cycles != mix.latency_cycles() {
+    if r.stats.latency_cycles != mix.latency_cycles(&settings.config) {
         bail!(
             "internal: the render counted {} latency cycles, its exit counts give {}",
             r.stats.latency_cycles,
-            mix.latency_cycles()
+            mix.latency_cycles(&settings.config)
         );
     }
     Ok(mix)
@@ -395,11 +396,11 @@ impl Row {
     }
 }
 
-/// The exits with the smallest and largest latency.
-fn extremes() -> (Vec<Exit>, Vec<Exit>) {
-    let lo = Exit::ALL.iter().map(|&e| cycle::latency(e)).min().expect("five exits");
-    let hi = Exit::ALL.iter().map(|&e| cycle::latency(e)).max().expect("five exits");
-    let pick = |l: u32| Exit::ALL.iter().copied().filter(|&e| cycle::latency(e) == l).collect();
+/// The exits with the smallest and largest latency on `cfg`.
+fn extremes(cfg: &Config) -> (Vec<Exit>, Vec<Exit>) {
+    let lo = Exit::ALL.iter().map(|&e| cycle::latency(cfg, e)).min().expect("five exits");
+    let hi = Exit::ALL.iter().map(|&e| cycle::latency(cfg, e)).max().expect("five exits");
+    let pick = |l: u32| Exit::ALL.iter().copied().filter(|&e| cycle::latency(cfg, e) == l).collect();
     (pick(lo), pick(hi))
 }
 
@@ -407,14 +408,14 @@ fn names(v: &[Exit]) -> String {
     v.iter().map(|e| e.name()).collect::<Vec<_>>().join(", ")
 }
 
-/// Best, worst, the mean over each scene workload, then every exit.
-pub fn rows(mixes: &[ExitMix]) -> Vec<Row> {
-    let (best, worst) = extremes();
+/// Best, worst, the mean over each scene workload, then every exit, on `cfg`.
+pub fn rows(cfg: &Config, mixes: &[ExitMix]) -> Vec<Row> {
+    let (best, worst) = extremes(cfg);
     let mut out = vec![
         Row {
             case: "best".into(),
             what: format!("earliest exit ({})", names(&best)),
-            latency: cycle::latency(best[0]) as f64,
+            latency: cycle::latency(cfg, best[0]) as f64,
         },
         Row {
             case: "worst".into(),
@@ -424,21 +425,21 @@ pub fn rows(mixes: &[ExitMix]) -> Vec<Row> {
             } else {
                 format!("longest exit ({})", names(&worst))
             },
-            latency: cycle::latency(worst[0]) as f64,
+            latency: cycle::latency(cfg, worst[0]) as f64,
         },
     ];
     for m in mixes {
         out.push(Row {
             case: format!("mean ({})", m.short),
             what: format!("mean over the {} ray–triangle tests of {}", m.tests(), m.label),
-            latency: m.mean_latency(),
+            latency: m.mean_latency(cfg),
         });
     }
     for e in Exit::ALL {
         out.push(Row {
             case: e.name().into(),
             what: exit_text(e).into(),
-            latency: cycle::latency(e) as f64,
+            latency: cycle::latency(cfg, e) as f64,
         });
     }
     out
@@ -457,6 +458,8 @@ fn exit_text(e: Exit) -> &'static str {
 /// Everything `raytri throughput` prints.
 #[derive(Clone, Debug)]
 pub struct Throughput {
+    /// The accelerator's configuration (its cycle model's latencies).
+    pub config: Config,
     pub clock: Clock,
     /// The scene workloads of the mean rows.
     pub mixes: Vec<ExitMix>,
@@ -464,9 +467,15 @@ pub struct Throughput {
 }
 
 impl Throughput {
+    /// The default configuration's throughput.
     pub fn new(clock: Clock, mixes: Vec<ExitMix>) -> Throughput {
-        let rows = rows(&mixes);
-        Throughput { clock, mixes, rows }
+        Throughput::of(&crate::config::DEFAULT, clock, mixes)
+    }
+
+    /// Configuration `cfg`'s throughput at `clock`.
+    pub fn of(cfg: &Config, clock: Clock, mixes: Vec<ExitMix>) -> Throughput {
+        let rows = rows(cfg, &mixes);
+        Throughput { config: *cfg, clock, mixes, rows }
     }
 
     fn row(&self, case: &str) -> Option<&Row> {
@@ -635,7 +644,7 @@ impl Throughput {
 
     /// The caption of the throughput table: the method.
     pub fn caption(&self) -> String {
-        let lat = cycle::LATENCY;
+        let lat = cycle::latency_table(&self.config);
         let mut c = format!(
             "Method: intersections/s = Fmax / cycles per intersection. Fmax: {}. \
              Latency per exit (cycles from the start strobe to `done_o`): the cycle model src/golden/cycle.rs \
@@ -688,7 +697,7 @@ impl Throughput {
             "clock_mhz": f,
             "clock_source": self.clock.source,
             "load_cycles": cycle::LOAD_CYCLES,
-            "latency_by_exit": Exit::ALL.iter().map(|&e| (e.name().to_string(), json!(cycle::latency(e)))).collect::<serde_json::Map<_, _>>(),
+            "latency_by_exit": Exit::ALL.iter().map(|&e| (e.name().to_string(), json!(cycle::latency(&self.config, e)))).collect::<serde_json::Map<_, _>>(),
             "synth": self.clock.synth.as_ref().map(|s| json!({
                 "design": s.design, "invocation": s.invocation, "device": s.device,
                 "fmax_median_mhz": s.fmax_mhz, "seeds": s.seeds.iter().map(|(k, m)| json!({"seed": k, "fmax_mhz": m})).collect::<Vec<_>>(),
@@ -698,7 +707,7 @@ impl Throughput {
             "scenes": self.mixes.iter().map(|m| json!({
                 "label": m.label, "short": m.short, "command": m.command, "rays": m.rays, "tests": m.tests(),
                 "tests_by_exit": Exit::ALL.iter().zip(m.counts).map(|(e, n)| (e.name().to_string(), json!(n))).collect::<serde_json::Map<_, _>>(),
-                "mean_latency": m.mean_latency(),
+                "mean_latency": m.mean_latency(&self.config),
             })).collect::<Vec<_>>(),
             "rows": self.rows.iter().map(|r| json!({
                 "case": r.case, "what": r.what, "latency_cycles": r.latency,
@@ -725,9 +734,11 @@ mod tests {
 
     #[test]
     fn extremes_are_the_shortest_and_longest_exits() {
-        let (best, worst) = extremes();
-        let lat: Vec<u32> = Exit::ALL.iter().map(|&e| cycle::latency(e)).collect();
-        assert!(best.iter().all(|&e| cycle::latency(e) == *lat.iter().min().unwrap()));
-        assert!(worst.contains(&Exit::Hit), "the hit runs every step of the algorithm");
+        for cfg in crate::config::PRESETS {
+            let (best, worst) = extremes(&cfg);
+            let lat: Vec<u32> = Exit::ALL.iter().map(|&e| cycle::latency(&cfg, e)).collect();
+            assert!(best.iter().all(|&e| cycle::latency(&cfg, e) == *lat.iter().min().unwrap()));
+            assert!(worst.contains(&Exit::Hit), "the hit runs every step of the algorithm");
+        }
     }
 }

@@ -94,7 +94,7 @@ impl Design {
             (Exit::Hit, "hit", "hit"),
         ]
         .into_iter()
-        .map(|(e, name, what)| ExitSpec { name, what, latency: cycle::latency(e), hit: e == Exit::Hit })
+        .map(|(e, name, what)| ExitSpec { name, what, latency: cycle::latency(&crate::config::DEFAULT, e), hit: e == Exit::Hit })
         .collect();
         Design {
             name: "default".into(),

@@ -7,15 +7,131 @@
 //! count the accelerator's cycles on a real workload.
 
 use super::model::Exit;
+use crate::config::{Config, FpuConfig, Scheduling};
 
-/// Latency per exit, in cycles, from the start strobe's edge to the edge at
-/// which `done_o` is high (SPEC §3).
+/// The documented latency contracts of the list-scheduled configurations,
+/// in cycles, from the start strobe's edge to the edge at which `done_o` is
+/// high (SPEC §3), keyed by what the list schedule depends on: the FPU, the
+/// forwarding and the comparator.
 ///
-/// This is the documented contract of the design (its static schedule, see
-/// `rtl/accel/schedule.rs`); `testbench/accel.rs` checks every simulated
-/// transaction against it, and fails if a change of the schedule changes a
-/// latency without this table being updated.
-pub const LATENCY: LatencyTable = LatencyTable { parallel: 29, u: 47, v: 63, t: 65, hit: 65 };
+/// The list scheduler's search (`rtl/accel/schedule.rs`) is the design, not
+/// something this model can redo independently, so these are the contracts
+/// of its result; `testbench/accel.rs` checks every simulated transaction of
+/// each preset against them and fails if a change of the schedule (or of an
+/// FPU latency) changes a latency without this table being updated.
+/// Sequential configurations need no entry: [`sequential_table`] counts
+/// their latencies.
+pub const LIST_CONTRACTS: [(FpuConfig, bool, bool, LatencyTable); 4] = [
+    // `default`: 3-stage FPU, 2-bit divider, forwarding.
+    (FpuConfig { depth: 3, div_bits: 2 }, true, false, LatencyTable { parallel: 29, u: 47, v: 63, t: 65, hit: 65 }),
+    // `default` without forwarding.
+    (FpuConfig { depth: 3, div_bits: 2 }, false, false, LatencyTable { parallel: 30, u: 58, v: 62, t: 63, hit: 63 }),
+    // `small`: 1-bit divider, no forwarding.
+    (FpuConfig { depth: 3, div_bits: 1 }, false, false, LatencyTable { parallel: 31, u: 67, v: 70, t: 71, hit: 71 }),
+    // `fast`: 4-stage FPU, 4-bit divider, forwarding.
+    (FpuConfig { depth: 4, div_bits: 4 }, true, false, LatencyTable { parallel: 30, u: 46, v: 69, t: 70, hit: 70 }),
+];
+
+/// The latency per exit of configuration `cfg`: counted for a sequential
+/// schedule ([`sequential_table`]), the contract for a list schedule
+/// ([`LIST_CONTRACTS`]); an error for a list-scheduled configuration that
+/// has no contract.
+pub fn try_latency_table(cfg: &Config) -> anyhow::Result<LatencyTable> {
+    match cfg.scheduling {
+        Scheduling::Sequential => Ok(sequential_table(cfg)),
+        Scheduling::List => LIST_CONTRACTS
+            .iter()
+            .find(|(f, fwd, cmp, _)| *f == cfg.fpu && *fwd == cfg.forwarding && *cmp == cfg.comparator)
+            .map(|c| c.3)
+            .ok_or_else(|| {
+                anyhow::anyhow!(
+                    "configuration `{}` ({cfg:?}) has no latency contract in the cycle model \
+                     (src/golden/cycle.rs LIST_CONTRACTS)",
+                    cfg.name
+                )
+            }),
+    }
+}
+
+/// [`try_latency_table`]; panics for a configuration without a contract
+/// (every preset has one).
+pub fn latency_table(cfg: &Config) -> LatencyTable {
+    try_latency_table(cfg).unwrap_or_else(|e| panic!("{e:#}"))
+}
+
+/// An FPU operation of the algorithm, as the cycle model counts it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Op {
+    /// `+` or `-` (SPEC §4 codes 0 and 1: the same latency).
+    Add,
+    Mul,
+    Div,
+    /// One compare, which decides (with the others of its exit) exit `Exit`.
+    Cmp(Exit),
+}
+
+/// SPEC §2's operations in program order, each correctly rounded operation
+/// one FPU operation, each test of an exit a compare: `a > -EPSILON and
+/// a < EPSILON` is one compare (`|a| < EPSILON`, the sign bit cleared on the
+/// way into the FPU), `u < 0 or u > 1` two, `v < 0` and `u + v > 1` one
+/// each, `t > EPSILON` one.
+fn program() -> Vec<Op> {
+    use Op::*;
+    let sub = [Add; 3];
+    let dot = [Mul, Mul, Mul, Add, Add];
+    let cross = [Mul, Mul, Add, Mul, Mul, Add, Mul, Mul, Add];
+    let mut p = vec![];
+    p.extend(sub); // edge1 = sub(V1, V0)
+    p.extend(sub); // edge2 = sub(V2, V0)
+    p.extend(cross); // h = cross(D, edge2)
+    p.extend(dot); // a = dot(edge1, h)
+    p.push(Cmp(Exit::Parallel)); // |a| < EPSILON
+    p.push(Div); // f = 1 / a
+    p.extend(sub); // s = sub(O, V0)
+    p.extend(dot); // dot(s, h)
+    p.push(Mul); // u = f * dot(s, h)
+    p.extend([Cmp(Exit::U), Cmp(Exit::U)]); // u < 0, u > 1
+    p.extend(cross); // q = cross(s, edge1)
+    p.extend(dot); // dot(D, q)
+    p.push(Mul); // v = f * dot(D, q)
+    p.push(Cmp(Exit::V)); // v < 0
+    p.push(Add); // u + v
+    p.push(Cmp(Exit::V)); // u + v > 1
+    p.extend(dot); // dot(edge2, q)
+    p.push(Mul); // t = f * dot(edge2, q)
+    p.push(Cmp(Exit::T)); // t > EPSILON
+    p
+}
+
+/// The latency per exit of the thesis' sequential schedule on `cfg`'s FPU:
+/// one operation in flight at a time, in the program order of SPEC §2
+/// ([`program`]). The first operation starts in the start strobe's cycle
+/// (step 0); each next one starts when the previous result is due, or one
+/// cycle later without forwarding (the result goes through the register
+/// file). An exit is decided in the cycle its last compare's result is due
+/// (step `d`), and `done_o` is high in the next: latency `d + 1`. The hit
+/// is decided with `t > EPSILON`.
+pub fn sequential_table(cfg: &Config) -> LatencyTable {
+    let hop = if cfg.forwarding { 0 } else { 1 };
+    let lat = |op: Op| match op {
+        Op::Add => cfg.fpu.latency(0),
+        Op::Mul => cfg.fpu.latency(2),
+        Op::Div => cfg.fpu.latency(3),
+        Op::Cmp(_) => cfg.fpu.latency(4),
+    };
+    let mut decided = [0u32; 4];
+    let mut start = 0;
+    for op in program() {
+        let due = start + lat(op);
+        if let Op::Cmp(e) = op {
+            let k = [Exit::Parallel, Exit::U, Exit::V, Exit::T].iter().position(|&x| x == e).expect("a miss exit");
+            decided[k] = decided[k].max(due);
+        }
+        start = due + hop;
+    }
+    let [parallel, u, v, t] = decided.map(|d| d + 1);
+    LatencyTable { parallel, u, v, t, hit: t }
+}
 
 /// One latency per exit.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -37,41 +153,83 @@ pub struct LatencyTable {
 /// not from the design.
 pub const LOAD_CYCLES: u32 = 16;
 
-/// Latency of one exit: start strobe edge to `done_o` edge.
-pub fn latency(exit: Exit) -> u32 {
-    match exit {
-        Exit::Parallel => LATENCY.parallel,
-        Exit::U => LATENCY.u,
-        Exit::V => LATENCY.v,
-        Exit::T => LATENCY.t,
-        Exit::Hit => LATENCY.hit,
+impl LatencyTable {
+    /// Latency of one exit: start strobe edge to `done_o` edge.
+    pub fn of(&self, exit: Exit) -> u32 {
+        match exit {
+            Exit::Parallel => self.parallel,
+            Exit::U => self.u,
+            Exit::V => self.v,
+            Exit::T => self.t,
+            Exit::Hit => self.hit,
+        }
     }
 }
 
-/// Cycles one back-to-back transaction occupies the unit: the load (15 words
-/// and the start strobe) plus the latency. The first word of the next
-/// transaction may be presented in the cycle after `done_o` (SPEC §3), so a
-/// host that streams requests without gaps issues one every this many cycles.
-pub fn transaction_cycles(exit: Exit) -> u32 {
-    LOAD_CYCLES + latency(exit)
+/// Latency of one exit on configuration `cfg`: start strobe edge to
+/// `done_o` edge ([`latency_table`]).
+pub fn latency(cfg: &Config, exit: Exit) -> u32 {
+    latency_table(cfg).of(exit)
 }
 
-/// The exit an answer of the accelerator corresponds to: a hit, or the miss
-/// whose latency the cycle model gives (the four miss exits have distinct
-/// latencies). An answer that matches no exit is an error.
-pub fn exit_of(collision: bool, latency_cycles: u32) -> anyhow::Result<Exit> {
+/// Cycles one back-to-back transaction occupies the unit of configuration
+/// `cfg`: the load (15 words and the start strobe) plus the latency. The
+/// first word of the next transaction may be presented in the cycle after
+/// `done_o` (SPEC §3), so a host that streams requests without gaps issues
+/// one every this many cycles.
+pub fn transaction_cycles(cfg: &Config, exit: Exit) -> u32 {
+    LOAD_CYCLES + latency(cfg, exit)
+}
+
+/// The exit an answer of the accelerator of configuration `cfg` corresponds
+/// to: a hit, or the miss whose latency the cycle model gives (the four miss
+/// exits have distinct latencies in every configuration's table). An answer
+/// that matches no exit is an error.
+pub fn exit_of(cfg: &Config, collision: bool, latency_cycles: u32) -> anyhow::Result<Exit> {
+    let table = try_latency_table(cfg)?;
     let exit = if collision {
         Some(Exit::Hit)
     } else {
-        [Exit::Parallel, Exit::U, Exit::V, Exit::T].into_iter().find(|&e| latency(e) == latency_cycles)
+        [Exit::Parallel, Exit::U, Exit::V, Exit::T].into_iter().find(|&e| table.of(e) == latency_cycles)
     };
     match exit {
-        Some(e) if latency(e) == latency_cycles => Ok(e),
+        Some(e) if table.of(e) == latency_cycles => Ok(e),
         _ => anyhow::bail!(
             "the accelerator answered collision {} after {latency_cycles} cycles, which matches no exit of the \
-             cycle model {:?}",
+             cycle model of configuration `{}` {table:?}",
             collision as u8,
-            LATENCY
+            cfg.name
         ),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::PRESETS;
+
+    #[test]
+    fn every_preset_has_distinct_miss_latencies() {
+        for cfg in PRESETS {
+            let t = latency_table(&cfg);
+            let miss = [t.parallel, t.u, t.v, t.t];
+            assert!(miss.windows(2).all(|w| w[0] < w[1]), "{}: {t:?}", cfg.name);
+            assert_eq!(t.t, t.hit, "{}: the hit is decided with t > EPSILON", cfg.name);
+        }
+    }
+
+    #[test]
+    fn the_sequential_count_adds_up_the_operations() {
+        // 58 operations: 24 add/sub, 27 mul, 1 div, 6 compares; each waits
+        // for the previous one, plus a cycle each without forwarding.
+        for cfg in PRESETS {
+            for forwarding in [false, true] {
+                let c = Config { forwarding, scheduling: Scheduling::Sequential, ..cfg };
+                let f = c.fpu;
+                let ops = 24 * f.latency(0) + 27 * f.latency(2) + f.latency(3) + 6 * f.latency(4);
+                let hop = if forwarding { 0 } else { 58 - 1 };
+                assert_eq!(sequential_table(&c).hit, ops + hop + 1, "{c:?}");
+            }
+        }
     }
 }

@@ -22,6 +22,7 @@
 //! integer sums. Engines that agree bit for bit give byte-identical images.
 
 use super::bvh::Bvh;
+use crate::config::Config;
 use crate::golden::cycle::exit_of;
 use crate::golden::model::Exit;
 use crate::sim::dut::{Dut, OpenDut};
@@ -54,6 +55,9 @@ pub struct Settings {
     /// Worker threads (`None`: rayon's default, one per core).
     pub threads: Option<usize>,
     pub progress: bool,
+    /// The accelerator's configuration (the engine's): its cycle model
+    /// tells the exits apart by latency.
+    pub config: Config,
 }
 
 impl Default for Settings {
@@ -65,6 +69,7 @@ impl Default for Settings {
             accel: Accel::Bvh,
             threads: None,
             progress: false,
+            config: crate::config::DEFAULT,
         }
     }
 }
@@ -167,6 +172,8 @@ struct Prepared<'a> {
     words: Vec<[u32; 9]>,
     /// Each triangle's unit face normal (not yet facing the ray).
     normals: Vec<Vec3>,
+    /// The engine's configuration: its cycle model names the exits.
+    config: Config,
 }
 
 const NO_TRIANGLE: u32 = u32::MAX;
@@ -196,7 +203,7 @@ struct Traversal {
 }
 
 impl<'a> Prepared<'a> {
-    fn new(scene: &'a Scene, accel: Accel) -> Prepared<'a> {
+    fn new(scene: &'a Scene, accel: Accel, config: Config) -> Prepared<'a> {
         let words = scene
             .triangles
             .iter()
@@ -234,6 +241,7 @@ impl<'a> Prepared<'a> {
             bvh,
             words,
             normals,
+            config,
         }
     }
 
@@ -356,7 +364,7 @@ impl<'a> Prepared<'a> {
             stats.batches += 1;
             stats.tests[kind as usize] += batch.len() as u64;
             for (o, &(ray, tri)) in out.iter().zip(&owner) {
-                stats.exits[exit_of(o.collision, o.latency)? as usize] += 1;
+                stats.exits[exit_of(&self.config, o.collision, o.latency)? as usize] += 1;
                 stats.latency_cycles += o.latency as u64;
                 if !o.collision {
                     continue;
@@ -578,7 +586,7 @@ pub fn render(scene: &Scene, factory: &dyn OpenDut, settings: &Settings) -> Resu
     );
     anyhow::ensure!(settings.tile > 0, "tile size must be at least 1");
     let t0 = Instant::now();
-    let prep = Prepared::new(scene, settings.accel);
+    let prep = Prepared::new(scene, settings.accel, settings.config);
     let build = t0.elapsed();
     let (w, h, ts) = (settings.width, settings.height, settings.tile);
     let tiles: Vec<(u32, u32)> = (0..h.div_ceil(ts))
