@@ -28,6 +28,7 @@ fn synthesis_meets_the_bars() {
         seeds: vec![1],
         freq_mhz: synth::FMAX_BAR_MHZ,
         jobs: 2,
+        config: raytri::config::DEFAULT,
     };
     let report = synth::run(&opts, "testbench/synth.rs (raytri synth --design ray_triangle_intersection --seeds 1)", &synth::Progress::new(false))
         .unwrap_or_else(|e| panic!("the synthesis flow failed: {e:#}"));

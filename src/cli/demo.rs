@@ -18,13 +18,16 @@ ray–triangle test on the golden model, to target/raytri/default.png."
 )]
 pub struct Args {}
 
+/// The demo runs the default configuration.
+const DEFAULT_CONFIG: super::ConfigArg = super::ConfigArg { config: raytri::config::DEFAULT };
+
 pub fn run(_: Args) -> Result<()> {
     let out = target_dir().join("raytri");
     println!("== 1. Verilog");
-    verilog::run(verilog::Args { out: out.join("verilog"), board: false, baud: raytri::rtl::board::DEFAULT_BAUD })?;
+    verilog::run(verilog::Args { out: out.join("verilog"), board: false, baud: raytri::rtl::board::DEFAULT_BAUD, config: DEFAULT_CONFIG })?;
 
     println!("\n== 2. The built-in transaction, native simulation");
-    sim::run(sim::Args { vectors: None, vcd: None, simulator: Backend::Native })?;
+    sim::run(sim::Args { vectors: None, vcd: None, simulator: Backend::Native, config: DEFAULT_CONFIG })?;
     let case = sim::default_case();
     let g = raytri::golden::model::intersect_words(&case);
     for s in [Backend::Icarus, Backend::Verilator] {
@@ -33,9 +36,9 @@ pub fn run(_: Args) -> Result<()> {
             println!("skipped: {e:#}");
             continue;
         }
-        let r = sim::run_on(s, &[case], None)?[0];
+        let r = sim::run_on(s, &raytri::config::DEFAULT, &[case], None)?[0];
         let agree =
-            r.collision == g.collision() && r.data == g.data_o && r.latency == cycle::latency(g.exit);
+            r.collision == g.collision() && r.data == g.data_o && r.latency == cycle::latency(&raytri::config::DEFAULT, g.exit);
         println!(
             "result: collision_o = {}, data_o = {:08x}, latency {} cycles — {} the golden model and its cycle model",
             r.collision as u8,
@@ -50,11 +53,12 @@ pub fn run(_: Args) -> Result<()> {
 
     println!("\n== 3. Latency per exit (start strobe to done_o; thesis: 796 cycles for a hit)");
     for e in raytri::golden::model::Exit::ALL {
-        println!("  {:9} {:3} cycles", e.name(), cycle::latency(e));
+        println!("  {:9} {:3} cycles", e.name(), cycle::latency(&raytri::config::DEFAULT, e));
     }
 
     println!("\n== 4. The thesis' default scene, every ray–triangle test on the golden model");
     render::run(render::Args {
+        config: DEFAULT_CONFIG,
         scene: "default".into(),
         engine: render::Engine::Golden,
         width: 400,

@@ -76,7 +76,7 @@ pub fn run(a: Args) -> Result<()> {
     let mut mismatches = 0;
     for (i, (c, got)) in cases.iter().zip(&answers).enumerate() {
         let g = model::intersect_words(c);
-        let want = OutputLine { collision: g.collision(), data_o: g.data_o, latency: cycle::latency(g.exit) };
+        let want = OutputLine { collision: g.collision(), data_o: g.data_o, latency: cycle::latency(&raytri::config::DEFAULT, g.exit) };
         let have = OutputLine { collision: got.collision, data_o: got.data, latency: got.latency };
         if !a.quiet {
             println!("{have}");

@@ -21,6 +21,9 @@ pub struct Args {
     /// Vector file to run (`-` reads standard input)
     #[arg(long, value_name = "FILE")]
     pub vectors: PathBuf,
+    /// Latencies from this configuration's cycle model
+    #[command(flatten)]
+    pub config: super::ConfigArg,
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -38,6 +41,7 @@ pub fn run(a: Args) -> Result<()> {
     if cases.is_empty() {
         eprintln!("raytri: warning: {name} has no cases");
     }
+    let table = cycle::try_latency_table(&a.config.config)?;
     let stdout = std::io::stdout();
     let mut out = std::io::BufWriter::new(stdout.lock());
     for case in &cases {
@@ -45,7 +49,7 @@ pub fn run(a: Args) -> Result<()> {
         let line = OutputLine {
             collision: r.collision(),
             data_o: r.data_o,
-            latency: cycle::latency(r.exit),
+            latency: table.of(r.exit),
         };
         if let Err(e) = writeln!(out, "{line}") {
             return quiet_on_broken_pipe(e);

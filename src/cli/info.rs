@@ -4,65 +4,105 @@
 //! the schedule it is built with).
 use anyhow::Result;
 use raytri::golden::fpu_ref::op_name;
-use raytri::rtl::fpu::{DIV_INTERVAL, LATENCY};
+use raytri::config::Scheduling;
 
 #[derive(clap::Args)]
 #[command(
     about = "Print the FPU's latencies and rules and the accelerator's latency per exit",
     long_about = "Prints the FPU's operations, latencies and overlap rules, and the accelerator's latency \
 per exit of the algorithm (from the static schedule it is built with; the cycle model of src/golden/cycle.rs \
-must agree, which testbench/accel.rs checks). --schedule also prints the microprogram, one line per cycle."
+must agree, which testbench/accel.rs checks). --schedule also prints the microprogram, one line per cycle.\n\n\
+--config NAME describes one of the generator's presets (default, small, fast, thesis): its parameters, \
+its FPU's rules and its latency per exit."
 )]
 pub struct Args {
     /// Also print the accelerator's schedule, one line per cycle of the Run phase
     #[arg(long)]
     pub schedule: bool,
+    #[command(flatten)]
+    pub config: super::ConfigArg,
 }
 
 pub fn run(a: Args) -> Result<()> {
+    let cfg = a.config.config;
+    let f = cfg.fpu;
+    let div_interval = f.div_interval();
+    println!("configuration `{}` (src/config.rs): {}", cfg.name, cfg.summary);
+    println!("  FPU pipeline depth       {} (add, sub, mul: start_i to ready_o)", f.depth);
+    println!("  divider                  {} quotient bits a cycle ({} cycles a division)", f.div_bits, f.div_cycles());
+    println!("  forwarding               {}", if cfg.forwarding { "on (result_o straight to an operand)" } else { "off (results through the register file)" });
+    println!(
+        "  scheduling               {}",
+        match cfg.scheduling {
+            Scheduling::List => "list: operations overlap on the pipelined FPU",
+            Scheduling::Sequential => "sequential (the thesis'): one FPU operation at a time, in program order",
+        }
+    );
+    println!("  separate comparator      {}", if cfg.comparator { "yes" } else { "no (compares use the FPU)" });
+    println!();
     println!("fpu (Verilog module `fpu`, rtl/fpu/fpu.rs): IEEE-754 binary32, round to nearest even,");
     println!("subnormals supported, canonical NaN 0x7FC00000, flags {{NV, DZ, OF, UF, NX}}");
     println!();
     println!("  op_i  operation  latency  accepts a new operation");
-    for (code, &lat) in LATENCY.iter().enumerate() {
+    for code in 0..8u8 {
+        let lat = f.latency(code);
         let (what, rate) = match code {
             0 => ("a + b", "every cycle (pipelined)".to_string()),
             1 => ("a - b", "every cycle (pipelined)".to_string()),
             2 => ("a * b", "every cycle (pipelined)".to_string()),
-            3 => ("a / b", format!("iterative: next div >= {DIV_INTERVAL} cycles later; other ops meanwhile")),
+            3 => ("a / b", format!("iterative: next div >= {div_interval} cycles later; other ops meanwhile")),
             4 => ("compare", "every cycle".to_string()),
             _ => ("reserved", "every cycle; result 0x7FC00000, flags NV".to_string()),
         };
-        println!("  {code:>4}  {:<4} {what:<9} {lat:>4}     {rate}", op_name(code as u8));
+        println!("  {code:>4}  {:<4} {what:<9} {lat:>4}     {rate}", op_name(code));
     }
     println!();
     println!("latency L: start_i high in cycle c -> ready_o high in cycle c + L; result_o/flags_o");
     println!("held until the next result. Simple protocol (always works): start in the cycle");
     println!("ready_o is high or later. Overlapping is allowed if (1) no two results fall due in");
-    println!("the same cycle and (2) divisions start >= {DIV_INTERVAL} cycles apart.");
+    println!("the same cycle and (2) divisions start >= {div_interval} cycles apart.");
     println!();
-    let (s, _) = raytri::rtl::accel::default_schedule();
+    let (s, m) = raytri::rtl::accel::schedule_of(&cfg);
+    let model = raytri::golden::cycle::try_latency_table(&cfg);
     use raytri::rtl::accel::program::ExitKind;
     println!("ray_triangle_intersection (rtl/accel/): latency from the start strobe to done_o,");
     println!("by exit of the algorithm (SPEC §2); a back-to-back stream adds 16 load cycles each:");
-    for (name, k) in [
-        ("a in (-eps, eps)  (parallel)", ExitKind::Parallel),
-        ("u < 0 or u > 1", ExitKind::U),
-        ("v < 0 or u + v > 1", ExitKind::V),
-        ("t > eps false", ExitKind::T),
-        ("hit", ExitKind::Hit),
+    use raytri::golden::model::Exit;
+    let mut disagree = false;
+    for (name, k, e) in [
+        ("a in (-eps, eps)  (parallel)", ExitKind::Parallel, Exit::Parallel),
+        ("u < 0 or u > 1", ExitKind::U, Exit::U),
+        ("v < 0 or u + v > 1", ExitKind::V, Exit::V),
+        ("t > eps false", ExitKind::T, Exit::T),
+        ("hit", ExitKind::Hit, Exit::Hit),
     ] {
-        println!("  {name:<30} {:>3} cycles", s.exit_step[&k] + 1);
+        let l = s.exit_step[&k] + 1;
+        let note = match &model {
+            Ok(t) if t.of(e) == l => String::new(),
+            Ok(t) => {
+                disagree = true;
+                format!("  (cycle model: {}: DISAGREES)", t.of(e))
+            }
+            Err(_) => "  (no cycle model)".into(),
+        };
+        println!("  {name:<30} {l:>3} cycles{note}");
     }
     println!(
-        "  ({} FPU operations in {} steps, {} registers; the thesis: 796 cycles for a hit)",
+        "  ({} FPU operations in {} steps{}, {} registers; the thesis: 796 cycles for a hit)",
         s.issue_step.len(),
         s.steps.len(),
+        if m.coded() { format!(", {} microcode words (run-length coded)", m.issue.len()) } else { String::new() },
         s.regs_used
     );
+    if let Err(e) = &model {
+        println!("  {e:#}");
+    }
     if a.schedule {
         println!();
-        print!("{}", raytri::rtl::emit::schedule_listing());
+        print!("{}", raytri::rtl::emit::schedule_listing_for(&cfg));
+    }
+    if disagree {
+        anyhow::bail!("the schedule and the cycle model (src/golden/cycle.rs) disagree for configuration `{}`", cfg.name);
     }
     Ok(())
 }

@@ -15,3 +15,11 @@ pub mod sim;
 pub mod soak;
 pub mod synth;
 pub mod throughput;
+
+/// `--config NAME`: one of the generator's presets (src/config.rs).
+#[derive(clap::Args, Clone, Copy, Debug)]
+pub struct ConfigArg {
+    /// The generator's configuration, a preset: default, small, fast or thesis (`raytri info --config NAME` describes it)
+    #[arg(long = "config", value_name = "NAME", default_value = "default", value_parser = raytri::config::preset)]
+    pub config: raytri::config::Config,
+}

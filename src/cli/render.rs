@@ -92,6 +92,9 @@ pub struct Args {
     /// How many tests --dump-vectors writes at most
     #[arg(long, default_value_t = 10_000)]
     pub dump_limit: usize,
+    /// The accelerator's configuration (engines native, icarus, verilator; golden uses its cycle model)
+    #[command(flatten)]
+    pub config: super::ConfigArg,
 }
 
 /// Wraps a DUT opener and keeps the first `limit` requests, in order.
@@ -137,10 +140,15 @@ pub fn run(a: Args) -> Result<()> {
     }
     let default_baud = if a.engine == Engine::UartSim { engines::UART_SIM_BAUD } else { raytri::rtl::board::DEFAULT_BAUD };
     let baud = a.baud.unwrap_or(default_baud);
+    let cfg = a.config.config;
+    if a.engine.backend().is_none() && cfg != raytri::config::DEFAULT {
+        anyhow::bail!("--engine {:?} runs the board's accelerator, the default configuration; --config {} is for the golden, native, icarus and verilator engines", a.engine, cfg.name);
+    }
+    raytri::golden::cycle::try_latency_table(&cfg)?;
     let factory: Box<dyn OpenDut> = match a.engine.backend() {
         Some(b) => {
             b.available()?;
-            Box::new(b.opener())
+            Box::new(raytri::sim::dut::WithOptions(b, raytri::sim::dut::Options { config: cfg, ..Default::default() }))
         }
         None if a.engine == Engine::UartSim => Box::new(engines::UartSim::new(baud)?),
         None => match &a.port {
@@ -160,6 +168,7 @@ pub fn run(a: Args) -> Result<()> {
         // The recorder keeps the tests in the order they ran: one thread.
         threads: if a.dump_vectors.is_some() { Some(1) } else { a.threads },
         progress: !a.quiet,
+        config: cfg,
     };
     let recorder = Recorder {
         inner: factory.as_ref(),

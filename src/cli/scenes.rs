@@ -150,7 +150,7 @@ pub fn run(a: Args) -> Result<()> {
 
 fn table(rows: &[Measured], a: &Args, mhz: f64) -> String {
     let mut o = String::new();
-    let lat = cycle::LATENCY;
+    let lat = cycle::latency_table(&raytri::config::DEFAULT);
     let _ = writeln!(
         o,
         "## Scenes rendered through the golden model ({}×{})\n",

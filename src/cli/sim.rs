@@ -2,6 +2,7 @@
 //! through the cycle-accurate simulation of the accelerator, over its serial
 //! protocol, and print `<collision> <data_o> <latency>` per case.
 use anyhow::{Context, Result};
+use raytri::config::Config;
 use raytri::sim::dut::{Backend, Options, Request, Response};
 use raytri::vectors::{self, OutputLine};
 use std::io::{Read, Write};
@@ -31,6 +32,8 @@ pub struct Args {
     /// Which simulation runs the accelerator
     #[arg(long, value_enum, default_value = "native")]
     pub simulator: Backend,
+    #[command(flatten)]
+    pub config: super::ConfigArg,
 }
 
 /// The built-in case: a ray from (0, 0.35, −1) through the centroid of the
@@ -49,13 +52,16 @@ pub fn default_case() -> Request {
 /// Answers `cases` on `backend`, over the serial protocol (a VCD of the run
 /// if `vcd`). Long runs without a VCD go in chunks, with a progress bar
 /// (each transaction is independent: chunks change nothing in the answers).
-pub fn run_on(backend: Backend, cases: &[Request], vcd: Option<&Path>) -> Result<Vec<Response>> {
+pub fn run_on(backend: Backend, cfg: &Config, cases: &[Request], vcd: Option<&Path>) -> Result<Vec<Response>> {
     backend.available()?;
     if backend.simulator().is_some() {
-        eprintln!("building ray_triangle_intersection.v for {backend} (cached under target/sim-cache/)…");
+        eprintln!(
+            "building ray_triangle_intersection.v (configuration {}) for {backend} (cached under target/sim-cache/)…",
+            cfg.name
+        );
     }
     let vcd = vcd.map(|p| std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf()));
-    let mut dut = backend.open_with(&Options { vcd: vcd.clone(), cold: false })?;
+    let mut dut = backend.open_with(&Options { vcd: vcd.clone(), cold: false, config: *cfg })?;
     if vcd.is_some() || cases.len() <= 400 || backend == Backend::Icarus {
         return dut.run(cases);
     }
@@ -86,7 +92,7 @@ pub fn run(a: Args) -> Result<()> {
     if cases.is_empty() {
         eprintln!("raytri: warning: {name} has no cases");
     }
-    let responses = run_on(a.simulator, &cases, a.vcd.as_deref())?;
+    let responses = run_on(a.simulator, &a.config.config, &cases, a.vcd.as_deref())?;
     let stdout = std::io::stdout();
     let mut out = std::io::BufWriter::new(stdout.lock());
     for r in &responses {
@@ -109,7 +115,8 @@ fn run_default(a: &Args) -> Result<()> {
     let dir = raytri::sim::verilog::target_dir().join("raytri");
     let vcd = a.vcd.clone().unwrap_or_else(|| dir.join("sim-default.vcd"));
     let case = default_case();
-    let r = run_on(a.simulator, &[case], Some(&vcd))?[0];
+    let cfg = a.config.config;
+    let r = run_on(a.simulator, &cfg, &[case], Some(&vcd))?[0];
     let g = raytri::golden::model::intersect_words(&case);
     println!("built-in case: ray O = (0, 0.35, -1) through the centroid of the thesis' default-scene triangle");
     for (k, n) in ["O", "D", "V0", "V1", "V2"].iter().enumerate() {
@@ -117,14 +124,15 @@ fn run_default(a: &Args) -> Result<()> {
         println!("  {n:2} {}", v.join("  "));
     }
     println!(
-        "result:  collision_o = {}, data_o = {:08x} (t = {:e}), latency {} cycles [{} simulation]",
+        "result:  collision_o = {}, data_o = {:08x} (t = {:e}), latency {} cycles [{} simulation, configuration {}]",
         r.collision as u8,
         r.data,
         f32::from_bits(r.data),
         r.latency,
-        a.simulator
+        a.simulator,
+        cfg.name
     );
-    let model_latency = raytri::golden::cycle::latency(g.exit);
+    let model_latency = raytri::golden::cycle::latency(&cfg, g.exit);
     let agree = r.collision == g.collision() && r.data == g.data_o && r.latency == model_latency;
     println!(
         "golden:  collision {}, data {:08x}, exit {}, latency {} (cycle model) — {}",

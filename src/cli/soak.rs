@@ -3,7 +3,8 @@ use anyhow::{bail, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use rand::{rngs::StdRng, SeedableRng};
 use raytri::golden::{cycle, model};
-use raytri::sim::dut::{Backend, Request};
+use raytri::config::Config;
+use raytri::sim::dut::{Backend, Options as DutOptions, Request};
 use raytri::sim::rti_cases;
 use raytri::sim::rti_plan::{self, Expected, Options};
 use rayon::prelude::*;
@@ -41,11 +42,14 @@ pub struct Args {
     /// Worker threads [default: one per core]
     #[arg(long)]
     pub threads: Option<usize>,
+    #[command(flatten)]
+    pub config: super::ConfigArg,
 }
 
-fn expected(w: &Request) -> Expected {
+/// The golden model and the cycle model of `cfg`: what the unit must answer.
+fn expected(cfg: &Config, w: &Request) -> Expected {
     let o = model::intersect_words(w);
-    Expected { collision: o.collision(), data: o.data_o, latency: cycle::latency(o.exit), exit: o.exit.name() }
+    Expected { collision: o.collision(), data: o.data_o, latency: cycle::latency(cfg, o.exit), exit: o.exit.name() }
 }
 
 /// The generator of chunk `k` of a soak seeded `seed`.
@@ -70,9 +74,17 @@ pub fn run(a: Args) -> Result<()> {
         bail!("--backend {}: the soak checks cycles; choose native, icarus or verilator", a.backend);
     }
     a.backend.available()?;
+    let cfg = a.config.config;
+    cycle::try_latency_table(&cfg)?;
+    let dut_opt = DutOptions { config: cfg, ..Default::default() };
     let t_build = Instant::now();
-    drop(a.backend.open()?); // builds (or takes from the cache) before the clock starts
-    eprintln!("{} build: {:.1} s (cached under target/sim-cache/)", a.backend, t_build.elapsed().as_secs_f64());
+    drop(a.backend.open_with(&dut_opt)?); // builds (or takes from the cache) before the clock starts
+    eprintln!(
+        "{} build of configuration {}: {:.1} s (cached under target/sim-cache/)",
+        a.backend,
+        cfg.name,
+        t_build.elapsed().as_secs_f64()
+    );
     let pool = rayon::ThreadPoolBuilder::new().num_threads(a.threads.unwrap_or(0)).build()?;
     let bar = ProgressBar::new(a.transactions);
     bar.set_style(
@@ -91,8 +103,8 @@ pub fn run(a: Args) -> Result<()> {
                 let n = a.chunk.min(a.transactions - first) as usize;
                 let mut rng = chunk_rng(a.seed, k);
                 let txns = rti_cases::random_mix(&mut rng, n);
-                let plan = rti_plan::plan(&txns, &expected, &opt, &mut rng);
-                let played = a.backend.open()?.play(&plan.trace)?;
+                let plan = rti_plan::plan(&txns, &|w: &Request| expected(&cfg, w), &opt, &mut rng);
+                let played = a.backend.open_with(&dut_opt)?.play(&plan.trace)?;
                 let fails = rti_plan::score(&plan, &played.log, 20);
                 let mut tally = Tally { cycles: plan.trace.cycles(), failures: fails.len(), ..Default::default() };
                 for v in &played.violations {
@@ -138,13 +150,14 @@ pub fn run(a: Args) -> Result<()> {
     let done = a.transactions;
     println!(
         "soak: {done} transactions ({} completed, {} interrupted by rst), seed {}, {} protocol, {} cycles through {} \
-         on {} thread(s) in {secs:.1} s ({:.0} transactions/s, {:.2} M cycles/s)",
+         (configuration {}) on {} thread(s) in {secs:.1} s ({:.0} transactions/s, {:.2} M cycles/s)",
         sum.completed,
         done - sum.completed,
         a.seed,
         if a.plain { "plain" } else { "stressed" },
         sum.cycles,
         a.backend,
+        cfg.name,
         pool.current_num_threads(),
         done as f64 / secs,
         sum.cycles as f64 / secs / 1e6

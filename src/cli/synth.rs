@@ -36,6 +36,8 @@ pub struct Args {
     /// Write the report even if a bar is not met, and exit 0
     #[arg(long)]
     pub no_bars: bool,
+    #[command(flatten)]
+    pub config: super::ConfigArg,
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -48,6 +50,7 @@ pub fn run(a: Args) -> Result<()> {
         seeds: (1..=a.seeds).collect(),
         freq_mhz: a.freq,
         jobs: a.jobs.max(1),
+        config: a.config.config,
     };
     let invocation = std::iter::once("raytri".to_string())
         .chain(std::env::args().skip(1))

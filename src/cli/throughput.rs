@@ -47,6 +47,8 @@ pub struct Args {
     /// Also write the figures as JSON
     #[arg(long, value_name = "FILE")]
     pub json: Option<PathBuf>,
+    #[command(flatten)]
+    pub config: super::ConfigArg,
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -74,7 +76,8 @@ pub fn run(a: Args) -> Result<()> {
             a.meshes.as_deref(),
         )?);
     }
-    let t = Throughput::new(clock, mixes);
+    raytri::golden::cycle::try_latency_table(&a.config.config)?;
+    let t = Throughput::of(&a.config.config, clock, mixes);
     print!("{}", t.to_markdown());
     if let Some(p) = &a.json {
         write_json(p, &t.to_json())?;

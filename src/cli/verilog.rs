@@ -25,6 +25,8 @@ pub struct Args {
     /// The board top's baud rate (with --board)
     #[arg(long, default_value_t = raytri::rtl::board::DEFAULT_BAUD, requires = "board")]
     pub baud: u32,
+    #[command(flatten)]
+    pub config: super::ConfigArg,
 }
 
 /// The file the schedule listing goes to, beside the Verilog.
@@ -33,11 +35,15 @@ pub const SCHEDULE_FILE: &str = "ray_triangle_intersection.schedule.txt";
 pub fn run(a: Args) -> Result<()> {
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("cannot create {}", a.out.display()))?;
+    let cfg = a.config.config;
+    if a.board && cfg != raytri::config::DEFAULT {
+        anyhow::bail!("--board carries the default configuration's accelerator; --config {} is not built for it", cfg.name);
+    }
     let designs = if a.board {
         let link = raytri::rtl::board::LinkConfig::for_baud(raytri::rtl::board::BOARD_CLOCK_HZ, a.baud)?;
         vec![(raytri::rtl::board::board_top::MODULE, raytri::rtl::board::board_verilog(&link))]
     } else {
-        raytri::rtl::emit::all_designs()
+        raytri::rtl::emit::all_designs_for(&cfg)
     };
     for (name, text) in designs {
         let path = a.out.join(format!("{name}.v"));
@@ -46,7 +52,7 @@ pub fn run(a: Args) -> Result<()> {
     }
     if !a.board {
         let path = a.out.join(SCHEDULE_FILE);
-        std::fs::write(&path, raytri::rtl::emit::schedule_listing())
+        std::fs::write(&path, raytri::rtl::emit::schedule_listing_for(&cfg))
             .with_context(|| format!("cannot write {}", path.display()))?;
         println!("wrote {} (the microprogram, as `raytri info --schedule` lists it)", path.display());
     }

@@ -92,6 +92,8 @@ pub struct Options {
     pub freq_mhz: f64,
     /// Steps run at once.
     pub jobs: usize,
+    /// The generator's configuration whose designs are synthesized.
+    pub config: crate::config::Config,
 }
 
 // ---------------------------------------------------------------------------
@@ -156,7 +158,7 @@ pub fn run(opts: &Options, invocation: &str, progress: &Progress) -> Result<Repo
     if !opts.seeds.is_empty() {
         tools.push(require_tool("nextpnr-ice40")?);
     }
-    let all = crate::rtl::emit::all_designs();
+    let all = crate::rtl::emit::all_designs_for(&opts.config);
     let names: Vec<&str> = all.iter().map(|(n, _)| *n).collect();
     for d in &opts.designs {
         if !names.contains(&d.as_str()) {
