@@ -19,7 +19,8 @@ use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
 use rand::{rngs::StdRng, Rng, SeedableRng};
 use raytri::golden::{cycle, model};
-use raytri::sim::dut::{Backend, Request};
+use raytri::config::{self, Config, Scheduling, DEFAULT};
+use raytri::sim::dut::{Backend, Options as DutOptions, Request};
 use raytri::sim::rti_cases;
 use raytri::sim::rti_driver::{self, Log};
 use raytri::sim::rti_plan::{self, Expected, Options, Phase, Plan};
@@ -27,10 +28,16 @@ use raytri::sim::verilog::Simulator;
 use std::collections::BTreeMap;
 use std::time::Instant;
 
-/// The golden model and its cycle model: what the unit must answer.
+/// The golden model and its cycle model: what the unit (default
+/// configuration) must answer.
 fn expected(w: &Request) -> Expected {
+    expected_on(&DEFAULT, w)
+}
+
+/// The golden model and the cycle model of configuration `cfg`.
+fn expected_on(cfg: &Config, w: &Request) -> Expected {
     let o = model::intersect_words(w);
-    Expected { collision: o.collision(), data: o.data_o, latency: cycle::latency(o.exit), exit: o.exit.name() }
+    Expected { collision: o.collision(), data: o.data_o, latency: cycle::latency(cfg, o.exit), exit: o.exit.name() }
 }
 
 /// A request as hex and as floats, grouped O, D, V0, V1, V2.
@@ -54,11 +61,11 @@ fn describe(w: &Request) -> String {
 
 /// Writes a VCD of `w` alone (plain protocol) on `b` under target/ (the
 /// Verilated model with a traced build); returns its path or why not.
-fn failure_vcd(set: &str, b: Backend, w: &Request) -> String {
+fn failure_vcd(cfg: &Config, set: &str, b: Backend, w: &Request) -> String {
     let mut rng = StdRng::seed_from_u64(0);
-    let p = rti_plan::plan(&[*w], &expected, &Options::plain(), &mut rng);
+    let p = rti_plan::plan(&[*w], &|w: &Request| expected_on(cfg, w), &Options::plain(), &mut rng);
     let path = raytri::sim::verilog::target_dir().join("rti-failures").join(format!("{set}-{b}.vcd"));
-    let opt = raytri::sim::dut::Options { vcd: Some(path.clone()), cold: false };
+    let opt = raytri::sim::dut::Options { vcd: Some(path.clone()), cold: false, config: *cfg };
     match b.open_with(&opt).and_then(|mut dut| dut.play(&p.trace)) {
         Ok(_) => path.display().to_string(),
         Err(e) => format!("(could not write a VCD: {e:#})"),
@@ -75,21 +82,26 @@ const ICARUS_EVERY: usize = 3;
 
 /// Icarus' sample of `txns`, planned under `opt`.
 fn icarus_sample(txns: &[Request], opt: &Options, rng: &mut StdRng) -> Plan {
+    icarus_sample_on(&DEFAULT, txns, opt, rng)
+}
+
+/// [`icarus_sample`] for configuration `cfg`.
+fn icarus_sample_on(cfg: &Config, txns: &[Request], opt: &Options, rng: &mut StdRng) -> Plan {
     let s: Vec<Request> = txns.iter().step_by(ICARUS_EVERY).copied().collect();
-    rti_plan::plan(&s, &expected, opt, rng)
+    rti_plan::plan(&s, &|w: &Request| expected_on(cfg, w), opt, rng)
 }
 
 /// Runs `plan` on `b`, scores its log and compares it with `reference`'s
 /// log of the same plan, if any. Prints the counts; panics with a readable
 /// report on any failure. `None` if `b` cannot run here.
-fn check_on(set: &str, b: Backend, plan: &Plan, reference: Option<(Backend, &Log)>) -> Option<Log> {
+fn check_on(cfg: &Config, set: &str, b: Backend, plan: &Plan, reference: Option<(Backend, &Log)>) -> Option<Log> {
     if !present(b) {
         return None;
     }
     let done = plan.txns.iter().filter(|p| p.done.is_some()).count();
     let t = Instant::now();
     let played = b
-        .open()
+        .open_with(&DutOptions { config: *cfg, ..Default::default() })
         .and_then(|mut dut| dut.play(&plan.trace))
         .unwrap_or_else(|e| panic!("accel {set} [{b}]: run failed: {e:#}"));
     let (log, viol) = (played.log, played.violations);
@@ -143,7 +155,7 @@ fn check_on(set: &str, b: Backend, plan: &Plan, reference: Option<(Backend, &Log
     if !msg.is_empty() {
         if let Some(i) = first_txn {
             for vb in [Backend::Native, b] {
-                msg.push_str(&format!("  VCD of that transaction ({vb}): {}\n", failure_vcd(set, vb, &plan.txns[i].words)));
+                msg.push_str(&format!("  VCD of that transaction ({vb}): {}\n", failure_vcd(cfg, set, vb, &plan.txns[i].words)));
                 if b == Backend::Native {
                     break;
                 }
@@ -159,15 +171,23 @@ fn check_on(set: &str, b: Backend, plan: &Plan, reference: Option<(Backend, &Log
 /// with the native one, and Icarus' with Verilator's (else the native
 /// model's) log of the sample.
 fn verify(set: &str, plan: &Plan, sample: &Plan) {
-    let native = check_on(set, Backend::Native, plan, None).expect("the native model always runs");
-    let verilator = check_on(set, Backend::Verilator, plan, Some((Backend::Native, &native)));
+    verify_on(&DEFAULT, set, plan, sample, true)
+}
+
+/// [`verify`] on configuration `cfg`; without `verilator`, the native model
+/// and Icarus only.
+fn verify_on(cfg: &Config, set: &str, plan: &Plan, sample: &Plan, verilator: bool) {
+    let native = check_on(cfg, set, Backend::Native, plan, None).expect("the native model always runs");
+    let verilator =
+        if verilator { check_on(cfg, set, Backend::Verilator, plan, Some((Backend::Native, &native))) } else { None };
     if !present(Backend::Icarus) {
         return;
     }
     let reference = if verilator.is_some() { Backend::Verilator } else { Backend::Native };
-    let mut dut = reference.open().unwrap_or_else(|e| panic!("accel {set}-sample [{reference}]: {e:#}"));
+    let opt = DutOptions { config: *cfg, ..Default::default() };
+    let mut dut = reference.open_with(&opt).unwrap_or_else(|e| panic!("accel {set}-sample [{reference}]: {e:#}"));
     let r = dut.play(&sample.trace).unwrap_or_else(|e| panic!("accel {set}-sample [{reference}]: {e:#}")).log;
-    check_on(&format!("{set}-sample"), Backend::Icarus, sample, Some((reference, &r)));
+    check_on(cfg, &format!("{set}-sample"), Backend::Icarus, sample, Some((reference, &r)));
 }
 
 fn exits(txns: &[Request]) -> BTreeMap<&'static str, usize> {
@@ -180,10 +200,12 @@ fn exits(txns: &[Request]) -> BTreeMap<&'static str, usize> {
 
 #[test]
 fn latency_table_is_the_schedule() {
-    // The cycle model is the design's documented contract; the schedule
-    // decides step k in the start cycle + k, done_o follows one cycle later.
+    // The cycle model is each configuration's documented contract (counted
+    // for the sequential ones); the schedule decides step k in the start
+    // cycle + k, done_o follows one cycle later. Every preset and the
+    // ad-hoc configurations: the schedule needs no FPU built, only its
+    // latencies.
     use raytri::rtl::accel::program::ExitKind;
-    let (s, _) = raytri::rtl::accel::default_schedule();
     let pairs = [
         (model::Exit::Parallel, ExitKind::Parallel),
         (model::Exit::U, ExitKind::U),
@@ -191,11 +213,105 @@ fn latency_table_is_the_schedule() {
         (model::Exit::T, ExitKind::T),
         (model::Exit::Hit, ExitKind::Hit),
     ];
-    for (g, k) in pairs {
-        assert_eq!(cycle::latency(g), s.exit_step[&k] + 1, "latency of exit {g}");
+    for cfg in config::PRESETS.into_iter().chain(ad_hoc()) {
+        let (s, _) = raytri::rtl::accel::schedule_of(&cfg);
+        for (g, k) in pairs {
+            assert_eq!(cycle::latency(&cfg, g), s.exit_step[&k] + 1, "{}: latency of exit {g}", cfg.name);
+        }
+        if cfg.scheduling == Scheduling::List {
+            assert!(cycle::latency(&cfg, model::Exit::Hit) <= 150, "{}: worst case over the 150-cycle budget", cfg.name);
+        }
+        println!("{} ({:?}): latency per exit {:?}", cfg.name, cfg, cycle::latency_table(&cfg));
     }
-    assert!(cycle::latency(model::Exit::Hit) <= 150, "worst case over the 150-cycle budget");
-    println!("latency per exit: {:?}", cycle::LATENCY);
+    assert_eq!(cycle::latency_table(&DEFAULT), cycle::LIST_CONTRACTS[0].3, "the default design's contract");
+}
+
+/// Configurations beside the presets that the tests verify: the default
+/// without forwarding (a list schedule of its own) and the thesis' schedule
+/// with forwarding (each operation starts in the cycle the previous result
+/// is due, taking it off `result_o`).
+fn ad_hoc() -> [Config; 2] {
+    [
+        Config { name: "default-no-forwarding", forwarding: false, ..DEFAULT },
+        Config { name: "thesis-forwarding", forwarding: true, ..config::THESIS },
+    ]
+}
+
+/// `Some(reason)` while configuration `cfg`'s FPU is not built: `Fpu::new`
+/// refuses it with exactly this message, until the fpu helper's FPUs land.
+/// Any other failure of `Fpu::new` is a test failure.
+// waits for Fpu::new: the lead removes this function and its two calls
+// (in `every_preset_all_simulators` and `ad_hoc_configurations`) at merge.
+fn fpu_pending(cfg: &Config) -> Option<String> {
+    let fpu = cfg.fpu;
+    match std::panic::catch_unwind(|| drop(raytri::rtl::fpu::Fpu::new(fpu))) {
+        Ok(()) => None,
+        Err(e) => {
+            let msg = e
+                .downcast_ref::<String>()
+                .cloned()
+                .or_else(|| e.downcast_ref::<&str>().map(|s| s.to_string()))
+                .unwrap_or_default();
+            assert!(msg.contains("only the default FPU is built so far"), "Fpu::new({fpu:?}) failed: {msg}");
+            Some(format!("Fpu::new does not build {fpu:?} yet"))
+        }
+    }
+}
+
+/// A sample of every stimulus category and of the stressed protocol for
+/// configuration `cfg`: its transactions, its plan, Icarus' sample.
+fn preset_sample(cfg: &Config, per_category: usize, random: usize, rng: &mut StdRng) -> (Vec<Request>, Plan, Plan) {
+    let mut txns = vec![];
+    for c in rti_cases::CATEGORIES {
+        txns.extend(rti_cases::category(c, per_category, rng));
+    }
+    txns.extend(rti_cases::random_mix(rng, random));
+    let expect = |w: &Request| expected_on(cfg, w);
+    let plan = rti_plan::plan(&txns, &expect, &Options::stress(), rng);
+    let sample = icarus_sample_on(cfg, &txns, &Options::stress(), rng);
+    (txns, plan, sample)
+}
+
+/// Every preset (`config::PRESETS`), verified as the default design is: a
+/// sample of every stimulus category and of random requests under the
+/// stressed protocol (gaps, noise, resets), on the native model and
+/// Verilator in full and on Icarus every third transaction, every output
+/// bit and every latency checked against the golden model and the preset's
+/// cycle model, the simulators' logs compared. `raytri soak --config NAME`
+/// is the long version.
+#[test]
+fn every_preset_all_simulators() {
+    let mut skipped = vec![];
+    for cfg in config::PRESETS {
+        // waits for Fpu::new (see `fpu_pending`)
+        if let Some(why) = fpu_pending(&cfg) {
+            println!("SKIPPED preset {}: {why} (the fpu helper's FPU; covered once it lands)", cfg.name);
+            skipped.push(cfg.name);
+            continue;
+        }
+        let mut rng = StdRng::seed_from_u64(seed(21));
+        let (txns, plan, sample) = preset_sample(&cfg, 25, 200, &mut rng);
+        println!("preset {}: {} transactions, exits {:?}, latency per exit {:?}", cfg.name, txns.len(), exits(&txns), cycle::latency_table(&cfg));
+        verify_on(&cfg, &format!("preset-{}", cfg.name), &plan, &sample, true);
+    }
+    println!("presets verified: {} of {}; skipped: {skipped:?}", config::PRESETS.len() - skipped.len(), config::PRESETS.len());
+}
+
+/// The ad-hoc configurations ([`ad_hoc`]) on the native model and Icarus
+/// (their own Verilator builds would double the test's time).
+#[test]
+fn ad_hoc_configurations_native_and_icarus() {
+    for cfg in ad_hoc() {
+        // waits for Fpu::new (see `fpu_pending`)
+        if let Some(why) = fpu_pending(&cfg) {
+            println!("SKIPPED configuration {}: {why}", cfg.name);
+            continue;
+        }
+        let mut rng = StdRng::seed_from_u64(seed(22));
+        let (txns, plan, sample) = preset_sample(&cfg, 10, 100, &mut rng);
+        println!("configuration {}: {} transactions, exits {:?}, latency per exit {:?}", cfg.name, txns.len(), exits(&txns), cycle::latency_table(&cfg));
+        verify_on(&cfg, &format!("config-{}", cfg.name), &plan, &sample, false);
+    }
 }
 
 #[test]
@@ -307,7 +423,7 @@ proptest! {
         let mut rng = StdRng::seed_from_u64(gaps);
         let opt = Options { reset_load_prob: 0.0, reset_run_prob: 0.0, ..Options::stress() };
         let plan = rti_plan::plan(&[w], &expected, &opt, &mut rng);
-        let n = rti_driver::run_native(&plan.trace, None).unwrap();
+        let n = rti_driver::run_native(&DEFAULT, &plan.trace, None).unwrap();
         let fails = rti_plan::score(&plan, &n.log, 5);
         prop_assert!(fails.is_empty() && n.violations.is_empty(),
             "{:?} {:?}\n{}", fails, n.violations.iter().map(|v| &v.what).collect::<Vec<_>>(), describe(&w));
@@ -378,7 +494,7 @@ fn no_initial_blocks_needed_icarus() {
     assert!(first.starts_with("o 0 "), "{first}");
     let log = Log::parse(&format!("o 0 0 0 00000000\n{rest}")).unwrap_or_else(|e| panic!("{e:#}"));
     let fails = rti_plan::score(&plan, &log, 20);
-    let native = rti_driver::run_native(&plan.trace, None).unwrap().log;
+    let native = rti_driver::run_native(&DEFAULT, &plan.trace, None).unwrap().log;
     let same = native.expand()[1..] == log.expand()[1..];
     println!(
         "accel without {removed} initial blocks [icarus]: {} transactions, cycle 0 outputs {first:?}, {} failures, \
@@ -453,7 +569,7 @@ fn verilator_writes_a_failure_vcd() {
         return;
     }
     let w = rti_cases::words([0.1, 0.1, -1.0], [0.0, 0.0, 1.0], [-0.1, 0.0, 0.2], [0.4, 0.0, -0.2], [0.15, 0.4, -0.1]);
-    let path = failure_vcd("selftest", Backend::Verilator, &w);
+    let path = failure_vcd(&DEFAULT, "selftest", Backend::Verilator, &w);
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
     for port in ["clk", "rst", "data_av_i", "data_i", "done_o", "collision_o", "data_o"] {
         assert!(text.contains(&format!(" {port} ")), "{path} has no signal {port}");

@@ -165,7 +165,7 @@ fn check_answers(reqs: &[Request], got: &[Answer]) -> [usize; 5] {
         let words: Vec<String> = r.iter().map(|w| format!("{w:08x}")).collect();
         assert_eq!(
             (a.collision, a.data, a.latency),
-            (g.collision(), g.data_o, cycle::latency(g.exit)),
+            (g.collision(), g.data_o, cycle::latency(&raytri::config::DEFAULT, g.exit)),
             "test {i} [{}]: board (collision, data_o, latency) vs golden, exit {:?}",
             words.join(" "),
             g.exit
@@ -220,7 +220,7 @@ fn board_top_verilog_equals_native_event_for_event() {
     let reply = |c: &[u8]| frame::decode(c.try_into().expect("7 bytes")).unwrap_or_else(|e| panic!("{e:#}"));
     let ans = |q: &Request| {
         let g = model::intersect_words(q);
-        Reply::Answer { collision: g.collision(), data: g.data_o, latency: cycle::latency(g.exit) as u8 }
+        Reply::Answer { collision: g.collision(), data: g.data_o, latency: cycle::latency(&raytri::config::DEFAULT, g.exit) as u8 }
     };
     let refused = |code, received| Reply::Refused { code, received };
     let expect = [

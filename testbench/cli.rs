@@ -102,7 +102,7 @@ fn sim_without_vectors_runs_the_built_in_case() {
     let o = raytri().args(["sim", "--vcd"]).arg(&vcd).output().unwrap();
     let out = String::from_utf8_lossy(&o.stdout);
     assert!(o.status.success(), "{out}{}", String::from_utf8_lossy(&o.stderr));
-    let hit = raytri::golden::cycle::latency(raytri::golden::model::Exit::Hit);
+    let hit = raytri::golden::cycle::latency(&raytri::config::DEFAULT, raytri::golden::model::Exit::Hit);
     assert!(
         out.contains("collision_o = 1") && out.contains(&format!("latency {hit} cycles")) && out.contains("agree"),
         "{out}"

@@ -34,7 +34,7 @@ fn readme_latency_tables_are_the_design_ones() {
     for (start, e) in rows {
         let line = readme.lines().find(|l| l.starts_with(start)).unwrap_or_else(|| panic!("README row {start}"));
         let lat: u32 = line.split('|').nth(2).unwrap().trim().parse().unwrap();
-        assert_eq!(lat, cycle::latency(e), "README latency of exit {e}: {line}");
+        assert_eq!(lat, cycle::latency(&raytri::config::DEFAULT, e), "README latency of exit {e}: {line}");
     }
     let (s, _) = raytri::rtl::accel::default_schedule();
     assert!(
@@ -75,7 +75,7 @@ fn results_page_is_of_the_current_design() {
              --out docs --synth-report target/synth/report.json --readme README.md`"
         );
     }
-    let lat = raytri::golden::cycle::LATENCY;
+    let lat = raytri::golden::cycle::latency_table(&raytri::config::DEFAULT);
     let row = format!("parallel {}, u {}, v {}, t {}, hit {}", lat.parallel, lat.u, lat.v, lat.t, lat.hit);
     assert!(page.contains(&row), "docs/results.md's latencies are not the cycle model's ({row})");
 }

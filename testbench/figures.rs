@@ -59,9 +59,9 @@ fn throughput_rates_match_an_independent_calculation() {
     };
 
     // Independently: the transaction costs of the cycle model.
-    let lat = |e: Exit| cycle::latency(e) as f64;
-    let trans = |e: Exit| cycle::transaction_cycles(e) as f64;
-    let best = Exit::ALL.into_iter().min_by_key(|&e| cycle::latency(e)).unwrap();
+    let lat = |e: Exit| cycle::latency(&raytri::config::DEFAULT, e) as f64;
+    let trans = |e: Exit| cycle::transaction_cycles(&raytri::config::DEFAULT, e) as f64;
+    let best = Exit::ALL.into_iter().min_by_key(|&e| cycle::latency(&raytri::config::DEFAULT, e)).unwrap();
     for (case, e) in [("best", best), ("worst", Exit::Hit)] {
         let r = row(case);
         assert!(close(r.compute_per_s(mhz), hz / lat(e)), "{case} compute-bound");
@@ -136,7 +136,7 @@ fn scene_mix_counts_the_renders_tests() {
     let r = trace::render(&scene::load("default", None).unwrap(), &Backend::Golden.opener(), &settings).unwrap();
     assert_eq!(mix.tests(), r.stats.total_tests());
     assert_eq!(mix.counts, r.stats.exits);
-    assert_eq!(mix.latency_cycles(), r.stats.latency_cycles);
+    assert_eq!(mix.latency_cycles(&raytri::config::DEFAULT), r.stats.latency_cycles);
     assert!(mix.tests() > 0);
     let all = throughput::scene_mix("default", w, h, trace::Accel::None, None).unwrap();
     assert!(
@@ -209,7 +209,7 @@ fn throughput_command_needs_a_clock_and_writes_json() {
     let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&j).unwrap()).unwrap();
     let best = &v["rows"][0];
     assert_eq!(best["case"], "best");
-    let want = 40e6 / (cycle::LOAD_CYCLES as f64 + Exit::ALL.iter().map(|&e| cycle::latency(e)).min().unwrap() as f64);
+    let want = 40e6 / (cycle::LOAD_CYCLES as f64 + Exit::ALL.iter().map(|&e| cycle::latency(&raytri::config::DEFAULT, e)).min().unwrap() as f64);
     assert!(close(best["stream_bound_per_s"].as_f64().unwrap(), want));
     assert!(md.contains(&format!("**{}/s**", raytri::figures::si(want))), "{md}");
 }

@@ -66,7 +66,7 @@ fn the_fusesoc_core_lints_simulates_and_sets_up_the_board() {
         .iter()
         .map(|c| {
             let g = model::intersect_words(c);
-            OutputLine { collision: g.collision(), data_o: g.data_o, latency: cycle::latency(g.exit) }.to_string()
+            OutputLine { collision: g.collision(), data_o: g.data_o, latency: cycle::latency(&raytri::config::DEFAULT, g.exit) }.to_string()
         })
         .collect();
     for sim in raytri::sim::verilog::Simulator::ALL {

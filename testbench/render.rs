@@ -153,7 +153,7 @@ impl Dut for AllMiss {
     fn run(&mut self, r: &[Request]) -> anyhow::Result<Vec<Response>> {
         assert!(!r.is_empty(), "empty batch");
         Ok(r.iter()
-            .map(|_| Response { collision: false, data: 0x7F80_0000, latency: cycle::latency(Exit::U) })
+            .map(|_| Response { collision: false, data: 0x7F80_0000, latency: cycle::latency(&raytri::config::DEFAULT, Exit::U) })
             .collect())
     }
 }
@@ -210,7 +210,7 @@ fn the_picture_comes_from_the_engine() {
     let golden = render(&s, &golden(), &small(40, 30));
     let blind = render(&s, &AllMiss, &small(40, 30));
     assert_ne!(golden.image, blind.image);
-    assert_eq!(blind.stats.latency_cycles, cycle::latency(Exit::U) as u64 * blind.stats.total_tests());
+    assert_eq!(blind.stats.latency_cycles, cycle::latency(&raytri::config::DEFAULT, Exit::U) as u64 * blind.stats.total_tests());
     assert_eq!(blind.stats.exits[Exit::U as usize], blind.stats.total_tests());
     let e = trace::render(&s, &Short, &small(8, 6)).unwrap_err();
     assert!(e.to_string().contains("answered"), "{e}");
