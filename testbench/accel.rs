@@ -232,8 +232,18 @@ fn latency_table_is_the_schedule() {
 /// is due, taking it off `result_o`).
 fn ad_hoc() -> [Config; 2] {
     [
-        Config { name: "default-no-forwarding", forwarding: false, ..DEFAULT },
-        Config { name: "thesis-forwarding", forwarding: true, ..config::THESIS },
+        Config {
+            name: "default-no-forwarding",
+            summary: "the default without forwarding",
+            forwarding: false,
+            ..DEFAULT
+        },
+        Config {
+            name: "thesis-forwarding",
+            summary: "the thesis' schedule with forwarding",
+            forwarding: true,
+            ..config::THESIS
+        },
     ]
 }
 

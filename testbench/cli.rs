@@ -164,3 +164,60 @@ fn sim_writes_a_gtkwave_save_file_beside_every_vcd() {
     println!("{checked} GTKWave save files checked");
     assert!(checked >= 2, "the native simulator at least");
 }
+
+#[test]
+fn config_flag_selects_a_preset_on_every_command() {
+    use raytri::config::PRESETS;
+    use raytri::golden::{cycle, model::Exit};
+    // An unknown name is a clear error listing the presets, on every command.
+    let dir = tmp("config");
+    let file = dir.join("cases.txt");
+    let mut rng = StdRng::seed_from_u64(23);
+    let cases = rti_cases::random_mix(&mut rng, 20);
+    std::fs::write(&file, vector_file(&cases)).unwrap();
+    let d = dir.to_str().unwrap();
+    let f = file.to_str().unwrap();
+    for cmd in [
+        vec!["verilog", "--out", d],
+        vec!["sim"],
+        vec!["soak"],
+        vec!["synth", "--out", d],
+        vec!["info"],
+        vec!["throughput", "--fmax-mhz", "10"],
+        vec!["render", "--engine", "native"],
+        vec!["golden", "--vectors", f],
+    ] {
+        let o = raytri().args(&cmd).args(["--config", "huge"]).output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success(), "raytri {cmd:?} --config huge succeeded");
+        assert!(err.contains("unknown configuration `huge`; the presets are: default, small, fast, thesis"), "{cmd:?}: {err}");
+    }
+    // `raytri info --config NAME` prints the preset's parameters and its
+    // latency per exit (the cycle model's).
+    for cfg in PRESETS {
+        let o = raytri().args(["info", "--config", cfg.name]).output().unwrap();
+        let out = String::from_utf8_lossy(&o.stdout);
+        assert!(o.status.success(), "info --config {}: {}", cfg.name, String::from_utf8_lossy(&o.stderr));
+        assert!(out.contains(&format!("configuration `{}`", cfg.name)), "{out}");
+        assert!(out.contains(&format!("FPU pipeline depth       {}", cfg.fpu.depth)), "{out}");
+        let hit = out.lines().find(|l| l.trim_start().starts_with("hit ")).unwrap_or_else(|| panic!("{out}"));
+        assert!(hit.ends_with(&format!(" {} cycles", cycle::latency(&cfg, Exit::Hit))), "{}: {hit}", cfg.name);
+    }
+    // The thesis' preset: its own Verilog, and `sim` answers what `golden`
+    // answers with the thesis' cycle model (other latencies than default's).
+    let o = raytri().args(["verilog", "--config", "thesis", "--out", d]).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v = std::fs::read_to_string(dir.join("ray_triangle_intersection.v")).unwrap();
+    assert!(v.contains("// Configuration `thesis`"), "the header names the configuration");
+    assert_ne!(v, raytri::rtl::emit::accelerator_verilog(), "the thesis' design is not the default one");
+    let golden = |config: &str| {
+        let o = raytri().args(["golden", "--config", config, "--vectors", f]).output().unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        String::from_utf8(o.stdout).unwrap()
+    };
+    let want = golden("thesis");
+    assert_ne!(want, golden("default"), "the two presets' latencies differ");
+    let o = raytri().args(["sim", "--config", "thesis", "--vectors", f]).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(String::from_utf8(o.stdout).unwrap(), want, "raytri sim --config thesis vs raytri golden --config thesis");
+}
