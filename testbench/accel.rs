@@ -213,7 +213,12 @@ fn latency_table_is_the_schedule() {
         (model::Exit::T, ExitKind::T),
         (model::Exit::Hit, ExitKind::Hit),
     ];
-    for cfg in config::PRESETS.into_iter().chain(ad_hoc()) {
+    // The sequential schedule on every preset's FPU, with and without
+    // forwarding: the cycle model counts those itself.
+    let sequential = config::PRESETS.into_iter().flat_map(|c| {
+        [false, true].map(|forwarding| Config { name: "sequential", forwarding, scheduling: Scheduling::Sequential, ..c })
+    });
+    for cfg in config::PRESETS.into_iter().chain(ad_hoc()).chain(sequential) {
         let (s, _) = raytri::rtl::accel::schedule_of(&cfg);
         for (g, k) in pairs {
             assert_eq!(cycle::latency(&cfg, g), s.exit_step[&k] + 1, "{}: latency of exit {g}", cfg.name);

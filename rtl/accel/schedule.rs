@@ -381,8 +381,18 @@ impl Placer<'_> {
     }
 }
 
+/// Steps from an exit's step to the next transaction's step 0, at the
+/// earliest: `done_o` in the next cycle, the next request's 15 words in the
+/// 15 after it (SPEC §3), its start strobe (step 0) in the one after those.
+pub const NEXT_START: u32 = 17;
+
 /// Decision step of the exits Parallel, U, V, T: a group is decided when all
-/// its checks are in and every earlier group has been decided.
+/// its checks are in and every earlier group has been decided, and not
+/// before every operation started so far is due within [`NEXT_START`]
+/// steps of it: an operation still in flight when the unit exits (in
+/// practice the division, when the divider is slow) must have put its
+/// result out before the next transaction's step 0, where it would land on
+/// `result_o` in a step that expects another result.
 fn exit_steps(prog: &Program, issue: &[u32], lat: &[u32]) -> [u32; 4] {
     let mut out = [0u32; 4];
     let mut prev = 0;
@@ -393,6 +403,17 @@ fn exit_steps(prog: &Program, issue: &[u32], lat: &[u32]) -> [u32; 4] {
             .max()
             .expect("every exit has a check");
         prev = prev.max(s);
+        loop {
+            let drain = (0..prog.ops.len())
+                .filter(|&i| issue[i] <= prev)
+                .map(|i| (issue[i] + lat[i]).saturating_sub(NEXT_START))
+                .max()
+                .unwrap_or(0);
+            if drain <= prev {
+                break;
+            }
+            prev = drain;
+        }
         out[k] = prev;
     }
     out
@@ -475,6 +496,14 @@ mod tests {
             }
             for w in divs.windows(2) {
                 assert!(w[1] - w[0] >= f.div_interval(), "{cfg:?}: divisions too close");
+            }
+            // Nothing started by an exit's step is due after the next
+            // transaction's step 0.
+            for (&g, &e) in &s.exit_step {
+                for (i, &c) in s.issue_step.iter().enumerate() {
+                    let d = c + p.ops[i].op.latency(f);
+                    assert!(c > e || d <= e + NEXT_START, "{cfg:?}: {} in flight past exit {g:?}", p.ops[i].name);
+                }
             }
             if cfg.scheduling == Scheduling::Sequential {
                 // One operation in flight at a time, in program order.

@@ -27,7 +27,7 @@ pub const LIST_CONTRACTS: [(FpuConfig, bool, bool, LatencyTable); 4] = [
     // `default` without forwarding.
     (FpuConfig { depth: 3, div_bits: 2 }, false, false, LatencyTable { parallel: 30, u: 58, v: 62, t: 63, hit: 63 }),
     // `small`: 1-bit divider, no forwarding.
-    (FpuConfig { depth: 3, div_bits: 1 }, false, false, LatencyTable { parallel: 31, u: 67, v: 70, t: 71, hit: 71 }),
+    (FpuConfig { depth: 3, div_bits: 1 }, false, false, LatencyTable { parallel: 30, u: 68, v: 74, t: 75, hit: 75 }),
     // `fast`: 4-stage FPU, 4-bit divider, forwarding.
     (FpuConfig { depth: 4, div_bits: 4 }, true, false, LatencyTable { parallel: 30, u: 46, v: 69, t: 70, hit: 70 }),
 ];
@@ -110,7 +110,10 @@ fn program() -> Vec<Op> {
 /// cycle later without forwarding (the result goes through the register
 /// file). An exit is decided in the cycle its last compare's result is due
 /// (step `d`), and `done_o` is high in the next: latency `d + 1`. The hit
-/// is decided with `t > EPSILON`.
+/// is decided with `t > EPSILON`. An exit also waits until every operation
+/// started by then is due within the 17 cycles before the next
+/// transaction's start (with forwarding and a slow divider, the division
+/// starts in the cycle the parallel test is decided).
 pub fn sequential_table(cfg: &Config) -> LatencyTable {
     let hop = if cfg.forwarding { 0 } else { 1 };
     let lat = |op: Op| match op {
@@ -120,6 +123,8 @@ pub fn sequential_table(cfg: &Config) -> LatencyTable {
         Op::Cmp(_) => cfg.fpu.latency(4),
     };
     let mut decided = [0u32; 4];
+    // (start, due) of every operation.
+    let mut ops = vec![];
     let mut start = 0;
     for op in program() {
         let due = start + lat(op);
@@ -127,7 +132,26 @@ pub fn sequential_table(cfg: &Config) -> LatencyTable {
             let k = [Exit::Parallel, Exit::U, Exit::V, Exit::T].iter().position(|&x| x == e).expect("a miss exit");
             decided[k] = decided[k].max(due);
         }
+        ops.push((start, due));
         start = due + hop;
+    }
+    // An exit waits until every operation started by then is due within
+    // `LOAD_CYCLES + 1` cycles (the done cycle, then the next request's 15
+    // words: its start strobe comes no sooner), so that nothing of this
+    // transaction is still in the FPU when the next one starts.
+    let mut prev = 0;
+    for d in decided.iter_mut() {
+        prev = prev.max(*d);
+        while let Some(need) = ops
+            .iter()
+            .filter(|&&(s, _)| s <= prev)
+            .map(|&(_, due)| due.saturating_sub(LOAD_CYCLES + 1))
+            .max()
+            .filter(|&n| n > prev)
+        {
+            prev = need;
+        }
+        *d = prev;
     }
     let [parallel, u, v, t] = decided.map(|d| d + 1);
     LatencyTable { parallel, u, v, t, hit: t }
