@@ -1,5 +1,6 @@
 //! Microcode: the schedule (`schedule.rs`) encoded as two ROMs addressed by
-//! the sequencer's step counter `pc`.
+//! the sequencer's step counter `pc` (one word per step; a schedule longer
+//! than the ROM is run-length coded, see [`Microcode`]).
 //!
 //! Issue word (17 bits) — what the FPU starts this step:
 //!

@@ -18,9 +18,18 @@
 //! unit to loading the first word with `done_o`, `collision_o`, `data_o` at 0.
 //!
 //! Latency, from the start strobe's cycle `s` to the cycle `done_o` is high:
-//! see `Schedule::exit_step` (`raytri info` prints the table); it is a
-//! constant per exit of the algorithm because the whole computation is a
-//! fixed microprogram.
+//! see `Schedule::exit_step` (`raytri info --config NAME` prints the table);
+//! it is a constant per exit of the algorithm because the whole computation
+//! is a fixed microprogram.
+//!
+//! Configurations (`crate::config::Config`, [`RayTriangleIntersection::new`]):
+//! the FPU is `Fpu::new(cfg.fpu)`, and the microprogram is scheduled with
+//! that FPU's latencies and division interval, the configuration's
+//! forwarding and its scheduling — the list schedule (operations overlap on
+//! the pipelined FPU) or the thesis' sequential one (one operation in
+//! flight, in program order; its long microprogram is run-length coded in
+//! the ROM, `microcode_rom.rs`). Ports, protocol and arithmetic are the same
+//! in every configuration; the default one is `Default`.
 //!
 //! Structure (how it maps onto the thesis' blocks): the thesis'
 //! `rayTriangle_intersection` had one FPU behind a multiplexer and three

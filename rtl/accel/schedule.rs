@@ -8,14 +8,21 @@
 //! may exit. Because every step is fixed, the latency of each exit of the
 //! algorithm is a constant (`Schedule::exit_step`).
 //!
-//! Rules the scheduler obeys (those of `rtl/fpu/fpu.rs`):
+//! Rules the scheduler obeys (those of `rtl/fpu/fpu.rs`, with the latencies
+//! and division interval of the configuration's FPU, `crate::config`):
 //! - at most one FPU start per step; an operation started at step `c` has its
-//!   result on `result_o` at step `c + L` (L from `FpuOp::latency`);
-//! - no two results due in the same step; a div ≥ `DIV_INTERVAL` steps after
-//!   another (there is only one here);
+//!   result on `result_o` at step `c + L` (L from `FpuConfig::latency`);
+//! - no two results due in the same step; a div ≥ `div_interval()` steps
+//!   after another (there is only one here);
 //! - an operand is read from the register file from the step after its
-//!   result was due, or taken straight off `result_o` (forwarding) in the
-//!   step it is due.
+//!   result was due, or taken straight off `result_o` (forwarding, if the
+//!   configuration has it) in the step it is due;
+//! - an exit waits until every operation started by then is due before the
+//!   next transaction can start ([`NEXT_START`]).
+//!
+//! `Scheduling::Sequential` (the thesis' schedule) places the operations
+//! one at a time in program order instead ([`sequential_issue`]); the rest
+//! below is the list schedule.
 //!
 //! Operations are placed one at a time, each at its earliest legal step, in
 //! priority order: operations feeding an earlier exit first (so each early exit is

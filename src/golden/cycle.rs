@@ -105,7 +105,7 @@ fn program() -> Vec<Op> {
 
 /// The latency per exit of the thesis' sequential schedule on `cfg`'s FPU:
 /// one operation in flight at a time, in the program order of SPEC §2
-/// ([`program`]). The first operation starts in the start strobe's cycle
+/// (`program()` here). The first operation starts in the start strobe's cycle
 /// (step 0); each next one starts when the previous result is due, or one
 /// cycle later without forwarding (the result goes through the register
 /// file). An exit is decided in the cycle its last compare's result is due
