@@ -37,6 +37,9 @@ pub const LIST_CONTRACTS: [(FpuConfig, bool, bool, LatencyTable); 4] = [
 /// ([`LIST_CONTRACTS`]); an error for a list-scheduled configuration that
 /// has no contract.
 pub fn try_latency_table(cfg: &Config) -> anyhow::Result<LatencyTable> {
+    if cfg.comparator {
+        anyhow::bail!("configuration `{}`: the cycle model has no separate comparator (compares use the FPU)", cfg.name);
+    }
     match cfg.scheduling {
         Scheduling::Sequential => Ok(sequential_table(cfg)),
         Scheduling::List => LIST_CONTRACTS
