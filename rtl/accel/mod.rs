@@ -3,6 +3,7 @@
 //! and the program → schedule → microcode chain that it runs.
 pub mod microcode;
 pub mod microcode_rom;
+pub mod microcode_model;
 pub mod program;
 pub mod ray_triangle_intersection;
 pub mod regfile;
