@@ -14,7 +14,7 @@
 //! proptest here. Seeds: `RAYTRI_SEED`.
 mod common;
 
-use common::{present, seed};
+use common::{fpu_pending, present, seed};
 use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
 use rand::{rngs::StdRng, Rng, SeedableRng};
@@ -250,27 +250,6 @@ fn ad_hoc() -> [Config; 2] {
             ..config::THESIS
         },
     ]
-}
-
-/// `Some(reason)` while configuration `cfg`'s FPU is not built: `Fpu::new`
-/// refuses it with exactly this message, until the fpu helper's FPUs land.
-/// Any other failure of `Fpu::new` is a test failure.
-// waits for Fpu::new: the lead removes this function and its two calls
-// (in `every_preset_all_simulators` and `ad_hoc_configurations`) at merge.
-fn fpu_pending(cfg: &Config) -> Option<String> {
-    let fpu = cfg.fpu;
-    match std::panic::catch_unwind(|| drop(raytri::rtl::fpu::Fpu::new(fpu))) {
-        Ok(()) => None,
-        Err(e) => {
-            let msg = e
-                .downcast_ref::<String>()
-                .cloned()
-                .or_else(|| e.downcast_ref::<&str>().map(|s| s.to_string()))
-                .unwrap_or_default();
-            assert!(msg.contains("only the default FPU is built so far"), "Fpu::new({fpu:?}) failed: {msg}");
-            Some(format!("Fpu::new does not build {fpu:?} yet"))
-        }
-    }
 }
 
 /// A sample of every stimulus category and of the stressed protocol for

@@ -16,11 +16,31 @@ fn verilator_lint_is_clean() {
     }
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("lint");
     std::fs::create_dir_all(&dir).unwrap();
-    let designs = raytri::rtl::emit::all_designs();
-    assert!(!designs.is_empty(), "all_designs() returned no design");
     let mut failures = Vec::new();
-    for (name, text) in &designs {
-        let v = dir.join(format!("{name}.v"));
+    // Every preset's designs (the default's under their own names).
+    for cfg in raytri::config::PRESETS {
+        // waits for Fpu::new (see `common::fpu_pending`)
+        if let Some(why) = common::fpu_pending(&cfg) {
+            println!("SKIPPED lint of preset {}: {why}", cfg.name);
+            continue;
+        }
+        let designs = raytri::rtl::emit::all_designs_for(&cfg);
+        assert!(!designs.is_empty(), "all_designs_for({}) returned no design", cfg.name);
+        lint(&dir, &cfg, &designs, &mut failures);
+    }
+    assert!(
+        failures.is_empty(),
+        "Verilator lint is not clean (fix the RTL, or add a waiver with its reason to synth/lint.vlt):\n{}",
+        failures.join("\n")
+    );
+}
+
+/// Lints `designs` of configuration `cfg` in `dir`; records what is not clean.
+fn lint(dir: &Path, cfg: &raytri::config::Config, designs: &[(&str, String)], failures: &mut Vec<String>) {
+    let sub = if *cfg == raytri::config::DEFAULT { dir.to_path_buf() } else { dir.join(cfg.name) };
+    std::fs::create_dir_all(&sub).unwrap();
+    for (name, text) in designs {
+        let v = sub.join(format!("{name}.v"));
         std::fs::write(&v, text).unwrap();
         let out = Command::new("verilator")
             .args(["--lint-only", "-Wall"])
@@ -38,14 +58,9 @@ fn verilator_lint_is_clean() {
                 v.display()
             ));
         } else {
-            eprintln!("lint: {name}: clean");
+            eprintln!("lint: {name} ({}): clean", cfg.name);
         }
     }
-    assert!(
-        failures.is_empty(),
-        "Verilator lint is not clean (fix the RTL, or add a waiver with its reason to synth/lint.vlt):\n{}",
-        failures.join("\n")
-    );
 }
 
 /// Every `lint_off` of the waiver file sits under a comment giving its reason.

@@ -39,6 +39,28 @@ pub fn present(b: Backend) -> bool {
     tool_present(b.name(), b.available())
 }
 
+/// `Some(reason)` while configuration `cfg`'s FPU is not built: `Fpu::new`
+/// refuses it with exactly this message, until the fpu helper's FPUs land.
+/// Any other failure of `Fpu::new` is a test failure.
+// waits for Fpu::new: the lead removes this function and its calls
+// (testbench/accel.rs: `every_preset_all_simulators`,
+// `ad_hoc_configurations_native_and_icarus`; testbench/lint.rs) at merge.
+pub fn fpu_pending(cfg: &raytri::config::Config) -> Option<String> {
+    let fpu = cfg.fpu;
+    match std::panic::catch_unwind(|| drop(raytri::rtl::fpu::Fpu::new(fpu))) {
+        Ok(()) => None,
+        Err(e) => {
+            let msg = e
+                .downcast_ref::<String>()
+                .cloned()
+                .or_else(|| e.downcast_ref::<&str>().map(|s| s.to_string()))
+                .unwrap_or_default();
+            assert!(msg.contains("only the default FPU is built so far"), "Fpu::new({fpu:?}) failed: {msg}");
+            Some(format!("Fpu::new does not build {fpu:?} yet"))
+        }
+    }
+}
+
 /// Seed for the random sets: `RAYTRI_SEED` if set, else `default`.
 pub fn seed(default: u64) -> u64 {
     match std::env::var("RAYTRI_SEED") {
