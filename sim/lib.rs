@@ -19,6 +19,7 @@ pub mod fpu_driver;
 #[cfg(feature = "softfloat")]
 pub mod fpu_score;
 pub mod gtkw;
+pub mod microcode_model;
 pub mod host;
 pub mod native;
 pub mod rti_cases;

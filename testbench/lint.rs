@@ -15,16 +15,25 @@ const CPB: u32 = 12;
 /// Each design alone, with the project's waivers.
 fn designs() -> Vec<Bench> {
     let waivers = ("lint.vlt".to_string(), fpu_driver::VERILATOR_WAIVERS.to_string());
-    let mut out: Vec<Bench> = raytri_rtl::emit::all_designs()
-        .into_iter()
-        .map(|(name, text)| Bench {
-            name: name.into(),
-            top: name.into(),
-            sources: vec![(format!("{name}.v"), text)],
-            verilator_config: vec![waivers.clone()],
-            ..Bench::default()
-        })
-        .collect();
+    let mut out: Vec<Bench> = Vec::new();
+    // Every preset's designs (the default's under their own names).
+    for cfg in raytri_spec::config::PRESETS {
+        // waits for Fpu::new (see `common::fpu_pending`)
+        if let Some(why) = common::fpu_pending(&cfg) {
+            println!("SKIPPED lint of preset {}: {why}", cfg.name);
+            continue;
+        }
+        for (name, text) in raytri_rtl::emit::all_designs_for(&cfg) {
+            let tag = if cfg == raytri_spec::config::DEFAULT { String::new() } else { format!("-{}", cfg.name) };
+            out.push(Bench {
+                name: format!("{name}{tag}"),
+                top: name.into(),
+                sources: vec![(format!("{name}.v"), text)],
+                verilator_config: vec![waivers.clone()],
+                ..Bench::default()
+            });
+        }
+    }
     // The board top and the loopback fixture, under the board files' waivers.
     for (module, text) in [
         (board::board_top::MODULE, board::board_verilog(&board::LinkConfig::new(CPB))),
@@ -47,8 +56,8 @@ fn testbenches() -> Vec<Bench> {
     let mut out = Vec::new();
     for trace in [false, true] {
         out.push(fpu_driver::fpu_bench(trace));
-        out.push(rti_driver::bench(trace));
-        out.push(rti_requests::bench(trace));
+        out.push(rti_driver::bench(&raytri_spec::config::DEFAULT, trace));
+        out.push(rti_requests::bench(&raytri_spec::config::DEFAULT, trace));
         out.push(uart_line::bench(
             board::board_top::MODULE,
             board::board_verilog(&board::LinkConfig::new(CPB)),

@@ -3,8 +3,9 @@
 //!
 //! `pc_o` is a register loaded from `pc_d_i` at every rising edge of `clk`
 //! (its reset value comes through `pc_d_i`: the top drives 0 while `rst` is
-//! high); `issue_o` and `ctrl_o` are the ROM words at address `pc_o`,
-//! combinational. Addresses past the program read 0 (no issue, no write, no
+//! high); the ROM words at address `pc_o` come out combinationally, one port
+//! per microcode field (`NAME_o` for field `NAME` of the table in
+//! `microcode.rs`, unpacked with that table). Addresses past the program read 0 (no issue, no write, no
 //! exit).
 //!
 //! Why one block. As a `DFF` and two Rust-HDL `ROM` widgets, every step
@@ -15,6 +16,14 @@
 //! as in the model; the cross-simulation of the accelerator against Icarus
 //! and Verilator proves the two equal. Like the `DFF` widget, the register
 //! has an `initial` value, which nothing relies on (`rst` resets it).
+//!
+//! Run-length coded microcode (`Microcode::hold`, the sequential
+//! schedules): entering entry `k` (the top asks for `pc_d_i = k`) loads a
+//! hold counter with `hold[k]`; while it is not 0 the ROM puts out 0 words
+//! (idle steps), counts down and keeps `pc_o`, unless the top asks for step
+//! 0 (reset, exit, not running), which it always takes at once. Entry `k`'s
+//! words come out in the cycle after the counter reaches 0. A plain
+//! microcode (every `hold` 0) emits exactly the ROM above, with no counter.
 use super::microcode::{self as mc, Field, Microcode, Word, CTRL_BITS, ISSUE_BITS, PC_BITS};
 use crate::prelude::*;
 
@@ -23,9 +32,6 @@ const fn w(f: Field) -> usize {
     f.width as usize
 }
 
-/// The step register and the ROMs; one output port per microcode field
-/// (`NAME_o` for field `NAME` of [`mc::ISSUE_FIELDS`] and
-/// [`mc::CONTROL_FIELDS`]), unpacked with that table.
 #[derive(LogicBlock)]
 pub struct MicrocodeRom {
     pub clk: Signal<In, Clock>,
@@ -49,11 +55,21 @@ pub struct MicrocodeRom {
     pub exit_mask_o: Signal<Out, Bits<{ w(mc::EXIT_MASK) }>>,
     _issue: Vec<u32>,
     _ctrl: Vec<u32>,
+    /// Idle steps before each entry (all 0: not coded).
+    _hold: Vec<u32>,
+    /// The hold counter (coded microcode only).
+    _wait: u32,
+}
+
+/// Width of the hold counter for `hold`.
+fn hold_bits(hold: &[u32]) -> u32 {
+    32 - hold.iter().copied().max().unwrap_or(0).leading_zeros()
 }
 
 impl MicrocodeRom {
     pub fn new(m: &Microcode) -> Self {
         assert_eq!(m.issue.len(), m.control.len(), "one issue and one control word per step");
+        assert_eq!(m.issue.len(), m.hold.len(), "one hold count per step");
         assert!(m.issue.len() <= 1 << PC_BITS, "program longer than the ROM");
         assert!(m.issue.iter().all(|&w| w >> ISSUE_BITS == 0) && m.control.iter().all(|&w| w >> CTRL_BITS == 0));
         Self {
@@ -74,6 +90,8 @@ impl MicrocodeRom {
             exit_mask_o: Default::default(),
             _issue: m.issue.clone(),
             _ctrl: m.control.clone(),
+            _hold: m.hold.clone(),
+            _wait: 0,
         }
     }
 }
@@ -81,11 +99,19 @@ impl MicrocodeRom {
 impl Logic for MicrocodeRom {
     fn update(&mut self) {
         if self.clk.pos_edge() {
-            self.pc_o.next = self.pc_d_i.val();
+            if self._wait != 0 && self.pc_d_i.val().any() {
+                self._wait -= 1;
+            } else {
+                self.pc_o.next = self.pc_d_i.val();
+                self._wait = self._hold.get(self.pc_d_i.val().index()).copied().unwrap_or(0);
+            }
         }
         let a = self.pc_o.val().index();
-        let iw = self._issue.get(a).copied().unwrap_or(0);
-        let cw = self._ctrl.get(a).copied().unwrap_or(0);
+        let (iw, cw) = if self._wait != 0 {
+            (0, 0)
+        } else {
+            (self._issue.get(a).copied().unwrap_or(0), self._ctrl.get(a).copied().unwrap_or(0))
+        };
         let bits = |f: Field| -> u64 { f.get(if f.word == Word::Issue { iw } else { cw }) as u64 };
         self.issue_o.next = bits(mc::ISSUE) != 0;
         self.op_o.next = bits(mc::OP).into();
@@ -123,23 +149,19 @@ impl Logic for MicrocodeRom {
             .iter()
             .zip(&self._ctrl)
             .enumerate()
-            .map(|(k, (i, c))| format!("    {PC_BITS}'d{k}: begin iw = {ISSUE_BITS}'h{i:x}; cw = {CTRL_BITS}'h{c:x}; end\n"))
-            .collect();
-        // One assignment per field, from the table.
-        let fields: String = mc::ISSUE_FIELDS
-            .iter()
-            .chain(&mc::CONTROL_FIELDS)
-            .map(|f| {
-                let word = if f.word == Word::Issue { "iw" } else { "cw" };
-                let bits = if f.width == 1 { format!("{}", f.lsb) } else { format!("{}:{}", f.msb(), f.lsb) };
-                format!("   {}_o = {word}[{bits}];\n", f.name)
+            .map(|(k, (i, c))| {
+                format!(
+                    "    {PC_BITS}'d{k}: begin iw = {ISSUE_BITS}'h{i:x}; cw = {CTRL_BITS}'h{c:x}; end\n"
+                )
             })
             .collect();
+        if self._hold.iter().any(|&h| h != 0) {
+            return self.coded_hdl(&cases);
+        }
+        let (words, fields) = (words(), fields());
         Verilog::Custom(format!(
             "\
-reg [{}:0] iw;
-reg [{}:0] cw;
-
+{words}
 initial begin
    pc_o = {PC_BITS}'d0;
 end
@@ -153,9 +175,7 @@ always @(*) begin
 {cases}    default: begin iw = {ISSUE_BITS}'h0; cw = {CTRL_BITS}'h0; end
    endcase
 {fields}end
-",
-            ISSUE_BITS - 1,
-            CTRL_BITS - 1
+"
         ))
     }
 
@@ -167,4 +187,77 @@ always @(*) begin
             outputs: vec!["pc_o".into()],
         }]
     }
+}
+
+impl MicrocodeRom {
+    /// The Verilog of a run-length coded microcode: the ROM `cases` behind
+    /// the hold counter.
+    fn coded_hdl(&self, cases: &str) -> Verilog {
+        let w = hold_bits(&self._hold);
+        let holds: String = self
+            ._hold
+            .iter()
+            .enumerate()
+            .filter(|(_, &h)| h != 0)
+            .map(|(k, h)| format!("    {PC_BITS}'d{k}: hold_d = {w}'d{h};\n"))
+            .collect();
+        let (words, fields) = (words(), fields());
+        Verilog::Custom(format!(
+            "\
+{words}
+reg [{wm}:0] hold_q;
+reg [{wm}:0] hold_d;
+
+initial begin
+   pc_o = {PC_BITS}'d0;
+   hold_q = {w}'d0;
+end
+
+always @(*) begin
+   case (pc_d_i)
+{holds}    default: hold_d = {w}'d0;
+   endcase
+end
+
+always @(posedge clk) begin
+   if ((hold_q != {w}'d0) && (pc_d_i != {PC_BITS}'d0)) begin
+      hold_q <= hold_q - {w}'d1;
+   end else begin
+      pc_o <= pc_d_i;
+      hold_q <= hold_d;
+   end
+end
+
+always @(*) begin
+   if (hold_q != {w}'d0) begin
+      iw = {ISSUE_BITS}'h0;
+      cw = {CTRL_BITS}'h0;
+   end else begin
+      case (pc_o)
+{cases}       default: begin iw = {ISSUE_BITS}'h0; cw = {CTRL_BITS}'h0; end
+      endcase
+   end
+{fields}end
+",
+            wm = w - 1
+        ))
+    }
+}
+
+/// The Verilog declarations of the two ROM words.
+fn words() -> String {
+    format!("reg [{}:0] iw;\nreg [{}:0] cw;\n", ISSUE_BITS - 1, CTRL_BITS - 1)
+}
+
+/// One assignment per microcode field, from the table.
+fn fields() -> String {
+    mc::ISSUE_FIELDS
+        .iter()
+        .chain(&mc::CONTROL_FIELDS)
+        .map(|f| {
+            let word = if f.word == Word::Issue { "iw" } else { "cw" };
+            let bits = if f.width == 1 { format!("{}", f.lsb) } else { format!("{}:{}", f.msb(), f.lsb) };
+            format!("   {}_o = {word}[{bits}];\n", f.name)
+        })
+        .collect()
 }

@@ -18,9 +18,18 @@
 //! unit to loading the first word with `done_o`, `collision_o`, `data_o` at 0.
 //!
 //! Latency, from the start strobe's cycle `s` to the cycle `done_o` is high:
-//! see `Schedule::exit_step` (`raytri info` prints the table); it is a
-//! constant per exit of the algorithm because the whole computation is a
-//! fixed microprogram.
+//! see `Schedule::exit_step` (`raytri info --config NAME` prints the table);
+//! it is a constant per exit of the algorithm because the whole computation
+//! is a fixed microprogram.
+//!
+//! Configurations (`raytri_spec::config::Config`, [`RayTriangleIntersection::new`]):
+//! the FPU is `Fpu::new(cfg.fpu)`, and the microprogram is scheduled with
+//! that FPU's latencies and division interval, the configuration's
+//! forwarding and its scheduling — the list schedule (operations overlap on
+//! the pipelined FPU) or the thesis' sequential one (one operation in
+//! flight, in program order; its long microprogram is run-length coded in
+//! the ROM, `microcode_rom.rs`). Ports, protocol and arithmetic are the same
+//! in every configuration; the default one is `Default`.
 //!
 //! Structure (how it maps onto the thesis' blocks): the thesis'
 //! `rayTriangle_intersection` had one FPU behind a multiplexer and three
@@ -38,6 +47,7 @@ use super::microcode_rom::MicrocodeRom;
 use super::program::moller_trumbore;
 use super::regfile::RegFile;
 use super::schedule::{schedule, Schedule};
+use raytri_spec::config::Config;
 use crate::fpu::{code, Fpu};
 use crate::prelude::*;
 use std::sync::OnceLock;
@@ -64,15 +74,24 @@ mod fsm {
     }
 }
 
-/// The schedule and microcode of the default configuration (forwarding
-/// on), computed once.
-pub fn default_schedule() -> &'static (Schedule, Microcode) {
-    static S: OnceLock<(Schedule, Microcode)> = OnceLock::new();
-    S.get_or_init(|| {
-        let s = schedule(&moller_trumbore(), true);
+/// The schedule and microcode of configuration `cfg`, computed once per
+/// configuration (the list scheduler's search takes a moment).
+pub fn schedule_of(cfg: &Config) -> &'static (Schedule, Microcode) {
+    use std::collections::HashMap;
+    use std::sync::Mutex;
+    static S: OnceLock<Mutex<HashMap<Config, &'static (Schedule, Microcode)>>> = OnceLock::new();
+    let mut map = S.get_or_init(Default::default).lock().unwrap_or_else(|e| e.into_inner());
+    map.entry(*cfg).or_insert_with(|| {
+        let s = schedule(&moller_trumbore(), cfg);
         let m = microcode::encode(&s);
-        (s, m)
+        Box::leak(Box::new((s, m)))
     })
+}
+
+/// The schedule and microcode of the default configuration (forwarding
+/// on, list schedule).
+pub fn default_schedule() -> &'static (Schedule, Microcode) {
+    schedule_of(&raytri_spec::config::DEFAULT)
 }
 
 #[derive(LogicBlock)]
@@ -118,8 +137,19 @@ pub const ONE: u64 = 0x3F80_0000;
 pub const EPSILON: u64 = 0x33D6_BF95;
 
 impl Default for RayTriangleIntersection {
+    /// The default configuration's design ([`raytri_spec::config::DEFAULT`]).
     fn default() -> Self {
-        let (s, m) = default_schedule();
+        Self::new(&raytri_spec::config::DEFAULT)
+    }
+}
+
+impl RayTriangleIntersection {
+    /// The accelerator of configuration `cfg`: its FPU
+    /// (`Fpu::new(cfg.fpu)`), and the microcode of its schedule
+    /// ([`schedule_of`]: the FPU's latencies and division interval, its
+    /// forwarding and scheduling). Panics if the FPU of `cfg` is not built.
+    pub fn new(cfg: &Config) -> Self {
+        let (s, m) = schedule_of(cfg);
         Self {
             clk: Default::default(),
             rst: Default::default(),
@@ -128,7 +158,7 @@ impl Default for RayTriangleIntersection {
             done_o: Default::default(),
             collision_o: Default::default(),
             data_o: Default::default(),
-            fpu: Default::default(),
+            fpu: Fpu::new(cfg.fpu),
             rf: RegFile::new(s.regs_used),
             ucode: MicrocodeRom::new(m),
             state: Default::default(),

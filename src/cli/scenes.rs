@@ -151,7 +151,7 @@ pub fn run(a: Args) -> Result<()> {
 
 fn table(rows: &[Measured], a: &Args, mhz: f64) -> String {
     let mut o = String::new();
-    let lat = cycle::LATENCY;
+    let lat = cycle::latency_table(&raytri_spec::config::DEFAULT);
     let _ = writeln!(
         o,
         "## Scenes rendered through the golden model ({}×{})\n",
