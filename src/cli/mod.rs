@@ -2,6 +2,7 @@
 pub mod bench;
 pub mod bitstream;
 pub mod demo;
+pub mod explore;
 pub mod formal;
 pub mod fpga;
 pub mod fpu_soak;

@@ -8,12 +8,16 @@
 //!   native Rust-HDL simulation, Icarus and Verilator on the same vectors,
 //!   with a bit-for-bit check of every engine's answers against the golden
 //!   model;
+//! - [`explore`] — `raytri explore`: the design-space table of the
+//!   configurations (area, Fmax, latency, throughput, netlist simulation,
+//!   toggles, FoM) and its picture;
 //! - [`machine`] — what a report says about where it was made: date,
 //!   machine, tool versions, commit.
 //!
 //! `raytri report` (src/cli/report.rs) runs them all and writes the results
 //! page the README's figures are taken from.
 pub mod bench;
+pub mod explore;
 pub mod machine;
 pub mod throughput;
 

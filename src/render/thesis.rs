@@ -84,3 +84,96 @@ pub fn column(scene: &str) -> Option<usize> {
 pub const ASIC_MHZ: f64 = 250.0;
 pub const ASIC_WORST_CYCLES: u64 = 796;
 pub const ASIC_BEST_CYCLES: u64 = 465;
+
+/// One of the thesis' four Xtensa LX7 configurations, as its Table 3
+/// ("Tabela comparativa entre as configurações do processador", chapter
+/// 4.3.1, source Xtensa Xplorer; 28 nm HPM) printed it, with its FoM of
+/// Table 10 (chapter 5.1.2: FoM = 1 / (area · energy · time), formula 4.1,
+/// gate equivalents × mJ × ms per scene, normalized to `Controle`).
+#[derive(Clone, Copy, Debug)]
+pub struct XtensaConfig {
+    pub name: &'static str,
+    /// Clock, MHz. Table 3's text extraction reads 871 for Controle_FPU;
+    /// the text of chapter 4.3.1 (and Table 5's row above) says 874.
+    pub mhz: f64,
+    pub pipeline_stages: u32,
+    /// Memory interface, bits.
+    pub memory_bits: u32,
+    /// AR (address) registers.
+    pub ar_registers: u32,
+    pub flix: bool,
+    pub prefetch: bool,
+    pub fpu: bool,
+    /// Area in gates, and in mm².
+    pub gates: f64,
+    pub area_mm2: f64,
+    /// Power estimate of the tool, mW (not measured on the application).
+    pub power_mw: f64,
+    /// Table 10: FoM normalized to Controle, per scene in [`SCENES`] order.
+    pub fom_rel: [f64; 4],
+}
+
+/// Tables 3 and 10 of the thesis, its four Xtensa configurations.
+pub const XTENSA_CONFIGS: [XtensaConfig; 4] = [
+    XtensaConfig {
+        name: "Controle",
+        mhz: 875.0,
+        pipeline_stages: 5,
+        memory_bits: 32,
+        ar_registers: 32,
+        flix: false,
+        prefetch: false,
+        fpu: false,
+        gates: 132_793.0,
+        area_mm2: 0.131,
+        power_mw: 41.00,
+        fom_rel: [1.0, 1.0, 1.0, 1.0],
+    },
+    XtensaConfig {
+        name: "Controle_FPU",
+        mhz: 874.0,
+        pipeline_stages: 5,
+        memory_bits: 32,
+        ar_registers: 32,
+        flix: false,
+        prefetch: false,
+        fpu: true,
+        gates: 173_502.0,
+        area_mm2: 0.176,
+        power_mw: 41.58,
+        fom_rel: [10.7, 5.4, 2.3, 6.8],
+    },
+    XtensaConfig {
+        name: "Equilibrado",
+        mhz: 1091.0,
+        pipeline_stages: 5,
+        memory_bits: 64,
+        ar_registers: 64,
+        flix: true,
+        prefetch: true,
+        fpu: true,
+        gates: 179_943.0,
+        area_mm2: 0.183,
+        power_mw: 57.50,
+        fom_rel: [18.4, 12.0, 5.2, 12.1],
+    },
+    XtensaConfig {
+        name: "MaxDesempenho",
+        mhz: 1165.0,
+        pipeline_stages: 7,
+        memory_bits: 64,
+        ar_registers: 64,
+        flix: true,
+        prefetch: true,
+        fpu: true,
+        gates: 195_080.0,
+        area_mm2: 0.2,
+        power_mw: 74.25,
+        fom_rel: [14.9, 9.8, 4.2, 9.8],
+    },
+];
+
+/// Table 10's row of the thesis' VHDL accelerator (its best case, 537.8 k
+/// intersections/s, applied to each scene's ray–triangle tests), normalized
+/// to Controle like the Xtensa rows.
+pub const VHDL_FOM_REL: [f64; 4] = [1.89e2, 3.14e2, 2.74e2, 1.91e2];

@@ -163,16 +163,30 @@ pub fn run(opts: &Options, invocation: &str, progress: &Progress) -> Result<Repo
             bail!("unknown design `{d}`; the designs are: {}", names.join(", "));
         }
     }
-    let designs: Vec<(&str, String)> = all
+    let designs: Vec<(String, String)> = all
         .into_iter()
         .filter(|(n, _)| opts.designs.is_empty() || opts.designs.iter().any(|d| d == n))
+        .map(|(n, v)| (n.to_string(), v))
         .collect();
+    run_designs(opts, &designs, tools, invocation, progress)
+}
+
+/// The flow of [`run`] on designs given as (top module name, Verilog text),
+/// e.g. one configuration's accelerator (`raytri explore`); `opts.designs`
+/// is not consulted. `tools` are the versions [`run`] found.
+pub fn run_designs(
+    opts: &Options,
+    designs: &[(String, String)],
+    tools: Vec<Tool>,
+    invocation: &str,
+    progress: &Progress,
+) -> Result<Report> {
     let out = &opts.out;
     std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
     std::fs::write(out.join("cells.lib"), CELLS_LIB)?;
     std::fs::write(out.join("cells.v"), CELLS_V)?;
     let areas = liberty_areas(CELLS_LIB);
-    for (name, text) in &designs {
+    for (name, text) in designs {
         let dir = out.join(name);
         std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
         std::fs::write(dir.join(format!("{name}.v")), text)?;
@@ -183,7 +197,7 @@ pub fn run(opts: &Options, invocation: &str, progress: &Progress) -> Result<Repo
     progress.line(&format!(
         "{} design(s): {}; {} Yosys steps, {} nextpnr runs, {} at a time; outputs in {}",
         designs.len(),
-        designs.iter().map(|d| d.0).collect::<Vec<_>>().join(", "),
+        designs.iter().map(|d| d.0.as_str()).collect::<Vec<_>>().join(", "),
         designs.len() * SCRIPTS.len(),
         designs.len() * opts.seeds.len(),
         opts.jobs.max(1),
@@ -192,7 +206,7 @@ pub fn run(opts: &Options, invocation: &str, progress: &Progress) -> Result<Repo
 
     // Phase 1: the Yosys steps. Phase 2: nextpnr (needs ice40's netlist).
     let mut jobs1: Vec<(String, String)> = Vec::new();
-    for (name, _) in &designs {
+    for (name, _) in designs {
         for (step, _) in SCRIPTS {
             jobs1.push((name.to_string(), step.to_string()));
         }
@@ -203,7 +217,7 @@ pub fn run(opts: &Options, invocation: &str, progress: &Progress) -> Result<Repo
         commands.push(r?);
     }
     let mut jobs2: Vec<(String, u64)> = Vec::new();
-    for (name, _) in &designs {
+    for (name, _) in designs {
         for &seed in &opts.seeds {
             jobs2.push((name.to_string(), seed));
         }
@@ -212,7 +226,7 @@ pub fn run(opts: &Options, invocation: &str, progress: &Progress) -> Result<Repo
         pnr_step(out, d, *seed, opts.freq_mhz, progress)
     })?;
     let mut reports = Vec::new();
-    for (name, _) in &designs {
+    for (name, _) in designs {
         reports.push(collect(out, name, &areas)?);
     }
     for (job, r) in jobs2.iter().zip(r2) {

@@ -1,0 +1,136 @@
+//! `raytri explore --out DIR` — the design-space table of the generator's
+//! configurations: synthesis, throughput, netlist simulation, FoM.
+use anyhow::{bail, Result};
+use raytri::figures::explore::{self, Outcome};
+use raytri::figures::{si, thousands};
+use raytri::synth;
+use std::path::PathBuf;
+
+#[derive(clap::Args)]
+#[command(
+    about = "Design-space table: synthesize each configuration, simulate its netlist, write DIR/explore.{md,json,svg}",
+    long_about = "For each configuration (default: every preset of `raytri info`), in this order:\n\n\
+  1. the accelerator's Verilog through the flow of `raytri synth` into DIR/<config>/synth/: NAND2\n\
+     equivalents (synth/cells.lib), iCE40 HX8K ct256 logic cells, post-route Fmax (median over the\n\
+     nextpnr seeds, run in parallel) and its critical path;\n\
+  2. latency per exit (the configuration's cycle model); intersections/s in the best case, the worst\n\
+     case and the mean over a scene's ray–triangle tests, at the configuration's own Fmax, counting the\n\
+     load: Fmax / (16 + latency); area × time per intersection;\n\
+  3. the gate-level netlist (cells.lib, with synth/cells.v as the cell models) under Icarus on a sample\n\
+     of requests of every exit, each answer checked bit for bit against the golden model and its\n\
+     latency against the cycle model; net toggles per intersection from the run's VCD, as a relative\n\
+     energy figure, and FoM = 1/(area·energy·time) relative to `default`.\n\n\
+Writes DIR/explore.md (the tables, the targets of issue 10, the thesis' four Xtensa configurations, \
+the method), DIR/explore.json (the same, machine-readable) and DIR/explore.svg (area against worst-case \
+time per intersection, the Pareto front marked). A configuration that cannot be built is a failed row \
+with its reason; the others go on. Exits 1 if a row failed or a netlist disagrees (the table is written \
+anyway).\n\n\
+Needs yosys, nextpnr-ice40 and iverilog (./test.sh installs them). One configuration with one seed takes \
+about 4 minutes on 2 cores; every preset with 3 seeds about 20.",
+    after_help = "Examples:\n  raytri explore --out target/explore\n  \
+raytri explore --configs default --seeds 1 --out target/explore-default\n  \
+raytri explore --configs default,fast --seeds 3 --per-exit 8 --out target/explore"
+)]
+pub struct Args {
+    /// Output directory (created if missing)
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Configurations to explore, comma-separated [default: every preset]
+    #[arg(long, value_delimiter = ',', value_name = "LIST")]
+    pub configs: Vec<String>,
+    /// nextpnr seeds (1..=N); Fmax is their median
+    #[arg(long, value_name = "N", default_value_t = 3)]
+    pub seeds: u64,
+    /// Clock constraint for nextpnr (`--freq`), MHz
+    #[arg(long, value_name = "MHZ", default_value_t = synth::FMAX_BAR_MHZ)]
+    pub freq: f64,
+    /// Tool runs at once
+    #[arg(long, short = 'j', value_name = "N", default_value_t = 2)]
+    pub jobs: usize,
+    /// Netlist sample: requests per exit of the algorithm (5 exits)
+    #[arg(long, value_name = "N", default_value_t = 5)]
+    pub per_exit: usize,
+    /// Seed of the netlist sample
+    #[arg(long, value_name = "N", default_value_t = 10)]
+    pub sample_seed: u64,
+    /// Scene whose ray–triangle tests give the mean row (and the energy's exit mix)
+    #[arg(long, default_value = "default", value_name = "NAME|FILE.obj")]
+    pub scene: String,
+    /// Image width of that render
+    #[arg(long, default_value_t = 400)]
+    pub width: u32,
+    /// Image height of that render
+    #[arg(long, default_value_t = 300)]
+    pub height: u32,
+    /// Folder of the shared meshes (for mesh scenes) [default: $RAYTRI_MESHES, else ../shared/data/meshes]
+    #[arg(long, value_name = "DIR")]
+    pub meshes: Option<PathBuf>,
+}
+
+pub fn run(a: Args) -> Result<()> {
+    if a.seeds == 0 {
+        bail!("--seeds must be at least 1: the throughput is at each configuration's post-route Fmax");
+    }
+    if !(a.freq > 0.0 && a.freq.is_finite()) {
+        bail!("--freq must be a positive number of MHz, not {}", a.freq);
+    }
+    if a.per_exit == 0 {
+        bail!("--per-exit must be at least 1");
+    }
+    let opts = explore::Options {
+        out: a.out.clone(),
+        configs: explore::configs(&a.configs)?,
+        seeds: (1..=a.seeds).collect(),
+        freq_mhz: a.freq,
+        jobs: a.jobs.max(1),
+        per_exit: a.per_exit,
+        sample_seed: a.sample_seed,
+        scene: a.scene.clone(),
+        width: a.width,
+        height: a.height,
+        meshes: a.meshes.clone(),
+    };
+    let invocation = std::iter::once("raytri".to_string())
+        .chain(std::env::args().skip(1))
+        .collect::<Vec<_>>()
+        .join(" ");
+    let progress = synth::Progress::named(false, "raytri explore");
+    let t = explore::run(&opts, &invocation, &progress);
+    progress.finish();
+    let t = t?;
+    for r in &t.rows {
+        match &r.outcome {
+            Outcome::Measured(f) => println!(
+                "{}: {} NAND2 eq., {} LCs, {:.2} MHz, latency hit {}, worst {}/s, best {}/s, scene {}/s, \
+                 netlist {} ({} requests), energy {}, FoM {}",
+                r.config,
+                thousands(f.nand2),
+                f.ice40_lcs,
+                f.fmax_mhz,
+                f.latency.hit,
+                si(f.worst.per_s),
+                si(f.best.per_s),
+                si(f.scene_mean.per_s),
+                if f.netlist.agrees { "agrees bit for bit" } else { "DISAGREES" },
+                f.netlist.requests,
+                f.energy_rel.map_or("–".into(), |x| format!("{x:.3}")),
+                f.fom_rel.map_or("–".into(), |x| format!("{x:.3}")),
+            ),
+            Outcome::Failed { stage, reason } => {
+                println!("{}: FAILED ({stage}): {}", r.config, reason.lines().next().unwrap_or(""))
+            }
+        }
+    }
+    println!("\nMethod: {}\n", t.method);
+    println!(
+        "wrote {}, {} and {}",
+        a.out.join("explore.md").display(),
+        a.out.join("explore.json").display(),
+        a.out.join("explore.svg").display()
+    );
+    let p = explore::problems(&t);
+    if !p.is_empty() {
+        bail!("{} configuration(s) not measured or not agreeing (see {}):\n  {}", p.len(), a.out.join("explore.md").display(), p.join("\n  "));
+    }
+    Ok(())
+}

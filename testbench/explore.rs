@@ -1,0 +1,244 @@
+//! `raytri explore`'s own checks, fast (well under a minute): the default
+//! accelerator's gate-level netlist (Yosys, `synth/asic.ys` only) under
+//! Icarus agrees with the golden model on a small sample, and the netlist
+//! simulation catches a wrong answer — a planted error in the expected
+//! values, and a stuck flip-flop in the netlist; the toggle counts are
+//! sane; the table's JSON, Markdown and picture are written from one table
+//! and agree with it. The long explore runs are `raytri explore`, not tests.
+mod common;
+
+use raytri::config;
+use raytri::figures::explore::{self, netlist, picture, Figures, Outcome, Row, Table};
+use raytri::synth;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+
+const TOP: &str = explore::TOP;
+
+/// The default accelerator mapped onto cells.lib by the flow's own
+/// `asic.ys`, once per test binary. `None`: a tool is missing (skipped, or
+/// failed under CI=true).
+fn default_netlist(test: &str) -> Option<&'static str> {
+    if !common::tool_present(test, synth::require_tool("yosys").map(|_| ())) {
+        return None;
+    }
+    if !common::tool_present(test, raytri::sim::verilog::require(raytri::sim::verilog::Simulator::Icarus)) {
+        return None;
+    }
+    static NETLIST: OnceLock<String> = OnceLock::new();
+    Some(NETLIST.get_or_init(|| {
+        let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join("explore-netlist");
+        let dir = out.join(TOP);
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(out.join("cells.lib"), synth::CELLS_LIB).unwrap();
+        let v = explore::emit_verilog(&config::DEFAULT).expect("the default design is built");
+        std::fs::write(dir.join(format!("{TOP}.v")), v).unwrap();
+        let asic = synth::SCRIPTS.iter().find(|(s, _)| *s == "asic").expect("asic.ys").1;
+        std::fs::write(dir.join("asic.ys"), asic.replace("{top}", TOP)).unwrap();
+        let st = Command::new("yosys")
+            .args(["-q", "-l", "asic.log", "-s", "asic.ys"])
+            .current_dir(&dir)
+            .status()
+            .expect("yosys runs");
+        assert!(st.success(), "yosys asic.ys failed (see {})", dir.join("asic.log").display());
+        std::fs::read_to_string(dir.join(format!("{TOP}_cells.v"))).expect("asic.ys wrote the netlist")
+    }))
+}
+
+fn workdir(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_TARGET_TMPDIR")).join("explore-runs").join(name)
+}
+
+#[test]
+fn the_netlist_agrees_and_a_wrong_answer_or_a_stuck_net_is_caught() {
+    let test = "the_netlist_agrees_and_a_wrong_answer_or_a_stuck_net_is_caught";
+    let Some(nl) = default_netlist(test) else { return };
+    // One request of every exit (golden model decides the exit).
+    let reqs = explore::sample(1, 10).unwrap();
+    assert_eq!(reqs.len(), 5);
+    let lat = explore::latency_table(&config::DEFAULT).unwrap();
+    let exp = explore::expected(&reqs, &lat);
+    let run = netlist::run(nl, &reqs, &workdir("good"), None).unwrap_or_else(|e| panic!("{e:#}"));
+    let m = netlist::mismatches(&exp, &run.responses, &reqs);
+    assert!(m.is_empty(), "the default netlist disagrees with the golden/cycle model:\n{}", m.join("\n"));
+    println!(
+        "netlist: {} requests agree bit for bit; {} nets, {} cycles, toggles per transaction {:?}",
+        reqs.len(),
+        run.nets,
+        run.cycles,
+        run.toggles
+    );
+    // Toggles: every transaction switches nets (its 15 words at least), the
+    // whole transaction cycles are accounted for, and a hit (the longest
+    // exit) switches more than the earliest exit.
+    assert_eq!(run.toggles.len(), reqs.len());
+    assert!(run.nets > 5_000, "only {} nets counted", run.nets);
+    assert!(run.toggles.iter().all(|&t| t > 15), "{:?}", run.toggles);
+    let load = raytri::golden::cycle::LOAD_CYCLES as u64;
+    let span: u64 = 1 + exp.iter().map(|r| load + r.latency as u64).sum::<u64>();
+    assert!(run.cycles >= span, "the VCD covers {} cycles, the run takes {span}", run.cycles);
+    let (parallel, hit) = (run.toggles[0], run.toggles[4]);
+    assert!(hit > parallel, "hit {hit} toggles, parallel {parallel}");
+
+    // A planted error in each field of the expected answers is caught, and only there.
+    for (k, field) in [(4usize, "data"), (1, "collision"), (2, "latency")] {
+        let mut wrong = exp.clone();
+        match field {
+            "data" => wrong[k].data ^= 1,
+            "collision" => wrong[k].collision = !wrong[k].collision,
+            _ => wrong[k].latency += 1,
+        }
+        let m = netlist::mismatches(&wrong, &run.responses, &reqs);
+        assert_eq!(m.len(), 1, "a planted {field} error: {m:?}");
+        assert!(m[0].starts_with(&format!("request {} ", k + 1)), "{}", m[0]);
+    }
+
+    // A stuck-at-1 flip-flop in the netlist: bit 23 of the FPU's result register.
+    let inst = dff_driving(nl, "\\fpu.result.q [23]").expect("the netlist has the FPU's result register");
+    let stuck = netlist::Stuck { path: format!("{inst}.Q"), value: true };
+    let bad = netlist::run(nl, &reqs, &workdir("stuck"), Some(&stuck)).unwrap_or_else(|e| panic!("{e:#}"));
+    let m = netlist::mismatches(&exp, &bad.responses, &reqs);
+    assert!(!m.is_empty(), "a stuck FPU result bit went unnoticed");
+    println!("stuck {}: {} of {} requests caught: {}", stuck.path, m.len(), reqs.len(), m[0]);
+}
+
+/// The DFF instance whose Q is `net` in a Yosys netlist.
+fn dff_driving(netlist: &str, net: &str) -> Option<String> {
+    let q = format!(".Q({net})");
+    let mut inst = None;
+    for l in netlist.lines() {
+        let t = l.trim();
+        if let Some(rest) = t.strip_prefix("DFF ") {
+            inst = rest.split_whitespace().next().map(String::from);
+        } else if t == q {
+            return inst;
+        }
+    }
+    None
+}
+
+/// A table of three rows (two measured, one failed) for the writers: the
+/// figures are made up here, what is checked is that the JSON, the Markdown
+/// and the picture all say what the table says.
+fn small_table() -> Table {
+    let mut rows = Vec::new();
+    for (name, nand2, fmax, hit, toggles) in [("default", 20_000.0, 30.0, 65u32, 9_000.0), ("fast", 26_000.0, 45.0, 50, 11_000.0)] {
+        let lat = raytri::golden::cycle::LatencyTable { parallel: 29, u: 47, v: 63, t: 65, hit };
+        let r = |l: f64| {
+            let cycles = 16.0 + l;
+            explore::Rate { what: "x".into(), latency: l, cycles, time_us: cycles / fmax, per_s: fmax * 1e6 / cycles }
+        };
+        let f = Figures {
+            verilog_fnv1a64: "0".repeat(16),
+            synth_report: "r.md".into(),
+            nand2,
+            cmos_nand2: nand2 * 1.02,
+            flops: 1000,
+            ice40_lcs: 5000,
+            ice40_lcs_available: 7680,
+            fmax_by_seed: vec![explore::SeedFmax { seed: 1, mhz: fmax }],
+            fmax_mhz: fmax,
+            critical_path: explore::CriticalPath { seed: 1, from: "a".into(), to: "b".into(), ns: 1000.0 / fmax },
+            latency: lat.into(),
+            best: r(29.0),
+            worst: r(hit as f64),
+            scene_mean: r(50.0),
+            area_time_worst: nand2 * (16.0 + hit as f64) / fmax,
+            area_time_mean: nand2 * 66.0 / fmax,
+            netlist: explore::NetlistCheck {
+                netlist: "n.v".into(),
+                simulator: "icarus".into(),
+                requests: 25,
+                agrees: true,
+                mismatch_count: 0,
+                mismatches: vec![],
+                nets: 11_000,
+                cycles: 2_000,
+                seconds: 1.0,
+                toggles_by_exit: [("hit".to_string(), toggles)].into_iter().collect(),
+                toggles_scene: toggles,
+            },
+            energy_rel: None,
+            fom_rel: None,
+        };
+        rows.push(Row { config: name.into(), summary: "s".into(), parameters: "p".into(), outcome: Outcome::Measured(Box::new(f)) });
+    }
+    rows.push(Row {
+        config: "small".into(),
+        summary: "s".into(),
+        parameters: "p".into(),
+        outcome: Outcome::Failed { stage: "verilog".into(), reason: "not built yet: test".into() },
+    });
+    let reference = explore::relate(&mut rows, "default");
+    Table {
+        invocation: "test".into(),
+        started: "now".into(),
+        seconds: 1.0,
+        machine: "m".into(),
+        tools: vec![],
+        commit: None,
+        seeds: vec![1],
+        freq_mhz: 25.0,
+        load_cycles: 16,
+        scene: explore::Scene { label: "scene".into(), command: "c".into(), rays: 1, tests_by_exit: Default::default() },
+        sample: explore::Sample { requests: 25, by_exit: Default::default(), seed: 10, categories: vec![] },
+        reference,
+        rows,
+        method: "method text".into(),
+    }
+}
+
+#[test]
+fn table_json_markdown_and_picture_agree() {
+    let t = small_table();
+    // FoM and energy relative to default: default is 1, the other follows from the figures.
+    let fig = |n: &str| t.measured().find(|(r, _)| r.config == n).unwrap().1.clone();
+    let (d, f) = (fig("default"), fig("fast"));
+    assert_eq!((d.energy_rel, d.fom_rel), (Some(1.0), Some(1.0)));
+    let aet = |x: &Figures| x.nand2 * x.netlist.toggles_scene * x.scene_mean.time_us;
+    assert!((f.fom_rel.unwrap() - aet(&d) / aet(&f)).abs() < 1e-12);
+    assert!((f.energy_rel.unwrap() - 11_000.0 / 9_000.0).abs() < 1e-12);
+
+    let dir = workdir("writers");
+    std::fs::create_dir_all(&dir).unwrap();
+    let [json, md, svg] = t.write(&dir).unwrap();
+    // The JSON reads back into the same table.
+    assert_eq!(Table::read(&json).unwrap(), t);
+    // The Markdown has every row, the failed one with its reason, and each measured figure.
+    let md = std::fs::read_to_string(md).unwrap();
+    for (r, f) in t.measured() {
+        let line = md.lines().find(|l| l.starts_with(&format!("| **{}** | p | ", r.config))).expect("a row per configuration");
+        for cell in [
+            raytri::figures::thousands(f.nand2),
+            format!("{:.2} MHz", f.fmax_mhz),
+            format!("{}/s", raytri::figures::si(f.worst.per_s)),
+        ] {
+            assert!(line.contains(&cell), "{line} lacks {cell}");
+        }
+        assert!(md.contains(&format!("**{:.3}**", f.fom_rel.unwrap())), "FoM of {}", r.config);
+    }
+    assert!(md.contains("| **small** | p | failed (verilog) |"), "{md}");
+    assert!(md.contains("- `small` (verilog): not built yet: test"), "{md}");
+    assert!(md.contains("Controle_FPU") && md.contains("MaxDesempenho"), "the thesis' Xtensa table");
+    assert!(md.contains("method text"));
+    // The picture: one labelled point per measured row, the front as pareto() says.
+    let svg = std::fs::read_to_string(svg).unwrap();
+    let pts = t.points();
+    assert_eq!(svg.matches("<circle class=\"point").count(), pts.len());
+    assert_eq!(svg.matches("class=\"point pareto\"").count(), picture::pareto(&pts).len());
+    for p in &pts {
+        assert!(svg.contains(&format!(">{} (", p.label)), "no label {}", p.label);
+    }
+    // A failed row is a problem the command reports.
+    assert_eq!(explore::problems(&t).len(), 1);
+}
+
+#[test]
+fn configs_are_presets_named_once() {
+    assert_eq!(explore::configs(&[]).unwrap().len(), config::PRESETS.len());
+    assert_eq!(explore::configs(&["fast".into(), "default".into()]).unwrap(), vec![config::FAST, config::DEFAULT]);
+    assert!(explore::configs(&["huge".into()]).is_err());
+    assert!(explore::configs(&["fast".into(), "fast".into()]).is_err());
+    assert!(explore::emit_verilog(&config::DEFAULT).unwrap().contains("module ray_triangle_intersection"));
+}
