@@ -88,6 +88,8 @@ pub fn run(netlist: &str, reqs: &[Request], workdir: &Path, stuck: Option<&Stuck
     let t0 = std::time::Instant::now();
     let compiled = verilog::build(Simulator::Icarus, &bench(netlist, stuck)).context("building the netlist bench")?;
     std::fs::create_dir_all(workdir).with_context(|| format!("cannot create {}", workdir.display()))?;
+    // The bench runs in `workdir` and is given the file names: absolute ones.
+    let workdir = &std::fs::canonicalize(workdir).with_context(|| format!("cannot resolve {}", workdir.display()))?;
     let vcd = workdir.join("nets.vcd");
     let _ = std::fs::remove_file(&vcd);
     let responses = rti_requests::run_compiled(&compiled, reqs, workdir, None)?;
@@ -128,12 +130,21 @@ pub fn toggles_per_cycle(path: &Path) -> Result<(Vec<u64>, usize)> {
     let mut p = vcd::Parser::new(std::io::BufReader::with_capacity(1 << 20, f));
     let header = p.parse_header().with_context(|| format!("{}: bad VCD header", path.display()))?;
     // explore_tb > tb > (cycle, dut > (ports, cells > pins)).
-    let tb = header
-        .find_scope(&["explore_tb", "tb"])
-        .with_context(|| format!("{}: no scope explore_tb.tb", path.display()))?;
-    let cycle_code = tb
-        .find_var("cycle")
-        .with_context(|| format!("{}: no variable tb.cycle", path.display()))?
+    // Icarus writes one `explore_tb > tb` scope per $dumpvars: look in each.
+    let cycle_code = header
+        .items
+        .iter()
+        .filter_map(|i| match i {
+            ScopeItem::Scope(s) if s.identifier == "explore_tb" => Some(s),
+            _ => None,
+        })
+        .flat_map(|s| s.children.iter())
+        .filter_map(|i| match i {
+            ScopeItem::Scope(s) if s.identifier == "tb" => s.find_var("cycle"),
+            _ => None,
+        })
+        .next()
+        .with_context(|| format!("{}: no variable explore_tb.tb.cycle", path.display()))?
         .code;
     let dut = header
         .find_scope(&["explore_tb", "tb", "dut"])
