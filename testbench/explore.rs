@@ -242,3 +242,25 @@ fn configs_are_presets_named_once() {
     assert!(explore::configs(&["fast".into(), "fast".into()]).is_err());
     assert!(explore::emit_verilog(&config::DEFAULT).unwrap().contains("module ray_triangle_intersection"));
 }
+
+#[test]
+fn the_command_refuses_bad_options_before_running_anything() {
+    let out = workdir("cli-refused");
+    for (args, says) in [
+        (vec!["--seeds", "0"], "--seeds must be at least 1"),
+        (vec!["--configs", "default,huge"], "the presets are: default, small, fast, thesis"),
+        (vec!["--per-exit", "0"], "--per-exit must be at least 1"),
+    ] {
+        let o = Command::new(env!("CARGO_BIN_EXE_raytri"))
+            .arg("explore")
+            .args(&args)
+            .arg("--out")
+            .arg(&out)
+            .output()
+            .expect("raytri runs");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success(), "{args:?} accepted");
+        assert!(err.contains(says), "{args:?}: {err}");
+    }
+    assert!(!out.join("explore.json").exists(), "a refused run wrote a table");
+}

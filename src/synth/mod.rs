@@ -27,6 +27,7 @@ use exec::*;
 pub(crate) use exec::run_cmd;
 pub use exec::{CommandRun, Progress};
 pub use parse::liberty_areas;
+pub(crate) use parse::condense;
 use parse::*;
 pub use report::*;
 

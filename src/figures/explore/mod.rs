@@ -764,7 +764,7 @@ fn measure(
         fmax_mhz: fmax,
         critical_path: CriticalPath {
             seed: med.seed,
-            from: med.path_from.clone(),
+            from: synth::condense(&med.path_from),
             to: med.path_to.clone(),
             ns: med.path_ns,
         },

@@ -30,17 +30,10 @@ fn esc(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }
 
-/// Axis range with a margin, from zero if that is near.
+/// Axis range: from zero to the largest value and a margin.
 fn range(v: impl Iterator<Item = f64>) -> (f64, f64) {
-    let v: Vec<f64> = v.collect();
-    let lo = v.iter().copied().fold(f64::INFINITY, f64::min);
-    let hi = v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    if !lo.is_finite() {
-        return (0.0, 1.0);
-    }
-    let span = (hi - lo).max(hi.abs() * 0.1).max(1e-9);
-    let lo = (lo - 0.15 * span).max(0.0);
-    (lo, hi + 0.15 * span)
+    let hi = v.fold(0.0f64, f64::max);
+    (0.0, if hi > 0.0 { hi * 1.15 } else { 1.0 })
 }
 
 /// "Nice" tick values between `lo` and `hi`.
@@ -136,11 +129,13 @@ pub fn svg(points: &[Point], title: &str, note: &str) -> String {
         let _ = writeln!(
             o,
             "<circle class=\"point{}\" cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"5\" fill=\"{}\" stroke=\"black\"/>\
-             <text x=\"{:.1}\" y=\"{:.1}\">{}</text>",
+             <text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"{}\">{}</text>",
             if on { " pareto" } else { "" },
             if on { "#c0392b" } else { "white" },
-            x + 8.0,
+            // Labels of points on the right half end at the point.
+            if x > w / 2.0 { x - 8.0 } else { x + 8.0 },
             y - 6.0,
+            if x > w / 2.0 { "end" } else { "start" },
             esc(&format!("{} ({:.3} µs, {})", p.label, p.time_us, super::super::thousands(p.area)))
         );
     }
