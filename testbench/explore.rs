@@ -59,7 +59,7 @@ fn the_netlist_agrees_and_a_wrong_answer_or_a_stuck_net_is_caught() {
     assert_eq!(reqs.len(), 5);
     let lat = explore::latency_table(&config::DEFAULT).unwrap();
     let exp = explore::expected(&reqs, &lat);
-    let run = netlist::run(nl, &reqs, &workdir("good"), None).unwrap_or_else(|e| panic!("{e:#}"));
+    let run = netlist::run(nl, &reqs, &workdir("good"), None, false).unwrap_or_else(|e| panic!("{e:#}"));
     let m = netlist::mismatches(&exp, &run.responses, &reqs);
     assert!(m.is_empty(), "the default netlist disagrees with the golden/cycle model:\n{}", m.join("\n"));
     println!(
@@ -97,7 +97,7 @@ fn the_netlist_agrees_and_a_wrong_answer_or_a_stuck_net_is_caught() {
     // A stuck-at-1 flip-flop in the netlist: bit 23 of the FPU's result register.
     let inst = dff_driving(nl, "\\fpu.result.q [23]").expect("the netlist has the FPU's result register");
     let stuck = netlist::Stuck { path: format!("{inst}.Q"), value: true };
-    let bad = netlist::run(nl, &reqs, &workdir("stuck"), Some(&stuck)).unwrap_or_else(|e| panic!("{e:#}"));
+    let bad = netlist::run(nl, &reqs, &workdir("stuck"), Some(&stuck), false).unwrap_or_else(|e| panic!("{e:#}"));
     let m = netlist::mismatches(&exp, &bad.responses, &reqs);
     assert!(!m.is_empty(), "a stuck FPU result bit went unnoticed");
     println!("stuck {}: {} of {} requests caught: {}", stuck.path, m.len(), reqs.len(), m[0]);

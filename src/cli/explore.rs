@@ -65,6 +65,9 @@ pub struct Args {
     /// Folder of the shared meshes (for mesh scenes) [default: $RAYTRI_MESHES, else ../shared/data/meshes]
     #[arg(long, value_name = "DIR")]
     pub meshes: Option<PathBuf>,
+    /// Keep each netlist run's VCD of every net (DIR/<config>/netlist/nets.vcd, tens of MB a configuration)
+    #[arg(long)]
+    pub keep_vcd: bool,
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -89,6 +92,7 @@ pub fn run(a: Args) -> Result<()> {
         width: a.width,
         height: a.height,
         meshes: a.meshes.clone(),
+        keep_vcd: a.keep_vcd,
     };
     let invocation = std::iter::once("raytri".to_string())
         .chain(std::env::args().skip(1))

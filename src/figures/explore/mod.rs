@@ -598,6 +598,8 @@ pub struct Options {
     pub width: u32,
     pub height: u32,
     pub meshes: Option<PathBuf>,
+    /// Keep each netlist run's VCD (DIR/<config>/netlist/nets.vcd, tens of MB).
+    pub keep_vcd: bool,
 }
 
 /// The sample: `per_exit` requests of every exit (golden model), drawn
@@ -706,7 +708,7 @@ fn measure(
     progress.start(&label);
     let nl = (|| -> Result<(netlist::Run, String)> {
         let text = std::fs::read_to_string(&nl_path).with_context(|| format!("cannot read {}", nl_path.display()))?;
-        Ok((netlist::run(&text, reqs, &dir.join("netlist"), None)?, text))
+        Ok((netlist::run(&text, reqs, &dir.join("netlist"), None, opts.keep_vcd)?, text))
     })();
     let (run, _) = match nl {
         Ok(x) => x,

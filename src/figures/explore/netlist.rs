@@ -83,8 +83,9 @@ pub fn bench(netlist: &str, stuck: Option<&Stuck>) -> Bench {
 }
 
 /// Runs `reqs` through `netlist` under Icarus in `workdir` (left there:
-/// requests, responses, `nets.vcd`), and counts each transaction's toggles.
-pub fn run(netlist: &str, reqs: &[Request], workdir: &Path, stuck: Option<&Stuck>) -> Result<Run> {
+/// requests, responses, and `nets.vcd` if `keep_vcd`), and counts each
+/// transaction's toggles.
+pub fn run(netlist: &str, reqs: &[Request], workdir: &Path, stuck: Option<&Stuck>, keep_vcd: bool) -> Result<Run> {
     let t0 = std::time::Instant::now();
     let compiled = verilog::build(Simulator::Icarus, &bench(netlist, stuck)).context("building the netlist bench")?;
     std::fs::create_dir_all(workdir).with_context(|| format!("cannot create {}", workdir.display()))?;
@@ -97,6 +98,9 @@ pub fn run(netlist: &str, reqs: &[Request], workdir: &Path, stuck: Option<&Stuck
     let lat: Vec<u32> = responses.iter().map(|r| r.latency).collect();
     let (per_cycle, nets) = toggles_per_cycle(&vcd)?;
     let toggles = per_transaction(&per_cycle, &lat)?;
+    if !keep_vcd {
+        std::fs::remove_file(&vcd).with_context(|| format!("cannot remove {}", vcd.display()))?;
+    }
     Ok(Run { responses, toggles, nets, cycles: per_cycle.len() as u64, seconds })
 }
 
