@@ -22,7 +22,8 @@ use std::time::Instant;
   2. raytri throughput --synth-report DIR/synth/report.json --json DIR/throughput.json\n\
   3. raytri bench --runs R --vectors V --json DIR/bench.json\n\
   4. raytri scenes --clock-mhz FMAX\n\
-  5. raytri render --scene S --out DIR/img/S.png … and raytri sim --vcd DIR/img/transaction.vcd (the pictures)\n\n\
+  5. raytri render --scene S --out DIR/img/S.png … and raytri sim --vcd DIR/img/transaction.vcd (the pictures)\n\
+  6. with --explore-json FILE: the table and picture of an existing `raytri explore` run\n\n\
 and writes DIR/results.md: each table under the exact command that produced it, when it ran and how long \
 it took, after a header with the date (UTC), the machine (nproc, CPU model from /proc/cpuinfo, memory, \
 kernel), the versions of the tools and the commit. DIR/results.json holds the same, with the JSON of \
@@ -67,6 +68,10 @@ pub struct Args {
     /// Skip the pictures (DIR/img/: the scenes rendered with the golden engine, a waveform)
     #[arg(long)]
     pub no_pictures: bool,
+    /// Add the design-space table of an existing `raytri explore` run (its explore.json;
+    /// the picture goes to DIR/img/explore.svg)
+    #[arg(long, value_name = "FILE")]
+    pub explore_json: Option<PathBuf>,
     /// Also put the summary table into FILE (e.g. README.md), between the lines
     /// `<!-- results:begin -->` and `<!-- results:end -->`
     #[arg(long, value_name = "FILE")]
@@ -373,6 +378,11 @@ pub fn run(a: Args) -> Result<()> {
         steps.push(st);
     }
 
+    // 6. The design space, from an existing `raytri explore` run.
+    if let Some(p) = &a.explore_json {
+        steps.push(explore_step(p, &a.out)?);
+    }
+
     // The page.
     let tools = machine::tool_versions();
     let commit = machine::commit();
@@ -602,4 +612,29 @@ fn summary(steps: &[Step], synth_report: Option<&Path>) -> String {
     }
     o.push_str("\nEach figure is read from the JSON of the command in its row (section §N below).\n\n");
     o
+}
+
+/// The design-space section from an existing `raytri explore` table (read
+/// through its own structs), its picture written to `out/img/explore.svg`.
+fn explore_step(json: &Path, out: &Path) -> Result<Step> {
+    use raytri::figures::explore::Table;
+    let t = Table::read(json).with_context(|| "--explore-json (make one with `raytri explore --out DIR`)")?;
+    let img = out.join("img");
+    std::fs::create_dir_all(&img).with_context(|| format!("cannot create {}", img.display()))?;
+    std::fs::write(img.join("explore.svg"), t.to_svg()).with_context(|| format!("cannot write {}", img.display()))?;
+    let problems = raytri::figures::explore::problems(&t);
+    Ok(Step {
+        title: "Design space (existing explore run)".into(),
+        args: t.invocation.split_whitespace().skip(1).map(String::from).collect(),
+        started: format!("earlier ({})", t.started),
+        seconds: t.seconds,
+        ok: problems.is_empty(),
+        markdown: format!(
+            "Taken from `{}` (given with --explore-json; not rerun by this report).\n\n\
+             ![area against worst-case time per intersection](img/explore.svg)\n\n{}",
+            s(json),
+            t.to_markdown().replacen("## Design space: the generator's configurations\n\n", "", 1)
+        ),
+        json: serde_json::to_value(&t).ok(),
+    })
 }
