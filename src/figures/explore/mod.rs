@@ -465,7 +465,8 @@ impl Table {
             let ok = f.fmax_mhz >= 50.0;
             let _ = writeln!(
                 o,
-                "| post-route Fmax ≥ 50 MHz, HX8K ct256, median of {n} seed(s) (the target asks for 3) | `{}` | {:.2} MHz | {} |",
+                "| post-route Fmax ≥ 50 MHz, HX8K ct256, median of {n} seed(s){} | `{}` | {:.2} MHz | {} |",
+                if n == 3 { "" } else { " (the target asks for 3)" },
                 r.config,
                 f.fmax_mhz,
                 if ok {
@@ -522,7 +523,7 @@ impl Table {
                         thousands(f.nand2 - 15_000.0),
                         (f.nand2 - 15_000.0) / 15_000.0 * 100.0,
                         f.flops,
-                        thousands(f.flops as f64 * 5.6667)
+                        thousands(f.flops as f64 * synth::liberty_areas(synth::CELLS_LIB).get("DFF").copied().unwrap_or(f64::NAN))
                     )
                 }
             );
