@@ -45,7 +45,7 @@ impl Progress {
             prefix,
         }
     }
-    pub(crate) fn refresh(&self) {
+    pub fn refresh(&self) {
         let r = self.running.lock().unwrap();
         let msg: Vec<String> = r
             .iter()
@@ -53,17 +53,17 @@ impl Progress {
             .collect();
         self.bar.set_message(msg.join(" | "));
     }
-    pub(crate) fn start(&self, label: &str) {
+    pub fn start(&self, label: &str) {
         self.running.lock().unwrap().insert(label.to_string(), String::new());
         self.refresh();
     }
-    pub(crate) fn phase(&self, label: &str, phase: &str) {
+    pub fn phase(&self, label: &str, phase: &str) {
         if let Some(v) = self.running.lock().unwrap().get_mut(label) {
             *v = phase.to_string();
         }
         self.refresh();
     }
-    pub(crate) fn done(&self, label: &str, line: &str) {
+    pub fn done(&self, label: &str, line: &str) {
         self.running.lock().unwrap().remove(label);
         self.refresh();
         self.line(&format!("{label}: {line}"));

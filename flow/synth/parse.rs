@@ -156,7 +156,7 @@ pub(crate) fn parse_pnr(path: &Path, seed: u64, log: &str) -> Result<PnrRun> {
 /// `round.mask_SB_LUT4_O_I3[4]` → `round.mask…` (a net Yosys named after
 /// one of the inputs of the LUT or carry driving it); `round.sig_i[16]` →
 /// `round.sig_i`.
-pub(crate) fn condense(net: &str) -> String {
+pub fn condense(net: &str) -> String {
     let base = net.split('[').next().unwrap_or(net);
     match ["_SB_LUT4", "_SB_CARRY", "_SB_DFF", "_LC"]
         .iter()
