@@ -5,6 +5,8 @@
 //! a command that remakes it).
 mod common;
 
+use raytri_flow::synth::json as synth_json;
+
 use raytri::figures::bench::{self, Build, Outcome};
 use raytri::figures::throughput::{self, Clock, ExitMix, SynthSummary, Throughput};
 use raytri_golden::cycle;
@@ -92,18 +94,12 @@ fn throughput_rates_match_an_independent_calculation() {
     );
 
     // The JSON carries the same numbers, the page the same figures.
-    let j = t.to_json();
-    let worst = j["rows"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .find(|r| r["case"] == "worst")
-        .unwrap();
-    assert!(close(
-        worst["stream_bound_per_s"].as_f64().unwrap(),
-        hz / trans(Exit::Hit)
-    ));
-    assert_eq!(j["clock_mhz"].as_f64(), Some(mhz));
+    // (Written and read back through the shared schema, as `raytri report` reads it.)
+    let text = serde_json::to_string(&t.to_json()).unwrap();
+    let j: raytri::figures::throughput::json::Throughput = serde_json::from_str(&text).unwrap();
+    let worst = j.rows.iter().find(|r| r.case == "worst").unwrap();
+    assert!(close(worst.stream_bound_per_s, hz / trans(Exit::Hit)));
+    assert_eq!(j.clock_mhz, mhz);
     let md = t.to_markdown();
     assert!(
         md.contains(&format!("**{}/s**", raytri::figures::si(hz / trans(Exit::Hit)))),
@@ -139,23 +135,65 @@ fn scene_mix_counts_the_renders_tests() {
     );
 }
 
+/// One design of a synthesis report: its areas and its place-and-route
+/// runs (seed, Fmax, logic cells used), the median run's seed.
+fn design(name: &str, nand2: f64, cmos: f64, median: Option<u64>, runs: &[(u64, f64, u64)]) -> synth_json::Design {
+    synth_json::Design {
+        name: name.into(),
+        verilog_fnv1a64: "0".into(),
+        generic: synth_json::Generic { cells_by_type: Default::default(), cells: 0, latches: 0, latch_messages: 0, check_assert_clean: true },
+        asic: synth_json::Asic {
+            library: "synth/cells.lib".into(),
+            cells_by_type: Default::default(),
+            nand2_equivalents: nand2,
+            nand2_equivalents_flip_flops: 0.0,
+            cmos_transistors: 0,
+            cmos_transistors_exact: true,
+            cmos_nand2_equivalents: cmos,
+            hierarchical_nand2_equivalents: nand2,
+        },
+        blocks: vec![],
+        ice40: synth_json::Ice40 {
+            device: "hx8k".into(),
+            package: "ct256".into(),
+            yosys_cells_by_type: Default::default(),
+            port_bits: 0,
+            freq_constraint_mhz: 12.0,
+            fmax_median_mhz: median.and_then(|m| runs.iter().find(|r| r.0 == m)).map(|r| r.1),
+            median_seed: median,
+            runs: runs
+                .iter()
+                .map(|&(seed, fmax_mhz, used)| synth_json::Run {
+                    seed,
+                    clock: "clk".into(),
+                    fmax_mhz,
+                    utilization: [("ICESTORM_LC".to_string(), synth_json::Used { used, available: 7680 })].into(),
+                    critical_path: synth_json::CriticalPath { from: String::new(), to: String::new(), delay_ns: 0.0, steps: vec![] },
+                    log: String::new(),
+                })
+                .collect(),
+        },
+    }
+}
+
 #[test]
 fn synth_report_is_read_and_bad_ones_are_named() {
     let d = out_dir("synth-report");
     let p = d.join("report.json");
-    let report = serde_json::json!({
-        "invocation": "raytri synth --out x",
-        "designs": [
-            {"name": "fpu", "asic": {"nand2_equivalents": 1.0, "cmos_nand2_equivalents": 1.0}, "ice40": {}},
-            {"name": "ray_triangle_intersection",
-             "asic": {"nand2_equivalents": 19486.3, "cmos_nand2_equivalents": 19942.0},
-             "ice40": {"device": "hx8k", "package": "ct256", "fmax_median_mhz": 27.5, "median_seed": 2,
-                       "runs": [{"seed": 1, "fmax_mhz": 26.0, "utilization": {"ICESTORM_LC": {"used": 1, "available": 7680}}},
-                                {"seed": 2, "fmax_mhz": 27.5, "utilization": {"ICESTORM_LC": {"used": 5435, "available": 7680}}},
-                                {"seed": 3, "fmax_mhz": 29.0, "utilization": {"ICESTORM_LC": {"used": 3, "available": 7680}}}]}}
-        ]
-    });
-    std::fs::write(&p, report.to_string()).unwrap();
+    // A report in the writer's own schema (`raytri_flow::synth::json`).
+    let mut report = synth_json::Report {
+        invocation: "raytri synth --out x".into(),
+        tools: vec![],
+        cell_areas_nand2: Default::default(),
+        bars: vec![],
+        passed: true,
+        designs: vec![
+            design("fpu", 1.0, 1.0, None, &[]),
+            design("ray_triangle_intersection", 19486.3, 19942.0, Some(2), &[(1, 26.0, 1), (2, 27.5, 5435), (3, 29.0, 3)]),
+        ],
+        commands: vec![],
+    };
+    std::fs::write(&p, serde_json::to_string(&report).unwrap()).unwrap();
     let c = Clock::from_synth_report(&p).unwrap();
     assert_eq!(c.mhz, 27.5);
     let s = c.synth.unwrap();
@@ -168,12 +206,11 @@ fn synth_report_is_read_and_bad_ones_are_named() {
     );
     // No such design, no Fmax, not a report, no file.
     assert!(format!("{:#}", SynthSummary::read(&p, "nope").unwrap_err()).contains("no design `nope`"));
-    let mut no_fmax = report.clone();
-    no_fmax["designs"][1]["ice40"] = serde_json::json!({});
-    std::fs::write(&p, no_fmax.to_string()).unwrap();
+    report.designs[1] = design("ray_triangle_intersection", 1.0, 1.0, None, &[]);
+    std::fs::write(&p, serde_json::to_string(&report).unwrap()).unwrap();
     assert!(format!("{:#}", Clock::from_synth_report(&p).unwrap_err()).contains("no Fmax"));
     std::fs::write(&p, "{}").unwrap();
-    assert!(format!("{:#}", Clock::from_synth_report(&p).unwrap_err()).contains("not a `raytri synth` report"));
+    assert!(format!("{:#}", Clock::from_synth_report(&p).unwrap_err()).contains("not the report.json of this version of `raytri synth`"));
     assert!(format!("{:#}", Clock::from_synth_report(&d.join("none.json")).unwrap_err()).contains("cannot read"));
     assert!(Clock::given(0.0).is_err() && Clock::given(f64::NAN).is_err());
 }
@@ -363,7 +400,7 @@ fn bench_check_catches_a_wrong_engine() {
         "{md}"
     );
     assert!(!md.contains("agree on every answer"));
-    assert_eq!(b.to_json()["all_agree"], false);
+    assert!(!b.to_json().all_agree);
     assert_eq!(b.unavailable().len(), 1);
 }
 

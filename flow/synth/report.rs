@@ -1,7 +1,6 @@
 //! The report of a run: per design area, latches, Fmax and critical path, the
 //! bars, and its Markdown and JSON forms.
 use super::*;
-use serde_json::{json, Value};
 use std::collections::BTreeMap;
 
 // ---------------------------------------------------------------------------
@@ -160,71 +159,97 @@ impl Report {
         self.bars().iter().all(|b| b.pass)
     }
 
-    pub fn to_json(&self) -> Value {
-        let designs: Vec<Value> = self
+    /// The report as `report.json` holds it ([`json::Report`]).
+    pub fn to_json(&self) -> json::Report {
+        let designs = self
             .designs
             .iter()
-            .map(|d| {
-                json!({
-                    "name": d.name,
-                    "verilog_fnv1a64": d.verilog_hash,
-                    "generic": {
-                        "cells_by_type": d.generic_cells,
-                        "cells": d.generic_cells.values().sum::<u64>(),
-                        "latches": d.latches,
-                        "latch_messages": d.latch_messages,
-                        "check_assert_clean": d.check_assert,
-                    },
-                    "asic": {
-                        "library": "synth/cells.lib (raytri_nand2)",
-                        "cells_by_type": d.asic_cells,
-                        "nand2_equivalents": d.nand2,
-                        "nand2_equivalents_flip_flops": d.nand2_flops,
-                        "cmos_transistors": d.transistors,
-                        "cmos_transistors_exact": d.transistors_exact,
-                        "cmos_nand2_equivalents": d.cmos_nand2(),
-                        "hierarchical_nand2_equivalents": d.hier_total,
-                    },
-                    "blocks": d.blocks.iter().map(|b| json!({
-                        "path": b.path, "module": b.module, "depth": b.depth,
-                        "logic": b.logic, "registers": b.regs, "flip_flops": b.flops,
-                        "total": b.total,
-                    })).collect::<Vec<_>>(),
-                    "ice40": {
-                        "device": DEVICE, "package": PACKAGE,
-                        "yosys_cells_by_type": d.ice40_cells,
-                        "port_bits": d.port_bits,
-                        "freq_constraint_mhz": self.options.freq_mhz,
-                        "fmax_median_mhz": d.fmax_median().map(|r| r.fmax_mhz),
-                        "median_seed": d.fmax_median().map(|r| r.seed),
-                        "runs": d.pnr.iter().map(|r| json!({
-                            "seed": r.seed,
-                            "clock": r.clock,
-                            "fmax_mhz": r.fmax_mhz,
-                            "utilization": r.utilization.iter().map(|(k, (u, a))| (k.clone(), json!({"used": u, "available": a}))).collect::<serde_json::Map<_, _>>(),
-                            "critical_path": {
-                                "from": r.path_from, "to": r.path_to, "delay_ns": r.path_ns,
-                                "steps": r.path.iter().map(|(t, s, n, k)| json!({"at_ns": t, "signal": s, "hops": n, "kind": k})).collect::<Vec<_>>(),
+            .map(|d| json::Design {
+                name: d.name.clone(),
+                verilog_fnv1a64: d.verilog_hash.clone(),
+                generic: json::Generic {
+                    cells_by_type: d.generic_cells.clone(),
+                    cells: d.generic_cells.values().sum::<u64>(),
+                    latches: d.latches,
+                    latch_messages: d.latch_messages,
+                    check_assert_clean: d.check_assert,
+                },
+                asic: json::Asic {
+                    library: "synth/cells.lib (raytri_nand2)".into(),
+                    cells_by_type: d.asic_cells.clone(),
+                    nand2_equivalents: d.nand2,
+                    nand2_equivalents_flip_flops: d.nand2_flops,
+                    cmos_transistors: d.transistors,
+                    cmos_transistors_exact: d.transistors_exact,
+                    cmos_nand2_equivalents: d.cmos_nand2(),
+                    hierarchical_nand2_equivalents: d.hier_total,
+                },
+                blocks: d
+                    .blocks
+                    .iter()
+                    .map(|b| json::Block {
+                        path: b.path.clone(),
+                        module: b.module.clone(),
+                        depth: b.depth,
+                        logic: b.logic,
+                        registers: b.regs,
+                        flip_flops: b.flops,
+                        total: b.total,
+                    })
+                    .collect(),
+                ice40: json::Ice40 {
+                    device: DEVICE.into(),
+                    package: PACKAGE.into(),
+                    yosys_cells_by_type: d.ice40_cells.clone(),
+                    port_bits: d.port_bits,
+                    freq_constraint_mhz: self.options.freq_mhz,
+                    fmax_median_mhz: d.fmax_median().map(|r| r.fmax_mhz),
+                    median_seed: d.fmax_median().map(|r| r.seed),
+                    runs: d
+                        .pnr
+                        .iter()
+                        .map(|r| json::Run {
+                            seed: r.seed,
+                            clock: r.clock.clone(),
+                            fmax_mhz: r.fmax_mhz,
+                            utilization: r
+                                .utilization
+                                .iter()
+                                .map(|(k, (u, a))| (k.clone(), json::Used { used: *u, available: *a }))
+                                .collect(),
+                            critical_path: json::CriticalPath {
+                                from: r.path_from.clone(),
+                                to: r.path_to.clone(),
+                                delay_ns: r.path_ns,
+                                steps: r
+                                    .path
+                                    .iter()
+                                    .map(|(t, s, n, k)| json::Step { at_ns: *t, signal: s.clone(), hops: *n, kind: k.clone() })
+                                    .collect(),
                             },
-                            "log": r.log,
-                        })).collect::<Vec<_>>(),
-                    },
-                })
+                            log: r.log.clone(),
+                        })
+                        .collect(),
+                },
             })
             .collect();
-        json!({
-            "invocation": self.invocation,
-            "tools": self.tools.iter().map(|t| json!({"name": t.name, "version": t.version})).collect::<Vec<_>>(),
-            "cell_areas_nand2": self.areas,
-            "bars": self.bars().iter().map(|b| json!({
-                "design": b.design, "what": b.what, "value": b.value, "limit": b.limit, "pass": b.pass
-            })).collect::<Vec<_>>(),
-            "passed": self.passed(),
-            "designs": designs,
-            "commands": self.commands.iter().map(|c| json!({
-                "step": c.step, "cwd": c.cwd, "argv": c.argv, "seconds": c.seconds,
-            })).collect::<Vec<_>>(),
-        })
+        json::Report {
+            invocation: self.invocation.clone(),
+            tools: self.tools.iter().map(|t| json::Tool { name: t.name.clone(), version: t.version.clone() }).collect(),
+            cell_areas_nand2: self.areas.clone(),
+            bars: self
+                .bars()
+                .iter()
+                .map(|b| json::Bar { design: b.design.clone(), what: b.what.clone(), value: b.value, limit: b.limit, pass: b.pass })
+                .collect(),
+            passed: self.passed(),
+            designs,
+            commands: self
+                .commands
+                .iter()
+                .map(|c| json::Command { step: c.step.clone(), cwd: c.cwd.clone(), argv: c.argv.clone(), seconds: c.seconds })
+                .collect(),
+        }
     }
 
     pub fn to_markdown(&self) -> String {
@@ -493,5 +518,155 @@ pub(crate) fn fmt_num(v: f64) -> String {
         format!("{}", v as i64)
     } else {
         format!("{v:.2}")
+    }
+}
+
+/// `report.json`: the schema its writer ([`Report::to_json`]) and its
+/// readers (`raytri throughput`, `raytri report`, `raytri explore`) share.
+/// A field that changes name or type is a compile error on both sides, or
+/// a clear error when an old file is read ([`json::Report::read`]).
+pub mod json {
+    use anyhow::{Context, Result};
+    use serde::{Deserialize, Serialize};
+    use std::collections::BTreeMap;
+    use std::path::Path;
+
+    #[derive(Clone, Debug, Serialize, Deserialize)]
+    pub struct Report {
+        pub invocation: String,
+        pub tools: Vec<Tool>,
+        pub cell_areas_nand2: BTreeMap<String, f64>,
+        pub bars: Vec<Bar>,
+        pub passed: bool,
+        pub designs: Vec<Design>,
+        pub commands: Vec<Command>,
+    }
+
+    impl Report {
+        /// Reads `path`, a `report.json` of `raytri synth`.
+        pub fn read(path: &Path) -> Result<Report> {
+            let text = std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+            serde_json::from_str(&text).with_context(|| {
+                format!(
+                    "{} is not the report.json of this version of `raytri synth` (remake it with `raytri synth --out DIR`)",
+                    path.display()
+                )
+            })
+        }
+
+        /// The design called `name`.
+        pub fn design(&self, name: &str) -> Option<&Design> {
+            self.designs.iter().find(|d| d.name == name)
+        }
+    }
+
+    #[derive(Clone, Debug, Serialize, Deserialize)]
+    pub struct Tool {
+        pub name: String,
+        pub version: String,
+    }
+
+    #[derive(Clone, Debug, Serialize, Deserialize)]
+    pub struct Bar {
+        pub design: String,
+        pub what: String,
+        pub value: f64,
+        pub limit: f64,
+        pub pass: bool,
+    }
+
+    #[derive(Clone, Debug, Serialize, Deserialize)]
+    pub struct Design {
+        pub name: String,
+        pub verilog_fnv1a64: String,
+        pub generic: Generic,
+        pub asic: Asic,
+        pub blocks: Vec<Block>,
+        pub ice40: Ice40,
+    }
+
+    #[derive(Clone, Debug, Serialize, Deserialize)]
+    pub struct Generic {
+        pub cells_by_type: BTreeMap<String, u64>,
+        pub cells: u64,
+        pub latches: u64,
+        pub latch_messages: u64,
+        pub check_assert_clean: bool,
+    }
+
+    #[derive(Clone, Debug, Serialize, Deserialize)]
+    pub struct Asic {
+        pub library: String,
+        pub cells_by_type: BTreeMap<String, u64>,
+        pub nand2_equivalents: f64,
+        pub nand2_equivalents_flip_flops: f64,
+        pub cmos_transistors: u64,
+        pub cmos_transistors_exact: bool,
+        pub cmos_nand2_equivalents: f64,
+        pub hierarchical_nand2_equivalents: f64,
+    }
+
+    #[derive(Clone, Debug, Serialize, Deserialize)]
+    pub struct Block {
+        pub path: String,
+        pub module: String,
+        pub depth: usize,
+        pub logic: f64,
+        pub registers: f64,
+        pub flip_flops: u64,
+        pub total: f64,
+    }
+
+    #[derive(Clone, Debug, Serialize, Deserialize)]
+    pub struct Ice40 {
+        pub device: String,
+        pub package: String,
+        pub yosys_cells_by_type: BTreeMap<String, u64>,
+        pub port_bits: u64,
+        pub freq_constraint_mhz: f64,
+        pub fmax_median_mhz: Option<f64>,
+        pub median_seed: Option<u64>,
+        pub runs: Vec<Run>,
+    }
+
+    #[derive(Clone, Debug, Serialize, Deserialize)]
+    pub struct Run {
+        pub seed: u64,
+        pub clock: String,
+        pub fmax_mhz: f64,
+        pub utilization: BTreeMap<String, Used>,
+        pub critical_path: CriticalPath,
+        pub log: String,
+    }
+
+
+    #[derive(Clone, Debug, Serialize, Deserialize)]
+    pub struct CriticalPath {
+        pub from: String,
+        pub to: String,
+        pub delay_ns: f64,
+        pub steps: Vec<Step>,
+    }
+
+    #[derive(Clone, Debug, Serialize, Deserialize)]
+    pub struct Step {
+        pub at_ns: f64,
+        pub signal: String,
+        pub hops: usize,
+        pub kind: String,
+    }
+
+    #[derive(Clone, Copy, Debug, Serialize, Deserialize)]
+    pub struct Used {
+        pub used: u64,
+        pub available: u64,
+    }
+
+    #[derive(Clone, Debug, Serialize, Deserialize)]
+    pub struct Command {
+        pub step: String,
+        pub cwd: String,
+        pub argv: Vec<String>,
+        pub seconds: f64,
     }
 }

@@ -408,13 +408,10 @@ pub fn run(a: Args) -> Result<()> {
     // Which Verilog the synthesis figures are of (testbench/docs.rs compares
     // these fingerprints with the design as it is now).
     if let Some(p) = &synth_report {
-        let designs: Vec<String> = std::fs::read_to_string(p)
-            .ok()
-            .and_then(|t| serde_json::from_str::<Value>(&t).ok())
-            .and_then(|j| j["designs"].as_array().cloned())
-            .unwrap_or_default()
+        let designs: Vec<String> = raytri_flow::synth::json::Report::read(p)?
+            .designs
             .iter()
-            .filter_map(|d| Some(format!("`{}` {}", d["name"].as_str()?, d["verilog_fnv1a64"].as_str()?)))
+            .map(|d| format!("`{}` {}", d.name, d.verilog_fnv1a64))
             .collect();
         if !designs.is_empty() {
             let _ = writeln!(md, "- {DESIGNS_LINE}{}", designs.join(", "));
@@ -428,7 +425,7 @@ pub fn run(a: Args) -> Result<()> {
         );
     }
     let _ = writeln!(md);
-    md.push_str(&summary(&steps, synth_report.as_deref()));
+    md.push_str(&summary(&steps, synth_report.as_deref())?);
     for (i, st) in steps.iter().enumerate() {
         let _ = writeln!(md, "## {}. {}\n", i + 1, st.title);
         let _ = writeln!(md, "```sh\n{}\n```\n", st.command());
@@ -496,7 +493,7 @@ fn not_run(title: &str, args: Vec<String>, why: &str) -> Step {
 
 /// The headline figures, each with the section and command it comes from,
 /// read from the steps' JSON (nothing typed).
-fn summary(steps: &[Step], synth_report: Option<&Path>) -> String {
+fn summary(steps: &[Step], synth_report: Option<&Path>) -> Result<String> {
     use raytri::figures::throughput::{thesis_asic, SynthSummary, ACCELERATOR};
     use raytri::figures::{si, thousands};
     let mut rows: Vec<[String; 4]> = Vec::new();
@@ -535,12 +532,14 @@ fn summary(steps: &[Step], synth_report: Option<&Path>) -> String {
     if let Some((i, st)) = sec("Throughput") {
         if let Some(j) = &st.json {
             let src = format!("§{i} `{}`", st.command());
-            let lat = &j["latency_by_exit"];
+            let j: raytri::figures::throughput::json::Throughput = serde_json::from_value(j.clone())
+                .with_context(|| format!("{}: not the throughput.json of this version", st.command()))?;
+            let lat = &j.latency_by_exit;
             rows.push([
                 "Latency per exit, cycles (+ 16 load cycles per intersection)".into(),
                 ["parallel", "u", "v", "t", "hit"]
                     .iter()
-                    .map(|e| format!("{e} {}", lat[e]))
+                    .map(|e| format!("{e} {}", lat.get(*e).map_or("?".to_string(), |l| l.to_string())))
                     .collect::<Vec<_>>()
                     .join(", "),
                 format!(
@@ -550,9 +549,9 @@ fn summary(steps: &[Step], synth_report: Option<&Path>) -> String {
                 ),
                 src.clone(),
             ]);
-            let mhz = j["clock_mhz"].as_f64().unwrap_or(0.0);
-            for r in j["rows"].as_array().into_iter().flatten() {
-                let case = r["case"].as_str().unwrap_or("");
+            let mhz = j.clock_mhz;
+            for r in &j.rows {
+                let case = r.case.as_str();
                 if !(case == "best" || case == "worst" || case.starts_with("mean")) {
                     continue;
                 }
@@ -565,8 +564,8 @@ fn summary(steps: &[Step], synth_report: Option<&Path>) -> String {
                     format!("Intersections/s, {case}, stream-bound (compute-bound) at {mhz:.2} MHz"),
                     format!(
                         "{}/s ({}/s)",
-                        si(r["stream_bound_per_s"].as_f64().unwrap_or(0.0)),
-                        si(r["compute_bound_per_s"].as_f64().unwrap_or(0.0))
+                        si(r.stream_bound_per_s),
+                        si(r.compute_bound_per_s)
                     ),
                     thesis,
                     src.clone(),
@@ -577,33 +576,32 @@ fn summary(steps: &[Step], synth_report: Option<&Path>) -> String {
     if let Some((i, st)) = sec("Simulation speed") {
         if let Some(j) = &st.json {
             let src = format!("§{i} `{}`", st.command());
-            for e in j["engines"].as_array().into_iter().flatten() {
-                let name = e["name"].as_str().unwrap_or("?");
-                let value = match e["status"].as_str() {
-                    Some("ran") => format!(
+            let j: raytri::figures::bench::json::Bench = serde_json::from_value(j.clone())
+                .with_context(|| format!("{}: not the bench.json of this version", st.command()))?;
+            for e in &j.engines {
+                let name = e.name.as_str();
+                let value = match (e.status.as_str(), e.intersections_per_s) {
+                    ("ran", Some(rate)) => format!(
                         "{}/s{}{}",
-                        si(e["intersections_per_s"].as_f64().unwrap_or(0.0)),
-                        e["cycles_per_s"]
-                            .as_f64()
-                            .map(|c| format!(", {} cycles/s", si(c)))
-                            .unwrap_or_default(),
+                        si(rate),
+                        e.cycles_per_s.map(|c| format!(", {} cycles/s", si(c))).unwrap_or_default(),
                         if name == "golden" {
                             " (the reference)"
-                        } else if e["agrees"] == true {
+                        } else if e.agrees == Some(true) {
                             ", answers = golden, bit for bit"
                         } else {
                             ", **answers DIFFER from golden**"
                         }
                     ),
-                    Some(s) => format!("**{s}**"),
-                    None => "?".into(),
+                    ("ran", None) => anyhow::bail!("{}: engine {name} ran but has no rate", st.command()),
+                    (s, _) => format!("**{s}**"),
                 };
                 rows.push([format!("Simulation speed, {name}"), value, "–".into(), src.clone()]);
             }
         }
     }
     if rows.is_empty() {
-        return String::new();
+        return Ok(String::new());
     }
     let mut o =
         String::from("## Summary\n\n| figure | this design | the thesis (cited) | made by |\n|---|---:|---:|---|\n");
@@ -611,7 +609,7 @@ fn summary(steps: &[Step], synth_report: Option<&Path>) -> String {
         let _ = writeln!(o, "| {} | {} | {} | {} |", r[0], r[1], r[2], r[3]);
     }
     o.push_str("\nEach figure is read from the JSON of the command in its row (section §N below).\n\n");
-    o
+    Ok(o)
 }
 
 /// The design-space section from an existing `raytri explore` table (read

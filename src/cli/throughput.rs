@@ -87,7 +87,7 @@ pub fn run(a: Args) -> Result<()> {
 }
 
 /// Writes `v` as pretty JSON to `path`, creating its folder.
-pub fn write_json(path: &std::path::Path, v: &serde_json::Value) -> Result<()> {
+pub fn write_json<T: serde::Serialize>(path: &std::path::Path, v: &T) -> Result<()> {
     if let Some(d) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(d).with_context(|| format!("cannot create {}", d.display()))?;
     }

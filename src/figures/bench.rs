@@ -23,7 +23,7 @@ use raytri_sim::rti_cases;
 use raytri_spec::{Request, Response};
 use anyhow::Result;
 use rand::SeedableRng;
-use serde_json::{json, Value};
+
 use std::fmt::Write as _;
 use std::time::{Duration, Instant};
 
@@ -541,45 +541,124 @@ impl Bench {
         o
     }
 
-    pub fn to_json(&self) -> Value {
-        json!({
-            "vectors": self.vectors,
-            "seed": self.seed,
-            "generator": "raytri_sim::rti_cases::random_mix",
-            "runs": self.runs,
-            "exits": model::Exit::ALL.iter().zip(self.exits).map(|(e, n)| (e.name().to_string(), json!(n))).collect::<serde_json::Map<_, _>>(),
-            "all_agree": self.all_agree(),
-            "engines": self.results.iter().map(|r| {
-                let mut v = json!({"name": r.name, "what": r.what});
-                match &r.outcome {
-                    Outcome::Ran { build, runs, cpu, cycles, startup, agreement } => {
-                        let m = median(runs).expect("runs");
-                        v["cpu_seconds"] = json!(cpu);
-                        v["intersections_per_cpu_s"] = json!(median(cpu).filter(|c| *c > 0.0).map(|c| self.vectors as f64 / c));
-                        v["status"] = json!("ran");
-                        v["one_request_seconds"] = json!(startup);
-                        v["build_seconds"] = match build {
-                            Build::None => Value::Null,
-                            Build::Cold(d) | Build::Cached(d) => json!(d.as_secs_f64()),
-                        };
-                        v["build"] = json!(match build { Build::None => "none", Build::Cold(_) => "cold", Build::Cached(_) => "cached" });
-                        v["run_seconds"] = json!(runs);
-                        v["median_seconds"] = json!(m);
-                        v["intersections_per_s"] = json!(self.vectors as f64 / m);
-                        v["cycles_per_run"] = json!(cycles);
-                        v["cycles_per_s"] = json!(cycles.map(|c| c as f64 / m));
-                        v["answers_differ"] = json!(agreement.answers.len());
-                        v["latencies_differ"] = json!(agreement.latencies.len());
-                        v["answer_count_wrong"] = json!(agreement.count);
-                        v["agrees"] = json!(agreement.ok());
-                        v["first_mismatch"] = json!(agreement.answers.first().or(agreement.latencies.first()).map(|m| m.to_string()));
+    /// The table as `bench.json` holds it ([`json::Bench`]).
+    pub fn to_json(&self) -> json::Bench {
+        json::Bench {
+            vectors: self.vectors,
+            seed: self.seed,
+            generator: "raytri_sim::rti_cases::random_mix".into(),
+            runs: self.runs,
+            exits: model::Exit::ALL.iter().zip(self.exits).map(|(e, n)| (e.name().to_string(), n as u64)).collect(),
+            all_agree: self.all_agree(),
+            engines: self
+                .results
+                .iter()
+                .map(|r| {
+                    let mut v = json::Engine { name: r.name.clone(), what: r.what.clone(), status: String::new(), ..Default::default() };
+                    match &r.outcome {
+                        Outcome::Ran { build, runs, cpu, cycles, startup, agreement } => {
+                            let m = median(runs).expect("runs");
+                            v.status = "ran".into();
+                            v.cpu_seconds = Some(cpu.clone());
+                            v.intersections_per_cpu_s = median(cpu).filter(|c| *c > 0.0).map(|c| self.vectors as f64 / c);
+                            v.one_request_seconds = *startup;
+                            v.build_seconds = match build {
+                                Build::None => None,
+                                Build::Cold(d) | Build::Cached(d) => Some(d.as_secs_f64()),
+                            };
+                            v.build = Some(
+                                match build {
+                                    Build::None => "none",
+                                    Build::Cold(_) => "cold",
+                                    Build::Cached(_) => "cached",
+                                }
+                                .into(),
+                            );
+                            v.run_seconds = Some(runs.clone());
+                            v.median_seconds = Some(m);
+                            v.intersections_per_s = Some(self.vectors as f64 / m);
+                            v.cycles_per_run = *cycles;
+                            v.cycles_per_s = cycles.map(|c| c as f64 / m);
+                            v.answers_differ = Some(agreement.answers.len());
+                            v.latencies_differ = Some(agreement.latencies.len());
+                            v.answer_count_wrong = agreement.count;
+                            v.agrees = Some(agreement.ok());
+                            v.first_mismatch = agreement.answers.first().or(agreement.latencies.first()).map(|m| m.to_string());
+                        }
+                        Outcome::Unavailable(why) => {
+                            v.status = "unavailable".into();
+                            v.reason = Some(why.clone());
+                        }
+                        Outcome::Failed(e) => {
+                            v.status = "failed".into();
+                            v.error = Some(e.clone());
+                        }
                     }
-                    Outcome::Unavailable(why) => { v["status"] = json!("unavailable"); v["reason"] = json!(why); }
-                    Outcome::Failed(e) => { v["status"] = json!("failed"); v["error"] = json!(e); }
-                }
-                v
-            }).collect::<Vec<_>>(),
-        })
+                    v
+                })
+                .collect(),
+        }
+    }
+}
+
+/// `bench.json`: the schema its writer ([`Bench::to_json`]) and its reader
+/// (`raytri report`) share. An engine's figures are there when it ran
+/// (`status` "ran"), its `reason` or `error` when not.
+pub mod json {
+    use serde::{Deserialize, Serialize};
+    use std::collections::BTreeMap;
+
+    #[derive(Clone, Debug, Serialize, Deserialize)]
+    pub struct Bench {
+        pub vectors: usize,
+        pub seed: u64,
+        pub generator: String,
+        pub runs: usize,
+        pub exits: BTreeMap<String, u64>,
+        pub all_agree: bool,
+        pub engines: Vec<Engine>,
+    }
+
+    #[derive(Clone, Debug, Default, Serialize, Deserialize)]
+    pub struct Engine {
+        pub name: String,
+        pub what: String,
+        /// "ran", "unavailable" or "failed".
+        pub status: String,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub reason: Option<String>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub error: Option<String>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub build: Option<String>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub build_seconds: Option<f64>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub run_seconds: Option<Vec<f64>>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub median_seconds: Option<f64>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub cpu_seconds: Option<Vec<f64>>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub intersections_per_s: Option<f64>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub intersections_per_cpu_s: Option<f64>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub one_request_seconds: Option<f64>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub cycles_per_run: Option<u64>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub cycles_per_s: Option<f64>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub answers_differ: Option<usize>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub latencies_differ: Option<usize>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub answer_count_wrong: Option<usize>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub agrees: Option<bool>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        pub first_mismatch: Option<String>,
     }
 }
 

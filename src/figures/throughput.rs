@@ -32,8 +32,8 @@ use raytri_golden::cycle;
 use raytri_golden::model::Exit;
 use crate::render::{scene, trace};
 use raytri_sim::dut::Backend;
-use anyhow::{anyhow, bail, Context, Result};
-use serde_json::{json, Value};
+use anyhow::{anyhow, bail, Result};
+
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -115,68 +115,30 @@ pub struct SynthSummary {
 }
 
 impl SynthSummary {
-    /// Reads design `design` from a `raytri synth` report.json.
+    /// Reads design `design` from a `raytri synth` report.json (its schema:
+    /// `raytri_flow::synth::json`, shared with the writer).
     pub fn read(path: &Path, design: &str) -> Result<SynthSummary> {
-        let text = std::fs::read_to_string(path).with_context(|| {
-            format!(
-                "cannot read the synthesis report {} (make one with `raytri synth --out DIR`)",
-                path.display()
-            )
+        let r = raytri_flow::synth::json::Report::read(path)?;
+        let d = r.design(design).ok_or_else(|| {
+            let names: Vec<&str> = r.designs.iter().map(|d| d.name.as_str()).collect();
+            anyhow!("{}: no design `{design}` (it has: {})", path.display(), names.join(", "))
         })?;
-        let v: Value = serde_json::from_str(&text).with_context(|| {
-            format!(
-                "{} is not JSON (is it the report.json of `raytri synth`?)",
-                path.display()
-            )
-        })?;
-        let designs = v["designs"].as_array().ok_or_else(|| {
-            anyhow!(
-                "{}: no `designs` list: not a `raytri synth` report.json",
-                path.display()
-            )
-        })?;
-        let d = designs.iter().find(|d| d["name"] == design).ok_or_else(|| {
-            let names: Vec<&str> = designs.iter().filter_map(|d| d["name"].as_str()).collect();
-            anyhow!(
-                "{}: no design `{design}` (it has: {})",
-                path.display(),
-                names.join(", ")
-            )
-        })?;
-        let ice = &d["ice40"];
-        let num = |x: &Value, what: &str| {
-            x.as_f64()
-                .ok_or_else(|| anyhow!("{}: `{what}` missing", path.display()))
-        };
-        let seeds: Vec<(u64, f64)> = ice["runs"]
-            .as_array()
-            .map(|a| {
-                a.iter()
-                    .filter_map(|r| Some((r["seed"].as_u64()?, r["fmax_mhz"].as_f64()?)))
-                    .collect()
-            })
-            .unwrap_or_default();
-        let median_seed = ice["median_seed"].as_u64();
-        let lcs = ice["runs"].as_array().and_then(|a| {
-            let r = a.iter().find(|r| r["seed"].as_u64() == median_seed)?;
-            let u = &r["utilization"]["ICESTORM_LC"];
-            Some((u["used"].as_u64()?, u["available"].as_u64()?))
-        });
+        let ice = &d.ice40;
+        let lcs = ice
+            .runs
+            .iter()
+            .find(|run| Some(run.seed) == ice.median_seed)
+            .and_then(|run| run.utilization.get("ICESTORM_LC"))
+            .map(|u| (u.used, u.available));
         Ok(SynthSummary {
             design: design.to_string(),
-            invocation: v["invocation"].as_str().unwrap_or("raytri synth").to_string(),
-            device: format!(
-                "{} {}",
-                ice["device"].as_str().unwrap_or("?").to_uppercase(),
-                ice["package"].as_str().unwrap_or("")
-            )
-            .trim()
-            .to_string(),
-            fmax_mhz: ice["fmax_median_mhz"].as_f64(),
-            seeds,
+            invocation: r.invocation.clone(),
+            device: format!("{} {}", ice.device.to_uppercase(), ice.package).trim().to_string(),
+            fmax_mhz: ice.fmax_median_mhz,
+            seeds: ice.runs.iter().map(|run| (run.seed, run.fmax_mhz)).collect(),
             lcs,
-            nand2: num(&d["asic"]["nand2_equivalents"], "asic.nand2_equivalents")?,
-            cmos_nand2: num(&d["asic"]["cmos_nand2_equivalents"], "asic.cmos_nand2_equivalents")?,
+            nand2: d.asic.nand2_equivalents,
+            cmos_nand2: d.asic.cmos_nand2_equivalents,
         })
     }
 }
@@ -588,40 +550,164 @@ impl Throughput {
         c
     }
 
-    pub fn to_json(&self) -> Value {
+    /// The figures as `throughput.json` holds them ([`json::Throughput`]).
+    pub fn to_json(&self) -> json::Throughput {
         let f = self.clock.mhz;
-        json!({
-            "clock_mhz": f,
-            "clock_source": self.clock.source,
-            "load_cycles": cycle::LOAD_CYCLES,
-            "latency_by_exit": Exit::ALL.iter().map(|&e| (e.name().to_string(), json!(cycle::latency(&self.config, e)))).collect::<serde_json::Map<_, _>>(),
-            "synth": self.clock.synth.as_ref().map(|s| json!({
-                "design": s.design, "invocation": s.invocation, "device": s.device,
-                "fmax_median_mhz": s.fmax_mhz, "seeds": s.seeds.iter().map(|(k, m)| json!({"seed": k, "fmax_mhz": m})).collect::<Vec<_>>(),
-                "logic_cells": s.lcs.map(|(u, a)| json!({"used": u, "available": a})),
-                "nand2_equivalents": s.nand2, "cmos_nand2_equivalents": s.cmos_nand2,
-            })),
-            "scenes": self.mixes.iter().map(|m| json!({
-                "label": m.label, "short": m.short, "command": m.command, "rays": m.rays, "tests": m.tests(),
-                "tests_by_exit": Exit::ALL.iter().zip(m.counts).map(|(e, n)| (e.name().to_string(), json!(n))).collect::<serde_json::Map<_, _>>(),
-                "mean_latency": m.mean_latency(&self.config),
-            })).collect::<Vec<_>>(),
-            "rows": self.rows.iter().map(|r| json!({
-                "case": r.case, "what": r.what, "latency_cycles": r.latency,
-                "stream_cycles": r.stream_cycles(),
-                "compute_bound_per_s": r.compute_per_s(f),
-                "stream_bound_per_s": r.stream_per_s(f),
-                "stream_bound_per_s_at_thesis_clock": r.stream_per_s(thesis_asic::MHZ),
-            })).collect::<Vec<_>>(),
-            "thesis": {
-                "mhz": thesis_asic::MHZ,
-                "worst": {"cycles": thesis_asic::WORST_CYCLES, "us": thesis_asic::WORST_US, "per_s": thesis_asic::WORST_PER_S},
-                "best": {"cycles_approx": thesis_asic::BEST_CYCLES, "us": thesis_asic::BEST_US, "per_s": thesis_asic::BEST_PER_S},
-                "gate_equivalents": thesis_asic::GATE_EQUIVALENTS, "area_mm2": thesis_asic::AREA_MM2, "power_mw": thesis_asic::POWER_MW,
-                "table_11": TABLE_11.iter().map(|t| json!({"item": t.item, "work": t.work, "rays_per_s": t.rays_per_s, "printed": t.printed, "fom": t.fom})).collect::<Vec<_>>(),
+        let by_exit = |v: &dyn Fn(Exit) -> u64| Exit::ALL.iter().map(|&e| (e.name().to_string(), v(e))).collect();
+        json::Throughput {
+            clock_mhz: f,
+            clock_source: self.clock.source.clone(),
+            load_cycles: cycle::LOAD_CYCLES,
+            latency_by_exit: by_exit(&|e| cycle::latency(&self.config, e) as u64),
+            synth: self.clock.synth.as_ref().map(|s| json::Synth {
+                design: s.design.clone(),
+                invocation: s.invocation.clone(),
+                device: s.device.clone(),
+                fmax_median_mhz: s.fmax_mhz,
+                seeds: s.seeds.iter().map(|&(seed, fmax_mhz)| json::Seed { seed, fmax_mhz }).collect(),
+                logic_cells: s.lcs.map(|(used, available)| json::Used { used, available }),
+                nand2_equivalents: s.nand2,
+                cmos_nand2_equivalents: s.cmos_nand2,
+            }),
+            scenes: self
+                .mixes
+                .iter()
+                .map(|m| json::Scene {
+                    label: m.label.clone(),
+                    short: m.short.clone(),
+                    command: m.command.clone(),
+                    rays: m.rays,
+                    tests: m.tests(),
+                    tests_by_exit: Exit::ALL.iter().zip(m.counts).map(|(e, n)| (e.name().to_string(), n)).collect(),
+                    mean_latency: m.mean_latency(&self.config),
+                })
+                .collect(),
+            rows: self
+                .rows
+                .iter()
+                .map(|r| json::Row {
+                    case: r.case.clone(),
+                    what: r.what.clone(),
+                    latency_cycles: r.latency,
+                    stream_cycles: r.stream_cycles(),
+                    compute_bound_per_s: r.compute_per_s(f),
+                    stream_bound_per_s: r.stream_per_s(f),
+                    stream_bound_per_s_at_thesis_clock: r.stream_per_s(thesis_asic::MHZ),
+                })
+                .collect(),
+            thesis: json::Thesis {
+                mhz: thesis_asic::MHZ,
+                worst: json::Case { cycles: thesis_asic::WORST_CYCLES, us: thesis_asic::WORST_US, per_s: thesis_asic::WORST_PER_S },
+                best: json::Case { cycles: thesis_asic::BEST_CYCLES, us: thesis_asic::BEST_US, per_s: thesis_asic::BEST_PER_S },
+                gate_equivalents: thesis_asic::GATE_EQUIVALENTS,
+                area_mm2: thesis_asic::AREA_MM2,
+                power_mw: thesis_asic::POWER_MW,
+                table_11: TABLE_11
+                    .iter()
+                    .map(|t| json::Table11 {
+                        item: t.item,
+                        work: t.work.into(),
+                        rays_per_s: t.rays_per_s,
+                        printed: t.printed.into(),
+                        fom: t.fom.map(String::from),
+                    })
+                    .collect(),
             },
-            "caption": self.caption(),
-        })
+            caption: self.caption(),
+        }
+    }
+}
+
+/// `throughput.json`: the schema its writer ([`Throughput::to_json`]) and
+/// its reader (`raytri report`) share.
+pub mod json {
+    use serde::{Deserialize, Serialize};
+    use std::collections::BTreeMap;
+
+    #[derive(Clone, Debug, Serialize, Deserialize)]
+    pub struct Throughput {
+        pub clock_mhz: f64,
+        pub clock_source: String,
+        pub load_cycles: u32,
+        pub latency_by_exit: BTreeMap<String, u64>,
+        pub synth: Option<Synth>,
+        pub scenes: Vec<Scene>,
+        pub rows: Vec<Row>,
+        pub thesis: Thesis,
+        pub caption: String,
+    }
+
+    #[derive(Clone, Debug, Serialize, Deserialize)]
+    pub struct Synth {
+        pub design: String,
+        pub invocation: String,
+        pub device: String,
+        pub fmax_median_mhz: Option<f64>,
+        pub seeds: Vec<Seed>,
+        pub logic_cells: Option<Used>,
+        pub nand2_equivalents: f64,
+        pub cmos_nand2_equivalents: f64,
+    }
+
+    #[derive(Clone, Copy, Debug, Serialize, Deserialize)]
+    pub struct Seed {
+        pub seed: u64,
+        pub fmax_mhz: f64,
+    }
+
+    #[derive(Clone, Copy, Debug, Serialize, Deserialize)]
+    pub struct Used {
+        pub used: u64,
+        pub available: u64,
+    }
+
+    #[derive(Clone, Debug, Serialize, Deserialize)]
+    pub struct Scene {
+        pub label: String,
+        pub short: String,
+        pub command: String,
+        pub rays: u64,
+        pub tests: u64,
+        pub tests_by_exit: BTreeMap<String, u64>,
+        pub mean_latency: f64,
+    }
+
+    #[derive(Clone, Debug, Serialize, Deserialize)]
+    pub struct Row {
+        pub case: String,
+        pub what: String,
+        pub latency_cycles: f64,
+        pub stream_cycles: f64,
+        pub compute_bound_per_s: f64,
+        pub stream_bound_per_s: f64,
+        pub stream_bound_per_s_at_thesis_clock: f64,
+    }
+
+    #[derive(Clone, Debug, Serialize, Deserialize)]
+    pub struct Thesis {
+        pub mhz: f64,
+        pub worst: Case,
+        pub best: Case,
+        pub gate_equivalents: f64,
+        pub area_mm2: f64,
+        pub power_mw: f64,
+        pub table_11: Vec<Table11>,
+    }
+
+    #[derive(Clone, Copy, Debug, Serialize, Deserialize)]
+    pub struct Case {
+        pub cycles: u64,
+        pub us: f64,
+        pub per_s: f64,
+    }
+
+    #[derive(Clone, Debug, Serialize, Deserialize)]
+    pub struct Table11 {
+        pub item: u32,
+        pub work: String,
+        pub rays_per_s: f64,
+        pub printed: String,
+        pub fom: Option<String>,
     }
 }
 
