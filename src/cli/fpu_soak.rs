@@ -8,8 +8,10 @@
 //! with the handshake monitored every cycle, and compares each result and
 //! flag set bit for bit with Berkeley SoftFloat (and the CPU's `f32`).
 //! Prints a progress bar, the throughput and every mismatch (the first
-//! 20 in full); exits with status 1 if there is any. Three stages overlap:
-//! generating chunk k+1, simulating chunk k, scoring chunk k−1.
+//! 20 in full); exits with status 1 if there is any. The chunks run on
+//! every core (rayon; `--threads`), each generated, simulated and scored on
+//! its own, and are summed in chunk order: the result does not depend on
+//! the number of threads.
 //!
 //! SoftFloat is the oracle, so this command is only in a binary built with
 //! the cargo feature `softfloat` (its build needs CMake); the default binary
@@ -52,6 +54,9 @@ pub struct Args {
     /// Cases per operation and simulator run
     #[arg(long, value_name = "N", default_value_t = 200_000)]
     pub chunk: u64,
+    /// Worker threads [default: one per core]
+    #[arg(long, value_name = "N")]
+    pub threads: Option<usize>,
     /// No progress bar (for logs)
     #[arg(long)]
     pub quiet: bool,
@@ -83,13 +88,15 @@ mod soak {
     use raytri_sim::fpu_cases::{self, OPS};
     use raytri_sim::fpu_driver::{self, Schedule};
     use raytri_sim::fpu_score::{self, Mismatch, KEEP};
-    use std::path::PathBuf;
+    use rayon::prelude::*;
     use std::time::Instant;
 
-    struct Chunk {
+    /// What one chunk gave: its index, its score, and its schedule if it failed
+    /// (for the VCD of the first failure).
+    struct Scored {
         index: u64,
-        sched: Schedule,
-        vectors: PathBuf,
+        rep: fpu_score::Report,
+        failed: Option<Schedule>,
     }
 
     pub fn run(a: Args) -> Result<()> {
@@ -127,12 +134,13 @@ mod soak {
         let chunks = a.ops.div_ceil(a.chunk);
         let total = a.ops * ops.len() as u64;
         println!(
-            "fpu-soak: {} random cases per op ({}) on {}, seed {}, {} chunks",
+            "fpu-soak: {} random cases per op ({}) on {}, seed {}, {} chunks on {} threads",
             a.ops,
             ops.iter().map(|&o| op_name(o)).collect::<Vec<_>>().join(" "),
             backend.name(),
             a.seed,
-            chunks
+            chunks,
+            a.threads.unwrap_or_else(rayon::current_num_threads)
         );
         let pb = if a.quiet {
             ProgressBar::hidden()
@@ -156,36 +164,46 @@ mod soak {
         let mut cycles = 0u64;
         let mut first_failure: Option<(u64, Schedule, fpu_score::Report)> = None;
 
-        // Stage 1 (a thread): generates chunk k+1 and writes its vectors.
-        let (tx, rx) = std::sync::mpsc::sync_channel::<Result<Chunk>>(0);
-        let gen_ops = ops.clone();
-        let (seed, chunk, n, gen_dir) = (a.seed, a.chunk, a.ops, dir.clone());
-        let write_files = bench.is_some();
-        let producer = std::thread::spawn(move || {
-            for index in 0..chunks {
-                let per_op = chunk.min(n - index * chunk) as usize;
-                let cases = fpu_cases::random_mix(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ index, &gen_ops, per_op);
-                let sched = Schedule::packed(&cases);
-                let vectors = gen_dir.join(format!("vectors-{}.txt", index % 3));
-                let r = if write_files {
-                    fpu_driver::write_vector_file(&sched, &vectors)
-                } else {
-                    Ok(())
-                };
-                let msg = r.map(|_| Chunk { index, sched, vectors });
-                if tx.send(msg).is_err() {
-                    return;
+        // Each chunk on its own (generate, simulate, score), on every core.
+        // SoftFloat keeps its flags in a global: the scoring takes turns.
+        let oracle = std::sync::Mutex::new(());
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(a.threads.unwrap_or(0)).build()?;
+        let (seed, chunk, n) = (a.seed, a.chunk, a.ops);
+        let one = |index: u64| -> Result<Scored> {
+            let per_op = chunk.min(n - index * chunk) as usize;
+            let cases = fpu_cases::random_mix(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ index, &ops, per_op);
+            let sched = Schedule::packed(&cases);
+            let log = match &bench {
+                Some(b) => {
+                    let vectors = dir.join(format!("vectors-{index}.txt"));
+                    let out = dir.join(format!("log-{index}.txt"));
+                    fpu_driver::write_vector_file(&sched, &vectors)?;
+                    let log = fpu_driver::spawn_verilog_file(b, &vectors, &out)?.wait(b)?;
+                    let _ = std::fs::remove_file(&vectors);
+                    let _ = std::fs::remove_file(&out);
+                    log
                 }
+                None => fpu_driver::run_native(&sched, None)?,
+            };
+            let chk = fpu_driver::check(&sched, &log);
+            let rep = {
+                let _turn = oracle.lock().unwrap_or_else(|e| e.into_inner());
+                fpu_score::score(backend, &sched, &chk)
+            };
+            pb.inc(sched.ops() as u64);
+            if rep.total_mismatches + rep.total_protocol > 0 {
+                pb.set_message("MISMATCHES");
             }
-        });
-        // Stage 2 (a child process): the simulator runs chunk k while stage 3
-        // (here) scores chunk k-1.
-        let mut score = |c: &Chunk, log: fpu_driver::Log| {
-            let chk = fpu_driver::check(&c.sched, &log);
-            let rep = fpu_score::score(backend, &c.sched, &chk);
+            let failed = (!rep.ok()).then_some(sched);
+            Ok(Scored { index, rep, failed })
+        };
+        let scored: Vec<Scored> = pool.install(|| (0..chunks).into_par_iter().map(one).collect::<Result<Vec<_>>>())?;
+        // Summed in chunk order.
+        for c in scored {
+            let rep = c.rep;
             cycles += rep.cycles;
-            for (c, r) in checked.iter_mut().zip(rep.checked) {
-                *c += r;
+            for (k, r) in checked.iter_mut().zip(rep.checked) {
+                *k += r;
             }
             total_mismatches += rep.total_mismatches;
             total_protocol += rep.total_protocol;
@@ -200,40 +218,10 @@ mod soak {
                     protocol.push(format!("chunk {} cycle {}: {}", c.index, e.cycle, e.what));
                 }
             }
-            if !rep.ok() && first_failure.is_none() {
-                first_failure = Some((c.index, c.sched.clone(), rep.clone()));
-            }
-            pb.inc(c.sched.ops() as u64);
-            if total_mismatches + total_protocol > 0 {
-                pb.set_message(format!("{} MISMATCHES", total_mismatches + total_protocol));
-            }
-        };
-        let mut running: Option<(Chunk, fpu_driver::PendingRun)> = None;
-        for msg in rx {
-            let c = msg?;
-            match &bench {
-                Some(b) => {
-                    let out = dir.join(format!("log-{}.txt", c.index % 2));
-                    let run = fpu_driver::spawn_verilog_file(b, &c.vectors, &out)?;
-                    if let Some((prev, prun)) = running.take() {
-                        let log = prun.wait(b)?;
-                        score(&prev, log);
-                    }
-                    running = Some((c, run));
-                }
-                None => {
-                    let log = fpu_driver::run_native(&c.sched, None)?;
-                    score(&c, log);
-                }
+            if let (Some(sched), None) = (c.failed, &first_failure) {
+                first_failure = Some((c.index, sched, rep.clone()));
             }
         }
-        if let (Some(b), Some((prev, prun))) = (&bench, running.take()) {
-            let log = prun.wait(b)?;
-            score(&prev, log);
-        }
-        producer
-            .join()
-            .map_err(|_| anyhow::anyhow!("generator thread panicked"))?;
         pb.finish_and_clear();
         let secs = t0.elapsed().as_secs_f64();
         let n_checked: u64 = checked.iter().sum();
