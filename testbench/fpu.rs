@@ -416,3 +416,22 @@ fn emitted_verilog_has_no_reserved_words() {
     assert_eq!(verilog::reserved_word_declarations("  reg  [31:0] small;\n").len(), 1);
 }
 
+
+/// `raytri fpu-soak` on several threads checks every case it generates and
+/// sums the chunks whatever their number: the same counts and cycles on one
+/// thread and on two.
+#[test]
+fn fpu_soak_counts_every_case_on_any_number_of_threads() {
+    let run = |threads: &str| {
+        let o = common::run_raytri(&["fpu-soak", "--ops", "300", "--chunk", "70", "--sim", "native", "--quiet", "--threads", threads]);
+        let out = String::from_utf8_lossy(&o.stdout).to_string();
+        assert!(o.status.success(), "fpu-soak failed:\n{out}\n{}", String::from_utf8_lossy(&o.stderr));
+        let checked = out.lines().find(|l| l.starts_with("checked: ")).unwrap_or_else(|| panic!("{out}")).to_string();
+        assert!(out.contains("mismatches: 0; protocol errors: 0; oracle disagreements: 0"), "{out}");
+        checked
+    };
+    let one = run("1");
+    assert_eq!(one, "checked: add 300, sub 300, mul 300, div 300, cmp 300 (1500 cases, ".to_string() + one.split(", ").last().unwrap());
+    assert_eq!(run("2"), one, "the chunks summed differently on two threads");
+    println!("fpu-soak: {one} on 1 and on 2 threads");
+}
