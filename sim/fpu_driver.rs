@@ -13,11 +13,12 @@
 //!
 //! [`check`] is the monitor: it replays the sequencer on the logged ready
 //! pulses to recover each start cycle, then requires exactly one `ready_o`
-//! pulse per operation, in cycle start + L (L from the FPU's documented
-//! latency table), none elsewhere, outputs held between results, cleared by
+//! pulse per operation, in cycle start + L (L from the latency table of the
+//! schedule's FPU configuration, `FpuConfig::latency`), none elsewhere, outputs held between results, cleared by
 //! reset, and no result for operations a reset cancelled. It returns each
 //! operation's result and flags for the scoreboard.
-use crate::rtl::fpu::{op, Fpu, DIV_INTERVAL, LATENCY};
+use crate::config::FpuConfig;
+use crate::rtl::fpu::{op, Fpu};
 use crate::sim::dut::Backend;
 use crate::sim::native::Clocked;
 use crate::sim::verilog::{self, Bench, Compiled, Simulator};
@@ -62,28 +63,52 @@ impl Issue {
     }
 }
 
-/// Documented latency of `op` (cycles from start to `ready_o`).
-pub fn latency(op: u8) -> u64 {
-    LATENCY[(op & 7) as usize] as u64
+/// Documented latency of `op` on the FPU of `cfg` (cycles from start to `ready_o`).
+pub fn latency(cfg: FpuConfig, op: u8) -> u64 {
+    cfg.latency(op & 7) as u64
 }
 
-/// A sequence of issues.
+/// A sequence of issues, for the FPU of one configuration (its latencies
+/// and overlap rules; the drivers build that FPU).
 #[derive(Clone, Debug, Default)]
 pub struct Schedule {
     pub issues: Vec<Issue>,
+    pub fpu: FpuConfig,
 }
 
 impl Schedule {
     /// Every case started by the simple protocol: when the previous result is ready.
     pub fn sequential(cases: &[(u8, u32, u32)]) -> Self {
-        Schedule { issues: cases.iter().map(|&(op, a, b)| Issue { when: When::AfterReady(0), op, a, b }).collect() }
+        Schedule {
+            issues: cases.iter().map(|&(op, a, b)| Issue { when: When::AfterReady(0), op, a, b }).collect(),
+            fpu: FpuConfig::default(),
+        }
+    }
+
+    /// The same schedule for the FPU of `cfg`. Only a schedule whose
+    /// timing does not depend on the latencies (`sequential`, or one that
+    /// `check_legal` accepts for `cfg`) keeps its meaning.
+    pub fn on(mut self, cfg: FpuConfig) -> Self {
+        self.fpu = cfg;
+        self
+    }
+
+    /// Latency of `op` on this schedule's FPU.
+    pub fn latency(&self, op: u8) -> u64 {
+        latency(self.fpu, op)
     }
 
     /// Every case started as early as the FPU's overlap rules allow, in
-    /// order: one a cycle where pipelined, divisions `DIV_INTERVAL` apart,
-    /// and never two results due in the same cycle. For a batch of one
-    /// operation this is streaming at the documented rate.
+    /// order: one a cycle where pipelined, divisions `div_interval` apart,
+    /// and never two results due in the same cycle, on the default FPU. For a
+    /// batch of one operation this is streaming at the documented rate.
     pub fn packed(cases: &[(u8, u32, u32)]) -> Self {
+        Self::packed_on(FpuConfig::default(), cases)
+    }
+
+    /// [`Self::packed`] for the FPU of `cfg`.
+    pub fn packed_on(cfg: FpuConfig, cases: &[(u8, u32, u32)]) -> Self {
+        let latency = |op| latency(cfg, op);
         let mut issues = Vec::with_capacity(cases.len());
         let mut due: std::collections::HashSet<u64> = Default::default();
         let mut t: u64 = 0; // start cycle of the previous issue (relative)
@@ -91,7 +116,7 @@ impl Schedule {
         for &(op, a, b) in cases {
             let mut s = t + 1;
             loop {
-                let div_ok = op != op::DIV || last_div.is_none_or(|d| s >= d + DIV_INTERVAL as u64);
+                let div_ok = op != op::DIV || last_div.is_none_or(|d| s >= d + cfg.div_interval() as u64);
                 if div_ok && !due.contains(&(s + latency(op))) {
                     break;
                 }
@@ -106,10 +131,10 @@ impl Schedule {
             issues.push(Issue { when: When::After(gap), op, a, b });
             t = s;
         }
-        Schedule { issues }
+        Schedule { issues, fpu: cfg }
     }
 
-    /// Appends another schedule.
+    /// Appends another schedule (for the same FPU).
     pub fn extend(&mut self, other: Schedule) {
         self.issues.extend(other.issues);
     }
@@ -121,7 +146,7 @@ impl Schedule {
 
     /// Checks the schedule against the FPU's overlap rules, on the timeline
     /// the documented latencies give: no two results due in one cycle, two
-    /// divisions at least `DIV_INTERVAL` apart, gaps in range.
+    /// divisions at least `div_interval` apart, gaps in range.
     pub fn check_legal(&self) -> Result<()> {
         for (i, is) in self.issues.iter().enumerate() {
             match is.when {
@@ -139,14 +164,15 @@ impl Schedule {
             if nominal.cancelled[i] {
                 continue;
             }
-            let d = s + latency(is.op);
+            let d = s + self.latency(is.op);
             if let Some(j) = due.insert(d, i) {
                 bail!("issues {j} and {i} would both be due in cycle {d}: rule (1) of the FPU header");
             }
             if is.op == op::DIV {
                 if let Some((ld, j)) = last_div {
-                    if s < ld + DIV_INTERVAL as u64 {
-                        bail!("divisions {j} and {i} start {} cycles apart (< {DIV_INTERVAL})", s - ld);
+                    let interval = self.fpu.div_interval() as u64;
+                    if s < ld + interval {
+                        bail!("divisions {j} and {i} start {} cycles apart (< {interval})", s - ld);
                     }
                 }
                 last_div = Some((s, i));
@@ -290,7 +316,7 @@ fn nominal_timeline(s: &Schedule) -> Timeline {
         match seq.step(cycle, ready) {
             Action::Start(i) => {
                 starts[i] = Some(cycle);
-                due.entry(cycle + latency(s.issues[i].op)).or_default().push(i);
+                due.entry(cycle + s.latency(s.issues[i].op)).or_default().push(i);
                 outstanding.push(i);
             }
             Action::Reset(i) => {
@@ -361,10 +387,11 @@ impl Log {
     }
 }
 
-/// Runs `sched` through the native Rust-HDL simulation of [`Fpu`], with the
-/// rules of [`Sequencer`]; optionally writes a VCD of the whole run.
+/// Runs `sched` through the native Rust-HDL simulation of [`Fpu`] (of the
+/// schedule's configuration), with the rules of [`Sequencer`]; optionally
+/// writes a VCD of the whole run.
 pub fn run_native(sched: &Schedule, vcd: Option<&Path>) -> Result<Log> {
-    let mut sim = Clocked::new(Fpu::default());
+    let mut sim = Clocked::new(Fpu::new(sched.fpu));
     if let Some(p) = vcd {
         if let Some(d) = p.parent() {
             std::fs::create_dir_all(d)?;
@@ -518,7 +545,7 @@ pub fn check(sched: &Schedule, log: &Log) -> Checked {
                     what: format!(
                         "no ready_o in cycle {cycle} = start {} + latency {}",
                         out.starts[i].unwrap_or(0),
-                        latency(sched.issues[i].op)
+                        sched.latency(sched.issues[i].op)
                     ),
                 }),
             }
@@ -532,7 +559,7 @@ pub fn check(sched: &Schedule, log: &Log) -> Checked {
         match seq.step(cycle, ready) {
             Action::Start(i) => {
                 out.starts[i] = Some(cycle);
-                let d = cycle + latency(sched.issues[i].op);
+                let d = cycle + sched.latency(sched.issues[i].op);
                 if let Some(j) = due.insert(d, i) {
                     out.errors.push(ProtocolError {
                         issue: Some(i),
@@ -588,21 +615,26 @@ pub const VERILATOR_WAIVERS: &str = include_str!("../synth/lint.vlt");
 /// The FPU testbench.
 pub const FPU_TB: &str = include_str!("tb/fpu_tb.v");
 
-/// The FPU testbench with the emitted `fpu.v`.
-pub fn fpu_bench(trace: bool) -> Bench {
+/// The FPU testbench with the emitted `fpu.v` of configuration `cfg`.
+pub fn fpu_bench(cfg: FpuConfig, trace: bool) -> Bench {
+    let name = if cfg == FpuConfig::default() {
+        "fpu_tb".to_string()
+    } else {
+        format!("fpu_tb-d{}-b{}", cfg.depth, cfg.div_bits)
+    };
     Bench {
-        name: "fpu_tb".into(),
+        name,
         top: "fpu_tb".into(),
-        sources: vec![("fpu_tb.v".into(), FPU_TB.into()), ("fpu.v".into(), crate::rtl::emit::fpu_verilog())],
+        sources: vec![("fpu_tb.v".into(), FPU_TB.into()), ("fpu.v".into(), crate::rtl::emit::fpu_verilog_of(cfg))],
         verilator_config: vec![("lint.vlt".into(), VERILATOR_WAIVERS.into())],
         defines: vec![],
         trace,
     }
 }
 
-/// The FPU testbench built for `sim` (cached).
-pub fn build_fpu_bench(sim: Simulator, trace: bool) -> Result<Compiled> {
-    verilog::build(sim, &fpu_bench(trace))
+/// The FPU testbench of configuration `cfg` built for `sim` (cached).
+pub fn build_fpu_bench(cfg: FpuConfig, sim: Simulator, trace: bool) -> Result<Compiled> {
+    verilog::build(sim, &fpu_bench(cfg, trace))
 }
 
 /// Writes the vector file of `sched` to `path`.
@@ -684,7 +716,7 @@ pub fn run(backend: Backend, sched: &Schedule, name: &str, vcd: Option<&Path>) -
     match (backend, backend.simulator()) {
         (Backend::Native, _) => run_native(sched, vcd),
         (_, Some(sim)) => {
-            let bench = build_fpu_bench(sim, vcd.is_some() && sim == Simulator::Verilator)?;
+            let bench = build_fpu_bench(sched.fpu, sim, vcd.is_some() && sim == Simulator::Verilator)?;
             run_verilog(&bench, sched, &run_dir(&format!("{name}-{}", sim.name())), vcd)
         }
         _ => bail!("the FPU runs on a simulator (native, icarus, verilator), not on {backend}: its oracles are in src/golden/fpu_ref.rs"),

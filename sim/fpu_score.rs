@@ -191,7 +191,7 @@ pub fn write_mismatch_vcd(backend: Backend, sched: &Schedule, rep: &Report, tag:
             f.when = When::AfterReady(0);
         }
     }
-    let window = Schedule { issues };
+    let window = Schedule { issues, fpu: sched.fpu };
     let is = sched.issues[idx];
     let dir = crate::sim::verilog::target_dir().join("fpu-mismatch");
     let mut out = Vec::new();

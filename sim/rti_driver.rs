@@ -17,7 +17,6 @@ use super::native::Clocked;
 use super::verilated::{self, PortId};
 use super::verilog::{self, Bench, Compiled};
 use crate::rtl::accel::{RayTriangleIntersection, State};
-use crate::rtl::fpu::{DIV_INTERVAL, LATENCY};
 use anyhow::{bail, Context, Result};
 use std::collections::BTreeMap;
 use std::io::Write;
@@ -272,13 +271,13 @@ impl Invariants {
                 viol(format!("FPU started in state {state:?}"));
             }
             let op = u.fpu.op_i.val().index() as u8;
-            let d = cycle + LATENCY[op as usize] as u64;
+            let d = cycle + crate::config::DEFAULT.fpu.latency(op) as u64;
             if let Some(other) = self.due.insert(d, op) {
                 viol(format!("op {op} result due at cycle {d} together with op {other}"));
             }
             if op == 3 {
                 if let Some(l) = self.last_div {
-                    if cycle - l < DIV_INTERVAL as u64 {
+                    if cycle - l < crate::config::DEFAULT.fpu.div_interval() as u64 {
                         viol(format!("div {} cycles after the previous one", cycle - l));
                     }
                 }

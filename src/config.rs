@@ -53,6 +53,17 @@ impl FpuConfig {
         }
     }
 
+    /// [`Self::latency`] of every operation code 0‥7.
+    pub const fn latencies(&self) -> [u32; 8] {
+        let mut l = [0; 8];
+        let mut op = 0;
+        while op < 8 {
+            l[op] = self.latency(op as u8);
+            op += 1;
+        }
+        l
+    }
+
     /// Minimum distance between the starts of two divisions: the divider
     /// takes a new one in the cycle after its last.
     pub const fn div_interval(&self) -> u32 {
@@ -130,6 +141,13 @@ pub fn preset(name: &str) -> Result<Config> {
             let all: Vec<&str> = PRESETS.iter().map(|c| c.name).collect();
             bail!("unknown configuration `{name}`; the presets are: {}", all.join(", "))
         }
+    }
+}
+
+impl Default for FpuConfig {
+    /// The default configuration's FPU.
+    fn default() -> FpuConfig {
+        DEFAULT.fpu
     }
 }
 

@@ -42,12 +42,13 @@ fn readme_latency_tables_are_the_design_ones() {
         "README's register-file size is not the schedule's ({} words)",
         s.regs_used
     );
+    let fpu = raytri::config::DEFAULT.fpu;
     assert!(
-        readme.contains(&format!("divisions are {}\ncycles apart", raytri::rtl::fpu::DIV_INTERVAL))
-            || readme.contains(&format!("divisions are {} cycles apart", raytri::rtl::fpu::DIV_INTERVAL)),
+        readme.contains(&format!("divisions are {}\ncycles apart", fpu.div_interval()))
+            || readme.contains(&format!("divisions are {} cycles apart", fpu.div_interval())),
         "README's division interval is not the FPU's"
     );
-    for (code, &l) in raytri::rtl::fpu::LATENCY.iter().enumerate().take(5) {
+    for (code, &l) in fpu.latencies().iter().enumerate().take(5) {
         let line = readme
             .lines()
             .find(|x| x.starts_with(&format!("| {code} |")))

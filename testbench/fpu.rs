@@ -12,6 +12,13 @@
 //! resets mid-operation), proptest properties (native). Each run prints its
 //! vector count per op and simulator.
 //!
+//! Every other FPU configuration the presets use (`src/config.rs`: depth 3
+//! or 4, divider of 1, 2 or 4 bits a cycle; [`OTHER_FPUS`]) runs a smaller
+//! version of the same sets (`configs::*`: directed, random, sequential and
+//! a grid sample) on native, Verilator and an Icarus sample, with the
+//! monitor taking latencies and the division interval from that
+//! configuration.
+//!
 //! Also: the oracles against each other, the monitor against injected
 //! faults, the emitted Verilog against reserved words, Yosys synthesis with
 //! no latch, and Verilator `--lint-only -Wall`.
@@ -20,6 +27,7 @@ mod common;
 use common::{present, seed, strategies, tool_present, verify};
 use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
+use raytri::config::FpuConfig;
 use raytri::golden::fpu_ref::{self, op};
 use raytri::sim::fpu_cases::{self, Case, OPS};
 use raytri::sim::dut::Backend;
@@ -40,16 +48,25 @@ fn grid_schedule(op: u8) -> Schedule {
 }
 
 fn random_schedule() -> Schedule {
-    Schedule::packed(&fpu_cases::random_mix(seed(1), &OPS, RANDOM_PER_OP))
+    random_schedule_on(FpuConfig::default(), RANDOM_PER_OP)
+}
+
+/// `per_op` random cases per op, as densely as the FPU of `cfg` allows.
+fn random_schedule_on(cfg: FpuConfig, per_op: usize) -> Schedule {
+    Schedule::packed_on(cfg, &fpu_cases::random_mix(seed(1), &OPS, per_op))
 }
 
 /// Random cases (reserved op codes too) through the start-on-ready protocol,
 /// with random idle gaps after each result.
 fn sequential_schedule() -> Schedule {
+    sequential_schedule_on(FpuConfig::default(), SEQUENTIAL_PER_OP)
+}
+
+fn sequential_schedule_on(cfg: FpuConfig, per_op: usize) -> Schedule {
     let mut rng = StdRng::seed_from_u64(seed(2) ^ 0x5EC);
     let ops = [0, 1, 2, 3, 4, 5, 6, 7];
-    let cases = fpu_cases::random_mix(seed(2), &ops, SEQUENTIAL_PER_OP);
-    let mut s = Schedule::sequential(&cases);
+    let cases = fpu_cases::random_mix(seed(2), &ops, per_op);
+    let mut s = Schedule::sequential(&cases).on(cfg);
     for is in s.issues.iter_mut() {
         is.when = When::AfterReady([0, 0, 0, 1, 2, 5][rng.gen_range(0..6)]);
     }
@@ -58,9 +75,13 @@ fn sequential_schedule() -> Schedule {
 
 /// Directed cases sequentially, then streamed, then reset scenarios.
 fn directed_schedule() -> Schedule {
+    directed_schedule_on(FpuConfig::default())
+}
+
+fn directed_schedule_on(cfg: FpuConfig) -> Schedule {
     let cases: Vec<Case> = fpu_cases::directed().iter().map(|d| (d.op, d.a, d.b)).collect();
-    let mut s = Schedule::sequential(&cases);
-    let mut streamed = Schedule::packed(&cases);
+    let mut s = Schedule::sequential(&cases).on(cfg);
+    let mut streamed = Schedule::packed_on(cfg, &cases);
     streamed.issues[0].when = When::AfterReady(0);
     s.extend(streamed);
     let op = |when, op, a, b| Issue { when, op, a, b };
@@ -84,7 +105,7 @@ fn directed_schedule() -> Schedule {
         op(When::AfterReady(0), op::DIV, three, one),
         // Reset in the very cycle a division is due.
         op(When::AfterReady(0), op::DIV, one, three),
-        rst(16, 1),
+        rst(cfg.latency(op::DIV), 1),
         op(When::AfterReady(0), op::ADD, three, three),
     ]);
     s
@@ -106,9 +127,9 @@ fn icarus_sample(s: Schedule) -> Schedule {
     }
     let picked: Vec<Issue> = s.issues.iter().step_by(ICARUS_EVERY).copied().collect();
     if picked.iter().any(|i| matches!(i.when, When::After(_))) {
-        Schedule::packed(&picked.iter().map(|i| (i.op, i.a, i.b)).collect::<Vec<_>>())
+        Schedule::packed_on(s.fpu, &picked.iter().map(|i| (i.op, i.a, i.b)).collect::<Vec<_>>())
     } else {
-        Schedule { issues: picked }
+        Schedule { issues: picked, fpu: s.fpu }
     }
 }
 
@@ -150,6 +171,73 @@ per_backend!(grid_cmp, "grid cmp", grid_schedule(op::CMP));
 per_backend!(random, "random", random_schedule());
 per_backend!(sequential, "sequential", sequential_schedule());
 per_backend!(directed, "directed", directed_schedule());
+
+/// The FPUs of the presets other than the default one (`src/config.rs`:
+/// `small` depth 3 / 1 bit, `fast` depth 4 / 4 bits), and depth 4 with
+/// today's 2-bit divider.
+const OTHER_FPUS: [FpuConfig; 3] = [
+    FpuConfig { depth: 3, div_bits: 1 },
+    FpuConfig { depth: 4, div_bits: 4 },
+    FpuConfig { depth: 4, div_bits: 2 },
+];
+/// Random cases per op for each other configuration (the default runs
+/// [`RANDOM_PER_OP`]).
+const CONFIG_RANDOM_PER_OP: usize = 2_000;
+/// Start-on-ready cases per op code for each other configuration.
+const CONFIG_SEQUENTIAL_PER_OP: usize = 100;
+/// Every `CONFIG_GRID_EVERY`-th case of each op's grid, streamed, for each
+/// other configuration (prime to the grid's side, like [`ICARUS_EVERY`]).
+const CONFIG_GRID_EVERY: usize = 11;
+
+/// The sets one other configuration runs: directed (with its resets),
+/// random, sequential, and a sample of every op's grid.
+fn config_sets(cfg: FpuConfig) -> Vec<(String, Schedule)> {
+    let tag = format!("d{}-b{}", cfg.depth, cfg.div_bits);
+    let grid: Vec<Case> = OPS.iter().flat_map(|&op| fpu_cases::grid(op).into_iter().step_by(CONFIG_GRID_EVERY)).collect();
+    vec![
+        (format!("{tag} directed"), directed_schedule_on(cfg)),
+        (format!("{tag} random"), random_schedule_on(cfg, CONFIG_RANDOM_PER_OP)),
+        (format!("{tag} sequential"), sequential_schedule_on(cfg, CONFIG_SEQUENTIAL_PER_OP)),
+        (format!("{tag} grid-sample"), Schedule::packed_on(cfg, &grid)),
+    ]
+}
+
+macro_rules! per_config {
+    ($name:ident, $cfg:expr) => {
+        mod $name {
+            use super::*;
+            fn run(be: Backend) {
+                if present(be) {
+                    for (label, s) in config_sets($cfg) {
+                        assert_eq!(s.fpu, $cfg);
+                        if be == Backend::Icarus {
+                            verify(&format!("{label}-sample"), be, &icarus_sample(s));
+                        } else {
+                            verify(&label, be, &s);
+                        }
+                    }
+                }
+            }
+            #[test]
+            fn native() {
+                run(Backend::Native)
+            }
+            #[test]
+            fn icarus() {
+                run(Backend::Icarus)
+            }
+            #[test]
+            fn verilator() {
+                run(Backend::Verilator)
+            }
+        }
+    };
+}
+
+// The other configurations (the `configs_` prefix selects them all).
+per_config!(configs_d3_b1, OTHER_FPUS[0]);
+per_config!(configs_d4_b4, OTHER_FPUS[1]);
+per_config!(configs_d4_b2, OTHER_FPUS[2]);
 
 #[test]
 fn grid_is_testfloat_level1_sized() {
@@ -274,6 +362,7 @@ fn monitor_detects_injected_faults() {
             Issue { when: When::AfterReady(0), op: op::ADD, a: 0, b: 0 },
             Issue { when: When::After(2), op: op::CMP, a: 0, b: 0 },
         ],
+        fpu: FpuConfig::default(),
     };
     assert!(clash.check_legal().is_err());
 }
@@ -316,7 +405,13 @@ fn packed_schedules_stream_at_documented_rates() {
     }
     let s = Schedule::packed(&[(op::DIV, 0, 0); 10]);
     assert_eq!(s.issues[0].when, When::After(1));
-    assert!(s.issues[1..].iter().all(|i| i.when == When::After(raytri::rtl::fpu::DIV_INTERVAL)));
+    assert!(s.issues[1..].iter().all(|i| i.when == When::After(FpuConfig::default().div_interval())));
+    for cfg in OTHER_FPUS {
+        let s = Schedule::packed_on(cfg, &[(op::DIV, 0, 0); 10]);
+        assert!(s.issues[1..].iter().all(|i| i.when == When::After(cfg.div_interval())), "{cfg:?}");
+        let s = Schedule::packed_on(cfg, &[(op::MUL, 0, 0); 10]);
+        assert!(s.issues.iter().all(|i| i.when == When::After(1)), "{cfg:?}");
+    }
     // Mixed: add in cycle 1 (due 4), compare in 2 (due 3); a compare in 3
     // would be due with the add, so it waits until 4.
     let s = Schedule::packed(&[(op::ADD, 0, 0), (op::CMP, 0, 0), (op::CMP, 0, 0)]);
@@ -389,7 +484,7 @@ fn verilog_path_detects_a_planted_bug() {
         1,
         "mutation site {site:?} not found once in fpu.v: update this test to the rounder's emitted round-up condition"
     );
-    let mut bench = fpu_driver::fpu_bench(false);
+    let mut bench = fpu_driver::fpu_bench(FpuConfig::default(), false);
     bench.name = "fpu_tb_mutant".into();
     bench.sources[1].1 = good.replace(site, "(guard & sticky)");
     let compiled = verilog::build(sim, &bench).unwrap();

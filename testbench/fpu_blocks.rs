@@ -10,8 +10,12 @@
 //!   and flags equal SoftFloat's on values the cores produce, result equals
 //!   the host's rounding on arbitrary far-path inputs, and special cases pass
 //!   through;
-//! - `Divider`: its timing (`DIV_CYCLES`), the integer quotient with sticky
-//!   bit, the value against SoftFloat's quotient, restart and reset.
+//! - `MulProducts` → `MulSum` (the 4-stage FPU's product, split over two
+//!   stages): their result equals `MulCore`'s bit for bit, and so rounds to
+//!   SoftFloat's product;
+//! - `Divider` at 1, 2 and 4 bits a cycle: its timing (`div_cycles` of its
+//!   configuration), the integer quotient with sticky bit, the value against
+//!   SoftFloat's quotient, restart and reset.
 //!
 //! The cores and the rounder are fed from a model of the unpacked form
 //! written here from `unpack.rs`' documented contract, not from the
@@ -26,7 +30,8 @@ use raytri::rtl::fpu::mul::MulCore;
 use raytri::rtl::fpu::round::Round;
 use raytri::rtl::fpu::round_prep::RoundPrep;
 use raytri::rtl::fpu::unpack::Unpack;
-use raytri::rtl::fpu::DIV_CYCLES;
+use raytri::config::FpuConfig;
+use raytri::rtl::fpu::mul_split::{MulProducts, MulSum};
 use raytri::sim::fpu_cases::{self, PAIR_KINDS, SPECIALS};
 use raytri::sim::native::{settle, Clocked};
 use rand::rngs::StdRng;
@@ -214,6 +219,30 @@ fn mul_core_product_rounds_to_softfloat() {
     println!("mul core: {} pairs", ps.len());
 }
 
+/// The split product (`MulProducts`, then `MulSum` on its four partial
+/// products, as the 4-stage FPU registers them) equals `MulCore` in sign,
+/// exponent and significand, so it rounds to SoftFloat's product too.
+#[test]
+fn split_product_equals_mul_core_and_rounds_to_softfloat() {
+    let (mut core, mut pp, mut sum) = (MulCore::default(), MulProducts::default(), MulSum::default());
+    let ps = pairs(op::MUL, common::seed(7));
+    for &(a, b) in &ps {
+        let want_core = mul_core(&mut core, a, b);
+        set_operands!(pp, a, b);
+        settle(&mut pp);
+        sum.ll_i.next = pp.ll_o.val();
+        sum.lh_i.next = pp.lh_o.val();
+        sum.hl_i.next = pp.hl_o.val();
+        sum.hh_i.next = pp.hh_o.val();
+        settle(&mut sum);
+        let got = (pp.sign_o.val(), from_exp10(pp.exp_o.val().to_u32()), sum.sig_o.val().to_u32());
+        assert_eq!(got, want_core, "mul {a:#010x} {b:#010x}: split product (sign, exp, sig) vs MulCore");
+        let (want, _) = fpu_ref::softfloat(op::MUL, a, b);
+        assert_eq!(round_host(value(got.0, got.1, got.2, 26)), want, "mul {a:#010x} {b:#010x}: split product's value");
+    }
+    println!("split product (MulProducts + MulSum): {} pairs", ps.len());
+}
+
 /// The rounder with its three `RoundPrep`s, wired as in the FPU.
 #[derive(Default)]
 struct Rounder {
@@ -299,10 +328,25 @@ fn round_of_any_far_path_value_is_the_host_rounding() {
     }
 }
 
-/// One division on the divider: starts it with `a`, `b` (finite, non-zero),
-/// checks `busy_o`/`done_o` every cycle, returns (sign, exp, sig) of the
-/// done cycle and the special-case fields it carried.
-fn divide(sim: &mut Clocked<Divider>, a: u32, b: u32, sp: (bool, u32, u8)) -> ((bool, i32, u32), (bool, u32, u8)) {
+/// The dividers tested: 1, 2 (today) and 4 quotient bits a cycle.
+const DIVIDERS: [FpuConfig; 3] = [
+    FpuConfig { depth: 3, div_bits: 1 },
+    FpuConfig { depth: 3, div_bits: 2 },
+    FpuConfig { depth: 3, div_bits: 4 },
+];
+
+/// One division on the divider of `cfg`: starts it with `a`, `b` (finite,
+/// non-zero), checks `busy_o`/`done_o` every cycle against `cfg.div_cycles()`,
+/// returns (sign, exp, sig) of the done cycle and the special-case fields it carried.
+fn divide(
+    cfg: FpuConfig,
+    sim: &mut Clocked<Divider>,
+    a: u32,
+    b: u32,
+    sp: (bool, u32, u8),
+) -> ((bool, i32, u32), (bool, u32, u8)) {
+    #[allow(non_snake_case)]
+    let DIV_CYCLES = cfg.div_cycles();
     let (sa, ea, ma) = unpacked(a);
     let (sb, eb, mb) = unpacked(b);
     let u = &mut sim.uut;
@@ -344,13 +388,20 @@ fn divide(sim: &mut Clocked<Divider>, a: u32, b: u32, sp: (bool, u32, u8)) -> ((
 
 #[test]
 fn divider_quotient_timing_and_value() {
-    let mut sim = Clocked::new(Divider::default());
+    for cfg in DIVIDERS {
+        divider_quotient_timing_and_value_of(cfg);
+    }
+}
+
+fn divider_quotient_timing_and_value_of(cfg: FpuConfig) {
+    let mut sim = Clocked::new(Divider::new(cfg));
     let mut rng = StdRng::seed_from_u64(common::seed(6));
     let mut ps = pairs(op::DIV, common::seed(6));
-    ps.truncate(4000);
+    // 4000 divisions at 2 bits a cycle; the same number of cycles at the others.
+    ps.truncate(4000 * 14 / cfg.div_cycles() as usize);
     for &(a, b) in &ps {
         let sp = (rng.gen(), rng.gen(), rng.gen::<u8>() & 0x1F);
-        let ((s, e, q), sp_out) = divide(&mut sim, a, b, sp);
+        let ((s, e, q), sp_out) = divide(cfg, &mut sim, a, b, sp);
         let (ma, mb) = (unpacked(a).2 as u64, unpacked(b).2 as u64);
         let exact = (ma << 27) / mb | ((ma << 27) % mb != 0) as u64;
         assert_eq!(q as u64, exact, "{a:#010x} / {b:#010x}: quotient with sticky");
@@ -358,12 +409,20 @@ fn divider_quotient_timing_and_value() {
         let (want, _) = fpu_ref::softfloat(op::DIV, a, b);
         assert_eq!(round_host(value(s, e, q, 26)), want, "{a:#010x} / {b:#010x}: value of sign {s} exp {e} sig {q:#09x}");
     }
-    println!("divider: {} divisions", ps.len());
+    println!("divider, {} bits a cycle ({} cycles): {} divisions", cfg.div_bits, cfg.div_cycles(), ps.len());
 }
 
 #[test]
 fn divider_restarts_and_resets() {
-    let mut sim = Clocked::new(Divider::default());
+    for cfg in DIVIDERS {
+        divider_restarts_and_resets_of(cfg);
+    }
+}
+
+fn divider_restarts_and_resets_of(cfg: FpuConfig) {
+    #[allow(non_snake_case)]
+    let DIV_CYCLES = cfg.div_cycles();
+    let mut sim = Clocked::new(Divider::new(cfg));
     let (a, b, c, d) = (0x3F80_0000, 0x4040_0000, 0x40A0_0000, 0x3FC0_0000); // 1/3, then 5/1.5
     let run = |sim: &mut Clocked<Divider>, x: u32, y: u32, start: bool, rst: bool| {
         let u = &mut sim.uut;

@@ -23,9 +23,9 @@ pub enum FpuOp {
 }
 
 impl FpuOp {
-    /// Latency in cycles, from `rtl::fpu::LATENCY`.
+    /// Latency in cycles on the default configuration's FPU.
     pub fn latency(self) -> u32 {
-        crate::rtl::fpu::LATENCY[self as usize]
+        crate::config::DEFAULT.fpu.latency(self as u8)
     }
 }
 

@@ -329,7 +329,7 @@ impl Placer<'_> {
             let mut t = ready;
             loop {
                 let div_ok = o.op != FpuOp::Div
-                    || divs.iter().all(|&d| t.abs_diff(d) >= crate::rtl::fpu::DIV_INTERVAL);
+                    || divs.iter().all(|&d| t.abs_diff(d) >= crate::config::DEFAULT.fpu.div_interval());
                 if !taken(&issue_taken, t) && !taken(&due_taken, t + self.lat[i]) && div_ok {
                     break;
                 }

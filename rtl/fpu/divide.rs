@@ -1,12 +1,14 @@
-//! `Divider` — iterative significand division for div, 2 quotient bits a cycle.
+//! `Divider` — iterative significand division for div, 1, 2 or 4 quotient
+//! bits a cycle ([`crate::config::FpuConfig::div_bits`]).
 //!
-//! Restoring radix-2 division, two steps per clock. Started by `start_i`
-//! (the cycle the operation sits in pipeline stage S1), it runs
-//! [`DIV_CYCLES`] = 14 cycles — the first with `start_i` high, then 13 with
-//! `busy_o` high — and in the last one raises `done_o` for one cycle with the
-//! result on its outputs, which the FPU forwards to the shared rounder. The
-//! FPU's division latency and interval (`fpu.rs`) and the counter's last
-//! value below are derived from `DIV_CYCLES`.
+//! Restoring radix-2 division, `div_bits` steps per clock. Started by
+//! `start_i` (the cycle the operation sits in pipeline stage S1), it runs
+//! [`FpuConfig::div_cycles`] = 28 / `div_bits` cycles (28, 14 or 7) — the
+//! first with `start_i` high, then the others with `busy_o` high — and in the
+//! last one raises `done_o` for one cycle with the result on its outputs,
+//! which the FPU forwards to the shared rounder. The FPU's division latency
+//! and interval and the counter's last value below are derived from the same
+//! [`FpuConfig`] (`src/config.rs`).
 //!
 //! With normalised significands `a, b ∈ [2^23, 2^24)` and partial remainder
 //! `r₀ = a`, each step takes `q = (r ≥ b)`, `r ← 2·(r − q·b)`; the
@@ -17,21 +19,16 @@
 //!
 //! Special-case results ride along unchanged (`sp_*`), so every division has
 //! the same latency. A `start_i` while busy restarts the unit.
+//!
+//! Structure per configuration (`parts.rs`): steps 1 and 2 (`q1`/`r1`,
+//! `q2`/`r2`) as ever; 4 bits a cycle adds steps 3 and 4; 1 bit a cycle has
+//! step 1 only, and a 5-bit counter `cnt5` for its 28 cycles in place of the
+//! 4-bit `cnt`. The 2-bit divider is the statements it always was.
+use super::parts::{self, connect_dffs, Opt};
+use crate::config::FpuConfig;
 use crate::rtl::prelude::*;
 
-/// Quotient bits produced: 24 of the significand, 2 guard bits, and bit 27
-/// for a ≥ b (`sig_o` layout above).
-pub const QUOTIENT_BITS: u32 = 28;
-/// Quotient bits per cycle (restoring steps per clock).
-pub const BITS_PER_CYCLE: u32 = 2;
-/// Cycles of one division, the first one included.
-pub const DIV_CYCLES: u32 = QUOTIENT_BITS / BITS_PER_CYCLE;
-/// Value of `cnt` in the last cycle.
-const LAST_COUNT: u64 = DIV_CYCLES as u64 - 1;
-const _: () = assert!(LAST_COUNT < 16, "cnt is 4 bits wide");
-const _: () = assert!(QUOTIENT_BITS % BITS_PER_CYCLE == 0 && BITS_PER_CYCLE == 2, "the update below does 2 steps");
-
-#[derive(LogicBlock, Default)]
+#[derive(LogicBlock)]
 pub struct Divider {
     pub clk: Signal<In, Clock>,
     pub rst: Signal<In, Bit>,
@@ -44,7 +41,7 @@ pub struct Divider {
     pub sp_i: Signal<In, Bit>,
     pub sp_bits_i: Signal<In, Bits<32>>,
     pub sp_flags_i: Signal<In, Bits<5>>,
-    /// Iterations 2‥14 in progress.
+    /// Iterations 2‥`div_cycles` in progress.
     pub busy_o: Signal<Out, Bit>,
     /// Last iteration: the outputs below are valid this cycle.
     pub done_o: Signal<Out, Bit>,
@@ -55,13 +52,14 @@ pub struct Divider {
     pub sp_bits_o: Signal<Out, Bits<32>>,
     pub sp_flags_o: Signal<Out, Bits<5>>,
     // Invariants: `busy` is high from the cycle after a start until the last
-    // cycle (cnt = LAST_COUNT), and low after a reset; `cnt` counts the
-    // cycles of the division, 1 in the cycle after the start. While busy,
-    // `rem` is the partial remainder r < 2·dvs (26 bits suffice), `dvs` the
-    // divisor b ∈ [2^23, 2^24), `quo` the quotient bits so far, two per
-    // cycle; `sign`…`sp_flags` hold the operation's other fields unchanged.
+    // cycle (cnt = last_count), and low after a reset; `cnt` (`cnt5` at 1
+    // bit a cycle) counts the cycles of the division, 1 in the cycle after
+    // the start. While busy, `rem` is the partial remainder r < 2·dvs (26
+    // bits suffice), `dvs` the divisor b ∈ [2^23, 2^24), `quo` the quotient
+    // bits so far, `div_bits` per cycle; `sign`…`sp_flags` hold the
+    // operation's other fields unchanged.
     busy: DFF<Bit>,
-    cnt: DFF<Bits<4>>,
+    cnt: Opt<DFF<Bits<4>>>,
     rem: DFF<Bits<26>>,
     dvs: DFF<Bits<26>>,
     quo: DFF<Bits<28>>,
@@ -74,17 +72,169 @@ pub struct Divider {
     d_in: Signal<Local, Bits<26>>,
     q_in: Signal<Local, Bits<28>>,
     q1: Signal<Local, Bit>,
-    q2: Signal<Local, Bit>,
+    q2: Opt<Signal<Local, Bit>>,
     r1: Signal<Local, Bits<26>>,
-    r2: Signal<Local, Bits<26>>,
+    r2: Opt<Signal<Local, Bits<26>>>,
     q_next: Signal<Local, Bits<28>>,
-    last_count: Param<LAST_COUNT, 4>,
+    /// Value of `cnt` in the last cycle: `div_cycles − 1`.
+    last_count: Opt<Constant<Bits<4>>>,
+    // 4 bits a cycle: steps 3 and 4.
+    q3: Opt<Signal<Local, Bit>>,
+    q4: Opt<Signal<Local, Bit>>,
+    r3: Opt<Signal<Local, Bits<26>>>,
+    r4: Opt<Signal<Local, Bits<26>>>,
+    // 1 bit a cycle: 28 cycles, a 5-bit counter.
+    cnt5: Opt<DFF<Bits<5>>>,
+    last_count5: Opt<Constant<Bits<5>>>,
+    _bits: u32,
+}
+
+impl Divider {
+    /// The divider of `cfg`: `cfg.div_bits` quotient bits a cycle (1, 2 or 4).
+    pub fn new(cfg: FpuConfig) -> Divider {
+        let k = cfg.div_bits;
+        assert!(matches!(k, 1 | 2 | 4), "the divider retires 1, 2 or 4 quotient bits a cycle, not {k}");
+        assert_eq!(crate::config::QUOTIENT_BITS % k, 0);
+        let last = cfg.div_cycles() as u64 - 1;
+        let wide = last >= 16;
+        assert!(last < 32, "cnt5 is 5 bits wide");
+        Divider {
+            clk: Default::default(),
+            rst: Default::default(),
+            start_i: Default::default(),
+            a_sig_i: Default::default(),
+            b_sig_i: Default::default(),
+            sign_i: Default::default(),
+            exp_i: Default::default(),
+            sp_i: Default::default(),
+            sp_bits_i: Default::default(),
+            sp_flags_i: Default::default(),
+            busy_o: Default::default(),
+            done_o: Default::default(),
+            sign_o: Default::default(),
+            exp_o: Default::default(),
+            sig_o: Default::default(),
+            sp_o: Default::default(),
+            sp_bits_o: Default::default(),
+            sp_flags_o: Default::default(),
+            busy: Default::default(),
+            cnt: Opt::when(!wide),
+            rem: Default::default(),
+            dvs: Default::default(),
+            quo: Default::default(),
+            sign: Default::default(),
+            exp: Default::default(),
+            sp: Default::default(),
+            sp_bits: Default::default(),
+            sp_flags: Default::default(),
+            r_in: Default::default(),
+            d_in: Default::default(),
+            q_in: Default::default(),
+            q1: Default::default(),
+            q2: Opt::when(k >= 2),
+            r1: Default::default(),
+            r2: Opt::when(k >= 2),
+            q_next: Default::default(),
+            last_count: if wide { Opt::none() } else { Opt::some(Constant::new(last.into())) },
+            q3: Opt::when(k == 4),
+            q4: Opt::when(k == 4),
+            r3: Opt::when(k == 4),
+            r4: Opt::when(k == 4),
+            cnt5: Opt::when(wide),
+            last_count5: if wide { Opt::some(Constant::new(last.into())) } else { Opt::none() },
+            _bits: k,
+        }
+    }
+
+    /// The registers, in the order the 2-bit divider always set them up.
+    fn dff_names(&self) -> Vec<&'static str> {
+        let cnt = if self.cnt.is_some() { "cnt" } else { "cnt5" };
+        vec!["busy", cnt, "rem", "dvs", "quo", "sign", "exp", "sp", "sp_bits", "sp_flags"]
+    }
+
+    /// The pieces of the logic in order (see `parts.rs`), as their numbers.
+    fn pieces(&self) -> Vec<usize> {
+        let mut v = vec![0, 1];
+        v.extend(match self._bits {
+            1 => vec![21],
+            2 => vec![2, 22],
+            _ => vec![2, 3, 4, 24],
+        });
+        v.push(5);
+        v.push(if self.cnt.is_some() { 6 } else { 26 });
+        v.push(7);
+        v.push(self._bits as usize + 30);
+        v
+    }
+}
+
+impl Default for Divider {
+    /// Today's divider: 2 bits a cycle.
+    fn default() -> Divider {
+        Divider::new(crate::config::DEFAULT.fpu)
+    }
+}
+
+/// Runs, connects or emits piece `k` of the divider.
+macro_rules! divider_piece {
+    ($self:ident, $k:expr, $f:ident) => {
+        match $k {
+            0 => <Divider as parts::Part<0>>::$f($self),
+            1 => <Divider as parts::Part<1>>::$f($self),
+            2 => <Divider as parts::Part<2>>::$f($self),
+            3 => <Divider as parts::Part<3>>::$f($self),
+            4 => <Divider as parts::Part<4>>::$f($self),
+            5 => <Divider as parts::Part<5>>::$f($self),
+            6 => <Divider as parts::Part<6>>::$f($self),
+            7 => <Divider as parts::Part<7>>::$f($self),
+            21 => <Divider as parts::Part<21>>::$f($self),
+            22 => <Divider as parts::Part<22>>::$f($self),
+            24 => <Divider as parts::Part<24>>::$f($self),
+            26 => <Divider as parts::Part<26>>::$f($self),
+            31 => <Divider as parts::Part<31>>::$f($self),
+            32 => <Divider as parts::Part<32>>::$f($self),
+            34 => <Divider as parts::Part<34>>::$f($self),
+            _ => unreachable!(),
+        }
+    };
 }
 
 impl Logic for Divider {
+    fn update(&mut self) {
+        dff_setup!(self, clk, busy, rem, dvs, quo, sign, exp, sp, sp_bits, sp_flags);
+        if self.cnt.is_some() {
+            dff_setup!(self, clk, cnt);
+        } else {
+            dff_setup!(self, clk, cnt5);
+        }
+        for k in self.pieces() {
+            divider_piece!(self, k, update);
+        }
+    }
+
+    fn connect(&mut self) {
+        connect_dffs!(self, busy, rem, dvs, quo, sign, exp, sp, sp_bits, sp_flags);
+        if self.cnt.is_some() {
+            connect_dffs!(self, cnt);
+        } else {
+            connect_dffs!(self, cnt5);
+        }
+        for k in self.pieces() {
+            divider_piece!(self, k, connect);
+        }
+    }
+
+    fn hdl(&self) -> Verilog {
+        let mut v = vec![parts::dff_setup_hdl("clk", &self.dff_names())];
+        v.extend(self.pieces().into_iter().map(|k| divider_piece!(self, k, hdl)));
+        parts::hdl(v)
+    }
+}
+
+// Piece 0: the operands of this cycle's steps.
+impl parts::Part<0> for Divider {
     #[hdl_gen]
     fn update(&mut self) {
-        dff_setup!(self, clk, busy, cnt, rem, dvs, quo, sign, exp, sp, sp_bits, sp_flags);
         self.r_in.next = self.rem.q.val();
         self.d_in.next = self.dvs.q.val();
         self.q_in.next = self.quo.q.val();
@@ -93,18 +243,46 @@ impl Logic for Divider {
             self.d_in.next = bit_cast::<26, 24>(self.b_sig_i.val());
             self.q_in.next = 0.into();
         }
-        // Step 1
-        self.q1.next = !(self.r_in.val() < self.d_in.val());
-        self.r1.next = self.r_in.val() << 1;
+    }
+}
+
+/// Piece `$k`: one restoring step, remainder `$r` → quotient bit `$q`,
+/// remainder `$rn`.
+macro_rules! step {
+    ($k:literal, $r:ident, $q:ident, $rn:ident) => {
+        impl parts::Part<$k> for Divider {
+            #[hdl_gen]
+            fn update(&mut self) {
+                self.$q.next = !(self.$r.val() < self.d_in.val());
+                self.$rn.next = self.$r.val() << 1;
+                if self.$q.val() {
+                    self.$rn.next = (self.$r.val() - self.d_in.val()) << 1;
+                }
+            }
+        }
+    };
+}
+step!(1, r_in, q1, r1);
+step!(2, r1, q2, r2);
+step!(3, r2, q3, r3);
+step!(4, r3, q4, r4);
+
+// Pieces 21, 22, 24: the quotient bits of this cycle shifted in, the
+// remainder kept, at 1, 2, 4 bits a cycle.
+impl parts::Part<21> for Divider {
+    #[hdl_gen]
+    fn update(&mut self) {
+        self.q_next.next = self.q_in.val() << 1;
         if self.q1.val() {
-            self.r1.next = (self.r_in.val() - self.d_in.val()) << 1;
+            self.q_next.next = self.q_next.val() | 1;
         }
-        // Step 2
-        self.q2.next = !(self.r1.val() < self.d_in.val());
-        self.r2.next = self.r1.val() << 1;
-        if self.q2.val() {
-            self.r2.next = (self.r1.val() - self.d_in.val()) << 1;
-        }
+        self.rem.d.next = self.r1.val();
+    }
+}
+
+impl parts::Part<22> for Divider {
+    #[hdl_gen]
+    fn update(&mut self) {
         self.q_next.next = self.q_in.val() << 2;
         if self.q1.val() {
             self.q_next.next = self.q_next.val() | 2;
@@ -113,37 +291,95 @@ impl Logic for Divider {
             self.q_next.next = self.q_next.val() | 1;
         }
         self.rem.d.next = self.r2.val();
+    }
+}
+
+impl parts::Part<24> for Divider {
+    #[hdl_gen]
+    fn update(&mut self) {
+        self.q_next.next = self.q_in.val() << 4;
+        if self.q1.val() {
+            self.q_next.next = self.q_next.val() | 8;
+        }
+        if self.q2.val() {
+            self.q_next.next = self.q_next.val() | 4;
+        }
+        if self.q3.val() {
+            self.q_next.next = self.q_next.val() | 2;
+        }
+        if self.q4.val() {
+            self.q_next.next = self.q_next.val() | 1;
+        }
+        self.rem.d.next = self.r4.val();
+    }
+}
+
+impl parts::Part<5> for Divider {
+    #[hdl_gen]
+    fn update(&mut self) {
         self.quo.d.next = self.q_next.val();
         self.dvs.d.next = self.d_in.val();
-        // Control
-        self.done_o.next = self.busy.q.val() & (self.cnt.q.val() == self.last_count.val()) & !self.start_i.val();
-        if self.start_i.val() {
-            self.busy.d.next = true;
-            self.cnt.d.next = 1.into();
-            self.sign.d.next = self.sign_i.val();
-            self.exp.d.next = self.exp_i.val();
-            self.sp.d.next = self.sp_i.val();
-            self.sp_bits.d.next = self.sp_bits_i.val();
-            self.sp_flags.d.next = self.sp_flags_i.val();
-        } else if self.busy.q.val() {
-            self.cnt.d.next = self.cnt.q.val() + 1;
-            if self.cnt.q.val() == self.last_count.val() {
-                self.busy.d.next = false;
+    }
+}
+
+/// Piece `$k`: the control, with counter `$cnt` and its last value `$last`.
+macro_rules! control {
+    ($k:literal, $cnt:ident, $last:ident) => {
+        impl parts::Part<$k> for Divider {
+            #[hdl_gen]
+            fn update(&mut self) {
+                self.done_o.next = self.busy.q.val() & (self.$cnt.q.val() == self.$last.val()) & !self.start_i.val();
+                if self.start_i.val() {
+                    self.busy.d.next = true;
+                    self.$cnt.d.next = 1.into();
+                    self.sign.d.next = self.sign_i.val();
+                    self.exp.d.next = self.exp_i.val();
+                    self.sp.d.next = self.sp_i.val();
+                    self.sp_bits.d.next = self.sp_bits_i.val();
+                    self.sp_flags.d.next = self.sp_flags_i.val();
+                } else if self.busy.q.val() {
+                    self.$cnt.d.next = self.$cnt.q.val() + 1;
+                    if self.$cnt.q.val() == self.$last.val() {
+                        self.busy.d.next = false;
+                    }
+                }
+                if self.rst.val() {
+                    self.busy.d.next = false;
+                    self.$cnt.d.next = 0.into();
+                }
             }
         }
-        if self.rst.val() {
-            self.busy.d.next = false;
-            self.cnt.d.next = 0.into();
-        }
+    };
+}
+control!(6, cnt, last_count);
+control!(26, cnt5, last_count5);
+
+impl parts::Part<7> for Divider {
+    #[hdl_gen]
+    fn update(&mut self) {
         self.busy_o.next = self.busy.q.val();
         self.sign_o.next = self.sign.q.val();
         self.exp_o.next = self.exp.q.val();
         self.sp_o.next = self.sp.q.val();
         self.sp_bits_o.next = self.sp_bits.q.val();
         self.sp_flags_o.next = self.sp_flags.q.val();
-        self.sig_o.next = self.q_next.val();
-        if self.r2.val().any() {
-            self.sig_o.next = self.q_next.val() | 1;
-        }
     }
 }
+
+/// Piece `$k`: the quotient out, with the sticky bit of the last remainder `$r`.
+macro_rules! quotient_out {
+    ($k:literal, $r:ident) => {
+        impl parts::Part<$k> for Divider {
+            #[hdl_gen]
+            fn update(&mut self) {
+                self.sig_o.next = self.q_next.val();
+                if self.$r.val().any() {
+                    self.sig_o.next = self.q_next.val() | 1;
+                }
+            }
+        }
+    };
+}
+quotient_out!(31, r1);
+quotient_out!(32, r2);
+quotient_out!(34, r4);

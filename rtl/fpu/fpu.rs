@@ -38,12 +38,15 @@
 //! is reset by `rst`; so are `result_o` and `flags_o` (to 0).
 use super::addsub::AddCore;
 use super::compare::Compare;
-use super::divide::{Divider, DIV_CYCLES};
+use super::divide::Divider;
 use super::mul::MulCore;
+use super::mul_split::{MulProducts, MulSum};
+use super::parts::{self, connect_dffs, Opt};
 use super::round::Round;
 use super::round_prep::RoundPrep;
 use super::special::Special;
 use super::unpack::Unpack;
+use crate::config::FpuConfig;
 use crate::rtl::prelude::*;
 
 /// Operation codes of `op_i`.
@@ -77,16 +80,7 @@ pub mod flag {
     pub const NX: u64 = 0x01;
 }
 
-/// Latency in cycles per operation code (see the table above): S0, S1, S2
-/// and the output register for add/sub/mul; S0, the divider's
-/// `DIV_CYCLES` (its last one stands in for S1), S2 and the output
-/// register for div.
-pub const LATENCY: [u32; 8] = [3, 3, 3, DIV_CYCLES + 2, 1, 1, 1, 1];
-/// Minimum distance between the starts of two divisions: the divider takes
-/// a new one in the cycle after its last.
-pub const DIV_INTERVAL: u32 = DIV_CYCLES;
-
-#[derive(LogicBlock, Default)]
+#[derive(LogicBlock)]
 pub struct Fpu {
     pub clk: Signal<In, Clock>,
     pub rst: Signal<In, Bit>,
@@ -106,7 +100,8 @@ pub struct Fpu {
     cmp: Compare,
     special: Special,
     add: AddCore,
-    mul: MulCore,
+    /// The product in S1 (depth 3).
+    mul: Opt<MulCore>,
     div: Divider,
     round: Round,
     prep0: RoundPrep,
@@ -163,26 +158,211 @@ pub struct Fpu {
     nv_flag: Param<{ flag::NV }, 5>,
     b_eff: Signal<Local, Bits<32>>,
     s2_exp_in: Signal<Local, Bits<10>>,
+    // Depth 4: the product split over S1 (`mulp`) and S1b (`muls`), and the
+    // S1 → S1b registers. Invariant: s1b_valid is high exactly in the cycle
+    // after an add/sub/mul was in S1 or the divider raised `done_o`; then
+    // s1b holds that operation: sign, exponent and, unless `s1b_mul`, the
+    // significand in the rounder's layout, or a special case; for a mul
+    // (`s1b_mul`) the four partial products of its significand.
+    mulp: Opt<MulProducts>,
+    muls: Opt<MulSum>,
+    s1b_valid: Opt<DFF<Bit>>,
+    s1b_mul: Opt<DFF<Bit>>,
+    s1b_sign: Opt<DFF<Bit>>,
+    s1b_exp: Opt<DFF<Bits<10>>>,
+    s1b_sig: Opt<DFF<Bits<28>>>,
+    s1b_sp: Opt<DFF<Bit>>,
+    s1b_sp_bits: Opt<DFF<Bits<32>>>,
+    s1b_sp_flags: Opt<DFF<Bits<5>>>,
+    s1b_ll: Opt<DFF<Bits<32>>>,
+    s1b_lh: Opt<DFF<Bits<32>>>,
+    s1b_hl: Opt<DFF<Bits<32>>>,
+    s1b_hh: Opt<DFF<Bits<32>>>,
+    _cfg: FpuConfig,
 }
 
 impl Fpu {
-    /// The FPU of configuration `cfg` (see [`crate::config::FpuConfig`]).
-    /// Only the default FPU (depth 3, 2 quotient bits a cycle) is built so
-    /// far; any other is refused.
-    pub fn new(cfg: crate::config::FpuConfig) -> Fpu {
-        assert_eq!(cfg, crate::config::DEFAULT.fpu, "only the default FPU is built so far: {cfg:?}");
-        Fpu::default()
+    /// The FPU of configuration `cfg` (see [`crate::config::FpuConfig`]):
+    /// pipeline depth 3 or 4, divider of 1, 2 or 4 bits a cycle.
+    pub fn new(cfg: FpuConfig) -> Fpu {
+        assert!(matches!(cfg.depth, 3 | 4), "the FPU pipeline is 3 or 4 stages deep, not {}", cfg.depth);
+        let deep = cfg.depth == 4;
+        Fpu {
+            clk: Default::default(),
+            rst: Default::default(),
+            start_i: Default::default(),
+            op_i: Default::default(),
+            a_i: Default::default(),
+            b_i: Default::default(),
+            result_o: Default::default(),
+            flags_o: Default::default(),
+            ready_o: Default::default(),
+            ua: Default::default(),
+            ub: Default::default(),
+            cmp: Default::default(),
+            special: Default::default(),
+            add: Default::default(),
+            mul: Opt::when(!deep),
+            div: Divider::new(cfg),
+            round: Default::default(),
+            prep0: Default::default(),
+            prep1: Default::default(),
+            prep2: Default::default(),
+            s1_valid: Default::default(),
+            s1_op: Default::default(),
+            s1_a_sign: Default::default(),
+            s1_a_exp: Default::default(),
+            s1_a_sig: Default::default(),
+            s1_b_sign: Default::default(),
+            s1_b_exp: Default::default(),
+            s1_b_sig: Default::default(),
+            s1_sp: Default::default(),
+            s1_sp_bits: Default::default(),
+            s1_sp_flags: Default::default(),
+            s1_swap: Default::default(),
+            s2_valid: Default::default(),
+            s2_sign: Default::default(),
+            s2_exp: Default::default(),
+            s2_sig: Default::default(),
+            s2_sp: Default::default(),
+            s2_sp_bits: Default::default(),
+            s2_sp_flags: Default::default(),
+            s2_c0: Default::default(),
+            s2_c1: Default::default(),
+            s2_c2: Default::default(),
+            result: Default::default(),
+            flags: Default::default(),
+            ready: Default::default(),
+            qnan: Default::default(),
+            nv_flag: Default::default(),
+            b_eff: Default::default(),
+            s2_exp_in: Default::default(),
+            mulp: Opt::when(deep),
+            muls: Opt::when(deep),
+            s1b_valid: Opt::when(deep),
+            s1b_mul: Opt::when(deep),
+            s1b_sign: Opt::when(deep),
+            s1b_exp: Opt::when(deep),
+            s1b_sig: Opt::when(deep),
+            s1b_sp: Opt::when(deep),
+            s1b_sp_bits: Opt::when(deep),
+            s1b_sp_flags: Opt::when(deep),
+            s1b_ll: Opt::when(deep),
+            s1b_lh: Opt::when(deep),
+            s1b_hl: Opt::when(deep),
+            s1b_hh: Opt::when(deep),
+            _cfg: cfg,
+        }
+    }
+
+    /// The configuration this FPU was built for.
+    pub fn cfg(&self) -> FpuConfig {
+        self._cfg
+    }
+
+    fn deep(&self) -> bool {
+        self._cfg.depth == 4
+    }
+
+    /// The registers, in the order the 3-stage FPU always set them up.
+    fn dff_names(&self) -> Vec<&'static str> {
+        let mut v = vec![
+            "s1_valid", "s1_op", "s1_a_sign", "s1_a_exp", "s1_a_sig", "s1_b_sign", "s1_b_exp", "s1_b_sig",
+            "s1_sp", "s1_sp_bits", "s1_sp_flags", "s1_swap",
+        ];
+        if self.deep() {
+            v.extend([
+                "s1b_valid", "s1b_mul", "s1b_sign", "s1b_exp", "s1b_sig", "s1b_sp", "s1b_sp_bits",
+                "s1b_sp_flags", "s1b_ll", "s1b_lh", "s1b_hl", "s1b_hh",
+            ]);
+        }
+        v.extend([
+            "s2_valid", "s2_sign", "s2_exp", "s2_sig", "s2_sp", "s2_sp_bits", "s2_sp_flags", "s2_c0", "s2_c1",
+            "s2_c2", "result", "flags", "ready",
+        ]);
+        v
+    }
+
+    /// The pieces of the logic in order (see `parts.rs`), as their numbers.
+    fn pieces(&self) -> [usize; 5] {
+        if self.deep() {
+            [0, 11, 2, 13, 4]
+        } else {
+            [0, 1, 2, 3, 4]
+        }
     }
 }
 
+impl Default for Fpu {
+    /// Today's FPU, of the default configuration.
+    fn default() -> Fpu {
+        Fpu::new(crate::config::DEFAULT.fpu)
+    }
+}
+
+/// Runs, connects or emits piece `k` of the FPU.
+macro_rules! fpu_piece {
+    ($self:ident, $k:expr, $f:ident) => {
+        match $k {
+            0 => <Fpu as parts::Part<0>>::$f($self),
+            1 => <Fpu as parts::Part<1>>::$f($self),
+            2 => <Fpu as parts::Part<2>>::$f($self),
+            3 => <Fpu as parts::Part<3>>::$f($self),
+            4 => <Fpu as parts::Part<4>>::$f($self),
+            11 => <Fpu as parts::Part<11>>::$f($self),
+            13 => <Fpu as parts::Part<13>>::$f($self),
+            _ => unreachable!(),
+        }
+    };
+}
+
 impl Logic for Fpu {
-    #[hdl_gen]
     fn update(&mut self) {
         dff_setup!(
             self, clk, s1_valid, s1_op, s1_a_sign, s1_a_exp, s1_a_sig, s1_b_sign, s1_b_exp,
             s1_b_sig, s1_sp, s1_sp_bits, s1_sp_flags, s1_swap, s2_valid, s2_sign, s2_exp, s2_sig, s2_sp,
             s2_sp_bits, s2_sp_flags, s2_c0, s2_c1, s2_c2, result, flags, ready
         );
+        if self.deep() {
+            dff_setup!(
+                self, clk, s1b_valid, s1b_mul, s1b_sign, s1b_exp, s1b_sig, s1b_sp, s1b_sp_bits, s1b_sp_flags,
+                s1b_ll, s1b_lh, s1b_hl, s1b_hh
+            );
+        }
+        for k in self.pieces() {
+            fpu_piece!(self, k, update);
+        }
+    }
+
+    fn connect(&mut self) {
+        connect_dffs!(
+            self, s1_valid, s1_op, s1_a_sign, s1_a_exp, s1_a_sig, s1_b_sign, s1_b_exp, s1_b_sig, s1_sp,
+            s1_sp_bits, s1_sp_flags, s1_swap, s2_valid, s2_sign, s2_exp, s2_sig, s2_sp, s2_sp_bits, s2_sp_flags,
+            s2_c0, s2_c1, s2_c2, result, flags, ready
+        );
+        if self.deep() {
+            connect_dffs!(
+                self, s1b_valid, s1b_mul, s1b_sign, s1b_exp, s1b_sig, s1b_sp, s1b_sp_bits, s1b_sp_flags, s1b_ll,
+                s1b_lh, s1b_hl, s1b_hh
+            );
+        }
+        for k in self.pieces() {
+            fpu_piece!(self, k, connect);
+        }
+    }
+
+    fn hdl(&self) -> Verilog {
+        let mut v = vec![parts::dff_setup_hdl("clk", &self.dff_names())];
+        v.extend(self.pieces().into_iter().map(|k| fpu_piece!(self, k, hdl)));
+        parts::hdl(v)
+    }
+}
+
+// Piece 0: S0 (unpack, special cases, compare) and the S1 registers; the
+// add core's operands.
+impl parts::Part<0> for Fpu {
+    #[hdl_gen]
+    fn update(&mut self) {
         self.div.clk.next = self.clk.val();
         self.div.rst.next = self.rst.val();
 
@@ -231,12 +411,33 @@ impl Logic for Fpu {
         self.add.b_exp_i.next = self.s1_b_exp.q.val();
         self.add.b_sig_i.next = self.s1_b_sig.q.val();
         self.add.swap_i.next = self.s1_swap.q.val();
-        self.mul.a_sign_i.next = self.s1_a_sign.q.val();
-        self.mul.a_exp_i.next = self.s1_a_exp.q.val();
-        self.mul.a_sig_i.next = self.s1_a_sig.q.val();
-        self.mul.b_sign_i.next = self.s1_b_sign.q.val();
-        self.mul.b_exp_i.next = self.s1_b_exp.q.val();
-        self.mul.b_sig_i.next = self.s1_b_sig.q.val();
+    }
+}
+
+/// Piece `$k`: the operands of the S1 product block `$mul` (`MulCore` at
+/// depth 3, `MulProducts` at depth 4).
+macro_rules! mul_operands {
+    ($k:literal, $mul:ident) => {
+        impl parts::Part<$k> for Fpu {
+            #[hdl_gen]
+            fn update(&mut self) {
+                self.$mul.a_sign_i.next = self.s1_a_sign.q.val();
+                self.$mul.a_exp_i.next = self.s1_a_exp.q.val();
+                self.$mul.a_sig_i.next = self.s1_a_sig.q.val();
+                self.$mul.b_sign_i.next = self.s1_b_sign.q.val();
+                self.$mul.b_exp_i.next = self.s1_b_exp.q.val();
+                self.$mul.b_sig_i.next = self.s1_b_sig.q.val();
+            }
+        }
+    };
+}
+mul_operands!(1, mul);
+mul_operands!(11, mulp);
+
+// Piece 2: the divider's operands.
+impl parts::Part<2> for Fpu {
+    #[hdl_gen]
+    fn update(&mut self) {
         self.div.start_i.next = self.s1_valid.q.val() & (self.s1_op.q.val() == 3);
         self.div.a_sig_i.next = self.s1_a_sig.q.val();
         self.div.b_sig_i.next = self.s1_b_sig.q.val();
@@ -245,7 +446,13 @@ impl Logic for Fpu {
         self.div.sp_i.next = self.s1_sp.q.val();
         self.div.sp_bits_i.next = self.s1_sp_bits.q.val();
         self.div.sp_flags_i.next = self.s1_sp_flags.q.val();
+    }
+}
 
+// Piece 3 (depth 3): S1 → S2, from the add or mul core or the divider.
+impl parts::Part<3> for Fpu {
+    #[hdl_gen]
+    fn update(&mut self) {
         self.s2_valid.d.next = false;
         self.s2_exp_in.next = self.s2_exp.q.val();
         if self.s1_valid.q.val() & (self.s1_op.q.val() != 3) {
@@ -271,7 +478,75 @@ impl Logic for Fpu {
             self.s2_exp_in.next = self.div.exp_o.val();
             self.s2_sig.d.next = self.div.sig_o.val();
         }
+    }
+}
 
+// Piece 13 (depth 4): S1 → S1b → S2.
+impl parts::Part<13> for Fpu {
+    #[hdl_gen]
+    fn update(&mut self) {
+        // S1 → S1b: the add core's result, the mul's partial products, or
+        // the divider's result.
+        self.s1b_valid.d.next = false;
+        if self.s1_valid.q.val() & (self.s1_op.q.val() != 3) {
+            self.s1b_valid.d.next = true;
+            self.s1b_mul.d.next = self.s1_op.q.val() == 2;
+            self.s1b_sp.d.next = self.s1_sp.q.val();
+            self.s1b_sp_bits.d.next = self.s1_sp_bits.q.val();
+            self.s1b_sp_flags.d.next = self.s1_sp_flags.q.val();
+            if self.s1_op.q.val() == 2 {
+                self.s1b_sign.d.next = self.mulp.sign_o.val();
+                self.s1b_exp.d.next = self.mulp.exp_o.val();
+            } else {
+                self.s1b_sign.d.next = self.add.sign_o.val();
+                self.s1b_exp.d.next = self.add.exp_o.val();
+                self.s1b_sig.d.next = self.add.sig_o.val();
+            }
+        } else if self.div.done_o.val() {
+            self.s1b_valid.d.next = true;
+            self.s1b_mul.d.next = false;
+            self.s1b_sp.d.next = self.div.sp_o.val();
+            self.s1b_sp_bits.d.next = self.div.sp_bits_o.val();
+            self.s1b_sp_flags.d.next = self.div.sp_flags_o.val();
+            self.s1b_sign.d.next = self.div.sign_o.val();
+            self.s1b_exp.d.next = self.div.exp_o.val();
+            self.s1b_sig.d.next = self.div.sig_o.val();
+        }
+        self.s1b_ll.d.next = self.mulp.ll_o.val();
+        self.s1b_lh.d.next = self.mulp.lh_o.val();
+        self.s1b_hl.d.next = self.mulp.hl_o.val();
+        self.s1b_hh.d.next = self.mulp.hh_o.val();
+        if self.rst.val() {
+            self.s1b_valid.d.next = false;
+        }
+
+        // ---- S1b: the product's sum; S1b → S2 -----------------------------
+        self.muls.ll_i.next = self.s1b_ll.q.val();
+        self.muls.lh_i.next = self.s1b_lh.q.val();
+        self.muls.hl_i.next = self.s1b_hl.q.val();
+        self.muls.hh_i.next = self.s1b_hh.q.val();
+        self.s2_valid.d.next = false;
+        self.s2_exp_in.next = self.s2_exp.q.val();
+        if self.s1b_valid.q.val() {
+            self.s2_valid.d.next = true;
+            self.s2_sp.d.next = self.s1b_sp.q.val();
+            self.s2_sp_bits.d.next = self.s1b_sp_bits.q.val();
+            self.s2_sp_flags.d.next = self.s1b_sp_flags.q.val();
+            self.s2_sign.d.next = self.s1b_sign.q.val();
+            self.s2_exp_in.next = self.s1b_exp.q.val();
+            self.s2_sig.d.next = self.s1b_sig.q.val();
+            if self.s1b_mul.q.val() {
+                self.s2_sig.d.next = self.muls.sig_o.val();
+            }
+        }
+    }
+}
+
+// Piece 4: the rounder's exponent arithmetic (S1 or S1b); S2, the shared
+// rounder; the output registers.
+impl parts::Part<4> for Fpu {
+    #[hdl_gen]
+    fn update(&mut self) {
         // The rounder's exponent arithmetic for the value entering S2.
         self.s2_exp.d.next = self.s2_exp_in.val();
         self.prep0.e_i.next = self.s2_exp_in.val() + 1;

@@ -3,17 +3,20 @@
 //! `fpu.rs` is the top (Verilog module `fpu`) and documents ports, latencies
 //! and handshake; the parts in pipeline order are `unpack.rs` (with
 //! `normalize.rs`), `special.rs`, `compare.rs`, `addsub.rs`, `mul.rs`,
-//! `divide.rs` and the shared `round.rs` (with `round_prep.rs`).
+//! `mul_split.rs` (the 4-stage FPU's product), `divide.rs` and the shared
+//! `round.rs` (with `round_prep.rs`); `parts.rs` is how one block type builds
+//! each configuration's circuit.
 pub mod addsub;
 pub mod compare;
 pub mod divide;
 pub mod fpu;
 pub mod mul;
+pub mod mul_split;
 pub mod normalize;
+pub mod parts;
 pub mod round;
 pub mod round_prep;
 pub mod special;
 pub mod unpack;
 
-pub use divide::DIV_CYCLES;
-pub use fpu::{code, flag, op, Fpu, DIV_INTERVAL, LATENCY};
+pub use fpu::{code, flag, op, Fpu};

@@ -117,7 +117,7 @@ mod soak {
                     "building the {} testbench of fpu.v (cached under target/sim-cache/)…",
                     sim.name()
                 );
-                Some(fpu_driver::build_fpu_bench(sim, false)?)
+                Some(fpu_driver::build_fpu_bench(raytri::config::DEFAULT.fpu, sim, false)?)
             }
             None => None,
         };

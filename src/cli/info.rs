@@ -4,7 +4,6 @@
 //! the schedule it is built with).
 use anyhow::Result;
 use raytri::golden::fpu_ref::op_name;
-use raytri::rtl::fpu::{DIV_INTERVAL, LATENCY};
 
 #[derive(clap::Args)]
 #[command(
@@ -24,7 +23,11 @@ pub fn run(a: Args) -> Result<()> {
     println!("subnormals supported, canonical NaN 0x7FC00000, flags {{NV, DZ, OF, UF, NX}}");
     println!();
     println!("  op_i  operation  latency  accepts a new operation");
-    for (code, &lat) in LATENCY.iter().enumerate() {
+    let fpu = raytri::config::DEFAULT.fpu;
+    #[allow(non_snake_case)]
+    let DIV_INTERVAL = fpu.div_interval();
+    for code in 0..8u8 {
+        let lat = fpu.latency(code);
         let (what, rate) = match code {
             0 => ("a + b", "every cycle (pipelined)".to_string()),
             1 => ("a - b", "every cycle (pipelined)".to_string()),
@@ -33,7 +36,7 @@ pub fn run(a: Args) -> Result<()> {
             4 => ("compare", "every cycle".to_string()),
             _ => ("reserved", "every cycle; result 0x7FC00000, flags NV".to_string()),
         };
-        println!("  {code:>4}  {:<4} {what:<9} {lat:>4}     {rate}", op_name(code as u8));
+        println!("  {code:>4}  {:<4} {what:<9} {lat:>4}     {rate}", op_name(code));
     }
     println!();
     println!("latency L: start_i high in cycle c -> ready_o high in cycle c + L; result_o/flags_o");

@@ -103,8 +103,8 @@ impl Design {
             exits,
             steps: s.steps.len(),
             consumes,
-            fpu_latency: crate::rtl::fpu::LATENCY,
-            div_interval: crate::rtl::fpu::DIV_INTERVAL,
+            fpu_latency: crate::config::DEFAULT.fpu.latencies(),
+            div_interval: crate::config::DEFAULT.fpu.div_interval(),
             words: cycle::LOAD_CYCLES - 1,
         }
     }

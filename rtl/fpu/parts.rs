@@ -1,0 +1,158 @@
+//! How one block type builds different circuits per configuration.
+//!
+//! A Rust-HDL block's structure is its fields, and its logic is one
+//! `#[hdl_gen]` function. The FPU's blocks vary with the configuration
+//! ([`crate::config::FpuConfig`]) in two ways, both chosen when the block is
+//! constructed:
+//!
+//! - [`Opt<T>`]: a field that exists only in some configurations. When
+//!   absent, Rust-HDL neither simulates nor declares it (no register, no
+//!   wire, no submodule in the Verilog); when present, it is exactly a field
+//!   of type `T` of the same name.
+//! - [`Part<K>`]: the logic, split into numbered pieces in statement order.
+//!   Each piece is an ordinary `#[hdl_gen]` function; the block's `Logic`
+//!   runs (natively) and emits (Verilog) the pieces of its configuration, one
+//!   after the other, as one combinational block ([`hdl`]). A piece only
+//!   present in some configurations touches only the fields present in them.
+//!   `dff_setup!` lists registers at compile time, so a block whose registers
+//!   vary sets them up itself: natively with `dff_setup!` per register group,
+//!   [`connect_dffs!`] likewise, and in Verilog with [`dff_setup_hdl`] over
+//!   the names in the order the default configuration always had.
+//!
+//! So the default configuration emits exactly the statements and the
+//! declarations it had as one function, and another configuration emits its
+//! own, with no dead logic left for the synthesizer. Every configuration's
+//! Verilog is simulated against the native model (testbench/fpu.rs): that
+//! comparison is what shows each composition right.
+use rust_hdl::prelude::*;
+use std::ops::{Deref, DerefMut};
+
+/// A field present in some configurations only (see the module comment).
+#[derive(Clone, Debug)]
+pub struct Opt<T>(Option<T>);
+
+impl<T> Opt<T> {
+    /// The field, present.
+    pub fn some(t: T) -> Self {
+        Opt(Some(t))
+    }
+
+    /// The field, absent.
+    pub fn none() -> Self {
+        Opt(None)
+    }
+
+    /// Present when `on`, with its default value.
+    pub fn when(on: bool) -> Self
+    where
+        T: Default,
+    {
+        Opt(on.then(T::default))
+    }
+
+    pub fn is_some(&self) -> bool {
+        self.0.is_some()
+    }
+}
+
+impl<T> Default for Opt<T> {
+    fn default() -> Self {
+        Opt(None)
+    }
+}
+
+impl<T> Deref for Opt<T> {
+    type Target = T;
+    fn deref(&self) -> &T {
+        self.0.as_ref().expect("a field used in a configuration that does not build it")
+    }
+}
+
+impl<T> DerefMut for Opt<T> {
+    fn deref_mut(&mut self) -> &mut T {
+        self.0.as_mut().expect("a field used in a configuration that does not build it")
+    }
+}
+
+// `#[hdl_gen]`'s `connect` calls `self.field.connect()`, which finds this
+// method before the one behind `Deref`: it must mark the field itself.
+impl<T: Block> Logic for Opt<T> {
+    fn update(&mut self) {}
+
+    fn connect(&mut self) {
+        if let Some(t) = &mut self.0 {
+            t.connect();
+        }
+    }
+}
+
+impl<T: Block> Block for Opt<T> {
+    fn connect_all(&mut self) {
+        if let Some(t) = &mut self.0 {
+            t.connect_all();
+        }
+    }
+
+    fn update_all(&mut self) {
+        if let Some(t) = &mut self.0 {
+            t.update_all();
+        }
+    }
+
+    fn has_changed(&self) -> bool {
+        self.0.as_ref().is_some_and(|t| t.has_changed())
+    }
+
+    fn accept(&self, name: &str, probe: &mut dyn Probe) {
+        if let Some(t) = &self.0 {
+            t.accept(name, probe);
+        }
+    }
+}
+
+/// Piece `K` of a block's logic (see the module comment): implemented with
+/// `#[hdl_gen] fn update`, which also generates `connect` and `hdl`.
+pub trait Part<const K: usize> {
+    fn update(&mut self);
+    fn connect(&mut self);
+    fn hdl(&self) -> Verilog;
+}
+
+/// The statements of one piece.
+pub fn statements(v: Verilog) -> ast::VerilogBlock {
+    match v {
+        Verilog::Combinatorial(b) => b,
+        _ => unreachable!("an #[hdl_gen] piece is combinational"),
+    }
+}
+
+/// The pieces' statements in order, as one combinational block.
+pub fn hdl(pieces: impl IntoIterator<Item = Verilog>) -> Verilog {
+    Verilog::Combinatorial(pieces.into_iter().flat_map(statements).collect())
+}
+
+/// What `dff_setup!(self, clk, a, b, …)` emits in Verilog, for the register
+/// names `dffs` (each `x.clock = clk`, then each `x.d = x.q`), as one piece.
+pub fn dff_setup_hdl(clk: &str, dffs: &[&str]) -> Verilog {
+    let sig = |s: String| ast::VerilogExpression::Signal(s);
+    let mut ret: Vec<ast::VerilogStatement> = dffs
+        .iter()
+        .map(|d| ast::VerilogStatement::Assignment(sig(format!("{d}$clock$next")), sig(clk.to_string())))
+        .collect();
+    ret.extend(
+        dffs.iter()
+            .map(|d| ast::VerilogStatement::Assignment(sig(format!("{d}$d$next")), sig(format!("{d}$q")))),
+    );
+    Verilog::Combinatorial(vec![ast::VerilogStatement::Macro(ret)])
+}
+
+/// What `#[hdl_gen]` makes of `dff_setup!(self, clk, a, b, …)` in `connect`.
+macro_rules! connect_dffs {
+    ($self:ident, $($dff:ident),+) => {
+        $(
+            rust_hdl::core::logic::logic_connect_fn(&mut $self.$dff.clock);
+            rust_hdl::core::logic::logic_connect_fn(&mut $self.$dff.d);
+        )+
+    };
+}
+pub(crate) use connect_dffs;
