@@ -170,6 +170,19 @@ mod tests {
     }
 
     #[test]
+    fn latencies_follow_depth_and_divider() {
+        // Depth 4 with a 4-bit divider (fast): 7 divider cycles + 3.
+        let f = FpuConfig { depth: 4, div_bits: 4 };
+        assert_eq!(f.latencies(), [4, 4, 4, 10, 1, 1, 1, 1]);
+        assert_eq!(f.div_interval(), 7);
+        // Depth 3 with a 1-bit divider (small): 28 divider cycles + 2.
+        let s = FpuConfig { depth: 3, div_bits: 1 };
+        assert_eq!(s.latencies(), [3, 3, 3, 30, 1, 1, 1, 1]);
+        assert_eq!(s.div_interval(), 28);
+        assert_eq!(FpuConfig::default(), DEFAULT.fpu);
+    }
+
+    #[test]
     fn presets_are_found_by_name_and_unknown_names_are_refused() {
         for c in PRESETS {
             assert_eq!(preset(c.name).unwrap(), c);

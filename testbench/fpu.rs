@@ -133,6 +133,25 @@ fn icarus_sample(s: Schedule) -> Schedule {
     }
 }
 
+/// The tests `native`, `icarus` and `verilator` of a module whose
+/// `run(backend)` runs its sets on one back end.
+macro_rules! backend_tests {
+    () => {
+        #[test]
+        fn native() {
+            run(Backend::Native)
+        }
+        #[test]
+        fn icarus() {
+            run(Backend::Icarus)
+        }
+        #[test]
+        fn verilator() {
+            run(Backend::Verilator)
+        }
+    };
+}
+
 macro_rules! per_backend {
     ($set:ident, $label:expr, $schedule:expr) => {
         mod $set {
@@ -146,18 +165,7 @@ macro_rules! per_backend {
                     }
                 }
             }
-            #[test]
-            fn native() {
-                run(Backend::Native)
-            }
-            #[test]
-            fn icarus() {
-                run(Backend::Icarus)
-            }
-            #[test]
-            fn verilator() {
-                run(Backend::Verilator)
-            }
+            backend_tests!();
         }
     };
 }
@@ -218,18 +226,7 @@ macro_rules! per_config {
                     }
                 }
             }
-            #[test]
-            fn native() {
-                run(Backend::Native)
-            }
-            #[test]
-            fn icarus() {
-                run(Backend::Icarus)
-            }
-            #[test]
-            fn verilator() {
-                run(Backend::Verilator)
-            }
+            backend_tests!();
         }
     };
 }

@@ -4,38 +4,59 @@
 //! `op_i[2:0]`, `a_i[31:0]`, `b_i[31:0]` in; `result_o[31:0]`,
 //! `flags_o[4:0]` = `{NV, DZ, OF, UF, NX}`, `ready_o` out.
 //!
-//! | `op_i` | operation | latency L | accepts a new operation |
-//! |--------|-----------|-----------|-------------------------|
-//! | 0      | a + b     | 3         | every cycle (pipelined) |
-//! | 1      | a − b     | 3         | every cycle (pipelined) |
-//! | 2      | a × b     | 3         | every cycle (pipelined) |
-//! | 3      | a / b     | 16        | iterative: the next div ≥ 14 cycles after this one; other ops meanwhile |
-//! | 4      | compare   | 1         | every cycle |
-//! | 5‥7    | reserved  | 1         | result qNaN, flags NV |
+//! The FPU is built for one [`FpuConfig`] (`src/config.rs`): pipeline depth
+//! D = 3 or 4, divider of k = 1, 2 or 4 quotient bits a cycle, so
+//! 28 / k = 28, 14 or 7 divider cycles. Latencies and the division interval
+//! are `FpuConfig::latency` and `FpuConfig::div_interval`, the one source the
+//! scheduler, the cycle model and the testbenches read:
+//!
+//! | `op_i` | operation | latency L      | default (D 3, k 2) | accepts a new operation |
+//! |--------|-----------|----------------|--------------------|-------------------------|
+//! | 0      | a + b     | D              | 3                  | every cycle (pipelined) |
+//! | 1      | a − b     | D              | 3                  | every cycle (pipelined) |
+//! | 2      | a × b     | D              | 3                  | every cycle (pipelined) |
+//! | 3      | a / b     | 28 / k + D − 1 | 16                 | iterative: the next div ≥ 28 / k cycles after this one (14 by default); other ops meanwhile |
+//! | 4      | compare   | 1              | 1                  | every cycle |
+//! | 5‥7    | reserved  | 1              | 1                  | result qNaN, flags NV |
 //!
 //! Latency L: with `start_i` high in cycle c (operands sampled at the end of
 //! c), `ready_o` is high in cycle c + L, and `result_o`/`flags_o` hold that
 //! result until the next result is produced. Compare returns
-//! `{28'b0, unordered, gt, eq, lt}`.
+//! `{28'b0, unordered, gt, eq, lt}`. The emitted `fpu.v` states its own
+//! configuration's table in its header (`rtl/emit.rs`).
 //!
 //! Handshake. The simple rule of SPEC §4 always works: start an operation in
 //! the cycle `ready_o` is high or later. A host may also overlap operations,
 //! provided (1) no two results fall due in the same cycle (cycle c + L of
-//! each), and (2) a div starts ≥ 14 cycles after the previous div. Breaking
-//! (1) loses one of the results (priority: add/sub/mul, then div, then
-//! compare); testbenches check both rules every cycle.
+//! each), and (2) a div starts ≥ `div_interval` cycles after the previous
+//! div. Breaking (1) loses one of the results (priority: add/sub/mul, then
+//! div, then compare); testbenches check both rules every cycle.
 //!
-//! Pipeline (one stage a cycle):
+//! Pipeline (one stage a cycle), depth 3:
 //!
 //! ```text
 //!  S0  a_i,b_i ─ Unpack×2 ─ Special ──────────────┐    Compare ── out regs (L=1)
 //!  S1  s1 regs ─ AddCore / MulCore ───────────────┤
-//!              └ Divider (14 cycles, 2 bits/cycle)┤
-//!  S2  s2 regs ─ Round (shared; exponent facts from RoundPrep in S1) ─ out regs (L=3; div 16)
+//!              └ Divider (28/k cycles, k bits/cycle)┤
+//!  S2  s2 regs ─ Round (shared; exponent facts from RoundPrep in S1) ─ out regs (L=3; div 28/k+2)
 //! ```
 //!
-//! All control state (`s1_valid`, `s2_valid`, the divider's `busy`, `ready`)
-//! is reset by `rst`; so are `result_o` and `flags_o` (to 0).
+//! Depth 4 cuts the 24 × 24-bit product (the critical path of depth 3) at
+//! its partial products (`mul_split.rs`), and every add/sub/mul/div result
+//! passes the extra stage S1b, so all keep one latency:
+//!
+//! ```text
+//!  S1  s1 regs  ─ AddCore / MulProducts (4 multipliers) / Divider ─┐
+//!  S1b s1b regs ─ MulSum (the adders) for a mul, else the S1 result ┤ RoundPrep
+//!  S2  s2 regs  ─ Round ─ out regs (L=4; div 28/k+3)
+//! ```
+//!
+//! The default configuration's Verilog is exactly the 3-stage FPU's as it
+//! was written as one `#[hdl_gen]` function (`parts.rs` explains how each
+//! configuration's fields and statements are chosen).
+//!
+//! All control state (`s1_valid`, `s1b_valid`, `s2_valid`, the divider's
+//! `busy`, `ready`) is reset by `rst`; so are `result_o` and `flags_o` (to 0).
 use super::addsub::AddCore;
 use super::compare::Compare;
 use super::divide::Divider;
