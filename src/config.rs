@@ -27,8 +27,9 @@ pub enum Scheduling {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct FpuConfig {
     /// Cycles from `start_i` to `ready_o` for add, sub and mul: 3 (S0 unpack,
-    /// S1 add core / significand product, S2 round) or 4 (the significand
-    /// product split over two stages).
+    /// S1 add core / significand product, S2 round), 4 (the significand
+    /// product split over two stages, S1 and S1b) or 5 (the rounding split
+    /// too, S2 and S2b).
     pub depth: u32,
     /// Quotient bits the divider retires per cycle: 1, 2 or 4.
     pub div_bits: u32,

@@ -181,12 +181,13 @@ per_backend!(sequential, "sequential", sequential_schedule());
 per_backend!(directed, "directed", directed_schedule());
 
 /// The FPUs of the presets other than the default one (`src/config.rs`:
-/// `small` depth 3 / 1 bit, `fast` depth 4 / 4 bits), and depth 4 with
-/// today's 2-bit divider.
-const OTHER_FPUS: [FpuConfig; 3] = [
+/// `small` depth 3 / 1 bit, `fast` depth 4 / 4 bits), depth 4 with today's
+/// 2-bit divider, and depth 5 (the rounder split too) with the 2-bit divider.
+const OTHER_FPUS: [FpuConfig; 4] = [
     FpuConfig { depth: 3, div_bits: 1 },
     FpuConfig { depth: 4, div_bits: 4 },
     FpuConfig { depth: 4, div_bits: 2 },
+    FpuConfig { depth: 5, div_bits: 2 },
 ];
 /// Random cases per op for each other configuration (the default runs
 /// [`RANDOM_PER_OP`]).
@@ -235,6 +236,7 @@ macro_rules! per_config {
 per_config!(configs_d3_b1, OTHER_FPUS[0]);
 per_config!(configs_d4_b4, OTHER_FPUS[1]);
 per_config!(configs_d4_b2, OTHER_FPUS[2]);
+per_config!(configs_d5_b2, OTHER_FPUS[3]);
 
 #[test]
 fn grid_is_testfloat_level1_sized() {

@@ -199,6 +199,9 @@ pub struct Fpu {
     s1b_lh: Opt<DFF<Bits<32>>>,
     s1b_hl: Opt<DFF<Bits<32>>>,
     s1b_hh: Opt<DFF<Bits<32>>>,
+    // Depth 5: the rounder split over S2 and S2b (`round.rs`). Invariant:
+    // s2b_valid is s2_valid one cycle later, low after a reset cycle.
+    s2b_valid: Opt<DFF<Bit>>,
     _cfg: FpuConfig,
 }
 
@@ -206,8 +209,8 @@ impl Fpu {
     /// The FPU of configuration `cfg` (see [`crate::config::FpuConfig`]):
     /// pipeline depth 3 or 4, divider of 1, 2 or 4 bits a cycle.
     pub fn new(cfg: FpuConfig) -> Fpu {
-        assert!(matches!(cfg.depth, 3 | 4), "the FPU pipeline is 3 or 4 stages deep, not {}", cfg.depth);
-        let deep = cfg.depth == 4;
+        assert!(matches!(cfg.depth, 3..=5), "the FPU pipeline is 3, 4 or 5 stages deep, not {}", cfg.depth);
+        let deep = cfg.depth >= 4;
         Fpu {
             clk: Default::default(),
             rst: Default::default(),
@@ -225,7 +228,7 @@ impl Fpu {
             add: Default::default(),
             mul: Opt::when(!deep),
             div: Divider::new(cfg),
-            round: Default::default(),
+            round: Round::new(cfg.depth),
             prep0: Default::default(),
             prep1: Default::default(),
             prep2: Default::default(),
@@ -272,6 +275,7 @@ impl Fpu {
             s1b_lh: Opt::when(deep),
             s1b_hl: Opt::when(deep),
             s1b_hh: Opt::when(deep),
+            s2b_valid: Opt::when(cfg.depth == 5),
             _cfg: cfg,
         }
     }
@@ -282,7 +286,7 @@ impl Fpu {
     }
 
     fn deep(&self) -> bool {
-        self._cfg.depth == 4
+        self._cfg.depth >= 4
     }
 
     /// The registers, in the order the 3-stage FPU always set them up.
@@ -301,15 +305,18 @@ impl Fpu {
             "s2_valid", "s2_sign", "s2_exp", "s2_sig", "s2_sp", "s2_sp_bits", "s2_sp_flags", "s2_c0", "s2_c1",
             "s2_c2", "result", "flags", "ready",
         ]);
+        if self._cfg.depth == 5 {
+            v.push("s2b_valid");
+        }
         v
     }
 
     /// The pieces of the logic in order (see `parts.rs`), as their numbers.
-    fn pieces(&self) -> [usize; 5] {
-        if self.deep() {
-            [0, 11, 2, 13, 4]
-        } else {
-            [0, 1, 2, 3, 4]
+    fn pieces(&self) -> &'static [usize] {
+        match self._cfg.depth {
+            3 => &[0, 1, 2, 3, 4, 5],
+            4 => &[0, 11, 2, 13, 4, 5],
+            _ => &[0, 11, 2, 13, 4, 16, 15],
         }
     }
 }
@@ -330,8 +337,11 @@ macro_rules! fpu_piece {
             2 => <Fpu as parts::Part<2>>::$f($self),
             3 => <Fpu as parts::Part<3>>::$f($self),
             4 => <Fpu as parts::Part<4>>::$f($self),
+            5 => <Fpu as parts::Part<5>>::$f($self),
             11 => <Fpu as parts::Part<11>>::$f($self),
             13 => <Fpu as parts::Part<13>>::$f($self),
+            15 => <Fpu as parts::Part<15>>::$f($self),
+            16 => <Fpu as parts::Part<16>>::$f($self),
             _ => unreachable!(),
         }
     };
@@ -350,7 +360,10 @@ impl Logic for Fpu {
                 s1b_ll, s1b_lh, s1b_hl, s1b_hh
             );
         }
-        for k in self.pieces() {
+        if self._cfg.depth == 5 {
+            dff_setup!(self, clk, s2b_valid);
+        }
+        for &k in self.pieces() {
             fpu_piece!(self, k, update);
         }
     }
@@ -367,14 +380,17 @@ impl Logic for Fpu {
                 s1b_lh, s1b_hl, s1b_hh
             );
         }
-        for k in self.pieces() {
+        if self._cfg.depth == 5 {
+            connect_dffs!(self, s2b_valid);
+        }
+        for &k in self.pieces() {
             fpu_piece!(self, k, connect);
         }
     }
 
     fn hdl(&self) -> Verilog {
         let mut v = vec![parts::dff_setup_hdl("clk", &self.dff_names())];
-        v.extend(self.pieces().into_iter().map(|k| fpu_piece!(self, k, hdl)));
+        v.extend(self.pieces().iter().map(|&k| fpu_piece!(self, k, hdl)));
         parts::hdl(v)
     }
 }
@@ -564,7 +580,7 @@ impl parts::Part<13> for Fpu {
 }
 
 // Piece 4: the rounder's exponent arithmetic (S1 or S1b); S2, the shared
-// rounder; the output registers.
+// rounder.
 impl parts::Part<4> for Fpu {
     #[hdl_gen]
     fn update(&mut self) {
@@ -587,34 +603,56 @@ impl parts::Part<4> for Fpu {
         self.round.c0_i.next = self.s2_c0.q.val();
         self.round.c1_i.next = self.s2_c1.q.val();
         self.round.c2_i.next = self.s2_c2.q.val();
+    }
+}
 
-        self.ready.d.next = false;
-        if self.s2_valid.q.val() {
-            self.ready.d.next = true;
-            self.result.d.next = self.round.result_o.val();
-            self.flags.d.next = self.round.flags_o.val();
-        } else if self.start_i.val() & (self.op_i.val() >= 4) {
-            self.ready.d.next = true;
-            self.result.d.next = self.qnan.val();
-            self.flags.d.next = self.nv_flag.val();
-            if self.op_i.val() == 4 {
-                self.result.d.next = self.cmp.result_o.val();
-                self.flags.d.next = 0.into();
-                if self.cmp.nv_o.val() {
+/// Piece `$k`: the output registers, loaded from the rounder when `$valid`
+/// (the register of the stage the rounder ends in) is high.
+macro_rules! outputs {
+    ($k:literal, $valid:ident) => {
+        impl parts::Part<$k> for Fpu {
+            #[hdl_gen]
+            fn update(&mut self) {
+                self.ready.d.next = false;
+                if self.$valid.q.val() {
+                    self.ready.d.next = true;
+                    self.result.d.next = self.round.result_o.val();
+                    self.flags.d.next = self.round.flags_o.val();
+                } else if self.start_i.val() & (self.op_i.val() >= 4) {
+                    self.ready.d.next = true;
+                    self.result.d.next = self.qnan.val();
                     self.flags.d.next = self.nv_flag.val();
+                    if self.op_i.val() == 4 {
+                        self.result.d.next = self.cmp.result_o.val();
+                        self.flags.d.next = 0.into();
+                        if self.cmp.nv_o.val() {
+                            self.flags.d.next = self.nv_flag.val();
+                        }
+                    }
                 }
+
+                if self.rst.val() {
+                    self.s1_valid.d.next = false;
+                    self.s2_valid.d.next = false;
+                    self.ready.d.next = false;
+                    self.result.d.next = 0.into();
+                    self.flags.d.next = 0.into();
+                }
+                self.result_o.next = self.result.q.val();
+                self.flags_o.next = self.flags.q.val();
+                self.ready_o.next = self.ready.q.val();
             }
         }
+    };
+}
+outputs!(5, s2_valid);
+outputs!(15, s2b_valid);
 
-        if self.rst.val() {
-            self.s1_valid.d.next = false;
-            self.s2_valid.d.next = false;
-            self.ready.d.next = false;
-            self.result.d.next = 0.into();
-            self.flags.d.next = 0.into();
-        }
-        self.result_o.next = self.result.q.val();
-        self.flags_o.next = self.flags.q.val();
-        self.ready_o.next = self.ready.q.val();
+// Piece 16 (depth 5): the rounder's second stage S2b.
+impl parts::Part<16> for Fpu {
+    #[hdl_gen]
+    fn update(&mut self) {
+        self.round.clk.next = self.clk.val();
+        self.s2b_valid.d.next = self.s2_valid.q.val() & !self.rst.val();
     }
 }

@@ -36,6 +36,7 @@
 //! x86 convention).
 use super::normalize::Normalize32;
 use super::fpu::{code, flag};
+use super::parts::{self, connect_dffs, Opt};
 use crate::rtl::prelude::*;
 
 #[derive(LogicBlock, Default)]
@@ -84,9 +85,140 @@ pub struct Round {
     of_flag: Param<{ flag::OF }, 5>,
     uf_flag: Param<{ flag::UF }, 5>,
     nx_flag: Param<{ flag::NX }, 5>,
+    // Split in two stages (the 5-stage FPU): what the first half found,
+    // registered at the end of S2 (`r_*`), and read back in S2b (`b_*`):
+    // sign, special case, non-zero, near path and its word, the far path's
+    // word before the increment, the increment, its overflow and flags.
+    pub clk: Opt<Signal<In, Clock>>,
+    r_sign: Opt<DFF<Bit>>,
+    r_sp: Opt<DFF<Bit>>,
+    r_sp_bits: Opt<DFF<Bits<32>>>,
+    r_sp_flags: Opt<DFF<Bits<5>>>,
+    r_nz: Opt<DFF<Bits<1>>>,
+    r_near: Opt<DFF<Bit>>,
+    r_pack_n: Opt<DFF<Bits<32>>>,
+    r_pack: Opt<DFF<Bits<32>>>,
+    r_inc: Opt<DFF<Bits<32>>>,
+    r_ge255: Opt<DFF<Bit>>,
+    r_nx: Opt<DFF<Bit>>,
+    r_tiny: Opt<DFF<Bit>>,
+    b_sign: Opt<Signal<Local, Bit>>,
+    b_sp: Opt<Signal<Local, Bit>>,
+    b_sp_bits: Opt<Signal<Local, Bits<32>>>,
+    b_sp_flags: Opt<Signal<Local, Bits<5>>>,
+    b_nz: Opt<Signal<Local, Bits<1>>>,
+    b_near: Opt<Signal<Local, Bit>>,
+    b_pack_n: Opt<Signal<Local, Bits<32>>>,
+    b_pack: Opt<Signal<Local, Bits<32>>>,
+    b_nx: Opt<Signal<Local, Bit>>,
+    b_tiny: Opt<Signal<Local, Bit>>,
+}
+
+impl Round {
+    /// The rounder of an FPU of depth `depth`: combinational (S2) up to
+    /// depth 4; at depth 5 split over S2 and S2b by registers (`clk` is
+    /// then its clock): the normalising and denormalising shifts, the
+    /// round-up decision and the near path in S2, the increment, overflow
+    /// and the choice of the result in S2b.
+    pub fn new(depth: u32) -> Round {
+        if depth < 5 {
+            return Round::default();
+        }
+        Round {
+            clk: Opt::when(true),
+            r_sign: Opt::when(true),
+            r_sp: Opt::when(true),
+            r_sp_bits: Opt::when(true),
+            r_sp_flags: Opt::when(true),
+            r_nz: Opt::when(true),
+            r_near: Opt::when(true),
+            r_pack_n: Opt::when(true),
+            r_pack: Opt::when(true),
+            r_inc: Opt::when(true),
+            r_ge255: Opt::when(true),
+            r_nx: Opt::when(true),
+            r_tiny: Opt::when(true),
+            b_sign: Opt::when(true),
+            b_sp: Opt::when(true),
+            b_sp_bits: Opt::when(true),
+            b_sp_flags: Opt::when(true),
+            b_nz: Opt::when(true),
+            b_near: Opt::when(true),
+            b_pack_n: Opt::when(true),
+            b_pack: Opt::when(true),
+            b_nx: Opt::when(true),
+            b_tiny: Opt::when(true),
+            ..Round::default()
+        }
+    }
+
+    /// Split over two stages (see [`Round::new`]).
+    pub fn split(&self) -> bool {
+        self.clk.is_some()
+    }
+
+    /// The pieces of the logic in order (see `parts.rs`), as their numbers.
+    fn pieces(&self) -> &'static [usize] {
+        if self.split() {
+            &[0, 2, 3, 5, 14]
+        } else {
+            &[0, 1, 2, 3, 4]
+        }
+    }
+}
+
+const SPLIT_DFFS: [&str; 12] = [
+    "r_sign", "r_sp", "r_sp_bits", "r_sp_flags", "r_nz", "r_near", "r_pack_n", "r_pack", "r_inc", "r_ge255", "r_nx",
+    "r_tiny",
+];
+
+/// Runs, connects or emits piece `k` of the rounder.
+macro_rules! round_piece {
+    ($self:ident, $k:expr, $f:ident) => {
+        match $k {
+            0 => <Round as parts::Part<0>>::$f($self),
+            1 => <Round as parts::Part<1>>::$f($self),
+            2 => <Round as parts::Part<2>>::$f($self),
+            3 => <Round as parts::Part<3>>::$f($self),
+            4 => <Round as parts::Part<4>>::$f($self),
+            5 => <Round as parts::Part<5>>::$f($self),
+            14 => <Round as parts::Part<14>>::$f($self),
+            _ => unreachable!(),
+        }
+    };
 }
 
 impl Logic for Round {
+    fn update(&mut self) {
+        if self.split() {
+            dff_setup!(self, clk, r_sign, r_sp, r_sp_bits, r_sp_flags, r_nz, r_near, r_pack_n, r_pack, r_inc, r_ge255, r_nx, r_tiny);
+        }
+        for &k in self.pieces() {
+            round_piece!(self, k, update);
+        }
+    }
+
+    fn connect(&mut self) {
+        if self.split() {
+            connect_dffs!(self, r_sign, r_sp, r_sp_bits, r_sp_flags, r_nz, r_near, r_pack_n, r_pack, r_inc, r_ge255, r_nx, r_tiny);
+        }
+        for &k in self.pieces() {
+            round_piece!(self, k, connect);
+        }
+    }
+
+    fn hdl(&self) -> Verilog {
+        let mut v = vec![];
+        if self.split() {
+            v.push(parts::dff_setup_hdl("clk", &SPLIT_DFFS));
+        }
+        v.extend(self.pieces().iter().map(|&k| round_piece!(self, k, hdl)));
+        parts::hdl(v)
+    }
+}
+
+// Piece 0: the far path up to its word before the increment.
+impl parts::Part<0> for Round {
     #[hdl_gen]
     fn update(&mut self) {
         self.x.next = bit_cast::<32, 28>(self.sig_i.val()) << 4;
@@ -130,12 +262,32 @@ impl Logic for Round {
             self.ebase.next = bit_cast::<32, 8>(self.c.val().get_bits::<8>(0)) << 23;
         }
         self.pack.next = self.ebase.val() | bit_cast::<32, 23>(self.yd.val().get_bits::<23>(8));
+    }
+}
+
+// Piece 1 (one stage): the increment and its overflow.
+impl parts::Part<1> for Round {
+    #[hdl_gen]
+    fn update(&mut self) {
         self.pack.next = self.pack.val() + self.inc.val();
         // Overflow, tininess after rounding.
         self.of.next = self.e_ge255.val() | self.pack.val().get_bits::<8>(23).all();
+    }
+}
+
+// Piece 2: tininess after rounding.
+impl parts::Part<2> for Round {
+    #[hdl_gen]
+    fn update(&mut self) {
         self.tiny.next = self.e_le0.val()
             & !(self.c.val().get_bit(10) & self.y.val().get_bits::<24>(8).all() & self.y.val().get_bit(7));
+    }
+}
 
+// Piece 3: the near path.
+impl parts::Part<3> for Round {
+    #[hdl_gen]
+    fn update(&mut self) {
         // ---- Near path: exact; full normalisation, or straight to subnormal.
         self.norm.x_i.next = self.x.val();
         self.e_n.next = self.exp_p1.val() - bit_cast::<8, 5>(self.norm.lz_o.val());
@@ -154,33 +306,80 @@ impl Logic for Round {
         if self.near_sub.val() {
             self.pack_n.next = bit_cast::<32, 23>(self.y_sub.val().get_bits::<23>(8));
         }
+    }
+}
 
-        // ---- Result.
-        self.sign_word.next = 0.into();
-        if self.sign_i.val() {
-            self.sign_word.next = 0x8000_0000_u64.into();
-        }
-        if self.sp_i.val() {
-            self.result_o.next = self.sp_bits_i.val();
-            self.flags_o.next = self.sp_flags_i.val();
-        } else if !self.sig_i.val().any() {
-            self.result_o.next = self.sign_word.val();
-            self.flags_o.next = 0.into();
-        } else if self.near.val() {
-            self.result_o.next = self.sign_word.val() | self.pack_n.val();
-            self.flags_o.next = 0.into();
-        } else if self.of.val() {
-            self.result_o.next = self.sign_word.val() | self.pos_inf.val();
-            self.flags_o.next = self.of_flag.val() | self.nx_flag.val();
-        } else {
-            self.result_o.next = self.sign_word.val() | self.pack.val();
-            self.flags_o.next = 0.into();
-            if self.nx.val() {
-                self.flags_o.next = self.nx_flag.val();
-                if self.tiny.val() {
-                    self.flags_o.next = self.uf_flag.val() | self.nx_flag.val();
+/// Piece `$k`: the result and flags, from the signals named (the
+/// rounder's inputs and locals in one stage, their registered copies in S2b).
+macro_rules! result_select {
+    ($k:literal, $sign:ident, $sp:ident, $sp_bits:ident, $sp_flags:ident, $sig:ident, $near:ident, $pack_n:ident, $of:ident, $pack:ident, $nx:ident, $tiny:ident) => {
+        impl parts::Part<$k> for Round {
+            #[hdl_gen]
+            fn update(&mut self) {
+                // ---- Result.
+                self.sign_word.next = 0.into();
+                if self.$sign.val() {
+                    self.sign_word.next = 0x8000_0000_u64.into();
+                }
+                if self.$sp.val() {
+                    self.result_o.next = self.$sp_bits.val();
+                    self.flags_o.next = self.$sp_flags.val();
+                } else if !self.$sig.val().any() {
+                    self.result_o.next = self.sign_word.val();
+                    self.flags_o.next = 0.into();
+                } else if self.$near.val() {
+                    self.result_o.next = self.sign_word.val() | self.$pack_n.val();
+                    self.flags_o.next = 0.into();
+                } else if self.$of.val() {
+                    self.result_o.next = self.sign_word.val() | self.pos_inf.val();
+                    self.flags_o.next = self.of_flag.val() | self.nx_flag.val();
+                } else {
+                    self.result_o.next = self.sign_word.val() | self.$pack.val();
+                    self.flags_o.next = 0.into();
+                    if self.$nx.val() {
+                        self.flags_o.next = self.nx_flag.val();
+                        if self.$tiny.val() {
+                            self.flags_o.next = self.uf_flag.val() | self.nx_flag.val();
+                        }
+                    }
                 }
             }
         }
+    };
+}
+result_select!(4, sign_i, sp_i, sp_bits_i, sp_flags_i, sig_i, near, pack_n, of, pack, nx, tiny);
+result_select!(14, b_sign, b_sp, b_sp_bits, b_sp_flags, b_nz, b_near, b_pack_n, of, b_pack, b_nx, b_tiny);
+
+// Piece 5 (two stages): the S2 → S2b registers; in S2b, the increment and
+// its overflow.
+impl parts::Part<5> for Round {
+    #[hdl_gen]
+    fn update(&mut self) {
+        self.r_sign.d.next = self.sign_i.val();
+        self.r_sp.d.next = self.sp_i.val();
+        self.r_sp_bits.d.next = self.sp_bits_i.val();
+        self.r_sp_flags.d.next = self.sp_flags_i.val();
+        self.r_nz.d.next = 0.into();
+        if self.sig_i.val().any() {
+            self.r_nz.d.next = 1.into();
+        }
+        self.r_near.d.next = self.near.val();
+        self.r_pack_n.d.next = self.pack_n.val();
+        self.r_pack.d.next = self.pack.val();
+        self.r_inc.d.next = self.inc.val();
+        self.r_ge255.d.next = self.e_ge255.val();
+        self.r_nx.d.next = self.nx.val();
+        self.r_tiny.d.next = self.tiny.val();
+        self.b_sign.next = self.r_sign.q.val();
+        self.b_sp.next = self.r_sp.q.val();
+        self.b_sp_bits.next = self.r_sp_bits.q.val();
+        self.b_sp_flags.next = self.r_sp_flags.q.val();
+        self.b_nz.next = self.r_nz.q.val();
+        self.b_near.next = self.r_near.q.val();
+        self.b_pack_n.next = self.r_pack_n.q.val();
+        self.b_nx.next = self.r_nx.q.val();
+        self.b_tiny.next = self.r_tiny.q.val();
+        self.b_pack.next = self.r_pack.q.val() + self.r_inc.q.val();
+        self.of.next = self.r_ge255.q.val() | self.b_pack.val().get_bits::<8>(23).all();
     }
 }
