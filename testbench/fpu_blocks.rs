@@ -34,6 +34,7 @@ use raytri::config::FpuConfig;
 use raytri::rtl::fpu::mul_split::{MulProducts, MulSum};
 use raytri::sim::fpu_cases::{self, PAIR_KINDS, SPECIALS};
 use raytri::sim::native::{settle, Clocked};
+use rust_hdl::prelude::Clock;
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 
@@ -250,6 +251,15 @@ struct Rounder {
     prep: [RoundPrep; 3],
 }
 
+/// The rounders tested: in one stage (depth 3 and 4), and split over two
+/// (depth 5), whose result is read after one clock edge.
+fn rounders() -> [(&'static str, Rounder); 2] {
+    [
+        ("one stage", Rounder::default()),
+        ("two stages", Rounder { round: Round::new(5), prep: Default::default() }),
+    ]
+}
+
 impl Rounder {
     /// (result, flags) for the value ±sig · 2^(exp − 153), or the special
     /// case (bits, flags) when `sp` is given.
@@ -270,13 +280,24 @@ impl Rounder {
         r.sp_bits_i.next = (bits as u64).into();
         r.sp_flags_i.next = (flags as u64).into();
         settle(r);
+        if r.split() {
+            r.clk.next = Clock { clk: true };
+            settle(r);
+            r.clk.next = Clock { clk: false };
+            settle(r);
+        }
         (r.result_o.val().to_u32(), r.flags_o.val().to_u32() as u8)
     }
 }
 
 #[test]
 fn round_of_core_results_matches_softfloat_with_flags() {
-    let mut rounder = Rounder::default();
+    for (what, rounder) in rounders() {
+        round_of_core_results_matches_softfloat_with_flags_on(what, rounder);
+    }
+}
+
+fn round_of_core_results_matches_softfloat_with_flags_on(what: &str, mut rounder: Rounder) {
     let mut add = AddCore::default();
     let mut mul = MulCore::default();
     let mut count = 0;
@@ -298,12 +319,17 @@ fn round_of_core_results_matches_softfloat_with_flags() {
             count += 1;
         }
     }
-    println!("round: {count} core results");
+    println!("round ({what}): {count} core results");
 }
 
 #[test]
 fn round_of_any_far_path_value_is_the_host_rounding() {
-    let mut rounder = Rounder::default();
+    for (what, rounder) in rounders() {
+        round_of_any_far_path_value_is_the_host_rounding_on(what, rounder);
+    }
+}
+
+fn round_of_any_far_path_value_is_the_host_rounding_on(what: &str, mut rounder: Rounder) {
     let mut rng = StdRng::seed_from_u64(common::seed(5));
     for _ in 0..100_000 {
         // The FPU's exponent range (mul: −171‥381, div: −150‥402), and a
@@ -317,7 +343,7 @@ fn round_of_any_far_path_value_is_the_host_rounding() {
         let sign = rng.gen();
         let v = value(sign, exp, sig, 26);
         let (got, flags) = rounder.run(sign, exp, sig, None);
-        assert_eq!(got, round_host(v), "sign {sign} exp {exp} sig {sig:#09x} ({v:e})");
+        assert_eq!(got, round_host(v), "{what}: sign {sign} exp {exp} sig {sig:#09x} ({v:e})");
         let exact = f32::from_bits(got) as f64 == v;
         assert_eq!(flags & fpu_ref::flag::NX == 0, exact, "NX for sign {sign} exp {exp} sig {sig:#09x}");
     }
