@@ -10,6 +10,8 @@
 //!   and flags equal SoftFloat's on values the cores produce, result equals
 //!   the host's rounding on arbitrary far-path inputs, and special cases pass
 //!   through;
+//! - `AddCore::aligner` → `AddSum` (the split add core of depth 4 and 5):
+//!   equal to `AddCore` bit for bit;
 //! - `MulProducts` → `MulSum` (the 4-stage FPU's product, split over two
 //!   stages): their result equals `MulCore`'s bit for bit, and so rounds to
 //!   SoftFloat's product;
@@ -24,7 +26,7 @@
 mod common;
 
 use raytri::golden::fpu_ref::{self, op};
-use raytri::rtl::fpu::addsub::AddCore;
+use raytri::rtl::fpu::addsub::{AddCore, AddSum};
 use raytri::rtl::fpu::divide::Divider;
 use raytri::rtl::fpu::mul::MulCore;
 use raytri::rtl::fpu::round::Round;
@@ -218,6 +220,33 @@ fn mul_core_product_rounds_to_softfloat() {
         assert_eq!(got, want, "mul {a:#010x} {b:#010x}: core gives sign {s} exp {e} sig {m:#09x}, rounding to {got:#010x}; SoftFloat {want:#010x}");
     }
     println!("mul core: {} pairs", ps.len());
+}
+
+/// The split add core (`AddCore::aligner`, then `AddSum` on its words, as
+/// the FPU of depth 4 and 5 registers them) equals `AddCore` in sign,
+/// exponent and significand.
+#[test]
+fn split_add_core_equals_add_core() {
+    let (mut core, mut align, mut sum) = (AddCore::default(), AddCore::aligner(), AddSum::default());
+    let mut count = 0;
+    for (n, op) in [op::ADD, op::SUB].into_iter().enumerate() {
+        for (a, b) in pairs(op, common::seed(8) + n as u64) {
+            let want = add_core(&mut core, op, a, b);
+            let b_eff = if op == op::SUB { b ^ 0x8000_0000 } else { b };
+            set_operands!(align, a, b_eff);
+            align.swap_i.next = f32::from_bits(a).abs() < f32::from_bits(b).abs();
+            settle(&mut align);
+            sum.greater_i.next = align.greater_o.val();
+            sum.aligned_i.next = align.aligned_o.val();
+            sum.sub_i.next = align.sub_o.val();
+            sum.sign_i.next = align.sign_o.val();
+            settle(&mut sum);
+            let got = (sum.sign_o.val(), from_exp10(align.exp_o.val().to_u32()), sum.sig_o.val().to_u32());
+            assert_eq!(got, want, "{} {a:#010x} {b:#010x}: split add core vs AddCore", fpu_ref::op_name(op));
+            count += 1;
+        }
+    }
+    println!("split add core (aligner + AddSum): {count} pairs");
 }
 
 /// The split product (`MulProducts`, then `MulSum` on its four partial

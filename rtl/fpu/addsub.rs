@@ -15,6 +15,13 @@
 //! a cancellation of more than one bit can only happen for shifts ≤ 1, where
 //! nothing has been shifted out. An exact zero sum gets the sign +0 (round to
 //! nearest even).
+//!
+//! In the FPUs of depth 4 and 5 ([`AddCore::aligner`]) the core stops after
+//! the alignment: it outputs the two words to add (`greater_o`,
+//! `aligned_o`) and whether to subtract (`sub_o`), which the FPU registers;
+//! [`AddSum`] adds them a stage later (S1b). The default core is the
+//! statements it always was (`parts.rs`).
+use super::parts::{self, Opt};
 use crate::rtl::prelude::*;
 
 #[derive(LogicBlock, Default)]
@@ -29,7 +36,13 @@ pub struct AddCore {
     pub swap_i: Signal<In, Bit>,
     pub sign_o: Signal<Out, Bit>,
     pub exp_o: Signal<Out, Bits<10>>,
-    pub sig_o: Signal<Out, Bits<28>>,
+    /// The whole core only.
+    pub sig_o: Opt<Signal<Out, Bits<28>>, true>,
+    /// The aligner only: the operand of larger magnitude, the other one
+    /// aligned to it (sticky in bit 0), both in `sig_o`'s layout; subtract.
+    pub greater_o: Opt<Signal<Out, Bits<32>>>,
+    pub aligned_o: Opt<Signal<Out, Bits<32>>>,
+    pub sub_o: Opt<Signal<Out, Bit>>,
     d: Signal<Local, Bits<10>>,
     nd: Signal<Local, Bits<10>>,
     swap: Signal<Local, Bit>,
@@ -39,10 +52,58 @@ pub struct AddCore {
     lesser: Signal<Local, Bits<32>>,
     aligned: Signal<Local, Bits<32>>,
     mask: Signal<Local, Bits<32>>,
-    sum: Signal<Local, Bits<32>>,
+    sum: Opt<Signal<Local, Bits<32>>, true>,
+}
+
+impl AddCore {
+    /// The core that stops after the alignment (depth 4 and 5).
+    pub fn aligner() -> AddCore {
+        AddCore {
+            sig_o: Opt::none(),
+            greater_o: Opt::when(true),
+            aligned_o: Opt::when(true),
+            sub_o: Opt::when(true),
+            sum: Opt::none(),
+            ..AddCore::default()
+        }
+    }
+
+    fn pieces(&self) -> [usize; 2] {
+        [0, if self.sum.is_some() { 1 } else { 2 }]
+    }
+}
+
+/// Runs, connects or emits piece `k` of the core.
+macro_rules! add_piece {
+    ($self:ident, $k:expr, $f:ident) => {
+        match $k {
+            0 => <AddCore as parts::Part<0>>::$f($self),
+            1 => <AddCore as parts::Part<1>>::$f($self),
+            _ => <AddCore as parts::Part<2>>::$f($self),
+        }
+    };
 }
 
 impl Logic for AddCore {
+    fn update(&mut self) {
+        for k in self.pieces() {
+            add_piece!(self, k, update);
+        }
+    }
+
+    fn connect(&mut self) {
+        for k in self.pieces() {
+            add_piece!(self, k, connect);
+        }
+    }
+
+    fn hdl(&self) -> Verilog {
+        parts::hdl(self.pieces().map(|k| add_piece!(self, k, hdl)))
+    }
+}
+
+// Piece 0: swap, alignment shift with sticky bit.
+impl parts::Part<0> for AddCore {
     #[hdl_gen]
     fn update(&mut self) {
         self.d.next = self.a_exp_i.val() - self.b_exp_i.val();
@@ -73,6 +134,13 @@ impl Logic for AddCore {
         if (self.lesser.val() & self.mask.val()).any() {
             self.aligned.next = self.aligned.val() | 1;
         }
+    }
+}
+
+// Piece 1 (whole core): the sum, and +0 for an exact zero.
+impl parts::Part<1> for AddCore {
+    #[hdl_gen]
+    fn update(&mut self) {
         if self.a_sign_i.val() == self.b_sign_i.val() {
             self.sum.next = self.greater.val() + self.aligned.val();
         } else {
@@ -82,5 +150,41 @@ impl Logic for AddCore {
         if !self.sum.val().any() {
             self.sign_o.next = false;
         }
+    }
+}
+
+// Piece 2 (aligner): the words to add, and whether to subtract.
+impl parts::Part<2> for AddCore {
+    #[hdl_gen]
+    fn update(&mut self) {
+        self.greater_o.next = self.greater.val();
+        self.aligned_o.next = self.aligned.val();
+        self.sub_o.next = self.a_sign_i.val() != self.b_sign_i.val();
+    }
+}
+
+/// `AddSum` — the second half of the split add core (S1b): `greater_i ±
+/// aligned_i` in the rounder's layout (`sig_o` above), and the sign, +0 for
+/// an exact zero sum.
+#[derive(LogicBlock, Default)]
+pub struct AddSum {
+    pub greater_i: Signal<In, Bits<32>>,
+    pub aligned_i: Signal<In, Bits<32>>,
+    pub sub_i: Signal<In, Bit>,
+    pub sign_i: Signal<In, Bit>,
+    pub sign_o: Signal<Out, Bit>,
+    pub sig_o: Signal<Out, Bits<28>>,
+    total: Signal<Local, Bits<32>>,
+}
+
+impl Logic for AddSum {
+    #[hdl_gen]
+    fn update(&mut self) {
+        self.total.next = self.greater_i.val() + self.aligned_i.val();
+        if self.sub_i.val() {
+            self.total.next = self.greater_i.val() - self.aligned_i.val();
+        }
+        self.sig_o.next = self.total.val().get_bits::<28>(0);
+        self.sign_o.next = self.sign_i.val() & self.total.val().any();
     }
 }

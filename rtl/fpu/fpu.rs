@@ -57,7 +57,7 @@
 //!
 //! All control state (`s1_valid`, `s1b_valid`, `s2_valid`, the divider's
 //! `busy`, `ready`) is reset by `rst`; so are `result_o` and `flags_o` (to 0).
-use super::addsub::AddCore;
+use super::addsub::{AddCore, AddSum};
 use super::compare::Compare;
 use super::divide::Divider;
 use super::mul::MulCore;
@@ -202,6 +202,14 @@ pub struct Fpu {
     // Depth 5: the rounder split over S2 and S2b (`round.rs`). Invariant:
     // s2b_valid is s2_valid one cycle later, low after a reset cycle.
     s2b_valid: Opt<DFF<Bit>>,
+    // Depth 4 and 5: the add core split too: `add` aligns in S1, `adds`
+    // adds in S1b. For an add/sub (`s1b_add`) s1b holds the two words to add
+    // and whether to subtract.
+    adds: Opt<AddSum>,
+    s1b_add: Opt<DFF<Bit>>,
+    s1b_sub: Opt<DFF<Bit>>,
+    s1b_greater: Opt<DFF<Bits<32>>>,
+    s1b_aligned: Opt<DFF<Bits<32>>>,
     _cfg: FpuConfig,
 }
 
@@ -225,7 +233,7 @@ impl Fpu {
             ub: Default::default(),
             cmp: Default::default(),
             special: Default::default(),
-            add: Default::default(),
+            add: if deep { AddCore::aligner() } else { AddCore::default() },
             mul: Opt::when(!deep),
             div: Divider::new(cfg),
             round: Round::new(cfg.depth),
@@ -276,6 +284,11 @@ impl Fpu {
             s1b_hl: Opt::when(deep),
             s1b_hh: Opt::when(deep),
             s2b_valid: Opt::when(cfg.depth == 5),
+            adds: Opt::when(deep),
+            s1b_add: Opt::when(deep),
+            s1b_sub: Opt::when(deep),
+            s1b_greater: Opt::when(deep),
+            s1b_aligned: Opt::when(deep),
             _cfg: cfg,
         }
     }
@@ -298,7 +311,8 @@ impl Fpu {
         if self.deep() {
             v.extend([
                 "s1b_valid", "s1b_mul", "s1b_sign", "s1b_exp", "s1b_sig", "s1b_sp", "s1b_sp_bits",
-                "s1b_sp_flags", "s1b_ll", "s1b_lh", "s1b_hl", "s1b_hh",
+                "s1b_sp_flags", "s1b_ll", "s1b_lh", "s1b_hl", "s1b_hh", "s1b_add", "s1b_sub", "s1b_greater",
+                "s1b_aligned",
             ]);
         }
         v.extend([
@@ -357,7 +371,7 @@ impl Logic for Fpu {
         if self.deep() {
             dff_setup!(
                 self, clk, s1b_valid, s1b_mul, s1b_sign, s1b_exp, s1b_sig, s1b_sp, s1b_sp_bits, s1b_sp_flags,
-                s1b_ll, s1b_lh, s1b_hl, s1b_hh
+                s1b_ll, s1b_lh, s1b_hl, s1b_hh, s1b_add, s1b_sub, s1b_greater, s1b_aligned
             );
         }
         if self._cfg.depth == 5 {
@@ -377,7 +391,7 @@ impl Logic for Fpu {
         if self.deep() {
             connect_dffs!(
                 self, s1b_valid, s1b_mul, s1b_sign, s1b_exp, s1b_sig, s1b_sp, s1b_sp_bits, s1b_sp_flags, s1b_ll,
-                s1b_lh, s1b_hl, s1b_hh
+                s1b_lh, s1b_hl, s1b_hh, s1b_add, s1b_sub, s1b_greater, s1b_aligned
             );
         }
         if self._cfg.depth == 5 {
@@ -522,12 +536,13 @@ impl parts::Part<3> for Fpu {
 impl parts::Part<13> for Fpu {
     #[hdl_gen]
     fn update(&mut self) {
-        // S1 → S1b: the add core's result, the mul's partial products, or
-        // the divider's result.
+        // S1 → S1b: the aligned words of an add/sub, the mul's partial
+        // products, or the divider's result.
         self.s1b_valid.d.next = false;
         if self.s1_valid.q.val() & (self.s1_op.q.val() != 3) {
             self.s1b_valid.d.next = true;
             self.s1b_mul.d.next = self.s1_op.q.val() == 2;
+            self.s1b_add.d.next = self.s1_op.q.val() != 2;
             self.s1b_sp.d.next = self.s1_sp.q.val();
             self.s1b_sp_bits.d.next = self.s1_sp_bits.q.val();
             self.s1b_sp_flags.d.next = self.s1_sp_flags.q.val();
@@ -537,11 +552,11 @@ impl parts::Part<13> for Fpu {
             } else {
                 self.s1b_sign.d.next = self.add.sign_o.val();
                 self.s1b_exp.d.next = self.add.exp_o.val();
-                self.s1b_sig.d.next = self.add.sig_o.val();
             }
         } else if self.div.done_o.val() {
             self.s1b_valid.d.next = true;
             self.s1b_mul.d.next = false;
+            self.s1b_add.d.next = false;
             self.s1b_sp.d.next = self.div.sp_o.val();
             self.s1b_sp_bits.d.next = self.div.sp_bits_o.val();
             self.s1b_sp_flags.d.next = self.div.sp_flags_o.val();
@@ -553,11 +568,18 @@ impl parts::Part<13> for Fpu {
         self.s1b_lh.d.next = self.mulp.lh_o.val();
         self.s1b_hl.d.next = self.mulp.hl_o.val();
         self.s1b_hh.d.next = self.mulp.hh_o.val();
+        self.s1b_greater.d.next = self.add.greater_o.val();
+        self.s1b_aligned.d.next = self.add.aligned_o.val();
+        self.s1b_sub.d.next = self.add.sub_o.val();
         if self.rst.val() {
             self.s1b_valid.d.next = false;
         }
 
-        // ---- S1b: the product's sum; S1b → S2 -----------------------------
+        // ---- S1b: the product's sum, the add's sum; S1b → S2 --------------
+        self.adds.greater_i.next = self.s1b_greater.q.val();
+        self.adds.aligned_i.next = self.s1b_aligned.q.val();
+        self.adds.sub_i.next = self.s1b_sub.q.val();
+        self.adds.sign_i.next = self.s1b_sign.q.val();
         self.muls.ll_i.next = self.s1b_ll.q.val();
         self.muls.lh_i.next = self.s1b_lh.q.val();
         self.muls.hl_i.next = self.s1b_hl.q.val();
@@ -574,6 +596,10 @@ impl parts::Part<13> for Fpu {
             self.s2_sig.d.next = self.s1b_sig.q.val();
             if self.s1b_mul.q.val() {
                 self.s2_sig.d.next = self.muls.sig_o.val();
+            }
+            if self.s1b_add.q.val() {
+                self.s2_sign.d.next = self.adds.sign_o.val();
+                self.s2_sig.d.next = self.adds.sig_o.val();
             }
         }
     }

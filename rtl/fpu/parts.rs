@@ -27,11 +27,13 @@
 use rust_hdl::prelude::*;
 use std::ops::{Deref, DerefMut};
 
-/// A field present in some configurations only (see the module comment).
+/// A field present in some configurations only (see the module comment);
+/// `ON` says whether `Default` builds it (the default configuration's blocks
+/// derive `Default`).
 #[derive(Clone, Debug)]
-pub struct Opt<T>(Option<T>);
+pub struct Opt<T, const ON: bool = false>(Option<T>);
 
-impl<T> Opt<T> {
+impl<T, const ON: bool> Opt<T, ON> {
     /// The field, present.
     pub fn some(t: T) -> Self {
         Opt(Some(t))
@@ -55,20 +57,20 @@ impl<T> Opt<T> {
     }
 }
 
-impl<T> Default for Opt<T> {
+impl<T: Default, const ON: bool> Default for Opt<T, ON> {
     fn default() -> Self {
-        Opt(None)
+        Opt(ON.then(T::default))
     }
 }
 
-impl<T> Deref for Opt<T> {
+impl<T, const ON: bool> Deref for Opt<T, ON> {
     type Target = T;
     fn deref(&self) -> &T {
         self.0.as_ref().expect("a field used in a configuration that does not build it")
     }
 }
 
-impl<T> DerefMut for Opt<T> {
+impl<T, const ON: bool> DerefMut for Opt<T, ON> {
     fn deref_mut(&mut self) -> &mut T {
         self.0.as_mut().expect("a field used in a configuration that does not build it")
     }
@@ -76,7 +78,7 @@ impl<T> DerefMut for Opt<T> {
 
 // `#[hdl_gen]`'s `connect` calls `self.field.connect()`, which finds this
 // method before the one behind `Deref`: it must mark the field itself.
-impl<T: Block> Logic for Opt<T> {
+impl<T: Block, const ON: bool> Logic for Opt<T, ON> {
     fn update(&mut self) {}
 
     fn connect(&mut self) {
@@ -86,7 +88,7 @@ impl<T: Block> Logic for Opt<T> {
     }
 }
 
-impl<T: Block> Block for Opt<T> {
+impl<T: Block, const ON: bool> Block for Opt<T, ON> {
     fn connect_all(&mut self) {
         if let Some(t) = &mut self.0 {
             t.connect_all();
