@@ -5,7 +5,7 @@
 //! `flags_o[4:0]` = `{NV, DZ, OF, UF, NX}`, `ready_o` out.
 //!
 //! The FPU is built for one [`FpuConfig`] (`src/config.rs`): pipeline depth
-//! D = 3 or 4, divider of k = 1, 2 or 4 quotient bits a cycle, so
+//! D = 3, 4 or 5, divider of k = 1, 2 or 4 quotient bits a cycle, so
 //! 28 / k = 28, 14 or 7 divider cycles. Latencies and the division interval
 //! are `FpuConfig::latency` and `FpuConfig::div_interval`, the one source the
 //! scheduler, the cycle model and the testbenches read:
@@ -42,21 +42,24 @@
 //! ```
 //!
 //! Depth 4 cuts the 24 × 24-bit product (the critical path of depth 3) at
-//! its partial products (`mul_split.rs`), and every add/sub/mul/div result
-//! passes the extra stage S1b, so all keep one latency:
+//! its partial products (`mul_split.rs`) and the add core after its
+//! alignment (`addsub.rs`), and every add/sub/mul/div result passes the
+//! extra stage S1b, so all keep one latency. Depth 5 also splits the rounder
+//! (`round.rs`) over S2 and S2b:
 //!
 //! ```text
-//!  S1  s1 regs  ─ AddCore / MulProducts (4 multipliers) / Divider ─┐
-//!  S1b s1b regs ─ MulSum (the adders) for a mul, else the S1 result ┤ RoundPrep
+//!  S1  s1 regs  ─ AddCore (align) / MulProducts (4 multipliers) / Divider ─┐
+//!  S1b s1b regs ─ AddSum / MulSum (the adders) / the divider's result ─────┤ RoundPrep
 //!  S2  s2 regs  ─ Round ─ out regs (L=4; div 28/k+3)
+//!                 Round, first half ─ r regs (S2b) ─ second half ─ out regs (depth 5: L=5; div 28/k+4)
 //! ```
 //!
 //! The default configuration's Verilog is exactly the 3-stage FPU's as it
 //! was written as one `#[hdl_gen]` function (`parts.rs` explains how each
 //! configuration's fields and statements are chosen).
 //!
-//! All control state (`s1_valid`, `s1b_valid`, `s2_valid`, the divider's
-//! `busy`, `ready`) is reset by `rst`; so are `result_o` and `flags_o` (to 0).
+//! All control state (`s1_valid`, `s1b_valid`, `s2_valid`, `s2b_valid`, the
+//! divider's `busy`, `ready`) is reset by `rst`; so are `result_o` and `flags_o` (to 0).
 use super::addsub::{AddCore, AddSum};
 use super::compare::Compare;
 use super::divide::Divider;
