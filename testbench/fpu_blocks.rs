@@ -383,11 +383,15 @@ fn round_of_any_far_path_value_is_the_host_rounding_on(what: &str, mut rounder: 
     }
 }
 
-/// The dividers tested: 1, 2 (today) and 4 quotient bits a cycle.
-const DIVIDERS: [FpuConfig; 3] = [
+/// The dividers tested: 1, 2 (today) and 4 quotient bits a cycle, with the
+/// operands at the start (depth 3) or preloaded a cycle earlier (depth 4, 5).
+const DIVIDERS: [FpuConfig; 6] = [
     FpuConfig { depth: 3, div_bits: 1 },
     FpuConfig { depth: 3, div_bits: 2 },
     FpuConfig { depth: 3, div_bits: 4 },
+    FpuConfig { depth: 5, div_bits: 1 },
+    FpuConfig { depth: 5, div_bits: 2 },
+    FpuConfig { depth: 5, div_bits: 4 },
 ];
 
 /// One division on the divider of `cfg`: starts it with `a`, `b` (finite,
@@ -404,6 +408,21 @@ fn divide(
     let DIV_CYCLES = cfg.div_cycles();
     let (sa, ea, ma) = unpacked(a);
     let (sb, eb, mb) = unpacked(b);
+    if sim.uut.preloads() {
+        // The operands a cycle early; garbage at the start.
+        let u = &mut sim.uut;
+        u.rst.next = false;
+        u.start_i.next = false;
+        u.load_i.next = true;
+        u.a_load_i.next = (ma as u64).into();
+        u.b_load_i.next = (mb as u64).into();
+        sim.cycle();
+        let u = &mut sim.uut;
+        u.load_i.next = false;
+        u.a_load_i.next = (!ma as u64 & 0xFF_FFFF).into();
+        u.b_load_i.next = ((mb >> 5) as u64).into();
+    }
+    let (ma, mb) = if sim.uut.preloads() { (!ma & 0xFF_FFFF, mb >> 4) } else { (ma, mb) };
     let u = &mut sim.uut;
     u.rst.next = false;
     u.start_i.next = true;
@@ -464,12 +483,15 @@ fn divider_quotient_timing_and_value_of(cfg: FpuConfig) {
         let (want, _) = fpu_ref::softfloat(op::DIV, a, b);
         assert_eq!(round_host(value(s, e, q, 26)), want, "{a:#010x} / {b:#010x}: value of sign {s} exp {e} sig {q:#09x}");
     }
-    println!("divider, {} bits a cycle ({} cycles): {} divisions", cfg.div_bits, cfg.div_cycles(), ps.len());
+    let how = if cfg.depth >= 4 { ", operands preloaded" } else { "" };
+    println!("divider, {} bits a cycle ({} cycles{how}): {} divisions", cfg.div_bits, cfg.div_cycles(), ps.len());
 }
 
 #[test]
 fn divider_restarts_and_resets() {
-    for cfg in DIVIDERS {
+    // (The preloading dividers' restarts and resets are tested in the FPU,
+    // testbench/fpu.rs: directed resets, divisions at their interval.)
+    for cfg in DIVIDERS.into_iter().filter(|c| c.depth == 3) {
         divider_restarts_and_resets_of(cfg);
     }
 }

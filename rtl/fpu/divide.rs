@@ -24,6 +24,12 @@
 //! `q2`/`r2`) as ever; 4 bits a cycle adds steps 3 and 4; 1 bit a cycle has
 //! step 1 only, and a 5-bit counter `cnt5` for its 28 cycles in place of the
 //! 4-bit `cnt`. The 2-bit divider is the statements it always was.
+//!
+//! In the FPUs of depth 4 and 5 ([`Divider::preloads`]) the operands do not
+//! pass a multiplexer in front of the steps: `load_i`, one cycle before
+//! `start_i` (in pipeline stage S0), loads `rem`, `dvs` and `quo` from
+//! `a_load_i`, `b_load_i`, so every cycle's steps start from registers;
+//! `start_i` then starts the count and takes the other fields as before.
 use super::parts::{self, connect_dffs, Opt};
 use crate::config::FpuConfig;
 use crate::rtl::prelude::*;
@@ -41,6 +47,11 @@ pub struct Divider {
     pub sp_i: Signal<In, Bit>,
     pub sp_bits_i: Signal<In, Bits<32>>,
     pub sp_flags_i: Signal<In, Bits<5>>,
+    /// Preloading dividers only: load the significands (the cycle before
+    /// `start_i`).
+    pub load_i: Opt<Signal<In, Bit>>,
+    pub a_load_i: Opt<Signal<In, Bits<24>>>,
+    pub b_load_i: Opt<Signal<In, Bits<24>>>,
     /// Iterations 2‥`div_cycles` in progress.
     pub busy_o: Signal<Out, Bit>,
     /// Last iteration: the outputs below are valid this cycle.
@@ -109,6 +120,9 @@ impl Divider {
             sp_i: Default::default(),
             sp_bits_i: Default::default(),
             sp_flags_i: Default::default(),
+            load_i: Opt::when(cfg.depth >= 4),
+            a_load_i: Opt::when(cfg.depth >= 4),
+            b_load_i: Opt::when(cfg.depth >= 4),
             busy_o: Default::default(),
             done_o: Default::default(),
             sign_o: Default::default(),
@@ -152,15 +166,21 @@ impl Divider {
         vec!["busy", cnt, "rem", "dvs", "quo", "sign", "exp", "sp", "sp_bits", "sp_flags"]
     }
 
+    /// The operands come one cycle early, through `load_i` (see the module
+    /// comment): the divider of an FPU of depth 4 or 5.
+    pub fn preloads(&self) -> bool {
+        self.load_i.is_some()
+    }
+
     /// The pieces of the logic in order (see `parts.rs`), as their numbers.
     fn pieces(&self) -> Vec<usize> {
-        let mut v = vec![0, 1];
+        let mut v = vec![if self.preloads() { 10 } else { 0 }, 1];
         v.extend(match self._bits {
             1 => vec![21],
             2 => vec![2, 22],
             _ => vec![2, 3, 4, 24],
         });
-        v.push(5);
+        v.push(if self.preloads() { 15 } else { 5 });
         v.push(if self.cnt.is_some() { 6 } else { 26 });
         v.push(7);
         v.push(self._bits as usize + 30);
@@ -187,6 +207,8 @@ macro_rules! divider_piece {
             5 => <Divider as parts::Part<5>>::$f($self),
             6 => <Divider as parts::Part<6>>::$f($self),
             7 => <Divider as parts::Part<7>>::$f($self),
+            10 => <Divider as parts::Part<10>>::$f($self),
+            15 => <Divider as parts::Part<15>>::$f($self),
             21 => <Divider as parts::Part<21>>::$f($self),
             22 => <Divider as parts::Part<22>>::$f($self),
             24 => <Divider as parts::Part<24>>::$f($self),
@@ -242,6 +264,30 @@ impl parts::Part<0> for Divider {
             self.r_in.next = bit_cast::<26, 24>(self.a_sig_i.val());
             self.d_in.next = bit_cast::<26, 24>(self.b_sig_i.val());
             self.q_in.next = 0.into();
+        }
+    }
+}
+
+// Piece 10 (preloading): the operands of this cycle's steps, from the registers.
+impl parts::Part<10> for Divider {
+    #[hdl_gen]
+    fn update(&mut self) {
+        self.r_in.next = self.rem.q.val();
+        self.d_in.next = self.dvs.q.val();
+        self.q_in.next = self.quo.q.val();
+    }
+}
+
+// Piece 15 (preloading): the registers, or the next division's operands.
+impl parts::Part<15> for Divider {
+    #[hdl_gen]
+    fn update(&mut self) {
+        self.quo.d.next = self.q_next.val();
+        self.dvs.d.next = self.d_in.val();
+        if self.load_i.val() {
+            self.rem.d.next = bit_cast::<26, 24>(self.a_load_i.val());
+            self.dvs.d.next = bit_cast::<26, 24>(self.b_load_i.val());
+            self.quo.d.next = 0.into();
         }
     }
 }

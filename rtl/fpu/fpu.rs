@@ -539,6 +539,11 @@ impl parts::Part<3> for Fpu {
 impl parts::Part<13> for Fpu {
     #[hdl_gen]
     fn update(&mut self) {
+        // S0: the divider's significands, a cycle ahead of its start.
+        self.div.load_i.next = self.start_i.val() & (self.op_i.val() == 3);
+        self.div.a_load_i.next = self.ua.sig_o.val();
+        self.div.b_load_i.next = self.ub.sig_o.val();
+
         // S1 → S1b: the aligned words of an add/sub, the mul's partial
         // products, or the divider's result.
         self.s1b_valid.d.next = false;
