@@ -73,14 +73,10 @@ impl AddCore {
     }
 }
 
-/// Runs, connects or emits piece `k` of the core.
+/// Runs, connects or emits piece `k` of the block (see `parts.rs`).
 macro_rules! add_piece {
     ($self:ident, $k:expr, $f:ident) => {
-        match $k {
-            0 => <AddCore as parts::Part<0>>::$f($self),
-            1 => <AddCore as parts::Part<1>>::$f($self),
-            _ => <AddCore as parts::Part<2>>::$f($self),
-        }
+        parts::piece!(AddCore, [0, 1, 2], $self, $k, $f)
     };
 }
 

@@ -195,29 +195,10 @@ impl Default for Divider {
     }
 }
 
-/// Runs, connects or emits piece `k` of the divider.
+/// Runs, connects or emits piece `k` of the block (see `parts.rs`).
 macro_rules! divider_piece {
     ($self:ident, $k:expr, $f:ident) => {
-        match $k {
-            0 => <Divider as parts::Part<0>>::$f($self),
-            1 => <Divider as parts::Part<1>>::$f($self),
-            2 => <Divider as parts::Part<2>>::$f($self),
-            3 => <Divider as parts::Part<3>>::$f($self),
-            4 => <Divider as parts::Part<4>>::$f($self),
-            5 => <Divider as parts::Part<5>>::$f($self),
-            6 => <Divider as parts::Part<6>>::$f($self),
-            7 => <Divider as parts::Part<7>>::$f($self),
-            10 => <Divider as parts::Part<10>>::$f($self),
-            15 => <Divider as parts::Part<15>>::$f($self),
-            21 => <Divider as parts::Part<21>>::$f($self),
-            22 => <Divider as parts::Part<22>>::$f($self),
-            24 => <Divider as parts::Part<24>>::$f($self),
-            26 => <Divider as parts::Part<26>>::$f($self),
-            31 => <Divider as parts::Part<31>>::$f($self),
-            32 => <Divider as parts::Part<32>>::$f($self),
-            34 => <Divider as parts::Part<34>>::$f($self),
-            _ => unreachable!(),
-        }
+        parts::piece!(Divider, [0, 1, 2, 3, 4, 5, 6, 7, 10, 15, 21, 22, 24, 26, 31, 32, 34], $self, $k, $f)
     };
 }
 

@@ -345,22 +345,10 @@ impl Default for Fpu {
     }
 }
 
-/// Runs, connects or emits piece `k` of the FPU.
+/// Runs, connects or emits piece `k` of the block (see `parts.rs`).
 macro_rules! fpu_piece {
     ($self:ident, $k:expr, $f:ident) => {
-        match $k {
-            0 => <Fpu as parts::Part<0>>::$f($self),
-            1 => <Fpu as parts::Part<1>>::$f($self),
-            2 => <Fpu as parts::Part<2>>::$f($self),
-            3 => <Fpu as parts::Part<3>>::$f($self),
-            4 => <Fpu as parts::Part<4>>::$f($self),
-            5 => <Fpu as parts::Part<5>>::$f($self),
-            11 => <Fpu as parts::Part<11>>::$f($self),
-            13 => <Fpu as parts::Part<13>>::$f($self),
-            15 => <Fpu as parts::Part<15>>::$f($self),
-            16 => <Fpu as parts::Part<16>>::$f($self),
-            _ => unreachable!(),
-        }
+        parts::piece!(Fpu, [0, 1, 2, 3, 4, 5, 11, 13, 15, 16], $self, $k, $f)
     };
 }
 

@@ -158,3 +158,15 @@ macro_rules! connect_dffs {
     };
 }
 pub(crate) use connect_dffs;
+
+/// Runs, connects or emits (`$f` = `update`, `connect`, `hdl`) piece `$k`
+/// of block type `$ty`, one of its pieces `$n…`.
+macro_rules! piece {
+    ($ty:ty, [$($n:literal),+], $self:ident, $k:expr, $f:ident) => {
+        match $k {
+            $($n => <$ty as $crate::rtl::fpu::parts::Part<$n>>::$f($self),)+
+            k => unreachable!("no piece {k}"),
+        }
+    };
+}
+pub(crate) use piece;

@@ -172,19 +172,10 @@ const SPLIT_DFFS: [&str; 12] = [
     "r_tiny",
 ];
 
-/// Runs, connects or emits piece `k` of the rounder.
+/// Runs, connects or emits piece `k` of the block (see `parts.rs`).
 macro_rules! round_piece {
     ($self:ident, $k:expr, $f:ident) => {
-        match $k {
-            0 => <Round as parts::Part<0>>::$f($self),
-            1 => <Round as parts::Part<1>>::$f($self),
-            2 => <Round as parts::Part<2>>::$f($self),
-            3 => <Round as parts::Part<3>>::$f($self),
-            4 => <Round as parts::Part<4>>::$f($self),
-            5 => <Round as parts::Part<5>>::$f($self),
-            14 => <Round as parts::Part<14>>::$f($self),
-            _ => unreachable!(),
-        }
+        parts::piece!(Round, [0, 1, 2, 3, 4, 5, 14], $self, $k, $f)
     };
 }
 
