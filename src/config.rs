@@ -110,11 +110,14 @@ pub const SMALL: Config = Config {
     comparator: false,
 };
 
-/// Highest throughput.
+/// Highest throughput. The 5-stage FPU (product, add and rounding split)
+/// with the 2-bit divider: its critical path, the divider's two steps, gives
+/// ≥ 50 MHz on iCE40 HX8K (the FPU alone); a 4-bit divider chains four
+/// steps in a cycle and would hold the whole FPU below 30 MHz.
 pub const FAST: Config = Config {
     name: "fast",
-    summary: "highest throughput: 4-stage FPU (split product), 4-bit divider, forwarding",
-    fpu: FpuConfig { depth: 4, div_bits: 4 },
+    summary: "highest throughput: 5-stage FPU (split product, add and rounding), 2-bit divider, forwarding",
+    fpu: FpuConfig { depth: 5, div_bits: 2 },
     forwarding: true,
     scheduling: Scheduling::List,
     comparator: false,

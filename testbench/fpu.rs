@@ -181,8 +181,8 @@ per_backend!(sequential, "sequential", sequential_schedule());
 per_backend!(directed, "directed", directed_schedule());
 
 /// The FPUs of the presets other than the default one (`src/config.rs`:
-/// `small` depth 3 / 1 bit, `fast` depth 4 / 4 bits), depth 4 with today's
-/// 2-bit divider, and depth 5 (the rounder split too) with the 2-bit divider.
+/// `small` depth 3 / 1 bit, `fast` depth 5 / 2 bits), and depth 4 with the
+/// 4-bit and the 2-bit divider: every depth and every divider width.
 const OTHER_FPUS: [FpuConfig; 4] = [
     FpuConfig { depth: 3, div_bits: 1 },
     FpuConfig { depth: 4, div_bits: 4 },
