@@ -158,8 +158,12 @@ impl ClockedBlock for crate::rtl::fpu::divide::Divider {
         &mut self.clk
     }
     fn inputs_changed(&self) -> bool {
-        any_input_changed!(self, rst, start_i, a_sig_i, b_sig_i, sign_i, exp_i, sp_i, sp_bits_i, sp_flags_i)
-            || (self.preloads() && any_input_changed!(self, load_i, a_load_i, b_load_i))
+        any_input_changed!(self, rst, start_i, sign_i, exp_i, sp_i, sp_bits_i, sp_flags_i)
+            || if self.preloads() {
+                any_input_changed!(self, load_i, a_load_i, b_load_i)
+            } else {
+                any_input_changed!(self, a_sig_i, b_sig_i)
+            }
     }
 }
 

@@ -511,10 +511,14 @@ fn emitted_verilog_has_no_reserved_words() {
 }
 
 fn emitted_fpu_file(dir: &str) -> std::path::PathBuf {
+    emitted_fpu_file_of(dir, FpuConfig::default())
+}
+
+fn emitted_fpu_file_of(dir: &str, cfg: FpuConfig) -> std::path::PathBuf {
     let d = verilog::target_dir().join(dir);
     std::fs::create_dir_all(&d).unwrap();
     let p = d.join("fpu.v");
-    std::fs::write(&p, raytri::rtl::emit::fpu_verilog()).unwrap();
+    std::fs::write(&p, raytri::rtl::emit::fpu_verilog_of(cfg)).unwrap();
     p
 }
 
@@ -557,6 +561,18 @@ fn verilator_lint_wall() {
         .unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success() && !err.contains("%Warning"), "verilator -Wall on fpu.v:\n{err}");
+    // So is every other configuration's fpu.v.
+    for cfg in OTHER_FPUS {
+        let v = emitted_fpu_file_of(&format!("fpu-lint-d{}-b{}", cfg.depth, cfg.div_bits), cfg);
+        let out = std::process::Command::new("verilator")
+            .args(["--lint-only", "-Wall", "--top-module", "fpu"])
+            .arg(&vlt)
+            .arg(&v)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(out.status.success() && !err.contains("%Warning"), "verilator -Wall on fpu.v of {cfg:?}:\n{err}");
+    }
     // The testbench is clean too (it has no waiver), with and without tracing.
     let tb = v.with_file_name("fpu_tb.v");
     std::fs::write(&tb, fpu_driver::FPU_TB).unwrap();

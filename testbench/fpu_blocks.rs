@@ -422,12 +422,13 @@ fn divide(
         u.a_load_i.next = (!ma as u64 & 0xFF_FFFF).into();
         u.b_load_i.next = ((mb >> 5) as u64).into();
     }
-    let (ma, mb) = if sim.uut.preloads() { (!ma & 0xFF_FFFF, mb >> 4) } else { (ma, mb) };
     let u = &mut sim.uut;
     u.rst.next = false;
     u.start_i.next = true;
-    u.a_sig_i.next = (ma as u64).into();
-    u.b_sig_i.next = (mb as u64).into();
+    if !u.preloads() {
+        u.a_sig_i.next = (ma as u64).into();
+        u.b_sig_i.next = (mb as u64).into();
+    }
     u.sign_i.next = sa ^ sb;
     u.exp_i.next = exp10(ea - eb + 126).into();
     u.sp_i.next = sp.0;
@@ -441,8 +442,10 @@ fn divide(
         let u = &mut sim.uut;
         // Inputs other than start_i are don't-care after the start cycle.
         u.start_i.next = false;
-        u.a_sig_i.next = (!ma as u64 & 0xFF_FFFF).into();
-        u.b_sig_i.next = ((mb >> 3) as u64).into();
+        if !u.preloads() {
+            u.a_sig_i.next = (!ma as u64 & 0xFF_FFFF).into();
+            u.b_sig_i.next = ((mb >> 3) as u64).into();
+        }
         u.sp_bits_i.next = (!sp.1 as u64).into();
         sim.settle();
         let u = &sim.uut;

@@ -40,8 +40,9 @@ pub struct Divider {
     pub rst: Signal<In, Bit>,
     /// Load the operands and run the first iteration.
     pub start_i: Signal<In, Bit>,
-    pub a_sig_i: Signal<In, Bits<24>>,
-    pub b_sig_i: Signal<In, Bits<24>>,
+    /// The significands (not in a preloading divider: `a_load_i`, `b_load_i`).
+    pub a_sig_i: Opt<Signal<In, Bits<24>>>,
+    pub b_sig_i: Opt<Signal<In, Bits<24>>>,
     pub sign_i: Signal<In, Bit>,
     pub exp_i: Signal<In, Bits<10>>,
     pub sp_i: Signal<In, Bit>,
@@ -113,8 +114,8 @@ impl Divider {
             clk: Default::default(),
             rst: Default::default(),
             start_i: Default::default(),
-            a_sig_i: Default::default(),
-            b_sig_i: Default::default(),
+            a_sig_i: Opt::when(cfg.depth < 4),
+            b_sig_i: Opt::when(cfg.depth < 4),
             sign_i: Default::default(),
             exp_i: Default::default(),
             sp_i: Default::default(),

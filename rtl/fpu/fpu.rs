@@ -331,9 +331,9 @@ impl Fpu {
     /// The pieces of the logic in order (see `parts.rs`), as their numbers.
     fn pieces(&self) -> &'static [usize] {
         match self._cfg.depth {
-            3 => &[0, 1, 2, 3, 4, 5],
-            4 => &[0, 11, 2, 13, 4, 5],
-            _ => &[0, 11, 2, 13, 4, 16, 15],
+            3 => &[0, 1, 2, 20, 21, 3, 4, 5],
+            4 => &[0, 11, 2, 21, 13, 4, 5],
+            _ => &[0, 11, 2, 21, 13, 4, 16, 15],
         }
     }
 }
@@ -348,7 +348,7 @@ impl Default for Fpu {
 /// Runs, connects or emits piece `k` of the block (see `parts.rs`).
 macro_rules! fpu_piece {
     ($self:ident, $k:expr, $f:ident) => {
-        parts::piece!(Fpu, [0, 1, 2, 3, 4, 5, 11, 13, 15, 16], $self, $k, $f)
+        parts::piece!(Fpu, [0, 1, 2, 3, 4, 5, 11, 13, 15, 16, 20, 21], $self, $k, $f)
     };
 }
 
@@ -476,13 +476,26 @@ macro_rules! mul_operands {
 mul_operands!(1, mul);
 mul_operands!(11, mulp);
 
-// Piece 2: the divider's operands.
+// Pieces 2, 20 (depth 3), 21: the divider's start and operands (at depth 4
+// and 5 its significands come a cycle earlier, piece 13).
 impl parts::Part<2> for Fpu {
     #[hdl_gen]
     fn update(&mut self) {
         self.div.start_i.next = self.s1_valid.q.val() & (self.s1_op.q.val() == 3);
+    }
+}
+
+impl parts::Part<20> for Fpu {
+    #[hdl_gen]
+    fn update(&mut self) {
         self.div.a_sig_i.next = self.s1_a_sig.q.val();
         self.div.b_sig_i.next = self.s1_b_sig.q.val();
+    }
+}
+
+impl parts::Part<21> for Fpu {
+    #[hdl_gen]
+    fn update(&mut self) {
         self.div.sign_i.next = self.s1_a_sign.q.val() ^ self.s1_b_sign.q.val();
         self.div.exp_i.next = self.s1_a_exp.q.val() - self.s1_b_exp.q.val() + 126;
         self.div.sp_i.next = self.s1_sp.q.val();
