@@ -111,9 +111,10 @@ pub const SMALL: Config = Config {
 };
 
 /// Highest throughput. The 5-stage FPU (product, add and rounding split)
-/// with the 2-bit divider: its critical path, the divider's two steps, gives
-/// ≥ 50 MHz on iCE40 HX8K (the FPU alone); a 4-bit divider chains four
-/// steps in a cycle and would hold the whole FPU below 30 MHz.
+/// with the 2-bit divider, whose two steps a cycle are then its critical
+/// path on iCE40; a 4-bit divider chains four steps in a cycle, a path
+/// longer than the 3-stage FPU's product, so it would make the FPU slower
+/// than the default one.
 pub const FAST: Config = Config {
     name: "fast",
     summary: "highest throughput: 5-stage FPU (split product, add and rounding), 2-bit divider, forwarding",
