@@ -111,14 +111,15 @@ pub const SMALL: Config = Config {
 };
 
 /// Highest throughput. The 5-stage FPU (product, add and rounding split)
-/// with the 2-bit divider, whose two steps a cycle are then its critical
-/// path on iCE40; a 4-bit divider chains four steps in a cycle, a path
-/// longer than the 3-stage FPU's product, so it would make the FPU slower
-/// than the default one.
+/// with the 1-bit divider: a divider step is shorter than any other stage
+/// of that FPU, so its Fmax is that of the split add core; two steps a
+/// cycle would become its critical path, and four (a path longer than the
+/// 3-stage FPU's product) would make it slower than the default FPU. The
+/// one division of an intersection takes 14 cycles more than with two bits.
 pub const FAST: Config = Config {
     name: "fast",
-    summary: "highest throughput: 5-stage FPU (split product, add and rounding), 2-bit divider, forwarding",
-    fpu: FpuConfig { depth: 5, div_bits: 2 },
+    summary: "highest throughput: 5-stage FPU (split product, add and rounding), 1-bit divider, forwarding",
+    fpu: FpuConfig { depth: 5, div_bits: 1 },
     forwarding: true,
     scheduling: Scheduling::List,
     comparator: false,

@@ -181,13 +181,15 @@ per_backend!(sequential, "sequential", sequential_schedule());
 per_backend!(directed, "directed", directed_schedule());
 
 /// The FPUs of the presets other than the default one (`src/config.rs`:
-/// `small` depth 3 / 1 bit, `fast` depth 5 / 2 bits), and depth 4 with the
-/// 4-bit and the 2-bit divider: every depth and every divider width.
-const OTHER_FPUS: [FpuConfig; 4] = [
+/// `small` depth 3 / 1 bit, `fast` depth 5 / 1 bit), depth 5 with the 2-bit
+/// divider, and depth 4 with the 4-bit and the 2-bit divider: every depth
+/// and every divider width.
+const OTHER_FPUS: [FpuConfig; 5] = [
     FpuConfig { depth: 3, div_bits: 1 },
     FpuConfig { depth: 4, div_bits: 4 },
     FpuConfig { depth: 4, div_bits: 2 },
     FpuConfig { depth: 5, div_bits: 2 },
+    FpuConfig { depth: 5, div_bits: 1 },
 ];
 /// Random cases per op for each other configuration (the default runs
 /// [`RANDOM_PER_OP`]).
@@ -237,6 +239,7 @@ per_config!(configs_d3_b1, OTHER_FPUS[0]);
 per_config!(configs_d4_b4, OTHER_FPUS[1]);
 per_config!(configs_d4_b2, OTHER_FPUS[2]);
 per_config!(configs_d5_b2, OTHER_FPUS[3]);
+per_config!(configs_d5_b1, OTHER_FPUS[4]);
 
 #[test]
 fn grid_is_testfloat_level1_sized() {
