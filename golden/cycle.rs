@@ -21,15 +21,17 @@ use raytri_spec::config::{Config, FpuConfig, Scheduling};
 /// FPU latency) changes a latency without this table being updated.
 /// Sequential configurations need no entry: [`sequential_table`] counts
 /// their latencies.
-pub const LIST_CONTRACTS: [(FpuConfig, bool, bool, LatencyTable); 4] = [
+pub const LIST_CONTRACTS: [(FpuConfig, bool, bool, LatencyTable); 5] = [
     // `default`: 3-stage FPU, 2-bit divider, forwarding.
     (FpuConfig { depth: 3, div_bits: 2 }, true, false, LatencyTable { parallel: 29, u: 47, v: 63, t: 65, hit: 65 }),
     // `default` without forwarding.
     (FpuConfig { depth: 3, div_bits: 2 }, false, false, LatencyTable { parallel: 30, u: 58, v: 62, t: 63, hit: 63 }),
     // `small`: 1-bit divider, no forwarding.
     (FpuConfig { depth: 3, div_bits: 1 }, false, false, LatencyTable { parallel: 30, u: 68, v: 74, t: 75, hit: 75 }),
-    // `fast`: 4-stage FPU, 4-bit divider, forwarding.
+    // A 4-stage FPU with a 4-bit divider, forwarding (an ad-hoc configuration).
     (FpuConfig { depth: 4, div_bits: 4 }, true, false, LatencyTable { parallel: 30, u: 46, v: 69, t: 70, hit: 70 }),
+    // `fast`: 5-stage FPU, 1-bit divider, forwarding.
+    (FpuConfig { depth: 5, div_bits: 1 }, true, false, LatencyTable { parallel: 49, u: 75, v: 78, t: 79, hit: 79 }),
 ];
 
 /// The latency per exit of configuration `cfg`: counted for a sequential

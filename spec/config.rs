@@ -27,8 +27,9 @@ pub enum Scheduling {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct FpuConfig {
     /// Cycles from `start_i` to `ready_o` for add, sub and mul: 3 (S0 unpack,
-    /// S1 add core / significand product, S2 round) or 4 (the significand
-    /// product split over two stages).
+    /// S1 add core / significand product, S2 round), 4 (the significand
+    /// product split over two stages, S1 and S1b) or 5 (the rounding split
+    /// too, S2 and S2b).
     pub depth: u32,
     /// Quotient bits the divider retires per cycle: 1, 2 or 4.
     pub div_bits: u32,
@@ -51,6 +52,17 @@ impl FpuConfig {
             3 => self.div_cycles() + self.depth - 1,
             _ => 1,
         }
+    }
+
+    /// [`Self::latency`] of every operation code 0‥7.
+    pub const fn latencies(&self) -> [u32; 8] {
+        let mut l = [0; 8];
+        let mut op = 0;
+        while op < 8 {
+            l[op] = self.latency(op as u8);
+            op += 1;
+        }
+        l
     }
 
     /// Minimum distance between the starts of two divisions: the divider
@@ -98,11 +110,16 @@ pub const SMALL: Config = Config {
     comparator: false,
 };
 
-/// Highest throughput.
+/// Highest throughput. The 5-stage FPU (product, add and rounding split)
+/// with the 1-bit divider: a divider step is shorter than any other stage
+/// of that FPU, so its Fmax is that of the split add core; two steps a
+/// cycle would become its critical path, and four (a path longer than the
+/// 3-stage FPU's product) would make it slower than the default FPU. The
+/// one division of an intersection takes 14 cycles more than with two bits.
 pub const FAST: Config = Config {
     name: "fast",
-    summary: "highest throughput: 4-stage FPU (split product), 4-bit divider, forwarding",
-    fpu: FpuConfig { depth: 4, div_bits: 4 },
+    summary: "highest throughput: 5-stage FPU (split product, add and rounding), 1-bit divider, forwarding",
+    fpu: FpuConfig { depth: 5, div_bits: 1 },
     forwarding: true,
     scheduling: Scheduling::List,
     comparator: false,
@@ -133,6 +150,13 @@ pub fn preset(name: &str) -> Result<Config> {
     }
 }
 
+impl Default for FpuConfig {
+    /// The default configuration's FPU.
+    fn default() -> FpuConfig {
+        DEFAULT.fpu
+    }
+}
+
 impl Default for Config {
     fn default() -> Config {
         DEFAULT
@@ -149,6 +173,19 @@ mod tests {
         let f = DEFAULT.fpu;
         assert_eq!([0, 1, 2, 3, 4, 5].map(|op| f.latency(op)), [3, 3, 3, 16, 1, 1]);
         assert_eq!(f.div_interval(), 14);
+    }
+
+    #[test]
+    fn latencies_follow_depth_and_divider() {
+        // Depth 4 with a 4-bit divider (fast): 7 divider cycles + 3.
+        let f = FpuConfig { depth: 4, div_bits: 4 };
+        assert_eq!(f.latencies(), [4, 4, 4, 10, 1, 1, 1, 1]);
+        assert_eq!(f.div_interval(), 7);
+        // Depth 3 with a 1-bit divider (small): 28 divider cycles + 2.
+        let s = FpuConfig { depth: 3, div_bits: 1 };
+        assert_eq!(s.latencies(), [3, 3, 3, 30, 1, 1, 1, 1]);
+        assert_eq!(s.div_interval(), 28);
+        assert_eq!(FpuConfig::default(), DEFAULT.fpu);
     }
 
     #[test]

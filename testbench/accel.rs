@@ -14,7 +14,7 @@
 //! proptest here. Seeds: `RAYTRI_SEED`.
 mod common;
 
-use common::{fpu_pending, present, seed};
+use common::{present, seed};
 use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
 use rand::{rngs::StdRng, Rng, SeedableRng};
@@ -275,20 +275,13 @@ fn preset_sample(cfg: &Config, per_category: usize, random: usize, rng: &mut Std
 /// is the long version.
 #[test]
 fn every_preset_all_simulators() {
-    let mut skipped = vec![];
     for cfg in config::PRESETS {
-        // waits for Fpu::new (see `fpu_pending`)
-        if let Some(why) = fpu_pending(&cfg) {
-            println!("SKIPPED preset {}: {why} (the fpu helper's FPU; covered once it lands)", cfg.name);
-            skipped.push(cfg.name);
-            continue;
-        }
         let mut rng = StdRng::seed_from_u64(seed(21));
         let (txns, plan, sample) = preset_sample(&cfg, 25, 200, &mut rng);
         println!("preset {}: {} transactions, exits {:?}, latency per exit {:?}", cfg.name, txns.len(), exits(&txns), cycle::latency_table(&cfg));
         verify_on(&cfg, &format!("preset-{}", cfg.name), &plan, &sample, true);
     }
-    println!("presets verified: {} of {}; skipped: {skipped:?}", config::PRESETS.len() - skipped.len(), config::PRESETS.len());
+    println!("presets verified: all {}", config::PRESETS.len());
 }
 
 /// The ad-hoc configurations ([`ad_hoc`]) on the native model and Icarus
@@ -296,11 +289,6 @@ fn every_preset_all_simulators() {
 #[test]
 fn ad_hoc_configurations_native_and_icarus() {
     for cfg in ad_hoc() {
-        // waits for Fpu::new (see `fpu_pending`)
-        if let Some(why) = fpu_pending(&cfg) {
-            println!("SKIPPED configuration {}: {why}", cfg.name);
-            continue;
-        }
         let mut rng = StdRng::seed_from_u64(seed(22));
         let (txns, plan, sample) = preset_sample(&cfg, 10, 100, &mut rng);
         println!("configuration {}: {} transactions, exits {:?}, latency per exit {:?}", cfg.name, txns.len(), exits(&txns), cycle::latency_table(&cfg));

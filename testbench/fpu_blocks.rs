@@ -10,8 +10,14 @@
 //!   and flags equal SoftFloat's on values the cores produce, result equals
 //!   the host's rounding on arbitrary far-path inputs, and special cases pass
 //!   through;
-//! - `Divider`: its timing (`DIV_CYCLES`), the integer quotient with sticky
-//!   bit, the value against SoftFloat's quotient, restart and reset.
+//! - `AddCore::aligner` → `AddSum` (the split add core of depth 4 and 5):
+//!   equal to `AddCore` bit for bit;
+//! - `MulProducts` → `MulSum` (the 4-stage FPU's product, split over two
+//!   stages): their result equals `MulCore`'s bit for bit, and so rounds to
+//!   SoftFloat's product;
+//! - `Divider` at 1, 2 and 4 bits a cycle: its timing (`div_cycles` of its
+//!   configuration), the integer quotient with sticky bit, the value against
+//!   SoftFloat's quotient, restart and reset.
 //!
 //! The cores and the rounder are fed from a model of the unpacked form
 //! written here from `unpack.rs`' documented contract, not from the
@@ -20,15 +26,17 @@
 mod common;
 
 use raytri_golden::fpu_ref::{self, op};
-use raytri_rtl::fpu::addsub::AddCore;
+use raytri_rtl::fpu::addsub::{AddCore, AddSum};
 use raytri_rtl::fpu::divide::Divider;
 use raytri_rtl::fpu::mul::MulCore;
 use raytri_rtl::fpu::round::Round;
 use raytri_rtl::fpu::round_prep::RoundPrep;
 use raytri_rtl::fpu::unpack::Unpack;
-use raytri_rtl::fpu::DIV_CYCLES;
+use raytri_spec::config::FpuConfig;
+use raytri_rtl::fpu::mul_split::{MulProducts, MulSum};
 use raytri_sim::fpu_cases::{self, PAIR_KINDS, SPECIALS};
 use raytri_sim::native::{settle, Clocked};
+use raytri_rtl::prelude::Clock;
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 
@@ -214,11 +222,71 @@ fn mul_core_product_rounds_to_softfloat() {
     println!("mul core: {} pairs", ps.len());
 }
 
+/// The split add core (`AddCore::aligner`, then `AddSum` on its words, as
+/// the FPU of depth 4 and 5 registers them) equals `AddCore` in sign,
+/// exponent and significand.
+#[test]
+fn split_add_core_equals_add_core() {
+    let (mut core, mut align, mut sum) = (AddCore::default(), AddCore::aligner(), AddSum::default());
+    let mut count = 0;
+    for (n, op) in [op::ADD, op::SUB].into_iter().enumerate() {
+        for (a, b) in pairs(op, common::seed(8) + n as u64) {
+            let want = add_core(&mut core, op, a, b);
+            let b_eff = if op == op::SUB { b ^ 0x8000_0000 } else { b };
+            set_operands!(align, a, b_eff);
+            align.swap_i.next = f32::from_bits(a).abs() < f32::from_bits(b).abs();
+            settle(&mut align);
+            sum.greater_i.next = align.greater_o.val();
+            sum.aligned_i.next = align.aligned_o.val();
+            sum.sub_i.next = align.sub_o.val();
+            sum.sign_i.next = align.sign_o.val();
+            settle(&mut sum);
+            let got = (sum.sign_o.val(), from_exp10(align.exp_o.val().to_u32()), sum.sig_o.val().to_u32());
+            assert_eq!(got, want, "{} {a:#010x} {b:#010x}: split add core vs AddCore", fpu_ref::op_name(op));
+            count += 1;
+        }
+    }
+    println!("split add core (aligner + AddSum): {count} pairs");
+}
+
+/// The split product (`MulProducts`, then `MulSum` on its four partial
+/// products, as the 4-stage FPU registers them) equals `MulCore` in sign,
+/// exponent and significand, so it rounds to SoftFloat's product too.
+#[test]
+fn split_product_equals_mul_core_and_rounds_to_softfloat() {
+    let (mut core, mut pp, mut sum) = (MulCore::default(), MulProducts::default(), MulSum::default());
+    let ps = pairs(op::MUL, common::seed(7));
+    for &(a, b) in &ps {
+        let want_core = mul_core(&mut core, a, b);
+        set_operands!(pp, a, b);
+        settle(&mut pp);
+        sum.ll_i.next = pp.ll_o.val();
+        sum.lh_i.next = pp.lh_o.val();
+        sum.hl_i.next = pp.hl_o.val();
+        sum.hh_i.next = pp.hh_o.val();
+        settle(&mut sum);
+        let got = (pp.sign_o.val(), from_exp10(pp.exp_o.val().to_u32()), sum.sig_o.val().to_u32());
+        assert_eq!(got, want_core, "mul {a:#010x} {b:#010x}: split product (sign, exp, sig) vs MulCore");
+        let (want, _) = fpu_ref::softfloat(op::MUL, a, b);
+        assert_eq!(round_host(value(got.0, got.1, got.2, 26)), want, "mul {a:#010x} {b:#010x}: split product's value");
+    }
+    println!("split product (MulProducts + MulSum): {} pairs", ps.len());
+}
+
 /// The rounder with its three `RoundPrep`s, wired as in the FPU.
 #[derive(Default)]
 struct Rounder {
     round: Round,
     prep: [RoundPrep; 3],
+}
+
+/// The rounders tested: in one stage (depth 3 and 4), and split over two
+/// (depth 5), whose result is read after one clock edge.
+fn rounders() -> [(&'static str, Rounder); 2] {
+    [
+        ("one stage", Rounder::default()),
+        ("two stages", Rounder { round: Round::new(5), prep: Default::default() }),
+    ]
 }
 
 impl Rounder {
@@ -241,13 +309,24 @@ impl Rounder {
         r.sp_bits_i.next = (bits as u64).into();
         r.sp_flags_i.next = (flags as u64).into();
         settle(r);
+        if r.split() {
+            r.clk.next = Clock { clk: true };
+            settle(r);
+            r.clk.next = Clock { clk: false };
+            settle(r);
+        }
         (r.result_o.val().to_u32(), r.flags_o.val().to_u32() as u8)
     }
 }
 
 #[test]
 fn round_of_core_results_matches_softfloat_with_flags() {
-    let mut rounder = Rounder::default();
+    for (what, rounder) in rounders() {
+        round_of_core_results_matches_softfloat_with_flags_on(what, rounder);
+    }
+}
+
+fn round_of_core_results_matches_softfloat_with_flags_on(what: &str, mut rounder: Rounder) {
     let mut add = AddCore::default();
     let mut mul = MulCore::default();
     let mut count = 0;
@@ -269,12 +348,17 @@ fn round_of_core_results_matches_softfloat_with_flags() {
             count += 1;
         }
     }
-    println!("round: {count} core results");
+    println!("round ({what}): {count} core results");
 }
 
 #[test]
 fn round_of_any_far_path_value_is_the_host_rounding() {
-    let mut rounder = Rounder::default();
+    for (what, rounder) in rounders() {
+        round_of_any_far_path_value_is_the_host_rounding_on(what, rounder);
+    }
+}
+
+fn round_of_any_far_path_value_is_the_host_rounding_on(what: &str, mut rounder: Rounder) {
     let mut rng = StdRng::seed_from_u64(common::seed(5));
     for _ in 0..100_000 {
         // The FPU's exponent range (mul: −171‥381, div: −150‥402), and a
@@ -288,7 +372,7 @@ fn round_of_any_far_path_value_is_the_host_rounding() {
         let sign = rng.gen();
         let v = value(sign, exp, sig, 26);
         let (got, flags) = rounder.run(sign, exp, sig, None);
-        assert_eq!(got, round_host(v), "sign {sign} exp {exp} sig {sig:#09x} ({v:e})");
+        assert_eq!(got, round_host(v), "{what}: sign {sign} exp {exp} sig {sig:#09x} ({v:e})");
         let exact = f32::from_bits(got) as f64 == v;
         assert_eq!(flags & fpu_ref::flag::NX == 0, exact, "NX for sign {sign} exp {exp} sig {sig:#09x}");
     }
@@ -299,17 +383,52 @@ fn round_of_any_far_path_value_is_the_host_rounding() {
     }
 }
 
-/// One division on the divider: starts it with `a`, `b` (finite, non-zero),
-/// checks `busy_o`/`done_o` every cycle, returns (sign, exp, sig) of the
-/// done cycle and the special-case fields it carried.
-fn divide(sim: &mut Clocked<Divider>, a: u32, b: u32, sp: (bool, u32, u8)) -> ((bool, i32, u32), (bool, u32, u8)) {
+/// The dividers tested: 1, 2 (today) and 4 quotient bits a cycle, with the
+/// operands at the start (depth 3) or preloaded a cycle earlier (depth 4, 5).
+const DIVIDERS: [FpuConfig; 6] = [
+    FpuConfig { depth: 3, div_bits: 1 },
+    FpuConfig { depth: 3, div_bits: 2 },
+    FpuConfig { depth: 3, div_bits: 4 },
+    FpuConfig { depth: 5, div_bits: 1 },
+    FpuConfig { depth: 5, div_bits: 2 },
+    FpuConfig { depth: 5, div_bits: 4 },
+];
+
+/// One division on the divider of `cfg`: starts it with `a`, `b` (finite,
+/// non-zero), checks `busy_o`/`done_o` every cycle against `cfg.div_cycles()`,
+/// returns (sign, exp, sig) of the done cycle and the special-case fields it carried.
+fn divide(
+    cfg: FpuConfig,
+    sim: &mut Clocked<Divider>,
+    a: u32,
+    b: u32,
+    sp: (bool, u32, u8),
+) -> ((bool, i32, u32), (bool, u32, u8)) {
+    #[allow(non_snake_case)]
+    let DIV_CYCLES = cfg.div_cycles();
     let (sa, ea, ma) = unpacked(a);
     let (sb, eb, mb) = unpacked(b);
+    if sim.uut.preloads() {
+        // The operands a cycle early; garbage at the start.
+        let u = &mut sim.uut;
+        u.rst.next = false;
+        u.start_i.next = false;
+        u.load_i.next = true;
+        u.a_load_i.next = (ma as u64).into();
+        u.b_load_i.next = (mb as u64).into();
+        sim.cycle();
+        let u = &mut sim.uut;
+        u.load_i.next = false;
+        u.a_load_i.next = (!ma as u64 & 0xFF_FFFF).into();
+        u.b_load_i.next = ((mb >> 5) as u64).into();
+    }
     let u = &mut sim.uut;
     u.rst.next = false;
     u.start_i.next = true;
-    u.a_sig_i.next = (ma as u64).into();
-    u.b_sig_i.next = (mb as u64).into();
+    if !u.preloads() {
+        u.a_sig_i.next = (ma as u64).into();
+        u.b_sig_i.next = (mb as u64).into();
+    }
     u.sign_i.next = sa ^ sb;
     u.exp_i.next = exp10(ea - eb + 126).into();
     u.sp_i.next = sp.0;
@@ -323,8 +442,10 @@ fn divide(sim: &mut Clocked<Divider>, a: u32, b: u32, sp: (bool, u32, u8)) -> ((
         let u = &mut sim.uut;
         // Inputs other than start_i are don't-care after the start cycle.
         u.start_i.next = false;
-        u.a_sig_i.next = (!ma as u64 & 0xFF_FFFF).into();
-        u.b_sig_i.next = ((mb >> 3) as u64).into();
+        if !u.preloads() {
+            u.a_sig_i.next = (!ma as u64 & 0xFF_FFFF).into();
+            u.b_sig_i.next = ((mb >> 3) as u64).into();
+        }
         u.sp_bits_i.next = (!sp.1 as u64).into();
         sim.settle();
         let u = &sim.uut;
@@ -344,13 +465,20 @@ fn divide(sim: &mut Clocked<Divider>, a: u32, b: u32, sp: (bool, u32, u8)) -> ((
 
 #[test]
 fn divider_quotient_timing_and_value() {
-    let mut sim = Clocked::new(Divider::default());
+    for cfg in DIVIDERS {
+        divider_quotient_timing_and_value_of(cfg);
+    }
+}
+
+fn divider_quotient_timing_and_value_of(cfg: FpuConfig) {
+    let mut sim = Clocked::new(Divider::new(cfg));
     let mut rng = StdRng::seed_from_u64(common::seed(6));
     let mut ps = pairs(op::DIV, common::seed(6));
-    ps.truncate(4000);
+    // 4000 divisions at 2 bits a cycle; the same number of cycles at the others.
+    ps.truncate(4000 * 14 / cfg.div_cycles() as usize);
     for &(a, b) in &ps {
         let sp = (rng.gen(), rng.gen(), rng.gen::<u8>() & 0x1F);
-        let ((s, e, q), sp_out) = divide(&mut sim, a, b, sp);
+        let ((s, e, q), sp_out) = divide(cfg, &mut sim, a, b, sp);
         let (ma, mb) = (unpacked(a).2 as u64, unpacked(b).2 as u64);
         let exact = (ma << 27) / mb | ((ma << 27) % mb != 0) as u64;
         assert_eq!(q as u64, exact, "{a:#010x} / {b:#010x}: quotient with sticky");
@@ -358,12 +486,23 @@ fn divider_quotient_timing_and_value() {
         let (want, _) = fpu_ref::softfloat(op::DIV, a, b);
         assert_eq!(round_host(value(s, e, q, 26)), want, "{a:#010x} / {b:#010x}: value of sign {s} exp {e} sig {q:#09x}");
     }
-    println!("divider: {} divisions", ps.len());
+    let how = if cfg.depth >= 4 { ", operands preloaded" } else { "" };
+    println!("divider, {} bits a cycle ({} cycles{how}): {} divisions", cfg.div_bits, cfg.div_cycles(), ps.len());
 }
 
 #[test]
 fn divider_restarts_and_resets() {
-    let mut sim = Clocked::new(Divider::default());
+    // (The preloading dividers' restarts and resets are tested in the FPU,
+    // testbench/fpu.rs: directed resets, divisions at their interval.)
+    for cfg in DIVIDERS.into_iter().filter(|c| c.depth == 3) {
+        divider_restarts_and_resets_of(cfg);
+    }
+}
+
+fn divider_restarts_and_resets_of(cfg: FpuConfig) {
+    #[allow(non_snake_case)]
+    let DIV_CYCLES = cfg.div_cycles();
+    let mut sim = Clocked::new(Divider::new(cfg));
     let (a, b, c, d) = (0x3F80_0000, 0x4040_0000, 0x40A0_0000, 0x3FC0_0000); // 1/3, then 5/1.5
     let run = |sim: &mut Clocked<Divider>, x: u32, y: u32, start: bool, rst: bool| {
         let u = &mut sim.uut;

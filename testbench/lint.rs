@@ -18,11 +18,6 @@ fn designs() -> Vec<Bench> {
     let mut out: Vec<Bench> = Vec::new();
     // Every preset's designs (the default's under their own names).
     for cfg in raytri_spec::config::PRESETS {
-        // waits for Fpu::new (see `common::fpu_pending`)
-        if let Some(why) = common::fpu_pending(&cfg) {
-            println!("SKIPPED lint of preset {}: {why}", cfg.name);
-            continue;
-        }
         for (name, text) in raytri_rtl::emit::all_designs_for(&cfg) {
             let tag = if cfg == raytri_spec::config::DEFAULT { String::new() } else { format!("-{}", cfg.name) };
             out.push(Bench {
@@ -55,7 +50,7 @@ fn designs() -> Vec<Bench> {
 fn testbenches() -> Vec<Bench> {
     let mut out = Vec::new();
     for trace in [false, true] {
-        out.push(fpu_driver::fpu_bench(trace));
+        out.push(fpu_driver::fpu_bench(raytri_spec::config::DEFAULT.fpu, trace));
         out.push(rti_driver::bench(&raytri_spec::config::DEFAULT, trace));
         out.push(rti_requests::bench(&raytri_spec::config::DEFAULT, trace));
         out.push(uart_line::bench(

@@ -103,8 +103,8 @@ impl Design {
             exits,
             steps: s.steps.len(),
             consumes,
-            fpu_latency: raytri_rtl::fpu::LATENCY,
-            div_interval: raytri_rtl::fpu::DIV_INTERVAL,
+            fpu_latency: raytri_spec::config::DEFAULT.fpu.latencies(),
+            div_interval: raytri_spec::config::DEFAULT.fpu.div_interval(),
             words: cycle::LOAD_CYCLES - 1,
         }
     }

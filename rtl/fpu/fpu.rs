@@ -4,46 +4,73 @@
 //! `op_i[2:0]`, `a_i[31:0]`, `b_i[31:0]` in; `result_o[31:0]`,
 //! `flags_o[4:0]` = `{NV, DZ, OF, UF, NX}`, `ready_o` out.
 //!
-//! | `op_i` | operation | latency L | accepts a new operation |
-//! |--------|-----------|-----------|-------------------------|
-//! | 0      | a + b     | 3         | every cycle (pipelined) |
-//! | 1      | a − b     | 3         | every cycle (pipelined) |
-//! | 2      | a × b     | 3         | every cycle (pipelined) |
-//! | 3      | a / b     | 16        | iterative: the next div ≥ 14 cycles after this one; other ops meanwhile |
-//! | 4      | compare   | 1         | every cycle |
-//! | 5‥7    | reserved  | 1         | result qNaN, flags NV |
+//! The FPU is built for one [`FpuConfig`] (`src/config.rs`): pipeline depth
+//! D = 3, 4 or 5, divider of k = 1, 2 or 4 quotient bits a cycle, so
+//! 28 / k = 28, 14 or 7 divider cycles. Latencies and the division interval
+//! are `FpuConfig::latency` and `FpuConfig::div_interval`, the one source the
+//! scheduler, the cycle model and the testbenches read:
+//!
+//! | `op_i` | operation | latency L      | default (D 3, k 2) | accepts a new operation |
+//! |--------|-----------|----------------|--------------------|-------------------------|
+//! | 0      | a + b     | D              | 3                  | every cycle (pipelined) |
+//! | 1      | a − b     | D              | 3                  | every cycle (pipelined) |
+//! | 2      | a × b     | D              | 3                  | every cycle (pipelined) |
+//! | 3      | a / b     | 28 / k + D − 1 | 16                 | iterative: the next div ≥ 28 / k cycles after this one (14 by default); other ops meanwhile |
+//! | 4      | compare   | 1              | 1                  | every cycle |
+//! | 5‥7    | reserved  | 1              | 1                  | result qNaN, flags NV |
 //!
 //! Latency L: with `start_i` high in cycle c (operands sampled at the end of
 //! c), `ready_o` is high in cycle c + L, and `result_o`/`flags_o` hold that
 //! result until the next result is produced. Compare returns
-//! `{28'b0, unordered, gt, eq, lt}`.
+//! `{28'b0, unordered, gt, eq, lt}`. The emitted `fpu.v` states its own
+//! configuration's table in its header (`rtl/emit.rs`).
 //!
 //! Handshake. The simple rule of SPEC §4 always works: start an operation in
 //! the cycle `ready_o` is high or later. A host may also overlap operations,
 //! provided (1) no two results fall due in the same cycle (cycle c + L of
-//! each), and (2) a div starts ≥ 14 cycles after the previous div. Breaking
-//! (1) loses one of the results (priority: add/sub/mul, then div, then
-//! compare); testbenches check both rules every cycle.
+//! each), and (2) a div starts ≥ `div_interval` cycles after the previous
+//! div. Breaking (1) loses one of the results (priority: add/sub/mul, then
+//! div, then compare); testbenches check both rules every cycle.
 //!
-//! Pipeline (one stage a cycle):
+//! Pipeline (one stage a cycle), depth 3:
 //!
 //! ```text
 //!  S0  a_i,b_i ─ Unpack×2 ─ Special ──────────────┐    Compare ── out regs (L=1)
 //!  S1  s1 regs ─ AddCore / MulCore ───────────────┤
-//!              └ Divider (14 cycles, 2 bits/cycle)┤
-//!  S2  s2 regs ─ Round (shared; exponent facts from RoundPrep in S1) ─ out regs (L=3; div 16)
+//!              └ Divider (28/k cycles, k bits/cycle)┤
+//!  S2  s2 regs ─ Round (shared; exponent facts from RoundPrep in S1) ─ out regs (L=3; div 28/k+2)
 //! ```
 //!
-//! All control state (`s1_valid`, `s2_valid`, the divider's `busy`, `ready`)
-//! is reset by `rst`; so are `result_o` and `flags_o` (to 0).
-use super::addsub::AddCore;
+//! Depth 4 cuts the 24 × 24-bit product (the critical path of depth 3) at
+//! its partial products (`mul_split.rs`) and the add core after its
+//! alignment (`addsub.rs`), and every add/sub/mul/div result passes the
+//! extra stage S1b, so all keep one latency. Depth 5 also splits the rounder
+//! (`round.rs`) over S2 and S2b:
+//!
+//! ```text
+//!  S1  s1 regs  ─ AddCore (align) / MulProducts (4 multipliers) / Divider ─┐
+//!  S1b s1b regs ─ AddSum / MulSum (the adders) / the divider's result ─────┤ RoundPrep
+//!  S2  s2 regs  ─ Round ─ out regs (L=4; div 28/k+3)
+//!                 Round, first half ─ r regs (S2b) ─ second half ─ out regs (depth 5: L=5; div 28/k+4)
+//! ```
+//!
+//! The default configuration's Verilog is exactly the 3-stage FPU's as it
+//! was written as one `#[hdl_gen]` function (`parts.rs` explains how each
+//! configuration's fields and statements are chosen).
+//!
+//! All control state (`s1_valid`, `s1b_valid`, `s2_valid`, `s2b_valid`, the
+//! divider's `busy`, `ready`) is reset by `rst`; so are `result_o` and `flags_o` (to 0).
+use super::addsub::{AddCore, AddSum};
 use super::compare::Compare;
-use super::divide::{Divider, DIV_CYCLES};
+use super::divide::Divider;
 use super::mul::MulCore;
+use super::mul_split::{MulProducts, MulSum};
+use super::parts::{self, connect_dffs, Opt};
 use super::round::Round;
 use super::round_prep::RoundPrep;
 use super::special::Special;
 use super::unpack::Unpack;
+use raytri_spec::config::FpuConfig;
 use crate::prelude::*;
 
 /// Operation codes of `op_i` (SPEC §4; defined in `raytri_spec::fpu`).
@@ -74,16 +101,7 @@ pub mod flag {
     pub const NX: u64 = flag::NX as u64;
 }
 
-/// Latency in cycles per operation code (see the table above): S0, S1, S2
-/// and the output register for add/sub/mul; S0, the divider's
-/// `DIV_CYCLES` (its last one stands in for S1), S2 and the output
-/// register for div.
-pub const LATENCY: [u32; 8] = [3, 3, 3, DIV_CYCLES + 2, 1, 1, 1, 1];
-/// Minimum distance between the starts of two divisions: the divider takes
-/// a new one in the cycle after its last.
-pub const DIV_INTERVAL: u32 = DIV_CYCLES;
-
-#[derive(LogicBlock, Default)]
+#[derive(LogicBlock)]
 pub struct Fpu {
     pub clk: Signal<In, Clock>,
     pub rst: Signal<In, Bit>,
@@ -103,7 +121,8 @@ pub struct Fpu {
     cmp: Compare,
     special: Special,
     add: AddCore,
-    mul: MulCore,
+    /// The product in S1 (depth 3).
+    mul: Opt<MulCore>,
     div: Divider,
     round: Round,
     prep0: RoundPrep,
@@ -160,26 +179,229 @@ pub struct Fpu {
     nv_flag: Param<{ flag::NV }, 5>,
     b_eff: Signal<Local, Bits<32>>,
     s2_exp_in: Signal<Local, Bits<10>>,
+    // Depth 4: the product split over S1 (`mulp`) and S1b (`muls`), and the
+    // S1 → S1b registers. Invariant: s1b_valid is high exactly in the cycle
+    // after an add/sub/mul was in S1 or the divider raised `done_o`; then
+    // s1b holds that operation: sign, exponent and, unless `s1b_mul`, the
+    // significand in the rounder's layout, or a special case; for a mul
+    // (`s1b_mul`) the four partial products of its significand.
+    mulp: Opt<MulProducts>,
+    muls: Opt<MulSum>,
+    s1b_valid: Opt<DFF<Bit>>,
+    s1b_mul: Opt<DFF<Bit>>,
+    s1b_sign: Opt<DFF<Bit>>,
+    s1b_exp: Opt<DFF<Bits<10>>>,
+    s1b_sig: Opt<DFF<Bits<28>>>,
+    s1b_sp: Opt<DFF<Bit>>,
+    s1b_sp_bits: Opt<DFF<Bits<32>>>,
+    s1b_sp_flags: Opt<DFF<Bits<5>>>,
+    s1b_ll: Opt<DFF<Bits<32>>>,
+    s1b_lh: Opt<DFF<Bits<32>>>,
+    s1b_hl: Opt<DFF<Bits<32>>>,
+    s1b_hh: Opt<DFF<Bits<32>>>,
+    // Depth 5: the rounder split over S2 and S2b (`round.rs`). Invariant:
+    // s2b_valid is s2_valid one cycle later, low after a reset cycle.
+    s2b_valid: Opt<DFF<Bit>>,
+    // Depth 4 and 5: the add core split too: `add` aligns in S1, `adds`
+    // adds in S1b. For an add/sub (`s1b_add`) s1b holds the two words to add
+    // and whether to subtract.
+    adds: Opt<AddSum>,
+    s1b_add: Opt<DFF<Bit>>,
+    s1b_sub: Opt<DFF<Bit>>,
+    s1b_greater: Opt<DFF<Bits<32>>>,
+    s1b_aligned: Opt<DFF<Bits<32>>>,
+    _cfg: FpuConfig,
 }
 
 impl Fpu {
-    /// The FPU of configuration `cfg` (see [`raytri_spec::config::FpuConfig`]).
-    /// Only the default FPU (depth 3, 2 quotient bits a cycle) is built so
-    /// far; any other is refused.
-    pub fn new(cfg: raytri_spec::config::FpuConfig) -> Fpu {
-        assert_eq!(cfg, raytri_spec::config::DEFAULT.fpu, "only the default FPU is built so far: {cfg:?}");
-        Fpu::default()
+    /// The FPU of configuration `cfg` (see [`raytri_spec::config::FpuConfig`]):
+    /// pipeline depth 3 or 4, divider of 1, 2 or 4 bits a cycle.
+    pub fn new(cfg: FpuConfig) -> Fpu {
+        assert!(matches!(cfg.depth, 3..=5), "the FPU pipeline is 3, 4 or 5 stages deep, not {}", cfg.depth);
+        let deep = cfg.depth >= 4;
+        Fpu {
+            clk: Default::default(),
+            rst: Default::default(),
+            start_i: Default::default(),
+            op_i: Default::default(),
+            a_i: Default::default(),
+            b_i: Default::default(),
+            result_o: Default::default(),
+            flags_o: Default::default(),
+            ready_o: Default::default(),
+            ua: Default::default(),
+            ub: Default::default(),
+            cmp: Default::default(),
+            special: Default::default(),
+            add: if deep { AddCore::aligner() } else { AddCore::default() },
+            mul: Opt::when(!deep),
+            div: Divider::new(cfg),
+            round: Round::new(cfg.depth),
+            prep0: Default::default(),
+            prep1: Default::default(),
+            prep2: Default::default(),
+            s1_valid: Default::default(),
+            s1_op: Default::default(),
+            s1_a_sign: Default::default(),
+            s1_a_exp: Default::default(),
+            s1_a_sig: Default::default(),
+            s1_b_sign: Default::default(),
+            s1_b_exp: Default::default(),
+            s1_b_sig: Default::default(),
+            s1_sp: Default::default(),
+            s1_sp_bits: Default::default(),
+            s1_sp_flags: Default::default(),
+            s1_swap: Default::default(),
+            s2_valid: Default::default(),
+            s2_sign: Default::default(),
+            s2_exp: Default::default(),
+            s2_sig: Default::default(),
+            s2_sp: Default::default(),
+            s2_sp_bits: Default::default(),
+            s2_sp_flags: Default::default(),
+            s2_c0: Default::default(),
+            s2_c1: Default::default(),
+            s2_c2: Default::default(),
+            result: Default::default(),
+            flags: Default::default(),
+            ready: Default::default(),
+            qnan: Default::default(),
+            nv_flag: Default::default(),
+            b_eff: Default::default(),
+            s2_exp_in: Default::default(),
+            mulp: Opt::when(deep),
+            muls: Opt::when(deep),
+            s1b_valid: Opt::when(deep),
+            s1b_mul: Opt::when(deep),
+            s1b_sign: Opt::when(deep),
+            s1b_exp: Opt::when(deep),
+            s1b_sig: Opt::when(deep),
+            s1b_sp: Opt::when(deep),
+            s1b_sp_bits: Opt::when(deep),
+            s1b_sp_flags: Opt::when(deep),
+            s1b_ll: Opt::when(deep),
+            s1b_lh: Opt::when(deep),
+            s1b_hl: Opt::when(deep),
+            s1b_hh: Opt::when(deep),
+            s2b_valid: Opt::when(cfg.depth == 5),
+            adds: Opt::when(deep),
+            s1b_add: Opt::when(deep),
+            s1b_sub: Opt::when(deep),
+            s1b_greater: Opt::when(deep),
+            s1b_aligned: Opt::when(deep),
+            _cfg: cfg,
+        }
+    }
+
+    /// The configuration this FPU was built for.
+    pub fn cfg(&self) -> FpuConfig {
+        self._cfg
+    }
+
+    fn deep(&self) -> bool {
+        self._cfg.depth >= 4
+    }
+
+    /// The registers, in the order the 3-stage FPU always set them up.
+    fn dff_names(&self) -> Vec<&'static str> {
+        let mut v = vec![
+            "s1_valid", "s1_op", "s1_a_sign", "s1_a_exp", "s1_a_sig", "s1_b_sign", "s1_b_exp", "s1_b_sig",
+            "s1_sp", "s1_sp_bits", "s1_sp_flags", "s1_swap",
+        ];
+        if self.deep() {
+            v.extend([
+                "s1b_valid", "s1b_mul", "s1b_sign", "s1b_exp", "s1b_sig", "s1b_sp", "s1b_sp_bits",
+                "s1b_sp_flags", "s1b_ll", "s1b_lh", "s1b_hl", "s1b_hh", "s1b_add", "s1b_sub", "s1b_greater",
+                "s1b_aligned",
+            ]);
+        }
+        v.extend([
+            "s2_valid", "s2_sign", "s2_exp", "s2_sig", "s2_sp", "s2_sp_bits", "s2_sp_flags", "s2_c0", "s2_c1",
+            "s2_c2", "result", "flags", "ready",
+        ]);
+        if self._cfg.depth == 5 {
+            v.push("s2b_valid");
+        }
+        v
+    }
+
+    /// The pieces of the logic in order (see `parts.rs`), as their numbers.
+    fn pieces(&self) -> &'static [usize] {
+        match self._cfg.depth {
+            3 => &[0, 1, 2, 20, 21, 3, 4, 5],
+            4 => &[0, 11, 2, 21, 13, 4, 5],
+            _ => &[0, 11, 2, 21, 13, 4, 16, 15],
+        }
     }
 }
 
+impl Default for Fpu {
+    /// Today's FPU, of the default configuration.
+    fn default() -> Fpu {
+        Fpu::new(raytri_spec::config::DEFAULT.fpu)
+    }
+}
+
+/// Runs, connects or emits piece `k` of the block (see `parts.rs`).
+macro_rules! fpu_piece {
+    ($self:ident, $k:expr, $f:ident) => {
+        parts::piece!(Fpu, [0, 1, 2, 3, 4, 5, 11, 13, 15, 16, 20, 21], $self, $k, $f)
+    };
+}
+
 impl Logic for Fpu {
-    #[hdl_gen]
     fn update(&mut self) {
         dff_setup!(
             self, clk, s1_valid, s1_op, s1_a_sign, s1_a_exp, s1_a_sig, s1_b_sign, s1_b_exp,
             s1_b_sig, s1_sp, s1_sp_bits, s1_sp_flags, s1_swap, s2_valid, s2_sign, s2_exp, s2_sig, s2_sp,
             s2_sp_bits, s2_sp_flags, s2_c0, s2_c1, s2_c2, result, flags, ready
         );
+        if self.deep() {
+            dff_setup!(
+                self, clk, s1b_valid, s1b_mul, s1b_sign, s1b_exp, s1b_sig, s1b_sp, s1b_sp_bits, s1b_sp_flags,
+                s1b_ll, s1b_lh, s1b_hl, s1b_hh, s1b_add, s1b_sub, s1b_greater, s1b_aligned
+            );
+        }
+        if self._cfg.depth == 5 {
+            dff_setup!(self, clk, s2b_valid);
+        }
+        for &k in self.pieces() {
+            fpu_piece!(self, k, update);
+        }
+    }
+
+    fn connect(&mut self) {
+        connect_dffs!(
+            self, s1_valid, s1_op, s1_a_sign, s1_a_exp, s1_a_sig, s1_b_sign, s1_b_exp, s1_b_sig, s1_sp,
+            s1_sp_bits, s1_sp_flags, s1_swap, s2_valid, s2_sign, s2_exp, s2_sig, s2_sp, s2_sp_bits, s2_sp_flags,
+            s2_c0, s2_c1, s2_c2, result, flags, ready
+        );
+        if self.deep() {
+            connect_dffs!(
+                self, s1b_valid, s1b_mul, s1b_sign, s1b_exp, s1b_sig, s1b_sp, s1b_sp_bits, s1b_sp_flags, s1b_ll,
+                s1b_lh, s1b_hl, s1b_hh, s1b_add, s1b_sub, s1b_greater, s1b_aligned
+            );
+        }
+        if self._cfg.depth == 5 {
+            connect_dffs!(self, s2b_valid);
+        }
+        for &k in self.pieces() {
+            fpu_piece!(self, k, connect);
+        }
+    }
+
+    fn hdl(&self) -> Verilog {
+        let mut v = vec![parts::dff_setup_hdl("clk", &self.dff_names())];
+        v.extend(self.pieces().iter().map(|&k| fpu_piece!(self, k, hdl)));
+        parts::hdl(v)
+    }
+}
+
+// Piece 0: S0 (unpack, special cases, compare) and the S1 registers; the
+// add core's operands.
+impl parts::Part<0> for Fpu {
+    #[hdl_gen]
+    fn update(&mut self) {
         self.div.clk.next = self.clk.val();
         self.div.rst.next = self.rst.val();
 
@@ -228,21 +450,61 @@ impl Logic for Fpu {
         self.add.b_exp_i.next = self.s1_b_exp.q.val();
         self.add.b_sig_i.next = self.s1_b_sig.q.val();
         self.add.swap_i.next = self.s1_swap.q.val();
-        self.mul.a_sign_i.next = self.s1_a_sign.q.val();
-        self.mul.a_exp_i.next = self.s1_a_exp.q.val();
-        self.mul.a_sig_i.next = self.s1_a_sig.q.val();
-        self.mul.b_sign_i.next = self.s1_b_sign.q.val();
-        self.mul.b_exp_i.next = self.s1_b_exp.q.val();
-        self.mul.b_sig_i.next = self.s1_b_sig.q.val();
+    }
+}
+
+/// Piece `$k`: the operands of the S1 product block `$mul` (`MulCore` at
+/// depth 3, `MulProducts` at depth 4).
+macro_rules! mul_operands {
+    ($k:literal, $mul:ident) => {
+        impl parts::Part<$k> for Fpu {
+            #[hdl_gen]
+            fn update(&mut self) {
+                self.$mul.a_sign_i.next = self.s1_a_sign.q.val();
+                self.$mul.a_exp_i.next = self.s1_a_exp.q.val();
+                self.$mul.a_sig_i.next = self.s1_a_sig.q.val();
+                self.$mul.b_sign_i.next = self.s1_b_sign.q.val();
+                self.$mul.b_exp_i.next = self.s1_b_exp.q.val();
+                self.$mul.b_sig_i.next = self.s1_b_sig.q.val();
+            }
+        }
+    };
+}
+mul_operands!(1, mul);
+mul_operands!(11, mulp);
+
+// Pieces 2, 20 (depth 3), 21: the divider's start and operands (at depth 4
+// and 5 its significands come a cycle earlier, piece 13).
+impl parts::Part<2> for Fpu {
+    #[hdl_gen]
+    fn update(&mut self) {
         self.div.start_i.next = self.s1_valid.q.val() & (self.s1_op.q.val() == 3);
+    }
+}
+
+impl parts::Part<20> for Fpu {
+    #[hdl_gen]
+    fn update(&mut self) {
         self.div.a_sig_i.next = self.s1_a_sig.q.val();
         self.div.b_sig_i.next = self.s1_b_sig.q.val();
+    }
+}
+
+impl parts::Part<21> for Fpu {
+    #[hdl_gen]
+    fn update(&mut self) {
         self.div.sign_i.next = self.s1_a_sign.q.val() ^ self.s1_b_sign.q.val();
         self.div.exp_i.next = self.s1_a_exp.q.val() - self.s1_b_exp.q.val() + 126;
         self.div.sp_i.next = self.s1_sp.q.val();
         self.div.sp_bits_i.next = self.s1_sp_bits.q.val();
         self.div.sp_flags_i.next = self.s1_sp_flags.q.val();
+    }
+}
 
+// Piece 3 (depth 3): S1 → S2, from the add or mul core or the divider.
+impl parts::Part<3> for Fpu {
+    #[hdl_gen]
+    fn update(&mut self) {
         self.s2_valid.d.next = false;
         self.s2_exp_in.next = self.s2_exp.q.val();
         if self.s1_valid.q.val() & (self.s1_op.q.val() != 3) {
@@ -268,7 +530,92 @@ impl Logic for Fpu {
             self.s2_exp_in.next = self.div.exp_o.val();
             self.s2_sig.d.next = self.div.sig_o.val();
         }
+    }
+}
 
+// Piece 13 (depth 4): S1 → S1b → S2.
+impl parts::Part<13> for Fpu {
+    #[hdl_gen]
+    fn update(&mut self) {
+        // S0: the divider's significands, a cycle ahead of its start.
+        self.div.load_i.next = self.start_i.val() & (self.op_i.val() == 3);
+        self.div.a_load_i.next = self.ua.sig_o.val();
+        self.div.b_load_i.next = self.ub.sig_o.val();
+
+        // S1 → S1b: the aligned words of an add/sub, the mul's partial
+        // products, or the divider's result.
+        self.s1b_valid.d.next = false;
+        if self.s1_valid.q.val() & (self.s1_op.q.val() != 3) {
+            self.s1b_valid.d.next = true;
+            self.s1b_mul.d.next = self.s1_op.q.val() == 2;
+            self.s1b_add.d.next = self.s1_op.q.val() != 2;
+            self.s1b_sp.d.next = self.s1_sp.q.val();
+            self.s1b_sp_bits.d.next = self.s1_sp_bits.q.val();
+            self.s1b_sp_flags.d.next = self.s1_sp_flags.q.val();
+            if self.s1_op.q.val() == 2 {
+                self.s1b_sign.d.next = self.mulp.sign_o.val();
+                self.s1b_exp.d.next = self.mulp.exp_o.val();
+            } else {
+                self.s1b_sign.d.next = self.add.sign_o.val();
+                self.s1b_exp.d.next = self.add.exp_o.val();
+            }
+        } else if self.div.done_o.val() {
+            self.s1b_valid.d.next = true;
+            self.s1b_mul.d.next = false;
+            self.s1b_add.d.next = false;
+            self.s1b_sp.d.next = self.div.sp_o.val();
+            self.s1b_sp_bits.d.next = self.div.sp_bits_o.val();
+            self.s1b_sp_flags.d.next = self.div.sp_flags_o.val();
+            self.s1b_sign.d.next = self.div.sign_o.val();
+            self.s1b_exp.d.next = self.div.exp_o.val();
+            self.s1b_sig.d.next = self.div.sig_o.val();
+        }
+        self.s1b_ll.d.next = self.mulp.ll_o.val();
+        self.s1b_lh.d.next = self.mulp.lh_o.val();
+        self.s1b_hl.d.next = self.mulp.hl_o.val();
+        self.s1b_hh.d.next = self.mulp.hh_o.val();
+        self.s1b_greater.d.next = self.add.greater_o.val();
+        self.s1b_aligned.d.next = self.add.aligned_o.val();
+        self.s1b_sub.d.next = self.add.sub_o.val();
+        if self.rst.val() {
+            self.s1b_valid.d.next = false;
+        }
+
+        // ---- S1b: the product's sum, the add's sum; S1b → S2 --------------
+        self.adds.greater_i.next = self.s1b_greater.q.val();
+        self.adds.aligned_i.next = self.s1b_aligned.q.val();
+        self.adds.sub_i.next = self.s1b_sub.q.val();
+        self.adds.sign_i.next = self.s1b_sign.q.val();
+        self.muls.ll_i.next = self.s1b_ll.q.val();
+        self.muls.lh_i.next = self.s1b_lh.q.val();
+        self.muls.hl_i.next = self.s1b_hl.q.val();
+        self.muls.hh_i.next = self.s1b_hh.q.val();
+        self.s2_valid.d.next = false;
+        self.s2_exp_in.next = self.s2_exp.q.val();
+        if self.s1b_valid.q.val() {
+            self.s2_valid.d.next = true;
+            self.s2_sp.d.next = self.s1b_sp.q.val();
+            self.s2_sp_bits.d.next = self.s1b_sp_bits.q.val();
+            self.s2_sp_flags.d.next = self.s1b_sp_flags.q.val();
+            self.s2_sign.d.next = self.s1b_sign.q.val();
+            self.s2_exp_in.next = self.s1b_exp.q.val();
+            self.s2_sig.d.next = self.s1b_sig.q.val();
+            if self.s1b_mul.q.val() {
+                self.s2_sig.d.next = self.muls.sig_o.val();
+            }
+            if self.s1b_add.q.val() {
+                self.s2_sign.d.next = self.adds.sign_o.val();
+                self.s2_sig.d.next = self.adds.sig_o.val();
+            }
+        }
+    }
+}
+
+// Piece 4: the rounder's exponent arithmetic (S1 or S1b); S2, the shared
+// rounder.
+impl parts::Part<4> for Fpu {
+    #[hdl_gen]
+    fn update(&mut self) {
         // The rounder's exponent arithmetic for the value entering S2.
         self.s2_exp.d.next = self.s2_exp_in.val();
         self.prep0.e_i.next = self.s2_exp_in.val() + 1;
@@ -288,34 +635,56 @@ impl Logic for Fpu {
         self.round.c0_i.next = self.s2_c0.q.val();
         self.round.c1_i.next = self.s2_c1.q.val();
         self.round.c2_i.next = self.s2_c2.q.val();
+    }
+}
 
-        self.ready.d.next = false;
-        if self.s2_valid.q.val() {
-            self.ready.d.next = true;
-            self.result.d.next = self.round.result_o.val();
-            self.flags.d.next = self.round.flags_o.val();
-        } else if self.start_i.val() & (self.op_i.val() >= 4) {
-            self.ready.d.next = true;
-            self.result.d.next = self.qnan.val();
-            self.flags.d.next = self.nv_flag.val();
-            if self.op_i.val() == 4 {
-                self.result.d.next = self.cmp.result_o.val();
-                self.flags.d.next = 0.into();
-                if self.cmp.nv_o.val() {
+/// Piece `$k`: the output registers, loaded from the rounder when `$valid`
+/// (the register of the stage the rounder ends in) is high.
+macro_rules! outputs {
+    ($k:literal, $valid:ident) => {
+        impl parts::Part<$k> for Fpu {
+            #[hdl_gen]
+            fn update(&mut self) {
+                self.ready.d.next = false;
+                if self.$valid.q.val() {
+                    self.ready.d.next = true;
+                    self.result.d.next = self.round.result_o.val();
+                    self.flags.d.next = self.round.flags_o.val();
+                } else if self.start_i.val() & (self.op_i.val() >= 4) {
+                    self.ready.d.next = true;
+                    self.result.d.next = self.qnan.val();
                     self.flags.d.next = self.nv_flag.val();
+                    if self.op_i.val() == 4 {
+                        self.result.d.next = self.cmp.result_o.val();
+                        self.flags.d.next = 0.into();
+                        if self.cmp.nv_o.val() {
+                            self.flags.d.next = self.nv_flag.val();
+                        }
+                    }
                 }
+
+                if self.rst.val() {
+                    self.s1_valid.d.next = false;
+                    self.s2_valid.d.next = false;
+                    self.ready.d.next = false;
+                    self.result.d.next = 0.into();
+                    self.flags.d.next = 0.into();
+                }
+                self.result_o.next = self.result.q.val();
+                self.flags_o.next = self.flags.q.val();
+                self.ready_o.next = self.ready.q.val();
             }
         }
+    };
+}
+outputs!(5, s2_valid);
+outputs!(15, s2b_valid);
 
-        if self.rst.val() {
-            self.s1_valid.d.next = false;
-            self.s2_valid.d.next = false;
-            self.ready.d.next = false;
-            self.result.d.next = 0.into();
-            self.flags.d.next = 0.into();
-        }
-        self.result_o.next = self.result.q.val();
-        self.flags_o.next = self.flags.q.val();
-        self.ready_o.next = self.ready.q.val();
+// Piece 16 (depth 5): the rounder's second stage S2b.
+impl parts::Part<16> for Fpu {
+    #[hdl_gen]
+    fn update(&mut self) {
+        self.round.clk.next = self.clk.val();
+        self.s2b_valid.d.next = self.s2_valid.q.val() & !self.rst.val();
     }
 }
