@@ -38,60 +38,41 @@ pub struct Args {
     /// Configurations to explore, comma-separated [default: every preset]
     #[arg(long, value_delimiter = ',', value_name = "LIST")]
     pub configs: Vec<String>,
-    /// nextpnr seeds (1..=N); Fmax is their median
-    #[arg(long, value_name = "N", default_value_t = 3)]
-    pub seeds: u64,
-    /// Clock constraint for nextpnr (`--freq`), MHz
-    #[arg(long, value_name = "MHZ", default_value_t = synth::FMAX_BAR_MHZ)]
-    pub freq: f64,
-    /// Tool runs at once
-    #[arg(long, short = 'j', value_name = "N", default_value_t = 2)]
-    pub jobs: usize,
+    #[command(flatten)]
+    pub pnr: super::PnrArg,
     /// Netlist sample: requests per exit of the algorithm (5 exits)
     #[arg(long, value_name = "N", default_value_t = 5)]
     pub per_exit: usize,
     /// Seed of the netlist sample
     #[arg(long, value_name = "N", default_value_t = 10)]
     pub sample_seed: u64,
-    /// Scene whose ray–triangle tests give the mean row (and the energy's exit mix)
-    #[arg(long, default_value = "default", value_name = "NAME|FILE.obj")]
-    pub scene: String,
-    /// Image width of that render
-    #[arg(long, default_value_t = 400)]
-    pub width: u32,
-    /// Image height of that render
-    #[arg(long, default_value_t = 300)]
-    pub height: u32,
-    /// Folder of the shared meshes (for mesh scenes) [default: $RAYTRI_MESHES, else ../shared/data/meshes]
-    #[arg(long, value_name = "DIR")]
-    pub meshes: Option<PathBuf>,
+    #[command(flatten)]
+    pub scene: super::SceneArg,
     /// Keep each netlist run's VCD of every net (DIR/<config>/netlist/nets.vcd, tens of MB a configuration)
     #[arg(long)]
     pub keep_vcd: bool,
 }
 
 pub fn run(a: Args) -> Result<()> {
-    if a.seeds == 0 {
+    if a.pnr.seeds == 0 {
         bail!("--seeds must be at least 1: the throughput is at each configuration's post-route Fmax");
     }
-    if !(a.freq > 0.0 && a.freq.is_finite()) {
-        bail!("--freq must be a positive number of MHz, not {}", a.freq);
-    }
+    a.pnr.check()?;
     if a.per_exit == 0 {
         bail!("--per-exit must be at least 1");
     }
     let opts = explore::Options {
         out: a.out.clone(),
         configs: explore::configs(&a.configs)?,
-        seeds: (1..=a.seeds).collect(),
-        freq_mhz: a.freq,
-        jobs: a.jobs.max(1),
+        seeds: (1..=a.pnr.seeds).collect(),
+        freq_mhz: a.pnr.freq,
+        jobs: a.pnr.jobs.max(1),
         per_exit: a.per_exit,
         sample_seed: a.sample_seed,
-        scene: a.scene.clone(),
-        width: a.width,
-        height: a.height,
-        meshes: a.meshes.clone(),
+        scene: a.scene.scene.clone(),
+        width: a.scene.width,
+        height: a.scene.height,
+        meshes: a.scene.meshes.clone(),
         keep_vcd: a.keep_vcd,
     };
     let invocation = std::iter::once("raytri".to_string())

@@ -17,6 +17,49 @@ pub mod soak;
 pub mod synth;
 pub mod throughput;
 
+/// The scene whose ray–triangle tests give a mean (`raytri throughput`,
+/// `raytri explore`).
+#[derive(clap::Args, Clone, Debug)]
+pub struct SceneArg {
+    /// Scene whose ray–triangle tests give the mean row (and, for explore, the energy's exit mix)
+    #[arg(long, default_value = "default", value_name = "NAME|FILE.obj")]
+    pub scene: String,
+    /// Image width of that render
+    #[arg(long, default_value_t = 400)]
+    pub width: u32,
+    /// Image height of that render
+    #[arg(long, default_value_t = 300)]
+    pub height: u32,
+    /// Folder of the shared meshes (for mesh scenes) [default: $RAYTRI_MESHES, else ../shared/data/meshes]
+    #[arg(long, value_name = "DIR")]
+    pub meshes: Option<std::path::PathBuf>,
+}
+
+/// Place and route: seeds, clock constraint, parallel tool runs
+/// (`raytri synth`, `raytri explore`).
+#[derive(clap::Args, Clone, Copy, Debug)]
+pub struct PnrArg {
+    /// Number of nextpnr seeds (1..=N); Fmax is their median (synth: 0 skips place and route)
+    #[arg(long, value_name = "N", default_value_t = 3)]
+    pub seeds: u64,
+    /// Clock constraint for nextpnr (`--freq`), MHz
+    #[arg(long, value_name = "MHZ", default_value_t = raytri_flow::synth::FMAX_BAR_MHZ)]
+    pub freq: f64,
+    /// Tool runs at once
+    #[arg(long, short = 'j', value_name = "N", default_value_t = 2)]
+    pub jobs: usize,
+}
+
+impl PnrArg {
+    /// Error unless the clock constraint is a positive number.
+    pub fn check(&self) -> anyhow::Result<()> {
+        if !(self.freq > 0.0 && self.freq.is_finite()) {
+            anyhow::bail!("--freq must be a positive number of MHz, not {}", self.freq);
+        }
+        Ok(())
+    }
+}
+
 /// `--config NAME`: one of the generator's presets (spec/config.rs).
 #[derive(clap::Args, Clone, Copy, Debug)]
 pub struct ConfigArg {

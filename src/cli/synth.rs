@@ -24,15 +24,8 @@ pub struct Args {
     /// Only this design (repeatable); default: every design `raytri verilog` writes
     #[arg(long, value_name = "NAME")]
     pub design: Vec<String>,
-    /// Number of nextpnr seeds (1..=N); Fmax is their median. 0 skips place and route
-    #[arg(long, value_name = "N", default_value_t = 3)]
-    pub seeds: u64,
-    /// Clock constraint for nextpnr (`--freq`), MHz
-    #[arg(long, value_name = "MHZ", default_value_t = synth::FMAX_BAR_MHZ)]
-    pub freq: f64,
-    /// Tool runs at once
-    #[arg(long, short = 'j', value_name = "N", default_value_t = 2)]
-    pub jobs: usize,
+    #[command(flatten)]
+    pub pnr: super::PnrArg,
     /// Write the report even if a bar is not met, and exit 0
     #[arg(long)]
     pub no_bars: bool,
@@ -41,15 +34,13 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> Result<()> {
-    if !(a.freq > 0.0 && a.freq.is_finite()) {
-        bail!("--freq must be a positive number of MHz, not {}", a.freq);
-    }
+    a.pnr.check()?;
     let opts = synth::Options {
         out: a.out.clone(),
         designs: a.design.clone(),
-        seeds: (1..=a.seeds).collect(),
-        freq_mhz: a.freq,
-        jobs: a.jobs.max(1),
+        seeds: (1..=a.pnr.seeds).collect(),
+        freq_mhz: a.pnr.freq,
+        jobs: a.pnr.jobs.max(1),
         config: a.config.config,
     };
     let invocation = std::iter::once("raytri".to_string())

@@ -32,18 +32,8 @@ pub struct Args {
     /// The clock in MHz, instead of a synthesis report
     #[arg(long, value_name = "MHZ")]
     pub fmax_mhz: Option<f64>,
-    /// Scene whose ray–triangle tests give the mean row
-    #[arg(long, default_value = "default", value_name = "NAME|FILE.obj")]
-    pub scene: String,
-    /// Image width of that render
-    #[arg(long, default_value_t = 400)]
-    pub width: u32,
-    /// Image height of that render
-    #[arg(long, default_value_t = 300)]
-    pub height: u32,
-    /// Folder of the shared meshes (for mesh scenes) [default: $RAYTRI_MESHES, else ../shared/data/meshes]
-    #[arg(long, value_name = "DIR")]
-    pub meshes: Option<PathBuf>,
+    #[command(flatten)]
+    pub scene: super::SceneArg,
     /// Also write the figures as JSON
     #[arg(long, value_name = "FILE")]
     pub json: Option<PathBuf>,
@@ -64,16 +54,16 @@ pub fn run(a: Args) -> Result<()> {
     };
     eprintln!(
         "raytri throughput: rendering the {} scene at {}×{} with the golden engine (BVH, then every ray against every triangle) to count its tests by exit…",
-        a.scene, a.width, a.height
+        a.scene.scene, a.scene.width, a.scene.height
     );
     let mut mixes = Vec::new();
     for accel in [Accel::Bvh, Accel::None] {
         mixes.push(throughput::scene_mix(
-            &a.scene,
-            a.width,
-            a.height,
+            &a.scene.scene,
+            a.scene.width,
+            a.scene.height,
             accel,
-            a.meshes.as_deref(),
+            a.scene.meshes.as_deref(),
         )?);
     }
     raytri_golden::cycle::try_latency_table(&a.config.config)?;
