@@ -1,5 +1,6 @@
-//! Driving the FPU: schedules of operations, the native driver, the Verilog
-//! driver (`tb/fpu_tb.v` under Icarus or Verilator) and the protocol monitor.
+//! Driving the FPU: schedules of operations, one Rust driver ([`drive`]) for
+//! the native model and the Verilated `fpu.v` in process ([`FpuPorts`]),
+//! the Verilog testbench `tb/fpu_tb.v` for Icarus, and the protocol monitor.
 //!
 //! A [`Schedule`] is a list of [`Issue`]s, each saying *when* to start one
 //! operation ([`When`]). The same cycle-by-cycle rules ([`Sequencer`]) drive
@@ -387,30 +388,156 @@ impl Log {
     }
 }
 
+/// The FPU's ports as the driver sees them, whichever simulator is behind
+/// them: the outputs of this cycle, then the inputs for the rest of it and
+/// the rising edge that ends it. The native model and the Verilated model
+/// implement it, so one driver ([`drive`]) runs both.
+pub trait FpuPorts {
+    /// `ready_o`, `result_o`, `flags_o` now.
+    fn outputs(&mut self) -> (bool, u32, u8);
+    /// Sets `rst`, `start_i`, `op_i`, `a_i`, `b_i` and clocks one cycle.
+    fn cycle(&mut self, rst: bool, start: bool, op: u8, a: u32, b: u32);
+    /// Flushes and closes the VCD, if any.
+    fn finish(&mut self) {}
+}
+
+/// The native Rust-HDL model of [`Fpu`].
+pub struct NativeFpu(Clocked<Fpu>);
+
+impl NativeFpu {
+    /// A fresh model of configuration `cfg`; `vcd` traces it.
+    pub fn new(cfg: FpuConfig, vcd: Option<&Path>) -> Result<NativeFpu> {
+        let mut sim = Clocked::new(Fpu::new(cfg));
+        if let Some(p) = vcd {
+            if let Some(d) = p.parent() {
+                std::fs::create_dir_all(d)?;
+            }
+            let f = std::fs::File::create(p).with_context(|| format!("cannot create {}", p.display()))?;
+            sim.trace_to(Box::new(std::io::BufWriter::new(f)));
+        }
+        Ok(NativeFpu(sim))
+    }
+}
+
+impl FpuPorts for NativeFpu {
+    fn outputs(&mut self) -> (bool, u32, u8) {
+        let u = &self.0.uut;
+        (u.ready_o.val(), u.result_o.val().to_u32(), u.flags_o.val().to_u32() as u8)
+    }
+    fn cycle(&mut self, rst: bool, start: bool, op: u8, a: u32, b: u32) {
+        let u = &mut self.0.uut;
+        u.rst.next = rst;
+        u.start_i.next = start;
+        u.op_i.next = (op as u64).into();
+        u.a_i.next = (a as u64).into();
+        u.b_i.next = (b as u64).into();
+        self.0.cycle();
+    }
+    fn finish(&mut self) {
+        self.0.finish_trace();
+    }
+}
+
+/// The emitted `fpu.v` of configuration `cfg`, Verilated in process (no testbench).
+pub fn verilated_fpu_bench(cfg: FpuConfig, trace: bool) -> Bench {
+    let name = if cfg == FpuConfig::default() { "fpu".to_string() } else { format!("fpu-d{}-b{}", cfg.depth, cfg.div_bits) };
+    Bench {
+        name,
+        top: "fpu".into(),
+        sources: vec![("fpu.v".into(), raytri_rtl::emit::fpu_verilog_of(cfg))],
+        includes: vec![],
+        verilator_config: vec![
+            ("lint.vlt".into(), VERILATOR_WAIVERS.into()),
+            ("schedule.vlt".into(), crate::verilated::ISOLATE_ASSIGNMENTS.into()),
+        ],
+        defines: vec![],
+        trace,
+    }
+}
+
+/// The Verilated FPU of configuration `cfg` (built once per process and
+/// configuration, cached under target/).
+pub fn verilated_fpu_library(cfg: FpuConfig, trace: bool) -> Result<std::sync::Arc<crate::verilated::Library>> {
+    type Libs = HashMap<(FpuConfig, bool), std::sync::Arc<crate::verilated::Library>>;
+    static LIBS: std::sync::Mutex<Option<Libs>> = std::sync::Mutex::new(None);
+    let mut libs = LIBS.lock().unwrap_or_else(|e| e.into_inner());
+    let libs = libs.get_or_insert_with(Default::default);
+    if let Some(l) = libs.get(&(cfg, trace)) {
+        return Ok(l.clone());
+    }
+    let lib = crate::verilated::build(&verilated_fpu_bench(cfg, trace))?;
+    libs.insert((cfg, trace), lib.clone());
+    Ok(lib)
+}
+
+/// The Verilated `fpu.v`, driven cycle by cycle from Rust.
+pub struct VerilatedFpu {
+    m: crate::verilated::Model,
+    clk: crate::verilated::PortId,
+    /// `rst`, `start_i`, `op_i`, `a_i`, `b_i`.
+    ins: [crate::verilated::PortId; 5],
+    /// `ready_o`, `result_o`, `flags_o`.
+    outs: [crate::verilated::PortId; 3],
+    now: [u64; 3],
+}
+
+impl VerilatedFpu {
+    /// A fresh model of configuration `cfg`; `vcd` traces it.
+    pub fn new(cfg: FpuConfig, vcd: Option<&Path>) -> Result<VerilatedFpu> {
+        let lib = verilated_fpu_library(cfg, vcd.is_some())?;
+        let mut m = lib.model();
+        if let Some(p) = vcd {
+            m.trace_to(p)?;
+        }
+        let outs = [m.port("ready_o")?, m.port("result_o")?, m.port("flags_o")?];
+        Ok(VerilatedFpu {
+            clk: m.port("clk")?,
+            ins: [m.port("rst")?, m.port("start_i")?, m.port("op_i")?, m.port("a_i")?, m.port("b_i")?],
+            now: outs.map(|p| m.get(p)),
+            outs,
+            m,
+        })
+    }
+}
+
+impl FpuPorts for VerilatedFpu {
+    fn outputs(&mut self) -> (bool, u32, u8) {
+        (self.now[0] != 0, self.now[1] as u32, self.now[2] as u8)
+    }
+    fn cycle(&mut self, rst: bool, start: bool, op: u8, a: u32, b: u32) {
+        let v = [rst as u64, start as u64, op as u64, a as u64, b as u64];
+        self.m.step(self.clk, &self.ins, &v, &self.outs, &mut self.now);
+    }
+    fn finish(&mut self) {
+        self.m.finish_trace();
+    }
+}
+
 /// Runs `sched` through the native Rust-HDL simulation of [`Fpu`] (of the
 /// schedule's configuration), with the rules of [`Sequencer`]; optionally
 /// writes a VCD of the whole run.
 pub fn run_native(sched: &Schedule, vcd: Option<&Path>) -> Result<Log> {
-    let mut sim = Clocked::new(Fpu::new(sched.fpu));
-    if let Some(p) = vcd {
-        if let Some(d) = p.parent() {
-            std::fs::create_dir_all(d)?;
-        }
-        let f = std::fs::File::create(p).with_context(|| format!("cannot create {}", p.display()))?;
-        sim.trace_to(Box::new(std::io::BufWriter::new(f)));
-    }
+    let mut p = NativeFpu::new(sched.fpu, vcd)?;
+    Ok(drive(&mut p, sched))
+}
+
+/// Runs `sched` through the Verilated `fpu.v` in process, with the same
+/// driver as the native model; optionally writes a VCD.
+pub fn run_verilated(sched: &Schedule, vcd: Option<&Path>) -> Result<Log> {
+    let mut p = VerilatedFpu::new(sched.fpu, vcd)?;
+    Ok(drive(&mut p, sched))
+}
+
+/// Drives `sched` through `ports` with the rules of [`Sequencer`] (those of
+/// the Verilog testbench `tb/fpu_tb.v`, cycle for cycle) and logs what the
+/// FPU answers.
+pub fn drive(ports: &mut dyn FpuPorts, sched: &Schedule) -> Log {
     let mut seq = Sequencer::new(sched);
     let mut events = Vec::new();
     // Reset as the testbench does: two cycles with rst, one without, then cycle 1.
-    sim.uut.rst.next = true;
-    sim.uut.start_i.next = false;
-    sim.uut.op_i.next = 0.into();
-    sim.uut.a_i.next = 0.into();
-    sim.uut.b_i.next = 0.into();
-    sim.cycle();
-    sim.cycle();
-    sim.uut.rst.next = false;
-    sim.cycle();
+    ports.cycle(true, false, 0, 0, 0);
+    ports.cycle(true, false, 0, 0, 0);
+    ports.cycle(false, false, 0, 0, 0);
     let (mut op_g, mut a_g, mut b_g) = (0u8, 0u32, 0u32);
     let (mut held_r, mut held_f) = (0u32, 0u8);
     let mut rst_prev = true;
@@ -419,9 +546,7 @@ pub fn run_native(sched: &Schedule, vcd: Option<&Path>) -> Result<Log> {
     let mut cycle = 0u64;
     loop {
         cycle += 1;
-        let ready = sim.uut.ready_o.val();
-        let result = sim.uut.result_o.val().to_u32();
-        let flags = sim.uut.flags_o.val().to_u32() as u8;
+        let (ready, result, flags) = ports.outputs();
         if ready {
             readies += 1;
             events.push(Event::Ready { cycle, result, flags });
@@ -465,16 +590,11 @@ pub fn run_native(sched: &Schedule, vcd: Option<&Path>) -> Result<Log> {
         }
         rst_prev = rst;
         start_prev = start;
-        sim.uut.rst.next = rst;
-        sim.uut.start_i.next = start;
-        sim.uut.op_i.next = (op_g as u64).into();
-        sim.uut.a_i.next = (a_g as u64).into();
-        sim.uut.b_i.next = (b_g as u64).into();
-        sim.cycle();
+        ports.cycle(rst, start, op_g, a_g, b_g);
     }
     events.push(Event::End { cycle, starts, readies });
-    sim.finish_trace();
-    Ok(Log { events })
+    ports.finish();
+    Log { events }
 }
 
 /// One problem the monitor found.
@@ -709,13 +829,14 @@ pub fn run_dir(name: &str) -> PathBuf {
     verilog::target_dir().join("fpu-runs").join(file_safe(name))
 }
 
-/// Runs `sched` on `backend` (the FPU under the Verilog simulators goes
-/// through the file-based testbench `tb/fpu_tb.v`); `name` names its run
-/// directory (Verilog) and `vcd` optionally requests a waveform (Verilator:
-/// a traced build is made).
+/// Runs `sched` on `backend`: native and Verilator in process through
+/// [`drive`], Icarus through the file-based testbench `tb/fpu_tb.v`; `name`
+/// names Icarus' run directory and `vcd` optionally requests a waveform
+/// (Verilator: a traced build is made).
 pub fn run(backend: Backend, sched: &Schedule, name: &str, vcd: Option<&Path>) -> Result<Log> {
     match (backend, backend.simulator()) {
         (Backend::Native, _) => run_native(sched, vcd),
+        (Backend::Verilator, _) => run_verilated(sched, vcd),
         (_, Some(sim)) => {
             let bench = build_fpu_bench(sched.fpu, sim, vcd.is_some() && sim == Simulator::Verilator)?;
             run_verilog(&bench, sched, &run_dir(&format!("{name}-{}", sim.name())), vcd)

@@ -4,7 +4,8 @@
 //! (`verilated.rs`, generic over any top) and the testbench runners of the
 //! emitted Verilog under Icarus and Verilator (`verilog.rs`, generic). For
 //! the FPU: stimulus (`fpu_cases.rs`), the drivers and protocol monitor
-//! (`fpu_driver.rs`, with the Verilog testbench `tb/fpu_tb.v`) and the
+//! (`fpu_driver.rs`: one driver for the native and the Verilated model, the
+//! Verilog testbench `tb/fpu_tb.v` for Icarus) and the
 //! scoreboard (`fpu_score.rs`, against SoftFloat: cargo feature `softfloat`).
 //! For the accelerator: stimulus
 //! (`rti_cases.rs`), the request driver (`rti_requests.rs`), the cycle-trace

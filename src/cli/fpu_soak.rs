@@ -82,7 +82,7 @@ cargo run --release --features softfloat -- fpu-soak --ops 1000000";
 #[cfg(feature = "softfloat")]
 mod soak {
     use super::*;
-    use anyhow::{bail, Context, Result};
+    use anyhow::{bail, Result};
     use indicatif::{ProgressBar, ProgressStyle};
     use raytri_golden::fpu_ref::op_name;
     use raytri_sim::fpu_cases::{self, OPS};
@@ -118,19 +118,12 @@ mod soak {
         if !backend.simulates() {
             bail!("--sim {backend}: the FPU soak runs on a simulator (native, icarus, verilator)");
         }
-        let bench = match backend.simulator() {
-            Some(sim) => {
-                eprintln!(
-                    "building the {} testbench of fpu.v (cached under target/sim-cache/)…",
-                    sim.name()
-                );
-                Some(fpu_driver::build_fpu_bench(raytri_spec::config::DEFAULT.fpu, sim, false)?)
-            }
-            None => None,
-        };
-        // This process's own directory (concurrent soaks must not share files).
-        let dir = fpu_driver::run_dir(&format!("soak-{}-{}", backend.name(), std::process::id()));
-        std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
+        // Build (or find cached) what the simulator needs before the chunks start.
+        if let Some(sim) = backend.simulator() {
+            eprintln!("building the {} model of fpu.v (cached under target/)…", sim.name());
+            let probe = Schedule::packed(&fpu_cases::random_mix(0, &ops, 1));
+            fpu_driver::run(backend, &probe, &format!("soak-probe-{}", std::process::id()), None)?;
+        }
         let chunks = a.ops.div_ceil(a.chunk);
         let total = a.ops * ops.len() as u64;
         println!(
@@ -173,18 +166,9 @@ mod soak {
             let per_op = chunk.min(n - index * chunk) as usize;
             let cases = fpu_cases::random_mix(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ index, &ops, per_op);
             let sched = Schedule::packed(&cases);
-            let log = match &bench {
-                Some(b) => {
-                    let vectors = dir.join(format!("vectors-{index}.txt"));
-                    let out = dir.join(format!("log-{index}.txt"));
-                    fpu_driver::write_vector_file(&sched, &vectors)?;
-                    let log = fpu_driver::spawn_verilog_file(b, &vectors, &out)?.wait(b)?;
-                    let _ = std::fs::remove_file(&vectors);
-                    let _ = std::fs::remove_file(&out);
-                    log
-                }
-                None => fpu_driver::run_native(&sched, None)?,
-            };
+            // Native and Verilator in process; Icarus through the vector files
+            // of a directory of this chunk's own.
+            let log = fpu_driver::run(backend, &sched, &format!("soak-{}-{index}", std::process::id()), None)?;
             let chk = fpu_driver::check(&sched, &log);
             let rep = {
                 let _turn = oracle.lock().unwrap_or_else(|e| e.into_inner());
