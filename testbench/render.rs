@@ -144,6 +144,7 @@ fn every_available_engine_renders_the_golden_images() {
 }
 
 /// An engine that reports every test as a u-miss, and checks the batches.
+#[derive(Default)]
 struct AllMiss;
 impl Dut for AllMiss {
     fn name(&self) -> String {
@@ -156,16 +157,23 @@ impl Dut for AllMiss {
             .collect())
     }
 }
-impl OpenDut for AllMiss {
+
+/// Opens a fresh fake engine `T` (the tests' own DUTs).
+struct Fake<T: Dut + Default + 'static>(std::marker::PhantomData<fn() -> T>);
+impl<T: Dut + Default + 'static> OpenDut for Fake<T> {
     fn name(&self) -> String {
-        "all-miss".into()
+        T::default().name()
     }
     fn open(&self) -> anyhow::Result<Box<dyn Dut>> {
-        Ok(Box::new(AllMiss))
+        Ok(Box::new(T::default()))
     }
+}
+fn fake<T: Dut + Default + 'static>() -> Fake<T> {
+    Fake(std::marker::PhantomData)
 }
 
 /// An engine that answers one test short.
+#[derive(Default)]
 struct Short;
 impl Dut for Short {
     fn name(&self) -> String {
@@ -175,16 +183,9 @@ impl Dut for Short {
         Backend::Golden.open()?.run(&r[1..])
     }
 }
-impl OpenDut for Short {
-    fn name(&self) -> String {
-        "short".into()
-    }
-    fn open(&self) -> anyhow::Result<Box<dyn Dut>> {
-        Ok(Box::new(Short))
-    }
-}
 
 /// An engine whose answer matches no exit of the cycle model.
+#[derive(Default)]
 struct NoExit;
 impl Dut for NoExit {
     fn name(&self) -> String {
@@ -194,26 +195,18 @@ impl Dut for NoExit {
         Ok(r.iter().map(|_| Response { collision: false, data: 0x7F80_0000, latency: 7 }).collect())
     }
 }
-impl OpenDut for NoExit {
-    fn name(&self) -> String {
-        "no-exit".into()
-    }
-    fn open(&self) -> anyhow::Result<Box<dyn Dut>> {
-        Ok(Box::new(NoExit))
-    }
-}
 
 #[test]
 fn the_picture_comes_from_the_engine() {
     let s = scene("default");
     let golden = render(&s, &golden(), &small(40, 30));
-    let blind = render(&s, &AllMiss, &small(40, 30));
+    let blind = render(&s, &fake::<AllMiss>(), &small(40, 30));
     assert_ne!(golden.image, blind.image);
     assert_eq!(blind.stats.latency_cycles, cycle::latency(&raytri_spec::config::DEFAULT, Exit::U) as u64 * blind.stats.total_tests());
     assert_eq!(blind.stats.exits[Exit::U as usize], blind.stats.total_tests());
-    let e = trace::render(&s, &Short, &small(8, 6)).unwrap_err();
+    let e = trace::render(&s, &fake::<Short>(), &small(8, 6)).unwrap_err();
     assert!(e.to_string().contains("answered"), "{e}");
-    let e = trace::render(&s, &NoExit, &small(8, 6)).unwrap_err();
+    let e = trace::render(&s, &fake::<NoExit>(), &small(8, 6)).unwrap_err();
     assert!(format!("{e:#}").contains("matches no exit"), "{e:#}");
 }
 
