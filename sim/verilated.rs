@@ -5,12 +5,13 @@
 //! # API (generic: any top whose ports are at most 64 bits wide)
 //!
 //! ```no_run
-//! use crate::{verilated, verilog::Bench};
+//! use raytri_sim::{verilated, verilog::Bench};
 //! # fn main() -> anyhow::Result<()> {
 //! let bench = Bench {
 //!     name: "board".into(),             // cache entry name
 //!     top: "board_top".into(),          // the Verilog top module = the model
 //!     sources: vec![("board_top.v".into(), String::from("module board_top(…); …"))],
+//!     includes: vec![],                 // files the sources `include`
 //!     verilator_config: vec![],         // lint waivers (`.vlt`), if any
 //!     defines: vec![],
 //!     trace: false,                     // true: VCD support (`trace_to`)

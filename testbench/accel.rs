@@ -469,7 +469,7 @@ fn no_initial_blocks_needed_icarus() {
     drop(f);
     let out = dir.join("log.txt");
     bench
-        .run(&[format!("stim={}", stim.display()), format!("out={}", out.display())], &dir)
+        .run(&[format!("vectors={}", stim.display()), format!("out={}", out.display())], &dir)
         .unwrap_or_else(|e| panic!("run without initial blocks: {e:#}"));
     let text = std::fs::read_to_string(&out).unwrap();
     let (first, rest) = text.split_once('\n').unwrap();
