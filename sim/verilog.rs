@@ -359,6 +359,11 @@ impl Compiled {
                 tail(&String::from_utf8_lossy(&out.stderr), 20)
             );
         }
+        // The shared preamble (tb/tb_files.vh) ends the run when a file is
+        // missing; Verilog-2005 has no exit status for it, so it is read here.
+        if let Some(l) = stdout.lines().find(|l| l.contains(".open_files: ")) {
+            bail!("{} bench {} refused to run: {}", self.sim.name(), self.exe.display(), l.trim());
+        }
         Ok(stdout)
     }
 }

@@ -532,3 +532,19 @@ fn fpu_soak_counts_every_case_on_any_number_of_threads() {
     assert_eq!(run("2"), one, "the chunks summed differently on two threads");
     println!("fpu-soak: {one} on 1 and on 2 threads");
 }
+
+/// A testbench run whose files are missing is an error naming the plusarg,
+/// not a silent empty run (the shared preamble's refusal is read).
+#[test]
+fn a_bench_run_without_its_files_is_an_error() {
+    if !present(Backend::Icarus) {
+        return;
+    }
+    let b = fpu_driver::build_fpu_bench(raytri_spec::config::DEFAULT.fpu, Simulator::Icarus, false).unwrap();
+    let dir = verilog::target_dir().join("fpu-runs").join("no-files");
+    std::fs::create_dir_all(&dir).unwrap();
+    let err = b.run(&[], &dir).unwrap_err();
+    assert!(format!("{err:#}").contains("missing +vectors=FILE"), "{err:#}");
+    let err = b.run(&["vectors=/nonexistent/v.txt".into(), "out=o.txt".into()], &dir).unwrap_err();
+    assert!(format!("{err:#}").contains("cannot open /nonexistent/v.txt"), "{err:#}");
+}
