@@ -84,7 +84,7 @@ impl Progress {
 // ---------------------------------------------------------------------------
 
 /// One command the flow ran, as a person would type it.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct CommandRun {
     pub step: String,
     /// Working directory, relative to `DIR`.

@@ -56,7 +56,7 @@ pub const SCRIPTS: [(&str, &str); 5] = [
 // ---------------------------------------------------------------------------
 
 /// An external program found on `PATH`, with the version it reports.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct Tool {
     pub name: String,
     pub version: String,

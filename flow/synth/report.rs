@@ -95,7 +95,7 @@ impl DesignReport {
 }
 
 /// One bar and whether it is met.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct Bar {
     pub design: String,
     pub what: String,
@@ -235,20 +235,12 @@ impl Report {
             .collect();
         json::Report {
             invocation: self.invocation.clone(),
-            tools: self.tools.iter().map(|t| json::Tool { name: t.name.clone(), version: t.version.clone() }).collect(),
+            tools: self.tools.clone(),
             cell_areas_nand2: self.areas.clone(),
-            bars: self
-                .bars()
-                .iter()
-                .map(|b| json::Bar { design: b.design.clone(), what: b.what.clone(), value: b.value, limit: b.limit, pass: b.pass })
-                .collect(),
+            bars: self.bars(),
             passed: self.passed(),
             designs,
-            commands: self
-                .commands
-                .iter()
-                .map(|c| json::Command { step: c.step.clone(), cwd: c.cwd.clone(), argv: c.argv.clone(), seconds: c.seconds })
-                .collect(),
+            commands: self.commands.clone(),
         }
     }
 
@@ -534,12 +526,12 @@ pub mod json {
     #[derive(Clone, Debug, Serialize, Deserialize)]
     pub struct Report {
         pub invocation: String,
-        pub tools: Vec<Tool>,
+        pub tools: Vec<super::Tool>,
         pub cell_areas_nand2: BTreeMap<String, f64>,
-        pub bars: Vec<Bar>,
+        pub bars: Vec<super::Bar>,
         pub passed: bool,
         pub designs: Vec<Design>,
-        pub commands: Vec<Command>,
+        pub commands: Vec<super::CommandRun>,
     }
 
     impl Report {
@@ -560,20 +552,7 @@ pub mod json {
         }
     }
 
-    #[derive(Clone, Debug, Serialize, Deserialize)]
-    pub struct Tool {
-        pub name: String,
-        pub version: String,
-    }
 
-    #[derive(Clone, Debug, Serialize, Deserialize)]
-    pub struct Bar {
-        pub design: String,
-        pub what: String,
-        pub value: f64,
-        pub limit: f64,
-        pub pass: bool,
-    }
 
     #[derive(Clone, Debug, Serialize, Deserialize)]
     pub struct Design {
@@ -662,11 +641,4 @@ pub mod json {
         pub available: u64,
     }
 
-    #[derive(Clone, Debug, Serialize, Deserialize)]
-    pub struct Command {
-        pub step: String,
-        pub cwd: String,
-        pub argv: Vec<String>,
-        pub seconds: f64,
-    }
 }

@@ -621,6 +621,7 @@ impl Throughput {
 /// `throughput.json`: the schema its writer ([`Throughput::to_json`]) and
 /// its reader (`raytri report`) share.
 pub mod json {
+    pub use raytri_flow::synth::json::Used;
     use serde::{Deserialize, Serialize};
     use std::collections::BTreeMap;
 
@@ -655,11 +656,6 @@ pub mod json {
         pub fmax_mhz: f64,
     }
 
-    #[derive(Clone, Copy, Debug, Serialize, Deserialize)]
-    pub struct Used {
-        pub used: u64,
-        pub available: u64,
-    }
 
     #[derive(Clone, Debug, Serialize, Deserialize)]
     pub struct Scene {

@@ -61,17 +61,6 @@ pub fn latency_table(cfg: &Config) -> Result<LatencyTable> {
     cycle::try_latency_table(cfg)
 }
 
-/// Latency of `exit` in `table`.
-pub fn latency_of(table: &LatencyTable, exit: Exit) -> u32 {
-    match exit {
-        Exit::Parallel => table.parallel,
-        Exit::U => table.u,
-        Exit::V => table.v,
-        Exit::T => table.t,
-        Exit::Hit => table.hit,
-    }
-}
-
 // ---------------------------------------------------------------------------
 // The table (JSON): shared by the writer and every reader
 // ---------------------------------------------------------------------------
@@ -616,7 +605,7 @@ pub fn expected(reqs: &[Request], lat: &LatencyTable) -> Vec<Response> {
     reqs.iter()
         .map(|r| {
             let o = intersect_words(r);
-            Response { collision: o.collision(), data: o.data_o, latency: latency_of(lat, o.exit) }
+            Response { collision: o.collision(), data: o.data_o, latency: lat.of(o.exit) }
         })
         .collect()
 }
@@ -642,7 +631,7 @@ fn rate(what: String, latency: f64, fmax_mhz: f64) -> Rate {
 
 /// Mean latency of a scene's tests under `lat`.
 pub fn mean_latency(mix: &ExitMix, lat: &LatencyTable) -> f64 {
-    let cycles: u64 = Exit::ALL.iter().zip(mix.counts).map(|(&e, n)| n * latency_of(lat, e) as u64).sum();
+    let cycles: u64 = Exit::ALL.iter().zip(mix.counts).map(|(&e, n)| n * lat.of(e) as u64).sum();
     cycles as f64 / mix.tests() as f64
 }
 
@@ -727,7 +716,7 @@ fn measure(
     }
     let toggles_scene = ts / mix.tests() as f64;
 
-    let lats: Vec<(Exit, u32)> = Exit::ALL.iter().map(|&e| (e, latency_of(&lat, e))).collect();
+    let lats: Vec<(Exit, u32)> = Exit::ALL.iter().map(|&e| (e, lat.of(e))).collect();
     let lo = lats.iter().map(|x| x.1).min().unwrap_or(0);
     let hi = lats.iter().map(|x| x.1).max().unwrap_or(0);
     let names = |l: u32| lats.iter().filter(|x| x.1 == l).map(|x| x.0.name()).collect::<Vec<_>>().join(", ");
