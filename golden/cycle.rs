@@ -21,17 +21,21 @@ use raytri_spec::config::{Config, FpuConfig, Scheduling};
 /// FPU latency) changes a latency without this table being updated.
 /// Sequential configurations need no entry: [`sequential_table`] counts
 /// their latencies.
-pub const LIST_CONTRACTS: [(FpuConfig, bool, bool, LatencyTable); 5] = [
+pub const LIST_CONTRACTS: [(FpuConfig, bool, bool, LatencyTable); 6] = [
     // `default`: 3-stage FPU, 2-bit divider, forwarding.
-    (FpuConfig { depth: 3, div_bits: 2 }, true, false, LatencyTable { parallel: 29, u: 47, v: 63, t: 65, hit: 65 }),
+    (FpuConfig { depth: 3, div_bits: 2, input_stage: false }, true, false, LatencyTable { parallel: 29, u: 47, v: 63, t: 65, hit: 65 }),
     // `default` without forwarding.
-    (FpuConfig { depth: 3, div_bits: 2 }, false, false, LatencyTable { parallel: 30, u: 58, v: 62, t: 63, hit: 63 }),
+    (FpuConfig { depth: 3, div_bits: 2, input_stage: false }, false, false, LatencyTable { parallel: 30, u: 58, v: 62, t: 63, hit: 63 }),
     // `small`: 1-bit divider, no forwarding.
-    (FpuConfig { depth: 3, div_bits: 1 }, false, false, LatencyTable { parallel: 30, u: 68, v: 74, t: 75, hit: 75 }),
+    (FpuConfig { depth: 3, div_bits: 1, input_stage: false }, false, false, LatencyTable { parallel: 30, u: 68, v: 74, t: 75, hit: 75 }),
     // A 4-stage FPU with a 4-bit divider, forwarding (an ad-hoc configuration).
-    (FpuConfig { depth: 4, div_bits: 4 }, true, false, LatencyTable { parallel: 30, u: 46, v: 69, t: 70, hit: 70 }),
-    // `fast`: 5-stage FPU, 1-bit divider, forwarding.
-    (FpuConfig { depth: 5, div_bits: 1 }, true, false, LatencyTable { parallel: 49, u: 75, v: 78, t: 79, hit: 79 }),
+    (FpuConfig { depth: 4, div_bits: 4, input_stage: false }, true, false, LatencyTable { parallel: 30, u: 46, v: 69, t: 70, hit: 70 }),
+    // A 5-stage FPU, 1-bit divider, forwarding (`fast` before it had the
+    // input stage; an ad-hoc configuration).
+    (FpuConfig { depth: 5, div_bits: 1, input_stage: false }, true, false, LatencyTable { parallel: 49, u: 75, v: 78, t: 79, hit: 79 }),
+    // `fast`: input stage, 5-stage FPU, 2-bit divider, forwarding. The V and
+    // T checks fall on one step.
+    (FpuConfig { depth: 5, div_bits: 2, input_stage: true }, true, false, LatencyTable { parallel: 43, u: 68, v: 75, t: 75, hit: 75 }),
 ];
 
 /// The latency per exit of configuration `cfg`: counted for a sequential
@@ -210,26 +214,26 @@ pub fn transaction_cycles(cfg: &Config, exit: Exit) -> u32 {
     LOAD_CYCLES + latency(cfg, exit)
 }
 
-/// The exit an answer of the accelerator of configuration `cfg` corresponds
-/// to: a hit, or the miss whose latency the cycle model gives (the four miss
-/// exits have distinct latencies in every configuration's table). An answer
-/// that matches no exit is an error.
-pub fn exit_of(cfg: &Config, collision: bool, latency_cycles: u32) -> anyhow::Result<Exit> {
+/// The exit of the answer `collision`, `latency_cycles` of the accelerator
+/// of configuration `cfg` to request `w`: the golden model's exit for `w`,
+/// provided the answer agrees with it — the same collision, and the latency
+/// the cycle model gives that exit. Two miss exits may share a latency (the
+/// V and T checks of `fast` fall on one step), so the exit is the golden
+/// model's, not read back from the latency. A disagreeing answer is an error.
+pub fn exit_of(cfg: &Config, w: &raytri_spec::Request, collision: bool, latency_cycles: u32) -> anyhow::Result<Exit> {
     let table = try_latency_table(cfg)?;
-    let exit = if collision {
-        Some(Exit::Hit)
-    } else {
-        [Exit::Parallel, Exit::U, Exit::V, Exit::T].into_iter().find(|&e| table.of(e) == latency_cycles)
-    };
-    match exit {
-        Some(e) if table.of(e) == latency_cycles => Ok(e),
-        _ => anyhow::bail!(
-            "the accelerator answered collision {} after {latency_cycles} cycles, which matches no exit of the \
-             cycle model of configuration `{}` {table:?}",
-            collision as u8,
-            cfg.name
-        ),
-    }
+    let g = super::model::intersect_words(w);
+    let want = table.of(g.exit);
+    anyhow::ensure!(
+        collision == g.collision() && latency_cycles == want,
+        "the accelerator answered collision {} after {latency_cycles} cycles; the golden model's exit is {} \
+         (collision {}), {want} cycles in the cycle model of configuration `{}` {table:?}",
+        collision as u8,
+        g.exit.name(),
+        g.collision() as u8,
+        cfg.name
+    );
+    Ok(g.exit)
 }
 
 #[cfg(test)]
@@ -238,11 +242,11 @@ mod tests {
     use raytri_spec::config::PRESETS;
 
     #[test]
-    fn every_preset_has_distinct_miss_latencies() {
+    fn every_preset_exits_in_order() {
         for cfg in PRESETS {
             let t = latency_table(&cfg);
             let miss = [t.parallel, t.u, t.v, t.t];
-            assert!(miss.windows(2).all(|w| w[0] < w[1]), "{}: {t:?}", cfg.name);
+            assert!(miss.windows(2).all(|w| w[0] <= w[1]), "{}: {t:?}", cfg.name);
             assert_eq!(t.t, t.hit, "{}: the hit is decided with t > EPSILON", cfg.name);
         }
     }

@@ -197,10 +197,11 @@ fn config_line(cfg: &raytri_spec::config::Config) -> String {
         return String::new();
     }
     format!(
-        "// Configuration `{}` ({}): FPU depth {}, divider {} bits a cycle, forwarding {}, {:?} schedule.\n",
+        "// Configuration `{}` ({}): FPU depth {}{}, divider {} bits a cycle, forwarding {}, {:?} schedule.\n",
         cfg.name,
         cfg.summary,
         cfg.fpu.depth,
+        if cfg.fpu.input_stage { " after an input stage" } else { "" },
         cfg.fpu.div_bits,
         if cfg.forwarding { "on" } else { "off" },
         cfg.scheduling

@@ -440,7 +440,7 @@ impl FpuPorts for NativeFpu {
 
 /// The emitted `fpu.v` of configuration `cfg`, Verilated in process (no testbench).
 pub fn verilated_fpu_bench(cfg: FpuConfig, trace: bool) -> Bench {
-    let name = if cfg == FpuConfig::default() { "fpu".to_string() } else { format!("fpu-d{}-b{}", cfg.depth, cfg.div_bits) };
+    let name = if cfg == FpuConfig::default() { "fpu".to_string() } else { format!("fpu-{}", cfg.tag()) };
     Bench {
         name,
         top: "fpu".into(),
@@ -740,7 +740,7 @@ pub fn fpu_bench(cfg: FpuConfig, trace: bool) -> Bench {
     let name = if cfg == FpuConfig::default() {
         "fpu_tb".to_string()
     } else {
-        format!("fpu_tb-d{}-b{}", cfg.depth, cfg.div_bits)
+        format!("fpu_tb-{}", cfg.tag())
     };
     Bench {
         name,

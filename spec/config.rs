@@ -33,6 +33,12 @@ pub struct FpuConfig {
     pub depth: u32,
     /// Quotient bits the divider retires per cycle: 1, 2 or 4.
     pub div_bits: u32,
+    /// An input stage: `start_i`, `op_i`, `a_i` and `b_i` are registered at
+    /// the FPU's ports before S0 (unpack, special cases, compare), so no
+    /// path runs from the host's operand selection into the FPU's logic.
+    /// Every operation, compare included, takes one cycle more; the division
+    /// interval is the same.
+    pub input_stage: bool,
 }
 
 impl FpuConfig {
@@ -45,13 +51,14 @@ impl FpuConfig {
     /// 2 mul, 3 div, 4 compare, 5‥7 reserved): `start_i` in cycle c,
     /// `ready_o` in cycle c + latency.
     pub const fn latency(&self, op: u8) -> u32 {
-        match op {
+        let core = match op {
             0..=2 => self.depth,
             // S0, the divider's cycles (its last stands in for S1), the
             // stages after S1, the output register.
             3 => self.div_cycles() + self.depth - 1,
             _ => 1,
-        }
+        };
+        core + self.input_stage as u32
     }
 
     /// [`Self::latency`] of every operation code 0‥7.
@@ -63,6 +70,12 @@ impl FpuConfig {
             op += 1;
         }
         l
+    }
+
+    /// A short name for file and test names: `d5-b2`, `-in` appended with
+    /// the input stage.
+    pub fn tag(&self) -> String {
+        format!("d{}-b{}{}", self.depth, self.div_bits, if self.input_stage { "-in" } else { "" })
     }
 
     /// Minimum distance between the starts of two divisions: the divider
@@ -94,7 +107,7 @@ pub struct Config {
 pub const DEFAULT: Config = Config {
     name: "default",
     summary: "3-stage FPU, 2-bit divider, forwarding, list schedule",
-    fpu: FpuConfig { depth: 3, div_bits: 2 },
+    fpu: FpuConfig { depth: 3, div_bits: 2, input_stage: false },
     forwarding: true,
     scheduling: Scheduling::List,
     comparator: false,
@@ -104,22 +117,24 @@ pub const DEFAULT: Config = Config {
 pub const SMALL: Config = Config {
     name: "small",
     summary: "least area: 1-bit divider, no forwarding",
-    fpu: FpuConfig { depth: 3, div_bits: 1 },
+    fpu: FpuConfig { depth: 3, div_bits: 1, input_stage: false },
     forwarding: false,
     scheduling: Scheduling::List,
     comparator: false,
 };
 
 /// Highest throughput. The 5-stage FPU (product, add and rounding split)
-/// with the 1-bit divider: a divider step is shorter than any other stage
-/// of that FPU, so its Fmax is that of the split add core; two steps a
-/// cycle would become its critical path, and four (a path longer than the
-/// 3-stage FPU's product) would make it slower than the default FPU. The
-/// one division of an intersection takes 14 cycles more than with two bits.
+/// behind an input stage, with the 2-bit divider. The input stage takes the
+/// path from the microcode ROM through the register file's read
+/// multiplexer and the operand selection off the FPU's unpack logic (the
+/// accelerator's critical path without it); the divider's sticky bit is
+/// found beside its second step (`rtl/fpu/divide.rs`), so two steps a cycle
+/// fit the same clock as the rest of this FPU. Every operation takes one
+/// cycle more than at depth 5 alone; the clock gains more than that costs.
 pub const FAST: Config = Config {
     name: "fast",
-    summary: "highest throughput: 5-stage FPU (split product, add and rounding), 1-bit divider, forwarding",
-    fpu: FpuConfig { depth: 5, div_bits: 1 },
+    summary: "highest throughput: input stage + 5-stage FPU (split product, add and rounding), 2-bit divider, forwarding",
+    fpu: FpuConfig { depth: 5, div_bits: 2, input_stage: true },
     forwarding: true,
     scheduling: Scheduling::List,
     comparator: false,
@@ -130,7 +145,7 @@ pub const FAST: Config = Config {
 pub const THESIS: Config = Config {
     name: "thesis",
     summary: "the thesis' schedule: one FPU operation at a time, program order",
-    fpu: FpuConfig { depth: 3, div_bits: 2 },
+    fpu: FpuConfig { depth: 3, div_bits: 2, input_stage: false },
     forwarding: false,
     scheduling: Scheduling::Sequential,
     comparator: false,
@@ -178,14 +193,18 @@ mod tests {
     #[test]
     fn latencies_follow_depth_and_divider() {
         // Depth 4 with a 4-bit divider (fast): 7 divider cycles + 3.
-        let f = FpuConfig { depth: 4, div_bits: 4 };
+        let f = FpuConfig { depth: 4, div_bits: 4, input_stage: false };
         assert_eq!(f.latencies(), [4, 4, 4, 10, 1, 1, 1, 1]);
         assert_eq!(f.div_interval(), 7);
         // Depth 3 with a 1-bit divider (small): 28 divider cycles + 2.
-        let s = FpuConfig { depth: 3, div_bits: 1 };
+        let s = FpuConfig { depth: 3, div_bits: 1, input_stage: false };
         assert_eq!(s.latencies(), [3, 3, 3, 30, 1, 1, 1, 1]);
         assert_eq!(s.div_interval(), 28);
         assert_eq!(FpuConfig::default(), DEFAULT.fpu);
+        // The input stage adds a cycle to every operation, not to the interval.
+        let i = FpuConfig { depth: 5, div_bits: 2, input_stage: true };
+        assert_eq!(i.latencies(), [6, 6, 6, 19, 2, 2, 2, 2]);
+        assert_eq!(i.div_interval(), 14);
     }
 
     #[test]

@@ -180,16 +180,19 @@ per_backend!(random, "random", random_schedule());
 per_backend!(sequential, "sequential", sequential_schedule());
 per_backend!(directed, "directed", directed_schedule());
 
-/// The FPUs of the presets other than the default one (`src/config.rs`:
-/// `small` depth 3 / 1 bit, `fast` depth 5 / 1 bit), depth 5 with the 2-bit
-/// divider, and depth 4 with the 4-bit and the 2-bit divider: every depth
-/// and every divider width.
-const OTHER_FPUS: [FpuConfig; 5] = [
-    FpuConfig { depth: 3, div_bits: 1 },
-    FpuConfig { depth: 4, div_bits: 4 },
-    FpuConfig { depth: 4, div_bits: 2 },
-    FpuConfig { depth: 5, div_bits: 2 },
-    FpuConfig { depth: 5, div_bits: 1 },
+/// The FPUs of the presets other than the default one (`spec/config.rs`:
+/// `small` depth 3 / 1 bit, `fast` the input stage and depth 5 / 2 bits),
+/// depth 5 with the 1-bit and the 2-bit divider, depth 4 with the 4-bit and
+/// the 2-bit divider, and the input stage on the 3-stage FPU: every depth,
+/// every divider width, and the input stage with both output stages.
+const OTHER_FPUS: [FpuConfig; 7] = [
+    FpuConfig { depth: 3, div_bits: 1, input_stage: false },
+    FpuConfig { depth: 4, div_bits: 4, input_stage: false },
+    FpuConfig { depth: 4, div_bits: 2, input_stage: false },
+    FpuConfig { depth: 5, div_bits: 2, input_stage: false },
+    FpuConfig { depth: 5, div_bits: 1, input_stage: false },
+    FpuConfig { depth: 5, div_bits: 2, input_stage: true },
+    FpuConfig { depth: 3, div_bits: 1, input_stage: true },
 ];
 /// Random cases per op for each other configuration (the default runs
 /// [`RANDOM_PER_OP`]).
@@ -203,7 +206,7 @@ const CONFIG_GRID_EVERY: usize = 11;
 /// The sets one other configuration runs: directed (with its resets),
 /// random, sequential, and a sample of every op's grid.
 fn config_sets(cfg: FpuConfig) -> Vec<(String, Schedule)> {
-    let tag = format!("d{}-b{}", cfg.depth, cfg.div_bits);
+    let tag = cfg.tag();
     let grid: Vec<Case> = OPS.iter().flat_map(|&op| fpu_cases::grid(op).into_iter().step_by(CONFIG_GRID_EVERY)).collect();
     vec![
         (format!("{tag} directed"), directed_schedule_on(cfg)),
@@ -240,6 +243,8 @@ per_config!(configs_d4_b4, OTHER_FPUS[1]);
 per_config!(configs_d4_b2, OTHER_FPUS[2]);
 per_config!(configs_d5_b2, OTHER_FPUS[3]);
 per_config!(configs_d5_b1, OTHER_FPUS[4]);
+per_config!(configs_in_d5_b2, OTHER_FPUS[5]);
+per_config!(configs_in_d3_b1, OTHER_FPUS[6]);
 
 #[test]
 fn grid_is_testfloat_level1_sized() {

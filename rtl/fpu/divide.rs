@@ -184,7 +184,7 @@ impl Divider {
         v.push(if self.preloads() { 15 } else { 5 });
         v.push(if self.cnt.is_some() { 6 } else { 26 });
         v.push(7);
-        v.push(self._bits as usize + 30);
+        v.push(if self.preloads() && self._bits == 2 { 42 } else { self._bits as usize + 30 });
         v
     }
 }
@@ -199,7 +199,7 @@ impl Default for Divider {
 /// Runs, connects or emits piece `k` of the block (see `parts.rs`).
 macro_rules! divider_piece {
     ($self:ident, $k:expr, $f:ident) => {
-        parts::piece!(Divider, [0, 1, 2, 3, 4, 5, 6, 7, 10, 15, 21, 22, 24, 26, 31, 32, 34], $self, $k, $f)
+        parts::piece!(Divider, [0, 1, 2, 3, 4, 5, 6, 7, 10, 15, 21, 22, 24, 26, 31, 32, 34, 42], $self, $k, $f)
     };
 }
 
@@ -411,3 +411,23 @@ macro_rules! quotient_out {
 quotient_out!(31, r1);
 quotient_out!(32, r2);
 quotient_out!(34, r4);
+
+// Piece 42 (preloading, 2 bits a cycle): the same quotient out, with the
+// sticky bit found without waiting for `r2`. Since r2 = 2·(r1 − q2·d),
+// r2 ≠ 0 exactly when r1 ≠ d (q2 set) or r1 ≠ 0 (q2 clear); both tests run
+// beside step 2's subtraction instead of after it, which takes the OR of
+// the remainder's 26 bits off the divider's longest path (the critical path
+// of the 5-stage FPU with its input stage).
+impl parts::Part<42> for Divider {
+    #[hdl_gen]
+    fn update(&mut self) {
+        self.sig_o.next = self.q_next.val();
+        if self.q2.val() {
+            if self.r1.val() != self.d_in.val() {
+                self.sig_o.next = self.q_next.val() | 1;
+            }
+        } else if self.r1.val().any() {
+            self.sig_o.next = self.q_next.val() | 1;
+        }
+    }
+}

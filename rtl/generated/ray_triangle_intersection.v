@@ -551,6 +551,10 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
     // Local signals
     reg  [31:0] b_eff;
     reg  [9:0] s2_exp_in;
+    reg  s0_start;
+    reg  [2:0] s0_op;
+    reg  [31:0] s0_a;
+    reg  [31:0] s0_b;
     
     // Sub module instances
     ray_triangle_intersection__fpu__ua ua(
@@ -841,18 +845,22 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
         result$d = result$q;
         flags$d = flags$q;
         ready$d = ready$q;
+        s0_start = start_i;
+        s0_op = op_i;
+        s0_a = a_i;
+        s0_b = b_i;
         div$clk = clk;
         div$rst = rst;
-        b_eff = b_i;
-        if (op_i == 32'h1) begin
-            b_eff = b_i ^ 64'h80000000;
+        b_eff = s0_b;
+        if (s0_op == 32'h1) begin
+            b_eff = s0_b ^ 64'h80000000;
         end
-        ua$x_i = a_i;
+        ua$x_i = s0_a;
         ub$x_i = b_eff;
-        cmp$a_i = a_i;
-        cmp$b_i = b_i;
-        special$op_i = op_i;
-        special$a_i = a_i;
+        cmp$a_i = s0_a;
+        cmp$b_i = s0_b;
+        special$op_i = s0_op;
+        special$a_i = s0_a;
         special$b_i = b_eff;
         special$a_zero_i = ua$zero_o;
         special$a_inf_i = ua$inf_o;
@@ -862,9 +870,9 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
         special$b_inf_i = ub$inf_o;
         special$b_nan_i = ub$nan_o;
         special$b_snan_i = ub$snan_o;
-        s1_valid$d = start_i & (op_i < 32'h4);
-        if (start_i) begin
-            s1_op$d = op_i[(32'h0)+:(2)];
+        s1_valid$d = s0_start & (s0_op < 32'h4);
+        if (s0_start) begin
+            s1_op$d = s0_op[(32'h0)+:(2)];
             s1_a_sign$d = ua$sign_o;
             s1_a_exp$d = ua$exp_o;
             s1_a_sig$d = ua$sig_o;
@@ -874,7 +882,7 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
             s1_sp$d = special$sp_o;
             s1_sp_bits$d = special$bits_o;
             s1_sp_flags$d = special$flags_o;
-            s1_swap$d = a_i[(32'h0)+:(31)] < b_i[(32'h0)+:(31)];
+            s1_swap$d = s0_a[(32'h0)+:(31)] < s0_b[(32'h0)+:(31)];
         end
         add$a_sign_i = s1_a_sign$q;
         add$a_exp_i = s1_a_exp$q;
@@ -946,11 +954,11 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
             result$d = round$result_o;
             flags$d = round$flags_o;
         end
-        else if (start_i & (op_i >= 32'h4)) begin
+        else if (s0_start & (s0_op >= 32'h4)) begin
             ready$d = 1'b1;
             result$d = qnan;
             flags$d = nv_flag;
-            if (op_i == 32'h4) begin
+            if (s0_op == 32'h4) begin
                 result$d = cmp$result_o;
                 flags$d = 32'h0;
                 if (cmp$nv_o) begin

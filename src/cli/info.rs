@@ -28,7 +28,11 @@ pub fn run(a: Args) -> Result<()> {
     let f = cfg.fpu;
     let div_interval = f.div_interval();
     println!("configuration `{}` (spec/config.rs): {}", cfg.name, cfg.summary);
-    println!("  FPU pipeline depth       {} (add, sub, mul: start_i to ready_o)", f.depth);
+    println!("  FPU pipeline depth       {} (add, sub, mul: start_i to ready_o, without the input stage)", f.depth);
+    println!(
+        "  FPU input stage          {}",
+        if f.input_stage { "on (start_i, op_i, a_i, b_i registered; every operation one cycle more)" } else { "off" }
+    );
     println!("  divider                  {} quotient bits a cycle ({} cycles a division)", f.div_bits, f.div_cycles());
     println!("  forwarding               {}", if cfg.forwarding { "on (result_o straight to an operand)" } else { "off (results through the register file)" });
     println!(

@@ -363,8 +363,8 @@ impl<'a> Prepared<'a> {
             );
             stats.batches += 1;
             stats.tests[kind as usize] += batch.len() as u64;
-            for (o, &(ray, tri)) in out.iter().zip(&owner) {
-                stats.exits[exit_of(&self.config, o.collision, o.latency)? as usize] += 1;
+            for ((o, &(ray, tri)), w) in out.iter().zip(&owner).zip(&batch) {
+                stats.exits[exit_of(&self.config, w, o.collision, o.latency)? as usize] += 1;
                 stats.latency_cycles += o.latency as u64;
                 if !o.collision {
                     continue;
