@@ -12,7 +12,9 @@ use raytri_spec::config::{Config, FpuConfig, Scheduling};
 /// The documented latency contracts of the list-scheduled configurations,
 /// in cycles, from the start strobe's edge to the edge at which `done_o` is
 /// high (SPEC §3), keyed by what the list schedule depends on: the FPU, the
-/// forwarding and the comparator.
+/// forwarding, the comparator and the overlapped load (with which the next
+/// transaction may start 2 steps after an exit instead of 17, so an exit
+/// waits for an operation still in flight).
 ///
 /// The list scheduler's search (`rtl/accel/schedule.rs`) is the design, not
 /// something this model can redo independently, so these are the contracts
@@ -21,21 +23,21 @@ use raytri_spec::config::{Config, FpuConfig, Scheduling};
 /// FPU latency) changes a latency without this table being updated.
 /// Sequential configurations need no entry: [`sequential_table`] counts
 /// their latencies.
-pub const LIST_CONTRACTS: [(FpuConfig, bool, bool, LatencyTable); 6] = [
+pub const LIST_CONTRACTS: [(FpuConfig, bool, bool, bool, LatencyTable); 6] = [
     // `default`: 3-stage FPU, 2-bit divider, forwarding.
-    (FpuConfig { depth: 3, div_bits: 2, input_stage: false }, true, false, LatencyTable { parallel: 29, u: 47, v: 63, t: 65, hit: 65 }),
+    (FpuConfig { depth: 3, div_bits: 2, input_stage: false }, true, false, false, LatencyTable { parallel: 29, u: 47, v: 63, t: 65, hit: 65 }),
     // `default` without forwarding.
-    (FpuConfig { depth: 3, div_bits: 2, input_stage: false }, false, false, LatencyTable { parallel: 30, u: 58, v: 62, t: 63, hit: 63 }),
+    (FpuConfig { depth: 3, div_bits: 2, input_stage: false }, false, false, false, LatencyTable { parallel: 30, u: 58, v: 62, t: 63, hit: 63 }),
     // `small`: 1-bit divider, no forwarding.
-    (FpuConfig { depth: 3, div_bits: 1, input_stage: false }, false, false, LatencyTable { parallel: 30, u: 68, v: 74, t: 75, hit: 75 }),
+    (FpuConfig { depth: 3, div_bits: 1, input_stage: false }, false, false, false, LatencyTable { parallel: 30, u: 68, v: 74, t: 75, hit: 75 }),
     // A 4-stage FPU with a 4-bit divider, forwarding (an ad-hoc configuration).
-    (FpuConfig { depth: 4, div_bits: 4, input_stage: false }, true, false, LatencyTable { parallel: 30, u: 46, v: 69, t: 70, hit: 70 }),
+    (FpuConfig { depth: 4, div_bits: 4, input_stage: false }, true, false, false, LatencyTable { parallel: 30, u: 46, v: 69, t: 70, hit: 70 }),
     // A 5-stage FPU, 1-bit divider, forwarding (`fast` before it had the
     // input stage; an ad-hoc configuration).
-    (FpuConfig { depth: 5, div_bits: 1, input_stage: false }, true, false, LatencyTable { parallel: 49, u: 75, v: 78, t: 79, hit: 79 }),
-    // `fast`: input stage, 5-stage FPU, 2-bit divider, forwarding. The V and
-    // T checks fall on one step.
-    (FpuConfig { depth: 5, div_bits: 2, input_stage: true }, true, false, LatencyTable { parallel: 43, u: 68, v: 75, t: 75, hit: 75 }),
+    (FpuConfig { depth: 5, div_bits: 1, input_stage: false }, true, false, false, LatencyTable { parallel: 49, u: 75, v: 78, t: 79, hit: 79 }),
+    // `fast`: input stage, 5-stage FPU, 2-bit divider, forwarding, the
+    // overlapped load. The V and T checks fall on one step.
+    (FpuConfig { depth: 5, div_bits: 2, input_stage: true }, true, false, true, LatencyTable { parallel: 57, u: 70, v: 74, t: 74, hit: 74 }),
 ];
 
 /// The latency per exit of configuration `cfg`: counted for a sequential
@@ -50,8 +52,10 @@ pub fn try_latency_table(cfg: &Config) -> anyhow::Result<LatencyTable> {
         Scheduling::Sequential => Ok(sequential_table(cfg)),
         Scheduling::List => LIST_CONTRACTS
             .iter()
-            .find(|(f, fwd, cmp, _)| *f == cfg.fpu && *fwd == cfg.forwarding && *cmp == cfg.comparator)
-            .map(|c| c.3)
+            .find(|(f, fwd, cmp, ovl, _)| {
+                *f == cfg.fpu && *fwd == cfg.forwarding && *cmp == cfg.comparator && *ovl == cfg.overlap_load
+            })
+            .map(|c| c.4)
             .ok_or_else(|| {
                 anyhow::anyhow!(
                     "configuration `{}` ({cfg:?}) has no latency contract in the cycle model \
@@ -147,14 +151,17 @@ pub fn sequential_table(cfg: &Config) -> LatencyTable {
     // An exit waits until every operation started by then is due within
     // `LOAD_CYCLES + 1` cycles (the done cycle, then the next request's 15
     // words: its start strobe comes no sooner), so that nothing of this
-    // transaction is still in the FPU when the next one starts.
+    // transaction is still in the FPU when the next one starts; with the
+    // overlapped load the next one may start 2 cycles after the exit (the
+    // done cycle, then its step 0).
+    let next = if cfg.overlap_load { 2 } else { LOAD_CYCLES + 1 };
     let mut prev = 0;
     for d in decided.iter_mut() {
         prev = prev.max(*d);
         while let Some(need) = ops
             .iter()
             .filter(|&&(s, _)| s <= prev)
-            .map(|&(_, due)| due.saturating_sub(LOAD_CYCLES + 1))
+            .map(|&(_, due)| due.saturating_sub(next))
             .max()
             .filter(|&n| n > prev)
         {
@@ -209,9 +216,22 @@ pub fn latency(cfg: &Config, exit: Exit) -> u32 {
 /// `cfg`: the load (15 words and the start strobe) plus the latency. The
 /// first word of the next transaction may be presented in the cycle after
 /// `done_o` (SPEC §3), so a host that streams requests without gaps issues
-/// one every this many cycles.
+/// one every this many cycles. With the overlapped load
+/// (`Config::overlap_load`) the next transaction's words and strobe come
+/// while this one computes, and it starts in the cycle after `done_o`: the
+/// latency plus that cycle, or the load itself if the latency is shorter.
 pub fn transaction_cycles(cfg: &Config, exit: Exit) -> u32 {
-    LOAD_CYCLES + latency(cfg, exit)
+    stream_cycles(cfg, latency(cfg, exit) as f64) as u32
+}
+
+/// [`transaction_cycles`] for a latency of `latency` cycles (a mean over a
+/// mix of exits, say).
+pub fn stream_cycles(cfg: &Config, latency: f64) -> f64 {
+    if cfg.overlap_load {
+        (latency + 1.0).max(LOAD_CYCLES as f64)
+    } else {
+        LOAD_CYCLES as f64 + latency
+    }
 }
 
 /// The exit of the answer `collision`, `latency_cycles` of the accelerator

@@ -190,6 +190,13 @@ pub fn accelerator_header_for(cfg: &raytri_spec::config::Config) -> String {
     )
 }
 
+/// The protocol extension of a configuration with the overlapped load.
+const OVERLAP: &str = "// Overlapped load (a protocol extension; it replaces \"data_av_i is ignored while\n\
+// computing and in the done cycle\" above): from the cycle after a start strobe,\n\
+// words with data_av_i = 1 are the next transaction's 15 words, then its start\n\
+// strobe, taken while this one computes (more are ignored until it starts). In\n\
+// the cycle after done_o it starts if its strobe came, or the load goes on.\n";
+
 /// A header line naming configuration `cfg`, empty for the default (whose
 /// files stay as they were before configurations existed).
 fn config_line(cfg: &raytri_spec::config::Config) -> String {
@@ -197,14 +204,15 @@ fn config_line(cfg: &raytri_spec::config::Config) -> String {
         return String::new();
     }
     format!(
-        "// Configuration `{}` ({}): FPU depth {}{}, divider {} bits a cycle, forwarding {}, {:?} schedule.\n",
+        "// Configuration `{}` ({}): FPU depth {}{}, divider {} bits a cycle, forwarding {}, {:?} schedule.\n{}",
         cfg.name,
         cfg.summary,
         cfg.fpu.depth,
         if cfg.fpu.input_stage { " after an input stage" } else { "" },
         cfg.fpu.div_bits,
         if cfg.forwarding { "on" } else { "off" },
-        cfg.scheduling
+        cfg.scheduling,
+        if cfg.overlap_load { OVERLAP } else { "" }
     )
 }
 

@@ -271,9 +271,12 @@ impl Invariants {
         let mut viol = |what: String| self.violations.push(Violation { cycle, what });
         let state = u.state.q.val();
         let pc = u.ucode.pc_o.val().index() as u64;
+        // The overlapped load's flags (low without it).
+        let full = u.full.is_some() && u.full.q.val();
+        let pending = u.pending.is_some() && u.pending.q.val();
         if u.fpu.start_i.val() {
             self.starts += 1;
-            let gated = state == State::Run || (state == State::WaitStart && inp.av);
+            let gated = state == State::Run || (state == State::WaitStart && (inp.av || pending));
             if !gated {
                 viol(format!("FPU started in state {state:?}"));
             }
@@ -306,8 +309,14 @@ impl Invariants {
             viol(format!("pc {pc} in state {state:?}"));
         }
         let word = u.word.q.val().index();
-        if (state == State::Load && word > 14) || (state != State::Load && word != 0) {
+        // With the overlapped load the counter counts the next transaction's
+        // words in Run and Done too.
+        let counting = state == State::Load || (u.full.is_some() && matches!(state, State::Run | State::Done));
+        if word > 14 || (!counting && word != 0) || (full && word != 0) {
             viol(format!("word counter {word} in state {state:?}"));
+        }
+        if (pending && !full) || ((full || pending) && state == State::Load) {
+            viol(format!("full {full}, pending {pending} in state {state:?}"));
         }
         if inp.rst {
             // The FPU is reset too: nothing it had in flight comes out.
@@ -328,7 +337,9 @@ impl Invariants {
 /// - every microcode write, check or forwarded operand of `result_o` finds
 ///   `ready_o` high (the value is the fresh result the schedule expects);
 /// - `pc` is 0 outside `Run` and within the program in `Run`; the word
-///   counter is 0 outside `Load` and below 15 in it.
+///   counter is 0 outside `Load` and below 15 in it (with the overlapped
+///   load: also counting in `Run` and `Done`, 0 once all 15 words are in;
+///   `pending` only with `full`, neither in `Load`).
 pub struct Native {
     pub log: Log,
     pub violations: Vec<Violation>,

@@ -32,7 +32,10 @@ pub struct Expected {
 #[derive(Clone, Debug)]
 pub struct Planned {
     pub words: Request,
-    /// Start-strobe cycle; `None` if `rst` interrupted the transaction.
+    /// Start-strobe cycle (with the overlapped load, the cycle its
+    /// computation starts: the strobe's, or the one after the previous
+    /// `done_o` if the strobe was pending); `None` if `rst` interrupted the
+    /// transaction.
     pub start: Option<u64>,
     /// Cycle `done_o` must be high; `None` if `rst` cancelled the result.
     pub done: Option<u64>,
@@ -68,6 +71,10 @@ pub struct Options {
     pub reset_load_prob: f64,
     /// Probability of a `rst` while a transaction computes.
     pub reset_run_prob: f64,
+    /// The unit has the overlapped load (`Config::overlap_load`): `None` for
+    /// the unit of SPEC §3; `Some(p)` sends the next transaction while the
+    /// current one computes with probability `p` ([`plan_overlap`]).
+    pub overlap: Option<f64>,
 }
 
 impl Options {
@@ -80,6 +87,7 @@ impl Options {
             back_to_back_prob: 1.0,
             reset_load_prob: 0.0,
             reset_run_prob: 0.0,
+            overlap: None,
         }
     }
 
@@ -92,7 +100,15 @@ impl Options {
             back_to_back_prob: 0.5,
             reset_load_prob: 0.03,
             reset_run_prob: 0.03,
+            overlap: None,
         }
+    }
+
+    /// These knobs for the unit of configuration `cfg`: with its overlapped
+    /// load, if it has one, most transactions sent while the previous one
+    /// computes.
+    pub fn on(self, cfg: &raytri_spec::config::Config) -> Self {
+        Options { overlap: cfg.overlap_load.then_some(0.75), ..self }
     }
 }
 
@@ -131,13 +147,17 @@ fn reset(rng: &mut impl Rng, t: &mut Trace, resets: &mut Vec<u64>) {
 
 /// Plans `txns` under `opt`. Every transaction interrupted by a reset is
 /// followed by the next one; the plan always begins with one `rst` cycle and
-/// ends with a few idle cycles.
+/// ends with a few idle cycles. A unit with the overlapped load
+/// (`opt.overlap`) is planned by [`plan_overlap`].
 pub fn plan(
     txns: &[Request],
     model: &dyn Fn(&Request) -> Expected,
     opt: &Options,
     rng: &mut impl Rng,
 ) -> Plan {
+    if let Some(p) = opt.overlap {
+        return plan_overlap(txns, model, opt, p, rng);
+    }
     let mut t = Trace::default();
     let mut out = vec![];
     let mut resets = vec![0];
@@ -209,6 +229,121 @@ pub fn plan(
             }
         }
         out.push(p);
+    }
+    t.push_n(CycleIn::default(), 4);
+    Plan { trace: t, txns: out, resets }
+}
+
+/// The load of one transaction: its 15 words and the start strobe (the last
+/// cycle), with `opt`'s gaps.
+fn load(w: &Request, opt: &Options, rng: &mut impl Rng) -> Vec<CycleIn> {
+    let mut t = Trace::default();
+    for k in 0..16 {
+        gap(opt, rng, &mut t);
+        let data = if k < 15 { w[k] } else { rng.gen() };
+        t.push(CycleIn { rst: false, av: true, data });
+    }
+    t.iter().collect()
+}
+
+/// Plans `txns` for a unit with the overlapped load (`Config::overlap_load`,
+/// whose rules this follows): while a transaction computes (the cycles after
+/// its start strobe up to and including its done cycle), the next one's
+/// words and strobe are sent with probability `overlap`, after a random
+/// delay and with `opt`'s gaps (neither if `opt` has no gaps), so that they arrive all within the
+/// computation (the next one then starts in the cycle after `done_o`) or
+/// straddle its end (the rest is taken after it, the next one starts at its
+/// strobe). `data_av_i` stays low during a computation otherwise, since the
+/// unit would take it as a word; with `opt.busy_noise` random inputs follow
+/// a strobe already pending, which the unit ignores. `opt.reset_run_prob`
+/// puts a `rst` in a computation, cancelling it and the next transaction's
+/// words and strobe sent so far; `opt.reset_load_prob` is not used.
+pub fn plan_overlap(
+    txns: &[Request],
+    model: &dyn Fn(&Request) -> Expected,
+    opt: &Options,
+    overlap: f64,
+    rng: &mut impl Rng,
+) -> Plan {
+    let mut t = Trace::default();
+    let mut out: Vec<Planned> = txns
+        .iter()
+        .map(|w| Planned { words: *w, start: None, done: None, expected: model(w), reset: None })
+        .collect();
+    let mut resets = vec![0];
+    t.push(CycleIn { rst: true, av: false, data: 0 });
+    let mut next = 0;
+    // The transaction computing and its start cycle.
+    let mut computing: Option<(usize, u64)> = None;
+    while next < txns.len() || computing.is_some() {
+        let (cur, s) = match computing.take() {
+            Some(c) => c,
+            None => {
+                // An idle unit: the plain load.
+                if !rng.gen_bool(opt.back_to_back_prob) {
+                    gap(opt, rng, &mut t);
+                }
+                for c in load(&txns[next], opt, rng) {
+                    t.push(c);
+                }
+                let s = t.cycles() - 1;
+                out[next].start = Some(s);
+                next += 1;
+                (next - 1, s)
+            }
+        };
+        let lat = out[cur].expected.latency as u64;
+        let done = s + lat;
+        let overlapped = next < txns.len() && rng.gen_bool(overlap);
+        let mut seq = vec![];
+        if overlapped {
+            // A delay before the words (only where `opt` allows gaps) makes
+            // some overlaps straddle done_o.
+            let delay = if opt.gap_prob > 0.0 && rng.gen_bool(0.3) { rng.gen_range(0..=lat) } else { 0 };
+            seq.extend((0..delay).map(|_| CycleIn { rst: false, av: false, data: rng.gen() }));
+            seq.extend(load(&txns[next], opt, rng));
+        }
+        let reset_at = (opt.reset_run_prob > 0.0 && rng.gen_bool(opt.reset_run_prob)).then(|| rng.gen_range(1..lat));
+        // Cycles s+1 … done, or up to the reset.
+        let window = reset_at.map_or(lat, |k| k - 1);
+        let mut sent = 0;
+        for _ in 0..window {
+            if sent < seq.len() {
+                t.push(seq[sent]);
+                sent += 1;
+            } else if overlapped {
+                t.push(idle(rng, opt.busy_noise));
+            } else {
+                t.push(CycleIn { rst: false, av: false, data: rng.gen() });
+            }
+        }
+        if reset_at.is_some() {
+            out[cur].reset = Some((t.cycles(), Phase::Run));
+            if overlapped {
+                out[next].reset = Some((t.cycles(), Phase::Load));
+                next += 1;
+            }
+            reset(rng, &mut t, &mut resets);
+            continue;
+        }
+        out[cur].done = Some(done);
+        if overlapped {
+            if sent == seq.len() {
+                // Strobe pending: the next one starts in the cycle after
+                // done_o, whatever the inputs then.
+                t.push(idle(rng, opt.busy_noise));
+                out[next].start = Some(done + 1);
+                computing = Some((next, done + 1));
+            } else {
+                for &c in &seq[sent..] {
+                    t.push(c);
+                }
+                let s2 = t.cycles() - 1;
+                out[next].start = Some(s2);
+                computing = Some((next, s2));
+            }
+            next += 1;
+        }
     }
     t.push_n(CycleIn::default(), 4);
     Plan { trace: t, txns: out, resets }

@@ -101,6 +101,15 @@ pub struct Config {
     pub scheduling: Scheduling,
     /// A separate comparator, so that compares take no FPU issue slot.
     pub comparator: bool,
+    /// The overlapped load, a protocol extension (SPEC §3 as it is when
+    /// off): the next transaction's 15 words and its start strobe may be
+    /// presented while the current one computes, from the cycle after its
+    /// start strobe on; they wait in a shadow buffer of the register file,
+    /// and the next computation starts in the cycle after `done_o`. A
+    /// back-to-back stream then takes latency + 1 cycles a transaction
+    /// instead of 16 + latency. A host that keeps to SPEC §3 (no words while
+    /// the unit computes) sees no difference.
+    pub overlap_load: bool,
 }
 
 /// Today's design: a 3-stage FPU, a 2-bits-a-cycle divider, forwarding on.
@@ -111,6 +120,7 @@ pub const DEFAULT: Config = Config {
     forwarding: true,
     scheduling: Scheduling::List,
     comparator: false,
+    overlap_load: false,
 };
 
 /// Least area.
@@ -121,6 +131,7 @@ pub const SMALL: Config = Config {
     forwarding: false,
     scheduling: Scheduling::List,
     comparator: false,
+    overlap_load: false,
 };
 
 /// Highest throughput. The 5-stage FPU (product, add and rounding split)
@@ -131,13 +142,16 @@ pub const SMALL: Config = Config {
 /// found beside its second step (`rtl/fpu/divide.rs`), so two steps a cycle
 /// fit the same clock as the rest of this FPU. Every operation takes one
 /// cycle more than at depth 5 alone; the clock gains more than that costs.
+/// With the overlapped load, a stream of transactions takes latency + 1
+/// cycles each instead of 16 + latency.
 pub const FAST: Config = Config {
     name: "fast",
-    summary: "highest throughput: input stage + 5-stage FPU (split product, add and rounding), 2-bit divider, forwarding",
+    summary: "highest throughput: input stage + 5-stage FPU (split product, add and rounding), 2-bit divider, forwarding, overlapped load",
     fpu: FpuConfig { depth: 5, div_bits: 2, input_stage: true },
     forwarding: true,
     scheduling: Scheduling::List,
     comparator: false,
+    overlap_load: true,
 };
 
 /// The thesis' sequential schedule on today's FPU: the baseline that shows
@@ -149,6 +163,7 @@ pub const THESIS: Config = Config {
     forwarding: false,
     scheduling: Scheduling::Sequential,
     comparator: false,
+    overlap_load: false,
 };
 
 /// Every preset, `default` first.

@@ -88,7 +88,7 @@ fn icarus_sample(txns: &[Request], opt: &Options, rng: &mut StdRng) -> Plan {
 /// [`icarus_sample`] for configuration `cfg`.
 fn icarus_sample_on(cfg: &Config, txns: &[Request], opt: &Options, rng: &mut StdRng) -> Plan {
     let s: Vec<Request> = txns.iter().step_by(ICARUS_EVERY).copied().collect();
-    rti_plan::plan(&s, &|w: &Request| expected_on(cfg, w), opt, rng)
+    rti_plan::plan(&s, &|w: &Request| expected_on(cfg, w), &opt.clone().on(cfg), rng)
 }
 
 /// Runs `plan` on `b`, scores its log and compares it with `reference`'s
@@ -228,7 +228,7 @@ fn latency_table_is_the_schedule() {
         }
         println!("{} ({:?}): latency per exit {:?}", cfg.name, cfg, cycle::latency_table(&cfg));
     }
-    assert_eq!(cycle::latency_table(&DEFAULT), cycle::LIST_CONTRACTS[0].3, "the default design's contract");
+    assert_eq!(cycle::latency_table(&DEFAULT), cycle::LIST_CONTRACTS[0].4, "the default design's contract");
 }
 
 /// Configurations beside the presets that the tests verify: the default
@@ -261,7 +261,7 @@ fn preset_sample(cfg: &Config, per_category: usize, random: usize, rng: &mut Std
     }
     txns.extend(rti_cases::random_mix(rng, random));
     let expect = |w: &Request| expected_on(cfg, w);
-    let plan = rti_plan::plan(&txns, &expect, &Options::stress(), rng);
+    let plan = rti_plan::plan(&txns, &expect, &Options::stress().on(cfg), rng);
     let sample = icarus_sample_on(cfg, &txns, &Options::stress(), rng);
     (txns, plan, sample)
 }
@@ -293,6 +293,64 @@ fn ad_hoc_configurations_native_and_icarus() {
         let (txns, plan, sample) = preset_sample(&cfg, 10, 100, &mut rng);
         println!("configuration {}: {} transactions, exits {:?}, latency per exit {:?}", cfg.name, txns.len(), exits(&txns), cycle::latency_table(&cfg));
         verify_on(&cfg, &format!("config-{}", cfg.name), &plan, &sample, false);
+    }
+}
+
+/// The overlapped load (`Config::overlap_load`, a protocol extension), on
+/// its own: `fast`, which has it, and the thesis' schedule with it (whose
+/// latencies the cycle model counts itself, the wait for the FPU to drain
+/// before the next start included).
+/// - An unbroken overlapped stream: every next transaction sent in full
+///   while the previous one computes, so each starts in the cycle after the
+///   previous `done_o` — a transaction every latency + 1 cycles; the test
+///   counts those starts and checks the stream's length against
+///   `cycle::transaction_cycles`.
+/// - The stressed version: overlaps that straddle `done_o`, transactions
+///   sent after it, gaps, ignored inputs after a pending strobe, resets
+///   that cancel a computation and the next one's words.
+/// - The protocol of SPEC §3 without inputs while busy: a host that knows
+///   nothing of the extension sees the unit it expects.
+///
+/// Native and Verilator in full (Icarus on its sample); `thesis-overlap`
+/// on native and Icarus.
+#[test]
+fn overlapped_load_all_simulators() {
+    let thesis = Config { name: "thesis-overlap", summary: "the thesis' schedule with the overlapped load", overlap_load: true, ..config::THESIS };
+    for (cfg, verilator) in [(config::FAST, true), (thesis, false)] {
+        assert!(cfg.overlap_load);
+        let mut rng = StdRng::seed_from_u64(seed(23));
+        let txns = rti_cases::random_mix(&mut rng, 120);
+        let expect = |w: &Request| expected_on(&cfg, w);
+        let stream = Options { overlap: Some(1.0), ..Options::plain() };
+        let plan = rti_plan::plan(&txns, &expect, &stream, &mut rng);
+        let pairs: Vec<(&rti_plan::Planned, &rti_plan::Planned)> = plan.txns.iter().zip(&plan.txns[1..]).collect();
+        let chained = pairs.iter().filter(|(a, b)| b.start == a.done.map(|d| d + 1)).count();
+        assert_eq!(chained, txns.len() - 1, "{}: every transaction after the first starts right after done_o", cfg.name);
+        let busy: u64 = txns[..txns.len() - 1]
+            .iter()
+            .map(|w| cycle::transaction_cycles(&cfg, model::intersect_words(w).exit) as u64)
+            .sum();
+        let (first, last) = (plan.txns[0].start.unwrap(), plan.txns.last().unwrap().start.unwrap());
+        assert_eq!(last - first, busy, "{}: the stream takes latency + 1 cycles a transaction", cfg.name);
+        println!(
+            "{}: {} transactions back to back, each started in the cycle after the previous done_o ({} cycles from first to last start)",
+            cfg.name,
+            txns.len(),
+            last - first
+        );
+        let sample = icarus_sample_on(&cfg, &txns, &stream, &mut rng);
+        verify_on(&cfg, &format!("overlap-stream-{}", cfg.name), &plan, &sample, verilator);
+
+        let stress = Options::stress().on(&cfg);
+        let plan = rti_plan::plan(&txns, &expect, &stress, &mut rng);
+        let sample = icarus_sample_on(&cfg, &txns, &stress, &mut rng);
+        verify_on(&cfg, &format!("overlap-stress-{}", cfg.name), &plan, &sample, verilator);
+
+        let spec3 = Options { busy_noise: false, ..Options::stress() };
+        let plan = rti_plan::plan(&txns, &expect, &spec3, &mut rng);
+        let s: Vec<Request> = txns.iter().step_by(ICARUS_EVERY).copied().collect();
+        let sample = rti_plan::plan(&s, &expect, &spec3, &mut rng);
+        verify_on(&cfg, &format!("overlap-spec3-{}", cfg.name), &plan, &sample, verilator);
     }
 }
 

@@ -48,6 +48,7 @@ use super::program::moller_trumbore;
 use super::regfile::RegFile;
 use super::schedule::{schedule, Schedule};
 use raytri_spec::config::Config;
+use crate::fpu::parts::{self, Opt};
 use crate::fpu::{code, Fpu};
 use crate::prelude::*;
 use std::sync::OnceLock;
@@ -129,6 +130,18 @@ pub struct RayTriangleIntersection {
     one: Param<ONE, 32>,
     epsilon: Param<EPSILON, 32>,
     pos_inf: Param<{ code::INF }, 32>,
+    // The overlapped load (`Config::overlap_load`; piece 1). While the unit
+    // computes (`Run`, `Done`), `word` counts the next transaction's words
+    // into the register file's shadow buffer. Invariants: `full` is high
+    // once all 15 of them are in, until that transaction starts; `pending`
+    // (only with `full`) once its start strobe came too. Both low after a
+    // reset cycle and in `Load`.
+    /// The next transaction's 15 words are in the shadow buffer.
+    pub full: Opt<DFF<Bit>>,
+    /// … and its start strobe came: it starts in the cycle after `done_o`.
+    pub pending: Opt<DFF<Bit>>,
+    full_next: Opt<Signal<Local, Bit>>,
+    _overlap: bool,
 }
 
 /// 1.0 as binary32.
@@ -159,7 +172,7 @@ impl RayTriangleIntersection {
             collision_o: Default::default(),
             data_o: Default::default(),
             fpu: Fpu::new(cfg.fpu),
-            rf: RegFile::new(s.regs_used),
+            rf: RegFile::new(s.regs_used, cfg.overlap_load),
             ucode: MicrocodeRom::new(m),
             state: Default::default(),
             word: Default::default(),
@@ -173,11 +186,52 @@ impl RayTriangleIntersection {
             one: Default::default(),
             epsilon: Default::default(),
             pos_inf: Default::default(),
+            full: Opt::when(cfg.overlap_load),
+            pending: Opt::when(cfg.overlap_load),
+            full_next: Opt::when(cfg.overlap_load),
+            _overlap: cfg.overlap_load,
+        }
+    }
+
+    /// The pieces of the logic in order (see `rtl/fpu/parts.rs`): the
+    /// design of SPEC §3 (0), then the overlapped load (1), whose statements
+    /// come after and take precedence where both assign.
+    fn pieces(&self) -> &'static [usize] {
+        if self._overlap {
+            &[0, 1]
+        } else {
+            &[0]
         }
     }
 }
 
+/// Runs, connects or emits piece `k` of the block (see `rtl/fpu/parts.rs`).
+macro_rules! accel_piece {
+    ($self:ident, $k:expr, $f:ident) => {
+        parts::piece!(RayTriangleIntersection, [0, 1], $self, $k, $f)
+    };
+}
+
 impl Logic for RayTriangleIntersection {
+    fn update(&mut self) {
+        for &k in self.pieces() {
+            accel_piece!(self, k, update);
+        }
+    }
+
+    fn connect(&mut self) {
+        for &k in self.pieces() {
+            accel_piece!(self, k, connect);
+        }
+    }
+
+    fn hdl(&self) -> Verilog {
+        parts::hdl(self.pieces().iter().map(|&k| accel_piece!(self, k, hdl)))
+    }
+}
+
+// Piece 0: the unit of SPEC §3.
+impl parts::Part<0> for RayTriangleIntersection {
     #[hdl_gen]
     fn update(&mut self) {
         dff_setup!(self, clk, state, word, miss, done, collision, data);
@@ -297,5 +351,65 @@ impl Logic for RayTriangleIntersection {
         self.done_o.next = self.done.q.val();
         self.collision_o.next = self.collision.q.val();
         self.data_o.next = self.data.q.val();
+    }
+}
+
+// Piece 1: the overlapped load. Words with `data_av_i` high are taken in
+// `Load` (as piece 0 does, into the shadow buffer as well), and in `Run` and
+// `Done` into the shadow buffer only, counted by `word`; the next one after
+// the 15th is the start strobe (`pending`); more are ignored. `Done` copies
+// the buffer into registers 0‥14 and goes on to `WaitStart` if all 15 words
+// are in, else to `Load` at the next word; `WaitStart` starts at once if the
+// strobe is pending.
+impl parts::Part<1> for RayTriangleIntersection {
+    #[hdl_gen]
+    fn update(&mut self) {
+        dff_setup!(self, clk, full, pending);
+        self.rf.sw_i.next = false;
+        self.rf.sa_i.next = self.word.q.val();
+        self.rf.sd_i.next = self.data_i.val();
+        self.rf.copy_i.next = false;
+        self.full_next.next = self.full.q.val();
+        if self.state.q.val() == State::Load {
+            self.rf.sw_i.next = self.data_av_i.val();
+        }
+        if ((self.state.q.val() == State::Run) | (self.state.q.val() == State::Done)) & self.data_av_i.val() {
+            if !self.full.q.val() {
+                self.rf.sw_i.next = true;
+                if self.word.q.val() == 14 {
+                    self.word.d.next = 0.into();
+                    self.full_next.next = true;
+                } else {
+                    self.word.d.next = self.word.q.val() + 1;
+                }
+            } else {
+                self.pending.d.next = true;
+            }
+        }
+        self.full.d.next = self.full_next.val();
+        if self.state.q.val() == State::Done {
+            self.rf.copy_i.next = true;
+            if self.full_next.val() {
+                self.state.d.next = State::WaitStart;
+            }
+        }
+        if (self.state.q.val() == State::WaitStart) & self.pending.q.val() {
+            self.fpu.start_i.next = self.ucode.issue_o.val();
+            self.miss.d.next = 0.into();
+            self.ucode.pc_d_i.next = 1.into();
+            self.state.d.next = State::Run;
+        }
+        if (self.state.q.val() == State::WaitStart) & (self.data_av_i.val() | self.pending.q.val()) {
+            self.full.d.next = false;
+            self.pending.d.next = false;
+        }
+        if self.rst.val() {
+            self.state.d.next = State::Load;
+            self.word.d.next = 0.into();
+            self.ucode.pc_d_i.next = 0.into();
+            self.miss.d.next = 0.into();
+            self.full.d.next = false;
+            self.pending.d.next = false;
+        }
     }
 }

@@ -18,7 +18,8 @@
 //!   result was due, or taken straight off `result_o` (forwarding, if the
 //!   configuration has it) in the step it is due;
 //! - an exit waits until every operation started by then is due before the
-//!   next transaction can start ([`NEXT_START`]).
+//!   next transaction can start ([`next_start`]: 17 steps later, or 2 with
+//!   the overlapped load).
 //!
 //! `Scheduling::Sequential` (the thesis' schedule) places the operations
 //! one at a time in program order instead ([`sequential_issue`]); the rest
@@ -100,12 +101,12 @@ pub fn schedule(prog: &Program, cfg: &Config) -> Schedule {
     let lat: Vec<u32> = prog.ops.iter().map(|o| o.op.latency(&cfg.fpu)).collect();
     let hop = if cfg.forwarding { 0 } else { 1 };
     let issue = match cfg.scheduling {
-        Scheduling::List => list_issue(prog, &lat, hop, cfg.fpu.div_interval()),
+        Scheduling::List => list_issue(prog, &lat, hop, cfg.fpu.div_interval(), next_start(cfg)),
         Scheduling::Sequential => sequential_issue(&lat, hop),
     };
     let due: Vec<u32> = (0..n).map(|i| issue[i] + lat[i]).collect();
 
-    let e = exit_steps(prog, &issue, &lat);
+    let e = exit_steps(prog, &issue, &lat, next_start(cfg));
     let mut exit_step: BTreeMap<ExitKind, u32> = BTreeMap::new();
     for (k, g) in [ExitKind::Parallel, ExitKind::U, ExitKind::V, ExitKind::T].into_iter().enumerate() {
         exit_step.insert(g, e[k]);
@@ -203,12 +204,13 @@ pub fn schedule(prog: &Program, cfg: &Config) -> Schedule {
 }
 
 /// The list schedule: the issue step of every operation of `prog` (latencies
-/// `lat`; `hop` 0 with forwarding, else 1; divisions `div_interval` apart).
+/// `lat`; `hop` 0 with forwarding, else 1; divisions `div_interval` apart;
+/// the next transaction's step 0 `next` steps after an exit).
 ///
 /// Operations are placed one at a time, each at its earliest legal step, in
 /// priority order (see the module's header), over a deterministic search
 /// of priority orders.
-pub fn list_issue(prog: &Program, lat: &[u32], hop: u32, div_interval: u32) -> Vec<u32> {
+pub fn list_issue(prog: &Program, lat: &[u32], hop: u32, div_interval: u32, next: u32) -> Vec<u32> {
     let n = prog.ops.len();
     let mut consumers: Vec<Vec<usize>> = vec![vec![]; n];
     for (i, o) in prog.ops.iter().enumerate() {
@@ -243,7 +245,7 @@ pub fn list_issue(prog: &Program, lat: &[u32], hop: u32, div_interval: u32) -> V
     let mut best: Option<(Vec<u32>, [u32; 4])> = None;
     let mut consider = |keys: &[i64]| {
         let issue = placer.place(&topological(keys, prog));
-        let e = exit_steps(prog, &issue, lat);
+        let e = exit_steps(prog, &issue, lat, next);
         let score = [e.iter().sum(), e[3], e[0], e[1]];
         if best.as_ref().map_or(true, |(_, b)| score < *b) {
             best = Some((issue, score));
@@ -394,14 +396,25 @@ impl Placer<'_> {
 /// 15 after it (SPEC §3), its start strobe (step 0) in the one after those.
 pub const NEXT_START: u32 = 17;
 
+/// [`NEXT_START`] of configuration `cfg`: with the overlapped load the next
+/// transaction's words and strobe may all be in by `done_o`, and its step 0
+/// comes in the cycle after it, 2 steps after the exit.
+pub fn next_start(cfg: &Config) -> u32 {
+    if cfg.overlap_load {
+        2
+    } else {
+        NEXT_START
+    }
+}
+
 /// Decision step of the exits Parallel, U, V, T: a group is decided when all
 /// its checks are in and every earlier group has been decided, and not
-/// before every operation started so far is due within [`NEXT_START`]
-/// steps of it: an operation still in flight when the unit exits (in
+/// before every operation started so far is due within `next` steps of it
+/// ([`next_start`]): an operation still in flight when the unit exits (in
 /// practice the division, when the divider is slow) must have put its
 /// result out before the next transaction's step 0, where it would land on
 /// `result_o` in a step that expects another result.
-fn exit_steps(prog: &Program, issue: &[u32], lat: &[u32]) -> [u32; 4] {
+fn exit_steps(prog: &Program, issue: &[u32], lat: &[u32], next: u32) -> [u32; 4] {
     let mut out = [0u32; 4];
     let mut prev = 0;
     for (k, g) in [ExitKind::Parallel, ExitKind::U, ExitKind::V, ExitKind::T].into_iter().enumerate() {
@@ -414,7 +427,7 @@ fn exit_steps(prog: &Program, issue: &[u32], lat: &[u32]) -> [u32; 4] {
         loop {
             let drain = (0..prog.ops.len())
                 .filter(|&i| issue[i] <= prev)
-                .map(|i| (issue[i] + lat[i]).saturating_sub(NEXT_START))
+                .map(|i| (issue[i] + lat[i]).saturating_sub(next))
                 .max()
                 .unwrap_or(0);
             if drain <= prev {
@@ -510,7 +523,7 @@ mod tests {
             for (&g, &e) in &s.exit_step {
                 for (i, &c) in s.issue_step.iter().enumerate() {
                     let d = c + p.ops[i].op.latency(f);
-                    assert!(c > e || d <= e + NEXT_START, "{cfg:?}: {} in flight past exit {g:?}", p.ops[i].name);
+                    assert!(c > e || d <= e + next_start(&cfg), "{cfg:?}: {} in flight past exit {g:?}", p.ops[i].name);
                 }
             }
             if cfg.scheduling == Scheduling::Sequential {

@@ -43,6 +43,14 @@ pub fn run(a: Args) -> Result<()> {
         }
     );
     println!("  separate comparator      {}", if cfg.comparator { "yes" } else { "no (compares use the FPU)" });
+    println!(
+        "  overlapped load          {}",
+        if cfg.overlap_load {
+            "on (protocol extension: the next 15 words and strobe may come while computing)"
+        } else {
+            "off (SPEC §3)"
+        }
+    );
     println!();
     println!("fpu (Verilog module `fpu`, rtl/fpu/fpu.rs): IEEE-754 binary32, round to nearest even,");
     println!("subnormals supported, canonical NaN 0x7FC00000, flags {{NV, DZ, OF, UF, NX}}");
@@ -70,7 +78,12 @@ pub fn run(a: Args) -> Result<()> {
     let model = raytri_golden::cycle::try_latency_table(&cfg);
     use raytri_rtl::accel::program::ExitKind;
     println!("ray_triangle_intersection (rtl/accel/): latency from the start strobe to done_o,");
-    println!("by exit of the algorithm (SPEC §2); a back-to-back stream adds 16 load cycles each:");
+    if cfg.overlap_load {
+        println!("by exit of the algorithm (SPEC §2); with the overlapped load a back-to-back stream");
+        println!("adds 1 cycle each (the next request's words and strobe come while computing):");
+    } else {
+        println!("by exit of the algorithm (SPEC §2); a back-to-back stream adds 16 load cycles each:");
+    }
     use raytri_golden::model::Exit;
     let mut disagree = false;
     for (name, k, e) in [

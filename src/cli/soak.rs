@@ -90,7 +90,7 @@ pub fn run(a: Args) -> Result<()> {
     bar.set_style(
         ProgressStyle::with_template("{bar:40} {pos}/{len} transactions, {per_sec}, ETA {eta} {msg}").unwrap(),
     );
-    let opt = if a.plain { Options::plain() } else { Options::stress() };
+    let opt = if a.plain { Options::plain() } else { Options::stress() }.on(&cfg);
     let chunks = a.transactions.div_ceil(a.chunk);
     let shown = Mutex::new(0usize);
     let failures_so_far = std::sync::atomic::AtomicUsize::new(0);

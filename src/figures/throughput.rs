@@ -4,6 +4,7 @@
 //! ```text
 //! compute-bound  intersections/s = Fmax / latency
 //! stream-bound   intersections/s = Fmax / (LOAD_CYCLES + latency)
+//!                (with the overlapped load: Fmax / (latency + 1))
 //! ```
 //!
 //! - *latency*: cycles from the start strobe to `done_o`, per exit of the
@@ -238,12 +239,16 @@ pub struct Row {
     pub what: String,
     /// Latency, cycles (a mean for the scene row).
     pub latency: f64,
+    /// Cycles one back-to-back transaction occupies the unit
+    /// (`cycle::stream_cycles`: load + latency, or latency + 1 with the
+    /// overlapped load).
+    pub stream: f64,
 }
 
 impl Row {
     /// Cycles one back-to-back transaction occupies the unit.
     pub fn stream_cycles(&self) -> f64 {
-        cycle::LOAD_CYCLES as f64 + self.latency
+        self.stream
     }
     /// Intersections/s at `mhz`, latency only.
     pub fn compute_per_s(&self, mhz: f64) -> f64 {
@@ -275,6 +280,7 @@ pub fn rows(cfg: &Config, mixes: &[ExitMix]) -> Vec<Row> {
             case: "best".into(),
             what: format!("earliest exit ({})", names(&best)),
             latency: cycle::latency(cfg, best[0]) as f64,
+            stream: cycle::transaction_cycles(cfg, best[0]) as f64,
         },
         Row {
             case: "worst".into(),
@@ -285,6 +291,7 @@ pub fn rows(cfg: &Config, mixes: &[ExitMix]) -> Vec<Row> {
                 format!("longest exit ({})", names(&worst))
             },
             latency: cycle::latency(cfg, worst[0]) as f64,
+            stream: cycle::transaction_cycles(cfg, worst[0]) as f64,
         },
     ];
     for m in mixes {
@@ -292,6 +299,7 @@ pub fn rows(cfg: &Config, mixes: &[ExitMix]) -> Vec<Row> {
             case: format!("mean ({})", m.short),
             what: format!("mean over the {} ray–triangle tests of {}", m.tests(), m.label),
             latency: m.mean_latency(cfg),
+            stream: cycle::stream_cycles(cfg, m.mean_latency(cfg)),
         });
     }
     for e in Exit::ALL {
@@ -299,6 +307,7 @@ pub fn rows(cfg: &Config, mixes: &[ExitMix]) -> Vec<Row> {
             case: e.name().into(),
             what: exit_text(e).into(),
             latency: cycle::latency(cfg, e) as f64,
+            stream: cycle::transaction_cycles(cfg, e) as f64,
         });
     }
     out

@@ -12,7 +12,8 @@
 //!    ([`latency_table`]); throughput in the best case, the worst case and
 //!    the mean over a scene (its ray–triangle tests counted by exit, as
 //!    `raytri throughput` does), at the configuration's own Fmax, counting
-//!    the load: Fmax / (16 + latency); area × time per intersection;
+//!    the load: Fmax / (16 + latency), or Fmax / (latency + 1) with the
+//!    overlapped load; area × time per intersection;
 //! 3. the gate-level netlist Yosys mapped onto `cells.lib` simulated under
 //!    Icarus ([`netlist`]) on a sample of requests covering every exit,
 //!    checked bit for bit against the golden model (`collision_o`, `data_o`)
@@ -158,7 +159,8 @@ pub struct Figures {
     pub best: Rate,
     pub worst: Rate,
     pub scene_mean: Rate,
-    /// NAND2 equivalents × µs per intersection (load + latency).
+    /// NAND2 equivalents × µs per intersection (load + latency, or latency +
+    /// 1 with the overlapped load).
     pub area_time_worst: f64,
     pub area_time_mean: f64,
     pub netlist: NetlistCheck,
@@ -211,7 +213,8 @@ pub struct Rate {
     pub cycles: f64,
     /// Time per intersection at the row's Fmax, µs.
     pub time_us: f64,
-    /// Intersections/s at the row's Fmax: Fmax / (load + latency).
+    /// Intersections/s at the row's Fmax: Fmax / (load + latency), or
+    /// Fmax / (latency + 1) with the overlapped load.
     pub per_s: f64,
 }
 
@@ -338,7 +341,8 @@ impl Table {
         let _ = writeln!(o);
         let _ = writeln!(
             o,
-            "Throughput: intersections/s at the configuration's own Fmax, counting the load: Fmax / ({} + latency). \
+            "Throughput: intersections/s at the configuration's own Fmax, counting the load: Fmax / ({} + latency), \
+             or Fmax / (latency + 1) with the overlapped load (the next request's words come while the unit computes). \
              Scene mean: {} (`{}`).\n",
             self.load_cycles, self.scene.label, self.scene.command
         );
@@ -461,7 +465,7 @@ impl Table {
                     "met".to_string()
                 } else {
                     format!(
-                        "**missed** by {}/s ({:.0} %): {:.0} cycles per worst-case intersection ({} load + {:.0} latency) at {:.2} MHz; \
+                        "**missed** by {}/s ({:.0} %): {:.0} cycles per worst-case intersection ({} load + {:.0} latency, or latency + 1 overlapped) at {:.2} MHz; \
                          600 k/s needs Fmax ≥ {:.1} MHz at these cycles, or ≤ {:.0} cycles at this Fmax",
                         si(600e3 - f.worst.per_s),
                         (600e3 - f.worst.per_s) / 600e3 * 100.0,
@@ -612,7 +616,8 @@ pub fn expected(reqs: &[Request], lat: &LatencyTable) -> Vec<Response> {
 
 fn parameters(c: &Config) -> String {
     format!(
-        "FPU depth {}, divider {} bit(s)/cycle, forwarding {}, {} schedule, comparator {}",
+        "{}FPU depth {}, divider {} bit(s)/cycle, forwarding {}, {} schedule, comparator {}{}",
+        if c.fpu.input_stage { "input stage + " } else { "" },
         c.fpu.depth,
         c.fpu.div_bits,
         if c.forwarding { "on" } else { "off" },
@@ -620,12 +625,13 @@ fn parameters(c: &Config) -> String {
             raytri_spec::config::Scheduling::List => "list",
             raytri_spec::config::Scheduling::Sequential => "sequential",
         },
-        if c.comparator { "separate" } else { "none" }
+        if c.comparator { "separate" } else { "none" },
+        if c.overlap_load { ", overlapped load" } else { "" }
     )
 }
 
-fn rate(what: String, latency: f64, fmax_mhz: f64) -> Rate {
-    let cycles = cycle::LOAD_CYCLES as f64 + latency;
+fn rate(cfg: &Config, what: String, latency: f64, fmax_mhz: f64) -> Rate {
+    let cycles = cycle::stream_cycles(cfg, latency);
     Rate { what, latency, cycles, time_us: cycles / fmax_mhz, per_s: fmax_mhz * 1e6 / cycles }
 }
 
@@ -720,9 +726,9 @@ fn measure(
     let lo = lats.iter().map(|x| x.1).min().unwrap_or(0);
     let hi = lats.iter().map(|x| x.1).max().unwrap_or(0);
     let names = |l: u32| lats.iter().filter(|x| x.1 == l).map(|x| x.0.name()).collect::<Vec<_>>().join(", ");
-    let best = rate(format!("earliest exit ({})", names(lo)), lo as f64, fmax);
-    let worst = rate(format!("longest exit ({})", names(hi)), hi as f64, fmax);
-    let scene_mean = rate(format!("mean over {}", mix.label), mean_latency(mix, &lat), fmax);
+    let best = rate(cfg, format!("earliest exit ({})", names(lo)), lo as f64, fmax);
+    let worst = rate(cfg, format!("longest exit ({})", names(hi)), hi as f64, fmax);
+    let scene_mean = rate(cfg, format!("mean over {}", mix.label), mean_latency(mix, &lat), fmax);
     Ok(Figures {
         verilog_fnv1a64: d.verilog_hash.clone(),
         synth_report: sopts.out.join("report.md").display().to_string(),
@@ -789,7 +795,9 @@ pub fn method(opts: &Options, mix: &ExitMix) -> String {
          register-to-register figure of `clk`, the median over the seeds, and the critical path of the median run. \
          **Latency** per exit from the configuration's cycle model (`figures::explore::latency_table`). \
          **Throughput** at the configuration's own Fmax, counting the load: Fmax / ({} + latency) (SPEC §3: 15 words \
-         and the start strobe, the next request's first word in the cycle after `done_o`); best = the earliest exit, \
+         and the start strobe, the next request's first word in the cycle after `done_o`), or Fmax / (latency + 1) \
+         for a configuration with the overlapped load (`Config::overlap_load`: the next request's words and strobe \
+         come while the unit computes; it starts in the cycle after `done_o`); best = the earliest exit, \
          worst = the longest, scene mean = the mean latency over the {} ray–triangle tests of {} (`{}`, golden \
          engine; tests by exit {:?}). **Area × time** = NAND2 equivalents × µs per intersection. **Netlist**: \
          the cells.lib netlist Yosys wrote (`write_verilog -noattr`), with synth/cells.v as the cell models, under \
