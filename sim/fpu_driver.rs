@@ -845,6 +845,14 @@ pub fn run(backend: Backend, sched: &Schedule, name: &str, vcd: Option<&Path>) -
     }
 }
 
+/// Removes the run directory [`run`] used for `name` on `backend`, if any
+/// (only a file-based simulator has one).
+pub fn remove_run_dir(backend: Backend, name: &str) {
+    if let (Backend::Icarus, Some(sim)) = (backend, backend.simulator()) {
+        let _ = std::fs::remove_dir_all(run_dir(&format!("{name}-{}", sim.name())));
+    }
+}
+
 /// `name` with every character but letters, digits, `-`, `_` and `.` replaced by `-`.
 pub fn file_safe(name: &str) -> String {
     name.chars().map(|c| if c.is_ascii_alphanumeric() || "-_.".contains(c) { c } else { '-' }).collect()

@@ -538,6 +538,31 @@ fn fpu_soak_counts_every_case_on_any_number_of_threads() {
     println!("fpu-soak: {one} on 1 and on 2 threads");
 }
 
+/// `raytri fpu-soak --sim icarus` removes each clean chunk's vector and log
+/// files (a long soak would otherwise leave gigabytes under
+/// `target/fpu-runs/`): no `soak-…` run directory is left after a clean run.
+#[test]
+fn fpu_soak_on_icarus_leaves_no_chunk_files() {
+    if !present(Backend::Icarus) {
+        return;
+    }
+    let runs = raytri_sim::verilog::target_dir().join("fpu-runs");
+    let soak_dirs = || -> Vec<String> {
+        let names: Vec<String> = std::fs::read_dir(&runs)
+            .map(|d| d.filter_map(|e| e.ok()).map(|e| e.file_name().to_string_lossy().to_string()).collect())
+            .unwrap_or_default();
+        names.into_iter().filter(|n| n.starts_with("soak-")).collect()
+    };
+    let before = soak_dirs();
+    let o = common::run_raytri(&["fpu-soak", "--ops", "40", "--chunk", "20", "--sim", "icarus", "--quiet", "--threads", "2"]);
+    let out = String::from_utf8_lossy(&o.stdout).to_string();
+    assert!(o.status.success(), "fpu-soak failed:\n{out}\n{}", String::from_utf8_lossy(&o.stderr));
+    assert!(out.contains("mismatches: 0; protocol errors: 0"), "{out}");
+    let left: Vec<String> = soak_dirs().into_iter().filter(|d| !before.contains(d)).collect();
+    assert!(left.is_empty(), "fpu-soak left run directories under {}: {left:?}", runs.display());
+    println!("fpu-soak on icarus: {} chunks, no run directory left", 40 / 20);
+}
+
 /// A testbench run whose files are missing is an error naming the plusarg,
 /// not a silent empty run (the shared preamble's refusal is read).
 #[test]

@@ -122,7 +122,9 @@ mod soak {
         if let Some(sim) = backend.simulator() {
             eprintln!("building the {} model of fpu.v (cached under target/)…", sim.name());
             let probe = Schedule::packed(&fpu_cases::random_mix(0, &ops, 1));
-            fpu_driver::run(backend, &probe, &format!("soak-probe-{}", std::process::id()), None)?;
+            let name = format!("soak-probe-{}", std::process::id());
+            fpu_driver::run(backend, &probe, &name, None)?;
+            fpu_driver::remove_run_dir(backend, &name);
         }
         let chunks = a.ops.div_ceil(a.chunk);
         let total = a.ops * ops.len() as u64;
@@ -168,7 +170,8 @@ mod soak {
             let sched = Schedule::packed(&cases);
             // Native and Verilator in process; Icarus through the vector files
             // of a directory of this chunk's own.
-            let log = fpu_driver::run(backend, &sched, &format!("soak-{}-{index}", std::process::id()), None)?;
+            let name = format!("soak-{}-{index}", std::process::id());
+            let log = fpu_driver::run(backend, &sched, &name, None)?;
             let chk = fpu_driver::check(&sched, &log);
             let rep = {
                 let _turn = oracle.lock().unwrap_or_else(|e| e.into_inner());
@@ -177,6 +180,11 @@ mod soak {
             pb.inc(sched.ops() as u64);
             if rep.total_mismatches + rep.total_protocol > 0 {
                 pb.set_message("MISMATCHES");
+            }
+            if rep.ok() {
+                // Icarus' vector and log files of a clean chunk: nothing to
+                // look at, and a long soak would fill the disk with them.
+                fpu_driver::remove_run_dir(backend, &name);
             }
             let failed = (!rep.ok()).then_some(sched);
             Ok(Scored { index, rep, failed })
