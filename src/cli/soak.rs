@@ -19,7 +19,9 @@ the emitted Verilog Verilated in process (default; or another simulator, --backe
 stress of the testbench (random gaps, data_av_i/data_i noise while busy, back-to-back transactions, resets \
 in every phase), in chunks spread over every core (rayon; --threads). Every output bit and every latency \
 is checked, cycle by cycle, by the Rust scoreboard (sim/rti_plan.rs) against the golden model and its \
-cycle model. Chunk k draws its transactions from its own generator, seeded by (--seed, k): the run is \
+cycle model. A configuration with the overlapped load (`raytri info --config NAME`) is driven by its \
+protocol: most transactions sent while the previous one computes, noise only where the unit ignores it. \
+Chunk k draws its transactions from its own generator, seeded by (--seed, k): the run is \
 reproducible whatever the number of threads. Prints the mismatches (or 0) and the throughput; exits 1 on \
 any mismatch."
 )]
@@ -154,7 +156,12 @@ pub fn run(a: Args) -> Result<()> {
         sum.completed,
         done - sum.completed,
         a.seed,
-        if a.plain { "plain" } else { "stressed" },
+        match (a.plain, cfg.overlap_load) {
+            (true, false) => "plain",
+            (false, false) => "stressed",
+            (true, true) => "plain overlapped-load",
+            (false, true) => "stressed overlapped-load",
+        },
         sum.cycles,
         a.backend,
         cfg.name,
