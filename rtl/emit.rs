@@ -195,7 +195,8 @@ const OVERLAP: &str = "// Overlapped load (a protocol extension; it replaces \"d
 // computing and in the done cycle\" above): from the cycle after a start strobe,\n\
 // words with data_av_i = 1 are the next transaction's 15 words, then its start\n\
 // strobe, taken while this one computes (more are ignored until it starts). In\n\
-// the cycle after done_o it starts if its strobe came, or the load goes on.\n";
+// the cycle after done_o it starts if its strobe came (that cycle counts as its\n\
+// strobe: data_av_i there is ignored), or the load goes on where it stood.\n";
 
 /// A header line naming configuration `cfg`, empty for the default (whose
 /// files stay as they were before configurations existed).

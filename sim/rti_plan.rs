@@ -4,7 +4,8 @@
 //! [`Trace`] exercising the protocol of SPEC §3 — random gaps between words,
 //! random `data_av_i`/`data_i` noise while the unit computes, back-to-back
 //! transactions (first word in the cycle after `done_o`), `rst` mid-load and
-//! mid-computation followed by clean transactions — together with what the
+//! mid-computation followed by clean transactions — or, for a unit with the
+//! overlapped load, that extension's protocol ([`plan_overlap`]) — together with what the
 //! unit must do: for each transaction, the cycle `done_o` must be high and
 //! the outputs then, from a reference model (the golden model and its cycle
 //! model; passed in, so this harness does not depend on it).
@@ -63,7 +64,9 @@ pub struct Options {
     pub gap_prob: f64,
     /// Longest gap, in cycles.
     pub max_gap: u32,
-    /// Random `data_av_i`/`data_i` while the unit computes and in the done cycle.
+    /// Random `data_av_i`/`data_i` while the unit computes and in the done
+    /// cycle (with the overlapped load: only after a pending start strobe,
+    /// where the unit ignores it).
     pub busy_noise: bool,
     /// Probability that the next transaction starts in the cycle after `done_o`.
     pub back_to_back_prob: f64,
@@ -75,6 +78,10 @@ pub struct Options {
     /// the unit of SPEC §3; `Some(p)` sends the next transaction while the
     /// current one computes with probability `p` ([`plan_overlap`]).
     pub overlap: Option<f64>,
+    /// With the overlapped load: put every overlapped start strobe exactly
+    /// this many cycles after the current transaction's `done_o` (negative:
+    /// before it), the words back to back in front of it (`None`: random).
+    pub strobe_offset: Option<i64>,
 }
 
 impl Options {
@@ -88,6 +95,7 @@ impl Options {
             reset_load_prob: 0.0,
             reset_run_prob: 0.0,
             overlap: None,
+            strobe_offset: None,
         }
     }
 
@@ -101,14 +109,16 @@ impl Options {
             reset_load_prob: 0.03,
             reset_run_prob: 0.03,
             overlap: None,
+            strobe_offset: None,
         }
     }
 
     /// These knobs for the unit of configuration `cfg`: with its overlapped
     /// load, if it has one, most transactions sent while the previous one
-    /// computes.
+    /// computes (or as `self.overlap` says, if set); without, none.
     pub fn on(self, cfg: &raytri_spec::config::Config) -> Self {
-        Options { overlap: cfg.overlap_load.then_some(0.75), ..self }
+        let overlap = if cfg.overlap_load { self.overlap.or(Some(0.75)) } else { None };
+        Options { overlap, ..self }
     }
 }
 
@@ -246,18 +256,30 @@ fn load(w: &Request, opt: &Options, rng: &mut impl Rng) -> Vec<CycleIn> {
     t.iter().collect()
 }
 
+/// Maybe (`opt.reset_load_prob`) a reset in place of one of the cycles of
+/// `load` with `data_av_i` high: its index among them.
+fn reset_in_load(opt: &Options, load: &[CycleIn], rng: &mut impl Rng) -> Option<usize> {
+    let words = load.iter().filter(|c| c.av).count();
+    (words > 0 && opt.reset_load_prob > 0.0 && rng.gen_bool(opt.reset_load_prob)).then(|| rng.gen_range(0..words))
+}
+
 /// Plans `txns` for a unit with the overlapped load (`Config::overlap_load`,
 /// whose rules this follows): while a transaction computes (the cycles after
 /// its start strobe up to and including its done cycle), the next one's
 /// words and strobe are sent with probability `overlap`, after a random
-/// delay and with `opt`'s gaps (neither if `opt` has no gaps), so that they arrive all within the
-/// computation (the next one then starts in the cycle after `done_o`) or
-/// straddle its end (the rest is taken after it, the next one starts at its
-/// strobe). `data_av_i` stays low during a computation otherwise, since the
-/// unit would take it as a word; with `opt.busy_noise` random inputs follow
-/// a strobe already pending, which the unit ignores. `opt.reset_run_prob`
-/// puts a `rst` in a computation, cancelling it and the next transaction's
-/// words and strobe sent so far; `opt.reset_load_prob` is not used.
+/// delay and with `opt`'s gaps (neither if `opt` has no gaps; or with the
+/// strobe at `opt.strobe_offset` from `done_o`), so that they arrive all
+/// within the computation (the next one then starts in the cycle after
+/// `done_o`, which counts as its start strobe) or straddle its end (the rest
+/// is taken after it, the next one starts at its strobe). `data_av_i` stays
+/// low during a computation otherwise, since the unit would take it as a
+/// word; with `opt.busy_noise` random inputs follow a strobe already
+/// pending, which the unit ignores, and come in the start cycle after
+/// `done_o`. `opt.reset_run_prob` puts a `rst` in a computation (cancelling
+/// it), in its done cycle (the result stands) or in the cycle after (where a
+/// pending transaction would start), each cancelling the next
+/// transaction's words and strobe sent so far; `opt.reset_load_prob` one in
+/// the load of an idle unit or in the words left after `done_o`.
 pub fn plan_overlap(
     txns: &[Request],
     model: &dyn Fn(&Request) -> Expected,
@@ -283,7 +305,19 @@ pub fn plan_overlap(
                 if !rng.gen_bool(opt.back_to_back_prob) {
                     gap(opt, rng, &mut t);
                 }
-                for c in load(&txns[next], opt, rng) {
+                let seq = load(&txns[next], opt, rng);
+                if let Some(j) = reset_in_load(opt, &seq, rng) {
+                    // rst instead of the load's j-th cycle with av high.
+                    let upto = seq.iter().enumerate().filter(|(_, c)| c.av).nth(j).map_or(seq.len(), |(k, _)| k);
+                    for &c in &seq[..upto] {
+                        t.push(c);
+                    }
+                    out[next].reset = Some((t.cycles(), Phase::Load));
+                    reset(rng, &mut t, &mut resets);
+                    next += 1;
+                    continue;
+                }
+                for c in seq {
                     t.push(c);
                 }
                 let s = t.cycles() - 1;
@@ -299,13 +333,20 @@ pub fn plan_overlap(
         if overlapped {
             // A delay before the words (only where `opt` allows gaps) makes
             // some overlaps straddle done_o.
-            let delay = if opt.gap_prob > 0.0 && rng.gen_bool(0.3) { rng.gen_range(0..=lat) } else { 0 };
+            let delay = match opt.strobe_offset {
+                Some(o) => (lat as i64 + o - 16).max(0) as u64,
+                None if opt.gap_prob > 0.0 && rng.gen_bool(0.3) => rng.gen_range(0..=lat),
+                None => 0,
+            };
             seq.extend((0..delay).map(|_| CycleIn { rst: false, av: false, data: rng.gen() }));
             seq.extend(load(&txns[next], opt, rng));
         }
-        let reset_at = (opt.reset_run_prob > 0.0 && rng.gen_bool(opt.reset_run_prob)).then(|| rng.gen_range(1..lat));
+        // rst in cycle s + k: k < lat in the computation, lat its done cycle,
+        // lat + 1 the cycle after (one in four at those two edges).
+        let reset_at = (opt.reset_run_prob > 0.0 && rng.gen_bool(opt.reset_run_prob))
+            .then(|| if rng.gen_bool(0.25) { lat + rng.gen_range(0..=1) } else { rng.gen_range(1..lat) });
         // Cycles s+1 … done, or up to the reset.
-        let window = reset_at.map_or(lat, |k| k - 1);
+        let window = reset_at.map_or(lat, |k| (k - 1).min(lat));
         let mut sent = 0;
         for _ in 0..window {
             if sent < seq.len() {
@@ -317,8 +358,16 @@ pub fn plan_overlap(
                 t.push(CycleIn { rst: false, av: false, data: rng.gen() });
             }
         }
-        if reset_at.is_some() {
-            out[cur].reset = Some((t.cycles(), Phase::Run));
+        if let Some(k) = reset_at {
+            if k < lat {
+                out[cur].reset = Some((t.cycles(), Phase::Run));
+            } else {
+                // done_o is high in cycle s + lat whatever comes then.
+                out[cur].done = Some(done);
+                if k == lat {
+                    out[cur].reset = Some((t.cycles(), Phase::Done));
+                }
+            }
             if overlapped {
                 out[next].reset = Some((t.cycles(), Phase::Load));
                 next += 1;
@@ -335,7 +384,19 @@ pub fn plan_overlap(
                 out[next].start = Some(done + 1);
                 computing = Some((next, done + 1));
             } else {
-                for &c in &seq[sent..] {
+                let rest = &seq[sent..];
+                if let Some(j) = reset_in_load(opt, rest, rng) {
+                    // rst instead of one of the remaining cycles with av high.
+                    let upto = rest.iter().enumerate().filter(|(_, c)| c.av).nth(j).map_or(rest.len(), |(k, _)| k);
+                    for &c in &rest[..upto] {
+                        t.push(c);
+                    }
+                    out[next].reset = Some((t.cycles(), Phase::Load));
+                    reset(rng, &mut t, &mut resets);
+                    next += 1;
+                    continue;
+                }
+                for &c in rest {
                     t.push(c);
                 }
                 let s2 = t.cycles() - 1;

@@ -3,7 +3,10 @@
 //! `FPU_CFG`/`FPU_IMPL` pairs: one typed struct, a few named values).
 //!
 //! Every configuration keeps the arithmetic of SPEC §2 bit for bit and the
-//! ports and protocol of SPEC §3; only latency, area and Fmax move. The
+//! ports and protocol of SPEC §3 (the one protocol extension, the
+//! overlapped load, is named, off unless a configuration asks for it, and
+//! documented in the README beside the protocol); only latency, area and
+//! Fmax move. The
 //! scheduler, the FPU, the cycle model and the testbench take their
 //! latencies and rules from a [`Config`], never from constants of their own.
 use anyhow::{bail, Result};
@@ -107,8 +110,11 @@ pub struct Config {
     /// start strobe on; they wait in a shadow buffer of the register file,
     /// and the next computation starts in the cycle after `done_o`. A
     /// back-to-back stream then takes latency + 1 cycles a transaction
-    /// instead of 16 + latency. A host that keeps to SPEC §3 (no words while
-    /// the unit computes) sees no difference.
+    /// instead of 16 + latency. A host that keeps `data_av_i` low from the
+    /// cycle after a start strobe through `done_o` sees the unit of SPEC §3.
+    /// When the strobe was pending, the cycle after `done_o` counts as the
+    /// start strobe: `data_av_i` there is ignored, and the following
+    /// transaction's words may come from the cycle after it.
     pub overlap_load: bool,
 }
 

@@ -354,6 +354,48 @@ fn overlapped_load_all_simulators() {
     }
 }
 
+/// The overlapped load at its edges, directed: the next transaction's
+/// start strobe exactly `o` cycles after `done_o`, its words back to back in
+/// front of it, for every `o` from −3 (all in before `done_o`) through 0
+/// (the strobe in the done cycle), 1 (the strobe in the cycle after: a
+/// normal start) and 2‥15 (the load straddling `done_o` by one word more
+/// each) to 16 and 17 (the first word after `done_o`). Then a stressed run
+/// with resets at every edge the planner knows (mid-load, in a
+/// computation, in the done cycle, in the cycle a pending transaction would
+/// start). `fast` on native, Verilator and Icarus.
+#[test]
+fn overlapped_load_edges_all_simulators() {
+    let cfg = config::FAST;
+    let expect = |w: &Request| expected_on(&cfg, w);
+    let mut rng = StdRng::seed_from_u64(seed(24));
+    let mut cases = 0;
+    for o in -3..=17i64 {
+        let txns = rti_cases::random_mix(&mut rng, 8);
+        let opt = Options { overlap: Some(1.0), strobe_offset: Some(o), ..Options::plain() };
+        let plan = rti_plan::plan(&txns, &expect, &opt, &mut rng);
+        for (a, b) in plan.txns.iter().zip(&plan.txns[1..]) {
+            let d = a.done.expect("no resets in this plan");
+            assert_eq!(b.start, Some(if o <= 0 { d + 1 } else { d + o as u64 }), "offset {o}");
+            cases += 1;
+        }
+        verify_on(&cfg, &format!("overlap-edge{o:+}"), &plan, &plan, true);
+    }
+    println!("overlapped load: {cases} next starts at strobe offsets -3..=17 from done_o");
+    let txns = rti_cases::random_mix(&mut rng, 300);
+    let opt = Options { reset_load_prob: 0.1, reset_run_prob: 0.15, ..Options::stress() }.on(&cfg);
+    let plan = rti_plan::plan(&txns, &expect, &opt, &mut rng);
+    let phases: BTreeMap<String, usize> = plan.txns.iter().filter_map(|p| p.reset).fold(BTreeMap::new(), |mut m, (_, ph)| {
+        *m.entry(format!("{ph:?}")).or_insert(0) += 1;
+        m
+    });
+    println!("overlapped load, resets by phase: {phases:?}");
+    for ph in ["Load", "Run", "Done"] {
+        assert!(phases.get(ph).copied().unwrap_or(0) > 0, "no reset in phase {ph}: {phases:?}");
+    }
+    let sample = icarus_sample_on(&cfg, &txns, &opt, &mut rng);
+    verify_on(&cfg, "overlap-resets", &plan, &sample, true);
+}
+
 #[test]
 fn directed_categories_all_simulators() {
     let mut rng = StdRng::seed_from_u64(seed(11));

@@ -17,6 +17,14 @@
 //! it or any later cycle. `rst` in any cycle returns the
 //! unit to loading the first word with `done_o`, `collision_o`, `data_o` at 0.
 //!
+//! With the overlapped load (`Config::overlap_load`, a protocol extension;
+//! piece 1 below), `data_av_i` is not ignored while computing and in the done
+//! cycle: from the cycle after a start strobe its words are the next
+//! transaction's 15 words, then its start strobe, then ignored until that
+//! transaction starts — in the cycle after `done_o` if the strobe came (that
+//! cycle counts as its strobe: `data_av_i` there is ignored), else at its
+//! strobe, the load going on after `done_o` where it stood.
+//!
 //! Latency, from the start strobe's cycle `s` to the cycle `done_o` is high:
 //! see `Schedule::exit_step` (`raytri info --config NAME` prints the table);
 //! it is a constant per exit of the algorithm because the whole computation
@@ -70,7 +78,9 @@ mod fsm {
         WaitStart,
         /// Running microcode step `pc` (1, 2, …) every cycle until an exit.
         Run,
-        /// `done_o` is high; `data_av_i` is still ignored. Next: `Load`.
+        /// `done_o` is high; `data_av_i` is still ignored (with the
+        /// overlapped load: taken as in `Run`). Next: `Load` (with the
+        /// overlapped load, `WaitStart` once the next 15 words are in).
         Done,
     }
 }
@@ -115,7 +125,8 @@ pub struct RayTriangleIntersection {
     pub ucode: MicrocodeRom,
     /// FSM state (invariant: one of `State`'s four values).
     pub state: DFF<State>,
-    /// Next input word to load: 0‥14 in `Load`, 0 elsewhere (invariant).
+    /// Next input word to load: 0‥14 in `Load`, 0 elsewhere (invariant);
+    /// with the overlapped load also counting in `Run` and `Done`.
     pub word: DFF<Bits<4>>,
     /// Misses recorded per exit group {T, V, U, Parallel} (bit 0 = Parallel).
     miss: DFF<Bits<4>>,

@@ -61,9 +61,11 @@
 //! accelerator it takes the path from the microcode ROM through the register
 //! file and operand multiplexers off the unpack and special-case logic.
 //!
-//! The default configuration's Verilog is exactly the 3-stage FPU's as it
-//! was written as one `#[hdl_gen]` function (`parts.rs` explains how each
-//! configuration's fields and statements are chosen).
+//! The default configuration's Verilog is the 3-stage FPU's as it was
+//! written as one `#[hdl_gen]` function, but for S0 reading the ports
+//! through four local aliases (`s0_start`, `s0_op`, `s0_a`, `s0_b`: piece
+//! 30), the same logic (`parts.rs` explains how each configuration's fields
+//! and statements are chosen).
 //!
 //! All control state (`s1_valid`, `s1b_valid`, `s2_valid`, `s2b_valid`, the
 //! divider's `busy`, `ready`) is reset by `rst`; so are `result_o` and `flags_o` (to 0).

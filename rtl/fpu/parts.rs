@@ -20,8 +20,10 @@
 //!   the names in the order the default configuration always had.
 //!
 //! So the default configuration emits exactly the statements and the
-//! declarations it had as one function, and another configuration emits its
-//! own, with no dead logic left for the synthesizer. Every configuration's
+//! declarations it had as one function (the FPU's, since its input stage,
+//! with S0 reading the ports through four local aliases, `s0_*`), and
+//! another configuration emits its own, with no dead logic left for the
+//! synthesizer. Every configuration's
 //! Verilog is simulated against the native model (testbench/fpu.rs): that
 //! comparison is what shows each composition right.
 use rust_hdl::prelude::*;

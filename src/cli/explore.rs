@@ -15,7 +15,8 @@ use std::path::PathBuf;
      nextpnr seeds, run in parallel) and its critical path;\n\
   2. latency per exit (the configuration's cycle model); intersections/s in the best case, the worst\n\
      case and the mean over a scene's ray–triangle tests, at the configuration's own Fmax, counting the\n\
-     load: Fmax / (16 + latency); area × time per intersection;\n\
+     load: Fmax / (16 + latency), or Fmax / (latency + 1) with the overlapped load; area × time per\n\
+     intersection;\n\
   3. the gate-level netlist (cells.lib, with synth/cells.v as the cell models) under Icarus on a sample\n\
      of requests of every exit, each answer checked bit for bit against the golden model and its\n\
      latency against the cycle model; net toggles per intersection from the run's VCD, as a relative\n\

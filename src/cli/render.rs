@@ -254,7 +254,7 @@ pub fn run(a: Args) -> Result<()> {
         s.total_tests() as f64 / secs
     );
     println!(
-        "accelerator          {} cycles ({} of latency + {} per test for the load)",
+        "accelerator          {} cycles ({} of latency + {} per test for the load, SPEC §3)",
         s.accelerator_cycles(),
         s.latency_cycles,
         raytri_golden::cycle::LOAD_CYCLES

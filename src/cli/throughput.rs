@@ -13,7 +13,8 @@ earliest exit), the worst (the longest, the hit), the mean over a scene's ray–
 exit of the algorithm, the latency (cycle model golden/cycle.rs) and two rates:\n\n\
   compute-bound  = Fmax / latency           (the datapath alone)\n\
   stream-bound   = Fmax / (16 + latency)    (one unit fed back to back: the serial protocol's\n\
-                                             15 load cycles + start strobe precede every computation)\n\n\
+                                             15 load cycles + start strobe precede every computation;\n\
+                                             Fmax / (latency + 1) with the overlapped load)\n\n\
 The scene means render the scene (default: the thesis' default scene at 400×300) with the golden engine \
 (well under a second for the default scene), once with the BVH and once testing every ray against every \
 triangle (as the thesis' software), and weight each exit's latency by its count of ray–triangle tests. \

@@ -15,7 +15,8 @@
 //!   cycle and then the start strobe, and the next request's first word may
 //!   come in the cycle after `done_o`; so a unit fed back to back completes
 //!   one intersection every `16 + latency` cycles — the bound of one unit's
-//!   stream. The compute-bound figure is that of the datapath alone (as if
+//!   stream (with the overlapped load, `Config::overlap_load`, the next
+//!   request's words come while the unit computes: `latency + 1`). The compute-bound figure is that of the datapath alone (as if
 //!   the operands were already in place);
 //! - *Fmax*: the post-route Fmax of `raytri synth` (median over nextpnr
 //!   seeds, iCE40 HX8K) or a clock given by hand.
@@ -358,7 +359,7 @@ impl Throughput {
         let _ = writeln!(
             o,
             "| case | exit | latency (cycles) | compute-bound: Fmax / latency | load + latency (cycles) | \
-             **stream-bound: Fmax / (16 + latency)** | time per intersection, stream | stream-bound at the thesis' {} MHz |",
+             **stream-bound: Fmax / (load + latency)** | time per intersection, stream | stream-bound at the thesis' {} MHz |",
             thesis_asic::MHZ
         );
         let _ = writeln!(o, "|---|---|---:|---:|---:|---:|---:|---:|");
@@ -520,7 +521,9 @@ impl Throughput {
              against every simulated transaction. **Compute-bound** = Fmax / latency: the datapath alone, as if the \
              15 operands were already loaded. **Stream-bound** = Fmax / ({} + latency): the serial protocol takes the \
              15 words one per cycle plus the start strobe, and the next request's first word may come in the cycle \
-             after `done_o`, so these {} load cycles bound one unit's stream of back-to-back intersections.",
+             after `done_o`, so these {} load cycles bound one unit's stream of back-to-back intersections; with the \
+             overlapped load (a protocol extension, `raytri info --config NAME`) the next request's words come while \
+             the unit computes and a stream takes latency + 1 cycles an intersection.",
             self.clock.source,
             lat.parallel,
             lat.u,

@@ -145,7 +145,9 @@ impl Stats {
     }
 
     /// Cycles the accelerator is busy: per test, the serial load and start
-    /// strobe ([`cycle::LOAD_CYCLES`]) plus the latency, tests back to back.
+    /// strobe ([`cycle::LOAD_CYCLES`]) plus the latency, tests back to back
+    /// over the protocol of SPEC §3, as the engines drive it (a configuration
+    /// with the overlapped load would take latency + 1 a test if fed so).
     pub fn accelerator_cycles(&self) -> u64 {
         self.latency_cycles + cycle::LOAD_CYCLES as u64 * self.total_tests()
     }

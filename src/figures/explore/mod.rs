@@ -801,7 +801,9 @@ pub fn method(opts: &Options, mix: &ExitMix) -> String {
          worst = the longest, scene mean = the mean latency over the {} ray–triangle tests of {} (`{}`, golden \
          engine; tests by exit {:?}). **Area × time** = NAND2 equivalents × µs per intersection. **Netlist**: \
          the cells.lib netlist Yosys wrote (`write_verilog -noattr`), with synth/cells.v as the cell models, under \
-         Icarus through sim/tb/rti_req_tb.v (requests back to back over the serial protocol), {} requests per exit \
+         Icarus through sim/tb/rti_req_tb.v (requests back to back over the serial protocol of SPEC §3, also for a \
+         configuration with the overlapped load, whose toggles per intersection then include its load cycles while \
+         its time counts latency + 1), {} requests per exit \
          (seed {}); each answer checked bit for bit against the golden model (collision_o, data_o) and its latency \
          against the cycle model. **Toggles**: from a VCD of the run, every net driven by a cell output (and every \
          input port but clk) counted once, a toggle = a 0↔1 change between two time steps of the zero-delay \
