@@ -263,6 +263,18 @@ fn reset_in_load(opt: &Options, load: &[CycleIn], rng: &mut impl Rng) -> Option<
     (words > 0 && opt.reset_load_prob > 0.0 && rng.gen_bool(opt.reset_load_prob)).then(|| rng.gen_range(0..words))
 }
 
+/// Pushes `load` up to its `j`-th cycle with `data_av_i` high and a `rst`
+/// in its place ([`reset`]); the reset's cycle and phase.
+fn cut_by_reset(load: &[CycleIn], j: usize, t: &mut Trace, resets: &mut Vec<u64>, rng: &mut impl Rng) -> (u64, Phase) {
+    let upto = load.iter().enumerate().filter(|(_, c)| c.av).nth(j).map_or(load.len(), |(k, _)| k);
+    for &c in &load[..upto] {
+        t.push(c);
+    }
+    let at = t.cycles();
+    reset(rng, t, resets);
+    (at, Phase::Load)
+}
+
 /// Plans `txns` for a unit with the overlapped load (`Config::overlap_load`,
 /// whose rules this follows): while a transaction computes (the cycles after
 /// its start strobe up to and including its done cycle), the next one's
@@ -307,13 +319,7 @@ pub fn plan_overlap(
                 }
                 let seq = load(&txns[next], opt, rng);
                 if let Some(j) = reset_in_load(opt, &seq, rng) {
-                    // rst instead of the load's j-th cycle with av high.
-                    let upto = seq.iter().enumerate().filter(|(_, c)| c.av).nth(j).map_or(seq.len(), |(k, _)| k);
-                    for &c in &seq[..upto] {
-                        t.push(c);
-                    }
-                    out[next].reset = Some((t.cycles(), Phase::Load));
-                    reset(rng, &mut t, &mut resets);
+                    out[next].reset = Some(cut_by_reset(&seq, j, &mut t, &mut resets, rng));
                     next += 1;
                     continue;
                 }
@@ -386,13 +392,7 @@ pub fn plan_overlap(
             } else {
                 let rest = &seq[sent..];
                 if let Some(j) = reset_in_load(opt, rest, rng) {
-                    // rst instead of one of the remaining cycles with av high.
-                    let upto = rest.iter().enumerate().filter(|(_, c)| c.av).nth(j).map_or(rest.len(), |(k, _)| k);
-                    for &c in &rest[..upto] {
-                        t.push(c);
-                    }
-                    out[next].reset = Some((t.cycles(), Phase::Load));
-                    reset(rng, &mut t, &mut resets);
+                    out[next].reset = Some(cut_by_reset(rest, j, &mut t, &mut resets, rng));
                     next += 1;
                     continue;
                 }
