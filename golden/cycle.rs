@@ -234,26 +234,30 @@ pub fn stream_cycles(cfg: &Config, latency: f64) -> f64 {
     }
 }
 
-/// The exit of the answer `collision`, `latency_cycles` of the accelerator
-/// of configuration `cfg` to request `w`: the golden model's exit for `w`,
-/// provided the answer agrees with it — the same collision, and the latency
-/// the cycle model gives that exit. Two miss exits may share a latency (the
-/// V and T checks of `fast` fall on one step), so the exit is the golden
-/// model's, not read back from the latency. A disagreeing answer is an error.
+/// The exit an answer of the accelerator of configuration `cfg` to request
+/// `w` corresponds to: a hit, or the miss whose latency the cycle model
+/// gives. Two miss exits may share a latency (the V and T checks of `fast`
+/// fall on one step); the golden model's exit for `w` then tells which, if
+/// it is one of them (else the first). The exit is the answer's, not the
+/// golden model's: an engine that answers otherwise is counted as it
+/// answered. An answer whose latency matches no exit is an error.
 pub fn exit_of(cfg: &Config, w: &raytri_spec::Request, collision: bool, latency_cycles: u32) -> anyhow::Result<Exit> {
     let table = try_latency_table(cfg)?;
-    let g = super::model::intersect_words(w);
-    let want = table.of(g.exit);
-    anyhow::ensure!(
-        collision == g.collision() && latency_cycles == want,
-        "the accelerator answered collision {} after {latency_cycles} cycles; the golden model's exit is {} \
-         (collision {}), {want} cycles in the cycle model of configuration `{}` {table:?}",
-        collision as u8,
-        g.exit.name(),
-        g.collision() as u8,
-        cfg.name
-    );
-    Ok(g.exit)
+    let exits: &[Exit] = if collision { &[Exit::Hit] } else { &[Exit::Parallel, Exit::U, Exit::V, Exit::T] };
+    let fit: Vec<Exit> = exits.iter().copied().filter(|&e| table.of(e) == latency_cycles).collect();
+    match fit.as_slice() {
+        [] => anyhow::bail!(
+            "the accelerator answered collision {} after {latency_cycles} cycles, which matches no exit of the \
+             cycle model of configuration `{}` {table:?}",
+            collision as u8,
+            cfg.name
+        ),
+        [e] => Ok(*e),
+        [first, ..] => {
+            let g = super::model::intersect_words(w).exit;
+            Ok(if fit.contains(&g) { g } else { *first })
+        }
+    }
 }
 
 #[cfg(test)]

@@ -55,23 +55,24 @@
 //! ```
 //!
 //! The input stage (`FpuConfig::input_stage`) puts registers on `start_i`,
-//! `op_i`, `a_i` and `b_i` in front of S0 (pieces 30 and 31 choose what S0
-//! works on: the ports, or those registers), so every latency above grows
+//! `op_i`, `a_i` and `b_i` in front of S0 (`input.rs`: S0 works on the
+//! ports, or on those registers), so every latency above grows
 //! by one, compare included, while the division interval stays. Inside the
 //! accelerator it takes the path from the microcode ROM through the register
 //! file and operand multiplexers off the unpack and special-case logic.
 //!
 //! The default configuration's Verilog is the 3-stage FPU's as it was
 //! written as one `#[hdl_gen]` function, but for S0 reading the ports
-//! through four local aliases (`s0_start`, `s0_op`, `s0_a`, `s0_b`: piece
-//! 30), the same logic (`parts.rs` explains how each configuration's fields
-//! and statements are chosen).
+//! through the pass-through block `s0` (`input.rs`, piece 30), the same
+//! logic (`parts.rs` explains how each configuration's fields and
+//! statements are chosen).
 //!
 //! All control state (`s1_valid`, `s1b_valid`, `s2_valid`, `s2b_valid`, the
 //! divider's `busy`, `ready`) is reset by `rst`; so are `result_o` and `flags_o` (to 0).
 use super::addsub::{AddCore, AddSum};
 use super::compare::Compare;
 use super::divide::Divider;
+use super::input::FpuInput;
 use super::mul::MulCore;
 use super::mul_split::{MulProducts, MulSum};
 use super::parts::{self, connect_dffs, Opt};
@@ -219,17 +220,9 @@ pub struct Fpu {
     s1b_sub: Opt<DFF<Bit>>,
     s1b_greater: Opt<DFF<Bits<32>>>,
     s1b_aligned: Opt<DFF<Bits<32>>>,
-    // What S0 works on: the ports, or (with the input stage) the ports one
-    // cycle later, from the `in_*` registers. Invariant: `in_start` is low
-    // in the cycle after a reset cycle.
-    s0_start: Signal<Local, Bit>,
-    s0_op: Signal<Local, Bits<3>>,
-    s0_a: Signal<Local, Bits<32>>,
-    s0_b: Signal<Local, Bits<32>>,
-    in_start: Opt<DFF<Bit>>,
-    in_op: Opt<DFF<Bits<3>>>,
-    in_a: Opt<DFF<Bits<32>>>,
-    in_b: Opt<DFF<Bits<32>>>,
+    /// What S0 works on: the ports, or (with the input stage) the ports of
+    /// the cycle before (`input.rs`).
+    s0: FpuInput,
     _cfg: FpuConfig,
 }
 
@@ -310,14 +303,7 @@ impl Fpu {
             s1b_sub: Opt::when(deep),
             s1b_greater: Opt::when(deep),
             s1b_aligned: Opt::when(deep),
-            s0_start: Default::default(),
-            s0_op: Default::default(),
-            s0_a: Default::default(),
-            s0_b: Default::default(),
-            in_start: Opt::when(cfg.input_stage),
-            in_op: Opt::when(cfg.input_stage),
-            in_a: Opt::when(cfg.input_stage),
-            in_b: Opt::when(cfg.input_stage),
+            s0: FpuInput::new(cfg.input_stage),
             _cfg: cfg,
         }
     }
@@ -351,21 +337,18 @@ impl Fpu {
         if self._cfg.depth == 5 {
             v.push("s2b_valid");
         }
-        if self._cfg.input_stage {
-            v.extend(["in_start", "in_op", "in_a", "in_b"]);
-        }
         v
     }
 
     /// The pieces of the logic in order (see `parts.rs`), as their numbers.
     fn pieces(&self) -> Vec<usize> {
-        let input = if self._cfg.input_stage { 31 } else { 30 };
         let core: &[usize] = match self._cfg.depth {
             3 => &[0, 1, 2, 20, 21, 3, 4, 5],
             4 => &[0, 11, 2, 21, 13, 4, 5],
             _ => &[0, 11, 2, 21, 13, 4, 16, 15],
         };
-        std::iter::once(input).chain(core.iter().copied()).collect()
+        let input: &[usize] = if self._cfg.input_stage { &[31, 30] } else { &[30] };
+        input.iter().chain(core).copied().collect()
     }
 }
 
@@ -399,9 +382,6 @@ impl Logic for Fpu {
         if self._cfg.depth == 5 {
             dff_setup!(self, clk, s2b_valid);
         }
-        if self._cfg.input_stage {
-            dff_setup!(self, clk, in_start, in_op, in_a, in_b);
-        }
         for k in self.pieces() {
             fpu_piece!(self, k, update);
         }
@@ -422,9 +402,6 @@ impl Logic for Fpu {
         if self._cfg.depth == 5 {
             connect_dffs!(self, s2b_valid);
         }
-        if self._cfg.input_stage {
-            connect_dffs!(self, in_start, in_op, in_a, in_b);
-        }
         for k in self.pieces() {
             fpu_piece!(self, k, connect);
         }
@@ -437,30 +414,23 @@ impl Logic for Fpu {
     }
 }
 
-// Pieces 30 and 31: what S0 works on. Without the input stage (30), the
-// ports themselves.
-impl parts::Part<30> for Fpu {
-    #[hdl_gen]
-    fn update(&mut self) {
-        self.s0_start.next = self.start_i.val();
-        self.s0_op.next = self.op_i.val();
-        self.s0_a.next = self.a_i.val();
-        self.s0_b.next = self.b_i.val();
-    }
-}
-
-// With the input stage (31): the ports of the cycle before, registered.
+// Pieces 30 and 31: what S0 works on (`input.rs`): the ports (30), or the
+// input stage (31, with its clock and reset).
 impl parts::Part<31> for Fpu {
     #[hdl_gen]
     fn update(&mut self) {
-        self.in_start.d.next = self.start_i.val() & !self.rst.val();
-        self.in_op.d.next = self.op_i.val();
-        self.in_a.d.next = self.a_i.val();
-        self.in_b.d.next = self.b_i.val();
-        self.s0_start.next = self.in_start.q.val();
-        self.s0_op.next = self.in_op.q.val();
-        self.s0_a.next = self.in_a.q.val();
-        self.s0_b.next = self.in_b.q.val();
+        self.s0.clk.next = self.clk.val();
+        self.s0.rst.next = self.rst.val();
+    }
+}
+
+impl parts::Part<30> for Fpu {
+    #[hdl_gen]
+    fn update(&mut self) {
+        self.s0.start_i.next = self.start_i.val();
+        self.s0.op_i.next = self.op_i.val();
+        self.s0.a_i.next = self.a_i.val();
+        self.s0.b_i.next = self.b_i.val();
     }
 }
 
@@ -474,16 +444,16 @@ impl parts::Part<0> for Fpu {
 
         // ---- S0: unpack, special cases, compare --------------------------
         // b with its effective sign: flipped for sub.
-        self.b_eff.next = self.s0_b.val();
-        if self.s0_op.val() == 1 {
-            self.b_eff.next = self.s0_b.val() ^ 0x8000_0000_u64;
+        self.b_eff.next = self.s0.b_o.val();
+        if self.s0.op_o.val() == 1 {
+            self.b_eff.next = self.s0.b_o.val() ^ 0x8000_0000_u64;
         }
-        self.ua.x_i.next = self.s0_a.val();
+        self.ua.x_i.next = self.s0.a_o.val();
         self.ub.x_i.next = self.b_eff.val();
-        self.cmp.a_i.next = self.s0_a.val();
-        self.cmp.b_i.next = self.s0_b.val();
-        self.special.op_i.next = self.s0_op.val();
-        self.special.a_i.next = self.s0_a.val();
+        self.cmp.a_i.next = self.s0.a_o.val();
+        self.cmp.b_i.next = self.s0.b_o.val();
+        self.special.op_i.next = self.s0.op_o.val();
+        self.special.a_i.next = self.s0.a_o.val();
         self.special.b_i.next = self.b_eff.val();
         self.special.a_zero_i.next = self.ua.zero_o.val();
         self.special.a_inf_i.next = self.ua.inf_o.val();
@@ -494,9 +464,9 @@ impl parts::Part<0> for Fpu {
         self.special.b_nan_i.next = self.ub.nan_o.val();
         self.special.b_snan_i.next = self.ub.snan_o.val();
 
-        self.s1_valid.d.next = self.s0_start.val() & (self.s0_op.val() < 4);
-        if self.s0_start.val() {
-            self.s1_op.d.next = self.s0_op.val().get_bits::<2>(0);
+        self.s1_valid.d.next = self.s0.start_o.val() & (self.s0.op_o.val() < 4);
+        if self.s0.start_o.val() {
+            self.s1_op.d.next = self.s0.op_o.val().get_bits::<2>(0);
             self.s1_a_sign.d.next = self.ua.sign_o.val();
             self.s1_a_exp.d.next = self.ua.exp_o.val();
             self.s1_a_sig.d.next = self.ua.sig_o.val();
@@ -506,7 +476,7 @@ impl parts::Part<0> for Fpu {
             self.s1_sp.d.next = self.special.sp_o.val();
             self.s1_sp_bits.d.next = self.special.bits_o.val();
             self.s1_sp_flags.d.next = self.special.flags_o.val();
-            self.s1_swap.d.next = self.s0_a.val().get_bits::<31>(0) < self.s0_b.val().get_bits::<31>(0);
+            self.s1_swap.d.next = self.s0.a_o.val().get_bits::<31>(0) < self.s0.b_o.val().get_bits::<31>(0);
         }
 
         // ---- S1: add/sub or mul core; the divider -------------------------
@@ -605,7 +575,7 @@ impl parts::Part<13> for Fpu {
     #[hdl_gen]
     fn update(&mut self) {
         // S0: the divider's significands, a cycle ahead of its start.
-        self.div.load_i.next = self.s0_start.val() & (self.s0_op.val() == 3);
+        self.div.load_i.next = self.s0.start_o.val() & (self.s0.op_o.val() == 3);
         self.div.a_load_i.next = self.ua.sig_o.val();
         self.div.b_load_i.next = self.ub.sig_o.val();
 
@@ -717,11 +687,11 @@ macro_rules! outputs {
                     self.ready.d.next = true;
                     self.result.d.next = self.round.result_o.val();
                     self.flags.d.next = self.round.flags_o.val();
-                } else if self.s0_start.val() & (self.s0_op.val() >= 4) {
+                } else if self.s0.start_o.val() & (self.s0.op_o.val() >= 4) {
                     self.ready.d.next = true;
                     self.result.d.next = self.qnan.val();
                     self.flags.d.next = self.nv_flag.val();
-                    if self.s0_op.val() == 4 {
+                    if self.s0.op_o.val() == 4 {
                         self.result.d.next = self.cmp.result_o.val();
                         self.flags.d.next = 0.into();
                         if self.cmp.nv_o.val() {

@@ -1,7 +1,8 @@
 //! The shared binary32 FPU and its parts, one block per file.
 //!
 //! `fpu.rs` is the top (Verilog module `fpu`) and documents ports, latencies
-//! and handshake; the parts in pipeline order are `unpack.rs` (with
+//! and handshake; the parts in pipeline order are `input.rs` (the ports, or
+//! the input stage), `unpack.rs` (with
 //! `normalize.rs`), `special.rs`, `compare.rs`, `addsub.rs`, `mul.rs`,
 //! `mul_split.rs` (the 4-stage FPU's product), `divide.rs` and the shared
 //! `round.rs` (with `round_prep.rs`); `parts.rs` is how one block type builds
@@ -10,6 +11,7 @@ pub mod addsub;
 pub mod compare;
 pub mod divide;
 pub mod fpu;
+pub mod input;
 pub mod mul;
 pub mod mul_split;
 pub mod normalize;

@@ -21,7 +21,7 @@
 //!
 //! So the default configuration emits exactly the statements and the
 //! declarations it had as one function (the FPU's, since its input stage,
-//! with S0 reading the ports through four local aliases, `s0_*`), and
+//! with S0 reading the ports through a pass-through block, `input.rs`), and
 //! another configuration emits its own, with no dead logic left for the
 //! synthesizer. Every configuration's
 //! Verilog is simulated against the native model (testbench/fpu.rs): that

@@ -547,14 +547,18 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
     reg  ready$d;
     wire  ready$q;
     reg  ready$clock;
+    reg  s0$start_i;
+    reg  [2:0] s0$op_i;
+    reg  [31:0] s0$a_i;
+    reg  [31:0] s0$b_i;
+    wire  s0$start_o;
+    wire  [2:0] s0$op_o;
+    wire  [31:0] s0$a_o;
+    wire  [31:0] s0$b_o;
     
     // Local signals
     reg  [31:0] b_eff;
     reg  [9:0] s2_exp_in;
-    reg  s0_start;
-    reg  [2:0] s0_op;
-    reg  [31:0] s0_a;
-    reg  [31:0] s0_b;
     
     // Sub module instances
     ray_triangle_intersection__fpu__ua ua(
@@ -792,6 +796,16 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
         .q(ready$q),
         .clock(ready$clock)
     );
+    ray_triangle_intersection__fpu__s0 s0(
+        .start_i(s0$start_i),
+        .op_i(s0$op_i),
+        .a_i(s0$a_i),
+        .b_i(s0$b_i),
+        .start_o(s0$start_o),
+        .op_o(s0$op_o),
+        .a_o(s0$a_o),
+        .b_o(s0$b_o)
+    );
     
     // Update code
     always @(*) begin
@@ -845,22 +859,22 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
         result$d = result$q;
         flags$d = flags$q;
         ready$d = ready$q;
-        s0_start = start_i;
-        s0_op = op_i;
-        s0_a = a_i;
-        s0_b = b_i;
+        s0$start_i = start_i;
+        s0$op_i = op_i;
+        s0$a_i = a_i;
+        s0$b_i = b_i;
         div$clk = clk;
         div$rst = rst;
-        b_eff = s0_b;
-        if (s0_op == 32'h1) begin
-            b_eff = s0_b ^ 64'h80000000;
+        b_eff = s0$b_o;
+        if (s0$op_o == 32'h1) begin
+            b_eff = s0$b_o ^ 64'h80000000;
         end
-        ua$x_i = s0_a;
+        ua$x_i = s0$a_o;
         ub$x_i = b_eff;
-        cmp$a_i = s0_a;
-        cmp$b_i = s0_b;
-        special$op_i = s0_op;
-        special$a_i = s0_a;
+        cmp$a_i = s0$a_o;
+        cmp$b_i = s0$b_o;
+        special$op_i = s0$op_o;
+        special$a_i = s0$a_o;
         special$b_i = b_eff;
         special$a_zero_i = ua$zero_o;
         special$a_inf_i = ua$inf_o;
@@ -870,9 +884,9 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
         special$b_inf_i = ub$inf_o;
         special$b_nan_i = ub$nan_o;
         special$b_snan_i = ub$snan_o;
-        s1_valid$d = s0_start & (s0_op < 32'h4);
-        if (s0_start) begin
-            s1_op$d = s0_op[(32'h0)+:(2)];
+        s1_valid$d = s0$start_o & (s0$op_o < 32'h4);
+        if (s0$start_o) begin
+            s1_op$d = s0$op_o[(32'h0)+:(2)];
             s1_a_sign$d = ua$sign_o;
             s1_a_exp$d = ua$exp_o;
             s1_a_sig$d = ua$sig_o;
@@ -882,7 +896,7 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
             s1_sp$d = special$sp_o;
             s1_sp_bits$d = special$bits_o;
             s1_sp_flags$d = special$flags_o;
-            s1_swap$d = s0_a[(32'h0)+:(31)] < s0_b[(32'h0)+:(31)];
+            s1_swap$d = s0$a_o[(32'h0)+:(31)] < s0$b_o[(32'h0)+:(31)];
         end
         add$a_sign_i = s1_a_sign$q;
         add$a_exp_i = s1_a_exp$q;
@@ -954,11 +968,11 @@ module ray_triangle_intersection__fpu(clk,rst,start_i,op_i,a_i,b_i,result_o,flag
             result$d = round$result_o;
             flags$d = round$flags_o;
         end
-        else if (s0_start & (s0_op >= 32'h4)) begin
+        else if (s0$start_o & (s0$op_o >= 32'h4)) begin
             ready$d = 1'b1;
             result$d = qnan;
             flags$d = nv_flag;
-            if (s0_op == 32'h4) begin
+            if (s0$op_o == 32'h4) begin
                 result$d = cmp$result_o;
                 flags$d = 32'h0;
                 if (cmp$nv_o) begin
@@ -1918,6 +1932,29 @@ module ray_triangle_intersection__fpu__round__norm(x_i,y_o,lz_o,zero_o);
     end
     
 endmodule // ray_triangle_intersection__fpu__round__norm
+
+
+module ray_triangle_intersection__fpu__s0(start_i,op_i,a_i,b_i,start_o,op_o,a_o,b_o);
+    
+    // Module arguments
+    input wire  start_i;
+    input wire  [2:0] op_i;
+    input wire  [31:0] a_i;
+    input wire  [31:0] b_i;
+    output reg  start_o;
+    output reg  [2:0] op_o;
+    output reg  [31:0] a_o;
+    output reg  [31:0] b_o;
+    
+    // Update code
+    always @(*) begin
+        start_o = start_i;
+        op_o = op_i;
+        a_o = a_i;
+        b_o = b_i;
+    end
+    
+endmodule // ray_triangle_intersection__fpu__s0
 
 
 module ray_triangle_intersection__fpu__s1_a_exp(d,q,clock);
