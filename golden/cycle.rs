@@ -12,9 +12,10 @@ use raytri_spec::config::{Config, FpuConfig, Scheduling};
 /// The documented latency contracts of the list-scheduled configurations,
 /// in cycles, from the start strobe's edge to the edge at which `done_o` is
 /// high (SPEC §3), keyed by what the list schedule depends on: the FPU, the
-/// forwarding, the comparator and the overlapped load (with which the next
+/// forwarding, the comparator, the overlapped load (with which the next
 /// transaction may start 2 steps after an exit instead of 17, so an exit
-/// waits for an operation still in flight).
+/// waits for an operation still in flight) and whether the search prefers
+/// the fewest registers (`Config::fewest_registers`).
 ///
 /// The list scheduler's search (`rtl/accel/schedule.rs`) is the design, not
 /// something this model can redo independently, so these are the contracts
@@ -23,21 +24,26 @@ use raytri_spec::config::{Config, FpuConfig, Scheduling};
 /// FPU latency) changes a latency without this table being updated.
 /// Sequential configurations need no entry: [`sequential_table`] counts
 /// their latencies.
-pub const LIST_CONTRACTS: [(FpuConfig, bool, bool, bool, LatencyTable); 6] = [
+pub const LIST_CONTRACTS: [(FpuConfig, bool, bool, bool, bool, LatencyTable); 7] = [
     // `default`: 3-stage FPU, 2-bit divider, forwarding.
-    (FpuConfig { depth: 3, div_bits: 2, input_stage: false }, true, false, false, LatencyTable { parallel: 29, u: 47, v: 63, t: 65, hit: 65 }),
+    (FpuConfig { depth: 3, div_bits: 2, input_stage: false, mul_bits: 24 }, true, false, false, false, LatencyTable { parallel: 29, u: 47, v: 63, t: 65, hit: 65 }),
     // `default` without forwarding.
-    (FpuConfig { depth: 3, div_bits: 2, input_stage: false }, false, false, false, LatencyTable { parallel: 30, u: 58, v: 62, t: 63, hit: 63 }),
-    // `small`: 1-bit divider, no forwarding.
-    (FpuConfig { depth: 3, div_bits: 1, input_stage: false }, false, false, false, LatencyTable { parallel: 30, u: 68, v: 74, t: 75, hit: 75 }),
+    (FpuConfig { depth: 3, div_bits: 2, input_stage: false, mul_bits: 24 }, false, false, false, false, LatencyTable { parallel: 30, u: 58, v: 62, t: 63, hit: 63 }),
+    // 1-bit divider, no forwarding (`small` before it had the iterative
+    // multiplier; an ad-hoc configuration).
+    (FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 24 }, false, false, false, false, LatencyTable { parallel: 30, u: 68, v: 74, t: 75, hit: 75 }),
+    // `small`: 1-bit divider, 4-bit iterative multiplier (nothing starts in
+    // the 5 cycles after a mul), no forwarding, the schedule that needs the
+    // fewest registers.
+    (FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 4 }, false, false, false, true, LatencyTable { parallel: 105, u: 134, v: 213, t: 246, hit: 246 }),
     // A 4-stage FPU with a 4-bit divider, forwarding (an ad-hoc configuration).
-    (FpuConfig { depth: 4, div_bits: 4, input_stage: false }, true, false, false, LatencyTable { parallel: 30, u: 46, v: 69, t: 70, hit: 70 }),
+    (FpuConfig { depth: 4, div_bits: 4, input_stage: false, mul_bits: 24 }, true, false, false, false, LatencyTable { parallel: 30, u: 46, v: 69, t: 70, hit: 70 }),
     // A 5-stage FPU, 1-bit divider, forwarding (`fast` before it had the
     // input stage; an ad-hoc configuration).
-    (FpuConfig { depth: 5, div_bits: 1, input_stage: false }, true, false, false, LatencyTable { parallel: 49, u: 75, v: 78, t: 79, hit: 79 }),
+    (FpuConfig { depth: 5, div_bits: 1, input_stage: false, mul_bits: 24 }, true, false, false, false, LatencyTable { parallel: 49, u: 75, v: 78, t: 79, hit: 79 }),
     // `fast`: input stage, 5-stage FPU, 2-bit divider, forwarding, the
     // overlapped load. The V and T checks fall on one step.
-    (FpuConfig { depth: 5, div_bits: 2, input_stage: true }, true, false, true, LatencyTable { parallel: 57, u: 70, v: 74, t: 74, hit: 74 }),
+    (FpuConfig { depth: 5, div_bits: 2, input_stage: true, mul_bits: 24 }, true, false, true, false, LatencyTable { parallel: 57, u: 70, v: 74, t: 74, hit: 74 }),
 ];
 
 /// The latency per exit of configuration `cfg`: counted for a sequential
@@ -52,10 +58,14 @@ pub fn try_latency_table(cfg: &Config) -> anyhow::Result<LatencyTable> {
         Scheduling::Sequential => Ok(sequential_table(cfg)),
         Scheduling::List => LIST_CONTRACTS
             .iter()
-            .find(|(f, fwd, cmp, ovl, _)| {
-                *f == cfg.fpu && *fwd == cfg.forwarding && *cmp == cfg.comparator && *ovl == cfg.overlap_load
+            .find(|(f, fwd, cmp, ovl, regs, _)| {
+                *f == cfg.fpu
+                    && *fwd == cfg.forwarding
+                    && *cmp == cfg.comparator
+                    && *ovl == cfg.overlap_load
+                    && *regs == cfg.fewest_registers
             })
-            .map(|c| c.4)
+            .map(|c| c.5)
             .ok_or_else(|| {
                 anyhow::anyhow!(
                     "configuration `{}` ({cfg:?}) has no latency contract in the cycle model \
@@ -127,7 +137,12 @@ fn program() -> Vec<Op> {
 /// started by then is due within the 17 cycles before the next
 /// transaction's start (with forwarding and a slow divider, the division
 /// starts in the cycle the parallel test is decided).
+///
+/// The iterative product's rule (no start in the `mul_busy` cycles after a
+/// mul) holds by construction: the next operation waits for the mul's
+/// result, which comes after those cycles.
 pub fn sequential_table(cfg: &Config) -> LatencyTable {
+    assert!(cfg.fpu.latency(2) > cfg.fpu.mul_busy(), "a mul's result comes after its busy cycles");
     let hop = if cfg.forwarding { 0 } else { 1 };
     let lat = |op: Op| match op {
         Op::Add => cfg.fpu.latency(0),

@@ -114,14 +114,29 @@ pub fn fpu_header(cfg: raytri_spec::config::FpuConfig) -> String {
         "reserved  result 0x7FC00000, flags NV",
         "reserved  result 0x7FC00000, flags NV",
     ];
+    let busy = cfg.mul_busy();
+    let mul_iter = format!(
+        "a * b     iterative ({} bits a cycle): no operation in the {busy} cycles after it",
+        cfg.mul_bits
+    );
     let mut t = String::new();
     for (code, what) in ops.into_iter().enumerate() {
+        let what = if code == 2 && cfg.mul_iterative() { mul_iter.as_str() } else { what };
         let lat = cfg.latency(code as u8);
         t.push_str(&format!(
             "//   {code}     {lat:>2}       {}\n",
             what.replace("DIV", &div_interval.to_string())
         ));
     }
+    let mul_rule = if cfg.mul_iterative() {
+        format!(
+            "// No operation of any kind may start in the {busy} cycles after a mul\n\
+// starts (the iterative product reads its operands for {} cycles).\n",
+            cfg.mul_cycles()
+        )
+    } else {
+        String::new()
+    };
     format!(
         "// fpu - IEEE-754 binary32 floating-point unit (SPEC section 4).\n\
 //\n\
@@ -139,6 +154,7 @@ pub fn fpu_header(cfg: raytri_spec::config::FpuConfig) -> String {
 // ready_o is high, or later, always works. Overlapped use is allowed if no\n\
 // two results fall due in the same cycle and divisions start >= {div_interval}\n\
 // cycles apart.\n\
+{mul_rule}\
 {GENERATED}\n"
     )
 }
@@ -204,12 +220,13 @@ fn config_line(cfg: &raytri_spec::config::Config) -> String {
         return String::new();
     }
     format!(
-        "// Configuration `{}` ({}): FPU depth {}{}, divider {} bits a cycle, forwarding {}, {:?} schedule.\n{}",
+        "// Configuration `{}` ({}): FPU depth {}{}, divider {} bits a cycle{}, forwarding {}, {:?} schedule.\n{}",
         cfg.name,
         cfg.summary,
         cfg.fpu.depth,
         if cfg.fpu.input_stage { " after an input stage" } else { "" },
         cfg.fpu.div_bits,
+        if cfg.fpu.mul_iterative() { format!(", multiplier {} bits a cycle", cfg.fpu.mul_bits) } else { String::new() },
         if cfg.forwarding { "on" } else { "off" },
         cfg.scheduling,
         if cfg.overlap_load { OVERLAP } else { "" }

@@ -101,6 +101,7 @@ impl Schedule {
 
     /// Every case started as early as the FPU's overlap rules allow, in
     /// order: one a cycle where pipelined, divisions `div_interval` apart,
+    /// nothing in the `mul_busy` cycles after a mul (the iterative product),
     /// and never two results due in the same cycle, on the default FPU. For a
     /// batch of one operation this is streaming at the documented rate.
     pub fn packed(cases: &[(u8, u32, u32)]) -> Self {
@@ -114,8 +115,10 @@ impl Schedule {
         let mut due: std::collections::HashSet<u64> = Default::default();
         let mut t: u64 = 0; // start cycle of the previous issue (relative)
         let mut last_div: Option<u64> = None;
+        // First cycle a start may come in (after an iterative mul's busy cycles).
+        let mut free_from: u64 = 0;
         for &(op, a, b) in cases {
-            let mut s = t + 1;
+            let mut s = (t + 1).max(free_from);
             loop {
                 let div_ok = op != op::DIV || last_div.is_none_or(|d| s >= d + cfg.div_interval() as u64);
                 if div_ok && !due.contains(&(s + latency(op))) {
@@ -127,6 +130,9 @@ impl Schedule {
             due.insert(s + latency(op));
             if op == op::DIV {
                 last_div = Some(s);
+            }
+            if op == op::MUL {
+                free_from = s + 1 + cfg.mul_busy() as u64;
             }
             let gap = if issues.is_empty() { 1 } else { (s - t) as u32 };
             issues.push(Issue { when: When::After(gap), op, a, b });
@@ -147,7 +153,8 @@ impl Schedule {
 
     /// Checks the schedule against the FPU's overlap rules, on the timeline
     /// the documented latencies give: no two results due in one cycle, two
-    /// divisions at least `div_interval` apart, gaps in range.
+    /// divisions at least `div_interval` apart, no start in the `mul_busy`
+    /// cycles after a mul (unless a reset came between), gaps in range.
     pub fn check_legal(&self) -> Result<()> {
         for (i, is) in self.issues.iter().enumerate() {
             match is.when {
@@ -160,8 +167,12 @@ impl Schedule {
         let nominal = nominal_timeline(self);
         let mut due: HashMap<u64, usize> = HashMap::new();
         let mut last_div: Option<(u64, usize)> = None;
+        let mut busy = MulBusy::default();
         for (i, is) in self.issues.iter().enumerate() {
             let Some(s) = nominal.starts[i] else { continue };
+            if let Err(e) = busy.start(self.fpu, i, is, s) {
+                bail!("{e}");
+            }
             if nominal.cancelled[i] {
                 continue;
             }
@@ -196,6 +207,37 @@ impl Schedule {
             line.clear();
             let _ = writeln!(line, "{mode} {gap:x} {:x} {a:08x} {:08x}", is.op, is.b);
             w.write_all(line.as_bytes())?;
+        }
+        Ok(())
+    }
+}
+
+/// Rule (3) of the FPU header, for the iterative product: no operation
+/// starts in the `mul_busy` cycles after a mul's start; a reset ends them.
+#[derive(Default)]
+struct MulBusy {
+    /// The last cycle in which no operation may start, and the mul's issue.
+    until: Option<(u64, usize)>,
+}
+
+impl MulBusy {
+    /// Issue `i` (`is`) starts, or its reset begins, in cycle `cycle`.
+    fn start(&mut self, cfg: FpuConfig, i: usize, is: &Issue, cycle: u64) -> Result<(), String> {
+        if !is.is_op() {
+            self.until = None;
+            return Ok(());
+        }
+        if let Some((u, j)) = self.until {
+            if cycle <= u {
+                return Err(format!(
+                    "issue {i} starts {} cycles after mul {j}, within its {} busy cycles: rule (3) of the FPU header",
+                    cycle + cfg.mul_busy() as u64 - u,
+                    cfg.mul_busy()
+                ));
+            }
+        }
+        if is.op == op::MUL && cfg.mul_busy() > 0 {
+            self.until = Some((cycle + cfg.mul_busy() as u64, i));
         }
         Ok(())
     }
@@ -652,6 +694,7 @@ pub fn check(sched: &Schedule, log: &Log) -> Checked {
     let mut seq = Sequencer::new(sched);
     let mut due: HashMap<u64, usize> = HashMap::new();
     let mut outstanding: Vec<usize> = Vec::new();
+    let mut busy = MulBusy::default();
     let mut replay_end = None;
     for cycle in 1..=end {
         let ready = ready_at.contains_key(&cycle);
@@ -679,6 +722,9 @@ pub fn check(sched: &Schedule, log: &Log) -> Checked {
         match seq.step(cycle, ready) {
             Action::Start(i) => {
                 out.starts[i] = Some(cycle);
+                if let Err(what) = busy.start(sched.fpu, i, &sched.issues[i], cycle) {
+                    out.errors.push(ProtocolError { issue: Some(i), cycle, what: format!("schedule error: {what}") });
+                }
                 let d = cycle + sched.latency(sched.issues[i].op);
                 if let Some(j) = due.insert(d, i) {
                     out.errors.push(ProtocolError {
@@ -692,6 +738,7 @@ pub fn check(sched: &Schedule, log: &Log) -> Checked {
             Action::Reset(i) => {
                 if out.starts[i].is_none() {
                     out.starts[i] = Some(cycle);
+                    let _ = busy.start(sched.fpu, i, &sched.issues[i], cycle);
                 }
                 for &j in &outstanding {
                     out.cancelled[j] = true;

@@ -218,6 +218,7 @@ impl NativePorts {
             steps: raytri_rtl::accel::schedule_of(cfg).1.issue.len() as u64,
             latency: (0..8).map(|op| cfg.fpu.latency(op) as u64).collect(),
             div_interval: cfg.fpu.div_interval() as u64,
+            mul_busy: cfg.fpu.mul_busy() as u64,
             ..Default::default()
         });
         Ok(NativePorts { sim, monitor })
@@ -257,9 +258,12 @@ struct Invariants {
     /// The FPU's latency per operation code and its division interval.
     latency: Vec<u64>,
     div_interval: u64,
+    /// Cycles after a mul's start with no start (the iterative product).
+    mul_busy: u64,
     cycle: u64,
     due: BTreeMap<u64, u8>,
     last_div: Option<u64>,
+    last_mul: Option<u64>,
     starts: u64,
     violations: Vec<Violation>,
 }
@@ -293,6 +297,14 @@ impl Invariants {
                 }
                 self.last_div = Some(cycle);
             }
+            if let Some(m) = self.last_mul {
+                if cycle - m <= self.mul_busy {
+                    viol(format!("op {op} started {} cycles after a mul, within its {} busy cycles", cycle - m, self.mul_busy));
+                }
+            }
+            if op == 2 {
+                self.last_mul = Some(cycle);
+            }
         }
         if state == State::Run && !inp.rst {
             let m = &u.ucode;
@@ -322,6 +334,7 @@ impl Invariants {
             // The FPU is reset too: nothing it had in flight comes out.
             self.due.clear();
             self.last_div = None;
+            self.last_mul = None;
         }
         self.due.retain(|&d, _| d > cycle);
         self.cycle += 1;
@@ -333,7 +346,8 @@ impl Invariants {
 ///   in the start-strobe cycle (the sequencer is its only client, so one
 ///   unit owns it at a time by construction; this checks the FSM gates it);
 /// - the FPU's overlap rules (`rtl/fpu/fpu.rs`): no two results due in the
-///   same cycle, divisions `DIV_INTERVAL` apart;
+///   same cycle, divisions `DIV_INTERVAL` apart, no start in the
+///   `mul_busy` cycles after a mul (the iterative product);
 /// - every microcode write, check or forwarded operand of `result_o` finds
 ///   `ready_o` high (the value is the fresh result the schedule expects);
 /// - `pc` is 0 outside `Run` and within the program in `Run`; the word

@@ -39,7 +39,20 @@ pub struct FpuConfig {
     /// Every operation, compare included, takes one cycle more; the division
     /// interval is the same.
     pub input_stage: bool,
+    /// Multiplier bits the significand product retires per cycle:
+    /// [`MUL_FULL`] (24, the whole 24 × 24-bit product in one cycle, in S1
+    /// or split over S1 and S1b, pipelined) or 4 (an iterative radix-16
+    /// shift-add multiplier in S1, 6 cycles a product, depth 3 only). While
+    /// an iterative product runs, the FPU's S1 registers hold its operands,
+    /// so no operation at all may start ([`Self::mul_busy`]).
+    pub mul_bits: u32,
 }
+
+/// [`FpuConfig::mul_bits`] of the one-cycle (pipelined) product.
+pub const MUL_FULL: u32 = 24;
+
+/// Significand bits of a product's operands.
+pub const SIG_BITS: u32 = 24;
 
 impl FpuConfig {
     /// Cycles the divider iterates for one quotient.
@@ -47,12 +60,35 @@ impl FpuConfig {
         QUOTIENT_BITS / self.div_bits
     }
 
+    /// Cycles the significand product of one mul takes in S1: 1 for the
+    /// one-cycle product, 24 / `mul_bits` for the iterative one.
+    pub const fn mul_cycles(&self) -> u32 {
+        SIG_BITS / self.mul_bits
+    }
+
+    /// The product is iterative ([`Self::mul_bits`] < [`MUL_FULL`]).
+    pub const fn mul_iterative(&self) -> bool {
+        self.mul_bits < MUL_FULL
+    }
+
+    /// Cycles after a mul's start in which no operation (of any kind) may
+    /// start: with a mul started in cycle c, the next start comes in cycle
+    /// c + 1 + `mul_busy` or later. 0 for the pipelined product; for the
+    /// iterative one the cycles its operands must stay in the S1 registers
+    /// after they were loaded: `mul_cycles − 1`.
+    pub const fn mul_busy(&self) -> u32 {
+        self.mul_cycles() - 1
+    }
+
     /// Latency in cycles of FPU operation `op` (SPEC §4 codes: 0 add, 1 sub,
     /// 2 mul, 3 div, 4 compare, 5‥7 reserved): `start_i` in cycle c,
     /// `ready_o` in cycle c + latency.
     pub const fn latency(&self, op: u8) -> u32 {
         let core = match op {
-            0..=2 => self.depth,
+            0 | 1 => self.depth,
+            // S0, the product's cycles in S1, the stages after S1, the
+            // output register (the one-cycle product: `depth`).
+            2 => self.mul_cycles() + self.depth - 1,
             // S0, the divider's cycles (its last stands in for S1), the
             // stages after S1, the output register.
             3 => self.div_cycles() + self.depth - 1,
@@ -73,9 +109,10 @@ impl FpuConfig {
     }
 
     /// A short name for file and test names: `d5-b2`, `-in` appended with
-    /// the input stage.
+    /// the input stage, `-m4` with an iterative product of 4 bits a cycle.
     pub fn tag(&self) -> String {
-        format!("d{}-b{}{}", self.depth, self.div_bits, if self.input_stage { "-in" } else { "" })
+        let mul = if self.mul_iterative() { format!("-m{}", self.mul_bits) } else { String::new() };
+        format!("d{}-b{}{}{mul}", self.depth, self.div_bits, if self.input_stage { "-in" } else { "" })
     }
 
     /// Minimum distance between the starts of two divisions: the divider
@@ -110,28 +147,34 @@ pub struct Config {
     /// instead of 16 + latency. A host that keeps to SPEC §3 (no words while
     /// the unit computes) sees no difference.
     pub overlap_load: bool,
+    /// The list schedule's search (`rtl/accel/schedule.rs`) takes the
+    /// schedule that needs the fewest registers, then the shortest, instead
+    /// of the shortest: fewer registers in the register file, for area.
+    pub fewest_registers: bool,
 }
 
 /// Today's design: a 3-stage FPU, a 2-bits-a-cycle divider, forwarding on.
 pub const DEFAULT: Config = Config {
     name: "default",
     summary: "3-stage FPU, 2-bit divider, forwarding, list schedule",
-    fpu: FpuConfig { depth: 3, div_bits: 2, input_stage: false },
+    fpu: FpuConfig { depth: 3, div_bits: 2, input_stage: false, mul_bits: MUL_FULL },
     forwarding: true,
     scheduling: Scheduling::List,
     comparator: false,
     overlap_load: false,
+    fewest_registers: false,
 };
 
 /// Least area.
 pub const SMALL: Config = Config {
     name: "small",
-    summary: "least area: 1-bit divider, no forwarding",
-    fpu: FpuConfig { depth: 3, div_bits: 1, input_stage: false },
+    summary: "least area: 1-bit divider, 4-bit iterative multiplier, no forwarding",
+    fpu: FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 4 },
     forwarding: false,
     scheduling: Scheduling::List,
     comparator: false,
     overlap_load: false,
+    fewest_registers: true,
 };
 
 /// Highest throughput. The 5-stage FPU (product, add and rounding split)
@@ -147,11 +190,12 @@ pub const SMALL: Config = Config {
 pub const FAST: Config = Config {
     name: "fast",
     summary: "highest throughput: input stage + 5-stage FPU (split product, add and rounding), 2-bit divider, forwarding, overlapped load",
-    fpu: FpuConfig { depth: 5, div_bits: 2, input_stage: true },
+    fpu: FpuConfig { depth: 5, div_bits: 2, input_stage: true, mul_bits: MUL_FULL },
     forwarding: true,
     scheduling: Scheduling::List,
     comparator: false,
     overlap_load: true,
+    fewest_registers: false,
 };
 
 /// The thesis' sequential schedule on today's FPU: the baseline that shows
@@ -159,11 +203,12 @@ pub const FAST: Config = Config {
 pub const THESIS: Config = Config {
     name: "thesis",
     summary: "the thesis' schedule: one FPU operation at a time, program order",
-    fpu: FpuConfig { depth: 3, div_bits: 2, input_stage: false },
+    fpu: FpuConfig { depth: 3, div_bits: 2, input_stage: false, mul_bits: MUL_FULL },
     forwarding: false,
     scheduling: Scheduling::Sequential,
     comparator: false,
     overlap_load: false,
+    fewest_registers: false,
 };
 
 /// Every preset, `default` first.
@@ -208,18 +253,26 @@ mod tests {
     #[test]
     fn latencies_follow_depth_and_divider() {
         // Depth 4 with a 4-bit divider (fast): 7 divider cycles + 3.
-        let f = FpuConfig { depth: 4, div_bits: 4, input_stage: false };
+        let f = FpuConfig { depth: 4, div_bits: 4, input_stage: false, mul_bits: MUL_FULL };
         assert_eq!(f.latencies(), [4, 4, 4, 10, 1, 1, 1, 1]);
         assert_eq!(f.div_interval(), 7);
         // Depth 3 with a 1-bit divider (small): 28 divider cycles + 2.
-        let s = FpuConfig { depth: 3, div_bits: 1, input_stage: false };
+        let s = FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: MUL_FULL };
         assert_eq!(s.latencies(), [3, 3, 3, 30, 1, 1, 1, 1]);
         assert_eq!(s.div_interval(), 28);
         assert_eq!(FpuConfig::default(), DEFAULT.fpu);
         // The input stage adds a cycle to every operation, not to the interval.
-        let i = FpuConfig { depth: 5, div_bits: 2, input_stage: true };
+        let i = FpuConfig { depth: 5, div_bits: 2, input_stage: true, mul_bits: MUL_FULL };
         assert_eq!(i.latencies(), [6, 6, 6, 19, 2, 2, 2, 2]);
         assert_eq!(i.div_interval(), 14);
+        // The pipelined product: no busy cycles.
+        assert!(PRESETS.iter().all(|c| c.fpu.mul_busy() == 0 || c.fpu.mul_iterative()));
+        assert_eq!(DEFAULT.fpu.mul_busy(), 0);
+        // The iterative product, 4 bits a cycle: 6 cycles in S1 + S2 + the
+        // output register; nothing starts in the 5 cycles after a mul.
+        let m = FpuConfig { mul_bits: 4, ..s };
+        assert_eq!(m.latencies(), [3, 3, 8, 30, 1, 1, 1, 1]);
+        assert_eq!((m.mul_cycles(), m.mul_busy(), m.tag().as_str()), (6, 5, "d3-b1-m4"));
     }
 
     #[test]

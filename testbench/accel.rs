@@ -228,7 +228,7 @@ fn latency_table_is_the_schedule() {
         }
         println!("{} ({:?}): latency per exit {:?}", cfg.name, cfg, cycle::latency_table(&cfg));
     }
-    assert_eq!(cycle::latency_table(&DEFAULT), cycle::LIST_CONTRACTS[0].4, "the default design's contract");
+    assert_eq!(cycle::latency_table(&DEFAULT), cycle::LIST_CONTRACTS[0].5, "the default design's contract");
 }
 
 /// Configurations beside the presets that the tests verify: the default

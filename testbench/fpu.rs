@@ -108,6 +108,18 @@ fn directed_schedule_on(cfg: FpuConfig) -> Schedule {
         rst(cfg.latency(op::DIV), 1),
         op(When::AfterReady(0), op::ADD, three, three),
     ]);
+    if cfg.mul_iterative() {
+        // The iterative product cut in its busy cycles, then one started
+        // right after the reset, then one started as soon as rule (3) allows
+        // after another.
+        s.issues.extend([
+            op(When::AfterReady(0), op::MUL, three, one),
+            rst(3, 1),
+            op(When::AfterReady(0), op::MUL, 0x3FAA_AAAB, 0x4055_5555),
+            op(When::After(1 + cfg.mul_busy()), op::MUL, 0x0080_0001, 0x3F7F_FFFF),
+            op(When::After(1 + cfg.mul_busy()), op::CMP, one, three),
+        ]);
+    }
     s
 }
 
@@ -184,15 +196,18 @@ per_backend!(directed, "directed", directed_schedule());
 /// `small` depth 3 / 1 bit, `fast` the input stage and depth 5 / 2 bits),
 /// depth 5 with the 1-bit and the 2-bit divider, depth 4 with the 4-bit and
 /// the 2-bit divider, and the input stage on the 3-stage FPU: every depth,
-/// every divider width, and the input stage with both output stages.
-const OTHER_FPUS: [FpuConfig; 7] = [
-    FpuConfig { depth: 3, div_bits: 1, input_stage: false },
-    FpuConfig { depth: 4, div_bits: 4, input_stage: false },
-    FpuConfig { depth: 4, div_bits: 2, input_stage: false },
-    FpuConfig { depth: 5, div_bits: 2, input_stage: false },
-    FpuConfig { depth: 5, div_bits: 1, input_stage: false },
-    FpuConfig { depth: 5, div_bits: 2, input_stage: true },
-    FpuConfig { depth: 3, div_bits: 1, input_stage: true },
+/// every divider width, and the input stage with both output stages; and
+/// the 3-stage FPU with the iterative product (4 bits a cycle) and the
+/// 1-bit divider (`small`).
+const OTHER_FPUS: [FpuConfig; 8] = [
+    FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 24 },
+    FpuConfig { depth: 4, div_bits: 4, input_stage: false, mul_bits: 24 },
+    FpuConfig { depth: 4, div_bits: 2, input_stage: false, mul_bits: 24 },
+    FpuConfig { depth: 5, div_bits: 2, input_stage: false, mul_bits: 24 },
+    FpuConfig { depth: 5, div_bits: 1, input_stage: false, mul_bits: 24 },
+    FpuConfig { depth: 5, div_bits: 2, input_stage: true, mul_bits: 24 },
+    FpuConfig { depth: 3, div_bits: 1, input_stage: true, mul_bits: 24 },
+    FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 4 },
 ];
 /// Random cases per op for each other configuration (the default runs
 /// [`RANDOM_PER_OP`]).
@@ -245,6 +260,7 @@ per_config!(configs_d5_b2, OTHER_FPUS[3]);
 per_config!(configs_d5_b1, OTHER_FPUS[4]);
 per_config!(configs_in_d5_b2, OTHER_FPUS[5]);
 per_config!(configs_in_d3_b1, OTHER_FPUS[6]);
+per_config!(configs_d3_b1_m4, OTHER_FPUS[7]);
 
 #[test]
 fn grid_is_testfloat_level1_sized() {
@@ -417,8 +433,25 @@ fn packed_schedules_stream_at_documented_rates() {
         let s = Schedule::packed_on(cfg, &[(op::DIV, 0, 0); 10]);
         assert!(s.issues[1..].iter().all(|i| i.when == When::After(cfg.div_interval())), "{cfg:?}");
         let s = Schedule::packed_on(cfg, &[(op::MUL, 0, 0); 10]);
-        assert!(s.issues.iter().all(|i| i.when == When::After(1)), "{cfg:?}");
+        // Pipelined, one a cycle; iterative, after each one's busy cycles.
+        assert!(s.issues[1..].iter().all(|i| i.when == When::After(1 + cfg.mul_busy())), "{cfg:?}");
+        s.check_legal().unwrap();
     }
+    // The iterative product: nothing starts in a mul's busy cycles, and a
+    // schedule that starts something there is refused.
+    let m4 = OTHER_FPUS[7];
+    assert_eq!(m4.mul_busy(), 5);
+    let s = Schedule::packed_on(m4, &[(op::MUL, 0, 0), (op::CMP, 0, 0), (op::ADD, 0, 0)]);
+    assert_eq!(s.issues.iter().map(|i| i.when).collect::<Vec<_>>(), [When::After(1), When::After(6), When::After(1)]);
+    s.check_legal().unwrap();
+    let early = Schedule {
+        issues: vec![
+            Issue { when: When::AfterReady(0), op: op::MUL, a: 0, b: 0 },
+            Issue { when: When::After(5), op: op::ADD, a: 0, b: 0 },
+        ],
+        fpu: m4,
+    };
+    assert!(early.check_legal().unwrap_err().to_string().contains("rule (3)"));
     // Mixed: add in cycle 1 (due 4), compare in 2 (due 3); a compare in 3
     // would be due with the add, so it waits until 4.
     let s = Schedule::packed(&[(op::ADD, 0, 0), (op::CMP, 0, 0), (op::CMP, 0, 0)]);

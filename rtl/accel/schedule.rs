@@ -14,6 +14,9 @@
 //!   result on `result_o` at step `c + L` (L from `FpuConfig::latency`);
 //! - no two results due in the same step; a div ≥ `div_interval()` steps
 //!   after another (there is only one here);
+//! - no start at all in the `mul_busy()` steps after a mul (the iterative
+//!   product holds its operands in the FPU's S1 registers; 0 for the
+//!   pipelined one);
 //! - an operand is read from the register file from the step after its
 //!   result was due, or taken straight off `result_o` (forwarding, if the
 //!   configuration has it) in the step it is due;
@@ -101,9 +104,20 @@ pub fn schedule(prog: &Program, cfg: &Config) -> Schedule {
     let lat: Vec<u32> = prog.ops.iter().map(|o| o.op.latency(&cfg.fpu)).collect();
     let hop = if cfg.forwarding { 0 } else { 1 };
     let issue = match cfg.scheduling {
-        Scheduling::List => list_issue(prog, &lat, hop, cfg.fpu.div_interval(), next_start(cfg)),
+        Scheduling::List => list_issue(prog, &lat, cfg),
         Scheduling::Sequential => sequential_issue(&lat, hop),
     };
+    // Rule (3) of the FPU: the list schedule places by it; the sequential
+    // one keeps it since each operation waits for the previous result, due
+    // after the product's busy steps (`latency(mul) > mul_busy`).
+    let busy = cfg.fpu.mul_busy();
+    for (i, o) in prog.ops.iter().enumerate() {
+        if o.op == FpuOp::Mul {
+            if let Some(j) = (0..n).find(|&j| issue[j] > issue[i] && issue[j] <= issue[i] + busy) {
+                panic!("configuration `{}`: {} starts in the busy steps of mul {}", cfg.name, prog.ops[j].name, o.name);
+            }
+        }
+    }
     let due: Vec<u32> = (0..n).map(|i| issue[i] + lat[i]).collect();
 
     let e = exit_steps(prog, &issue, &lat, next_start(cfg));
@@ -114,45 +128,8 @@ pub fn schedule(prog: &Program, cfg: &Config) -> Schedule {
     exit_step.insert(ExitKind::Hit, e[3]);
     let last = e[3];
 
-    // Last read of each value (the register file is read in the issue step).
     let t_op = prog.t;
-    let mut last_read: Vec<Option<u32>> = vec![None; n];
-    let mut input_last_read = [0u32; 15];
-    for i in 0..n {
-        let o = &prog.ops[i];
-        for s in [o.a, o.b] {
-            match s {
-                Src::Op(p) if issue[i] > due[p] => {
-                    last_read[p] = Some(last_read[p].map_or(issue[i], |x: u32| x.max(issue[i])));
-                }
-                Src::Input(k) => {
-                    input_last_read[k as usize] = input_last_read[k as usize].max(issue[i]);
-                }
-                _ => {}
-            }
-        }
-    }
-    last_read[t_op] = Some(last);
-
-    // Register allocation: a register is free for a value due at step d (and
-    // written at the end of d) if its previous value was last read at ≤ d.
-    let mut free_at = [0u32; NUM_REGS];
-    for (k, &r) in input_last_read.iter().enumerate() {
-        free_at[k] = r;
-    }
-    let mut reg_of: Vec<Option<u8>> = vec![None; n];
-    let mut order: Vec<usize> = (0..n).filter(|&i| last_read[i].is_some()).collect();
-    order.sort_by_key(|&i| due[i]);
-    let mut regs_used = 15;
-    for i in order {
-        let r = (0..NUM_REGS)
-            .filter(|&r| r >= 15 || free_at[r] <= due[i])
-            .find(|&r| free_at[r] <= due[i] && (r < regs_used || r == regs_used))
-            .expect("out of registers");
-        regs_used = regs_used.max(r + 1);
-        reg_of[i] = Some(r as u8);
-        free_at[r] = last_read[i].unwrap();
-    }
+    let (reg_of, regs_used) = allocate(prog, &issue, &due, last);
 
     let operand = |s: Src, at: u32, abs: bool| -> (Operand, bool) {
         let o = match s {
@@ -203,14 +180,70 @@ pub fn schedule(prog: &Program, cfg: &Config) -> Schedule {
     }
 }
 
-/// The list schedule: the issue step of every operation of `prog` (latencies
-/// `lat`; `hop` 0 with forwarding, else 1; divisions `div_interval` apart;
-/// the next transaction's step 0 `next` steps after an exit).
+/// Register allocation of the schedule `issue` (results due at `due`, the
+/// hit decided at step `last`): each value kept in a register from the end
+/// of its due step to its last read (the register file is read in the
+/// issue step; a value only forwarded needs none; `t` is read at `last`),
+/// the 15 inputs in registers 0‥14 until their last reads. A register is
+/// free for a value due at step d (written at the end of d) if its previous
+/// value was last read at ≤ d; values take the lowest free register in the
+/// order they are due, which for such intervals uses the fewest registers.
+/// Returns each operation's register and the registers used (inputs
+/// included).
+fn allocate(prog: &Program, issue: &[u32], due: &[u32], last: u32) -> (Vec<Option<u8>>, usize) {
+    let n = prog.ops.len();
+    let mut last_read: Vec<Option<u32>> = vec![None; n];
+    let mut input_last_read = [0u32; 15];
+    for i in 0..n {
+        let o = &prog.ops[i];
+        for s in [o.a, o.b] {
+            match s {
+                Src::Op(p) if issue[i] > due[p] => {
+                    last_read[p] = Some(last_read[p].map_or(issue[i], |x: u32| x.max(issue[i])));
+                }
+                Src::Input(k) => {
+                    input_last_read[k as usize] = input_last_read[k as usize].max(issue[i]);
+                }
+                _ => {}
+            }
+        }
+    }
+    last_read[prog.t] = Some(last);
+
+    let mut free_at = [0u32; NUM_REGS];
+    for (k, &r) in input_last_read.iter().enumerate() {
+        free_at[k] = r;
+    }
+    let mut reg_of: Vec<Option<u8>> = vec![None; n];
+    let mut order: Vec<usize> = (0..n).filter(|&i| last_read[i].is_some()).collect();
+    order.sort_by_key(|&i| due[i]);
+    let mut regs_used = 15;
+    for i in order {
+        let r = (0..NUM_REGS)
+            .filter(|&r| r >= 15 || free_at[r] <= due[i])
+            .find(|&r| free_at[r] <= due[i] && (r < regs_used || r == regs_used))
+            .expect("out of registers");
+        regs_used = regs_used.max(r + 1);
+        reg_of[i] = Some(r as u8);
+        free_at[r] = last_read[i].unwrap();
+    }
+    (reg_of, regs_used)
+}
+
+/// The list schedule of `prog` on configuration `cfg`: the issue step of
+/// every operation (latencies `lat`; results through the register file
+/// one step later without forwarding; divisions `div_interval` apart; no
+/// start in the `mul_busy` steps after a mul; the next transaction's step
+/// 0 [`next_start`] steps after an exit).
 ///
 /// Operations are placed one at a time, each at its earliest legal step, in
 /// priority order (see the module's header), over a deterministic search
-/// of priority orders.
-pub fn list_issue(prog: &Program, lat: &[u32], hop: u32, div_interval: u32, next: u32) -> Vec<u32> {
+/// of priority orders. With `Config::fewest_registers` the search prefers
+/// the schedule needing the fewest registers ([`allocate`]), then the
+/// shortest.
+pub fn list_issue(prog: &Program, lat: &[u32], cfg: &Config) -> Vec<u32> {
+    let hop = if cfg.forwarding { 0 } else { 1 };
+    let (div_interval, mul_busy, next) = (cfg.fpu.div_interval(), cfg.fpu.mul_busy(), next_start(cfg));
     let n = prog.ops.len();
     let mut consumers: Vec<Vec<usize>> = vec![vec![]; n];
     for (i, o) in prog.ops.iter().enumerate() {
@@ -240,13 +273,20 @@ pub fn list_issue(prog: &Program, lat: &[u32], hop: u32, div_interval: u32, next
     // height), then deterministic random perturbations of them. Each order
     // is placed greedily; the best by (sum of the four exit steps, hit step,
     // first exit, U exit) wins — misses at U and V are the common case when
-    // rendering, so their latency counts as much as the worst case's.
-    let placer = Placer { prog, lat, hop, div_interval };
-    let mut best: Option<(Vec<u32>, [u32; 4])> = None;
+    // rendering, so their latency counts as much as the worst case's. With
+    // `fewest_registers`, the registers the schedule needs come first.
+    let placer = Placer { prog, lat, hop, div_interval, mul_busy };
+    let mut best: Option<(Vec<u32>, [u32; 5])> = None;
     let mut consider = |keys: &[i64]| {
         let issue = placer.place(&topological(keys, prog));
         let e = exit_steps(prog, &issue, lat, next);
-        let score = [e.iter().sum(), e[3], e[0], e[1]];
+        let regs = if cfg.fewest_registers {
+            let due: Vec<u32> = (0..n).map(|i| issue[i] + lat[i]).collect();
+            allocate(prog, &issue, &due, e[3]).1 as u32
+        } else {
+            0
+        };
+        let score = [regs, e.iter().sum(), e[3], e[0], e[1]];
         if best.as_ref().map_or(true, |(_, b)| score < *b) {
             best = Some((issue, score));
         }
@@ -343,12 +383,16 @@ struct Placer<'a> {
     lat: &'a [u32],
     hop: u32,
     div_interval: u32,
+    /// Steps after a mul's start with no start (the iterative product).
+    mul_busy: u32,
 }
 
 impl Placer<'_> {
     /// Places the operations in `order`, each at the first step where its
-    /// operands are ready, the issue slot is free, its result slot is free
-    /// and (for a div) the divider is free. Returns the issue steps.
+    /// operands are ready, the issue slot is free, its result slot is free,
+    /// (for a div) the divider is free, and no mul's busy steps cover it
+    /// (for a mul: none of its own busy steps has a start). Returns the
+    /// issue steps.
     fn place(&self, order: &[usize]) -> Vec<u32> {
         let n = order.len();
         let mut issue: Vec<Option<u32>> = vec![None; n];
@@ -375,13 +419,21 @@ impl Placer<'_> {
             loop {
                 let div_ok = o.op != FpuOp::Div
                     || divs.iter().all(|&d| t.abs_diff(d) >= self.div_interval);
-                if !taken(&issue_taken, t) && !taken(&due_taken, t + self.lat[i]) && div_ok {
+                // A mul's busy steps are taken issue slots (below), so a
+                // mul needs its own busy steps free of starts.
+                let busy_ok = o.op != FpuOp::Mul || (1..=self.mul_busy).all(|k| !taken(&issue_taken, t + k));
+                if !taken(&issue_taken, t) && !taken(&due_taken, t + self.lat[i]) && div_ok && busy_ok {
                     break;
                 }
                 t += 1;
             }
             issue[i] = Some(t);
             take(&mut issue_taken, t);
+            if o.op == FpuOp::Mul {
+                for k in 1..=self.mul_busy {
+                    take(&mut issue_taken, t + k);
+                }
+            }
             take(&mut due_taken, t + self.lat[i]);
             if o.op == FpuOp::Div {
                 divs.push(t);
@@ -517,6 +569,14 @@ mod tests {
             }
             for w in divs.windows(2) {
                 assert!(w[1] - w[0] >= f.div_interval(), "{cfg:?}: divisions too close");
+            }
+            // No start in a mul's busy steps (the iterative product).
+            for (i, &c) in s.issue_step.iter().enumerate() {
+                if p.ops[i].op == FpuOp::Mul {
+                    for (j, &d) in s.issue_step.iter().enumerate() {
+                        assert!(d <= c || d > c + f.mul_busy(), "{cfg:?}: {} in the busy steps of {}", p.ops[j].name, p.ops[i].name);
+                    }
+                }
             }
             // Nothing started by an exit's step is due after the next
             // transaction's step 0.

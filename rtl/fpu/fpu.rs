@@ -14,7 +14,7 @@
 //! |--------|-----------|----------------|--------------------|-------------------------|
 //! | 0      | a + b     | D              | 3                  | every cycle (pipelined) |
 //! | 1      | a − b     | D              | 3                  | every cycle (pipelined) |
-//! | 2      | a × b     | D              | 3                  | every cycle (pipelined) |
+//! | 2      | a × b     | D (iterative: 24 / m + D − 1 = 8) | 3   | every cycle (pipelined); iterative (m = 4): no operation in the 5 cycles after it |
 //! | 3      | a / b     | 28 / k + D − 1 | 16                 | iterative: the next div ≥ 28 / k cycles after this one (14 by default); other ops meanwhile |
 //! | 4      | compare   | 1              | 1                  | every cycle |
 //! | 5‥7    | reserved  | 1              | 1                  | result qNaN, flags NV |
@@ -30,7 +30,13 @@
 //! provided (1) no two results fall due in the same cycle (cycle c + L of
 //! each), and (2) a div starts ≥ `div_interval` cycles after the previous
 //! div. Breaking (1) loses one of the results (priority: add/sub/mul, then
-//! div, then compare); testbenches check both rules every cycle.
+//! div, then compare); testbenches check both rules every cycle. With the
+//! iterative product (`FpuConfig::mul_bits` = 4, `mul_iter.rs`, depth 3
+//! only) there is a rule (3): no operation of any kind starts in the
+//! `mul_busy` = 24 / 4 − 1 = 5 cycles after a mul started, since the
+//! product reads its operands from the S1 registers for its 6 cycles; it
+//! replaces `MulCore` in S1 and hands its result to S2 in its last cycle,
+//! as the divider does (piece 7).
 //!
 //! Pipeline (one stage a cycle), depth 3:
 //!
@@ -71,6 +77,7 @@ use super::addsub::{AddCore, AddSum};
 use super::compare::Compare;
 use super::divide::Divider;
 use super::mul::MulCore;
+use super::mul_iter::MulIter;
 use super::mul_split::{MulProducts, MulSum};
 use super::parts::{self, connect_dffs, Opt};
 use super::round::Round;
@@ -130,6 +137,8 @@ pub struct Fpu {
     add: AddCore,
     /// The product in S1 (depth 3).
     mul: Opt<MulCore>,
+    /// The iterative product in S1 (depth 3 with `mul_bits` 4, `mul_iter.rs`).
+    muli: Opt<MulIter>,
     div: Divider,
     round: Round,
     prep0: RoundPrep,
@@ -237,7 +246,17 @@ impl Fpu {
     /// without the input stage.
     pub fn new(cfg: FpuConfig) -> Fpu {
         assert!(matches!(cfg.depth, 3..=5), "the FPU pipeline is 3, 4 or 5 stages deep, not {}", cfg.depth);
+        assert!(
+            matches!(cfg.mul_bits, 4 | raytri_spec::config::MUL_FULL),
+            "the product retires 4 or 24 multiplier bits a cycle, not {}",
+            cfg.mul_bits
+        );
+        assert!(
+            !cfg.mul_iterative() || (cfg.depth == 3 && !cfg.input_stage),
+            "the iterative product is built for the 3-stage FPU without the input stage"
+        );
         let deep = cfg.depth >= 4;
+        let iter = cfg.mul_iterative();
         Fpu {
             clk: Default::default(),
             rst: Default::default(),
@@ -253,7 +272,8 @@ impl Fpu {
             cmp: Default::default(),
             special: Default::default(),
             add: if deep { AddCore::aligner() } else { AddCore::default() },
-            mul: Opt::when(!deep),
+            mul: Opt::when(!deep && !iter),
+            muli: if iter { Opt::some(MulIter::new(cfg)) } else { Opt::none() },
             div: Divider::new(cfg),
             round: Round::new(cfg.depth),
             prep0: Default::default(),
@@ -359,6 +379,7 @@ impl Fpu {
     fn pieces(&self) -> Vec<usize> {
         let input = if self._cfg.input_stage { 31 } else { 30 };
         let core: &[usize] = match self._cfg.depth {
+            3 if self._cfg.mul_iterative() => &[0, 6, 2, 20, 21, 7, 4, 5],
             3 => &[0, 1, 2, 20, 21, 3, 4, 5],
             4 => &[0, 11, 2, 21, 13, 4, 5],
             _ => &[0, 11, 2, 21, 13, 4, 16, 15],
@@ -377,7 +398,7 @@ impl Default for Fpu {
 /// Runs, connects or emits piece `k` of the block (see `parts.rs`).
 macro_rules! fpu_piece {
     ($self:ident, $k:expr, $f:ident) => {
-        parts::piece!(Fpu, [0, 1, 2, 3, 4, 5, 11, 13, 15, 16, 20, 21, 30, 31], $self, $k, $f)
+        parts::piece!(Fpu, [0, 1, 2, 3, 4, 5, 6, 7, 11, 13, 15, 16, 20, 21, 30, 31], $self, $k, $f)
     };
 }
 
@@ -538,6 +559,24 @@ macro_rules! mul_operands {
 mul_operands!(1, mul);
 mul_operands!(11, mulp);
 
+// Piece 6 (the iterative product): its clock, reset, start and operands.
+// The operands stay in the S1 registers while it runs: no operation starts
+// meanwhile (`FpuConfig::mul_busy`, rule (3) of the header).
+impl parts::Part<6> for Fpu {
+    #[hdl_gen]
+    fn update(&mut self) {
+        self.muli.clk.next = self.clk.val();
+        self.muli.rst.next = self.rst.val();
+        self.muli.start_i.next = self.s1_valid.q.val() & (self.s1_op.q.val() == 2);
+        self.muli.a_sign_i.next = self.s1_a_sign.q.val();
+        self.muli.a_exp_i.next = self.s1_a_exp.q.val();
+        self.muli.a_sig_i.next = self.s1_a_sig.q.val();
+        self.muli.b_sign_i.next = self.s1_b_sign.q.val();
+        self.muli.b_exp_i.next = self.s1_b_exp.q.val();
+        self.muli.b_sig_i.next = self.s1_b_sig.q.val();
+    }
+}
+
 // Pieces 2, 20 (depth 3), 21: the divider's start and operands (at depth 4
 // and 5 its significands come a cycle earlier, piece 13).
 impl parts::Part<2> for Fpu {
@@ -586,6 +625,42 @@ impl parts::Part<3> for Fpu {
                 self.s2_exp_in.next = self.add.exp_o.val();
                 self.s2_sig.d.next = self.add.sig_o.val();
             }
+        } else if self.div.done_o.val() {
+            self.s2_valid.d.next = true;
+            self.s2_sp.d.next = self.div.sp_o.val();
+            self.s2_sp_bits.d.next = self.div.sp_bits_o.val();
+            self.s2_sp_flags.d.next = self.div.sp_flags_o.val();
+            self.s2_sign.d.next = self.div.sign_o.val();
+            self.s2_exp_in.next = self.div.exp_o.val();
+            self.s2_sig.d.next = self.div.sig_o.val();
+        }
+    }
+}
+
+// Piece 7 (depth 3, the iterative product): S1 → S2, from the add core in
+// the cycle after an add/sub started, or the product or the divider in
+// their last cycle. A mul's special case is still in the S1 registers then.
+impl parts::Part<7> for Fpu {
+    #[hdl_gen]
+    fn update(&mut self) {
+        self.s2_valid.d.next = false;
+        self.s2_exp_in.next = self.s2_exp.q.val();
+        if self.s1_valid.q.val() & (self.s1_op.q.val() < 2) {
+            self.s2_valid.d.next = true;
+            self.s2_sp.d.next = self.s1_sp.q.val();
+            self.s2_sp_bits.d.next = self.s1_sp_bits.q.val();
+            self.s2_sp_flags.d.next = self.s1_sp_flags.q.val();
+            self.s2_sign.d.next = self.add.sign_o.val();
+            self.s2_exp_in.next = self.add.exp_o.val();
+            self.s2_sig.d.next = self.add.sig_o.val();
+        } else if self.muli.done_o.val() {
+            self.s2_valid.d.next = true;
+            self.s2_sp.d.next = self.s1_sp.q.val();
+            self.s2_sp_bits.d.next = self.s1_sp_bits.q.val();
+            self.s2_sp_flags.d.next = self.s1_sp_flags.q.val();
+            self.s2_sign.d.next = self.muli.sign_o.val();
+            self.s2_exp_in.next = self.muli.exp_o.val();
+            self.s2_sig.d.next = self.muli.sig_o.val();
         } else if self.div.done_o.val() {
             self.s2_valid.d.next = true;
             self.s2_sp.d.next = self.div.sp_o.val();

@@ -3,7 +3,8 @@
 //! `fpu.rs` is the top (Verilog module `fpu`) and documents ports, latencies
 //! and handshake; the parts in pipeline order are `unpack.rs` (with
 //! `normalize.rs`), `special.rs`, `compare.rs`, `addsub.rs`, `mul.rs`,
-//! `mul_split.rs` (the 4-stage FPU's product), `divide.rs` and the shared
+//! `mul_split.rs` (the 4-stage FPU's product), `mul_iter.rs` (the iterative
+//! product), `divide.rs` and the shared
 //! `round.rs` (with `round_prep.rs`); `parts.rs` is how one block type builds
 //! each configuration's circuit.
 pub mod addsub;
@@ -12,6 +13,7 @@ pub mod divide;
 pub mod fpu;
 pub mod mul;
 pub mod mul_split;
+pub mod mul_iter;
 pub mod normalize;
 pub mod parts;
 pub mod round;

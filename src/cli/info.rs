@@ -34,6 +34,11 @@ pub fn run(a: Args) -> Result<()> {
         if f.input_stage { "on (start_i, op_i, a_i, b_i registered; every operation one cycle more)" } else { "off" }
     );
     println!("  divider                  {} quotient bits a cycle ({} cycles a division)", f.div_bits, f.div_cycles());
+    if f.mul_iterative() {
+        println!("  multiplier               {} bits a cycle, iterative ({} cycles a product)", f.mul_bits, f.mul_cycles());
+    } else {
+        println!("  multiplier               the whole 24 x 24-bit product at once (pipelined)");
+    }
     println!("  forwarding               {}", if cfg.forwarding { "on (result_o straight to an operand)" } else { "off (results through the register file)" });
     println!(
         "  scheduling               {}",
@@ -61,6 +66,7 @@ pub fn run(a: Args) -> Result<()> {
         let (what, rate) = match code {
             0 => ("a + b", "every cycle (pipelined)".to_string()),
             1 => ("a - b", "every cycle (pipelined)".to_string()),
+            2 if f.mul_iterative() => ("a * b", format!("iterative: no operation in the {} cycles after it", f.mul_busy())),
             2 => ("a * b", "every cycle (pipelined)".to_string()),
             3 => ("a / b", format!("iterative: next div >= {div_interval} cycles later; other ops meanwhile")),
             4 => ("compare", "every cycle".to_string()),
@@ -73,6 +79,9 @@ pub fn run(a: Args) -> Result<()> {
     println!("held until the next result. Simple protocol (always works): start in the cycle");
     println!("ready_o is high or later. Overlapping is allowed if (1) no two results fall due in");
     println!("the same cycle and (2) divisions start >= {div_interval} cycles apart.");
+    if f.mul_iterative() {
+        println!("(3) No operation of any kind starts in the {} cycles after a mul starts.", f.mul_busy());
+    }
     println!();
     let (s, m) = raytri_rtl::accel::schedule_of(&cfg);
     let model = raytri_golden::cycle::try_latency_table(&cfg);

@@ -616,10 +616,11 @@ pub fn expected(reqs: &[Request], lat: &LatencyTable) -> Vec<Response> {
 
 fn parameters(c: &Config) -> String {
     format!(
-        "{}FPU depth {}, divider {} bit(s)/cycle, forwarding {}, {} schedule, comparator {}{}",
+        "{}FPU depth {}, divider {} bit(s)/cycle{}, forwarding {}, {} schedule, comparator {}{}",
         if c.fpu.input_stage { "input stage + " } else { "" },
         c.fpu.depth,
         c.fpu.div_bits,
+        if c.fpu.mul_iterative() { format!(", multiplier {} bits/cycle", c.fpu.mul_bits) } else { String::new() },
         if c.forwarding { "on" } else { "off" },
         match c.scheduling {
             raytri_spec::config::Scheduling::List => "list",
