@@ -41,8 +41,9 @@ pub struct FpuConfig {
     pub input_stage: bool,
     /// Multiplier bits the significand product retires per cycle:
     /// [`MUL_FULL`] (24, the whole 24 × 24-bit product in one cycle, in S1
-    /// or split over S1 and S1b, pipelined) or 4 (an iterative radix-16
-    /// shift-add multiplier in S1, 6 cycles a product, depth 3 only). While
+    /// or split over S1 and S1b, pipelined), 4 or 2 (an iterative radix-16
+    /// or radix-4 shift-add multiplier in S1, 6 or 12 cycles a product,
+    /// depth 3 only). While
     /// an iterative product runs, the FPU's S1 registers hold its operands,
     /// so no operation at all may start ([`Self::mul_busy`]).
     pub mul_bits: u32,
@@ -273,6 +274,9 @@ mod tests {
         let m = FpuConfig { mul_bits: 4, ..s };
         assert_eq!(m.latencies(), [3, 3, 8, 30, 1, 1, 1, 1]);
         assert_eq!((m.mul_cycles(), m.mul_busy(), m.tag().as_str()), (6, 5, "d3-b1-m4"));
+        let m2 = FpuConfig { mul_bits: 2, ..s };
+        assert_eq!(m2.latencies(), [3, 3, 14, 30, 1, 1, 1, 1]);
+        assert_eq!((m2.mul_cycles(), m2.mul_busy(), m2.tag().as_str()), (12, 11, "d3-b1-m2"));
     }
 
     #[test]

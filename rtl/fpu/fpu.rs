@@ -14,7 +14,7 @@
 //! |--------|-----------|----------------|--------------------|-------------------------|
 //! | 0      | a + b     | D              | 3                  | every cycle (pipelined) |
 //! | 1      | a − b     | D              | 3                  | every cycle (pipelined) |
-//! | 2      | a × b     | D (iterative: 24 / m + D − 1 = 8) | 3   | every cycle (pipelined); iterative (m = 4): no operation in the 5 cycles after it |
+//! | 2      | a × b     | D (iterative: 24 / m + D − 1 = 8 or 14) | 3 | every cycle (pipelined); iterative (m = 4 or 2): no operation in the 24 / m − 1 cycles after it |
 //! | 3      | a / b     | 28 / k + D − 1 | 16                 | iterative: the next div ≥ 28 / k cycles after this one (14 by default); other ops meanwhile |
 //! | 4      | compare   | 1              | 1                  | every cycle |
 //! | 5‥7    | reserved  | 1              | 1                  | result qNaN, flags NV |
@@ -31,10 +31,10 @@
 //! each), and (2) a div starts ≥ `div_interval` cycles after the previous
 //! div. Breaking (1) loses one of the results (priority: add/sub/mul, then
 //! div, then compare); testbenches check both rules every cycle. With the
-//! iterative product (`FpuConfig::mul_bits` = 4, `mul_iter.rs`, depth 3
-//! only) there is a rule (3): no operation of any kind starts in the
-//! `mul_busy` = 24 / 4 − 1 = 5 cycles after a mul started, since the
-//! product reads its operands from the S1 registers for its 6 cycles; it
+//! iterative product (`FpuConfig::mul_bits` m = 4 or 2, `mul_iter.rs`,
+//! depth 3 only) there is a rule (3): no operation of any kind starts in the
+//! `mul_busy` = 24 / m − 1 = 5 or 11 cycles after a mul started, since the
+//! product reads its operands from the S1 registers for its 24 / m cycles; it
 //! replaces `MulCore` in S1 and hands its result to S2 in its last cycle,
 //! as the divider does (piece 7).
 //!
@@ -137,7 +137,7 @@ pub struct Fpu {
     add: AddCore,
     /// The product in S1 (depth 3).
     mul: Opt<MulCore>,
-    /// The iterative product in S1 (depth 3 with `mul_bits` 4, `mul_iter.rs`).
+    /// The iterative product in S1 (depth 3 with `mul_bits` 4 or 2, `mul_iter.rs`).
     muli: Opt<MulIter>,
     div: Divider,
     round: Round,
@@ -247,8 +247,8 @@ impl Fpu {
     pub fn new(cfg: FpuConfig) -> Fpu {
         assert!(matches!(cfg.depth, 3..=5), "the FPU pipeline is 3, 4 or 5 stages deep, not {}", cfg.depth);
         assert!(
-            matches!(cfg.mul_bits, 4 | raytri_spec::config::MUL_FULL),
-            "the product retires 4 or 24 multiplier bits a cycle, not {}",
+            matches!(cfg.mul_bits, 2 | 4 | raytri_spec::config::MUL_FULL),
+            "the product retires 2, 4 or 24 multiplier bits a cycle, not {}",
             cfg.mul_bits
         );
         assert!(

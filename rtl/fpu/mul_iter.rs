@@ -1,10 +1,11 @@
-//! `MulIter` — the iterative significand product for mul, 4 multiplier bits
-//! a cycle ([`raytri_spec::config::FpuConfig::mul_bits`] = 4), in place of
-//! the one-cycle 24 × 24-bit `MulCore` (`mul.rs`) in an FPU of depth 3.
+//! `MulIter` — the iterative significand product for mul, k = 4 or 2
+//! multiplier bits a cycle ([`raytri_spec::config::FpuConfig::mul_bits`]),
+//! in place of the one-cycle 24 × 24-bit `MulCore` (`mul.rs`) in an FPU of
+//! depth 3.
 //!
-//! Radix-16 shift-add, least significant digit first. Started by `start_i`
+//! Radix-2^k shift-add, least significant digit first. Started by `start_i`
 //! (the cycle the mul sits in pipeline stage S1), it runs
-//! [`FpuConfig::mul_cycles`] = 6 cycles — the first with `start_i` high,
+//! [`FpuConfig::mul_cycles`] = 24 / k = 6 or 12 cycles — the first with `start_i` high,
 //! then the others with `busy` high — and in the last one raises `done_o`
 //! for one cycle with the product on its outputs, which the FPU passes to
 //! the shared rounder as it does `MulCore`'s. The operands are read from
@@ -28,7 +29,22 @@
 //! `a·d_i` is the sum of the four shifted copies of `a` the digit's bits
 //! select, so a cycle is one five-operand 28-bit addition.
 //!
+//! At 2 bits a cycle (12 digits) the same with 26-bit sums (`sum2`, one
+//! three-operand addition a cycle); the last sum is `P >> 22`, so the two
+//! bits below it, `P[21:20]`, shifted out the cycle before, wait in `low`,
+//! and `sticky` takes each cycle's `low` as it is replaced:
+//!
+//! ```text
+//! sum2_i = acc_{i−1} + a·d_i        (= P_i >> 2i < 2^26)
+//! acc_i = sum2_i >> 2,  low_i = sum2_i[1:0],  sticky_i = sticky_{i−1} | (low_{i−1} ≠ 0)
+//! sig_o = {sum2_11, low_10} | sticky_10     (= P[47:20], sticky P[19:0])
+//! ```
+//!
+//! Structure per width (`parts.rs`): piece 0 (the operands of this cycle,
+//! the control) and piece 4 or 2 (the digit's sum).
+//!
 //! A reset stops the product (`done_o` stays low).
+use super::parts::{self, connect_dffs, Opt};
 use raytri_spec::config::FpuConfig;
 use crate::prelude::*;
 
@@ -52,32 +68,41 @@ pub struct MulIter {
     pub sig_o: Signal<Out, Bits<28>>,
     // Invariants: `busy` is high from the cycle after a start until the last
     // cycle (cnt = last), low after a reset; in cycle i ≥ 1 of a product
-    // `cnt` = i, `acc` = P_{i−1} >> 4i and `sticky` the OR of P_{i−1}'s
-    // bits below 4i (see the module comment).
+    // `cnt` = i, `acc` = P_{i−1} >> ki and `sticky` the OR of P_{i−1}'s
+    // bits below ki (2 bits a cycle: below k(i−1), the two above in `low`;
+    // see the module comment).
     busy: DFF<Bit>,
-    cnt: DFF<Bits<3>>,
+    cnt: DFF<Bits<4>>,
     acc: DFF<Bits<24>>,
     sticky: DFF<Bit>,
-    last: Constant<Bits<3>>,
+    last: Constant<Bits<4>>,
     /// This cycle's digit number, accumulator and sticky bit.
-    cnt_in: Signal<Local, Bits<3>>,
+    cnt_in: Signal<Local, Bits<4>>,
     acc_in: Signal<Local, Bits<24>>,
     sticky_in: Signal<Local, Bit>,
-    digit: Signal<Local, Bits<4>>,
     a_ext: Signal<Local, Bits<28>>,
     pp0: Signal<Local, Bits<28>>,
     pp1: Signal<Local, Bits<28>>,
-    pp2: Signal<Local, Bits<28>>,
-    pp3: Signal<Local, Bits<28>>,
-    sum: Signal<Local, Bits<28>>,
+    // 4 bits a cycle.
+    digit: Opt<Signal<Local, Bits<4>>>,
+    pp2: Opt<Signal<Local, Bits<28>>>,
+    pp3: Opt<Signal<Local, Bits<28>>>,
+    sum: Opt<Signal<Local, Bits<28>>>,
+    // 2 bits a cycle.
+    digit2: Opt<Signal<Local, Bits<2>>>,
+    sum2: Opt<Signal<Local, Bits<26>>>,
+    low: Opt<DFF<Bits<2>>>,
+    low_in: Opt<Signal<Local, Bits<2>>>,
+    _bits: u32,
 }
 
 impl MulIter {
-    /// The product of `cfg` (`cfg.mul_bits` = 4).
+    /// The product of `cfg`: `cfg.mul_bits` = 4 or 2 bits a cycle.
     pub fn new(cfg: FpuConfig) -> MulIter {
-        assert_eq!(cfg.mul_bits, 4, "the iterative multiplier retires 4 bits a cycle");
+        let k = cfg.mul_bits;
+        assert!(matches!(k, 2 | 4), "the iterative multiplier retires 2 or 4 bits a cycle, not {k}");
         let last = cfg.mul_cycles() as u64 - 1;
-        assert_eq!(last, 5, "6 digits of 4 bits");
+        assert!(last < 16, "cnt is 4 bits wide");
         MulIter {
             clk: Default::default(),
             rst: Default::default(),
@@ -100,25 +125,78 @@ impl MulIter {
             cnt_in: Default::default(),
             acc_in: Default::default(),
             sticky_in: Default::default(),
-            digit: Default::default(),
             a_ext: Default::default(),
             pp0: Default::default(),
             pp1: Default::default(),
-            pp2: Default::default(),
-            pp3: Default::default(),
-            sum: Default::default(),
+            digit: Opt::when(k == 4),
+            pp2: Opt::when(k == 4),
+            pp3: Opt::when(k == 4),
+            sum: Opt::when(k == 4),
+            digit2: Opt::when(k == 2),
+            sum2: Opt::when(k == 2),
+            low: Opt::when(k == 2),
+            low_in: Opt::when(k == 2),
+            _bits: k,
         }
+    }
+
+    /// The registers.
+    fn dff_names(&self) -> Vec<&'static str> {
+        let mut v = vec!["busy", "cnt", "acc", "sticky"];
+        if self._bits == 2 {
+            v.push("low");
+        }
+        v
+    }
+
+    /// The pieces of the logic in order (see `parts.rs`), as their numbers.
+    fn pieces(&self) -> Vec<usize> {
+        vec![0, self._bits as usize]
     }
 }
 
+/// Runs, connects or emits piece `k` of the block (see `parts.rs`).
+macro_rules! mul_piece {
+    ($self:ident, $k:expr, $f:ident) => {
+        parts::piece!(MulIter, [0, 2, 4], $self, $k, $f)
+    };
+}
+
 impl Logic for MulIter {
-    #[hdl_gen]
     fn update(&mut self) {
         dff_setup!(self, clk, busy, cnt, acc, sticky);
+        if self._bits == 2 {
+            dff_setup!(self, clk, low);
+        }
+        for k in self.pieces() {
+            mul_piece!(self, k, update);
+        }
+    }
+
+    fn connect(&mut self) {
+        connect_dffs!(self, busy, cnt, acc, sticky);
+        if self._bits == 2 {
+            connect_dffs!(self, low);
+        }
+        for k in self.pieces() {
+            mul_piece!(self, k, connect);
+        }
+    }
+
+    fn hdl(&self) -> Verilog {
+        let mut v = vec![parts::dff_setup_hdl("clk", &self.dff_names())];
+        v.extend(self.pieces().into_iter().map(|k| mul_piece!(self, k, hdl)));
+        parts::hdl(v)
+    }
+}
+
+// Piece 0: sign and exponent, what came before this cycle's digit, the
+// control.
+impl parts::Part<0> for MulIter {
+    #[hdl_gen]
+    fn update(&mut self) {
         self.sign_o.next = self.a_sign_i.val() ^ self.b_sign_i.val();
         self.exp_o.next = self.a_exp_i.val() + self.b_exp_i.val() - 127;
-
-        // This cycle's digit of b, and what came before it.
         self.cnt_in.next = self.cnt.q.val();
         self.acc_in.next = self.acc.q.val();
         self.sticky_in.next = self.sticky.q.val();
@@ -127,6 +205,29 @@ impl Logic for MulIter {
             self.acc_in.next = 0.into();
             self.sticky_in.next = false;
         }
+        self.a_ext.next = bit_cast::<28, 24>(self.a_sig_i.val());
+
+        self.done_o.next = self.busy.q.val() & (self.cnt.q.val() == self.last.val()) & !self.start_i.val();
+        if self.start_i.val() {
+            self.busy.d.next = true;
+            self.cnt.d.next = 1.into();
+        } else if self.busy.q.val() {
+            self.cnt.d.next = self.cnt.q.val() + 1;
+            if self.cnt.q.val() == self.last.val() {
+                self.busy.d.next = false;
+            }
+        }
+        if self.rst.val() {
+            self.busy.d.next = false;
+            self.cnt.d.next = 0.into();
+        }
+    }
+}
+
+// Piece 4: 4 bits a cycle, sum = acc + a·digit from four shifted copies of a.
+impl parts::Part<4> for MulIter {
+    #[hdl_gen]
+    fn update(&mut self) {
         self.digit.next = self.b_sig_i.val().get_bits::<4>(20);
         if self.cnt_in.val() == 0 {
             self.digit.next = self.b_sig_i.val().get_bits::<4>(0);
@@ -143,9 +244,6 @@ impl Logic for MulIter {
         if self.cnt_in.val() == 4 {
             self.digit.next = self.b_sig_i.val().get_bits::<4>(16);
         }
-
-        // sum = acc + a·digit, from the four shifted copies of a.
-        self.a_ext.next = bit_cast::<28, 24>(self.a_sig_i.val());
         self.pp0.next = 0.into();
         self.pp1.next = 0.into();
         self.pp2.next = 0.into();
@@ -170,21 +268,69 @@ impl Logic for MulIter {
         if self.sticky_in.val() {
             self.sig_o.next = self.sum.val() | 1;
         }
+    }
+}
 
-        // Control.
-        self.done_o.next = self.busy.q.val() & (self.cnt.q.val() == self.last.val()) & !self.start_i.val();
-        if self.start_i.val() {
-            self.busy.d.next = true;
-            self.cnt.d.next = 1.into();
-        } else if self.busy.q.val() {
-            self.cnt.d.next = self.cnt.q.val() + 1;
-            if self.cnt.q.val() == self.last.val() {
-                self.busy.d.next = false;
-            }
+// Piece 2: 2 bits a cycle, sum2 = acc + a·digit2; the two bits below the
+// last sum wait in `low` (see the module comment).
+impl parts::Part<2> for MulIter {
+    #[hdl_gen]
+    fn update(&mut self) {
+        self.digit2.next = self.b_sig_i.val().get_bits::<2>(22);
+        if self.cnt_in.val() == 0 {
+            self.digit2.next = self.b_sig_i.val().get_bits::<2>(0);
         }
-        if self.rst.val() {
-            self.busy.d.next = false;
-            self.cnt.d.next = 0.into();
+        if self.cnt_in.val() == 1 {
+            self.digit2.next = self.b_sig_i.val().get_bits::<2>(2);
+        }
+        if self.cnt_in.val() == 2 {
+            self.digit2.next = self.b_sig_i.val().get_bits::<2>(4);
+        }
+        if self.cnt_in.val() == 3 {
+            self.digit2.next = self.b_sig_i.val().get_bits::<2>(6);
+        }
+        if self.cnt_in.val() == 4 {
+            self.digit2.next = self.b_sig_i.val().get_bits::<2>(8);
+        }
+        if self.cnt_in.val() == 5 {
+            self.digit2.next = self.b_sig_i.val().get_bits::<2>(10);
+        }
+        if self.cnt_in.val() == 6 {
+            self.digit2.next = self.b_sig_i.val().get_bits::<2>(12);
+        }
+        if self.cnt_in.val() == 7 {
+            self.digit2.next = self.b_sig_i.val().get_bits::<2>(14);
+        }
+        if self.cnt_in.val() == 8 {
+            self.digit2.next = self.b_sig_i.val().get_bits::<2>(16);
+        }
+        if self.cnt_in.val() == 9 {
+            self.digit2.next = self.b_sig_i.val().get_bits::<2>(18);
+        }
+        if self.cnt_in.val() == 10 {
+            self.digit2.next = self.b_sig_i.val().get_bits::<2>(20);
+        }
+        self.low_in.next = self.low.q.val();
+        if self.start_i.val() {
+            self.low_in.next = 0.into();
+        }
+        self.pp0.next = 0.into();
+        self.pp1.next = 0.into();
+        if self.digit2.val().get_bit(0) {
+            self.pp0.next = self.a_ext.val();
+        }
+        if self.digit2.val().get_bit(1) {
+            self.pp1.next = self.a_ext.val() << 1;
+        }
+        self.sum2.next = bit_cast::<26, 24>(self.acc_in.val())
+            + self.pp0.val().get_bits::<26>(0)
+            + self.pp1.val().get_bits::<26>(0);
+        self.acc.d.next = self.sum2.val().get_bits::<24>(2);
+        self.low.d.next = self.sum2.val().get_bits::<2>(0);
+        self.sticky.d.next = self.sticky_in.val() | self.low_in.val().any();
+        self.sig_o.next = (bit_cast::<28, 26>(self.sum2.val()) << 2) | bit_cast::<28, 2>(self.low_in.val());
+        if self.sticky_in.val() {
+            self.sig_o.next = (bit_cast::<28, 26>(self.sum2.val()) << 2) | bit_cast::<28, 2>(self.low_in.val()) | 1;
         }
     }
 }
