@@ -47,6 +47,12 @@ pub struct FpuConfig {
     /// an iterative product runs, the FPU's S1 registers hold its operands,
     /// so no operation at all may start ([`Self::mul_busy`]).
     pub mul_bits: u32,
+    /// The rounder's exponent words (`rtl/fpu/round_prep.rs`: facts about
+    /// the exponents e+1, e, e−1 of the value entering the rounder) are
+    /// computed in S2 from the S2 exponent register instead of in S1 and
+    /// registered: 48 flip-flops fewer, a longer S2 path, the same
+    /// latencies. Depth 3 only.
+    pub prep_in_s2: bool,
 }
 
 /// [`FpuConfig::mul_bits`] of the one-cycle (pipelined) product.
@@ -110,10 +116,12 @@ impl FpuConfig {
     }
 
     /// A short name for file and test names: `d5-b2`, `-in` appended with
-    /// the input stage, `-m4` with an iterative product of 4 bits a cycle.
+    /// the input stage, `-m4` with an iterative product of 4 bits a cycle,
+    /// `-p2` with the rounder's exponent words in S2.
     pub fn tag(&self) -> String {
         let mul = if self.mul_iterative() { format!("-m{}", self.mul_bits) } else { String::new() };
-        format!("d{}-b{}{}{mul}", self.depth, self.div_bits, if self.input_stage { "-in" } else { "" })
+        let prep = if self.prep_in_s2 { "-p2" } else { "" };
+        format!("d{}-b{}{}{mul}{prep}", self.depth, self.div_bits, if self.input_stage { "-in" } else { "" })
     }
 
     /// Minimum distance between the starts of two divisions: the divider
@@ -158,7 +166,7 @@ pub struct Config {
 pub const DEFAULT: Config = Config {
     name: "default",
     summary: "3-stage FPU, 2-bit divider, forwarding, list schedule",
-    fpu: FpuConfig { depth: 3, div_bits: 2, input_stage: false, mul_bits: MUL_FULL },
+    fpu: FpuConfig { depth: 3, div_bits: 2, input_stage: false, mul_bits: MUL_FULL, prep_in_s2: false },
     forwarding: true,
     scheduling: Scheduling::List,
     comparator: false,
@@ -166,11 +174,14 @@ pub const DEFAULT: Config = Config {
     fewest_registers: false,
 };
 
-/// Least area.
+/// Least area. The 1-bit divider; the iterative product at 2 bits a cycle
+/// (12 cycles, the FPU takes nothing else meanwhile) in place of the 24 ×
+/// 24-bit multiplier; the rounder's exponent words computed in S2; no
+/// forwarding; and the list schedule that needs the fewest registers (16).
 pub const SMALL: Config = Config {
     name: "small",
-    summary: "least area: 1-bit divider, 4-bit iterative multiplier, no forwarding",
-    fpu: FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 4 },
+    summary: "least area: 1-bit divider, 2-bit iterative multiplier, exponent words in S2, no forwarding, fewest registers",
+    fpu: FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 2, prep_in_s2: true },
     forwarding: false,
     scheduling: Scheduling::List,
     comparator: false,
@@ -191,7 +202,7 @@ pub const SMALL: Config = Config {
 pub const FAST: Config = Config {
     name: "fast",
     summary: "highest throughput: input stage + 5-stage FPU (split product, add and rounding), 2-bit divider, forwarding, overlapped load",
-    fpu: FpuConfig { depth: 5, div_bits: 2, input_stage: true, mul_bits: MUL_FULL },
+    fpu: FpuConfig { depth: 5, div_bits: 2, input_stage: true, mul_bits: MUL_FULL, prep_in_s2: false },
     forwarding: true,
     scheduling: Scheduling::List,
     comparator: false,
@@ -204,7 +215,7 @@ pub const FAST: Config = Config {
 pub const THESIS: Config = Config {
     name: "thesis",
     summary: "the thesis' schedule: one FPU operation at a time, program order",
-    fpu: FpuConfig { depth: 3, div_bits: 2, input_stage: false, mul_bits: MUL_FULL },
+    fpu: FpuConfig { depth: 3, div_bits: 2, input_stage: false, mul_bits: MUL_FULL, prep_in_s2: false },
     forwarding: false,
     scheduling: Scheduling::Sequential,
     comparator: false,
@@ -254,16 +265,16 @@ mod tests {
     #[test]
     fn latencies_follow_depth_and_divider() {
         // Depth 4 with a 4-bit divider (fast): 7 divider cycles + 3.
-        let f = FpuConfig { depth: 4, div_bits: 4, input_stage: false, mul_bits: MUL_FULL };
+        let f = FpuConfig { depth: 4, div_bits: 4, input_stage: false, mul_bits: MUL_FULL, prep_in_s2: false };
         assert_eq!(f.latencies(), [4, 4, 4, 10, 1, 1, 1, 1]);
         assert_eq!(f.div_interval(), 7);
         // Depth 3 with a 1-bit divider (small): 28 divider cycles + 2.
-        let s = FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: MUL_FULL };
+        let s = FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: MUL_FULL, prep_in_s2: false };
         assert_eq!(s.latencies(), [3, 3, 3, 30, 1, 1, 1, 1]);
         assert_eq!(s.div_interval(), 28);
         assert_eq!(FpuConfig::default(), DEFAULT.fpu);
         // The input stage adds a cycle to every operation, not to the interval.
-        let i = FpuConfig { depth: 5, div_bits: 2, input_stage: true, mul_bits: MUL_FULL };
+        let i = FpuConfig { depth: 5, div_bits: 2, input_stage: true, mul_bits: MUL_FULL, prep_in_s2: false };
         assert_eq!(i.latencies(), [6, 6, 6, 19, 2, 2, 2, 2]);
         assert_eq!(i.div_interval(), 14);
         // The pipelined product: no busy cycles.

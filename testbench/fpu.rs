@@ -198,17 +198,19 @@ per_backend!(directed, "directed", directed_schedule());
 /// the 2-bit divider, and the input stage on the 3-stage FPU: every depth,
 /// every divider width, and the input stage with both output stages; and
 /// the 3-stage FPU with the iterative product (4 and 2 bits a cycle) and the
-/// 1-bit divider (`small` has the 2-bit one).
-const OTHER_FPUS: [FpuConfig; 9] = [
-    FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 24 },
-    FpuConfig { depth: 4, div_bits: 4, input_stage: false, mul_bits: 24 },
-    FpuConfig { depth: 4, div_bits: 2, input_stage: false, mul_bits: 24 },
-    FpuConfig { depth: 5, div_bits: 2, input_stage: false, mul_bits: 24 },
-    FpuConfig { depth: 5, div_bits: 1, input_stage: false, mul_bits: 24 },
-    FpuConfig { depth: 5, div_bits: 2, input_stage: true, mul_bits: 24 },
-    FpuConfig { depth: 3, div_bits: 1, input_stage: true, mul_bits: 24 },
-    FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 4 },
-    FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 2 },
+/// 1-bit divider, and the rounder's exponent words in S2 with either
+/// product (`small`: the 2-bit product and the words in S2).
+const OTHER_FPUS: [FpuConfig; 10] = [
+    FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 24, prep_in_s2: false },
+    FpuConfig { depth: 4, div_bits: 4, input_stage: false, mul_bits: 24, prep_in_s2: false },
+    FpuConfig { depth: 4, div_bits: 2, input_stage: false, mul_bits: 24, prep_in_s2: false },
+    FpuConfig { depth: 5, div_bits: 2, input_stage: false, mul_bits: 24, prep_in_s2: false },
+    FpuConfig { depth: 5, div_bits: 1, input_stage: false, mul_bits: 24, prep_in_s2: false },
+    FpuConfig { depth: 5, div_bits: 2, input_stage: true, mul_bits: 24, prep_in_s2: false },
+    FpuConfig { depth: 3, div_bits: 1, input_stage: true, mul_bits: 24, prep_in_s2: false },
+    FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 4, prep_in_s2: false },
+    FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 2, prep_in_s2: true },
+    FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 24, prep_in_s2: true },
 ];
 /// Random cases per op for each other configuration (the default runs
 /// [`RANDOM_PER_OP`]).
@@ -262,7 +264,8 @@ per_config!(configs_d5_b1, OTHER_FPUS[4]);
 per_config!(configs_in_d5_b2, OTHER_FPUS[5]);
 per_config!(configs_in_d3_b1, OTHER_FPUS[6]);
 per_config!(configs_d3_b1_m4, OTHER_FPUS[7]);
-per_config!(configs_d3_b1_m2, OTHER_FPUS[8]);
+per_config!(configs_d3_b1_m2_p2, OTHER_FPUS[8]);
+per_config!(configs_d3_b1_p2, OTHER_FPUS[9]);
 
 #[test]
 fn grid_is_testfloat_level1_sized() {

@@ -183,9 +183,11 @@ pub struct Fpu {
     s2_sp_flags: DFF<Bits<5>>,
     /// `RoundPrep` words of `s2_exp + 1`, `s2_exp`, `s2_exp − 1` (always
     /// those of the value in `s2_exp`).
-    s2_c0: DFF<Bits<16>>,
-    s2_c1: DFF<Bits<16>>,
-    s2_c2: DFF<Bits<16>>,
+    /// (Absent with `FpuConfig::prep_in_s2`: the rounder takes the words
+    /// straight from `prep0`‥`prep2`, which then work on `s2_exp` in S2.)
+    s2_c0: Opt<DFF<Bits<16>>>,
+    s2_c1: Opt<DFF<Bits<16>>>,
+    s2_c2: Opt<DFF<Bits<16>>>,
     // Output registers. Invariant: `ready` is high for one cycle per result;
     // `result`/`flags` change only together with it (or on reset, to 0).
     result: DFF<Bits<32>>,
@@ -255,6 +257,7 @@ impl Fpu {
             !cfg.mul_iterative() || (cfg.depth == 3 && !cfg.input_stage),
             "the iterative product is built for the 3-stage FPU without the input stage"
         );
+        assert!(!cfg.prep_in_s2 || cfg.depth == 3, "the rounder's exponent words move into S2 at depth 3 only");
         let deep = cfg.depth >= 4;
         let iter = cfg.mul_iterative();
         Fpu {
@@ -298,9 +301,9 @@ impl Fpu {
             s2_sp: Default::default(),
             s2_sp_bits: Default::default(),
             s2_sp_flags: Default::default(),
-            s2_c0: Default::default(),
-            s2_c1: Default::default(),
-            s2_c2: Default::default(),
+            s2_c0: Opt::when(!cfg.prep_in_s2),
+            s2_c1: Opt::when(!cfg.prep_in_s2),
+            s2_c2: Opt::when(!cfg.prep_in_s2),
             result: Default::default(),
             flags: Default::default(),
             ready: Default::default(),
@@ -362,10 +365,11 @@ impl Fpu {
                 "s1b_aligned",
             ]);
         }
-        v.extend([
-            "s2_valid", "s2_sign", "s2_exp", "s2_sig", "s2_sp", "s2_sp_bits", "s2_sp_flags", "s2_c0", "s2_c1",
-            "s2_c2", "result", "flags", "ready",
-        ]);
+        v.extend(["s2_valid", "s2_sign", "s2_exp", "s2_sig", "s2_sp", "s2_sp_bits", "s2_sp_flags"]);
+        if !self._cfg.prep_in_s2 {
+            v.extend(["s2_c0", "s2_c1", "s2_c2"]);
+        }
+        v.extend(["result", "flags", "ready"]);
         if self._cfg.depth == 5 {
             v.push("s2b_valid");
         }
@@ -379,8 +383,12 @@ impl Fpu {
     fn pieces(&self) -> Vec<usize> {
         let input = if self._cfg.input_stage { 31 } else { 30 };
         let core: &[usize] = match self._cfg.depth {
-            3 if self._cfg.mul_iterative() => &[0, 6, 2, 20, 21, 7, 4, 5],
-            3 => &[0, 1, 2, 20, 21, 3, 4, 5],
+            3 => match (self._cfg.mul_iterative(), self._cfg.prep_in_s2) {
+                (false, false) => &[0, 1, 2, 20, 21, 3, 4, 5],
+                (true, false) => &[0, 6, 2, 20, 21, 7, 4, 5],
+                (false, true) => &[0, 1, 2, 20, 21, 3, 8, 5],
+                (true, true) => &[0, 6, 2, 20, 21, 7, 8, 5],
+            },
             4 => &[0, 11, 2, 21, 13, 4, 5],
             _ => &[0, 11, 2, 21, 13, 4, 16, 15],
         };
@@ -398,7 +406,7 @@ impl Default for Fpu {
 /// Runs, connects or emits piece `k` of the block (see `parts.rs`).
 macro_rules! fpu_piece {
     ($self:ident, $k:expr, $f:ident) => {
-        parts::piece!(Fpu, [0, 1, 2, 3, 4, 5, 6, 7, 11, 13, 15, 16, 20, 21, 30, 31], $self, $k, $f)
+        parts::piece!(Fpu, [0, 1, 2, 3, 4, 5, 6, 7, 8, 11, 13, 15, 16, 20, 21, 30, 31], $self, $k, $f)
     };
 }
 
@@ -407,8 +415,11 @@ impl Logic for Fpu {
         dff_setup!(
             self, clk, s1_valid, s1_op, s1_a_sign, s1_a_exp, s1_a_sig, s1_b_sign, s1_b_exp,
             s1_b_sig, s1_sp, s1_sp_bits, s1_sp_flags, s1_swap, s2_valid, s2_sign, s2_exp, s2_sig, s2_sp,
-            s2_sp_bits, s2_sp_flags, s2_c0, s2_c1, s2_c2, result, flags, ready
+            s2_sp_bits, s2_sp_flags, result, flags, ready
         );
+        if !self._cfg.prep_in_s2 {
+            dff_setup!(self, clk, s2_c0, s2_c1, s2_c2);
+        }
         if self.deep() {
             dff_setup!(
                 self, clk, s1b_valid, s1b_mul, s1b_sign, s1b_exp, s1b_sig, s1b_sp, s1b_sp_bits, s1b_sp_flags,
@@ -430,8 +441,11 @@ impl Logic for Fpu {
         connect_dffs!(
             self, s1_valid, s1_op, s1_a_sign, s1_a_exp, s1_a_sig, s1_b_sign, s1_b_exp, s1_b_sig, s1_sp,
             s1_sp_bits, s1_sp_flags, s1_swap, s2_valid, s2_sign, s2_exp, s2_sig, s2_sp, s2_sp_bits, s2_sp_flags,
-            s2_c0, s2_c1, s2_c2, result, flags, ready
+            result, flags, ready
         );
+        if !self._cfg.prep_in_s2 {
+            connect_dffs!(self, s2_c0, s2_c1, s2_c2);
+        }
         if self.deep() {
             connect_dffs!(
                 self, s1b_valid, s1b_mul, s1b_sign, s1b_exp, s1b_sig, s1b_sp, s1b_sp_bits, s1b_sp_flags, s1b_ll,
@@ -775,6 +789,30 @@ impl parts::Part<4> for Fpu {
         self.round.c0_i.next = self.s2_c0.q.val();
         self.round.c1_i.next = self.s2_c1.q.val();
         self.round.c2_i.next = self.s2_c2.q.val();
+    }
+}
+
+// Piece 8 (`FpuConfig::prep_in_s2`, depth 3): the rounder's exponent words
+// computed in S2 from `s2_exp` (the same words piece 4 registers: those of
+// the value in `s2_exp`), straight into the rounder.
+impl parts::Part<8> for Fpu {
+    #[hdl_gen]
+    fn update(&mut self) {
+        self.s2_exp.d.next = self.s2_exp_in.val();
+        self.prep0.e_i.next = self.s2_exp.q.val() + 1;
+        self.prep1.e_i.next = self.s2_exp.q.val();
+        self.prep2.e_i.next = self.s2_exp.q.val() - 1;
+
+        // ---- S2: the shared rounder; output registers ---------------------
+        self.round.sign_i.next = self.s2_sign.q.val();
+        self.round.exp_i.next = self.s2_exp.q.val();
+        self.round.sig_i.next = self.s2_sig.q.val();
+        self.round.sp_i.next = self.s2_sp.q.val();
+        self.round.sp_bits_i.next = self.s2_sp_bits.q.val();
+        self.round.sp_flags_i.next = self.s2_sp_flags.q.val();
+        self.round.c0_i.next = self.prep0.w_o.val();
+        self.round.c1_i.next = self.prep1.w_o.val();
+        self.round.c2_i.next = self.prep2.w_o.val();
     }
 }
 

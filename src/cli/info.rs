@@ -39,6 +39,9 @@ pub fn run(a: Args) -> Result<()> {
     } else {
         println!("  multiplier               the whole 24 x 24-bit product at once (pipelined)");
     }
+    if f.prep_in_s2 {
+        println!("  rounder                  exponent words computed in S2 (48 flip-flops fewer)");
+    }
     println!("  forwarding               {}", if cfg.forwarding { "on (result_o straight to an operand)" } else { "off (results through the register file)" });
     println!(
         "  scheduling               {}",
