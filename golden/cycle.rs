@@ -24,29 +24,33 @@ use raytri_spec::config::{Config, FpuConfig, Scheduling};
 /// FPU latency) changes a latency without this table being updated.
 /// Sequential configurations need no entry: [`sequential_table`] counts
 /// their latencies.
-pub const LIST_CONTRACTS: [(FpuConfig, bool, bool, bool, bool, LatencyTable); 8] = [
+pub const LIST_CONTRACTS: [(FpuConfig, bool, bool, bool, bool, LatencyTable); 9] = [
     // `default`: 3-stage FPU, 2-bit divider, forwarding.
-    (FpuConfig { depth: 3, div_bits: 2, input_stage: false, mul_bits: 24, prep_in_s2: false }, true, false, false, false, LatencyTable { parallel: 29, u: 47, v: 63, t: 65, hit: 65 }),
+    (FpuConfig { depth: 3, div_bits: 2, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false }, true, false, false, false, LatencyTable { parallel: 29, u: 47, v: 63, t: 65, hit: 65 }),
     // `default` without forwarding.
-    (FpuConfig { depth: 3, div_bits: 2, input_stage: false, mul_bits: 24, prep_in_s2: false }, false, false, false, false, LatencyTable { parallel: 30, u: 58, v: 62, t: 63, hit: 63 }),
+    (FpuConfig { depth: 3, div_bits: 2, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false }, false, false, false, false, LatencyTable { parallel: 30, u: 58, v: 62, t: 63, hit: 63 }),
     // 1-bit divider, no forwarding (`small` before it had the iterative
     // multiplier; an ad-hoc configuration).
-    (FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 24, prep_in_s2: false }, false, false, false, false, LatencyTable { parallel: 30, u: 68, v: 74, t: 75, hit: 75 }),
-    // `small`: 1-bit divider, 2-bit iterative multiplier (nothing starts in
-    // the 11 cycles after a mul), the rounder's exponent words in S2, no
-    // forwarding, the schedule that needs the fewest registers.
-    (FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 2, prep_in_s2: true }, false, false, false, true, LatencyTable { parallel: 171, u: 206, v: 357, t: 408, hit: 408 }),
+    (FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false }, false, false, false, false, LatencyTable { parallel: 30, u: 68, v: 74, t: 75, hit: 75 }),
+    // `small`: 1-bit blocking divider (nothing starts in the 27 cycles after
+    // a div), 2-bit iterative multiplier (nor in the 11 after a mul), the
+    // rounder's exponent words in S2, no forwarding, the schedule that needs
+    // the fewest registers.
+    (FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 2, prep_in_s2: true, div_blocking: true }, false, false, false, true, LatencyTable { parallel: 171, u: 222, v: 385, t: 436, hit: 436 }),
+    // The same with the divider that keeps its own copies (an ad-hoc
+    // configuration).
+    (FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 2, prep_in_s2: true, div_blocking: false }, false, false, false, true, LatencyTable { parallel: 171, u: 206, v: 357, t: 408, hit: 408 }),
     // The same with the 4-bit multiplier (5 busy cycles) and the exponent
     // words in S1 (an ad-hoc configuration).
-    (FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 4, prep_in_s2: false }, false, false, false, true, LatencyTable { parallel: 105, u: 134, v: 213, t: 246, hit: 246 }),
+    (FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 4, prep_in_s2: false, div_blocking: false }, false, false, false, true, LatencyTable { parallel: 105, u: 134, v: 213, t: 246, hit: 246 }),
     // A 4-stage FPU with a 4-bit divider, forwarding (an ad-hoc configuration).
-    (FpuConfig { depth: 4, div_bits: 4, input_stage: false, mul_bits: 24, prep_in_s2: false }, true, false, false, false, LatencyTable { parallel: 30, u: 46, v: 69, t: 70, hit: 70 }),
+    (FpuConfig { depth: 4, div_bits: 4, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false }, true, false, false, false, LatencyTable { parallel: 30, u: 46, v: 69, t: 70, hit: 70 }),
     // A 5-stage FPU, 1-bit divider, forwarding (`fast` before it had the
     // input stage; an ad-hoc configuration).
-    (FpuConfig { depth: 5, div_bits: 1, input_stage: false, mul_bits: 24, prep_in_s2: false }, true, false, false, false, LatencyTable { parallel: 49, u: 75, v: 78, t: 79, hit: 79 }),
+    (FpuConfig { depth: 5, div_bits: 1, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false }, true, false, false, false, LatencyTable { parallel: 49, u: 75, v: 78, t: 79, hit: 79 }),
     // `fast`: input stage, 5-stage FPU, 2-bit divider, forwarding, the
     // overlapped load. The V and T checks fall on one step.
-    (FpuConfig { depth: 5, div_bits: 2, input_stage: true, mul_bits: 24, prep_in_s2: false }, true, false, true, false, LatencyTable { parallel: 57, u: 70, v: 74, t: 74, hit: 74 }),
+    (FpuConfig { depth: 5, div_bits: 2, input_stage: true, mul_bits: 24, prep_in_s2: false, div_blocking: false }, true, false, true, false, LatencyTable { parallel: 57, u: 70, v: 74, t: 74, hit: 74 }),
 ];
 
 /// The latency per exit of configuration `cfg`: counted for a sequential
@@ -141,11 +145,11 @@ fn program() -> Vec<Op> {
 /// transaction's start (with forwarding and a slow divider, the division
 /// starts in the cycle the parallel test is decided).
 ///
-/// The iterative product's rule (no start in the `mul_busy` cycles after a
-/// mul) holds by construction: the next operation waits for the mul's
-/// result, which comes after those cycles.
+/// The rule of the iterative product and the blocking divider (no start in
+/// the `busy` cycles after a mul or div) holds by construction: the next
+/// operation waits for the result, which comes after those cycles.
 pub fn sequential_table(cfg: &Config) -> LatencyTable {
-    assert!(cfg.fpu.latency(2) > cfg.fpu.mul_busy(), "a mul's result comes after its busy cycles");
+    assert!((0..8).all(|op| cfg.fpu.latency(op) > cfg.fpu.busy(op)), "a result comes after its busy cycles");
     let hop = if cfg.forwarding { 0 } else { 1 };
     let lat = |op: Op| match op {
         Op::Add => cfg.fpu.latency(0),

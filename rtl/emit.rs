@@ -119,16 +119,22 @@ pub fn fpu_header(cfg: raytri_spec::config::FpuConfig) -> String {
         "a * b     iterative ({} bits a cycle): no operation in the {busy} cycles after it",
         cfg.mul_bits
     );
+    let div_busy = cfg.busy(3);
+    let div_block = format!("a / b     iterative, blocking: no operation in the {div_busy} cycles after it");
     let mut t = String::new();
     for (code, what) in ops.into_iter().enumerate() {
-        let what = if code == 2 && cfg.mul_iterative() { mul_iter.as_str() } else { what };
+        let what = match code {
+            2 if cfg.mul_iterative() => mul_iter.as_str(),
+            3 if cfg.div_blocking => div_block.as_str(),
+            _ => what,
+        };
         let lat = cfg.latency(code as u8);
         t.push_str(&format!(
             "//   {code}     {lat:>2}       {}\n",
             what.replace("DIV", &div_interval.to_string())
         ));
     }
-    let mul_rule = if cfg.mul_iterative() {
+    let mut mul_rule = if cfg.mul_iterative() {
         format!(
             "// No operation of any kind may start in the {busy} cycles after a mul\n\
 // starts (the iterative product reads its operands for {} cycles).\n",
@@ -137,6 +143,12 @@ pub fn fpu_header(cfg: raytri_spec::config::FpuConfig) -> String {
     } else {
         String::new()
     };
+    if cfg.div_blocking {
+        mul_rule.push_str(&format!(
+            "// No operation of any kind may start in the {div_busy} cycles after a div\n\
+// starts (the divider reads its divisor from the operand registers).\n"
+        ));
+    }
     format!(
         "// fpu - IEEE-754 binary32 floating-point unit (SPEC section 4).\n\
 //\n\

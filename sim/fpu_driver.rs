@@ -101,7 +101,8 @@ impl Schedule {
 
     /// Every case started as early as the FPU's overlap rules allow, in
     /// order: one a cycle where pipelined, divisions `div_interval` apart,
-    /// nothing in the `mul_busy` cycles after a mul (the iterative product),
+    /// nothing in the `busy` cycles after an operation (the iterative
+    /// product, the blocking divider),
     /// and never two results due in the same cycle, on the default FPU. For a
     /// batch of one operation this is streaming at the documented rate.
     pub fn packed(cases: &[(u8, u32, u32)]) -> Self {
@@ -115,7 +116,7 @@ impl Schedule {
         let mut due: std::collections::HashSet<u64> = Default::default();
         let mut t: u64 = 0; // start cycle of the previous issue (relative)
         let mut last_div: Option<u64> = None;
-        // First cycle a start may come in (after an iterative mul's busy cycles).
+        // First cycle a start may come in (after an operation's busy cycles).
         let mut free_from: u64 = 0;
         for &(op, a, b) in cases {
             let mut s = (t + 1).max(free_from);
@@ -131,9 +132,7 @@ impl Schedule {
             if op == op::DIV {
                 last_div = Some(s);
             }
-            if op == op::MUL {
-                free_from = s + 1 + cfg.mul_busy() as u64;
-            }
+            free_from = s + 1 + cfg.busy(op & 7) as u64;
             let gap = if issues.is_empty() { 1 } else { (s - t) as u32 };
             issues.push(Issue { when: When::After(gap), op, a, b });
             t = s;
@@ -153,8 +152,8 @@ impl Schedule {
 
     /// Checks the schedule against the FPU's overlap rules, on the timeline
     /// the documented latencies give: no two results due in one cycle, two
-    /// divisions at least `div_interval` apart, no start in the `mul_busy`
-    /// cycles after a mul (unless a reset came between), gaps in range.
+    /// divisions at least `div_interval` apart, no start in the `busy`
+    /// cycles after an operation (unless a reset came between), gaps in range.
     pub fn check_legal(&self) -> Result<()> {
         for (i, is) in self.issues.iter().enumerate() {
             match is.when {
@@ -212,12 +211,14 @@ impl Schedule {
     }
 }
 
-/// Rule (3) of the FPU header, for the iterative product: no operation
-/// starts in the `mul_busy` cycles after a mul's start; a reset ends them.
+/// Rule (3) of the FPU header, for the iterative product and the blocking
+/// divider: no operation starts in the `FpuConfig::busy` cycles after a
+/// mul's (div's) start; a reset ends them.
 #[derive(Default)]
 struct MulBusy {
-    /// The last cycle in which no operation may start, and the mul's issue.
-    until: Option<(u64, usize)>,
+    /// The last cycle in which no operation may start, the busy issue and
+    /// its busy cycles.
+    until: Option<(u64, usize, u32)>,
 }
 
 impl MulBusy {
@@ -227,17 +228,17 @@ impl MulBusy {
             self.until = None;
             return Ok(());
         }
-        if let Some((u, j)) = self.until {
+        if let Some((u, j, b)) = self.until {
             if cycle <= u {
                 return Err(format!(
-                    "issue {i} starts {} cycles after mul {j}, within its {} busy cycles: rule (3) of the FPU header",
-                    cycle + cfg.mul_busy() as u64 - u,
-                    cfg.mul_busy()
+                    "issue {i} starts {} cycles after issue {j}, within its {b} busy cycles: rule (3) of the FPU header",
+                    cycle + b as u64 - u,
                 ));
             }
         }
-        if is.op == op::MUL && cfg.mul_busy() > 0 {
-            self.until = Some((cycle + cfg.mul_busy() as u64, i));
+        let b = cfg.busy(is.op & 7);
+        if b > 0 {
+            self.until = Some((cycle + b as u64, i, b));
         }
         Ok(())
     }

@@ -218,7 +218,7 @@ impl NativePorts {
             steps: raytri_rtl::accel::schedule_of(cfg).1.issue.len() as u64,
             latency: (0..8).map(|op| cfg.fpu.latency(op) as u64).collect(),
             div_interval: cfg.fpu.div_interval() as u64,
-            mul_busy: cfg.fpu.mul_busy() as u64,
+            busy: (0..8).map(|op| cfg.fpu.busy(op) as u64).collect(),
             ..Default::default()
         });
         Ok(NativePorts { sim, monitor })
@@ -258,12 +258,14 @@ struct Invariants {
     /// The FPU's latency per operation code and its division interval.
     latency: Vec<u64>,
     div_interval: u64,
-    /// Cycles after a mul's start with no start (the iterative product).
-    mul_busy: u64,
+    /// Cycles after each operation's start with no start
+    /// (`FpuConfig::busy`: the iterative product, the blocking divider).
+    busy: Vec<u64>,
     cycle: u64,
     due: BTreeMap<u64, u8>,
     last_div: Option<u64>,
-    last_mul: Option<u64>,
+    /// The last cycle of the busy cycles of the operation (code) started last.
+    busy_until: Option<(u64, u8)>,
     starts: u64,
     violations: Vec<Violation>,
 }
@@ -297,13 +299,13 @@ impl Invariants {
                 }
                 self.last_div = Some(cycle);
             }
-            if let Some(m) = self.last_mul {
-                if cycle - m <= self.mul_busy {
-                    viol(format!("op {op} started {} cycles after a mul, within its {} busy cycles", cycle - m, self.mul_busy));
+            if let Some((u, b)) = self.busy_until {
+                if cycle <= u {
+                    viol(format!("op {op} started in the busy cycles of op {b} (until cycle {u})"));
                 }
             }
-            if op == 2 {
-                self.last_mul = Some(cycle);
+            if self.busy[op as usize] > 0 {
+                self.busy_until = Some((cycle + self.busy[op as usize], op));
             }
         }
         if state == State::Run && !inp.rst {
@@ -334,7 +336,7 @@ impl Invariants {
             // The FPU is reset too: nothing it had in flight comes out.
             self.due.clear();
             self.last_div = None;
-            self.last_mul = None;
+            self.busy_until = None;
         }
         self.due.retain(|&d, _| d > cycle);
         self.cycle += 1;
@@ -346,8 +348,8 @@ impl Invariants {
 ///   in the start-strobe cycle (the sequencer is its only client, so one
 ///   unit owns it at a time by construction; this checks the FSM gates it);
 /// - the FPU's overlap rules (`rtl/fpu/fpu.rs`): no two results due in the
-///   same cycle, divisions `DIV_INTERVAL` apart, no start in the
-///   `mul_busy` cycles after a mul (the iterative product);
+///   same cycle, divisions `DIV_INTERVAL` apart, no start in the `busy`
+///   cycles after a mul or div (the iterative product, the blocking divider);
 /// - every microcode write, check or forwarded operand of `result_o` finds
 ///   `ready_o` high (the value is the fresh result the schedule expects);
 /// - `pc` is 0 outside `Run` and within the program in `Run`; the word

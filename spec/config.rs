@@ -53,6 +53,11 @@ pub struct FpuConfig {
     /// registered: 48 flip-flops fewer, a longer S2 path, the same
     /// latencies. Depth 3 only.
     pub prep_in_s2: bool,
+    /// The divider reads its divisor and the division's sign, exponent and
+    /// special case from the FPU's S1 registers instead of copies of its
+    /// own, so no operation at all may start in the `div_cycles − 1` cycles
+    /// after a div ([`Self::busy`]). Depth 3 only.
+    pub div_blocking: bool,
 }
 
 /// [`FpuConfig::mul_bits`] of the one-cycle (pipelined) product.
@@ -87,6 +92,19 @@ impl FpuConfig {
         self.mul_cycles() - 1
     }
 
+    /// Cycles after the start of operation `op` in which no operation (of
+    /// any kind) may start: [`Self::mul_busy`] for a mul, `div_cycles − 1`
+    /// for a div with [`Self::div_blocking`], 0 otherwise. With `op`
+    /// started in cycle c, the next start comes in cycle c + 1 + busy or
+    /// later.
+    pub const fn busy(&self, op: u8) -> u32 {
+        match op {
+            2 => self.mul_busy(),
+            3 if self.div_blocking => self.div_cycles() - 1,
+            _ => 0,
+        }
+    }
+
     /// Latency in cycles of FPU operation `op` (SPEC §4 codes: 0 add, 1 sub,
     /// 2 mul, 3 div, 4 compare, 5‥7 reserved): `start_i` in cycle c,
     /// `ready_o` in cycle c + latency.
@@ -117,11 +135,13 @@ impl FpuConfig {
 
     /// A short name for file and test names: `d5-b2`, `-in` appended with
     /// the input stage, `-m4` with an iterative product of 4 bits a cycle,
-    /// `-p2` with the rounder's exponent words in S2.
+    /// `-p2` with the rounder's exponent words in S2, `-db` with the
+    /// blocking divider.
     pub fn tag(&self) -> String {
         let mul = if self.mul_iterative() { format!("-m{}", self.mul_bits) } else { String::new() };
         let prep = if self.prep_in_s2 { "-p2" } else { "" };
-        format!("d{}-b{}{}{mul}{prep}", self.depth, self.div_bits, if self.input_stage { "-in" } else { "" })
+        let div = if self.div_blocking { "-db" } else { "" };
+        format!("d{}-b{}{}{mul}{prep}{div}", self.depth, self.div_bits, if self.input_stage { "-in" } else { "" })
     }
 
     /// Minimum distance between the starts of two divisions: the divider
@@ -166,7 +186,7 @@ pub struct Config {
 pub const DEFAULT: Config = Config {
     name: "default",
     summary: "3-stage FPU, 2-bit divider, forwarding, list schedule",
-    fpu: FpuConfig { depth: 3, div_bits: 2, input_stage: false, mul_bits: MUL_FULL, prep_in_s2: false },
+    fpu: FpuConfig { depth: 3, div_bits: 2, input_stage: false, mul_bits: MUL_FULL, prep_in_s2: false, div_blocking: false },
     forwarding: true,
     scheduling: Scheduling::List,
     comparator: false,
@@ -174,14 +194,16 @@ pub const DEFAULT: Config = Config {
     fewest_registers: false,
 };
 
-/// Least area. The 1-bit divider; the iterative product at 2 bits a cycle
-/// (12 cycles, the FPU takes nothing else meanwhile) in place of the 24 ×
-/// 24-bit multiplier; the rounder's exponent words computed in S2; no
-/// forwarding; and the list schedule that needs the fewest registers (16).
+/// Least area. The 1-bit divider, blocking (it keeps no copies of its
+/// divisor and fields; the FPU takes nothing else in its 28 cycles); the
+/// iterative product at 2 bits a cycle (12 cycles, likewise blocking) in
+/// place of the 24 × 24-bit multiplier; the rounder's exponent words
+/// computed in S2; no forwarding; and the list schedule that needs the
+/// fewest registers (16).
 pub const SMALL: Config = Config {
     name: "small",
-    summary: "least area: 1-bit divider, 2-bit iterative multiplier, exponent words in S2, no forwarding, fewest registers",
-    fpu: FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 2, prep_in_s2: true },
+    summary: "least area: 1-bit blocking divider, 2-bit iterative multiplier, exponent words in S2, no forwarding, fewest registers",
+    fpu: FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 2, prep_in_s2: true, div_blocking: true },
     forwarding: false,
     scheduling: Scheduling::List,
     comparator: false,
@@ -202,7 +224,7 @@ pub const SMALL: Config = Config {
 pub const FAST: Config = Config {
     name: "fast",
     summary: "highest throughput: input stage + 5-stage FPU (split product, add and rounding), 2-bit divider, forwarding, overlapped load",
-    fpu: FpuConfig { depth: 5, div_bits: 2, input_stage: true, mul_bits: MUL_FULL, prep_in_s2: false },
+    fpu: FpuConfig { depth: 5, div_bits: 2, input_stage: true, mul_bits: MUL_FULL, prep_in_s2: false, div_blocking: false },
     forwarding: true,
     scheduling: Scheduling::List,
     comparator: false,
@@ -215,7 +237,7 @@ pub const FAST: Config = Config {
 pub const THESIS: Config = Config {
     name: "thesis",
     summary: "the thesis' schedule: one FPU operation at a time, program order",
-    fpu: FpuConfig { depth: 3, div_bits: 2, input_stage: false, mul_bits: MUL_FULL, prep_in_s2: false },
+    fpu: FpuConfig { depth: 3, div_bits: 2, input_stage: false, mul_bits: MUL_FULL, prep_in_s2: false, div_blocking: false },
     forwarding: false,
     scheduling: Scheduling::Sequential,
     comparator: false,
@@ -265,16 +287,16 @@ mod tests {
     #[test]
     fn latencies_follow_depth_and_divider() {
         // Depth 4 with a 4-bit divider (fast): 7 divider cycles + 3.
-        let f = FpuConfig { depth: 4, div_bits: 4, input_stage: false, mul_bits: MUL_FULL, prep_in_s2: false };
+        let f = FpuConfig { depth: 4, div_bits: 4, input_stage: false, mul_bits: MUL_FULL, prep_in_s2: false, div_blocking: false };
         assert_eq!(f.latencies(), [4, 4, 4, 10, 1, 1, 1, 1]);
         assert_eq!(f.div_interval(), 7);
         // Depth 3 with a 1-bit divider (small): 28 divider cycles + 2.
-        let s = FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: MUL_FULL, prep_in_s2: false };
+        let s = FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: MUL_FULL, prep_in_s2: false, div_blocking: false };
         assert_eq!(s.latencies(), [3, 3, 3, 30, 1, 1, 1, 1]);
         assert_eq!(s.div_interval(), 28);
         assert_eq!(FpuConfig::default(), DEFAULT.fpu);
         // The input stage adds a cycle to every operation, not to the interval.
-        let i = FpuConfig { depth: 5, div_bits: 2, input_stage: true, mul_bits: MUL_FULL, prep_in_s2: false };
+        let i = FpuConfig { depth: 5, div_bits: 2, input_stage: true, mul_bits: MUL_FULL, prep_in_s2: false, div_blocking: false };
         assert_eq!(i.latencies(), [6, 6, 6, 19, 2, 2, 2, 2]);
         assert_eq!(i.div_interval(), 14);
         // The pipelined product: no busy cycles.
@@ -288,6 +310,12 @@ mod tests {
         let m2 = FpuConfig { mul_bits: 2, ..s };
         assert_eq!(m2.latencies(), [3, 3, 14, 30, 1, 1, 1, 1]);
         assert_eq!((m2.mul_cycles(), m2.mul_busy(), m2.tag().as_str()), (12, 11, "d3-b1-m2"));
+        // The blocking divider: nothing in the 27 cycles after a div, the
+        // same latency.
+        let d = FpuConfig { div_blocking: true, ..m2 };
+        assert_eq!(d.latencies(), m2.latencies());
+        assert_eq!([0, 1, 2, 3, 4].map(|op| d.busy(op)), [0, 0, 11, 27, 0]);
+        assert_eq!([0, 1, 2, 3, 4].map(|op| m2.busy(op)), [0, 0, 11, 0, 0]);
     }
 
     #[test]

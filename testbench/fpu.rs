@@ -120,6 +120,15 @@ fn directed_schedule_on(cfg: FpuConfig) -> Schedule {
             op(When::After(1 + cfg.mul_busy()), op::CMP, one, three),
         ]);
     }
+    if cfg.div_blocking {
+        // A div, then operations as soon as its busy cycles end.
+        s.issues.extend([
+            op(When::AfterReady(0), op::DIV, one, three),
+            op(When::After(1 + cfg.busy(op::DIV)), op::ADD, one, three),
+            op(When::After(1), op::DIV, 0x0080_0001, 0x3F7F_FFFF),
+            op(When::After(1 + cfg.busy(op::DIV)), op::MUL, three, three),
+        ]);
+    }
     s
 }
 
@@ -199,18 +208,19 @@ per_backend!(directed, "directed", directed_schedule());
 /// every divider width, and the input stage with both output stages; and
 /// the 3-stage FPU with the iterative product (4 and 2 bits a cycle) and the
 /// 1-bit divider, and the rounder's exponent words in S2 with either
-/// product (`small`: the 2-bit product and the words in S2).
-const OTHER_FPUS: [FpuConfig; 10] = [
-    FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 24, prep_in_s2: false },
-    FpuConfig { depth: 4, div_bits: 4, input_stage: false, mul_bits: 24, prep_in_s2: false },
-    FpuConfig { depth: 4, div_bits: 2, input_stage: false, mul_bits: 24, prep_in_s2: false },
-    FpuConfig { depth: 5, div_bits: 2, input_stage: false, mul_bits: 24, prep_in_s2: false },
-    FpuConfig { depth: 5, div_bits: 1, input_stage: false, mul_bits: 24, prep_in_s2: false },
-    FpuConfig { depth: 5, div_bits: 2, input_stage: true, mul_bits: 24, prep_in_s2: false },
-    FpuConfig { depth: 3, div_bits: 1, input_stage: true, mul_bits: 24, prep_in_s2: false },
-    FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 4, prep_in_s2: false },
-    FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 2, prep_in_s2: true },
-    FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 24, prep_in_s2: true },
+/// product, and the blocking divider with them (`small`).
+const OTHER_FPUS: [FpuConfig; 11] = [
+    FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false },
+    FpuConfig { depth: 4, div_bits: 4, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false },
+    FpuConfig { depth: 4, div_bits: 2, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false },
+    FpuConfig { depth: 5, div_bits: 2, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false },
+    FpuConfig { depth: 5, div_bits: 1, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false },
+    FpuConfig { depth: 5, div_bits: 2, input_stage: true, mul_bits: 24, prep_in_s2: false, div_blocking: false },
+    FpuConfig { depth: 3, div_bits: 1, input_stage: true, mul_bits: 24, prep_in_s2: false, div_blocking: false },
+    FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 4, prep_in_s2: false, div_blocking: false },
+    FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 2, prep_in_s2: true, div_blocking: false },
+    FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 24, prep_in_s2: true, div_blocking: false },
+    FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 2, prep_in_s2: true, div_blocking: true },
 ];
 /// Random cases per op for each other configuration (the default runs
 /// [`RANDOM_PER_OP`]).
@@ -266,6 +276,7 @@ per_config!(configs_in_d3_b1, OTHER_FPUS[6]);
 per_config!(configs_d3_b1_m4, OTHER_FPUS[7]);
 per_config!(configs_d3_b1_m2_p2, OTHER_FPUS[8]);
 per_config!(configs_d3_b1_p2, OTHER_FPUS[9]);
+per_config!(configs_d3_b1_m2_p2_db, OTHER_FPUS[10]);
 
 #[test]
 fn grid_is_testfloat_level1_sized() {

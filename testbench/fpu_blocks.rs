@@ -386,12 +386,12 @@ fn round_of_any_far_path_value_is_the_host_rounding_on(what: &str, mut rounder: 
 /// The dividers tested: 1, 2 (today) and 4 quotient bits a cycle, with the
 /// operands at the start (depth 3) or preloaded a cycle earlier (depth 4, 5).
 const DIVIDERS: [FpuConfig; 6] = [
-    FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 24, prep_in_s2: false },
-    FpuConfig { depth: 3, div_bits: 2, input_stage: false, mul_bits: 24, prep_in_s2: false },
-    FpuConfig { depth: 3, div_bits: 4, input_stage: false, mul_bits: 24, prep_in_s2: false },
-    FpuConfig { depth: 5, div_bits: 1, input_stage: false, mul_bits: 24, prep_in_s2: false },
-    FpuConfig { depth: 5, div_bits: 2, input_stage: false, mul_bits: 24, prep_in_s2: false },
-    FpuConfig { depth: 5, div_bits: 4, input_stage: false, mul_bits: 24, prep_in_s2: false },
+    FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false },
+    FpuConfig { depth: 3, div_bits: 2, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false },
+    FpuConfig { depth: 3, div_bits: 4, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false },
+    FpuConfig { depth: 5, div_bits: 1, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false },
+    FpuConfig { depth: 5, div_bits: 2, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false },
+    FpuConfig { depth: 5, div_bits: 4, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false },
 ];
 
 /// One division on the divider of `cfg`: starts it with `a`, `b` (finite,

@@ -14,9 +14,9 @@
 //!   result on `result_o` at step `c + L` (L from `FpuConfig::latency`);
 //! - no two results due in the same step; a div ≥ `div_interval()` steps
 //!   after another (there is only one here);
-//! - no start at all in the `mul_busy()` steps after a mul (the iterative
-//!   product holds its operands in the FPU's S1 registers; 0 for the
-//!   pipelined one);
+//! - no start at all in the `busy(op)` steps after an operation (the
+//!   iterative product and the blocking divider hold their operands in the
+//!   FPU's S1 registers; 0 for every other);
 //! - an operand is read from the register file from the step after its
 //!   result was due, or taken straight off `result_o` (forwarding, if the
 //!   configuration has it) in the step it is due;
@@ -109,13 +109,11 @@ pub fn schedule(prog: &Program, cfg: &Config) -> Schedule {
     };
     // Rule (3) of the FPU: the list schedule places by it; the sequential
     // one keeps it since each operation waits for the previous result, due
-    // after the product's busy steps (`latency(mul) > mul_busy`).
-    let busy = cfg.fpu.mul_busy();
+    // after the busy steps (`latency(op) > busy(op)`).
     for (i, o) in prog.ops.iter().enumerate() {
-        if o.op == FpuOp::Mul {
-            if let Some(j) = (0..n).find(|&j| issue[j] > issue[i] && issue[j] <= issue[i] + busy) {
-                panic!("configuration `{}`: {} starts in the busy steps of mul {}", cfg.name, prog.ops[j].name, o.name);
-            }
+        let busy = cfg.fpu.busy(o.op as u8);
+        if let Some(j) = (0..n).find(|&j| issue[j] > issue[i] && issue[j] <= issue[i] + busy) {
+            panic!("configuration `{}`: {} starts in the busy steps of {}", cfg.name, prog.ops[j].name, o.name);
         }
     }
     let due: Vec<u32> = (0..n).map(|i| issue[i] + lat[i]).collect();
@@ -233,7 +231,7 @@ fn allocate(prog: &Program, issue: &[u32], due: &[u32], last: u32) -> (Vec<Optio
 /// The list schedule of `prog` on configuration `cfg`: the issue step of
 /// every operation (latencies `lat`; results through the register file
 /// one step later without forwarding; divisions `div_interval` apart; no
-/// start in the `mul_busy` steps after a mul; the next transaction's step
+/// start in the `busy(op)` steps after an operation; the next transaction's step
 /// 0 [`next_start`] steps after an exit).
 ///
 /// Operations are placed one at a time, each at its earliest legal step, in
@@ -243,7 +241,8 @@ fn allocate(prog: &Program, issue: &[u32], due: &[u32], last: u32) -> (Vec<Optio
 /// shortest.
 pub fn list_issue(prog: &Program, lat: &[u32], cfg: &Config) -> Vec<u32> {
     let hop = if cfg.forwarding { 0 } else { 1 };
-    let (div_interval, mul_busy, next) = (cfg.fpu.div_interval(), cfg.fpu.mul_busy(), next_start(cfg));
+    let (div_interval, next) = (cfg.fpu.div_interval(), next_start(cfg));
+    let busy: Vec<u32> = prog.ops.iter().map(|o| cfg.fpu.busy(o.op as u8)).collect();
     let n = prog.ops.len();
     let mut consumers: Vec<Vec<usize>> = vec![vec![]; n];
     for (i, o) in prog.ops.iter().enumerate() {
@@ -275,7 +274,7 @@ pub fn list_issue(prog: &Program, lat: &[u32], cfg: &Config) -> Vec<u32> {
     // first exit, U exit) wins — misses at U and V are the common case when
     // rendering, so their latency counts as much as the worst case's. With
     // `fewest_registers`, the registers the schedule needs come first.
-    let placer = Placer { prog, lat, hop, div_interval, mul_busy };
+    let placer = Placer { prog, lat, hop, div_interval, busy: &busy };
     let mut best: Option<(Vec<u32>, [u32; 5])> = None;
     let mut consider = |keys: &[i64]| {
         let issue = placer.place(&topological(keys, prog));
@@ -383,16 +382,16 @@ struct Placer<'a> {
     lat: &'a [u32],
     hop: u32,
     div_interval: u32,
-    /// Steps after a mul's start with no start (the iterative product).
-    mul_busy: u32,
+    /// Steps after each operation's start with no start (`FpuConfig::busy`).
+    busy: &'a [u32],
 }
 
 impl Placer<'_> {
     /// Places the operations in `order`, each at the first step where its
     /// operands are ready, the issue slot is free, its result slot is free,
-    /// (for a div) the divider is free, and no mul's busy steps cover it
-    /// (for a mul: none of its own busy steps has a start). Returns the
-    /// issue steps.
+    /// (for a div) the divider is free, and no operation's busy steps cover
+    /// it (and none of its own busy steps has a start). Returns the issue
+    /// steps.
     fn place(&self, order: &[usize]) -> Vec<u32> {
         let n = order.len();
         let mut issue: Vec<Option<u32>> = vec![None; n];
@@ -419,9 +418,9 @@ impl Placer<'_> {
             loop {
                 let div_ok = o.op != FpuOp::Div
                     || divs.iter().all(|&d| t.abs_diff(d) >= self.div_interval);
-                // A mul's busy steps are taken issue slots (below), so a
-                // mul needs its own busy steps free of starts.
-                let busy_ok = o.op != FpuOp::Mul || (1..=self.mul_busy).all(|k| !taken(&issue_taken, t + k));
+                // Busy steps are taken issue slots (below), so an operation
+                // needs its own busy steps free of starts.
+                let busy_ok = (1..=self.busy[i]).all(|k| !taken(&issue_taken, t + k));
                 if !taken(&issue_taken, t) && !taken(&due_taken, t + self.lat[i]) && div_ok && busy_ok {
                     break;
                 }
@@ -429,10 +428,8 @@ impl Placer<'_> {
             }
             issue[i] = Some(t);
             take(&mut issue_taken, t);
-            if o.op == FpuOp::Mul {
-                for k in 1..=self.mul_busy {
-                    take(&mut issue_taken, t + k);
-                }
+            for k in 1..=self.busy[i] {
+                take(&mut issue_taken, t + k);
             }
             take(&mut due_taken, t + self.lat[i]);
             if o.op == FpuOp::Div {
@@ -570,12 +567,12 @@ mod tests {
             for w in divs.windows(2) {
                 assert!(w[1] - w[0] >= f.div_interval(), "{cfg:?}: divisions too close");
             }
-            // No start in a mul's busy steps (the iterative product).
+            // No start in an operation's busy steps (the iterative product,
+            // the blocking divider).
             for (i, &c) in s.issue_step.iter().enumerate() {
-                if p.ops[i].op == FpuOp::Mul {
-                    for (j, &d) in s.issue_step.iter().enumerate() {
-                        assert!(d <= c || d > c + f.mul_busy(), "{cfg:?}: {} in the busy steps of {}", p.ops[j].name, p.ops[i].name);
-                    }
+                let busy = f.busy(p.ops[i].op as u8);
+                for (j, &d) in s.issue_step.iter().enumerate() {
+                    assert!(d <= c || d > c + busy, "{cfg:?}: {} in the busy steps of {}", p.ops[j].name, p.ops[i].name);
                 }
             }
             // Nothing started by an exit's step is due after the next

@@ -25,6 +25,13 @@
 //! step 1 only, and a 5-bit counter `cnt5` for its 28 cycles in place of the
 //! 4-bit `cnt`. The 2-bit divider is the statements it always was.
 //!
+//! The blocking divider (`FpuConfig::div_blocking`, depth 3) keeps no
+//! copies: the divisor (`b_sig_i`) and the fields `sign_i`‥`sp_flags_i`
+//! come from the FPU's S1 registers in every cycle, which hold because the
+//! FPU starts nothing while it divides (`FpuConfig::busy`); so `dvs`,
+//! `sign`, `exp`, `sp`, `sp_bits` and `sp_flags` do not exist (pieces 50,
+//! 55, 56/66 and 57 in place of 0, 5, 6/26 and 7).
+//!
 //! In the FPUs of depth 4 and 5 ([`Divider::preloads`]) the operands do not
 //! pass a multiplexer in front of the steps: `load_i`, one cycle before
 //! `start_i` (in pipeline stage S0), loads `rem`, `dvs` and `quo` from
@@ -73,13 +80,13 @@ pub struct Divider {
     busy: DFF<Bit>,
     cnt: Opt<DFF<Bits<4>>>,
     rem: DFF<Bits<26>>,
-    dvs: DFF<Bits<26>>,
+    dvs: Opt<DFF<Bits<26>>>,
     quo: DFF<Bits<28>>,
-    sign: DFF<Bit>,
-    exp: DFF<Bits<10>>,
-    sp: DFF<Bit>,
-    sp_bits: DFF<Bits<32>>,
-    sp_flags: DFF<Bits<5>>,
+    sign: Opt<DFF<Bit>>,
+    exp: Opt<DFF<Bits<10>>>,
+    sp: Opt<DFF<Bit>>,
+    sp_bits: Opt<DFF<Bits<32>>>,
+    sp_flags: Opt<DFF<Bits<5>>>,
     r_in: Signal<Local, Bits<26>>,
     d_in: Signal<Local, Bits<26>>,
     q_in: Signal<Local, Bits<28>>,
@@ -99,6 +106,7 @@ pub struct Divider {
     cnt5: Opt<DFF<Bits<5>>>,
     last_count5: Opt<Constant<Bits<5>>>,
     _bits: u32,
+    _blocking: bool,
 }
 
 impl Divider {
@@ -110,6 +118,8 @@ impl Divider {
         let last = cfg.div_cycles() as u64 - 1;
         let wide = last >= 16;
         assert!(last < 32, "cnt5 is 5 bits wide");
+        let copies = !cfg.div_blocking;
+        assert!(copies || cfg.depth < 4, "the blocking divider is built for the 3-stage FPU");
         Divider {
             clk: Default::default(),
             rst: Default::default(),
@@ -135,13 +145,13 @@ impl Divider {
             busy: Default::default(),
             cnt: Opt::when(!wide),
             rem: Default::default(),
-            dvs: Default::default(),
+            dvs: Opt::when(copies),
             quo: Default::default(),
-            sign: Default::default(),
-            exp: Default::default(),
-            sp: Default::default(),
-            sp_bits: Default::default(),
-            sp_flags: Default::default(),
+            sign: Opt::when(copies),
+            exp: Opt::when(copies),
+            sp: Opt::when(copies),
+            sp_bits: Opt::when(copies),
+            sp_flags: Opt::when(copies),
             r_in: Default::default(),
             d_in: Default::default(),
             q_in: Default::default(),
@@ -158,12 +168,16 @@ impl Divider {
             cnt5: Opt::when(wide),
             last_count5: if wide { Opt::some(Constant::new(last.into())) } else { Opt::none() },
             _bits: k,
+            _blocking: cfg.div_blocking,
         }
     }
 
     /// The registers, in the order the 2-bit divider always set them up.
     fn dff_names(&self) -> Vec<&'static str> {
         let cnt = if self.cnt.is_some() { "cnt" } else { "cnt5" };
+        if self._blocking {
+            return vec!["busy", cnt, "rem", "quo"];
+        }
         vec!["busy", cnt, "rem", "dvs", "quo", "sign", "exp", "sp", "sp_bits", "sp_flags"]
     }
 
@@ -175,15 +189,21 @@ impl Divider {
 
     /// The pieces of the logic in order (see `parts.rs`), as their numbers.
     fn pieces(&self) -> Vec<usize> {
-        let mut v = vec![if self.preloads() { 10 } else { 0 }, 1];
+        let b = self._blocking;
+        let mut v = vec![if self.preloads() { 10 } else if b { 50 } else { 0 }, 1];
         v.extend(match self._bits {
             1 => vec![21],
             2 => vec![2, 22],
             _ => vec![2, 3, 4, 24],
         });
-        v.push(if self.preloads() { 15 } else { 5 });
-        v.push(if self.cnt.is_some() { 6 } else { 26 });
-        v.push(7);
+        v.push(if self.preloads() { 15 } else if b { 55 } else { 5 });
+        v.push(match (self.cnt.is_some(), b) {
+            (true, false) => 6,
+            (false, false) => 26,
+            (true, true) => 56,
+            (false, true) => 66,
+        });
+        v.push(if b { 57 } else { 7 });
         v.push(if self.preloads() && self._bits == 2 { 42 } else { self._bits as usize + 30 });
         v
     }
@@ -199,13 +219,22 @@ impl Default for Divider {
 /// Runs, connects or emits piece `k` of the block (see `parts.rs`).
 macro_rules! divider_piece {
     ($self:ident, $k:expr, $f:ident) => {
-        parts::piece!(Divider, [0, 1, 2, 3, 4, 5, 6, 7, 10, 15, 21, 22, 24, 26, 31, 32, 34, 42], $self, $k, $f)
+        parts::piece!(
+            Divider,
+            [0, 1, 2, 3, 4, 5, 6, 7, 10, 15, 21, 22, 24, 26, 31, 32, 34, 42, 50, 55, 56, 57, 66],
+            $self,
+            $k,
+            $f
+        )
     };
 }
 
 impl Logic for Divider {
     fn update(&mut self) {
-        dff_setup!(self, clk, busy, rem, dvs, quo, sign, exp, sp, sp_bits, sp_flags);
+        dff_setup!(self, clk, busy, rem, quo);
+        if !self._blocking {
+            dff_setup!(self, clk, dvs, sign, exp, sp, sp_bits, sp_flags);
+        }
         if self.cnt.is_some() {
             dff_setup!(self, clk, cnt);
         } else {
@@ -217,7 +246,10 @@ impl Logic for Divider {
     }
 
     fn connect(&mut self) {
-        connect_dffs!(self, busy, rem, dvs, quo, sign, exp, sp, sp_bits, sp_flags);
+        connect_dffs!(self, busy, rem, quo);
+        if !self._blocking {
+            connect_dffs!(self, dvs, sign, exp, sp, sp_bits, sp_flags);
+        }
         if self.cnt.is_some() {
             connect_dffs!(self, cnt);
         } else {
@@ -247,6 +279,42 @@ impl parts::Part<0> for Divider {
             self.d_in.next = bit_cast::<26, 24>(self.b_sig_i.val());
             self.q_in.next = 0.into();
         }
+    }
+}
+
+// Piece 50 (blocking): the operands of this cycle's steps; the divisor
+// straight from the FPU's S1 register.
+impl parts::Part<50> for Divider {
+    #[hdl_gen]
+    fn update(&mut self) {
+        self.r_in.next = self.rem.q.val();
+        self.d_in.next = bit_cast::<26, 24>(self.b_sig_i.val());
+        self.q_in.next = self.quo.q.val();
+        if self.start_i.val() {
+            self.r_in.next = bit_cast::<26, 24>(self.a_sig_i.val());
+            self.q_in.next = 0.into();
+        }
+    }
+}
+
+// Piece 55 (blocking): the quotient so far (the divisor is not kept).
+impl parts::Part<55> for Divider {
+    #[hdl_gen]
+    fn update(&mut self) {
+        self.quo.d.next = self.q_next.val();
+    }
+}
+
+// Piece 57 (blocking): the division's other fields, straight from the inputs.
+impl parts::Part<57> for Divider {
+    #[hdl_gen]
+    fn update(&mut self) {
+        self.busy_o.next = self.busy.q.val();
+        self.sign_o.next = self.sign_i.val();
+        self.exp_o.next = self.exp_i.val();
+        self.sp_o.next = self.sp_i.val();
+        self.sp_bits_o.next = self.sp_bits_i.val();
+        self.sp_flags_o.next = self.sp_flags_i.val();
     }
 }
 
@@ -350,9 +418,11 @@ impl parts::Part<5> for Divider {
     }
 }
 
-/// Piece `$k`: the control, with counter `$cnt` and its last value `$last`.
+/// Piece `$k`: the control, with counter `$cnt` and its last value `$last`;
+/// in the start cycle it also copies each input `$i` into register `$f`
+/// (the fields the divider keeps; none in the blocking divider).
 macro_rules! control {
-    ($k:literal, $cnt:ident, $last:ident) => {
+    ($k:literal, $cnt:ident, $last:ident, [$($f:ident = $i:ident),*]) => {
         impl parts::Part<$k> for Divider {
             #[hdl_gen]
             fn update(&mut self) {
@@ -360,11 +430,7 @@ macro_rules! control {
                 if self.start_i.val() {
                     self.busy.d.next = true;
                     self.$cnt.d.next = 1.into();
-                    self.sign.d.next = self.sign_i.val();
-                    self.exp.d.next = self.exp_i.val();
-                    self.sp.d.next = self.sp_i.val();
-                    self.sp_bits.d.next = self.sp_bits_i.val();
-                    self.sp_flags.d.next = self.sp_flags_i.val();
+                    $(self.$f.d.next = self.$i.val();)*
                 } else if self.busy.q.val() {
                     self.$cnt.d.next = self.$cnt.q.val() + 1;
                     if self.$cnt.q.val() == self.$last.val() {
@@ -378,9 +444,15 @@ macro_rules! control {
             }
         }
     };
+    ($k:literal, $cnt:ident, $last:ident, copies) => {
+        control!($k, $cnt, $last, [sign = sign_i, exp = exp_i, sp = sp_i, sp_bits = sp_bits_i, sp_flags = sp_flags_i]);
+    };
 }
-control!(6, cnt, last_count);
-control!(26, cnt5, last_count5);
+control!(6, cnt, last_count, copies);
+control!(26, cnt5, last_count5, copies);
+// The blocking divider's (pieces 56 and 66).
+control!(56, cnt, last_count, []);
+control!(66, cnt5, last_count5, []);
 
 impl parts::Part<7> for Divider {
     #[hdl_gen]

@@ -36,7 +36,10 @@
 //! `mul_busy` = 24 / m − 1 = 5 or 11 cycles after a mul started, since the
 //! product reads its operands from the S1 registers for its 24 / m cycles; it
 //! replaces `MulCore` in S1 and hands its result to S2 in its last cycle,
-//! as the divider does (piece 7).
+//! as the divider does (piece 7). The blocking divider
+//! (`FpuConfig::div_blocking`) likewise reads its divisor and fields from
+//! the S1 registers: no operation starts in the 28 / k − 1 cycles after a
+//! div (`FpuConfig::busy`).
 //!
 //! Pipeline (one stage a cycle), depth 3:
 //!
@@ -258,6 +261,7 @@ impl Fpu {
             "the iterative product is built for the 3-stage FPU without the input stage"
         );
         assert!(!cfg.prep_in_s2 || cfg.depth == 3, "the rounder's exponent words move into S2 at depth 3 only");
+        assert!(!cfg.div_blocking || (cfg.depth == 3 && !cfg.input_stage), "the blocking divider is built for the 3-stage FPU");
         let deep = cfg.depth >= 4;
         let iter = cfg.mul_iterative();
         Fpu {
@@ -384,13 +388,13 @@ impl Fpu {
         let input = if self._cfg.input_stage { 31 } else { 30 };
         let core: &[usize] = match self._cfg.depth {
             3 => match (self._cfg.mul_iterative(), self._cfg.prep_in_s2) {
-                (false, false) => &[0, 1, 2, 20, 21, 3, 4, 5],
-                (true, false) => &[0, 6, 2, 20, 21, 7, 4, 5],
-                (false, true) => &[0, 1, 2, 20, 21, 3, 8, 5],
-                (true, true) => &[0, 6, 2, 20, 21, 7, 8, 5],
+                (false, false) => &[0, 1, 2, 20, 21, 3, 4, 9, 10, 5],
+                (true, false) => &[0, 6, 2, 20, 21, 7, 4, 9, 10, 5],
+                (false, true) => &[0, 1, 2, 20, 21, 3, 8, 9, 12, 5],
+                (true, true) => &[0, 6, 2, 20, 21, 7, 8, 9, 12, 5],
             },
-            4 => &[0, 11, 2, 21, 13, 4, 5],
-            _ => &[0, 11, 2, 21, 13, 4, 16, 15],
+            4 => &[0, 11, 2, 21, 13, 4, 9, 10, 5],
+            _ => &[0, 11, 2, 21, 13, 4, 9, 10, 16, 15],
         };
         std::iter::once(input).chain(core.iter().copied()).collect()
     }
@@ -406,7 +410,7 @@ impl Default for Fpu {
 /// Runs, connects or emits piece `k` of the block (see `parts.rs`).
 macro_rules! fpu_piece {
     ($self:ident, $k:expr, $f:ident) => {
-        parts::piece!(Fpu, [0, 1, 2, 3, 4, 5, 6, 7, 8, 11, 13, 15, 16, 20, 21, 30, 31], $self, $k, $f)
+        parts::piece!(Fpu, [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 15, 16, 20, 21, 30, 31], $self, $k, $f)
     };
 }
 
@@ -765,8 +769,9 @@ impl parts::Part<13> for Fpu {
     }
 }
 
-// Piece 4: the rounder's exponent arithmetic (S1 or S1b); S2, the shared
-// rounder.
+// Pieces 4, 9, 10: the rounder's exponent words for the value entering S2
+// (S1 or S1b), registered (4); S2, the shared rounder's inputs (9) and its
+// exponent words from those registers (10).
 impl parts::Part<4> for Fpu {
     #[hdl_gen]
     fn update(&mut self) {
@@ -778,7 +783,12 @@ impl parts::Part<4> for Fpu {
         self.s2_c0.d.next = self.prep0.w_o.val();
         self.s2_c1.d.next = self.prep1.w_o.val();
         self.s2_c2.d.next = self.prep2.w_o.val();
+    }
+}
 
+impl parts::Part<9> for Fpu {
+    #[hdl_gen]
+    fn update(&mut self) {
         // ---- S2: the shared rounder; output registers ---------------------
         self.round.sign_i.next = self.s2_sign.q.val();
         self.round.exp_i.next = self.s2_exp.q.val();
@@ -786,15 +796,21 @@ impl parts::Part<4> for Fpu {
         self.round.sp_i.next = self.s2_sp.q.val();
         self.round.sp_bits_i.next = self.s2_sp_bits.q.val();
         self.round.sp_flags_i.next = self.s2_sp_flags.q.val();
+    }
+}
+
+impl parts::Part<10> for Fpu {
+    #[hdl_gen]
+    fn update(&mut self) {
         self.round.c0_i.next = self.s2_c0.q.val();
         self.round.c1_i.next = self.s2_c1.q.val();
         self.round.c2_i.next = self.s2_c2.q.val();
     }
 }
 
-// Piece 8 (`FpuConfig::prep_in_s2`, depth 3): the rounder's exponent words
-// computed in S2 from `s2_exp` (the same words piece 4 registers: those of
-// the value in `s2_exp`), straight into the rounder.
+// Pieces 8 and 12 (`FpuConfig::prep_in_s2`, depth 3): the rounder's
+// exponent words computed in S2 from `s2_exp` (the words piece 4 would
+// register: those of the value in `s2_exp`), straight into the rounder.
 impl parts::Part<8> for Fpu {
     #[hdl_gen]
     fn update(&mut self) {
@@ -802,14 +818,12 @@ impl parts::Part<8> for Fpu {
         self.prep0.e_i.next = self.s2_exp.q.val() + 1;
         self.prep1.e_i.next = self.s2_exp.q.val();
         self.prep2.e_i.next = self.s2_exp.q.val() - 1;
+    }
+}
 
-        // ---- S2: the shared rounder; output registers ---------------------
-        self.round.sign_i.next = self.s2_sign.q.val();
-        self.round.exp_i.next = self.s2_exp.q.val();
-        self.round.sig_i.next = self.s2_sig.q.val();
-        self.round.sp_i.next = self.s2_sp.q.val();
-        self.round.sp_bits_i.next = self.s2_sp_bits.q.val();
-        self.round.sp_flags_i.next = self.s2_sp_flags.q.val();
+impl parts::Part<12> for Fpu {
+    #[hdl_gen]
+    fn update(&mut self) {
         self.round.c0_i.next = self.prep0.w_o.val();
         self.round.c1_i.next = self.prep1.w_o.val();
         self.round.c2_i.next = self.prep2.w_o.val();

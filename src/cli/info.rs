@@ -39,6 +39,9 @@ pub fn run(a: Args) -> Result<()> {
     } else {
         println!("  multiplier               the whole 24 x 24-bit product at once (pipelined)");
     }
+    if f.div_blocking {
+        println!("  blocking divider         divisor and fields read from the S1 registers (no op meanwhile)");
+    }
     if f.prep_in_s2 {
         println!("  rounder                  exponent words computed in S2 (48 flip-flops fewer)");
     }
@@ -71,6 +74,7 @@ pub fn run(a: Args) -> Result<()> {
             1 => ("a - b", "every cycle (pipelined)".to_string()),
             2 if f.mul_iterative() => ("a * b", format!("iterative: no operation in the {} cycles after it", f.mul_busy())),
             2 => ("a * b", "every cycle (pipelined)".to_string()),
+            3 if f.div_blocking => ("a / b", format!("iterative, blocking: no operation in the {} cycles after it", f.busy(3))),
             3 => ("a / b", format!("iterative: next div >= {div_interval} cycles later; other ops meanwhile")),
             4 => ("compare", "every cycle".to_string()),
             _ => ("reserved", "every cycle; result 0x7FC00000, flags NV".to_string()),
@@ -84,6 +88,9 @@ pub fn run(a: Args) -> Result<()> {
     println!("the same cycle and (2) divisions start >= {div_interval} cycles apart.");
     if f.mul_iterative() {
         println!("(3) No operation of any kind starts in the {} cycles after a mul starts.", f.mul_busy());
+    }
+    if f.div_blocking {
+        println!("(3) No operation of any kind starts in the {} cycles after a div starts.", f.busy(3));
     }
     println!();
     let (s, m) = raytri_rtl::accel::schedule_of(&cfg);
