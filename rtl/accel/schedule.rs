@@ -543,6 +543,25 @@ mod tests {
     }
 
     #[test]
+    fn fewest_registers_searches_for_registers_first() {
+        // `small` takes the schedule needing the fewest registers; the
+        // latency-first search on the same configuration needs more.
+        let p = moller_trumbore();
+        let c = raytri_spec::config::SMALL;
+        assert!(c.fewest_registers);
+        let few = schedule(&p, &c);
+        let plain = schedule(&p, &Config { fewest_registers: false, ..c });
+        println!("small: {} registers, hit {}; latency first: {} registers, hit {}",
+            few.regs_used, few.exit_step[&ExitKind::Hit], plain.regs_used, plain.exit_step[&ExitKind::Hit]);
+        assert!(few.regs_used < plain.regs_used);
+        assert_eq!(allocate(&p, &few.issue_step, &due_of(&p, &few, &c), few.exit_step[&ExitKind::Hit]).1, few.regs_used);
+    }
+
+    fn due_of(p: &Program, s: &Schedule, c: &Config) -> Vec<u32> {
+        s.issue_step.iter().enumerate().map(|(i, &t)| t + p.ops[i].op.latency(&c.fpu)).collect()
+    }
+
+    #[test]
     fn schedule_obeys_the_fpu_rules() {
         let p = moller_trumbore();
         for cfg in configs() {
