@@ -90,7 +90,8 @@ pub fn run(a: Args) -> Result<()> {
         println!("(3) No operation of any kind starts in the {} cycles after a mul starts.", f.mul_busy());
     }
     if f.div_blocking {
-        println!("(3) No operation of any kind starts in the {} cycles after a div starts.", f.busy(3));
+        let n = if f.mul_iterative() { 4 } else { 3 };
+        println!("({n}) No operation of any kind starts in the {} cycles after a div starts.", f.busy(3));
     }
     println!();
     let (s, m) = raytri_rtl::accel::schedule_of(&cfg);
