@@ -101,6 +101,8 @@ impl Schedule {
 
     /// Every case started as early as the FPU's overlap rules allow, in
     /// order: one a cycle where pipelined, divisions `div_interval` apart,
+    /// nothing in the `busy` cycles after an operation (the iterative
+    /// product, the blocking divider),
     /// and never two results due in the same cycle, on the default FPU. For a
     /// batch of one operation this is streaming at the documented rate.
     pub fn packed(cases: &[(u8, u32, u32)]) -> Self {
@@ -114,8 +116,10 @@ impl Schedule {
         let mut due: std::collections::HashSet<u64> = Default::default();
         let mut t: u64 = 0; // start cycle of the previous issue (relative)
         let mut last_div: Option<u64> = None;
+        // First cycle a start may come in (after an operation's busy cycles).
+        let mut free_from: u64 = 0;
         for &(op, a, b) in cases {
-            let mut s = t + 1;
+            let mut s = (t + 1).max(free_from);
             loop {
                 let div_ok = op != op::DIV || last_div.is_none_or(|d| s >= d + cfg.div_interval() as u64);
                 if div_ok && !due.contains(&(s + latency(op))) {
@@ -128,6 +132,7 @@ impl Schedule {
             if op == op::DIV {
                 last_div = Some(s);
             }
+            free_from = s + 1 + cfg.busy(op & 7) as u64;
             let gap = if issues.is_empty() { 1 } else { (s - t) as u32 };
             issues.push(Issue { when: When::After(gap), op, a, b });
             t = s;
@@ -147,7 +152,8 @@ impl Schedule {
 
     /// Checks the schedule against the FPU's overlap rules, on the timeline
     /// the documented latencies give: no two results due in one cycle, two
-    /// divisions at least `div_interval` apart, gaps in range.
+    /// divisions at least `div_interval` apart, no start in the `busy`
+    /// cycles after an operation (unless a reset came between), gaps in range.
     pub fn check_legal(&self) -> Result<()> {
         for (i, is) in self.issues.iter().enumerate() {
             match is.when {
@@ -160,8 +166,12 @@ impl Schedule {
         let nominal = nominal_timeline(self);
         let mut due: HashMap<u64, usize> = HashMap::new();
         let mut last_div: Option<(u64, usize)> = None;
+        let mut busy = MulBusy::default();
         for (i, is) in self.issues.iter().enumerate() {
             let Some(s) = nominal.starts[i] else { continue };
+            if let Err(e) = busy.start(self.fpu, i, is, s) {
+                bail!("{e}");
+            }
             if nominal.cancelled[i] {
                 continue;
             }
@@ -196,6 +206,39 @@ impl Schedule {
             line.clear();
             let _ = writeln!(line, "{mode} {gap:x} {:x} {a:08x} {:08x}", is.op, is.b);
             w.write_all(line.as_bytes())?;
+        }
+        Ok(())
+    }
+}
+
+/// Rule (3) of the FPU header, for the iterative product and the blocking
+/// divider: no operation starts in the `FpuConfig::busy` cycles after a
+/// mul's (div's) start; a reset ends them.
+#[derive(Default)]
+struct MulBusy {
+    /// The last cycle in which no operation may start, the busy issue and
+    /// its busy cycles.
+    until: Option<(u64, usize, u32)>,
+}
+
+impl MulBusy {
+    /// Issue `i` (`is`) starts, or its reset begins, in cycle `cycle`.
+    fn start(&mut self, cfg: FpuConfig, i: usize, is: &Issue, cycle: u64) -> Result<(), String> {
+        if !is.is_op() {
+            self.until = None;
+            return Ok(());
+        }
+        if let Some((u, j, b)) = self.until {
+            if cycle <= u {
+                return Err(format!(
+                    "issue {i} starts {} cycles after issue {j}, within its {b} busy cycles: rule (3) of the FPU header",
+                    cycle + b as u64 - u,
+                ));
+            }
+        }
+        let b = cfg.busy(is.op & 7);
+        if b > 0 {
+            self.until = Some((cycle + b as u64, i, b));
         }
         Ok(())
     }
@@ -652,6 +695,7 @@ pub fn check(sched: &Schedule, log: &Log) -> Checked {
     let mut seq = Sequencer::new(sched);
     let mut due: HashMap<u64, usize> = HashMap::new();
     let mut outstanding: Vec<usize> = Vec::new();
+    let mut busy = MulBusy::default();
     let mut replay_end = None;
     for cycle in 1..=end {
         let ready = ready_at.contains_key(&cycle);
@@ -679,6 +723,9 @@ pub fn check(sched: &Schedule, log: &Log) -> Checked {
         match seq.step(cycle, ready) {
             Action::Start(i) => {
                 out.starts[i] = Some(cycle);
+                if let Err(what) = busy.start(sched.fpu, i, &sched.issues[i], cycle) {
+                    out.errors.push(ProtocolError { issue: Some(i), cycle, what: format!("schedule error: {what}") });
+                }
                 let d = cycle + sched.latency(sched.issues[i].op);
                 if let Some(j) = due.insert(d, i) {
                     out.errors.push(ProtocolError {
@@ -692,6 +739,7 @@ pub fn check(sched: &Schedule, log: &Log) -> Checked {
             Action::Reset(i) => {
                 if out.starts[i].is_none() {
                     out.starts[i] = Some(cycle);
+                    let _ = busy.start(sched.fpu, i, &sched.issues[i], cycle);
                 }
                 for &j in &outstanding {
                     out.cancelled[j] = true;

@@ -42,7 +42,32 @@ pub struct FpuConfig {
     /// Every operation, compare included, takes one cycle more; the division
     /// interval is the same.
     pub input_stage: bool,
+    /// Multiplier bits the significand product retires per cycle:
+    /// [`MUL_FULL`] (24, the whole 24 × 24-bit product in one cycle, in S1
+    /// or split over S1 and S1b, pipelined), 4 or 2 (an iterative radix-16
+    /// or radix-4 shift-add multiplier in S1, 6 or 12 cycles a product,
+    /// depth 3 only). While
+    /// an iterative product runs, the FPU's S1 registers hold its operands,
+    /// so no operation at all may start ([`Self::mul_busy`]).
+    pub mul_bits: u32,
+    /// The rounder's exponent words (`rtl/fpu/round_prep.rs`: facts about
+    /// the exponents e+1, e, e−1 of the value entering the rounder) are
+    /// computed in S2 from the S2 exponent register instead of in S1 and
+    /// registered: 48 flip-flops fewer, a longer S2 path, the same
+    /// latencies. Depth 3 only.
+    pub prep_in_s2: bool,
+    /// The divider reads its divisor and the division's sign, exponent and
+    /// special case from the FPU's S1 registers instead of copies of its
+    /// own, so no operation at all may start in the `div_cycles − 1` cycles
+    /// after a div ([`Self::busy`]). Depth 3 only.
+    pub div_blocking: bool,
 }
+
+/// [`FpuConfig::mul_bits`] of the one-cycle (pipelined) product.
+pub const MUL_FULL: u32 = 24;
+
+/// Significand bits of a product's operands.
+pub const SIG_BITS: u32 = 24;
 
 impl FpuConfig {
     /// Cycles the divider iterates for one quotient.
@@ -50,12 +75,48 @@ impl FpuConfig {
         QUOTIENT_BITS / self.div_bits
     }
 
+    /// Cycles the significand product of one mul takes in S1: 1 for the
+    /// one-cycle product, 24 / `mul_bits` for the iterative one.
+    pub const fn mul_cycles(&self) -> u32 {
+        SIG_BITS / self.mul_bits
+    }
+
+    /// The product is iterative ([`Self::mul_bits`] < [`MUL_FULL`]).
+    pub const fn mul_iterative(&self) -> bool {
+        self.mul_bits < MUL_FULL
+    }
+
+    /// Cycles after a mul's start in which no operation (of any kind) may
+    /// start: with a mul started in cycle c, the next start comes in cycle
+    /// c + 1 + `mul_busy` or later. 0 for the pipelined product; for the
+    /// iterative one the cycles its operands must stay in the S1 registers
+    /// after they were loaded: `mul_cycles − 1`.
+    pub const fn mul_busy(&self) -> u32 {
+        self.mul_cycles() - 1
+    }
+
+    /// Cycles after the start of operation `op` in which no operation (of
+    /// any kind) may start: [`Self::mul_busy`] for a mul, `div_cycles − 1`
+    /// for a div with [`Self::div_blocking`], 0 otherwise. With `op`
+    /// started in cycle c, the next start comes in cycle c + 1 + busy or
+    /// later.
+    pub const fn busy(&self, op: u8) -> u32 {
+        match op {
+            2 => self.mul_busy(),
+            3 if self.div_blocking => self.div_cycles() - 1,
+            _ => 0,
+        }
+    }
+
     /// Latency in cycles of FPU operation `op` (SPEC §4 codes: 0 add, 1 sub,
     /// 2 mul, 3 div, 4 compare, 5‥7 reserved): `start_i` in cycle c,
     /// `ready_o` in cycle c + latency.
     pub const fn latency(&self, op: u8) -> u32 {
         let core = match op {
-            0..=2 => self.depth,
+            0 | 1 => self.depth,
+            // S0, the product's cycles in S1, the stages after S1, the
+            // output register (the one-cycle product: `depth`).
+            2 => self.mul_cycles() + self.depth - 1,
             // S0, the divider's cycles (its last stands in for S1), the
             // stages after S1, the output register.
             3 => self.div_cycles() + self.depth - 1,
@@ -76,9 +137,14 @@ impl FpuConfig {
     }
 
     /// A short name for file and test names: `d5-b2`, `-in` appended with
-    /// the input stage.
+    /// the input stage, `-m4` with an iterative product of 4 bits a cycle,
+    /// `-p2` with the rounder's exponent words in S2, `-db` with the
+    /// blocking divider.
     pub fn tag(&self) -> String {
-        format!("d{}-b{}{}", self.depth, self.div_bits, if self.input_stage { "-in" } else { "" })
+        let mul = if self.mul_iterative() { format!("-m{}", self.mul_bits) } else { String::new() };
+        let prep = if self.prep_in_s2 { "-p2" } else { "" };
+        let div = if self.div_blocking { "-db" } else { "" };
+        format!("d{}-b{}{}{mul}{prep}{div}", self.depth, self.div_bits, if self.input_stage { "-in" } else { "" })
     }
 
     /// Minimum distance between the starts of two divisions: the divider
@@ -116,28 +182,39 @@ pub struct Config {
     /// start strobe: `data_av_i` there is ignored, and the following
     /// transaction's words may come from the cycle after it.
     pub overlap_load: bool,
+    /// The list schedule's search (`rtl/accel/schedule.rs`) takes the
+    /// schedule that needs the fewest registers, then the shortest, instead
+    /// of the shortest: fewer registers in the register file, for area.
+    pub fewest_registers: bool,
 }
 
 /// Today's design: a 3-stage FPU, a 2-bits-a-cycle divider, forwarding on.
 pub const DEFAULT: Config = Config {
     name: "default",
     summary: "3-stage FPU, 2-bit divider, forwarding, list schedule",
-    fpu: FpuConfig { depth: 3, div_bits: 2, input_stage: false },
+    fpu: FpuConfig { depth: 3, div_bits: 2, input_stage: false, mul_bits: MUL_FULL, prep_in_s2: false, div_blocking: false },
     forwarding: true,
     scheduling: Scheduling::List,
     comparator: false,
     overlap_load: false,
+    fewest_registers: false,
 };
 
-/// Least area.
+/// Least area. The 1-bit divider, blocking (it keeps no copies of its
+/// divisor and fields; the FPU takes nothing else in its 28 cycles); the
+/// iterative product at 2 bits a cycle (12 cycles, likewise blocking) in
+/// place of the 24 × 24-bit multiplier; the rounder's exponent words
+/// computed in S2; no forwarding; and the list schedule that needs the
+/// fewest registers (16).
 pub const SMALL: Config = Config {
     name: "small",
-    summary: "least area: 1-bit divider, no forwarding",
-    fpu: FpuConfig { depth: 3, div_bits: 1, input_stage: false },
+    summary: "least area: 1-bit blocking divider, 2-bit iterative multiplier, exponent words in S2, no forwarding, fewest registers",
+    fpu: FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 2, prep_in_s2: true, div_blocking: true },
     forwarding: false,
     scheduling: Scheduling::List,
     comparator: false,
     overlap_load: false,
+    fewest_registers: true,
 };
 
 /// Highest throughput. The 5-stage FPU (product, add and rounding split)
@@ -153,11 +230,12 @@ pub const SMALL: Config = Config {
 pub const FAST: Config = Config {
     name: "fast",
     summary: "highest throughput: input stage + 5-stage FPU (split product, add and rounding), 2-bit divider, forwarding, overlapped load",
-    fpu: FpuConfig { depth: 5, div_bits: 2, input_stage: true },
+    fpu: FpuConfig { depth: 5, div_bits: 2, input_stage: true, mul_bits: MUL_FULL, prep_in_s2: false, div_blocking: false },
     forwarding: true,
     scheduling: Scheduling::List,
     comparator: false,
     overlap_load: true,
+    fewest_registers: false,
 };
 
 /// The thesis' sequential schedule on today's FPU: the baseline that shows
@@ -165,11 +243,12 @@ pub const FAST: Config = Config {
 pub const THESIS: Config = Config {
     name: "thesis",
     summary: "the thesis' schedule: one FPU operation at a time, program order",
-    fpu: FpuConfig { depth: 3, div_bits: 2, input_stage: false },
+    fpu: FpuConfig { depth: 3, div_bits: 2, input_stage: false, mul_bits: MUL_FULL, prep_in_s2: false, div_blocking: false },
     forwarding: false,
     scheduling: Scheduling::Sequential,
     comparator: false,
     overlap_load: false,
+    fewest_registers: false,
 };
 
 /// Every preset, `default` first.
@@ -214,18 +293,35 @@ mod tests {
     #[test]
     fn latencies_follow_depth_and_divider() {
         // Depth 4 with a 4-bit divider (fast): 7 divider cycles + 3.
-        let f = FpuConfig { depth: 4, div_bits: 4, input_stage: false };
+        let f = FpuConfig { depth: 4, div_bits: 4, input_stage: false, mul_bits: MUL_FULL, prep_in_s2: false, div_blocking: false };
         assert_eq!(f.latencies(), [4, 4, 4, 10, 1, 1, 1, 1]);
         assert_eq!(f.div_interval(), 7);
         // Depth 3 with a 1-bit divider (small): 28 divider cycles + 2.
-        let s = FpuConfig { depth: 3, div_bits: 1, input_stage: false };
+        let s = FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: MUL_FULL, prep_in_s2: false, div_blocking: false };
         assert_eq!(s.latencies(), [3, 3, 3, 30, 1, 1, 1, 1]);
         assert_eq!(s.div_interval(), 28);
         assert_eq!(FpuConfig::default(), DEFAULT.fpu);
         // The input stage adds a cycle to every operation, not to the interval.
-        let i = FpuConfig { depth: 5, div_bits: 2, input_stage: true };
+        let i = FpuConfig { depth: 5, div_bits: 2, input_stage: true, mul_bits: MUL_FULL, prep_in_s2: false, div_blocking: false };
         assert_eq!(i.latencies(), [6, 6, 6, 19, 2, 2, 2, 2]);
         assert_eq!(i.div_interval(), 14);
+        // The pipelined product: no busy cycles.
+        assert!(PRESETS.iter().all(|c| c.fpu.mul_busy() == 0 || c.fpu.mul_iterative()));
+        assert_eq!(DEFAULT.fpu.mul_busy(), 0);
+        // The iterative product, 4 bits a cycle: 6 cycles in S1 + S2 + the
+        // output register; nothing starts in the 5 cycles after a mul.
+        let m = FpuConfig { mul_bits: 4, ..s };
+        assert_eq!(m.latencies(), [3, 3, 8, 30, 1, 1, 1, 1]);
+        assert_eq!((m.mul_cycles(), m.mul_busy(), m.tag().as_str()), (6, 5, "d3-b1-m4"));
+        let m2 = FpuConfig { mul_bits: 2, ..s };
+        assert_eq!(m2.latencies(), [3, 3, 14, 30, 1, 1, 1, 1]);
+        assert_eq!((m2.mul_cycles(), m2.mul_busy(), m2.tag().as_str()), (12, 11, "d3-b1-m2"));
+        // The blocking divider: nothing in the 27 cycles after a div, the
+        // same latency.
+        let d = FpuConfig { div_blocking: true, ..m2 };
+        assert_eq!(d.latencies(), m2.latencies());
+        assert_eq!([0, 1, 2, 3, 4].map(|op| d.busy(op)), [0, 0, 11, 27, 0]);
+        assert_eq!([0, 1, 2, 3, 4].map(|op| m2.busy(op)), [0, 0, 11, 0, 0]);
     }
 
     #[test]

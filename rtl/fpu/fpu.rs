@@ -14,7 +14,7 @@
 //! |--------|-----------|----------------|--------------------|-------------------------|
 //! | 0      | a + b     | D              | 3                  | every cycle (pipelined) |
 //! | 1      | a − b     | D              | 3                  | every cycle (pipelined) |
-//! | 2      | a × b     | D              | 3                  | every cycle (pipelined) |
+//! | 2      | a × b     | D (iterative: 24 / m + D − 1 = 8 or 14) | 3 | every cycle (pipelined); iterative (m = 4 or 2): no operation in the 24 / m − 1 cycles after it |
 //! | 3      | a / b     | 28 / k + D − 1 | 16                 | iterative: the next div ≥ 28 / k cycles after this one (14 by default); other ops meanwhile |
 //! | 4      | compare   | 1              | 1                  | every cycle |
 //! | 5‥7    | reserved  | 1              | 1                  | result qNaN, flags NV |
@@ -30,7 +30,16 @@
 //! provided (1) no two results fall due in the same cycle (cycle c + L of
 //! each), and (2) a div starts ≥ `div_interval` cycles after the previous
 //! div. Breaking (1) loses one of the results (priority: add/sub/mul, then
-//! div, then compare); testbenches check both rules every cycle.
+//! div, then compare); testbenches check both rules every cycle. With the
+//! iterative product (`FpuConfig::mul_bits` m = 4 or 2, `mul_iter.rs`,
+//! depth 3 only) there is a rule (3): no operation of any kind starts in the
+//! `mul_busy` = 24 / m − 1 = 5 or 11 cycles after a mul started, since the
+//! product reads its operands from the S1 registers for its 24 / m cycles; it
+//! replaces `MulCore` in S1 and hands its result to S2 in its last cycle,
+//! as the divider does (piece 7). The blocking divider
+//! (`FpuConfig::div_blocking`) likewise reads its divisor and fields from
+//! the S1 registers: no operation starts in the 28 / k − 1 cycles after a
+//! div (`FpuConfig::busy`).
 //!
 //! Pipeline (one stage a cycle), depth 3:
 //!
@@ -74,6 +83,7 @@ use super::compare::Compare;
 use super::divide::Divider;
 use super::input::FpuInput;
 use super::mul::MulCore;
+use super::mul_iter::MulIter;
 use super::mul_split::{MulProducts, MulSum};
 use super::parts::{self, connect_dffs, Opt};
 use super::round::Round;
@@ -133,6 +143,8 @@ pub struct Fpu {
     add: AddCore,
     /// The product in S1 (depth 3).
     mul: Opt<MulCore>,
+    /// The iterative product in S1 (depth 3 with `mul_bits` 4 or 2, `mul_iter.rs`).
+    muli: Opt<MulIter>,
     div: Divider,
     round: Round,
     prep0: RoundPrep,
@@ -177,9 +189,11 @@ pub struct Fpu {
     s2_sp_flags: DFF<Bits<5>>,
     /// `RoundPrep` words of `s2_exp + 1`, `s2_exp`, `s2_exp − 1` (always
     /// those of the value in `s2_exp`).
-    s2_c0: DFF<Bits<16>>,
-    s2_c1: DFF<Bits<16>>,
-    s2_c2: DFF<Bits<16>>,
+    /// (Absent with `FpuConfig::prep_in_s2`: the rounder takes the words
+    /// straight from `prep0`‥`prep2`, which then work on `s2_exp` in S2.)
+    s2_c0: Opt<DFF<Bits<16>>>,
+    s2_c1: Opt<DFF<Bits<16>>>,
+    s2_c2: Opt<DFF<Bits<16>>>,
     // Output registers. Invariant: `ready` is high for one cycle per result;
     // `result`/`flags` change only together with it (or on reset, to 0).
     result: DFF<Bits<32>>,
@@ -232,7 +246,19 @@ impl Fpu {
     /// without the input stage.
     pub fn new(cfg: FpuConfig) -> Fpu {
         assert!(matches!(cfg.depth, 3..=5), "the FPU pipeline is 3, 4 or 5 stages deep, not {}", cfg.depth);
+        assert!(
+            matches!(cfg.mul_bits, 2 | 4 | raytri_spec::config::MUL_FULL),
+            "the product retires 2, 4 or 24 multiplier bits a cycle, not {}",
+            cfg.mul_bits
+        );
+        assert!(
+            !cfg.mul_iterative() || (cfg.depth == 3 && !cfg.input_stage),
+            "the iterative product is built for the 3-stage FPU without the input stage"
+        );
+        assert!(!cfg.prep_in_s2 || cfg.depth == 3, "the rounder's exponent words move into S2 at depth 3 only");
+        assert!(!cfg.div_blocking || (cfg.depth == 3 && !cfg.input_stage), "the blocking divider is built for the 3-stage FPU");
         let deep = cfg.depth >= 4;
+        let iter = cfg.mul_iterative();
         Fpu {
             clk: Default::default(),
             rst: Default::default(),
@@ -248,7 +274,8 @@ impl Fpu {
             cmp: Default::default(),
             special: Default::default(),
             add: if deep { AddCore::aligner() } else { AddCore::default() },
-            mul: Opt::when(!deep),
+            mul: Opt::when(!deep && !iter),
+            muli: if iter { Opt::some(MulIter::new(cfg)) } else { Opt::none() },
             div: Divider::new(cfg),
             round: Round::new(cfg.depth),
             prep0: Default::default(),
@@ -273,9 +300,9 @@ impl Fpu {
             s2_sp: Default::default(),
             s2_sp_bits: Default::default(),
             s2_sp_flags: Default::default(),
-            s2_c0: Default::default(),
-            s2_c1: Default::default(),
-            s2_c2: Default::default(),
+            s2_c0: Opt::when(!cfg.prep_in_s2),
+            s2_c1: Opt::when(!cfg.prep_in_s2),
+            s2_c2: Opt::when(!cfg.prep_in_s2),
             result: Default::default(),
             flags: Default::default(),
             ready: Default::default(),
@@ -330,10 +357,11 @@ impl Fpu {
                 "s1b_aligned",
             ]);
         }
-        v.extend([
-            "s2_valid", "s2_sign", "s2_exp", "s2_sig", "s2_sp", "s2_sp_bits", "s2_sp_flags", "s2_c0", "s2_c1",
-            "s2_c2", "result", "flags", "ready",
-        ]);
+        v.extend(["s2_valid", "s2_sign", "s2_exp", "s2_sig", "s2_sp", "s2_sp_bits", "s2_sp_flags"]);
+        if !self._cfg.prep_in_s2 {
+            v.extend(["s2_c0", "s2_c1", "s2_c2"]);
+        }
+        v.extend(["result", "flags", "ready"]);
         if self._cfg.depth == 5 {
             v.push("s2b_valid");
         }
@@ -343,9 +371,14 @@ impl Fpu {
     /// The pieces of the logic in order (see `parts.rs`), as their numbers.
     fn pieces(&self) -> Vec<usize> {
         let core: &[usize] = match self._cfg.depth {
-            3 => &[0, 1, 2, 20, 21, 3, 4, 5],
-            4 => &[0, 11, 2, 21, 13, 4, 5],
-            _ => &[0, 11, 2, 21, 13, 4, 16, 15],
+            3 => match (self._cfg.mul_iterative(), self._cfg.prep_in_s2) {
+                (false, false) => &[0, 1, 2, 20, 21, 3, 4, 9, 10, 5],
+                (true, false) => &[0, 6, 2, 20, 21, 7, 4, 9, 10, 5],
+                (false, true) => &[0, 1, 2, 20, 21, 3, 8, 9, 12, 5],
+                (true, true) => &[0, 6, 2, 20, 21, 7, 8, 9, 12, 5],
+            },
+            4 => &[0, 11, 2, 21, 13, 4, 9, 10, 5],
+            _ => &[0, 11, 2, 21, 13, 4, 9, 10, 16, 15],
         };
         let input: &[usize] = if self._cfg.input_stage { &[31, 30] } else { &[30] };
         input.iter().chain(core).copied().collect()
@@ -362,7 +395,7 @@ impl Default for Fpu {
 /// Runs, connects or emits piece `k` of the block (see `parts.rs`).
 macro_rules! fpu_piece {
     ($self:ident, $k:expr, $f:ident) => {
-        parts::piece!(Fpu, [0, 1, 2, 3, 4, 5, 11, 13, 15, 16, 20, 21, 30, 31], $self, $k, $f)
+        parts::piece!(Fpu, [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 15, 16, 20, 21, 30, 31], $self, $k, $f)
     };
 }
 
@@ -371,8 +404,11 @@ impl Logic for Fpu {
         dff_setup!(
             self, clk, s1_valid, s1_op, s1_a_sign, s1_a_exp, s1_a_sig, s1_b_sign, s1_b_exp,
             s1_b_sig, s1_sp, s1_sp_bits, s1_sp_flags, s1_swap, s2_valid, s2_sign, s2_exp, s2_sig, s2_sp,
-            s2_sp_bits, s2_sp_flags, s2_c0, s2_c1, s2_c2, result, flags, ready
+            s2_sp_bits, s2_sp_flags, result, flags, ready
         );
+        if !self._cfg.prep_in_s2 {
+            dff_setup!(self, clk, s2_c0, s2_c1, s2_c2);
+        }
         if self.deep() {
             dff_setup!(
                 self, clk, s1b_valid, s1b_mul, s1b_sign, s1b_exp, s1b_sig, s1b_sp, s1b_sp_bits, s1b_sp_flags,
@@ -391,8 +427,11 @@ impl Logic for Fpu {
         connect_dffs!(
             self, s1_valid, s1_op, s1_a_sign, s1_a_exp, s1_a_sig, s1_b_sign, s1_b_exp, s1_b_sig, s1_sp,
             s1_sp_bits, s1_sp_flags, s1_swap, s2_valid, s2_sign, s2_exp, s2_sig, s2_sp, s2_sp_bits, s2_sp_flags,
-            s2_c0, s2_c1, s2_c2, result, flags, ready
+            result, flags, ready
         );
+        if !self._cfg.prep_in_s2 {
+            connect_dffs!(self, s2_c0, s2_c1, s2_c2);
+        }
         if self.deep() {
             connect_dffs!(
                 self, s1b_valid, s1b_mul, s1b_sign, s1b_exp, s1b_sig, s1b_sp, s1b_sp_bits, s1b_sp_flags, s1b_ll,
@@ -510,6 +549,24 @@ macro_rules! mul_operands {
 mul_operands!(1, mul);
 mul_operands!(11, mulp);
 
+// Piece 6 (the iterative product): its clock, reset, start and operands.
+// The operands stay in the S1 registers while it runs: no operation starts
+// meanwhile (`FpuConfig::mul_busy`, rule (3) of the header).
+impl parts::Part<6> for Fpu {
+    #[hdl_gen]
+    fn update(&mut self) {
+        self.muli.clk.next = self.clk.val();
+        self.muli.rst.next = self.rst.val();
+        self.muli.start_i.next = self.s1_valid.q.val() & (self.s1_op.q.val() == 2);
+        self.muli.a_sign_i.next = self.s1_a_sign.q.val();
+        self.muli.a_exp_i.next = self.s1_a_exp.q.val();
+        self.muli.a_sig_i.next = self.s1_a_sig.q.val();
+        self.muli.b_sign_i.next = self.s1_b_sign.q.val();
+        self.muli.b_exp_i.next = self.s1_b_exp.q.val();
+        self.muli.b_sig_i.next = self.s1_b_sig.q.val();
+    }
+}
+
 // Pieces 2, 20 (depth 3), 21: the divider's start and operands (at depth 4
 // and 5 its significands come a cycle earlier, piece 13).
 impl parts::Part<2> for Fpu {
@@ -558,6 +615,42 @@ impl parts::Part<3> for Fpu {
                 self.s2_exp_in.next = self.add.exp_o.val();
                 self.s2_sig.d.next = self.add.sig_o.val();
             }
+        } else if self.div.done_o.val() {
+            self.s2_valid.d.next = true;
+            self.s2_sp.d.next = self.div.sp_o.val();
+            self.s2_sp_bits.d.next = self.div.sp_bits_o.val();
+            self.s2_sp_flags.d.next = self.div.sp_flags_o.val();
+            self.s2_sign.d.next = self.div.sign_o.val();
+            self.s2_exp_in.next = self.div.exp_o.val();
+            self.s2_sig.d.next = self.div.sig_o.val();
+        }
+    }
+}
+
+// Piece 7 (depth 3, the iterative product): S1 → S2, from the add core in
+// the cycle after an add/sub started, or the product or the divider in
+// their last cycle. A mul's special case is still in the S1 registers then.
+impl parts::Part<7> for Fpu {
+    #[hdl_gen]
+    fn update(&mut self) {
+        self.s2_valid.d.next = false;
+        self.s2_exp_in.next = self.s2_exp.q.val();
+        if self.s1_valid.q.val() & (self.s1_op.q.val() < 2) {
+            self.s2_valid.d.next = true;
+            self.s2_sp.d.next = self.s1_sp.q.val();
+            self.s2_sp_bits.d.next = self.s1_sp_bits.q.val();
+            self.s2_sp_flags.d.next = self.s1_sp_flags.q.val();
+            self.s2_sign.d.next = self.add.sign_o.val();
+            self.s2_exp_in.next = self.add.exp_o.val();
+            self.s2_sig.d.next = self.add.sig_o.val();
+        } else if self.muli.done_o.val() {
+            self.s2_valid.d.next = true;
+            self.s2_sp.d.next = self.s1_sp.q.val();
+            self.s2_sp_bits.d.next = self.s1_sp_bits.q.val();
+            self.s2_sp_flags.d.next = self.s1_sp_flags.q.val();
+            self.s2_sign.d.next = self.muli.sign_o.val();
+            self.s2_exp_in.next = self.muli.exp_o.val();
+            self.s2_sig.d.next = self.muli.sig_o.val();
         } else if self.div.done_o.val() {
             self.s2_valid.d.next = true;
             self.s2_sp.d.next = self.div.sp_o.val();
@@ -648,8 +741,9 @@ impl parts::Part<13> for Fpu {
     }
 }
 
-// Piece 4: the rounder's exponent arithmetic (S1 or S1b); S2, the shared
-// rounder.
+// Pieces 4, 9, 10: the rounder's exponent words for the value entering S2
+// (S1 or S1b), registered (4); S2, the shared rounder's inputs (9) and its
+// exponent words from those registers (10).
 impl parts::Part<4> for Fpu {
     #[hdl_gen]
     fn update(&mut self) {
@@ -661,7 +755,12 @@ impl parts::Part<4> for Fpu {
         self.s2_c0.d.next = self.prep0.w_o.val();
         self.s2_c1.d.next = self.prep1.w_o.val();
         self.s2_c2.d.next = self.prep2.w_o.val();
+    }
+}
 
+impl parts::Part<9> for Fpu {
+    #[hdl_gen]
+    fn update(&mut self) {
         // ---- S2: the shared rounder; output registers ---------------------
         self.round.sign_i.next = self.s2_sign.q.val();
         self.round.exp_i.next = self.s2_exp.q.val();
@@ -669,9 +768,37 @@ impl parts::Part<4> for Fpu {
         self.round.sp_i.next = self.s2_sp.q.val();
         self.round.sp_bits_i.next = self.s2_sp_bits.q.val();
         self.round.sp_flags_i.next = self.s2_sp_flags.q.val();
+    }
+}
+
+impl parts::Part<10> for Fpu {
+    #[hdl_gen]
+    fn update(&mut self) {
         self.round.c0_i.next = self.s2_c0.q.val();
         self.round.c1_i.next = self.s2_c1.q.val();
         self.round.c2_i.next = self.s2_c2.q.val();
+    }
+}
+
+// Pieces 8 and 12 (`FpuConfig::prep_in_s2`, depth 3): the rounder's
+// exponent words computed in S2 from `s2_exp` (the words piece 4 would
+// register: those of the value in `s2_exp`), straight into the rounder.
+impl parts::Part<8> for Fpu {
+    #[hdl_gen]
+    fn update(&mut self) {
+        self.s2_exp.d.next = self.s2_exp_in.val();
+        self.prep0.e_i.next = self.s2_exp.q.val() + 1;
+        self.prep1.e_i.next = self.s2_exp.q.val();
+        self.prep2.e_i.next = self.s2_exp.q.val() - 1;
+    }
+}
+
+impl parts::Part<12> for Fpu {
+    #[hdl_gen]
+    fn update(&mut self) {
+        self.round.c0_i.next = self.prep0.w_o.val();
+        self.round.c1_i.next = self.prep1.w_o.val();
+        self.round.c2_i.next = self.prep2.w_o.val();
     }
 }
 

@@ -4,7 +4,8 @@
 //! and handshake; the parts in pipeline order are `input.rs` (the ports, or
 //! the input stage), `unpack.rs` (with
 //! `normalize.rs`), `special.rs`, `compare.rs`, `addsub.rs`, `mul.rs`,
-//! `mul_split.rs` (the 4-stage FPU's product), `divide.rs` and the shared
+//! `mul_split.rs` (the 4-stage FPU's product), `mul_iter.rs` (the iterative
+//! product), `divide.rs` and the shared
 //! `round.rs` (with `round_prep.rs`); `parts.rs` is how one block type builds
 //! each configuration's circuit.
 pub mod addsub;
@@ -14,6 +15,7 @@ pub mod fpu;
 pub mod input;
 pub mod mul;
 pub mod mul_split;
+pub mod mul_iter;
 pub mod normalize;
 pub mod parts;
 pub mod round;
