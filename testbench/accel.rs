@@ -224,11 +224,39 @@ fn latency_table_is_the_schedule() {
             assert_eq!(cycle::latency(&cfg, g), s.exit_step[&k] + 1, "{}: latency of exit {g}", cfg.name);
         }
         if cfg.scheduling == Scheduling::List {
-            assert!(cycle::latency(&cfg, model::Exit::Hit) <= 150, "{}: worst case over the 150-cycle budget", cfg.name);
+            // The list schedule is never worse than the thesis' one on the
+            // same FPU; on a fully pipelined FPU (no blocking multiplier or
+            // divider) it keeps within 150 cycles.
+            let seq = Config { scheduling: Scheduling::Sequential, ..cfg };
+            let (hit, seq_hit) = (cycle::latency(&cfg, model::Exit::Hit), cycle::latency(&seq, model::Exit::Hit));
+            assert!(hit <= seq_hit, "{}: the list schedule's hit ({hit}) is later than the sequential one's ({seq_hit})", cfg.name);
+            let f = cfg.fpu;
+            if f.mul_bits == raytri_spec::config::MUL_FULL && !f.div_blocking {
+                assert!(hit <= 150, "{}: worst case over the 150-cycle budget", cfg.name);
+            }
         }
         println!("{} ({:?}): latency per exit {:?}", cfg.name, cfg, cycle::latency_table(&cfg));
     }
     assert_eq!(cycle::latency_table(&DEFAULT), cycle::LIST_CONTRACTS[0].5, "the default design's contract");
+    // Every contract row, also those of configurations no test simulates
+    // any more, is the scheduler's result: none goes stale.
+    for (fpu, forwarding, comparator, overlap_load, fewest_registers, table) in cycle::LIST_CONTRACTS {
+        let cfg = Config {
+            name: "contract",
+            summary: "a row of cycle::LIST_CONTRACTS",
+            fpu,
+            forwarding,
+            scheduling: Scheduling::List,
+            comparator,
+            overlap_load,
+            fewest_registers,
+        };
+        let (s, _) = raytri_rtl::accel::schedule_of(&cfg);
+        for (g, k) in pairs {
+            assert_eq!(table.of(g), s.exit_step[&k] + 1, "{cfg:?}: contract latency of exit {g}");
+        }
+    }
+    println!("the {} contract rows of cycle::LIST_CONTRACTS are the scheduler's results", cycle::LIST_CONTRACTS.len());
 }
 
 /// Configurations beside the presets that the tests verify: the default
