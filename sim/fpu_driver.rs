@@ -887,7 +887,7 @@ pub fn run(backend: Backend, sched: &Schedule, name: &str, vcd: Option<&Path>) -
         (Backend::Verilator, _) => run_verilated(sched, vcd),
         (_, Some(sim)) => {
             let bench = build_fpu_bench(sched.fpu, sim, vcd.is_some() && sim == Simulator::Verilator)?;
-            run_verilog(&bench, sched, &run_dir(&format!("{name}-{}", sim.name())), vcd)
+            run_verilog(&bench, sched, &sim_run_dir(name, sim), vcd)
         }
         _ => bail!("the FPU runs on a simulator (native, icarus, verilator), not on {backend}: its oracles are in golden/fpu_ref.rs"),
     }
@@ -897,8 +897,13 @@ pub fn run(backend: Backend, sched: &Schedule, name: &str, vcd: Option<&Path>) -
 /// (only a file-based simulator has one).
 pub fn remove_run_dir(backend: Backend, name: &str) {
     if let (Backend::Icarus, Some(sim)) = (backend, backend.simulator()) {
-        let _ = std::fs::remove_dir_all(run_dir(&format!("{name}-{}", sim.name())));
+        let _ = std::fs::remove_dir_all(sim_run_dir(name, sim));
     }
+}
+
+/// The run directory of [`run`] for `name` on the file-based simulator `sim`.
+fn sim_run_dir(name: &str, sim: Simulator) -> PathBuf {
+    run_dir(&format!("{name}-{}", sim.name()))
 }
 
 /// `name` with every character but letters, digits, `-`, `_` and `.` replaced by `-`.

@@ -247,17 +247,13 @@ pub struct Row {
 }
 
 impl Row {
-    /// Cycles one back-to-back transaction occupies the unit.
-    pub fn stream_cycles(&self) -> f64 {
-        self.stream
-    }
     /// Intersections/s at `mhz`, latency only.
     pub fn compute_per_s(&self, mhz: f64) -> f64 {
         mhz * 1e6 / self.latency
     }
     /// Intersections/s at `mhz`, load + latency.
     pub fn stream_per_s(&self, mhz: f64) -> f64 {
-        mhz * 1e6 / self.stream_cycles()
+        mhz * 1e6 / self.stream
     }
 }
 
@@ -369,10 +365,10 @@ impl Throughput {
             } else {
                 format!("{:.2}", r.latency)
             };
-            let st = if r.stream_cycles().fract() == 0.0 {
-                format!("{:.0}", r.stream_cycles())
+            let st = if r.stream.fract() == 0.0 {
+                format!("{:.0}", r.stream)
             } else {
-                format!("{:.2}", r.stream_cycles())
+                format!("{:.2}", r.stream)
             };
             let bold = matches!(r.case.as_str(), "best" | "worst") || r.case.starts_with("mean");
             let b = if bold { "**" } else { "" };
@@ -383,7 +379,7 @@ impl Throughput {
                 r.what,
                 si(r.compute_per_s(f)),
                 si(r.stream_per_s(f)),
-                r.stream_cycles() / f,
+                r.stream / f,
                 si(r.stream_per_s(thesis_asic::MHZ)),
             );
         }
@@ -423,11 +419,11 @@ impl Throughput {
                 o,
                 "| {label} | {cyc_txt} | {us} µs | {}/s | {:.0} | {:.3} µs | {}/s | {}/s | {:.1} |",
                 si(per_s),
-                r.stream_cycles(),
-                r.stream_cycles() / f,
+                r.stream,
+                r.stream / f,
                 si(r.stream_per_s(f)),
                 si(r.stream_per_s(thesis_asic::MHZ)),
-                cyc as f64 / r.stream_cycles(),
+                cyc as f64 / r.stream,
             );
         }
         let _ = writeln!(o);
@@ -601,7 +597,7 @@ impl Throughput {
                     case: r.case.clone(),
                     what: r.what.clone(),
                     latency_cycles: r.latency,
-                    stream_cycles: r.stream_cycles(),
+                    stream_cycles: r.stream,
                     compute_bound_per_s: r.compute_per_s(f),
                     stream_bound_per_s: r.stream_per_s(f),
                     stream_bound_per_s_at_thesis_clock: r.stream_per_s(thesis_asic::MHZ),
