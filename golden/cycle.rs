@@ -12,7 +12,7 @@ use raytri_spec::config::{Config, FpuConfig, Scheduling};
 /// The documented latency contracts of the list-scheduled configurations,
 /// in cycles, from the start strobe's edge to the edge at which `done_o` is
 /// high (SPEC §3), keyed by what the list schedule depends on: the FPU, the
-/// forwarding, the comparator, the overlapped load (with which the next
+/// forwarding, the overlapped load (with which the next
 /// transaction may start 2 steps after an exit instead of 17, so an exit
 /// waits for an operation still in flight) and whether the search prefers
 /// the fewest registers (`Config::fewest_registers`).
@@ -24,55 +24,67 @@ use raytri_spec::config::{Config, FpuConfig, Scheduling};
 /// FPU latency) changes a latency without this table being updated.
 /// Sequential configurations need no entry: [`sequential_table`] counts
 /// their latencies.
-pub const LIST_CONTRACTS: [(FpuConfig, bool, bool, bool, bool, LatencyTable); 9] = [
+pub const LIST_CONTRACTS: [ListContract; 9] = [
     // `default`: 3-stage FPU, 2-bit divider, forwarding.
-    (FpuConfig { depth: 3, div_bits: 2, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false }, true, false, false, false, LatencyTable { parallel: 29, u: 47, v: 63, t: 65, hit: 65 }),
+    ListContract { fpu: FpuConfig { depth: 3, div_bits: 2, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false }, forwarding: true, overlap_load: false, fewest_registers: false, latency: LatencyTable { parallel: 29, u: 47, v: 63, t: 65, hit: 65 } },
     // `default` without forwarding.
-    (FpuConfig { depth: 3, div_bits: 2, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false }, false, false, false, false, LatencyTable { parallel: 30, u: 58, v: 62, t: 63, hit: 63 }),
+    ListContract { fpu: FpuConfig { depth: 3, div_bits: 2, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false }, forwarding: false, overlap_load: false, fewest_registers: false, latency: LatencyTable { parallel: 30, u: 58, v: 62, t: 63, hit: 63 } },
     // 1-bit divider, no forwarding (`small` before it had the iterative
     // multiplier; an ad-hoc configuration).
-    (FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false }, false, false, false, false, LatencyTable { parallel: 30, u: 68, v: 74, t: 75, hit: 75 }),
+    ListContract { fpu: FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false }, forwarding: false, overlap_load: false, fewest_registers: false, latency: LatencyTable { parallel: 30, u: 68, v: 74, t: 75, hit: 75 } },
     // `small`: 1-bit blocking divider (nothing starts in the 27 cycles after
     // a div), 2-bit iterative multiplier (nor in the 11 after a mul), the
     // rounder's exponent words in S2, no forwarding, the schedule that needs
     // the fewest registers.
-    (FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 2, prep_in_s2: true, div_blocking: true }, false, false, false, true, LatencyTable { parallel: 171, u: 222, v: 385, t: 436, hit: 436 }),
+    ListContract { fpu: FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 2, prep_in_s2: true, div_blocking: true }, forwarding: false, overlap_load: false, fewest_registers: true, latency: LatencyTable { parallel: 171, u: 222, v: 385, t: 436, hit: 436 } },
     // The same with the divider that keeps its own copies (an ad-hoc
     // configuration).
-    (FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 2, prep_in_s2: true, div_blocking: false }, false, false, false, true, LatencyTable { parallel: 171, u: 206, v: 357, t: 408, hit: 408 }),
+    ListContract { fpu: FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 2, prep_in_s2: true, div_blocking: false }, forwarding: false, overlap_load: false, fewest_registers: true, latency: LatencyTable { parallel: 171, u: 206, v: 357, t: 408, hit: 408 } },
     // The same with the 4-bit multiplier (5 busy cycles) and the exponent
     // words in S1 (an ad-hoc configuration).
-    (FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 4, prep_in_s2: false, div_blocking: false }, false, false, false, true, LatencyTable { parallel: 105, u: 134, v: 213, t: 246, hit: 246 }),
+    ListContract { fpu: FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 4, prep_in_s2: false, div_blocking: false }, forwarding: false, overlap_load: false, fewest_registers: true, latency: LatencyTable { parallel: 105, u: 134, v: 213, t: 246, hit: 246 } },
     // A 4-stage FPU with a 4-bit divider, forwarding (an ad-hoc configuration).
-    (FpuConfig { depth: 4, div_bits: 4, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false }, true, false, false, false, LatencyTable { parallel: 30, u: 46, v: 69, t: 70, hit: 70 }),
+    ListContract { fpu: FpuConfig { depth: 4, div_bits: 4, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false }, forwarding: true, overlap_load: false, fewest_registers: false, latency: LatencyTable { parallel: 30, u: 46, v: 69, t: 70, hit: 70 } },
     // A 5-stage FPU, 1-bit divider, forwarding (`fast` before it had the
     // input stage; an ad-hoc configuration).
-    (FpuConfig { depth: 5, div_bits: 1, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false }, true, false, false, false, LatencyTable { parallel: 49, u: 75, v: 78, t: 79, hit: 79 }),
+    ListContract { fpu: FpuConfig { depth: 5, div_bits: 1, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false }, forwarding: true, overlap_load: false, fewest_registers: false, latency: LatencyTable { parallel: 49, u: 75, v: 78, t: 79, hit: 79 } },
     // `fast`: input stage, 5-stage FPU, 2-bit divider, forwarding, the
     // overlapped load. The V and T checks fall on one step.
-    (FpuConfig { depth: 5, div_bits: 2, input_stage: true, mul_bits: 24, prep_in_s2: false, div_blocking: false }, true, false, true, false, LatencyTable { parallel: 57, u: 70, v: 74, t: 74, hit: 74 }),
+    ListContract { fpu: FpuConfig { depth: 5, div_bits: 2, input_stage: true, mul_bits: 24, prep_in_s2: false, div_blocking: false }, forwarding: true, overlap_load: true, fewest_registers: false, latency: LatencyTable { parallel: 57, u: 70, v: 74, t: 74, hit: 74 } },
 ];
+
+/// One row of [`LIST_CONTRACTS`]: what the list schedule depends on, and
+/// the latencies it gives.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ListContract {
+    pub fpu: FpuConfig,
+    pub forwarding: bool,
+    pub overlap_load: bool,
+    pub fewest_registers: bool,
+    pub latency: LatencyTable,
+}
+
+impl ListContract {
+    /// Whether this row is the contract of list-scheduled `cfg`.
+    pub fn keys(&self, cfg: &Config) -> bool {
+        self.fpu == cfg.fpu
+            && self.forwarding == cfg.forwarding
+            && self.overlap_load == cfg.overlap_load
+            && self.fewest_registers == cfg.fewest_registers
+    }
+}
 
 /// The latency per exit of configuration `cfg`: counted for a sequential
 /// schedule ([`sequential_table`]), the contract for a list schedule
 /// ([`LIST_CONTRACTS`]); an error for a list-scheduled configuration that
 /// has no contract.
 pub fn try_latency_table(cfg: &Config) -> anyhow::Result<LatencyTable> {
-    if cfg.comparator {
-        anyhow::bail!("configuration `{}`: the cycle model has no separate comparator (compares use the FPU)", cfg.name);
-    }
     match cfg.scheduling {
         Scheduling::Sequential => Ok(sequential_table(cfg)),
         Scheduling::List => LIST_CONTRACTS
             .iter()
-            .find(|(f, fwd, cmp, ovl, regs, _)| {
-                *f == cfg.fpu
-                    && *fwd == cfg.forwarding
-                    && *cmp == cfg.comparator
-                    && *ovl == cfg.overlap_load
-                    && *regs == cfg.fewest_registers
-            })
-            .map(|c| c.5)
+            .find(|c| c.keys(cfg))
+            .map(|c| c.latency)
             .ok_or_else(|| {
                 anyhow::anyhow!(
                     "configuration `{}` ({cfg:?}) has no latency contract in the cycle model \

@@ -115,8 +115,8 @@ impl Backend {
     /// (cached under target/).
     pub fn open_with(self, opt: &Options) -> Result<Box<dyn Dut>> {
         Ok(match self {
-            Backend::Golden => Box::new(Golden { config: opt.config }),
-            Backend::Native => Box::new(Native { vcd: opt.vcd.clone(), config: opt.config }),
+            Backend::Golden => Box::new(Golden { config: opt.config.clone() }),
+            Backend::Native => Box::new(Native { vcd: opt.vcd.clone(), config: opt.config.clone() }),
             Backend::Icarus => Box::new(Icarus::new(opt)?),
             Backend::Verilator => Box::new(Verilator::new(opt)?),
         })
@@ -302,7 +302,7 @@ impl Icarus {
         let req = verilog::build(Simulator::Icarus, &b)?;
         let vcd = opt.vcd.as_ref().map(|p| std::path::absolute(p).unwrap_or_else(|_| p.clone()));
         Ok(Icarus {
-            config: opt.config,
+            config: opt.config.clone(),
             remove: opt.cold.then(|| req.dir.clone()),
             req,
             trace: None,

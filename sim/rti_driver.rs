@@ -419,11 +419,11 @@ pub fn verilated_library(cfg: &Config, trace: bool) -> Result<Arc<verilated::Lib
     static LIBS: std::sync::Mutex<Option<Libs>> = std::sync::Mutex::new(None);
     let mut libs = LIBS.lock().unwrap_or_else(|e| e.into_inner());
     let libs = libs.get_or_insert_with(Default::default);
-    if let Some(l) = libs.get(&(*cfg, trace)) {
+    if let Some(l) = libs.get(&(cfg.clone(), trace)) {
         return Ok(l.clone());
     }
     let lib = verilated::build(&verilated_bench(cfg, trace))?;
-    libs.insert((*cfg, trace), lib.clone());
+    libs.insert((cfg.clone(), trace), lib.clone());
     Ok(lib)
 }
 

@@ -9,14 +9,18 @@
 //! Fmax move. The
 //! scheduler, the FPU, the cycle model and the testbench take their
 //! latencies and rules from a [`Config`], never from constants of their own.
-use anyhow::{bail, Result};
+use anyhow::{bail, Context, Result};
+use serde::{Deserialize, Serialize};
+use std::borrow::Cow;
+use std::path::Path;
 
 /// Quotient bits the divider produces: 24 significand bits, guard, round,
 /// and two more for the sticky bit and normalisation.
 pub const QUOTIENT_BITS: u32 = 28;
 
 /// How the microcode issues the program's FPU operations.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Scheduling {
     /// A static list schedule: the vector units' operations overlap on the
     /// pipelined FPU, as many in flight as its rules allow.
@@ -27,7 +31,8 @@ pub enum Scheduling {
 }
 
 /// The shared FPU's parameters.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct FpuConfig {
     /// Cycles from `start_i` to `ready_o` for add, sub and mul: 3 (S0 unpack,
     /// S1 add core / significand product, S2 round), 4 (the significand
@@ -154,13 +159,18 @@ impl FpuConfig {
     }
 }
 
-/// One configuration of the generator.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+/// One configuration of the generator: data, built from a preset
+/// ([`preset`]), from parameters, or read from a file ([`Config::from_file`]).
+/// The presets' strings are borrowed from the program, a file's are owned.
+#[derive(Clone, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct Config {
-    /// The preset's name (`--config NAME`).
-    pub name: &'static str,
+    /// Its name (`--config NAME` for a preset; a file's `name`, else the
+    /// file's stem): a file and directory name in the reports, so letters,
+    /// digits, `-` and `_` only.
+    pub name: Cow<'static, str>,
     /// What it is for, in a few words.
-    pub summary: &'static str,
+    pub summary: Cow<'static, str>,
     /// The shared FPU.
     pub fpu: FpuConfig,
     /// The `result_o` → operand bypass: an operation may take a result in
@@ -168,8 +178,6 @@ pub struct Config {
     pub forwarding: bool,
     /// How the microcode issues the program's operations.
     pub scheduling: Scheduling,
-    /// A separate comparator, so that compares take no FPU issue slot.
-    pub comparator: bool,
     /// The overlapped load, a protocol extension (SPEC §3 as it is when
     /// off): the next transaction's 15 words and its start strobe may be
     /// presented while the current one computes, from the cycle after its
@@ -186,16 +194,55 @@ pub struct Config {
     /// schedule that needs the fewest registers, then the shortest, instead
     /// of the shortest: fewer registers in the register file, for area.
     pub fewest_registers: bool,
+    /// Where it came from (not part of the design: two configurations with
+    /// the same parameters are equal whatever their origin).
+    #[serde(skip)]
+    pub origin: Origin,
+}
+
+/// Where a [`Config`] came from: what a report names beside its figures.
+#[derive(Clone, Debug, Default)]
+pub enum Origin {
+    /// A preset, or built in code.
+    #[default]
+    Preset,
+    /// Read from a file: its path as given and the FNV-1a (64-bit) hash of
+    /// its contents.
+    File { path: String, fnv1a64: u64 },
+}
+
+impl PartialEq for Origin {
+    /// Always equal: the origin is not part of the design.
+    fn eq(&self, _: &Origin) -> bool {
+        true
+    }
+}
+
+impl Eq for Origin {}
+
+impl std::hash::Hash for Origin {
+    /// Hashes nothing: the origin is not part of the design.
+    fn hash<H: std::hash::Hasher>(&self, _: &mut H) {}
+}
+
+impl Origin {
+    /// `preset`, or `file PATH (fnv1a64 HEX)`.
+    pub fn describe(&self) -> String {
+        match self {
+            Origin::Preset => "preset".into(),
+            Origin::File { path, fnv1a64 } => format!("file {path} (fnv1a64 {fnv1a64:016x})"),
+        }
+    }
 }
 
 /// Today's design: a 3-stage FPU, a 2-bits-a-cycle divider, forwarding on.
 pub const DEFAULT: Config = Config {
-    name: "default",
-    summary: "3-stage FPU, 2-bit divider, forwarding, list schedule",
+    name: Cow::Borrowed("default"),
+    summary: Cow::Borrowed("3-stage FPU, 2-bit divider, forwarding, list schedule"),
     fpu: FpuConfig { depth: 3, div_bits: 2, input_stage: false, mul_bits: MUL_FULL, prep_in_s2: false, div_blocking: false },
     forwarding: true,
     scheduling: Scheduling::List,
-    comparator: false,
+    origin: Origin::Preset,
     overlap_load: false,
     fewest_registers: false,
 };
@@ -207,12 +254,12 @@ pub const DEFAULT: Config = Config {
 /// computed in S2; no forwarding; and the list schedule that needs the
 /// fewest registers (16).
 pub const SMALL: Config = Config {
-    name: "small",
-    summary: "least area: 1-bit blocking divider, 2-bit iterative multiplier, exponent words in S2, no forwarding, fewest registers",
+    name: Cow::Borrowed("small"),
+    summary: Cow::Borrowed("least area: 1-bit blocking divider, 2-bit iterative multiplier, exponent words in S2, no forwarding, fewest registers"),
     fpu: FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 2, prep_in_s2: true, div_blocking: true },
     forwarding: false,
     scheduling: Scheduling::List,
-    comparator: false,
+    origin: Origin::Preset,
     overlap_load: false,
     fewest_registers: true,
 };
@@ -228,12 +275,12 @@ pub const SMALL: Config = Config {
 /// With the overlapped load, a stream of transactions takes latency + 1
 /// cycles each instead of 16 + latency.
 pub const FAST: Config = Config {
-    name: "fast",
-    summary: "highest throughput: input stage + 5-stage FPU (split product, add and rounding), 2-bit divider, forwarding, overlapped load",
+    name: Cow::Borrowed("fast"),
+    summary: Cow::Borrowed("highest throughput: input stage + 5-stage FPU (split product, add and rounding), 2-bit divider, forwarding, overlapped load"),
     fpu: FpuConfig { depth: 5, div_bits: 2, input_stage: true, mul_bits: MUL_FULL, prep_in_s2: false, div_blocking: false },
     forwarding: true,
     scheduling: Scheduling::List,
-    comparator: false,
+    origin: Origin::Preset,
     overlap_load: true,
     fewest_registers: false,
 };
@@ -241,12 +288,12 @@ pub const FAST: Config = Config {
 /// The thesis' sequential schedule on today's FPU: the baseline that shows
 /// what the scheduler buys.
 pub const THESIS: Config = Config {
-    name: "thesis",
-    summary: "the thesis' schedule: one FPU operation at a time, program order",
+    name: Cow::Borrowed("thesis"),
+    summary: Cow::Borrowed("the thesis' schedule: one FPU operation at a time, program order"),
     fpu: FpuConfig { depth: 3, div_bits: 2, input_stage: false, mul_bits: MUL_FULL, prep_in_s2: false, div_blocking: false },
     forwarding: false,
     scheduling: Scheduling::Sequential,
-    comparator: false,
+    origin: Origin::Preset,
     overlap_load: false,
     fewest_registers: false,
 };
@@ -254,13 +301,161 @@ pub const THESIS: Config = Config {
 /// Every preset, `default` first.
 pub const PRESETS: [Config; 4] = [DEFAULT, SMALL, FAST, THESIS];
 
-/// The preset called `name`.
+/// The preset called `name` (case-insensitive).
 pub fn preset(name: &str) -> Result<Config> {
     match PRESETS.iter().find(|c| c.name.eq_ignore_ascii_case(name.trim())) {
-        Some(c) => Ok(*c),
-        None => {
-            let all: Vec<&str> = PRESETS.iter().map(|c| c.name).collect();
-            bail!("unknown configuration `{name}`; the presets are: {}", all.join(", "))
+        Some(c) => Ok(c.clone()),
+        None => bail!("unknown configuration `{name}`; the presets are: {}", preset_names()),
+    }
+}
+
+/// The presets' names, comma-separated.
+pub fn preset_names() -> String {
+    PRESETS.iter().map(|c| c.name.as_ref()).collect::<Vec<_>>().join(", ")
+}
+
+/// What `--config` takes: a preset's name, or the path of a configuration
+/// file ([`Config::from_file`]); the configuration is validated.
+pub fn resolve(arg: &str) -> Result<Config> {
+    let arg = arg.trim();
+    let path = Path::new(arg);
+    let looks_like_file = arg.ends_with(".toml") || arg.contains(std::path::MAIN_SEPARATOR) || arg.contains('/');
+    if !looks_like_file {
+        if let Ok(c) = preset(arg) {
+            return Ok(c);
+        }
+    }
+    if path.is_file() {
+        return Config::from_file(path);
+    }
+    if looks_like_file {
+        bail!("configuration file {arg} not found");
+    }
+    bail!("unknown configuration `{arg}`; the presets are: {} (or give a configuration file, FILE.toml)", preset_names())
+}
+
+/// The fields of a configuration file and what each means, in the order
+/// [`Config::to_toml`] writes them: the top-level keys, then those of the
+/// `[fpu]` table. A test checks that every field of [`Config`] and
+/// [`FpuConfig`] is here.
+pub const FIELDS: [(&str, &str); 12] = [
+    ("name", "letters, digits, - and _ (names the reports' files and folders)"),
+    ("summary", "what it is for, in a few words"),
+    ("forwarding", "true: an operation may take a result (result_o) in the cycle it appears"),
+    ("scheduling", "\"list\" (operations overlap on the FPU) or \"sequential\" (the thesis': one at a time)"),
+    ("overlap_load", "true: the protocol extension (the next 15 words and strobe may come while computing)"),
+    ("fewest_registers", "true: the list schedule that needs the fewest registers, then the shortest"),
+    ("fpu.depth", "3, 4 or 5 stages for add, sub and mul"),
+    ("fpu.div_bits", "quotient bits the divider retires a cycle: 1, 2 or 4"),
+    ("fpu.input_stage", "true: start_i, op_i, a_i, b_i registered before S0 (every operation one cycle more)"),
+    ("fpu.mul_bits", "24: the whole product in one cycle; 4 or 2: iterative (depth 3, no input stage)"),
+    ("fpu.prep_in_s2", "true: the rounder's exponent words computed in S2 (depth 3)"),
+    ("fpu.div_blocking", "true: the divider keeps no copies; nothing starts while it runs (depth 3, no input stage)"),
+];
+
+impl Config {
+    /// Every problem of this combination of parameters, one sentence each;
+    /// empty when the generator can build it. Nothing below the command
+    /// line panics for a configuration that passes.
+    pub fn problems(&self) -> Vec<String> {
+        let f = &self.fpu;
+        let mut p = Vec::new();
+        if self.name.is_empty() || !self.name.chars().all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_') {
+            p.push(format!("name `{}`: use letters, digits, - and _ only (it names files and folders)", self.name));
+        }
+        if !matches!(f.depth, 3..=5) {
+            p.push(format!("fpu.depth = {}: the FPU pipeline is 3, 4 or 5 stages deep", f.depth));
+        }
+        if !matches!(f.div_bits, 1 | 2 | 4) {
+            p.push(format!("fpu.div_bits = {}: the divider retires 1, 2 or 4 quotient bits a cycle", f.div_bits));
+        }
+        if !matches!(f.mul_bits, 2 | 4 | MUL_FULL) {
+            p.push(format!("fpu.mul_bits = {}: the product retires 2, 4 or {MUL_FULL} multiplier bits a cycle", f.mul_bits));
+        } else if f.mul_iterative() && (f.depth != 3 || f.input_stage) {
+            p.push(format!(
+                "fpu.mul_bits = {}: the iterative product is built for the 3-stage FPU without the input stage \
+                 (here depth {}{})",
+                f.mul_bits,
+                f.depth,
+                if f.input_stage { " with the input stage" } else { "" }
+            ));
+        }
+        if f.prep_in_s2 && f.depth != 3 {
+            p.push(format!("fpu.prep_in_s2: the rounder's exponent words move into S2 at depth 3 only (here {})", f.depth));
+        }
+        if f.div_blocking && (f.depth != 3 || f.input_stage) {
+            p.push("fpu.div_blocking: the blocking divider is built for the 3-stage FPU without the input stage".into());
+        }
+        p
+    }
+
+    /// `Ok` when the generator can build this configuration, else an error
+    /// that lists every problem ([`Self::problems`]).
+    pub fn validate(&self) -> Result<()> {
+        let p = self.problems();
+        if p.is_empty() {
+            return Ok(());
+        }
+        bail!("configuration `{}` ({}) cannot be built:\n  {}", self.name, self.origin.describe(), p.join("\n  "))
+    }
+
+    /// Reads a configuration file (TOML, [`FIELDS`]; every field optional
+    /// over [`DEFAULT`], the name the file's stem where it gives none),
+    /// validated. An unknown field, a value of the wrong type and a bad
+    /// combination are errors naming the file and the field.
+    pub fn from_file(path: &Path) -> Result<Config> {
+        let text = std::fs::read_to_string(path).with_context(|| format!("cannot read configuration file {}", path.display()))?;
+        let stem = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+        let mut c = Config::from_toml(&text, &stem).with_context(|| format!("configuration file {}", path.display()))?;
+        c.origin = Origin::File { path: path.display().to_string(), fnv1a64: crate::fnv1a64(text.as_bytes()) };
+        c.validate()?;
+        Ok(c)
+    }
+
+    /// Parses a configuration file's text ([`Self::from_file`]), not
+    /// validated; `name` is the name where the text gives none.
+    pub fn from_toml(text: &str, name: &str) -> Result<Config> {
+        let mut c: Config = toml::from_str(text).map_err(|e| anyhow::anyhow!("{}", e.to_string().trim_end()))?;
+        let table: toml::Table = toml::from_str(text)?;
+        if !table.contains_key("name") {
+            c.name = Cow::Owned(name.to_string());
+        }
+        if !table.contains_key("summary") {
+            c.summary = Cow::Owned(format!("read from {name}.toml"));
+        }
+        c.origin = Origin::Preset;
+        Ok(c)
+    }
+
+    /// The configuration as a complete file that [`Self::from_file`] reads
+    /// back to the same configuration: every field, each with a comment
+    /// ([`FIELDS`]).
+    pub fn to_toml(&self) -> String {
+        let table = toml::Table::try_from(self).expect("a configuration serialises");
+        let mut out = format!(
+            "# raytri configuration `{}` ({}); every field is optional over `default`.\n\
+             # Use it with --config FILE.toml; `raytri info --config FILE.toml` describes it.\n",
+            self.name,
+            self.origin.describe()
+        );
+        let mut section = "";
+        for (key, doc) in FIELDS {
+            let (sect, field) = key.split_once('.').unwrap_or(("", key));
+            if sect != section {
+                out.push_str(&format!("\n[{sect}]\n"));
+                section = sect;
+            }
+            let t = if sect.is_empty() { &table } else { table[sect].as_table().expect("a table") };
+            out.push_str(&format!("# {doc}\n{field} = {}\n", t[field]));
+        }
+        out
+    }
+
+    /// Who it is in a report: the name, and for a file its path and hash.
+    pub fn label(&self) -> String {
+        match &self.origin {
+            Origin::Preset => self.name.to_string(),
+            o => format!("{} ({})", self.name, o.describe()),
         }
     }
 }

@@ -8,6 +8,12 @@ pub mod fpu;
 pub mod thesis;
 pub mod vectors;
 
+/// FNV-1a, 64-bit, of `bytes`: the fingerprint that ties a report to the
+/// exact text it was made from (a configuration file, a design's Verilog).
+pub fn fnv1a64(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3))
+}
+
 /// Words of one request.
 pub const WORDS: usize = 15;
 

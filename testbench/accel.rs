@@ -65,7 +65,7 @@ fn failure_vcd(cfg: &Config, set: &str, b: Backend, w: &Request) -> String {
     let mut rng = StdRng::seed_from_u64(0);
     let p = rti_plan::plan(&[*w], &|w: &Request| expected_on(cfg, w), &Options::plain(), &mut rng);
     let path = raytri_sim::verilog::target_dir().join("rti-failures").join(format!("{set}-{b}.vcd"));
-    let opt = raytri_sim::dut::Options { vcd: Some(path.clone()), cold: false, config: *cfg };
+    let opt = raytri_sim::dut::Options { vcd: Some(path.clone()), cold: false, config: cfg.clone() };
     match b.open_with(&opt).and_then(|mut dut| dut.play(&p.trace)) {
         Ok(_) => path.display().to_string(),
         Err(e) => format!("(could not write a VCD: {e:#})"),
@@ -101,7 +101,7 @@ fn check_on(cfg: &Config, set: &str, b: Backend, plan: &Plan, reference: Option<
     let done = plan.txns.iter().filter(|p| p.done.is_some()).count();
     let t = Instant::now();
     let played = b
-        .open_with(&DutOptions { config: *cfg, ..Default::default() })
+        .open_with(&DutOptions { config: cfg.clone(), ..Default::default() })
         .and_then(|mut dut| dut.play(&plan.trace))
         .unwrap_or_else(|e| panic!("accel {set} [{b}]: run failed: {e:#}"));
     let (log, viol) = (played.log, played.violations);
@@ -184,7 +184,7 @@ fn verify_on(cfg: &Config, set: &str, plan: &Plan, sample: &Plan, verilator: boo
         return;
     }
     let reference = if verilator.is_some() { Backend::Verilator } else { Backend::Native };
-    let opt = DutOptions { config: *cfg, ..Default::default() };
+    let opt = DutOptions { config: cfg.clone(), ..Default::default() };
     let mut dut = reference.open_with(&opt).unwrap_or_else(|e| panic!("accel {set}-sample [{reference}]: {e:#}"));
     let r = dut.play(&sample.trace).unwrap_or_else(|e| panic!("accel {set}-sample [{reference}]: {e:#}")).log;
     check_on(cfg, &format!("{set}-sample"), Backend::Icarus, sample, Some((reference, &r)));
@@ -216,7 +216,7 @@ fn latency_table_is_the_schedule() {
     // The sequential schedule on every preset's FPU, with and without
     // forwarding: the cycle model counts those itself.
     let sequential = config::PRESETS.into_iter().flat_map(|c| {
-        [false, true].map(|forwarding| Config { name: "sequential", forwarding, scheduling: Scheduling::Sequential, ..c })
+        [false, true].map(|forwarding| Config { name: "sequential".into(), forwarding, scheduling: Scheduling::Sequential, ..c.clone() })
     });
     for cfg in config::PRESETS.into_iter().chain(ad_hoc()).chain(sequential) {
         let (s, _) = raytri_rtl::accel::schedule_of(&cfg);
@@ -227,7 +227,7 @@ fn latency_table_is_the_schedule() {
             // The list schedule is never worse than the thesis' one on the
             // same FPU; on a fully pipelined FPU (no blocking multiplier or
             // divider) it keeps within 150 cycles.
-            let seq = Config { scheduling: Scheduling::Sequential, ..cfg };
+            let seq = Config { scheduling: Scheduling::Sequential, ..cfg.clone() };
             let (hit, seq_hit) = (cycle::latency(&cfg, model::Exit::Hit), cycle::latency(&seq, model::Exit::Hit));
             assert!(hit <= seq_hit, "{}: the list schedule's hit ({hit}) is later than the sequential one's ({seq_hit})", cfg.name);
             let f = cfg.fpu;
@@ -237,20 +237,21 @@ fn latency_table_is_the_schedule() {
         }
         println!("{} ({:?}): latency per exit {:?}", cfg.name, cfg, cycle::latency_table(&cfg));
     }
-    assert_eq!(cycle::latency_table(&DEFAULT), cycle::LIST_CONTRACTS[0].5, "the default design's contract");
+    assert_eq!(cycle::latency_table(&DEFAULT), cycle::LIST_CONTRACTS[0].latency, "the default design's contract");
     // Every contract row, also those of configurations no test simulates
     // any more, is the scheduler's result: none goes stale.
-    for (fpu, forwarding, comparator, overlap_load, fewest_registers, table) in cycle::LIST_CONTRACTS {
+    for row in cycle::LIST_CONTRACTS {
         let cfg = Config {
-            name: "contract",
-            summary: "a row of cycle::LIST_CONTRACTS",
-            fpu,
-            forwarding,
+            name: "contract".into(),
+            summary: "a row of cycle::LIST_CONTRACTS".into(),
+            fpu: row.fpu,
+            forwarding: row.forwarding,
             scheduling: Scheduling::List,
-            comparator,
-            overlap_load,
-            fewest_registers,
+            overlap_load: row.overlap_load,
+            fewest_registers: row.fewest_registers,
+            origin: Default::default(),
         };
+        let table = row.latency;
         let (s, _) = raytri_rtl::accel::schedule_of(&cfg);
         for (g, k) in pairs {
             assert_eq!(table.of(g), s.exit_step[&k] + 1, "{cfg:?}: contract latency of exit {g}");
@@ -266,14 +267,14 @@ fn latency_table_is_the_schedule() {
 fn ad_hoc() -> [Config; 2] {
     [
         Config {
-            name: "default-no-forwarding",
-            summary: "the default without forwarding",
+            name: "default-no-forwarding".into(),
+            summary: "the default without forwarding".into(),
             forwarding: false,
             ..DEFAULT
         },
         Config {
-            name: "thesis-forwarding",
-            summary: "the thesis' schedule with forwarding",
+            name: "thesis-forwarding".into(),
+            summary: "the thesis' schedule with forwarding".into(),
             forwarding: true,
             ..config::THESIS
         },
@@ -343,7 +344,7 @@ fn ad_hoc_configurations_native_and_icarus() {
 /// on native and Icarus.
 #[test]
 fn overlapped_load_all_simulators() {
-    let thesis = Config { name: "thesis-overlap", summary: "the thesis' schedule with the overlapped load", overlap_load: true, ..config::THESIS };
+    let thesis = Config { name: "thesis-overlap".into(), summary: "the thesis' schedule with the overlapped load".into(), overlap_load: true, ..config::THESIS };
     for (cfg, verilator) in [(config::FAST, true), (thesis, false)] {
         assert!(cfg.overlap_load);
         let mut rng = StdRng::seed_from_u64(seed(23));

@@ -192,7 +192,7 @@ fn config_flag_selects_a_preset_on_every_command() {
     // `raytri info --config NAME` prints the preset's parameters and its
     // latency per exit (the cycle model's).
     for cfg in PRESETS {
-        let o = raytri().args(["info", "--config", cfg.name]).output().unwrap();
+        let o = raytri().args(["info", "--config", &cfg.name]).output().unwrap();
         let out = String::from_utf8_lossy(&o.stdout);
         assert!(o.status.success(), "info --config {}: {}", cfg.name, String::from_utf8_lossy(&o.stderr));
         assert!(out.contains(&format!("configuration `{}`", cfg.name)), "{out}");

@@ -92,7 +92,7 @@ pub fn schedule_of(cfg: &Config) -> &'static (Schedule, Microcode) {
     use std::sync::Mutex;
     static S: OnceLock<Mutex<HashMap<Config, &'static (Schedule, Microcode)>>> = OnceLock::new();
     let mut map = S.get_or_init(Default::default).lock().unwrap_or_else(|e| e.into_inner());
-    map.entry(*cfg).or_insert_with(|| {
+    map.entry(cfg.clone()).or_insert_with(|| {
         let s = schedule(&moller_trumbore(), cfg);
         let m = microcode::encode(&s);
         Box::leak(Box::new((s, m)))

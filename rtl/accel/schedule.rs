@@ -99,7 +99,6 @@ fn op_index(s: Src) -> Option<usize> {
 /// its scheduling ([`Scheduling::List`]: [`list_issue`];
 /// [`Scheduling::Sequential`]: [`sequential_issue`]).
 pub fn schedule(prog: &Program, cfg: &Config) -> Schedule {
-    assert!(!cfg.comparator, "configuration `{}`: the separate comparator is not built (compares use the FPU)", cfg.name);
     let n = prog.ops.len();
     let lat: Vec<u32> = prog.ops.iter().map(|o| o.op.latency(&cfg.fpu)).collect();
     let hop = if cfg.forwarding { 0 } else { 1 };

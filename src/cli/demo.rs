@@ -18,16 +18,14 @@ ray–triangle test on the golden model, to target/raytri/default.png."
 )]
 pub struct Args {}
 
-/// The demo runs the default configuration.
-const DEFAULT_CONFIG: super::ConfigArg = super::ConfigArg { config: raytri_spec::config::DEFAULT };
 
 pub fn run(_: Args) -> Result<()> {
     let out = target_dir().join("raytri");
     println!("== 1. Verilog");
-    verilog::run(verilog::Args { out: out.join("verilog"), board: false, baud: raytri_rtl::board::DEFAULT_BAUD, config: DEFAULT_CONFIG })?;
+    verilog::run(verilog::Args { out: out.join("verilog"), board: false, baud: raytri_rtl::board::DEFAULT_BAUD, config: super::ConfigArg::default_preset() })?;
 
     println!("\n== 2. The built-in transaction, native simulation");
-    sim::run(sim::Args { vectors: None, vcd: None, simulator: Backend::Native, config: DEFAULT_CONFIG })?;
+    sim::run(sim::Args { vectors: None, vcd: None, simulator: Backend::Native, config: super::ConfigArg::default_preset() })?;
     let case = sim::default_case();
     let g = raytri_golden::model::intersect_words(&case);
     for s in [Backend::Icarus, Backend::Verilator] {
@@ -58,7 +56,7 @@ pub fn run(_: Args) -> Result<()> {
 
     println!("\n== 4. The thesis' default scene, every ray–triangle test on the golden model");
     render::run(render::Args {
-        config: DEFAULT_CONFIG,
+        config: super::ConfigArg::default_preset(),
         scene: "default".into(),
         engine: render::Engine::Golden,
         width: 400,

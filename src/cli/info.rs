@@ -4,7 +4,7 @@
 //! the schedule it is built with).
 use anyhow::Result;
 use raytri_golden::fpu_ref::op_name;
-use raytri_spec::config::Scheduling;
+use raytri_spec::config::{Origin, Scheduling};
 
 #[derive(clap::Args)]
 #[command(
@@ -27,7 +27,10 @@ pub fn run(a: Args) -> Result<()> {
     let cfg = a.config.config;
     let f = cfg.fpu;
     let div_interval = f.div_interval();
-    println!("configuration `{}` (spec/config.rs): {}", cfg.name, cfg.summary);
+    match &cfg.origin {
+        Origin::Preset => println!("configuration `{}` (preset, spec/config.rs): {}", cfg.name, cfg.summary),
+        o => println!("configuration `{}` ({}): {}", cfg.name, o.describe(), cfg.summary),
+    }
     println!("  FPU pipeline depth       {} (add, sub, mul: start_i to ready_o, without the input stage)", f.depth);
     println!(
         "  FPU input stage          {}",
@@ -53,7 +56,6 @@ pub fn run(a: Args) -> Result<()> {
             Scheduling::Sequential => "sequential (the thesis'): one FPU operation at a time, in program order",
         }
     );
-    println!("  separate comparator      {}", if cfg.comparator { "yes" } else { "no (compares use the FPU)" });
     println!(
         "  overlapped load          {}",
         if cfg.overlap_load {

@@ -60,10 +60,18 @@ impl PnrArg {
     }
 }
 
-/// `--config NAME`: one of the generator's presets (spec/config.rs).
-#[derive(clap::Args, Clone, Copy, Debug)]
+/// `--config NAME|FILE`: one of the generator's presets (spec/config.rs)
+/// or a configuration file (TOML, see `raytri config`), validated.
+#[derive(clap::Args, Clone, Debug)]
 pub struct ConfigArg {
-    /// The generator's configuration, a preset: default, small, fast or thesis (`raytri info --config NAME` describes it)
-    #[arg(long = "config", value_name = "NAME", default_value = "default", value_parser = raytri_spec::config::preset)]
+    /// The generator's configuration: a preset (default, small, fast, thesis) or a configuration file FILE.toml (`raytri config` writes one; `raytri info --config NAME|FILE` describes it)
+    #[arg(long = "config", value_name = "NAME|FILE", default_value = "default", value_parser = raytri_spec::config::resolve)]
     pub config: raytri_spec::config::Config,
+}
+
+impl ConfigArg {
+    /// The default preset, as if `--config default` were given.
+    pub fn default_preset() -> ConfigArg {
+        ConfigArg { config: raytri_spec::config::DEFAULT }
+    }
 }

@@ -148,7 +148,7 @@ pub fn run(a: Args) -> Result<()> {
     let factory: Box<dyn OpenDut> = match a.engine.backend() {
         Some(b) => {
             b.available()?;
-            Box::new(raytri_sim::dut::WithOptions(b, raytri_sim::dut::Options { config: cfg, ..Default::default() }))
+            Box::new(raytri_sim::dut::WithOptions(b, raytri_sim::dut::Options { config: cfg.clone(), ..Default::default() }))
         }
         None if a.engine == Engine::UartSim => Box::new(engines::UartSim::new(baud)?),
         None => match &a.port {
@@ -168,7 +168,7 @@ pub fn run(a: Args) -> Result<()> {
         // The recorder keeps the tests in the order they ran: one thread.
         threads: if a.dump_vectors.is_some() { Some(1) } else { a.threads },
         progress: !a.quiet,
-        config: cfg,
+        config: cfg.clone(),
     };
     let recorder = Recorder {
         inner: factory.as_ref(),

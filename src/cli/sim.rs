@@ -61,7 +61,7 @@ pub fn run_on(backend: Backend, cfg: &Config, cases: &[Request], vcd: Option<&Pa
         );
     }
     let vcd = vcd.map(|p| std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf()));
-    let mut dut = backend.open_with(&Options { vcd: vcd.clone(), cold: false, config: *cfg })?;
+    let mut dut = backend.open_with(&Options { vcd: vcd.clone(), cold: false, config: cfg.clone() })?;
     if vcd.is_some() || cases.len() <= 400 || backend == Backend::Icarus {
         return dut.run(cases);
     }
@@ -115,7 +115,7 @@ fn run_default(a: &Args) -> Result<()> {
     let dir = raytri_sim::verilog::target_dir().join("raytri");
     let vcd = a.vcd.clone().unwrap_or_else(|| dir.join("sim-default.vcd"));
     let case = default_case();
-    let cfg = a.config.config;
+    let cfg = a.config.config.clone();
     let r = run_on(a.simulator, &cfg, &[case], Some(&vcd))?[0];
     let g = raytri_golden::model::intersect_words(&case);
     println!("built-in case: ray O = (0, 0.35, -1) through the centroid of the thesis' default-scene triangle");

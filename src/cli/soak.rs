@@ -78,7 +78,7 @@ pub fn run(a: Args) -> Result<()> {
     a.backend.available()?;
     let cfg = a.config.config;
     cycle::try_latency_table(&cfg)?;
-    let dut_opt = DutOptions { config: cfg, ..Default::default() };
+    let dut_opt = DutOptions { config: cfg.clone(), ..Default::default() };
     let t_build = Instant::now();
     drop(a.backend.open_with(&dut_opt)?); // builds (or takes from the cache) before the clock starts
     eprintln!(

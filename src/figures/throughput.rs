@@ -340,7 +340,7 @@ impl Throughput {
     /// Configuration `cfg`'s throughput at `clock`.
     pub fn of(cfg: &Config, clock: Clock, mixes: Vec<ExitMix>) -> Throughput {
         let rows = rows(cfg, &mixes);
-        Throughput { config: *cfg, clock, mixes, rows }
+        Throughput { config: cfg.clone(), clock, mixes, rows }
     }
 
     fn row(&self, case: &str) -> Option<&Row> {

@@ -588,7 +588,7 @@ pub fn render(scene: &Scene, factory: &dyn OpenDut, settings: &Settings) -> Resu
     );
     anyhow::ensure!(settings.tile > 0, "tile size must be at least 1");
     let t0 = Instant::now();
-    let prep = Prepared::new(scene, settings.accel, settings.config);
+    let prep = Prepared::new(scene, settings.accel, settings.config.clone());
     let build = t0.elapsed();
     let (w, h, ts) = (settings.width, settings.height, settings.tile);
     let tiles: Vec<(u32, u32)> = (0..h.div_ceil(ts))

@@ -616,7 +616,7 @@ pub fn expected(reqs: &[Request], lat: &LatencyTable) -> Vec<Response> {
 
 fn parameters(c: &Config) -> String {
     format!(
-        "{}FPU depth {}, divider {} bit(s)/cycle{}, forwarding {}, {} schedule, comparator {}{}",
+        "{}FPU depth {}, divider {} bit(s)/cycle{}, forwarding {}, {} schedule{}",
         if c.fpu.input_stage { "input stage + " } else { "" },
         c.fpu.depth,
         c.fpu.div_bits,
@@ -626,7 +626,6 @@ fn parameters(c: &Config) -> String {
             raytri_spec::config::Scheduling::List => "list",
             raytri_spec::config::Scheduling::Sequential => "sequential",
         },
-        if c.comparator { "separate" } else { "none" },
         if c.overlap_load { ", overlapped load" } else { "" }
     )
 }
@@ -657,14 +656,14 @@ fn measure(
     }
     let verilog = emit_verilog(cfg).map_err(fail("verilog"))?;
     let lat = latency_table(cfg).map_err(fail("cycle model"))?;
-    let dir = opts.out.join(cfg.name);
+    let dir = opts.out.join(cfg.name.as_ref());
     let sopts = synth::Options {
         out: dir.join("synth"),
         designs: vec![TOP.into()],
         seeds: opts.seeds.clone(),
         freq_mhz: opts.freq_mhz,
         jobs: opts.jobs,
-        config: *cfg,
+        config: cfg.clone(),
     };
     progress.line(&format!("{}: synthesis into {}", cfg.name, sopts.out.display()));
     let report = synth::run_designs(&sopts, &[(TOP.to_string(), verilog)], tools.to_vec(), invocation, progress)
@@ -850,7 +849,7 @@ pub fn run(opts: &Options, invocation: &str, progress: &Progress) -> Result<Tabl
     progress.line(&format!(
         "{} configuration(s): {}; {} nextpnr seed(s) each; netlist sample of {} requests",
         opts.configs.len(),
-        opts.configs.iter().map(|c| c.name).collect::<Vec<_>>().join(", "),
+        opts.configs.iter().map(|c| c.label()).collect::<Vec<_>>().join(", "),
         opts.seeds.len(),
         reqs.len()
     ));
@@ -874,9 +873,9 @@ pub fn run(opts: &Options, invocation: &str, progress: &Progress) -> Result<Tabl
                 Outcome::Failed { stage, reason }
             }
         };
-        rows.push(Row { config: cfg.name.into(), summary: cfg.summary.into(), parameters: parameters(cfg), outcome });
+        rows.push(Row { config: cfg.name.to_string(), summary: cfg.summary.to_string(), parameters: parameters(cfg), outcome });
     }
-    let reference = relate(&mut rows, raytri_spec::config::DEFAULT.name);
+    let reference = relate(&mut rows, &raytri_spec::config::DEFAULT.name);
     let mut by_exit = BTreeMap::new();
     for r in &reqs {
         *by_exit.entry(intersect_words(r).exit.name().to_string()).or_insert(0) += 1;
