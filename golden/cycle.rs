@@ -315,7 +315,7 @@ mod tests {
         // for the previous one, plus a cycle each without forwarding.
         for cfg in PRESETS {
             for forwarding in [false, true] {
-                let c = Config { forwarding, scheduling: Scheduling::Sequential, ..cfg };
+                let c = Config { forwarding, scheduling: Scheduling::Sequential, ..cfg.clone() };
                 let f = c.fpu;
                 let ops = 24 * f.latency(0) + 27 * f.latency(2) + f.latency(3) + 6 * f.latency(4);
                 let hop = if forwarding { 0 } else { 58 - 1 };

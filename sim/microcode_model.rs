@@ -98,7 +98,7 @@ mod tests {
         for base in PRESETS {
             for forwarding in [false, true] {
                 for scheduling in [Scheduling::List, Scheduling::Sequential] {
-                    let cfg = Config { forwarding, scheduling, ..base };
+                    let cfg = Config { forwarding, scheduling, ..base.clone() };
                     let (s, m) = raytri_rtl::accel::schedule_of(&cfg);
                     // The cycle model's contract where it has one, else the
                     // schedule's own exit steps.

@@ -315,8 +315,16 @@ pub fn preset_names() -> String {
 }
 
 /// What `--config` takes: a preset's name, or the path of a configuration
-/// file ([`Config::from_file`]); the configuration is validated.
+/// file ([`Config::from_file`]); validated ([`Config::validate`]).
 pub fn resolve(arg: &str) -> Result<Config> {
+    let c = load(arg)?;
+    c.validate()?;
+    Ok(c)
+}
+
+/// [`resolve`] without the validation: a preset, or a configuration file
+/// read and parsed (an unknown field or a wrong type is still an error).
+pub fn load(arg: &str) -> Result<Config> {
     let arg = arg.trim();
     let path = Path::new(arg);
     let looks_like_file = arg.ends_with(".toml") || arg.contains(std::path::MAIN_SEPARATOR) || arg.contains('/');
@@ -326,7 +334,7 @@ pub fn resolve(arg: &str) -> Result<Config> {
         }
     }
     if path.is_file() {
-        return Config::from_file(path);
+        return Config::read(path);
     }
     if looks_like_file {
         bail!("configuration file {arg} not found");
@@ -404,11 +412,17 @@ impl Config {
     /// validated. An unknown field, a value of the wrong type and a bad
     /// combination are errors naming the file and the field.
     pub fn from_file(path: &Path) -> Result<Config> {
+        let c = Config::read(path)?;
+        c.validate()?;
+        Ok(c)
+    }
+
+    /// [`Self::from_file`] without the validation.
+    pub fn read(path: &Path) -> Result<Config> {
         let text = std::fs::read_to_string(path).with_context(|| format!("cannot read configuration file {}", path.display()))?;
         let stem = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
         let mut c = Config::from_toml(&text, &stem).with_context(|| format!("configuration file {}", path.display()))?;
         c.origin = Origin::File { path: path.display().to_string(), fnv1a64: crate::fnv1a64(text.as_bytes()) };
-        c.validate()?;
         Ok(c)
     }
 
@@ -449,6 +463,13 @@ impl Config {
             out.push_str(&format!("# {doc}\n{field} = {}\n", t[field]));
         }
         out
+    }
+
+    /// Whether `other` builds the same hardware: the same parameters, whatever
+    /// the names, summaries and origins.
+    pub fn same_design(&self, other: &Config) -> bool {
+        let renamed = Config { name: other.name.clone(), summary: other.summary.clone(), ..self.clone() };
+        renamed == *other
     }
 
     /// Who it is in a report: the name, and for a file its path and hash.
@@ -522,9 +543,114 @@ mod tests {
     #[test]
     fn presets_are_found_by_name_and_unknown_names_are_refused() {
         for c in PRESETS {
-            assert_eq!(preset(c.name).unwrap(), c);
+            assert_eq!(preset(&c.name).unwrap(), c);
         }
         let err = preset("huge").unwrap_err().to_string();
         assert!(err.contains("default, small, fast, thesis"), "{err}");
+    }
+
+    #[test]
+    fn every_preset_is_valid_and_round_trips_through_its_file() {
+        for c in PRESETS {
+            c.validate().unwrap();
+            let text = c.to_toml();
+            let back = Config::from_toml(&text, "ignored").unwrap();
+            assert_eq!(back, c, "{text}");
+            assert_eq!((back.name.as_ref(), back.summary.as_ref()), (c.name.as_ref(), c.summary.as_ref()));
+        }
+    }
+
+    #[test]
+    fn the_file_lists_every_field_with_a_comment() {
+        let table = toml::Table::try_from(&SMALL).unwrap();
+        let mut keys: Vec<String> = Vec::new();
+        for (k, v) in &table {
+            match v.as_table() {
+                Some(t) => keys.extend(t.keys().map(|f| format!("{k}.{f}"))),
+                None => keys.push(k.clone()),
+            }
+        }
+        let mut documented: Vec<String> = FIELDS.iter().map(|(k, _)| k.to_string()).collect();
+        keys.sort();
+        documented.sort();
+        assert_eq!(keys, documented, "FIELDS must document every field of Config and FpuConfig");
+        let text = SMALL.to_toml();
+        for (k, doc) in FIELDS {
+            let field = k.rsplit('.').next().unwrap();
+            assert!(text.contains(&format!("# {doc}\n{field} = ")), "{k} missing from\n{text}");
+        }
+    }
+
+    #[test]
+    fn every_field_is_optional_over_default() {
+        let c = Config::from_toml("forwarding = false\n[fpu]\ndiv_bits = 1\n", "two").unwrap();
+        assert_eq!(c.name, "two");
+        let want = Config { forwarding: false, fpu: FpuConfig { div_bits: 1, ..DEFAULT.fpu }, ..DEFAULT };
+        assert!(c.same_design(&want), "{c:?}");
+        assert!(!c.same_design(&DEFAULT));
+        assert!(Config::from_toml("", "empty").unwrap().same_design(&DEFAULT));
+    }
+
+    #[test]
+    fn unknown_fields_and_wrong_types_are_errors_naming_the_field() {
+        for (text, field) in [
+            ("fpu_depth = 3\n", "fpu_depth"),
+            ("[fpu]\ndept = 3\n", "dept"),
+            ("comparator = true\n", "comparator"),
+            ("forwarding = 3\n", "forwarding"),
+            ("scheduling = \"greedy\"\n", "greedy"),
+            ("[fpu]\ndepth = \"five\"\n", "depth"),
+        ] {
+            let err = format!("{:#}", Config::from_toml(text, "x").unwrap_err());
+            assert!(err.contains(field), "{text:?}: {err}");
+        }
+    }
+
+    #[test]
+    fn validate_lists_every_problem() {
+        let bad = Config {
+            name: "bad name".into(),
+            fpu: FpuConfig { depth: 5, div_bits: 3, mul_bits: 2, prep_in_s2: true, div_blocking: true, input_stage: true },
+            ..DEFAULT
+        };
+        let p = bad.problems();
+        assert_eq!(p.len(), 5, "{p:#?}");
+        let err = format!("{:#}", bad.validate().unwrap_err());
+        for word in ["name `bad name`", "fpu.div_bits = 3", "fpu.mul_bits = 2", "fpu.prep_in_s2", "fpu.div_blocking"] {
+            assert!(err.contains(word), "{word}: {err}");
+        }
+        let deep = Config { fpu: FpuConfig { depth: 6, mul_bits: 7, ..DEFAULT.fpu }, ..DEFAULT };
+        assert_eq!(deep.problems().len(), 2, "{:#?}", deep.problems());
+    }
+
+    #[test]
+    fn a_file_is_read_named_and_hashed_and_refused_when_bad() {
+        let dir = std::env::temp_dir().join(format!("raytri-config-test-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let good = dir.join("mine.toml");
+        let text = "[fpu]\ndepth = 4\ndiv_bits = 4\n";
+        std::fs::write(&good, text).unwrap();
+        let c = resolve(good.to_str().unwrap()).unwrap();
+        assert_eq!(c.name, "mine");
+        match &c.origin {
+            Origin::File { path, fnv1a64 } => {
+                assert_eq!(path, &good.display().to_string());
+                assert_eq!(*fnv1a64, crate::fnv1a64(text.as_bytes()));
+            }
+            o => panic!("{o:?}"),
+        }
+        assert!(c.label().contains("mine.toml") && c.label().contains(&format!("{:016x}", crate::fnv1a64(text.as_bytes()))));
+        let bad = dir.join("bad.toml");
+        std::fs::write(&bad, "[fpu]\ndepth = 5\nmul_bits = 4\n").unwrap();
+        let err = format!("{:#}", resolve(bad.to_str().unwrap()).unwrap_err());
+        assert!(err.contains("bad.toml") && err.contains("fpu.mul_bits = 4"), "{err}");
+        assert!(load(bad.to_str().unwrap()).is_ok(), "load does not validate");
+        let unknown = dir.join("unknown.toml");
+        std::fs::write(&unknown, "forwardng = true\n").unwrap();
+        let err = format!("{:#}", resolve(unknown.to_str().unwrap()).unwrap_err());
+        assert!(err.contains("unknown.toml") && err.contains("forwardng"), "{err}");
+        let err = format!("{:#}", resolve("missing.toml").unwrap_err());
+        assert!(err.contains("missing.toml") && err.contains("not found"), "{err}");
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }

@@ -34,6 +34,7 @@ enum Command {
     Fpga(cli::fpga::Args),
     FpuSoak(cli::fpu_soak::Args),
     Info(cli::info::Args),
+    Config(cli::config::Args),
     Throughput(cli::throughput::Args),
     Bench(cli::bench::Args),
     Report(cli::report::Args),
@@ -41,6 +42,12 @@ enum Command {
 }
 
 fn main() {
+    // `raytri info | head`: a closed pipe ends the program quietly, as it
+    // does any Unix filter, instead of a panic in `println!`.
+    // SAFETY: called before any other thread exists; SIG_DFL is a valid handler.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Demo(a) => cli::demo::run(a),
@@ -56,6 +63,7 @@ fn main() {
         Command::Fpga(a) => cli::fpga::run(a),
         Command::FpuSoak(a) => cli::fpu_soak::run(a),
         Command::Info(a) => cli::info::run(a),
+        Command::Config(a) => cli::config::run(a),
         Command::Throughput(a) => cli::throughput::run(a),
         Command::Bench(a) => cli::bench::run(a),
         Command::Report(a) => cli::report::run(a),

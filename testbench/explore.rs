@@ -162,10 +162,11 @@ fn small_table() -> Table {
             energy_rel: None,
             fom_rel: None,
         };
-        rows.push(Row { config: name.into(), summary: "s".into(), parameters: "p".into(), outcome: Outcome::Measured(Box::new(f)) });
+        rows.push(Row { config: name.into(), origin: "preset".into(), summary: "s".into(), parameters: "p".into(), outcome: Outcome::Measured(Box::new(f)) });
     }
     rows.push(Row {
         config: "small".into(),
+        origin: "preset".into(),
         summary: "s".into(),
         parameters: "p".into(),
         outcome: Outcome::Failed { stage: "verilog".into(), reason: "not built yet: test".into() },

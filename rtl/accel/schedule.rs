@@ -534,7 +534,7 @@ mod tests {
         for c in PRESETS {
             for forwarding in [c.forwarding, !c.forwarding] {
                 for scheduling in [Scheduling::List, Scheduling::Sequential] {
-                    v.push(Config { forwarding, scheduling, ..c });
+                    v.push(Config { forwarding, scheduling, ..c.clone() });
                 }
             }
         }
@@ -549,7 +549,7 @@ mod tests {
         let c = raytri_spec::config::SMALL;
         assert!(c.fewest_registers);
         let few = schedule(&p, &c);
-        let plain = schedule(&p, &Config { fewest_registers: false, ..c });
+        let plain = schedule(&p, &Config { fewest_registers: false, ..c.clone() });
         println!("small: {} registers, hit {}; latency first: {} registers, hit {}",
             few.regs_used, few.exit_step[&ExitKind::Hit], plain.regs_used, plain.exit_step[&ExitKind::Hit]);
         assert!(few.regs_used < plain.regs_used);
@@ -612,5 +612,42 @@ mod tests {
             println!("{} forwarding {fwd} {:?}: {:?}", cfg.name, cfg.scheduling, s.exit_step);
         }
         println!("{}", schedule(&p, &DEFAULT).listing());
+    }
+
+    /// `Config::validate` is the whole rule: every combination of the
+    /// parameters it passes builds (schedule, microcode, register file,
+    /// FPU) without a panic, over a space that also holds values it refuses.
+    #[test]
+    fn every_configuration_validate_passes_builds() {
+        use raytri_spec::config::FpuConfig;
+        let (mut valid, mut refused) = (0, 0);
+        for depth in 2..=6 {
+            for div_bits in [0, 1, 2, 3, 4] {
+                for mul_bits in [2, 3, 4, 24] {
+                    for bits in 0..128u32 {
+                        let b = |k: u32| bits >> k & 1 == 1;
+                        let cfg = Config {
+                            fpu: FpuConfig { depth, div_bits, mul_bits, input_stage: b(0), prep_in_s2: b(1), div_blocking: b(2) },
+                            forwarding: b(3),
+                            scheduling: if b(4) { Scheduling::Sequential } else { Scheduling::List },
+                            overlap_load: b(5),
+                            fewest_registers: b(6),
+                            ..DEFAULT
+                        };
+                        if !cfg.problems().is_empty() {
+                            refused += 1;
+                            continue;
+                        }
+                        valid += 1;
+                        let built = std::panic::catch_unwind(|| {
+                            let _ = crate::accel::RayTriangleIntersection::new(&cfg);
+                        });
+                        assert!(built.is_ok(), "{cfg:?} passes validate() but does not build");
+                    }
+                }
+            }
+        }
+        println!("{valid} valid configurations built, {refused} refused by validate()");
+        assert!(valid > 1000 && refused > valid, "{valid} valid, {refused} refused");
     }
 }

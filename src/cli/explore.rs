@@ -36,16 +36,16 @@ pub struct Args {
     /// Output directory (created if missing)
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
-    /// Configurations to explore, comma-separated [default: every preset]
-    #[arg(long, value_delimiter = ',', value_name = "LIST")]
+    /// Configurations to explore, comma-separated presets and configuration files (FILE.toml) [default: every preset] [alias: --config]
+    #[arg(long = "configs", alias = "config", value_delimiter = ',', value_name = "LIST")]
     pub configs: Vec<String>,
     #[command(flatten)]
     pub pnr: super::PnrArg,
     /// Netlist sample: requests per exit of the algorithm (5 exits)
     #[arg(long, value_name = "N", default_value_t = 5)]
     pub per_exit: usize,
-    /// Seed of the netlist sample
-    #[arg(long, value_name = "N", default_value_t = 10)]
+    /// Seed of the netlist sample [alias: --sample-seed]
+    #[arg(long = "seed", alias = "sample-seed", value_name = "N", default_value_t = 10)]
     pub sample_seed: u64,
     #[command(flatten)]
     pub scene: super::SceneArg,

@@ -1,4 +1,4 @@
-//! `raytri fpu-soak --ops N [--seed S] [--op OP] [--sim SIM]` — long random
+//! `raytri fpu-soak --ops N [--seed S] [--op OP] [--simulator SIM]` — long random
 //! verification of the FPU.
 //!
 //! Runs N random cases per operation (half uniformly random bits, half
@@ -48,8 +48,8 @@ pub struct Args {
     /// Operation to soak (all = the five operations interleaved)
     #[arg(long, value_enum, default_value_t = OpArg::All)]
     pub op: OpArg,
-    /// Simulator (native, icarus, verilator)
-    #[arg(long, value_enum, default_value_t = Backend::Verilator)]
+    /// Simulator (native, icarus, verilator) [alias: --sim]
+    #[arg(long = "simulator", alias = "sim", value_enum, default_value_t = Backend::Verilator)]
     pub sim: Backend,
     /// Cases per operation and simulator run
     #[arg(long, value_name = "N", default_value_t = 200_000)]
@@ -116,7 +116,7 @@ mod soak {
         };
         let backend = a.sim;
         if !backend.simulates() {
-            bail!("--sim {backend}: the FPU soak runs on a simulator (native, icarus, verilator)");
+            bail!("--simulator {backend}: the FPU soak runs on a simulator (native, icarus, verilator)");
         }
         // Build (or find cached) what the simulator needs before the chunks start.
         if let Some(sim) = backend.simulator() {

@@ -1,6 +1,7 @@
 //! One module per `raytri` subcommand.
 pub mod bench;
 pub mod bitstream;
+pub mod config;
 pub mod demo;
 pub mod explore;
 pub mod formal;
@@ -45,8 +46,8 @@ pub struct PnrArg {
     /// Clock constraint for nextpnr (`--freq`), MHz
     #[arg(long, value_name = "MHZ", default_value_t = raytri_flow::synth::FMAX_BAR_MHZ)]
     pub freq: f64,
-    /// Tool runs at once
-    #[arg(long, short = 'j', value_name = "N", default_value_t = 2)]
+    /// Tool runs at once [alias: --jobs]
+    #[arg(long = "threads", short = 'j', alias = "jobs", value_name = "N", default_value_t = 2)]
     pub jobs: usize,
 }
 

@@ -141,7 +141,7 @@ pub fn run(a: Args) -> Result<()> {
     let default_baud = if a.engine == Engine::UartSim { engines::UART_SIM_BAUD } else { raytri_rtl::board::DEFAULT_BAUD };
     let baud = a.baud.unwrap_or(default_baud);
     let cfg = a.config.config;
-    if a.engine.backend().is_none() && cfg != raytri_spec::config::DEFAULT {
+    if a.engine.backend().is_none() && !cfg.same_design(&raytri_spec::config::DEFAULT) {
         anyhow::bail!("--engine {:?} runs the board's accelerator, the default configuration; --config {} is for the golden, native, icarus and verilator engines", a.engine, cfg.name);
     }
     raytri_golden::cycle::try_latency_table(&cfg)?;

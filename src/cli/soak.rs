@@ -15,7 +15,7 @@ use std::time::Instant;
 #[command(
     about = "Soak the accelerator: millions of random transactions, in process under Verilator, on every core",
     long_about = "Runs N random transactions — every stimulus category of sim/rti_cases.rs, mixed — through \
-the emitted Verilog Verilated in process (default; or another simulator, --backend), with the full protocol \
+the emitted Verilog Verilated in process (default; or another simulator, --simulator), with the full protocol \
 stress of the testbench (random gaps, data_av_i/data_i noise while busy, back-to-back transactions, resets \
 in every phase), in chunks spread over every core (rayon; --threads). Every output bit and every latency \
 is checked, cycle by cycle, by the Rust scoreboard (sim/rti_plan.rs) against the golden model and its \
@@ -38,8 +38,8 @@ pub struct Args {
     /// Plain protocol only (no gaps, noise or resets)
     #[arg(long)]
     pub plain: bool,
-    /// Which simulator runs the accelerator (native, icarus, verilator)
-    #[arg(long, value_enum, default_value = "verilator")]
+    /// Which simulator runs the accelerator (native, icarus, verilator) [alias: --backend]
+    #[arg(long = "simulator", alias = "backend", value_enum, default_value = "verilator")]
     pub backend: Backend,
     /// Worker threads [default: one per core]
     #[arg(long)]
@@ -73,7 +73,7 @@ pub fn run(a: Args) -> Result<()> {
         bail!("--chunk must be at least 1");
     }
     if !a.backend.simulates() {
-        bail!("--backend {}: the soak checks cycles; choose native, icarus or verilator", a.backend);
+        bail!("--simulator {}: the soak checks cycles; choose native, icarus or verilator", a.backend);
     }
     a.backend.available()?;
     let cfg = a.config.config;

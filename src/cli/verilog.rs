@@ -36,7 +36,7 @@ pub fn run(a: Args) -> Result<()> {
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("cannot create {}", a.out.display()))?;
     let cfg = a.config.config;
-    if a.board && cfg != raytri_spec::config::DEFAULT {
+    if a.board && !cfg.same_design(&raytri_spec::config::DEFAULT) {
         anyhow::bail!("--board carries the default configuration's accelerator; --config {} is not built for it", cfg.name);
     }
     let designs = if a.board {

@@ -35,7 +35,7 @@ use raytri_golden::model::{intersect_words, Exit};
 use raytri_spec::thesis;
 use raytri_spec::{Request, Response};
 use raytri_flow::synth::{self, Progress};
-use anyhow::{anyhow, bail, Context, Result};
+use anyhow::{bail, Context, Result};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -121,6 +121,9 @@ pub struct Sample {
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 pub struct Row {
     pub config: String,
+    /// Where the configuration came from: `preset`, or the file and its
+    /// hash ([`raytri_spec::config::Origin::describe`]).
+    pub origin: String,
     pub summary: String,
     /// The parameters, e.g. `depth 3, div 2 bits/cycle, forwarding, list, no comparator`.
     pub parameters: String,
@@ -133,7 +136,8 @@ pub struct Row {
 pub enum Outcome {
     Measured(Box<Figures>),
     Failed {
-        /// The step that failed: `verilog`, `cycle model`, `synthesis`, `netlist`.
+        /// The step that failed: `configuration`, `verilog`, `cycle model`,
+        /// `synthesis`, `netlist`.
         stage: String,
         reason: String,
     },
@@ -339,6 +343,9 @@ impl Table {
             }
         }
         let _ = writeln!(o);
+        for r in self.rows.iter().filter(|r| r.origin != "preset") {
+            let _ = writeln!(o, "`{}` is read from {}.\n", r.config, r.origin.trim_start_matches("file "));
+        }
         let _ = writeln!(
             o,
             "Throughput: intersections/s at the configuration's own Fmax, counting the load: Fmax / ({} + latency), \
@@ -615,19 +622,35 @@ pub fn expected(reqs: &[Request], lat: &LatencyTable) -> Vec<Response> {
 }
 
 fn parameters(c: &Config) -> String {
-    format!(
-        "{}FPU depth {}, divider {} bit(s)/cycle{}, forwarding {}, {} schedule{}",
-        if c.fpu.input_stage { "input stage + " } else { "" },
-        c.fpu.depth,
-        c.fpu.div_bits,
-        if c.fpu.mul_iterative() { format!(", multiplier {} bits/cycle", c.fpu.mul_bits) } else { String::new() },
+    let f = &c.fpu;
+    let mut p = format!(
+        "{}FPU depth {}, divider {} bit(s)/cycle{}",
+        if f.input_stage { "input stage + " } else { "" },
+        f.depth,
+        f.div_bits,
+        if f.div_blocking { " (blocking)" } else { "" }
+    );
+    if f.mul_iterative() {
+        p += &format!(", multiplier {} bits/cycle", f.mul_bits);
+    }
+    if f.prep_in_s2 {
+        p += ", exponent words in S2";
+    }
+    p += &format!(
+        ", forwarding {}, {} schedule",
         if c.forwarding { "on" } else { "off" },
         match c.scheduling {
             raytri_spec::config::Scheduling::List => "list",
             raytri_spec::config::Scheduling::Sequential => "sequential",
-        },
-        if c.overlap_load { ", overlapped load" } else { "" }
-    )
+        }
+    );
+    if c.fewest_registers {
+        p += " (fewest registers)";
+    }
+    if c.overlap_load {
+        p += ", overlapped load";
+    }
+    p
 }
 
 fn rate(cfg: &Config, what: String, latency: f64, fmax_mhz: f64) -> Rate {
@@ -654,6 +677,7 @@ fn measure(
     fn fail(stage: &'static str) -> impl Fn(anyhow::Error) -> (String, String) {
         move |e| (stage.to_string(), format!("{e:#}"))
     }
+    cfg.validate().map_err(fail("configuration"))?;
     let verilog = emit_verilog(cfg).map_err(fail("verilog"))?;
     let lat = latency_table(cfg).map_err(fail("cycle model"))?;
     let dir = opts.out.join(cfg.name.as_ref());
@@ -873,7 +897,7 @@ pub fn run(opts: &Options, invocation: &str, progress: &Progress) -> Result<Tabl
                 Outcome::Failed { stage, reason }
             }
         };
-        rows.push(Row { config: cfg.name.to_string(), summary: cfg.summary.to_string(), parameters: parameters(cfg), outcome });
+        rows.push(Row { config: cfg.name.to_string(), origin: cfg.origin.describe(), summary: cfg.summary.to_string(), parameters: parameters(cfg), outcome });
     }
     let reference = relate(&mut rows, &raytri_spec::config::DEFAULT.name);
     let mut by_exit = BTreeMap::new();
@@ -929,17 +953,19 @@ pub fn problems(t: &Table) -> Vec<String> {
     v
 }
 
-/// The preset names `list` (comma-separated) names, in order; all presets
-/// for an empty list.
+/// The configurations `list` names (presets or configuration files,
+/// [`raytri_spec::config::load`]), in order; all presets for an empty list.
+/// They are not validated here: a configuration the generator cannot build
+/// is a failed row of the table ([`run`]).
 pub fn configs(list: &[String]) -> Result<Vec<Config>> {
     if list.is_empty() {
         return Ok(raytri_spec::config::PRESETS.to_vec());
     }
     let mut out: Vec<Config> = Vec::new();
     for n in list.iter().filter(|s| !s.trim().is_empty()) {
-        let c = raytri_spec::config::preset(n)?;
-        if out.contains(&c) {
-            return Err(anyhow!("configuration `{}` given twice", c.name));
+        let c = raytri_spec::config::load(n)?;
+        if let Some(o) = out.iter().find(|o| o.name == c.name) {
+            bail!("two configurations are named `{}` ({} and {}): each needs a name of its own", c.name, o.label(), c.label());
         }
         out.push(c);
     }
