@@ -6,8 +6,10 @@
 //! native simulation (`raytri sim`) by the testbench; the renderer uses it to
 //! count the accelerator's cycles on a real workload.
 
-use super::model::Exit;
+use super::model::{self, Exit};
 use raytri_spec::config::{Config, FpuConfig, Scheduling};
+use raytri_spec::{Request, Response};
+use serde::{Deserialize, Serialize};
 
 /// The documented latency contracts of the list-scheduled configurations,
 /// in cycles, from the start strobe's edge to the edge at which `done_o` is
@@ -164,7 +166,7 @@ pub fn sequential_table(cfg: &Config) -> LatencyTable {
     for op in program() {
         let due = start + lat(op);
         if let Op::Cmp(e) = op {
-            let k = [Exit::Parallel, Exit::U, Exit::V, Exit::T].iter().position(|&x| x == e).expect("a miss exit");
+            let k = Exit::MISSES.iter().position(|&x| x == e).expect("a miss exit");
             decided[k] = decided[k].max(due);
         }
         ops.push((start, due));
@@ -195,8 +197,10 @@ pub fn sequential_table(cfg: &Config) -> LatencyTable {
     LatencyTable { parallel, u, v, t, hit: t }
 }
 
-/// One latency per exit.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// One latency per exit, in cycles from the start strobe's edge to the
+/// `done_o` edge: the one table type of the cycle model, the schedule's
+/// contracts and the figures (explore's JSON writes it field by field).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct LatencyTable {
     /// `a` in `(-EPSILON, EPSILON)`.
     pub parallel: u32,
@@ -216,6 +220,11 @@ pub struct LatencyTable {
 pub const LOAD_CYCLES: u32 = 16;
 
 impl LatencyTable {
+    /// The table of latency `f(exit)` for each exit.
+    pub fn from_fn(f: impl Fn(Exit) -> u32) -> LatencyTable {
+        LatencyTable { parallel: f(Exit::Parallel), u: f(Exit::U), v: f(Exit::V), t: f(Exit::T), hit: f(Exit::Hit) }
+    }
+
     /// Latency of one exit: start strobe edge to `done_o` edge.
     pub fn of(&self, exit: Exit) -> u32 {
         match exit {
@@ -226,6 +235,17 @@ impl LatencyTable {
             Exit::Hit => self.hit,
         }
     }
+}
+
+/// What the accelerator must answer to each request: the golden model's
+/// result (`collision_o`, `data_o`), after the latency `table` gives its exit.
+pub fn expected_responses(reqs: &[Request], table: &LatencyTable) -> Vec<Response> {
+    reqs.iter()
+        .map(|w| {
+            let o = model::intersect_words(w);
+            Response { collision: o.collision(), data: o.data_o, latency: table.of(o.exit) }
+        })
+        .collect()
 }
 
 /// Latency of one exit on configuration `cfg`: start strobe edge to
@@ -265,7 +285,7 @@ pub fn stream_cycles(cfg: &Config, latency: f64) -> f64 {
 /// answered. An answer whose latency matches no exit is an error.
 pub fn exit_of(cfg: &Config, w: &raytri_spec::Request, collision: bool, latency_cycles: u32) -> anyhow::Result<Exit> {
     let table = try_latency_table(cfg)?;
-    let exits: &[Exit] = if collision { &[Exit::Hit] } else { &[Exit::Parallel, Exit::U, Exit::V, Exit::T] };
+    let exits: &[Exit] = if collision { &[Exit::Hit] } else { &Exit::MISSES };
     let fit: Vec<Exit> = exits.iter().copied().filter(|&e| table.of(e) == latency_cycles).collect();
     match fit.as_slice() {
         [] => anyhow::bail!(
@@ -276,7 +296,7 @@ pub fn exit_of(cfg: &Config, w: &raytri_spec::Request, collision: bool, latency_
         ),
         [e] => Ok(*e),
         [first, ..] => {
-            let g = super::model::intersect_words(w).exit;
+            let g = model::intersect_words(w).exit;
             Ok(if fit.contains(&g) { g } else { *first })
         }
     }

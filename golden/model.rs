@@ -23,49 +23,12 @@
 use raytri_spec::{Request, WORDS};
 use glam::Vec3;
 
-/// `1e-7` rounded to binary32: the bits `0x33D6BF95` (SPEC §2).
-pub const EPSILON: f32 = f32::from_bits(0x33D6_BF95);
-
 /// `data_o` on a miss: `+Inf` (SPEC §3).
 pub use raytri_spec::MISS_DATA;
 
-/// Which line of SPEC §2 ended the algorithm. Each exit has its own,
-/// deterministic latency in the accelerator (see [`super::cycle`]).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum Exit {
-    /// `a > -EPSILON and a < EPSILON`: the ray is parallel to the triangle's plane.
-    Parallel,
-    /// `u < 0.0 or u > 1.0`.
-    U,
-    /// `v < 0.0 or u + v > 1.0`.
-    V,
-    /// `t > EPSILON` is false: the plane is hit behind (or at) the origin, or `t` is NaN.
-    T,
-    /// The hit: `collision_o = 1`, `data_o = t`.
-    Hit,
-}
-
-impl Exit {
-    /// Every exit, in the order of the algorithm.
-    pub const ALL: [Exit; 5] = [Exit::Parallel, Exit::U, Exit::V, Exit::T, Exit::Hit];
-
-    /// A short lower-case name (`parallel`, `u`, `v`, `t`, `hit`).
-    pub fn name(self) -> &'static str {
-        match self {
-            Exit::Parallel => "parallel",
-            Exit::U => "u",
-            Exit::V => "v",
-            Exit::T => "t",
-            Exit::Hit => "hit",
-        }
-    }
-}
-
-impl std::fmt::Display for Exit {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
-    }
-}
+/// EPSILON and the exits are the contract's (`raytri_spec::algorithm`); the
+/// model is written in them.
+pub use raytri_spec::{Exit, EPSILON};
 
 /// The result of one intersection test.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -170,14 +133,6 @@ pub fn to_words(o: Vec3, d: Vec3, v0: Vec3, v1: Vec3, v2: Vec3) -> Request {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn epsilon_is_1e_minus_7_rounded() {
-        // Independent of the constant's bits: the nearest binary32 to 1e-7,
-        // found by rounding the decimal literal.
-        assert_eq!(EPSILON.to_bits(), 1e-7f32.to_bits());
-        assert_eq!(EPSILON.to_bits(), 0x33D6_BF95);
-    }
 
     #[test]
     fn words_round_trip() {

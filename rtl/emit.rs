@@ -180,9 +180,9 @@ pub fn accelerator_header() -> String {
 /// [`accelerator_header`] of configuration `cfg`; names the configuration
 /// unless it is the default.
 pub fn accelerator_header_for(cfg: &raytri_spec::config::Config) -> String {
-    use super::accel::program::ExitKind;
+    use raytri_spec::Exit;
     let (s, _) = super::accel::schedule_of(cfg);
-    let lat = |k: ExitKind| s.exit_step[&k] + 1;
+    let lat = |k: Exit| s.exit_step[&k] + 1;
     format!(
         "// ray_triangle_intersection - one ray against one triangle, Moller-Trumbore in\n\
 // IEEE-754 binary32 (SPEC section 2), on one shared pipelined FPU (section 3).\n\
@@ -206,11 +206,11 @@ pub fn accelerator_header_for(cfg: &raytri_spec::config::Config) -> String {
 //   hit                  {:>3}\n\
 // ({} FPU operations scheduled in {} steps; {}-word register file.)\n\
 {}{GENERATED}\n",
-        lat(ExitKind::Parallel),
-        lat(ExitKind::U),
-        lat(ExitKind::V),
-        lat(ExitKind::T),
-        lat(ExitKind::Hit),
+        lat(Exit::Parallel),
+        lat(Exit::U),
+        lat(Exit::V),
+        lat(Exit::T),
+        lat(Exit::Hit),
         s.issue_step.len(),
         s.steps.len(),
         s.regs_used,

@@ -26,7 +26,7 @@ use super::rti_driver::{self, Log, Trace, Violation};
 use super::rti_requests;
 use super::verilog::{self, Compiled, Simulator};
 use raytri_spec::config::Config;
-use raytri_golden::{cycle, model};
+use raytri_golden::cycle;
 pub use raytri_spec::{Request, Response};
 use anyhow::{bail, Result};
 use std::path::{Path, PathBuf};
@@ -224,13 +224,7 @@ pub fn golden(reqs: &[Request]) -> Vec<Response> {
 
 /// [`golden`] with the latencies of configuration `cfg`'s cycle model.
 pub fn golden_for(cfg: &Config, reqs: &[Request]) -> Vec<Response> {
-    let table = cycle::latency_table(cfg);
-    reqs.iter()
-        .map(|w| {
-            let o = model::intersect_words(w);
-            Response { collision: o.collision(), data: o.data_o, latency: table.of(o.exit) }
-        })
-        .collect()
+    cycle::expected_responses(reqs, &cycle::latency_table(cfg))
 }
 
 /// The golden model, with the cycle model of a configuration.

@@ -102,11 +102,8 @@ mod tests {
                     let (s, m) = raytri_rtl::accel::schedule_of(&cfg);
                     // The cycle model's contract where it has one, else the
                     // schedule's own exit steps.
-                    let table = cycle::try_latency_table(&cfg).unwrap_or_else(|_| {
-                        use raytri_rtl::accel::program::ExitKind as K;
-                        let l = |k| s.exit_step[&k] + 1;
-                        cycle::LatencyTable { parallel: l(K::Parallel), u: l(K::U), v: l(K::V), t: l(K::T), hit: l(K::Hit) }
-                    });
+                    let table = cycle::try_latency_table(&cfg)
+                        .unwrap_or_else(|_| cycle::LatencyTable::from_fn(|e| s.exit_step[&e] + 1));
                     let mut exits = std::collections::BTreeMap::new();
                     for w in &txns {
                         let g = model::intersect_words(w);

@@ -1,12 +1,16 @@
 //! The contract's transaction types (SPEC §3), shared by every layer: the
-//! golden model, the harness, the renderer and the figures; the vector file
-//! format (`vectors`, SPEC §5) and the generator's configurations
-//! (`config`), the FPU's codes (`fpu`, SPEC §4), the thesis' cited figures (`thesis`).
+//! golden model, the harness, the renderer and the figures; EPSILON and the
+//! algorithm's exits (`algorithm`, SPEC §2), the vector file format
+//! (`vectors`, SPEC §5) and the generator's configurations (`config`), the
+//! FPU's codes (`fpu`, SPEC §4), the thesis' cited figures (`thesis`).
 
+pub mod algorithm;
 pub mod config;
 pub mod fpu;
 pub mod thesis;
 pub mod vectors;
+
+pub use algorithm::{Exit, EPSILON, EPSILON_BITS};
 
 /// Words of one request.
 pub const WORDS: usize = 15;

@@ -205,14 +205,6 @@ fn latency_table_is_the_schedule() {
     // cycle + k, done_o follows one cycle later. Every preset and the
     // ad-hoc configurations: the schedule needs no FPU built, only its
     // latencies.
-    use raytri_rtl::accel::program::ExitKind;
-    let pairs = [
-        (model::Exit::Parallel, ExitKind::Parallel),
-        (model::Exit::U, ExitKind::U),
-        (model::Exit::V, ExitKind::V),
-        (model::Exit::T, ExitKind::T),
-        (model::Exit::Hit, ExitKind::Hit),
-    ];
     // The sequential schedule on every preset's FPU, with and without
     // forwarding: the cycle model counts those itself.
     let sequential = config::PRESETS.into_iter().flat_map(|c| {
@@ -220,8 +212,8 @@ fn latency_table_is_the_schedule() {
     });
     for cfg in config::PRESETS.into_iter().chain(ad_hoc()).chain(sequential) {
         let (s, _) = raytri_rtl::accel::schedule_of(&cfg);
-        for (g, k) in pairs {
-            assert_eq!(cycle::latency(&cfg, g), s.exit_step[&k] + 1, "{}: latency of exit {g}", cfg.name);
+        for g in model::Exit::ALL {
+            assert_eq!(cycle::latency(&cfg, g), s.exit_step[&g] + 1, "{}: latency of exit {g}", cfg.name);
         }
         if cfg.scheduling == Scheduling::List {
             // The list schedule is never worse than the thesis' one on the
@@ -252,8 +244,8 @@ fn latency_table_is_the_schedule() {
             fewest_registers,
         };
         let (s, _) = raytri_rtl::accel::schedule_of(&cfg);
-        for (g, k) in pairs {
-            assert_eq!(table.of(g), s.exit_step[&k] + 1, "{cfg:?}: contract latency of exit {g}");
+        for g in model::Exit::ALL {
+            assert_eq!(table.of(g), s.exit_step[&g] + 1, "{cfg:?}: contract latency of exit {g}");
         }
     }
     println!("the {} contract rows of cycle::LIST_CONTRACTS are the scheduler's results", cycle::LIST_CONTRACTS.len());

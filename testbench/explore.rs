@@ -58,7 +58,7 @@ fn the_netlist_agrees_and_a_wrong_answer_or_a_stuck_net_is_caught() {
     let reqs = explore::sample(1, 10).unwrap();
     assert_eq!(reqs.len(), 5);
     let lat = explore::latency_table(&config::DEFAULT).unwrap();
-    let exp = explore::expected(&reqs, &lat);
+    let exp = raytri_golden::cycle::expected_responses(&reqs, &lat);
     let run = netlist::run(nl, &reqs, &workdir("good"), None, false).unwrap_or_else(|e| panic!("{e:#}"));
     let m = netlist::mismatches(&exp, &run.responses, &reqs);
     assert!(m.is_empty(), "the default netlist disagrees with the golden/cycle model:\n{}", m.join("\n"));

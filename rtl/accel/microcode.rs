@@ -15,7 +15,8 @@
 //! [`SRC_ONE`] 1.0, [`SRC_EPSILON`] EPSILON, [`SRC_FORWARD`] `result_o`
 //! (forwarded). At the last step `src_a` names the register holding `t`,
 //! which becomes `data_o` on a hit.
-use super::program::{Constant, ExitKind, FpuOp};
+use super::program::{Constant, FpuOp};
+use raytri_spec::Exit;
 use super::schedule::{Operand, Schedule};
 
 pub const SRC_ZERO: u32 = 32;
@@ -114,12 +115,12 @@ pub fn field_table() -> String {
     out
 }
 
-fn group(e: ExitKind) -> u32 {
+fn group(e: Exit) -> u32 {
     match e {
-        ExitKind::Parallel => 0,
-        ExitKind::U => 1,
-        ExitKind::V => 2,
-        ExitKind::T | ExitKind::Hit => 3,
+        Exit::Parallel => 0,
+        Exit::U => 1,
+        Exit::V => 2,
+        Exit::T | Exit::Hit => 3,
     }
 }
 

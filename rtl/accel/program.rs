@@ -12,6 +12,8 @@
 //! a < EPSILON` (both are false for NaN, and they agree for every other
 //! value including ±0), so exit 1 costs one compare instead of two.
 
+use raytri_spec::Exit;
+
 /// FPU operation codes (SPEC §4).
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub enum FpuOp {
@@ -50,28 +52,14 @@ pub enum Constant {
 }
 
 impl Constant {
-    pub fn bits(self) -> u32 {
+    /// The constant as binary32.
+    pub const fn bits(self) -> u32 {
         match self {
             Constant::Zero => 0x0000_0000,
             Constant::One => 0x3F80_0000,
-            Constant::Epsilon => 0x33D6_BF95,
+            Constant::Epsilon => raytri_spec::EPSILON_BITS,
         }
     }
-}
-
-/// The algorithm's exits, in the order of SPEC §2.
-#[derive(Copy, Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum ExitKind {
-    /// `a > −EPSILON and a < EPSILON`: ray parallel to the triangle.
-    Parallel,
-    /// `u < 0 or u > 1`.
-    U,
-    /// `v < 0 or u + v > 1`.
-    V,
-    /// `t > EPSILON` fails: intersection behind (or at) the origin.
-    T,
-    /// The hit (same step as `T`).
-    Hit,
 }
 
 /// A test of a compare result: the unit misses when `result & mask != 0`,
@@ -79,7 +67,7 @@ pub enum ExitKind {
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub struct Check {
     pub mask: u8,
-    pub exit: ExitKind,
+    pub exit: Exit,
 }
 
 pub const LT: u8 = 0b0001;
@@ -119,7 +107,7 @@ impl Builder {
         Src::Op(self.ops.len() - 1)
     }
 
-    fn check(&mut self, a: Src, abs_a: bool, b: Src, mask: u8, exit: ExitKind, name: &str) {
+    fn check(&mut self, a: Src, abs_a: bool, b: Src, mask: u8, exit: Exit, name: &str) {
         self.ops.push(Operation {
             op: FpuOp::Cmp,
             a,
@@ -169,7 +157,7 @@ fn input(v: u8) -> V3 {
 /// SPEC §2, operation by operation.
 pub fn moller_trumbore() -> Program {
     use Constant::*;
-    use ExitKind::*;
+    use Exit::*;
     let (o, d, v0, v1, v2) = (input(0), input(1), input(2), input(3), input(4));
     let mut b = Builder { ops: vec![] };
     let edge1 = b.sub_vector(v1, v0, "edge1");

@@ -18,7 +18,7 @@
 //! unit to loading the first word with `done_o`, `collision_o`, `data_o` at 0.
 //!
 //! With the overlapped load (`Config::overlap_load`, a protocol extension;
-//! piece 1 below), `data_av_i` is not ignored while computing and in the done
+//! the piece `OVERLAPPED_LOAD` below), `data_av_i` is not ignored while computing and in the done
 //! cycle: from the cycle after a start strobe its words are the next
 //! transaction's 15 words, then its start strobe, then ignored until that
 //! transaction starts — in the cycle after `done_o` if the strobe came (that
@@ -52,7 +52,7 @@
 //! counter of `Load`).
 use super::microcode::{self, Microcode};
 use super::microcode_rom::MicrocodeRom;
-use super::program::moller_trumbore;
+use super::program::{moller_trumbore, Constant};
 use super::regfile::RegFile;
 use super::schedule::{schedule, Schedule};
 use raytri_spec::config::Config;
@@ -141,7 +141,7 @@ pub struct RayTriangleIntersection {
     one: Param<ONE, 32>,
     epsilon: Param<EPSILON, 32>,
     pos_inf: Param<{ code::INF }, 32>,
-    // The overlapped load (`Config::overlap_load`; piece 1). While the unit
+    // The overlapped load (`Config::overlap_load`, piece `OVERLAPPED_LOAD`). While the unit
     // computes (`Run`, `Done`), `word` counts the next transaction's words
     // into the register file's shadow buffer. Invariants: `full` is high
     // once all 15 of them are in, until that transaction starts; `pending`
@@ -155,10 +155,27 @@ pub struct RayTriangleIntersection {
     _overlap: bool,
 }
 
-/// 1.0 as binary32.
-pub const ONE: u64 = 0x3F80_0000;
-/// EPSILON of SPEC §2: 1e-7 as binary32.
-pub const EPSILON: u64 = 0x33D6_BF95;
+/// The microcode's constants 1.0 and EPSILON ([`Constant::bits`]), as the
+/// `u64` values of `Param` fields.
+pub const ONE: u64 = Constant::One.bits() as u64;
+pub const EPSILON: u64 = Constant::Epsilon.bits() as u64;
+
+/// The operand codes beyond the registers (`microcode::SRC_*`), as the
+/// operand multiplexers compare `src_a`/`src_b` with them: `u64` natively,
+/// the 32-bit literals in the Verilog ([`OPERAND_CODES`]).
+const SEL_ZERO: u64 = microcode::SRC_ZERO as u64;
+const SEL_ONE: u64 = microcode::SRC_ONE as u64;
+const SEL_EPSILON: u64 = microcode::SRC_EPSILON as u64;
+const SEL_FORWARD: u64 = microcode::SRC_FORWARD as u64;
+
+/// The names the `#[hdl_gen]` body uses for the operand codes, and their
+/// values, written into the Verilog by [`parts::with_literals`].
+const OPERAND_CODES: [(&str, u32); 4] = [
+    ("SEL_ZERO", microcode::SRC_ZERO),
+    ("SEL_ONE", microcode::SRC_ONE),
+    ("SEL_EPSILON", microcode::SRC_EPSILON),
+    ("SEL_FORWARD", microcode::SRC_FORWARD),
+];
 
 impl Default for RayTriangleIntersection {
     /// The default configuration's design ([`raytri_spec::config::DEFAULT`]).
@@ -205,21 +222,26 @@ impl RayTriangleIntersection {
     }
 
     /// The pieces of the logic in order (see `rtl/fpu/parts.rs`): the
-    /// design of SPEC §3 (0), then the overlapped load (1), whose statements
-    /// come after and take precedence where both assign.
+    /// design of SPEC §3, then the overlapped load, whose statements come
+    /// after and take precedence where both assign.
     fn pieces(&self) -> &'static [usize] {
         if self._overlap {
-            &[0, 1]
+            &[UNIT, OVERLAPPED_LOAD]
         } else {
-            &[0]
+            &[UNIT]
         }
     }
 }
 
+/// The pieces of the logic (`rtl/fpu/parts.rs`): the unit of SPEC §3, and
+/// the overlapped load (`Config::overlap_load`).
+const UNIT: usize = 0;
+const OVERLAPPED_LOAD: usize = 1;
+
 /// Runs, connects or emits piece `k` of the block (see `rtl/fpu/parts.rs`).
 macro_rules! accel_piece {
     ($self:ident, $k:expr, $f:ident) => {
-        parts::piece!(RayTriangleIntersection, [0, 1], $self, $k, $f)
+        parts::piece!(RayTriangleIntersection, [UNIT, OVERLAPPED_LOAD], $self, $k, $f)
     };
 }
 
@@ -237,12 +259,12 @@ impl Logic for RayTriangleIntersection {
     }
 
     fn hdl(&self) -> Verilog {
-        parts::hdl(self.pieces().iter().map(|&k| accel_piece!(self, k, hdl)))
+        parts::with_literals(parts::hdl(self.pieces().iter().map(|&k| accel_piece!(self, k, hdl))), &OPERAND_CODES)
     }
 }
 
-// Piece 0: the unit of SPEC §3.
-impl parts::Part<0> for RayTriangleIntersection {
+// The unit of SPEC §3.
+impl parts::Part<UNIT> for RayTriangleIntersection {
     #[hdl_gen]
     fn update(&mut self) {
         dff_setup!(self, clk, state, word, miss, done, collision, data);
@@ -258,26 +280,26 @@ impl parts::Part<0> for RayTriangleIntersection {
         self.rf.ra_i.next = self.ucode.src_a_o.val().get_bits::<5>(0);
         self.rf.rb_i.next = self.ucode.src_b_o.val().get_bits::<5>(0);
         self.opa.next = self.rf.rd_a_o.val();
-        if self.ucode.src_a_o.val() == 32 {
+        if self.ucode.src_a_o.val() == SEL_ZERO {
             self.opa.next = 0.into();
-        } else if self.ucode.src_a_o.val() == 33 {
+        } else if self.ucode.src_a_o.val() == SEL_ONE {
             self.opa.next = self.one.val();
-        } else if self.ucode.src_a_o.val() == 34 {
+        } else if self.ucode.src_a_o.val() == SEL_EPSILON {
             self.opa.next = self.epsilon.val();
-        } else if self.ucode.src_a_o.val() == 35 {
+        } else if self.ucode.src_a_o.val() == SEL_FORWARD {
             self.opa.next = self.fpu.result_o.val();
         }
         if self.ucode.abs_a_o.val() {
             self.opa.next = self.opa.val() & 0x7FFF_FFFF;
         }
         self.opb.next = self.rf.rd_b_o.val();
-        if self.ucode.src_b_o.val() == 32 {
+        if self.ucode.src_b_o.val() == SEL_ZERO {
             self.opb.next = 0.into();
-        } else if self.ucode.src_b_o.val() == 33 {
+        } else if self.ucode.src_b_o.val() == SEL_ONE {
             self.opb.next = self.one.val();
-        } else if self.ucode.src_b_o.val() == 34 {
+        } else if self.ucode.src_b_o.val() == SEL_EPSILON {
             self.opb.next = self.epsilon.val();
-        } else if self.ucode.src_b_o.val() == 35 {
+        } else if self.ucode.src_b_o.val() == SEL_FORWARD {
             self.opb.next = self.fpu.result_o.val();
         }
         self.fpu.a_i.next = self.opa.val();
@@ -365,14 +387,14 @@ impl parts::Part<0> for RayTriangleIntersection {
     }
 }
 
-// Piece 1: the overlapped load. Words with `data_av_i` high are taken in
-// `Load` (as piece 0 does, into the shadow buffer as well), and in `Run` and
+// The overlapped load. Words with `data_av_i` high are taken in
+// `Load` (as the unit does, into the shadow buffer as well), and in `Run` and
 // `Done` into the shadow buffer only, counted by `word`; the next one after
 // the 15th is the start strobe (`pending`); more are ignored. `Done` copies
 // the buffer into registers 0‥14 and goes on to `WaitStart` if all 15 words
 // are in, else to `Load` at the next word; `WaitStart` starts at once if the
 // strobe is pending.
-impl parts::Part<1> for RayTriangleIntersection {
+impl parts::Part<OVERLAPPED_LOAD> for RayTriangleIntersection {
     #[hdl_gen]
     fn update(&mut self) {
         dff_setup!(self, clk, full, pending);

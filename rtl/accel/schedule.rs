@@ -33,7 +33,8 @@
 //! as short as it can be), then the longest path (in cycles) to the end of
 //! the program, then program order. The `a` → `1/a` chain is the critical
 //! one; the rest fills the FPU's pipeline while the division runs.
-use super::program::{Check, Constant, ExitKind, FpuOp, Program, Src};
+use super::program::{Check, Constant, FpuOp, Program, Src};
+use raytri_spec::Exit;
 use raytri_spec::config::{Config, Scheduling};
 use std::collections::BTreeMap;
 
@@ -68,7 +69,7 @@ pub struct Step {
     /// Test `result_o` (a compare result) and record a miss for its exit.
     pub check: Option<Check>,
     /// Exit here with a miss if any exit group up to this one has recorded one.
-    pub exit: Option<ExitKind>,
+    pub exit: Option<Exit>,
     /// The last step: no miss recorded means a hit; `t` is read from `t_reg`.
     pub last: bool,
 }
@@ -77,7 +78,7 @@ pub struct Step {
 pub struct Schedule {
     pub steps: Vec<Step>,
     /// Step at which each exit is decided (`Hit` and `T` share the last step).
-    pub exit_step: BTreeMap<ExitKind, u32>,
+    pub exit_step: BTreeMap<Exit, u32>,
     /// Register holding `t` at the last step.
     pub t_reg: u8,
     /// Issue step of every program operation.
@@ -119,11 +120,11 @@ pub fn schedule(prog: &Program, cfg: &Config) -> Schedule {
     let due: Vec<u32> = (0..n).map(|i| issue[i] + lat[i]).collect();
 
     let e = exit_steps(prog, &issue, &lat, next_start(cfg));
-    let mut exit_step: BTreeMap<ExitKind, u32> = BTreeMap::new();
-    for (k, g) in [ExitKind::Parallel, ExitKind::U, ExitKind::V, ExitKind::T].into_iter().enumerate() {
+    let mut exit_step: BTreeMap<Exit, u32> = BTreeMap::new();
+    for (k, g) in Exit::MISSES.into_iter().enumerate() {
         exit_step.insert(g, e[k]);
     }
-    exit_step.insert(ExitKind::Hit, e[3]);
+    exit_step.insert(Exit::Hit, e[3]);
     let last = e[3];
 
     let t_op = prog.t;
@@ -157,7 +158,7 @@ pub fn schedule(prog: &Program, cfg: &Config) -> Schedule {
         }
     }
     for (&g, &s) in &exit_step {
-        if g == ExitKind::Hit {
+        if g == Exit::Hit {
             continue;
         }
         let st = &mut steps[s as usize];
@@ -261,9 +262,9 @@ pub fn list_issue(prog: &Program, lat: &[u32], cfg: &Config) -> Vec<u32> {
     }
 
     // Exit class: the earliest exit an operation feeds.
-    let mut class = vec![ExitKind::Hit; n];
+    let mut class = vec![Exit::Hit; n];
     for i in (0..n).rev() {
-        let own = prog.ops[i].check.map(|c| c.exit).unwrap_or(ExitKind::Hit);
+        let own = prog.ops[i].check.map(|c| c.exit).unwrap_or(Exit::Hit);
         class[i] = consumers[i].iter().map(|&c| class[c]).fold(own, |a, b| a.min(b));
     }
 
@@ -290,7 +291,7 @@ pub fn list_issue(prog: &Program, lat: &[u32], cfg: &Config) -> Vec<u32> {
             best = Some((issue, score));
         }
     };
-    let rank = |key: &dyn Fn(usize) -> (ExitKind, i64)| -> Vec<i64> {
+    let rank = |key: &dyn Fn(usize) -> (Exit, i64)| -> Vec<i64> {
         let mut idx: Vec<usize> = (0..n).collect();
         idx.sort_by_key(|&i| (key(i), i));
         let mut r = vec![0i64; n];
@@ -301,8 +302,8 @@ pub fn list_issue(prog: &Program, lat: &[u32], cfg: &Config) -> Vec<u32> {
     };
     let bases = [
         rank(&|i| (class[i], -(height[i] as i64))),
-        rank(&|i| (ExitKind::Parallel, -(height[i] as i64))),
-        rank(&|i| (class[i].min(ExitKind::U), -(height[i] as i64))),
+        rank(&|i| (Exit::Parallel, -(height[i] as i64))),
+        rank(&|i| (class[i].min(Exit::U), -(height[i] as i64))),
     ];
     let mut rng = 0x9E37_79B9_7F4A_7C15u64;
     for base in &bases {
@@ -466,7 +467,7 @@ pub fn next_start(cfg: &Config) -> u32 {
 fn exit_steps(prog: &Program, issue: &[u32], lat: &[u32], next: u32) -> [u32; 4] {
     let mut out = [0u32; 4];
     let mut prev = 0;
-    for (k, g) in [ExitKind::Parallel, ExitKind::U, ExitKind::V, ExitKind::T].into_iter().enumerate() {
+    for (k, g) in Exit::MISSES.into_iter().enumerate() {
         let s = (0..prog.ops.len())
             .filter(|&i| prog.ops[i].check.map(|c| c.exit) == Some(g))
             .map(|i| issue[i] + lat[i])
@@ -552,9 +553,9 @@ mod tests {
         let few = schedule(&p, &c);
         let plain = schedule(&p, &Config { fewest_registers: false, ..c });
         println!("small: {} registers, hit {}; latency first: {} registers, hit {}",
-            few.regs_used, few.exit_step[&ExitKind::Hit], plain.regs_used, plain.exit_step[&ExitKind::Hit]);
+            few.regs_used, few.exit_step[&Exit::Hit], plain.regs_used, plain.exit_step[&Exit::Hit]);
         assert!(few.regs_used < plain.regs_used);
-        assert_eq!(allocate(&p, &few.issue_step, &due_of(&p, &few, &c), few.exit_step[&ExitKind::Hit]).1, few.regs_used);
+        assert_eq!(allocate(&p, &few.issue_step, &due_of(&p, &few, &c), few.exit_step[&Exit::Hit]).1, few.regs_used);
     }
 
     fn due_of(p: &Program, s: &Schedule, c: &Config) -> Vec<u32> {

@@ -135,6 +135,75 @@ pub fn hdl(pieces: impl IntoIterator<Item = Verilog>) -> Verilog {
     Verilog::Combinatorial(pieces.into_iter().flat_map(statements).collect())
 }
 
+/// `v` with each signal named in `constants` replaced by that constant's
+/// value, a 32-bit literal: how an `#[hdl_gen]` body names a constant of
+/// ours. `#[hdl_gen]` takes a path for a signal's name, so the body
+/// compares with the constant natively and names it in the Verilog, where
+/// this writes the number in as if it were a literal of the body.
+pub fn with_literals(v: Verilog, constants: &[(&str, u32)]) -> Verilog {
+    fn expr(e: &mut ast::VerilogExpression, c: &[(&str, u32)]) {
+        use ast::VerilogExpression as E;
+        match e {
+            E::Signal(name) => {
+                if let Some(&(_, value)) = c.iter().find(|(n, _)| n == name) {
+                    *e = E::Literal(value.into());
+                }
+            }
+            E::Literal(_) => {}
+            E::Cast(x, _) | E::Signed(x) | E::Unsigned(x) | E::Paren(x) | E::Unary(_, x) => expr(x, c),
+            E::Binary(x, _, y) | E::Index(x, y) | E::Slice(x, _, y) => {
+                expr(x, c);
+                expr(y, c);
+            }
+            E::IndexReplace(x, y, z) => {
+                expr(x, c);
+                expr(y, c);
+                expr(z, c);
+            }
+        }
+    }
+    fn block(b: &mut ast::VerilogBlock, c: &[(&str, u32)]) {
+        for s in b.iter_mut() {
+            statement(s, c);
+        }
+    }
+    fn statement(s: &mut ast::VerilogStatement, c: &[(&str, u32)]) {
+        use ast::VerilogStatement as S;
+        match s {
+            S::Assignment(l, r) => {
+                expr(l, c);
+                expr(r, c);
+            }
+            S::SliceAssignment { base, offset, replacement, .. } => {
+                expr(base, c);
+                expr(offset, c);
+                expr(replacement, c);
+            }
+            S::If(i) => {
+                expr(&mut i.test, c);
+                block(&mut i.then, c);
+                match &mut i.otherwise {
+                    ast::VerilogBlockOrConditional::Block(b) => block(b, c),
+                    ast::VerilogBlockOrConditional::Conditional(s) => statement(s, c),
+                    ast::VerilogBlockOrConditional::None => {}
+                }
+            }
+            S::Match(m) => {
+                expr(&mut m.test, c);
+                for case in &mut m.cases {
+                    block(&mut case.block, c);
+                }
+            }
+            S::Loop(l) => block(&mut l.block, c),
+            S::Macro(b) => block(b, c),
+            S::Comment(_) | S::Link(_) => {}
+        }
+    }
+    let mut b = statements(v);
+    block(&mut b, constants);
+    Verilog::Combinatorial(b)
+}
+
 /// What `dff_setup!(self, clk, a, b, …)` emits in Verilog, for the register
 /// names `dffs` (each `x.clock = clk`, then each `x.d = x.q`), as one piece.
 pub fn dff_setup_hdl(clk: &str, dffs: &[&str]) -> Verilog {
@@ -164,7 +233,7 @@ pub(crate) use connect_dffs;
 /// Runs, connects or emits (`$f` = `update`, `connect`, `hdl`) piece `$k`
 /// of block type `$ty`, one of its pieces `$n…`.
 macro_rules! piece {
-    ($ty:ty, [$($n:literal),+], $self:ident, $k:expr, $f:ident) => {
+    ($ty:ty, [$($n:tt),+], $self:ident, $k:expr, $f:ident) => {
         match $k {
             $($n => <$ty as $crate::fpu::parts::Part<$n>>::$f($self),)+
             k => unreachable!("no piece {k}"),

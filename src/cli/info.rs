@@ -96,7 +96,6 @@ pub fn run(a: Args) -> Result<()> {
     println!();
     let (s, m) = raytri_rtl::accel::schedule_of(&cfg);
     let model = raytri_golden::cycle::try_latency_table(&cfg);
-    use raytri_rtl::accel::program::ExitKind;
     println!("ray_triangle_intersection (rtl/accel/): latency from the start strobe to done_o,");
     if cfg.overlap_load {
         println!("by exit of the algorithm (SPEC §2); with the overlapped load a back-to-back stream");
@@ -104,16 +103,16 @@ pub fn run(a: Args) -> Result<()> {
     } else {
         println!("by exit of the algorithm (SPEC §2); a back-to-back stream adds 16 load cycles each:");
     }
-    use raytri_golden::model::Exit;
+    use raytri_spec::Exit;
     let mut disagree = false;
-    for (name, k, e) in [
-        ("a in (-eps, eps)  (parallel)", ExitKind::Parallel, Exit::Parallel),
-        ("u < 0 or u > 1", ExitKind::U, Exit::U),
-        ("v < 0 or u + v > 1", ExitKind::V, Exit::V),
-        ("t > eps false", ExitKind::T, Exit::T),
-        ("hit", ExitKind::Hit, Exit::Hit),
+    for (name, e) in [
+        ("a in (-eps, eps)  (parallel)", Exit::Parallel),
+        ("u < 0 or u > 1", Exit::U),
+        ("v < 0 or u + v > 1", Exit::V),
+        ("t > eps false", Exit::T),
+        ("hit", Exit::Hit),
     ] {
-        let l = s.exit_step[&k] + 1;
+        let l = s.exit_step[&e] + 1;
         let note = match &model {
             Ok(t) if t.of(e) == l => String::new(),
             Ok(t) => {

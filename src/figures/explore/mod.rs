@@ -33,7 +33,7 @@ use raytri_spec::config::Config;
 use raytri_golden::cycle::{self, LatencyTable};
 use raytri_golden::model::{intersect_words, Exit};
 use raytri_spec::thesis;
-use raytri_spec::{Request, Response};
+use raytri_spec::Request;
 use raytri_flow::synth::{self, Progress};
 use anyhow::{anyhow, bail, Context, Result};
 use serde::{Deserialize, Serialize};
@@ -155,7 +155,7 @@ pub struct Figures {
     /// Median over the seeds (the lower middle one for an even count).
     pub fmax_mhz: f64,
     pub critical_path: CriticalPath,
-    pub latency: Latency,
+    pub latency: LatencyTable,
     pub best: Rate,
     pub worst: Rate,
     pub scene_mean: Rate,
@@ -185,21 +185,6 @@ pub struct CriticalPath {
     pub from: String,
     pub to: String,
     pub ns: f64,
-}
-
-#[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq, Eq)]
-pub struct Latency {
-    pub parallel: u32,
-    pub u: u32,
-    pub v: u32,
-    pub t: u32,
-    pub hit: u32,
-}
-
-impl From<LatencyTable> for Latency {
-    fn from(l: LatencyTable) -> Latency {
-        Latency { parallel: l.parallel, u: l.u, v: l.v, t: l.t, hit: l.hit }
-    }
 }
 
 /// One throughput case.
@@ -604,16 +589,6 @@ pub fn sample(per_exit: usize, seed: u64) -> Result<Vec<Request>> {
     Ok(out)
 }
 
-/// Expected answers: the golden model's result, the cycle model's latency.
-pub fn expected(reqs: &[Request], lat: &LatencyTable) -> Vec<Response> {
-    reqs.iter()
-        .map(|r| {
-            let o = intersect_words(r);
-            Response { collision: o.collision(), data: o.data_o, latency: lat.of(o.exit) }
-        })
-        .collect()
-}
-
 fn parameters(c: &Config) -> String {
     format!(
         "{}FPU depth {}, divider {} bit(s)/cycle{}, forwarding {}, {} schedule, comparator {}{}",
@@ -693,7 +668,7 @@ fn measure(
             return Err(("netlist".into(), format!("{e:#}")));
         }
     };
-    let exp = expected(reqs, &lat);
+    let exp = cycle::expected_responses(reqs, &lat);
     let mism = netlist::mismatches(&exp, &run.responses, reqs);
     progress.done(
         &label,
@@ -746,7 +721,7 @@ fn measure(
             to: med.path_to.clone(),
             ns: med.path_ns,
         },
-        latency: lat.into(),
+        latency: lat,
         area_time_worst: d.nand2 * worst.time_us,
         area_time_mean: d.nand2 * scene_mean.time_us,
         best,
