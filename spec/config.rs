@@ -292,16 +292,20 @@ mod tests {
 
     #[test]
     fn latencies_follow_depth_and_divider() {
-        // Depth 4 with a 4-bit divider (fast): 7 divider cycles + 3.
+        // Depth 4 with a 4-bit divider (no preset; `fast` is depth 5 with the
+        // input stage and a 2-bit divider): 7 divider cycles + 3.
         let f = FpuConfig { depth: 4, div_bits: 4, input_stage: false, mul_bits: MUL_FULL, prep_in_s2: false, div_blocking: false };
         assert_eq!(f.latencies(), [4, 4, 4, 10, 1, 1, 1, 1]);
         assert_eq!(f.div_interval(), 7);
-        // Depth 3 with a 1-bit divider (small): 28 divider cycles + 2.
+        // Depth 3 with a 1-bit divider and the one-cycle product (`small`'s
+        // divider width, without its iterative product, exponent words in S2
+        // and blocking divider): 28 divider cycles + 2.
         let s = FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: MUL_FULL, prep_in_s2: false, div_blocking: false };
         assert_eq!(s.latencies(), [3, 3, 3, 30, 1, 1, 1, 1]);
         assert_eq!(s.div_interval(), 28);
         assert_eq!(FpuConfig::default(), DEFAULT.fpu);
-        // The input stage adds a cycle to every operation, not to the interval.
+        // The input stage adds a cycle to every operation, not to the interval
+        // (`fast`'s FPU: input stage, depth 5, 2-bit divider).
         let i = FpuConfig { depth: 5, div_bits: 2, input_stage: true, mul_bits: MUL_FULL, prep_in_s2: false, div_blocking: false };
         assert_eq!(i.latencies(), [6, 6, 6, 19, 2, 2, 2, 2]);
         assert_eq!(i.div_interval(), 14);

@@ -30,7 +30,7 @@ fn run(name: &str, design: Design, groups: Vec<Group>, props: Vec<String>) -> Re
     r
 }
 
-/// The seven port properties of issue 11 / SPEC §3.
+/// The seven properties of the ports' protocol (SPEC §3).
 const PORT: [&str; 7] = [
     "p_done_pulse",
     "p_reset_outputs",

@@ -1,4 +1,4 @@
-//! FPU verification (issue 2 §4): every test set runs on the native
+//! FPU verification: every test set runs on the native
 //! Rust-HDL simulation and on the emitted `fpu.v` under Verilator, and a
 //! sample of it (every seventh case, [`ICARUS_EVERY`]) under Icarus,
 //! checked bit for bit (result and flags) against Berkeley
@@ -8,12 +8,14 @@
 //! Sets: `grid_<op>` (TestFloat level-1 style, all pairs, streamed),
 //! `random` (uniform bits and related pairs, all ops interleaved as densely
 //! as the overlap rules allow), `sequential` (the simple start-on-ready
-//! protocol with random idle gaps), `directed` (the cases of issue 2, plus
-//! resets mid-operation), proptest properties (native). Each run prints its
-//! vector count per op and simulator.
+//! protocol with random idle gaps), `directed` (the corner cases of
+//! `sim/fpu_cases.rs::directed`, plus resets mid-operation), proptest
+//! properties (native). Each run prints its vector count per op and
+//! simulator.
 //!
-//! Every other FPU configuration the presets use (`src/config.rs`: depth 3
-//! or 4, divider of 1, 2 or 4 bits a cycle; [`OTHER_FPUS`]) runs a smaller
+//! Every other FPU configuration the tests build ([`OTHER_FPUS`]: the other
+//! presets' FPUs and one of each depth, divider width, product and option of
+//! `spec/config.rs`'s `FpuConfig`) runs a smaller
 //! version of the same sets (`configs::*`: directed, random, sequential and
 //! a grid sample) on native, Verilator and an Icarus sample, with the
 //! monitor taking latencies and the division interval from that
@@ -201,14 +203,15 @@ per_backend!(random, "random", random_schedule());
 per_backend!(sequential, "sequential", sequential_schedule());
 per_backend!(directed, "directed", directed_schedule());
 
-/// The FPUs of the presets other than the default one (`spec/config.rs`:
-/// `small` depth 3 / 1 bit, `fast` the input stage and depth 5 / 2 bits),
-/// depth 5 with the 1-bit and the 2-bit divider, depth 4 with the 4-bit and
-/// the 2-bit divider, and the input stage on the 3-stage FPU: every depth,
-/// every divider width, and the input stage with both output stages; and
-/// the 3-stage FPU with the iterative product (4 and 2 bits a cycle) and the
-/// 1-bit divider, and the rounder's exponent words in S2 with either
-/// product, and the blocking divider with them (`small`).
+/// The FPUs beside the default one (`spec/config.rs`): depth 3 with the
+/// 1-bit divider; depth 4 with the 4-bit and the 2-bit divider; depth 5
+/// with the 2-bit and the 1-bit divider, and with the input stage and the
+/// 2-bit divider (`fast`); the input stage on the 3-stage FPU: every depth,
+/// every divider width, and the input stage with both output stages; then
+/// the 3-stage FPU with the 1-bit divider and the iterative product (4 and 2
+/// bits a cycle), the rounder's exponent words in S2 with either product,
+/// and the blocking divider with the 2-bit product and the words in S2
+/// (`small`).
 const OTHER_FPUS: [FpuConfig; 11] = [
     FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false },
     FpuConfig { depth: 4, div_bits: 4, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false },

@@ -116,7 +116,7 @@ pub struct Report {
 }
 
 impl Report {
-    /// The bars of issue 4 on every design: NAND2 ≤ 44,389, no latch,
+    /// The bars every design must clear: NAND2 ≤ 44,389 (the thesis' area), no latch,
     /// `check -assert` clean, Fmax (median) ≥ 25 MHz when nextpnr ran.
     pub fn bars(&self) -> Vec<Bar> {
         let mut out = Vec::new();

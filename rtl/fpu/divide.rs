@@ -8,7 +8,7 @@
 //! last one raises `done_o` for one cycle with the result on its outputs,
 //! which the FPU forwards to the shared rounder. The FPU's division latency
 //! and interval and the counter's last value below are derived from the same
-//! [`FpuConfig`] (`src/config.rs`).
+//! [`FpuConfig`] (`spec/config.rs`).
 //!
 //! With normalised significands `a, b ∈ [2^23, 2^24)` and partial remainder
 //! `r₀ = a`, each step takes `q = (r ≥ b)`, `r ← 2·(r − q·b)`; the

@@ -4,7 +4,7 @@
 //! `op_i[2:0]`, `a_i[31:0]`, `b_i[31:0]` in; `result_o[31:0]`,
 //! `flags_o[4:0]` = `{NV, DZ, OF, UF, NX}`, `ready_o` out.
 //!
-//! The FPU is built for one [`FpuConfig`] (`src/config.rs`): pipeline depth
+//! The FPU is built for one [`FpuConfig`] (`spec/config.rs`): pipeline depth
 //! D = 3, 4 or 5, divider of k = 1, 2 or 4 quotient bits a cycle, so
 //! 28 / k = 28, 14 or 7 divider cycles. Latencies and the division interval
 //! are `FpuConfig::latency` and `FpuConfig::div_interval`, the one source the

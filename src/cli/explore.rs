@@ -21,7 +21,7 @@ use std::path::PathBuf;
      of requests of every exit, each answer checked bit for bit against the golden model and its\n\
      latency against the cycle model; net toggles per intersection from the run's VCD, as a relative\n\
      energy figure, and FoM = 1/(area·energy·time) relative to `default`.\n\n\
-Writes DIR/explore.md (the tables, the targets of issue 10, the thesis' four Xtensa configurations, \
+Writes DIR/explore.md (the tables, the three design-space targets, the thesis' four Xtensa configurations, \
 the method), DIR/explore.json (the same, machine-readable) and DIR/explore.svg (area against worst-case \
 time per intersection, the Pareto front marked). A configuration that cannot be built is a failed row \
 with its reason; the others go on. Exits 1 if a row failed or a netlist disagrees (the table is written \

@@ -1,5 +1,4 @@
-//! The project's published figures, each made by a command anyone can rerun
-//! (issue 4 §2):
+//! The project's published figures, each made by a command anyone can rerun:
 //!
 //! - [`throughput`] — `raytri throughput`: intersections/s = Fmax / cycles,
 //!   per exit of the algorithm, best, worst and the mean over a scene's

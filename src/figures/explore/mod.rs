@@ -1,5 +1,5 @@
 //! `raytri explore`: the design-space table of the generator's
-//! configurations (issue 10 §5).
+//! configurations.
 //!
 //! For each configuration ([`raytri_spec::config::PRESETS`] by default):
 //!
@@ -403,7 +403,8 @@ impl Table {
         o
     }
 
-    /// Issue 10 §6: the three targets, each against the best measured row.
+    /// The three design-space targets (Fmax ≥ 50 MHz, ≥ 600 k intersections/s
+    /// in the worst case, ≤ 15,000 NAND2), each against the best measured row.
     pub fn targets(&self) -> String {
         let mut o = String::from("### Targets\n\n| target | best configuration | value | result |\n|---|---|---:|---|\n");
         let best = |key: &dyn Fn(&Figures) -> f64, max: bool| {
