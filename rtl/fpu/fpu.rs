@@ -36,7 +36,7 @@
 //! `mul_busy` = 24 / m − 1 = 5 or 11 cycles after a mul started, since the
 //! product reads its operands from the S1 registers for its 24 / m cycles; it
 //! replaces `MulCore` in S1 and hands its result to S2 in its last cycle,
-//! as the divider does (piece 7). The blocking divider
+//! as the divider does (`fpu_stages.rs`, `S1_TO_S2_ITERATIVE`). The blocking divider
 //! (`FpuConfig::div_blocking`) likewise reads its divisor and fields from
 //! the S1 registers: no operation starts in the 28 / k − 1 cycles after a
 //! div (`FpuConfig::busy`).
@@ -72,7 +72,7 @@
 //!
 //! The default configuration's Verilog is the 3-stage FPU's as it was
 //! written as one `#[hdl_gen]` function, but for S0 reading the ports
-//! through the pass-through block `s0` (`input.rs`, piece 30), the same
+//! through the pass-through block `s0` (`input.rs`, `PORTS_INTO_S0`), the same
 //! logic (`parts.rs` explains how each configuration's fields and
 //! statements are chosen).
 //!
@@ -92,6 +92,11 @@ use super::special::Special;
 use super::unpack::Unpack;
 use raytri_spec::config::FpuConfig;
 use crate::prelude::*;
+
+/// The logic, piece by piece (a child module: it reads the private fields).
+#[path = "fpu_stages.rs"]
+mod stages;
+use stages::*;
 
 /// Operation codes of `op_i` (SPEC §4; defined in `raytri_spec::fpu`).
 pub use raytri_spec::fpu::op;
@@ -340,49 +345,87 @@ impl Fpu {
         self._cfg
     }
 
-    fn deep(&self) -> bool {
-        self._cfg.depth >= 4
-    }
-
-    /// The registers, in the order the 3-stage FPU always set them up.
-    fn dff_names(&self) -> Vec<&'static str> {
-        let mut v = vec![
-            "s1_valid", "s1_op", "s1_a_sign", "s1_a_exp", "s1_a_sig", "s1_b_sign", "s1_b_exp", "s1_b_sig",
-            "s1_sp", "s1_sp_bits", "s1_sp_flags", "s1_swap",
-        ];
-        if self.deep() {
-            v.extend([
-                "s1b_valid", "s1b_mul", "s1b_sign", "s1b_exp", "s1b_sig", "s1b_sp", "s1b_sp_bits",
-                "s1b_sp_flags", "s1b_ll", "s1b_lh", "s1b_hl", "s1b_hh", "s1b_add", "s1b_sub", "s1b_greater",
-                "s1b_aligned",
-            ]);
+    /// The pieces of the logic in order (see `parts.rs`).
+    fn pieces(&self) -> Vec<usize> {
+        let c = self._cfg;
+        let mut v = vec![];
+        if c.input_stage {
+            v.push(INPUT_STAGE_CLOCK);
         }
-        v.extend(["s2_valid", "s2_sign", "s2_exp", "s2_sig", "s2_sp", "s2_sp_bits", "s2_sp_flags"]);
-        if !self._cfg.prep_in_s2 {
-            v.extend(["s2_c0", "s2_c1", "s2_c2"]);
-        }
-        v.extend(["result", "flags", "ready"]);
-        if self._cfg.depth == 5 {
-            v.push("s2b_valid");
+        v.extend([PORTS_INTO_S0, S0_TO_S1]);
+        if c.depth == 3 {
+            // The product in S1, the divider's operands, S1 → S2.
+            if c.mul_iterative() {
+                v.extend([ITERATIVE_MUL, DIV_START, DIV_SIGNIFICANDS, DIV_FIELDS, S1_TO_S2_ITERATIVE]);
+            } else {
+                v.extend([MUL_OPERANDS, DIV_START, DIV_SIGNIFICANDS, DIV_FIELDS, S1_TO_S2]);
+            }
+            // The rounder's exponent words, registered or computed in S2.
+            if c.prep_in_s2 {
+                v.extend([ROUND_WORDS_IN_S2, ROUND_INPUTS, ROUND_WORDS_FROM_PREP]);
+            } else {
+                v.extend([ROUND_WORDS_IN_S1, ROUND_INPUTS, ROUND_WORDS_FROM_S2_REGS]);
+            }
+            v.push(OUTPUTS_AFTER_S2);
+        } else {
+            v.extend([SPLIT_MUL_OPERANDS, DIV_START, DIV_FIELDS, S1_TO_S1B_TO_S2]);
+            v.extend([ROUND_WORDS_IN_S1, ROUND_INPUTS, ROUND_WORDS_FROM_S2_REGS]);
+            if c.depth == 5 {
+                v.extend([ROUND_SECOND_STAGE, OUTPUTS_AFTER_S2B]);
+            } else {
+                v.push(OUTPUTS_AFTER_S2);
+            }
         }
         v
     }
+}
 
-    /// The pieces of the logic in order (see `parts.rs`), as their numbers.
-    fn pieces(&self) -> Vec<usize> {
-        let core: &[usize] = match self._cfg.depth {
-            3 => match (self._cfg.mul_iterative(), self._cfg.prep_in_s2) {
-                (false, false) => &[0, 1, 2, 20, 21, 3, 4, 9, 10, 5],
-                (true, false) => &[0, 6, 2, 20, 21, 7, 4, 9, 10, 5],
-                (false, true) => &[0, 1, 2, 20, 21, 3, 8, 9, 12, 5],
-                (true, true) => &[0, 6, 2, 20, 21, 7, 8, 9, 12, 5],
-            },
-            4 => &[0, 11, 2, 21, 13, 4, 9, 10, 5],
-            _ => &[0, 11, 2, 21, 13, 4, 9, 10, 16, 15],
-        };
-        let input: &[usize] = if self._cfg.input_stage { &[31, 30] } else { &[30] };
-        input.iter().chain(core).copied().collect()
-    }
+/// The FPU's registers, listed once: each group with the configurations
+/// that build it, in the order the 3-stage FPU always set them up (the
+/// Verilog's `dff_setup` block). Makes `Fpu::dff_names` (the Verilog),
+/// `Fpu::setup_dffs` and `Fpu::connect_dffs` (the native model).
+macro_rules! registers {
+    ($($built:expr => [$($dff:ident),+ $(,)?],)+) => {
+        impl Fpu {
+            /// The registers' names, in the order of the Verilog's `dff_setup` block.
+            fn dff_names(&self) -> Vec<&'static str> {
+                let mut v = vec![];
+                $(if ($built)(&self._cfg) {
+                    v.extend([$(stringify!($dff)),+]);
+                })+
+                v
+            }
+
+            /// What `dff_setup!` does natively, for every register built.
+            fn setup_dffs(&mut self) {
+                $(if ($built)(&self._cfg) {
+                    dff_setup!(self, clk, $($dff),+);
+                })+
+            }
+
+            /// What `#[hdl_gen]` connects for `dff_setup!`, for every register built.
+            fn connect_dffs(&mut self) {
+                $(if ($built)(&self._cfg) {
+                    connect_dffs!(self, $($dff),+);
+                })+
+            }
+        }
+    };
+}
+
+registers! {
+    |_: &FpuConfig| true => [
+        s1_valid, s1_op, s1_a_sign, s1_a_exp, s1_a_sig, s1_b_sign, s1_b_exp, s1_b_sig, s1_sp, s1_sp_bits,
+        s1_sp_flags, s1_swap,
+    ],
+    |c: &FpuConfig| c.depth >= 4 => [
+        s1b_valid, s1b_mul, s1b_sign, s1b_exp, s1b_sig, s1b_sp, s1b_sp_bits, s1b_sp_flags, s1b_ll, s1b_lh,
+        s1b_hl, s1b_hh, s1b_add, s1b_sub, s1b_greater, s1b_aligned,
+    ],
+    |_: &FpuConfig| true => [s2_valid, s2_sign, s2_exp, s2_sig, s2_sp, s2_sp_bits, s2_sp_flags],
+    |c: &FpuConfig| !c.prep_in_s2 => [s2_c0, s2_c1, s2_c2],
+    |_: &FpuConfig| true => [result, flags, ready],
+    |c: &FpuConfig| c.depth == 5 => [s2b_valid],
 }
 
 impl Default for Fpu {
@@ -395,52 +438,31 @@ impl Default for Fpu {
 /// Runs, connects or emits piece `k` of the block (see `parts.rs`).
 macro_rules! fpu_piece {
     ($self:ident, $k:expr, $f:ident) => {
-        parts::piece!(Fpu, [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 15, 16, 20, 21, 30, 31], $self, $k, $f)
+        parts::piece!(
+            Fpu,
+            [
+                INPUT_STAGE_CLOCK, PORTS_INTO_S0, S0_TO_S1, MUL_OPERANDS, SPLIT_MUL_OPERANDS, ITERATIVE_MUL, DIV_START,
+                DIV_SIGNIFICANDS, DIV_FIELDS, S1_TO_S2, S1_TO_S2_ITERATIVE, S1_TO_S1B_TO_S2, ROUND_WORDS_IN_S1,
+                ROUND_WORDS_IN_S2, ROUND_INPUTS, ROUND_WORDS_FROM_S2_REGS, ROUND_WORDS_FROM_PREP, ROUND_SECOND_STAGE,
+                OUTPUTS_AFTER_S2, OUTPUTS_AFTER_S2B
+            ],
+            $self,
+            $k,
+            $f
+        )
     };
 }
 
 impl Logic for Fpu {
     fn update(&mut self) {
-        dff_setup!(
-            self, clk, s1_valid, s1_op, s1_a_sign, s1_a_exp, s1_a_sig, s1_b_sign, s1_b_exp,
-            s1_b_sig, s1_sp, s1_sp_bits, s1_sp_flags, s1_swap, s2_valid, s2_sign, s2_exp, s2_sig, s2_sp,
-            s2_sp_bits, s2_sp_flags, result, flags, ready
-        );
-        if !self._cfg.prep_in_s2 {
-            dff_setup!(self, clk, s2_c0, s2_c1, s2_c2);
-        }
-        if self.deep() {
-            dff_setup!(
-                self, clk, s1b_valid, s1b_mul, s1b_sign, s1b_exp, s1b_sig, s1b_sp, s1b_sp_bits, s1b_sp_flags,
-                s1b_ll, s1b_lh, s1b_hl, s1b_hh, s1b_add, s1b_sub, s1b_greater, s1b_aligned
-            );
-        }
-        if self._cfg.depth == 5 {
-            dff_setup!(self, clk, s2b_valid);
-        }
+        self.setup_dffs();
         for k in self.pieces() {
             fpu_piece!(self, k, update);
         }
     }
 
     fn connect(&mut self) {
-        connect_dffs!(
-            self, s1_valid, s1_op, s1_a_sign, s1_a_exp, s1_a_sig, s1_b_sign, s1_b_exp, s1_b_sig, s1_sp,
-            s1_sp_bits, s1_sp_flags, s1_swap, s2_valid, s2_sign, s2_exp, s2_sig, s2_sp, s2_sp_bits, s2_sp_flags,
-            result, flags, ready
-        );
-        if !self._cfg.prep_in_s2 {
-            connect_dffs!(self, s2_c0, s2_c1, s2_c2);
-        }
-        if self.deep() {
-            connect_dffs!(
-                self, s1b_valid, s1b_mul, s1b_sign, s1b_exp, s1b_sig, s1b_sp, s1b_sp_bits, s1b_sp_flags, s1b_ll,
-                s1b_lh, s1b_hl, s1b_hh, s1b_add, s1b_sub, s1b_greater, s1b_aligned
-            );
-        }
-        if self._cfg.depth == 5 {
-            connect_dffs!(self, s2b_valid);
-        }
+        self.connect_dffs();
         for k in self.pieces() {
             fpu_piece!(self, k, connect);
         }
@@ -450,405 +472,5 @@ impl Logic for Fpu {
         let mut v = vec![parts::dff_setup_hdl("clk", &self.dff_names())];
         v.extend(self.pieces().into_iter().map(|k| fpu_piece!(self, k, hdl)));
         parts::hdl(v)
-    }
-}
-
-// Pieces 30 and 31: what S0 works on (`input.rs`): the ports (30), or the
-// input stage (31, with its clock and reset).
-impl parts::Part<31> for Fpu {
-    #[hdl_gen]
-    fn update(&mut self) {
-        self.s0.clk.next = self.clk.val();
-        self.s0.rst.next = self.rst.val();
-    }
-}
-
-impl parts::Part<30> for Fpu {
-    #[hdl_gen]
-    fn update(&mut self) {
-        self.s0.start_i.next = self.start_i.val();
-        self.s0.op_i.next = self.op_i.val();
-        self.s0.a_i.next = self.a_i.val();
-        self.s0.b_i.next = self.b_i.val();
-    }
-}
-
-// Piece 0: S0 (unpack, special cases, compare) and the S1 registers; the
-// add core's operands.
-impl parts::Part<0> for Fpu {
-    #[hdl_gen]
-    fn update(&mut self) {
-        self.div.clk.next = self.clk.val();
-        self.div.rst.next = self.rst.val();
-
-        // ---- S0: unpack, special cases, compare --------------------------
-        // b with its effective sign: flipped for sub.
-        self.b_eff.next = self.s0.b_o.val();
-        if self.s0.op_o.val() == 1 {
-            self.b_eff.next = self.s0.b_o.val() ^ 0x8000_0000_u64;
-        }
-        self.ua.x_i.next = self.s0.a_o.val();
-        self.ub.x_i.next = self.b_eff.val();
-        self.cmp.a_i.next = self.s0.a_o.val();
-        self.cmp.b_i.next = self.s0.b_o.val();
-        self.special.op_i.next = self.s0.op_o.val();
-        self.special.a_i.next = self.s0.a_o.val();
-        self.special.b_i.next = self.b_eff.val();
-        self.special.a_zero_i.next = self.ua.zero_o.val();
-        self.special.a_inf_i.next = self.ua.inf_o.val();
-        self.special.a_nan_i.next = self.ua.nan_o.val();
-        self.special.a_snan_i.next = self.ua.snan_o.val();
-        self.special.b_zero_i.next = self.ub.zero_o.val();
-        self.special.b_inf_i.next = self.ub.inf_o.val();
-        self.special.b_nan_i.next = self.ub.nan_o.val();
-        self.special.b_snan_i.next = self.ub.snan_o.val();
-
-        self.s1_valid.d.next = self.s0.start_o.val() & (self.s0.op_o.val() < 4);
-        if self.s0.start_o.val() {
-            self.s1_op.d.next = self.s0.op_o.val().get_bits::<2>(0);
-            self.s1_a_sign.d.next = self.ua.sign_o.val();
-            self.s1_a_exp.d.next = self.ua.exp_o.val();
-            self.s1_a_sig.d.next = self.ua.sig_o.val();
-            self.s1_b_sign.d.next = self.ub.sign_o.val();
-            self.s1_b_exp.d.next = self.ub.exp_o.val();
-            self.s1_b_sig.d.next = self.ub.sig_o.val();
-            self.s1_sp.d.next = self.special.sp_o.val();
-            self.s1_sp_bits.d.next = self.special.bits_o.val();
-            self.s1_sp_flags.d.next = self.special.flags_o.val();
-            self.s1_swap.d.next = self.s0.a_o.val().get_bits::<31>(0) < self.s0.b_o.val().get_bits::<31>(0);
-        }
-
-        // ---- S1: add/sub or mul core; the divider -------------------------
-        self.add.a_sign_i.next = self.s1_a_sign.q.val();
-        self.add.a_exp_i.next = self.s1_a_exp.q.val();
-        self.add.a_sig_i.next = self.s1_a_sig.q.val();
-        self.add.b_sign_i.next = self.s1_b_sign.q.val();
-        self.add.b_exp_i.next = self.s1_b_exp.q.val();
-        self.add.b_sig_i.next = self.s1_b_sig.q.val();
-        self.add.swap_i.next = self.s1_swap.q.val();
-    }
-}
-
-/// Piece `$k`: the operands of the S1 product block `$mul` (`MulCore` at
-/// depth 3, `MulProducts` at depth 4).
-macro_rules! mul_operands {
-    ($k:literal, $mul:ident) => {
-        impl parts::Part<$k> for Fpu {
-            #[hdl_gen]
-            fn update(&mut self) {
-                self.$mul.a_sign_i.next = self.s1_a_sign.q.val();
-                self.$mul.a_exp_i.next = self.s1_a_exp.q.val();
-                self.$mul.a_sig_i.next = self.s1_a_sig.q.val();
-                self.$mul.b_sign_i.next = self.s1_b_sign.q.val();
-                self.$mul.b_exp_i.next = self.s1_b_exp.q.val();
-                self.$mul.b_sig_i.next = self.s1_b_sig.q.val();
-            }
-        }
-    };
-}
-mul_operands!(1, mul);
-mul_operands!(11, mulp);
-
-// Piece 6 (the iterative product): its clock, reset, start and operands.
-// The operands stay in the S1 registers while it runs: no operation starts
-// meanwhile (`FpuConfig::mul_busy`, rule (3) of the header).
-impl parts::Part<6> for Fpu {
-    #[hdl_gen]
-    fn update(&mut self) {
-        self.muli.clk.next = self.clk.val();
-        self.muli.rst.next = self.rst.val();
-        self.muli.start_i.next = self.s1_valid.q.val() & (self.s1_op.q.val() == 2);
-        self.muli.a_sign_i.next = self.s1_a_sign.q.val();
-        self.muli.a_exp_i.next = self.s1_a_exp.q.val();
-        self.muli.a_sig_i.next = self.s1_a_sig.q.val();
-        self.muli.b_sign_i.next = self.s1_b_sign.q.val();
-        self.muli.b_exp_i.next = self.s1_b_exp.q.val();
-        self.muli.b_sig_i.next = self.s1_b_sig.q.val();
-    }
-}
-
-// Pieces 2, 20 (depth 3), 21: the divider's start and operands (at depth 4
-// and 5 its significands come a cycle earlier, piece 13).
-impl parts::Part<2> for Fpu {
-    #[hdl_gen]
-    fn update(&mut self) {
-        self.div.start_i.next = self.s1_valid.q.val() & (self.s1_op.q.val() == 3);
-    }
-}
-
-impl parts::Part<20> for Fpu {
-    #[hdl_gen]
-    fn update(&mut self) {
-        self.div.a_sig_i.next = self.s1_a_sig.q.val();
-        self.div.b_sig_i.next = self.s1_b_sig.q.val();
-    }
-}
-
-impl parts::Part<21> for Fpu {
-    #[hdl_gen]
-    fn update(&mut self) {
-        self.div.sign_i.next = self.s1_a_sign.q.val() ^ self.s1_b_sign.q.val();
-        self.div.exp_i.next = self.s1_a_exp.q.val() - self.s1_b_exp.q.val() + 126;
-        self.div.sp_i.next = self.s1_sp.q.val();
-        self.div.sp_bits_i.next = self.s1_sp_bits.q.val();
-        self.div.sp_flags_i.next = self.s1_sp_flags.q.val();
-    }
-}
-
-// Piece 3 (depth 3): S1 → S2, from the add or mul core or the divider.
-impl parts::Part<3> for Fpu {
-    #[hdl_gen]
-    fn update(&mut self) {
-        self.s2_valid.d.next = false;
-        self.s2_exp_in.next = self.s2_exp.q.val();
-        if self.s1_valid.q.val() & (self.s1_op.q.val() != 3) {
-            self.s2_valid.d.next = true;
-            self.s2_sp.d.next = self.s1_sp.q.val();
-            self.s2_sp_bits.d.next = self.s1_sp_bits.q.val();
-            self.s2_sp_flags.d.next = self.s1_sp_flags.q.val();
-            if self.s1_op.q.val() == 2 {
-                self.s2_sign.d.next = self.mul.sign_o.val();
-                self.s2_exp_in.next = self.mul.exp_o.val();
-                self.s2_sig.d.next = self.mul.sig_o.val();
-            } else {
-                self.s2_sign.d.next = self.add.sign_o.val();
-                self.s2_exp_in.next = self.add.exp_o.val();
-                self.s2_sig.d.next = self.add.sig_o.val();
-            }
-        } else if self.div.done_o.val() {
-            self.s2_valid.d.next = true;
-            self.s2_sp.d.next = self.div.sp_o.val();
-            self.s2_sp_bits.d.next = self.div.sp_bits_o.val();
-            self.s2_sp_flags.d.next = self.div.sp_flags_o.val();
-            self.s2_sign.d.next = self.div.sign_o.val();
-            self.s2_exp_in.next = self.div.exp_o.val();
-            self.s2_sig.d.next = self.div.sig_o.val();
-        }
-    }
-}
-
-// Piece 7 (depth 3, the iterative product): S1 → S2, from the add core in
-// the cycle after an add/sub started, or the product or the divider in
-// their last cycle. A mul's special case is still in the S1 registers then.
-impl parts::Part<7> for Fpu {
-    #[hdl_gen]
-    fn update(&mut self) {
-        self.s2_valid.d.next = false;
-        self.s2_exp_in.next = self.s2_exp.q.val();
-        if self.s1_valid.q.val() & (self.s1_op.q.val() < 2) {
-            self.s2_valid.d.next = true;
-            self.s2_sp.d.next = self.s1_sp.q.val();
-            self.s2_sp_bits.d.next = self.s1_sp_bits.q.val();
-            self.s2_sp_flags.d.next = self.s1_sp_flags.q.val();
-            self.s2_sign.d.next = self.add.sign_o.val();
-            self.s2_exp_in.next = self.add.exp_o.val();
-            self.s2_sig.d.next = self.add.sig_o.val();
-        } else if self.muli.done_o.val() {
-            self.s2_valid.d.next = true;
-            self.s2_sp.d.next = self.s1_sp.q.val();
-            self.s2_sp_bits.d.next = self.s1_sp_bits.q.val();
-            self.s2_sp_flags.d.next = self.s1_sp_flags.q.val();
-            self.s2_sign.d.next = self.muli.sign_o.val();
-            self.s2_exp_in.next = self.muli.exp_o.val();
-            self.s2_sig.d.next = self.muli.sig_o.val();
-        } else if self.div.done_o.val() {
-            self.s2_valid.d.next = true;
-            self.s2_sp.d.next = self.div.sp_o.val();
-            self.s2_sp_bits.d.next = self.div.sp_bits_o.val();
-            self.s2_sp_flags.d.next = self.div.sp_flags_o.val();
-            self.s2_sign.d.next = self.div.sign_o.val();
-            self.s2_exp_in.next = self.div.exp_o.val();
-            self.s2_sig.d.next = self.div.sig_o.val();
-        }
-    }
-}
-
-// Piece 13 (depth 4): S1 → S1b → S2.
-impl parts::Part<13> for Fpu {
-    #[hdl_gen]
-    fn update(&mut self) {
-        // S0: the divider's significands, a cycle ahead of its start.
-        self.div.load_i.next = self.s0.start_o.val() & (self.s0.op_o.val() == 3);
-        self.div.a_load_i.next = self.ua.sig_o.val();
-        self.div.b_load_i.next = self.ub.sig_o.val();
-
-        // S1 → S1b: the aligned words of an add/sub, the mul's partial
-        // products, or the divider's result.
-        self.s1b_valid.d.next = false;
-        if self.s1_valid.q.val() & (self.s1_op.q.val() != 3) {
-            self.s1b_valid.d.next = true;
-            self.s1b_mul.d.next = self.s1_op.q.val() == 2;
-            self.s1b_add.d.next = self.s1_op.q.val() != 2;
-            self.s1b_sp.d.next = self.s1_sp.q.val();
-            self.s1b_sp_bits.d.next = self.s1_sp_bits.q.val();
-            self.s1b_sp_flags.d.next = self.s1_sp_flags.q.val();
-            if self.s1_op.q.val() == 2 {
-                self.s1b_sign.d.next = self.mulp.sign_o.val();
-                self.s1b_exp.d.next = self.mulp.exp_o.val();
-            } else {
-                self.s1b_sign.d.next = self.add.sign_o.val();
-                self.s1b_exp.d.next = self.add.exp_o.val();
-            }
-        } else if self.div.done_o.val() {
-            self.s1b_valid.d.next = true;
-            self.s1b_mul.d.next = false;
-            self.s1b_add.d.next = false;
-            self.s1b_sp.d.next = self.div.sp_o.val();
-            self.s1b_sp_bits.d.next = self.div.sp_bits_o.val();
-            self.s1b_sp_flags.d.next = self.div.sp_flags_o.val();
-            self.s1b_sign.d.next = self.div.sign_o.val();
-            self.s1b_exp.d.next = self.div.exp_o.val();
-            self.s1b_sig.d.next = self.div.sig_o.val();
-        }
-        self.s1b_ll.d.next = self.mulp.ll_o.val();
-        self.s1b_lh.d.next = self.mulp.lh_o.val();
-        self.s1b_hl.d.next = self.mulp.hl_o.val();
-        self.s1b_hh.d.next = self.mulp.hh_o.val();
-        self.s1b_greater.d.next = self.add.greater_o.val();
-        self.s1b_aligned.d.next = self.add.aligned_o.val();
-        self.s1b_sub.d.next = self.add.sub_o.val();
-        if self.rst.val() {
-            self.s1b_valid.d.next = false;
-        }
-
-        // ---- S1b: the product's sum, the add's sum; S1b → S2 --------------
-        self.adds.greater_i.next = self.s1b_greater.q.val();
-        self.adds.aligned_i.next = self.s1b_aligned.q.val();
-        self.adds.sub_i.next = self.s1b_sub.q.val();
-        self.adds.sign_i.next = self.s1b_sign.q.val();
-        self.muls.ll_i.next = self.s1b_ll.q.val();
-        self.muls.lh_i.next = self.s1b_lh.q.val();
-        self.muls.hl_i.next = self.s1b_hl.q.val();
-        self.muls.hh_i.next = self.s1b_hh.q.val();
-        self.s2_valid.d.next = false;
-        self.s2_exp_in.next = self.s2_exp.q.val();
-        if self.s1b_valid.q.val() {
-            self.s2_valid.d.next = true;
-            self.s2_sp.d.next = self.s1b_sp.q.val();
-            self.s2_sp_bits.d.next = self.s1b_sp_bits.q.val();
-            self.s2_sp_flags.d.next = self.s1b_sp_flags.q.val();
-            self.s2_sign.d.next = self.s1b_sign.q.val();
-            self.s2_exp_in.next = self.s1b_exp.q.val();
-            self.s2_sig.d.next = self.s1b_sig.q.val();
-            if self.s1b_mul.q.val() {
-                self.s2_sig.d.next = self.muls.sig_o.val();
-            }
-            if self.s1b_add.q.val() {
-                self.s2_sign.d.next = self.adds.sign_o.val();
-                self.s2_sig.d.next = self.adds.sig_o.val();
-            }
-        }
-    }
-}
-
-// Pieces 4, 9, 10: the rounder's exponent words for the value entering S2
-// (S1 or S1b), registered (4); S2, the shared rounder's inputs (9) and its
-// exponent words from those registers (10).
-impl parts::Part<4> for Fpu {
-    #[hdl_gen]
-    fn update(&mut self) {
-        // The rounder's exponent arithmetic for the value entering S2.
-        self.s2_exp.d.next = self.s2_exp_in.val();
-        self.prep0.e_i.next = self.s2_exp_in.val() + 1;
-        self.prep1.e_i.next = self.s2_exp_in.val();
-        self.prep2.e_i.next = self.s2_exp_in.val() - 1;
-        self.s2_c0.d.next = self.prep0.w_o.val();
-        self.s2_c1.d.next = self.prep1.w_o.val();
-        self.s2_c2.d.next = self.prep2.w_o.val();
-    }
-}
-
-impl parts::Part<9> for Fpu {
-    #[hdl_gen]
-    fn update(&mut self) {
-        // ---- S2: the shared rounder; output registers ---------------------
-        self.round.sign_i.next = self.s2_sign.q.val();
-        self.round.exp_i.next = self.s2_exp.q.val();
-        self.round.sig_i.next = self.s2_sig.q.val();
-        self.round.sp_i.next = self.s2_sp.q.val();
-        self.round.sp_bits_i.next = self.s2_sp_bits.q.val();
-        self.round.sp_flags_i.next = self.s2_sp_flags.q.val();
-    }
-}
-
-impl parts::Part<10> for Fpu {
-    #[hdl_gen]
-    fn update(&mut self) {
-        self.round.c0_i.next = self.s2_c0.q.val();
-        self.round.c1_i.next = self.s2_c1.q.val();
-        self.round.c2_i.next = self.s2_c2.q.val();
-    }
-}
-
-// Pieces 8 and 12 (`FpuConfig::prep_in_s2`, depth 3): the rounder's
-// exponent words computed in S2 from `s2_exp` (the words piece 4 would
-// register: those of the value in `s2_exp`), straight into the rounder.
-impl parts::Part<8> for Fpu {
-    #[hdl_gen]
-    fn update(&mut self) {
-        self.s2_exp.d.next = self.s2_exp_in.val();
-        self.prep0.e_i.next = self.s2_exp.q.val() + 1;
-        self.prep1.e_i.next = self.s2_exp.q.val();
-        self.prep2.e_i.next = self.s2_exp.q.val() - 1;
-    }
-}
-
-impl parts::Part<12> for Fpu {
-    #[hdl_gen]
-    fn update(&mut self) {
-        self.round.c0_i.next = self.prep0.w_o.val();
-        self.round.c1_i.next = self.prep1.w_o.val();
-        self.round.c2_i.next = self.prep2.w_o.val();
-    }
-}
-
-/// Piece `$k`: the output registers, loaded from the rounder when `$valid`
-/// (the register of the stage the rounder ends in) is high.
-macro_rules! outputs {
-    ($k:literal, $valid:ident) => {
-        impl parts::Part<$k> for Fpu {
-            #[hdl_gen]
-            fn update(&mut self) {
-                self.ready.d.next = false;
-                if self.$valid.q.val() {
-                    self.ready.d.next = true;
-                    self.result.d.next = self.round.result_o.val();
-                    self.flags.d.next = self.round.flags_o.val();
-                } else if self.s0.start_o.val() & (self.s0.op_o.val() >= 4) {
-                    self.ready.d.next = true;
-                    self.result.d.next = self.qnan.val();
-                    self.flags.d.next = self.nv_flag.val();
-                    if self.s0.op_o.val() == 4 {
-                        self.result.d.next = self.cmp.result_o.val();
-                        self.flags.d.next = 0.into();
-                        if self.cmp.nv_o.val() {
-                            self.flags.d.next = self.nv_flag.val();
-                        }
-                    }
-                }
-
-                if self.rst.val() {
-                    self.s1_valid.d.next = false;
-                    self.s2_valid.d.next = false;
-                    self.ready.d.next = false;
-                    self.result.d.next = 0.into();
-                    self.flags.d.next = 0.into();
-                }
-                self.result_o.next = self.result.q.val();
-                self.flags_o.next = self.flags.q.val();
-                self.ready_o.next = self.ready.q.val();
-            }
-        }
-    };
-}
-outputs!(5, s2_valid);
-outputs!(15, s2b_valid);
-
-// Piece 16 (depth 5): the rounder's second stage S2b.
-impl parts::Part<16> for Fpu {
-    #[hdl_gen]
-    fn update(&mut self) {
-        self.round.clk.next = self.clk.val();
-        self.s2b_valid.d.next = self.s2_valid.q.val() & !self.rst.val();
     }
 }

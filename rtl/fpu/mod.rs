@@ -1,7 +1,7 @@
 //! The shared binary32 FPU and its parts, one block per file.
 //!
 //! `fpu.rs` is the top (Verilog module `fpu`) and documents ports, latencies
-//! and handshake; the parts in pipeline order are `input.rs` (the ports, or
+//! and handshake, its logic piece by piece in `fpu_stages.rs`; the parts in pipeline order are `input.rs` (the ports, or
 //! the input stage), `unpack.rs` (with
 //! `normalize.rs`), `special.rs`, `compare.rs`, `addsub.rs`, `mul.rs`,
 //! `mul_split.rs` (the 4-stage FPU's product), `mul_iter.rs` (the iterative

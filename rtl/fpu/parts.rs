@@ -9,7 +9,9 @@
 //!   absent, Rust-HDL neither simulates nor declares it (no register, no
 //!   wire, no submodule in the Verilog); when present, it is exactly a field
 //!   of type `T` of the same name.
-//! - [`Part<K>`]: the logic, split into numbered pieces in statement order.
+//! - [`Part<K>`]: the logic, split into pieces in statement order, each
+//!   named by a `usize` constant that says what it does (a const generic
+//!   takes a number, not a name: `impl Part<S1_TO_S2> for Fpu`).
 //!   Each piece is an ordinary `#[hdl_gen]` function; the block's `Logic`
 //!   runs (natively) and emits (Verilog) the pieces of its configuration, one
 //!   after the other, as one combinational block ([`hdl`]). A piece only
@@ -231,7 +233,7 @@ macro_rules! connect_dffs {
 pub(crate) use connect_dffs;
 
 /// Runs, connects or emits (`$f` = `update`, `connect`, `hdl`) piece `$k`
-/// of block type `$ty`, one of its pieces `$n…`.
+/// of block type `$ty`, one of its pieces `$n…` (their constants).
 macro_rules! piece {
     ($ty:ty, [$($n:tt),+], $self:ident, $k:expr, $f:ident) => {
         match $k {
