@@ -68,15 +68,22 @@ impl AddCore {
         }
     }
 
+    /// The pieces of the logic in order (see `parts.rs`).
     fn pieces(&self) -> [usize; 2] {
-        [0, if self.sum.is_some() { 1 } else { 2 }]
+        [ALIGN, if self.sum.is_some() { SUM } else { WORDS_TO_ADD }]
     }
 }
+
+/// The pieces (`parts.rs`): the alignment; then the sum (the whole core)
+/// or the words to add (the aligner).
+const ALIGN: usize = 0;
+const SUM: usize = 1;
+const WORDS_TO_ADD: usize = 2;
 
 /// Runs, connects or emits piece `k` of the block (see `parts.rs`).
 macro_rules! add_piece {
     ($self:ident, $k:expr, $f:ident) => {
-        parts::piece!(AddCore, [0, 1, 2], $self, $k, $f)
+        parts::piece!(AddCore, [ALIGN, SUM, WORDS_TO_ADD], $self, $k, $f)
     };
 }
 
@@ -98,8 +105,8 @@ impl Logic for AddCore {
     }
 }
 
-// Piece 0: swap, alignment shift with sticky bit.
-impl parts::Part<0> for AddCore {
+// Swap, alignment shift with sticky bit.
+impl parts::Part<ALIGN> for AddCore {
     #[hdl_gen]
     fn update(&mut self) {
         self.d.next = self.a_exp_i.val() - self.b_exp_i.val();
@@ -133,8 +140,8 @@ impl parts::Part<0> for AddCore {
     }
 }
 
-// Piece 1 (whole core): the sum, and +0 for an exact zero.
-impl parts::Part<1> for AddCore {
+// The whole core: the sum, and +0 for an exact zero.
+impl parts::Part<SUM> for AddCore {
     #[hdl_gen]
     fn update(&mut self) {
         if self.a_sign_i.val() == self.b_sign_i.val() {
@@ -149,8 +156,8 @@ impl parts::Part<1> for AddCore {
     }
 }
 
-// Piece 2 (aligner): the words to add, and whether to subtract.
-impl parts::Part<2> for AddCore {
+// The aligner: the words to add, and whether to subtract.
+impl parts::Part<WORDS_TO_ADD> for AddCore {
     #[hdl_gen]
     fn update(&mut self) {
         self.greater_o.next = self.greater.val();

@@ -29,15 +29,16 @@
 //! copies: the divisor (`b_sig_i`) and the fields `sign_i`‥`sp_flags_i`
 //! come from the FPU's S1 registers in every cycle, which hold because the
 //! FPU starts nothing while it divides (`FpuConfig::busy`); so `dvs`,
-//! `sign`, `exp`, `sp`, `sp_bits` and `sp_flags` do not exist (pieces 50,
-//! 55, 56/66 and 57 in place of 0, 5, 6/26 and 7).
+//! `sign`, `exp`, `sp`, `sp_bits` and `sp_flags` do not exist (the pieces
+//! `*_BLOCKING` in place of `OPERANDS`, `KEEP`, `CONTROL`/`CONTROL5` and
+//! `FIELDS_OUT`).
 //!
 //! In the FPUs of depth 4 and 5 ([`Divider::preloads`]) the operands do not
 //! pass a multiplexer in front of the steps: `load_i`, one cycle before
 //! `start_i` (in pipeline stage S0), loads `rem`, `dvs` and `quo` from
 //! `a_load_i`, `b_load_i`, so every cycle's steps start from registers;
 //! `start_i` then starts the count and takes the other fields as before.
-use super::parts::{self, connect_dffs, Opt};
+use super::parts::{self, Opt};
 use raytri_spec::config::FpuConfig;
 use crate::prelude::*;
 
@@ -172,39 +173,35 @@ impl Divider {
         }
     }
 
-    /// The registers, in the order the 2-bit divider always set them up.
-    fn dff_names(&self) -> Vec<&'static str> {
-        let cnt = if self.cnt.is_some() { "cnt" } else { "cnt5" };
-        if self._blocking {
-            return vec!["busy", cnt, "rem", "quo"];
-        }
-        vec!["busy", cnt, "rem", "dvs", "quo", "sign", "exp", "sp", "sp_bits", "sp_flags"]
-    }
-
     /// The operands come one cycle early, through `load_i` (see the module
     /// comment): the divider of an FPU of depth 4 or 5.
     pub fn preloads(&self) -> bool {
         self.load_i.is_some()
     }
 
-    /// The pieces of the logic in order (see `parts.rs`), as their numbers.
+    /// The pieces of the logic in order (see `parts.rs`).
     fn pieces(&self) -> Vec<usize> {
         let b = self._blocking;
-        let mut v = vec![if self.preloads() { 10 } else if b { 50 } else { 0 }, 1];
+        let mut v = vec![if self.preloads() { OPERANDS_PRELOADED } else if b { OPERANDS_BLOCKING } else { OPERANDS }, STEP1];
         v.extend(match self._bits {
-            1 => vec![21],
-            2 => vec![2, 22],
-            _ => vec![2, 3, 4, 24],
+            1 => vec![SHIFT_IN1],
+            2 => vec![STEP2, SHIFT_IN2],
+            _ => vec![STEP2, STEP3, STEP4, SHIFT_IN4],
         });
-        v.push(if self.preloads() { 15 } else if b { 55 } else { 5 });
+        v.push(if self.preloads() { KEEP_OR_PRELOAD } else if b { KEEP_BLOCKING } else { KEEP });
         v.push(match (self.cnt.is_some(), b) {
-            (true, false) => 6,
-            (false, false) => 26,
-            (true, true) => 56,
-            (false, true) => 66,
+            (true, false) => CONTROL,
+            (false, false) => CONTROL5,
+            (true, true) => CONTROL_BLOCKING,
+            (false, true) => CONTROL5_BLOCKING,
         });
-        v.push(if b { 57 } else { 7 });
-        v.push(if self.preloads() && self._bits == 2 { 42 } else { self._bits as usize + 30 });
+        v.push(if b { FIELDS_OUT_BLOCKING } else { FIELDS_OUT });
+        v.push(match self._bits {
+            1 => QUOTIENT_OUT1,
+            2 if self.preloads() => QUOTIENT_OUT2_EARLY_STICKY,
+            2 => QUOTIENT_OUT2,
+            _ => QUOTIENT_OUT4,
+        });
         v
     }
 }
@@ -216,12 +213,60 @@ impl Default for Divider {
     }
 }
 
+// The registers, listed once (`parts::registers!`), in the order the 2-bit
+// divider always set them up.
+parts::registers!(Divider {
+    |_: &Divider| true => [busy],
+    |d: &Divider| d.cnt.is_some() => [cnt],
+    |d: &Divider| !d.cnt.is_some() => [cnt5],
+    |_: &Divider| true => [rem],
+    |d: &Divider| !d._blocking => [dvs],
+    |_: &Divider| true => [quo],
+    |d: &Divider| !d._blocking => [sign, exp, sp, sp_bits, sp_flags],
+});
+
+/// The pieces (`parts.rs`), in the order a divider takes them: this
+/// cycle's operands (from the inputs and copies, from the S1 registers when
+/// blocking, from the registers when preloading); the restoring steps; the
+/// quotient bits shifted in at 1, 2 or 4 bits a cycle; the registers kept
+/// (or loaded with the next division's operands); the control with the
+/// 4-bit or the 5-bit counter, with or without the copies; the fields out;
+/// the quotient out with its sticky bit.
+const OPERANDS: usize = 0;
+const OPERANDS_BLOCKING: usize = 50;
+const OPERANDS_PRELOADED: usize = 10;
+const STEP1: usize = 1;
+const STEP2: usize = 2;
+const STEP3: usize = 3;
+const STEP4: usize = 4;
+const SHIFT_IN1: usize = 21;
+const SHIFT_IN2: usize = 22;
+const SHIFT_IN4: usize = 24;
+const KEEP: usize = 5;
+const KEEP_BLOCKING: usize = 55;
+const KEEP_OR_PRELOAD: usize = 15;
+const CONTROL: usize = 6;
+const CONTROL5: usize = 26;
+const CONTROL_BLOCKING: usize = 56;
+const CONTROL5_BLOCKING: usize = 66;
+const FIELDS_OUT: usize = 7;
+const FIELDS_OUT_BLOCKING: usize = 57;
+const QUOTIENT_OUT1: usize = 31;
+const QUOTIENT_OUT2: usize = 32;
+const QUOTIENT_OUT4: usize = 34;
+const QUOTIENT_OUT2_EARLY_STICKY: usize = 42;
+
 /// Runs, connects or emits piece `k` of the block (see `parts.rs`).
 macro_rules! divider_piece {
     ($self:ident, $k:expr, $f:ident) => {
         parts::piece!(
             Divider,
-            [0, 1, 2, 3, 4, 5, 6, 7, 10, 15, 21, 22, 24, 26, 31, 32, 34, 42, 50, 55, 56, 57, 66],
+            [
+                OPERANDS, OPERANDS_BLOCKING, OPERANDS_PRELOADED, STEP1, STEP2, STEP3, STEP4, SHIFT_IN1, SHIFT_IN2,
+                SHIFT_IN4, KEEP, KEEP_BLOCKING, KEEP_OR_PRELOAD, CONTROL, CONTROL5, CONTROL_BLOCKING,
+                CONTROL5_BLOCKING, FIELDS_OUT, FIELDS_OUT_BLOCKING, QUOTIENT_OUT1, QUOTIENT_OUT2, QUOTIENT_OUT4,
+                QUOTIENT_OUT2_EARLY_STICKY
+            ],
             $self,
             $k,
             $f
@@ -231,30 +276,14 @@ macro_rules! divider_piece {
 
 impl Logic for Divider {
     fn update(&mut self) {
-        dff_setup!(self, clk, busy, rem, quo);
-        if !self._blocking {
-            dff_setup!(self, clk, dvs, sign, exp, sp, sp_bits, sp_flags);
-        }
-        if self.cnt.is_some() {
-            dff_setup!(self, clk, cnt);
-        } else {
-            dff_setup!(self, clk, cnt5);
-        }
+        self.setup_dffs();
         for k in self.pieces() {
             divider_piece!(self, k, update);
         }
     }
 
     fn connect(&mut self) {
-        connect_dffs!(self, busy, rem, quo);
-        if !self._blocking {
-            connect_dffs!(self, dvs, sign, exp, sp, sp_bits, sp_flags);
-        }
-        if self.cnt.is_some() {
-            connect_dffs!(self, cnt);
-        } else {
-            connect_dffs!(self, cnt5);
-        }
+        self.connect_dffs();
         for k in self.pieces() {
             divider_piece!(self, k, connect);
         }
@@ -267,8 +296,8 @@ impl Logic for Divider {
     }
 }
 
-// Piece 0: the operands of this cycle's steps.
-impl parts::Part<0> for Divider {
+// The operands of this cycle's steps.
+impl parts::Part<OPERANDS> for Divider {
     #[hdl_gen]
     fn update(&mut self) {
         self.r_in.next = self.rem.q.val();
@@ -282,9 +311,9 @@ impl parts::Part<0> for Divider {
     }
 }
 
-// Piece 50 (blocking): the operands of this cycle's steps; the divisor
+// Blocking: the operands of this cycle's steps; the divisor
 // straight from the FPU's S1 register.
-impl parts::Part<50> for Divider {
+impl parts::Part<OPERANDS_BLOCKING> for Divider {
     #[hdl_gen]
     fn update(&mut self) {
         self.r_in.next = self.rem.q.val();
@@ -297,16 +326,16 @@ impl parts::Part<50> for Divider {
     }
 }
 
-// Piece 55 (blocking): the quotient so far (the divisor is not kept).
-impl parts::Part<55> for Divider {
+// Blocking: the quotient so far (the divisor is not kept).
+impl parts::Part<KEEP_BLOCKING> for Divider {
     #[hdl_gen]
     fn update(&mut self) {
         self.quo.d.next = self.q_next.val();
     }
 }
 
-// Piece 57 (blocking): the division's other fields, straight from the inputs.
-impl parts::Part<57> for Divider {
+// Blocking: the division's other fields, straight from the inputs.
+impl parts::Part<FIELDS_OUT_BLOCKING> for Divider {
     #[hdl_gen]
     fn update(&mut self) {
         self.busy_o.next = self.busy.q.val();
@@ -318,8 +347,8 @@ impl parts::Part<57> for Divider {
     }
 }
 
-// Piece 10 (preloading): the operands of this cycle's steps, from the registers.
-impl parts::Part<10> for Divider {
+// Preloading: the operands of this cycle's steps, from the registers.
+impl parts::Part<OPERANDS_PRELOADED> for Divider {
     #[hdl_gen]
     fn update(&mut self) {
         self.r_in.next = self.rem.q.val();
@@ -328,8 +357,8 @@ impl parts::Part<10> for Divider {
     }
 }
 
-// Piece 15 (preloading): the registers, or the next division's operands.
-impl parts::Part<15> for Divider {
+// Preloading: the registers, or the next division's operands.
+impl parts::Part<KEEP_OR_PRELOAD> for Divider {
     #[hdl_gen]
     fn update(&mut self) {
         self.quo.d.next = self.q_next.val();
@@ -345,7 +374,7 @@ impl parts::Part<15> for Divider {
 /// Piece `$k`: one restoring step, remainder `$r` → quotient bit `$q`,
 /// remainder `$rn`.
 macro_rules! step {
-    ($k:literal, $r:ident, $q:ident, $rn:ident) => {
+    ($k:ident, $r:ident, $q:ident, $rn:ident) => {
         impl parts::Part<$k> for Divider {
             #[hdl_gen]
             fn update(&mut self) {
@@ -358,14 +387,14 @@ macro_rules! step {
         }
     };
 }
-step!(1, r_in, q1, r1);
-step!(2, r1, q2, r2);
-step!(3, r2, q3, r3);
-step!(4, r3, q4, r4);
+step!(STEP1, r_in, q1, r1);
+step!(STEP2, r1, q2, r2);
+step!(STEP3, r2, q3, r3);
+step!(STEP4, r3, q4, r4);
 
-// Pieces 21, 22, 24: the quotient bits of this cycle shifted in, the
+// The quotient bits of this cycle shifted in, the
 // remainder kept, at 1, 2, 4 bits a cycle.
-impl parts::Part<21> for Divider {
+impl parts::Part<SHIFT_IN1> for Divider {
     #[hdl_gen]
     fn update(&mut self) {
         self.q_next.next = self.q_in.val() << 1;
@@ -376,7 +405,7 @@ impl parts::Part<21> for Divider {
     }
 }
 
-impl parts::Part<22> for Divider {
+impl parts::Part<SHIFT_IN2> for Divider {
     #[hdl_gen]
     fn update(&mut self) {
         self.q_next.next = self.q_in.val() << 2;
@@ -390,7 +419,7 @@ impl parts::Part<22> for Divider {
     }
 }
 
-impl parts::Part<24> for Divider {
+impl parts::Part<SHIFT_IN4> for Divider {
     #[hdl_gen]
     fn update(&mut self) {
         self.q_next.next = self.q_in.val() << 4;
@@ -410,7 +439,8 @@ impl parts::Part<24> for Divider {
     }
 }
 
-impl parts::Part<5> for Divider {
+// The quotient so far and the divisor, kept.
+impl parts::Part<KEEP> for Divider {
     #[hdl_gen]
     fn update(&mut self) {
         self.quo.d.next = self.q_next.val();
@@ -422,7 +452,7 @@ impl parts::Part<5> for Divider {
 /// in the start cycle it also copies each input `$i` into register `$f`
 /// (the fields the divider keeps; none in the blocking divider).
 macro_rules! control {
-    ($k:literal, $cnt:ident, $last:ident, [$($f:ident = $i:ident),*]) => {
+    ($k:ident, $cnt:ident, $last:ident, [$($f:ident = $i:ident),*]) => {
         impl parts::Part<$k> for Divider {
             #[hdl_gen]
             fn update(&mut self) {
@@ -444,17 +474,18 @@ macro_rules! control {
             }
         }
     };
-    ($k:literal, $cnt:ident, $last:ident, copies) => {
+    ($k:ident, $cnt:ident, $last:ident, copies) => {
         control!($k, $cnt, $last, [sign = sign_i, exp = exp_i, sp = sp_i, sp_bits = sp_bits_i, sp_flags = sp_flags_i]);
     };
 }
-control!(6, cnt, last_count, copies);
-control!(26, cnt5, last_count5, copies);
-// The blocking divider's (pieces 56 and 66).
-control!(56, cnt, last_count, []);
-control!(66, cnt5, last_count5, []);
+control!(CONTROL, cnt, last_count, copies);
+control!(CONTROL5, cnt5, last_count5, copies);
+// The blocking divider's.
+control!(CONTROL_BLOCKING, cnt, last_count, []);
+control!(CONTROL5_BLOCKING, cnt5, last_count5, []);
 
-impl parts::Part<7> for Divider {
+// `busy_o` and the division's other fields, from the copies.
+impl parts::Part<FIELDS_OUT> for Divider {
     #[hdl_gen]
     fn update(&mut self) {
         self.busy_o.next = self.busy.q.val();
@@ -468,7 +499,7 @@ impl parts::Part<7> for Divider {
 
 /// Piece `$k`: the quotient out, with the sticky bit of the last remainder `$r`.
 macro_rules! quotient_out {
-    ($k:literal, $r:ident) => {
+    ($k:ident, $r:ident) => {
         impl parts::Part<$k> for Divider {
             #[hdl_gen]
             fn update(&mut self) {
@@ -480,17 +511,17 @@ macro_rules! quotient_out {
         }
     };
 }
-quotient_out!(31, r1);
-quotient_out!(32, r2);
-quotient_out!(34, r4);
+quotient_out!(QUOTIENT_OUT1, r1);
+quotient_out!(QUOTIENT_OUT2, r2);
+quotient_out!(QUOTIENT_OUT4, r4);
 
-// Piece 42 (preloading, 2 bits a cycle): the same quotient out, with the
+// Preloading, 2 bits a cycle: the same quotient out, with the
 // sticky bit found without waiting for `r2`. Since r2 = 2·(r1 − q2·d),
 // r2 ≠ 0 exactly when r1 ≠ d (q2 set) or r1 ≠ 0 (q2 clear); both tests run
 // beside step 2's subtraction instead of after it, which takes the OR of
 // the remainder's 26 bits off the divider's longest path (the critical path
 // of the 5-stage FPU with its input stage).
-impl parts::Part<42> for Divider {
+impl parts::Part<QUOTIENT_OUT2_EARLY_STICKY> for Divider {
     #[hdl_gen]
     fn update(&mut self) {
         self.sig_o.next = self.q_next.val();

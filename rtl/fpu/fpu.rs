@@ -85,7 +85,7 @@ use super::input::FpuInput;
 use super::mul::MulCore;
 use super::mul_iter::MulIter;
 use super::mul_split::{MulProducts, MulSum};
-use super::parts::{self, connect_dffs, Opt};
+use super::parts::{self, Opt};
 use super::round::Round;
 use super::round_prep::RoundPrep;
 use super::special::Special;
@@ -380,53 +380,22 @@ impl Fpu {
     }
 }
 
-/// The FPU's registers, listed once: each group with the configurations
-/// that build it, in the order the 3-stage FPU always set them up (the
-/// Verilog's `dff_setup` block). Makes `Fpu::dff_names` (the Verilog),
-/// `Fpu::setup_dffs` and `Fpu::connect_dffs` (the native model).
-macro_rules! registers {
-    ($($built:expr => [$($dff:ident),+ $(,)?],)+) => {
-        impl Fpu {
-            /// The registers' names, in the order of the Verilog's `dff_setup` block.
-            fn dff_names(&self) -> Vec<&'static str> {
-                let mut v = vec![];
-                $(if ($built)(&self._cfg) {
-                    v.extend([$(stringify!($dff)),+]);
-                })+
-                v
-            }
-
-            /// What `dff_setup!` does natively, for every register built.
-            fn setup_dffs(&mut self) {
-                $(if ($built)(&self._cfg) {
-                    dff_setup!(self, clk, $($dff),+);
-                })+
-            }
-
-            /// What `#[hdl_gen]` connects for `dff_setup!`, for every register built.
-            fn connect_dffs(&mut self) {
-                $(if ($built)(&self._cfg) {
-                    connect_dffs!(self, $($dff),+);
-                })+
-            }
-        }
-    };
-}
-
-registers! {
-    |_: &FpuConfig| true => [
+// The FPU's registers, listed once (`parts::registers!`), in the order the
+// 3-stage FPU always set them up.
+parts::registers!(Fpu {
+    |_: &Fpu| true => [
         s1_valid, s1_op, s1_a_sign, s1_a_exp, s1_a_sig, s1_b_sign, s1_b_exp, s1_b_sig, s1_sp, s1_sp_bits,
         s1_sp_flags, s1_swap,
     ],
-    |c: &FpuConfig| c.depth >= 4 => [
+    |f: &Fpu| f._cfg.depth >= 4 => [
         s1b_valid, s1b_mul, s1b_sign, s1b_exp, s1b_sig, s1b_sp, s1b_sp_bits, s1b_sp_flags, s1b_ll, s1b_lh,
         s1b_hl, s1b_hh, s1b_add, s1b_sub, s1b_greater, s1b_aligned,
     ],
-    |_: &FpuConfig| true => [s2_valid, s2_sign, s2_exp, s2_sig, s2_sp, s2_sp_bits, s2_sp_flags],
-    |c: &FpuConfig| !c.prep_in_s2 => [s2_c0, s2_c1, s2_c2],
-    |_: &FpuConfig| true => [result, flags, ready],
-    |c: &FpuConfig| c.depth == 5 => [s2b_valid],
-}
+    |_: &Fpu| true => [s2_valid, s2_sign, s2_exp, s2_sig, s2_sp, s2_sp_bits, s2_sp_flags],
+    |f: &Fpu| !f._cfg.prep_in_s2 => [s2_c0, s2_c1, s2_c2],
+    |_: &Fpu| true => [result, flags, ready],
+    |f: &Fpu| f._cfg.depth == 5 => [s2b_valid],
+});
 
 impl Default for Fpu {
     /// Today's FPU, of the default configuration.

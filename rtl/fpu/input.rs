@@ -52,8 +52,13 @@ impl FpuInput {
         }
     }
 
+    /// The one piece of the logic (see `parts.rs`).
     fn piece(&self) -> usize {
-        self.in_start.is_some() as usize
+        if self.registered() {
+            INPUT_REGISTERS
+        } else {
+            PORTS
+        }
     }
 
     /// Registered: the input stage.
@@ -62,22 +67,27 @@ impl FpuInput {
     }
 }
 
+/// The pieces (`parts.rs`): S0 works on the ports themselves, or on the
+/// input stage's registers.
+const PORTS: usize = 0;
+const INPUT_REGISTERS: usize = 1;
+
 impl Logic for FpuInput {
     fn update(&mut self) {
-        parts::piece!(FpuInput, [0, 1], self, self.piece(), update)
+        parts::piece!(FpuInput, [PORTS, INPUT_REGISTERS], self, self.piece(), update)
     }
 
     fn connect(&mut self) {
-        parts::piece!(FpuInput, [0, 1], self, self.piece(), connect)
+        parts::piece!(FpuInput, [PORTS, INPUT_REGISTERS], self, self.piece(), connect)
     }
 
     fn hdl(&self) -> Verilog {
-        parts::piece!(FpuInput, [0, 1], self, self.piece(), hdl)
+        parts::piece!(FpuInput, [PORTS, INPUT_REGISTERS], self, self.piece(), hdl)
     }
 }
 
-// Piece 0: the ports themselves.
-impl parts::Part<0> for FpuInput {
+// The ports themselves.
+impl parts::Part<PORTS> for FpuInput {
     #[hdl_gen]
     fn update(&mut self) {
         self.start_o.next = self.start_i.val();
@@ -87,8 +97,8 @@ impl parts::Part<0> for FpuInput {
     }
 }
 
-// Piece 1: the input stage.
-impl parts::Part<1> for FpuInput {
+// The input stage.
+impl parts::Part<INPUT_REGISTERS> for FpuInput {
     #[hdl_gen]
     fn update(&mut self) {
         dff_setup!(self, clk, in_start, in_op, in_a, in_b);

@@ -40,11 +40,11 @@
 //! sig_o = {sum2_11, low_10} | sticky_10     (= P[47:20], sticky P[19:0])
 //! ```
 //!
-//! Structure per width (`parts.rs`): piece 0 (the operands of this cycle,
-//! the control) and piece 4 or 2 (the digit's sum).
+//! Structure per width (`parts.rs`): the piece `CONTROL` (the operands of
+//! this cycle, the control) and `DIGIT4` or `DIGIT2` (the digit's sum).
 //!
 //! A reset stops the product (`done_o` stays low).
-use super::parts::{self, connect_dffs, Opt};
+use super::parts::{self, Opt};
 use raytri_spec::config::FpuConfig;
 use crate::prelude::*;
 
@@ -140,44 +140,42 @@ impl MulIter {
         }
     }
 
-    /// The registers.
-    fn dff_names(&self) -> Vec<&'static str> {
-        let mut v = vec!["busy", "cnt", "acc", "sticky"];
-        if self._bits == 2 {
-            v.push("low");
-        }
-        v
-    }
 
-    /// The pieces of the logic in order (see `parts.rs`), as their numbers.
+    /// The pieces of the logic in order (see `parts.rs`).
     fn pieces(&self) -> Vec<usize> {
-        vec![0, self._bits as usize]
+        vec![CONTROL, if self._bits == 4 { DIGIT4 } else { DIGIT2 }]
     }
 }
+
+// The registers, listed once (`parts::registers!`).
+parts::registers!(MulIter {
+    |_: &MulIter| true => [busy, cnt, acc, sticky],
+    |m: &MulIter| m._bits == 2 => [low],
+});
+
+/// The pieces (`parts.rs`): the operands and the control, then the sum of
+/// a 4-bit or of a 2-bit digit.
+const CONTROL: usize = 0;
+const DIGIT2: usize = 2;
+const DIGIT4: usize = 4;
 
 /// Runs, connects or emits piece `k` of the block (see `parts.rs`).
 macro_rules! mul_piece {
     ($self:ident, $k:expr, $f:ident) => {
-        parts::piece!(MulIter, [0, 2, 4], $self, $k, $f)
+        parts::piece!(MulIter, [CONTROL, DIGIT2, DIGIT4], $self, $k, $f)
     };
 }
 
 impl Logic for MulIter {
     fn update(&mut self) {
-        dff_setup!(self, clk, busy, cnt, acc, sticky);
-        if self._bits == 2 {
-            dff_setup!(self, clk, low);
-        }
+        self.setup_dffs();
         for k in self.pieces() {
             mul_piece!(self, k, update);
         }
     }
 
     fn connect(&mut self) {
-        connect_dffs!(self, busy, cnt, acc, sticky);
-        if self._bits == 2 {
-            connect_dffs!(self, low);
-        }
+        self.connect_dffs();
         for k in self.pieces() {
             mul_piece!(self, k, connect);
         }
@@ -190,9 +188,8 @@ impl Logic for MulIter {
     }
 }
 
-// Piece 0: sign and exponent, what came before this cycle's digit, the
-// control.
-impl parts::Part<0> for MulIter {
+// Sign and exponent, what came before this cycle's digit, the control.
+impl parts::Part<CONTROL> for MulIter {
     #[hdl_gen]
     fn update(&mut self) {
         self.sign_o.next = self.a_sign_i.val() ^ self.b_sign_i.val();
@@ -224,8 +221,8 @@ impl parts::Part<0> for MulIter {
     }
 }
 
-// Piece 4: 4 bits a cycle, sum = acc + a·digit from four shifted copies of a.
-impl parts::Part<4> for MulIter {
+// 4 bits a cycle, sum = acc + a·digit from four shifted copies of a.
+impl parts::Part<DIGIT4> for MulIter {
     #[hdl_gen]
     fn update(&mut self) {
         self.digit.next = self.b_sig_i.val().get_bits::<4>(20);
@@ -271,9 +268,9 @@ impl parts::Part<4> for MulIter {
     }
 }
 
-// Piece 2: 2 bits a cycle, sum2 = acc + a·digit2; the two bits below the
+// 2 bits a cycle, sum2 = acc + a·digit2; the two bits below the
 // last sum wait in `low` (see the module comment).
-impl parts::Part<2> for MulIter {
+impl parts::Part<DIGIT2> for MulIter {
     #[hdl_gen]
     fn update(&mut self) {
         self.digit2.next = self.b_sig_i.val().get_bits::<2>(22);

@@ -232,6 +232,41 @@ macro_rules! connect_dffs {
 }
 pub(crate) use connect_dffs;
 
+/// A block's registers, listed once: each group with the configurations
+/// that build it (a predicate on the block), in the order of the Verilog's
+/// `dff_setup` block. Makes the block's `dff_names` (for
+/// [`dff_setup_hdl`]), `setup_dffs` (what `dff_setup!` does natively) and
+/// `connect_dffs` (what `#[hdl_gen]` connects for it, [`connect_dffs!`]).
+macro_rules! registers {
+    ($ty:ty { $($built:expr => [$($dff:ident),+ $(,)?],)+ }) => {
+        impl $ty {
+            /// The registers' names, in the order of the Verilog's `dff_setup` block.
+            fn dff_names(&self) -> Vec<&'static str> {
+                let mut v = vec![];
+                $(if ($built)(&*self) {
+                    v.extend([$(stringify!($dff)),+]);
+                })+
+                v
+            }
+
+            /// What `dff_setup!` does natively, for every register built.
+            fn setup_dffs(&mut self) {
+                $(if ($built)(&*self) {
+                    dff_setup!(self, clk, $($dff),+);
+                })+
+            }
+
+            /// What `#[hdl_gen]` connects for `dff_setup!`, for every register built.
+            fn connect_dffs(&mut self) {
+                $(if ($built)(&*self) {
+                    $crate::fpu::parts::connect_dffs!(self, $($dff),+);
+                })+
+            }
+        }
+    };
+}
+pub(crate) use registers;
+
 /// Runs, connects or emits (`$f` = `update`, `connect`, `hdl`) piece `$k`
 /// of block type `$ty`, one of its pieces `$n…` (their constants).
 macro_rules! piece {

@@ -36,7 +36,7 @@
 //! x86 convention).
 use super::normalize::Normalize32;
 use super::fpu::{code, flag};
-use super::parts::{self, connect_dffs, Opt};
+use super::parts::{self, Opt};
 use crate::prelude::*;
 
 #[derive(LogicBlock, Default)]
@@ -157,42 +157,50 @@ impl Round {
         self.clk.is_some()
     }
 
-    /// The pieces of the logic in order (see `parts.rs`), as their numbers.
+    /// The pieces of the logic in order (see `parts.rs`).
     fn pieces(&self) -> &'static [usize] {
         if self.split() {
-            &[0, 2, 3, 5, 14]
+            &[FAR_PATH, TININESS, NEAR_PATH, S2B, RESULT_IN_S2B]
         } else {
-            &[0, 1, 2, 3, 4]
+            &[FAR_PATH, INCREMENT, TININESS, NEAR_PATH, RESULT]
         }
     }
 }
 
-const SPLIT_DFFS: [&str; 12] = [
-    "r_sign", "r_sp", "r_sp_bits", "r_sp_flags", "r_nz", "r_near", "r_pack_n", "r_pack", "r_inc", "r_ge255", "r_nx",
-    "r_tiny",
-];
+// The registers of the split rounder, listed once (`parts::registers!`).
+parts::registers!(Round {
+    |r: &Round| r.split() => [r_sign, r_sp, r_sp_bits, r_sp_flags, r_nz, r_near, r_pack_n, r_pack, r_inc, r_ge255, r_nx, r_tiny],
+});
+
+/// The pieces (`parts.rs`): the far path up to the increment, the
+/// increment (one stage), tininess, the near path, the result; split in
+/// two stages, the S2 → S2b registers with the increment in S2b, and the
+/// result from them.
+const FAR_PATH: usize = 0;
+const INCREMENT: usize = 1;
+const TININESS: usize = 2;
+const NEAR_PATH: usize = 3;
+const RESULT: usize = 4;
+const S2B: usize = 5;
+const RESULT_IN_S2B: usize = 14;
 
 /// Runs, connects or emits piece `k` of the block (see `parts.rs`).
 macro_rules! round_piece {
     ($self:ident, $k:expr, $f:ident) => {
-        parts::piece!(Round, [0, 1, 2, 3, 4, 5, 14], $self, $k, $f)
+        parts::piece!(Round, [FAR_PATH, INCREMENT, TININESS, NEAR_PATH, RESULT, S2B, RESULT_IN_S2B], $self, $k, $f)
     };
 }
 
 impl Logic for Round {
     fn update(&mut self) {
-        if self.split() {
-            dff_setup!(self, clk, r_sign, r_sp, r_sp_bits, r_sp_flags, r_nz, r_near, r_pack_n, r_pack, r_inc, r_ge255, r_nx, r_tiny);
-        }
+        self.setup_dffs();
         for &k in self.pieces() {
             round_piece!(self, k, update);
         }
     }
 
     fn connect(&mut self) {
-        if self.split() {
-            connect_dffs!(self, r_sign, r_sp, r_sp_bits, r_sp_flags, r_nz, r_near, r_pack_n, r_pack, r_inc, r_ge255, r_nx, r_tiny);
-        }
+        self.connect_dffs();
         for &k in self.pieces() {
             round_piece!(self, k, connect);
         }
@@ -201,15 +209,15 @@ impl Logic for Round {
     fn hdl(&self) -> Verilog {
         let mut v = vec![];
         if self.split() {
-            v.push(parts::dff_setup_hdl("clk", &SPLIT_DFFS));
+            v.push(parts::dff_setup_hdl("clk", &self.dff_names()));
         }
         v.extend(self.pieces().iter().map(|&k| round_piece!(self, k, hdl)));
         parts::hdl(v)
     }
 }
 
-// Piece 0: the far path up to its word before the increment.
-impl parts::Part<0> for Round {
+// The far path up to its word before the increment.
+impl parts::Part<FAR_PATH> for Round {
     #[hdl_gen]
     fn update(&mut self) {
         self.x.next = bit_cast::<32, 28>(self.sig_i.val()) << 4;
@@ -256,8 +264,8 @@ impl parts::Part<0> for Round {
     }
 }
 
-// Piece 1 (one stage): the increment and its overflow.
-impl parts::Part<1> for Round {
+// One stage: the increment and its overflow.
+impl parts::Part<INCREMENT> for Round {
     #[hdl_gen]
     fn update(&mut self) {
         self.pack.next = self.pack.val() + self.inc.val();
@@ -266,8 +274,8 @@ impl parts::Part<1> for Round {
     }
 }
 
-// Piece 2: tininess after rounding.
-impl parts::Part<2> for Round {
+// Tininess after rounding.
+impl parts::Part<TININESS> for Round {
     #[hdl_gen]
     fn update(&mut self) {
         self.tiny.next = self.e_le0.val()
@@ -275,8 +283,8 @@ impl parts::Part<2> for Round {
     }
 }
 
-// Piece 3: the near path.
-impl parts::Part<3> for Round {
+// The near path.
+impl parts::Part<NEAR_PATH> for Round {
     #[hdl_gen]
     fn update(&mut self) {
         // ---- Near path: exact; full normalisation, or straight to subnormal.
@@ -303,7 +311,7 @@ impl parts::Part<3> for Round {
 /// Piece `$k`: the result and flags, from the signals named (the
 /// rounder's inputs and locals in one stage, their registered copies in S2b).
 macro_rules! result_select {
-    ($k:literal, $sign:ident, $sp:ident, $sp_bits:ident, $sp_flags:ident, $sig:ident, $near:ident, $pack_n:ident, $of:ident, $pack:ident, $nx:ident, $tiny:ident) => {
+    ($k:ident, $sign:ident, $sp:ident, $sp_bits:ident, $sp_flags:ident, $sig:ident, $near:ident, $pack_n:ident, $of:ident, $pack:ident, $nx:ident, $tiny:ident) => {
         impl parts::Part<$k> for Round {
             #[hdl_gen]
             fn update(&mut self) {
@@ -338,12 +346,12 @@ macro_rules! result_select {
         }
     };
 }
-result_select!(4, sign_i, sp_i, sp_bits_i, sp_flags_i, sig_i, near, pack_n, of, pack, nx, tiny);
-result_select!(14, b_sign, b_sp, b_sp_bits, b_sp_flags, b_nz, b_near, b_pack_n, of, b_pack, b_nx, b_tiny);
+result_select!(RESULT, sign_i, sp_i, sp_bits_i, sp_flags_i, sig_i, near, pack_n, of, pack, nx, tiny);
+result_select!(RESULT_IN_S2B, b_sign, b_sp, b_sp_bits, b_sp_flags, b_nz, b_near, b_pack_n, of, b_pack, b_nx, b_tiny);
 
-// Piece 5 (two stages): the S2 → S2b registers; in S2b, the increment and
-// its overflow.
-impl parts::Part<5> for Round {
+// Two stages: the S2 → S2b registers; in S2b, the increment and its
+// overflow.
+impl parts::Part<S2B> for Round {
     #[hdl_gen]
     fn update(&mut self) {
         self.r_sign.d.next = self.sign_i.val();
