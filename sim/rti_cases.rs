@@ -12,7 +12,7 @@ use rand::Rng;
 use raytri_spec::Request;
 
 /// EPSILON of SPEC §2.
-const EPS: f32 = 1e-7;
+const EPS: f32 = raytri_spec::EPSILON;
 
 type V = [f32; 3];
 
