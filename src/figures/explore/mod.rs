@@ -1,5 +1,5 @@
 //! `raytri explore`: the design-space table of the generator's
-//! configurations (issue 10 §5).
+//! configurations.
 //!
 //! For each configuration ([`raytri_spec::config::PRESETS`] by default):
 //!
@@ -33,7 +33,7 @@ use raytri_spec::config::Config;
 use raytri_golden::cycle::{self, LatencyTable};
 use raytri_golden::model::{intersect_words, Exit};
 use raytri_spec::thesis;
-use raytri_spec::{Request, Response};
+use raytri_spec::Request;
 use raytri_flow::synth::{self, Progress};
 use anyhow::{bail, Context, Result};
 use serde::{Deserialize, Serialize};
@@ -159,7 +159,7 @@ pub struct Figures {
     /// Median over the seeds (the lower middle one for an even count).
     pub fmax_mhz: f64,
     pub critical_path: CriticalPath,
-    pub latency: Latency,
+    pub latency: LatencyTable,
     pub best: Rate,
     pub worst: Rate,
     pub scene_mean: Rate,
@@ -189,21 +189,6 @@ pub struct CriticalPath {
     pub from: String,
     pub to: String,
     pub ns: f64,
-}
-
-#[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq, Eq)]
-pub struct Latency {
-    pub parallel: u32,
-    pub u: u32,
-    pub v: u32,
-    pub t: u32,
-    pub hit: u32,
-}
-
-impl From<LatencyTable> for Latency {
-    fn from(l: LatencyTable) -> Latency {
-        Latency { parallel: l.parallel, u: l.u, v: l.v, t: l.t, hit: l.hit }
-    }
 }
 
 /// One throughput case.
@@ -425,7 +410,8 @@ impl Table {
         o
     }
 
-    /// Issue 10 §6: the three targets, each against the best measured row.
+    /// The three design-space targets (Fmax ≥ 50 MHz, ≥ 600 k intersections/s
+    /// in the worst case, ≤ 15,000 NAND2), each against the best measured row.
     pub fn targets(&self) -> String {
         let mut o = String::from("### Targets\n\n| target | best configuration | value | result |\n|---|---|---:|---|\n");
         let best = |key: &dyn Fn(&Figures) -> f64, max: bool| {
@@ -611,16 +597,6 @@ pub fn sample(per_exit: usize, seed: u64) -> Result<Vec<Request>> {
     Ok(out)
 }
 
-/// Expected answers: the golden model's result, the cycle model's latency.
-pub fn expected(reqs: &[Request], lat: &LatencyTable) -> Vec<Response> {
-    reqs.iter()
-        .map(|r| {
-            let o = intersect_words(r);
-            Response { collision: o.collision(), data: o.data_o, latency: lat.of(o.exit) }
-        })
-        .collect()
-}
-
 fn parameters(c: &Config) -> String {
     let f = &c.fpu;
     let mut p = format!(
@@ -716,7 +692,7 @@ fn measure(
             return Err(("netlist".into(), format!("{e:#}")));
         }
     };
-    let exp = expected(reqs, &lat);
+    let exp = cycle::expected_responses(reqs, &lat);
     let mism = netlist::mismatches(&exp, &run.responses, reqs);
     progress.done(
         &label,
@@ -769,7 +745,7 @@ fn measure(
             to: med.path_to.clone(),
             ns: med.path_ns,
         },
-        latency: lat.into(),
+        latency: lat,
         area_time_worst: d.nand2 * worst.time_us,
         area_time_mean: d.nand2 * scene_mean.time_us,
         best,
