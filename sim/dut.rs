@@ -19,6 +19,7 @@
 //! | `native` | the Rust-HDL model | `sim/native.rs`, in process |
 //! | `icarus` | the emitted Verilog under Icarus | the testbenches `tb/rti_req_tb.v` and `tb/rti_tb.v`, request/stimulus and response/log files |
 //! | `verilator` | the emitted Verilog under Verilator | Verilated in process (`sim/verilated.rs`), driven cycle by cycle from Rust |
+//! | `netlist` | the gate-level netlist (`synth/asic.ys` on `synth/cells.lib`) under Icarus | `sim/netlist/`: the testbenches of `icarus` around the synthesized netlist; no internal invariants (a netlist has no named state) |
 //!
 //! The native model and Verilator are driven by the same Rust drivers
 //! (`rti_requests::drive`, `rti_driver::play`) through [`rti_driver::Ports`].
@@ -43,13 +44,15 @@ pub enum Backend {
     Icarus,
     /// The emitted Verilog, Verilated and driven in process
     Verilator,
+    /// The gate-level netlist synthesized onto synth/cells.lib, under Icarus
+    Netlist,
 }
 
 impl Backend {
     /// Every back end, the golden model first.
-    pub const ALL: [Backend; 4] = [Backend::Golden, Backend::Native, Backend::Icarus, Backend::Verilator];
+    pub const ALL: [Backend; 5] = [Backend::Golden, Backend::Native, Backend::Icarus, Backend::Verilator, Backend::Netlist];
     /// The back ends that simulate clock cycles.
-    pub const SIMULATORS: [Backend; 3] = [Backend::Native, Backend::Icarus, Backend::Verilator];
+    pub const SIMULATORS: [Backend; 4] = [Backend::Native, Backend::Icarus, Backend::Verilator, Backend::Netlist];
 
     /// The name the command line uses.
     pub fn name(self) -> &'static str {
@@ -58,6 +61,7 @@ impl Backend {
             Backend::Native => "native",
             Backend::Icarus => "icarus",
             Backend::Verilator => "verilator",
+            Backend::Netlist => "netlist",
         }
     }
 
@@ -76,6 +80,7 @@ impl Backend {
             Backend::Native => "Rust-HDL native simulation, serial protocol",
             Backend::Icarus => "emitted Verilog, Icarus `vvp`, request testbench (files)",
             Backend::Verilator => "emitted Verilog, Verilator `--cc -O3` in process, serial protocol",
+            Backend::Netlist => "gate-level netlist (Yosys asic.ys, synth/cells.lib), Icarus `vvp`, request testbench (files)",
         }
     }
 
@@ -89,6 +94,8 @@ impl Backend {
         match self {
             Backend::Icarus => Some(Simulator::Icarus),
             Backend::Verilator => Some(Simulator::Verilator),
+            // Icarus runs a netlist, not the emitted Verilog.
+            Backend::Netlist => None,
             _ => None,
         }
     }
@@ -97,6 +104,7 @@ impl Backend {
     pub fn available(self) -> Result<()> {
         match self.simulator() {
             Some(s) => verilog::require(s),
+            None if self == Backend::Netlist => super::netlist::available(),
             None => Ok(()),
         }
     }
@@ -119,6 +127,7 @@ impl Backend {
             Backend::Native => Box::new(Native { vcd: opt.vcd.clone(), config: opt.config }),
             Backend::Icarus => Box::new(Icarus::new(opt)?),
             Backend::Verilator => Box::new(Verilator::new(opt)?),
+            Backend::Netlist => Box::new(super::netlist::Netlist::open(opt, Default::default())?),
         })
     }
 }
@@ -268,14 +277,14 @@ impl Dut for Native {
 
 /// A directory of this DUT's own under `target/raytri/` (concurrent DUTs
 /// must not share files).
-fn private_dir(what: &str) -> PathBuf {
+pub(crate) fn private_dir(what: &str) -> PathBuf {
     static NEXT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
     let n = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     verilog::target_dir().join("raytri").join(format!("{what}-{}-{n}", std::process::id()))
 }
 
 /// A fresh cache entry name for a cold build.
-fn cold_name(name: &str) -> String {
+pub(crate) fn cold_name(name: &str) -> String {
     let nonce = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_nanos());
     format!("{name}-cold-{}-{nonce}", std::process::id())
 }

@@ -1,5 +1,6 @@
 //! Simulation harness: one interface to every back end of the accelerator
-//! (`dut.rs`: golden, native, Icarus, Verilator), the native cycle-accurate
+//! (`dut.rs`: golden, native, Icarus, Verilator, the gate-level netlist of
+//! `netlist/` under Icarus), the native cycle-accurate
 //! driver of the Rust-HDL blocks (`native.rs`), Verilator in process
 //! (`verilated.rs`, generic over any top) and the testbench runners of the
 //! emitted Verilog under Icarus and Verilator (`verilog.rs`, generic). For
@@ -13,7 +14,7 @@
 //! Verilated model (`rti_driver.rs`; testbench `tb/rti_tb.v` for Icarus) and
 //! the stimulus planner and scoreboard (`rti_plan.rs`). The board as a DUT:
 //! the host's side of its UART link (`host/`) and the simulated serial line
-//! (`uart_line.rs`).
+//! (`uart_line.rs`). The one VCD reader (`vcd_read.rs`).
 pub mod dut;
 pub mod fpu_cases;
 pub mod fpu_driver;
@@ -23,6 +24,7 @@ pub mod gtkw;
 pub mod microcode_model;
 pub mod host;
 pub mod native;
+pub mod netlist;
 pub mod rti_cases;
 pub mod rti_driver;
 pub mod rti_plan;
@@ -30,4 +32,4 @@ pub mod rti_requests;
 pub mod verilated;
 pub mod uart_line;
 pub mod verilog;
-pub mod wave;
+pub mod vcd_read;

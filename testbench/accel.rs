@@ -424,6 +424,51 @@ fn overlapped_load_edges_all_simulators() {
     verify_on(&cfg, "overlap-resets", &plan, &sample, true);
 }
 
+/// The gate-level netlist (`Backend::Netlist`: the configuration
+/// synthesized onto synth/cells.lib by `synth/asic.ys`, under Icarus)
+/// through the same drivers, monitor and scoreboard, on a small sample
+/// (a gate-level simulation runs a few hundred cycles a second): `fast`
+/// through its overlapped load (an unbroken overlapped stream, then the
+/// stressed protocol with its resets), the default through SPEC §3 (gaps,
+/// noise while busy, resets); every log scored against the golden model
+/// and the cycle model and compared line for line with the native model's;
+/// and requests back to back (`Dut::run`) against the golden model and the
+/// cycle model.
+#[test]
+fn netlist_overlapped_load_and_spec3() {
+    if !present(Backend::Netlist) {
+        return;
+    }
+    let mut rng = StdRng::seed_from_u64(seed(25));
+    let stream = Options { overlap: Some(1.0), ..Options::plain() };
+    let runs = [
+        (config::FAST, vec![("overlap-stream", stream), ("overlap-stress", Options::stress().on(&config::FAST))]),
+        (DEFAULT, vec![("spec3-stress", Options::stress())]),
+    ];
+    for (cfg, protocols) in runs {
+        let txns = rti_cases::random_mix(&mut rng, 6);
+        let expect = |w: &Request| expected_on(&cfg, w);
+        for (name, opt) in protocols {
+            let plan = rti_plan::plan(&txns, &expect, &opt, &mut rng);
+            let set = format!("netlist-{name}-{}", cfg.name);
+            let native = check_on(&cfg, &set, Backend::Native, &plan, None).expect("the native model always runs");
+            check_on(&cfg, &set, Backend::Netlist, &plan, Some((Backend::Native, &native)));
+        }
+        let t = Instant::now();
+        let got = Backend::Netlist
+            .open_with(&DutOptions { config: cfg, ..Default::default() })
+            .and_then(|mut dut| dut.run(&txns))
+            .unwrap_or_else(|e| panic!("netlist {}: {e:#}", cfg.name));
+        assert_eq!(got, raytri_sim::dut::golden_for(&cfg, &txns), "netlist {}: requests back to back", cfg.name);
+        println!(
+            "netlist {}: {} requests back to back agree with the golden and cycle models ({:.1} s)",
+            cfg.name,
+            txns.len(),
+            t.elapsed().as_secs_f64()
+        );
+    }
+}
+
 #[test]
 fn directed_categories_all_simulators() {
     let mut rng = StdRng::seed_from_u64(seed(11));

@@ -1,5 +1,6 @@
 //! The command line of SPEC §5, end to end: `raytri verilog --out DIR`,
-//! `raytri sim --vectors FILE` on every simulator against `raytri golden`,
+//! `raytri sim --vectors FILE` on every simulator (the gate-level netlist
+//! included) against `raytri golden`,
 //! malformed input, and `raytri sim` on its built-in case.
 mod common;
 
@@ -62,7 +63,9 @@ fn sim_prints_what_golden_prints_on_every_simulator() {
             "SPEC §5 output line: {line:?}"
         );
     }
-    for b in Backend::SIMULATORS {
+    // The gate-level netlist runs a few cases of its own (a gate-level
+    // simulation is slow): `sim_on_the_netlist_prints_what_golden_prints`.
+    for b in Backend::SIMULATORS.into_iter().filter(|&b| b != Backend::Netlist) {
         let name = b.name();
         if !present(b) {
             continue;
@@ -72,6 +75,29 @@ fn sim_prints_what_golden_prints_on_every_simulator() {
         assert_eq!(String::from_utf8(o.stdout).unwrap(), want, "raytri sim --simulator {name} vs raytri golden");
         println!("cli: raytri sim --simulator {name}: {} cases, output identical to raytri golden", cases.len());
     }
+}
+
+/// `raytri sim --simulator netlist --config fast`: the synthesized netlist
+/// of `fast` (Yosys `asic.ys` on synth/cells.lib, under Icarus) prints what
+/// `raytri golden --config fast` prints (the golden model, `fast`'s cycle
+/// model), on a few cases.
+#[test]
+fn sim_on_the_netlist_prints_what_golden_prints() {
+    if !present(Backend::Netlist) {
+        return;
+    }
+    let cases = rti_cases::random_mix(&mut StdRng::seed_from_u64(26), 6);
+    let file = tmp("netlist").join("cases.txt");
+    std::fs::write(&file, vector_file(&cases)).unwrap();
+    let run = |args: &[&str]| {
+        let o = raytri().args(args).args(["--config", "fast", "--vectors"]).arg(&file).output().unwrap();
+        assert!(o.status.success(), "{args:?}: {}", String::from_utf8_lossy(&o.stderr));
+        String::from_utf8(o.stdout).unwrap()
+    };
+    let want = run(&["golden"]);
+    assert_eq!(want.lines().count(), cases.len());
+    assert_eq!(run(&["sim", "--simulator", "netlist"]), want, "raytri sim --simulator netlist --config fast vs raytri golden --config fast");
+    println!("cli: raytri sim --simulator netlist --config fast: {} cases, output identical to raytri golden", cases.len());
 }
 
 #[test]

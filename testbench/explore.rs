@@ -1,6 +1,7 @@
 //! `raytri explore`'s own checks, fast (well under a minute): the default
-//! accelerator's gate-level netlist (Yosys, `synth/asic.ys` only) under
-//! Icarus agrees with the golden model on a small sample, and the netlist
+//! accelerator's gate-level netlist (Yosys, `synth/asic.ys` only), on the
+//! netlist back end of the DUT interface (`raytri_sim::netlist`) under
+//! Icarus, agrees with the golden model on a small sample, and the netlist
 //! simulation catches a wrong answer — a planted error in the expected
 //! values, and a stuck flip-flop in the netlist; the toggle counts are
 //! sane; the table's JSON, Markdown and picture are written from one table
@@ -9,41 +10,20 @@ mod common;
 
 use raytri_spec::config;
 use raytri::figures::explore::{self, netlist, picture, Figures, Outcome, Row, Table};
-use raytri_flow::synth;
+use raytri_sim::dut::{self, Backend, Dut};
+use raytri_sim::netlist::{Features, Netlist, Stuck};
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use std::sync::OnceLock;
 
-const TOP: &str = explore::TOP;
-
-/// The default accelerator mapped onto cells.lib by the flow's own
-/// `asic.ys`, once per test binary. `None`: a tool is missing (skipped, or
-/// failed under CI=true).
-fn default_netlist(test: &str) -> Option<&'static str> {
-    if !common::tool_present(test, synth::require_tool("yosys").map(|_| ())) {
+/// The default accelerator's netlist on the netlist back end (synthesized
+/// by the flow's own `asic.ys`, cached under target/). `None`: a tool is
+/// missing (skipped, or failed under CI=true).
+fn default_netlist(test: &str, features: Features) -> Option<Netlist> {
+    if !common::tool_present(test, Backend::Netlist.available()) {
         return None;
     }
-    if !common::tool_present(test, raytri_sim::verilog::require(raytri_sim::verilog::Simulator::Icarus)) {
-        return None;
-    }
-    static NETLIST: OnceLock<String> = OnceLock::new();
-    Some(NETLIST.get_or_init(|| {
-        let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join("explore-netlist");
-        let dir = out.join(TOP);
-        std::fs::create_dir_all(&dir).unwrap();
-        std::fs::write(out.join("cells.lib"), synth::CELLS_LIB).unwrap();
-        let v = explore::emit_verilog(&config::DEFAULT).expect("the default design is built");
-        std::fs::write(dir.join(format!("{TOP}.v")), v).unwrap();
-        let asic = synth::SCRIPTS.iter().find(|(s, _)| *s == "asic").expect("asic.ys").1;
-        std::fs::write(dir.join("asic.ys"), asic.replace("{top}", TOP)).unwrap();
-        let st = Command::new("yosys")
-            .args(["-q", "-l", "asic.log", "-s", "asic.ys"])
-            .current_dir(&dir)
-            .status()
-            .expect("yosys runs");
-        assert!(st.success(), "yosys asic.ys failed (see {})", dir.join("asic.log").display());
-        std::fs::read_to_string(dir.join(format!("{TOP}_cells.v"))).expect("asic.ys wrote the netlist")
-    }))
+    let opt = dut::Options { config: config::DEFAULT, ..Default::default() };
+    Some(Netlist::open(&opt, features).unwrap_or_else(|e| panic!("{e:#}")))
 }
 
 fn workdir(name: &str) -> PathBuf {
@@ -53,32 +33,33 @@ fn workdir(name: &str) -> PathBuf {
 #[test]
 fn the_netlist_agrees_and_a_wrong_answer_or_a_stuck_net_is_caught() {
     let test = "the_netlist_agrees_and_a_wrong_answer_or_a_stuck_net_is_caught";
-    let Some(nl) = default_netlist(test) else { return };
+    let Some(mut good) = default_netlist(test, Features { toggles: true, ..Default::default() }) else { return };
     // One request of every exit (golden model decides the exit).
     let reqs = explore::sample(1, 10).unwrap();
     assert_eq!(reqs.len(), 5);
     let lat = explore::latency_table(&config::DEFAULT).unwrap();
     let exp = explore::expected(&reqs, &lat);
-    let run = netlist::run(nl, &reqs, &workdir("good"), None, false).unwrap_or_else(|e| panic!("{e:#}"));
-    let m = netlist::mismatches(&exp, &run.responses, &reqs);
+    let responses = good.run(&reqs).unwrap_or_else(|e| panic!("{e:#}"));
+    let t = good.toggles().expect("toggles counted").clone();
+    let m = netlist::mismatches(&exp, &responses, &reqs);
     assert!(m.is_empty(), "the default netlist disagrees with the golden/cycle model:\n{}", m.join("\n"));
     println!(
         "netlist: {} requests agree bit for bit; {} nets, {} cycles, toggles per transaction {:?}",
         reqs.len(),
-        run.nets,
-        run.cycles,
-        run.toggles
+        t.nets,
+        t.cycles(),
+        t.per_transaction
     );
     // Toggles: every transaction switches nets (its 15 words at least), the
     // whole transaction cycles are accounted for, and a hit (the longest
     // exit) switches more than the earliest exit.
-    assert_eq!(run.toggles.len(), reqs.len());
-    assert!(run.nets > 5_000, "only {} nets counted", run.nets);
-    assert!(run.toggles.iter().all(|&t| t > 15), "{:?}", run.toggles);
+    assert_eq!(t.per_transaction.len(), reqs.len());
+    assert!(t.nets > 5_000, "only {} nets counted", t.nets);
+    assert!(t.per_transaction.iter().all(|&x| x > 15), "{:?}", t.per_transaction);
     let load = raytri_golden::cycle::LOAD_CYCLES as u64;
     let span: u64 = 1 + exp.iter().map(|r| load + r.latency as u64).sum::<u64>();
-    assert!(run.cycles >= span, "the VCD covers {} cycles, the run takes {span}", run.cycles);
-    let (parallel, hit) = (run.toggles[0], run.toggles[4]);
+    assert!(t.cycles() >= span, "the VCD covers {} cycles, the run takes {span}", t.cycles());
+    let (parallel, hit) = (t.per_transaction[0], t.per_transaction[4]);
     assert!(hit > parallel, "hit {hit} toggles, parallel {parallel}");
 
     // A planted error in each field of the expected answers is caught, and only there.
@@ -89,16 +70,20 @@ fn the_netlist_agrees_and_a_wrong_answer_or_a_stuck_net_is_caught() {
             "collision" => wrong[k].collision = !wrong[k].collision,
             _ => wrong[k].latency += 1,
         }
-        let m = netlist::mismatches(&wrong, &run.responses, &reqs);
+        let m = netlist::mismatches(&wrong, &responses, &reqs);
         assert_eq!(m.len(), 1, "a planted {field} error: {m:?}");
         assert!(m[0].starts_with(&format!("request {} ", k + 1)), "{}", m[0]);
     }
 
     // A stuck-at-1 flip-flop in the netlist: bit 23 of the FPU's result register.
-    let inst = dff_driving(nl, "\\fpu.result.q [23]").expect("the netlist has the FPU's result register");
-    let stuck = netlist::Stuck { path: format!("{inst}.Q"), value: true };
-    let bad = netlist::run(nl, &reqs, &workdir("stuck"), Some(&stuck), false).unwrap_or_else(|e| panic!("{e:#}"));
-    let m = netlist::mismatches(&exp, &bad.responses, &reqs);
+    let nl = std::fs::read_to_string(good.path()).unwrap();
+    let inst = dff_driving(&nl, "\\fpu.result.q [23]").expect("the netlist has the FPU's result register");
+    let stuck = Stuck { path: format!("{inst}.Q"), value: true };
+    let planted = Features { stuck: Some(stuck.clone()), netlist: Some(good.path().to_path_buf()), ..Default::default() };
+    let bad = Netlist::open(&dut::Options { config: config::DEFAULT, ..Default::default() }, planted)
+        .and_then(|mut d| d.run(&reqs))
+        .unwrap_or_else(|e| panic!("{e:#}"));
+    let m = netlist::mismatches(&exp, &bad, &reqs);
     assert!(!m.is_empty(), "a stuck FPU result bit went unnoticed");
     println!("stuck {}: {} of {} requests caught: {}", stuck.path, m.len(), reqs.len(), m[0]);
 }

@@ -5,6 +5,7 @@
 mod common;
 
 use raytri_flow::formal::{self, Design, Group, Options, Outcome, Report};
+use raytri_sim::vcd_read;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -77,40 +78,12 @@ fn hold_done_two_cycles(v: &str) -> String {
     format!("{} done$d = 1'b1; // planted bug{}", &v[..at], &v[at..])
 }
 
-/// Values of the 1-bit VCD variable `name` at each rising edge of `clk`.
+/// Values of the 1-bit VCD variable `name` at each rising edge of `clk`
+/// (dotted paths; read by the project's VCD reader, `raytri_sim::vcd_read`):
+/// the value after that time step's changes.
 fn sample_at_rising_edges(vcd: &str, clk: &str, name: &str) -> Vec<bool> {
-    let id_of = |n: &str| -> String {
-        vcd.lines()
-            .find_map(|l| {
-                let f: Vec<&str> = l.split_whitespace().collect();
-                (f.len() >= 6 && f[0] == "$var" && f[4] == n).then(|| f[3].to_string())
-            })
-            .unwrap_or_else(|| panic!("no {n} in the VCD"))
-    };
-    let (c, s) = (id_of(clk), id_of(name));
-    let (mut clk_v, mut sig_v, mut out) = (false, false, vec![]);
-    for l in vcd.lines().skip_while(|l| !l.starts_with("$enddefinitions")) {
-        // `0id`, `1id`, or (as Yosys' sim writes them) `b0 id`, `b1 id`.
-        let (v, id) = match l.chars().next() {
-            Some('0') => (false, &l[1..]),
-            Some('1') => (true, &l[1..]),
-            Some('b') => match l[1..].split_once(' ') {
-                Some((bits, id)) => (bits.ends_with('1'), id.trim()),
-                None => continue,
-            },
-            _ => continue,
-        };
-        if id == s {
-            sig_v = v;
-        }
-        if id == c {
-            if v && !clk_v {
-                out.push(sig_v);
-            }
-            clk_v = v;
-        }
-    }
-    out
+    let (tr, _) = vcd_read::traces(vcd.as_bytes(), &[clk, name]).unwrap_or_else(|e| panic!("{e:#}"));
+    tr[0].rising_edges().into_iter().map(|t| tr[1].at(t).is_some_and(|v| v.label() == "1")).collect()
 }
 
 #[test]
@@ -138,7 +111,7 @@ fn planted_bug_caught_with_a_trace() {
     let vcd = x.vcd.as_ref().expect("a VCD of the counterexample");
     println!("counterexample: {} (gtkwave {})", vcd.display(), x.gtkw.as_ref().unwrap().display());
     let text = std::fs::read_to_string(vcd).unwrap();
-    let done = sample_at_rising_edges(&text, "dut.clk", "dut.done_o");
+    let done = sample_at_rising_edges(&text, "formal_port.dut.clk", "formal_port.dut.done_o");
     assert!(done.windows(2).any(|w| w[0] && w[1]), "done_o never high twice in a row in {}: {done:?}", vcd.display());
     let gtkw = std::fs::read_to_string(x.gtkw.as_ref().unwrap()).unwrap();
     let name = vcd.file_name().unwrap().to_str().unwrap();

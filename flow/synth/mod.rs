@@ -185,18 +185,8 @@ pub fn run_designs(
     progress: &Progress,
 ) -> Result<Report> {
     let out = &opts.out;
-    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
-    std::fs::write(out.join("cells.lib"), CELLS_LIB)?;
-    std::fs::write(out.join("cells.v"), CELLS_V)?;
+    write_inputs(out, designs)?;
     let areas = liberty_areas(CELLS_LIB);
-    for (name, text) in designs {
-        let dir = out.join(name);
-        std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
-        std::fs::write(dir.join(format!("{name}.v")), text)?;
-        for (step, script) in SCRIPTS {
-            std::fs::write(dir.join(format!("{step}.ys")), script.replace("{top}", name))?;
-        }
-    }
     progress.line(&format!(
         "{} design(s): {}; {} Yosys steps, {} nextpnr runs, {} at a time; outputs in {}",
         designs.len(),
@@ -253,6 +243,45 @@ pub fn run_designs(
         serde_json::to_string_pretty(&report.to_json())? + "\n",
     )?;
     Ok(report)
+}
+
+/// Writes what the flow reads into `out`: the cell library and its models,
+/// and for each design (top module name, Verilog text) `out/<design>/`
+/// with its Verilog and the scripts.
+fn write_inputs(out: &Path, designs: &[(String, String)]) -> Result<()> {
+    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+    std::fs::write(out.join("cells.lib"), CELLS_LIB)?;
+    std::fs::write(out.join("cells.v"), CELLS_V)?;
+    for (name, text) in designs {
+        let dir = out.join(name);
+        std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
+        std::fs::write(dir.join(format!("{name}.v")), text)?;
+        for (step, script) in SCRIPTS {
+            std::fs::write(dir.join(format!("{step}.ys")), script.replace("{top}", name))?;
+        }
+    }
+    Ok(())
+}
+
+/// Where the `asic` step leaves the flat gate-level netlist of design `top`
+/// in the flow's directory `out`: `out/<top>/<top>_cells.v` (`write_verilog
+/// -noattr`), a netlist of the cells of `cells.lib`, modelled by [`CELLS_V`].
+pub fn netlist_path(out: &Path, top: &str) -> PathBuf {
+    out.join(top).join(format!("{top}_cells.v"))
+}
+
+/// The `asic` step alone on `verilog` (top module `top`) in `out`: the flat
+/// gate-level netlist on `cells.lib` ([`netlist_path`]), without the other
+/// steps and nextpnr (what a gate-level simulation needs). Returns its path.
+pub fn asic_netlist(out: &Path, top: &str, verilog: &str) -> Result<PathBuf> {
+    require_tool("yosys")?;
+    write_inputs(out, &[(top.to_string(), verilog.to_string())])?;
+    yosys_step(out, top, "asic", &Progress::new(true))?;
+    let path = netlist_path(out, top);
+    if !path.is_file() {
+        bail!("yosys asic.ys wrote no {} (see {})", path.display(), out.join(top).join("asic.log").display());
+    }
+    Ok(path)
 }
 
 /// Runs `f` on every job, `n` at a time (a rayon pool of `n` threads);

@@ -26,7 +26,7 @@ pub struct Args {
     /// Vector file to run (`-` reads standard input)
     #[arg(long, value_name = "FILE")]
     pub vectors: Option<PathBuf>,
-    /// Write a VCD of every signal (native simulator, Verilator) or of the testbench (Icarus)
+    /// Write a VCD of every signal (native simulator, Verilator) or of the testbench (Icarus; the netlist: every net)
     #[arg(long, value_name = "OUT.vcd")]
     pub vcd: Option<PathBuf>,
     /// Which simulation runs the accelerator
@@ -59,10 +59,15 @@ pub fn run_on(backend: Backend, cfg: &Config, cases: &[Request], vcd: Option<&Pa
             "building ray_triangle_intersection.v (configuration {}) for {backend} (cached under target/sim-cache/)…",
             cfg.name
         );
+    } else if backend == Backend::Netlist {
+        eprintln!(
+            "synthesizing ray_triangle_intersection.v (configuration {}) onto synth/cells.lib and building its testbench (cached under target/sim-cache/)…",
+            cfg.name
+        );
     }
     let vcd = vcd.map(|p| std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf()));
     let mut dut = backend.open_with(&Options { vcd: vcd.clone(), cold: false, config: *cfg })?;
-    if vcd.is_some() || cases.len() <= 400 || backend == Backend::Icarus {
+    if vcd.is_some() || cases.len() <= 400 || matches!(backend, Backend::Icarus | Backend::Netlist) {
         return dut.run(cases);
     }
     let bar = indicatif::ProgressBar::new(cases.len() as u64);
@@ -146,7 +151,7 @@ fn run_default(a: &Args) -> Result<()> {
     println!("VCD: {} (open with `gtkwave {}`: ports, FSM, pc, FPU handshake)", vcd.display(), save.display());
     if a.simulator == Backend::Native {
         let svg = vcd.with_extension("svg");
-        for p in raytri_sim::wave::transaction_svg(&vcd, &svg, r.latency)? {
+        for p in raytri::figures::wave::transaction_svg(&vcd, &svg, r.latency)? {
             println!("waveform: {}", p.display());
         }
     }

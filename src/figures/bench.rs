@@ -177,8 +177,10 @@ pub enum Build {
     Cached(Duration),
 }
 
-/// The back ends the command line knows, in the table's order.
-pub const ENGINES: [Backend; 4] = Backend::ALL;
+/// The back ends the table times, in its order: every back end but the
+/// gate-level netlist (its synthesis and gate-level simulation are
+/// `raytri explore`'s, not a speed to compare).
+pub const ENGINES: [Backend; 4] = [Backend::Golden, Backend::Native, Backend::Icarus, Backend::Verilator];
 
 /// The engine called `name` (a [`Backend`] name); `cold` builds Icarus and
 /// Verilator into a fresh cache entry (removed afterwards).

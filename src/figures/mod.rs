@@ -11,6 +11,8 @@
 //! - [`explore`] — `raytri explore`: the design-space table of the
 //!   configurations (area, Fmax, latency, throughput, netlist simulation,
 //!   toggles, FoM) and its picture;
+//! - [`wave`] — the waveform pictures of a transaction (`raytri sim`
+//!   without vectors), SVGs drawn from a VCD of the native simulation;
 //! - [`machine`] — what a report says about where it was made: date,
 //!   machine, tool versions, commit.
 //!
@@ -20,6 +22,7 @@ pub mod bench;
 pub mod explore;
 pub mod machine;
 pub mod throughput;
+pub mod wave;
 
 /// 1234567 → "1.23 M": a rate with an SI prefix and three significant digits.
 pub fn si(x: f64) -> String {

@@ -679,14 +679,11 @@ fn measure(
     let fmax = med.fmax_mhz;
 
     // The netlist.
-    let nl_path = sopts.out.join(TOP).join(format!("{TOP}_cells.v"));
+    let nl_path = synth::netlist_path(&sopts.out, TOP);
     let label = format!("{}/netlist-sim", cfg.name);
     progress.start(&label);
-    let nl = (|| -> Result<(netlist::Run, String)> {
-        let text = std::fs::read_to_string(&nl_path).with_context(|| format!("cannot read {}", nl_path.display()))?;
-        Ok((netlist::run(&text, reqs, &dir.join("netlist"), None, opts.keep_vcd)?, text))
-    })();
-    let (run, _) = match nl {
+    let keep_vcd = opts.keep_vcd.then(|| dir.join("netlist").join("nets.vcd"));
+    let run = match netlist::run(cfg, &nl_path, reqs, keep_vcd) {
         Ok(x) => x,
         Err(e) => {
             progress.done(&label, "FAILED");

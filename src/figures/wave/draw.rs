@@ -1,0 +1,177 @@
+//! One signal's row of a waveform picture: a 1-bit signal as a digital
+//! waveform ([`draw_digital`]), anything wider as a bus of hexagons
+//! ([`draw_bus`]).
+use super::svg::*;
+use anyhow::Result;
+use raytri_sim::vcd_read::{Trace, Value, Waves};
+use std::fmt::Write as _;
+
+pub(super) fn draw_digital(
+    w: &mut String,
+    waves: &Waves,
+    tr: &Trace,
+    segs: &[Seg],
+    x: &dyn Fn(u64) -> f64,
+    (y_top, y_mid, y_bot): (f64, f64, f64),
+    is_clock: bool,
+) -> Result<()> {
+    let ink = if is_clock { CLOCK_INK } else { DIGITAL };
+    let level = |v: Option<&Value>| match v {
+        Some(Value::Bits(b)) if b[0] == vcd::Value::V1 => Some(y_top),
+        Some(Value::Bits(b)) if b[0] == vcd::Value::V0 => Some(y_bot),
+        _ => None,
+    };
+    // Fills under high stretches (not for the clock: too busy), unknowns.
+    for seg in segs {
+        let (x0, x1) = (x(seg.t0), x(seg.t1));
+        match seg.value {
+            Some(v) if level(Some(v)) == Some(y_top) && !is_clock => {
+                writeln!(
+                    w,
+                    r#"<rect x="{}" y="{}" width="{}" height="{WAVE_H}" fill="{DIGITAL_FILL}"/>"#,
+                    f(x0),
+                    f(y_top),
+                    f(x1 - x0)
+                )?;
+            }
+            Some(v) if v.all_z() => {
+                writeln!(
+                    w,
+                    r#"<g>{0}<line x1="{1}" y1="{2}" x2="{3}" y2="{2}" stroke="{HIGHZ}" stroke-width="1.5"/></g>"#,
+                    title(waves, tr, seg),
+                    f(x0),
+                    f(y_mid),
+                    f(x1)
+                )?;
+            }
+            Some(v) if level(Some(v)).is_some() => {}
+            _ => {
+                writeln!(
+                    w,
+                    r#"<g>{}<rect x="{}" y="{}" width="{}" height="{WAVE_H}" fill="{UNKNOWN_FILL}" stroke="{UNKNOWN}" stroke-width="1"/></g>"#,
+                    title(waves, tr, seg),
+                    f(x0),
+                    f(y_top),
+                    f(x1 - x0)
+                )?;
+            }
+        }
+    }
+    // The 0/1 line: one path, vertical edges where the level changes.
+    let mut d = String::new();
+    let mut prev: Option<f64> = None;
+    for seg in segs {
+        let (x0, x1) = (x(seg.t0), x(seg.t1));
+        match level(seg.value) {
+            Some(y) => {
+                match prev {
+                    Some(py) => write!(d, " L{},{} L{},{}", f(x0), f(py), f(x0), f(y))?,
+                    None => write!(d, " M{},{}", f(x0), f(y))?,
+                }
+                write!(d, " L{},{}", f(x1), f(y))?;
+                prev = Some(y);
+            }
+            None => prev = None,
+        }
+    }
+    if !d.is_empty() {
+        writeln!(
+            w,
+            r#"<path d="{}" fill="none" stroke="{ink}" stroke-width="1.5" stroke-linejoin="miter"/>"#,
+            d.trim_start()
+        )?;
+    }
+    Ok(())
+}
+
+pub(super) fn draw_bus(
+    w: &mut String,
+    waves: &Waves,
+    tr: &Trace,
+    segs: &[Seg],
+    x: &dyn Fn(u64) -> f64,
+    (y_top, y_mid, y_bot): (f64, f64, f64),
+) -> Result<()> {
+    for seg in segs {
+        let (x0, x1) = (x(seg.t0), x(seg.t1));
+        let s = SLANT.min((x1 - x0) / 2.0);
+        let (sl, sr) = (
+            if seg.open_left { 0.0 } else { s },
+            if seg.open_right { 0.0 } else { s },
+        );
+        let (ink, fill) = match seg.value {
+            None => (UNKNOWN, UNKNOWN_FILL),
+            Some(v) if v.has_unknown() => (UNKNOWN, UNKNOWN_FILL),
+            Some(v) if v.all_z() => (HIGHZ, "none"),
+            Some(Value::Text(_)) => (ENUM, ENUM_FILL),
+            Some(_) => (BUS, BUS_FILL),
+        };
+        // Hexagon points, clockwise from the left; an open end is square.
+        let pts = [
+            (x0, if seg.open_left { y_top } else { y_mid }),
+            (x0 + sl, y_top),
+            (x1 - sr, y_top),
+            (x1, if seg.open_right { y_top } else { y_mid }),
+            (x1, if seg.open_right { y_bot } else { y_mid }),
+            (x1 - sr, y_bot),
+            (x0 + sl, y_bot),
+            (x0, if seg.open_left { y_bot } else { y_mid }),
+        ];
+        let points: Vec<String> = pts
+            .iter()
+            .map(|(a, b)| format!("{},{}", f(*a), f(*b)))
+            .collect();
+        write!(w, "<g>{}", title(waves, tr, seg))?;
+        write!(
+            w,
+            r#"<polygon points="{}" fill="{fill}" stroke="none"/>"#,
+            points.join(" ")
+        )?;
+        // Outline without the window edges.
+        let mut d = format!(
+            "M{},{} L{},{} L{},{}",
+            f(pts[0].0),
+            f(pts[0].1),
+            f(pts[1].0),
+            f(pts[1].1),
+            f(pts[2].0),
+            f(pts[2].1)
+        );
+        write!(d, " L{},{}", f(pts[3].0), f(pts[3].1))?;
+        if seg.open_right {
+            write!(d, " M{},{}", f(pts[4].0), f(pts[4].1))?;
+        }
+        write!(
+            d,
+            " L{},{} L{},{} L{},{}",
+            f(pts[5].0),
+            f(pts[5].1),
+            f(pts[6].0),
+            f(pts[6].1),
+            f(pts[7].0),
+            f(pts[7].1)
+        )?;
+        if !seg.open_left {
+            write!(d, " L{},{}", f(pts[0].0), f(pts[0].1))?;
+        }
+        write!(
+            w,
+            r#"<path d="{d}" fill="none" stroke="{ink}" stroke-width="1.2" stroke-linejoin="round"/>"#
+        )?;
+        if let Some(v) = seg.value {
+            let room = (x1 - x0) - sl - sr - 2.0;
+            if let Some(label) = fit(&v.label(), room) {
+                write!(
+                    w,
+                    r#"<text x="{}" y="{}" font-family="{MONO}" font-size="{VALUE_FONT}" fill="{INK}" text-anchor="middle">{}</text>"#,
+                    f((x0 + x1) / 2.0),
+                    f(y_mid + VALUE_FONT * 0.36),
+                    esc(&label)
+                )?;
+            }
+        }
+        writeln!(w, "</g>")?;
+    }
+    Ok(())
+}
+
