@@ -8,7 +8,6 @@
 //! dump file is named relative to the save file, so the pair can be moved
 //! together.
 use anyhow::{bail, Context, Result};
-use std::io::BufRead;
 use std::path::{Path, PathBuf};
 
 /// The groups of the view: (heading, signals relative to the accelerator's
@@ -37,30 +36,18 @@ impl Var {
     }
 }
 
-/// The variables of a VCD's header.
+/// The variables of a VCD's header (read by `vcd_read.rs`).
 pub fn read_header(vcd: &Path) -> Result<Vec<Var>> {
-    let f = std::fs::File::open(vcd).with_context(|| format!("cannot open {}", vcd.display()))?;
-    let mut scope = Vec::new();
-    let mut vars = Vec::new();
-    for line in std::io::BufReader::new(f).lines() {
-        let line = line?;
-        let t: Vec<&str> = line.split_whitespace().collect();
-        match t.as_slice() {
-            ["$scope", _, name, "$end"] => scope.push(name.to_string()),
-            ["$upscope", "$end"] => {
-                scope.pop();
-            }
-            ["$var", _, w, _, name, rest @ ..] => vars.push(Var {
-                scope: scope.clone(),
-                name: name.to_string(),
-                width: w.parse().with_context(|| format!("{}: bad $var line {line:?}", vcd.display()))?,
-                range: rest.first().filter(|r| r.starts_with('[')).map(|r| r.to_string()),
-            }),
-            ["$enddefinitions", ..] => break,
-            _ => {}
-        }
-    }
-    Ok(vars)
+    let r = super::vcd_read::Reader::open(vcd)?;
+    Ok(r.vars()
+        .into_iter()
+        .map(|(scope, v)| Var {
+            scope: scope.iter().map(|s| s.to_string()).collect(),
+            name: v.reference.clone(),
+            width: v.size,
+            range: v.index.map(|i| i.to_string()),
+        })
+        .collect())
 }
 
 /// The save file's path for `vcd`: the same name, `.gtkw`.

@@ -170,11 +170,6 @@ impl Waves {
         Waves::read(std::io::BufReader::new(file), names).with_context(|| format!("cannot read VCD {}", path.display()))
     }
 
-    /// The trace of signal `name` (as asked for).
-    pub fn trace(&self, name: &str) -> Option<&Trace> {
-        self.traces.iter().find(|t| t.name == name)
-    }
-
     /// The end of the data in picoseconds.
     pub fn end_ps(&self) -> u64 {
         (self.end as f64 * self.ps_per_unit).round() as u64
@@ -286,6 +281,25 @@ impl<R: Read> Reader<R> {
             .ok_or_else(|| anyhow!("signal `{name}` is not in the VCD (top scopes: {})", top_scopes(&self.header)))
     }
 
+    /// Every variable with the path of its scopes, in header order.
+    pub fn vars(&self) -> Vec<(Vec<&str>, &vcd::Var)> {
+        fn walk<'h>(items: &'h [vcd::ScopeItem], scope: &mut Vec<&'h str>, out: &mut Vec<(Vec<&'h str>, &'h vcd::Var)>) {
+            for it in items {
+                match it {
+                    vcd::ScopeItem::Scope(s) => {
+                        scope.push(&s.identifier);
+                        walk(&s.children, scope, out);
+                        scope.pop();
+                    }
+                    vcd::ScopeItem::Var(v) => out.push((scope.clone(), v)),
+                }
+            }
+        }
+        let mut out = vec![];
+        walk(&self.header.items, &mut vec![], &mut out);
+        out
+    }
+
     /// Every scope at dotted path `path` (Icarus writes a scope once per
     /// `$dumpvars` that reaches it: the same path can be there several times).
     pub fn scopes(&self, path: &str) -> Vec<&vcd::Scope> {
@@ -395,6 +409,8 @@ mod tests {
         assert_eq!(at, ["1", "1", "0"]);
         let r = Reader::new(YOSYS_LIKE.as_bytes()).unwrap();
         assert_eq!(r.scopes("tb").len(), 2);
+        let vars: Vec<String> = r.vars().iter().map(|(s, v)| format!("{}.{}", s.join("."), v.reference)).collect();
+        assert_eq!(vars, ["top.dut.clk", "top.dut.done_o", "tb.a", "tb.b"]);
         assert!(r.var("top.dut.nope").unwrap_err().to_string().contains("`top.dut.nope`"));
         let mut times = vec![];
         let end = r.for_each(|c| if let Change::Time(t) = c { times.push(t) }).unwrap();

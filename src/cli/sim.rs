@@ -110,10 +110,21 @@ pub fn run(a: Args) -> Result<()> {
         }
     }
     if let Some(v) = &a.vcd {
-        let save = raytri_sim::gtkw::write_for(v)?;
-        eprintln!("VCD written to {} (open with `gtkwave {}`)", v.display(), save.display());
+        match save_file(a.simulator, v)? {
+            Some(save) => eprintln!("VCD written to {} (open with `gtkwave {}`)", v.display(), save.display()),
+            None => eprintln!("VCD written to {} (every net of the netlist)", v.display()),
+        }
     }
     Ok(())
+}
+
+/// The GTKWave save file beside `vcd` (`raytri_sim::gtkw`), or `None` for
+/// the netlist: Yosys flattened the FSM and the FPU it shows into nets.
+fn save_file(backend: Backend, vcd: &Path) -> Result<Option<PathBuf>> {
+    if backend == Backend::Netlist {
+        return Ok(None);
+    }
+    raytri_sim::gtkw::write_for(vcd).map(Some)
 }
 
 fn run_default(a: &Args) -> Result<()> {
@@ -147,8 +158,10 @@ fn run_default(a: &Args) -> Result<()> {
         model_latency,
         if agree { "agree" } else { "DISAGREE" }
     );
-    let save = raytri_sim::gtkw::write_for(&vcd)?;
-    println!("VCD: {} (open with `gtkwave {}`: ports, FSM, pc, FPU handshake)", vcd.display(), save.display());
+    match save_file(a.simulator, &vcd)? {
+        Some(save) => println!("VCD: {} (open with `gtkwave {}`: ports, FSM, pc, FPU handshake)", vcd.display(), save.display()),
+        None => println!("VCD: {} (every net of the netlist)", vcd.display()),
+    }
     if a.simulator == Backend::Native {
         let svg = vcd.with_extension("svg");
         for p in raytri::figures::wave::transaction_svg(&vcd, &svg, r.latency)? {

@@ -117,10 +117,8 @@ pub(super) fn draw_bus(
             (x0 + sl, y_bot),
             (x0, if seg.open_left { y_bot } else { y_mid }),
         ];
-        let points: Vec<String> = pts
-            .iter()
-            .map(|(a, b)| format!("{},{}", f(*a), f(*b)))
-            .collect();
+        let pt = |i: usize| format!("{},{}", f(pts[i].0), f(pts[i].1));
+        let points: Vec<String> = (0..pts.len()).map(pt).collect();
         write!(w, "<g>{}", title(waves, tr, seg))?;
         write!(
             w,
@@ -128,31 +126,13 @@ pub(super) fn draw_bus(
             points.join(" ")
         )?;
         // Outline without the window edges.
-        let mut d = format!(
-            "M{},{} L{},{} L{},{}",
-            f(pts[0].0),
-            f(pts[0].1),
-            f(pts[1].0),
-            f(pts[1].1),
-            f(pts[2].0),
-            f(pts[2].1)
-        );
-        write!(d, " L{},{}", f(pts[3].0), f(pts[3].1))?;
+        let mut d = format!("M{} L{} L{} L{}", pt(0), pt(1), pt(2), pt(3));
         if seg.open_right {
-            write!(d, " M{},{}", f(pts[4].0), f(pts[4].1))?;
+            write!(d, " M{}", pt(4))?;
         }
-        write!(
-            d,
-            " L{},{} L{},{} L{},{}",
-            f(pts[5].0),
-            f(pts[5].1),
-            f(pts[6].0),
-            f(pts[6].1),
-            f(pts[7].0),
-            f(pts[7].1)
-        )?;
+        write!(d, " L{} L{} L{}", pt(5), pt(6), pt(7))?;
         if !seg.open_left {
-            write!(d, " L{},{}", f(pts[0].0), f(pts[0].1))?;
+            write!(d, " L{}", pt(0))?;
         }
         write!(
             w,
