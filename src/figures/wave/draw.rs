@@ -6,6 +6,8 @@ use anyhow::Result;
 use raytri_sim::vcd_read::{Trace, Value, Waves};
 use std::fmt::Write as _;
 
+/// A 1-bit signal's row: fills under high stretches (not for the clock),
+/// x as a red box, z as an amber mid line, and the 0/1 line as one path.
 pub(super) fn draw_digital(
     w: &mut String,
     waves: &Waves,
@@ -84,6 +86,8 @@ pub(super) fn draw_digital(
     Ok(())
 }
 
+/// A bus row: a hexagon per value (square where the window cuts it), its
+/// label fitted inside, its full value in the `<title>`.
 pub(super) fn draw_bus(
     w: &mut String,
     waves: &Waves,
