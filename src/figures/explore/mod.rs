@@ -44,8 +44,9 @@ use std::path::{Path, PathBuf};
 use super::throughput::{self, ExitMix};
 use super::{si, thousands};
 
-/// The synthesized design's top module (SPEC §3).
-pub const TOP: &str = "ray_triangle_intersection";
+/// The synthesized design's top module (SPEC §3), the one the netlist back
+/// end simulates.
+pub const TOP: &str = raytri_sim::netlist::TOP;
 
 // ---------------------------------------------------------------------------
 // The two hooks the generator's other parts fill in
