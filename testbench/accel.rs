@@ -449,7 +449,7 @@ fn netlist_overlapped_load_and_spec3() {
         }
         let t = Instant::now();
         let got = Backend::Netlist
-            .open_with(&DutOptions { config: cfg, ..Default::default() })
+            .open_with(&DutOptions { config: cfg.clone(), ..Default::default() })
             .and_then(|mut dut| dut.run(&txns))
             .unwrap_or_else(|e| panic!("netlist {}: {e:#}", cfg.name));
         assert_eq!(got, raytri_sim::dut::golden_for(&cfg, &txns), "netlist {}: requests back to back", cfg.name);

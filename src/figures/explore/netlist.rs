@@ -32,7 +32,7 @@ pub struct Run {
 /// every net is kept there.
 pub fn run(cfg: &Config, netlist: &Path, reqs: &[Request], keep_vcd: Option<PathBuf>) -> Result<Run> {
     let t0 = std::time::Instant::now();
-    let opt = dut::Options { vcd: keep_vcd, cold: false, config: *cfg };
+    let opt = dut::Options { vcd: keep_vcd, cold: false, config: cfg.clone() };
     let features = Features { toggles: true, stuck: None, netlist: Some(netlist.to_path_buf()) };
     let mut dut = Netlist::open(&opt, features).context("building the netlist bench")?;
     let responses = dut.run(reqs)?;
