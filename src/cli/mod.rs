@@ -66,8 +66,14 @@ impl PnrArg {
 #[derive(clap::Args, Clone, Debug)]
 pub struct ConfigArg {
     /// The generator's configuration: a preset (default, small, fast, thesis) or a configuration file FILE.toml (`raytri config` writes one; `raytri info --config NAME|FILE` describes it)
-    #[arg(long = "config", value_name = "NAME|FILE", default_value = "default", value_parser = raytri_spec::config::resolve)]
+    #[arg(long = "config", value_name = "NAME|FILE", default_value = "default", value_parser = parse_config)]
     pub config: raytri_spec::config::Config,
+}
+
+/// [`raytri_spec::config::resolve`], its error with every cause (clap
+/// prints only the outermost otherwise).
+fn parse_config(arg: &str) -> Result<raytri_spec::config::Config, String> {
+    raytri_spec::config::resolve(arg).map_err(|e| format!("{e:#}"))
 }
 
 impl ConfigArg {
