@@ -1,0 +1,256 @@
+//! What is proved: the design as the properties see it ([`Design`], its
+//! exits), the harness tops, and the catalogue of properties and covers
+//! ([`properties`]) with their statements for the report.
+use raytri_golden::cycle;
+use raytri_golden::model::Exit;
+use anyhow::{anyhow, Result};
+
+/// One exit of the algorithm, as the properties and covers see it.
+#[derive(Clone, Debug)]
+pub struct ExitSpec {
+    /// Short name (`parallel`, `u`, `v`, `t`, `hit`), used in cover names.
+    pub name: &'static str,
+    /// SPEC §2's condition.
+    pub what: &'static str,
+    /// Cycles from the start strobe to `done_o` (the golden cycle model).
+    pub latency: u32,
+    /// The hit (`collision_o = 1`); every other exit is a miss.
+    pub hit: bool,
+}
+
+/// Everything the harness needs to know about one design. The default
+/// design's comes from the code that defines it; a generator configuration
+/// (`--config`, later) builds another.
+#[derive(Clone, Debug)]
+pub struct Design {
+    /// Configuration name, for the report.
+    pub name: String,
+    /// The accelerator's self-contained Verilog (as `raytri verilog` writes it).
+    pub verilog: String,
+    /// Its top module.
+    pub top: String,
+    /// Exit latencies, from the golden cycle model (`golden/cycle.rs`).
+    pub exits: Vec<ExitSpec>,
+    /// Microcode steps (`pc` runs 1‥steps−1 in `Run`), from the schedule.
+    pub steps: usize,
+    /// Per step: does it use an FPU result (write it, test it, forward it)?
+    pub consumes: Vec<bool>,
+    /// FPU latency per `op_i` code, and the division interval (`rtl/fpu`).
+    pub fpu_latency: [u32; 8],
+    pub div_interval: u32,
+    /// Words per transaction (SPEC §3).
+    pub words: u32,
+}
+
+impl Design {
+    /// The default design: its Verilog, the schedule it runs, the cycle model.
+    pub fn default_design() -> Design {
+        use raytri_rtl::accel::schedule::Operand;
+        let (s, _) = raytri_rtl::accel::default_schedule();
+        let consumes = s
+            .steps
+            .iter()
+            .map(|st| {
+                st.write.is_some()
+                    || st.check.is_some()
+                    || st.issue.as_ref().is_some_and(|i| i.a == Operand::Forward || i.b == Operand::Forward)
+            })
+            .collect();
+        let exits = [
+            (Exit::Parallel, "parallel", "a in (-eps, eps)"),
+            (Exit::U, "u", "u < 0 or u > 1"),
+            (Exit::V, "v", "v < 0 or u + v > 1"),
+            (Exit::T, "t", "t > eps false"),
+            (Exit::Hit, "hit", "hit"),
+        ]
+        .into_iter()
+        .map(|(e, name, what)| ExitSpec { name, what, latency: cycle::latency(&raytri_spec::config::DEFAULT, e), hit: e == Exit::Hit })
+        .collect();
+        Design {
+            name: "default".into(),
+            verilog: raytri_rtl::emit::accelerator_verilog(),
+            top: "ray_triangle_intersection".into(),
+            exits,
+            steps: s.steps.len(),
+            consumes,
+            fpu_latency: raytri_spec::config::DEFAULT.fpu.latencies(),
+            div_interval: raytri_spec::config::DEFAULT.fpu.div_interval(),
+            words: cycle::LOAD_CYCLES - 1,
+        }
+    }
+}
+
+/// Which properties to run.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Group {
+    /// At the ports (SPEC §3), FPU abstracted.
+    Port,
+    /// Inside the accelerator, FPU abstracted.
+    Inside,
+    /// The real FPU's handshake and reset.
+    Fpu,
+    /// The covers.
+    Cover,
+}
+
+impl Group {
+    pub const ALL: [Group; 4] = [Group::Port, Group::Inside, Group::Fpu, Group::Cover];
+    pub fn name(self) -> &'static str {
+        match self {
+            Group::Port => "port",
+            Group::Inside => "inside",
+            Group::Fpu => "fpu",
+            Group::Cover => "cover",
+        }
+    }
+    pub fn parse(s: &str) -> Result<Group> {
+        Group::ALL
+            .into_iter()
+            .find(|g| g.name() == s)
+            .ok_or_else(|| anyhow!("unknown group `{s}` (one of: port, inside, fpu, cover)"))
+    }
+}
+
+/// The harness top a property lives in.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Harness {
+    Port,
+    Noise,
+    Fpu,
+}
+
+impl Harness {
+    pub fn top(self) -> &'static str {
+        match self {
+            Harness::Port => "formal_port",
+            Harness::Noise => "formal_noise",
+            Harness::Fpu => "formal_fpu",
+        }
+    }
+    /// What the FPU is in this harness.
+    pub fn fpu(self) -> &'static str {
+        match self {
+            Harness::Port => "abstract model (free values, real timing)",
+            Harness::Noise => "abstract model, two copies sharing the free values",
+            Harness::Fpu => "real FPU (not cut)",
+        }
+    }
+}
+
+/// One property or cover.
+#[derive(Clone, Debug)]
+pub struct Prop {
+    /// The label in `formal_harness.sv`.
+    pub name: String,
+    pub group: Group,
+    pub harness: Harness,
+    pub cover: bool,
+    pub statement: String,
+}
+
+/// Every property and cover of `d`, in report order.
+pub fn properties(d: &Design) -> Vec<Prop> {
+    let lat: Vec<String> = d.exits.iter().map(|e| format!("{} {}", e.name, e.latency)).collect();
+    let mut v = vec![];
+    let mut add = |name: &str, group, harness, cover, statement: String| {
+        v.push(Prop { name: name.into(), group, harness, cover, statement })
+    };
+    use Group::*;
+    add("p_done_pulse", Port, Harness::Port, false, "`done_o` is never high two cycles in a row".into());
+    add("p_reset_outputs", Port, Harness::Port, false, "the cycle after `rst`, `done_o`, `collision_o` and `data_o` are 0".into());
+    add(
+        "p_done_after_load",
+        Port,
+        Harness::Port,
+        false,
+        format!("`done_o` rises only after {} words and a start strobe since the last reset or `done_o`", d.words),
+    );
+    add(
+        "p_noise_ignored",
+        Port,
+        Harness::Noise,
+        false,
+        "`data_av_i`/`data_i` where SPEC §3 ignores them change nothing: two copies with different noise give the same outputs".into(),
+    );
+    add(
+        "p_exit_latency",
+        Port,
+        Harness::Port,
+        false,
+        format!(
+            "`done_o` comes exactly at an exit latency after the start strobe ({}), a hit only at the hit's, never later",
+            lat.join(", ")
+        ),
+    );
+    add("p_result_hold", Port, Harness::Port, false, "`collision_o` and `data_o` change only with `done_o` or after `rst`".into());
+    add("p_miss_inf", Port, Harness::Port, false, "on a miss (`done_o`, `collision_o` = 0), `data_o` is `0x7F800000`".into());
+    add(
+        "i_start_in_run",
+        Inside,
+        Harness::Port,
+        false,
+        "the sequencer starts the FPU only in `Run` or on the start strobe (`WaitStart` and `data_av_i`)".into(),
+    );
+    add("i_one_result_per_cycle", Inside, Harness::Port, false, "no two FPU results are due in the same cycle".into());
+    add(
+        "i_div_interval",
+        Inside,
+        Harness::Port,
+        false,
+        format!("divisions start at least {} cycles apart", d.div_interval),
+    );
+    add(
+        "i_ready_on_consume",
+        Inside,
+        Harness::Port,
+        false,
+        "every step that consumes an FPU result (writes, tests or forwards it) finds `ready_o` high".into(),
+    );
+    add(
+        "i_pc_word_range",
+        Inside,
+        Harness::Port,
+        false,
+        format!(
+            "word counter in 0‥{} and 0 outside `Load`; `pc` in 1‥{} in `Run` and 0 elsewhere",
+            d.words - 1,
+            d.steps - 1
+        ),
+    );
+    add(
+        "u_fpu_latency",
+        Fpu,
+        Harness::Fpu,
+        false,
+        format!(
+            "the real FPU's `ready_o` comes exactly L cycles after `start_i`, for every op (L = {:?} for op 0‥7), from any power-up state after `rst`, `rst` at any time",
+            d.fpu_latency
+        ),
+    );
+    add("u_fpu_reset", Fpu, Harness::Fpu, false, "the cycle after `rst`, the FPU's `ready_o`, `result_o`, `flags_o` are 0".into());
+    add(
+        "u_fpu_hold",
+        Fpu,
+        Harness::Fpu,
+        false,
+        "the real FPU's `result_o`/`flags_o` change only with `ready_o` or after `rst` (as the abstract model's)".into(),
+    );
+    for e in &d.exits {
+        add(
+            &format!("c_exit_{}", e.name),
+            Cover,
+            Harness::Port,
+            true,
+            format!("the {} exit ({}): `done_o` {} cycles after the strobe, `collision_o` = {}", e.name, e.what, e.latency, e.hit as u8),
+        );
+    }
+    for s in ["Load", "WaitStart", "Run", "Done"] {
+        add(&format!("c_reset_in_{}", s.to_lowercase()), Cover, Harness::Port, true, format!("`rst` while the sequencer is in `{s}`"));
+    }
+    add("c_power_up_run", Cover, Harness::Port, true, "power-up in `Run` (the design's registers start from any value)".into());
+    add("c_noise_done", Cover, Harness::Noise, true, "the two copies get different noise while computing and finish a transaction".into());
+    add("c_fpu_div_ready", Cover, Harness::Fpu, true, "a division's result comes out of the real FPU".into());
+    add("c_fpu_back_to_back", Cover, Harness::Fpu, true, "the real FPU gives results in two consecutive cycles".into());
+    add("c_fpu_reset_in_div", Cover, Harness::Fpu, true, "`rst` while a division is in flight".into());
+    v
+}

@@ -1,0 +1,126 @@
+//! `report.json`: the schema its writer ([`super::Report::to_json`]) and its
+//! readers (`raytri throughput`, `raytri report`, `raytri explore`) share.
+//! A field that changes name or type is a compile error on both sides, or
+//! a clear error when an old file is read ([`Report::read`]).
+use anyhow::{Context, Result};
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use std::path::Path;
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Report {
+    pub invocation: String,
+    pub tools: Vec<super::Tool>,
+    pub cell_areas_nand2: BTreeMap<String, f64>,
+    pub bars: Vec<super::Bar>,
+    pub passed: bool,
+    pub designs: Vec<Design>,
+    pub commands: Vec<super::CommandRun>,
+}
+
+impl Report {
+    /// Reads `path`, a `report.json` of `raytri synth`.
+    pub fn read(path: &Path) -> Result<Report> {
+        let text = std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+        serde_json::from_str(&text).with_context(|| {
+            format!(
+                "{} is not the report.json of this version of `raytri synth` (remake it with `raytri synth --out DIR`)",
+                path.display()
+            )
+        })
+    }
+
+    /// The design called `name`.
+    pub fn design(&self, name: &str) -> Option<&Design> {
+        self.designs.iter().find(|d| d.name == name)
+    }
+}
+
+
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Design {
+    pub name: String,
+    pub verilog_fnv1a64: String,
+    pub generic: Generic,
+    pub asic: Asic,
+    pub blocks: Vec<Block>,
+    pub ice40: Ice40,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Generic {
+    pub cells_by_type: BTreeMap<String, u64>,
+    pub cells: u64,
+    pub latches: u64,
+    pub latch_messages: u64,
+    pub check_assert_clean: bool,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Asic {
+    pub library: String,
+    pub cells_by_type: BTreeMap<String, u64>,
+    pub nand2_equivalents: f64,
+    pub nand2_equivalents_flip_flops: f64,
+    pub cmos_transistors: u64,
+    pub cmos_transistors_exact: bool,
+    pub cmos_nand2_equivalents: f64,
+    pub hierarchical_nand2_equivalents: f64,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Block {
+    pub path: String,
+    pub module: String,
+    pub depth: usize,
+    pub logic: f64,
+    pub registers: f64,
+    pub flip_flops: u64,
+    pub total: f64,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Ice40 {
+    pub device: String,
+    pub package: String,
+    pub yosys_cells_by_type: BTreeMap<String, u64>,
+    pub port_bits: u64,
+    pub freq_constraint_mhz: f64,
+    pub fmax_median_mhz: Option<f64>,
+    pub median_seed: Option<u64>,
+    pub runs: Vec<Run>,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Run {
+    pub seed: u64,
+    pub clock: String,
+    pub fmax_mhz: f64,
+    pub utilization: BTreeMap<String, Used>,
+    pub critical_path: CriticalPath,
+    pub log: String,
+}
+
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct CriticalPath {
+    pub from: String,
+    pub to: String,
+    pub delay_ns: f64,
+    pub steps: Vec<Step>,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Step {
+    pub at_ns: f64,
+    pub signal: String,
+    pub hops: usize,
+    pub kind: String,
+}
+
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
+pub struct Used {
+    pub used: u64,
+    pub available: u64,
+}
