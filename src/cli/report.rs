@@ -4,15 +4,20 @@
 //! Each step runs this same program as a child process with the arguments
 //! printed above its table, so every table can be remade by pasting its
 //! command; the child's progress goes to the terminal, its standard output
-//! (the table) into the page.
+//! (the table) into the page. A step and its Markdown: `report/step.rs`;
+//! the Summary table: `report/summary.rs`.
+mod step;
+mod summary;
+
 use anyhow::{bail, Context, Result};
 use raytri::figures::machine::{self, Machine};
 use raytri::figures::throughput::Clock;
 use serde_json::{json, Value};
 use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+use std::path::PathBuf;
 use std::time::Instant;
+use step::{demote, explore_step, not_run, quote, run_child, s, synth_sections, Step};
+use summary::summary;
 
 #[derive(clap::Args)]
 #[command(
@@ -82,105 +87,6 @@ pub struct Args {
 /// Verilog (see `raytri_flow::synth::design_hash`).
 pub const DESIGNS_LINE: &str = "Synthesized Verilog (FNV-1a 64 of each file): ";
 
-/// One step: its command and what it gave.
-struct Step {
-    title: String,
-    /// Arguments after `raytri`.
-    args: Vec<String>,
-    started: String,
-    seconds: f64,
-    ok: bool,
-    /// What goes on the page.
-    markdown: String,
-    /// Its JSON file, if it wrote one.
-    json: Option<Value>,
-}
-
-impl Step {
-    fn command(&self) -> String {
-        std::iter::once("raytri".to_string())
-            .chain(self.args.iter().map(|a| quote(a)))
-            .collect::<Vec<_>>()
-            .join(" ")
-    }
-}
-
-fn quote(a: &str) -> String {
-    if !a.is_empty() && a.chars().all(|c| c.is_ascii_alphanumeric() || "-_./,=:+".contains(c)) {
-        a.to_string()
-    } else {
-        format!("'{}'", a.replace('\'', "'\\''"))
-    }
-}
-
-fn s(p: &Path) -> String {
-    p.display().to_string()
-}
-
-/// Runs `raytri ARGS` (this executable); stdout captured, stderr to the terminal.
-fn run_child(title: &str, args: Vec<String>, json_file: Option<&Path>) -> Result<Step> {
-    let exe = std::env::current_exe().context("cannot find this program's executable")?;
-    let mut step = Step {
-        title: title.into(),
-        args,
-        started: machine::utc_now(),
-        seconds: 0.0,
-        ok: false,
-        markdown: String::new(),
-        json: None,
-    };
-    eprintln!("raytri report: == {title}: {}", step.command());
-    let t = Instant::now();
-    let out = Command::new(&exe)
-        .args(&step.args)
-        .stdin(Stdio::null())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::inherit())
-        .output()
-        .with_context(|| format!("cannot run {}", exe.display()))?;
-    step.seconds = t.elapsed().as_secs_f64();
-    step.ok = out.status.success();
-    step.markdown = String::from_utf8_lossy(&out.stdout).into_owned();
-    if !step.ok {
-        let _ = write!(
-            step.markdown,
-            "\n**This step FAILED ({}); its error is on the terminal that ran `raytri report`.**\n",
-            out.status
-        );
-    }
-    if let Some(p) = json_file {
-        step.json = std::fs::read_to_string(p)
-            .ok()
-            .and_then(|t| serde_json::from_str(&t).ok());
-    }
-    eprintln!(
-        "raytri report: {title}: {} in {:.1} s",
-        if step.ok { "done" } else { "FAILED" },
-        step.seconds
-    );
-    Ok(step)
-}
-
-/// The Summary and Bars sections of a `raytri synth` report.md.
-fn synth_sections(report_md: &str) -> String {
-    let start = report_md.find("## Summary").unwrap_or(0);
-    let rest = &report_md[start..];
-    let end = rest.find("\n## `").map_or(rest.len(), |i| i + 1);
-    rest[..end].to_string()
-}
-
-/// Headings one level down, to sit under the page's own.
-fn demote(md: &str) -> String {
-    md.lines()
-        .map(|l| {
-            if l.starts_with('#') {
-                format!("#{l}\n")
-            } else {
-                format!("{l}\n")
-            }
-        })
-        .collect()
-}
 
 pub fn run(a: Args) -> Result<()> {
     if let Some(f) = a.fmax_mhz {
@@ -477,162 +383,4 @@ pub fn run(a: Args) -> Result<()> {
         bail!("step(s) failed: {} (see {})", failed.join(", "), md_path.display());
     }
     Ok(())
-}
-
-fn not_run(title: &str, args: Vec<String>, why: &str) -> Step {
-    Step {
-        title: title.into(),
-        args,
-        started: "not run".into(),
-        seconds: 0.0,
-        ok: false,
-        markdown: format!("**Not run: {why}.**\n"),
-        json: None,
-    }
-}
-
-/// The headline figures, each with the section and command it comes from,
-/// read from the steps' JSON (nothing typed).
-fn summary(steps: &[Step], synth_report: Option<&Path>) -> Result<String> {
-    use raytri::figures::throughput::{thesis_asic, SynthSummary, ACCELERATOR};
-    use raytri::figures::{si, thousands};
-    let mut rows: Vec<[String; 4]> = Vec::new();
-    let sec = |title: &str| {
-        steps
-            .iter()
-            .position(|s| s.title.starts_with(title))
-            .map(|i| (i + 1, &steps[i]))
-    };
-    if let (Some(p), Some((i, st))) = (synth_report, sec("Synthesis")) {
-        if let Ok(s) = SynthSummary::read(p, ACCELERATOR) {
-            let src = format!("§{i} `{}`", st.command());
-            if let Some(f) = s.fmax_mhz {
-                rows.push([
-                    format!(
-                        "Fmax, iCE40 {}, post-route, median of {} seed(s)",
-                        s.device,
-                        s.seeds.len()
-                    ),
-                    format!("{f:.2} MHz"),
-                    format!("{} MHz (180 nm ASIC)", thesis_asic::MHZ),
-                    src.clone(),
-                ]);
-            }
-            rows.push([
-                "Area, NAND2 equivalents (synth/cells.lib; CMOS transistors / 4)".into(),
-                format!("{} ({})", thousands(s.nand2), thousands(s.cmos_nand2)),
-                format!("{} gate equivalents", thousands(thesis_asic::GATE_EQUIVALENTS)),
-                src.clone(),
-            ]);
-            if let Some((u, a)) = s.lcs {
-                rows.push(["iCE40 logic cells".into(), format!("{u} / {a}"), "–".into(), src]);
-            }
-        }
-    }
-    if let Some((i, st)) = sec("Throughput") {
-        if let Some(j) = &st.json {
-            let src = format!("§{i} `{}`", st.command());
-            let j: raytri::figures::throughput::json::Throughput = serde_json::from_value(j.clone())
-                .with_context(|| format!("{}: not the throughput.json of this version", st.command()))?;
-            let lat = &j.latency_by_exit;
-            rows.push([
-                "Latency per exit, cycles (+ 16 load cycles per intersection)".into(),
-                ["parallel", "u", "v", "t", "hit"]
-                    .iter()
-                    .map(|e| format!("{e} {}", lat.get(*e).map_or("?".to_string(), |l| l.to_string())))
-                    .collect::<Vec<_>>()
-                    .join(", "),
-                format!(
-                    "hit {}, early miss ≈{} (load not stated)",
-                    thesis_asic::WORST_CYCLES,
-                    thesis_asic::BEST_CYCLES
-                ),
-                src.clone(),
-            ]);
-            let mhz = j.clock_mhz;
-            for r in &j.rows {
-                let case = r.case.as_str();
-                if !(case == "best" || case == "worst" || case.starts_with("mean")) {
-                    continue;
-                }
-                let thesis = match case {
-                    "best" => format!("{}/s", si(thesis_asic::BEST_PER_S)),
-                    "worst" => format!("{}/s", si(thesis_asic::WORST_PER_S)),
-                    _ => "–".into(),
-                };
-                rows.push([
-                    format!("Intersections/s, {case}, stream-bound (compute-bound) at {mhz:.2} MHz"),
-                    format!(
-                        "{}/s ({}/s)",
-                        si(r.stream_bound_per_s),
-                        si(r.compute_bound_per_s)
-                    ),
-                    thesis,
-                    src.clone(),
-                ]);
-            }
-        }
-    }
-    if let Some((i, st)) = sec("Simulation speed") {
-        if let Some(j) = &st.json {
-            let src = format!("§{i} `{}`", st.command());
-            let j: raytri::figures::bench::json::Bench = serde_json::from_value(j.clone())
-                .with_context(|| format!("{}: not the bench.json of this version", st.command()))?;
-            for e in &j.engines {
-                let name = e.name.as_str();
-                let value = match (e.status.as_str(), e.intersections_per_s) {
-                    ("ran", Some(rate)) => format!(
-                        "{}/s{}{}",
-                        si(rate),
-                        e.cycles_per_s.map(|c| format!(", {} cycles/s", si(c))).unwrap_or_default(),
-                        if name == "golden" {
-                            " (the reference)"
-                        } else if e.agrees == Some(true) {
-                            ", answers = golden, bit for bit"
-                        } else {
-                            ", **answers DIFFER from golden**"
-                        }
-                    ),
-                    ("ran", None) => anyhow::bail!("{}: engine {name} ran but has no rate", st.command()),
-                    (s, _) => format!("**{s}**"),
-                };
-                rows.push([format!("Simulation speed, {name}"), value, "–".into(), src.clone()]);
-            }
-        }
-    }
-    if rows.is_empty() {
-        return Ok(String::new());
-    }
-    let mut o =
-        String::from("## Summary\n\n| figure | this design | the thesis (cited) | made by |\n|---|---:|---:|---|\n");
-    for r in rows {
-        let _ = writeln!(o, "| {} | {} | {} | {} |", r[0], r[1], r[2], r[3]);
-    }
-    o.push_str("\nEach figure is read from the JSON of the command in its row (section §N below).\n\n");
-    Ok(o)
-}
-
-/// The design-space section from an existing `raytri explore` table (read
-/// through its own structs), its picture written to `out/img/explore.svg`.
-fn explore_step(json: &Path, out: &Path) -> Result<Step> {
-    use raytri::figures::explore::Table;
-    let t = Table::read(json).with_context(|| "--explore-json (make one with `raytri explore --out DIR`)")?;
-    let img = out.join("img");
-    std::fs::create_dir_all(&img).with_context(|| format!("cannot create {}", img.display()))?;
-    std::fs::write(img.join("explore.svg"), t.to_svg()).with_context(|| format!("cannot write {}", img.display()))?;
-    let problems = raytri::figures::explore::problems(&t);
-    Ok(Step {
-        title: "Design space (existing explore run)".into(),
-        args: t.invocation.split_whitespace().skip(1).map(String::from).collect(),
-        started: format!("earlier ({})", t.started),
-        seconds: t.seconds,
-        ok: problems.is_empty(),
-        markdown: format!(
-            "Taken from `{}` (given with --explore-json; not rerun by this report).\n\n\
-             ![area against worst-case time per intersection](img/explore.svg)\n\n{}",
-            s(json),
-            t.to_markdown().replacen("## Design space: the generator's configurations\n\n", "", 1)
-        ),
-        json: serde_json::to_value(&t).ok(),
-    })
 }
