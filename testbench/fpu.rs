@@ -1,6 +1,6 @@
-//! FPU verification (issue 2 §4): every test set runs on the native
+//! FPU verification: every test set runs on the native
 //! Rust-HDL simulation and on the emitted `fpu.v` under Verilator, and a
-//! sample of it (every seventh case, [`ICARUS_EVERY`]) under Icarus,
+//! sample of it (every seventh case, [`sets::ICARUS_EVERY`]) under Icarus,
 //! checked bit for bit (result and flags) against Berkeley
 //! SoftFloat, with the CPU's own `f32` results as a second oracle, and with
 //! the handshake checked every cycle (`sim/fpu_driver.rs`).
@@ -8,12 +8,12 @@
 //! Sets: `grid_<op>` (TestFloat level-1 style, all pairs, streamed),
 //! `random` (uniform bits and related pairs, all ops interleaved as densely
 //! as the overlap rules allow), `sequential` (the simple start-on-ready
-//! protocol with random idle gaps), `directed` (the cases of issue 2, plus
+//! protocol with random idle gaps), `directed` (`fpu_cases::directed`, plus
 //! resets mid-operation), proptest properties (native). Each run prints its
 //! vector count per op and simulator.
 //!
-//! Every other FPU configuration the presets use (`src/config.rs`: depth 3
-//! or 4, divider of 1, 2 or 4 bits a cycle; [`OTHER_FPUS`]) runs a smaller
+//! Every other FPU configuration the presets use (`spec/config.rs`: depth 3
+//! or 4, divider of 1, 2 or 4 bits a cycle; [`sets::OTHER_FPUS`]) runs a smaller
 //! version of the same sets (`configs::*`: directed, random, sequential and
 //! a grid sample) on native, Verilator and an Icarus sample, with the
 //! monitor taking latencies and the division interval from that
@@ -21,10 +21,14 @@
 //!
 //! Also: the oracles against each other, the monitor against injected
 //! faults, the emitted Verilog against reserved words. (Lint: `lint.rs`;
-//! latches and `check -assert`: the synthesis bars, `synth.rs`.)
+//! latches and `check -assert`: the synthesis bars, `synth.rs`.) The sets
+//! as schedules, and the other configurations: `fpu/sets.rs`.
 mod common;
+#[path = "fpu/sets.rs"]
+mod sets;
 
 use common::{present, seed, strategies, verify};
+use sets::*;
 use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
 use raytri_spec::config::FpuConfig;
@@ -34,125 +38,6 @@ use raytri_sim::dut::Backend;
 use raytri_sim::fpu_driver::{self, Event, Issue, Schedule, When};
 use raytri_sim::fpu_score;
 use raytri_sim::verilog::{self, Simulator};
-use rand::rngs::StdRng;
-use rand::{Rng, SeedableRng};
-
-/// Random cases per op in the default run, per simulator.
-const RANDOM_PER_OP: usize = 20_000;
-/// Random cases per op through the sequential protocol.
-const SEQUENTIAL_PER_OP: usize = 1_000;
-
-/// The grid of one op, streamed at its documented rate.
-fn grid_schedule(op: u8) -> Schedule {
-    Schedule::packed(&fpu_cases::grid(op))
-}
-
-fn random_schedule() -> Schedule {
-    random_schedule_on(FpuConfig::default(), RANDOM_PER_OP)
-}
-
-/// `per_op` random cases per op, as densely as the FPU of `cfg` allows.
-fn random_schedule_on(cfg: FpuConfig, per_op: usize) -> Schedule {
-    Schedule::packed_on(cfg, &fpu_cases::random_mix(seed(1), &OPS, per_op))
-}
-
-/// Random cases (reserved op codes too) through the start-on-ready protocol,
-/// with random idle gaps after each result.
-fn sequential_schedule() -> Schedule {
-    sequential_schedule_on(FpuConfig::default(), SEQUENTIAL_PER_OP)
-}
-
-fn sequential_schedule_on(cfg: FpuConfig, per_op: usize) -> Schedule {
-    let mut rng = StdRng::seed_from_u64(seed(2) ^ 0x5EC);
-    let ops = [0, 1, 2, 3, 4, 5, 6, 7];
-    let cases = fpu_cases::random_mix(seed(2), &ops, per_op);
-    let mut s = Schedule::sequential(&cases).on(cfg);
-    for is in s.issues.iter_mut() {
-        is.when = When::AfterReady([0, 0, 0, 1, 2, 5][rng.gen_range(0..6)]);
-    }
-    s
-}
-
-/// Directed cases sequentially, then streamed, then reset scenarios.
-fn directed_schedule() -> Schedule {
-    directed_schedule_on(FpuConfig::default())
-}
-
-fn directed_schedule_on(cfg: FpuConfig) -> Schedule {
-    let cases: Vec<Case> = fpu_cases::directed().iter().map(|d| (d.op, d.a, d.b)).collect();
-    let mut s = Schedule::sequential(&cases).on(cfg);
-    let mut streamed = Schedule::packed_on(cfg, &cases);
-    streamed.issues[0].when = When::AfterReady(0);
-    s.extend(streamed);
-    let op = |when, op, a, b| Issue { when, op, a, b };
-    let rst = |after, cycles| Issue { when: When::Reset { after, cycles }, op: 0, a: 0, b: 0 };
-    let (one, three) = (0x3F80_0000, 0x4040_0000);
-    s.issues.extend([
-        // A division cut short by a reset: no result, outputs cleared.
-        op(When::AfterReady(0), op::DIV, one, three),
-        rst(5, 1),
-        // Then a normal operation, started right after the reset.
-        op(When::AfterReady(0), op::MUL, three, three),
-        // A full pipeline cut by a two-cycle reset: the results due in the
-        // reset cycle are delivered, the later ones are not.
-        op(When::AfterReady(0), op::ADD, one, one),
-        op(When::After(1), op::SUB, one, three),
-        op(When::After(1), op::MUL, three, three),
-        rst(1, 2),
-        op(When::AfterReady(3), op::CMP, one, three),
-        // Reset while a compare result is being held, then a division.
-        rst(4, 1),
-        op(When::AfterReady(0), op::DIV, three, one),
-        // Reset in the very cycle a division is due.
-        op(When::AfterReady(0), op::DIV, one, three),
-        rst(cfg.latency(op::DIV), 1),
-        op(When::AfterReady(0), op::ADD, three, three),
-    ]);
-    if cfg.mul_iterative() {
-        // The iterative product cut in its busy cycles, then one started
-        // right after the reset, then one started as soon as rule (3) allows
-        // after another.
-        s.issues.extend([
-            op(When::AfterReady(0), op::MUL, three, one),
-            rst(3, 1),
-            op(When::AfterReady(0), op::MUL, 0x3FAA_AAAB, 0x4055_5555),
-            op(When::After(1 + cfg.mul_busy()), op::MUL, 0x0080_0001, 0x3F7F_FFFF),
-            op(When::After(1 + cfg.mul_busy()), op::CMP, one, three),
-        ]);
-    }
-    if cfg.div_blocking {
-        // A div, then operations as soon as its busy cycles end.
-        s.issues.extend([
-            op(When::AfterReady(0), op::DIV, one, three),
-            op(When::After(1 + cfg.busy(op::DIV)), op::ADD, one, three),
-            op(When::After(1), op::DIV, 0x0080_0001, 0x3F7F_FFFF),
-            op(When::After(1 + cfg.busy(op::DIV)), op::MUL, three, three),
-        ]);
-    }
-    s
-}
-
-/// Icarus runs every `ICARUS_EVERY`-th case of each set (a documented
-/// sample; the directed set, with its resets, in full): it is 10 to 100
-/// times slower than the native model and Verilator, which run every set in
-/// full on the same emitted `fpu.v`. 7 is prime to the grid's side, so the
-/// sample takes every operand in both positions.
-const ICARUS_EVERY: usize = 7;
-
-/// Icarus' sample of `s`: every `ICARUS_EVERY`-th operation, re-packed as
-/// densely as the overlap rules allow if `s` was packed, with its own start
-/// rule otherwise; a schedule with resets is kept whole.
-fn icarus_sample(s: Schedule) -> Schedule {
-    if s.issues.iter().any(|i| !i.is_op()) {
-        return s;
-    }
-    let picked: Vec<Issue> = s.issues.iter().step_by(ICARUS_EVERY).copied().collect();
-    if picked.iter().any(|i| matches!(i.when, When::After(_))) {
-        Schedule::packed_on(s.fpu, &picked.iter().map(|i| (i.op, i.a, i.b)).collect::<Vec<_>>())
-    } else {
-        Schedule { issues: picked, fpu: s.fpu }
-    }
-}
 
 /// The tests `native`, `icarus` and `verilator` of a module whose
 /// `run(backend)` runs its sets on one back end.
@@ -200,49 +85,6 @@ per_backend!(grid_cmp, "grid cmp", grid_schedule(op::CMP));
 per_backend!(random, "random", random_schedule());
 per_backend!(sequential, "sequential", sequential_schedule());
 per_backend!(directed, "directed", directed_schedule());
-
-/// The FPUs of the presets other than the default one (`spec/config.rs`:
-/// `small` depth 3 / 1 bit, `fast` the input stage and depth 5 / 2 bits),
-/// depth 5 with the 1-bit and the 2-bit divider, depth 4 with the 4-bit and
-/// the 2-bit divider, and the input stage on the 3-stage FPU: every depth,
-/// every divider width, and the input stage with both output stages; and
-/// the 3-stage FPU with the iterative product (4 and 2 bits a cycle) and the
-/// 1-bit divider, and the rounder's exponent words in S2 with either
-/// product, and the blocking divider with them (`small`).
-const OTHER_FPUS: [FpuConfig; 11] = [
-    FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false },
-    FpuConfig { depth: 4, div_bits: 4, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false },
-    FpuConfig { depth: 4, div_bits: 2, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false },
-    FpuConfig { depth: 5, div_bits: 2, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false },
-    FpuConfig { depth: 5, div_bits: 1, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false },
-    FpuConfig { depth: 5, div_bits: 2, input_stage: true, mul_bits: 24, prep_in_s2: false, div_blocking: false },
-    FpuConfig { depth: 3, div_bits: 1, input_stage: true, mul_bits: 24, prep_in_s2: false, div_blocking: false },
-    FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 4, prep_in_s2: false, div_blocking: false },
-    FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 2, prep_in_s2: true, div_blocking: false },
-    FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 24, prep_in_s2: true, div_blocking: false },
-    FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 2, prep_in_s2: true, div_blocking: true },
-];
-/// Random cases per op for each other configuration (the default runs
-/// [`RANDOM_PER_OP`]).
-const CONFIG_RANDOM_PER_OP: usize = 2_000;
-/// Start-on-ready cases per op code for each other configuration.
-const CONFIG_SEQUENTIAL_PER_OP: usize = 100;
-/// Every `CONFIG_GRID_EVERY`-th case of each op's grid, streamed, for each
-/// other configuration (prime to the grid's side, like [`ICARUS_EVERY`]).
-const CONFIG_GRID_EVERY: usize = 11;
-
-/// The sets one other configuration runs: directed (with its resets),
-/// random, sequential, and a sample of every op's grid.
-fn config_sets(cfg: FpuConfig) -> Vec<(String, Schedule)> {
-    let tag = cfg.tag();
-    let grid: Vec<Case> = OPS.iter().flat_map(|&op| fpu_cases::grid(op).into_iter().step_by(CONFIG_GRID_EVERY)).collect();
-    vec![
-        (format!("{tag} directed"), directed_schedule_on(cfg)),
-        (format!("{tag} random"), random_schedule_on(cfg, CONFIG_RANDOM_PER_OP)),
-        (format!("{tag} sequential"), sequential_schedule_on(cfg, CONFIG_SEQUENTIAL_PER_OP)),
-        (format!("{tag} grid-sample"), Schedule::packed_on(cfg, &grid)),
-    ]
-}
 
 macro_rules! per_config {
     ($name:ident, $cfg:expr) => {
