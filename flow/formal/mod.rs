@@ -22,7 +22,9 @@
 //! Why PDR: it needs nothing beyond what `test.sh` already installs (Debian's
 //! yosys package carries `yosys-abc`), it proves properties unbounded
 //! without hand-written strengthening invariants (k-induction with
-//! `yosys-smtbmc` would need them for the two-copy property and the latency//!
+//! `yosys-smtbmc` would need them for the two-copy property and the latency
+//! counters), and on these models it takes well under a second per property.
+//!
 //! Files: `catalogue.rs` (the design as the properties see it, the
 //! properties and covers), `harness.rs` (the harness tops and the cut
 //! accelerator), `run.rs` (Yosys and ABC on every property), `replay.rs`
