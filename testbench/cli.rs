@@ -244,3 +244,97 @@ fn config_flag_selects_a_preset_on_every_command() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert_eq!(String::from_utf8(o.stdout).unwrap(), want, "raytri sim --config thesis vs raytri golden --config thesis");
 }
+
+/// `raytri config --config P` writes a file that `--config FILE` reads back
+/// to the same design: the Verilog of every preset is byte-identical.
+#[test]
+fn config_files_round_trip_to_the_same_verilog() {
+    use raytri_spec::config::PRESETS;
+    let dir = tmp("config-round-trip");
+    for cfg in PRESETS {
+        let o = raytri().args(["config", "--config", &cfg.name]).output().unwrap();
+        assert!(o.status.success(), "config --config {}: {}", cfg.name, String::from_utf8_lossy(&o.stderr));
+        let file = dir.join(format!("{}.toml", cfg.name));
+        std::fs::write(&file, &o.stdout).unwrap();
+        let (p, f) = (dir.join(format!("preset-{}", cfg.name)), dir.join(format!("file-{}", cfg.name)));
+        for (out, arg) in [(&p, std::ffi::OsString::from(cfg.name.as_ref())), (&f, file.clone().into_os_string())] {
+            let o = raytri().args(["verilog", "--out"]).arg(out).arg("--config").arg(&arg).output().unwrap();
+            assert!(o.status.success(), "verilog --config {arg:?}: {}", String::from_utf8_lossy(&o.stderr));
+        }
+        let mut files: Vec<_> = std::fs::read_dir(&p).unwrap().map(|e| e.unwrap().file_name()).collect();
+        files.sort();
+        assert!(files.len() >= 3, "{files:?}");
+        for name in files {
+            let (a, b) = (std::fs::read(p.join(&name)).unwrap(), std::fs::read(f.join(&name)).unwrap());
+            assert!(a == b, "{}: {name:?} differs between --config {} and its file", cfg.name, cfg.name);
+        }
+    }
+}
+
+/// A file with two fields changed is described by `raytri info` (named,
+/// with its path and hash); an unknown field or a bad combination is a
+/// clear error naming the field, never a panic.
+#[test]
+fn config_files_are_described_and_bad_ones_refused() {
+    let dir = tmp("config-files");
+    let mine = dir.join("mine.toml");
+    let text = "forwarding = false\n[fpu]\ndiv_bits = 1\n";
+    std::fs::write(&mine, text).unwrap();
+    let o = raytri().args(["info", "--config"]).arg(&mine).output().unwrap();
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let hash = format!("{:016x}", raytri_spec::fnv1a64(text.as_bytes()));
+    assert!(out.contains("configuration `mine` (file ") && out.contains(&hash), "{out}");
+    assert!(out.contains("divider                  1 quotient bits") && out.contains("forwarding               off"), "{out}");
+    let hit = out.lines().find(|l| l.trim_start().starts_with("hit ")).unwrap_or_else(|| panic!("{out}"));
+    assert!(hit.contains("75 cycles") && !hit.contains("DISAGREES"), "{hit}");
+    for (name, body, words) in [
+        ("unknown.toml", "forwarding = true\nfpu_depth = 4\n", vec!["unknown.toml", "fpu_depth", "line 2"]),
+        ("nested.toml", "[fpu]\ndepht = 4\n", vec!["nested.toml", "depht"]),
+        ("bad.toml", "[fpu]\ndepth = 5\nmul_bits = 4\ndiv_bits = 3\n", vec!["bad.toml", "fpu.mul_bits = 4", "fpu.div_bits = 3"]),
+    ] {
+        let f = dir.join(name);
+        std::fs::write(&f, body).unwrap();
+        for cmd in ["info", "verilog", "config"] {
+            let mut c = raytri();
+            c.arg(cmd).arg("--config").arg(&f);
+            if cmd == "verilog" {
+                c.arg("--out").arg(dir.join("never"));
+            }
+            let o = c.output().unwrap();
+            let err = String::from_utf8_lossy(&o.stderr);
+            assert_eq!(o.status.code(), Some(2), "{cmd} --config {name}: a usage error, not a panic: {err}");
+            assert!(!err.contains("panicked"), "{err}");
+            for w in &words {
+                assert!(err.contains(w), "{cmd} --config {name}: `{w}` missing from: {err}");
+            }
+        }
+    }
+}
+
+/// The old spellings of the renamed options still work: `--backend` and
+/// `--sim` for `--simulator`, `--jobs` for `--threads`, `--sample-seed` for
+/// `--seed`.
+#[test]
+fn renamed_options_keep_their_old_spellings() {
+    for (cmd, new, old) in [
+        (["soak", "--transactions", "3", "--threads", "1"], "--simulator", "--backend"),
+    ] {
+        for flag in [new, old] {
+            let o = raytri().args(cmd).args([flag, "native"]).output().unwrap();
+            assert!(o.status.success(), "{cmd:?} {flag}: {}", String::from_utf8_lossy(&o.stderr));
+            let out = String::from_utf8_lossy(&o.stdout);
+            assert!(out.contains("3 transactions") && out.contains("native"), "{out}");
+        }
+    }
+    for (cmd, flags) in [
+        ("fpu-soak", ["--simulator", "--sim"]),
+        ("explore", ["--seed", "--sample-seed"]),
+        ("explore", ["--threads", "--jobs"]),
+        ("synth", ["--threads", "--jobs"]),
+        ("explore", ["--configs", "--config"]),
+    ] {
+        let help = String::from_utf8_lossy(&raytri().args([cmd, "--help"]).output().unwrap().stdout).to_string();
+        assert!(help.contains(flags[0]) && help.contains(&format!("alias: {}", flags[1])), "{cmd} --help:\n{help}");
+    }
+}

@@ -183,6 +183,7 @@ fn synth_report_is_read_and_bad_ones_are_named() {
     // A report in the writer's own schema (`raytri_flow::synth::json`).
     let mut report = synth_json::Report {
         invocation: "raytri synth --out x".into(),
+        configuration: "default".into(),
         tools: vec![],
         cell_areas_nand2: Default::default(),
         bars: vec![],

@@ -239,6 +239,7 @@ impl Report {
             .collect();
         json::Report {
             invocation: self.invocation.clone(),
+            configuration: self.options.config.label(),
             tools: self.tools.clone(),
             cell_areas_nand2: self.areas.clone(),
             bars: self.bars(),

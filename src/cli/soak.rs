@@ -164,7 +164,7 @@ pub fn run(a: Args) -> Result<()> {
         },
         sum.cycles,
         a.backend,
-        cfg.name,
+        cfg.label(),
         pool.current_num_threads(),
         done as f64 / secs,
         sum.cycles as f64 / secs / 1e6

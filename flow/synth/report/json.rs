@@ -10,6 +10,9 @@ use std::path::Path;
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Report {
     pub invocation: String,
+    /// The generator's configuration synthesized: its name, and for a
+    /// configuration file its path and hash (`Config::label`).
+    pub configuration: String,
     pub tools: Vec<super::Tool>,
     pub cell_areas_nand2: BTreeMap<String, f64>,
     pub bars: Vec<super::Bar>,

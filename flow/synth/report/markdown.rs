@@ -13,6 +13,7 @@ impl Report {
             (files beside this report); `synth/README.md` explains the flow.\n",
             self.invocation
         );
+        let _ = writeln!(s, "Configuration: `{}`.\n", self.options.config.label());
         let _ = writeln!(s, "Tools:\n");
         for t in &self.tools {
             let _ = writeln!(s, "- `{}`: {}", t.name, t.version);

@@ -6,6 +6,9 @@ use std::collections::BTreeMap;
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Throughput {
+    /// The configuration measured: its name, and for a configuration file
+    /// its path and hash (`Config::label`).
+    pub configuration: String,
     pub clock_mhz: f64,
     pub clock_source: String,
     pub load_cycles: u32,

@@ -11,6 +11,7 @@ impl Throughput {
         let f = self.clock.mhz;
         let mut o = String::new();
         let _ = writeln!(o, "## Throughput of one accelerator unit at {f:.2} MHz\n");
+        let _ = writeln!(o, "Configuration `{}`.\n", self.config.label());
         let _ = writeln!(
             o,
             "| case | exit | latency (cycles) | compute-bound: Fmax / latency | load + latency (cycles) | \
@@ -222,6 +223,7 @@ impl Throughput {
         let f = self.clock.mhz;
         let by_exit = |v: &dyn Fn(Exit) -> u64| Exit::ALL.iter().map(|&e| (e.name().to_string(), v(e))).collect();
         json::Throughput {
+            configuration: self.config.label(),
             clock_mhz: f,
             clock_source: self.clock.source.clone(),
             load_cycles: cycle::LOAD_CYCLES,
