@@ -11,7 +11,7 @@
 //!   (`rti_plan::score`) checks; the native model adds the violations of
 //!   its internal invariants. Only simulators have cycles.
 //!
-//! The back ends:
+//! The back ends ([`Backend`], named in `backend.rs`, opened here):
 //!
 //! | [`Backend`] | runs | how |
 //! |---|---|---|
@@ -25,82 +25,16 @@
 use super::rti_driver::{self, Log, Trace, Violation};
 use super::rti_requests;
 use super::verilog::{self, Compiled, Simulator};
+use super::verilated;
+pub use super::backend::Backend;
 use raytri_spec::config::Config;
 use raytri_golden::{cycle, model};
 pub use raytri_spec::{Request, Response};
 use anyhow::{bail, Result};
 use std::path::{Path, PathBuf};
 
-/// The back ends of the accelerator.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, clap::ValueEnum)]
-pub enum Backend {
-    /// The golden model (golden/), latencies from the cycle model
-    Golden,
-    /// The Rust-HDL model, simulated natively
-    #[value(alias = "sim")]
-    Native,
-    /// The emitted Verilog under Icarus Verilog (file-based testbenches)
-    Icarus,
-    /// The emitted Verilog, Verilated and driven in process
-    Verilator,
-}
-
+/// Opening a DUT of a back end.
 impl Backend {
-    /// Every back end, the golden model first.
-    pub const ALL: [Backend; 4] = [Backend::Golden, Backend::Native, Backend::Icarus, Backend::Verilator];
-    /// The back ends that simulate clock cycles.
-    pub const SIMULATORS: [Backend; 3] = [Backend::Native, Backend::Icarus, Backend::Verilator];
-
-    /// The name the command line uses.
-    pub fn name(self) -> &'static str {
-        match self {
-            Backend::Golden => "golden",
-            Backend::Native => "native",
-            Backend::Icarus => "icarus",
-            Backend::Verilator => "verilator",
-        }
-    }
-
-    /// The back end called `name` (as [`Backend::name`]; `sim` is `native`).
-    pub fn parse(name: &str) -> Result<Backend> {
-        <Backend as clap::ValueEnum>::from_str(name.trim(), true).map_err(|_| {
-            let all: Vec<&str> = Backend::ALL.iter().map(|b| b.name()).collect();
-            anyhow::anyhow!("unknown back end `{name}`; the back ends are: {}", all.join(", "))
-        })
-    }
-
-    /// What runs, in a few words.
-    pub fn what(self) -> &'static str {
-        match self {
-            Backend::Golden => "golden model (golden/, binary32 in Rust), no cycles",
-            Backend::Native => "Rust-HDL native simulation, serial protocol",
-            Backend::Icarus => "emitted Verilog, Icarus `vvp`, request testbench (files)",
-            Backend::Verilator => "emitted Verilog, Verilator `--cc -O3` in process, serial protocol",
-        }
-    }
-
-    /// Whether it simulates clock cycles (and measures latencies).
-    pub fn simulates(self) -> bool {
-        self != Backend::Golden
-    }
-
-    /// The Verilog simulator behind it, if any.
-    pub fn simulator(self) -> Option<Simulator> {
-        match self {
-            Backend::Icarus => Some(Simulator::Icarus),
-            Backend::Verilator => Some(Simulator::Verilator),
-            _ => None,
-        }
-    }
-
-    /// Error (naming the install command) if a tool it needs is missing.
-    pub fn available(self) -> Result<()> {
-        match self.simulator() {
-            Some(s) => verilog::require(s),
-            None => Ok(()),
-        }
-    }
-
     /// This back end as an [`OpenDut`] (default options).
     pub fn opener(self) -> WithOptions {
         WithOptions(self, Options::default())
@@ -120,12 +54,6 @@ impl Backend {
             Backend::Icarus => Box::new(Icarus::new(opt)?),
             Backend::Verilator => Box::new(Verilator::new(opt)?),
         })
-    }
-}
-
-impl std::fmt::Display for Backend {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
     }
 }
 
@@ -343,7 +271,7 @@ impl Drop for Icarus {
 
 /// The emitted Verilog, Verilated in process: a fresh model per call.
 pub struct Verilator {
-    lib: std::sync::Arc<super::verilated::Library>,
+    lib: std::sync::Arc<verilated::Library>,
     vcd: Option<PathBuf>,
     remove: Option<PathBuf>,
 }
@@ -354,7 +282,7 @@ impl Verilator {
         let lib = if opt.cold {
             let mut b = rti_driver::verilated_bench(&opt.config, trace);
             b.name = cold_name(&b.name);
-            super::verilated::build(&b)?
+            verilated::build(&b)?
         } else {
             rti_driver::verilated_library(&opt.config, trace)?
         };

@@ -252,7 +252,8 @@ const SNAN: u32 = 0x7F80_0001;
 const ONE: u32 = 0x3F80_0000;
 const X: u32 = 0x4049_0FDB; // pi
 
-/// The directed cases of issue 2 (expected values come from the oracles).
+/// The directed cases: hand-picked corner cases, each with why it is
+/// there (expected values come from the oracles).
 pub fn directed() -> Vec<Directed> {
     let mut v = vec![
         d(2, 0xC180_0300, 0x0003_4000, "subnormal product the thesis' FPU (fpu100) rounded wrongly; = 0x80340138"),

@@ -1,13 +1,16 @@
 //! The FPU scoreboard: compares what a simulator delivered (after the
-//! protocol monitor, `fpu_driver::check`) with the oracles of
+//! protocol monitor, `fpu_monitor::check`) with the oracles of
 //! `golden::fpu_ref`, bit for bit, and reports mismatches readably.
 //!
 //! Expected values come from SoftFloat (result and flags); the CPU's own
 //! `f32` result must agree with SoftFloat's on every case (else the case is
 //! an oracle disagreement, also a failure).
 use raytri_golden::fpu_ref::{self, flags_str, op_name};
-use crate::dut::Backend;
-use crate::fpu_driver::{self, Checked, ProtocolError, Schedule, When};
+use crate::backend::Backend;
+use crate::fpu_bench::file_safe;
+use crate::fpu_driver;
+use crate::fpu_monitor::{self, Checked, ProtocolError};
+use crate::fpu_stream::{FpuStream, When};
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
@@ -17,8 +20,8 @@ pub const KEEP: usize = 20;
 /// A case the simulator got wrong.
 #[derive(Clone, Debug)]
 pub struct Mismatch {
-    /// Index of the issue in the schedule.
-    pub issue: usize,
+    /// Index of the step in the stream.
+    pub step: usize,
     pub op: u8,
     pub a: u32,
     pub b: u32,
@@ -90,20 +93,20 @@ impl Mismatch {
     }
 }
 
-/// Scores a run: `checked` is the monitor's verdict on `sched`.
-pub fn score(backend: Backend, sched: &Schedule, checked: &Checked) -> Report {
+/// Scores a run: `checked` is the monitor's verdict on `stream`.
+pub fn score(backend: Backend, stream: &FpuStream, checked: &Checked) -> Report {
     let mut rep = Report { backend: backend.name(), cycles: checked.cycles, ..Default::default() };
     rep.total_protocol = checked.errors.len() as u64;
     rep.protocol = checked.errors.iter().take(KEEP).cloned().collect();
-    for (i, is) in sched.issues.iter().enumerate() {
-        if !is.is_op() || checked.cancelled[i] {
+    for (i, st) in stream.steps.iter().enumerate() {
+        if !st.is_op() || checked.cancelled[i] {
             continue;
         }
-        let op = is.op & 7;
-        let expected = fpu_ref::softfloat(op, is.a, is.b);
-        let cpu = fpu_ref::cpu(op, is.a, is.b);
+        let op = st.op & 7;
+        let expected = fpu_ref::softfloat(op, st.a, st.b);
+        let cpu = fpu_ref::cpu(op, st.a, st.b);
         if cpu != expected.0 && rep.oracle_disagreements.len() < KEEP {
-            rep.oracle_disagreements.push((op, is.a, is.b, expected.0, cpu));
+            rep.oracle_disagreements.push((op, st.a, st.b, expected.0, cpu));
         }
         let actual = checked.results[i];
         rep.checked[op as usize] += 1;
@@ -112,7 +115,7 @@ pub fn score(backend: Backend, sched: &Schedule, checked: &Checked) -> Report {
         } else {
             rep.total_mismatches += 1;
             if rep.mismatches.len() < KEEP {
-                rep.mismatches.push(Mismatch { issue: i, op, a: is.a, b: is.b, expected, actual });
+                rep.mismatches.push(Mismatch { step: i, op, a: st.a, b: st.b, expected, actual });
             }
         }
     }
@@ -149,13 +152,13 @@ impl Report {
         if self.total_mismatches > 0 {
             let _ = writeln!(s, "{} mismatches on {} (first {}):", self.total_mismatches, self.backend, self.mismatches.len());
             for m in &self.mismatches {
-                let _ = writeln!(s, "  [{}] {}", m.issue, m.describe());
+                let _ = writeln!(s, "  [{}] {}", m.step, m.describe());
             }
         }
         if self.total_protocol > 0 {
             let _ = writeln!(s, "{} protocol errors on {} (first {}):", self.total_protocol, self.backend, self.protocol.len());
             for e in &self.protocol {
-                let _ = writeln!(s, "  cycle {}: {}{}", e.cycle, e.issue.map(|i| format!("issue {i}: ")).unwrap_or_default(), e.what);
+                let _ = writeln!(s, "  cycle {}: {}{}", e.cycle, e.step.map(|i| format!("step {i}: ")).unwrap_or_default(), e.what);
             }
         }
         for &(op, a, b, sf, cpu) in &self.oracle_disagreements {
@@ -176,23 +179,23 @@ impl Report {
     }
 }
 
-/// Re-runs the issues around the first mismatch (or protocol error) of
-/// `rep` — up to `context` issues before it, started afresh after reset —
+/// Re-runs the steps around the first mismatch (or protocol error) of
+/// `rep` — up to `context` steps before it, started afresh after reset —
 /// on the native simulation with a VCD, and on `backend` too when it is a
 /// Verilog simulator. Returns the VCD paths written (under
 /// `target/fpu-mismatch/`) and whether the shortened run reproduces it.
-pub fn write_mismatch_vcd(backend: Backend, sched: &Schedule, rep: &Report, tag: &str, context: usize) -> Vec<(PathBuf, bool)> {
-    let first = rep.mismatches.first().map(|m| m.issue).or_else(|| rep.protocol.iter().find_map(|e| e.issue));
+pub fn write_mismatch_vcd(backend: Backend, stream: &FpuStream, rep: &Report, tag: &str, context: usize) -> Vec<(PathBuf, bool)> {
+    let first = rep.mismatches.first().map(|m| m.step).or_else(|| rep.protocol.iter().find_map(|e| e.step));
     let Some(idx) = first else { return vec![] };
     let lo = idx.saturating_sub(context);
-    let mut issues: Vec<_> = sched.issues[lo..=idx].to_vec();
-    if let Some(f) = issues.first_mut() {
+    let mut steps: Vec<_> = stream.steps[lo..=idx].to_vec();
+    if let Some(f) = steps.first_mut() {
         if !matches!(f.when, When::Reset { .. }) {
             f.when = When::AfterReady(0);
         }
     }
-    let window = Schedule { issues, fpu: sched.fpu };
-    let is = sched.issues[idx];
+    let window = FpuStream { steps, fpu: stream.fpu };
+    let st = stream.steps[idx];
     let dir = crate::verilog::target_dir().join("fpu-mismatch");
     let mut out = Vec::new();
     let mut backends = vec![Backend::Native];
@@ -200,10 +203,10 @@ pub fn write_mismatch_vcd(backend: Backend, sched: &Schedule, rep: &Report, tag:
         backends.push(backend);
     }
     for be in backends {
-        let path = dir.join(fpu_driver::file_safe(&format!("{tag}-{}-{}-{:08x}-{:08x}.vcd", be.name(), op_name(is.op), is.a, is.b)));
+        let path = dir.join(file_safe(&format!("{tag}-{}-{}-{:08x}-{:08x}.vcd", be.name(), op_name(st.op), st.a, st.b)));
         let reproduced = match fpu_driver::run(be, &window, &format!("mismatch-{tag}"), Some(&path)) {
             Ok(log) => {
-                let c = fpu_driver::check(&window, &log);
+                let c = fpu_monitor::check(&window, &log);
                 !score(be, &window, &c).ok()
             }
             Err(_) => false,

@@ -24,8 +24,9 @@ macro_rules! any_input_changed {
     };
 }
 
-/// Half a clock period in the VCD time base (picoseconds): 10 ns cycles.
-const HALF_PERIOD_PS: u64 = 5_000;
+/// Half a clock period in the VCD time base (picoseconds): 10 ns cycles
+/// (the native model's VCDs and the Verilated model's).
+pub const HALF_PERIOD_PS: u64 = 5_000;
 /// Settling iterations before the design is declared not to converge.
 const MAX_SETTLE: usize = 1000;
 

@@ -13,6 +13,7 @@
 //! sampled first, then the cycle's inputs are applied; the rising edge that
 //! ends cycle n samples them. The native run also checks per-cycle
 //! invariants of the design's internals ([`Native`]).
+use super::memo::Memo;
 use super::native::Clocked;
 use super::verilated::{self, PortId};
 use super::verilog::{self, Bench, Compiled};
@@ -402,10 +403,7 @@ pub fn verilated_bench(cfg: &Config, trace: bool) -> Bench {
         top: "ray_triangle_intersection".into(),
         sources: vec![("ray_triangle_intersection.v".into(), raytri_rtl::emit::accelerator_verilog_for(cfg))],
         includes: vec![],
-        verilator_config: vec![
-            ("lint.vlt".into(), super::fpu_driver::VERILATOR_WAIVERS.into()),
-            ("schedule.vlt".into(), verilated::ISOLATE_ASSIGNMENTS.into()),
-        ],
+        verilator_config: verilated::emitted_config(),
         defines: vec![],
         trace,
     }
@@ -415,16 +413,8 @@ pub fn verilated_bench(cfg: &Config, trace: bool) -> Bench {
 /// configuration `cfg`, with VCD support if `trace` (cached under target/,
 /// loaded once per process).
 pub fn verilated_library(cfg: &Config, trace: bool) -> Result<Arc<verilated::Library>> {
-    type Libs = std::collections::HashMap<(Config, bool), Arc<verilated::Library>>;
-    static LIBS: std::sync::Mutex<Option<Libs>> = std::sync::Mutex::new(None);
-    let mut libs = LIBS.lock().unwrap_or_else(|e| e.into_inner());
-    let libs = libs.get_or_insert_with(Default::default);
-    if let Some(l) = libs.get(&(*cfg, trace)) {
-        return Ok(l.clone());
-    }
-    let lib = verilated::build(&verilated_bench(cfg, trace))?;
-    libs.insert((*cfg, trace), lib.clone());
-    Ok(lib)
+    static LIBS: Memo<(Config, bool), Arc<verilated::Library>> = Memo::new();
+    LIBS.get_or((*cfg, trace), || verilated::build(&verilated_bench(cfg, trace)))
 }
 
 impl VerilatedPorts {
@@ -494,7 +484,7 @@ pub fn accelerator_bench_with(top: &str, tb: &str, design: &str, trace: bool) ->
             ("ray_triangle_intersection.v".into(), design.into()),
         ],
         includes: verilog::includes(&[verilog::TB_FILES_VH, verilog::RTI_DUT_VH]),
-        verilator_config: vec![("lint.vlt".into(), super::fpu_driver::VERILATOR_WAIVERS.into())],
+        verilator_config: vec![verilog::lint_waivers()],
         defines: if trace { vec!["TB_TRACE".into()] } else { vec![] },
         trace,
     }

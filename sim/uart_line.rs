@@ -124,7 +124,7 @@ pub const UART_LINE_TB: &str = include_str!("tb/uart_line_tb.v");
 /// fixture, like every emitted file, needs the WIDTH and DECLFILENAME ones.
 pub fn waivers(file: &str) -> String {
     let mut out = String::new();
-    for line in super::fpu_driver::VERILATOR_WAIVERS.lines() {
+    for line in verilog::VERILATOR_WAIVERS.lines() {
         if line.starts_with("lint_off") && line.contains("\"*ray_triangle_intersection.v\"") {
             out.push_str(&line.replace("*ray_triangle_intersection.v", &format!("*{file}")));
         } else {

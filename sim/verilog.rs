@@ -16,11 +16,11 @@
 //!   [`Bench::verilator_config`].
 //!
 //! A missing tool is an error naming the package to install ([`require`]).
+use super::memo::Memo;
 use anyhow::{bail, Context, Result};
-use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use std::sync::{Arc, Mutex, OnceLock};
+use std::sync::{Arc, Mutex};
 
 /// A Verilog simulator the harness can drive.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -63,6 +63,16 @@ pub fn require(sim: Simulator) -> Result<()> {
 }
 
 pub use raytri_tools::target_dir;
+
+/// Lint waivers for Verilator, each with its reason: the project's one
+/// waiver file, `synth/lint.vlt` (a [`Bench::verilator_config`] entry of
+/// every bench of the emitted Verilog).
+pub const VERILATOR_WAIVERS: &str = include_str!("../synth/lint.vlt");
+
+/// [`VERILATOR_WAIVERS`] as a [`Bench::verilator_config`] entry (`lint.vlt`).
+pub fn lint_waivers() -> (String, String) {
+    ("lint.vlt".into(), VERILATOR_WAIVERS.into())
+}
 
 /// The testbenches' shared preamble (`tb/tb_files.vh`: the clock, the
 /// +vectors/+out files and the VCD), included by every file-driven bench.
@@ -150,9 +160,8 @@ fn build_args(sim: Simulator, bench: &Bench) -> Vec<String> {
 
 /// One lock per cache entry: parallel tests of one process build it once.
 fn entry_lock(key: &Path) -> Arc<Mutex<()>> {
-    static LOCKS: OnceLock<Mutex<HashMap<PathBuf, Arc<Mutex<()>>>>> = OnceLock::new();
-    let mut m = LOCKS.get_or_init(Default::default).lock().unwrap();
-    m.entry(key.to_path_buf()).or_default().clone()
+    static LOCKS: Memo<PathBuf, Arc<Mutex<()>>> = Memo::new();
+    LOCKS.get_or(key.to_path_buf(), || Ok(Default::default())).expect("making a lock cannot fail")
 }
 
 /// FNV-1a hash of the parts of a build: the key of its cache entry.

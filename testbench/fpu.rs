@@ -1,18 +1,18 @@
-//! FPU verification (issue 2 §4): every test set runs on the native
+//! FPU verification: every test set runs on the native
 //! Rust-HDL simulation and on the emitted `fpu.v` under Verilator, and a
 //! sample of it (every seventh case, [`ICARUS_EVERY`]) under Icarus,
 //! checked bit for bit (result and flags) against Berkeley
 //! SoftFloat, with the CPU's own `f32` results as a second oracle, and with
-//! the handshake checked every cycle (`sim/fpu_driver.rs`).
+//! the handshake checked every cycle (`sim/fpu_monitor.rs`).
 //!
 //! Sets: `grid_<op>` (TestFloat level-1 style, all pairs, streamed),
 //! `random` (uniform bits and related pairs, all ops interleaved as densely
 //! as the overlap rules allow), `sequential` (the simple start-on-ready
-//! protocol with random idle gaps), `directed` (the cases of issue 2, plus
-//! resets mid-operation), proptest properties (native). Each run prints its
-//! vector count per op and simulator.
+//! protocol with random idle gaps), `directed` (the hand-picked cases of
+//! `fpu_cases::directed`, plus resets mid-operation), proptest properties
+//! (native). Each run prints its vector count per op and simulator.
 //!
-//! Every other FPU configuration the presets use (`src/config.rs`: depth 3
+//! Every other FPU configuration the presets use (`spec/config.rs`: depth 3
 //! or 4, divider of 1, 2 or 4 bits a cycle; [`OTHER_FPUS`]) runs a smaller
 //! version of the same sets (`configs::*`: directed, random, sequential and
 //! a grid sample) on native, Verilator and an Icarus sample, with the
@@ -31,7 +31,10 @@ use raytri_spec::config::FpuConfig;
 use raytri_golden::fpu_ref::{self, op};
 use raytri_sim::fpu_cases::{self, Case, OPS};
 use raytri_sim::dut::Backend;
-use raytri_sim::fpu_driver::{self, Event, Issue, Schedule, When};
+use raytri_sim::fpu_bench;
+use raytri_sim::fpu_driver;
+use raytri_sim::fpu_monitor::{self, Event};
+use raytri_sim::fpu_stream::{FpuStep, FpuStream, When};
 use raytri_sim::fpu_score;
 use raytri_sim::verilog::{self, Simulator};
 use rand::rngs::StdRng;
@@ -43,51 +46,51 @@ const RANDOM_PER_OP: usize = 20_000;
 const SEQUENTIAL_PER_OP: usize = 1_000;
 
 /// The grid of one op, streamed at its documented rate.
-fn grid_schedule(op: u8) -> Schedule {
-    Schedule::packed(&fpu_cases::grid(op))
+fn grid_stream(op: u8) -> FpuStream {
+    FpuStream::packed(&fpu_cases::grid(op))
 }
 
-fn random_schedule() -> Schedule {
-    random_schedule_on(FpuConfig::default(), RANDOM_PER_OP)
+fn random_stream() -> FpuStream {
+    random_stream_on(FpuConfig::default(), RANDOM_PER_OP)
 }
 
 /// `per_op` random cases per op, as densely as the FPU of `cfg` allows.
-fn random_schedule_on(cfg: FpuConfig, per_op: usize) -> Schedule {
-    Schedule::packed_on(cfg, &fpu_cases::random_mix(seed(1), &OPS, per_op))
+fn random_stream_on(cfg: FpuConfig, per_op: usize) -> FpuStream {
+    FpuStream::packed_on(cfg, &fpu_cases::random_mix(seed(1), &OPS, per_op))
 }
 
 /// Random cases (reserved op codes too) through the start-on-ready protocol,
 /// with random idle gaps after each result.
-fn sequential_schedule() -> Schedule {
-    sequential_schedule_on(FpuConfig::default(), SEQUENTIAL_PER_OP)
+fn sequential_stream() -> FpuStream {
+    sequential_stream_on(FpuConfig::default(), SEQUENTIAL_PER_OP)
 }
 
-fn sequential_schedule_on(cfg: FpuConfig, per_op: usize) -> Schedule {
+fn sequential_stream_on(cfg: FpuConfig, per_op: usize) -> FpuStream {
     let mut rng = StdRng::seed_from_u64(seed(2) ^ 0x5EC);
     let ops = [0, 1, 2, 3, 4, 5, 6, 7];
     let cases = fpu_cases::random_mix(seed(2), &ops, per_op);
-    let mut s = Schedule::sequential(&cases).on(cfg);
-    for is in s.issues.iter_mut() {
-        is.when = When::AfterReady([0, 0, 0, 1, 2, 5][rng.gen_range(0..6)]);
+    let mut s = FpuStream::sequential(&cases).on(cfg);
+    for st in s.steps.iter_mut() {
+        st.when = When::AfterReady([0, 0, 0, 1, 2, 5][rng.gen_range(0..6)]);
     }
     s
 }
 
 /// Directed cases sequentially, then streamed, then reset scenarios.
-fn directed_schedule() -> Schedule {
-    directed_schedule_on(FpuConfig::default())
+fn directed_stream() -> FpuStream {
+    directed_stream_on(FpuConfig::default())
 }
 
-fn directed_schedule_on(cfg: FpuConfig) -> Schedule {
+fn directed_stream_on(cfg: FpuConfig) -> FpuStream {
     let cases: Vec<Case> = fpu_cases::directed().iter().map(|d| (d.op, d.a, d.b)).collect();
-    let mut s = Schedule::sequential(&cases).on(cfg);
-    let mut streamed = Schedule::packed_on(cfg, &cases);
-    streamed.issues[0].when = When::AfterReady(0);
+    let mut s = FpuStream::sequential(&cases).on(cfg);
+    let mut streamed = FpuStream::packed_on(cfg, &cases);
+    streamed.steps[0].when = When::AfterReady(0);
     s.extend(streamed);
-    let op = |when, op, a, b| Issue { when, op, a, b };
-    let rst = |after, cycles| Issue { when: When::Reset { after, cycles }, op: 0, a: 0, b: 0 };
+    let op = |when, op, a, b| FpuStep { when, op, a, b };
+    let rst = |after, cycles| FpuStep { when: When::Reset { after, cycles }, op: 0, a: 0, b: 0 };
     let (one, three) = (0x3F80_0000, 0x4040_0000);
-    s.issues.extend([
+    s.steps.extend([
         // A division cut short by a reset: no result, outputs cleared.
         op(When::AfterReady(0), op::DIV, one, three),
         rst(5, 1),
@@ -112,7 +115,7 @@ fn directed_schedule_on(cfg: FpuConfig) -> Schedule {
         // The iterative product cut in its busy cycles, then one started
         // right after the reset, then one started as soon as rule (3) allows
         // after another.
-        s.issues.extend([
+        s.steps.extend([
             op(When::AfterReady(0), op::MUL, three, one),
             rst(3, 1),
             op(When::AfterReady(0), op::MUL, 0x3FAA_AAAB, 0x4055_5555),
@@ -122,7 +125,7 @@ fn directed_schedule_on(cfg: FpuConfig) -> Schedule {
     }
     if cfg.div_blocking {
         // A div, then operations as soon as its busy cycles end.
-        s.issues.extend([
+        s.steps.extend([
             op(When::AfterReady(0), op::DIV, one, three),
             op(When::After(1 + cfg.busy(op::DIV)), op::ADD, one, three),
             op(When::After(1), op::DIV, 0x0080_0001, 0x3F7F_FFFF),
@@ -141,16 +144,16 @@ const ICARUS_EVERY: usize = 7;
 
 /// Icarus' sample of `s`: every `ICARUS_EVERY`-th operation, re-packed as
 /// densely as the overlap rules allow if `s` was packed, with its own start
-/// rule otherwise; a schedule with resets is kept whole.
-fn icarus_sample(s: Schedule) -> Schedule {
-    if s.issues.iter().any(|i| !i.is_op()) {
+/// rule otherwise; a stream with resets is kept whole.
+fn icarus_sample(s: FpuStream) -> FpuStream {
+    if s.steps.iter().any(|i| !i.is_op()) {
         return s;
     }
-    let picked: Vec<Issue> = s.issues.iter().step_by(ICARUS_EVERY).copied().collect();
+    let picked: Vec<FpuStep> = s.steps.iter().step_by(ICARUS_EVERY).copied().collect();
     if picked.iter().any(|i| matches!(i.when, When::After(_))) {
-        Schedule::packed_on(s.fpu, &picked.iter().map(|i| (i.op, i.a, i.b)).collect::<Vec<_>>())
+        FpuStream::packed_on(s.fpu, &picked.iter().map(|i| (i.op, i.a, i.b)).collect::<Vec<_>>())
     } else {
-        Schedule { issues: picked, fpu: s.fpu }
+        FpuStream { steps: picked, fpu: s.fpu }
     }
 }
 
@@ -174,15 +177,15 @@ macro_rules! backend_tests {
 }
 
 macro_rules! per_backend {
-    ($set:ident, $label:expr, $schedule:expr) => {
+    ($set:ident, $label:expr, $stream:expr) => {
         mod $set {
             use super::*;
             fn run(be: Backend) {
                 if present(be) {
                     if be == Backend::Icarus {
-                        verify(&format!("{}-sample", $label), be, &icarus_sample($schedule));
+                        verify(&format!("{}-sample", $label), be, &icarus_sample($stream));
                     } else {
-                        verify($label, be, &$schedule);
+                        verify($label, be, &$stream);
                     }
                 }
             }
@@ -192,14 +195,14 @@ macro_rules! per_backend {
 }
 
 // The grid, one test per op and simulator (they balance over the cores).
-per_backend!(grid_add, "grid add", grid_schedule(op::ADD));
-per_backend!(grid_sub, "grid sub", grid_schedule(op::SUB));
-per_backend!(grid_mul, "grid mul", grid_schedule(op::MUL));
-per_backend!(grid_div, "grid div", grid_schedule(op::DIV));
-per_backend!(grid_cmp, "grid cmp", grid_schedule(op::CMP));
-per_backend!(random, "random", random_schedule());
-per_backend!(sequential, "sequential", sequential_schedule());
-per_backend!(directed, "directed", directed_schedule());
+per_backend!(grid_add, "grid add", grid_stream(op::ADD));
+per_backend!(grid_sub, "grid sub", grid_stream(op::SUB));
+per_backend!(grid_mul, "grid mul", grid_stream(op::MUL));
+per_backend!(grid_div, "grid div", grid_stream(op::DIV));
+per_backend!(grid_cmp, "grid cmp", grid_stream(op::CMP));
+per_backend!(random, "random", random_stream());
+per_backend!(sequential, "sequential", sequential_stream());
+per_backend!(directed, "directed", directed_stream());
 
 /// The FPUs of the presets other than the default one (`spec/config.rs`:
 /// `small` depth 3 / 1 bit, `fast` the input stage and depth 5 / 2 bits),
@@ -233,14 +236,14 @@ const CONFIG_GRID_EVERY: usize = 11;
 
 /// The sets one other configuration runs: directed (with its resets),
 /// random, sequential, and a sample of every op's grid.
-fn config_sets(cfg: FpuConfig) -> Vec<(String, Schedule)> {
+fn config_sets(cfg: FpuConfig) -> Vec<(String, FpuStream)> {
     let tag = cfg.tag();
     let grid: Vec<Case> = OPS.iter().flat_map(|&op| fpu_cases::grid(op).into_iter().step_by(CONFIG_GRID_EVERY)).collect();
     vec![
-        (format!("{tag} directed"), directed_schedule_on(cfg)),
-        (format!("{tag} random"), random_schedule_on(cfg, CONFIG_RANDOM_PER_OP)),
-        (format!("{tag} sequential"), sequential_schedule_on(cfg, CONFIG_SEQUENTIAL_PER_OP)),
-        (format!("{tag} grid-sample"), Schedule::packed_on(cfg, &grid)),
+        (format!("{tag} directed"), directed_stream_on(cfg)),
+        (format!("{tag} random"), random_stream_on(cfg, CONFIG_RANDOM_PER_OP)),
+        (format!("{tag} sequential"), sequential_stream_on(cfg, CONFIG_SEQUENTIAL_PER_OP)),
+        (format!("{tag} grid-sample"), FpuStream::packed_on(cfg, &grid)),
     ]
 }
 
@@ -341,12 +344,12 @@ fn oracles_agree() {
 #[test]
 fn monitor_detects_injected_faults() {
     let cases: Vec<Case> = fpu_cases::directed().iter().map(|d| (d.op, d.a, d.b)).collect();
-    let sched = Schedule::sequential(&cases);
-    let log = fpu_driver::run_native(&sched, None).unwrap();
-    let good = fpu_score::score(Backend::Native, &sched, &fpu_driver::check(&sched, &log));
+    let stream = FpuStream::sequential(&cases);
+    let log = fpu_driver::run_native(&stream, None).unwrap();
+    let good = fpu_score::score(Backend::Native, &stream, &fpu_monitor::check(&stream, &log));
     assert!(good.ok(), "{}", good.details());
     let first_ready = log.events.iter().position(|e| matches!(e, Event::Ready { .. })).unwrap();
-    let verdict = |l: &fpu_driver::Log| fpu_score::score(Backend::Native, &sched, &fpu_driver::check(&sched, l));
+    let verdict = |l: &fpu_monitor::Log| fpu_score::score(Backend::Native, &stream, &fpu_monitor::check(&stream, l));
     let mutate = |f: &dyn Fn(&mut Vec<Event>)| {
         let mut l = log.clone();
         f(&mut l.events);
@@ -392,14 +395,14 @@ fn monitor_detects_injected_faults() {
     });
     assert!(!r.ok(), "truncated log not caught");
     // A run that checks nothing fails.
-    let empty = Schedule::default();
+    let empty = FpuStream::default();
     let l = fpu_driver::run_native(&empty, None).unwrap();
-    assert!(!fpu_score::score(Backend::Native, &empty, &fpu_driver::check(&empty, &l)).ok());
-    // An illegal schedule (two results due in one cycle) is refused.
-    let clash = Schedule {
-        issues: vec![
-            Issue { when: When::AfterReady(0), op: op::ADD, a: 0, b: 0 },
-            Issue { when: When::After(2), op: op::CMP, a: 0, b: 0 },
+    assert!(!fpu_score::score(Backend::Native, &empty, &fpu_monitor::check(&empty, &l)).ok());
+    // An illegal stream (two results due in one cycle) is refused.
+    let clash = FpuStream {
+        steps: vec![
+            FpuStep { when: When::AfterReady(0), op: op::ADD, a: 0, b: 0 },
+            FpuStep { when: When::After(2), op: op::CMP, a: 0, b: 0 },
         ],
         fpu: FpuConfig::default(),
     };
@@ -410,21 +413,21 @@ fn monitor_detects_injected_faults() {
 /// actual bits and flags, and a VCD of the case is written under target/.
 #[test]
 fn mismatch_report_is_readable_and_writes_vcd() {
-    let sched = Schedule::sequential(&[(op::ADD, 0x3F80_0000, 0x4000_0000), (op::MUL, 0xC180_0300, 0x0003_4000)]);
-    let mut log = fpu_driver::run_native(&sched, None).unwrap();
+    let stream = FpuStream::sequential(&[(op::ADD, 0x3F80_0000, 0x4000_0000), (op::MUL, 0xC180_0300, 0x0003_4000)]);
+    let mut log = fpu_driver::run_native(&stream, None).unwrap();
     // Corrupt the second result as a faulty simulator would.
     let second = log.events.iter().enumerate().filter(|(_, e)| matches!(e, Event::Ready { .. })).nth(1).unwrap().0;
     if let Event::Ready { result, flags, .. } = &mut log.events[second] {
         *result = 0x8034_0137;
         *flags = fpu_ref::flag::NX;
     }
-    let rep = fpu_score::score(Backend::Native, &sched, &fpu_driver::check(&sched, &log));
+    let rep = fpu_score::score(Backend::Native, &stream, &fpu_monitor::check(&stream, &log));
     assert_eq!(rep.total_mismatches, 1);
     let text = rep.details();
     for needle in ["mul", "0xC1800300", "-1.6001", "0x00034000", "0x80340138", "0x80340137", "NX", "flags"] {
         assert!(text.contains(needle), "report lacks {needle:?}:\n{text}");
     }
-    let vcds = fpu_score::write_mismatch_vcd(Backend::Native, &sched, &rep, "selftest", 4);
+    let vcds = fpu_score::write_mismatch_vcd(Backend::Native, &stream, &rep, "selftest", 4);
     assert_eq!(vcds.len(), 1, "no VCD written");
     let (path, reproduced) = &vcds[0];
     assert!(path.starts_with(raytri_sim::verilog::target_dir()), "VCD outside target/: {}", path.display());
@@ -434,75 +437,75 @@ fn mismatch_report_is_readable_and_writes_vcd() {
     assert!(!reproduced);
 }
 
-/// Streaming schedules issue at the documented rates: one a cycle for the
+/// Packed streams start operations at the documented rates: one a cycle for the
 /// pipelined ops, divisions DIV_INTERVAL apart.
 #[test]
-fn packed_schedules_stream_at_documented_rates() {
+fn packed_streams_start_at_documented_rates() {
     for op in [op::ADD, op::SUB, op::MUL, op::CMP] {
-        let s = Schedule::packed(&[(op, 0, 0); 10]);
-        assert!(s.issues.iter().all(|i| i.when == When::After(1)), "{}: {:?}", fpu_ref::op_name(op), s.issues);
+        let s = FpuStream::packed(&[(op, 0, 0); 10]);
+        assert!(s.steps.iter().all(|i| i.when == When::After(1)), "{}: {:?}", fpu_ref::op_name(op), s.steps);
     }
-    let s = Schedule::packed(&[(op::DIV, 0, 0); 10]);
-    assert_eq!(s.issues[0].when, When::After(1));
-    assert!(s.issues[1..].iter().all(|i| i.when == When::After(FpuConfig::default().div_interval())));
+    let s = FpuStream::packed(&[(op::DIV, 0, 0); 10]);
+    assert_eq!(s.steps[0].when, When::After(1));
+    assert!(s.steps[1..].iter().all(|i| i.when == When::After(FpuConfig::default().div_interval())));
     for cfg in OTHER_FPUS {
-        let s = Schedule::packed_on(cfg, &[(op::DIV, 0, 0); 10]);
-        assert!(s.issues[1..].iter().all(|i| i.when == When::After(cfg.div_interval())), "{cfg:?}");
-        let s = Schedule::packed_on(cfg, &[(op::MUL, 0, 0); 10]);
+        let s = FpuStream::packed_on(cfg, &[(op::DIV, 0, 0); 10]);
+        assert!(s.steps[1..].iter().all(|i| i.when == When::After(cfg.div_interval())), "{cfg:?}");
+        let s = FpuStream::packed_on(cfg, &[(op::MUL, 0, 0); 10]);
         // Pipelined, one a cycle; iterative, after each one's busy cycles.
-        assert!(s.issues[1..].iter().all(|i| i.when == When::After(1 + cfg.mul_busy())), "{cfg:?}");
+        assert!(s.steps[1..].iter().all(|i| i.when == When::After(1 + cfg.mul_busy())), "{cfg:?}");
         s.check_legal().unwrap();
     }
     // The iterative product: nothing starts in a mul's busy cycles, and a
-    // schedule that starts something there is refused.
+    // stream that starts something there is refused.
     let m4 = OTHER_FPUS[7];
     assert_eq!(m4.mul_busy(), 5);
-    let s = Schedule::packed_on(m4, &[(op::MUL, 0, 0), (op::CMP, 0, 0), (op::ADD, 0, 0)]);
-    assert_eq!(s.issues.iter().map(|i| i.when).collect::<Vec<_>>(), [When::After(1), When::After(6), When::After(1)]);
+    let s = FpuStream::packed_on(m4, &[(op::MUL, 0, 0), (op::CMP, 0, 0), (op::ADD, 0, 0)]);
+    assert_eq!(s.steps.iter().map(|i| i.when).collect::<Vec<_>>(), [When::After(1), When::After(6), When::After(1)]);
     s.check_legal().unwrap();
-    let early = Schedule {
-        issues: vec![
-            Issue { when: When::AfterReady(0), op: op::MUL, a: 0, b: 0 },
-            Issue { when: When::After(5), op: op::ADD, a: 0, b: 0 },
+    let early = FpuStream {
+        steps: vec![
+            FpuStep { when: When::AfterReady(0), op: op::MUL, a: 0, b: 0 },
+            FpuStep { when: When::After(5), op: op::ADD, a: 0, b: 0 },
         ],
         fpu: m4,
     };
     assert!(early.check_legal().unwrap_err().to_string().contains("rule (3)"));
     // Mixed: add in cycle 1 (due 4), compare in 2 (due 3); a compare in 3
     // would be due with the add, so it waits until 4.
-    let s = Schedule::packed(&[(op::ADD, 0, 0), (op::CMP, 0, 0), (op::CMP, 0, 0)]);
-    assert_eq!(s.issues.iter().map(|i| i.when).collect::<Vec<_>>(), [When::After(1), When::After(1), When::After(2)]);
+    let s = FpuStream::packed(&[(op::ADD, 0, 0), (op::CMP, 0, 0), (op::CMP, 0, 0)]);
+    assert_eq!(s.steps.iter().map(|i| i.when).collect::<Vec<_>>(), [When::After(1), When::After(1), When::After(2)]);
     s.check_legal().unwrap();
 }
 
 /// The log and its text form round-trip (the Verilog benches write the text).
 #[test]
 fn log_text_round_trips() {
-    let sched = directed_schedule();
-    let log = fpu_driver::run_native(&sched, None).unwrap();
-    assert_eq!(fpu_driver::Log::parse(&log.to_text()).unwrap(), log);
-    assert!(fpu_driver::Log::parse("r 1 zz 00\n").is_err());
+    let stream = directed_stream();
+    let log = fpu_driver::run_native(&stream, None).unwrap();
+    assert_eq!(fpu_monitor::Log::parse(&log.to_text()).unwrap(), log);
+    assert!(fpu_monitor::Log::parse("r 1 zz 00\n").is_err());
 }
 
 /// The three simulators produce the same log, line for line (same cycles,
-/// same values), on the directed schedule with resets.
+/// same values), on the directed stream with resets.
 #[test]
 fn simulators_log_identically() {
-    let sched = directed_schedule();
-    let native = fpu_driver::run_native(&sched, None).unwrap();
+    let stream = directed_stream();
+    let native = fpu_driver::run_native(&stream, None).unwrap();
     for sim in [Backend::Icarus, Backend::Verilator] {
         if !present(sim) {
             continue;
         }
-        let l = fpu_driver::run(sim, &sched, "log-identity", None).unwrap();
+        let l = fpu_driver::run(sim, &stream, "log-identity", None).unwrap();
         assert_eq!(l.to_text(), native.to_text(), "{sim} log differs from native");
     }
 }
 
 fn native_ok(cases: &[Case], packed: bool) -> Result<(), TestCaseError> {
-    let sched = if packed { Schedule::packed(cases) } else { Schedule::sequential(cases) };
-    let log = fpu_driver::run_native(&sched, None).map_err(|e| TestCaseError::fail(format!("{e:#}")))?;
-    let rep = fpu_score::score(Backend::Native, &sched, &fpu_driver::check(&sched, &log));
+    let stream = if packed { FpuStream::packed(cases) } else { FpuStream::sequential(cases) };
+    let log = fpu_driver::run_native(&stream, None).map_err(|e| TestCaseError::fail(format!("{e:#}")))?;
+    let rep = fpu_score::score(Backend::Native, &stream, &fpu_monitor::check(&stream, &log));
     prop_assert!(rep.ok(), "{}", rep.details());
     Ok(())
 }
@@ -540,13 +543,13 @@ fn verilog_path_detects_a_planted_bug() {
         1,
         "mutation site {site:?} not found once in fpu.v: update this test to the rounder's emitted round-up condition"
     );
-    let mut bench = fpu_driver::fpu_bench(FpuConfig::default(), false);
+    let mut bench = fpu_bench::fpu_bench(FpuConfig::default(), false);
     bench.name = "fpu_tb_mutant".into();
     bench.sources[1].1 = good.replace(site, "(guard & sticky)");
     let compiled = verilog::build(sim, &bench).unwrap();
-    let sched = directed_schedule();
-    let log = fpu_driver::run_verilog(&compiled, &sched, &fpu_driver::run_dir("mutant-icarus"), None).unwrap();
-    let rep = fpu_score::score(Backend::Icarus, &sched, &fpu_driver::check(&sched, &log));
+    let stream = directed_stream();
+    let log = fpu_bench::run_verilog(&compiled, &stream, &fpu_bench::run_dir("mutant-icarus"), None).unwrap();
+    let rep = fpu_score::score(Backend::Icarus, &stream, &fpu_monitor::check(&stream, &log));
     assert!(rep.total_mismatches > 0, "the planted rounding bug went unnoticed");
     // A tie with an odd last bit: 0x00800003 / 2 must round up to 0x00400002.
     assert!(
@@ -619,7 +622,7 @@ fn a_bench_run_without_its_files_is_an_error() {
     if !present(Backend::Icarus) {
         return;
     }
-    let b = fpu_driver::build_fpu_bench(raytri_spec::config::DEFAULT.fpu, Simulator::Icarus, false).unwrap();
+    let b = fpu_bench::build_fpu_bench(raytri_spec::config::DEFAULT.fpu, Simulator::Icarus, false).unwrap();
     let dir = verilog::target_dir().join("fpu-runs").join("no-files");
     std::fs::create_dir_all(&dir).unwrap();
     let err = b.run(&[], &dir).unwrap_err();

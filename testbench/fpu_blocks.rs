@@ -1,4 +1,4 @@
-//! Each FPU sub-block on its own (issue 9 §5), on the native Rust-HDL
+//! Each FPU sub-block on its own, on the native Rust-HDL
 //! simulation, against the golden FPU oracles of `golden/fpu_ref.rs`:
 //!
 //! - `Unpack`: the class bits, and the exact value of every finite operand

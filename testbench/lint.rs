@@ -6,7 +6,7 @@ mod common;
 
 use raytri_rtl::board;
 use raytri_sim::verilog::{self, Bench, Simulator};
-use raytri_sim::{fpu_driver, rti_driver, rti_requests, uart_line};
+use raytri_sim::{fpu_bench, rti_driver, rti_requests, uart_line, verilog};
 use std::path::Path;
 
 /// Clocks per UART bit of the board designs linted (any legal value).
@@ -14,7 +14,7 @@ const CPB: u32 = 12;
 
 /// Each design alone, with the project's waivers.
 fn designs() -> Vec<Bench> {
-    let waivers = ("lint.vlt".to_string(), fpu_driver::VERILATOR_WAIVERS.to_string());
+    let waivers = verilog::lint_waivers();
     let mut out: Vec<Bench> = Vec::new();
     // Every preset's designs (the default's under their own names).
     for cfg in raytri_spec::config::PRESETS {
@@ -50,7 +50,7 @@ fn designs() -> Vec<Bench> {
 fn testbenches() -> Vec<Bench> {
     let mut out = Vec::new();
     for trace in [false, true] {
-        out.push(fpu_driver::fpu_bench(raytri_spec::config::DEFAULT.fpu, trace));
+        out.push(fpu_bench::fpu_bench(raytri_spec::config::DEFAULT.fpu, trace));
         out.push(rti_driver::bench(&raytri_spec::config::DEFAULT, trace));
         out.push(rti_requests::bench(&raytri_spec::config::DEFAULT, trace));
         out.push(uart_line::bench(
@@ -108,7 +108,7 @@ fn lint_flags_a_planted_warning() {
 #[test]
 fn every_waiver_has_a_reason() {
     let files = [
-        ("synth/lint.vlt".to_string(), fpu_driver::VERILATOR_WAIVERS.to_string()),
+        ("synth/lint.vlt".to_string(), verilog::VERILATOR_WAIVERS.to_string()),
         ("uart_line::waivers".to_string(), uart_line::waivers(&format!("{}.v", board::board_top::MODULE))),
     ];
     for (name, text) in files {

@@ -49,7 +49,7 @@ pub struct Args {
     #[arg(long, value_enum, default_value_t = OpArg::All)]
     pub op: OpArg,
     /// Simulator (native, icarus, verilator)
-    #[arg(long, value_enum, default_value_t = Backend::Verilator)]
+    #[arg(long, default_value_t = Backend::Verilator, value_parser = super::backend_parser())]
     pub sim: Backend,
     /// Cases per operation and simulator run
     #[arg(long, value_name = "N", default_value_t = 200_000)]
@@ -86,17 +86,17 @@ mod soak {
     use indicatif::{ProgressBar, ProgressStyle};
     use raytri_golden::fpu_ref::op_name;
     use raytri_sim::fpu_cases::{self, OPS};
-    use raytri_sim::fpu_driver::{self, Schedule};
+    use raytri_sim::{fpu_driver, fpu_monitor, fpu_stream::FpuStream};
     use raytri_sim::fpu_score::{self, Mismatch, KEEP};
     use rayon::prelude::*;
     use std::time::Instant;
 
-    /// What one chunk gave: its index, its score, and its schedule if it failed
+    /// What one chunk gave: its index, its score, and its stream if it failed
     /// (for the VCD of the first failure).
     struct Scored {
         index: u64,
         rep: fpu_score::Report,
-        failed: Option<Schedule>,
+        failed: Option<FpuStream>,
     }
 
     pub fn run(a: Args) -> Result<()> {
@@ -121,7 +121,7 @@ mod soak {
         // Build (or find cached) what the simulator needs before the chunks start.
         if let Some(sim) = backend.simulator() {
             eprintln!("building the {} model of fpu.v (cached under target/)…", sim.name());
-            let probe = Schedule::packed(&fpu_cases::random_mix(0, &ops, 1));
+            let probe = FpuStream::packed(&fpu_cases::random_mix(0, &ops, 1));
             let name = format!("soak-probe-{}", std::process::id());
             fpu_driver::run(backend, &probe, &name, None)?;
             fpu_driver::remove_run_dir(backend, &name);
@@ -157,7 +157,7 @@ mod soak {
         let mut total_protocol = 0u64;
         let mut disagreements = 0u64;
         let mut cycles = 0u64;
-        let mut first_failure: Option<(u64, Schedule, fpu_score::Report)> = None;
+        let mut first_failure: Option<(u64, FpuStream, fpu_score::Report)> = None;
 
         // Each chunk on its own (generate, simulate, score), on every core.
         // SoftFloat keeps its flags in a global: the scoring takes turns.
@@ -167,17 +167,17 @@ mod soak {
         let one = |index: u64| -> Result<Scored> {
             let per_op = chunk.min(n - index * chunk) as usize;
             let cases = fpu_cases::random_mix(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ index, &ops, per_op);
-            let sched = Schedule::packed(&cases);
+            let stream = FpuStream::packed(&cases);
             // Native and Verilator in process; Icarus through the vector files
             // of a directory of this chunk's own.
             let name = format!("soak-{}-{index}", std::process::id());
-            let log = fpu_driver::run(backend, &sched, &name, None)?;
-            let chk = fpu_driver::check(&sched, &log);
+            let log = fpu_driver::run(backend, &stream, &name, None)?;
+            let chk = fpu_monitor::check(&stream, &log);
             let rep = {
                 let _turn = oracle.lock().unwrap_or_else(|e| e.into_inner());
-                fpu_score::score(backend, &sched, &chk)
+                fpu_score::score(backend, &stream, &chk)
             };
-            pb.inc(sched.ops() as u64);
+            pb.inc(stream.ops() as u64);
             if rep.total_mismatches + rep.total_protocol > 0 {
                 pb.set_message("MISMATCHES");
             }
@@ -186,7 +186,7 @@ mod soak {
                 // look at, and a long soak would fill the disk with them.
                 fpu_driver::remove_run_dir(backend, &name);
             }
-            let failed = (!rep.ok()).then_some(sched);
+            let failed = (!rep.ok()).then_some(stream);
             Ok(Scored { index, rep, failed })
         };
         let scored: Vec<Scored> = pool.install(|| (0..chunks).into_par_iter().map(one).collect::<Result<Vec<_>>>())?;
@@ -210,8 +210,8 @@ mod soak {
                     protocol.push(format!("chunk {} cycle {}: {}", c.index, e.cycle, e.what));
                 }
             }
-            if let (Some(sched), None) = (c.failed, &first_failure) {
-                first_failure = Some((c.index, sched, rep.clone()));
+            if let (Some(stream), None) = (c.failed, &first_failure) {
+                first_failure = Some((c.index, stream, rep.clone()));
             }
         }
         pb.finish_and_clear();
@@ -237,13 +237,13 @@ mod soak {
             "mismatches: {total_mismatches}; protocol errors: {total_protocol}; oracle disagreements: {disagreements}"
         );
         for (chunk, m) in &mismatches {
-            println!("  chunk {chunk} [{}] {}", m.issue, m.describe());
+            println!("  chunk {chunk} [{}] {}", m.step, m.describe());
         }
         for p in &protocol {
             println!("  {p}");
         }
-        if let Some((index, sched, rep)) = first_failure {
-            for (p, reproduced) in fpu_score::write_mismatch_vcd(backend, &sched, &rep, &format!("soak{index}"), 16) {
+        if let Some((index, stream, rep)) = first_failure {
+            for (p, reproduced) in fpu_score::write_mismatch_vcd(backend, &stream, &rep, &format!("soak{index}"), 16) {
                 println!(
                     "VCD: {} ({})",
                     p.display(),

@@ -17,6 +17,19 @@ pub mod soak;
 pub mod synth;
 pub mod throughput;
 
+/// The parser of a back end's name on the command line
+/// (`value_parser = cli::backend_parser()`): the names of
+/// [`Backend::parse`] (`sim` for `native`), each listed with its help in
+/// `--help`.
+///
+/// [`Backend::parse`]: raytri_sim::backend::Backend::parse
+pub fn backend_parser() -> impl clap::builder::TypedValueParser<Value = raytri_sim::backend::Backend> {
+    use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
+    use raytri_sim::backend::Backend;
+    let values = Backend::ALL.map(|b| PossibleValue::new(b.name()).help(b.help()).aliases(b.aliases().iter().copied()));
+    PossibleValuesParser::new(values).map(|name| Backend::parse(&name).expect("a possible value is a back end"))
+}
+
 /// The scene whose ray–triangle tests give a mean (`raytri throughput`,
 /// `raytri explore`).
 #[derive(clap::Args, Clone, Debug)]

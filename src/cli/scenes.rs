@@ -40,7 +40,7 @@ pub struct Args {
     #[arg(long, value_name = "FILE")]
     pub synth_report: Option<std::path::PathBuf>,
     /// Also render each scene small on this engine and check its image and cycles against the golden engine and the cycle model
-    #[arg(long, value_enum, default_value = "native")]
+    #[arg(long, default_value = "native", value_parser = super::backend_parser())]
     pub check_engine: Backend,
     /// Skip that check
     #[arg(long)]

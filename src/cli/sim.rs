@@ -30,7 +30,7 @@ pub struct Args {
     #[arg(long, value_name = "OUT.vcd")]
     pub vcd: Option<PathBuf>,
     /// Which simulation runs the accelerator
-    #[arg(long, value_enum, default_value = "native")]
+    #[arg(long, default_value = "native", value_parser = super::backend_parser())]
     pub simulator: Backend,
     #[command(flatten)]
     pub config: super::ConfigArg,

@@ -39,7 +39,7 @@ pub struct Args {
     #[arg(long)]
     pub plain: bool,
     /// Which simulator runs the accelerator (native, icarus, verilator)
-    #[arg(long, value_enum, default_value = "verilator")]
+    #[arg(long, default_value = "verilator", value_parser = super::backend_parser())]
     pub backend: Backend,
     /// Worker threads [default: one per core]
     #[arg(long)]

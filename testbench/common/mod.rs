@@ -1,12 +1,12 @@
 //! Helpers shared by the testbenches: the external-tool policy, running a
-//! schedule on a backend and failing readably, and proptest strategies.
+//! FPU stream on a backend and failing readably, and proptest strategies.
 #![allow(dead_code)]
 
 pub mod strategies;
 
 use raytri_sim::dut::Backend;
 #[cfg(feature = "softfloat")]
-use raytri_sim::fpu_driver::{self, Schedule};
+use raytri_sim::{fpu_driver, fpu_monitor, fpu_stream::FpuStream};
 #[cfg(feature = "softfloat")]
 use raytri_sim::fpu_score::{self, Report};
 #[cfg(feature = "softfloat")]
@@ -61,17 +61,17 @@ pub fn seed(default: u64) -> u64 {
 
 /// (Needs the SoftFloat oracle: cargo feature `softfloat`.)
 ///
-/// Runs `sched` on `backend`, checks the protocol, scores the results
+/// Runs `stream` on `backend`, checks the protocol, scores the results
 /// against the oracles, prints the vector counts, and on any failure writes
 /// a VCD of the first failing case and panics with a readable report.
 #[cfg(feature = "softfloat")]
-pub fn verify(set: &str, backend: Backend, sched: &Schedule) -> Report {
-    sched.check_legal().unwrap_or_else(|e| panic!("fpu {set}: illegal schedule: {e}"));
+pub fn verify(set: &str, backend: Backend, stream: &FpuStream) -> Report {
+    stream.check_legal().unwrap_or_else(|e| panic!("fpu {set}: illegal stream: {e}"));
     let t = Instant::now();
-    let log = fpu_driver::run(backend, sched, set, None)
+    let log = fpu_driver::run(backend, stream, set, None)
         .unwrap_or_else(|e| panic!("fpu {set} [{}]: run failed: {e:#}", backend.name()));
-    let checked = fpu_driver::check(sched, &log);
-    let rep = fpu_score::score(backend, sched, &checked);
+    let checked = fpu_monitor::check(stream, &log);
+    let rep = fpu_score::score(backend, stream, &checked);
     let line = format!(
         "fpu {set} [{}]: {} — {} vectors, {} mismatches, {} protocol errors ({} cycles, {:.1} s)",
         backend.name(),
@@ -84,7 +84,7 @@ pub fn verify(set: &str, backend: Backend, sched: &Schedule) -> Report {
     );
     println!("{line}");
     if !rep.ok() {
-        let vcds = fpu_score::write_mismatch_vcd(backend, sched, &rep, set, 16);
+        let vcds = fpu_score::write_mismatch_vcd(backend, stream, &rep, set, 16);
         let mut msg = format!("{line}\n{}", rep.details());
         for (p, reproduced) in vcds {
             msg.push_str(&format!(
