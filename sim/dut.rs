@@ -18,7 +18,7 @@
 //! | `golden` | `golden/` | a function call per request |
 //! | `native` | the Rust-HDL model | `sim/native.rs`, in process |
 //! | `icarus` | the emitted Verilog under Icarus | the testbenches `tb/rti_req_tb.v` and `tb/rti_tb.v`, request/stimulus and response/log files |
-//! | `verilator` | the emitted Verilog under Verilator | Verilated in process (`sim/verilated.rs`), driven cycle by cycle from Rust |
+//! | `verilator` | the emitted Verilog under Verilator | Verilated in process (`sim/verilated/`), driven cycle by cycle from Rust |
 //!
 //! The native model and Verilator are driven by the same Rust drivers
 //! (`rti_requests::drive`, `rti_driver::play`) through [`rti_driver::Ports`].

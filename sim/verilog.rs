@@ -1,6 +1,6 @@
 //! Runners of emitted Verilog under Icarus Verilog and Verilator, through
 //! testbenches and files (the FPU on both, the accelerator on Icarus; the
-//! accelerator under Verilator runs in process, `verilated.rs`), and the
+//! accelerator under Verilator runs in process, `verilated/`), and the
 //! build cache both use ([`cached_build`]).
 //!
 //! Generic: a [`Bench`] is a testbench top module plus its sources (given as

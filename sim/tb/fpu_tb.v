@@ -2,11 +2,11 @@
 // (`iverilog -g2005`) and Verilator (`--binary --timing`). Plain Verilog-2005.
 //
 // Usage: +vectors=FILE +out=FILE [+vcd=FILE (only when compiled with
-// -DTB_TRACE)]. Driven by `sim/fpu_driver.rs`, which writes FILE and reads
-// the log; its native driver implements the same cycle-by-cycle rules, so the
-// two logs can be compared line for line.
+// -DTB_TRACE)]. Run by `sim/fpu_bench.rs`, which writes FILE and reads the
+// log; the Rust driver (`sim/fpu_driver.rs`) follows the same cycle-by-cycle
+// rules (`sim/fpu_stream.rs`), so the logs compare line for line.
 //
-// Vector file: one line per issue, five hex fields `mode gap op a b`:
+// Vector file: one line per step, five hex fields `mode gap op a b`:
 //   mode 0  start when no operation is outstanding (in the cycle the last
 //           outstanding `ready_o` is high, or later), after `gap` extra idle
 //           cycles — the simple protocol of SPEC §4;

@@ -512,7 +512,7 @@ impl Bench {
              (every stimulus category of the accelerator's testbench; by exit: {}). The simulators get them through the \
              serial protocol, back to back (15 words, the start strobe, the next request in the cycle after `done_o`): \
              the Rust driver `rti_requests::drive` for the Rust-HDL model and for the Verilated model (in process, \
-             through `sim/verilated.rs`), the request testbench `sim/tb/rti_req_tb.v` for Icarus (request and response \
+             through `sim/verilated/`), the request testbench `sim/tb/rti_req_tb.v` for Icarus (request and response \
              files). A run is one pass over all requests, wall time, including the simulator's start-up (and, for \
              Icarus, its files); the table gives the median of {} run(s). *CPU time*: the run's CPU time on this \
              thread and its child processes (one core; what the engine costs, whatever else the machine runs). *One request alone*: the median of as many runs \
