@@ -6,7 +6,7 @@ mod common;
 
 use raytri_rtl::board;
 use raytri_sim::verilog::{self, Bench, Simulator};
-use raytri_sim::{fpu_bench, rti_driver, rti_requests, uart_line, verilog};
+use raytri_sim::{fpu_bench, rti_driver, rti_requests, uart_line};
 use std::path::Path;
 
 /// Clocks per UART bit of the board designs linted (any legal value).
