@@ -40,8 +40,7 @@ const WRAPPER: &str = "netlist_tb";
 
 /// Error (naming the install command) unless Yosys and Icarus are here.
 pub fn available() -> Result<()> {
-    raytri_tools::require("yosys").context("the netlist cannot be synthesized")?;
-    verilog::require(Simulator::Icarus)
+    dut::Backend::Netlist.available()
 }
 
 /// A planted fault (for the harness' own tests): the signal at hierarchical

@@ -6,7 +6,7 @@
 use super::common::seed;
 use raytri_golden::fpu_ref::op;
 use raytri_sim::fpu_cases::{self, Case, OPS};
-use raytri_sim::fpu_driver::{Issue, Schedule, When};
+use raytri_sim::fpu_stream::{FpuStep, FpuStream, When};
 use raytri_spec::config::FpuConfig;
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
@@ -17,51 +17,51 @@ pub const RANDOM_PER_OP: usize = 20_000;
 pub const SEQUENTIAL_PER_OP: usize = 1_000;
 
 /// The grid of one op, streamed at its documented rate.
-pub fn grid_schedule(op: u8) -> Schedule {
-    Schedule::packed(&fpu_cases::grid(op))
+pub fn grid_stream(op: u8) -> FpuStream {
+    FpuStream::packed(&fpu_cases::grid(op))
 }
 
-pub fn random_schedule() -> Schedule {
-    random_schedule_on(FpuConfig::default(), RANDOM_PER_OP)
+pub fn random_stream() -> FpuStream {
+    random_stream_on(FpuConfig::default(), RANDOM_PER_OP)
 }
 
 /// `per_op` random cases per op, as densely as the FPU of `cfg` allows.
-pub fn random_schedule_on(cfg: FpuConfig, per_op: usize) -> Schedule {
-    Schedule::packed_on(cfg, &fpu_cases::random_mix(seed(1), &OPS, per_op))
+pub fn random_stream_on(cfg: FpuConfig, per_op: usize) -> FpuStream {
+    FpuStream::packed_on(cfg, &fpu_cases::random_mix(seed(1), &OPS, per_op))
 }
 
 /// Random cases (reserved op codes too) through the start-on-ready protocol,
 /// with random idle gaps after each result.
-pub fn sequential_schedule() -> Schedule {
-    sequential_schedule_on(FpuConfig::default(), SEQUENTIAL_PER_OP)
+pub fn sequential_stream() -> FpuStream {
+    sequential_stream_on(FpuConfig::default(), SEQUENTIAL_PER_OP)
 }
 
-pub fn sequential_schedule_on(cfg: FpuConfig, per_op: usize) -> Schedule {
+pub fn sequential_stream_on(cfg: FpuConfig, per_op: usize) -> FpuStream {
     let mut rng = StdRng::seed_from_u64(seed(2) ^ 0x5EC);
     let ops = [0, 1, 2, 3, 4, 5, 6, 7];
     let cases = fpu_cases::random_mix(seed(2), &ops, per_op);
-    let mut s = Schedule::sequential(&cases).on(cfg);
-    for is in s.issues.iter_mut() {
-        is.when = When::AfterReady([0, 0, 0, 1, 2, 5][rng.gen_range(0..6)]);
+    let mut s = FpuStream::sequential(&cases).on(cfg);
+    for st in s.steps.iter_mut() {
+        st.when = When::AfterReady([0, 0, 0, 1, 2, 5][rng.gen_range(0..6)]);
     }
     s
 }
 
 /// Directed cases sequentially, then streamed, then reset scenarios.
-pub fn directed_schedule() -> Schedule {
-    directed_schedule_on(FpuConfig::default())
+pub fn directed_stream() -> FpuStream {
+    directed_stream_on(FpuConfig::default())
 }
 
-pub fn directed_schedule_on(cfg: FpuConfig) -> Schedule {
+pub fn directed_stream_on(cfg: FpuConfig) -> FpuStream {
     let cases: Vec<Case> = fpu_cases::directed().iter().map(|d| (d.op, d.a, d.b)).collect();
-    let mut s = Schedule::sequential(&cases).on(cfg);
-    let mut streamed = Schedule::packed_on(cfg, &cases);
-    streamed.issues[0].when = When::AfterReady(0);
+    let mut s = FpuStream::sequential(&cases).on(cfg);
+    let mut streamed = FpuStream::packed_on(cfg, &cases);
+    streamed.steps[0].when = When::AfterReady(0);
     s.extend(streamed);
-    let op = |when, op, a, b| Issue { when, op, a, b };
-    let rst = |after, cycles| Issue { when: When::Reset { after, cycles }, op: 0, a: 0, b: 0 };
+    let op = |when, op, a, b| FpuStep { when, op, a, b };
+    let rst = |after, cycles| FpuStep { when: When::Reset { after, cycles }, op: 0, a: 0, b: 0 };
     let (one, three) = (0x3F80_0000, 0x4040_0000);
-    s.issues.extend([
+    s.steps.extend([
         // A division cut short by a reset: no result, outputs cleared.
         op(When::AfterReady(0), op::DIV, one, three),
         rst(5, 1),
@@ -86,7 +86,7 @@ pub fn directed_schedule_on(cfg: FpuConfig) -> Schedule {
         // The iterative product cut in its busy cycles, then one started
         // right after the reset, then one started as soon as rule (3) allows
         // after another.
-        s.issues.extend([
+        s.steps.extend([
             op(When::AfterReady(0), op::MUL, three, one),
             rst(3, 1),
             op(When::AfterReady(0), op::MUL, 0x3FAA_AAAB, 0x4055_5555),
@@ -96,7 +96,7 @@ pub fn directed_schedule_on(cfg: FpuConfig) -> Schedule {
     }
     if cfg.div_blocking {
         // A div, then operations as soon as its busy cycles end.
-        s.issues.extend([
+        s.steps.extend([
             op(When::AfterReady(0), op::DIV, one, three),
             op(When::After(1 + cfg.busy(op::DIV)), op::ADD, one, three),
             op(When::After(1), op::DIV, 0x0080_0001, 0x3F7F_FFFF),
@@ -115,16 +115,16 @@ pub const ICARUS_EVERY: usize = 7;
 
 /// Icarus' sample of `s`: every `ICARUS_EVERY`-th operation, re-packed as
 /// densely as the overlap rules allow if `s` was packed, with its own start
-/// rule otherwise; a schedule with resets is kept whole.
-pub fn icarus_sample(s: Schedule) -> Schedule {
-    if s.issues.iter().any(|i| !i.is_op()) {
+/// rule otherwise; a stream with resets is kept whole.
+pub fn icarus_sample(s: FpuStream) -> FpuStream {
+    if s.steps.iter().any(|i| !i.is_op()) {
         return s;
     }
-    let picked: Vec<Issue> = s.issues.iter().step_by(ICARUS_EVERY).copied().collect();
+    let picked: Vec<FpuStep> = s.steps.iter().step_by(ICARUS_EVERY).copied().collect();
     if picked.iter().any(|i| matches!(i.when, When::After(_))) {
-        Schedule::packed_on(s.fpu, &picked.iter().map(|i| (i.op, i.a, i.b)).collect::<Vec<_>>())
+        FpuStream::packed_on(s.fpu, &picked.iter().map(|i| (i.op, i.a, i.b)).collect::<Vec<_>>())
     } else {
-        Schedule { issues: picked, fpu: s.fpu }
+        FpuStream { steps: picked, fpu: s.fpu }
     }
 }
 
@@ -161,13 +161,13 @@ pub const CONFIG_GRID_EVERY: usize = 11;
 
 /// The sets one other configuration runs: directed (with its resets),
 /// random, sequential, and a sample of every op's grid.
-pub fn config_sets(cfg: FpuConfig) -> Vec<(String, Schedule)> {
+pub fn config_sets(cfg: FpuConfig) -> Vec<(String, FpuStream)> {
     let tag = cfg.tag();
     let grid: Vec<Case> = OPS.iter().flat_map(|&op| fpu_cases::grid(op).into_iter().step_by(CONFIG_GRID_EVERY)).collect();
     vec![
-        (format!("{tag} directed"), directed_schedule_on(cfg)),
-        (format!("{tag} random"), random_schedule_on(cfg, CONFIG_RANDOM_PER_OP)),
-        (format!("{tag} sequential"), sequential_schedule_on(cfg, CONFIG_SEQUENTIAL_PER_OP)),
-        (format!("{tag} grid-sample"), Schedule::packed_on(cfg, &grid)),
+        (format!("{tag} directed"), directed_stream_on(cfg)),
+        (format!("{tag} random"), random_stream_on(cfg, CONFIG_RANDOM_PER_OP)),
+        (format!("{tag} sequential"), sequential_stream_on(cfg, CONFIG_SEQUENTIAL_PER_OP)),
+        (format!("{tag} grid-sample"), FpuStream::packed_on(cfg, &grid)),
     ]
 }
