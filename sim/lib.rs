@@ -17,6 +17,7 @@
 //! the host's side of its UART link (`host/`) and the simulated serial line
 //! (`uart_line.rs`). The one VCD reader (`vcd_read.rs`).
 pub mod backend;
+pub mod backends;
 pub mod dut;
 pub mod fpu_bench;
 pub mod fpu_cases;

@@ -94,7 +94,6 @@ use raytri_spec::config::FpuConfig;
 use crate::prelude::*;
 
 /// The logic, piece by piece (a child module: it reads the private fields).
-#[path = "fpu_stages.rs"]
 mod stages;
 use stages::*;
 
