@@ -338,3 +338,39 @@ fn renamed_options_keep_their_old_spellings() {
         assert!(help.contains(flags[0]) && help.contains(&format!("alias: {}", flags[1])), "{cmd} --help:\n{help}");
     }
 }
+
+/// `raytri explore` takes configuration files: one the generator cannot
+/// build is a failed row of the table (stage `configuration`, every problem
+/// named), not a panic, and the command exits 1 after writing the table;
+/// two configurations of one name are refused before anything runs.
+#[test]
+fn explore_makes_a_bad_configuration_file_a_failed_row() {
+    let tools = ["yosys", "nextpnr-ice40", "iverilog"].iter().all(|t| common::tool_present(t, raytri_tools::require(t).map(|_| ())));
+    if !tools {
+        return;
+    }
+    let dir = tmp("explore-bad-config");
+    let bad = dir.join("wide.toml");
+    std::fs::write(&bad, "[fpu]\ndepth = 5\nmul_bits = 2\n").unwrap();
+    let out = dir.join("out");
+    let o = raytri()
+        .args(["explore", "--seeds", "1", "--width", "16", "--height", "12", "--configs"])
+        .arg(&bad)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "a failed row fails the command, without a panic: {err}");
+    assert!(!err.contains("panicked"), "{err}");
+    let md = std::fs::read_to_string(out.join("explore.md")).unwrap();
+    assert!(md.contains("| **wide** |") && md.contains("failed (configuration)"), "{md}");
+    assert!(md.contains("fpu.mul_bits = 2") && md.contains("wide.toml"), "{md}");
+    let json = std::fs::read_to_string(out.join("explore.json")).unwrap();
+    assert!(json.contains("\"origin\": \"file ") && json.contains(&format!("{:016x}", raytri_spec::fnv1a64(b"[fpu]\ndepth = 5\nmul_bits = 2\n"))), "{json}");
+    let twice = dir.join("default.toml");
+    std::fs::write(&twice, "").unwrap();
+    let o = raytri().args(["explore", "--configs"]).arg(format!("default,{}", twice.display())).arg("--out").arg(&out).output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success() && err.contains("two configurations are named `default`"), "{err}");
+}
