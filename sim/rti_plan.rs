@@ -29,6 +29,20 @@ pub struct Expected {
     pub exit: &'static str,
 }
 
+impl Expected {
+    /// What the golden model answers to `w`, with the latency of its exit
+    /// in configuration `cfg`'s cycle model.
+    pub fn golden(cfg: &raytri_spec::config::Config, w: &Request) -> Expected {
+        let o = raytri_golden::model::intersect_words(w);
+        Expected {
+            collision: o.collision(),
+            data: o.data_o,
+            latency: raytri_golden::cycle::latency(cfg, o.exit),
+            exit: o.exit.name(),
+        }
+    }
+}
+
 /// How a transaction went in the plan.
 #[derive(Clone, Debug)]
 pub struct Planned {

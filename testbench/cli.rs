@@ -92,11 +92,14 @@ fn sim_on_the_netlist_prints_what_golden_prints() {
     let run = |args: &[&str]| {
         let o = raytri().args(args).args(["--config", "fast", "--vectors"]).arg(&file).output().unwrap();
         assert!(o.status.success(), "{args:?}: {}", String::from_utf8_lossy(&o.stderr));
-        String::from_utf8(o.stdout).unwrap()
+        (String::from_utf8(o.stdout).unwrap(), String::from_utf8(o.stderr).unwrap())
     };
-    let want = run(&["golden"]);
+    let want = run(&["golden"]).0;
     assert_eq!(want.lines().count(), cases.len());
-    assert_eq!(run(&["sim", "--simulator", "netlist"]), want, "raytri sim --simulator netlist --config fast vs raytri golden --config fast");
+    let (got, said) = run(&["sim", "--simulator", "netlist"]);
+    assert_eq!(got, want, "raytri sim --simulator netlist --config fast vs raytri golden --config fast");
+    // `fast` has the overlapped load: the netlist ran that protocol.
+    assert!(said.contains("has the overlapped load"), "{said}");
     println!("cli: raytri sim --simulator netlist --config fast: {} cases, output identical to raytri golden", cases.len());
 }
 

@@ -2,8 +2,7 @@
 use anyhow::{bail, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use rand::{rngs::StdRng, SeedableRng};
-use raytri_golden::{cycle, model};
-use raytri_spec::config::Config;
+use raytri_golden::cycle;
 use raytri_sim::dut::{Backend, Options as DutOptions, Request};
 use raytri_sim::rti_cases;
 use raytri_sim::rti_plan::{self, Expected, Options};
@@ -46,12 +45,6 @@ pub struct Args {
     pub threads: Option<usize>,
     #[command(flatten)]
     pub config: super::ConfigArg,
-}
-
-/// The golden model and the cycle model of `cfg`: what the unit must answer.
-fn expected(cfg: &Config, w: &Request) -> Expected {
-    let o = model::intersect_words(w);
-    Expected { collision: o.collision(), data: o.data_o, latency: cycle::latency(cfg, o.exit), exit: o.exit.name() }
 }
 
 /// The generator of chunk `k` of a soak seeded `seed`.
@@ -105,7 +98,7 @@ pub fn run(a: Args) -> Result<()> {
                 let n = a.chunk.min(a.transactions - first) as usize;
                 let mut rng = chunk_rng(a.seed, k);
                 let txns = rti_cases::random_mix(&mut rng, n);
-                let plan = rti_plan::plan(&txns, &|w: &Request| expected(&cfg, w), &opt, &mut rng);
+                let plan = rti_plan::plan(&txns, &|w: &Request| Expected::golden(&cfg, w), &opt, &mut rng);
                 let played = a.backend.open_with(&dut_opt)?.play(&plan.trace)?;
                 let fails = rti_plan::score(&plan, &played.log, 20);
                 let mut tally = Tally { cycles: plan.trace.cycles(), failures: fails.len(), ..Default::default() };

@@ -4,7 +4,7 @@
 //! and the Icarus sample of a set.
 use super::common::present;
 use rand::{rngs::StdRng, SeedableRng};
-use raytri_golden::{cycle, model};
+use raytri_golden::model;
 use raytri_sim::dut::{Backend, Options as DutOptions, Request};
 use raytri_sim::rti_driver::Log;
 use raytri_sim::rti_plan::{self, Expected, Options, Plan};
@@ -20,8 +20,7 @@ pub fn expected(w: &Request) -> Expected {
 
 /// The golden model and the cycle model of configuration `cfg`.
 pub fn expected_on(cfg: &Config, w: &Request) -> Expected {
-    let o = model::intersect_words(w);
-    Expected { collision: o.collision(), data: o.data_o, latency: cycle::latency(cfg, o.exit), exit: o.exit.name() }
+    Expected::golden(cfg, w)
 }
 
 /// A request as hex and as floats, grouped O, D, V0, V1, V2.
