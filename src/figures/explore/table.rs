@@ -1,0 +1,170 @@
+//! The explore table as data: the structs `DIR/explore.json` holds, shared
+//! by its writer (`raytri explore`) and every reader (`raytri report`).
+use raytri_golden::cycle::LatencyTable;
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+// ---------------------------------------------------------------------------
+// The table (JSON): shared by the writer and every reader
+// ---------------------------------------------------------------------------
+
+/// The whole explore run, as written to `DIR/explore.json`.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Table {
+    /// The command line that made it.
+    pub invocation: String,
+    /// UTC start time, and seconds the run took.
+    pub started: String,
+    pub seconds: f64,
+    /// Where it ran (`figures::machine`), and the tools' versions.
+    pub machine: String,
+    pub tools: Vec<(String, String)>,
+    pub commit: Option<String>,
+    /// nextpnr seeds, and the clock constraint given to nextpnr (MHz).
+    pub seeds: Vec<u64>,
+    pub freq_mhz: f64,
+    /// Load cycles per transaction (SPEC §3: 15 words + start strobe).
+    pub load_cycles: u32,
+    /// The scene workload of the mean rows.
+    pub scene: Scene,
+    /// The netlist sample.
+    pub sample: Sample,
+    /// The configuration energies and FoMs are relative to (`default`), if
+    /// it was measured in this run.
+    pub reference: Option<String>,
+    pub rows: Vec<Row>,
+    /// The method, in words (also under the Markdown table).
+    pub method: String,
+}
+
+/// A scene's ray–triangle tests by exit.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Scene {
+    pub label: String,
+    pub command: String,
+    pub rays: u64,
+    /// Tests per exit, by exit name (`parallel u v t hit`).
+    pub tests_by_exit: BTreeMap<String, u64>,
+}
+
+/// The request sample run through every netlist.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Sample {
+    /// Requests, and how many of them per exit (golden model).
+    pub requests: usize,
+    pub by_exit: BTreeMap<String, usize>,
+    /// The seed of the generator (`rand::rngs::StdRng`) and the categories
+    /// of `sim/rti_cases.rs` drawn from.
+    pub seed: u64,
+    pub categories: Vec<String>,
+}
+
+/// One configuration's row.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Row {
+    pub config: String,
+    /// Where the configuration came from: `preset`, or the file and its
+    /// hash ([`raytri_spec::config::Origin::describe`]).
+    pub origin: String,
+    pub summary: String,
+    /// The parameters, e.g. `depth 3, div 2 bits/cycle, forwarding, list, no comparator`.
+    pub parameters: String,
+    pub outcome: Outcome,
+}
+
+/// Measured, or failed with a reason.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(tag = "status", rename_all = "lowercase")]
+pub enum Outcome {
+    Measured(Box<Figures>),
+    Failed {
+        /// The step that failed: `configuration`, `verilog`, `cycle model`,
+        /// `synthesis`, `netlist`.
+        stage: String,
+        reason: String,
+    },
+}
+
+/// Everything measured on one configuration.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Figures {
+    /// FNV-1a 64 of the Verilog synthesized (`synth::design_hash`).
+    pub verilog_fnv1a64: String,
+    /// The synthesis report of this configuration.
+    pub synth_report: String,
+    pub nand2: f64,
+    pub cmos_nand2: f64,
+    pub flops: u64,
+    pub ice40_lcs: u64,
+    pub ice40_lcs_available: u64,
+    pub fmax_by_seed: Vec<SeedFmax>,
+    /// Median over the seeds (the lower middle one for an even count).
+    pub fmax_mhz: f64,
+    pub critical_path: CriticalPath,
+    pub latency: LatencyTable,
+    pub best: Rate,
+    pub worst: Rate,
+    pub scene_mean: Rate,
+    /// NAND2 equivalents × µs per intersection (load + latency, or latency +
+    /// 1 with the overlapped load).
+    pub area_time_worst: f64,
+    pub area_time_mean: f64,
+    pub netlist: NetlistCheck,
+    /// Toggles per intersection (scene mix) / the reference's; `None`
+    /// without a reference.
+    pub energy_rel: Option<f64>,
+    /// (area · energy · time)_reference / (area · energy · time), time =
+    /// the scene mean time per intersection; `None` without a reference.
+    pub fom_rel: Option<f64>,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct SeedFmax {
+    pub seed: u64,
+    pub mhz: f64,
+}
+
+/// The median run's critical path (register to register, `clk`).
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct CriticalPath {
+    pub seed: u64,
+    pub from: String,
+    pub to: String,
+    pub ns: f64,
+}
+
+/// One throughput case.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Rate {
+    /// Which exits (or the scene), in words.
+    pub what: String,
+    /// Latency, cycles (a mean for the scene).
+    pub latency: f64,
+    /// Load + latency, cycles.
+    pub cycles: f64,
+    /// Time per intersection at the row's Fmax, µs.
+    pub time_us: f64,
+    /// Intersections/s at the row's Fmax: Fmax / (load + latency), or
+    /// Fmax / (latency + 1) with the overlapped load.
+    pub per_s: f64,
+}
+
+/// The gate-level simulation of the configuration's netlist.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct NetlistCheck {
+    pub netlist: String,
+    pub simulator: String,
+    pub requests: usize,
+    /// Every answer (collision, data, latency) equal to the expected one.
+    pub agrees: bool,
+    /// How many answers disagree, and the first (at most 10) of them.
+    pub mismatch_count: usize,
+    pub mismatches: Vec<String>,
+    /// Nets counted, cycles simulated, wall-clock seconds.
+    pub nets: usize,
+    pub cycles: u64,
+    pub seconds: f64,
+    /// Mean toggles per intersection by exit (sample), and weighted by the
+    /// scene's exit mix.
+    pub toggles_by_exit: BTreeMap<String, f64>,
+    pub toggles_scene: f64,
+}
