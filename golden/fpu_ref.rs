@@ -9,7 +9,8 @@
 //!   x86-64, no flush-to-zero): result bits only.
 //!
 //! Both return the canonical quiet NaN `0x7FC00000` for every NaN result
-//! (SoftFloat and the CPU propagate payloads; the contract does not).
+//! (SoftFloat and the CPU propagate payloads; the contract does not); the
+//! NaN classes are in `fpu_ref/nan.rs`.
 //!
 //! Operation codes (`op_i` of the Verilog module `fpu`):
 //!
@@ -31,23 +32,9 @@ pub use softfloat::{softfloat, softfloat_raw_flags_match_spec};
 
 pub use raytri_spec::fpu::{cmp, flag, flags_str, op, op_name, CANONICAL_NAN};
 
-/// `true` for any NaN encoding.
-pub fn is_nan(x: u32) -> bool {
-    (x & 0x7F80_0000) == 0x7F80_0000 && (x & 0x007F_FFFF) != 0
-}
-
-/// `true` for a signaling NaN (quiet bit 22 clear).
-pub fn is_snan(x: u32) -> bool {
-    is_nan(x) && (x & 0x0040_0000) == 0
-}
-
-pub(crate) fn canon(x: u32) -> u32 {
-    if is_nan(x) {
-        CANONICAL_NAN
-    } else {
-        x
-    }
-}
+mod nan;
+pub use nan::{is_nan, is_snan};
+use nan::canon;
 
 /// Result bits of `op` on `a`, `b` computed by the host CPU (`f32`).
 pub fn cpu(op: u8, a: u32, b: u32) -> u32 {

@@ -5,8 +5,7 @@
 //!   graph of its modules, one node a file, an edge where a module names
 //!   another (`use crate::…`, `use super::…`, `use self::…`, a use or path
 //!   through a child module, and `crate::a::b` / `super::a` paths in code),
-//!   has no cycle (but the few of [`KNOWN`], outside the harness, which the
-//!   test keeps current); a failure names each cycle, module by module;
+//!   has no cycle; a failure names each cycle, module by module;
 //! - no clap below the command line: no crate of the workspace but the root
 //!   (`raytri`, the CLI) depends on clap, directly or through another
 //!   crate (`cargo metadata`, normal dependencies).
@@ -496,20 +495,6 @@ fn workspace_roots(meta: &Value) -> Vec<(String, PathBuf)> {
     out
 }
 
-/// The circles this test found outside the harness when it was written,
-/// a parent module and its child naming each other's items, or two
-/// siblings (one through a unit test only); each goes when the shared item
-/// moves to a module of its own. Any other circle fails the test, and so
-/// does one of these once it is gone (then delete its line).
-const KNOWN: &[&str] = &[
-    "raytri (lib raytri): crate::render::obj -> crate::render::scene -> crate::render::obj",
-    "raytri-flow (lib raytri_flow): crate::formal -> crate::formal::harness -> crate::formal",
-    "raytri-flow (lib raytri_flow): crate::synth -> crate::synth::exec -> crate::synth",
-    "raytri-golden (lib raytri_golden): crate::fpu_ref -> crate::fpu_ref::softfloat -> crate::fpu_ref",
-    "raytri-rtl (lib raytri_rtl): crate::board -> crate::board::board_top -> crate::board",
-    "raytri-rtl (lib raytri_rtl): crate::fpu::fpu -> crate::fpu::round -> crate::fpu::fpu",
-];
-
 #[test]
 fn no_import_circle_in_any_crate() {
     let meta = metadata();
@@ -525,14 +510,11 @@ fn no_import_circle_in_any_crate() {
             found.insert(format!("{name}: {}", c.iter().map(show).collect::<Vec<_>>().join(" -> ")));
         }
     }
-    let new: Vec<&String> = found.iter().filter(|c| !KNOWN.contains(&c.as_str())).collect();
-    let gone: Vec<&&str> = KNOWN.iter().filter(|k| !found.contains(**k)).collect();
     assert!(
-        new.is_empty(),
+        found.is_empty(),
         "import circles (each module names the next; break each by moving what they share to a module of its own):\n{}",
-        new.iter().map(|c| c.as_str()).collect::<Vec<_>>().join("\n")
+        found.iter().map(|c| c.as_str()).collect::<Vec<_>>().join("\n")
     );
-    assert!(gone.is_empty(), "circles of KNOWN that are gone (delete them from the list):\n{}", gone.iter().map(|c| **c).collect::<Vec<_>>().join("\n"));
 }
 
 #[test]

@@ -25,7 +25,7 @@
 //! Host-side rules (SPEC §3, §4) are built into the harness' stimulus, not
 //! assumed, so the AIGER models have no constraints and a counterexample
 //! replays as it is.
-use super::Design;
+use super::catalogue::Design;
 use anyhow::{anyhow, bail, Result};
 
 /// Name of the cut accelerator module (FPU on ports) in `rti_cut.v`.

@@ -1,6 +1,6 @@
 //! Running the tools: the progress line, and every command run in its
 //! working directory, timed and recorded for the report.
-use super::*;
+use super::tool::install_hint;
 use anyhow::{anyhow, bail, Context, Result};
 use serde_json::Value;
 use std::collections::BTreeMap;

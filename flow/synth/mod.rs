@@ -17,27 +17,24 @@
 //! Every command is recorded with its working directory, so the report can
 //! be reproduced by hand. Nothing is written outside `DIR`.
 use anyhow::{bail, Context, Result};
-use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 mod exec;
+mod options;
 mod parse;
 mod report;
+mod target;
+mod tool;
 use exec::*;
 pub(crate) use exec::run_cmd;
 pub use exec::{CommandRun, Progress};
+pub use options::Options;
 pub use parse::liberty_areas;
 pub use parse::condense;
 use parse::*;
 pub use report::*;
-
-/// Area bar: the thesis' 44,389 gate equivalents (SPEC §1).
-pub const NAND2_BAR: f64 = raytri_spec::thesis::asic::GATE_EQUIVALENTS;
-/// Fmax bar on iCE40 HX8K, post-route, in MHz.
-pub const FMAX_BAR_MHZ: f64 = 25.0;
-/// The nextpnr device and package.
-pub const DEVICE: &str = "hx8k";
-pub const PACKAGE: &str = "ct256";
+pub use target::{Bar, DEVICE, FMAX_BAR_MHZ, NAND2_BAR, PACKAGE};
+pub use tool::{install_hint, require_tool, Tool};
 
 /// The cell library (areas in NAND2 equivalents) and its Verilog models.
 pub const CELLS_LIB: &str = include_str!("../../synth/cells.lib");
@@ -50,52 +47,6 @@ pub const SCRIPTS: [(&str, &str); 5] = [
     ("hier", include_str!("../../synth/hier.ys")),
     ("ice40", include_str!("../../synth/ice40.ys")),
 ];
-
-// ---------------------------------------------------------------------------
-// Tools
-// ---------------------------------------------------------------------------
-
-/// An external program found on `PATH`, with the version it reports.
-#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
-pub struct Tool {
-    pub name: String,
-    pub version: String,
-}
-
-/// The install command for a tool this project uses ([`raytri_tools`]).
-pub fn install_hint(name: &str) -> String {
-    raytri_tools::install_hint(name)
-}
-
-/// Finds `name` on `PATH` and asks its version; a clear error with the
-/// install command if it is missing.
-pub fn require_tool(name: &str) -> Result<Tool> {
-    Ok(Tool {
-        name: name.to_string(),
-        version: raytri_tools::version(name)?,
-    })
-}
-
-// ---------------------------------------------------------------------------
-// Options and progress
-// ---------------------------------------------------------------------------
-
-/// What `raytri synth` runs.
-#[derive(Clone, Debug)]
-pub struct Options {
-    /// Output directory; everything is written below it.
-    pub out: PathBuf,
-    /// Designs to run (names of `all_designs()`); empty = all.
-    pub designs: Vec<String>,
-    /// nextpnr seeds; the reported Fmax is their median. Empty = no nextpnr.
-    pub seeds: Vec<u64>,
-    /// Clock constraint given to nextpnr (`--freq`), MHz.
-    pub freq_mhz: f64,
-    /// Steps run at once.
-    pub jobs: usize,
-    /// The generator's configuration whose designs are synthesized.
-    pub config: raytri_spec::config::Config,
-}
 
 // ---------------------------------------------------------------------------
 // The flow

@@ -1,6 +1,7 @@
 //! Reading what the tools wrote: the cell library, Yosys `stat`, nextpnr's
 //! report, and each design's outputs gathered into a [`DesignReport`].
-use super::*;
+use super::exec::{read_json, read_text};
+use super::report::{design_hash, Block, DesignReport, PnrRun};
 use anyhow::{anyhow, bail, Context, Result};
 use serde_json::Value;
 use std::collections::BTreeMap;

@@ -1,7 +1,10 @@
 //! The report of a run: per design area, latches, Fmax and critical path,
 //! the bars, and its conversion to `report.json`'s schema ([`json`]); the
 //! Markdown form is `report/markdown.rs`.
-use super::*;
+use super::exec::CommandRun;
+use super::options::Options;
+use super::target::{Bar, DEVICE, FMAX_BAR_MHZ, NAND2_BAR, PACKAGE};
+use super::tool::Tool;
 use std::collections::BTreeMap;
 
 mod markdown;
@@ -96,16 +99,6 @@ impl DesignReport {
         self.fmax_median()
             .and_then(|r| r.utilization.get("ICESTORM_LC").copied())
     }
-}
-
-/// One bar and whether it is met.
-#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
-pub struct Bar {
-    pub design: String,
-    pub what: String,
-    pub value: f64,
-    pub limit: f64,
-    pub pass: bool,
 }
 
 /// The whole run.

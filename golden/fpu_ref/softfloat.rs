@@ -2,7 +2,8 @@
 //! result bits and the IEEE flags `{NV, DZ, OF, UF, NX}`, round to nearest
 //! even, tininess detected after rounding. Not in the default build: its
 //! `c99` dependency runs CMake, which the main job must not need.
-use super::{canon, cmp, flag, op, CANONICAL_NAN};
+use super::nan::canon;
+use raytri_spec::fpu::{cmp, flag, op, CANONICAL_NAN};
 use softfloat_wrapper::{ExceptionFlags, Float, RoundingMode, F32};
 
 /// SoftFloat's exception flags in the SPEC's order, built flag by flag from

@@ -446,3 +446,58 @@ impl parts::Part<OVERLAPPED_LOAD> for RayTriangleIntersection {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use raytri_spec::config::{FpuConfig, Scheduling, DEFAULT};
+
+    /// `Config::validate` is the whole rule: every combination of the
+    /// parameters it passes builds (schedule, microcode, register file,
+    /// FPU) without a panic, over a space that also holds values it refuses.
+    #[test]
+    fn every_configuration_validate_passes_builds() {
+        // One thread per depth: the list schedule's search takes a moment
+        // per configuration.
+        let counts: Vec<(u32, u32)> = std::thread::scope(|scope| {
+            let per_depth: Vec<_> = (2..=6u32)
+                .map(|depth| {
+                    scope.spawn(move || {
+                        let (mut valid, mut refused) = (0, 0);
+                        for div_bits in [0, 1, 2, 3, 4] {
+                            for mul_bits in [2, 3, 4, 24] {
+                                for bits in 0..128u32 {
+                                    let b = |k: u32| bits >> k & 1 == 1;
+                                    let cfg = Config {
+                                        fpu: FpuConfig { depth, div_bits, mul_bits, input_stage: b(0), prep_in_s2: b(1), div_blocking: b(2) },
+                                        forwarding: b(3),
+                                        scheduling: if b(4) { Scheduling::Sequential } else { Scheduling::List },
+                                        overlap_load: b(5),
+                                        fewest_registers: b(6),
+                                        ..DEFAULT
+                                    };
+                                    if !cfg.problems().is_empty() {
+                                        refused += 1;
+                                        continue;
+                                    }
+                                    valid += 1;
+                                    let built = std::panic::catch_unwind(|| {
+                                        let _ = RayTriangleIntersection::new(&cfg);
+                                    });
+                                    assert!(built.is_ok(), "{cfg:?} passes validate() but does not build");
+                                }
+                            }
+                        }
+                        (valid, refused)
+                    })
+                })
+                .collect();
+            per_depth.into_iter().map(|h| h.join().expect("no configuration panicked")).collect()
+        });
+        let (valid, refused) = counts.iter().fold((0, 0), |(v, r), &(a, b)| (v + a, r + b));
+        println!("{valid} valid configurations built, {refused} refused by validate()");
+        // Depths 3 to 5 with every divider and product validate() allows.
+        assert!(valid >= 500 && refused > valid, "{valid} valid, {refused} refused");
+        assert!(counts[0].0 == 0 && counts[4].0 == 0, "depths 2 and 6 are refused: {counts:?}");
+    }
+}

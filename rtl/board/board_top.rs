@@ -27,7 +27,10 @@
 //! progress), `leds[2]` the last result was a hit, `leds[3]` error (from a
 //! refused frame until the next result), `leds[4]` in reset (power-on or
 //! break), `leds[7:5]` off.
-use super::{Bridge, LinkConfig, UartRx, UartTx};
+use super::bridge::Bridge;
+use super::link::LinkConfig;
+use super::uart_rx::UartRx;
+use super::uart_tx::UartTx;
 use crate::accel::RayTriangleIntersection;
 use crate::prelude::*;
 

@@ -58,7 +58,7 @@
 //! Status outputs: `busy_o` is high while a frame, a computation, a reply
 //! or a quiet period is in progress; `hit_o` shows the last result's
 //! `collision_o`; `err_o` is high from an error until the next result.
-use super::LinkConfig;
+use super::link::LinkConfig;
 use crate::prelude::*;
 
 /// The first byte of every request.

@@ -8,7 +8,8 @@
 //! goes through the same inverted two-flip-flop synchroniser as in
 //! `BoardTop`; a byte received while the previous echo is still being sent
 //! is not echoed (the count still shows it).
-use super::{UartRx, UartTx};
+use super::uart_rx::UartRx;
+use super::uart_tx::UartTx;
 use crate::prelude::*;
 
 #[derive(LogicBlock)]

@@ -36,10 +36,10 @@
 //! `mul_busy` = 24 / m − 1 = 5 or 11 cycles after a mul started, since the
 //! product reads its operands from the S1 registers for its 24 / m cycles; it
 //! replaces `MulCore` in S1 and hands its result to S2 in its last cycle,
-//! as the divider does (`fpu_stages.rs`, `S1_TO_S2_ITERATIVE`). The blocking divider
-//! (`FpuConfig::div_blocking`) likewise reads its divisor and fields from
-//! the S1 registers: no operation starts in the 28 / k − 1 cycles after a
-//! div (`FpuConfig::busy`).
+//! as the divider does (`fpu/stages.rs`, `S1_TO_S2_ITERATIVE`). The
+//! blocking divider (`FpuConfig::div_blocking`) likewise reads its divisor
+//! and fields from the S1 registers: no operation starts in the 28 / k − 1
+//! cycles after a div (`FpuConfig::busy`).
 //!
 //! Pipeline (one stage a cycle), depth 3:
 //!
@@ -79,6 +79,7 @@
 //! All control state (`s1_valid`, `s1b_valid`, `s2_valid`, `s2b_valid`, the
 //! divider's `busy`, `ready`) is reset by `rst`; so are `result_o` and `flags_o` (to 0).
 use super::addsub::{AddCore, AddSum};
+use super::{code, flag};
 use super::compare::Compare;
 use super::divide::Divider;
 use super::input::FpuInput;
@@ -95,35 +96,12 @@ use crate::prelude::*;
 
 /// The logic, piece by piece (a child module: it reads the private fields).
 mod stages;
-use stages::*;
+/// The pieces' numbers.
+mod piece;
+use piece::*;
 
 /// Operation codes of `op_i` (SPEC §4; defined in `raytri_spec::fpu`).
 pub use raytri_spec::fpu::op;
-
-/// Special result words (SPEC §4, from `raytri_spec::fpu`), as the `u64`
-/// values of `Param` fields.
-pub mod code {
-    /// The canonical quiet NaN, every NaN result.
-    pub const QNAN: u64 = raytri_spec::fpu::CANONICAL_NAN as u64;
-    /// +∞ (OR the sign bit in for −∞).
-    pub const INF: u64 = raytri_spec::fpu::INF as u64;
-}
-
-/// Bits of `flags_o` = `{NV, DZ, OF, UF, NX}` (SPEC §4, from
-/// `raytri_spec::fpu::flag`), as the `u64` values of `Param` fields.
-pub mod flag {
-    use raytri_spec::fpu::flag;
-    /// Invalid operation.
-    pub const NV: u64 = flag::NV as u64;
-    /// Division by zero.
-    pub const DZ: u64 = flag::DZ as u64;
-    /// Overflow.
-    pub const OF: u64 = flag::OF as u64;
-    /// Underflow (tiny after rounding and inexact).
-    pub const UF: u64 = flag::UF as u64;
-    /// Inexact.
-    pub const NX: u64 = flag::NX as u64;
-}
 
 #[derive(LogicBlock)]
 pub struct Fpu {

@@ -35,7 +35,7 @@
 //! 2^−126 even with an unbounded exponent — and inexact (the SoftFloat and
 //! x86 convention).
 use super::normalize::Normalize32;
-use super::fpu::{code, flag};
+use super::{code, flag};
 use super::parts::{self, Opt};
 use crate::prelude::*;
 

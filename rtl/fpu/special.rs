@@ -21,7 +21,7 @@
 //! | div     | x / ∞                        | ±0                | – |
 //! | div     | x / 0 (x finite, non-zero)   | ±∞                | DZ |
 //! | div     | 0 / x                        | ±0                | – |
-use super::fpu::{code, flag};
+use super::{code, flag};
 use crate::prelude::*;
 
 #[derive(LogicBlock, Default)]

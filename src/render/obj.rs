@@ -197,20 +197,6 @@ mod tests {
         assert_eq!(parse(b"v 0 0 0\n\xff\n").unwrap_err().line, 2);
     }
 
-    #[test]
-    fn the_shared_meshes_load_with_their_documented_counts() {
-        // Counts from data/meshes/README.md.
-        let dir = crate::render::scene::mesh_dir(None);
-        for (file, tris, verts) in [
-            ("cube.obj", 12, 8),
-            ("teapot.obj", 6320, 3644),
-            ("stanford-bunny.obj", 69451, 35947),
-        ] {
-            let m = load(&dir.join(file)).unwrap();
-            assert_eq!((m.triangles.len(), m.positions.len()), (tris, verts), "{file}");
-        }
-    }
-
     proptest! {
         #![proptest_config(ProptestConfig { cases: 3000, failure_persistence: Some(Box::new(FileFailurePersistence::Direct("testbench/proptest-regressions/obj.txt"))), ..ProptestConfig::default() })]
 

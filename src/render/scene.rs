@@ -302,3 +302,22 @@ pub fn load(name: &str, meshes: Option<&Path>) -> Result<Scene> {
         ),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_shared_meshes_load_with_their_documented_counts() {
+        // Counts from data/meshes/README.md.
+        let dir = mesh_dir(None);
+        for (file, tris, verts) in [
+            ("cube.obj", 12, 8),
+            ("teapot.obj", 6320, 3644),
+            ("stanford-bunny.obj", 69451, 35947),
+        ] {
+            let m = obj::load(&dir.join(file)).unwrap();
+            assert_eq!((m.triangles.len(), m.positions.len()), (tris, verts), "{file}");
+        }
+    }
+}

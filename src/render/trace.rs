@@ -21,30 +21,24 @@
 //! not depend on tile size, thread count, BVH or no BVH; the statistics are
 //! integer sums. Engines that agree bit for bit give byte-identical images.
 //!
-//! This file: the settings, the statistics, the shading of a tile's paths
-//! and the tiles over threads; the batched traversal: `trace/traverse.rs`.
+//! This file: the settings, the shading of a tile's paths and the tiles
+//! over threads; the statistics: `trace/stats.rs`; the batched traversal
+//! (and the choice of candidates, [`Accel`]): `trace/traverse.rs`.
 
 use raytri_spec::config::Config;
 use raytri_golden::model::Exit;
 use raytri_sim::dut::{Dut, OpenDut};
 use super::scene::{Material, Scene};
-use raytri_golden::cycle;
 use anyhow::Result;
 use glam::Vec3;
 use rayon::prelude::*;
 use std::time::{Duration, Instant};
 
+mod stats;
 mod traverse;
+pub use stats::{RayKind, Stats};
+pub use traverse::Accel;
 use traverse::{Prepared, Ray, NO_TRIANGLE};
-
-/// How ray–triangle candidates are chosen.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Accel {
-    /// The BVH (binned SAH).
-    Bvh,
-    /// Every ray against every triangle, as the thesis' software did.
-    None,
-}
 
 /// Render settings.
 #[derive(Clone, Debug)]
@@ -83,77 +77,6 @@ pub struct Image {
     pub width: u32,
     pub height: u32,
     pub rgb: Vec<u8>,
-}
-
-/// Kinds of rays, for the counts.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum RayKind {
-    Primary = 0,
-    Reflection = 1,
-    Shadow = 2,
-}
-
-impl RayKind {
-    pub const ALL: [RayKind; 3] = [RayKind::Primary, RayKind::Reflection, RayKind::Shadow];
-    pub fn name(self) -> &'static str {
-        match self {
-            RayKind::Primary => "primary",
-            RayKind::Reflection => "reflection",
-            RayKind::Shadow => "shadow",
-        }
-    }
-}
-
-/// What a rendering did. All counts are exact integers.
-#[derive(Clone, Debug, Default, PartialEq, Eq)]
-pub struct Stats {
-    /// Rays traced, by [`RayKind`].
-    pub rays: [u64; 3],
-    /// Ray–triangle tests run, by [`RayKind`].
-    pub tests: [u64; 3],
-    /// Tests that testing every traced ray against every triangle would run
-    /// (shadow rays skip the triangle they start on).
-    pub tests_all_pairs: u64,
-    /// Tests by exit, in [`Exit::ALL`] order.
-    pub exits: [u64; 5],
-    /// Σ latency (start strobe to `done_o`) of every test, in cycles.
-    pub latency_cycles: u64,
-    /// Most tests any one ray needed.
-    pub max_tests_per_ray: u64,
-    /// Engine calls.
-    pub batches: u64,
-}
-
-impl Stats {
-    fn add(&mut self, o: &Stats) {
-        for k in 0..3 {
-            self.rays[k] += o.rays[k];
-            self.tests[k] += o.tests[k];
-        }
-        for k in 0..5 {
-            self.exits[k] += o.exits[k];
-        }
-        self.tests_all_pairs += o.tests_all_pairs;
-        self.latency_cycles += o.latency_cycles;
-        self.max_tests_per_ray = self.max_tests_per_ray.max(o.max_tests_per_ray);
-        self.batches += o.batches;
-    }
-
-    pub fn total_rays(&self) -> u64 {
-        self.rays.iter().sum()
-    }
-
-    pub fn total_tests(&self) -> u64 {
-        self.tests.iter().sum()
-    }
-
-    /// Cycles the accelerator is busy: per test, the serial load and start
-    /// strobe ([`cycle::LOAD_CYCLES`]) plus the latency, tests back to back
-    /// over the protocol of SPEC §3, as the engines drive it (a configuration
-    /// with the overlapped load would take latency + 1 a test if fed so).
-    pub fn accelerator_cycles(&self) -> u64 {
-        self.latency_cycles + cycle::LOAD_CYCLES as u64 * self.total_tests()
-    }
 }
 
 /// A rendered image and what it took.

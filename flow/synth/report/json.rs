@@ -13,12 +13,12 @@ pub struct Report {
     /// The generator's configuration synthesized: its name, and for a
     /// configuration file its path and hash (`Config::label`).
     pub configuration: String,
-    pub tools: Vec<super::Tool>,
+    pub tools: Vec<crate::synth::tool::Tool>,
     pub cell_areas_nand2: BTreeMap<String, f64>,
-    pub bars: Vec<super::Bar>,
+    pub bars: Vec<crate::synth::target::Bar>,
     pub passed: bool,
     pub designs: Vec<Design>,
-    pub commands: Vec<super::CommandRun>,
+    pub commands: Vec<crate::synth::exec::CommandRun>,
 }
 
 impl Report {

@@ -1,6 +1,8 @@
 //! The report as Markdown (`report.md`): tools, options, the bars, and per
 //! design its area, hierarchy, iCE40 figures and critical path.
-use super::*;
+use super::{fmt_num, DesignReport, PnrRun, Report};
+use crate::synth::target::{DEVICE, PACKAGE};
+use std::fmt::Write as _;
 
 impl Report {
     pub fn to_markdown(&self) -> String {

@@ -2,31 +2,12 @@
 //! `parts.rs`): what S0 works on, S0 and the S1 registers, the operands of
 //! the S1 cores and the divider, the moves S1 → S2 (or S1 → S1b → S2), the
 //! rounder's exponent words and inputs, the output registers. Each piece is
-//! named for what it does; `Fpu::pieces` chooses a configuration's pieces
-//! and their order.
-use super::{parts, Fpu};
+//! named for what it does (its number: `piece.rs`); `Fpu::pieces` chooses
+//! a configuration's pieces and their order.
+use super::piece::*;
+use super::Fpu;
+use crate::fpu::parts;
 use crate::prelude::*;
-
-pub(super) const PORTS_INTO_S0: usize = 30;
-pub(super) const INPUT_STAGE_CLOCK: usize = 31;
-pub(super) const S0_TO_S1: usize = 0;
-pub(super) const MUL_OPERANDS: usize = 1;
-pub(super) const SPLIT_MUL_OPERANDS: usize = 11;
-pub(super) const ITERATIVE_MUL: usize = 6;
-pub(super) const DIV_START: usize = 2;
-pub(super) const DIV_SIGNIFICANDS: usize = 20;
-pub(super) const DIV_FIELDS: usize = 21;
-pub(super) const S1_TO_S2: usize = 3;
-pub(super) const S1_TO_S2_ITERATIVE: usize = 7;
-pub(super) const S1_TO_S1B_TO_S2: usize = 13;
-pub(super) const ROUND_WORDS_IN_S1: usize = 4;
-pub(super) const ROUND_INPUTS: usize = 9;
-pub(super) const ROUND_WORDS_FROM_S2_REGS: usize = 10;
-pub(super) const ROUND_WORDS_IN_S2: usize = 8;
-pub(super) const ROUND_WORDS_FROM_PREP: usize = 12;
-pub(super) const OUTPUTS_AFTER_S2: usize = 5;
-pub(super) const OUTPUTS_AFTER_S2B: usize = 15;
-pub(super) const ROUND_SECOND_STAGE: usize = 16;
 
 // What S0 works on (`input.rs`): the ports, through the block `s0`
 // (`PORTS_INTO_S0`), registered there with the input stage

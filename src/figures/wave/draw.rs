@@ -1,7 +1,7 @@
 //! One signal's row of a waveform picture: a 1-bit signal as a digital
 //! waveform ([`draw_digital`]), anything wider as a bus of hexagons
 //! ([`draw_bus`]).
-use super::svg::*;
+use super::paint::*;
 use anyhow::Result;
 use raytri_sim::vcd_read::{Trace, Value, Waves};
 use std::fmt::Write as _;
@@ -159,3 +159,17 @@ pub(super) fn draw_bus(
     Ok(())
 }
 
+/// A segment's `<title>`: the signal, its value and its time span.
+fn title(waves: &Waves, tr: &Trace, seg: &Seg) -> String {
+    let v = seg
+        .value
+        .map(|v| v.label())
+        .unwrap_or_else(|| "(no value)".into());
+    format!(
+        "<title>{} = {} from {} ns to {} ns</title>",
+        esc(&tr.name),
+        esc(&v),
+        fmt_ns(waves.ns(seg.t0)),
+        fmt_ns(waves.ns(seg.t1))
+    )
+}

@@ -4,8 +4,8 @@
 //! late in the window with its first value and narrow bus values as `!`).
 //! `raytri_sim::vcd_read::Waves::read` parses the VCD, keeping only the
 //! signals asked for, addressed by dotted scope path (`uut.state.q`);
-//! [`render_svg`] (`svg.rs`, the rows of `draw.rs`) draws a time window of
-//! them as plain SVG 1.1:
+//! [`render_svg`] (`svg.rs`, the rows of `draw.rs`, what they share in
+//! `paint.rs`) draws a time window of them as plain SVG 1.1:
 //!
 //! - one row per signal, its name (and `[msb:0]` for a bus) on the left;
 //! - a 1-bit signal as a digital waveform (`x` as a red box, `z` as a
@@ -22,6 +22,7 @@
 //! reaches past it is cut there. This file: the transaction's three
 //! pictures ([`transaction_svg`]) and their scale.
 mod draw;
+mod paint;
 mod svg;
 #[cfg(test)]
 mod tests;

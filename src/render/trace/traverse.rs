@@ -1,9 +1,10 @@
-//! Rays against the scene's triangles in batches: the scene prepared for
-//! the engine (each triangle's words and normal, the BVH) and the traversal
+//! Rays against the scene's triangles in batches: how the candidates are
+//! chosen ([`Accel`]), the scene prepared for the engine (each triangle's
+//! words and normal, the BVH) and the traversal
 //! in rounds, each round one engine call holding the next leaf of every
 //! unfinished ray (near to far), closest-hit ties broken by the lower
 //! triangle index.
-use super::{Accel, RayKind, Stats};
+use super::stats::{RayKind, Stats};
 use crate::render::bvh::Bvh;
 use crate::render::scene::Scene;
 use anyhow::Result;
@@ -12,6 +13,15 @@ use raytri_golden::cycle::exit_of;
 use raytri_sim::dut::Dut;
 use raytri_spec::config::Config;
 use raytri_spec::Request;
+
+/// How ray–triangle candidates are chosen.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Accel {
+    /// The BVH (binned SAH).
+    Bvh,
+    /// Every ray against every triangle, as the thesis' software did.
+    None,
+}
 
 /// The scene prepared for tracing.
 pub(super) struct Prepared<'a> {
