@@ -1,4 +1,5 @@
-//! The workspace's structure, checked from its sources:
+//! The workspace's structure, checked from its sources (one file above 600
+//! lines on purpose: a test binary, its reader, graph and tests together):
 //!
 //! - no import circle: in every crate of the workspace (its library and
 //!   binary targets: spec, golden, rtl, sim, flow, tools and `src/`), the

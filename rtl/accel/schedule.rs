@@ -1,5 +1,8 @@
 //! Static list scheduling of the program (`program.rs`) onto the shared FPU,
 //! register allocation, and the microcode that the sequencer runs.
+//! (One file above 600 lines on purpose: the placer, the register
+//! allocator and the exit steps are one algorithm sharing its tables; its
+//! tests check them together.)
 //!
 //! Runs when the hardware is elaborated, not in hardware. The result is a
 //! table of *steps*, one per clock cycle of the `Run` phase: which FPU
