@@ -66,7 +66,7 @@ pub struct Row {
     /// hash ([`raytri_spec::config::Origin::describe`]).
     pub origin: String,
     pub summary: String,
-    /// The parameters, e.g. `depth 3, div 2 bits/cycle, forwarding, list, no comparator`.
+    /// The parameters, e.g. `FPU depth 3, divider 2 bit(s)/cycle, forwarding on, list schedule`.
     pub parameters: String,
     pub outcome: Outcome,
 }
