@@ -318,25 +318,7 @@ fn cli_renders_a_png_of_the_asked_size() {
     // The render's tests as a vector file: all of them when the limit allows, in a file the
     // vector parser reads, with as many hits as the render's hit exits.
     let vec = dir.join("cube.vec");
-    let run = raytri()
-        .args([
-            "render",
-            "--scene",
-            "cube",
-            "--width",
-            "24",
-            "--height",
-            "18",
-            "--quiet",
-            "--dump-limit",
-            "100000000",
-            "--out",
-        ])
-        .arg(dir.join("cube2.png"))
-        .arg("--dump-vectors")
-        .arg(&vec)
-        .output()
-        .unwrap();
+    let run = dump_cube(&dir, "100000000", &vec);
     assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
     let cases = raytri_spec::vectors::parse(&std::fs::read(&vec).unwrap()).unwrap();
     assert_eq!(cases.len() as u64, lib.stats.total_tests());
@@ -345,25 +327,7 @@ fn cli_renders_a_png_of_the_asked_size() {
         .filter(|c| raytri_golden::model::intersect_words(c).collision())
         .count() as u64;
     assert_eq!(hits, lib.stats.exits[4]);
-    let run = raytri()
-        .args([
-            "render",
-            "--scene",
-            "cube",
-            "--width",
-            "24",
-            "--height",
-            "18",
-            "--quiet",
-            "--dump-limit",
-            "10",
-            "--out",
-        ])
-        .arg(dir.join("cube2.png"))
-        .arg("--dump-vectors")
-        .arg(&vec)
-        .output()
-        .unwrap();
+    let run = dump_cube(&dir, "10", &vec);
     assert!(run.status.success());
     assert_eq!(raytri_spec::vectors::parse(&std::fs::read(&vec).unwrap()).unwrap().len(), 10);
 
@@ -444,4 +408,16 @@ fn cli_scenes_table_reports_the_renders() {
     }
     assert!(text.contains("Clock: 100 MHz"), "{text}");
     assert!(text.contains("Intel Core i7-9750H"), "{text}");
+}
+
+/// `raytri render` of the 24×18 cube, its tests written to `vec` (at most
+/// `limit` of them).
+fn dump_cube(dir: &std::path::Path, limit: &str, vec: &std::path::Path) -> std::process::Output {
+    raytri()
+        .args(["render", "--scene", "cube", "--width", "24", "--height", "18", "--quiet", "--dump-limit", limit, "--out"])
+        .arg(dir.join("cube2.png"))
+        .arg("--dump-vectors")
+        .arg(vec)
+        .output()
+        .unwrap()
 }

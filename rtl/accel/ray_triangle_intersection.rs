@@ -238,30 +238,7 @@ impl RayTriangleIntersection {
 const UNIT: usize = 0;
 const OVERLAPPED_LOAD: usize = 1;
 
-/// Runs, connects or emits piece `k` of the block (see `rtl/fpu/parts.rs`).
-macro_rules! accel_piece {
-    ($self:ident, $k:expr, $f:ident) => {
-        parts::piece!(RayTriangleIntersection, [UNIT, OVERLAPPED_LOAD], $self, $k, $f)
-    };
-}
-
-impl Logic for RayTriangleIntersection {
-    fn update(&mut self) {
-        for &k in self.pieces() {
-            accel_piece!(self, k, update);
-        }
-    }
-
-    fn connect(&mut self) {
-        for &k in self.pieces() {
-            accel_piece!(self, k, connect);
-        }
-    }
-
-    fn hdl(&self) -> Verilog {
-        parts::with_literals(parts::hdl(self.pieces().iter().map(|&k| accel_piece!(self, k, hdl))), &OPERAND_CODES)
-    }
-}
+parts::pieces_logic!(RayTriangleIntersection, [UNIT, OVERLAPPED_LOAD], literals = &OPERAND_CODES);
 
 // The unit of SPEC §3.
 impl parts::Part<UNIT> for RayTriangleIntersection {

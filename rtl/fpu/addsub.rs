@@ -80,30 +80,7 @@ const ALIGN: usize = 0;
 const SUM: usize = 1;
 const WORDS_TO_ADD: usize = 2;
 
-/// Runs, connects or emits piece `k` of the block (see `parts.rs`).
-macro_rules! add_piece {
-    ($self:ident, $k:expr, $f:ident) => {
-        parts::piece!(AddCore, [ALIGN, SUM, WORDS_TO_ADD], $self, $k, $f)
-    };
-}
-
-impl Logic for AddCore {
-    fn update(&mut self) {
-        for k in self.pieces() {
-            add_piece!(self, k, update);
-        }
-    }
-
-    fn connect(&mut self) {
-        for k in self.pieces() {
-            add_piece!(self, k, connect);
-        }
-    }
-
-    fn hdl(&self) -> Verilog {
-        parts::hdl(self.pieces().map(|k| add_piece!(self, k, hdl)))
-    }
-}
+parts::pieces_logic!(AddCore, [ALIGN, SUM, WORDS_TO_ADD]);
 
 // Swap, alignment shift with sticky bit.
 impl parts::Part<ALIGN> for AddCore {

@@ -381,42 +381,13 @@ impl Default for Fpu {
     }
 }
 
-/// Runs, connects or emits piece `k` of the block (see `parts.rs`).
-macro_rules! fpu_piece {
-    ($self:ident, $k:expr, $f:ident) => {
-        parts::piece!(
-            Fpu,
-            [
-                INPUT_STAGE_CLOCK, PORTS_INTO_S0, S0_TO_S1, MUL_OPERANDS, SPLIT_MUL_OPERANDS, ITERATIVE_MUL, DIV_START,
-                DIV_SIGNIFICANDS, DIV_FIELDS, S1_TO_S2, S1_TO_S2_ITERATIVE, S1_TO_S1B_TO_S2, ROUND_WORDS_IN_S1,
-                ROUND_WORDS_IN_S2, ROUND_INPUTS, ROUND_WORDS_FROM_S2_REGS, ROUND_WORDS_FROM_PREP, ROUND_SECOND_STAGE,
-                OUTPUTS_AFTER_S2, OUTPUTS_AFTER_S2B
-            ],
-            $self,
-            $k,
-            $f
-        )
-    };
-}
-
-impl Logic for Fpu {
-    fn update(&mut self) {
-        self.setup_dffs();
-        for k in self.pieces() {
-            fpu_piece!(self, k, update);
-        }
-    }
-
-    fn connect(&mut self) {
-        self.connect_dffs();
-        for k in self.pieces() {
-            fpu_piece!(self, k, connect);
-        }
-    }
-
-    fn hdl(&self) -> Verilog {
-        let mut v = vec![parts::dff_setup_hdl("clk", &self.dff_names())];
-        v.extend(self.pieces().into_iter().map(|k| fpu_piece!(self, k, hdl)));
-        parts::hdl(v)
-    }
-}
+parts::pieces_logic!(
+    Fpu,
+    [
+        INPUT_STAGE_CLOCK, PORTS_INTO_S0, S0_TO_S1, MUL_OPERANDS, SPLIT_MUL_OPERANDS, ITERATIVE_MUL, DIV_START,
+        DIV_SIGNIFICANDS, DIV_FIELDS, S1_TO_S2, S1_TO_S2_ITERATIVE, S1_TO_S1B_TO_S2, ROUND_WORDS_IN_S1,
+        ROUND_WORDS_IN_S2, ROUND_INPUTS, ROUND_WORDS_FROM_S2_REGS, ROUND_WORDS_FROM_PREP, ROUND_SECOND_STAGE,
+        OUTPUTS_AFTER_S2, OUTPUTS_AFTER_S2B
+    ],
+    registers
+);

@@ -159,34 +159,7 @@ const CONTROL: usize = 0;
 const DIGIT2: usize = 2;
 const DIGIT4: usize = 4;
 
-/// Runs, connects or emits piece `k` of the block (see `parts.rs`).
-macro_rules! mul_piece {
-    ($self:ident, $k:expr, $f:ident) => {
-        parts::piece!(MulIter, [CONTROL, DIGIT2, DIGIT4], $self, $k, $f)
-    };
-}
-
-impl Logic for MulIter {
-    fn update(&mut self) {
-        self.setup_dffs();
-        for k in self.pieces() {
-            mul_piece!(self, k, update);
-        }
-    }
-
-    fn connect(&mut self) {
-        self.connect_dffs();
-        for k in self.pieces() {
-            mul_piece!(self, k, connect);
-        }
-    }
-
-    fn hdl(&self) -> Verilog {
-        let mut v = vec![parts::dff_setup_hdl("clk", &self.dff_names())];
-        v.extend(self.pieces().into_iter().map(|k| mul_piece!(self, k, hdl)));
-        parts::hdl(v)
-    }
-}
+parts::pieces_logic!(MulIter, [CONTROL, DIGIT2, DIGIT4], registers);
 
 // Sign and exponent, what came before this cycle's digit, the control.
 impl parts::Part<CONTROL> for MulIter {

@@ -278,3 +278,53 @@ macro_rules! piece {
     };
 }
 pub(crate) use piece;
+
+/// A block's `Logic`, put together from its pieces: `update`, `connect` and
+/// `hdl` run, connect or emit each of `self.pieces()` in order (`[$n, …]`
+/// names every piece the block has). With `registers`, the block's
+/// registers ([`registers!`]) are set up and connected first and their
+/// `dff_setup` block heads the Verilog; with `literals = C`, the Verilog's
+/// numbers that equal one of the constants `C` are written as their names
+/// ([`with_literals`]).
+macro_rules! pieces_logic {
+    ($ty:ty, [$($n:tt),+]) => {
+        $crate::fpu::parts::pieces_logic!(@ self, $ty, [$($n),+], {}, {}, vec![], |v| v);
+    };
+    ($ty:ty, [$($n:tt),+], registers) => {
+        $crate::fpu::parts::pieces_logic!(
+            @ self, $ty, [$($n),+],
+            { self.setup_dffs(); },
+            { self.connect_dffs(); },
+            vec![$crate::fpu::parts::dff_setup_hdl("clk", &self.dff_names())],
+            |v| v
+        );
+    };
+    ($ty:ty, [$($n:tt),+], literals = $lit:expr) => {
+        $crate::fpu::parts::pieces_logic!(@ self, $ty, [$($n),+], {}, {}, vec![], |v| $crate::fpu::parts::with_literals(v, $lit));
+    };
+    (@ $s:ident, $ty:ty, [$($n:tt),+], { $($setup:tt)* }, { $($connect:tt)* }, $head:expr, |$v:ident| $wrap:expr) => {
+        impl Logic for $ty {
+            fn update(&mut $s) {
+                $($setup)*
+                for k in $s.pieces().iter().copied() {
+                    $crate::fpu::parts::piece!($ty, [$($n),+], $s, k, update);
+                }
+            }
+
+            fn connect(&mut $s) {
+                $($connect)*
+                for k in $s.pieces().iter().copied() {
+                    $crate::fpu::parts::piece!($ty, [$($n),+], $s, k, connect);
+                }
+            }
+
+            fn hdl(&$s) -> Verilog {
+                let mut v: Vec<Verilog> = $head;
+                v.extend($s.pieces().iter().map(|&k| $crate::fpu::parts::piece!($ty, [$($n),+], $s, k, hdl)));
+                let $v = $crate::fpu::parts::hdl(v);
+                $wrap
+            }
+        }
+    };
+}
+pub(crate) use pieces_logic;

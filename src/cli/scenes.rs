@@ -152,16 +152,12 @@ pub fn run(a: Args) -> Result<()> {
 fn table(rows: &[Measured], a: &Args, mhz: f64) -> String {
     let mut o = String::new();
     let lat = cycle::latency_table(&raytri_spec::config::DEFAULT);
-    let _ = writeln!(
-        o,
-        "## Scenes rendered through the golden model ({}×{})\n",
-        a.width, a.height
+    raytri::figures::table_head(
+        &mut o,
+        &format!("## Scenes rendered through the golden model ({}×{})", a.width, a.height),
+        "scene | triangles (thesis) | rays traced | ray–triangle tests, BVH | tests per ray | tests without BVH | golden time | golden rays/s | accelerator cycles (BVH) | accelerator rays/s (BVH) | accelerator frames/s (BVH)",
+        "---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:",
     );
-    let _ = writeln!(
-        o,
-        "| scene | triangles (thesis) | rays traced | ray–triangle tests, BVH | tests per ray | tests without BVH | golden time | golden rays/s | accelerator cycles (BVH) | accelerator rays/s (BVH) | accelerator frames/s (BVH) |"
-    );
-    let _ = writeln!(o, "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
     for m in rows {
         let s = &m.r.stats;
         let secs = m.r.elapsed.as_secs_f64();

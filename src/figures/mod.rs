@@ -23,6 +23,13 @@ pub mod machine;
 pub mod throughput;
 pub mod wave;
 
+/// Writes a Markdown section heading and a table's head: `columns` are the
+/// header cells joined by `|`, `align` the separator row's cells (`---`,
+/// `---:`) joined likewise.
+pub fn table_head(o: &mut String, heading: &str, columns: &str, align: &str) {
+    o.push_str(&format!("{heading}\n\n| {columns} |\n|{align}|\n"));
+}
+
 /// 1234567 → "1.23 M": a rate with an SI prefix and three significant digits.
 pub fn si(x: f64) -> String {
     let a = x.abs();

@@ -10,16 +10,12 @@ impl Bench {
         let rates = self.rates();
         let slowest = rates.iter().copied().fold(f64::INFINITY, f64::min);
         let fastest = rates.iter().copied().fold(0.0, f64::max);
-        let _ = writeln!(
-            o,
-            "## Simulation speed: {} requests, median of {} run(s)\n",
-            self.vectors, self.runs
+        crate::figures::table_head(
+            &mut o,
+            &format!("## Simulation speed: {} requests, median of {} run(s)", self.vectors, self.runs),
+            "engine | what runs | build (apart) | run time, median (min – max) | intersections/s | simulated cycles/s | CPU time, median | intersections per CPU second (one core) | speed ÷ slowest | fastest ÷ speed | one request alone (start-up) | intersections/s less start-up | answers vs golden",
+            "---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---",
         );
-        let _ = writeln!(
-            o,
-            "| engine | what runs | build (apart) | run time, median (min – max) | intersections/s | simulated cycles/s | CPU time, median | intersections per CPU second (one core) | speed ÷ slowest | fastest ÷ speed | one request alone (start-up) | intersections/s less start-up | answers vs golden |"
-        );
-        let _ = writeln!(o, "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|");
         for r in &self.results {
             match &r.outcome {
                 Outcome::Ran {

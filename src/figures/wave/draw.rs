@@ -6,17 +6,21 @@ use anyhow::Result;
 use raytri_sim::vcd_read::{Trace, Value, Waves};
 use std::fmt::Write as _;
 
+/// One signal's row of the picture: its trace and segments in the window,
+/// the time axis `x` (ticks to pixels), and the row's top, middle and bottom.
+#[derive(Clone, Copy)]
+pub(super) struct Row<'a> {
+    pub waves: &'a Waves,
+    pub tr: &'a Trace,
+    pub segs: &'a [Seg<'a>],
+    pub x: &'a dyn Fn(u64) -> f64,
+    pub ys: (f64, f64, f64),
+}
+
 /// A 1-bit signal's row: fills under high stretches (not for the clock),
 /// x as a red box, z as an amber mid line, and the 0/1 line as one path.
-pub(super) fn draw_digital(
-    w: &mut String,
-    waves: &Waves,
-    tr: &Trace,
-    segs: &[Seg],
-    x: &dyn Fn(u64) -> f64,
-    (y_top, y_mid, y_bot): (f64, f64, f64),
-    is_clock: bool,
-) -> Result<()> {
+pub(super) fn draw_digital(w: &mut String, row: &Row, is_clock: bool) -> Result<()> {
+    let Row { waves, tr, segs, x, ys: (y_top, y_mid, y_bot) } = *row;
     let ink = if is_clock { CLOCK_INK } else { DIGITAL };
     let level = |v: Option<&Value>| match v {
         Some(Value::Bits(b)) if b[0] == vcd::Value::V1 => Some(y_top),
@@ -88,14 +92,8 @@ pub(super) fn draw_digital(
 
 /// A bus row: a hexagon per value (square where the window cuts it), its
 /// label fitted inside, its full value in the `<title>`.
-pub(super) fn draw_bus(
-    w: &mut String,
-    waves: &Waves,
-    tr: &Trace,
-    segs: &[Seg],
-    x: &dyn Fn(u64) -> f64,
-    (y_top, y_mid, y_bot): (f64, f64, f64),
-) -> Result<()> {
+pub(super) fn draw_bus(w: &mut String, row: &Row) -> Result<()> {
+    let Row { waves, tr, segs, x, ys: (y_top, y_mid, y_bot) } = *row;
     for seg in segs {
         let (x0, x1) = (x(seg.t0), x(seg.t1));
         let s = SLANT.min((x1 - x0) / 2.0);

@@ -1,7 +1,7 @@
 //! The SVG of a time window of [`Waves`]: the canvas, the name column, the
 //! time axis, the clock grid, and a row per signal (drawn by `draw.rs`; the
 //! geometry, colours and text helpers both use are in `paint.rs`).
-use super::draw::{draw_bus, draw_digital};
+use super::draw::{draw_bus, draw_digital, Row};
 use super::paint::*;
 use anyhow::{anyhow, bail, Result};
 use raytri_sim::vcd_read::Waves;
@@ -193,18 +193,11 @@ pub fn render_svg(
         let y_mid = (y_top + y_bot) / 2.0;
         let segs = segments(tr, from, to);
         writeln!(w, r#"<g id="signal-{}">"#, esc(&tr.name))?;
+        let row = Row { waves, tr, segs: &segs, x: &x, ys: (y_top, y_mid, y_bot) };
         if tr.is_digital() {
-            draw_digital(
-                w,
-                waves,
-                tr,
-                &segs,
-                &x,
-                (y_top, y_mid, y_bot),
-                clock.map(|c| c.name == tr.name) == Some(true),
-            )?;
+            draw_digital(w, &row, clock.map(|c| c.name == tr.name) == Some(true))?;
         } else {
-            draw_bus(w, waves, tr, &segs, &x, (y_top, y_mid, y_bot))?;
+            draw_bus(w, &row)?;
         }
         writeln!(w, "</g>")?;
     }
