@@ -9,7 +9,6 @@
 //! `DIR/timing.md` and `DIR/bitstream.json`, with every command and log in
 //! `DIR/work/`. Fails, naming the figures, when either tool's Fmax is below
 //! the board's clock.
-use raytri_golden::cycle;
 use raytri_golden::model::Exit;
 use raytri_rtl::board::{self, bridge, LinkConfig, BOARD_CLOCK_HZ};
 use crate::synth::{self, CommandRun, Progress};
@@ -54,7 +53,7 @@ pub struct Throughput {
 /// The throughput limits of a link at `baud` with the board's clock (the
 /// board carries the default configuration's accelerator).
 pub fn throughput(baud: f64, clock_hz: f64) -> Throughput {
-    let per = |e: Exit| clock_hz / cycle::transaction_cycles(&raytri_spec::config::DEFAULT, e) as f64;
+    let per = |e: Exit| clock_hz / raytri_rtl::accel::transaction_cycles(&raytri_spec::config::DEFAULT, e) as f64;
     Throughput {
         link: baud / (bridge::REQUEST_BYTES as f64 * 10.0),
         accel_best: per(Exit::Parallel),

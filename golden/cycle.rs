@@ -1,107 +1,21 @@
-//! The cycle model of the accelerator: how many clock cycles each exit of
-//! the algorithm (SPEC §2) takes, and what one whole transaction costs.
+//! The cycle model of the accelerator, independent of the RTL: what each
+//! request must answer and when, given a latency per exit
+//! ([`expected_responses`]); the latencies of a sequential schedule counted
+//! from SPEC §2's operations alone ([`sequential_table`]); the exit an
+//! answer's latency stands for ([`exit_of`]).
 //!
-//! SPEC §3 makes the latency deterministic per exit, so a table of five
-//! numbers predicts every transaction. The table is checked against the
-//! native simulation (`raytri sim`) by the testbench; the renderer uses it to
-//! count the accelerator's cycles on a real workload.
+//! The latency per exit of a configuration is its schedule's
+//! (`raytri_rtl::accel::latency_table`: the list scheduler's search is the
+//! design, not something this model can redo independently). The tests
+//! check it against [`sequential_table`] for every sequential
+//! configuration, and check the emitted design against it in simulation and
+//! in the formal exits; `rtl/generated/latencies.tsv` is the committed
+//! record a test diffs, so a latency never changes unseen.
 
 use super::model::{self, Exit};
-use raytri_spec::config::{Config, FpuConfig, Scheduling};
+use raytri_spec::config::Config;
+use raytri_spec::latency::{LatencyTable, LOAD_CYCLES};
 use raytri_spec::{Request, Response};
-use serde::{Deserialize, Serialize};
-
-/// The documented latency contracts of the list-scheduled configurations,
-/// in cycles, from the start strobe's edge to the edge at which `done_o` is
-/// high (SPEC §3), keyed by what the list schedule depends on: the FPU, the
-/// forwarding, the overlapped load (with which the next
-/// transaction may start 2 steps after an exit instead of 17, so an exit
-/// waits for an operation still in flight) and whether the search prefers
-/// the fewest registers (`Config::fewest_registers`).
-///
-/// The list scheduler's search (`rtl/accel/schedule.rs`) is the design, not
-/// something this model can redo independently, so these are the contracts
-/// of its result; `testbench/accel.rs` checks every simulated transaction of
-/// each preset against them and fails if a change of the schedule (or of an
-/// FPU latency) changes a latency without this table being updated.
-/// Sequential configurations need no entry: [`sequential_table`] counts
-/// their latencies.
-pub const LIST_CONTRACTS: [ListContract; 9] = [
-    // `default`: 3-stage FPU, 2-bit divider, forwarding.
-    ListContract { fpu: FpuConfig { depth: 3, div_bits: 2, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false }, forwarding: true, overlap_load: false, fewest_registers: false, latency: LatencyTable { parallel: 29, u: 47, v: 63, t: 65, hit: 65 } },
-    // `default` without forwarding.
-    ListContract { fpu: FpuConfig { depth: 3, div_bits: 2, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false }, forwarding: false, overlap_load: false, fewest_registers: false, latency: LatencyTable { parallel: 30, u: 58, v: 62, t: 63, hit: 63 } },
-    // 1-bit divider, no forwarding (`small` before it had the iterative
-    // multiplier; an ad-hoc configuration).
-    ListContract { fpu: FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false }, forwarding: false, overlap_load: false, fewest_registers: false, latency: LatencyTable { parallel: 30, u: 68, v: 74, t: 75, hit: 75 } },
-    // `small`: 1-bit blocking divider (nothing starts in the 27 cycles after
-    // a div), 2-bit iterative multiplier (nor in the 11 after a mul), the
-    // rounder's exponent words in S2, no forwarding, the schedule that needs
-    // the fewest registers.
-    ListContract { fpu: FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 2, prep_in_s2: true, div_blocking: true }, forwarding: false, overlap_load: false, fewest_registers: true, latency: LatencyTable { parallel: 171, u: 222, v: 385, t: 436, hit: 436 } },
-    // The same with the divider that keeps its own copies (an ad-hoc
-    // configuration).
-    ListContract { fpu: FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 2, prep_in_s2: true, div_blocking: false }, forwarding: false, overlap_load: false, fewest_registers: true, latency: LatencyTable { parallel: 171, u: 206, v: 357, t: 408, hit: 408 } },
-    // The same with the 4-bit multiplier (5 busy cycles) and the exponent
-    // words in S1 (an ad-hoc configuration).
-    ListContract { fpu: FpuConfig { depth: 3, div_bits: 1, input_stage: false, mul_bits: 4, prep_in_s2: false, div_blocking: false }, forwarding: false, overlap_load: false, fewest_registers: true, latency: LatencyTable { parallel: 105, u: 134, v: 213, t: 246, hit: 246 } },
-    // A 4-stage FPU with a 4-bit divider, forwarding (an ad-hoc configuration).
-    ListContract { fpu: FpuConfig { depth: 4, div_bits: 4, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false }, forwarding: true, overlap_load: false, fewest_registers: false, latency: LatencyTable { parallel: 30, u: 46, v: 69, t: 70, hit: 70 } },
-    // A 5-stage FPU, 1-bit divider, forwarding (`fast` before it had the
-    // input stage; an ad-hoc configuration).
-    ListContract { fpu: FpuConfig { depth: 5, div_bits: 1, input_stage: false, mul_bits: 24, prep_in_s2: false, div_blocking: false }, forwarding: true, overlap_load: false, fewest_registers: false, latency: LatencyTable { parallel: 49, u: 75, v: 78, t: 79, hit: 79 } },
-    // `fast`: input stage, 5-stage FPU, 2-bit divider, forwarding, the
-    // overlapped load. The V and T checks fall on one step.
-    ListContract { fpu: FpuConfig { depth: 5, div_bits: 2, input_stage: true, mul_bits: 24, prep_in_s2: false, div_blocking: false }, forwarding: true, overlap_load: true, fewest_registers: false, latency: LatencyTable { parallel: 57, u: 70, v: 74, t: 74, hit: 74 } },
-];
-
-/// One row of [`LIST_CONTRACTS`]: what the list schedule depends on, and
-/// the latencies it gives.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct ListContract {
-    pub fpu: FpuConfig,
-    pub forwarding: bool,
-    pub overlap_load: bool,
-    pub fewest_registers: bool,
-    pub latency: LatencyTable,
-}
-
-impl ListContract {
-    /// Whether this row is the contract of list-scheduled `cfg`.
-    pub fn keys(&self, cfg: &Config) -> bool {
-        self.fpu == cfg.fpu
-            && self.forwarding == cfg.forwarding
-            && self.overlap_load == cfg.overlap_load
-            && self.fewest_registers == cfg.fewest_registers
-    }
-}
-
-/// The latency per exit of configuration `cfg`: counted for a sequential
-/// schedule ([`sequential_table`]), the contract for a list schedule
-/// ([`LIST_CONTRACTS`]); an error for a list-scheduled configuration that
-/// has no contract.
-pub fn try_latency_table(cfg: &Config) -> anyhow::Result<LatencyTable> {
-    match cfg.scheduling {
-        Scheduling::Sequential => Ok(sequential_table(cfg)),
-        Scheduling::List => LIST_CONTRACTS
-            .iter()
-            .find(|c| c.keys(cfg))
-            .map(|c| c.latency)
-            .ok_or_else(|| {
-                anyhow::anyhow!(
-                    "configuration `{}` ({cfg:?}) has no latency contract in the cycle model \
-                     (golden/cycle.rs LIST_CONTRACTS)",
-                    cfg.name
-                )
-            }),
-    }
-}
-
-/// [`try_latency_table`]; panics for a configuration without a contract
-/// (every preset has one).
-pub fn latency_table(cfg: &Config) -> LatencyTable {
-    try_latency_table(cfg).unwrap_or_else(|e| panic!("{e:#}"))
-}
 
 /// An FPU operation of the algorithm, as the cycle model counts it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -209,46 +123,6 @@ pub fn sequential_table(cfg: &Config) -> LatencyTable {
     LatencyTable { parallel, u, v, t, hit: t }
 }
 
-/// One latency per exit, in cycles from the start strobe's edge to the
-/// `done_o` edge: the one table type of the cycle model, the schedule's
-/// contracts and the figures (explore's JSON writes it field by field).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub struct LatencyTable {
-    /// `a` in `(-EPSILON, EPSILON)`.
-    pub parallel: u32,
-    /// `u < 0 or u > 1`.
-    pub u: u32,
-    /// `v < 0 or u + v > 1`.
-    pub v: u32,
-    /// `t > EPSILON` false.
-    pub t: u32,
-    /// The hit.
-    pub hit: u32,
-}
-
-/// Cycles of the serial load that precede the computation: 15 words, one per
-/// edge, then the start strobe's edge (SPEC §3). Follows from the protocol,
-/// not from the design.
-pub const LOAD_CYCLES: u32 = 16;
-
-impl LatencyTable {
-    /// The table of latency `f(exit)` for each exit.
-    pub fn from_fn(f: impl Fn(Exit) -> u32) -> LatencyTable {
-        LatencyTable { parallel: f(Exit::Parallel), u: f(Exit::U), v: f(Exit::V), t: f(Exit::T), hit: f(Exit::Hit) }
-    }
-
-    /// Latency of one exit: start strobe edge to `done_o` edge.
-    pub fn of(&self, exit: Exit) -> u32 {
-        match exit {
-            Exit::Parallel => self.parallel,
-            Exit::U => self.u,
-            Exit::V => self.v,
-            Exit::T => self.t,
-            Exit::Hit => self.hit,
-        }
-    }
-}
-
 /// What the accelerator must answer to each request: the golden model's
 /// result (`collision_o`, `data_o`), after the latency `table` gives its exit.
 pub fn expected_responses(reqs: &[Request], table: &LatencyTable) -> Vec<Response> {
@@ -260,43 +134,20 @@ pub fn expected_responses(reqs: &[Request], table: &LatencyTable) -> Vec<Respons
         .collect()
 }
 
-/// Latency of one exit on configuration `cfg`: start strobe edge to
-/// `done_o` edge ([`latency_table`]).
-pub fn latency(cfg: &Config, exit: Exit) -> u32 {
-    latency_table(cfg).of(exit)
-}
-
-/// Cycles one back-to-back transaction occupies the unit of configuration
-/// `cfg`: the load (15 words and the start strobe) plus the latency. The
-/// first word of the next transaction may be presented in the cycle after
-/// `done_o` (SPEC §3), so a host that streams requests without gaps issues
-/// one every this many cycles. With the overlapped load
-/// (`Config::overlap_load`) the next transaction's words and strobe come
-/// while this one computes, and it starts in the cycle after `done_o`: the
-/// latency plus that cycle, or the load itself if the latency is shorter.
-pub fn transaction_cycles(cfg: &Config, exit: Exit) -> u32 {
-    stream_cycles(cfg, latency(cfg, exit) as f64) as u32
-}
-
-/// [`transaction_cycles`] for a latency of `latency` cycles (a mean over a
-/// mix of exits, say).
-pub fn stream_cycles(cfg: &Config, latency: f64) -> f64 {
-    if cfg.overlap_load {
-        (latency + 1.0).max(LOAD_CYCLES as f64)
-    } else {
-        LOAD_CYCLES as f64 + latency
-    }
-}
-
-/// The exit an answer of the accelerator of configuration `cfg` to request
-/// `w` corresponds to: a hit, or the miss whose latency the cycle model
-/// gives. Two miss exits may share a latency (the V and T checks of `fast`
+/// The exit an answer of the accelerator of configuration `cfg`, whose
+/// latency per exit is `table`, to request `w` corresponds to: a hit, or the
+/// miss of that latency. Two miss exits may share a latency (the V and T checks of `fast`
 /// fall on one step); the golden model's exit for `w` then tells which, if
 /// it is one of them (else the first). The exit is the answer's, not the
 /// golden model's: an engine that answers otherwise is counted as it
 /// answered. An answer whose latency matches no exit is an error.
-pub fn exit_of(cfg: &Config, w: &raytri_spec::Request, collision: bool, latency_cycles: u32) -> anyhow::Result<Exit> {
-    let table = try_latency_table(cfg)?;
+pub fn exit_of(
+    cfg: &Config,
+    table: &LatencyTable,
+    w: &raytri_spec::Request,
+    collision: bool,
+    latency_cycles: u32,
+) -> anyhow::Result<Exit> {
     let exits: &[Exit] = if collision { &[Exit::Hit] } else { &Exit::MISSES };
     let fit: Vec<Exit> = exits.iter().copied().filter(|&e| table.of(e) == latency_cycles).collect();
     match fit.as_slice() {
@@ -317,12 +168,12 @@ pub fn exit_of(cfg: &Config, w: &raytri_spec::Request, collision: bool, latency_
 #[cfg(test)]
 mod tests {
     use super::*;
-    use raytri_spec::config::PRESETS;
+    use raytri_spec::config::{Scheduling, PRESETS};
 
     #[test]
-    fn every_preset_exits_in_order() {
+    fn every_sequential_preset_exits_in_order() {
         for cfg in PRESETS {
-            let t = latency_table(&cfg);
+            let t = sequential_table(&Config { scheduling: Scheduling::Sequential, ..cfg.clone() });
             let miss = [t.parallel, t.u, t.v, t.t];
             assert!(miss.windows(2).all(|w| w[0] <= w[1]), "{}: {t:?}", cfg.name);
             assert_eq!(t.t, t.hit, "{}: the hit is decided with t > EPSILON", cfg.name);

@@ -262,10 +262,14 @@ pub fn schedule_listing_for(cfg: &raytri_spec::config::Config) -> String {
         "# The microprogram of ray_triangle_intersection (rtl/accel/schedule.rs), one line per\n\
          # cycle of the Run phase: step k runs in cycle start strobe + k; operands r<n> = register n.\n\
          # {} FPU operations in {} steps, {} registers. Written by `raytri verilog`; the same as\n\
-         # `raytri info --schedule`.\n{}{}\n# The microcode words' fields (rtl/accel/microcode.rs), bits and meaning:\n{}",
+         # `raytri info --schedule`.\n# Latency per exit, start strobe to done_o (SPEC §3; exit step + 1): {}.\n{}{}\n# The microcode words' fields (rtl/accel/microcode.rs), bits and meaning:\n{}",
         s.issue_step.len(),
         s.steps.len(),
         s.regs_used,
+        {
+            let l = crate::accel::latency_table(cfg);
+            format!("parallel {}, u {}, v {}, t {}, hit {}", l.parallel, l.u, l.v, l.t, l.hit)
+        },
         named,
         s.listing(),
         crate::accel::microcode::field_table().lines().map(|l| format!("# {l}\n")).collect::<String>()

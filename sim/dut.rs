@@ -127,7 +127,7 @@ pub fn golden(reqs: &[Request]) -> Vec<Response> {
 
 /// [`golden`] with the latencies of configuration `cfg`'s cycle model.
 pub fn golden_for(cfg: &Config, reqs: &[Request]) -> Vec<Response> {
-    cycle::expected_responses(reqs, &cycle::latency_table(cfg))
+    cycle::expected_responses(reqs, &raytri_rtl::accel::latency_table(cfg))
 }
 
 /// A directory of this DUT's own under `target/raytri/` (concurrent DUTs

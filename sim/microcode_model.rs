@@ -79,7 +79,7 @@ pub fn run(cfg: &Config, s: &Schedule, m: &Microcode, w: &Request) -> (bool, u32
 mod tests {
     use super::*;
     use raytri_spec::config::{Scheduling, PRESETS};
-    use raytri_golden::{cycle, model};
+    use raytri_golden::model;
     use crate::rti_cases;
     use rand::{rngs::StdRng, SeedableRng};
 
@@ -100,10 +100,7 @@ mod tests {
                 for scheduling in [Scheduling::List, Scheduling::Sequential] {
                     let cfg = Config { forwarding, scheduling, ..base.clone() };
                     let (s, m) = raytri_rtl::accel::schedule_of(&cfg);
-                    // The cycle model's contract where it has one, else the
-                    // schedule's own exit steps.
-                    let table = cycle::try_latency_table(&cfg)
-                        .unwrap_or_else(|_| cycle::LatencyTable::from_fn(|e| s.exit_step[&e] + 1));
+                    let table = raytri_rtl::accel::latency_table(&cfg);
                     let mut exits = std::collections::BTreeMap::new();
                     for w in &txns {
                         let g = model::intersect_words(w);

@@ -37,7 +37,7 @@ impl Expected {
         Expected {
             collision: o.collision(),
             data: o.data_o,
-            latency: raytri_golden::cycle::latency(cfg, o.exit),
+            latency: raytri_rtl::accel::latency(cfg, o.exit),
             exit: o.exit.name(),
         }
     }

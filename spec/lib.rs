@@ -1,12 +1,13 @@
 //! The contract's transaction types (SPEC §3), shared by every layer: the
 //! golden model, the harness, the renderer and the figures; EPSILON and the
 //! algorithm's exits (`algorithm`, SPEC §2), the vector file format
-//! (`vectors`, SPEC §5) and the generator's configurations (`config`), the
-//! FPU's codes (`fpu`, SPEC §4), the thesis' cited figures (`thesis`).
+//! (`vectors`, SPEC §5) and the generator's configurations (`config`), the latency per exit
+//! (`latency`, SPEC §3), the FPU's codes (`fpu`, SPEC §4), the thesis' cited figures (`thesis`).
 
 pub mod algorithm;
 pub mod config;
 pub mod fpu;
+pub mod latency;
 pub mod thesis;
 pub mod vectors;
 

@@ -34,9 +34,9 @@ use std::time::Instant;
 
 #[test]
 fn latency_table_is_the_schedule() {
-    // The cycle model is each configuration's documented contract (counted
-    // for the sequential ones); the schedule decides step k in the start
-    // cycle + k, done_o follows one cycle later. Every preset and the
+    // The latency of an exit is its step in the schedule plus one: the
+    // schedule decides step k in the start cycle + k, done_o follows one
+    // cycle later. Every preset and the
     // ad-hoc configurations: the schedule needs no FPU built, only its
     // latencies.
     // The sequential schedule on every preset's FPU, with and without
@@ -47,43 +47,35 @@ fn latency_table_is_the_schedule() {
     for cfg in config::PRESETS.into_iter().chain(ad_hoc()).chain(sequential) {
         let (s, _) = raytri_rtl::accel::schedule_of(&cfg);
         for g in model::Exit::ALL {
-            assert_eq!(cycle::latency(&cfg, g), s.exit_step[&g] + 1, "{}: latency of exit {g}", cfg.name);
+            assert_eq!(raytri_rtl::accel::latency(&cfg, g), s.exit_step[&g] + 1, "{}: latency of exit {g}", cfg.name);
         }
         if cfg.scheduling == Scheduling::List {
             // The list schedule is never worse than the thesis' one on the
             // same FPU; on a fully pipelined FPU (no blocking multiplier or
             // divider) it keeps within 150 cycles.
             let seq = Config { scheduling: Scheduling::Sequential, ..cfg.clone() };
-            let (hit, seq_hit) = (cycle::latency(&cfg, model::Exit::Hit), cycle::latency(&seq, model::Exit::Hit));
+            let (hit, seq_hit) = (raytri_rtl::accel::latency(&cfg, model::Exit::Hit), raytri_rtl::accel::latency(&seq, model::Exit::Hit));
             assert!(hit <= seq_hit, "{}: the list schedule's hit ({hit}) is later than the sequential one's ({seq_hit})", cfg.name);
             let f = cfg.fpu;
             if f.mul_bits == raytri_spec::config::MUL_FULL && !f.div_blocking {
                 assert!(hit <= 150, "{}: worst case over the 150-cycle budget", cfg.name);
             }
         }
-        println!("{} ({:?}): latency per exit {:?}", cfg.name, cfg, cycle::latency_table(&cfg));
+        println!("{} ({:?}): latency per exit {:?}", cfg.name, cfg, raytri_rtl::accel::latency_table(&cfg));
     }
-    assert_eq!(cycle::latency_table(&DEFAULT), cycle::LIST_CONTRACTS[0].latency, "the default design's contract");
-    // Every contract row, also those of configurations no test simulates
-    // any more, is the scheduler's result: none goes stale.
-    for row in cycle::LIST_CONTRACTS {
-        let cfg = Config {
-            name: "contract".into(),
-            summary: "a row of cycle::LIST_CONTRACTS".into(),
-            fpu: row.fpu,
-            forwarding: row.forwarding,
-            scheduling: Scheduling::List,
-            overlap_load: row.overlap_load,
-            fewest_registers: row.fewest_registers,
-            origin: Default::default(),
-        };
-        let table = row.latency;
-        let (s, _) = raytri_rtl::accel::schedule_of(&cfg);
-        for g in model::Exit::ALL {
-            assert_eq!(table.of(g), s.exit_step[&g] + 1, "{cfg:?}: contract latency of exit {g}");
+    // The cycle model counts a sequential schedule's latencies from SPEC §2's
+    // operations alone: the scheduler's must be the same.
+    for cfg in config::PRESETS.into_iter().chain(ad_hoc()).chain(config::PRESETS.into_iter().flat_map(|c| {
+        [false, true].map(|forwarding| Config { forwarding, scheduling: Scheduling::Sequential, ..c.clone() })
+    })) {
+        if cfg.scheduling == Scheduling::Sequential {
+            assert_eq!(
+                raytri_rtl::accel::latency_table(&cfg),
+                cycle::sequential_table(&cfg),
+                "{cfg:?}: the schedule's latencies against the cycle model's count"
+            );
         }
     }
-    println!("the {} contract rows of cycle::LIST_CONTRACTS are the scheduler's results", cycle::LIST_CONTRACTS.len());
 }
 
 /// Configurations beside the presets that the tests verify: the default
@@ -133,7 +125,7 @@ fn every_preset_all_simulators() {
     for cfg in config::PRESETS {
         let mut rng = StdRng::seed_from_u64(seed(21));
         let (txns, plan, sample) = preset_sample(&cfg, 25, 200, &mut rng);
-        println!("preset {}: {} transactions, exits {:?}, latency per exit {:?}", cfg.name, txns.len(), exits(&txns), cycle::latency_table(&cfg));
+        println!("preset {}: {} transactions, exits {:?}, latency per exit {:?}", cfg.name, txns.len(), exits(&txns), raytri_rtl::accel::latency_table(&cfg));
         verify_on(&cfg, &format!("preset-{}", cfg.name), &plan, &sample, true);
     }
     println!("presets verified: all {}", config::PRESETS.len());
@@ -146,7 +138,7 @@ fn ad_hoc_configurations_native_and_icarus() {
     for cfg in ad_hoc() {
         let mut rng = StdRng::seed_from_u64(seed(22));
         let (txns, plan, sample) = preset_sample(&cfg, 10, 100, &mut rng);
-        println!("configuration {}: {} transactions, exits {:?}, latency per exit {:?}", cfg.name, txns.len(), exits(&txns), cycle::latency_table(&cfg));
+        println!("configuration {}: {} transactions, exits {:?}, latency per exit {:?}", cfg.name, txns.len(), exits(&txns), raytri_rtl::accel::latency_table(&cfg));
         verify_on(&cfg, &format!("config-{}", cfg.name), &plan, &sample, false);
     }
 }
@@ -183,7 +175,7 @@ fn overlapped_load_all_simulators() {
         assert_eq!(chained, txns.len() - 1, "{}: every transaction after the first starts right after done_o", cfg.name);
         let busy: u64 = txns[..txns.len() - 1]
             .iter()
-            .map(|w| cycle::transaction_cycles(&cfg, model::intersect_words(w).exit) as u64)
+            .map(|w| raytri_rtl::accel::transaction_cycles(&cfg, model::intersect_words(w).exit) as u64)
             .sum();
         let (first, last) = (plan.txns[0].start.unwrap(), plan.txns.last().unwrap().start.unwrap());
         assert_eq!(last - first, busy, "{}: the stream takes latency + 1 cycles a transaction", cfg.name);

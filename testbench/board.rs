@@ -10,7 +10,7 @@ mod common;
 mod fixtures;
 
 use fixtures::*;
-use raytri_golden::{cycle, model};
+use raytri_golden::model;
 use raytri_sim::host::uart::{self, Decoded};
 use raytri_rtl::board::{self, BoardTop, UartLoopback};
 use raytri_sim::uart_line::{self, Native, PinDut};
@@ -108,7 +108,7 @@ fn board_top_verilog_equals_native_event_for_event() {
     let reply = |c: &[u8]| frame::decode(c.try_into().expect("7 bytes")).unwrap_or_else(|e| panic!("{e:#}"));
     let ans = |q: &Request| {
         let g = model::intersect_words(q);
-        Reply::Answer { collision: g.collision(), data: g.data_o, latency: cycle::latency(&raytri_spec::config::DEFAULT, g.exit) as u8 }
+        Reply::Answer { collision: g.collision(), data: g.data_o, latency: raytri_rtl::accel::latency(&raytri_spec::config::DEFAULT, g.exit) as u8 }
     };
     let refused = |code, received| Reply::Refused { code, received };
     let expect = [

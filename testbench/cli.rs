@@ -128,7 +128,7 @@ fn sim_without_vectors_runs_the_built_in_case() {
     let o = raytri().args(["sim", "--vcd"]).arg(&vcd).output().unwrap();
     let out = String::from_utf8_lossy(&o.stdout);
     assert!(o.status.success(), "{out}{}", String::from_utf8_lossy(&o.stderr));
-    let hit = raytri_golden::cycle::latency(&raytri_spec::config::DEFAULT, raytri_golden::model::Exit::Hit);
+    let hit = raytri_rtl::accel::latency(&raytri_spec::config::DEFAULT, raytri_golden::model::Exit::Hit);
     assert!(
         out.contains("collision_o = 1") && out.contains(&format!("latency {hit} cycles")) && out.contains("agree"),
         "{out}"
@@ -194,7 +194,7 @@ fn sim_writes_a_gtkwave_save_file_beside_every_vcd() {
 #[test]
 fn config_flag_selects_a_preset_on_every_command() {
     use raytri_spec::config::PRESETS;
-    use raytri_golden::{cycle, model::Exit};
+    use raytri_golden::model::Exit;
     // An unknown name is a clear error listing the presets, on every command.
     let dir = tmp("config");
     let file = dir.join("cases.txt");
@@ -219,7 +219,7 @@ fn config_flag_selects_a_preset_on_every_command() {
         assert!(err.contains("unknown configuration `huge`; the presets are: default, small, fast, thesis"), "{cmd:?}: {err}");
     }
     // `raytri info --config NAME` prints the preset's parameters and its
-    // latency per exit (the cycle model's).
+    // latency per exit (the schedule's).
     for cfg in PRESETS {
         let o = raytri().args(["info", "--config", &cfg.name]).output().unwrap();
         let out = String::from_utf8_lossy(&o.stdout);
@@ -227,7 +227,11 @@ fn config_flag_selects_a_preset_on_every_command() {
         assert!(out.contains(&format!("configuration `{}`", cfg.name)), "{out}");
         assert!(out.contains(&format!("FPU pipeline depth       {}", cfg.fpu.depth)), "{out}");
         let hit = out.lines().find(|l| l.trim_start().starts_with("hit ")).unwrap_or_else(|| panic!("{out}"));
-        assert!(hit.ends_with(&format!(" {} cycles", cycle::latency(&cfg, Exit::Hit))), "{}: {hit}", cfg.name);
+        assert!(hit.contains(&format!(" {} cycles", raytri_rtl::accel::latency(&cfg, Exit::Hit))), "{}: {hit}", cfg.name);
+        // A sequential schedule's latencies are also counted by the golden
+        // cycle model, and info says that the two agree.
+        let sequential = cfg.scheduling == raytri_spec::config::Scheduling::Sequential;
+        assert_eq!(hit.ends_with("(the cycle model's count agrees)"), sequential, "{}: {hit}", cfg.name);
     }
     // The thesis' preset: its own Verilog, and `sim` answers what `golden`
     // answers with the thesis' cycle model (other latencies than default's).
@@ -313,6 +317,39 @@ fn config_files_are_described_and_bad_ones_refused() {
             }
         }
     }
+}
+
+/// A list-scheduled configuration that no committed table names (depth 4,
+/// 1-bit divider, no forwarding, fewest registers) has its latencies from
+/// its schedule: `raytri info` prints them and `raytri soak` checks the
+/// native simulation of its emitted design against them and the golden
+/// model, with no mismatch.
+#[test]
+fn a_configuration_no_table_names_has_its_latencies_and_soaks_clean() {
+    let dir = tmp("novel-config");
+    let novel = dir.join("novel.toml");
+    std::fs::write(&novel, "forwarding = false\nfewest_registers = true\n[fpu]\ndepth = 4\ndiv_bits = 1\n").unwrap();
+    let cfg = raytri_spec::config::Config::from_file(&novel).unwrap();
+    let tag = cfg.fpu.tag();
+    let committed = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/rtl/generated/latencies.tsv")).unwrap();
+    assert!(
+        !committed.lines().any(|l| l.split('\t').nth(1) == Some(tag.as_str())),
+        "{tag} is in latencies.tsv: pick a configuration no table names"
+    );
+    let o = raytri().args(["info", "--config"]).arg(&novel).output().unwrap();
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let lat = raytri_rtl::accel::latency_table(&cfg);
+    let hit = out.lines().find(|l| l.trim_start().starts_with("hit ")).unwrap_or_else(|| panic!("{out}"));
+    assert!(hit.ends_with(&format!(" {} cycles", lat.hit)), "{hit}");
+    let o = raytri()
+        .args(["soak", "--transactions", "200", "--simulator", "native", "--threads", "1", "--config"])
+        .arg(&novel)
+        .output()
+        .unwrap();
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{out}{}", String::from_utf8_lossy(&o.stderr));
+    assert!(out.contains("200 transactions") && out.lines().any(|l| l == "mismatches: 0"), "{out}");
 }
 
 /// The old spellings of the renamed options still work: `--backend` and

@@ -22,7 +22,7 @@ fn readme_results_block_is_the_report_summary() {
 
 #[test]
 fn readme_latency_tables_are_the_design_ones() {
-    use raytri_golden::{cycle, model::Exit};
+    use raytri_golden::model::Exit;
     let readme = read("README.md");
     let rows = [
         ("| `a` in (−ε, ε): parallel |", Exit::Parallel),
@@ -34,7 +34,7 @@ fn readme_latency_tables_are_the_design_ones() {
     for (start, e) in rows {
         let line = readme.lines().find(|l| l.starts_with(start)).unwrap_or_else(|| panic!("README row {start}"));
         let lat: u32 = line.split('|').nth(2).unwrap().trim().parse().unwrap();
-        assert_eq!(lat, cycle::latency(&raytri_spec::config::DEFAULT, e), "README latency of exit {e}: {line}");
+        assert_eq!(lat, raytri_rtl::accel::latency(&raytri_spec::config::DEFAULT, e), "README latency of exit {e}: {line}");
     }
     let (s, _) = raytri_rtl::accel::default_schedule();
     assert!(
@@ -76,7 +76,7 @@ fn results_page_is_of_the_current_design() {
              --out docs --synth-report target/synth/report.json --readme README.md`"
         );
     }
-    let lat = raytri_golden::cycle::latency_table(&raytri_spec::config::DEFAULT);
+    let lat = raytri_rtl::accel::latency_table(&raytri_spec::config::DEFAULT);
     let row = format!("parallel {}, u {}, v {}, t {}, hit {}", lat.parallel, lat.u, lat.v, lat.t, lat.hit);
     assert!(page.contains(&row), "docs/results.md's latencies are not the cycle model's ({row})");
 }

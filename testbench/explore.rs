@@ -56,7 +56,7 @@ fn the_netlist_agrees_and_a_wrong_answer_or_a_stuck_net_is_caught() {
     assert_eq!(t.per_transaction.len(), reqs.len());
     assert!(t.nets > 5_000, "only {} nets counted", t.nets);
     assert!(t.per_transaction.iter().all(|&x| x > 15), "{:?}", t.per_transaction);
-    let load = raytri_golden::cycle::LOAD_CYCLES as u64;
+    let load = raytri_spec::latency::LOAD_CYCLES as u64;
     let span: u64 = 1 + exp.iter().map(|r| load + r.latency as u64).sum::<u64>();
     assert!(t.cycles() >= span, "the VCD covers {} cycles, the run takes {span}", t.cycles());
     let (parallel, hit) = (t.per_transaction[0], t.per_transaction[4]);
@@ -109,7 +109,7 @@ fn dff_driving(netlist: &str, net: &str) -> Option<String> {
 fn small_table() -> Table {
     let mut rows = Vec::new();
     for (name, nand2, fmax, hit, toggles) in [("default", 20_000.0, 30.0, 65u32, 9_000.0), ("fast", 26_000.0, 45.0, 50, 11_000.0)] {
-        let lat = raytri_golden::cycle::LatencyTable { parallel: 29, u: 47, v: 63, t: 65, hit };
+        let lat = raytri_spec::latency::LatencyTable { parallel: 29, u: 47, v: 63, t: 65, hit };
         let r = |l: f64| {
             let cycles = 16.0 + l;
             explore::Rate { what: "x".into(), latency: l, cycles, time_us: cycles / fmax, per_s: fmax * 1e6 / cycles }

@@ -9,7 +9,6 @@ use raytri_flow::synth::json as synth_json;
 
 use raytri::figures::bench::{self, Build, Outcome};
 use raytri::figures::throughput::{self, Clock, ExitMix, SynthSummary, Throughput};
-use raytri_golden::cycle;
 use raytri_golden::model::Exit;
 use raytri::render::{scene, trace};
 use raytri_sim::dut::{Backend, Dut, OpenDut, Options, Request, Response, WithOptions};
@@ -55,9 +54,9 @@ fn throughput_rates_match_an_independent_calculation() {
     };
 
     // Independently: the transaction costs of the cycle model.
-    let lat = |e: Exit| cycle::latency(&raytri_spec::config::DEFAULT, e) as f64;
-    let trans = |e: Exit| cycle::transaction_cycles(&raytri_spec::config::DEFAULT, e) as f64;
-    let best = Exit::ALL.into_iter().min_by_key(|&e| cycle::latency(&raytri_spec::config::DEFAULT, e)).unwrap();
+    let lat = |e: Exit| raytri_rtl::accel::latency(&raytri_spec::config::DEFAULT, e) as f64;
+    let trans = |e: Exit| raytri_rtl::accel::transaction_cycles(&raytri_spec::config::DEFAULT, e) as f64;
+    let best = Exit::ALL.into_iter().min_by_key(|&e| raytri_rtl::accel::latency(&raytri_spec::config::DEFAULT, e)).unwrap();
     for (case, e) in [("best", best), ("worst", Exit::Hit)] {
         let r = row(case);
         assert!(close(r.compute_per_s(mhz), hz / lat(e)), "{case} compute-bound");
@@ -241,7 +240,7 @@ fn throughput_command_needs_a_clock_and_writes_json() {
     let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&j).unwrap()).unwrap();
     let best = &v["rows"][0];
     assert_eq!(best["case"], "best");
-    let want = 40e6 / (cycle::LOAD_CYCLES as f64 + Exit::ALL.iter().map(|&e| cycle::latency(&raytri_spec::config::DEFAULT, e)).min().unwrap() as f64);
+    let want = 40e6 / (raytri_spec::latency::LOAD_CYCLES as f64 + Exit::ALL.iter().map(|&e| raytri_rtl::accel::latency(&raytri_spec::config::DEFAULT, e)).min().unwrap() as f64);
     assert!(close(best["stream_bound_per_s"].as_f64().unwrap(), want));
     assert!(md.contains(&format!("**{}/s**", raytri::figures::si(want))), "{md}");
 }

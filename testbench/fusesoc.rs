@@ -7,7 +7,7 @@
 
 mod common;
 
-use raytri_golden::{cycle, model};
+use raytri_golden::model;
 use raytri_spec::vectors::OutputLine;
 use rand::SeedableRng;
 use std::path::{Path, PathBuf};
@@ -66,7 +66,7 @@ fn the_fusesoc_core_lints_simulates_and_sets_up_the_board() {
         .iter()
         .map(|c| {
             let g = model::intersect_words(c);
-            OutputLine { collision: g.collision(), data_o: g.data_o, latency: cycle::latency(&raytri_spec::config::DEFAULT, g.exit) }.to_string()
+            OutputLine { collision: g.collision(), data_o: g.data_o, latency: raytri_rtl::accel::latency(&raytri_spec::config::DEFAULT, g.exit) }.to_string()
         })
         .collect();
     for sim in raytri_sim::verilog::Simulator::ALL {

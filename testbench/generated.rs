@@ -2,7 +2,8 @@
 //! exactly what the generator writes today, with no stale file beside it:
 //! users without Rust take those files, reviewers see every hardware
 //! change in the diff. The schedule listing beside it
-//! (`ray_triangle_intersection.schedule.txt`) likewise. Refresh with
+//! (`ray_triangle_intersection.schedule.txt`) likewise, and the latency
+//! contracts of the presets (`latencies.tsv`). Refresh with
 //! `cargo run --release -- verilog --out rtl/generated`.
 use std::path::Path;
 
@@ -43,6 +44,25 @@ fn committed_verilog_matches_the_generator() {
         Err(e) => problems.push(format!("{}: cannot read ({e})", listing.display())),
         Ok(committed) if committed != raytri_rtl::emit::schedule_listing() => {
             problems.push(format!("{}: differs from the schedule the generator builds", listing.display()))
+        }
+        Ok(_) => {}
+    }
+    // The latency contracts beside them, as every preset's schedule gives them.
+    let latencies = dir.join("latencies.tsv");
+    match std::fs::read_to_string(&latencies) {
+        Err(e) => problems.push(format!("{}: cannot read ({e})", latencies.display())),
+        Ok(committed) if committed != raytri_rtl::accel::latency::contracts() => {
+            let now = raytri_rtl::accel::latency::contracts();
+            let moved: Vec<String> = now
+                .lines()
+                .filter(|l| !committed.lines().any(|c| c == *l))
+                .map(|l| format!("    now: {l}"))
+                .collect();
+            problems.push(format!(
+                "{}: a latency moved (the schedules give other numbers):\n{}",
+                latencies.display(),
+                moved.join("\n")
+            ))
         }
         Ok(_) => {}
     }

@@ -260,7 +260,7 @@ fn cli_prints_one_line_per_case_in_order() {
     assert_eq!((lines[0].collision, lines[0].data_o), (true, 2.5f32.to_bits()));
     assert_eq!((lines[1].collision, lines[1].data_o), (false, 0x7F80_0000));
     assert_eq!((lines[2].collision, lines[2].data_o), (false, 0x7F80_0000));
-    let latency = |e| raytri_golden::cycle::latency(&raytri_spec::config::DEFAULT, e);
+    let latency = |e| raytri_rtl::accel::latency(&raytri_spec::config::DEFAULT, e);
     assert_eq!(
         [lines[0].latency, lines[1].latency, lines[2].latency],
         [latency(Exit::Hit), latency(Exit::Parallel), latency(Exit::T)]

@@ -6,7 +6,7 @@
 mod common;
 
 use glam::Vec3;
-use raytri_golden::{cycle, model::Exit};
+use raytri_golden::model::Exit;
 use raytri_sim::dut::{Backend, Dut, OpenDut, Request, Response};
 use raytri::render::scene::{self, Camera, Scene};
 use raytri::render::trace::{self, Accel, Settings};
@@ -153,7 +153,7 @@ impl Dut for AllMiss {
     fn run(&mut self, r: &[Request]) -> anyhow::Result<Vec<Response>> {
         assert!(!r.is_empty(), "empty batch");
         Ok(r.iter()
-            .map(|_| Response { collision: false, data: 0x7F80_0000, latency: cycle::latency(&raytri_spec::config::DEFAULT, Exit::U) })
+            .map(|_| Response { collision: false, data: 0x7F80_0000, latency: raytri_rtl::accel::latency(&raytri_spec::config::DEFAULT, Exit::U) })
             .collect())
     }
 }
@@ -202,7 +202,7 @@ fn the_picture_comes_from_the_engine() {
     let golden = render(&s, &golden(), &small(40, 30));
     let blind = render(&s, &fake::<AllMiss>(), &small(40, 30));
     assert_ne!(golden.image, blind.image);
-    assert_eq!(blind.stats.latency_cycles, cycle::latency(&raytri_spec::config::DEFAULT, Exit::U) as u64 * blind.stats.total_tests());
+    assert_eq!(blind.stats.latency_cycles, raytri_rtl::accel::latency(&raytri_spec::config::DEFAULT, Exit::U) as u64 * blind.stats.total_tests());
     assert_eq!(blind.stats.exits[Exit::U as usize], blind.stats.total_tests());
     let e = trace::render(&s, &fake::<Short>(), &small(8, 6)).unwrap_err();
     assert!(e.to_string().contains("answered"), "{e}");

@@ -1,7 +1,6 @@
 //! What is proved: the design as the properties see it ([`Design`], its
 //! exits), the harness tops, and the catalogue of properties and covers
 //! ([`properties`]) with their statements for the report.
-use raytri_golden::cycle;
 use raytri_golden::model::Exit;
 use anyhow::{anyhow, Result};
 
@@ -64,7 +63,7 @@ impl Design {
             (Exit::Hit, "hit", "hit"),
         ]
         .into_iter()
-        .map(|(e, name, what)| ExitSpec { name, what, latency: cycle::latency(&raytri_spec::config::DEFAULT, e), hit: e == Exit::Hit })
+        .map(|(e, name, what)| ExitSpec { name, what, latency: raytri_rtl::accel::latency(&raytri_spec::config::DEFAULT, e), hit: e == Exit::Hit })
         .collect();
         Design {
             name: "default".into(),
@@ -75,7 +74,7 @@ impl Design {
             consumes,
             fpu_latency: raytri_spec::config::DEFAULT.fpu.latencies(),
             div_interval: raytri_spec::config::DEFAULT.fpu.div_interval(),
-            words: cycle::LOAD_CYCLES - 1,
+            words: raytri_spec::latency::LOAD_CYCLES - 1,
         }
     }
 }

@@ -1,6 +1,7 @@
 //! The intersection accelerator (Verilog module `ray_triangle_intersection`):
 //! the top with its FSM (`ray_triangle_intersection.rs`), the register file,
 //! and the program → schedule → microcode chain that it runs.
+pub mod latency;
 pub mod microcode;
 pub mod microcode_rom;
 pub mod program;
@@ -8,4 +9,5 @@ pub mod ray_triangle_intersection;
 pub mod regfile;
 pub mod schedule;
 
+pub use latency::{latency, latency_table, transaction_cycles, try_latency_table};
 pub use ray_triangle_intersection::{default_schedule, schedule_of, RayTriangleIntersection, State};

@@ -40,7 +40,7 @@ impl Toggles {
 /// Toggles of transaction `k` (0-based) of a back-to-back run: cycle 0 is
 /// the reset cycle; each transaction takes 16 + its latency cycles.
 pub fn per_transaction(per_cycle: &[u64], latencies: &[u32]) -> Result<Vec<u64>> {
-    let load = raytri_golden::cycle::LOAD_CYCLES as usize;
+    let load = raytri_spec::latency::LOAD_CYCLES as usize;
     let mut start = 1usize;
     let mut out = Vec::with_capacity(latencies.len());
     for (k, &l) in latencies.iter().enumerate() {

@@ -2,7 +2,6 @@
 //! check it on one transaction in every simulator, render the default scene.
 use super::{render, sim, verilog};
 use anyhow::Result;
-use raytri_golden::cycle;
 use raytri_sim::dut::Backend;
 use raytri_sim::verilog::target_dir;
 
@@ -36,7 +35,7 @@ pub fn run(_: Args) -> Result<()> {
         }
         let r = sim::run_on(s, &raytri_spec::config::DEFAULT, &[case], None)?[0];
         let agree =
-            r.collision == g.collision() && r.data == g.data_o && r.latency == cycle::latency(&raytri_spec::config::DEFAULT, g.exit);
+            r.collision == g.collision() && r.data == g.data_o && r.latency == raytri_rtl::accel::latency(&raytri_spec::config::DEFAULT, g.exit);
         println!(
             "result: collision_o = {}, data_o = {:08x}, latency {} cycles — {} the golden model and its cycle model",
             r.collision as u8,
@@ -51,7 +50,7 @@ pub fn run(_: Args) -> Result<()> {
 
     println!("\n== 3. Latency per exit (start strobe to done_o; thesis: {} cycles for a hit)", raytri_spec::thesis::ASIC_WORST_CYCLES);
     for e in raytri_golden::model::Exit::ALL {
-        println!("  {:9} {:3} cycles", e.name(), cycle::latency(&raytri_spec::config::DEFAULT, e));
+        println!("  {:9} {:3} cycles", e.name(), raytri_rtl::accel::latency(&raytri_spec::config::DEFAULT, e));
     }
 
     println!("\n== 4. The thesis' default scene, every ray–triangle test on the golden model");

@@ -1,7 +1,7 @@
 //! `raytri fpga --port PORT [--baud B] --vectors FILE` — tests through the
 //! board, checked against the golden model.
 use anyhow::{Context, Result};
-use raytri_golden::{cycle, model};
+use raytri_golden::model;
 use raytri_sim::host::driver::{Answer, Driver, Stats};
 use raytri_sim::host::line::SerialLine;
 use raytri_sim::host::engines;
@@ -76,7 +76,7 @@ pub fn run(a: Args) -> Result<()> {
     let mut mismatches = 0;
     for (i, (c, got)) in cases.iter().zip(&answers).enumerate() {
         let g = model::intersect_words(c);
-        let want = OutputLine { collision: g.collision(), data_o: g.data_o, latency: cycle::latency(&raytri_spec::config::DEFAULT, g.exit) };
+        let want = OutputLine { collision: g.collision(), data_o: g.data_o, latency: raytri_rtl::accel::latency(&raytri_spec::config::DEFAULT, g.exit) };
         let have = OutputLine { collision: got.collision, data_o: got.data, latency: got.latency };
         if !a.quiet {
             println!("{have}");

@@ -1,7 +1,7 @@
 //! `raytri golden --vectors FILE` — run a vector file (SPEC §5) through the
 //! golden model and print `<collision> <data_o> <latency>` per case.
 use anyhow::{Context, Result};
-use raytri_golden::{cycle, model};
+use raytri_golden::model;
 use raytri_spec::vectors::{self, OutputLine};
 use std::io::{Read, Write};
 use std::path::PathBuf;
@@ -41,7 +41,7 @@ pub fn run(a: Args) -> Result<()> {
     if cases.is_empty() {
         eprintln!("raytri: warning: {name} has no cases");
     }
-    let table = cycle::try_latency_table(&a.config.config)?;
+    let table = raytri_rtl::accel::try_latency_table(&a.config.config)?;
     let stdout = std::io::stdout();
     let mut out = std::io::BufWriter::new(stdout.lock());
     for case in &cases {

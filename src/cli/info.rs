@@ -10,8 +10,8 @@ use raytri_spec::config::{Origin, Scheduling};
 #[command(
     about = "Print the FPU's latencies and rules and the accelerator's latency per exit",
     long_about = "Prints the FPU's operations, latencies and overlap rules, and the accelerator's latency \
-per exit of the algorithm (from the static schedule it is built with; the cycle model of golden/cycle.rs \
-must agree, which testbench/accel.rs checks). --schedule also prints the microprogram, one line per cycle.\n\n\
+per exit of the algorithm (from the static schedule it is built with, rtl/accel/latency.rs; for a sequential schedule \
+the golden cycle model's own count, golden/cycle.rs, must agree). --schedule also prints the microprogram, one line per cycle.\n\n\
 --config NAME describes one of the generator's presets (default, small, fast, thesis): its parameters, \
 its FPU's rules and its latency per exit."
 )]
@@ -97,13 +97,20 @@ pub fn run(a: Args) -> Result<()> {
     }
     println!();
     let (s, m) = raytri_rtl::accel::schedule_of(&cfg);
-    let model = raytri_golden::cycle::try_latency_table(&cfg);
+    // A sequential schedule's latencies are counted again, independently, by
+    // the golden cycle model; a list schedule's are the scheduler's alone
+    // (its search is the design), recorded in rtl/generated/latencies.tsv.
+    let model = (cfg.scheduling == raytri_spec::config::Scheduling::Sequential)
+        .then(|| raytri_golden::cycle::sequential_table(&cfg));
     println!("ray_triangle_intersection (rtl/accel/): latency from the start strobe to done_o,");
     if cfg.overlap_load {
         println!("by exit of the algorithm (SPEC §2); with the overlapped load a back-to-back stream");
         println!("adds 1 cycle each (the next request's words and strobe come while computing):");
     } else {
-        println!("by exit of the algorithm (SPEC §2); a back-to-back stream adds 16 load cycles each:");
+        println!(
+            "by exit of the algorithm (SPEC §2); a back-to-back stream adds {} load cycles each:",
+            raytri_spec::latency::LOAD_CYCLES
+        );
     }
     use raytri_spec::Exit;
     let mut disagree = false;
@@ -116,12 +123,12 @@ pub fn run(a: Args) -> Result<()> {
     ] {
         let l = s.exit_step[&e] + 1;
         let note = match &model {
-            Ok(t) if t.of(e) == l => String::new(),
-            Ok(t) => {
+            Some(t) if t.of(e) == l => "  (the cycle model's count agrees)".into(),
+            Some(t) => {
                 disagree = true;
-                format!("  (cycle model: {}: DISAGREES)", t.of(e))
+                format!("  (cycle model's count: {}: DISAGREES)", t.of(e))
             }
-            Err(_) => "  (no cycle model)".into(),
+            None => String::new(),
         };
         println!("  {name:<30} {l:>3} cycles{note}");
     }
@@ -133,15 +140,15 @@ pub fn run(a: Args) -> Result<()> {
         s.regs_used,
         raytri_spec::thesis::ASIC_WORST_CYCLES
     );
-    if let Err(e) = &model {
-        println!("  {e:#}");
+    if model.is_none() {
+        println!("  (a list schedule: these are the scheduler's; simulation checks the design against them)");
     }
     if a.schedule {
         println!();
         print!("{}", raytri_rtl::emit::schedule_listing_for(&cfg));
     }
     if disagree {
-        anyhow::bail!("the schedule and the cycle model (golden/cycle.rs) disagree for configuration `{}`", cfg.name);
+        anyhow::bail!("the sequential schedule and the cycle model's count (golden/cycle.rs) disagree for configuration `{}`", cfg.name);
     }
     Ok(())
 }

@@ -144,7 +144,7 @@ pub fn run(a: Args) -> Result<()> {
     if a.engine.backend().is_none() && !cfg.same_design(&raytri_spec::config::DEFAULT) {
         anyhow::bail!("--engine {:?} runs the board's accelerator, the default configuration; --config {} is for the golden, native, icarus and verilator engines", a.engine, cfg.name);
     }
-    raytri_golden::cycle::try_latency_table(&cfg)?;
+    raytri_rtl::accel::try_latency_table(&cfg)?;
     let factory: Box<dyn OpenDut> = match a.engine.backend() {
         Some(b) => {
             b.available()?;
@@ -257,7 +257,7 @@ pub fn run(a: Args) -> Result<()> {
         "accelerator          {} cycles ({} of latency + {} per test for the load, SPEC §3)",
         s.accelerator_cycles(),
         s.latency_cycles,
-        raytri_golden::cycle::LOAD_CYCLES
+        raytri_spec::latency::LOAD_CYCLES
     );
     Ok(())
 }

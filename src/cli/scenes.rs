@@ -1,7 +1,6 @@
 //! `raytri scenes` — the thesis' Tables 5–8 redone: per scene, the workload,
 //! the golden engine's speed here, and the accelerator's cycles and speed.
 use anyhow::Result;
-use raytri_golden::cycle;
 use raytri::render::{scene, trace};
 use raytri_spec::thesis;
 use raytri_sim::dut::{Backend, OpenDut};
@@ -151,7 +150,7 @@ pub fn run(a: Args) -> Result<()> {
 
 fn table(rows: &[Measured], a: &Args, mhz: f64) -> String {
     let mut o = String::new();
-    let lat = cycle::latency_table(&raytri_spec::config::DEFAULT);
+    let lat = raytri_rtl::accel::latency_table(&raytri_spec::config::DEFAULT);
     raytri::figures::table_head(
         &mut o,
         &format!("## Scenes rendered through the golden model ({}×{})", a.width, a.height),
@@ -190,7 +189,7 @@ fn table(rows: &[Measured], a: &Args, mhz: f64) -> String {
     let _ = writeln!(
         o,
         "- Accelerator: one unit, tests back to back, {} load cycles + the exit's latency per test (cycle model: parallel {}, u {}, v {}, t {}, hit {} cycles); host work (plane, shading, BVH) not counted. The accelerator columns count the tests this BVH leaves (the thesis' software tested every ray against every triangle: compare the two test columns).",
-        cycle::LOAD_CYCLES, lat.parallel, lat.u, lat.v, lat.t, lat.hit
+        raytri_spec::latency::LOAD_CYCLES, lat.parallel, lat.u, lat.v, lat.t, lat.hit
     );
     let from_report = a.synth_report.as_deref().and_then(|p| raytri::figures::throughput::Clock::from_synth_report(p).ok());
     if let Some(c) = &from_report {

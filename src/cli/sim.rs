@@ -190,7 +190,7 @@ fn run_default(a: &Args) -> Result<()> {
         a.simulator,
         cfg.name
     );
-    let model_latency = raytri_golden::cycle::latency(&cfg, g.exit);
+    let model_latency = raytri_rtl::accel::latency(&cfg, g.exit);
     let agree = r.collision == g.collision() && r.data == g.data_o && r.latency == model_latency;
     println!(
         "golden:  collision {}, data {:08x}, exit {}, latency {} (cycle model) — {}",

@@ -2,7 +2,6 @@
 use anyhow::{bail, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use rand::{rngs::StdRng, SeedableRng};
-use raytri_golden::cycle;
 use raytri_sim::dut::{Backend, Options as DutOptions, Request};
 use raytri_sim::rti_cases;
 use raytri_sim::rti_plan::{self, Expected, Options};
@@ -70,7 +69,7 @@ pub fn run(a: Args) -> Result<()> {
     }
     a.backend.available()?;
     let cfg = a.config.config;
-    cycle::try_latency_table(&cfg)?;
+    raytri_rtl::accel::try_latency_table(&cfg)?;
     let dut_opt = DutOptions { config: cfg.clone(), ..Default::default() };
     let t_build = Instant::now();
     drop(a.backend.open_with(&dut_opt)?); // builds (or takes from the cache) before the clock starts

@@ -67,7 +67,7 @@ pub fn run(a: Args) -> Result<()> {
             a.scene.meshes.as_deref(),
         )?);
     }
-    raytri_golden::cycle::try_latency_table(&a.config.config)?;
+    raytri_rtl::accel::try_latency_table(&a.config.config)?;
     let t = Throughput::of(&a.config.config, clock, mixes);
     print!("{}", t.to_markdown());
     if let Some(p) = &a.json {

@@ -8,7 +8,9 @@ use std::path::PathBuf;
     long_about = "Writes DIR/ray_triangle_intersection.v (the accelerator with every submodule, \
 self-contained; top module ray_triangle_intersection) and DIR/fpu.v (the FPU alone, top module fpu), \
 each with a header comment giving its ports, protocol and latencies, and \
-DIR/ray_triangle_intersection.schedule.txt (the microprogram, as `raytri info --schedule` lists it). Both pass Yosys `synth` with no \
+DIR/ray_triangle_intersection.schedule.txt (the microprogram, as `raytri info --schedule` lists it, with its \
+latency per exit) and DIR/latencies.tsv (the latency per exit of every preset and its neighbours, from their \
+schedules: the record a test diffs). Both designs pass Yosys `synth` with no \
 latch and `check -assert`, and compile under Icarus (-g2005) and Verilator (the tests check it). \
 `raytri verilog --out rtl/generated` refreshes the committed copy.\n\n\
 With --board, writes DIR/raytri_hx8k.v instead: the board top for the iCE40-HX8K Breakout Board (the \
@@ -31,6 +33,9 @@ pub struct Args {
 
 /// The file the schedule listing goes to, beside the Verilog.
 pub const SCHEDULE_FILE: &str = "ray_triangle_intersection.schedule.txt";
+
+/// The file the latency contracts go to (`raytri_rtl::accel::latency::contracts`).
+pub const LATENCIES_FILE: &str = "latencies.tsv";
 
 pub fn run(a: Args) -> Result<()> {
     std::fs::create_dir_all(&a.out)
@@ -55,6 +60,10 @@ pub fn run(a: Args) -> Result<()> {
         std::fs::write(&path, raytri_rtl::emit::schedule_listing_for(&cfg))
             .with_context(|| format!("cannot write {}", path.display()))?;
         println!("wrote {} (the microprogram, as `raytri info --schedule` lists it)", path.display());
+        let path = a.out.join(LATENCIES_FILE);
+        std::fs::write(&path, raytri_rtl::accel::latency::contracts())
+            .with_context(|| format!("cannot write {}", path.display()))?;
+        println!("wrote {} (the latency per exit of the presets and their neighbours)", path.display());
     }
     Ok(())
 }

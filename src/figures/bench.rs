@@ -20,7 +20,7 @@
 //!
 //! The table and its JSON: `bench/report.rs`; the JSON's schema:
 //! `bench/json.rs`.
-use raytri_golden::{cycle, model};
+use raytri_golden::model;
 use raytri_sim::dut::{self, Backend, OpenDut, Options, WithOptions};
 use raytri_sim::rti_cases;
 use raytri_spec::{Request, Response};
@@ -269,7 +269,7 @@ impl EngineResult {
 pub fn simulated_cycles(got: &[Response]) -> u64 {
     1 + got
         .iter()
-        .map(|r| cycle::LOAD_CYCLES as u64 + r.latency as u64)
+        .map(|r| raytri_spec::latency::LOAD_CYCLES as u64 + r.latency as u64)
         .sum::<u64>()
 }
 

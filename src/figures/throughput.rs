@@ -33,7 +33,6 @@
 //! The tables and their JSON: `throughput/report.rs`; the JSON's schema:
 //! `throughput/json.rs`.
 use raytri_spec::config::Config;
-use raytri_golden::cycle;
 use raytri_golden::model::Exit;
 use crate::render::{scene, trace};
 use raytri_sim::dut::Backend;
@@ -173,7 +172,7 @@ impl ExitMix {
         Exit::ALL
             .iter()
             .zip(self.counts)
-            .map(|(&e, n)| n * cycle::latency(cfg, e) as u64)
+            .map(|(&e, n)| n * raytri_rtl::accel::latency(cfg, e) as u64)
             .sum()
     }
 
@@ -244,7 +243,7 @@ pub struct Row {
     /// Latency, cycles (a mean for the scene row).
     pub latency: f64,
     /// Cycles one back-to-back transaction occupies the unit
-    /// (`cycle::stream_cycles`: load + latency, or latency + 1 with the
+    /// (`raytri_spec::latency::stream_cycles`: load + latency, or latency + 1 with the
     /// overlapped load).
     pub stream: f64,
 }
@@ -262,9 +261,9 @@ impl Row {
 
 /// The exits with the smallest and largest latency on `cfg`.
 fn extremes(cfg: &Config) -> (Vec<Exit>, Vec<Exit>) {
-    let lo = Exit::ALL.iter().map(|&e| cycle::latency(cfg, e)).min().expect("five exits");
-    let hi = Exit::ALL.iter().map(|&e| cycle::latency(cfg, e)).max().expect("five exits");
-    let pick = |l: u32| Exit::ALL.iter().copied().filter(|&e| cycle::latency(cfg, e) == l).collect();
+    let lo = Exit::ALL.iter().map(|&e| raytri_rtl::accel::latency(cfg, e)).min().expect("five exits");
+    let hi = Exit::ALL.iter().map(|&e| raytri_rtl::accel::latency(cfg, e)).max().expect("five exits");
+    let pick = |l: u32| Exit::ALL.iter().copied().filter(|&e| raytri_rtl::accel::latency(cfg, e) == l).collect();
     (pick(lo), pick(hi))
 }
 
@@ -279,8 +278,8 @@ pub fn rows(cfg: &Config, mixes: &[ExitMix]) -> Vec<Row> {
         Row {
             case: "best".into(),
             what: format!("earliest exit ({})", names(&best)),
-            latency: cycle::latency(cfg, best[0]) as f64,
-            stream: cycle::transaction_cycles(cfg, best[0]) as f64,
+            latency: raytri_rtl::accel::latency(cfg, best[0]) as f64,
+            stream: raytri_rtl::accel::transaction_cycles(cfg, best[0]) as f64,
         },
         Row {
             case: "worst".into(),
@@ -290,8 +289,8 @@ pub fn rows(cfg: &Config, mixes: &[ExitMix]) -> Vec<Row> {
             } else {
                 format!("longest exit ({})", names(&worst))
             },
-            latency: cycle::latency(cfg, worst[0]) as f64,
-            stream: cycle::transaction_cycles(cfg, worst[0]) as f64,
+            latency: raytri_rtl::accel::latency(cfg, worst[0]) as f64,
+            stream: raytri_rtl::accel::transaction_cycles(cfg, worst[0]) as f64,
         },
     ];
     for m in mixes {
@@ -299,15 +298,15 @@ pub fn rows(cfg: &Config, mixes: &[ExitMix]) -> Vec<Row> {
             case: format!("mean ({})", m.short),
             what: format!("mean over the {} ray–triangle tests of {}", m.tests(), m.label),
             latency: m.mean_latency(cfg),
-            stream: cycle::stream_cycles(cfg, m.mean_latency(cfg)),
+            stream: raytri_spec::latency::stream_cycles(cfg, m.mean_latency(cfg)),
         });
     }
     for e in Exit::ALL {
         out.push(Row {
             case: e.name().into(),
             what: exit_text(e).into(),
-            latency: cycle::latency(cfg, e) as f64,
-            stream: cycle::transaction_cycles(cfg, e) as f64,
+            latency: raytri_rtl::accel::latency(cfg, e) as f64,
+            stream: raytri_rtl::accel::transaction_cycles(cfg, e) as f64,
         });
     }
     out
@@ -359,8 +358,8 @@ mod tests {
     fn extremes_are_the_shortest_and_longest_exits() {
         for cfg in raytri_spec::config::PRESETS {
             let (best, worst) = extremes(&cfg);
-            let lat: Vec<u32> = Exit::ALL.iter().map(|&e| cycle::latency(&cfg, e)).collect();
-            assert!(best.iter().all(|&e| cycle::latency(&cfg, e) == *lat.iter().min().unwrap()));
+            let lat: Vec<u32> = Exit::ALL.iter().map(|&e| raytri_rtl::accel::latency(&cfg, e)).collect();
+            assert!(best.iter().all(|&e| raytri_rtl::accel::latency(&cfg, e) == *lat.iter().min().unwrap()));
             assert!(worst.contains(&Exit::Hit), "the hit runs every step of the algorithm");
         }
     }

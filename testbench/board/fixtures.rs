@@ -3,7 +3,7 @@
 //! behind a simulated serial line, the golden check of its answers, the
 //! bad-frame recovery check, and a canned line for the host's errors.
 use super::common;
-use raytri_golden::{cycle, model};
+use raytri_golden::model;
 use raytri_rtl::board::{self, LinkConfig};
 use raytri_sim::host::driver::{Answer, Driver};
 use raytri_sim::host::frame::{self, Reply};
@@ -121,7 +121,7 @@ pub fn check_answers(reqs: &[Request], got: &[Answer]) -> [usize; 5] {
         let words: Vec<String> = r.iter().map(|w| format!("{w:08x}")).collect();
         assert_eq!(
             (a.collision, a.data, a.latency),
-            (g.collision(), g.data_o, cycle::latency(&raytri_spec::config::DEFAULT, g.exit)),
+            (g.collision(), g.data_o, raytri_rtl::accel::latency(&raytri_spec::config::DEFAULT, g.exit)),
             "test {i} [{}]: board (collision, data_o, latency) vs golden, exit {:?}",
             words.join(" "),
             g.exit

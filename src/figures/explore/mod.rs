@@ -35,7 +35,8 @@ pub use report::thesis_xtensa_markdown;
 pub use table::*;
 
 use raytri_spec::config::Config;
-use raytri_golden::cycle::{self, LatencyTable};
+use raytri_golden::cycle;
+use raytri_spec::latency::LatencyTable;
 use raytri_golden::model::{intersect_words, Exit};
 use raytri_spec::Request;
 use raytri_flow::synth::{self, Progress};
@@ -60,9 +61,10 @@ pub fn emit_verilog(cfg: &Config) -> Result<String> {
     Ok(raytri_rtl::emit::accelerator_verilog_for(cfg))
 }
 
-/// The cycle model of configuration `cfg` (golden/cycle.rs): latency per exit.
+/// The latency per exit of configuration `cfg`, from its schedule
+/// (`raytri_rtl::accel::latency`).
 pub fn latency_table(cfg: &Config) -> Result<LatencyTable> {
-    cycle::try_latency_table(cfg)
+    raytri_rtl::accel::try_latency_table(cfg)
 }
 
 /// What `raytri explore` runs.
@@ -150,7 +152,7 @@ fn parameters(c: &Config) -> String {
 }
 
 fn rate(cfg: &Config, what: String, latency: f64, fmax_mhz: f64) -> Rate {
-    let cycles = cycle::stream_cycles(cfg, latency);
+    let cycles = raytri_spec::latency::stream_cycles(cfg, latency);
     Rate { what, latency, cycles, time_us: cycles / fmax_mhz, per_s: fmax_mhz * 1e6 / cycles }
 }
 
@@ -310,7 +312,7 @@ pub fn method(opts: &Options, mix: &ExitMix) -> String {
          netlist on synth/cells.lib (Yosys `abc -liberty`, `stat -liberty`); **iCE40 LCs** and **Fmax** from \
          nextpnr-ice40 --hx8k --package ct256 --freq {} with seeds {:?} (run in parallel), Fmax the post-route \
          register-to-register figure of `clk`, the median over the seeds, and the critical path of the median run. \
-         **Latency** per exit from the configuration's cycle model (`figures::explore::latency_table`). \
+         **Latency** per exit from the configuration's schedule (`raytri_rtl::accel::latency_table`). \
          **Throughput** at the configuration's own Fmax, counting the load: Fmax / ({} + latency) (SPEC §3: 15 words \
          and the start strobe, the next request's first word in the cycle after `done_o`), or Fmax / (latency + 1) \
          for a configuration with the overlapped load (`Config::overlap_load`: the next request's words and strobe \
@@ -332,14 +334,14 @@ pub fn method(opts: &Options, mix: &ExitMix) -> String {
          capacitance, no clock tree, no leakage), so the FoM is a relative figure only.",
         opts.freq_mhz,
         opts.seeds,
-        cycle::LOAD_CYCLES,
+        raytri_spec::latency::LOAD_CYCLES,
         mix.tests(),
         mix.label,
         mix.command,
         mix.counts,
         opts.per_exit,
         opts.sample_seed,
-        cycle::LOAD_CYCLES,
+        raytri_spec::latency::LOAD_CYCLES,
     )
 }
 
@@ -406,7 +408,7 @@ pub fn run(opts: &Options, invocation: &str, progress: &Progress) -> Result<Tabl
         commit: super::machine::commit(),
         seeds: opts.seeds.clone(),
         freq_mhz: opts.freq_mhz,
-        load_cycles: cycle::LOAD_CYCLES,
+        load_cycles: raytri_spec::latency::LOAD_CYCLES,
         scene: Scene {
             label: mix.label.clone(),
             command: mix.command.clone(),

@@ -1,6 +1,6 @@
 //! The explore table as data: the structs `DIR/explore.json` holds, shared
 //! by its writer (`raytri explore`) and every reader (`raytri report`).
-use raytri_golden::cycle::LatencyTable;
+use raytri_spec::latency::LatencyTable;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 // ---------------------------------------------------------------------------

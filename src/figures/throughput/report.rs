@@ -169,11 +169,11 @@ impl Throughput {
 
     /// The caption of the throughput table: the method.
     pub fn caption(&self) -> String {
-        let lat = cycle::latency_table(&self.config);
+        let lat = raytri_rtl::accel::latency_table(&self.config);
         let mut c = format!(
             "Method: intersections/s = Fmax / cycles per intersection. Fmax: {}. \
-             Latency per exit (cycles from the start strobe to `done_o`): the cycle model golden/cycle.rs \
-             (parallel {}, u {}, v {}, t {}, hit {}), the design's static schedule, which testbench/accel.rs checks \
+             Latency per exit (cycles from the start strobe to `done_o`): the design's static schedule \
+             (parallel {}, u {}, v {}, t {}, hit {}; rtl/accel/latency.rs), which testbench/accel.rs checks \
              against every simulated transaction. **Compute-bound** = Fmax / latency: the datapath alone, as if the \
              15 operands were already loaded. **Stream-bound** = Fmax / ({} + latency): the serial protocol takes the \
              15 words one per cycle plus the start strobe, and the next request's first word may come in the cycle \
@@ -186,8 +186,8 @@ impl Throughput {
             lat.v,
             lat.t,
             lat.hit,
-            cycle::LOAD_CYCLES,
-            cycle::LOAD_CYCLES
+            raytri_spec::latency::LOAD_CYCLES,
+            raytri_spec::latency::LOAD_CYCLES
         );
         for m in &self.mixes {
             let parts: Vec<String> = Exit::ALL
@@ -226,8 +226,8 @@ impl Throughput {
             configuration: self.config.label(),
             clock_mhz: f,
             clock_source: self.clock.source.clone(),
-            load_cycles: cycle::LOAD_CYCLES,
-            latency_by_exit: by_exit(&|e| cycle::latency(&self.config, e) as u64),
+            load_cycles: raytri_spec::latency::LOAD_CYCLES,
+            latency_by_exit: by_exit(&|e| raytri_rtl::accel::latency(&self.config, e) as u64),
             synth: self.clock.synth.as_ref().map(|s| json::Synth {
                 design: s.design.clone(),
                 invocation: s.invocation.clone(),

@@ -1,6 +1,5 @@
 //! What a rendering counts: rays and tests by kind of ray, exits, latency
 //! and batches ([`Stats`]).
-use raytri_golden::cycle;
 
 /// Kinds of rays, for the counts.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -65,10 +64,10 @@ impl Stats {
     }
 
     /// Cycles the accelerator is busy: per test, the serial load and start
-    /// strobe ([`cycle::LOAD_CYCLES`]) plus the latency, tests back to back
+    /// strobe ([`raytri_spec::latency::LOAD_CYCLES`]) plus the latency, tests back to back
     /// over the protocol of SPEC §3, as the engines drive it (a configuration
     /// with the overlapped load would take latency + 1 a test if fed so).
     pub fn accelerator_cycles(&self) -> u64 {
-        self.latency_cycles + cycle::LOAD_CYCLES as u64 * self.total_tests()
+        self.latency_cycles + raytri_spec::latency::LOAD_CYCLES as u64 * self.total_tests()
     }
 }

@@ -33,6 +33,8 @@ pub(super) struct Prepared<'a> {
     pub(super) normals: Vec<Vec3>,
     /// The engine's configuration: its cycle model names the exits.
     pub(super) config: Config,
+    /// Its latency per exit (`raytri_rtl::accel::latency_table`).
+    pub(super) latency: raytri_spec::latency::LatencyTable,
 }
 
 pub(super) const NO_TRIANGLE: u32 = u32::MAX;
@@ -100,6 +102,7 @@ impl<'a> Prepared<'a> {
             bvh,
             words,
             normals,
+            latency: raytri_rtl::accel::latency_table(&config),
             config,
         }
     }
@@ -223,7 +226,7 @@ impl<'a> Prepared<'a> {
             stats.batches += 1;
             stats.tests[kind as usize] += batch.len() as u64;
             for ((o, &(ray, tri)), w) in out.iter().zip(&owner).zip(&batch) {
-                stats.exits[exit_of(&self.config, w, o.collision, o.latency)? as usize] += 1;
+                stats.exits[exit_of(&self.config, &self.latency, w, o.collision, o.latency)? as usize] += 1;
                 stats.latency_cycles += o.latency as u64;
                 if !o.collision {
                     continue;
