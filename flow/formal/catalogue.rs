@@ -11,24 +11,23 @@ pub struct ExitSpec {
     pub name: &'static str,
     /// SPEC §2's condition.
     pub what: &'static str,
-    /// Cycles from the start strobe to `done_o` (the golden cycle model).
+    /// Cycles from the start strobe to `done_o` (the configuration's schedule).
     pub latency: u32,
     /// The hit (`collision_o = 1`); every other exit is a miss.
     pub hit: bool,
 }
 
-/// Everything the harness needs to know about one design. The default
-/// design's comes from the code that defines it; a generator configuration
-/// (`--config`, later) builds another.
+/// Everything the harness needs to know about one design: a generator
+/// configuration's emitted Verilog, its schedule and its FPU's rules.
 #[derive(Clone, Debug)]
 pub struct Design {
-    /// Configuration name, for the report.
+    /// Configuration name (and for a file its path and hash), for the report.
     pub name: String,
     /// The accelerator's self-contained Verilog (as `raytri verilog` writes it).
     pub verilog: String,
     /// Its top module.
     pub top: String,
-    /// Exit latencies, from the golden cycle model (`golden/cycle.rs`).
+    /// Exit latencies, from the configuration's schedule (`rtl/accel/latency.rs`).
     pub exits: Vec<ExitSpec>,
     /// Microcode steps (`pc` runs 1‥steps−1 in `Run`), from the schedule.
     pub steps: usize,
@@ -37,15 +36,28 @@ pub struct Design {
     /// FPU latency per `op_i` code, and the division interval (`rtl/fpu`).
     pub fpu_latency: [u32; 8],
     pub div_interval: u32,
+    /// Cycles after the start of each op in which no op may start
+    /// (`FpuConfig::busy`: the iterative product, the blocking divider).
+    pub fpu_busy: [u32; 8],
+    /// The overlapped load (`Config::overlap_load`): the next transaction's
+    /// words and strobe while the unit computes.
+    pub overlap: bool,
     /// Words per transaction (SPEC §3).
     pub words: u32,
 }
 
 impl Design {
-    /// The default design: its Verilog, the schedule it runs, the cycle model.
+    /// The default design.
     pub fn default_design() -> Design {
+        Design::for_config(&raytri_spec::config::DEFAULT)
+    }
+
+    /// The design of configuration `cfg` (which must pass
+    /// `Config::validate()`): its Verilog, the schedule it runs, its FPU's
+    /// latencies and rules.
+    pub fn for_config(cfg: &raytri_spec::config::Config) -> Design {
         use raytri_rtl::accel::schedule::Operand;
-        let (s, _) = raytri_rtl::accel::default_schedule();
+        let (s, _) = raytri_rtl::accel::schedule_of(cfg);
         let consumes = s
             .steps
             .iter()
@@ -55,6 +67,7 @@ impl Design {
                     || st.issue.as_ref().is_some_and(|i| i.a == Operand::Forward || i.b == Operand::Forward)
             })
             .collect();
+        let lat = raytri_rtl::accel::latency_table(cfg);
         let exits = [
             (Exit::Parallel, "parallel", "a in (-eps, eps)"),
             (Exit::U, "u", "u < 0 or u > 1"),
@@ -63,19 +76,30 @@ impl Design {
             (Exit::Hit, "hit", "hit"),
         ]
         .into_iter()
-        .map(|(e, name, what)| ExitSpec { name, what, latency: raytri_rtl::accel::latency(&raytri_spec::config::DEFAULT, e), hit: e == Exit::Hit })
+        .map(|(e, name, what)| ExitSpec { name, what, latency: lat.of(e), hit: e == Exit::Hit })
         .collect();
+        let mut fpu_busy = [0; 8];
+        for (op, b) in fpu_busy.iter_mut().enumerate() {
+            *b = cfg.fpu.busy(op as u8);
+        }
         Design {
-            name: "default".into(),
-            verilog: raytri_rtl::emit::accelerator_verilog(),
+            name: cfg.label(),
+            verilog: raytri_rtl::emit::accelerator_verilog_for(cfg),
             top: "ray_triangle_intersection".into(),
             exits,
             steps: s.steps.len(),
             consumes,
-            fpu_latency: raytri_spec::config::DEFAULT.fpu.latencies(),
-            div_interval: raytri_spec::config::DEFAULT.fpu.div_interval(),
+            fpu_latency: cfg.fpu.latencies(),
+            div_interval: cfg.fpu.div_interval(),
+            fpu_busy,
+            overlap: cfg.overlap_load,
             words: raytri_spec::latency::LOAD_CYCLES - 1,
         }
+    }
+
+    /// Whether the FPU has a busy rule (some op blocks the next start).
+    pub fn has_busy_rule(&self) -> bool {
+        self.fpu_busy.iter().any(|&b| b > 0)
     }
 }
 
@@ -115,6 +139,8 @@ impl Group {
 pub enum Harness {
     Port,
     Noise,
+    /// Two copies whose inputs differ while they compute (the overlapped load).
+    Overlap,
     Fpu,
 }
 
@@ -123,6 +149,7 @@ impl Harness {
         match self {
             Harness::Port => "formal_port",
             Harness::Noise => "formal_noise",
+            Harness::Overlap => "formal_overlap",
             Harness::Fpu => "formal_fpu",
         }
     }
@@ -131,6 +158,7 @@ impl Harness {
         match self {
             Harness::Port => "abstract model (free values, real timing)",
             Harness::Noise => "abstract model, two copies sharing the free values",
+            Harness::Overlap => "abstract model, two copies sharing the free values",
             Harness::Fpu => "real FPU (not cut)",
         }
     }
@@ -162,15 +190,42 @@ pub fn properties(d: &Design) -> Vec<Prop> {
         Port,
         Harness::Port,
         false,
-        format!("`done_o` rises only after {} words and a start strobe since the last reset or `done_o`", d.words),
+        if d.overlap {
+            format!(
+                "`done_o` rises only for a transaction loaded since the last reset: {} words and a start strobe while idle, \
+                 or while the previous one computed (the overlapped load: it then starts in the cycle after that one's \
+                 `done_o`); none runs twice, and a reset clears a pending one",
+                d.words
+            )
+        } else {
+            format!("`done_o` rises only after {} words and a start strobe since the last reset or `done_o`", d.words)
+        },
     );
     add(
         "p_noise_ignored",
         Port,
         Harness::Noise,
         false,
-        "`data_av_i`/`data_i` where SPEC §3 ignores them change nothing: two copies with different noise give the same outputs".into(),
+        if d.overlap {
+            "`data_av_i`/`data_i` where the overlapped load ignores them (after a pending strobe, in the cycle a pending \
+             transaction starts; `data_i` in gaps and with the strobe) change nothing: two copies with different noise \
+             give the same outputs"
+                .into()
+        } else {
+            "`data_av_i`/`data_i` where SPEC §3 ignores them change nothing: two copies with different noise give the same outputs".into()
+        },
     );
+    if d.overlap {
+        add(
+            "p_overlap_isolated",
+            Port,
+            Harness::Overlap,
+            false,
+            "words and strobes presented while a transaction computes (the next one's) never disturb its result: two \
+             copies fed the same transaction and different words while it computes give the same outputs up to its `done_o`"
+                .into(),
+        );
+    }
     add(
         "p_exit_latency",
         Port,
@@ -198,6 +253,18 @@ pub fn properties(d: &Design) -> Vec<Prop> {
         false,
         format!("divisions start at least {} cycles apart", d.div_interval),
     );
+    if d.has_busy_rule() {
+        add(
+            "i_busy_rules",
+            Inside,
+            Harness::Port,
+            false,
+            format!(
+                "no FPU operation starts in the busy cycles after one that blocks the FPU (busy cycles per op 0‥7: {:?})",
+                d.fpu_busy
+            ),
+        );
+    }
     add(
         "i_ready_on_consume",
         Inside,
@@ -211,8 +278,9 @@ pub fn properties(d: &Design) -> Vec<Prop> {
         Harness::Port,
         false,
         format!(
-            "word counter in 0‥{} and 0 outside `Load`; `pc` in 1‥{} in `Run` and 0 elsewhere",
+            "word counter in 0‥{} and 0 outside `Load`{}; `pc` in 1‥{} in `Run` and 0 elsewhere",
             d.words - 1,
+            if d.overlap { ", `Run` and `Done` (where it counts the next transaction's words)" } else { "" },
             d.steps - 1
         ),
     );
@@ -247,6 +315,30 @@ pub fn properties(d: &Design) -> Vec<Prop> {
         add(&format!("c_reset_in_{}", s.to_lowercase()), Cover, Harness::Port, true, format!("`rst` while the sequencer is in `{s}`"));
     }
     add("c_power_up_run", Cover, Harness::Port, true, "power-up in `Run` (the design's registers start from any value)".into());
+    if d.overlap {
+        add(
+            "c_overlap_pending_done",
+            Cover,
+            Harness::Port,
+            true,
+            "a transaction whose words and strobe came while the previous one computed finishes".into(),
+        );
+        add(
+            "c_overlap_straddle",
+            Cover,
+            Harness::Port,
+            true,
+            "a transaction whose words straddle the previous one's `done_o` finishes".into(),
+        );
+        add("c_overlap_reset_pending", Cover, Harness::Port, true, "`rst` while a strobe is pending".into());
+        add(
+            "c_overlap_isolated_done",
+            Cover,
+            Harness::Overlap,
+            true,
+            "the two copies get different words while computing and finish the transaction".into(),
+        );
+    }
     add("c_noise_done", Cover, Harness::Noise, true, "the two copies get different noise while computing and finish a transaction".into());
     add("c_fpu_div_ready", Cover, Harness::Fpu, true, "a division's result comes out of the real FPU".into());
     add("c_fpu_back_to_back", Cover, Harness::Fpu, true, "the real FPU gives results in two consecutive cycles".into());

@@ -125,12 +125,18 @@ fn state_code(d: &Design, name: &str) -> Result<u32> {
     num.trim().parse().map_err(|_| anyhow!("`{key}{num}` is not a number"))
 }
 
-/// Replaces each `${KEY}` of `t`.
-fn fill(t: &str, vars: &[(&str, String)]) -> String {
+/// Replaces each `${KEY}` of `t` (one pass: a value may hold variables).
+fn fill_some(t: &str, vars: &[(&str, String)]) -> String {
     let mut s = t.to_string();
     for (k, v) in vars {
         s = s.replace(&format!("${{{k}}}"), v);
     }
+    s
+}
+
+/// Replaces each `${KEY}` of `t`; every one must be known.
+fn fill(t: &str, vars: &[(&str, String)]) -> String {
+    let s = fill_some(t, vars);
     assert!(!s.contains("${"), "unfilled template variable in {}", &s[s.find("${").unwrap()..][..20]);
     s
 }
@@ -142,7 +148,14 @@ pub fn harness_sv(d: &Design) -> Result<String> {
         .fpu_latency
         .iter()
         .enumerate()
-        .map(|(op, l)| format!("            3'd{op}: lat = 5'd{l};\n"))
+        .map(|(op, l)| format!("            3'd{op}: lat = {}'d{l};\n", lat_bits(d)))
+        .collect();
+    let busy_case: String = d
+        .fpu_busy
+        .iter()
+        .enumerate()
+        .filter(|(_, &b)| b > 0)
+        .map(|(op, b)| format!("            3'd{op}: busy = 8'd{b};\n"))
         .collect();
     let exits = &d.exits;
     let hit_lat = exits.iter().find(|e| e.hit).map(|e| e.latency).ok_or_else(|| anyhow!("no hit exit"))?;
@@ -152,7 +165,7 @@ pub fn harness_sv(d: &Design) -> Result<String> {
         .map(|e| e.latency)
         .collect::<std::collections::BTreeSet<_>>()
         .iter()
-        .map(|l| format!("m_t == 8'd{l}"))
+        .map(|l| format!("m_t == {tb}'d{l}", tb = t_bits(d)))
         .collect::<Vec<_>>()
         .join(" || ");
     let pcb = pc_bits(d)?;
@@ -164,12 +177,13 @@ pub fn harness_sv(d: &Design) -> Result<String> {
     for e in exits {
         exit_covers.push_str(&format!(
             "        // the {} exit ({}): done_o {} cycles after the start strobe, collision_o = {}\n\
-             \x20       `RAYTRI_COVER(c_exit_{}, !init && done_o && m_busy && m_t == 8'd{} && collision_o == 1'b{})\n",
+             \x20       `RAYTRI_COVER(c_exit_{}, !init && done_o && m_busy && m_t == {}'d{} && collision_o == 1'b{})\n",
             e.name,
             e.what,
             e.latency,
             e.hit as u8,
             e.name,
+            t_bits(d),
             e.latency,
             e.hit as u8
         ));
@@ -182,7 +196,49 @@ pub fn harness_sv(d: &Design) -> Result<String> {
             s.to_uppercase()
         ));
     }
+    let (protocol, ignore_av, ignore_data, start_ok, word_ok) = if d.overlap {
+        (
+            "formal_protocol_overlap",
+            "m_start_next || (m_busy && m_pend)",
+            "m_start_next || (m_busy && m_pend) || !data_av_i || (m_words == ${WORDS})",
+            "(state == S_RUN) || ((state == S_WAITSTART) && (data_av_i || m_start_next))",
+            "(state == S_LOAD) || (state == S_RUN) || (state == S_DONE) || (word == 4'd0)",
+        )
+    } else {
+        (
+            "formal_protocol",
+            "m_busy",
+            "m_busy || !data_av_i || (m_words == ${WORDS})",
+            "(state == S_RUN) || ((state == S_WAITSTART) && data_av_i)",
+            "(state == S_LOAD) || (word == 4'd0)",
+        )
+    };
+    let busy_prop = if d.has_busy_rule() {
+        "            // no FPU operation starts in the busy cycles after one that blocks the FPU\n\
+         \x20           i_busy_rules: assert (!(fpu_start && !rst_eff) || legal_busy);\n"
+    } else {
+        ""
+    };
+    let overlap_covers = if d.overlap {
+        "        `RAYTRI_COVER(c_overlap_pending_done, !init && done_o && m_busy && m_from_pending)\n\
+         \x20       `RAYTRI_COVER(c_overlap_straddle, !init && done_o && m_busy && m_from_straddle)\n\
+         \x20       `RAYTRI_COVER(c_overlap_reset_pending, !init && rst && m_pend)\n"
+    } else {
+        ""
+    };
+    let overlap_top = if d.overlap { OVERLAP_TOP } else { "" };
     let vars = [
+        ("OVERLAP_TOP", overlap_top.to_string()),
+        ("PROTOCOL", protocol.to_string()),
+        ("IGNORE_AV", ignore_av.to_string()),
+        ("IGNORE_DATA", ignore_data.to_string()),
+        ("START_OK", start_ok.to_string()),
+        ("WORD_OK", word_ok.to_string()),
+        ("BUSY_PROP", busy_prop.to_string()),
+        ("BUSY_CASE", busy_case),
+        ("OVERLAP_COVERS", overlap_covers.to_string()),
+        ("TB", t_bits(d).to_string()),
+        ("LB", lat_bits(d).to_string()),
         ("TOP", d.top.clone()),
         ("CUT", CUT_TOP.to_string()),
         ("W", max_lat.to_string()),
@@ -205,7 +261,22 @@ pub fn harness_sv(d: &Design) -> Result<String> {
         ("RESET_COVERS", reset_covers),
         ("DESIGN", d.name.clone()),
     ];
-    Ok(fill(TEMPLATE, &vars))
+    // Twice: the first pass fills in variables that hold variables.
+    let once = fill_some(TEMPLATE, &vars);
+    Ok(fill(&once, &vars))
+}
+
+/// Bits of the monitor's cycle counter `m_t`: the longest exit and one more
+/// (it saturates at all ones).
+fn t_bits(d: &Design) -> u32 {
+    let max_exit = d.exits.iter().map(|e| e.latency).max().unwrap_or(1);
+    (u32::BITS - (max_exit + 1).leading_zeros()).max(8)
+}
+
+/// Bits of an FPU latency in the abstract model.
+fn lat_bits(d: &Design) -> u32 {
+    let max = *d.fpu_latency.iter().max().unwrap_or(&1);
+    (u32::BITS - max.leading_zeros()).max(5)
 }
 
 const TEMPLATE: &str = r#"// Formal harness of ray_triangle_intersection, design `${DESIGN}` (generated by
@@ -229,7 +300,9 @@ const TEMPLATE: &str = r#"// Formal harness of ray_triangle_intersection, design
 // them until the next result; rst drops everything in flight. legal_slot_o:
 // an op_i started now would not fall due in the same cycle as another
 // result; legal_div_o: op_i is not a division less than ${DIV_INTERVAL} cycles after
-// the previous one (SPEC section 4's overlap rules).
+// the previous one (SPEC section 4's overlap rules); legal_busy_o: no op started
+// in the busy cycles after one that blocks the FPU (the iterative product, the
+// blocking divider: FpuConfig::busy).
 module formal_fpu_model(
     input wire clk,
     input wire rst,
@@ -243,21 +316,27 @@ module formal_fpu_model(
     output wire legal_slot_o,
     output wire legal_div_o,
     output wire div_due_o,
-    output wire div_busy_o
+    output wire div_busy_o,
+    output wire legal_busy_o
 );
     reg [${W}-1:0] pend = 0;      // bit k: a result due in k + 1 cycles
     reg [${W}-1:0] pend_div = 0;  // the same, for divisions only
     reg [5:0] since_div = ${DIV_INTERVAL};  // cycles since the last division started (saturating)
     reg [31:0] held_r = 0;
     reg [4:0] held_f = 0;
-    reg [4:0] lat;
+    reg [7:0] busy_left = 0;  // busy cycles left after a blocking op
+    reg [${LB}-1:0] lat;
+    reg [7:0] busy;
     always @* begin
         case (op_i)
-${LAT_CASE}            default: lat = 5'd1;
+${LAT_CASE}            default: lat = ${LB}'d1;
+        endcase
+        case (op_i)
+${BUSY_CASE}            default: busy = 8'd0;
         endcase
     end
     wire go = start_i && !rst;
-    wire [${W}-1:0] slot = {{(${W}-1){1'b0}}, 1'b1} << (lat - 5'd1);
+    wire [${W}-1:0] slot = {{(${W}-1){1'b0}}, 1'b1} << (lat - ${LB}'d1);
     wire [${W}-1:0] shifted = pend >> 1;
     wire [${W}-1:0] shifted_div = pend_div >> 1;
     assign legal_slot_o = !(|(shifted & slot));
@@ -265,6 +344,7 @@ ${LAT_CASE}            default: lat = 5'd1;
     assign ready_o = pend[0];
     assign div_due_o = pend_div[0];
     assign div_busy_o = |pend_div;
+    assign legal_busy_o = (busy_left == 8'd0);
     assign result_o = ready_o ? free_result_i : held_r;
     assign flags_o = ready_o ? free_flags_i : held_f;
     always @(posedge clk) begin
@@ -272,6 +352,10 @@ ${LAT_CASE}            default: lat = 5'd1;
         held_f <= flags_o;
         pend <= shifted | (go ? slot : {${W}{1'b0}});
         pend_div <= shifted_div | ((go && (op_i == 3'd3)) ? slot : {${W}{1'b0}});
+        if (go && (busy != 8'd0))
+            busy_left <= busy;
+        else if (busy_left != 8'd0)
+            busy_left <= busy_left - 8'd1;
         if (go && (op_i == 3'd3))
             since_div <= 6'd1;
         else if (since_div < ${DIV_INTERVAL})
@@ -280,6 +364,7 @@ ${LAT_CASE}            default: lat = 5'd1;
             pend <= 0;
             pend_div <= 0;
             since_div <= ${DIV_INTERVAL};
+            busy_left <= 0;
             held_r <= 0;
             held_f <= 0;
         end
@@ -297,23 +382,32 @@ module formal_protocol(
     input wire done_i,
     output reg [4:0] m_words,
     output reg m_busy,
-    output reg [7:0] m_t,
-    output wire strobe_o
+    output reg [${TB}-1:0] m_t,
+    output wire strobe_o,
+    output wire m_pend,
+    output wire m_start_next,
+    output wire m_from_pending,
+    output wire m_from_straddle
 );
     initial begin
         m_words = 0;
         m_busy = 0;
         m_t = 0;
     end
+    // SPEC section 3 has no pending transaction.
+    assign m_pend = 1'b0;
+    assign m_start_next = 1'b0;
+    assign m_from_pending = 1'b0;
+    assign m_from_straddle = 1'b0;
     assign strobe_o = !m_busy && (m_words == ${WORDS}) && data_av_i;
     always @(posedge clk) begin
-        if (m_busy && m_t != 8'd255)
-            m_t <= m_t + 8'd1;
+        if (m_busy && m_t != {${TB}{1'b1}})
+            m_t <= m_t + ${TB}'d1;
         if (!m_busy && data_av_i && (m_words != ${WORDS}))
             m_words <= m_words + 5'd1;
         if (strobe_o) begin
             m_busy <= 1'b1;
-            m_t <= 8'd1;
+            m_t <= ${TB}'d1;
         end
         if (m_busy && done_i) begin
             m_busy <= 1'b0;
@@ -323,6 +417,88 @@ module formal_protocol(
             m_busy <= 1'b0;
             m_words <= 0;
             m_t <= 0;
+        end
+    end
+endmodule
+
+// The overlapped load seen from the ports (Config::overlap_load): words with
+// data_av_i high are taken while idle (the plain load) and, from the cycle
+// after a start strobe through its done_o cycle, as the next transaction's
+// (m_words counts them from the strobe on); a strobe while computing is
+// pending (m_pend: later inputs are ignored), and that transaction starts in
+// the cycle after done_o (m_start_next: its inputs are ignored, it counts as
+// its strobe). Words left to send at done_o are taken after it (a straddle).
+// rst drops everything, a pending transaction included. Depends on the design
+// only through done_o.
+module formal_protocol_overlap(
+    input wire clk,
+    input wire rst,
+    input wire data_av_i,
+    input wire done_i,
+    output reg [4:0] m_words,
+    output reg m_busy,
+    output reg [${TB}-1:0] m_t,
+    output wire strobe_o,
+    output reg m_pend,
+    output reg m_start_next,
+    output reg m_from_pending,
+    output reg m_from_straddle
+);
+    reg m_partial;  // some of the next words came before done_o, the rest after
+    initial begin
+        m_words = 0;
+        m_busy = 0;
+        m_t = 0;
+        m_pend = 0;
+        m_start_next = 0;
+        m_from_pending = 0;
+        m_from_straddle = 0;
+        m_partial = 0;
+    end
+    wire take = data_av_i && !m_start_next && !(m_busy && m_pend);
+    wire word = take && (m_words != ${WORDS});
+    wire pend_now = m_busy && take && (m_words == ${WORDS});
+    assign strobe_o = !m_busy && take && (m_words == ${WORDS});
+    always @(posedge clk) begin
+        if (m_busy && m_t != {${TB}{1'b1}})
+            m_t <= m_t + ${TB}'d1;
+        if (word)
+            m_words <= m_words + 5'd1;
+        if (pend_now)
+            m_pend <= 1'b1;
+        if (strobe_o) begin
+            m_busy <= 1'b1;
+            m_t <= ${TB}'d1;
+            m_words <= 0;
+            m_from_pending <= 1'b0;
+            m_from_straddle <= m_partial;
+            m_partial <= 1'b0;
+        end
+        if (m_start_next) begin
+            m_busy <= 1'b1;
+            m_t <= ${TB}'d1;
+            m_start_next <= 1'b0;
+            m_from_pending <= 1'b1;
+            m_from_straddle <= 1'b0;
+        end
+        if (m_busy && done_i) begin
+            m_busy <= 1'b0;
+            if (m_pend || pend_now) begin
+                m_start_next <= 1'b1;
+                m_words <= 0;
+                m_pend <= 1'b0;
+            end else
+                m_partial <= (m_words != 0) || word;
+        end
+        if (rst) begin
+            m_busy <= 1'b0;
+            m_words <= 0;
+            m_t <= 0;
+            m_pend <= 1'b0;
+            m_start_next <= 1'b0;
+            m_from_pending <= 1'b0;
+            m_from_straddle <= 1'b0;
+            m_partial <= 1'b0;
         end
     end
 endmodule
@@ -358,7 +534,7 @@ module formal_port(
     wire [1:0] state;
     wire [${PCM}:0] pc;
     wire [3:0] word;
-    wire legal_slot, legal_div, div_due, fpu_div_busy;
+    wire legal_slot, legal_div, div_due, fpu_div_busy, legal_busy;
     ${CUT} dut(
         .clk(clk), .rst(rst_eff), .data_av_i(data_av_i), .data_i(data_i),
         .done_o(done_o), .collision_o(collision_o), .data_o(data_o),
@@ -370,14 +546,16 @@ module formal_port(
         .clk(clk), .rst(rst_eff), .start_i(fpu_start), .op_i(fpu_op),
         .free_result_i(free_result_i), .free_flags_i(free_flags_i),
         .ready_o(fpu_ready), .result_o(fpu_result), .flags_o(fpu_flags),
-        .legal_slot_o(legal_slot), .legal_div_o(legal_div), .div_due_o(div_due), .div_busy_o(fpu_div_busy)
+        .legal_slot_o(legal_slot), .legal_div_o(legal_div), .div_due_o(div_due), .div_busy_o(fpu_div_busy),
+        .legal_busy_o(legal_busy)
     );
     wire [4:0] m_words;
-    wire m_busy, strobe;
-    wire [7:0] m_t;
-    formal_protocol mon(
+    wire m_busy, strobe, m_pend, m_start_next, m_from_pending, m_from_straddle;
+    wire [${TB}-1:0] m_t;
+    ${PROTOCOL} mon(
         .clk(clk), .rst(rst_eff), .data_av_i(data_av_i), .done_i(done_o),
-        .m_words(m_words), .m_busy(m_busy), .m_t(m_t), .strobe_o(strobe)
+        .m_words(m_words), .m_busy(m_busy), .m_t(m_t), .strobe_o(strobe),
+        .m_pend(m_pend), .m_start_next(m_start_next), .m_from_pending(m_from_pending), .m_from_straddle(m_from_straddle)
     );
 
     reg past_rst = 1'b1, past_done = 1'b0, past_collision = 1'b0;
@@ -400,28 +578,29 @@ module formal_port(
             p_done_after_load: assert (!done_o || m_busy);
             // done_o exactly at an exit latency of the cycle model after the strobe
             // (a hit only at the hit's), and never later than the longest
-            p_exit_latency: assert (done_o ? (m_busy && (${LAT_SET}) && (!collision_o || (m_t == 8'd${HIT_LAT})))
-                                           : !(m_busy && (m_t >= 8'd${MAX_EXIT})));
+            p_exit_latency: assert (done_o ? (m_busy && (${LAT_SET}) && (!collision_o || (m_t == ${TB}'d${HIT_LAT})))
+                                           : !(m_busy && (m_t >= ${TB}'d${MAX_EXIT})));
             // collision_o, data_o change only with done_o (a new result) or after rst
             p_result_hold: assert (past_rst || done_o || ((collision_o == past_collision) && (data_o == past_data)));
             // a miss reports +Inf
             p_miss_inf: assert (!(done_o && !collision_o) || (data_o == 32'h7f800000));
             // --- inside ---
             // the sequencer starts the FPU only in Run or on the start strobe
-            i_start_in_run: assert (!fpu_start || (state == S_RUN) || ((state == S_WAITSTART) && data_av_i));
+            i_start_in_run: assert (!fpu_start || ${START_OK});
             // no two FPU results due in the same cycle
             i_one_result_per_cycle: assert (!(fpu_start && !rst_eff) || legal_slot);
             // divisions at least ${DIV_INTERVAL} cycles apart
             i_div_interval: assert (!(fpu_start && !rst_eff) || legal_div);
+${BUSY_PROP}
             // every step that consumes an FPU result finds ready_o high
             i_ready_on_consume: assert (!((state == S_RUN) && CONSUMES[pc]) || fpu_ready);
             // pc and the word counter in range: word 0..${WORDS}-1, 0 outside Load;
             // pc 1..${STEPS}-1 in Run, 0 elsewhere
-            i_pc_word_range: assert ((word < ${WORDS}) && ((state == S_LOAD) || (word == 4'd0))
+            i_pc_word_range: assert ((word < ${WORDS}) && (${WORD_OK})
                                      && ((state == S_RUN) ? ((pc != 0) && (pc < ${STEPS})) : (pc == 0)));
         end
         // --- covers: every exit, a reset in every state ---
-${EXIT_COVERS}${RESET_COVERS}        // power-up (before the forced rst) in Run: the registers start from any value
+${EXIT_COVERS}${RESET_COVERS}${OVERLAP_COVERS}        // power-up (before the forced rst) in Run: the registers start from any value
         `RAYTRI_COVER(c_power_up_run, init && (state == S_RUN) && (pc != 0))
     end
 endmodule
@@ -447,16 +626,17 @@ module formal_noise(
     always @(posedge clk) init <= 1'b0;
 
     wire [4:0] m_words;
-    wire m_busy, strobe;
-    wire [7:0] m_t;
+    wire m_busy, strobe, m_pend, m_start_next, m_from_pending, m_from_straddle;
+    wire [${TB}-1:0] m_t;
     wire done_a, done_b, collision_a, collision_b;
     wire [31:0] data_o_a, data_o_b;
-    formal_protocol mon(
+    ${PROTOCOL} mon(
         .clk(clk), .rst(rst_eff), .data_av_i(data_av_i), .done_i(done_a),
-        .m_words(m_words), .m_busy(m_busy), .m_t(m_t), .strobe_o(strobe)
+        .m_words(m_words), .m_busy(m_busy), .m_t(m_t), .strobe_o(strobe),
+        .m_pend(m_pend), .m_start_next(m_start_next), .m_from_pending(m_from_pending), .m_from_straddle(m_from_straddle)
     );
-    wire ignore_av = m_busy;
-    wire ignore_data = m_busy || !data_av_i || (m_words == ${WORDS});
+    wire ignore_av = ${IGNORE_AV};
+    wire ignore_data = ${IGNORE_DATA};
     wire av_a = ignore_av ? noise_av_a : data_av_i;
     wire av_b = ignore_av ? noise_av_b : data_av_i;
     wire [31:0] di_a = ignore_data ? noise_a : data_i;
@@ -500,7 +680,7 @@ module formal_noise(
     // the noise differed between the copies in this transaction (for the cover)
     reg noise_seen = 1'b0;
     always @(posedge clk) begin
-        if (m_busy && ((noise_av_a != noise_av_b) || (noise_a != noise_b)))
+        if (ignore_av && ((noise_av_a != noise_av_b) || (noise_a != noise_b)))
             noise_seen <= 1'b1;
         if (strobe || rst_eff)
             noise_seen <= 1'b0;
@@ -516,8 +696,8 @@ module formal_noise(
     end
 endmodule
 
-// The real FPU (not cut) beside the abstract model, from any initial state,
-// with a host that obeys SPEC section 4's overlap rules.
+${OVERLAP_TOP}// The real FPU (not cut) beside the abstract model, from any initial state,
+// with a host that obeys SPEC section 4's overlap rules and the busy rules.
 module formal_fpu(
     input wire clk,
     input wire rst,
@@ -530,15 +710,16 @@ module formal_fpu(
     wire rst_eff = rst || init;
     always @(posedge clk) init <= 1'b0;
 
-    wire m_ready, legal_slot, legal_div, div_due, m_div_busy;
+    wire m_ready, legal_slot, legal_div, div_due, m_div_busy, legal_busy;
     wire [31:0] m_result;
     wire [4:0] m_flags;
-    wire start_ok = start_i && legal_slot && legal_div;
+    wire start_ok = start_i && legal_slot && legal_div && legal_busy;
     formal_fpu_model model(
         .clk(clk), .rst(rst_eff), .start_i(start_ok), .op_i(op_i),
         .free_result_i(32'h0), .free_flags_i(5'h0),
         .ready_o(m_ready), .result_o(m_result), .flags_o(m_flags),
-        .legal_slot_o(legal_slot), .legal_div_o(legal_div), .div_due_o(div_due), .div_busy_o(m_div_busy)
+        .legal_slot_o(legal_slot), .legal_div_o(legal_div), .div_due_o(div_due), .div_busy_o(m_div_busy),
+        .legal_busy_o(legal_busy)
     );
     wire [31:0] result_o;
     wire [4:0] flags_o;
@@ -571,4 +752,99 @@ module formal_fpu(
         `RAYTRI_COVER(c_fpu_reset_in_div, !init && rst && m_div_busy && !div_due)
     end
 endmodule
+"#;
+
+/// The harness top of the overlapped load's isolation (`formal_overlap`):
+/// two accelerators fed the same inputs, except while a transaction computes
+/// and its successor's words are taken, where copy b gets inputs of its own;
+/// the outputs must agree up to and including that transaction's `done_o`
+/// (after it, or after a reset, the copies may differ for good).
+const OVERLAP_TOP: &str = r#"// Two accelerators with the overlapped load: the same inputs, except while a
+// transaction computes and the next one's words are taken (m_busy and no
+// strobe pending yet), where copy b gets av_b/data_b. Words presented while
+// computing must not disturb the running result: the outputs agree until that
+// transaction's done_o (included); after it (or a reset) with the inputs
+// differed, the copies may go separate ways.
+module formal_overlap(
+    input wire clk,
+    input wire rst,
+    input wire data_av_i,
+    input wire [31:0] data_i,
+    input wire av_b,
+    input wire [31:0] data_b,
+    input wire [31:0] free_result_i,
+    input wire [4:0] free_flags_i
+);
+    reg init = 1'b1;
+    wire rst_eff = rst || init;
+    always @(posedge clk) init <= 1'b0;
+
+    wire [4:0] m_words;
+    wire m_busy, strobe, m_pend, m_start_next, m_from_pending, m_from_straddle;
+    wire [${TB}-1:0] m_t;
+    wire done_a, done_b, collision_a, collision_b;
+    wire [31:0] data_o_a, data_o_b;
+    formal_protocol_overlap mon(
+        .clk(clk), .rst(rst_eff), .data_av_i(data_av_i), .done_i(done_a),
+        .m_words(m_words), .m_busy(m_busy), .m_t(m_t), .strobe_o(strobe),
+        .m_pend(m_pend), .m_start_next(m_start_next), .m_from_pending(m_from_pending), .m_from_straddle(m_from_straddle)
+    );
+    wire window = m_busy && !m_pend;
+    wire av_bb = window ? av_b : data_av_i;
+    wire [31:0] di_bb = window ? data_b : data_i;
+    wire differ_now = window && ((av_b != data_av_i) || (data_b != data_i));
+    reg diverged = 1'b0;  // the inputs differed in this transaction's window
+    reg split = 1'b0;     // ... and it ended (done_o or rst): no more comparing
+    always @(posedge clk) begin
+        if (differ_now)
+            diverged <= 1'b1;
+        if ((diverged || differ_now) && (done_a || rst_eff))
+            split <= 1'b1;
+    end
+
+    wire start_a, start_b, ready_a, ready_b;
+    wire [2:0] op_a, op_b;
+    wire [31:0] fa_a, fb_a, fa_b, fb_b, res_a, res_b;
+    wire [4:0] fl_a, fl_b;
+    wire [1:0] state_a, state_b;
+    wire [${PCM}:0] pc_a, pc_b;
+    wire [3:0] word_a, word_b;
+    wire ls_a, ld_a, dd_a, bz_a, lb_a, ls_b, ld_b, dd_b, bz_b, lb_b;
+    ${CUT} dut_a(
+        .clk(clk), .rst(rst_eff), .data_av_i(data_av_i), .data_i(data_i),
+        .done_o(done_a), .collision_o(collision_a), .data_o(data_o_a),
+        .fpu_start_o(start_a), .fpu_op_o(op_a), .fpu_a_o(fa_a), .fpu_b_o(fb_a),
+        .fpu_result_i(res_a), .fpu_flags_i(fl_a), .fpu_ready_i(ready_a),
+        .state_o(state_a), .pc_o(pc_a), .word_o(word_a)
+    );
+    formal_fpu_model fpu_a(
+        .clk(clk), .rst(rst_eff), .start_i(start_a), .op_i(op_a),
+        .free_result_i(free_result_i), .free_flags_i(free_flags_i),
+        .ready_o(ready_a), .result_o(res_a), .flags_o(fl_a),
+        .legal_slot_o(ls_a), .legal_div_o(ld_a), .div_due_o(dd_a), .div_busy_o(bz_a), .legal_busy_o(lb_a)
+    );
+    ${CUT} dut_b(
+        .clk(clk), .rst(rst_eff), .data_av_i(av_bb), .data_i(di_bb),
+        .done_o(done_b), .collision_o(collision_b), .data_o(data_o_b),
+        .fpu_start_o(start_b), .fpu_op_o(op_b), .fpu_a_o(fa_b), .fpu_b_o(fb_b),
+        .fpu_result_i(res_b), .fpu_flags_i(fl_b), .fpu_ready_i(ready_b),
+        .state_o(state_b), .pc_o(pc_b), .word_o(word_b)
+    );
+    formal_fpu_model fpu_b(
+        .clk(clk), .rst(rst_eff), .start_i(start_b), .op_i(op_b),
+        .free_result_i(free_result_i), .free_flags_i(free_flags_i),
+        .ready_o(ready_b), .result_o(res_b), .flags_o(fl_b),
+        .legal_slot_o(ls_b), .legal_div_o(ld_b), .div_due_o(dd_b), .div_busy_o(bz_b), .legal_busy_o(lb_b)
+    );
+
+    always @* begin
+        if (!init && !split) begin
+            // the next transaction's words while computing do not disturb the running result
+            p_overlap_isolated: assert ((done_a == done_b) && (collision_a == collision_b) && (data_o_a == data_o_b));
+        end
+        // the copies got different words while computing and finished the transaction
+        `RAYTRI_COVER(c_overlap_isolated_done, !init && !split && done_a && (diverged || differ_now) && (av_b != data_av_i || diverged))
+    end
+endmodule
+
 "#;

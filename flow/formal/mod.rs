@@ -29,10 +29,12 @@
 //! properties and covers), `harness.rs` (the harness tops and the cut
 //! accelerator), `run.rs` (Yosys and ABC on every property), `replay.rs`
 //! (traces into VCD and GTKWave files), `report.rs` (the results, Markdown
-//! and JSON), `exec.rs` (running the tools).
+//! and JSON), `exec.rs` (running the tools), `mutants.rs` (a planted bug for
+//! every property).
 mod catalogue;
 mod exec;
 pub mod harness;
+pub mod mutants;
 mod replay;
 mod report;
 mod run;

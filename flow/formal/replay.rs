@@ -24,7 +24,7 @@ impl Harness {
                 v.extend(["dut.state_o[1:0]", "dut.pc_o[6:0]", "dut.fpu_start_o", "dut.fpu_ready_i"].map(String::from));
                 v
             }
-            Harness::Noise => {
+            Harness::Noise | Harness::Overlap => {
                 let mut v = acc("dut_a.");
                 v.extend(acc("dut_b.").into_iter().skip(2));
                 v

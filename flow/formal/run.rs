@@ -64,14 +64,16 @@ fn prep_script(d: &Design, h: Harness, props: &[&Prop]) -> String {
     s
 }
 
-/// `aig M I L O A ...`: latches and AND gates of an AIGER file.
-fn aiger_size(path: &Path) -> (u64, u64) {
+/// `aig M I L O A B …`: latches, AND gates, and the properties (outputs and
+/// bad-state properties) of an AIGER file.
+fn aiger_size(path: &Path) -> (u64, u64, u64) {
     let mut head = String::new();
     if let Ok(b) = std::fs::read(path) {
         head = String::from_utf8_lossy(&b[..b.iter().position(|&c| c == b'\n').unwrap_or(0)]).into_owned();
     }
     let f: Vec<u64> = head.split_whitespace().skip(1).filter_map(|x| x.parse().ok()).collect();
-    (f.get(2).copied().unwrap_or(0), f.get(4).copied().unwrap_or(0))
+    let at = |i: usize| f.get(i).copied().unwrap_or(0);
+    (at(2), at(4), at(3) + at(5))
 }
 
 /// ABC's verdict in its output: Some(frame) for "asserted in frame N",
@@ -172,7 +174,15 @@ pub fn run(opts: &Options, invocation: &str, progress: &dyn Fn(&str)) -> Result<
 /// Runs the engines on one property's model in `work`.
 fn prove(opts: &Options, work: &Path, p: &Prop, commands: &mut Vec<String>) -> Result<PropResult> {
     let n = &p.name;
-    let (latches, ands) = aiger_size(&work.join(format!("{n}.aig")));
+    let (latches, ands, checked) = aiger_size(&work.join(format!("{n}.aig")));
+    // The model was cut for this one property: it must hold exactly it (a
+    // label lost from the harness would leave a model that checks nothing).
+    if checked != 1 {
+        bail!(
+            "{n}: its model {}/{n}.aig checks {checked} properties, not 1: is the label `{n}` still in formal_harness.sv?",
+            rel(&opts.out, work)
+        );
+    }
     let out = &opts.out;
     let mut abc = |script: String, log: &str| -> Result<(f64, AbcVerdict)> {
         let argv = vec!["yosys-abc".to_string(), "-c".to_string(), script];

@@ -18,7 +18,11 @@ assertion's counterexample and each cover's witness are written as DIR/traces/NA
 file DIR/traces/NAME.gtkw (relative paths) opening it on the ports. Needs yosys and yosys-abc (Debian: \
 `apt-get install -y yosys`). Exits with an error if a property is not proved or a cover not reached.\n\n\
 Groups: port (SPEC section 3, FPU abstracted), inside (sequencer and handshake, FPU abstracted), fpu (the \
-real FPU), cover.\n\nExample: raytri formal --out target/formal --group port"
+real FPU), cover.\n\n--config NAME|FILE proves that configuration's design: its own exits and latencies, its FPU's \
+latencies, division interval and busy rules (the iterative product, the blocking divider: the abstract FPU flags a \
+start in a busy cycle, `i_busy_rules`, and the real FPU's harness keeps them), and for a configuration with the \
+overlapped load that protocol's monitor and its own properties (`p_overlap_isolated`, the `c_overlap_*` covers).\n\n\
+Example: raytri formal --out target/formal --group port --config fast"
 )]
 pub struct Args {
     /// Output directory (created if missing)
@@ -36,6 +40,8 @@ pub struct Args {
     /// PDR time limit per property, seconds
     #[arg(long, value_name = "SECS", default_value_t = 300)]
     pub timeout: u32,
+    #[command(flatten)]
+    pub config: super::ConfigArg,
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -46,7 +52,7 @@ pub fn run(a: Args) -> Result<()> {
         bail!("--timeout must be at least 1 second");
     }
     let groups = a.group.iter().map(|g| Group::parse(g)).collect::<Result<Vec<_>>>()?;
-    let opts = Options { out: a.out.clone(), design: Design::default_design(), groups, props: a.prop.clone(), depth: a.depth, pdr_timeout: a.timeout };
+    let opts = Options { out: a.out.clone(), design: Design::for_config(&a.config.config), groups, props: a.prop.clone(), depth: a.depth, pdr_timeout: a.timeout };
     let invocation = std::iter::once("raytri".to_string()).chain(std::env::args().skip(1)).collect::<Vec<_>>().join(" ");
     let report = formal::run(&opts, &invocation, &|l| eprintln!("raytri formal: {l}"))?;
     let bad: Vec<String> = report
