@@ -4,7 +4,8 @@
 //! FPU's and the covers (`raytri formal --out DIR` runs them all).
 mod common;
 
-use raytri_flow::formal::{self, Design, Group, Options, Outcome, Report};
+use raytri_flow::formal::{self, mutants, Design, Group, Options, Outcome, Report};
+use raytri_spec::config::{self, Config};
 use raytri_sim::vcd_read;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -67,17 +68,6 @@ fn port_properties_proved_unbounded() {
     }
 }
 
-/// The emitted Verilog with `done_o` held two cycles: the `Done` state sets
-/// `done` again, so `done_o` stays high in the following `Load` cycle.
-fn hold_done_two_cycles(v: &str) -> String {
-    let top = v.find("module ray_triangle_intersection(").expect("top module");
-    let done = top + v[top..].find("State$Done:").expect("Done state in the top's case");
-    let load = "state$d = State$Load;";
-    let at = done + v[done..].find(load).expect("Done -> Load") + load.len();
-    assert!(at < top + v[top..].find("endmodule // ray_triangle_intersection\n").unwrap());
-    format!("{} done$d = 1'b1; // planted bug{}", &v[..at], &v[at..])
-}
-
 /// Values of the 1-bit VCD variable `name` at each rising edge of `clk`
 /// (dotted paths; read by the project's VCD reader, `raytri_sim::vcd_read`):
 /// the value after that time step's changes.
@@ -93,7 +83,8 @@ fn planted_bug_caught_with_a_trace() {
     }
     let mut d = Design::default_design();
     let good = d.verilog.clone();
-    d.verilog = hold_done_two_cycles(&good);
+    let m = mutants::all().into_iter().find(|m| m.prop == "p_done_pulse").expect("a planted bug for p_done_pulse");
+    (m.edit)(&mut d).unwrap_or_else(|e| panic!("{e:#}"));
     assert_ne!(d.verilog, good);
     d.name = "default with a planted bug (done_o held two cycles)".into();
     let r = run("planted-bug", d, vec![], vec!["p_done_pulse".into(), "p_result_hold".into()]);
@@ -136,6 +127,74 @@ fn inside_fpu_and_covers() {
     for x in r.results.iter().filter(|x| x.prop.cover) {
         assert!(x.vcd.as_ref().is_some_and(|p| p.exists()), "{}: no witness trace", x.prop.name);
     }
+}
+
+/// The designs the planted bugs are checked on: the default (every
+/// property of SPEC §3), `small` (the busy rules of its iterative product
+/// and blocking divider) and `fast` (the overlapped load).
+fn mutant_designs() -> Vec<(Config, Design)> {
+    [config::DEFAULT, config::SMALL, config::FAST].into_iter().map(|c| (c.clone(), Design::for_config(&c))).collect()
+}
+
+/// Every property (not cover) of those designs has a planted bug (no tool
+/// needed): a property no bug can fail is not evidence.
+#[test]
+fn every_property_has_a_planted_bug() {
+    for (c, d) in mutant_designs() {
+        let left = mutants::uncovered(&d);
+        assert!(left.is_empty(), "{}: no planted bug for {left:?} (flow/formal/mutants.rs)", c.name);
+    }
+    // Each bug applies to the designs it is run on (its anchor is found once).
+    for (c, d) in mutant_designs() {
+        for m in mutants::for_design(&d) {
+            let mut x = d.clone();
+            (m.edit)(&mut x).unwrap_or_else(|e| panic!("{}: the planted bug for {} does not apply: {e:#}", c.name, m.prop));
+        }
+    }
+}
+
+/// Each planted bug makes its property fail with a counterexample: on the
+/// default design every one, on `small` the busy rules', on `fast` the
+/// overlapped load's (the properties the default has are planted there).
+/// Two at a time.
+#[test]
+fn every_planted_bug_fails_its_property() {
+    if !tools() {
+        return;
+    }
+    let default_props: Vec<String> = formal::properties(&Design::default_design()).into_iter().map(|p| p.name).collect();
+    let mut jobs = vec![];
+    for (c, d) in mutant_designs() {
+        for m in mutants::for_design(&d) {
+            if c.name != "default" && default_props.iter().any(|p| p == m.prop) {
+                continue;
+            }
+            let mut x = d.clone();
+            (m.edit)(&mut x).unwrap();
+            x.name = format!("{} with a planted bug: {}", c.name, m.what);
+            jobs.push((format!("mutant-{}-{}", c.name, m.prop), x, m.prop));
+        }
+    }
+    let t = Instant::now();
+    let n = jobs.len();
+    let jobs = std::sync::Mutex::new(jobs);
+    let failures = std::sync::Mutex::new(vec![]);
+    std::thread::scope(|s| {
+        for _ in 0..2 {
+            s.spawn(|| loop {
+                let Some((name, d, prop)) = jobs.lock().unwrap().pop() else { break };
+                let what = d.name.clone();
+                let r = run(&name, d, vec![], vec![prop.to_string()]);
+                let x = r.get(prop).unwrap_or_else(|| panic!("{prop} not run"));
+                if !matches!(x.outcome, Outcome::Failed { .. }) {
+                    failures.lock().unwrap().push(format!("{prop} on {what}: {}", x.outcome.text()));
+                }
+            });
+        }
+    });
+    let failures = failures.into_inner().unwrap();
+    assert!(failures.is_empty(), "planted bugs not caught:\n  {}", failures.join("\n  "));
+    println!("{n} planted bugs, each caught by its property, in {:.1} s", t.elapsed().as_secs_f64());
 }
 
 /// README's "Proofs" section lists every property of the flow, and its

@@ -29,10 +29,16 @@ pub struct Design {
     pub top: String,
     /// Exit latencies, from the configuration's schedule (`rtl/accel/latency.rs`).
     pub exits: Vec<ExitSpec>,
-    /// Microcode steps (`pc` runs 1‥steps−1 in `Run`), from the schedule.
+    /// Microcode entries (`pc` runs 1‥steps−1 in `Run`), from the schedule:
+    /// one per step, or for a run-length coded ROM one per step that does
+    /// something (the idle steps between are the ROM's hold counter).
     pub steps: usize,
-    /// Per step: does it use an FPU result (write it, test it, forward it)?
+    /// Per entry: does its step use an FPU result (write it, test it,
+    /// forward it)?
     pub consumes: Vec<bool>,
+    /// The ROM is run-length coded (`Microcode::coded`): while it holds, its
+    /// words are 0 and `pc` stays.
+    pub coded: bool,
     /// FPU latency per `op_i` code, and the division interval (`rtl/fpu`).
     pub fpu_latency: [u32; 8],
     pub div_interval: u32,
@@ -57,9 +63,11 @@ impl Design {
     /// latencies and rules.
     pub fn for_config(cfg: &raytri_spec::config::Config) -> Design {
         use raytri_rtl::accel::schedule::Operand;
-        let (s, _) = raytri_rtl::accel::schedule_of(cfg);
-        let consumes = s
-            .steps
+        let (s, m) = raytri_rtl::accel::schedule_of(cfg);
+        let coded = m.coded();
+        let idle = raytri_rtl::accel::schedule::Step::default();
+        let entries: Vec<_> = s.steps.iter().filter(|st| !coded || **st != idle).collect();
+        let consumes = entries
             .iter()
             .map(|st| {
                 st.write.is_some()
@@ -87,14 +95,33 @@ impl Design {
             verilog: raytri_rtl::emit::accelerator_verilog_for(cfg),
             top: "ray_triangle_intersection".into(),
             exits,
-            steps: s.steps.len(),
+            steps: entries.len(),
             consumes,
+            coded,
             fpu_latency: cfg.fpu.latencies(),
             div_interval: cfg.fpu.div_interval(),
             fpu_busy,
             overlap: cfg.overlap_load,
             words: raytri_spec::latency::LOAD_CYCLES - 1,
         }
+    }
+
+    /// One cover per exit the ports can tell apart: exits of one latency
+    /// and outcome (the V and T checks of `fast` fall on one step) share
+    /// one, named after them all (`c_exit_v_t`). Each: its name, what it
+    /// covers, the first such exit.
+    pub fn exit_covers(&self) -> Vec<(String, String, ExitSpec)> {
+        let mut v: Vec<(String, String, ExitSpec)> = vec![];
+        for e in &self.exits {
+            match v.iter_mut().find(|(_, _, f)| f.latency == e.latency && f.hit == e.hit) {
+                Some((name, what, _)) => {
+                    name.push_str(&format!("_{}", e.name));
+                    *what = format!("{what} or the {} exit ({})", e.name, e.what);
+                }
+                None => v.push((format!("c_exit_{}", e.name), format!("{} exit ({})", e.name, e.what), e.clone())),
+            }
+        }
+        v
     }
 
     /// Whether the FPU has a busy rule (some op blocks the next start).
@@ -302,13 +329,13 @@ pub fn properties(d: &Design) -> Vec<Prop> {
         false,
         "the real FPU's `result_o`/`flags_o` change only with `ready_o` or after `rst` (as the abstract model's)".into(),
     );
-    for e in &d.exits {
+    for (name, what, e) in d.exit_covers() {
         add(
-            &format!("c_exit_{}", e.name),
+            &name,
             Cover,
             Harness::Port,
             true,
-            format!("the {} exit ({}): `done_o` {} cycles after the strobe, `collision_o` = {}", e.name, e.what, e.latency, e.hit as u8),
+            format!("the {what}: `done_o` {} cycles after the strobe, `collision_o` = {}", e.latency, e.hit as u8),
         );
     }
     for s in ["Load", "WaitStart", "Run", "Done"] {
