@@ -81,3 +81,72 @@ fn results_page_is_of_the_current_design() {
     assert!(page.contains(&row), "docs/results.md's latencies are not the cycle model's ({row})");
 }
 
+
+/// The measured rows of the design-space tables in docs/results.json (the
+/// JSON the results page is made from), each checked against `today`, the
+/// hash of what the generator emits for the row's configuration: how many
+/// rows were checked, and the stale ones. A row carries its configuration
+/// (`design`); a row of an older table, without it, names a preset.
+fn explore_rows_against(today: impl Fn(&raytri_spec::config::Config) -> String) -> (usize, Vec<String>) {
+    let page: serde_json::Value = serde_json::from_str(&read("docs/results.json")).expect("docs/results.json is JSON");
+    let steps = page["steps"].as_array().expect("docs/results.json has steps");
+    let tables: Vec<&serde_json::Value> = steps
+        .iter()
+        .filter(|s| s["command"].as_str().is_some_and(|c| c.starts_with("raytri explore")))
+        .map(|s| &s["json"])
+        .collect();
+    assert!(!tables.is_empty(), "docs/results.json has no design-space table (its explore step)");
+    let (mut checked, mut stale) = (0, Vec::new());
+    for t in tables {
+        for row in t["rows"].as_array().expect("the explore table has rows") {
+            let name = row["config"].as_str().expect("a row names its configuration");
+            if row["outcome"]["status"] != "measured" {
+                continue;
+            }
+            let cfg: raytri_spec::config::Config = match row.get("design") {
+                Some(d) => serde_json::from_value(d.clone()).unwrap_or_else(|e| panic!("row `{name}`: its design: {e}")),
+                None => raytri_spec::config::preset(name)
+                    .unwrap_or_else(|e| panic!("row `{name}` carries no design and names no preset: {e:#}")),
+            };
+            let had = row["outcome"]["verilog_fnv1a64"].as_str().expect("a measured row has verilog_fnv1a64");
+            let now = today(&cfg);
+            if had != now {
+                stale.push(format!("`{name}`: synthesized {had}, the generator emits {now}"));
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked > 0, "no measured explore row on the results page");
+    (checked, stale)
+}
+
+/// Every explore row on the results page synthesized the Verilog the
+/// generator emits today for its configuration; every stale row is listed.
+#[test]
+fn results_page_explore_rows_are_of_todays_design() {
+    let today = |c: &raytri_spec::config::Config| {
+        raytri::figures::explore::verilog_hash_today(c).unwrap_or_else(|e| panic!("{}: {e:#}", c.name))
+    };
+    let (checked, stale) = explore_rows_against(today);
+    assert!(
+        stale.is_empty(),
+        "{} of {checked} explore row(s) of docs/results.json are of another design than today's:\n  {}\nremake them: \
+         `cargo run --release -- explore --seeds 3 --out target/explore` and `raytri report … --explore-json \
+         target/explore/explore.json`",
+        stale.len(),
+        stale.join("\n  ")
+    );
+    println!("{checked} explore row(s) of docs/results.json are of today's design");
+}
+
+/// The check above can fail: with the RTL changed (here: one comment line
+/// added to each configuration's emission) every explore row is stale.
+#[test]
+fn a_changed_rtl_makes_every_explore_row_stale() {
+    let changed = |c: &raytri_spec::config::Config| {
+        let v = raytri::figures::explore::emit_verilog(c).unwrap_or_else(|e| panic!("{}: {e:#}", c.name));
+        raytri_flow::synth::design_hash(&(v + "// changed\n"))
+    };
+    let (checked, stale) = explore_rows_against(changed);
+    assert_eq!(stale.len(), checked, "a changed RTL left explore rows unnoticed: {stale:?}");
+}

@@ -114,8 +114,9 @@ fn small_table() -> Table {
             let cycles = 16.0 + l;
             explore::Rate { what: "x".into(), latency: l, cycles, time_us: cycles / fmax, per_s: fmax * 1e6 / cycles }
         };
+        let design = config::preset(name).unwrap();
         let f = Figures {
-            verilog_fnv1a64: "0".repeat(16),
+            verilog_fnv1a64: explore::verilog_hash_today(&design).unwrap(),
             synth_report: "r.md".into(),
             nand2,
             cmos_nand2: nand2 * 1.02,
@@ -137,6 +138,8 @@ fn small_table() -> Table {
                 requests: 25,
                 agrees: true,
                 mismatch_count: 0,
+                wrong_answers: 0,
+                wrong_latencies: 0,
                 mismatches: vec![],
                 nets: 11_000,
                 cycles: 2_000,
@@ -146,14 +149,23 @@ fn small_table() -> Table {
             },
             energy_rel: None,
             fom_rel: None,
+            stale: None,
         };
-        rows.push(Row { config: name.into(), origin: "preset".into(), summary: "s".into(), parameters: "p".into(), outcome: Outcome::Measured(Box::new(f)) });
+        rows.push(Row {
+            config: name.into(),
+            origin: "preset".into(),
+            summary: "s".into(),
+            parameters: "p".into(),
+            design,
+            outcome: Outcome::Measured(Box::new(f)),
+        });
     }
     rows.push(Row {
         config: "small".into(),
         origin: "preset".into(),
         summary: "s".into(),
         parameters: "p".into(),
+        design: config::SMALL,
         outcome: Outcome::Failed { stage: "verilog".into(), reason: "not built yet: test".into() },
     });
     let reference = explore::relate(&mut rows, "default");
@@ -173,6 +185,102 @@ fn small_table() -> Table {
         rows,
         method: "method text".into(),
     }
+}
+
+/// A planted wrong answer in one row's netlist result: the netlist check of
+/// `fast` is replaced by a real run of the default netlist with a stuck-at-1
+/// flip-flop (bit 23 of the FPU's result register), compared by explore's
+/// own functions. Before, `fast` meets the Fmax target; after, it gets no
+/// FoM, the targets table says "not met: netlist disagrees", its row says
+/// it is not claimed, and it is a problem (what makes `raytri explore` and
+/// `raytri report --explore-json` exit 1, the latter shown by running it).
+#[test]
+fn a_planted_wrong_answer_claims_nothing_and_fails_the_command() {
+    let test = "a_planted_wrong_answer_claims_nothing_and_fails_the_command";
+    let Some(good) = default_netlist(test, Features::default()) else { return };
+    let reqs = explore::sample(1, 10).unwrap();
+    let exp = raytri_golden::cycle::expected_responses(&reqs, &explore::latency_table(&config::DEFAULT).unwrap());
+    let nl = std::fs::read_to_string(good.path()).unwrap();
+    let inst = dff_driving(&nl, "\\fpu.result.q [23]").expect("the netlist has the FPU's result register");
+    let planted = Features { stuck: Some(Stuck { path: format!("{inst}.Q"), value: true }), netlist: Some(good.path().to_path_buf()), ..Default::default() };
+    let bad = Netlist::open(&dut::Options { config: config::DEFAULT, ..Default::default() }, planted)
+        .and_then(|mut d| d.run(&reqs))
+        .unwrap_or_else(|e| panic!("{e:#}"));
+    let mism = netlist::mismatches(&exp, &bad, &reqs);
+    let (wrong_answers, wrong_latencies) = netlist::wrong_answers_and_latencies(&exp, &bad);
+    assert!(!mism.is_empty() && wrong_answers > 0, "the stuck bit changed no answer");
+
+    let mut t = small_table();
+    fn fast(t: &mut Table) -> &mut Figures {
+        match &mut t.rows.iter_mut().find(|r| r.config == "fast").unwrap().outcome {
+            Outcome::Measured(f) => f,
+            Outcome::Failed { .. } => unreachable!(),
+        }
+    }
+    fast(&mut t).fmax_mhz = 56.0;
+    let before = t.targets();
+    assert!(before.contains("| `fast` | 56.00 MHz | met |"), "{before}");
+    assert!(t.claimed().any(|(r, _)| r.config == "fast"));
+
+    let f = fast(&mut t);
+    f.netlist.agrees = mism.is_empty();
+    f.netlist.mismatch_count = mism.len();
+    f.netlist.wrong_answers = wrong_answers;
+    f.netlist.wrong_latencies = wrong_latencies;
+    f.netlist.mismatches = mism.clone();
+    explore::relate(&mut t.rows, "default");
+    let f = fast(&mut t).clone();
+    assert_eq!((f.fom_rel, f.energy_rel), (None, None), "a disagreeing row got a FoM");
+    let targets = t.targets();
+    let line = targets.lines().find(|l| l.contains("Fmax ≥ 50 MHz")).unwrap();
+    assert!(line.contains("| `fast` | 56.00 MHz | **not met: netlist disagrees"), "{line}");
+    assert!(!line.contains("| met |"), "{line}");
+    assert!(!t.claimed().any(|(r, _)| r.config == "fast") && !t.points().iter().any(|p| p.label == "fast"));
+    let md = t.to_markdown();
+    assert!(md.contains("| **fast** (**not claimed**: netlist disagrees"), "{md}");
+    let p = explore::problems(&t);
+    assert!(p.iter().any(|l| l.starts_with("fast: not claimed: netlist disagrees")), "{p:?}");
+
+    // The command: `raytri report` on the planted table writes the page
+    // (targets saying why) and exits 1.
+    let dir = workdir("planted");
+    std::fs::create_dir_all(&dir).unwrap();
+    let [json, _, _] = t.write(&dir).unwrap();
+    let out = dir.join("report");
+    let o = Command::new(env!("CARGO_BIN_EXE_raytri"))
+        .args(["report", "--fmax-mhz", "30", "--bench-vectors", "4", "--bench-runs", "1", "--bench-engines", "golden"])
+        .args(["--scenes", "cube", "--scenes-size", "8x6", "--no-scene-check", "--no-pictures", "--explore-json"])
+        .arg(&json)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .expect("raytri runs");
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success(), "the report on a disagreeing explore row succeeded: {err}");
+    assert!(err.contains("Design space"), "{err}");
+    let page = std::fs::read_to_string(out.join("results.md")).expect("the page is written anyway");
+    assert!(page.contains("**not met: netlist disagrees"), "{page}");
+}
+
+/// A row whose Verilog is not what the generator emits today claims
+/// nothing after `Table::recheck`: the reference `default` made stale
+/// leaves every row without a FoM, and it is a problem; an untouched table
+/// rechecks clean.
+#[test]
+fn a_stale_row_claims_nothing() {
+    let mut t = small_table();
+    t.recheck().unwrap();
+    assert!(explore::problems(&t).iter().all(|p| p.starts_with("small: failed")), "{:?}", explore::problems(&t));
+    assert_eq!(t.claimed().count(), 2);
+    if let Outcome::Measured(f) = &mut t.rows[0].outcome {
+        f.verilog_fnv1a64 = "0".repeat(16);
+    }
+    t.recheck().unwrap();
+    assert_eq!(t.reference, None);
+    assert!(t.measured().all(|(_, f)| f.fom_rel.is_none()));
+    let p = explore::problems(&t);
+    assert!(p.iter().any(|l| l.starts_with("default: not claimed: Verilog is not today's")), "{p:?}");
+    assert!(t.to_markdown().contains("| **default** (**not claimed**: Verilog is not today's"));
 }
 
 #[test]

@@ -421,6 +421,15 @@ fn bench_command_rejects_unknown_engines() {
 // ---------------------------------------------------------------------------
 
 #[test]
+fn a_page_of_uncommitted_work_says_so() {
+    use raytri::figures::machine::{source, UNCOMMITTED};
+    assert_eq!(source(Some("0123456789ab")), "commit `0123456789ab`");
+    assert!(source(Some("0123456789ab-dirty")).contains(UNCOMMITTED));
+    assert!(source(Some("0123456789ab-dirty")).starts_with("commit `0123456789ab-dirty` — "));
+    assert!(source(None).starts_with("unknown"));
+}
+
+#[test]
 fn report_on_a_tiny_config_writes_its_pages_and_each_command_remakes_its_table() {
     let d = out_dir("report");
     let o = raytri(&[
@@ -450,6 +459,13 @@ fn report_on_a_tiny_config_writes_its_pages_and_each_command_remakes_its_table()
         "{md}"
     );
     assert!(md.contains("Clock given by hand (--fmax-mhz 30)"));
+    // The source revision, marked when the tree had uncommitted changes.
+    use raytri::figures::machine::{self, UNCOMMITTED};
+    let src = md.lines().find(|l| l.starts_with("- Source: ")).expect("the page names its source");
+    match machine::commit() {
+        Some(c) if c.ends_with("-dirty") => assert!(src.contains(UNCOMMITTED), "a dirty tree's page unmarked: {src}"),
+        _ => assert!(!src.contains("-dirty") && !src.contains(UNCOMMITTED), "{src}"),
+    }
     assert_eq!(j["clock_mhz"].as_f64(), Some(30.0));
     let steps = j["steps"].as_array().unwrap();
     let titles: Vec<&str> = steps.iter().map(|s| s["title"].as_str().unwrap()).collect();

@@ -24,8 +24,9 @@ use std::path::PathBuf;
 Writes DIR/explore.md (the tables, the three design-space targets, the thesis' four Xtensa configurations, \
 the method), DIR/explore.json (the same, machine-readable) and DIR/explore.svg (area against worst-case \
 time per intersection, the Pareto front marked). A configuration that cannot be built is a failed row \
-with its reason; the others go on. Exits 1 if a row failed or a netlist disagrees (the table is written \
-anyway).\n\n\
+with its reason; the others go on. A row whose netlist disagrees with the golden model or with its latency \
+table claims nothing: no FoM, no target met, the targets table says why (`not met: netlist disagrees`). \
+Exits 1 if a row failed or claims nothing (the table is written first).\n\n\
 Needs yosys, nextpnr-ice40 and iverilog (./test.sh installs them). One configuration with one seed takes \
 about 4 minutes on 2 cores; every preset with 3 seeds about 20.",
     after_help = "Examples:\n  raytri explore --out target/explore\n  \

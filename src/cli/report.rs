@@ -302,11 +302,7 @@ pub fn run(a: Args) -> Result<()> {
         t0.elapsed().as_secs_f64()
     );
     let _ = writeln!(md, "- Machine: {}", m.line());
-    let _ = writeln!(
-        md,
-        "- Source: commit `{}`",
-        commit.as_deref().unwrap_or("unknown (not a git checkout)")
-    );
+    let _ = writeln!(md, "- Source: {}", machine::source(commit.as_deref()));
     let _ = writeln!(md, "- Tools:");
     for (t, v) in &tools {
         let _ = writeln!(md, "  - `{t}`: {v}");

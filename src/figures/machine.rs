@@ -98,6 +98,21 @@ pub fn tool_versions() -> Vec<(String, String)> {
     out
 }
 
+/// The marker a page made from uncommitted work carries beside its source
+/// revision ([`source`]).
+pub const UNCOMMITTED: &str = "**made from uncommitted work**: the working tree had changes no commit holds, so no commit remakes these figures";
+
+/// The source revision as a page states it: `commit `REV``, and for a
+/// revision `git describe --dirty` marks `-dirty` the [`UNCOMMITTED`]
+/// warning after it.
+pub fn source(commit: Option<&str>) -> String {
+    match commit {
+        None => "unknown (not a git checkout)".into(),
+        Some(c) if c.ends_with("-dirty") => format!("commit `{c}` — {UNCOMMITTED}"),
+        Some(c) => format!("commit `{c}`"),
+    }
+}
+
 /// The commit of the source tree (`git describe --always --dirty`), if the
 /// tree is a git checkout.
 pub fn commit() -> Option<String> {

@@ -126,7 +126,9 @@ pub(super) fn not_run(title: &str, args: Vec<String>, why: &str) -> Step {
 /// through its own structs), its picture written to `out/img/explore.svg`.
 pub(super) fn explore_step(json: &Path, out: &Path) -> Result<Step> {
     use raytri::figures::explore::Table;
-    let t = Table::read(json).with_context(|| "--explore-json (make one with `raytri explore --out DIR`)")?;
+    let mut t = Table::read(json).with_context(|| "--explore-json (make one with `raytri explore --out DIR`)")?;
+    // Rows of a design other than today's claim nothing (and fail the step).
+    t.recheck().with_context(|| format!("--explore-json {}", json.display()))?;
     let img = out.join("img");
     std::fs::create_dir_all(&img).with_context(|| format!("cannot create {}", img.display()))?;
     std::fs::write(img.join("explore.svg"), t.to_svg()).with_context(|| format!("cannot write {}", img.display()))?;

@@ -22,7 +22,11 @@
 //!    1 / (area · energy · time) as a relative value.
 //!
 //! A configuration that cannot be built or measured is a failed row with
-//! its reason; the others go on. The table is written as JSON
+//! its reason; the others go on. A row whose netlist disagrees with the
+//! golden model or with its latency table, or whose Verilog is not what the
+//! generator emits today ([`Table::recheck`], run by `raytri report` on an
+//! existing table), claims nothing ([`Figures::doubt`]): no FoM, no target
+//! met, the targets table says why, and the command exits 1. The table is written as JSON
 //! ([`Table`], the one set of structs its writer and readers share), as
 //! Markdown ([`Table::to_markdown`]) and as a picture ([`picture`]), all
 //! from the same [`Table`].
@@ -58,6 +62,13 @@ pub const TOP: &str = raytri_sim::netlist::TOP;
 /// `ray_triangle_intersection`.
 pub fn emit_verilog(cfg: &Config) -> Result<String> {
     Ok(raytri_rtl::emit::accelerator_verilog_for(cfg))
+}
+
+/// FNV-1a 64 (`synth::design_hash`) of what [`emit_verilog`] gives for
+/// `cfg` today: what a row's `verilog_fnv1a64` must be for the row to be
+/// of today's design.
+pub fn verilog_hash_today(cfg: &Config) -> Result<String> {
+    Ok(synth::design_hash(&emit_verilog(cfg)?))
 }
 
 /// The cycle model of configuration `cfg` (golden/cycle.rs): latency per exit.
@@ -211,6 +222,7 @@ fn measure(
     };
     let exp = cycle::expected_responses(reqs, &lat);
     let mism = netlist::mismatches(&exp, &run.responses, reqs);
+    let (wrong_answers, wrong_latencies) = netlist::wrong_answers_and_latencies(&exp, &run.responses);
     progress.done(
         &label,
         &format!(
@@ -274,6 +286,8 @@ fn measure(
             requests: reqs.len(),
             agrees: mism.is_empty(),
             mismatch_count: mism.len(),
+            wrong_answers,
+            wrong_latencies,
             mismatches: mism.into_iter().take(10).collect(),
             nets: run.nets,
             cycles: run.cycles,
@@ -283,23 +297,53 @@ fn measure(
         },
         energy_rel: None,
         fom_rel: None,
+        stale: None,
     })
 }
 
-/// Fills in the energies and FoMs relative to the reference row (`default`).
+/// Fills in the energies and FoMs relative to the reference row (`default`),
+/// for the rows that claim something ([`Figures::doubt`] is `None`); a
+/// doubted row gets none (and a doubted reference gives no one any).
 pub fn relate(rows: &mut [Row], reference: &str) -> Option<String> {
+    for row in rows.iter_mut() {
+        if let Outcome::Measured(f) = &mut row.outcome {
+            f.energy_rel = None;
+            f.fom_rel = None;
+        }
+    }
     let r = rows.iter().find_map(|r| match &r.outcome {
-        Outcome::Measured(f) if r.config == reference && f.netlist.agrees => Some(f.as_ref().clone()),
+        Outcome::Measured(f) if r.config == reference && f.doubt().is_none() => Some(f.as_ref().clone()),
         _ => None,
     })?;
     let aet = |f: &Figures| f.nand2 * f.netlist.toggles_scene * f.scene_mean.time_us;
     for row in rows.iter_mut() {
         if let Outcome::Measured(f) = &mut row.outcome {
-            f.energy_rel = Some(f.netlist.toggles_scene / r.netlist.toggles_scene);
-            f.fom_rel = Some(aet(&r) / aet(f));
+            if f.doubt().is_none() {
+                f.energy_rel = Some(f.netlist.toggles_scene / r.netlist.toggles_scene);
+                f.fom_rel = Some(aet(&r) / aet(f));
+            }
         }
     }
     Some(reference.to_string())
+}
+
+impl Table {
+    /// Ties every measured row to today's design: a row whose
+    /// `verilog_fnv1a64` is not the hash of what the generator emits today
+    /// for its configuration ([`verilog_hash_today`]) is marked stale
+    /// (`Figures::stale`), and the FoMs are made again without it. A
+    /// configuration that no longer emits is an error.
+    pub fn recheck(&mut self) -> Result<()> {
+        for row in self.rows.iter_mut() {
+            if let Outcome::Measured(f) = &mut row.outcome {
+                let today = verilog_hash_today(&row.design)
+                    .with_context(|| format!("row `{}`: its configuration no longer emits Verilog", row.config))?;
+                f.stale = (today != f.verilog_fnv1a64).then_some(today);
+            }
+        }
+        self.reference = relate(&mut self.rows, &raytri_spec::config::DEFAULT.name);
+        Ok(())
+    }
 }
 
 /// The method paragraph.
@@ -390,7 +434,14 @@ pub fn run(opts: &Options, invocation: &str, progress: &Progress) -> Result<Tabl
                 Outcome::Failed { stage, reason }
             }
         };
-        rows.push(Row { config: cfg.name.to_string(), origin: cfg.origin.describe(), summary: cfg.summary.to_string(), parameters: parameters(cfg), outcome });
+        rows.push(Row {
+            config: cfg.name.to_string(),
+            origin: cfg.origin.describe(),
+            summary: cfg.summary.to_string(),
+            parameters: parameters(cfg),
+            design: cfg.clone(),
+            outcome,
+        });
     }
     let reference = relate(&mut rows, &raytri_spec::config::DEFAULT.name);
     let mut by_exit = BTreeMap::new();
@@ -427,7 +478,8 @@ pub fn run(opts: &Options, invocation: &str, progress: &Progress) -> Result<Tabl
     Ok(table)
 }
 
-/// Failed rows and netlist mismatches, one line each (empty: all good).
+/// Failed rows and rows that claim nothing ([`Figures::doubt`]: a netlist
+/// that disagrees, a stale Verilog), one line each (empty: all good).
 pub fn problems(t: &Table) -> Vec<String> {
     let mut v = Vec::new();
     for r in &t.rows {
@@ -435,12 +487,11 @@ pub fn problems(t: &Table) -> Vec<String> {
             Outcome::Failed { stage, reason } => {
                 v.push(format!("{}: failed ({stage}): {}", r.config, reason.lines().next().unwrap_or("")))
             }
-            Outcome::Measured(f) if !f.netlist.agrees => v.push(format!(
-                "{}: the netlist disagrees with the golden/cycle model on {} request(s)",
-                r.config,
-                f.netlist.mismatch_count
-            )),
-            _ => {}
+            Outcome::Measured(f) => {
+                if let Some(why) = f.doubt() {
+                    v.push(format!("{}: not claimed: {why}", r.config))
+                }
+            }
         }
     }
     v

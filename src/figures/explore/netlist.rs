@@ -65,3 +65,12 @@ pub fn mismatches(expected: &[Response], got: &[Response], reqs: &[Request]) -> 
     }
     out
 }
+
+/// How many answers (`collision`, `data`) differ from the expected ones,
+/// and how many latencies (a request may count in both).
+pub fn wrong_answers_and_latencies(expected: &[Response], got: &[Response]) -> (usize, usize) {
+    let answers = expected.iter().zip(got).filter(|(e, g)| (e.collision, e.data) != (g.collision, g.data)).count();
+    let latencies = expected.iter().zip(got).filter(|(e, g)| e.latency != g.latency).count();
+    let missing = expected.len().abs_diff(got.len());
+    (answers + missing, latencies)
+}

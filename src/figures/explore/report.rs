@@ -25,9 +25,15 @@ impl Table {
         })
     }
 
-    /// The picture's points: one per measured row.
+    /// The measured rows that claim something: their netlist agreed and
+    /// their Verilog is today's ([`Figures::doubt`]).
+    pub fn claimed(&self) -> impl Iterator<Item = (&Row, &Figures)> {
+        self.measured().filter(|(_, f)| f.doubt().is_none())
+    }
+
+    /// The picture's points: one per claimed row.
     pub fn points(&self) -> Vec<picture::Point> {
-        self.measured()
+        self.claimed()
             .map(|(r, f)| picture::Point { label: r.config.clone(), time_us: f.worst.time_us, area: f.nand2 })
             .collect()
     }
@@ -58,12 +64,12 @@ impl Table {
         let _ = writeln!(o, "## Design space: the generator's configurations\n");
         let _ = writeln!(
             o,
-            "Made by `{}`, started {}, {:.0} s; {}; commit `{}`.\n",
+            "Made by `{}`, started {}, {:.0} s; {}; {}.\n",
             self.invocation,
             self.started,
             self.seconds,
             self.machine,
-            self.commit.as_deref().unwrap_or("unknown")
+            crate::figures::machine::source(self.commit.as_deref())
         );
         let n = self.seeds.len();
         let _ = writeln!(
@@ -78,8 +84,9 @@ impl Table {
                     let l = f.latency;
                     let _ = writeln!(
                         o,
-                        "| **{}** | {} | {} | {} / {} | {:.2} MHz | {} → {} ({:.1} ns) | {}/{}/{}/{}/{} | {}/s | {}/s | {}/s | {} | {} |",
+                        "| **{}**{} | {} | {} | {} / {} | {:.2} MHz | {} → {} ({:.1} ns) | {}/{}/{}/{}/{} | {}/s | {}/s | {}/s | {} | {} |",
                         r.config,
+                        f.doubt().map_or(String::new(), |why| format!(" (**not claimed**: {why})")),
                         r.parameters,
                         thousands(f.nand2),
                         f.ice40_lcs,
@@ -140,10 +147,13 @@ impl Table {
                 o,
                 "| **{}** | {} | {} | {} | {} | {} | {:.3} | **{}** |",
                 r.config,
-                if nl.agrees {
-                    format!("{} of {} requests agree", nl.requests, nl.requests)
-                } else {
-                    format!("**DISAGREES** ({} of {} requests)", nl.mismatch_count, nl.requests)
+                match (nl.agrees, f.doubt()) {
+                    (true, None) => format!("{} of {} requests agree", nl.requests, nl.requests),
+                    (true, Some(why)) => format!("{} of {} requests agree; **not claimed**: {why}", nl.requests, nl.requests),
+                    (false, _) => format!(
+                        "**DISAGREES** ({} of {} requests: {} answer(s) vs golden, {} latency(ies) vs its table)",
+                        nl.mismatch_count, nl.requests, nl.wrong_answers, nl.wrong_latencies
+                    ),
                 },
                 thousands(nl.nets as f64),
                 by.join(" / "),
@@ -193,31 +203,26 @@ impl Table {
     }
 
     /// The three design-space targets (Fmax ≥ 50 MHz, ≥ 600 k intersections/s
-    /// in the worst case, ≤ 15,000 NAND2), each against the best measured row.
+    /// in the worst case, ≤ 15,000 NAND2), each against the best row that
+    /// claims something ([`Table::claimed`]). When the best measured row is
+    /// one that claims nothing (its netlist disagrees, its Verilog is not
+    /// today's) and no claimed row meets the target, the result is `not met:`
+    /// and why.
     pub fn targets(&self) -> String {
         let mut o = String::from("### Targets\n\n| target | best configuration | value | result |\n|---|---|---:|---|\n");
-        let best = |key: &dyn Fn(&Figures) -> f64, max: bool| {
-            self.measured().max_by(|a, b| {
-                let (x, y) = (key(a.1), key(b.1));
-                if max {
-                    x.total_cmp(&y)
-                } else {
-                    y.total_cmp(&x)
-                }
-            })
-        };
         let n = self.seeds.len();
-        if let Some((r, f)) = best(&|f| f.fmax_mhz, true) {
-            let ok = f.fmax_mhz >= 50.0;
-            let _ = writeln!(
-                o,
-                "| post-route Fmax ≥ 50 MHz, HX8K ct256, median of {n} seed(s){} | `{}` | {:.2} MHz | {} |",
-                if n == 3 { "" } else { " (the target asks for 3)" },
-                r.config,
-                f.fmax_mhz,
-                if ok {
-                    "met".to_string()
-                } else {
+        let dff = synth::liberty_areas(synth::CELLS_LIB).get("DFF").copied().unwrap_or(f64::NAN);
+        let targets: [Target; 3] = [
+            Target {
+                what: format!(
+                    "post-route Fmax ≥ 50 MHz, HX8K ct256, median of {n} seed(s){}",
+                    if n == 3 { "" } else { " (the target asks for 3)" }
+                ),
+                key: |f| f.fmax_mhz,
+                more_is_better: true,
+                bound: 50.0,
+                value: |f| format!("{:.2} MHz", f.fmax_mhz),
+                missed: Box::new(|f| {
                     format!(
                         "**missed** by {:.2} MHz ({:.0} %); limited by the critical path {} → {} ({:.1} ns)",
                         50.0 - f.fmax_mhz,
@@ -226,57 +231,96 @@ impl Table {
                         f.critical_path.to,
                         f.critical_path.ns
                     )
-                }
-            );
-        }
-        if let Some((r, f)) = best(&|f| f.worst.per_s, true) {
-            let ok = f.worst.per_s >= 600e3;
-            let _ = writeln!(
-                o,
-                "| ≥ 600 k intersections/s in the worst case, own Fmax, load counted | `{}` | {}/s | {} |",
-                r.config,
-                si(f.worst.per_s),
-                if ok {
-                    "met".to_string()
-                } else {
+                }),
+            },
+            Target {
+                what: "≥ 600 k intersections/s in the worst case, own Fmax, load counted".into(),
+                key: |f| f.worst.per_s,
+                more_is_better: true,
+                bound: 600e3,
+                value: |f| format!("{}/s", si(f.worst.per_s)),
+                missed: Box::new(|f| {
                     format!(
-                        "**missed** by {}/s ({:.0} %): {:.0} cycles per worst-case intersection ({} load + {:.0} latency, or latency + 1 overlapped) at {:.2} MHz; \
+                        "**missed** by {}/s ({:.0} %): {:.0} cycles per worst-case intersection ({:.0} load + {:.0} latency) at {:.2} MHz; \
                          600 k/s needs Fmax ≥ {:.1} MHz at these cycles, or ≤ {:.0} cycles at this Fmax",
                         si(600e3 - f.worst.per_s),
                         (600e3 - f.worst.per_s) / 600e3 * 100.0,
                         f.worst.cycles,
-                        self.load_cycles,
+                        f.worst.cycles - f.worst.latency,
                         f.worst.latency,
                         f.fmax_mhz,
                         600e3 * f.worst.cycles / 1e6,
                         f.fmax_mhz * 1e6 / 600e3
                     )
-                }
-            );
-        }
-        if let Some((r, f)) = best(&|f| f.nand2, false) {
-            let ok = f.nand2 <= 15_000.0;
-            let _ = writeln!(
-                o,
-                "| ≤ 15,000 NAND2 equivalents | `{}` | {} | {} |",
-                r.config,
-                thousands(f.nand2),
-                if ok {
-                    "met".to_string()
-                } else {
+                }),
+            },
+            Target {
+                what: "≤ 15,000 NAND2 equivalents".into(),
+                key: |f| f.nand2,
+                more_is_better: false,
+                bound: 15_000.0,
+                value: |f| thousands(f.nand2),
+                missed: Box::new(move |f| {
                     format!(
                         "**missed** by {} ({:.0} %); {} flip-flops = {} NAND2 eq. of it",
                         thousands(f.nand2 - 15_000.0),
                         (f.nand2 - 15_000.0) / 15_000.0 * 100.0,
                         f.flops,
-                        thousands(f.flops as f64 * synth::liberty_areas(synth::CELLS_LIB).get("DFF").copied().unwrap_or(f64::NAN))
+                        thousands(f.flops as f64 * dff)
                     )
+                }),
+            },
+        ];
+        for t in &targets {
+            let best = |rows: &mut dyn Iterator<Item = (&Row, &Figures)>| -> Option<(String, Figures)> {
+                rows.max_by(|a, b| {
+                    let (x, y) = ((t.key)(a.1), (t.key)(b.1));
+                    if t.more_is_better {
+                        x.total_cmp(&y)
+                    } else {
+                        y.total_cmp(&x)
+                    }
+                })
+                .map(|(r, f)| (r.config.clone(), f.clone()))
+            };
+            let meets = |f: &Figures| if t.more_is_better { (t.key)(f) >= t.bound } else { (t.key)(f) <= t.bound };
+            let claimed = best(&mut self.claimed());
+            let measured = best(&mut self.measured());
+            let (name, f, result) = match (claimed, measured) {
+                (Some((c, f)), _) if meets(&f) => (c, f, "met".to_string()),
+                (claimed, Some((m, g))) if g.doubt().is_some() => {
+                    let why = g.doubt().unwrap_or_default();
+                    let next = claimed.map_or(String::new(), |(c, f)| {
+                        format!("; the best row claimed, `{c}` ({}): {}", (t.value)(&f), (t.missed)(&f))
+                    });
+                    (m, g, format!("**not met: {why}**{next}"))
                 }
-            );
+                (Some((c, f)), _) => {
+                    let why = (t.missed)(&f);
+                    (c, f, why)
+                }
+                (None, _) => continue,
+            };
+            let _ = writeln!(o, "| {} | `{name}` | {} | {result} |", t.what, (t.value)(&f));
         }
-        o.push_str("\nOnly the configurations measured in this run count; a failed row is not a measurement.\n\n");
+        o.push_str(
+            "\nOnly the configurations measured in this run count; a failed row is not a measurement, and a row whose \
+             netlist disagrees with the golden model or with its latency table, or whose Verilog is not what the \
+             generator emits today, claims nothing (no FoM, no target met).\n\n",
+        );
         o
     }
+}
+
+/// One design-space target: the figure it is about, its bound, how it is
+/// printed and what a miss says.
+struct Target {
+    what: String,
+    key: fn(&Figures) -> f64,
+    more_is_better: bool,
+    bound: f64,
+    value: fn(&Figures) -> String,
+    missed: Box<dyn Fn(&Figures) -> String>,
 }
 
 /// The thesis' Tables 3 and 10 (its four Xtensa configurations), cited.

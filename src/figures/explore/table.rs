@@ -1,6 +1,7 @@
 //! The explore table as data: the structs `DIR/explore.json` holds, shared
 //! by its writer (`raytri explore`) and every reader (`raytri report`).
 use raytri_golden::cycle::LatencyTable;
+use raytri_spec::config::Config;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 // ---------------------------------------------------------------------------
@@ -68,6 +69,10 @@ pub struct Row {
     pub summary: String,
     /// The parameters, e.g. `FPU depth 3, divider 2 bit(s)/cycle, forwarding on, list schedule`.
     pub parameters: String,
+    /// The configuration itself, as data: a reader re-emits its Verilog
+    /// from it to tell whether the row is of today's design
+    /// ([`Table::recheck`], `testbench/docs.rs`).
+    pub design: Config,
     pub outcome: Outcome,
 }
 
@@ -113,8 +118,31 @@ pub struct Figures {
     /// without a reference.
     pub energy_rel: Option<f64>,
     /// (area · energy · time)_reference / (area · energy · time), time =
-    /// the scene mean time per intersection; `None` without a reference.
+    /// the scene mean time per intersection; `None` without a reference,
+    /// and for a row that is not claimed ([`Figures::doubt`]).
     pub fom_rel: Option<f64>,
+    /// Set by [`Table::recheck`] when the Verilog this row synthesized
+    /// (`verilog_fnv1a64`) is not what the generator emits today for its
+    /// configuration: what today's hash is.
+    pub stale: Option<String>,
+}
+
+impl Figures {
+    /// Why this row's figures claim nothing (no FoM, no target met), or
+    /// `None` when its netlist agreed with the golden model and with its
+    /// latency table and its Verilog is today's.
+    pub fn doubt(&self) -> Option<String> {
+        let nl = &self.netlist;
+        if !nl.agrees {
+            return Some(format!(
+                "netlist disagrees ({} of {} requests: {} answer(s) differ from the golden model, {} latency(ies) from its latency table)",
+                nl.mismatch_count, nl.requests, nl.wrong_answers, nl.wrong_latencies
+            ));
+        }
+        self.stale.as_ref().map(|today| {
+            format!("Verilog is not today's (synthesized {}, the generator emits {today})", self.verilog_fnv1a64)
+        })
+    }
 }
 
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
@@ -158,6 +186,10 @@ pub struct NetlistCheck {
     pub agrees: bool,
     /// How many answers disagree, and the first (at most 10) of them.
     pub mismatch_count: usize,
+    /// Of those: answers (`collision_o`, `data_o`) not the golden model's,
+    /// and latencies not the latency table's (one request may count in both).
+    pub wrong_answers: usize,
+    pub wrong_latencies: usize,
     pub mismatches: Vec<String>,
     /// Nets counted, cycles simulated, wall-clock seconds.
     pub nets: usize,
