@@ -216,6 +216,63 @@ fn synth_report_is_read_and_bad_ones_are_named() {
     assert!(Clock::given(0.0).is_err() && Clock::given(f64::NAN).is_err());
 }
 
+/// `raytri report` on a malformed or incomplete synthesis report stops with
+/// an error naming the file and the field, before running anything: it
+/// neither drops the rows it cannot read nor calls the synthesis failed.
+#[test]
+fn report_refuses_a_bad_synth_report_naming_file_and_field() {
+    let d = out_dir("report-bad-synth");
+    let p = d.join("report.json");
+    std::fs::write(d.join("report.md"), "## Summary\n").unwrap();
+    let run = || {
+        let o = raytri(&["report", "--out", d.join("out").to_str().unwrap(), "--synth-report", p.to_str().unwrap(), "--no-pictures"]);
+        assert!(!o.status.success(), "a bad synth report was accepted");
+        String::from_utf8_lossy(&o.stderr).into_owned()
+    };
+    std::fs::write(&p, "{\"designs\": [").unwrap();
+    let err = run();
+    assert!(err.contains(p.to_str().unwrap()) && err.contains("not JSON"), "{err}");
+    std::fs::write(&p, "{\"designs\": []}").unwrap();
+    let err = run();
+    assert!(err.contains(p.to_str().unwrap()) && err.contains("field `invocation`"), "{err}");
+    // A report of this version, whose accelerator has no Fmax: an error, not "the synthesis failed".
+    let report = synth_json::Report {
+        invocation: "raytri synth --out x --seeds 0".into(),
+        configuration: "default".into(),
+        tools: vec![],
+        cell_areas_nand2: Default::default(),
+        bars: vec![],
+        passed: true,
+        designs: vec![design("ray_triangle_intersection", 1.0, 1.0, None, &[])],
+        commands: vec![],
+    };
+    std::fs::write(&p, serde_json::to_string(&report).unwrap()).unwrap();
+    let err = run();
+    assert!(err.contains(p.to_str().unwrap()) && err.contains("no Fmax"), "{err}");
+    assert!(!d.join("out").join("results.md").exists(), "a page was written from a bad report");
+}
+
+/// The load cycles per intersection are each configuration's own, from its
+/// cycle model: SPEC §3's 15 words and strobe, or with the overlapped load
+/// (`fast`) the cycle after `done_o`.
+#[test]
+fn load_cycles_are_each_configurations_own() {
+    use raytri_spec::config::{DEFAULT, FAST};
+    for cfg in [DEFAULT, FAST] {
+        let j = Throughput::of(&cfg, Clock::given(30.0).unwrap(), vec![]).to_json();
+        for e in Exit::ALL {
+            let load = j.load_cycles_by_exit[e.name()];
+            assert_eq!(load, (cycle::transaction_cycles(&cfg, e) - cycle::latency(&cfg, e)) as u64);
+            if cfg.overlap_load {
+                assert!(cycle::latency(&cfg, e) >= cycle::LOAD_CYCLES, "{e}: shorter than the load");
+                assert_eq!(load, 1, "{}: {e}", cfg.name);
+            } else {
+                assert_eq!(load, cycle::LOAD_CYCLES as u64, "{}: {e}", cfg.name);
+            }
+        }
+    }
+}
+
 #[test]
 fn throughput_command_needs_a_clock_and_writes_json() {
     let o = raytri(&["throughput"]);
@@ -459,6 +516,7 @@ fn report_on_a_tiny_config_writes_its_pages_and_each_command_remakes_its_table()
         "{md}"
     );
     assert!(md.contains("Clock given by hand (--fmax-mhz 30)"));
+    assert!(md.contains("Latency per exit, cycles (+ 16 load cycle(s) per intersection, default)"), "{md}");
     // The source revision, marked when the tree had uncommitted changes.
     use raytri::figures::machine::{self, UNCOMMITTED};
     let src = md.lines().find(|l| l.starts_with("- Source: ")).expect("the page names its source");

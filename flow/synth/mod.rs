@@ -251,6 +251,43 @@ mod tests {
     use super::*;
     use std::collections::BTreeMap;
 
+    /// A stat or nextpnr JSON with a field missing or malformed is an error
+    /// naming the file and the field, never a count of 0.
+    #[test]
+    fn a_missing_or_malformed_field_is_named() {
+        let f = std::path::Path::new("x/asic_stat.json");
+        let ok = serde_json::json!({"modules": {"\\top": {"num_cells_by_type": {"DFF": 3}}}});
+        assert_eq!(parse::stat_cells(f, &ok).unwrap()["top"]["DFF"], 3);
+        for (bad, field) in [
+            (serde_json::json!({"modules": {"\\top": {"num_cells_by_type": {"DFF": "3"}}}}), "modules.\\top.num_cells_by_type.DFF"),
+            (serde_json::json!({"modules": {"\\top": {}}}), "modules.\\top.num_cells_by_type"),
+            (serde_json::json!({}), "modules"),
+        ] {
+            let e = format!("{:#}", parse::stat_cells(f, &bad).unwrap_err());
+            assert!(e.contains("x/asic_stat.json") && e.contains(&format!("field `{field}`")), "{e}");
+        }
+        let dir = std::env::temp_dir().join(format!("raytri-parse-test-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let p = dir.join("pnr.json");
+        let path = serde_json::json!([{"type": "routing", "net": "a", "delay": 1.0}]);
+        for (util, field) in [
+            (serde_json::json!({"ICESTORM_LC": {"available": 7680}}), "utilization.ICESTORM_LC.used"),
+            (serde_json::Value::Null, "utilization"),
+        ] {
+            let mut j = serde_json::json!({
+                "fmax": {"clk": {"achieved": 30.0}},
+                "critical_paths": [{"from": "posedge clk", "to": "posedge clk", "path": path}],
+            });
+            if !util.is_null() {
+                j["utilization"] = util;
+            }
+            std::fs::write(&p, j.to_string()).unwrap();
+            let e = format!("{:#}", parse::parse_pnr(&p, 1, "").unwrap_err());
+            assert!(e.contains(&p.display().to_string()) && e.contains(&format!("field `{field}`")), "{e}");
+        }
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
     #[test]
     fn liberty_areas_reads_every_cell() {
         let a = liberty_areas(CELLS_LIB);

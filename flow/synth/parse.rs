@@ -35,18 +35,25 @@ pub(crate) fn unescape(name: &str) -> String {
     name.trim_start_matches('\\').to_string()
 }
 
-/// Module → cell type → count, from `stat -json`.
-pub(crate) fn stat_cells(stat: &Value) -> Result<BTreeMap<String, BTreeMap<String, u64>>> {
+/// Module → cell type → count, from `stat -json` (read from `file`, named
+/// with the field in every error: a missing or malformed field is an error,
+/// never a 0).
+pub(crate) fn stat_cells(file: &Path, stat: &Value) -> Result<BTreeMap<String, BTreeMap<String, u64>>> {
+    let f = file.display();
     let mods = stat["modules"]
         .as_object()
-        .ok_or_else(|| anyhow!("stat JSON has no modules"))?;
+        .ok_or_else(|| anyhow!("{f}: field `modules` missing or not an object"))?;
     let mut out = BTreeMap::new();
     for (m, v) in mods {
         let mut cells = BTreeMap::new();
-        if let Some(by) = v["num_cells_by_type"].as_object() {
-            for (t, n) in by {
-                cells.insert(unescape(t), n.as_u64().unwrap_or(0));
-            }
+        let by = v["num_cells_by_type"]
+            .as_object()
+            .ok_or_else(|| anyhow!("{f}: field `modules.{m}.num_cells_by_type` missing or not an object"))?;
+        for (t, n) in by {
+            let n = n
+                .as_u64()
+                .ok_or_else(|| anyhow!("{f}: field `modules.{m}.num_cells_by_type.{t}` is not a count: {n}"))?;
+            cells.insert(unescape(t), n);
         }
         out.insert(unescape(m), cells);
     }
@@ -95,14 +102,16 @@ pub(crate) fn parse_pnr(path: &Path, seed: u64, log: &str) -> Result<PnrRun> {
     let fmax_mhz = f["achieved"]
         .as_f64()
         .ok_or_else(|| anyhow!("{}: no achieved fmax", path.display()))?;
+    let f = path.display();
     let mut utilization = BTreeMap::new();
-    if let Some(u) = v["utilization"].as_object() {
-        for (k, x) in u {
-            utilization.insert(
-                k.clone(),
-                (x["used"].as_u64().unwrap_or(0), x["available"].as_u64().unwrap_or(0)),
-            );
-        }
+    let u = v["utilization"]
+        .as_object()
+        .ok_or_else(|| anyhow!("{f}: field `utilization` missing or not an object"))?;
+    for (k, x) in u {
+        let count = |field: &str| {
+            x[field].as_u64().ok_or_else(|| anyhow!("{f}: field `utilization.{k}.{field}` missing or not a count"))
+        };
+        utilization.insert(k.clone(), (count("used")?, count("available")?));
     }
     let clk_edge = format!("posedge {clock}");
     let cp = v["critical_paths"]
@@ -112,17 +121,24 @@ pub(crate) fn parse_pnr(path: &Path, seed: u64, log: &str) -> Result<PnrRun> {
                 .find(|p| p["from"] == clk_edge.as_str() && p["to"] == clk_edge.as_str())
         })
         .ok_or_else(|| anyhow!("{}: no register-to-register critical path", path.display()))?;
-    let steps = cp["path"].as_array().cloned().unwrap_or_default();
+    let steps = cp["path"]
+        .as_array()
+        .cloned()
+        .ok_or_else(|| anyhow!("{f}: field `critical_paths[{clk_edge} → {clk_edge}].path` missing or not a list"))?;
     let mut t = 0.0;
     let mut groups: Vec<(f64, String, usize, String)> = Vec::new();
     let mut path_from = String::new();
     let mut path_to = String::new();
-    for st in &steps {
-        t += st["delay"].as_f64().unwrap_or(0.0);
+    for (k, st) in steps.iter().enumerate() {
+        t += st["delay"]
+            .as_f64()
+            .ok_or_else(|| anyhow!("{f}: field `delay` of step {k} of the critical path missing or not a number"))?;
         if st["type"] != "routing" {
             continue;
         }
-        let net = st["net"].as_str().unwrap_or("");
+        let net = st["net"]
+            .as_str()
+            .ok_or_else(|| anyhow!("{f}: field `net` of routing step {k} of the critical path missing or not a string"))?;
         if path_from.is_empty() {
             path_from = net.to_string();
         }
@@ -179,7 +195,11 @@ pub(crate) fn collect(out: &Path, name: &str, areas: &BTreeMap<String, f64>) -> 
     let v = dir.join(format!("{name}.v"));
     d.verilog_hash = design_hash(&std::fs::read_to_string(&v).with_context(|| format!("cannot read {}", v.display()))?);
     // generic
-    let g = stat_cells(&read_json(&dir.join("generic_stat.json"))?)?;
+    let stat = |file: &str| -> Result<BTreeMap<String, BTreeMap<String, u64>>> {
+        let p = dir.join(file);
+        stat_cells(&p, &read_json(&p)?)
+    };
+    let g = stat("generic_stat.json")?;
     d.generic_cells = g
         .get(name)
         .cloned()
@@ -197,7 +217,7 @@ pub(crate) fn collect(out: &Path, name: &str, areas: &BTreeMap<String, f64>) -> 
     // The last CHECK pass of the log is the script's `check -assert`.
     d.check_assert = last_check_clean(&read_text(&dir.join("generic.log"))?);
     // asic
-    let a = stat_cells(&read_json(&dir.join("asic_stat.json"))?)?;
+    let a = stat("asic_stat.json")?;
     d.asic_cells = a
         .get(name)
         .cloned()
@@ -219,20 +239,26 @@ pub(crate) fn collect(out: &Path, name: &str, areas: &BTreeMap<String, f64>) -> 
         .parse()
         .context("cmos_stat.txt: bad transistor count")?;
     // hier
-    let h = stat_cells(&read_json(&dir.join("hier_stat.json"))?)?;
+    let h = stat("hier_stat.json")?;
     let harea = stat_areas(&read_text(&dir.join("hier_stat.txt"))?);
     d.blocks = breakdown(name, &h, &harea, areas)?;
     d.hier_total = d.blocks.first().map(|b| b.total).unwrap_or(0.0);
     // ice40
-    let i = stat_cells(&read_json(&dir.join("ice40_stat.json"))?)?;
-    d.ice40_cells = i.get(name).cloned().unwrap_or_default();
-    let net = read_json(&dir.join(format!("{name}_ice40.json")))?;
-    if let Some(ports) = net["modules"][name]["ports"].as_object() {
-        d.port_bits = ports
-            .values()
-            .map(|p| p["bits"].as_array().map_or(0, |b| b.len() as u64))
-            .sum();
+    let i = stat("ice40_stat.json")?;
+    d.ice40_cells = i.get(name).cloned().ok_or_else(|| anyhow!("ice40_stat.json: no module {name}"))?;
+    let np = dir.join(format!("{name}_ice40.json"));
+    let net = read_json(&np)?;
+    let ports = net["modules"][name]["ports"]
+        .as_object()
+        .ok_or_else(|| anyhow!("{}: field `modules.{name}.ports` missing or not an object", np.display()))?;
+    let mut bits = 0;
+    for (port, p) in ports {
+        bits += p["bits"]
+            .as_array()
+            .ok_or_else(|| anyhow!("{}: field `modules.{name}.ports.{port}.bits` missing or not a list", np.display()))?
+            .len() as u64;
     }
+    d.port_bits = bits;
     Ok(d)
 }
 

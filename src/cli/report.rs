@@ -128,7 +128,14 @@ pub fn run(a: Args) -> Result<()> {
                 ],
                 Some(&dir.join("report.json")),
             )?;
-            let md = std::fs::read_to_string(dir.join("report.md")).unwrap_or_default();
+            let md_path = dir.join("report.md");
+            // A failed synthesis says so below; a finished one must have its report.
+            let md = if st.ok {
+                std::fs::read_to_string(&md_path)
+                    .with_context(|| format!("the synthesis finished but {} cannot be read", md_path.display()))?
+            } else {
+                String::new()
+            };
             st.markdown = format!(
                 "{}\nThe full report, with the per-block breakdown, the critical paths and every tool command: `{}`.\n",
                 synth_sections(&md),
@@ -146,40 +153,40 @@ pub fn run(a: Args) -> Result<()> {
     if let (Some(p), true) = (&a.synth_report, steps.is_empty()) {
         // An existing report: its summary, with the command that made it.
         let md_path = p.with_file_name("report.md");
-        let md = std::fs::read_to_string(&md_path).unwrap_or_default();
-        let json: Option<Value> = std::fs::read_to_string(p)
-            .ok()
-            .and_then(|t| serde_json::from_str(&t).ok());
-        let inv = json
-            .as_ref()
-            .and_then(|j| j["invocation"].as_str())
-            .unwrap_or("raytri synth")
+        let md = std::fs::read_to_string(&md_path)
+            .with_context(|| format!("--synth-report {}: cannot read its report.md ({})", p.display(), md_path.display()))?;
+        let text = std::fs::read_to_string(p).with_context(|| format!("--synth-report {}: cannot read it", p.display()))?;
+        let json: Value = serde_json::from_str(&text).with_context(|| format!("--synth-report {}: not JSON", p.display()))?;
+        let inv = json["invocation"]
+            .as_str()
+            .with_context(|| format!("--synth-report {}: field `invocation` missing or not a string", p.display()))?
             .to_string();
         let modified = std::fs::metadata(p)
             .and_then(|m| m.modified())
-            .ok()
-            .and_then(|t| t.duration_since(std::time::UNIX_EPOCH).ok())
-            .map_or("unknown".into(), |d| machine::utc(d.as_secs()));
+            .map_err(anyhow::Error::from)
+            .and_then(|t| Ok(t.duration_since(std::time::UNIX_EPOCH)?))
+            .map(|d| machine::utc(d.as_secs()))
+            .with_context(|| format!("--synth-report {}: no modification time", p.display()))?;
         steps.push(Step {
             title: "Synthesis (existing report)".into(),
             args: inv.split_whitespace().skip(1).map(String::from).collect(),
             started: format!("earlier (report written {modified})"),
             seconds: 0.0,
-            ok: json.is_some(),
+            ok: true,
             markdown: format!(
                 "Taken from `{}` (given with --synth-report; not rerun by this report).\n\n{}\nFull report: `{}`.\n",
                 s(p),
                 synth_sections(&md),
                 s(&md_path)
             ),
-            json,
+            json: Some(json),
         });
     }
 
     // The clock for the scenes.
     let clock = match (&synth_report, a.fmax_mhz) {
-        (Some(p), _) => Clock::from_synth_report(p).ok(),
-        (None, Some(f)) => Clock::given(f).ok(),
+        (Some(p), _) => Some(Clock::from_synth_report(p)?),
+        (None, Some(f)) => Some(Clock::given(f)?),
         (None, None) => None,
     };
 

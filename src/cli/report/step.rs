@@ -76,10 +76,13 @@ pub(super) fn run_child(title: &str, args: Vec<String>, json_file: Option<&Path>
             out.status
         );
     }
-    if let Some(p) = json_file {
-        step.json = std::fs::read_to_string(p)
-            .ok()
-            .and_then(|t| serde_json::from_str(&t).ok());
+    // A step that succeeded must have written its JSON; a failed one may not have.
+    if let (Some(p), true) = (json_file, step.ok) {
+        let t = std::fs::read_to_string(p)
+            .with_context(|| format!("`{}` succeeded but wrote no {}", step.command(), p.display()))?;
+        step.json = Some(
+            serde_json::from_str(&t).with_context(|| format!("`{}` wrote {}: not JSON", step.command(), p.display()))?,
+        );
     }
     eprintln!(
         "raytri report: {title}: {} in {:.1} s",
@@ -145,6 +148,6 @@ pub(super) fn explore_step(json: &Path, out: &Path) -> Result<Step> {
             s(json),
             t.to_markdown().replacen("## Design space: the generator's configurations\n\n", "", 1)
         ),
-        json: serde_json::to_value(&t).ok(),
+        json: Some(serde_json::to_value(&t).context("the explore table as JSON")?),
     })
 }

@@ -18,7 +18,9 @@ pub(super) fn summary(steps: &[Step], synth_report: Option<&Path>) -> Result<Str
             .map(|i| (i + 1, &steps[i]))
     };
     if let (Some(p), Some((i, st))) = (synth_report, sec("Synthesis")) {
-        if let Ok(s) = SynthSummary::read(p, ACCELERATOR) {
+        {
+            // A report that does not read is an error naming it, not a row left out.
+            let s = SynthSummary::read(p, ACCELERATOR)?;
             let src = format!("§{i} `{}`", st.command());
             if let Some(f) = s.fmax_mhz {
                 rows.push([
@@ -48,12 +50,29 @@ pub(super) fn summary(steps: &[Step], synth_report: Option<&Path>) -> Result<Str
             let src = format!("§{i} `{}`", st.command());
             let j: raytri::figures::throughput::json::Throughput = serde_json::from_value(j.clone())
                 .with_context(|| format!("{}: not the throughput.json of this version", st.command()))?;
-            let lat = &j.latency_by_exit;
-            rows.push([
-                "Latency per exit, cycles (+ 16 load cycles per intersection)".into(),
-                ["parallel", "u", "v", "t", "hit"]
+            let by_exit = |field: &str, m: &std::collections::BTreeMap<String, u64>| -> Result<Vec<u64>> {
+                raytri_golden::model::Exit::ALL
                     .iter()
-                    .map(|e| format!("{e} {}", lat.get(*e).map_or("?".to_string(), |l| l.to_string())))
+                    .map(|e| {
+                        m.get(e.name()).copied().with_context(|| {
+                            format!("{}: throughput.json has no field `{field}.{}`", st.command(), e.name())
+                        })
+                    })
+                    .collect()
+            };
+            let lat = by_exit("latency_by_exit", &j.latency_by_exit)?;
+            let load = by_exit("load_cycles_by_exit", &j.load_cycles_by_exit)?;
+            let load = if load.iter().all(|&l| l == load[0]) {
+                format!("{} load cycle(s)", load[0])
+            } else {
+                format!("load cycles {}", load.iter().map(u64::to_string).collect::<Vec<_>>().join("/"))
+            };
+            rows.push([
+                format!("Latency per exit, cycles (+ {load} per intersection, {})", j.configuration),
+                raytri_golden::model::Exit::ALL
+                    .iter()
+                    .zip(&lat)
+                    .map(|(e, l)| format!("{} {l}", e.name()))
                     .collect::<Vec<_>>()
                     .join(", "),
                 format!(

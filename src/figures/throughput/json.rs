@@ -11,7 +11,12 @@ pub struct Throughput {
     pub configuration: String,
     pub clock_mhz: f64,
     pub clock_source: String,
-    pub load_cycles: u32,
+    /// Cycles a back-to-back stream spends per intersection beyond the
+    /// latency, by exit, from the configuration's cycle model
+    /// (`cycle::transaction_cycles` − latency): the load of SPEC §3 (15
+    /// words and the start strobe), or with the overlapped load the cycle
+    /// after `done_o` (the rest of the load, if the latency is shorter).
+    pub load_cycles_by_exit: BTreeMap<String, u64>,
     pub latency_by_exit: BTreeMap<String, u64>,
     pub synth: Option<Synth>,
     pub scenes: Vec<Scene>,

@@ -226,7 +226,9 @@ impl Throughput {
             configuration: self.config.label(),
             clock_mhz: f,
             clock_source: self.clock.source.clone(),
-            load_cycles: cycle::LOAD_CYCLES,
+            load_cycles_by_exit: by_exit(&|e| {
+                (cycle::transaction_cycles(&self.config, e) - cycle::latency(&self.config, e)) as u64
+            }),
             latency_by_exit: by_exit(&|e| cycle::latency(&self.config, e) as u64),
             synth: self.clock.synth.as_ref().map(|s| json::Synth {
                 design: s.design.clone(),
