@@ -5,5 +5,6 @@
 //! `raytri_golden` (the reference), `raytri_rtl` (the hardware),
 //! `raytri_sim` (the harness), `raytri_flow` (synthesis, proofs, bitstream)
 //! and `raytri_tools` (the external tools).
+pub mod campaign;
 pub mod figures;
 pub mod render;

@@ -39,6 +39,7 @@ enum Command {
     Bench(cli::bench::Args),
     Report(cli::report::Args),
     Formal(cli::formal::Args),
+    Merge(cli::merge::Args),
 }
 
 fn main() {
@@ -68,6 +69,7 @@ fn main() {
         Command::Bench(a) => cli::bench::run(a),
         Command::Report(a) => cli::report::run(a),
         Command::Formal(a) => cli::formal::run(a),
+        Command::Merge(a) => cli::merge::run(a),
     };
     if let Err(e) = result {
         eprintln!("raytri: error: {e:#}");

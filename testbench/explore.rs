@@ -176,6 +176,7 @@ fn small_table() -> Table {
         machine: "m".into(),
         tools: vec![],
         commit: None,
+        shard: raytri::campaign::Shard::WHOLE,
         seeds: vec![1],
         freq_mhz: 25.0,
         load_cycles: 16,
@@ -326,6 +327,36 @@ fn table_json_markdown_and_picture_agree() {
     }
     // A failed row is a problem the command reports.
     assert_eq!(explore::problems(&t).len(), 1);
+}
+
+/// `raytri explore --shard I/N` explores the configurations I, I+N, … of
+/// the list; `explore::merge` of the shards' tables is the whole table
+/// (FoMs made again relative to `default`), apart from the times; a missing
+/// or doubled shard is refused.
+#[test]
+fn explore_shards_merge_into_the_whole_table() {
+    use raytri::campaign::Shard;
+    let whole = small_table();
+    let n = 2u64;
+    let mut shards = Vec::new();
+    for i in (0..n).rev() {
+        let mut t = whole.clone();
+        t.shard = Shard { index: i, count: n };
+        let keep = t.shard.chunks(whole.rows.len() as u64);
+        t.rows = whole.rows.iter().enumerate().filter(|(k, _)| keep.contains(&(*k as u64))).map(|(_, r)| r.clone()).collect();
+        t.reference = explore::relate(&mut t.rows, "default");
+        t.seconds = 1.0 + i as f64;
+        t.started = format!("shard {i}");
+        shards.push((format!("shard{i}.json"), t));
+    }
+    // The shard without `default` has no FoMs of its own; the merge gives them back.
+    assert!(shards.iter().any(|(_, t)| t.reference.is_none()));
+    let merged = explore::merge(&shards, "raytri merge shard1.json shard0.json --json m.json").unwrap();
+    assert_eq!(merged.timeless(), whole.timeless(), "merge(shards) is not the whole table");
+    assert_eq!(merged.seconds, 3.0);
+    assert!(format!("{:#}", explore::merge(&shards[..1], "x").unwrap_err()).contains("missing"));
+    let twice = vec![shards[0].clone(), shards[0].clone()];
+    assert!(format!("{:#}", explore::merge(&twice, "x").unwrap_err()).contains("given twice"));
 }
 
 #[test]

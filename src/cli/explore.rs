@@ -1,6 +1,6 @@
 //! `raytri explore --out DIR` — the design-space table of the generator's
 //! configurations: synthesis, throughput, netlist simulation, FoM.
-use anyhow::{bail, Result};
+use anyhow::{bail, Context, Result};
 use raytri::figures::explore::{self, Outcome};
 use raytri::figures::{si, thousands};
 use raytri_flow::synth;
@@ -53,6 +53,9 @@ pub struct Args {
     /// Keep each netlist run's VCD of every net (DIR/<config>/netlist/nets.vcd, tens of MB a configuration)
     #[arg(long)]
     pub keep_vcd: bool,
+    /// --shard I/N: only the configurations I, I+N, … of the list; --json FILE: the table (explore.json) there too
+    #[command(flatten)]
+    pub campaign: super::CampaignArg,
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -76,6 +79,7 @@ pub fn run(a: Args) -> Result<()> {
         height: a.scene.height,
         meshes: a.scene.meshes.clone(),
         keep_vcd: a.keep_vcd,
+        shard: a.campaign.shard(),
     };
     let invocation = std::iter::once("raytri".to_string())
         .chain(std::env::args().skip(1))
@@ -85,6 +89,9 @@ pub fn run(a: Args) -> Result<()> {
     let t = explore::run(&opts, &invocation, &progress);
     progress.finish();
     let t = t?;
+    if let Some(p) = &a.campaign.json {
+        std::fs::copy(a.out.join("explore.json"), p).with_context(|| format!("cannot write {}", p.display()))?;
+    }
     for r in &t.rows {
         match &r.outcome {
             Outcome::Measured(f) => println!(

@@ -36,7 +36,10 @@ pub enum OpArg {
 near-boundary generators of sim/fpu_cases.rs) through the emitted fpu.v on a simulator (Verilator \
 by default, the fastest), results and flags compared bit for bit with Berkeley SoftFloat (and results \
 with the CPU), with a progress bar. Prints the mismatches (or 0) and the throughput, writes a VCD of \
-the first failure, and exits 1 on any failure."
+the first failure, and exits 1 on any failure. Chunk k's cases come from a generator seeded by (--seed, k): \
+--shard I/N runs only the chunks I, I+N, … (on another machine, say), --json FILE writes the report, and \
+`raytri merge` sums the shards' reports into the whole run's (README.md: a 10⁹-case campaign with GNU \
+parallel or a Slurm array job)."
 )]
 pub struct Args {
     /// Random cases per operation
@@ -60,6 +63,8 @@ pub struct Args {
     /// No progress bar (for logs)
     #[arg(long)]
     pub quiet: bool,
+    #[command(flatten)]
+    pub campaign: super::CampaignArg,
 }
 
 /// Runs the soak, or explains how to build a binary that can.
@@ -84,6 +89,7 @@ mod soak {
     use super::*;
     use anyhow::{bail, Result};
     use indicatif::{ProgressBar, ProgressStyle};
+    use raytri::campaign;
     use raytri_golden::fpu_ref::op_name;
     use raytri_sim::fpu_cases::{self, OPS};
     use raytri_sim::{fpu_driver, fpu_monitor, fpu_stream::FpuStream};
@@ -127,15 +133,23 @@ mod soak {
             fpu_driver::remove_run_dir(backend, &name);
         }
         let chunks = a.ops.div_ceil(a.chunk);
-        let total = a.ops * ops.len() as u64;
+        let shard = a.campaign.shard();
+        let mine = shard.chunks(chunks);
+        let per_op_in_shard: u64 = mine.iter().map(|&k| a.chunk.min(a.ops - k * a.chunk)).sum();
+        let total = per_op_in_shard * ops.len() as u64;
         println!(
-            "fpu-soak: {} random cases per op ({}) on {}, seed {}, {} chunks on {} threads",
+            "fpu-soak: {} random cases per op ({}) on {}, seed {}, {} chunks on {} threads{}",
             a.ops,
             ops.iter().map(|&o| op_name(o)).collect::<Vec<_>>().join(" "),
             backend.name(),
             a.seed,
             chunks,
-            a.threads.unwrap_or_else(rayon::current_num_threads)
+            a.threads.unwrap_or_else(rayon::current_num_threads),
+            if shard == campaign::Shard::WHOLE {
+                String::new()
+            } else {
+                format!("; shard {shard}: {} of the chunks, {per_op_in_shard} cases per op", mine.len())
+            }
         );
         let pb = if a.quiet {
             ProgressBar::hidden()
@@ -189,7 +203,8 @@ mod soak {
             let failed = (!rep.ok()).then_some(stream);
             Ok(Scored { index, rep, failed })
         };
-        let scored: Vec<Scored> = pool.install(|| (0..chunks).into_par_iter().map(one).collect::<Result<Vec<_>>>())?;
+        let scored: Vec<Scored> = pool.install(|| mine.par_iter().map(|&k| one(k)).collect::<Result<Vec<_>>>())?;
+        let mut findings: Vec<campaign::Finding> = Vec::new();
         // Summed in chunk order.
         for c in scored {
             let rep = c.rep;
@@ -201,11 +216,13 @@ mod soak {
             total_protocol += rep.total_protocol;
             disagreements += rep.oracle_disagreements.len() as u64;
             for m in &rep.mismatches {
+                findings.push(campaign::Finding { chunk: c.index, what: format!("[{}] {}", m.step, m.describe()) });
                 if mismatches.len() < KEEP {
                     mismatches.push((c.index, m.clone()));
                 }
             }
             for e in &rep.protocol {
+                findings.push(campaign::Finding { chunk: c.index, what: format!("protocol, cycle {}: {}", e.cycle, e.what) });
                 if protocol.len() < KEEP {
                     protocol.push(format!("chunk {} cycle {}: {}", c.index, e.cycle, e.what));
                 }
@@ -217,6 +234,36 @@ mod soak {
         pb.finish_and_clear();
         let secs = t0.elapsed().as_secs_f64();
         let n_checked: u64 = checked.iter().sum();
+        findings.truncate(campaign::KEEP_FINDINGS);
+        let mut counts = std::collections::BTreeMap::new();
+        for &o in &ops {
+            campaign::add(&mut counts, &format!("cases {}", op_name(o)), checked[o as usize]);
+        }
+        campaign::add(&mut counts, "cycles", cycles);
+        campaign::add(&mut counts, "mismatches", total_mismatches);
+        campaign::add(&mut counts, "protocol errors", total_protocol);
+        campaign::add(&mut counts, "oracle disagreements", disagreements);
+        let parameters = [
+            ("seed", a.seed.to_string()),
+            ("ops", a.ops.to_string()),
+            ("chunk", a.chunk.to_string()),
+            ("operations", ops.iter().map(|&o| op_name(o)).collect::<Vec<_>>().join(" ")),
+            ("simulator", backend.name().to_string()),
+        ]
+        .into_iter()
+        .map(|(k, v)| (k.to_string(), v))
+        .collect();
+        a.campaign.write(&campaign::Campaign {
+            command: "fpu-soak".into(),
+            parameters,
+            chunks,
+            shard,
+            chunks_run: mine.clone(),
+            counts,
+            findings_total: total_mismatches + total_protocol + disagreements,
+            findings,
+            seconds: vec![secs],
+        })?;
         let per_op: Vec<String> = ops
             .iter()
             .map(|&o| format!("{} {}", op_name(o), checked[o as usize]))

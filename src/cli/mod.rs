@@ -8,6 +8,7 @@ pub mod formal;
 pub mod fpga;
 pub mod fpu_soak;
 pub mod info;
+pub mod merge;
 pub mod verilog;
 pub mod golden;
 pub mod render;
@@ -29,6 +30,34 @@ pub fn backend_parser() -> impl clap::builder::TypedValueParser<Value = raytri_s
     use raytri_sim::backend::Backend;
     let values = Backend::ALL.map(|b| PossibleValue::new(b.name()).help(b.help()).aliases(b.aliases().iter().copied()));
     PossibleValuesParser::new(values).map(|name| Backend::parse(&name).expect("a possible value is a back end"))
+}
+
+/// `--shard I/N` and `--json FILE` of a campaign (`raytri soak`, `raytri
+/// fpu-soak`; `raytri merge` sums the shards' JSON).
+#[derive(clap::Args, Clone, Debug)]
+pub struct CampaignArg {
+    /// Run only shard I of N (counted from 0): the chunks I, I+N, I+2N, … of the unsharded run; `raytri merge` sums the shards' --json reports into the whole run's
+    #[arg(long, value_name = "I/N", value_parser = raytri::campaign::Shard::parse)]
+    pub shard: Option<raytri::campaign::Shard>,
+    /// Write the report (counts, findings, parameters, shard) as JSON to FILE
+    #[arg(long, value_name = "FILE")]
+    pub json: Option<std::path::PathBuf>,
+}
+
+impl CampaignArg {
+    /// The shard to run (`0/1`: all of it).
+    pub fn shard(&self) -> raytri::campaign::Shard {
+        self.shard.unwrap_or(raytri::campaign::Shard::WHOLE)
+    }
+
+    /// Writes `c` to `--json FILE`, if given.
+    pub fn write(&self, c: &raytri::campaign::Campaign) -> anyhow::Result<()> {
+        if let Some(p) = &self.json {
+            c.write(p)?;
+            eprintln!("wrote {}", p.display());
+        }
+        Ok(())
+    }
 }
 
 /// The scene whose ray–triangle tests give a mean (`raytri throughput`,

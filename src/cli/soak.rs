@@ -2,6 +2,7 @@
 use anyhow::{bail, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use rand::{rngs::StdRng, SeedableRng};
+use raytri::campaign;
 use raytri_golden::cycle;
 use raytri_sim::dut::{Backend, Options as DutOptions, Request};
 use raytri_sim::rti_cases;
@@ -21,8 +22,9 @@ is checked, cycle by cycle, by the Rust scoreboard (sim/rti_plan.rs) against the
 cycle model. A configuration with the overlapped load (`raytri info --config NAME`) is driven by its \
 protocol: most transactions sent while the previous one computes, noise only where the unit ignores it. \
 Chunk k draws its transactions from its own generator, seeded by (--seed, k): the run is \
-reproducible whatever the number of threads. Prints the mismatches (or 0) and the throughput; exits 1 on \
-any mismatch."
+reproducible whatever the number of threads, and --shard I/N runs only the chunks I, I+N, … of it (on \
+another machine, say); --json FILE writes the report, and `raytri merge` sums the shards' into the whole \
+run's. Prints the mismatches (or 0) and the throughput; exits 1 on any mismatch."
 )]
 pub struct Args {
     /// Transactions to run
@@ -45,6 +47,8 @@ pub struct Args {
     pub threads: Option<usize>,
     #[command(flatten)]
     pub config: super::ConfigArg,
+    #[command(flatten)]
+    pub campaign: super::CampaignArg,
 }
 
 /// The generator of chunk `k` of a soak seeded `seed`.
@@ -59,6 +63,8 @@ struct Tally {
     completed: u64,
     failures: usize,
     exits: std::collections::BTreeMap<&'static str, u64>,
+    /// Its first findings (mismatches, invariant violations), in order.
+    findings: Vec<String>,
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -87,13 +93,16 @@ pub fn run(a: Args) -> Result<()> {
     );
     let opt = if a.plain { Options::plain() } else { Options::stress() }.on(&cfg);
     let chunks = a.transactions.div_ceil(a.chunk);
+    let shard = a.campaign.shard();
+    let mine = shard.chunks(chunks);
+    let in_shard: u64 = mine.iter().map(|&k| a.chunk.min(a.transactions - k * a.chunk)).sum();
+    bar.set_length(in_shard);
     let shown = Mutex::new(0usize);
     let failures_so_far = std::sync::atomic::AtomicUsize::new(0);
     let t = Instant::now();
-    let tallies: Vec<Result<Tally>> = pool.install(|| {
-        (0..chunks)
-            .into_par_iter()
-            .map(|k| {
+    let tallies: Vec<Result<(u64, Tally)>> = pool.install(|| {
+        mine.par_iter()
+            .map(|&k| -> Result<(u64, Tally)> {
                 let first = k * a.chunk;
                 let n = a.chunk.min(a.transactions - first) as usize;
                 let mut rng = chunk_rng(a.seed, k);
@@ -103,10 +112,18 @@ pub fn run(a: Args) -> Result<()> {
                 let fails = rti_plan::score(&plan, &played.log, 20);
                 let mut tally = Tally { cycles: plan.trace.cycles(), failures: fails.len(), ..Default::default() };
                 for v in &played.violations {
-                    bar.println(format!("INVARIANT chunk {k} (seed {}), cycle {}: {}", a.seed, v.cycle, v.what));
+                    let line = format!("INVARIANT chunk {k} (seed {}), cycle {}: {}", a.seed, v.cycle, v.what);
+                    bar.println(&line);
+                    tally.findings.push(line);
                 }
                 tally.failures += played.violations.len();
                 for f in &fails {
+                    let mut line = format!("MISMATCH chunk {k} (transactions from {first}), cycle {}: {}", f.cycle, f.what);
+                    if let Some(i) = f.txn {
+                        let w: Vec<String> = plan.txns[i].words.iter().map(|x| format!("{x:08x}")).collect();
+                        line += &format!("; case: {}", w.join(" "));
+                    }
+                    tally.findings.push(line);
                     let mut s = shown.lock().unwrap_or_else(|e| e.into_inner());
                     if *s < 20 {
                         bar.println(format!("MISMATCH chunk {k} (transactions from {first}), cycle {}: {}", f.cycle, f.what));
@@ -126,23 +143,60 @@ pub fn run(a: Args) -> Result<()> {
                 let total = failures_so_far.fetch_add(tally.failures, std::sync::atomic::Ordering::Relaxed) + tally.failures;
                 bar.inc(n as u64);
                 bar.set_message(format!("{total} mismatches"));
-                Ok(tally)
+                Ok((k, tally))
             })
             .collect()
     });
     bar.finish();
     let secs = t.elapsed().as_secs_f64();
     let mut sum = Tally::default();
-    for r in tallies {
-        let r = r?;
+    let mut findings = Vec::new();
+    // In chunk order (`mine` is ascending, and so is the parallel collect).
+    for t in tallies {
+        let (k, r) = t?;
         sum.cycles += r.cycles;
         sum.completed += r.completed;
         sum.failures += r.failures;
         for (e, n) in r.exits {
             *sum.exits.entry(e).or_insert(0) += n;
         }
+        findings.extend(r.findings.into_iter().map(|what| campaign::Finding { chunk: k, what }));
     }
-    let done = a.transactions;
+    findings.truncate(campaign::KEEP_FINDINGS);
+    let done = in_shard;
+    let mut counts = std::collections::BTreeMap::new();
+    campaign::add(&mut counts, "transactions", done);
+    campaign::add(&mut counts, "completed", sum.completed);
+    campaign::add(&mut counts, "cycles", sum.cycles);
+    campaign::add(&mut counts, "mismatches", sum.failures as u64);
+    for (e, n) in &sum.exits {
+        campaign::add(&mut counts, &format!("exit {e}"), *n);
+    }
+    let parameters = [
+        ("seed", a.seed.to_string()),
+        ("transactions", a.transactions.to_string()),
+        ("chunk", a.chunk.to_string()),
+        ("protocol", if a.plain { "plain" } else { "stressed" }.to_string()),
+        ("simulator", a.backend.to_string()),
+        ("configuration", serde_json::to_string(&cfg)?),
+    ]
+    .into_iter()
+    .map(|(k, v)| (k.to_string(), v))
+    .collect();
+    a.campaign.write(&campaign::Campaign {
+        command: "soak".into(),
+        parameters,
+        chunks,
+        shard,
+        chunks_run: mine.clone(),
+        counts,
+        findings_total: sum.failures as u64,
+        findings,
+        seconds: vec![secs],
+    })?;
+    if shard != campaign::Shard::WHOLE {
+        println!("shard {shard}: chunks {} of {chunks}, {done} of {} transactions", mine.len(), a.transactions);
+    }
     println!(
         "soak: {done} transactions ({} completed, {} interrupted by rst), seed {}, {} protocol, {} cycles through {} \
          (configuration {}) on {} thread(s) in {secs:.1} s ({:.0} transactions/s, {:.2} M cycles/s)",

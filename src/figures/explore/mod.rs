@@ -96,6 +96,8 @@ pub struct Options {
     pub meshes: Option<PathBuf>,
     /// Keep each netlist run's VCD (DIR/<config>/netlist/nets.vcd, tens of MB).
     pub keep_vcd: bool,
+    /// Explore only the configurations `I`, `I + N`, … of `configs`.
+    pub shard: crate::campaign::Shard,
 }
 
 /// The sample: `per_exit` requests of every exit (golden model), drawn
@@ -415,7 +417,8 @@ pub fn run(opts: &Options, invocation: &str, progress: &Progress) -> Result<Tabl
         reqs.len()
     ));
     let mut rows = Vec::new();
-    for (k, cfg) in opts.configs.iter().enumerate() {
+    let mine = opts.shard.chunks(opts.configs.len() as u64);
+    for (k, cfg) in opts.configs.iter().enumerate().filter(|(k, _)| mine.contains(&(*k as u64))) {
         progress.line(&format!("== {} ({} of {}): {}", cfg.name, k + 1, opts.configs.len(), cfg.summary));
         let outcome = match measure(cfg, opts, &mix, &reqs, &tools, invocation, progress) {
             Ok(f) => {
@@ -455,6 +458,7 @@ pub fn run(opts: &Options, invocation: &str, progress: &Progress) -> Result<Tabl
         machine: super::machine::Machine::probe().line(),
         tools: super::machine::tool_versions(),
         commit: super::machine::commit(),
+        shard: opts.shard,
         seeds: opts.seeds.clone(),
         freq_mhz: opts.freq_mhz,
         load_cycles: cycle::LOAD_CYCLES,
@@ -495,6 +499,75 @@ pub fn problems(t: &Table) -> Vec<String> {
         }
     }
     v
+}
+
+impl Table {
+    /// The table without what differs between two runs of the same
+    /// exploration: the command line, the start, the times, the machine's
+    /// load. What `raytri merge` of the shards must equal of the whole run.
+    pub fn timeless(&self) -> Table {
+        let mut t = self.clone();
+        t.invocation.clear();
+        t.started.clear();
+        t.seconds = 0.0;
+        t.machine.clear();
+        for r in t.rows.iter_mut() {
+            if let Outcome::Measured(f) = &mut r.outcome {
+                f.netlist.seconds = 0.0;
+            }
+        }
+        t
+    }
+}
+
+/// Puts the shards of one exploration (`raytri explore --shard I/N`, the
+/// same other options) back together: the rows in the order of the whole
+/// list (row `k` from shard `k mod N`), the energies and FoMs made again
+/// relative to `default`. Every shard must be there once, of the same run.
+pub fn merge(parts: &[(String, Table)], invocation: &str) -> Result<Table> {
+    let Some((first_name, first)) = parts.first() else { bail!("nothing to merge") };
+    let n = first.shard.count;
+    let mut by: BTreeMap<u64, &Table> = BTreeMap::new();
+    for (name, p) in parts {
+        let same = |a: &Table, b: &Table| {
+            a.seeds == b.seeds
+                && a.freq_mhz == b.freq_mhz
+                && a.load_cycles == b.load_cycles
+                && a.scene == b.scene
+                && a.sample == b.sample
+                && a.method == b.method
+                && a.commit == b.commit
+                && a.tools == b.tools
+        };
+        if !same(p, first) || p.shard.count != n {
+            bail!("{name} and {first_name} are not shards of one exploration (seeds, clock, scene, sample, commit, tools and shard count must agree)");
+        }
+        if by.insert(p.shard.index, p).is_some() {
+            bail!("shard {} is given twice", p.shard);
+        }
+    }
+    let missing: Vec<String> = (0..n).filter(|i| !by.contains_key(i)).map(|i| format!("{i}/{n}")).collect();
+    if !missing.is_empty() {
+        bail!("shard(s) {} missing: a merge puts every shard of the exploration together", missing.join(", "));
+    }
+    let total: usize = by.values().map(|t| t.rows.len()).sum();
+    let mut rows = Vec::with_capacity(total);
+    for k in 0..total {
+        let t = by[&(k as u64 % n)];
+        let row = t.rows.get(k / n as usize).with_context(|| format!("shard {}: too few rows for {total} configurations", t.shard))?;
+        rows.push(row.clone());
+    }
+    let reference = relate(&mut rows, &raytri_spec::config::DEFAULT.name);
+    Ok(Table {
+        invocation: invocation.to_string(),
+        started: first.started.clone(),
+        seconds: by.values().map(|t| t.seconds).sum(),
+        machine: first.machine.clone(),
+        shard: crate::campaign::Shard::WHOLE,
+        reference,
+        rows,
+        ..first.clone()
+    })
 }
 
 /// The configurations `list` names (presets or configuration files,

@@ -71,6 +71,13 @@ impl Table {
             self.machine,
             crate::figures::machine::source(self.commit.as_deref())
         );
+        if self.shard != crate::campaign::Shard::WHOLE {
+            let _ = writeln!(
+                o,
+                "**Shard {} only**: the configurations {}, {} + {}, … of the list (`raytri merge` puts the shards together).\n",
+                self.shard, self.shard.index, self.shard.index, self.shard.count
+            );
+        }
         let n = self.seeds.len();
         let _ = writeln!(
             o,

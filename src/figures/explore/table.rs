@@ -20,6 +20,10 @@ pub struct Table {
     pub machine: String,
     pub tools: Vec<(String, String)>,
     pub commit: Option<String>,
+    /// Which configurations of the list this run explored: shard `I/N`
+    /// explores the configurations `I`, `I + N`, … (`0/1`: all of them;
+    /// `raytri merge` puts shards back together).
+    pub shard: crate::campaign::Shard,
     /// nextpnr seeds, and the clock constraint given to nextpnr (MHz).
     pub seeds: Vec<u64>,
     pub freq_mhz: f64,
