@@ -91,6 +91,34 @@ pub struct Campaign {
 }
 
 impl Campaign {
+    /// The report of shard `shard` of a run of `chunks` chunks of `command`
+    /// with these `parameters`: its counts, its findings in chunk order (the
+    /// first [`KEEP_FINDINGS`] kept) and how many there were, and its time.
+    #[allow(clippy::too_many_arguments)]
+    pub fn of(
+        command: &str,
+        parameters: &[(&str, String)],
+        chunks: u64,
+        shard: Shard,
+        counts: BTreeMap<String, u64>,
+        mut findings: Vec<Finding>,
+        findings_total: u64,
+        seconds: f64,
+    ) -> Campaign {
+        findings.truncate(KEEP_FINDINGS);
+        Campaign {
+            command: command.to_string(),
+            parameters: parameters.iter().map(|(k, v)| (k.to_string(), v.clone())).collect(),
+            chunks,
+            shard,
+            chunks_run: shard.chunks(chunks),
+            counts,
+            findings_total,
+            findings,
+            seconds: vec![seconds],
+        }
+    }
+
     /// Whether nothing failed: no finding.
     pub fn ok(&self) -> bool {
         self.findings_total == 0

@@ -234,7 +234,6 @@ mod soak {
         pb.finish_and_clear();
         let secs = t0.elapsed().as_secs_f64();
         let n_checked: u64 = checked.iter().sum();
-        findings.truncate(campaign::KEEP_FINDINGS);
         let mut counts = std::collections::BTreeMap::new();
         for &o in &ops {
             campaign::add(&mut counts, &format!("cases {}", op_name(o)), checked[o as usize]);
@@ -249,21 +248,9 @@ mod soak {
             ("chunk", a.chunk.to_string()),
             ("operations", ops.iter().map(|&o| op_name(o)).collect::<Vec<_>>().join(" ")),
             ("simulator", backend.name().to_string()),
-        ]
-        .into_iter()
-        .map(|(k, v)| (k.to_string(), v))
-        .collect();
-        a.campaign.write(&campaign::Campaign {
-            command: "fpu-soak".into(),
-            parameters,
-            chunks,
-            shard,
-            chunks_run: mine.clone(),
-            counts,
-            findings_total: total_mismatches + total_protocol + disagreements,
-            findings,
-            seconds: vec![secs],
-        })?;
+        ];
+        let failures = total_mismatches + total_protocol + disagreements;
+        a.campaign.write(&campaign::Campaign::of("fpu-soak", &parameters, chunks, shard, counts, findings, failures, secs))?;
         let per_op: Vec<String> = ops
             .iter()
             .map(|&o| format!("{} {}", op_name(o), checked[o as usize]))

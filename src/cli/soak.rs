@@ -162,7 +162,6 @@ pub fn run(a: Args) -> Result<()> {
         }
         findings.extend(r.findings.into_iter().map(|what| campaign::Finding { chunk: k, what }));
     }
-    findings.truncate(campaign::KEEP_FINDINGS);
     let done = in_shard;
     let mut counts = std::collections::BTreeMap::new();
     campaign::add(&mut counts, "transactions", done);
@@ -179,21 +178,8 @@ pub fn run(a: Args) -> Result<()> {
         ("protocol", if a.plain { "plain" } else { "stressed" }.to_string()),
         ("simulator", a.backend.to_string()),
         ("configuration", serde_json::to_string(&cfg)?),
-    ]
-    .into_iter()
-    .map(|(k, v)| (k.to_string(), v))
-    .collect();
-    a.campaign.write(&campaign::Campaign {
-        command: "soak".into(),
-        parameters,
-        chunks,
-        shard,
-        chunks_run: mine.clone(),
-        counts,
-        findings_total: sum.failures as u64,
-        findings,
-        seconds: vec![secs],
-    })?;
+    ];
+    a.campaign.write(&campaign::Campaign::of("soak", &parameters, chunks, shard, counts, findings, sum.failures as u64, secs))?;
     if shard != campaign::Shard::WHOLE {
         println!("shard {shard}: chunks {} of {chunks}, {done} of {} transactions", mine.len(), a.transactions);
     }
