@@ -5,7 +5,10 @@
 //! simulation catches a wrong answer — a planted error in the expected
 //! values, and a stuck flip-flop in the netlist; the toggle counts are
 //! sane; the table's JSON, Markdown and picture are written from one table
-//! and agree with it. The long explore runs are `raytri explore`, not tests.
+//! and agree with it; a row whose netlist disagrees (a stuck flip-flop's
+//! answers planted into it) or whose Verilog is stale claims nothing, and
+//! the command that reads it fails; shards merge into the whole table. The
+//! long explore runs are `raytri explore`, not tests.
 mod common;
 
 use raytri_spec::config;

@@ -53,6 +53,9 @@ pub struct Args {
     /// Keep each netlist run's VCD of every net (DIR/<config>/netlist/nets.vcd, tens of MB a configuration)
     #[arg(long)]
     pub keep_vcd: bool,
+    /// A negative control of the netlist check: flip bit 0 of data_o of CONFIG's first netlist answer before it is compared
+    #[arg(long, hide = true, value_name = "CONFIG")]
+    pub plant_wrong_answer: Option<String>,
     /// --shard I/N: only the configurations I, I+N, … of the list; --json FILE: the table (explore.json) there too
     #[command(flatten)]
     pub campaign: super::CampaignArg,
@@ -80,6 +83,7 @@ pub fn run(a: Args) -> Result<()> {
         meshes: a.scene.meshes.clone(),
         keep_vcd: a.keep_vcd,
         shard: a.campaign.shard(),
+        plant_wrong_answer: a.plant_wrong_answer.clone(),
     };
     let invocation = std::iter::once("raytri".to_string())
         .chain(std::env::args().skip(1))

@@ -98,6 +98,10 @@ pub struct Options {
     pub keep_vcd: bool,
     /// Explore only the configurations `I`, `I + N`, … of `configs`.
     pub shard: crate::campaign::Shard,
+    /// A negative control of the netlist check (a test hook): the first
+    /// answer of this configuration's netlist gets bit 0 of `data_o`
+    /// flipped before it is compared; the method says so.
+    pub plant_wrong_answer: Option<String>,
 }
 
 /// The sample: `per_exit` requests of every exit (golden model), drawn
@@ -215,13 +219,19 @@ fn measure(
     let label = format!("{}/netlist-sim", cfg.name);
     progress.start(&label);
     let keep_vcd = opts.keep_vcd.then(|| dir.join("netlist").join("nets.vcd"));
-    let run = match netlist::run(cfg, &nl_path, reqs, keep_vcd) {
+    let mut run = match netlist::run(cfg, &nl_path, reqs, keep_vcd) {
         Ok(x) => x,
         Err(e) => {
             progress.done(&label, "FAILED");
             return Err(("netlist".into(), format!("{e:#}")));
         }
     };
+    if opts.plant_wrong_answer.as_deref() == Some(cfg.name.as_ref()) {
+        if let Some(r) = run.responses.first_mut() {
+            r.data ^= 1;
+            progress.line(&format!("{}: PLANTED a wrong answer (--plant-wrong-answer): request 1's data_o bit 0 flipped", cfg.name));
+        }
+    }
     let exp = cycle::expected_responses(reqs, &lat);
     let mism = netlist::mismatches(&exp, &run.responses, reqs);
     let (wrong_answers, wrong_latencies) = netlist::wrong_answers_and_latencies(&exp, &run.responses);
@@ -476,7 +486,10 @@ pub fn run(opts: &Options, invocation: &str, progress: &Progress) -> Result<Tabl
         },
         reference,
         rows,
-        method: method(opts, &mix),
+        method: method(opts, &mix)
+            + &opts.plant_wrong_answer.as_ref().map_or(String::new(), |c| {
+                format!(" **Negative control: a wrong answer was planted** in `{c}`'s netlist run (--plant-wrong-answer: request 1's data_o bit 0 flipped before the comparison).")
+            }),
     };
     table.write(&opts.out)?;
     Ok(table)
