@@ -1,6 +1,6 @@
 //! `raytri explore --out DIR` — the design-space table of the generator's
 //! configurations: synthesis, throughput, netlist simulation, FoM.
-use anyhow::{bail, Result};
+use anyhow::{bail, Context, Result};
 use raytri::figures::explore::{self, Outcome};
 use raytri::figures::{si, thousands};
 use raytri_flow::synth;
@@ -24,8 +24,9 @@ use std::path::PathBuf;
 Writes DIR/explore.md (the tables, the three design-space targets, the thesis' four Xtensa configurations, \
 the method), DIR/explore.json (the same, machine-readable) and DIR/explore.svg (area against worst-case \
 time per intersection, the Pareto front marked). A configuration that cannot be built is a failed row \
-with its reason; the others go on. Exits 1 if a row failed or a netlist disagrees (the table is written \
-anyway).\n\n\
+with its reason; the others go on. A row whose netlist disagrees with the golden model or with its latency \
+table claims nothing: no FoM, no target met, the targets table says why (`not met: netlist disagrees`). \
+Exits 1 if a row failed or claims nothing (the table is written first).\n\n\
 Needs yosys, nextpnr-ice40 and iverilog (./test.sh installs them). One configuration with one seed takes \
 about 4 minutes on 2 cores; every preset with 3 seeds about 20.",
     after_help = "Examples:\n  raytri explore --out target/explore\n  \
@@ -52,6 +53,12 @@ pub struct Args {
     /// Keep each netlist run's VCD of every net (DIR/<config>/netlist/nets.vcd, tens of MB a configuration)
     #[arg(long)]
     pub keep_vcd: bool,
+    /// A negative control of the netlist check: flip bit 0 of data_o of CONFIG's first netlist answer before it is compared
+    #[arg(long, hide = true, value_name = "CONFIG")]
+    pub plant_wrong_answer: Option<String>,
+    /// --shard I/N: only the configurations I, I+N, … of the list; --json FILE: the table (explore.json) there too
+    #[command(flatten)]
+    pub campaign: super::CampaignArg,
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -75,6 +82,8 @@ pub fn run(a: Args) -> Result<()> {
         height: a.scene.height,
         meshes: a.scene.meshes.clone(),
         keep_vcd: a.keep_vcd,
+        shard: a.campaign.shard(),
+        plant_wrong_answer: a.plant_wrong_answer.clone(),
     };
     let invocation = std::iter::once("raytri".to_string())
         .chain(std::env::args().skip(1))
@@ -84,6 +93,9 @@ pub fn run(a: Args) -> Result<()> {
     let t = explore::run(&opts, &invocation, &progress);
     progress.finish();
     let t = t?;
+    if let Some(p) = &a.campaign.json {
+        std::fs::copy(a.out.join("explore.json"), p).with_context(|| format!("cannot write {}", p.display()))?;
+    }
     for r in &t.rows {
         match &r.outcome {
             Outcome::Measured(f) => println!(

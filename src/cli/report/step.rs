@@ -76,10 +76,13 @@ pub(super) fn run_child(title: &str, args: Vec<String>, json_file: Option<&Path>
             out.status
         );
     }
-    if let Some(p) = json_file {
-        step.json = std::fs::read_to_string(p)
-            .ok()
-            .and_then(|t| serde_json::from_str(&t).ok());
+    // A step that succeeded must have written its JSON; a failed one may not have.
+    if let (Some(p), true) = (json_file, step.ok) {
+        let t = std::fs::read_to_string(p)
+            .with_context(|| format!("`{}` succeeded but wrote no {}", step.command(), p.display()))?;
+        step.json = Some(
+            serde_json::from_str(&t).with_context(|| format!("`{}` wrote {}: not JSON", step.command(), p.display()))?,
+        );
     }
     eprintln!(
         "raytri report: {title}: {} in {:.1} s",
@@ -126,7 +129,9 @@ pub(super) fn not_run(title: &str, args: Vec<String>, why: &str) -> Step {
 /// through its own structs), its picture written to `out/img/explore.svg`.
 pub(super) fn explore_step(json: &Path, out: &Path) -> Result<Step> {
     use raytri::figures::explore::Table;
-    let t = Table::read(json).with_context(|| "--explore-json (make one with `raytri explore --out DIR`)")?;
+    let mut t = Table::read(json).with_context(|| "--explore-json (make one with `raytri explore --out DIR`)")?;
+    // Rows of a design other than today's claim nothing (and fail the step).
+    t.recheck().with_context(|| format!("--explore-json {}", json.display()))?;
     let img = out.join("img");
     std::fs::create_dir_all(&img).with_context(|| format!("cannot create {}", img.display()))?;
     std::fs::write(img.join("explore.svg"), t.to_svg()).with_context(|| format!("cannot write {}", img.display()))?;
@@ -143,6 +148,6 @@ pub(super) fn explore_step(json: &Path, out: &Path) -> Result<Step> {
             s(json),
             t.to_markdown().replacen("## Design space: the generator's configurations\n\n", "", 1)
         ),
-        json: serde_json::to_value(&t).ok(),
+        json: Some(serde_json::to_value(&t).context("the explore table as JSON")?),
     })
 }

@@ -22,7 +22,11 @@
 //!    1 / (area · energy · time) as a relative value.
 //!
 //! A configuration that cannot be built or measured is a failed row with
-//! its reason; the others go on. The table is written as JSON
+//! its reason; the others go on. A row whose netlist disagrees with the
+//! golden model or with its latency table, or whose Verilog is not what the
+//! generator emits today ([`Table::recheck`], run by `raytri report` on an
+//! existing table), claims nothing ([`Figures::doubt`]): no FoM, no target
+//! met, the targets table says why, and the command exits 1. The table is written as JSON
 //! ([`Table`], the one set of structs its writer and readers share), as
 //! Markdown ([`Table::to_markdown`]) and as a picture ([`picture`]), all
 //! from the same [`Table`].
@@ -61,6 +65,13 @@ pub fn emit_verilog(cfg: &Config) -> Result<String> {
     Ok(raytri_rtl::emit::accelerator_verilog_for(cfg))
 }
 
+/// FNV-1a 64 (`synth::design_hash`) of what [`emit_verilog`] gives for
+/// `cfg` today: what a row's `verilog_fnv1a64` must be for the row to be
+/// of today's design.
+pub fn verilog_hash_today(cfg: &Config) -> Result<String> {
+    Ok(synth::design_hash(&emit_verilog(cfg)?))
+}
+
 /// The latency per exit of configuration `cfg`, from its schedule
 /// (`raytri_rtl::accel::latency`).
 pub fn latency_table(cfg: &Config) -> Result<LatencyTable> {
@@ -87,6 +98,12 @@ pub struct Options {
     pub meshes: Option<PathBuf>,
     /// Keep each netlist run's VCD (DIR/<config>/netlist/nets.vcd, tens of MB).
     pub keep_vcd: bool,
+    /// Explore only the configurations `I`, `I + N`, … of `configs`.
+    pub shard: crate::campaign::Shard,
+    /// A negative control of the netlist check (a test hook): the first
+    /// answer of this configuration's netlist gets bit 0 of `data_o`
+    /// flipped before it is compared; the method says so.
+    pub plant_wrong_answer: Option<String>,
 }
 
 /// The sample: `per_exit` requests of every exit (golden model), drawn
@@ -204,15 +221,22 @@ fn measure(
     let label = format!("{}/netlist-sim", cfg.name);
     progress.start(&label);
     let keep_vcd = opts.keep_vcd.then(|| dir.join("netlist").join("nets.vcd"));
-    let run = match netlist::run(cfg, &nl_path, reqs, keep_vcd) {
+    let mut run = match netlist::run(cfg, &nl_path, reqs, keep_vcd) {
         Ok(x) => x,
         Err(e) => {
             progress.done(&label, "FAILED");
             return Err(("netlist".into(), format!("{e:#}")));
         }
     };
+    if opts.plant_wrong_answer.as_deref() == Some(cfg.name.as_ref()) {
+        if let Some(r) = run.responses.first_mut() {
+            r.data ^= 1;
+            progress.line(&format!("{}: PLANTED a wrong answer (--plant-wrong-answer): request 1's data_o bit 0 flipped", cfg.name));
+        }
+    }
     let exp = cycle::expected_responses(reqs, &lat);
     let mism = netlist::mismatches(&exp, &run.responses, reqs);
+    let (wrong_answers, wrong_latencies) = netlist::wrong_answers_and_latencies(&exp, &run.responses);
     progress.done(
         &label,
         &format!(
@@ -276,6 +300,8 @@ fn measure(
             requests: reqs.len(),
             agrees: mism.is_empty(),
             mismatch_count: mism.len(),
+            wrong_answers,
+            wrong_latencies,
             mismatches: mism.into_iter().take(10).collect(),
             nets: run.nets,
             cycles: run.cycles,
@@ -285,23 +311,53 @@ fn measure(
         },
         energy_rel: None,
         fom_rel: None,
+        stale: None,
     })
 }
 
-/// Fills in the energies and FoMs relative to the reference row (`default`).
+/// Fills in the energies and FoMs relative to the reference row (`default`),
+/// for the rows that claim something ([`Figures::doubt`] is `None`); a
+/// doubted row gets none (and a doubted reference gives no one any).
 pub fn relate(rows: &mut [Row], reference: &str) -> Option<String> {
+    for row in rows.iter_mut() {
+        if let Outcome::Measured(f) = &mut row.outcome {
+            f.energy_rel = None;
+            f.fom_rel = None;
+        }
+    }
     let r = rows.iter().find_map(|r| match &r.outcome {
-        Outcome::Measured(f) if r.config == reference && f.netlist.agrees => Some(f.as_ref().clone()),
+        Outcome::Measured(f) if r.config == reference && f.doubt().is_none() => Some(f.as_ref().clone()),
         _ => None,
     })?;
     let aet = |f: &Figures| f.nand2 * f.netlist.toggles_scene * f.scene_mean.time_us;
     for row in rows.iter_mut() {
         if let Outcome::Measured(f) = &mut row.outcome {
-            f.energy_rel = Some(f.netlist.toggles_scene / r.netlist.toggles_scene);
-            f.fom_rel = Some(aet(&r) / aet(f));
+            if f.doubt().is_none() {
+                f.energy_rel = Some(f.netlist.toggles_scene / r.netlist.toggles_scene);
+                f.fom_rel = Some(aet(&r) / aet(f));
+            }
         }
     }
     Some(reference.to_string())
+}
+
+impl Table {
+    /// Ties every measured row to today's design: a row whose
+    /// `verilog_fnv1a64` is not the hash of what the generator emits today
+    /// for its configuration ([`verilog_hash_today`]) is marked stale
+    /// (`Figures::stale`), and the FoMs are made again without it. A
+    /// configuration that no longer emits is an error.
+    pub fn recheck(&mut self) -> Result<()> {
+        for row in self.rows.iter_mut() {
+            if let Outcome::Measured(f) = &mut row.outcome {
+                let today = verilog_hash_today(&row.design)
+                    .with_context(|| format!("row `{}`: its configuration no longer emits Verilog", row.config))?;
+                f.stale = (today != f.verilog_fnv1a64).then_some(today);
+            }
+        }
+        self.reference = relate(&mut self.rows, &raytri_spec::config::DEFAULT.name);
+        Ok(())
+    }
 }
 
 /// The method paragraph.
@@ -373,7 +429,8 @@ pub fn run(opts: &Options, invocation: &str, progress: &Progress) -> Result<Tabl
         reqs.len()
     ));
     let mut rows = Vec::new();
-    for (k, cfg) in opts.configs.iter().enumerate() {
+    let mine = opts.shard.chunks(opts.configs.len() as u64);
+    for (k, cfg) in opts.configs.iter().enumerate().filter(|(k, _)| mine.contains(&(*k as u64))) {
         progress.line(&format!("== {} ({} of {}): {}", cfg.name, k + 1, opts.configs.len(), cfg.summary));
         let outcome = match measure(cfg, opts, &mix, &reqs, &tools, invocation, progress) {
             Ok(f) => {
@@ -392,7 +449,14 @@ pub fn run(opts: &Options, invocation: &str, progress: &Progress) -> Result<Tabl
                 Outcome::Failed { stage, reason }
             }
         };
-        rows.push(Row { config: cfg.name.to_string(), origin: cfg.origin.describe(), summary: cfg.summary.to_string(), parameters: parameters(cfg), outcome });
+        rows.push(Row {
+            config: cfg.name.to_string(),
+            origin: cfg.origin.describe(),
+            summary: cfg.summary.to_string(),
+            parameters: parameters(cfg),
+            design: cfg.clone(),
+            outcome,
+        });
     }
     let reference = relate(&mut rows, &raytri_spec::config::DEFAULT.name);
     let mut by_exit = BTreeMap::new();
@@ -406,6 +470,7 @@ pub fn run(opts: &Options, invocation: &str, progress: &Progress) -> Result<Tabl
         machine: super::machine::Machine::probe().line(),
         tools: super::machine::tool_versions(),
         commit: super::machine::commit(),
+        shard: opts.shard,
         seeds: opts.seeds.clone(),
         freq_mhz: opts.freq_mhz,
         load_cycles: raytri_spec::latency::LOAD_CYCLES,
@@ -423,13 +488,17 @@ pub fn run(opts: &Options, invocation: &str, progress: &Progress) -> Result<Tabl
         },
         reference,
         rows,
-        method: method(opts, &mix),
+        method: method(opts, &mix)
+            + &opts.plant_wrong_answer.as_ref().map_or(String::new(), |c| {
+                format!(" **Negative control: a wrong answer was planted** in `{c}`'s netlist run (--plant-wrong-answer: request 1's data_o bit 0 flipped before the comparison).")
+            }),
     };
     table.write(&opts.out)?;
     Ok(table)
 }
 
-/// Failed rows and netlist mismatches, one line each (empty: all good).
+/// Failed rows and rows that claim nothing ([`Figures::doubt`]: a netlist
+/// that disagrees, a stale Verilog), one line each (empty: all good).
 pub fn problems(t: &Table) -> Vec<String> {
     let mut v = Vec::new();
     for r in &t.rows {
@@ -437,15 +506,83 @@ pub fn problems(t: &Table) -> Vec<String> {
             Outcome::Failed { stage, reason } => {
                 v.push(format!("{}: failed ({stage}): {}", r.config, reason.lines().next().unwrap_or("")))
             }
-            Outcome::Measured(f) if !f.netlist.agrees => v.push(format!(
-                "{}: the netlist disagrees with the golden/cycle model on {} request(s)",
-                r.config,
-                f.netlist.mismatch_count
-            )),
-            _ => {}
+            Outcome::Measured(f) => {
+                if let Some(why) = f.doubt() {
+                    v.push(format!("{}: not claimed: {why}", r.config))
+                }
+            }
         }
     }
     v
+}
+
+impl Table {
+    /// The table without what differs between two runs of the same
+    /// exploration: the command line, the start, the times, the machine's
+    /// load. What `raytri merge` of the shards must equal of the whole run.
+    pub fn timeless(&self) -> Table {
+        let mut t = self.clone();
+        t.invocation.clear();
+        t.started.clear();
+        t.seconds = 0.0;
+        t.machine.clear();
+        for r in t.rows.iter_mut() {
+            if let Outcome::Measured(f) = &mut r.outcome {
+                f.netlist.seconds = 0.0;
+            }
+        }
+        t
+    }
+}
+
+/// Puts the shards of one exploration (`raytri explore --shard I/N`, the
+/// same other options) back together: the rows in the order of the whole
+/// list (row `k` from shard `k mod N`), the energies and FoMs made again
+/// relative to `default`. Every shard must be there once, of the same run.
+pub fn merge(parts: &[(String, Table)], invocation: &str) -> Result<Table> {
+    let Some((first_name, first)) = parts.first() else { bail!("nothing to merge") };
+    let n = first.shard.count;
+    let mut by: BTreeMap<u64, &Table> = BTreeMap::new();
+    for (name, p) in parts {
+        let same = |a: &Table, b: &Table| {
+            a.seeds == b.seeds
+                && a.freq_mhz == b.freq_mhz
+                && a.load_cycles == b.load_cycles
+                && a.scene == b.scene
+                && a.sample == b.sample
+                && a.method == b.method
+                && a.commit == b.commit
+                && a.tools == b.tools
+        };
+        if !same(p, first) || p.shard.count != n {
+            bail!("{name} and {first_name} are not shards of one exploration (seeds, clock, scene, sample, commit, tools and shard count must agree)");
+        }
+        if by.insert(p.shard.index, p).is_some() {
+            bail!("shard {} is given twice", p.shard);
+        }
+    }
+    let missing: Vec<String> = (0..n).filter(|i| !by.contains_key(i)).map(|i| format!("{i}/{n}")).collect();
+    if !missing.is_empty() {
+        bail!("shard(s) {} missing: a merge puts every shard of the exploration together", missing.join(", "));
+    }
+    let total: usize = by.values().map(|t| t.rows.len()).sum();
+    let mut rows = Vec::with_capacity(total);
+    for k in 0..total {
+        let t = by[&(k as u64 % n)];
+        let row = t.rows.get(k / n as usize).with_context(|| format!("shard {}: too few rows for {total} configurations", t.shard))?;
+        rows.push(row.clone());
+    }
+    let reference = relate(&mut rows, &raytri_spec::config::DEFAULT.name);
+    Ok(Table {
+        invocation: invocation.to_string(),
+        started: first.started.clone(),
+        seconds: by.values().map(|t| t.seconds).sum(),
+        machine: first.machine.clone(),
+        shard: crate::campaign::Shard::WHOLE,
+        reference,
+        rows,
+        ..first.clone()
+    })
 }
 
 /// The configurations `list` names (presets or configuration files,
