@@ -153,11 +153,15 @@ fn design(name: &str, nand2: f64, cmos: f64, median: Option<u64>, runs: &[(u64, 
             hierarchical_nand2_equivalents: nand2,
         },
         blocks: vec![],
-        ice40: synth_json::Ice40 {
+        ice40: Some(synth_json::Fpga {
+            target: None,
             device: "hx8k".into(),
             package: "ct256".into(),
             yosys_cells_by_type: Default::default(),
             port_bits: 0,
+            resources: None,
+            products: None,
+            dsp_blocks_unattributed: None,
             freq_constraint_mhz: 12.0,
             fmax_median_mhz: median.and_then(|m| runs.iter().find(|r| r.0 == m)).map(|r| r.1),
             median_seed: median,
@@ -172,7 +176,8 @@ fn design(name: &str, nand2: f64, cmos: f64, median: Option<u64>, runs: &[(u64, 
                     log: String::new(),
                 })
                 .collect(),
-        },
+        }),
+        ecp5: None,
     }
 }
 

@@ -106,6 +106,8 @@ pub(crate) fn tail(path: &Path, n: usize) -> String {
 }
 
 /// Runs `argv` in `out/cwd`; for nextpnr, streams its log to `progress`.
+/// `argv[0]` is found where [`raytri_tools::find`] looks (a Python tool in
+/// the virtual environment too); the record keeps the name as typed.
 pub(crate) fn run_cmd(
     out: &Path,
     cwd: &str,
@@ -117,7 +119,8 @@ pub(crate) fn run_cmd(
 ) -> Result<CommandRun> {
     let dir = out.join(cwd);
     let t0 = Instant::now();
-    let mut child = Command::new(&argv[0])
+    let exe = raytri_tools::find(&argv[0]).unwrap_or_else(|| argv[0].clone().into());
+    let mut child = Command::new(&exe)
         .args(&argv[1..])
         .current_dir(&dir)
         .stdin(Stdio::null())

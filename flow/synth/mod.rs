@@ -2,8 +2,9 @@
 //!
 //! For every design of [`raytri_rtl::emit::all_designs`] it writes the
 //! emitted Verilog into `DIR/<design>/`, runs the scripts of `synth/` there
-//! with Yosys and nextpnr-ice40, and gathers what they print into a
-//! [`Report`] (`DIR/report.md`, `DIR/report.json`):
+//! with Yosys and the nextpnr of the [`Target`] (iCE40 HX8K by default, or
+//! an ECP5), and gathers what they print into a [`Report`]
+//! (`DIR/report.md`, `DIR/report.json`):
 //!
 //! | step      | script         | what it gives                                        |
 //! |-----------|----------------|------------------------------------------------------|
@@ -12,7 +13,8 @@
 //! | `cmos`    | `cmos.ys`      | `stat -tech cmos` transistors / 4 (second method)    |
 //! | `hier`    | `hier.ys`      | the same mapping with the hierarchy kept: per block  |
 //! | `ice40`   | `ice40.ys`     | `synth_ice40` cells and the netlist for nextpnr      |
-//! | `pnr-sN`  | (command line) | nextpnr-ice40 HX8K ct256, seed N: LCs, Fmax, path    |
+//! | `ecp5`    | `ecp5.ys`      | instead, for an ECP5 target: the products, `synth_ecp5` |
+//! | `pnr-sN`  | (command line) | nextpnr of the target, seed N: cells, Fmax, path     |
 //!
 //! Every command is recorded with its working directory, so the report can
 //! be reproduced by hand. Nothing is written outside `DIR`.
@@ -33,29 +35,43 @@ pub use parse::liberty_areas;
 pub use parse::condense;
 use parse::*;
 pub use report::*;
-pub use target::{Bar, DEVICE, FMAX_BAR_MHZ, NAND2_BAR, PACKAGE};
+pub use target::{Bar, Family, Target, DEVICE, FMAX_BAR_MHZ, NAND2_BAR, PACKAGE};
 pub use tool::{install_hint, require_tool, Tool};
 
 /// The cell library (areas in NAND2 equivalents) and its Verilog models.
 pub const CELLS_LIB: &str = include_str!("../../synth/cells.lib");
 pub const CELLS_V: &str = include_str!("../../synth/cells.v");
-/// The Yosys scripts, with `{top}` standing for the top module.
-pub const SCRIPTS: [(&str, &str); 5] = [
+/// The Yosys scripts, with `{top}` standing for the top module: four for
+/// every target, then one per family ([`Target::step`]; [`scripts`]).
+pub const SCRIPTS: [(&str, &str); 6] = [
     ("generic", include_str!("../../synth/generic.ys")),
     ("asic", include_str!("../../synth/asic.ys")),
     ("cmos", include_str!("../../synth/cmos.ys")),
     ("hier", include_str!("../../synth/hier.ys")),
     ("ice40", include_str!("../../synth/ice40.ys")),
+    ("ecp5", include_str!("../../synth/ecp5.ys")),
 ];
+
+/// The scripts a run on `target` runs: the four of every target and the
+/// target family's mapping.
+pub fn scripts(target: Target) -> Vec<(&'static str, &'static str)> {
+    SCRIPTS
+        .into_iter()
+        .filter(|(step, _)| *step == target.step() || Target::ALL.iter().all(|t| t.step() != *step))
+        .collect()
+}
 
 // ---------------------------------------------------------------------------
 // The flow
 // ---------------------------------------------------------------------------
 
-fn yosys_step(out: &Path, design: &str, step: &str, progress: &Progress) -> Result<CommandRun> {
+/// Runs `synth/<step>.ys` on `design`: with the target's own Yosys for its
+/// mapping step ([`Target::yosys`]), Debian's `yosys` for the others.
+fn yosys_step(out: &Path, design: &str, step: &str, target: Target, progress: &Progress) -> Result<CommandRun> {
     let label = format!("{design}/{step}");
     progress.start(&label);
-    let argv = strs(&["yosys", "-q", "-l", &format!("{step}.log"), "-s", &format!("{step}.ys")]);
+    let yosys = if step == target.step() { target.yosys() } else { "yosys" };
+    let argv = strs(&[yosys, "-q", "-l", &format!("{step}.log"), "-s", &format!("{step}.ys")]);
     let r = run_cmd(out, design, step, &argv, &format!("{step}.log"), progress, &label);
     match &r {
         Ok(c) => progress.done(&label, &format!("done in {:.1} s", c.seconds)),
@@ -64,19 +80,22 @@ fn yosys_step(out: &Path, design: &str, step: &str, progress: &Progress) -> Resu
     r
 }
 
-fn pnr_step(out: &Path, design: &str, seed: u64, freq: f64, progress: &Progress) -> Result<(CommandRun, PnrRun)> {
+/// nextpnr of `target` on the netlist of its mapping step, seed `seed`
+/// (every path relative to the design's folder, its working directory: the
+/// YoWASP tools see nothing else).
+fn pnr_step(out: &Path, design: &str, seed: u64, freq: f64, target: Target, progress: &Progress) -> Result<(CommandRun, PnrRun)> {
     let step = format!("pnr-s{seed}");
     let label = format!("{design}/{step}");
     progress.start(&label);
     let log = format!("nextpnr_seed{seed}.log");
     let report = format!("nextpnr_seed{seed}.json");
     let argv = vec![
-        "nextpnr-ice40".to_string(),
-        format!("--{DEVICE}"),
+        target.nextpnr().to_string(),
+        format!("--{}", target.device()),
         "--package".into(),
-        PACKAGE.into(),
+        target.package().into(),
         "--json".into(),
-        format!("{design}_ice40.json"),
+        format!("{design}_{}.json", target.step()),
         "--freq".into(),
         fmt_num(freq),
         "--seed".into(),
@@ -95,7 +114,7 @@ fn pnr_step(out: &Path, design: &str, seed: u64, freq: f64, progress: &Progress)
             return Err(e);
         }
     };
-    let run = parse_pnr(&out.join(design).join(&report), seed, &log)?;
+    let run = parse_pnr(&out.join(design).join(&report), seed, &log, target.family())?;
     progress.done(
         &label,
         &format!("done in {:.1} s, Fmax {:.2} MHz", c.seconds, run.fmax_mhz),
@@ -106,10 +125,7 @@ fn pnr_step(out: &Path, design: &str, seed: u64, freq: f64, progress: &Progress)
 /// Runs the whole flow into `opts.out` and writes `report.md` and
 /// `report.json` there. Returns the report (bars are not enforced here).
 pub fn run(opts: &Options, invocation: &str, progress: &Progress) -> Result<Report> {
-    let mut tools = vec![require_tool("yosys")?];
-    if !opts.seeds.is_empty() {
-        tools.push(require_tool("nextpnr-ice40")?);
-    }
+    let tools = required_tools(opts)?;
     let all = raytri_rtl::emit::all_designs_for(&opts.config);
     let names: Vec<&str> = all.iter().map(|(n, _)| *n).collect();
     for d in &opts.designs {
@@ -125,6 +141,20 @@ pub fn run(opts: &Options, invocation: &str, progress: &Progress) -> Result<Repo
     run_designs(opts, &designs, tools, invocation, progress)
 }
 
+/// The tools a run of `opts` needs, with their versions: `yosys`, the
+/// target's Yosys if it is another, and its nextpnr unless no seed is run.
+pub fn required_tools(opts: &Options) -> Result<Vec<Tool>> {
+    let t = opts.target;
+    let mut tools = vec![require_tool("yosys")?];
+    if t.yosys() != "yosys" {
+        tools.push(require_tool(t.yosys())?);
+    }
+    if !opts.seeds.is_empty() {
+        tools.push(require_tool(t.nextpnr())?);
+    }
+    Ok(tools)
+}
+
 /// The flow of [`run`] on designs given as (top module name, Verilog text),
 /// e.g. one configuration's accelerator (`raytri explore`); `opts.designs`
 /// is not consulted. `tools` are the versions [`run`] found.
@@ -136,13 +166,16 @@ pub fn run_designs(
     progress: &Progress,
 ) -> Result<Report> {
     let out = &opts.out;
-    write_inputs(out, designs)?;
+    let target = opts.target;
+    write_inputs(out, designs, target)?;
+    let steps = scripts(target);
     let areas = liberty_areas(CELLS_LIB);
     progress.line(&format!(
-        "{} design(s): {}; {} Yosys steps, {} nextpnr runs, {} at a time; outputs in {}",
+        "{} design(s): {}; target {}; {} Yosys steps, {} nextpnr runs, {} at a time; outputs in {}",
         designs.len(),
         designs.iter().map(|d| d.0.as_str()).collect::<Vec<_>>().join(", "),
-        designs.len() * SCRIPTS.len(),
+        target,
+        designs.len() * steps.len(),
         designs.len() * opts.seeds.len(),
         opts.jobs.max(1),
         out.display()
@@ -151,11 +184,11 @@ pub fn run_designs(
     // Phase 1: the Yosys steps. Phase 2: nextpnr (needs ice40's netlist).
     let mut jobs1: Vec<(String, String)> = Vec::new();
     for (name, _) in designs {
-        for (step, _) in SCRIPTS {
+        for (step, _) in &steps {
             jobs1.push((name.to_string(), step.to_string()));
         }
     }
-    let r1 = pool(opts.jobs, &jobs1, |(d, s)| yosys_step(out, d, s, progress))?;
+    let r1 = pool(opts.jobs, &jobs1, |(d, s)| yosys_step(out, d, s, target, progress))?;
     let mut commands = Vec::new();
     for r in r1 {
         commands.push(r?);
@@ -167,11 +200,11 @@ pub fn run_designs(
         }
     }
     let r2 = pool(opts.jobs, &jobs2, |(d, seed)| {
-        pnr_step(out, d, *seed, opts.freq_mhz, progress)
+        pnr_step(out, d, *seed, opts.freq_mhz, target, progress)
     })?;
     let mut reports = Vec::new();
     for (name, _) in designs {
-        reports.push(collect(out, name, &areas)?);
+        reports.push(collect(out, name, &areas, target)?);
     }
     for (job, r) in jobs2.iter().zip(r2) {
         let (c, run) = r?;
@@ -198,8 +231,8 @@ pub fn run_designs(
 
 /// Writes what the flow reads into `out`: the cell library and its models,
 /// and for each design (top module name, Verilog text) `out/<design>/`
-/// with its Verilog and the scripts.
-fn write_inputs(out: &Path, designs: &[(String, String)]) -> Result<()> {
+/// with its Verilog and the scripts of `target`.
+fn write_inputs(out: &Path, designs: &[(String, String)], target: Target) -> Result<()> {
     std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
     std::fs::write(out.join("cells.lib"), CELLS_LIB)?;
     std::fs::write(out.join("cells.v"), CELLS_V)?;
@@ -207,7 +240,7 @@ fn write_inputs(out: &Path, designs: &[(String, String)]) -> Result<()> {
         let dir = out.join(name);
         std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
         std::fs::write(dir.join(format!("{name}.v")), text)?;
-        for (step, script) in SCRIPTS {
+        for (step, script) in scripts(target) {
             std::fs::write(dir.join(format!("{step}.ys")), script.replace("{top}", name))?;
         }
     }
@@ -226,8 +259,8 @@ pub fn netlist_path(out: &Path, top: &str) -> PathBuf {
 /// steps and nextpnr (what a gate-level simulation needs). Returns its path.
 pub fn asic_netlist(out: &Path, top: &str, verilog: &str) -> Result<PathBuf> {
     require_tool("yosys")?;
-    write_inputs(out, &[(top.to_string(), verilog.to_string())])?;
-    yosys_step(out, top, "asic", &Progress::new(true))?;
+    write_inputs(out, &[(top.to_string(), verilog.to_string())], Target::default())?;
+    yosys_step(out, top, "asic", Target::default(), &Progress::new(true))?;
     let path = netlist_path(out, top);
     if !path.is_file() {
         bail!("yosys asic.ys wrote no {} (see {})", path.display(), out.join(top).join("asic.log").display());
@@ -272,6 +305,39 @@ mod tests {
         assert_eq!(condense("round.mask_SB_LUT4_O_I3[4]"), "round.mask…");
         assert_eq!(condense("round.inc_SB_CARRY_I0_CO[1]"), "round.inc…");
         assert_eq!(condense("round.sig_i[16]"), "round.sig_i");
+    }
+
+    #[test]
+    fn condense_cuts_ecp5_suffixes() {
+        assert_eq!(condense("miss.q_TRELLIS_FF_Q_1_DI_LUT4_Z_D_LUT4_D_Z_LUT4_Z_1_C[3]"), "miss.q…");
+        assert_eq!(condense("fpu.round.x_LUT4_Z_C_CCU2C_S1_CIN[2]"), "fpu.round.x…");
+        assert_eq!(condense("fpu.mul.hh_MULT18X18D_P9"), "fpu.mul.hh…");
+    }
+
+    #[test]
+    fn each_target_runs_the_common_steps_and_its_own_mapping() {
+        let names = |t: Target| scripts(t).into_iter().map(|(s, _)| s).collect::<Vec<_>>();
+        assert_eq!(names(Target::Ice40Hx8k), ["generic", "asic", "cmos", "hier", "ice40"]);
+        assert_eq!(names(Target::Ecp5_85f), ["generic", "asic", "cmos", "hier", "ecp5"]);
+        assert_eq!(names(Target::Ecp5_25f), names(Target::Ecp5_85f));
+    }
+
+    #[test]
+    fn products_count_the_dsp_blocks_of_their_line() {
+        let listed = "top/$flatten\\fpu.\\mul.$top.v:3$mul$12\ntop/$top.v:2$mul$7\n";
+        let verilog = "module top;\n  assign p = a * b;\n    ll = al * bl;\nendmodule\n";
+        let dsp = |src: &str| serde_json::json!({"type": "MULT18X18D", "attributes": {"src": src}});
+        let module = serde_json::json!({"cells": {
+            "fpu.mul.ll_MULT18X18D_P9": dsp("top.v:3.14-3.21|/share/mul2dsp.v:255.6-259.5"),
+            "fpu.mul.ll_MULT18X18D_P9_1": dsp("top.v:3.14-3.21|/share/mul2dsp.v:80.6-84.5"),
+            "x_MULT18X18D": dsp("other.v:9.1-9.2"),
+            "y_LUT4": {"type": "LUT4", "attributes": {"src": "top.v:2.1-2.9"}},
+        }});
+        let (p, unattributed) = parse::products(listed, verilog, &module);
+        let got: Vec<(&str, &str, &str, u64)> =
+            p.iter().map(|p| (p.instance.as_str(), p.line.as_str(), p.verilog.as_str(), p.dsp_blocks)).collect();
+        assert_eq!(got, [("", "top.v:2", "assign p = a * b;", 0), ("fpu.mul", "top.v:3", "ll = al * bl;", 2)]);
+        assert_eq!(unattributed, 1);
     }
 
     #[test]

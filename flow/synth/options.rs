@@ -1,5 +1,5 @@
-//! What `raytri synth` runs: the designs, seeds, clock constraint, jobs and
-//! configuration ([`Options`]), recorded in its report.
+//! What `raytri synth` runs: the designs, seeds, clock constraint, jobs,
+//! configuration and target ([`Options`]), recorded in its report.
 use std::path::PathBuf;
 
 /// What `raytri synth` runs.
@@ -17,4 +17,6 @@ pub struct Options {
     pub jobs: usize,
     /// The generator's configuration whose designs are synthesized.
     pub config: raytri_spec::config::Config,
+    /// The FPGA placed and routed on (`--target`).
+    pub target: super::target::Target,
 }

@@ -1,7 +1,8 @@
 //! Reading what the tools wrote: the cell library, Yosys `stat`, nextpnr's
 //! report, and each design's outputs gathered into a [`DesignReport`].
 use super::exec::{read_json, read_text};
-use super::report::{design_hash, Block, DesignReport, PnrRun};
+use super::report::{design_hash, Block, DesignReport, PnrRun, Product};
+use super::target::{Family, Target};
 use anyhow::{anyhow, bail, Context, Result};
 use serde_json::Value;
 use std::collections::BTreeMap;
@@ -82,8 +83,8 @@ pub(crate) fn is_latch(cell_type: &str) -> bool {
     t.contains("DLATCH") || t.starts_with("$_SR_") || t == "$SR" || t.contains("LATCH")
 }
 
-/// Reads a nextpnr `--report` file.
-pub(crate) fn parse_pnr(path: &Path, seed: u64, log: &str) -> Result<PnrRun> {
+/// Reads a nextpnr `--report` file of a `family` device.
+pub(crate) fn parse_pnr(path: &Path, seed: u64, log: &str, family: Family) -> Result<PnrRun> {
     let v = read_json(path)?;
     let fmax = v["fmax"]
         .as_object()
@@ -127,11 +128,7 @@ pub(crate) fn parse_pnr(path: &Path, seed: u64, log: &str) -> Result<PnrRun> {
             path_from = net.to_string();
         }
         path_to = net.to_string();
-        let kind = if net.contains("SB_CARRY") || st["to"]["port"] == "CIN" {
-            "carry"
-        } else {
-            "LUT"
-        };
+        let kind = hop_kind(family, net, st);
         let sig = condense(net);
         match groups.last_mut() {
             Some(g) if g.1 == sig && g.3 == kind => {
@@ -154,13 +151,32 @@ pub(crate) fn parse_pnr(path: &Path, seed: u64, log: &str) -> Result<PnrRun> {
     })
 }
 
+/// What a routing hop `st` of the critical path through `net` feeds: a
+/// carry chain, a DSP block (ECP5: from or into a MULT18X18D), else a LUT.
+fn hop_kind(family: Family, net: &str, st: &Value) -> &'static str {
+    let cell = |end: &str| st[end]["cell"].as_str().unwrap_or("").to_string();
+    match family {
+        Family::Ice40 if net.contains("SB_CARRY") || st["to"]["port"] == "CIN" => "carry",
+        Family::Ice40 => "LUT",
+        Family::Ecp5 if cell("from").contains("MULT18X18D") || cell("to").contains("MULT18X18D") => "DSP",
+        // (Yosys names nets after a driver's inputs, so a net named after a
+        // CCU2C may well feed a LUT: the cell it reaches decides.)
+        Family::Ecp5 if cell("to").contains("$CCU2_COMB") || st["to"]["port"] == "FCI" => "carry",
+        Family::Ecp5 => "LUT",
+    }
+}
+
 /// `round.mask_SB_LUT4_O_I3[4]` → `round.mask…` (a net Yosys named after
 /// one of the inputs of the LUT or carry driving it); `round.sig_i[16]` →
-/// `round.sig_i`.
+/// `round.sig_i`; the same for ECP5's cells (`miss.q_TRELLIS_FF_Q_1_DI…` →
+/// `miss.q…`).
 pub fn condense(net: &str) -> String {
     let base = net.split('[').next().unwrap_or(net);
-    match ["_SB_LUT4", "_SB_CARRY", "_SB_DFF", "_LC"]
-        .iter()
+    match [
+        "_SB_LUT4", "_SB_CARRY", "_SB_DFF", "_LC", "_TRELLIS_", "_LUT4", "_CCU2C", "_PFUMX", "_L6MUX21", "_MULT18X18D",
+        "_DP16KD",
+    ]
+    .iter()
         .filter_map(|p| base.find(p))
         .min()
     {
@@ -170,10 +186,11 @@ pub fn condense(net: &str) -> String {
 }
 
 /// Reads the outputs of the Yosys steps of one design.
-pub(crate) fn collect(out: &Path, name: &str, areas: &BTreeMap<String, f64>) -> Result<DesignReport> {
+pub(crate) fn collect(out: &Path, name: &str, areas: &BTreeMap<String, f64>, target: Target) -> Result<DesignReport> {
     let dir = out.join(name);
     let mut d = DesignReport {
         name: name.to_string(),
+        target,
         ..Default::default()
     };
     let v = dir.join(format!("{name}.v"));
@@ -223,17 +240,65 @@ pub(crate) fn collect(out: &Path, name: &str, areas: &BTreeMap<String, f64>) -> 
     let harea = stat_areas(&read_text(&dir.join("hier_stat.txt"))?);
     d.blocks = breakdown(name, &h, &harea, areas)?;
     d.hier_total = d.blocks.first().map(|b| b.total).unwrap_or(0.0);
-    // ice40
-    let i = stat_cells(&read_json(&dir.join("ice40_stat.json"))?)?;
-    d.ice40_cells = i.get(name).cloned().unwrap_or_default();
-    let net = read_json(&dir.join(format!("{name}_ice40.json")))?;
+    // ice40 or ecp5
+    let step = target.step();
+    let i = stat_cells(&read_json(&dir.join(format!("{step}_stat.json")))?)?;
+    d.fpga_cells = i.get(name).cloned().unwrap_or_default();
+    let net = read_json(&dir.join(format!("{name}_{step}.json")))?;
     if let Some(ports) = net["modules"][name]["ports"].as_object() {
         d.port_bits = ports
             .values()
             .map(|p| p["bits"].as_array().map_or(0, |b| b.len() as u64))
             .sum();
     }
+    if target.family() == Family::Ecp5 {
+        let listed = read_text(&dir.join("ecp5_products.txt"))?;
+        let verilog = read_text(&dir.join(format!("{name}.v")))?;
+        (d.products, d.dsp_unattributed) = products(&listed, &verilog, &net["modules"][name]);
+        let blocks = d.fpga_cells.get("MULT18X18D").copied().unwrap_or(0);
+        if d.dsp_blocks() != blocks {
+            bail!("{name}: {blocks} MULT18X18D cells in ecp5_stat.json, {} in the netlist", d.dsp_blocks());
+        }
+    }
     Ok(d)
+}
+
+/// The products of a design and their DSP blocks: `listed` is
+/// `select -list t:$mul` after `flatten` (`top/$flatten\fpu.\mul.$top.v:1574$mul$383`:
+/// instance `fpu.mul`, line `top.v:1574`), `module` the mapped netlist's top
+/// module, whose MULT18X18D cells have the line of their product first in
+/// `src`. Returns the products in line order and the blocks of no product.
+pub(crate) fn products(listed: &str, verilog: &str, module: &Value) -> (Vec<Product>, u64) {
+    let src_line = |src: &str| -> Option<String> {
+        let (file, rest) = src.split('|').next()?.split_once(':')?;
+        let line: String = rest.chars().take_while(|c| c.is_ascii_digit()).collect();
+        (!line.is_empty()).then(|| format!("{file}:{line}"))
+    };
+    let mut out: Vec<Product> = Vec::new();
+    for l in listed.lines().map(str::trim).filter(|l| !l.is_empty()) {
+        let cell = l.split_once('/').map_or(l, |(_, c)| c).replace("$flatten", "").replace('\\', "");
+        // `fpu.mul.$top.v:1574$mul$383`, or `$top.v:1574$mul$383` at the top.
+        let (instance, own) = match cell.rfind(".$") {
+            Some(i) => (cell[..i].to_string(), &cell[i + 2..]),
+            None => (String::new(), cell.trim_start_matches('$')),
+        };
+        let Some(line) = own.split('$').next().and_then(src_line) else { continue };
+        let number: usize = line.rsplit(':').next().and_then(|n| n.parse().ok()).unwrap_or(0);
+        let text = verilog.lines().nth(number.saturating_sub(1)).unwrap_or("").trim().to_string();
+        out.push(Product { instance, line, verilog: text, dsp_blocks: 0 });
+    }
+    out.sort_by_key(|p| (p.line.rsplit(':').next().and_then(|n| n.parse::<usize>().ok()), p.line.clone()));
+    let mut unattributed = 0;
+    if let Some(cells) = module["cells"].as_object() {
+        for c in cells.values().filter(|c| c["type"] == "MULT18X18D") {
+            let line = c["attributes"]["src"].as_str().and_then(src_line);
+            match out.iter_mut().find(|p| Some(&p.line) == line.as_ref()) {
+                Some(p) => p.dsp_blocks += 1,
+                None => unattributed += 1,
+            }
+        }
+    }
+    (out, unattributed)
 }
 
 /// The per-block table from the hierarchical run: a module whose cells are

@@ -3,7 +3,7 @@
 //! Markdown form is `report/markdown.rs`.
 use super::exec::CommandRun;
 use super::options::Options;
-use super::target::{Bar, DEVICE, FMAX_BAR_MHZ, NAND2_BAR, PACKAGE};
+use super::target::{Bar, Family, Target, FMAX_BAR_MHZ, NAND2_BAR};
 use super::tool::Tool;
 use std::collections::BTreeMap;
 
@@ -46,6 +46,20 @@ pub struct PnrRun {
     pub log: String,
 }
 
+/// One product (`*`) of the design and the DSP blocks it became: on ECP5
+/// the MULT18X18D cells whose source is its Verilog line.
+#[derive(Clone, Debug, Default)]
+pub struct Product {
+    /// Instance path of the block holding it, e.g. `fpu.mul` (empty: the top).
+    pub instance: String,
+    /// `file.v:line` of the `*`.
+    pub line: String,
+    /// That line of the Verilog, trimmed.
+    pub verilog: String,
+    /// DSP blocks (MULT18X18D) it was mapped to.
+    pub dsp_blocks: u64,
+}
+
 /// Everything measured on one design.
 #[derive(Clone, Debug, Default)]
 pub struct DesignReport {
@@ -61,7 +75,15 @@ pub struct DesignReport {
     pub transistors_exact: bool,
     pub hier_total: f64,
     pub blocks: Vec<Block>,
-    pub ice40_cells: BTreeMap<String, u64>,
+    /// The target the FPGA figures are of.
+    pub target: Target,
+    /// Yosys' cells of the target's mapping (`synth_ice40`, `synth_ecp5`).
+    pub fpga_cells: BTreeMap<String, u64>,
+    /// ECP5: every product and its DSP blocks (empty for iCE40, which has none).
+    pub products: Vec<Product>,
+    /// ECP5: DSP blocks whose source is no product's line (0 when every
+    /// block is accounted for).
+    pub dsp_unattributed: u64,
     pub port_bits: u64,
     pub pnr: Vec<PnrRun>,
     /// FNV-1a (64-bit, hex) of the Verilog synthesized: ties the figures to
@@ -95,11 +117,53 @@ impl DesignReport {
             Some(v[(v.len() - 1) / 2])
         }
     }
+    /// The target's logic cells in the median run: (used, available).
     pub fn lc(&self) -> Option<(u64, u64)> {
-        self.fmax_median()
-            .and_then(|r| r.utilization.get("ICESTORM_LC").copied())
+        self.used(self.target.logic_cell())
+    }
+    /// nextpnr's utilization of cell `kind` in the median run.
+    pub fn used(&self, kind: &str) -> Option<(u64, u64)> {
+        self.fmax_median().and_then(|r| r.utilization.get(kind).copied())
+    }
+    /// The resources of [`RESOURCES_ECP5`] (ECP5; none for iCE40, whose
+    /// report keeps its own tables).
+    pub fn resources(&self) -> Vec<json::Resource> {
+        if self.target.family() != Family::Ecp5 {
+            return Vec::new();
+        }
+        RESOURCES_ECP5
+            .iter()
+            .map(|&(what, yosys_cell, pnr_cell)| {
+                let used = pnr_cell.and_then(|c| self.used(c));
+                json::Resource {
+                    what: what.into(),
+                    yosys_cell: yosys_cell.into(),
+                    yosys: self.fpga_cells.get(yosys_cell).copied().unwrap_or(0),
+                    nextpnr_cell: pnr_cell.map(String::from),
+                    used: used.map(|u| u.0),
+                    available: used.map(|u| u.1),
+                }
+            })
+            .collect()
+    }
+    /// DSP blocks of the design: the target's Yosys cells.
+    pub fn dsp_blocks(&self) -> u64 {
+        self.products.iter().map(|p| p.dsp_blocks).sum::<u64>() + self.dsp_unattributed
     }
 }
+
+/// What an ECP5 report counts: (resource, Yosys `synth_ecp5` cell, nextpnr
+/// cell). nextpnr's TRELLIS_COMB is one LUT4 site of a slice, used by a
+/// LUT4, half a CCU2C carry or a distributed RAM's logic, so it counts more
+/// than Yosys' LUT4 cells; CCU2C has no nextpnr row of its own.
+pub const RESOURCES_ECP5: [(&str, &str, Option<&str>); 6] = [
+    ("LUT4s", "LUT4", Some("TRELLIS_COMB")),
+    ("flip-flops", "TRELLIS_FF", Some("TRELLIS_FF")),
+    ("DSP blocks", "MULT18X18D", Some("MULT18X18D")),
+    ("block RAMs", "DP16KD", Some("DP16KD")),
+    ("carry cells", "CCU2C", None),
+    ("distributed RAMs", "TRELLIS_DPR16X4", Some("TRELLIS_RAMW")),
+];
 
 /// The whole run.
 #[derive(Clone, Debug)]
@@ -142,7 +206,7 @@ impl Report {
             if let Some(r) = d.fmax_median() {
                 out.push(Bar {
                     design: d.name.clone(),
-                    what: format!("Fmax HX8K, MHz, median of {} seed(s) ≥", d.pnr.len()),
+                    what: format!("Fmax {}, MHz, median of {} seed(s) ≥", d.target.short(), d.pnr.len()),
                     value: r.fmax_mhz,
                     limit: FMAX_BAR_MHZ,
                     pass: r.fmax_mhz >= FMAX_BAR_MHZ,
@@ -150,6 +214,61 @@ impl Report {
             }
         }
         out
+    }
+
+    /// The FPGA figures of `d` as `report.json` holds them: under `ice40`
+    /// as always for the HX8K, under `ecp5` with its target, resources and
+    /// products for an ECP5.
+    fn fpga_json(&self, d: &DesignReport) -> json::Fpga {
+        let ecp5 = d.target.family() == Family::Ecp5;
+        json::Fpga {
+            target: ecp5.then(|| d.target.name().to_string()),
+            device: d.target.device().into(),
+            package: d.target.package().into(),
+            yosys_cells_by_type: d.fpga_cells.clone(),
+            port_bits: d.port_bits,
+            resources: ecp5.then(|| d.resources()),
+            products: ecp5.then(|| {
+                d.products
+                    .iter()
+                    .map(|p| json::Product {
+                        instance: p.instance.clone(),
+                        line: p.line.clone(),
+                        verilog: p.verilog.clone(),
+                        dsp_blocks: p.dsp_blocks,
+                    })
+                    .collect()
+            }),
+            dsp_blocks_unattributed: ecp5.then_some(d.dsp_unattributed),
+            freq_constraint_mhz: self.options.freq_mhz,
+            fmax_median_mhz: d.fmax_median().map(|r| r.fmax_mhz),
+            median_seed: d.fmax_median().map(|r| r.seed),
+            runs: d
+                .pnr
+                .iter()
+                .map(|r| json::Run {
+                    seed: r.seed,
+                    clock: r.clock.clone(),
+                    fmax_mhz: r.fmax_mhz,
+                    utilization: r
+                        .utilization
+                        .iter()
+                        .map(|(k, (u, a))| (k.clone(), json::Used { used: *u, available: *a }))
+                        .collect(),
+                    critical_path: json::CriticalPath {
+                        from: r.path_from.clone(),
+                        to: r.path_to.clone(),
+                        delay_ns: r.path_ns,
+                        steps: r
+                            .path
+                            .iter()
+                            .map(|(t, s, n, k)| json::Step { at_ns: *t, signal: s.clone(), hops: *n, kind: k.clone() })
+                            .collect(),
+                    },
+                    log: r.log.clone(),
+                })
+                .collect(),
+        }
     }
 
     pub fn passed(&self) -> bool {
@@ -194,40 +313,8 @@ impl Report {
                         total: b.total,
                     })
                     .collect(),
-                ice40: json::Ice40 {
-                    device: DEVICE.into(),
-                    package: PACKAGE.into(),
-                    yosys_cells_by_type: d.ice40_cells.clone(),
-                    port_bits: d.port_bits,
-                    freq_constraint_mhz: self.options.freq_mhz,
-                    fmax_median_mhz: d.fmax_median().map(|r| r.fmax_mhz),
-                    median_seed: d.fmax_median().map(|r| r.seed),
-                    runs: d
-                        .pnr
-                        .iter()
-                        .map(|r| json::Run {
-                            seed: r.seed,
-                            clock: r.clock.clone(),
-                            fmax_mhz: r.fmax_mhz,
-                            utilization: r
-                                .utilization
-                                .iter()
-                                .map(|(k, (u, a))| (k.clone(), json::Used { used: *u, available: *a }))
-                                .collect(),
-                            critical_path: json::CriticalPath {
-                                from: r.path_from.clone(),
-                                to: r.path_to.clone(),
-                                delay_ns: r.path_ns,
-                                steps: r
-                                    .path
-                                    .iter()
-                                    .map(|(t, s, n, k)| json::Step { at_ns: *t, signal: s.clone(), hops: *n, kind: k.clone() })
-                                    .collect(),
-                            },
-                            log: r.log.clone(),
-                        })
-                        .collect(),
-                },
+                ice40: (d.target.family() == Family::Ice40).then(|| self.fpga_json(d)),
+                ecp5: (d.target.family() == Family::Ecp5).then(|| self.fpga_json(d)),
             })
             .collect();
         json::Report {

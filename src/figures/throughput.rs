@@ -128,12 +128,13 @@ impl SynthSummary {
             let names: Vec<&str> = r.designs.iter().map(|d| d.name.as_str()).collect();
             anyhow!("{}: no design `{design}` (it has: {})", path.display(), names.join(", "))
         })?;
-        let ice = &d.ice40;
+        let ice = d.fpga().ok_or_else(|| anyhow!("{}: design `{design}` has no FPGA figures", path.display()))?;
+        let logic_cell = ice.target()?.logic_cell();
         let lcs = ice
             .runs
             .iter()
             .find(|run| Some(run.seed) == ice.median_seed)
-            .and_then(|run| run.utilization.get("ICESTORM_LC"))
+            .and_then(|run| run.utilization.get(logic_cell))
             .map(|u| (u.used, u.available));
         Ok(SynthSummary {
             design: design.to_string(),

@@ -48,7 +48,19 @@ pub struct Design {
     pub generic: Generic,
     pub asic: Asic,
     pub blocks: Vec<Block>,
-    pub ice40: Ice40,
+    /// The iCE40 HX8K figures (`--target ice40-hx8k`, the default).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ice40: Option<Fpga>,
+    /// The ECP5 figures (`--target ecp5-25f|ecp5-85f`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ecp5: Option<Fpga>,
+}
+
+impl Design {
+    /// The FPGA figures, of whichever target the run had.
+    pub fn fpga(&self) -> Option<&Fpga> {
+        self.ice40.as_ref().or(self.ecp5.as_ref())
+    }
 }
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -83,16 +95,56 @@ pub struct Block {
     pub total: f64,
 }
 
+/// One FPGA target's figures. The fields that only an ECP5 report has are
+/// absent from an iCE40 one (whose JSON stays as it was).
 #[derive(Clone, Debug, Serialize, Deserialize)]
-pub struct Ice40 {
+pub struct Fpga {
+    /// `--target`'s name (ECP5; an iCE40 report is `ice40-hx8k`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub target: Option<String>,
     pub device: String,
     pub package: String,
     pub yosys_cells_by_type: BTreeMap<String, u64>,
     pub port_bits: u64,
+    /// LUT4s, flip-flops, DSP blocks, block RAMs, carry cells, distributed
+    /// RAMs: Yosys' count and nextpnr's (median run).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub resources: Option<Vec<Resource>>,
+    /// Every product of the design and its DSP blocks.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub products: Option<Vec<Product>>,
+    /// DSP blocks whose source is no product's line.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dsp_blocks_unattributed: Option<u64>,
     pub freq_constraint_mhz: f64,
     pub fmax_median_mhz: Option<f64>,
     pub median_seed: Option<u64>,
     pub runs: Vec<Run>,
+}
+
+impl Fpga {
+    /// The target these figures are of.
+    pub fn target(&self) -> Result<crate::synth::Target> {
+        crate::synth::Target::parse(self.target.as_deref().unwrap_or(crate::synth::Target::Ice40Hx8k.name()))
+    }
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Resource {
+    pub what: String,
+    pub yosys_cell: String,
+    pub yosys: u64,
+    pub nextpnr_cell: Option<String>,
+    pub used: Option<u64>,
+    pub available: Option<u64>,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Product {
+    pub instance: String,
+    pub line: String,
+    pub verilog: String,
+    pub dsp_blocks: u64,
 }
 
 #[derive(Clone, Debug, Serialize, Deserialize)]

@@ -1,7 +1,7 @@
 //! The report as Markdown (`report.md`): tools, options, the bars, and per
 //! design its area, hierarchy, iCE40 figures and critical path.
 use super::{fmt_num, DesignReport, PnrRun, Report};
-use crate::synth::target::{DEVICE, PACKAGE};
+use crate::synth::target::Family;
 use std::fmt::Write as _;
 
 impl Report {
@@ -23,25 +23,36 @@ impl Report {
         let _ = writeln!(s, "- ABC: the copy built into Yosys (`yosys-abc`)\n");
 
         let _ = writeln!(s, "## Summary\n");
-        let _ = writeln!(s, "| design | NAND2 eq. (cells.lib) | NAND2 eq. (CMOS transistors / 4) | Yosys cells | latches | `check -assert` | iCE40 LCs | RAM | Fmax HX8K |");
-        let _ = writeln!(s, "|---|---:|---:|---:|---:|---|---:|---:|---:|");
+        let t = o.target;
+        let fpga_heads = match t.family() {
+            Family::Ice40 => "iCE40 LCs | RAM".to_string(),
+            Family::Ecp5 => "LUT4s | FFs | DSPs (MULT18X18D) | block RAMs (DP16KD) | carry cells (CCU2C)".to_string(),
+        };
+        let n_fpga = fpga_heads.matches('|').count() + 1;
+        let _ = writeln!(s, "| design | NAND2 eq. (cells.lib) | NAND2 eq. (CMOS transistors / 4) | Yosys cells | latches | `check -assert` | {fpga_heads} | Fmax {} |", t.short());
+        let _ = writeln!(s, "|---|---:|---:|---:|---:|---|{}---:|", "---:|".repeat(n_fpga));
         for d in &self.designs {
-            let lc = d
-                .lc()
-                .map(|(u, a)| format!("{u} / {a}"))
-                .unwrap_or_else(|| "not run".into());
-            let ram = d
-                .fmax_median()
-                .and_then(|r| r.utilization.get("ICESTORM_RAM"))
-                .map(|(u, a)| format!("{u} / {a}"))
-                .unwrap_or_else(|| "not run".into());
+            let used = |k: &str| d.used(k).map(|(u, a)| format!("{u} / {a}")).unwrap_or_else(|| "not run".into());
+            let fpga = match t.family() {
+                Family::Ice40 => format!("{} | {}", used(t.logic_cell()), used("ICESTORM_RAM")),
+                Family::Ecp5 => d
+                    .resources()
+                    .iter()
+                    .take(n_fpga)
+                    .map(|r| match (r.used, r.available) {
+                        (Some(u), Some(a)) => format!("{u} / {a}"),
+                        _ => format!("{} (Yosys)", r.yosys),
+                    })
+                    .collect::<Vec<_>>()
+                    .join(" | "),
+            };
             let f = d
                 .fmax_median()
                 .map(|r| format!("{:.2} MHz", r.fmax_mhz))
                 .unwrap_or_else(|| "not run".into());
             let _ = writeln!(
                 s,
-                "| `{}` | {:.0} | {:.0}{} | {} | {} | {} | {} | {} | {} |",
+                "| `{}` | {:.0} | {:.0}{} | {} | {} | {} | {} | {} |",
                 d.name,
                 d.nand2,
                 d.cmos_nand2(),
@@ -49,8 +60,7 @@ impl Report {
                 d.generic_cells.values().sum::<u64>(),
                 d.latches + d.latch_messages,
                 if d.check_assert { "clean" } else { "FAILED" },
-                lc,
-                ram,
+                fpga,
                 f
             );
         }
@@ -112,17 +122,37 @@ impl Report {
             per block instance and one per register, so each register module is counted in the block that \
             holds it. Blocks are not optimized across their boundaries, so its total exceeds the flat figure."
         );
+        let (name, pins) = match t.family() {
+            Family::Ice40 => ("iCE40", "PCF"),
+            Family::Ecp5 => ("ECP5", "LPF"),
+        };
         let _ = writeln!(
             s,
-            "- iCE40: `synth_ice40`, then `nextpnr-ice40 --{DEVICE} --package {PACKAGE} --freq {} \
-            --seed N` for seeds {:?}; no PCF, so nextpnr places every port bit on a package pin of its \
+            "- {name}: {}`synth_{}`, then `{} --{} --package {} --freq {} \
+            --seed N` for seeds {:?}; no {pins}, so nextpnr places every port bit on a package pin of its \
             choice (no wrapper, nothing excluded). Fmax is nextpnr's post-route figure for the \
             register-to-register paths of `clk`; the reported one is the median over the seeds (the lower \
             middle one for an even count), and the critical path shown is that run's. Paths from input \
             pins and to output pins are not part of Fmax.",
+            if t.yosys() == "yosys" { String::new() } else { format!("`{}` ", t.yosys()) },
+            t.step(),
+            t.nextpnr(),
+            t.device(),
+            t.package(),
             fmt_num(o.freq_mhz),
             o.seeds
         );
+        if t.family() == Family::Ecp5 {
+            let _ = writeln!(
+                s,
+                "- ECP5 resources: Yosys' cells of `synth_ecp5` and nextpnr's utilization of the median run. \
+                nextpnr's LUT4s (TRELLIS_COMB) are LUT4 sites of the slices: a LUT4, half a CCU2C carry cell \
+                or the logic of a distributed RAM each, so they exceed Yosys' LUT4 cells. The products are \
+                the design's `*` operators (`$mul` cells after `proc; flatten`, listed in \
+                `ecp5_products.txt`); a MULT18X18D block belongs to the product whose Verilog line its \
+                `src` attribute names first."
+            );
+        }
         let _ = writeln!(s, "\n## Commands\n");
         let _ = writeln!(
             s,
@@ -198,27 +228,41 @@ impl Report {
                 100.0 * b.total / d.hier_total.max(1e-9)
             );
         }
+        let t = d.target;
         let _ = writeln!(
             s,
-            "\n### iCE40 {} {} (`ice40.ys`, nextpnr-ice40)\n",
-            DEVICE.to_uppercase(),
-            PACKAGE
+            "\n### {} {} (`{}.ys`, {}{})\n",
+            t.part(),
+            t.package(),
+            t.step(),
+            if t.yosys() == "yosys" { String::new() } else { format!("{}, ", t.yosys()) },
+            t.nextpnr()
         );
         let _ = writeln!(
             s,
-            "Yosys `synth_ice40` cells: {}. {} port bits, all on package pins placed by nextpnr.\n",
-            d.ice40_cells
+            "Yosys `synth_{}` cells: {}. {} port bits, all on package pins placed by nextpnr.\n",
+            t.step(),
+            d.fpga_cells
                 .iter()
                 .map(|(c, n)| format!("{c} {n}"))
                 .collect::<Vec<_>>()
                 .join(", "),
             d.port_bits
         );
+        if t.family() == Family::Ecp5 {
+            Self::ecp5_markdown(s, d);
+        }
         if d.pnr.is_empty() {
             let _ = writeln!(s, "nextpnr was not run (`--seeds 0`).\n");
             return;
         }
-        let _ = writeln!(s, "| seed | Fmax (MHz) | ICESTORM_LC | ICESTORM_RAM | SB_IO | SB_GB | log |\n|---:|---:|---:|---:|---:|---:|---|");
+        let keys = t.utilization_keys();
+        let _ = writeln!(
+            s,
+            "| seed | Fmax (MHz) | {} | log |\n|---:|---:|{}---|",
+            keys.join(" | "),
+            "---:|".repeat(keys.len())
+        );
         let u = |r: &PnrRun, k: &str| {
             r.utilization
                 .get(k)
@@ -228,13 +272,10 @@ impl Report {
         for r in &d.pnr {
             let _ = writeln!(
                 s,
-                "| {} | {:.2} | {} | {} | {} | {} | `{}/{}` |",
+                "| {} | {:.2} | {} | `{}/{}` |",
                 r.seed,
                 r.fmax_mhz,
-                u(r, "ICESTORM_LC"),
-                u(r, "ICESTORM_RAM"),
-                u(r, "SB_IO"),
-                u(r, "SB_GB"),
+                keys.iter().map(|k| u(r, k)).collect::<Vec<_>>().join(" | "),
                 d.name,
                 r.log
             );
@@ -264,5 +305,47 @@ impl Report {
             }
             let _ = writeln!(s);
         }
+    }
+
+    /// An ECP5 design's resources and products (`DesignReport::resources`,
+    /// `products`).
+    fn ecp5_markdown(s: &mut String, d: &DesignReport) {
+        let _ = writeln!(s, "| resource | Yosys cell | Yosys | nextpnr cell | used / available |\n|---|---|---:|---|---:|");
+        for r in d.resources() {
+            let _ = writeln!(
+                s,
+                "| {} | {} | {} | {} | {} |",
+                r.what,
+                r.yosys_cell,
+                r.yosys,
+                r.nextpnr_cell.as_deref().unwrap_or("(none: two TRELLIS_COMB each)"),
+                match (r.used, r.available, &r.nextpnr_cell) {
+                    (Some(u), Some(a), _) => format!("{u} / {a}"),
+                    (_, _, None) => "(in TRELLIS_COMB)".into(),
+                    _ => "not run".into(),
+                }
+            );
+        }
+        let _ = writeln!(
+            s,
+            "\n**{} DSP blocks (MULT18X18D)** for {} product(s) (`*` of the Verilog):\n",
+            d.dsp_blocks(),
+            d.products.len()
+        );
+        let _ = writeln!(s, "| block | line | product | MULT18X18D |\n|---|---|---|---:|");
+        for p in &d.products {
+            let _ = writeln!(
+                s,
+                "| `{}` | `{}` | `{}` | {} |",
+                if p.instance.is_empty() { &d.name } else { &p.instance },
+                p.line,
+                p.verilog,
+                p.dsp_blocks
+            );
+        }
+        if d.dsp_unattributed > 0 {
+            let _ = writeln!(s, "| (no product's line) | | | {} |", d.dsp_unattributed);
+        }
+        let _ = writeln!(s);
     }
 }

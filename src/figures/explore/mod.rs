@@ -184,6 +184,7 @@ fn measure(
         freq_mhz: opts.freq_mhz,
         jobs: opts.jobs,
         config: cfg.clone(),
+        target: synth::Target::default(),
     };
     progress.line(&format!("{}: synthesis into {}", cfg.name, sopts.out.display()));
     let report = synth::run_designs(&sopts, &[(TOP.to_string(), verilog)], tools.to_vec(), invocation, progress)
