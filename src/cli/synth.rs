@@ -72,10 +72,7 @@ pub fn run(a: Args) -> Result<()> {
                 let res: Vec<String> = d
                     .resources()
                     .iter()
-                    .map(|r| match (r.used, r.available) {
-                        (Some(u), Some(av)) => format!("{} {u}/{av}", r.what),
-                        _ => format!("{} {} (Yosys)", r.what, r.yosys),
-                    })
+                    .map(|r| format!("{} {}", r.what, r.figure("/")))
                     .collect();
                 format!("{} {}", a.target.short(), res.join(", "))
             }

@@ -139,6 +139,17 @@ pub struct Resource {
     pub available: Option<u64>,
 }
 
+impl Resource {
+    /// nextpnr's `used{sep}available`, or Yosys' count where nextpnr has
+    /// no figure (not run, or no cell of its own).
+    pub fn figure(&self, sep: &str) -> String {
+        match (self.used, self.available) {
+            (Some(u), Some(a)) => format!("{u}{sep}{a}"),
+            _ => format!("{} (Yosys)", self.yosys),
+        }
+    }
+}
+
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Product {
     pub instance: String,

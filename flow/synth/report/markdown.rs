@@ -39,10 +39,7 @@ impl Report {
                     .resources()
                     .iter()
                     .take(n_fpga)
-                    .map(|r| match (r.used, r.available) {
-                        (Some(u), Some(a)) => format!("{u} / {a}"),
-                        _ => format!("{} (Yosys)", r.yosys),
-                    })
+                    .map(|r| r.figure(" / "))
                     .collect::<Vec<_>>()
                     .join(" | "),
             };
