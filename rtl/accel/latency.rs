@@ -13,7 +13,7 @@ use raytri_spec::Exit;
 /// must pass `Config::validate()` (the presets and every configuration
 /// read by `--config` do); [`try_latency_table`] checks that first.
 pub fn latency_table(cfg: &Config) -> LatencyTable {
-    let (s, _) = super::schedule_of(cfg);
+    let (s, _) = super::ray_triangle_intersection::schedule_of(cfg);
     LatencyTable::from_fn(|e| s.exit_step[&e] + 1)
 }
 

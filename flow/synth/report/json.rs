@@ -124,8 +124,8 @@ pub struct Fpga {
 
 impl Fpga {
     /// The target these figures are of.
-    pub fn target(&self) -> Result<crate::synth::Target> {
-        crate::synth::Target::parse(self.target.as_deref().unwrap_or(crate::synth::Target::Ice40Hx8k.name()))
+    pub fn target(&self) -> Result<crate::synth::target::Target> {
+        crate::synth::target::Target::parse(self.target.as_deref().unwrap_or(crate::synth::target::Target::Ice40Hx8k.name()))
     }
 }
 
