@@ -13,7 +13,8 @@
 //! (`rti_cases.rs`), the request driver (`rti_requests.rs`), the cycle-trace
 //! driver, output monitor and native invariant monitor on the native and the
 //! Verilated model (`rti_driver.rs`; testbench `tb/rti_tb.v` for Icarus) and
-//! the stimulus planner and scoreboard (`rti_plan.rs`). The board as a DUT:
+//! the stimulus planner and scoreboard (`rti_plan.rs`), a configuration's
+//! own protocol back to back on any DUT (`rti_stream.rs`). The board as a DUT:
 //! the host's side of its UART link (`host/`) and the simulated serial line
 //! (`uart_line.rs`). The one VCD reader (`vcd_read.rs`).
 pub mod backend;
@@ -36,6 +37,7 @@ pub mod rti_cases;
 pub mod rti_driver;
 pub mod rti_plan;
 pub mod rti_requests;
+pub mod rti_stream;
 pub mod verilated;
 pub mod uart_line;
 pub mod verilog;

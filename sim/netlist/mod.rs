@@ -193,7 +193,9 @@ impl Netlist {
     }
 
     /// The net toggles of the last run or trace played, if counted
-    /// ([`Features::toggles`]).
+    /// ([`Features::toggles`]); `per_cycle` indexed by the request
+    /// testbench's cycles after [`Dut::run`] (whose `per_transaction` it
+    /// fills), by the trace's cycles after [`Dut::play`].
     pub fn toggles(&self) -> Option<&Toggles> {
         self.toggles.as_ref()
     }
@@ -255,6 +257,15 @@ impl Dut for Netlist {
         let b = self.trace.as_ref().expect("built");
         let log = rti_driver::run_compiled(b, trace, &self.dir, vcd.as_deref())?;
         self.count(vcd.as_deref(), None)?;
+        // `rti_tb` advances its counter as it applies a cycle's inputs, so
+        // the toggles of trace cycle c (its inputs, the edge that ends it)
+        // are under c + 1: shifted here to the trace's cycles (those of the
+        // counter's first value, before cycle 0's inputs, dropped).
+        if let Some(t) = &mut self.toggles {
+            if !t.per_cycle.is_empty() {
+                t.per_cycle.remove(0);
+            }
+        }
         Ok(Played { log, violations: vec![] })
     }
     fn build_dir(&self) -> Option<PathBuf> {

@@ -7,10 +7,13 @@
 //! simulation (so glitches within a step and changes from or to x/z do not
 //! count). The clock net is not counted (it toggles twice a cycle in every
 //! design). Toggles are attributed to the testbench cycle their time step
-//! falls in (the value of the testbench's `cycle` counter); a request of a
+//! falls in (the value of the testbench's `cycle` counter; after a cycle
+//! trace, the trace's cycle: see `Netlist::play`); a request of a
 //! back-to-back run takes 16 + latency cycles ([`per_transaction`]): the 15
 //! load cycles, the start strobe, the computation up to and including the
-//! `done_o` cycle.
+//! `done_o` cycle. Any other span of cycles a transaction is charged with
+//! (a stream of a configuration's own protocol, `rti_stream::Stream::windows`)
+//! is summed by [`over`].
 use crate::vcd_read::{extend, Change, Reader};
 use anyhow::{bail, Context, Result};
 use std::collections::HashMap;
@@ -40,21 +43,30 @@ impl Toggles {
 /// Toggles of transaction `k` (0-based) of a back-to-back run: cycle 0 is
 /// the reset cycle; each transaction takes 16 + its latency cycles.
 pub fn per_transaction(per_cycle: &[u64], latencies: &[u32]) -> Result<Vec<u64>> {
-    let load = raytri_spec::latency::LOAD_CYCLES as usize;
-    let mut start = 1usize;
-    let mut out = Vec::with_capacity(latencies.len());
-    for (k, &l) in latencies.iter().enumerate() {
-        let end = start + load + l as usize;
-        if end > per_cycle.len() {
+    let load = raytri_spec::latency::LOAD_CYCLES as u64;
+    let mut windows = Vec::with_capacity(latencies.len());
+    let mut start = 1u64;
+    for &l in latencies {
+        let end = start + load + l as u64;
+        windows.push((start, end - 1));
+        start = end;
+    }
+    over(per_cycle, &windows)
+}
+
+/// Toggles in each span of cycles (first, last; inclusive) of `windows`.
+/// Error if a span ends after the run.
+pub fn over(per_cycle: &[u64], windows: &[(u64, u64)]) -> Result<Vec<u64>> {
+    let mut out = Vec::with_capacity(windows.len());
+    for (k, &(first, last)) in windows.iter().enumerate() {
+        if last as usize >= per_cycle.len() || first > last {
             bail!(
-                "the VCD ends in cycle {} but transaction {} runs to cycle {}",
+                "the VCD ends in cycle {} but transaction {} runs from cycle {first} to cycle {last}",
                 per_cycle.len(),
-                k + 1,
-                end - 1
+                k + 1
             );
         }
-        out.push(per_cycle[start..end].iter().sum());
-        start = end;
+        out.push(per_cycle[first as usize..=last as usize].iter().sum());
     }
     Ok(out)
 }
@@ -147,5 +159,7 @@ mod tests {
         per.extend(std::iter::repeat(1).take(16 + 29 + 16 + 65));
         assert_eq!(per_transaction(&per, &[29, 65]).unwrap(), vec![45, 81]);
         assert!(per_transaction(&per, &[29, 66]).is_err());
+        assert_eq!(over(&per, &[(0, 0), (1, 45), (46, 46)]).unwrap(), vec![100, 45, 1]);
+        assert!(over(&per, &[(5, 4)]).is_err());
     }
 }

@@ -18,8 +18,10 @@ use std::path::PathBuf;
      load: Fmax / (16 + latency), or Fmax / (latency + 1) with the overlapped load; area × time per\n\
      intersection;\n\
   3. the gate-level netlist (cells.lib, with synth/cells.v as the cell models) under Icarus on a sample\n\
-     of requests of every exit, each answer checked bit for bit against the golden model and its\n\
-     latency against the cycle model; net toggles per intersection from the run's VCD, as a relative\n\
+     of requests of every exit (40 each by default), streamed in the configuration's own protocol (the\n\
+     overlapped load where it has one), each answer checked bit for bit against the golden model and its\n\
+     latency against the cycle model; net toggles per intersection from the run's VCD, over the cycles\n\
+     its time counts, as a relative\n\
      energy figure, and FoM = 1/(area·energy·time) relative to `default`.\n\n\
 Writes DIR/explore.md (the tables, the three design-space targets, the thesis' four Xtensa configurations, \
 the method), DIR/explore.json (the same, machine-readable) and DIR/explore.svg (area against worst-case \
@@ -41,8 +43,8 @@ pub struct Args {
     pub configs: Vec<String>,
     #[command(flatten)]
     pub pnr: super::PnrArg,
-    /// Netlist sample: requests per exit of the algorithm (5 exits)
-    #[arg(long, value_name = "N", default_value_t = 5)]
+    /// Netlist sample: requests per exit of the algorithm (5 exits; 40: 200 requests)
+    #[arg(long, value_name = "N", default_value_t = 40)]
     pub per_exit: usize,
     /// Seed of the netlist sample [alias: --sample-seed]
     #[arg(long = "seed", alias = "sample-seed", value_name = "N", default_value_t = 10)]

@@ -91,36 +91,14 @@ pub fn run_on(backend: Backend, cfg: &Config, cases: &[Request], vcd: Option<&Pa
 /// The requests of `cases` through the overlapped load of `cfg` (its
 /// protocol extension): every request's 15 words and start strobe while the
 /// previous one computes, so the stream takes latency + 1 cycles a request
-/// (`rti_plan::plan_overlap`: no gaps, no resets). The cycle log is scored
+/// (`raytri_sim::rti_stream`: no gaps, no resets). The cycle log is scored
 /// against the golden and cycle models (`rti_plan::score`: every `done_o`
 /// where they put it, and nowhere else) and each answer is read from the
 /// log at its `done_o`: collision and data as the unit showed them, the
 /// latency from its computation's start to that `done_o`.
 fn run_overlapped(dut: &mut dyn raytri_sim::dut::Dut, cfg: &Config, cases: &[Request]) -> Result<Vec<Response>> {
-    use raytri_sim::rti_plan::{self, Expected};
-    use rand::SeedableRng;
-    let opt = rti_plan::Options { overlap: Some(1.0), ..rti_plan::Options::plain() };
-    let mut rng = rand::rngs::StdRng::seed_from_u64(0);
-    let plan = rti_plan::plan(cases, &|w: &Request| Expected::golden(cfg, w), &opt, &mut rng);
-    let log = dut.play(&plan.trace)?.log;
-    let fails = rti_plan::score(&plan, &log, 10);
-    if !fails.is_empty() {
-        let what: Vec<String> = fails.iter().map(|f| format!("cycle {}: {}", f.cycle, f.what)).collect();
-        anyhow::bail!(
-            "{}: the overlapped-load stream does not follow the golden and cycle models, so its answers cannot be read:\n  {}",
-            dut.name(),
-            what.join("\n  ")
-        );
-    }
-    plan.txns
-        .iter()
-        .map(|t| {
-            let (start, done) = t.start.zip(t.done).ok_or_else(|| anyhow::anyhow!("a transaction without a start or done_o"))?;
-            let o = log.at(done);
-            anyhow::ensure!(o.done, "no done_o in cycle {done}");
-            Ok(Response { collision: o.collision, data: o.data, latency: (done - start) as u32 })
-        })
-        .collect()
+    let name = dut.name();
+    raytri_sim::rti_stream::run(dut, cfg, cases)?.checked_responses(&name)
 }
 
 pub fn run(a: Args) -> Result<()> {

@@ -16,6 +16,8 @@
 //!    overlapped load; area × time per intersection;
 //! 3. the gate-level netlist Yosys mapped onto `cells.lib` simulated under
 //!    Icarus ([`netlist`]) on a sample of requests covering every exit,
+//!    streamed in the configuration's own protocol (the overlapped load
+//!    where it has one),
 //!    checked bit for bit against the golden model (`collision_o`, `data_o`)
 //!    and the cycle model (latency); its net toggles per intersection, as a
 //!    relative energy figure (relative to `default`), give the thesis' FoM =
@@ -212,7 +214,8 @@ fn measure(
         }
     };
     let exp = cycle::expected_responses(reqs, &lat);
-    let mism = netlist::mismatches(&exp, &run.responses, reqs);
+    let mut mism = netlist::mismatches(&exp, &run.responses, reqs);
+    mism.extend(run.protocol.iter().cloned());
     progress.done(
         &label,
         &format!(
@@ -320,13 +323,20 @@ pub fn method(opts: &Options, mix: &ExitMix) -> String {
          worst = the longest, scene mean = the mean latency over the {} ray–triangle tests of {} (`{}`, golden \
          engine; tests by exit {:?}). **Area × time** = NAND2 equivalents × µs per intersection. **Netlist**: \
          the cells.lib netlist Yosys wrote (`write_verilog -noattr`), with synth/cells.v as the cell models, under \
-         Icarus through sim/tb/rti_req_tb.v (requests back to back over the serial protocol of SPEC §3, also for a \
-         configuration with the overlapped load, whose toggles per intersection then include its load cycles while \
-         its time counts latency + 1), {} requests per exit \
-         (seed {}); each answer checked bit for bit against the golden model (collision_o, data_o) and its latency \
-         against the cycle model. **Toggles**: from a VCD of the run, every net driven by a cell output (and every \
-         input port but clk) counted once, a toggle = a 0↔1 change between two time steps of the zero-delay \
-         simulation (no glitches, no x), over each transaction's {} + latency cycles; the clock net is not counted. \
+         Icarus through sim/tb/rti_tb.v, the requests streamed back to back in the configuration's own protocol \
+         (`raytri_sim::rti_stream`): SPEC §3 (15 words, the strobe, the next request's first word in the cycle after \
+         `done_o`), or, with the overlapped load, every request's words and strobe while the previous one computes \
+         (it starts in the cycle after `done_o`); {} requests per exit (seed {}), {} in all; each answer checked bit \
+         for bit against the golden model (collision_o, data_o) and its latency against the cycle model, and the \
+         outputs of every cycle against the stream's plan (`rti_plan::score`: `done_o` nowhere else, results held). \
+         **Toggles**: from a VCD of the run, every net driven by a cell output (and every input port but clk) \
+         counted once, a toggle = a 0↔1 change between two time steps of the zero-delay simulation (no glitches, \
+         no x); the clock net is not counted. Toggles and time count the same cycles: each transaction is charged \
+         with the cycles of its stream time ending at its `done_o` cycle, {} + latency over SPEC §3 (its words, \
+         strobe and computation), latency + 1 with the overlapped load (its start cycle to its done cycle, while \
+         which the next request is loaded); these follow one another without a gap (checked), so the reset cycle, \
+         the first request's 15 words when they are loaded while nothing computes (the overlapped load) and the \
+         idle cycles after the last `done_o` are the only cycles counted in no transaction. \
          Toggles per intersection by exit are means over the sample; the scene figure weights them by the scene's \
          exit mix. **Energy** (relative) = toggles per intersection (scene) / the reference's; **FoM** = 1 / (area · \
          energy · time) with time = the scene mean time per intersection, relative to the reference: \
@@ -341,6 +351,7 @@ pub fn method(opts: &Options, mix: &ExitMix) -> String {
         mix.counts,
         opts.per_exit,
         opts.sample_seed,
+        opts.per_exit * Exit::ALL.len(),
         raytri_spec::latency::LOAD_CYCLES,
     )
 }
