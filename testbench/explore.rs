@@ -11,7 +11,9 @@ mod common;
 use raytri_spec::config;
 use raytri::figures::explore::{self, netlist, picture, Figures, Outcome, Row, Table};
 use raytri_sim::dut::{self, Backend, Dut};
-use raytri_sim::netlist::{Features, Netlist, Stuck};
+use raytri_sim::netlist::{toggles, Features, Netlist, Stuck};
+use raytri_sim::rti_driver::{CycleIn, Trace};
+use raytri_sim::rti_stream;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -101,6 +103,114 @@ fn dff_driving(netlist: &str, net: &str) -> Option<String> {
         }
     }
     None
+}
+
+/// The netlist of `cfg` on the netlist back end, toggles counted (synthesized
+/// by `asic.ys`, cached); `None`: a tool is missing.
+fn netlist_of(test: &str, cfg: &config::Config) -> Option<Netlist> {
+    if !common::tool_present(test, Backend::Netlist.available()) {
+        return None;
+    }
+    let opt = dut::Options { config: cfg.clone(), ..Default::default() };
+    Some(Netlist::open(&opt, Features { toggles: true, ..Default::default() }).unwrap_or_else(|e| panic!("{e:#}")))
+}
+
+/// SPEC §3's stream (`rti_stream`, what explore runs for a configuration
+/// without the overlapped load) on the default netlist through the trace
+/// testbench: the log follows the models, and its toggles over
+/// `Stream::windows` are, transaction for transaction, the request
+/// testbench's over its 16 + latency cycles (the same inputs: the strobes'
+/// `data_i` set to the request testbench's 0), so the two testbenches'
+/// cycles are counted alike.
+#[test]
+fn the_spec_stream_counts_what_the_request_testbench_counts() {
+    let test = "the_spec_stream_counts_what_the_request_testbench_counts";
+    let cfg = config::DEFAULT;
+    let Some(mut nl) = netlist_of(test, &cfg) else { return };
+    let reqs = explore::sample(1, 10).unwrap();
+    let exp = raytri_golden::cycle::expected_responses(&reqs, &explore::latency_table(&cfg).unwrap());
+    nl.run(&reqs).unwrap_or_else(|e| panic!("{e:#}"));
+    let by_run = nl.toggles().expect("toggles counted").per_transaction.clone();
+    let stream = rti_stream::run(&mut nl, &cfg, &reqs).unwrap_or_else(|e| panic!("{e:#}"));
+    assert!(stream.failures.is_empty(), "{:?}", stream.failures);
+    assert_eq!(stream.responses, exp);
+    let windows = stream.windows(&cfg).unwrap();
+    let load = raytri_spec::latency::LOAD_CYCLES as u64;
+    for (w, e) in windows.iter().zip(&exp) {
+        assert_eq!(w.1 - w.0 + 1, load + e.latency as u64, "{windows:?}");
+    }
+    assert_eq!(windows[0].0, 1, "the first request's first word follows the reset cycle");
+    let starts: Vec<u64> = stream.plan.txns.iter().filter_map(|t| t.start).collect();
+    let mut zeroed = Trace::default();
+    for (c, x) in stream.plan.trace.iter().enumerate() {
+        zeroed.push(if starts.contains(&(c as u64)) { CycleIn { data: 0, ..x } } else { x });
+    }
+    nl.play(&zeroed).unwrap_or_else(|e| panic!("{e:#}"));
+    let by_trace = toggles::over(&nl.toggles().expect("toggles counted").per_cycle, &windows).unwrap();
+    println!("default: toggles per transaction {by_run:?} (request testbench), {by_trace:?} (trace testbench)");
+    assert_eq!(by_trace, by_run);
+}
+
+/// `fast` (the overlapped load) in explore's netlist stage
+/// (`netlist::run`): every request's words and strobe go in while the
+/// previous one computes, each starts in the cycle after the previous
+/// `done_o`, the answers and every cycle's outputs follow the golden and
+/// cycle models, and each transaction's toggles are counted over its
+/// latency + 1 cycles, the cycles its time counts, which tile the stream
+/// (a gap between them is an error). A stuck flip-flop in the netlist shows
+/// in the overlapped stream too.
+#[test]
+fn the_overlapped_netlist_streams_its_protocol_and_counts_its_time() {
+    let test = "the_overlapped_netlist_streams_its_protocol_and_counts_its_time";
+    let cfg = config::FAST;
+    assert!(cfg.overlap_load);
+    let Some(mut nl) = netlist_of(test, &cfg) else { return };
+    let reqs = explore::sample(1, 10).unwrap();
+    let exp = raytri_golden::cycle::expected_responses(&reqs, &explore::latency_table(&cfg).unwrap());
+    let run = netlist::run(&cfg, nl.path(), &reqs, None).unwrap_or_else(|e| panic!("{e:#}"));
+    let m = netlist::mismatches(&exp, &run.responses, &reqs);
+    assert!(m.is_empty() && run.protocol.is_empty(), "{m:?} {:?}", run.protocol);
+    println!("fast: windows {:?}, toggles {:?}, {} cycles", run.windows, run.toggles, run.cycles);
+    assert_eq!(run.toggles.len(), reqs.len());
+    assert!(run.toggles.iter().all(|&t| t > 15), "{:?}", run.toggles);
+    for (k, (w, e)) in run.windows.iter().zip(&exp).enumerate() {
+        assert_eq!(w.1 - w.0 + 1, e.latency as u64 + 1, "request {}: {:?}", k + 1, run.windows);
+        assert_eq!(w.1 - w.0 + 1, raytri_spec::latency::stream_cycles(&cfg, e.latency as f64) as u64);
+    }
+    // The stream: the reset cycle, the first request's 15 words, then latency
+    // + 1 cycles a request (its start to its done_o, strobe included), 4 idle.
+    let load = raytri_spec::latency::LOAD_CYCLES as u64;
+    assert_eq!(run.windows[0].0, load, "the first request starts at its strobe");
+    let span: u64 = exp.iter().map(|r| r.latency as u64 + 1).sum();
+    assert_eq!(run.cycles, 1 + (load - 1) + span + 4);
+
+    // The plan really overlaps: request k + 1's words and strobe all come in
+    // request k's computation, so it starts in the cycle after its done_o.
+    let mut stream = rti_stream::run(&mut nl, &cfg, &reqs).unwrap_or_else(|e| panic!("{e:#}"));
+    assert!(stream.failures.is_empty(), "{:?}", stream.failures);
+    for p in stream.plan.txns.windows(2) {
+        let (done, next) = (p[0].done.unwrap(), p[1].start.unwrap());
+        assert_eq!(next, done + 1);
+        let inputs: Vec<CycleIn> = stream.plan.trace.iter().collect();
+        let words = inputs[p[0].start.unwrap() as usize + 1..=done as usize].iter().filter(|c| c.av).count();
+        assert_eq!(words, 16, "the next request's 15 words and strobe while computing");
+    }
+    // A stream whose transactions leave a cycle between them is refused.
+    let t = &mut stream.plan.txns[2];
+    t.start = t.start.map(|s| s + 1);
+    t.done = t.done.map(|d| d + 1);
+    let e = stream.windows(&cfg).unwrap_err().to_string();
+    assert!(e.contains("request 3 is charged from cycle"), "{e}");
+
+    // A stuck-at-1 flip-flop of the FPU's result register, in the overlapped stream.
+    let text = std::fs::read_to_string(nl.path()).unwrap();
+    let inst = dff_driving(&text, "\\fpu.result.q [23]").expect("the netlist has the FPU's result register");
+    let planted = Features { stuck: Some(Stuck { path: format!("{inst}.Q"), value: true }), netlist: Some(nl.path().to_path_buf()), ..Default::default() };
+    let mut bad = Netlist::open(&dut::Options { config: cfg.clone(), ..Default::default() }, planted).unwrap_or_else(|e| panic!("{e:#}"));
+    let s = rti_stream::run(&mut bad, &cfg, &reqs).unwrap_or_else(|e| panic!("{e:#}"));
+    let m = netlist::mismatches(&exp, &s.responses, &reqs);
+    assert!(!s.failures.is_empty() && !m.is_empty(), "a stuck FPU result bit went unnoticed in the overlapped stream");
+    println!("fast, stuck {inst}.Q: {} scoreboard failures, {} of {} answers wrong", s.failures.len(), m.len(), reqs.len());
 }
 
 /// A table of three rows (two measured, one failed) for the writers: the
