@@ -1,11 +1,15 @@
-//! `raytri explore`'s own checks, fast (well under a minute): the default
-//! accelerator's gate-level netlist (Yosys, `synth/asic.ys` only), on the
-//! netlist back end of the DUT interface (`raytri_sim::netlist`) under
-//! Icarus, agrees with the golden model on a small sample, and the netlist
-//! simulation catches a wrong answer — a planted error in the expected
-//! values, and a stuck flip-flop in the netlist; the toggle counts are
-//! sane; the table's JSON, Markdown and picture are written from one table
-//! and agree with it. The long explore runs are `raytri explore`, not tests.
+//! `raytri explore`'s own checks, on samples of 5 requests (a gate-level
+//! simulation runs some 60 cycles a second: a few minutes in all): the
+//! default accelerator's gate-level netlist (Yosys, `synth/asic.ys` only),
+//! on the netlist back end of the DUT interface (`raytri_sim::netlist`)
+//! under Icarus, agrees with the golden model on a small sample, and the
+//! netlist simulation catches a wrong answer — a planted error in the
+//! expected values, and a stuck flip-flop in the netlist; the toggle counts
+//! are sane; each configuration's netlist streams its own protocol (SPEC §3,
+//! the overlapped load of `fast`) with toggles counted over the cycles its
+//! time counts; the table's JSON, Markdown and picture are written from one
+//! table and agree with it. The long explore runs are `raytri explore`, not
+//! tests.
 mod common;
 
 use raytri_spec::config;
