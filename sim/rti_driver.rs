@@ -92,14 +92,6 @@ pub struct Log {
 }
 
 impl Log {
-    /// The outputs in cycle `c`: those of the last event at or before it
-    /// (an event is logged in every cycle `done_o` is high and wherever an
-    /// output changes). Cycle 0 is always logged.
-    pub fn at(&self, c: u64) -> Outputs {
-        let k = self.events.partition_point(|(cycle, _)| *cycle <= c);
-        self.events[..k].last().map(|(_, o)| *o).unwrap_or(Outputs { done: false, collision: false, data: 0 })
-    }
-
     pub fn parse(text: &str) -> Result<Log> {
         let mut log = Log::default();
         let mut ended = false;
