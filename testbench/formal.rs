@@ -21,7 +21,13 @@ fn out_dir(name: &str) -> PathBuf {
 }
 
 fn run(name: &str, design: Design, groups: Vec<Group>, props: Vec<String>) -> Report {
-    let opts = Options { out: out_dir(name), design, groups, props, depth: 100, pdr_timeout: 300 };
+    run_with(name, design, groups, props, false)
+}
+
+/// [`run`], with BMC before PDR if `bmc_first` (for planted bugs).
+fn run_with(name: &str, design: Design, groups: Vec<Group>, props: Vec<String>, bmc_first: bool) -> Report {
+    let depth = design.cover_depth();
+    let opts = Options { out: out_dir(name), design, groups, props, depth, pdr_timeout: 300, bmc_first };
     let t = Instant::now();
     let r = formal::run(&opts, &format!("cargo test --test formal {name}"), &|l| println!("formal {name}: {l}"))
         .unwrap_or_else(|e| panic!("formal {name}: the flow failed: {e:#}"));
@@ -184,7 +190,7 @@ fn every_planted_bug_fails_its_property() {
             s.spawn(|| loop {
                 let Some((name, d, prop)) = jobs.lock().unwrap().pop() else { break };
                 let what = d.name.clone();
-                let r = run(&name, d, vec![], vec![prop.to_string()]);
+                let r = run_with(&name, d, vec![], vec![prop.to_string()], true);
                 let x = r.get(prop).unwrap_or_else(|| panic!("{prop} not run"));
                 if !matches!(x.outcome, Outcome::Failed { .. }) {
                     failures.lock().unwrap().push(format!("{prop} on {what}: {}", x.outcome.text()));

@@ -124,6 +124,16 @@ impl Design {
         v
     }
 
+    /// The BMC depth that reaches every cover: the forced reset, a load
+    /// and the longest exit, and with the overlapped load a second
+    /// transaction after it; with a margin, and at least 100 cycles.
+    pub fn cover_depth(&self) -> u32 {
+        let max_exit = self.exits.iter().map(|e| e.latency).max().unwrap_or(0);
+        let one = 1 + self.words + 1 + max_exit;
+        let all = if self.overlap { one + 1 + max_exit } else { one };
+        (all + 10).max(100)
+    }
+
     /// Whether the FPU has a busy rule (some op blocks the next start).
     pub fn has_busy_rule(&self) -> bool {
         self.fpu_busy.iter().any(|&b| b > 0)

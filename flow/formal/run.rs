@@ -24,6 +24,10 @@ pub struct Options {
     pub depth: u32,
     /// PDR time limit per property, seconds.
     pub pdr_timeout: u32,
+    /// Search every assertion with BMC first (to `depth`), PDR only if BMC
+    /// finds no counterexample: for planted bugs, whose counterexample is
+    /// what is wanted.
+    pub bmc_first: bool,
 }
 
 /// The Yosys script that turns harness `h` into one AIGER model per property.
@@ -197,6 +201,12 @@ fn prove(opts: &Options, work: &Path, p: &Prop, commands: &mut Vec<String>) -> R
         match v.frame {
             Some(f) => ("abc bmc3".to_string(), Outcome::Reached { cycles: f + 1 }, s),
             None => ("abc bmc3".to_string(), Outcome::NotReached { depth: v.bmc_frames.unwrap_or(opts.depth) }, s),
+        }
+    } else if opts.bmc_first {
+        let (s, v) = abc(bmc, &format!("{n}.bmc.log"))?;
+        match v.frame {
+            Some(f) => ("abc bmc3".to_string(), Outcome::Failed { cycles: f + 1 }, s),
+            None => ("abc bmc3".to_string(), Outcome::Bounded { depth: v.bmc_frames.unwrap_or(opts.depth) }, s),
         }
     } else {
         let (s, v) = abc(format!("read_aiger {n}.aig; pdr -T {}; write_cex -a {cex}", opts.pdr_timeout), &format!("{n}.pdr.log"))?;

@@ -29,8 +29,10 @@ pub struct Args {
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
     /// BMC depth in cycles: for covers, and for assertions PDR does not decide
-    #[arg(long, value_name = "N", default_value_t = 100)]
-    pub depth: u32,
+    /// [default: the forced reset, a load and the longest exit (two with the
+    /// overlapped load) and 10 more, at least 100]
+    #[arg(long, value_name = "N")]
+    pub depth: Option<u32>,
     /// Only this group (repeatable): port, inside, fpu, cover; default: all
     #[arg(long, value_name = "NAME")]
     pub group: Vec<String>,
@@ -45,14 +47,16 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> Result<()> {
-    if a.depth == 0 {
+    let design = Design::for_config(&a.config.config);
+    let depth = a.depth.unwrap_or_else(|| design.cover_depth());
+    if depth == 0 {
         bail!("--depth must be at least 1 cycle");
     }
     if a.timeout == 0 {
         bail!("--timeout must be at least 1 second");
     }
     let groups = a.group.iter().map(|g| Group::parse(g)).collect::<Result<Vec<_>>>()?;
-    let opts = Options { out: a.out.clone(), design: Design::for_config(&a.config.config), groups, props: a.prop.clone(), depth: a.depth, pdr_timeout: a.timeout };
+    let opts = Options { out: a.out.clone(), design, groups, props: a.prop.clone(), depth, pdr_timeout: a.timeout, bmc_first: false };
     let invocation = std::iter::once("raytri".to_string()).chain(std::env::args().skip(1)).collect::<Vec<_>>().join(" ");
     let report = formal::run(&opts, &invocation, &|l| eprintln!("raytri formal: {l}"))?;
     let bad: Vec<String> = report
