@@ -245,6 +245,7 @@ pub fn harness_sv(d: &Design) -> Result<String> {
     let overlap_top = if d.overlap { OVERLAP_TOP } else { "" };
     let vars = [
         ("OVERLAP_TOP", overlap_top.to_string()),
+        ("TWO_COPIES", TWO_COPIES.to_string()),
         ("ROM_WORD", if d.coded { "rom_word".to_string() } else { "1'b1".to_string() }),
         ("PROTOCOL", protocol.to_string()),
         ("IGNORE_AV", ignore_av.to_string()),
@@ -657,44 +658,12 @@ module formal_noise(
     wire ignore_data = ${IGNORE_DATA};
     wire av_a = ignore_av ? noise_av_a : data_av_i;
     wire av_b = ignore_av ? noise_av_b : data_av_i;
+    wire copy_av_b = av_b;
     wire [31:0] di_a = ignore_data ? noise_a : data_i;
     wire [31:0] di_b = ignore_data ? noise_b : data_i;
+    wire [31:0] copy_di_b = di_b;
 
-    wire start_a, start_b, ready_a, ready_b;
-    wire [2:0] op_a, op_b;
-    wire [31:0] fa_a, fb_a, fa_b, fb_b, res_a, res_b;
-    wire [4:0] fl_a, fl_b;
-    wire [1:0] state_a, state_b;
-    wire [${PCM}:0] pc_a, pc_b;
-    wire [3:0] word_a, word_b;
-    wire ls_a, ld_a, dd_a, bz_a, ls_b, ld_b, dd_b, bz_b;
-    ${CUT} dut_a(
-        .clk(clk), .rst(rst_eff), .data_av_i(av_a), .data_i(di_a),
-        .done_o(done_a), .collision_o(collision_a), .data_o(data_o_a),
-        .fpu_start_o(start_a), .fpu_op_o(op_a), .fpu_a_o(fa_a), .fpu_b_o(fb_a),
-        .fpu_result_i(res_a), .fpu_flags_i(fl_a), .fpu_ready_i(ready_a),
-        .state_o(state_a), .pc_o(pc_a), .word_o(word_a)
-    );
-    formal_fpu_model fpu_a(
-        .clk(clk), .rst(rst_eff), .start_i(start_a), .op_i(op_a),
-        .free_result_i(free_result_i), .free_flags_i(free_flags_i),
-        .ready_o(ready_a), .result_o(res_a), .flags_o(fl_a),
-        .legal_slot_o(ls_a), .legal_div_o(ld_a), .div_due_o(dd_a), .div_busy_o(bz_a)
-    );
-    ${CUT} dut_b(
-        .clk(clk), .rst(rst_eff), .data_av_i(av_b), .data_i(di_b),
-        .done_o(done_b), .collision_o(collision_b), .data_o(data_o_b),
-        .fpu_start_o(start_b), .fpu_op_o(op_b), .fpu_a_o(fa_b), .fpu_b_o(fb_b),
-        .fpu_result_i(res_b), .fpu_flags_i(fl_b), .fpu_ready_i(ready_b),
-        .state_o(state_b), .pc_o(pc_b), .word_o(word_b)
-    );
-    formal_fpu_model fpu_b(
-        .clk(clk), .rst(rst_eff), .start_i(start_b), .op_i(op_b),
-        .free_result_i(free_result_i), .free_flags_i(free_flags_i),
-        .ready_o(ready_b), .result_o(res_b), .flags_o(fl_b),
-        .legal_slot_o(ls_b), .legal_div_o(ld_b), .div_due_o(dd_b), .div_busy_o(bz_b)
-    );
-
+${TWO_COPIES}
     // the noise differed between the copies in this transaction (for the cover)
     reg noise_seen = 1'b0;
     always @(posedge clk) begin
@@ -772,6 +741,46 @@ module formal_fpu(
 endmodule
 "#;
 
+/// Two accelerators (`dut_a`, `dut_b`) with their abstract FPUs sharing the
+/// free results: copy a reads `av_a`/`di_a`, copy b `copy_av_b`/`copy_di_b`;
+/// their outputs are `done_a`, `collision_a`, `data_o_a` and the same `_b`.
+/// The two-copy harnesses (`formal_noise`, `formal_overlap`) both hold it.
+const TWO_COPIES: &str = r#"    wire start_a, start_b, ready_a, ready_b;
+    wire [2:0] op_a, op_b;
+    wire [31:0] fa_a, fb_a, fa_b, fb_b, res_a, res_b;
+    wire [4:0] fl_a, fl_b;
+    wire [1:0] state_a, state_b;
+    wire [${PCM}:0] pc_a, pc_b;
+    wire [3:0] word_a, word_b;
+    wire ls_a, ld_a, dd_a, bz_a, ls_b, ld_b, dd_b, bz_b;
+    ${CUT} dut_a(
+        .clk(clk), .rst(rst_eff), .data_av_i(av_a), .data_i(di_a),
+        .done_o(done_a), .collision_o(collision_a), .data_o(data_o_a),
+        .fpu_start_o(start_a), .fpu_op_o(op_a), .fpu_a_o(fa_a), .fpu_b_o(fb_a),
+        .fpu_result_i(res_a), .fpu_flags_i(fl_a), .fpu_ready_i(ready_a),
+        .state_o(state_a), .pc_o(pc_a), .word_o(word_a)
+    );
+    formal_fpu_model fpu_a(
+        .clk(clk), .rst(rst_eff), .start_i(start_a), .op_i(op_a),
+        .free_result_i(free_result_i), .free_flags_i(free_flags_i),
+        .ready_o(ready_a), .result_o(res_a), .flags_o(fl_a),
+        .legal_slot_o(ls_a), .legal_div_o(ld_a), .div_due_o(dd_a), .div_busy_o(bz_a)
+    );
+    ${CUT} dut_b(
+        .clk(clk), .rst(rst_eff), .data_av_i(copy_av_b), .data_i(copy_di_b),
+        .done_o(done_b), .collision_o(collision_b), .data_o(data_o_b),
+        .fpu_start_o(start_b), .fpu_op_o(op_b), .fpu_a_o(fa_b), .fpu_b_o(fb_b),
+        .fpu_result_i(res_b), .fpu_flags_i(fl_b), .fpu_ready_i(ready_b),
+        .state_o(state_b), .pc_o(pc_b), .word_o(word_b)
+    );
+    formal_fpu_model fpu_b(
+        .clk(clk), .rst(rst_eff), .start_i(start_b), .op_i(op_b),
+        .free_result_i(free_result_i), .free_flags_i(free_flags_i),
+        .ready_o(ready_b), .result_o(res_b), .flags_o(fl_b),
+        .legal_slot_o(ls_b), .legal_div_o(ld_b), .div_due_o(dd_b), .div_busy_o(bz_b)
+    );
+"#;
+
 /// The harness top of the overlapped load's isolation (`formal_overlap`):
 /// two accelerators fed the same inputs, except while a transaction computes
 /// and its successor's words are taken, where copy b gets inputs of its own;
@@ -808,8 +817,12 @@ module formal_overlap(
         .m_pend(m_pend), .m_start_next(m_start_next), .m_from_pending(m_from_pending), .m_from_straddle(m_from_straddle)
     );
     wire window = m_busy && !m_pend;
+    wire av_a = data_av_i;
+    wire [31:0] di_a = data_i;
     wire av_bb = window ? av_b : data_av_i;
     wire [31:0] di_bb = window ? data_b : data_i;
+    wire copy_av_b = av_bb;
+    wire [31:0] copy_di_b = di_bb;
     wire differ_now = window && ((av_b != data_av_i) || (data_b != data_i));
     reg diverged = 1'b0;  // the inputs differed in this transaction's window
     reg split = 1'b0;     // ... and it ended (done_o or rst): no more comparing
@@ -820,41 +833,7 @@ module formal_overlap(
             split <= 1'b1;
     end
 
-    wire start_a, start_b, ready_a, ready_b;
-    wire [2:0] op_a, op_b;
-    wire [31:0] fa_a, fb_a, fa_b, fb_b, res_a, res_b;
-    wire [4:0] fl_a, fl_b;
-    wire [1:0] state_a, state_b;
-    wire [${PCM}:0] pc_a, pc_b;
-    wire [3:0] word_a, word_b;
-    wire ls_a, ld_a, dd_a, bz_a, lb_a, ls_b, ld_b, dd_b, bz_b, lb_b;
-    ${CUT} dut_a(
-        .clk(clk), .rst(rst_eff), .data_av_i(data_av_i), .data_i(data_i),
-        .done_o(done_a), .collision_o(collision_a), .data_o(data_o_a),
-        .fpu_start_o(start_a), .fpu_op_o(op_a), .fpu_a_o(fa_a), .fpu_b_o(fb_a),
-        .fpu_result_i(res_a), .fpu_flags_i(fl_a), .fpu_ready_i(ready_a),
-        .state_o(state_a), .pc_o(pc_a), .word_o(word_a)
-    );
-    formal_fpu_model fpu_a(
-        .clk(clk), .rst(rst_eff), .start_i(start_a), .op_i(op_a),
-        .free_result_i(free_result_i), .free_flags_i(free_flags_i),
-        .ready_o(ready_a), .result_o(res_a), .flags_o(fl_a),
-        .legal_slot_o(ls_a), .legal_div_o(ld_a), .div_due_o(dd_a), .div_busy_o(bz_a), .legal_busy_o(lb_a)
-    );
-    ${CUT} dut_b(
-        .clk(clk), .rst(rst_eff), .data_av_i(av_bb), .data_i(di_bb),
-        .done_o(done_b), .collision_o(collision_b), .data_o(data_o_b),
-        .fpu_start_o(start_b), .fpu_op_o(op_b), .fpu_a_o(fa_b), .fpu_b_o(fb_b),
-        .fpu_result_i(res_b), .fpu_flags_i(fl_b), .fpu_ready_i(ready_b),
-        .state_o(state_b), .pc_o(pc_b), .word_o(word_b)
-    );
-    formal_fpu_model fpu_b(
-        .clk(clk), .rst(rst_eff), .start_i(start_b), .op_i(op_b),
-        .free_result_i(free_result_i), .free_flags_i(free_flags_i),
-        .ready_o(ready_b), .result_o(res_b), .flags_o(fl_b),
-        .legal_slot_o(ls_b), .legal_div_o(ld_b), .div_due_o(dd_b), .div_busy_o(bz_b), .legal_busy_o(lb_b)
-    );
-
+${TWO_COPIES}
     always @* begin
         if (!init && !split) begin
             // the next transaction's words while computing do not disturb the running result
