@@ -246,6 +246,7 @@ pub fn harness_sv(d: &Design) -> Result<String> {
     let vars = [
         ("OVERLAP_TOP", overlap_top.to_string()),
         ("TWO_COPIES", TWO_COPIES.to_string()),
+        ("MONITOR", MONITOR.to_string()),
         ("ROM_WORD", if d.coded { "rom_word".to_string() } else { "1'b1".to_string() }),
         ("PROTOCOL", protocol.to_string()),
         ("IGNORE_AV", ignore_av.to_string()),
@@ -568,15 +569,8 @@ module formal_port(
         .legal_slot_o(legal_slot), .legal_div_o(legal_div), .div_due_o(div_due), .div_busy_o(fpu_div_busy),
         .legal_busy_o(legal_busy)
     );
-    wire [4:0] m_words;
-    wire m_busy, strobe, m_pend, m_start_next, m_from_pending, m_from_straddle;
-    wire [${TB}-1:0] m_t;
-    ${PROTOCOL} mon(
-        .clk(clk), .rst(rst_eff), .data_av_i(data_av_i), .done_i(done_o),
-        .m_words(m_words), .m_busy(m_busy), .m_t(m_t), .strobe_o(strobe),
-        .m_pend(m_pend), .m_start_next(m_start_next), .m_from_pending(m_from_pending), .m_from_straddle(m_from_straddle)
-    );
-
+    wire mon_done = done_o;
+${MONITOR}
     reg past_rst = 1'b1, past_done = 1'b0, past_collision = 1'b0;
     reg [31:0] past_data = 0;
     always @(posedge clk) begin
@@ -644,17 +638,10 @@ module formal_noise(
     wire rst_eff = rst || init;
     always @(posedge clk) init <= 1'b0;
 
-    wire [4:0] m_words;
-    wire m_busy, strobe, m_pend, m_start_next, m_from_pending, m_from_straddle;
-    wire [${TB}-1:0] m_t;
     wire done_a, done_b, collision_a, collision_b;
     wire [31:0] data_o_a, data_o_b;
-    ${PROTOCOL} mon(
-        .clk(clk), .rst(rst_eff), .data_av_i(data_av_i), .done_i(done_a),
-        .m_words(m_words), .m_busy(m_busy), .m_t(m_t), .strobe_o(strobe),
-        .m_pend(m_pend), .m_start_next(m_start_next), .m_from_pending(m_from_pending), .m_from_straddle(m_from_straddle)
-    );
-    wire ignore_av = ${IGNORE_AV};
+    wire mon_done = done_a;
+${MONITOR}    wire ignore_av = ${IGNORE_AV};
     wire ignore_data = ${IGNORE_DATA};
     wire av_a = ignore_av ? noise_av_a : data_av_i;
     wire av_b = ignore_av ? noise_av_b : data_av_i;
@@ -741,6 +728,18 @@ module formal_fpu(
 endmodule
 "#;
 
+/// The monitor of the ports' protocol (`${PROTOCOL}`) on `data_av_i` and
+/// `mon_done`, with its outputs, as every harness top but the FPU's holds it.
+const MONITOR: &str = r#"    wire [4:0] m_words;
+    wire m_busy, strobe, m_pend, m_start_next, m_from_pending, m_from_straddle;
+    wire [${TB}-1:0] m_t;
+    ${PROTOCOL} mon(
+        .clk(clk), .rst(rst_eff), .data_av_i(data_av_i), .done_i(mon_done),
+        .m_words(m_words), .m_busy(m_busy), .m_t(m_t), .strobe_o(strobe),
+        .m_pend(m_pend), .m_start_next(m_start_next), .m_from_pending(m_from_pending), .m_from_straddle(m_from_straddle)
+    );
+"#;
+
 /// Two accelerators (`dut_a`, `dut_b`) with their abstract FPUs sharing the
 /// free results: copy a reads `av_a`/`di_a`, copy b `copy_av_b`/`copy_di_b`;
 /// their outputs are `done_a`, `collision_a`, `data_o_a` and the same `_b`.
@@ -806,17 +805,10 @@ module formal_overlap(
     wire rst_eff = rst || init;
     always @(posedge clk) init <= 1'b0;
 
-    wire [4:0] m_words;
-    wire m_busy, strobe, m_pend, m_start_next, m_from_pending, m_from_straddle;
-    wire [${TB}-1:0] m_t;
     wire done_a, done_b, collision_a, collision_b;
     wire [31:0] data_o_a, data_o_b;
-    formal_protocol_overlap mon(
-        .clk(clk), .rst(rst_eff), .data_av_i(data_av_i), .done_i(done_a),
-        .m_words(m_words), .m_busy(m_busy), .m_t(m_t), .strobe_o(strobe),
-        .m_pend(m_pend), .m_start_next(m_start_next), .m_from_pending(m_from_pending), .m_from_straddle(m_from_straddle)
-    );
-    wire window = m_busy && !m_pend;
+    wire mon_done = done_a;
+${MONITOR}    wire window = m_busy && !m_pend;
     wire av_a = data_av_i;
     wire [31:0] di_a = data_i;
     wire av_bb = window ? av_b : data_av_i;
