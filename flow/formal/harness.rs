@@ -1,4 +1,6 @@
-//! The Verilog side of `raytri formal`: the accelerator with its FPU on
+//! The Verilog side of `raytri formal` (one file above 600 lines: most of
+//! it is the SystemVerilog harness itself, the templates beside the code that
+//! fills them in): the accelerator with its FPU on
 //! ports (the *cut*), an abstract FPU that keeps the real one's handshake
 //! timing, and the property harnesses (SystemVerilog immediate assertions
 //! and covers) that wrap them.

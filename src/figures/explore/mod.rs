@@ -1,5 +1,7 @@
 //! `raytri explore`: the design-space table of the generator's
-//! configurations.
+//! configurations. (About 600 lines: the run, from a configuration to its
+//! row, in one place; the table's types are in `table.rs`, its files in
+//! `report.rs`, the netlist sample in `netlist.rs`.)
 //!
 //! For each configuration ([`raytri_spec::config::PRESETS`] by default):
 //!
