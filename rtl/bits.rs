@@ -153,6 +153,14 @@ impl<const N: usize> Bits<N> {
     }
 }
 
+impl<const N: usize> From<Bits<N>> for HdlBits<N> {
+    /// [`Bits::to_hdl`]: for a port of Rust-HDL's own type (`.into()` in a
+    /// block is the identity in the Verilog).
+    fn from(x: Bits<N>) -> Self {
+        x.to_hdl()
+    }
+}
+
 /// `x` as an `N`-bit value (panics if it does not fit), like `rust_hdl::bits`.
 #[inline(always)]
 pub fn bits<const N: usize>(x: Literal) -> Bits<N> {

@@ -285,6 +285,70 @@ pub fn all_designs() -> Vec<(&'static str, String)> {
 pub fn all_designs_for(cfg: &raytri_spec::config::Config) -> Vec<(&'static str, String)> {
     vec![
         ("ray_triangle_intersection", accelerator_verilog_for(cfg)),
+        ("ray_triangle_stream", stream_verilog_for(cfg)),
         ("fpu", fpu_verilog_for(cfg)),
     ]
+}
+
+/// The stream top of configuration `cfg` (SPEC §3a), top module
+/// `ray_triangle_stream`, self-contained, with its header comment.
+pub fn stream_verilog_for(cfg: &raytri_spec::config::Config) -> String {
+    let mut top = super::accel::StreamTop::new(cfg);
+    let body = crate::with_stream!(&mut top, s => {
+        s.connect_all();
+        emit(&*s, "ray_triangle_stream")
+    });
+    format!("{}{}", stream_header_for(cfg), body)
+}
+
+/// The header comment of `ray_triangle_stream.v`: ports, handshake, lanes,
+/// latency per exit and II.
+pub fn stream_header_for(cfg: &raytri_spec::config::Config) -> String {
+    use raytri_spec::latency::StreamFigures;
+    use raytri_spec::Exit;
+    let f = StreamFigures::new(cfg, &super::accel::latency_table(cfg));
+    let w = cfg.stream.words;
+    format!(
+        "// ray_triangle_stream - the intersection unit behind an AXI4-Stream port (SPEC\n\
+// section 3a): Moller-Trumbore in IEEE-754 binary32 (section 2), exactly as\n\
+// ray_triangle_intersection computes it.\n\
+//\n\
+// Ports: clk; rst (synchronous, active high); s_axis_tvalid, s_axis_tready,\n\
+// s_axis_tdata[{}:0] ({w} word(s) a beat in the load order O.x O.y O.z D.x D.y D.z\n\
+// V0.x .. V2.z, the first in bits 31:0; a request is {} beat(s)); m_axis_tvalid,\n\
+// m_axis_tready, m_axis_tdata[63:0] (bits 31:0 t or +Inf 0x7F800000, bit 32\n\
+// collision, bits 63:33 zero). A beat moves at an edge where tvalid and tready\n\
+// are both 1; m_axis_tvalid and m_axis_tdata hold until the result moves. One\n\
+// result per request, in request order. rst drops everything in flight.\n\
+//\n\
+// {} lane(s): copies of the serial core, each with a one-beat buffer, taking\n\
+// requests in turn; results leave in the same turn.\n\
+// Latency, edge taking the last beat to the first edge sampling m_axis_tvalid:\n\
+//   a in (-eps, eps)     {:>3}\n\
+//   u < 0 or u > 1       {:>3}\n\
+//   v < 0 or u + v > 1   {:>3}\n\
+//   t > eps false        {:>3}\n\
+//   hit                  {:>3}\n\
+// Initiation interval, unbroken stream of hits: {} cycles a request.\n\
+{}{GENERATED}\n",
+        32 * w - 1,
+        cfg.stream.beats(),
+        cfg.stream.lanes,
+        f.latency.of(Exit::Parallel),
+        f.latency.of(Exit::U),
+        f.latency.of(Exit::V),
+        f.latency.of(Exit::T),
+        f.latency.of(Exit::Hit),
+        fmt_ii(f.ii),
+        config_line(cfg)
+    )
+}
+
+/// An initiation interval: an integer as one, else with two decimals.
+pub fn fmt_ii(ii: f64) -> String {
+    if ii.fract() == 0.0 {
+        format!("{ii:.0}")
+    } else {
+        format!("{ii:.2}")
+    }
 }

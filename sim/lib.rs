@@ -17,6 +17,7 @@
 //! own protocol back to back on any DUT (`rti_stream.rs`). The board as a DUT:
 //! the host's side of its UART link (`host/`) and the simulated serial line
 //! (`uart_line.rs`). The one VCD reader (`vcd_read.rs`).
+pub mod axis;
 pub mod backend;
 pub mod backends;
 pub mod dut;

@@ -176,3 +176,12 @@ impl ClockedBlock for raytri_rtl::accel::RayTriangleIntersection {
         any_input_changed!(self, rst, data_av_i, data_i)
     }
 }
+
+impl<const TD: usize> ClockedBlock for raytri_rtl::accel::RayTriangleStream<TD> {
+    fn clock(&mut self) -> &mut Signal<In, Clock> {
+        &mut self.clk
+    }
+    fn inputs_changed(&self) -> bool {
+        raytri_rtl::accel::StreamPorts::inputs_changed(self)
+    }
+}

@@ -159,6 +159,37 @@ impl FpuConfig {
     }
 }
 
+/// The stream top's parameters (SPEC §3a).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct StreamConfig {
+    /// W, the request words per beat of `s_axis_tdata` (32·W bits): 1, 3, 5
+    /// or 15; a request is 15 / W beats.
+    pub words: u32,
+    /// Copies of the compute core behind the port, 1 ‥ [`MAX_LANES`]:
+    /// requests go to the lanes in turn, results come back in request order.
+    pub lanes: u32,
+}
+
+/// [`StreamConfig::lanes`] at most.
+pub const MAX_LANES: u32 = 8;
+
+impl StreamConfig {
+    /// One word a beat, one lane.
+    pub const ONE: StreamConfig = StreamConfig { words: 1, lanes: 1 };
+
+    /// Beats a request takes: 15 / W.
+    pub const fn beats(&self) -> u32 {
+        15 / self.words
+    }
+}
+
+impl Default for StreamConfig {
+    fn default() -> StreamConfig {
+        DEFAULT.stream
+    }
+}
+
 /// One configuration of the generator: data, built from a preset
 /// ([`preset`]), from parameters, or read from a file ([`Config::from_file`]).
 /// The presets' strings are borrowed from the program, a file's are owned.
@@ -194,6 +225,9 @@ pub struct Config {
     /// schedule that needs the fewest registers, then the shortest, instead
     /// of the shortest: fewer registers in the register file, for area.
     pub fewest_registers: bool,
+    /// The stream top (SPEC §3a, `ray_triangle_stream`): its words per beat
+    /// and its compute lanes. The serial top (SPEC §3) does not use it.
+    pub stream: StreamConfig,
     /// Where it came from (not part of the design: two configurations with
     /// the same parameters are equal whatever their origin).
     #[serde(skip)]
@@ -245,6 +279,7 @@ pub const DEFAULT: Config = Config {
     origin: Origin::Preset,
     overlap_load: false,
     fewest_registers: false,
+    stream: StreamConfig::ONE,
 };
 
 /// Least area. The 1-bit divider, blocking (it keeps no copies of its
@@ -262,6 +297,7 @@ pub const SMALL: Config = Config {
     origin: Origin::Preset,
     overlap_load: false,
     fewest_registers: true,
+    stream: StreamConfig::ONE,
 };
 
 /// Highest throughput. The 5-stage FPU (product, add and rounding split)
@@ -283,6 +319,7 @@ pub const FAST: Config = Config {
     origin: Origin::Preset,
     overlap_load: true,
     fewest_registers: false,
+    stream: StreamConfig::ONE,
 };
 
 /// The thesis' sequential schedule on today's FPU: the baseline that shows
@@ -296,6 +333,7 @@ pub const THESIS: Config = Config {
     origin: Origin::Preset,
     overlap_load: false,
     fewest_registers: false,
+    stream: StreamConfig::ONE,
 };
 
 /// Every preset, `default` first.
@@ -346,7 +384,7 @@ pub fn load(arg: &str) -> Result<Config> {
 /// [`Config::to_toml`] writes them: the top-level keys, then those of the
 /// `[fpu]` table. A test checks that every field of [`Config`] and
 /// [`FpuConfig`] is here.
-pub const FIELDS: [(&str, &str); 12] = [
+pub const FIELDS: [(&str, &str); 14] = [
     ("name", "letters, digits, - and _ (names the reports' files and folders)"),
     ("summary", "what it is for, in a few words"),
     ("forwarding", "true: an operation may take a result (result_o) in the cycle it appears"),
@@ -359,6 +397,8 @@ pub const FIELDS: [(&str, &str); 12] = [
     ("fpu.mul_bits", "24: the whole product in one cycle; 4 or 2: iterative (depth 3, no input stage)"),
     ("fpu.prep_in_s2", "true: the rounder's exponent words computed in S2 (depth 3)"),
     ("fpu.div_blocking", "true: the divider keeps no copies; nothing starts while it runs (depth 3, no input stage)"),
+    ("stream.words", "the stream top's words per beat (s_axis_tdata is 32 x words bits): 1, 3, 5 or 15"),
+    ("stream.lanes", "compute cores behind the stream top, 1 to 8: requests in turn, results in request order"),
 ];
 
 impl Config {
@@ -393,6 +433,12 @@ impl Config {
         }
         if f.div_blocking && (f.depth != 3 || f.input_stage) {
             p.push("fpu.div_blocking: the blocking divider is built for the 3-stage FPU without the input stage".into());
+        }
+        if !matches!(self.stream.words, 1 | 3 | 5 | 15) {
+            p.push(format!("stream.words = {}: a beat holds 1, 3, 5 or 15 of a request's 15 words", self.stream.words));
+        }
+        if !(1..=MAX_LANES).contains(&self.stream.lanes) {
+            p.push(format!("stream.lanes = {}: the stream top has 1 to {MAX_LANES} lanes", self.stream.lanes));
         }
         p
     }

@@ -71,3 +71,48 @@ pub fn stream_cycles(cfg: &Config, latency: f64) -> f64 {
         LOAD_CYCLES as f64 + latency
     }
 }
+
+/// The stream top's figures (SPEC §3a) for a configuration whose serial
+/// core has latency table `core` (start strobe to `done_o`, SPEC §3): the
+/// design of `rtl/accel/stream.rs` — each lane takes a request's beats into
+/// a buffer of one beat, sends them to its core a word a cycle, then the
+/// start strobe, and holds the result in a register until it moves out; the
+/// lanes take requests and give results in turn.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct StreamFigures {
+    /// Per exit: edges from the one that takes a request's last beat to the
+    /// first that samples its `m_axis_tvalid` high, with nothing else in
+    /// flight and `m_axis_tready` high: the core's latency + W (the last
+    /// beat's words) + 1 (the start strobe) + 1 (the result register).
+    pub latency: LatencyTable,
+    /// Cycles per request of an unbroken stream of requests that all leave
+    /// by the hit (the longest exit), `s_axis_tvalid` and `m_axis_tready`
+    /// held high: [`StreamFigures::interval`] of the hit.
+    pub ii: f64,
+}
+
+impl StreamFigures {
+    /// The figures of the stream top of `cfg` on a core of latencies `core`.
+    pub fn new(cfg: &Config, core: &LatencyTable) -> StreamFigures {
+        let w = cfg.stream.words;
+        let latency = LatencyTable::from_fn(|e| core.of(e) + w + 2);
+        let mut f = StreamFigures { latency, ii: 0.0 };
+        f.ii = f.interval(cfg, Exit::Hit);
+        f
+    }
+
+    /// Cycles per request of an unbroken stream whose requests all leave by
+    /// `exit`. The port: a lane takes a beat every W cycles (its buffer
+    /// holds one beat and sends a word a cycle), so a request's beats span
+    /// 15 − W + 1 cycles and the next lane takes the next request's first
+    /// beat in the cycle after. A lane: busy from its first beat to the edge
+    /// its result moves (15 − W + latency edges), free from the cycle after,
+    /// so one request per 16 − W + latency cycles per lane. The stream runs
+    /// at the slower of the two.
+    pub fn interval(&self, cfg: &Config, exit: Exit) -> f64 {
+        let w = cfg.stream.words as f64;
+        let port = 16.0 - w;
+        let lane = (16.0 - w + self.latency.of(exit) as f64) / cfg.stream.lanes as f64;
+        port.max(lane)
+    }
+}

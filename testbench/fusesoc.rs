@@ -49,10 +49,10 @@ fn the_fusesoc_core_lints_simulates_and_sets_up_the_board() {
     let _ = std::fs::remove_dir_all(&work);
     std::fs::create_dir_all(&work).unwrap();
     let info = fusesoc(&work, &["core-info", CORE]);
-    for t in ["lint", "lint_fpu", "sim_icarus", "sim_verilator", "board"] {
+    for t in ["lint", "lint_fpu", "lint_stream", "sim_icarus", "sim_verilator", "board"] {
         assert!(info.contains(&format!("\n{t} ")), "target {t} missing:\n{info}");
     }
-    for t in ["lint", "lint_fpu"] {
+    for t in ["lint", "lint_fpu", "lint_stream"] {
         if common::tool_present("verilator", raytri_sim::verilog::require(raytri_sim::verilog::Simulator::Verilator)) {
             fusesoc(&work, &["run", "--target", t, CORE]);
         }
@@ -86,7 +86,7 @@ fn the_fusesoc_core_lints_simulates_and_sets_up_the_board() {
     let setup = fusesoc(&work, &["run", "--setup", "--target", "board", CORE]);
     let dir = work.join("build/raytri_accel_ray_triangle_intersection_0.1.0/board-icestorm");
     assert!(dir.join("Makefile").is_file(), "board target set up no Makefile in {}:\n{setup}", dir.display());
-    println!("fusesoc: core-info, lint, lint_fpu, sim_icarus, sim_verilator, board (setup) all ran");
+    println!("fusesoc: core-info, lint, lint_fpu, lint_stream, sim_icarus, sim_verilator, board (setup) all ran");
 }
 
 /// The board top's committed Verilog (the core's board target) is what

@@ -29,6 +29,21 @@ fn designs() -> Vec<Bench> {
             });
         }
     }
+    // The stream top of lane configurations (one lane is the presets').
+    for (words, lanes) in [(15, 2), (3, 3)] {
+        let cfg = raytri_spec::config::Config {
+            name: format!("w{words}-l{lanes}").into(),
+            stream: raytri_spec::config::StreamConfig { words, lanes },
+            ..raytri_spec::config::DEFAULT
+        };
+        out.push(Bench {
+            name: format!("ray_triangle_stream-{}", cfg.name),
+            top: "ray_triangle_stream".into(),
+            sources: vec![("ray_triangle_stream.v".into(), raytri_rtl::emit::stream_verilog_for(&cfg))],
+            verilator_config: vec![waivers.clone()],
+            ..Bench::default()
+        });
+    }
     // The board top and the loopback fixture, under the board files' waivers.
     for (module, text) in [
         (board::board_top::MODULE, board::board_verilog(&board::LinkConfig::new(CPB))),
@@ -49,6 +64,7 @@ fn designs() -> Vec<Bench> {
 /// Every testbench with the design it drives, untraced and traced.
 fn testbenches() -> Vec<Bench> {
     let mut out = Vec::new();
+    out.push(raytri_sim::axis::bench(&raytri_spec::config::DEFAULT));
     for trace in [false, true] {
         out.push(fpu_bench::fpu_bench(raytri_spec::config::DEFAULT.fpu, trace));
         out.push(rti_driver::bench(&raytri_spec::config::DEFAULT, trace));

@@ -64,6 +64,10 @@ pub fn run(a: Args) -> Result<()> {
             "off (SPEC §3)"
         }
     );
+    println!(
+        "  stream top               {} word(s) a beat, {} lane(s) (stream.words, stream.lanes)",
+        cfg.stream.words, cfg.stream.lanes
+    );
     println!();
     println!("fpu (Verilog module `fpu`, rtl/fpu/fpu.rs): IEEE-754 binary32, round to nearest even,");
     println!("subnormals supported, canonical NaN 0x7FC00000, flags {{NV, DZ, OF, UF, NX}}");
@@ -112,15 +116,8 @@ pub fn run(a: Args) -> Result<()> {
             raytri_spec::latency::LOAD_CYCLES
         );
     }
-    use raytri_spec::Exit;
     let mut disagree = false;
-    for (name, e) in [
-        ("a in (-eps, eps)  (parallel)", Exit::Parallel),
-        ("u < 0 or u > 1", Exit::U),
-        ("v < 0 or u + v > 1", Exit::V),
-        ("t > eps false", Exit::T),
-        ("hit", Exit::Hit),
-    ] {
+    for (name, e) in EXITS {
         let l = s.exit_step[&e] + 1;
         let note = match &model {
             Some(t) if t.of(e) == l => "  (the cycle model's count agrees)".into(),
@@ -143,6 +140,26 @@ pub fn run(a: Args) -> Result<()> {
     if model.is_none() {
         println!("  (a list schedule: these are the scheduler's; simulation checks the design against them)");
     }
+    let st = raytri_spec::latency::StreamFigures::new(&cfg, &raytri_rtl::accel::latency_table(&cfg));
+    println!();
+    println!(
+        "ray_triangle_stream (SPEC §3a, rtl/accel/stream.rs): {} word(s) a beat (s_axis_tdata[{}:0], {} beat(s) a request),",
+        cfg.stream.words,
+        32 * cfg.stream.words - 1,
+        cfg.stream.beats()
+    );
+    println!(
+        "{} lane(s); latency from the edge taking the last beat to the first sampling m_axis_tvalid:",
+        cfg.stream.lanes
+    );
+    for (name, e) in EXITS {
+        println!("  {name:<30} {:>3} cycles   (II of a stream of these: {} cycles)", st.latency.of(e), raytri_rtl::emit::fmt_ii(st.interval(&cfg, e)));
+    }
+    println!(
+        "  II, an unbroken stream of hits: {} cycles a request (the port alone allows one every {}; measured by testbench/stream.rs)",
+        raytri_rtl::emit::fmt_ii(st.ii),
+        16 - cfg.stream.words
+    );
     if a.schedule {
         println!();
         print!("{}", raytri_rtl::emit::schedule_listing_for(&cfg));
@@ -152,3 +169,12 @@ pub fn run(a: Args) -> Result<()> {
     }
     Ok(())
 }
+
+/// The exits of SPEC §2 as the latency tables name them.
+const EXITS: [(&str, raytri_spec::Exit); 5] = [
+    ("a in (-eps, eps)  (parallel)", raytri_spec::Exit::Parallel),
+    ("u < 0 or u > 1", raytri_spec::Exit::U),
+    ("v < 0 or u + v > 1", raytri_spec::Exit::V),
+    ("t > eps false", raytri_spec::Exit::T),
+    ("hit", raytri_spec::Exit::Hit),
+];

@@ -1,0 +1,300 @@
+//! The stream top (SPEC §3a, `ray_triangle_stream`) in the harness: a host
+//! driver with random `s_axis_tvalid` gaps, random `m_axis_tready` stalls
+//! and resets; a monitor of AXI4-Stream's rules and of SPEC §3a checked every
+//! cycle; a scoreboard against the golden model; and the measurements of
+//! latency and initiation interval that `raytri info`'s figures are checked
+//! against.
+//!
+//! The driver runs on the native model ([`run_native`]) and records every
+//! cycle's inputs and outputs ([`Cycle`]); the emitted Verilog replays those
+//! inputs under Icarus and Verilator (`tb/stream_tb.v`, [`replay`]) and must
+//! show the same outputs in every cycle.
+//!
+//! Cycle rules: in each cycle the driver sets the inputs, the design settles,
+//! the outputs are sampled, then the rising edge that ends the cycle moves
+//! a beat where `tvalid` and `tready` are both 1. Nothing moves at an edge
+//! that samples `rst` (the design keeps both handshakes low in that cycle;
+//! the monitor checks it).
+use raytri_golden::model;
+use raytri_rtl::accel::{StreamPorts, StreamTop};
+use raytri_spec::config::Config;
+use raytri_spec::Request;
+use rand::rngs::StdRng;
+use rand::{Rng, SeedableRng};
+use std::collections::VecDeque;
+
+/// What the host does: its requests and how it disturbs the stream.
+#[derive(Clone, Debug)]
+pub struct Plan {
+    pub reqs: Vec<Request>,
+    /// Seed of the gaps, stalls and resets.
+    pub seed: u64,
+    /// Probability that the host offers no beat in a cycle where it could.
+    pub gap: f64,
+    /// Probability that `m_axis_tready` is low in a cycle.
+    pub stall: f64,
+    /// Probability of a reset cycle (0: only cycle 0 resets).
+    pub reset: f64,
+}
+
+impl Plan {
+    /// `reqs` on an unbroken stream: no gap, no stall, no reset after cycle 0.
+    pub fn unbroken(reqs: Vec<Request>) -> Plan {
+        Plan { reqs, seed: 0, gap: 0.0, stall: 0.0, reset: 0.0 }
+    }
+}
+
+/// One cycle at the ports: the inputs the host drove and the outputs the
+/// design showed (sampled before the edge that ends the cycle).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Cycle {
+    pub rst: bool,
+    pub s_tvalid: bool,
+    /// The beat's W words (zeros while no beat is offered).
+    pub beat: Vec<u32>,
+    pub m_tready: bool,
+    pub s_tready: bool,
+    pub m_tvalid: bool,
+    pub m_tdata: u64,
+}
+
+/// A result that moved: the request it answers (index into `Plan::reqs`),
+/// its `m_axis_tdata`, and the cycle it moved in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Moved {
+    pub req: usize,
+    pub tdata: u64,
+    pub cycle: u64,
+}
+
+/// What a run saw.
+#[derive(Clone, Debug, Default)]
+pub struct Run {
+    pub cycles: Vec<Cycle>,
+    /// Every result that moved, in order.
+    pub results: Vec<Moved>,
+    /// The cycle each request's last beat moved in (`None`: it never did,
+    /// or a reset dropped it before).
+    pub last_beat: Vec<Option<u64>>,
+    /// Requests dropped by a reset (in flight or partly sent).
+    pub dropped: usize,
+    /// Broken rules and wrong answers, one sentence each.
+    pub violations: Vec<String>,
+}
+
+/// The `m_axis_tdata` the golden model expects for `w`.
+pub fn expected_tdata(w: &Request) -> u64 {
+    let o = model::intersect_words(w);
+    o.data_o as u64 | (o.collision() as u64) << 32
+}
+
+/// Cycles the run may go on after the host's last beat, waiting for results.
+const DRAIN: u64 = 20_000;
+
+/// Runs `plan` on the native model of `cfg`'s stream top, with the monitor
+/// and the scoreboard.
+pub fn run_native(cfg: &Config, plan: &Plan) -> Run {
+    let top = StreamTop::new(cfg);
+    raytri_rtl::with_stream!(top, s => drive(super::native::Clocked::new(s), cfg, plan))
+}
+
+fn drive<B: StreamPorts + super::native::ClockedBlock>(mut sim: super::native::Clocked<B>, cfg: &Config, plan: &Plan) -> Run {
+    let w = cfg.stream.words as usize;
+    let beats = cfg.stream.beats() as usize;
+    let mut rng = StdRng::seed_from_u64(plan.seed);
+    let mut run = Run { last_beat: vec![None; plan.reqs.len()], ..Run::default() };
+    let (mut r, mut b) = (0usize, 0usize); // the request and beat the host offers next
+    let mut offering = false; // s_axis_tvalid was high and the beat has not moved
+    let mut in_flight: VecDeque<usize> = VecDeque::new();
+    let mut prev: Option<Cycle> = None; // the last cycle, if its m_tvalid result did not move
+    let mut idle_since: Option<u64> = None;
+    let mut cycle = 0u64;
+    loop {
+        let rst = cycle == 0 || (plan.reset > 0.0 && rng.gen_bool(plan.reset));
+        if !offering && r < plan.reqs.len() {
+            offering = plan.gap <= 0.0 || !rng.gen_bool(plan.gap);
+        }
+        let beat: Vec<u32> = if offering { plan.reqs[r][b * w..(b + 1) * w].to_vec() } else { vec![0; w] };
+        let m_tready = plan.stall <= 0.0 || !rng.gen_bool(plan.stall);
+        sim.uut.drive(rst, offering, &beat, m_tready);
+        sim.settle();
+        let (s_tready, m_tvalid, m_tdata) = sim.uut.outputs();
+        let c = Cycle { rst, s_tvalid: offering, beat, m_tready, s_tready, m_tvalid, m_tdata };
+        // The monitor.
+        if rst && (s_tready || m_tvalid) {
+            run.violations.push(format!("cycle {cycle}: a handshake is high in a reset cycle (s_axis_tready {}, m_axis_tvalid {})", s_tready as u8, m_tvalid as u8));
+        }
+        if let Some(p) = &prev {
+            if !rst && (!m_tvalid || m_tdata != p.m_tdata) {
+                run.violations.push(format!(
+                    "cycle {cycle}: m_axis_tvalid/m_axis_tdata changed before the result moved ({} {:016x} -> {} {m_tdata:016x})",
+                    p.m_tvalid as u8, p.m_tdata, m_tvalid as u8
+                ));
+            }
+        }
+        if m_tvalid && in_flight.is_empty() {
+            run.violations.push(format!("cycle {cycle}: m_axis_tvalid high with no request in flight"));
+        }
+        if m_tvalid && m_tdata >> 33 != 0 {
+            run.violations.push(format!("cycle {cycle}: m_axis_tdata bits 63:33 are {:x}, not 0", m_tdata >> 33));
+        }
+        // The edge.
+        prev = None;
+        if rst {
+            run.dropped += in_flight.len() + (b > 0) as usize;
+            in_flight.clear();
+            if b > 0 {
+                run.last_beat[r] = None;
+                r += 1;
+                b = 0;
+            }
+            offering = false;
+        } else {
+            if offering && s_tready {
+                offering = false;
+                b += 1;
+                if b == beats {
+                    run.last_beat[r] = Some(cycle);
+                    in_flight.push_back(r);
+                    r += 1;
+                    b = 0;
+                }
+            }
+            if m_tvalid && m_tready {
+                match in_flight.pop_front() {
+                    Some(q) => {
+                        let want = expected_tdata(&plan.reqs[q]);
+                        if m_tdata != want {
+                            run.violations.push(format!(
+                                "cycle {cycle}: request {q}: m_axis_tdata {m_tdata:016x}, golden {want:016x}"
+                            ));
+                        }
+                        run.results.push(Moved { req: q, tdata: m_tdata, cycle });
+                    }
+                    None => run.violations.push(format!("cycle {cycle}: a result moved with no request in flight")),
+                }
+            } else if m_tvalid {
+                prev = Some(c.clone());
+            }
+        }
+        run.cycles.push(c);
+        sim.cycle();
+        cycle += 1;
+        if r == plan.reqs.len() && b == 0 && !offering {
+            if in_flight.is_empty() {
+                // A few idle cycles: nothing may come out now.
+                if idle_since.map_or(false, |t| cycle - t >= 4) {
+                    break;
+                }
+                idle_since.get_or_insert(cycle);
+            } else if idle_since.map_or(false, |t| cycle - t > DRAIN) {
+                run.violations.push(format!("{} result(s) lost: none came within {DRAIN} cycles", in_flight.len()));
+                break;
+            } else {
+                idle_since.get_or_insert(cycle);
+            }
+        }
+    }
+    run
+}
+
+/// The latency of request `w` alone (SPEC §3a): edges from the one that
+/// takes its last beat to the first that samples `m_axis_tvalid` high.
+pub fn measure_latency(cfg: &Config, w: &Request) -> Result<u64, String> {
+    let run = run_native(cfg, &Plan::unbroken(vec![*w]));
+    if !run.violations.is_empty() {
+        return Err(run.violations.join("; "));
+    }
+    let last = run.last_beat[0].ok_or("the request's last beat never moved")?;
+    let first = run.cycles.iter().enumerate().skip(last as usize + 1).find(|(_, c)| c.m_tvalid);
+    match first {
+        Some((k, _)) => Ok(k as u64 - last),
+        None => Err("no result".into()),
+    }
+}
+
+/// Cycles per request of an unbroken stream of `n` copies of `w`, over the
+/// steady state: between the results of requests `lanes` and `n − 1`
+/// (a whole number of turns of the lanes when `n − 1 − lanes` is).
+pub fn measure_interval(cfg: &Config, w: &Request, n: usize) -> Result<f64, String> {
+    let run = run_native(cfg, &Plan::unbroken(vec![*w; n]));
+    if !run.violations.is_empty() {
+        return Err(run.violations.join("; "));
+    }
+    let lanes = cfg.stream.lanes as usize;
+    if run.results.len() != n || n <= lanes + 1 {
+        return Err(format!("{} results of {n}", run.results.len()));
+    }
+    let (a, z) = (run.results[lanes].cycle, run.results[n - 1].cycle);
+    Ok((z - a) as f64 / (n - 1 - lanes) as f64)
+}
+
+/// The stream testbench (`tb/stream_tb.v`).
+pub const STREAM_TB: &str = include_str!("tb/stream_tb.v");
+
+/// The stream testbench with the emitted `ray_triangle_stream.v` of `cfg`,
+/// compiled with `-DSTREAM_W=W`.
+pub fn bench(cfg: &Config) -> super::verilog::Bench {
+    use super::verilog;
+    Bench {
+        name: super::rti_driver::cache_name(cfg, "stream_tb"),
+        top: "stream_tb".into(),
+        sources: vec![
+            ("stream_tb.v".into(), STREAM_TB.into()),
+            ("ray_triangle_stream.v".into(), raytri_rtl::emit::stream_verilog_for(cfg)),
+        ],
+        includes: verilog::includes(&[verilog::TB_FILES_VH]),
+        verilator_config: vec![verilog::lint_waivers()],
+        defines: vec![format!("STREAM_W={}", cfg.stream.words)],
+        trace: false,
+    }
+}
+use super::verilog::Bench;
+
+/// The outputs a log shows: one line per cycle where an output changed
+/// (cycle 0 always), as `tb/stream_tb.v` writes it, then `e <cycles>`.
+pub fn log_of(cycles: &[Cycle]) -> String {
+    let mut out = String::new();
+    let mut prev: Option<(bool, bool, u64)> = None;
+    for (n, c) in cycles.iter().enumerate() {
+        let now = (c.s_tready, c.m_tvalid, c.m_tdata);
+        if prev != Some(now) {
+            out.push_str(&format!("o {n} {} {} {:016x}\n", c.s_tready as u8, c.m_tvalid as u8, c.m_tdata));
+        }
+        prev = Some(now);
+    }
+    out.push_str(&format!("e {}\n", cycles.len()));
+    out
+}
+
+/// The inputs of `cycles` as the testbench's stimulus (runs of equal cycles).
+pub fn stimulus_of(cycles: &[Cycle]) -> String {
+    let mut out = String::new();
+    let key = |c: &Cycle| (c.rst, c.s_tvalid, c.m_tready, c.beat.clone());
+    let mut k = 0;
+    while k < cycles.len() {
+        let mut n = 1;
+        while k + n < cycles.len() && key(&cycles[k + n]) == key(&cycles[k]) {
+            n += 1;
+        }
+        let c = &cycles[k];
+        let data: String = c.beat.iter().rev().map(|w| format!("{w:08x}")).collect();
+        out.push_str(&format!("{} {} {} {n:x} {data}\n", c.rst as u8, c.s_tvalid as u8, c.m_tready as u8));
+        k += n;
+    }
+    out
+}
+
+/// Replays the inputs of a native run on the emitted Verilog under `sim`
+/// and returns its log ([`log_of`] of the native run is what it must be).
+pub fn replay(sim: super::verilog::Simulator, cfg: &Config, cycles: &[Cycle], workdir: &std::path::Path) -> anyhow::Result<String> {
+    use anyhow::Context;
+    let compiled = super::verilog::build(sim, &bench(cfg))?;
+    std::fs::create_dir_all(workdir).with_context(|| format!("cannot create {}", workdir.display()))?;
+    let stim = workdir.join("stimulus.txt");
+    let out = workdir.join("log.txt");
+    std::fs::write(&stim, stimulus_of(cycles)).with_context(|| format!("cannot write {}", stim.display()))?;
+    let _ = std::fs::remove_file(&out);
+    compiled.run(&[format!("vectors={}", stim.display()), format!("out={}", out.display())], workdir)?;
+    std::fs::read_to_string(&out).with_context(|| format!("{} wrote no log {}", sim.name(), out.display()))
+}
