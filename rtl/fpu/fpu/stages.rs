@@ -152,43 +152,91 @@ impl parts::Part<DIV_FIELDS> for Fpu {
     }
 }
 
-// S1 → S2 (depth 3), from the add or mul core or the divider.
-//
-// This and `S1_TO_S2_ITERATIVE` write the same groups of S2 registers from
-// different sources in different if/else chains (the special case from S1
-// or the divider; sign, exponent and significand from one core). They stay
-// written out: `#[hdl_gen]` reads the function's tokens before any macro in
-// the body is expanded (it refuses macros of ours), a macro_rules! around
-// the whole function cannot reproduce each chain's own shape without
-// changing the emitted if/else nesting, and a sub-block would add a module
-// to the Verilog.
-impl parts::Part<S1_TO_S2> for Fpu {
-    #[hdl_gen]
-    fn update(&mut self) {
-        self.s2_valid.d.next = false;
-        self.s2_exp_in.next = self.s2_exp.q.val();
-        if self.s1_valid.q.val() & (self.s1_op.q.val() != 3) {
-            self.s2_valid.d.next = true;
-            self.s2_sp.d.next = self.s1_sp.q.val();
-            self.s2_sp_bits.d.next = self.s1_sp_bits.q.val();
-            self.s2_sp_flags.d.next = self.s1_sp_flags.q.val();
-            if self.s1_op.q.val() == 2 {
-                self.s2_sign.d.next = self.mul.sign_o.val();
-                self.s2_exp_in.next = self.mul.exp_o.val();
-                self.s2_sig.d.next = self.mul.sig_o.val();
-            } else {
-                self.s2_sign.d.next = self.add.sign_o.val();
-                self.s2_exp_in.next = self.add.exp_o.val();
-                self.s2_sig.d.next = self.add.sig_o.val();
+/// An `impl parts::Part<K> for Fpu` whose `#[hdl_gen] fn update` may load
+/// the S2 registers with two short forms, written out here as statements:
+/// `load_s2!(special from SRC);` (`s2_valid` and the special case: from the
+/// S1 registers, `s1`, or the divider, `div`) and `load_s2!(value from
+/// CORE);` (sign, exponent and significand from the core block `CORE`).
+/// The two S1 → S2 pieces of depth 3 load S2 from different sources in
+/// if/else chains of their own; this keeps each chain's shape (so the
+/// Verilog's) and writes the loads once.
+///
+/// A macro around the whole item, not a macro in the body: `#[hdl_gen]`
+/// reads the body's tokens before any macro in it is expanded (it refuses
+/// macros of ours), so this one walks the body a token at a time (a
+/// tt-muncher, into every `{ … }` block) and hands `#[hdl_gen]` the
+/// statements themselves. Hygiene: the attribute (`$hash $attr`), the
+/// header's `self` and the body all come from the call, and the forms'
+/// statements use that same `self`, so every `self` is the function's.
+macro_rules! loads_s2 {
+    (impl parts::Part<$k:ident> for Fpu { $hash:tt $attr:tt fn update(&mut $s:ident) { $($body:tt)* } }) => {
+        loads_s2!(@walk [$k $hash $attr] $s [] [] $($body)*);
+    };
+    // The two forms.
+    (@walk $item:tt $s:ident [$($acc:tt)*] $stack:tt load_s2!(special from s1); $($rest:tt)*) => {
+        loads_s2!(@walk $item $s [$($acc)*
+            $s.s2_valid.d.next = true;
+            $s.s2_sp.d.next = $s.s1_sp.q.val();
+            $s.s2_sp_bits.d.next = $s.s1_sp_bits.q.val();
+            $s.s2_sp_flags.d.next = $s.s1_sp_flags.q.val();
+        ] $stack $($rest)*);
+    };
+    (@walk $item:tt $s:ident [$($acc:tt)*] $stack:tt load_s2!(special from div); $($rest:tt)*) => {
+        loads_s2!(@walk $item $s [$($acc)*
+            $s.s2_valid.d.next = true;
+            $s.s2_sp.d.next = $s.div.sp_o.val();
+            $s.s2_sp_bits.d.next = $s.div.sp_bits_o.val();
+            $s.s2_sp_flags.d.next = $s.div.sp_flags_o.val();
+        ] $stack $($rest)*);
+    };
+    (@walk $item:tt $s:ident [$($acc:tt)*] $stack:tt load_s2!(value from $core:ident); $($rest:tt)*) => {
+        loads_s2!(@walk $item $s [$($acc)*
+            $s.s2_sign.d.next = $s.$core.sign_o.val();
+            $s.s2_exp_in.next = $s.$core.exp_o.val();
+            $s.s2_sig.d.next = $s.$core.sig_o.val();
+        ] $stack $($rest)*);
+    };
+    // Into a block: what is done so far and what follows it wait on the stack.
+    (@walk $item:tt $s:ident [$($acc:tt)*] [$($stack:tt)*] { $($inner:tt)* } $($rest:tt)*) => {
+        loads_s2!(@walk $item $s [] [[[$($acc)*] [$($rest)*]] $($stack)*] $($inner)*);
+    };
+    // Out of a block, at its end.
+    (@walk $item:tt $s:ident [$($acc:tt)*] [[[$($up:tt)*] [$($rest:tt)*]] $($stack:tt)*]) => {
+        loads_s2!(@walk $item $s [$($up)* { $($acc)* }] [$($stack)*] $($rest)*);
+    };
+    // The body's end: the item.
+    (@walk [$k:ident $hash:tt $attr:tt] $s:ident [$($acc:tt)*] []) => {
+        impl parts::Part<$k> for Fpu {
+            $hash $attr
+            fn update(&mut $s) {
+                $($acc)*
             }
-        } else if self.div.done_o.val() {
-            self.s2_valid.d.next = true;
-            self.s2_sp.d.next = self.div.sp_o.val();
-            self.s2_sp_bits.d.next = self.div.sp_bits_o.val();
-            self.s2_sp_flags.d.next = self.div.sp_flags_o.val();
-            self.s2_sign.d.next = self.div.sign_o.val();
-            self.s2_exp_in.next = self.div.exp_o.val();
-            self.s2_sig.d.next = self.div.sig_o.val();
+        }
+    };
+    // Any other token, as it is.
+    (@walk $item:tt $s:ident [$($acc:tt)*] $stack:tt $t:tt $($rest:tt)*) => {
+        loads_s2!(@walk $item $s [$($acc)* $t] $stack $($rest)*);
+    };
+}
+
+// S1 → S2 (depth 3), from the add or mul core or the divider.
+loads_s2! {
+    impl parts::Part<S1_TO_S2> for Fpu {
+        #[hdl_gen]
+        fn update(&mut self) {
+            self.s2_valid.d.next = false;
+            self.s2_exp_in.next = self.s2_exp.q.val();
+            if self.s1_valid.q.val() & (self.s1_op.q.val() != 3) {
+                load_s2!(special from s1);
+                if self.s1_op.q.val() == 2 {
+                    load_s2!(value from mul);
+                } else {
+                    load_s2!(value from add);
+                }
+            } else if self.div.done_o.val() {
+                load_s2!(special from div);
+                load_s2!(value from div);
+            }
         }
     }
 }
@@ -196,35 +244,22 @@ impl parts::Part<S1_TO_S2> for Fpu {
 // S1 → S2 (depth 3, the iterative product), from the add core in
 // the cycle after an add/sub started, or the product or the divider in
 // their last cycle. A mul's special case is still in the S1 registers then.
-impl parts::Part<S1_TO_S2_ITERATIVE> for Fpu {
-    #[hdl_gen]
-    fn update(&mut self) {
-        self.s2_valid.d.next = false;
-        self.s2_exp_in.next = self.s2_exp.q.val();
-        if self.s1_valid.q.val() & (self.s1_op.q.val() < 2) {
-            self.s2_valid.d.next = true;
-            self.s2_sp.d.next = self.s1_sp.q.val();
-            self.s2_sp_bits.d.next = self.s1_sp_bits.q.val();
-            self.s2_sp_flags.d.next = self.s1_sp_flags.q.val();
-            self.s2_sign.d.next = self.add.sign_o.val();
-            self.s2_exp_in.next = self.add.exp_o.val();
-            self.s2_sig.d.next = self.add.sig_o.val();
-        } else if self.muli.done_o.val() {
-            self.s2_valid.d.next = true;
-            self.s2_sp.d.next = self.s1_sp.q.val();
-            self.s2_sp_bits.d.next = self.s1_sp_bits.q.val();
-            self.s2_sp_flags.d.next = self.s1_sp_flags.q.val();
-            self.s2_sign.d.next = self.muli.sign_o.val();
-            self.s2_exp_in.next = self.muli.exp_o.val();
-            self.s2_sig.d.next = self.muli.sig_o.val();
-        } else if self.div.done_o.val() {
-            self.s2_valid.d.next = true;
-            self.s2_sp.d.next = self.div.sp_o.val();
-            self.s2_sp_bits.d.next = self.div.sp_bits_o.val();
-            self.s2_sp_flags.d.next = self.div.sp_flags_o.val();
-            self.s2_sign.d.next = self.div.sign_o.val();
-            self.s2_exp_in.next = self.div.exp_o.val();
-            self.s2_sig.d.next = self.div.sig_o.val();
+loads_s2! {
+    impl parts::Part<S1_TO_S2_ITERATIVE> for Fpu {
+        #[hdl_gen]
+        fn update(&mut self) {
+            self.s2_valid.d.next = false;
+            self.s2_exp_in.next = self.s2_exp.q.val();
+            if self.s1_valid.q.val() & (self.s1_op.q.val() < 2) {
+                load_s2!(special from s1);
+                load_s2!(value from add);
+            } else if self.muli.done_o.val() {
+                load_s2!(special from s1);
+                load_s2!(value from muli);
+            } else if self.div.done_o.val() {
+                load_s2!(special from div);
+                load_s2!(value from div);
+            }
         }
     }
 }
