@@ -226,22 +226,32 @@ impl RayTriangleIntersection {
     /// after and take precedence where both assign.
     fn pieces(&self) -> &'static [usize] {
         if self._overlap {
-            &[UNIT, OVERLAPPED_LOAD]
+            &[UNIT_CLOCKS_AND_READS, OPERAND_A, OPERAND_B, UNIT, OVERLAPPED_LOAD]
         } else {
-            &[UNIT]
+            &[UNIT_CLOCKS_AND_READS, OPERAND_A, OPERAND_B, UNIT]
         }
     }
 }
 
-/// The pieces of the logic (`rtl/fpu/parts.rs`): the unit of SPEC §3, and
+/// The pieces of the logic (`rtl/fpu/parts.rs`): the unit of SPEC §3 (its
+/// clocks and register reads, the two operand multiplexers, the rest), and
 /// the overlapped load (`Config::overlap_load`).
+const UNIT_CLOCKS_AND_READS: usize = 2;
+const OPERAND_A: usize = 3;
+const OPERAND_B: usize = 4;
 const UNIT: usize = 0;
 const OVERLAPPED_LOAD: usize = 1;
 
-parts::pieces_logic!(RayTriangleIntersection, [UNIT, OVERLAPPED_LOAD], literals = &OPERAND_CODES);
+parts::pieces_logic!(
+    RayTriangleIntersection,
+    [UNIT_CLOCKS_AND_READS, OPERAND_A, OPERAND_B, UNIT, OVERLAPPED_LOAD],
+    literals = &OPERAND_CODES
+);
 
-// The unit of SPEC §3.
-impl parts::Part<UNIT> for RayTriangleIntersection {
+// The unit of SPEC §3: its registers and clocks, the ROM's step held and
+// the register file's read addresses; then the operand multiplexers
+// (`OPERAND_A`, `OPERAND_B`) and the rest (`UNIT`).
+impl parts::Part<UNIT_CLOCKS_AND_READS> for RayTriangleIntersection {
     #[hdl_gen]
     fn update(&mut self) {
         dff_setup!(self, clk, state, word, miss, done, collision, data);
@@ -253,32 +263,42 @@ impl parts::Part<UNIT> for RayTriangleIntersection {
 
         // The microcode fields of step pc come from the ROM's ports, one per
         // field (layout: the table of microcode.rs).
-        // Operand multiplexers: register, constant or forwarded result.
         self.rf.ra_i.next = self.ucode.src_a_o.val().get_bits::<5>(0);
         self.rf.rb_i.next = self.ucode.src_b_o.val().get_bits::<5>(0);
-        self.opa.next = self.rf.rd_a_o.val();
-        if self.ucode.src_a_o.val() == SEL_ZERO {
-            self.opa.next = 0.into();
-        } else if self.ucode.src_a_o.val() == SEL_ONE {
-            self.opa.next = self.one.val();
-        } else if self.ucode.src_a_o.val() == SEL_EPSILON {
-            self.opa.next = self.epsilon.val();
-        } else if self.ucode.src_a_o.val() == SEL_FORWARD {
-            self.opa.next = self.fpu.result_o.val();
+    }
+}
+
+/// Piece `$k`: the operand multiplexer of `$op` (register `$rd`, constant or
+/// forwarded result, chosen by the microcode field `$src`), with `|x|` when
+/// the field `$abs` is set.
+macro_rules! operand {
+    ($k:ident, $op:ident, $src:ident, $rd:ident $(, $abs:ident)?) => {
+        impl parts::Part<$k> for RayTriangleIntersection {
+            #[hdl_gen]
+            fn update(&mut self) {
+                self.$op.next = self.rf.$rd.val();
+                if self.ucode.$src.val() == SEL_ZERO {
+                    self.$op.next = 0.into();
+                } else if self.ucode.$src.val() == SEL_ONE {
+                    self.$op.next = self.one.val();
+                } else if self.ucode.$src.val() == SEL_EPSILON {
+                    self.$op.next = self.epsilon.val();
+                } else if self.ucode.$src.val() == SEL_FORWARD {
+                    self.$op.next = self.fpu.result_o.val();
+                }
+                $(if self.ucode.$abs.val() {
+                    self.$op.next = self.$op.val() & 0x7FFF_FFFF;
+                })?
+            }
         }
-        if self.ucode.abs_a_o.val() {
-            self.opa.next = self.opa.val() & 0x7FFF_FFFF;
-        }
-        self.opb.next = self.rf.rd_b_o.val();
-        if self.ucode.src_b_o.val() == SEL_ZERO {
-            self.opb.next = 0.into();
-        } else if self.ucode.src_b_o.val() == SEL_ONE {
-            self.opb.next = self.one.val();
-        } else if self.ucode.src_b_o.val() == SEL_EPSILON {
-            self.opb.next = self.epsilon.val();
-        } else if self.ucode.src_b_o.val() == SEL_FORWARD {
-            self.opb.next = self.fpu.result_o.val();
-        }
+    };
+}
+operand!(OPERAND_A, opa, src_a_o, rd_a_o, abs_a_o);
+operand!(OPERAND_B, opb, src_b_o, rd_b_o);
+
+impl parts::Part<UNIT> for RayTriangleIntersection {
+    #[hdl_gen]
+    fn update(&mut self) {
         self.fpu.a_i.next = self.opa.val();
         self.fpu.b_i.next = self.opb.val();
         self.fpu.op_i.next = self.ucode.op_o.val();
