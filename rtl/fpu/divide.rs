@@ -392,52 +392,25 @@ step!(STEP2, r1, q2, r2);
 step!(STEP3, r2, q3, r3);
 step!(STEP4, r3, q4, r4);
 
-// The quotient bits of this cycle shifted in, the
-// remainder kept, at 1, 2, 4 bits a cycle.
-impl parts::Part<SHIFT_IN1> for Divider {
-    #[hdl_gen]
-    fn update(&mut self) {
-        self.q_next.next = self.q_in.val() << 1;
-        if self.q1.val() {
-            self.q_next.next = self.q_next.val() | 1;
+/// Piece `$k`: the `$n` quotient bits of this cycle (`$q`, most
+/// significant first, worth `$bit`) shifted in, and the remainder `$r` kept.
+macro_rules! shift_in {
+    ($k:ident, $n:tt, $r:ident, [$($q:ident => $bit:tt),+]) => {
+        impl parts::Part<$k> for Divider {
+            #[hdl_gen]
+            fn update(&mut self) {
+                self.q_next.next = self.q_in.val() << $n;
+                $(if self.$q.val() {
+                    self.q_next.next = self.q_next.val() | $bit;
+                })+
+                self.rem.d.next = self.$r.val();
+            }
         }
-        self.rem.d.next = self.r1.val();
-    }
+    };
 }
-
-impl parts::Part<SHIFT_IN2> for Divider {
-    #[hdl_gen]
-    fn update(&mut self) {
-        self.q_next.next = self.q_in.val() << 2;
-        if self.q1.val() {
-            self.q_next.next = self.q_next.val() | 2;
-        }
-        if self.q2.val() {
-            self.q_next.next = self.q_next.val() | 1;
-        }
-        self.rem.d.next = self.r2.val();
-    }
-}
-
-impl parts::Part<SHIFT_IN4> for Divider {
-    #[hdl_gen]
-    fn update(&mut self) {
-        self.q_next.next = self.q_in.val() << 4;
-        if self.q1.val() {
-            self.q_next.next = self.q_next.val() | 8;
-        }
-        if self.q2.val() {
-            self.q_next.next = self.q_next.val() | 4;
-        }
-        if self.q3.val() {
-            self.q_next.next = self.q_next.val() | 2;
-        }
-        if self.q4.val() {
-            self.q_next.next = self.q_next.val() | 1;
-        }
-        self.rem.d.next = self.r4.val();
-    }
-}
+shift_in!(SHIFT_IN1, 1, r1, [q1 => 1]);
+shift_in!(SHIFT_IN2, 2, r2, [q1 => 2, q2 => 1]);
+shift_in!(SHIFT_IN4, 4, r4, [q1 => 8, q2 => 4, q3 => 2, q4 => 1]);
 
 // The quotient so far and the divisor, kept.
 impl parts::Part<KEEP> for Divider {
