@@ -152,14 +152,15 @@ impl parts::Part<DIV_FIELDS> for Fpu {
     }
 }
 
-/// An `impl parts::Part<K> for Fpu` whose `#[hdl_gen] fn update` may load
-/// the S2 registers with two short forms, written out here as statements:
-/// `load_s2!(special from SRC);` (`s2_valid` and the special case: from the
-/// S1 registers, `s1`, or the divider, `div`) and `load_s2!(value from
-/// CORE);` (sign, exponent and significand from the core block `CORE`).
-/// The two S1 → S2 pieces of depth 3 load S2 from different sources in
-/// if/else chains of their own; this keeps each chain's shape (so the
-/// Verilog's) and writes the loads once.
+/// A piece `impl parts::Part<K> for Fpu` that loads the S2 registers: its
+/// `#[hdl_gen] fn update` starts with S2's defaults (nothing valid, the
+/// exponent kept), and its body may load them with two short forms, written
+/// out here as statements: `load_s2!(special from SRC);` (`s2_valid` and the
+/// special case: from the S1 registers, `s1`, or the divider, `div`) and
+/// `load_s2!(value from CORE);` (sign, exponent and significand from the
+/// core block `CORE`). The two S1 → S2 pieces of depth 3 load S2 from
+/// different sources in if/else chains of their own; this keeps each
+/// chain's shape (so the Verilog's) and writes the loads once.
 ///
 /// A macro around the whole item, not a macro in the body: `#[hdl_gen]`
 /// reads the body's tokens before any macro in it is expanded (it refuses
@@ -172,21 +173,20 @@ macro_rules! loads_s2 {
     (impl parts::Part<$k:ident> for Fpu { $hash:tt $attr:tt fn update(&mut $s:ident) { $($body:tt)* } }) => {
         loads_s2!(@walk [$k $hash $attr] $s [] [] $($body)*);
     };
-    // The two forms.
-    (@walk $item:tt $s:ident [$($acc:tt)*] $stack:tt load_s2!(special from s1); $($rest:tt)*) => {
-        loads_s2!(@walk $item $s [$($acc)*
-            $s.s2_valid.d.next = true;
-            $s.s2_sp.d.next = $s.s1_sp.q.val();
-            $s.s2_sp_bits.d.next = $s.s1_sp_bits.q.val();
-            $s.s2_sp_flags.d.next = $s.s1_sp_flags.q.val();
-        ] $stack $($rest)*);
+    // The two forms; the special case's registers are named by its source.
+    (@walk $item:tt $s:ident $acc:tt $stack:tt load_s2!(special from s1); $($rest:tt)*) => {
+        loads_s2!(@walk $item $s $acc $stack @special(s1_sp.q, s1_sp_bits.q, s1_sp_flags.q); $($rest)*);
     };
-    (@walk $item:tt $s:ident [$($acc:tt)*] $stack:tt load_s2!(special from div); $($rest:tt)*) => {
+    (@walk $item:tt $s:ident $acc:tt $stack:tt load_s2!(special from div); $($rest:tt)*) => {
+        loads_s2!(@walk $item $s $acc $stack @special(div.sp_o, div.sp_bits_o, div.sp_flags_o); $($rest)*);
+    };
+    (@walk $item:tt $s:ident [$($acc:tt)*] $stack:tt
+        @special($($sp:ident).+, $($bits:ident).+, $($flags:ident).+); $($rest:tt)*) => {
         loads_s2!(@walk $item $s [$($acc)*
             $s.s2_valid.d.next = true;
-            $s.s2_sp.d.next = $s.div.sp_o.val();
-            $s.s2_sp_bits.d.next = $s.div.sp_bits_o.val();
-            $s.s2_sp_flags.d.next = $s.div.sp_flags_o.val();
+            $s.s2_sp.d.next = $s.$($sp).+.val();
+            $s.s2_sp_bits.d.next = $s.$($bits).+.val();
+            $s.s2_sp_flags.d.next = $s.$($flags).+.val();
         ] $stack $($rest)*);
     };
     (@walk $item:tt $s:ident [$($acc:tt)*] $stack:tt load_s2!(value from $core:ident); $($rest:tt)*) => {
@@ -209,6 +209,8 @@ macro_rules! loads_s2 {
         impl parts::Part<$k> for Fpu {
             $hash $attr
             fn update(&mut $s) {
+                $s.s2_valid.d.next = false;
+                $s.s2_exp_in.next = $s.s2_exp.q.val();
                 $($acc)*
             }
         }
@@ -224,8 +226,6 @@ loads_s2! {
     impl parts::Part<S1_TO_S2> for Fpu {
         #[hdl_gen]
         fn update(&mut self) {
-            self.s2_valid.d.next = false;
-            self.s2_exp_in.next = self.s2_exp.q.val();
             if self.s1_valid.q.val() & (self.s1_op.q.val() != 3) {
                 load_s2!(special from s1);
                 if self.s1_op.q.val() == 2 {
@@ -248,8 +248,6 @@ loads_s2! {
     impl parts::Part<S1_TO_S2_ITERATIVE> for Fpu {
         #[hdl_gen]
         fn update(&mut self) {
-            self.s2_valid.d.next = false;
-            self.s2_exp_in.next = self.s2_exp.q.val();
             if self.s1_valid.q.val() & (self.s1_op.q.val() < 2) {
                 load_s2!(special from s1);
                 load_s2!(value from add);
