@@ -433,6 +433,8 @@ impl parts::Part<OVERLAPPED_LOAD> for RayTriangleIntersection {
             self.full.d.next = false;
             self.pending.d.next = false;
         }
+        // The reset once more, after this piece's own assignments: they come
+        // after the unit's reset and would override it (state, word, pc, miss).
         if self.rst.val() {
             self.state.d.next = State::Load;
             self.word.d.next = 0.into();
