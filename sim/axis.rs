@@ -70,7 +70,10 @@ pub struct Moved {
 /// What a run saw.
 #[derive(Clone, Debug, Default)]
 pub struct Run {
+    /// Every cycle, when recorded.
     pub cycles: Vec<Cycle>,
+    /// Cycles run.
+    pub cycles_run: u64,
     /// Every result that moved, in order.
     pub results: Vec<Moved>,
     /// The cycle each request's last beat moved in (`None`: it never did,
@@ -91,14 +94,45 @@ pub fn expected_tdata(w: &Request) -> u64 {
 /// Cycles the run may go on after the host's last beat, waiting for results.
 const DRAIN: u64 = 20_000;
 
-/// Runs `plan` on the native model of `cfg`'s stream top, with the monitor
-/// and the scoreboard.
-pub fn run_native(cfg: &Config, plan: &Plan) -> Run {
-    let top = StreamTop::new(cfg);
-    raytri_rtl::with_stream!(top, s => drive(super::native::Clocked::new(s), cfg, plan))
+/// A simulator of the stream top, cycle by cycle.
+pub trait Side {
+    /// Sets this cycle's inputs (`beat`: W words).
+    fn inputs(&mut self, rst: bool, s_tvalid: bool, beat: &[u32], m_tready: bool);
+    /// `(s_axis_tready, m_axis_tvalid, m_axis_tdata)` with this cycle's inputs applied.
+    fn outputs(&mut self) -> (bool, bool, u64);
+    /// The rising edge that ends the cycle.
+    fn edge(&mut self);
 }
 
-fn drive<B: StreamPorts + super::native::ClockedBlock>(mut sim: super::native::Clocked<B>, cfg: &Config, plan: &Plan) -> Run {
+impl<B: StreamPorts + super::native::ClockedBlock> Side for super::native::Clocked<B> {
+    fn inputs(&mut self, rst: bool, s_tvalid: bool, beat: &[u32], m_tready: bool) {
+        self.uut.drive(rst, s_tvalid, beat, m_tready);
+    }
+    fn outputs(&mut self) -> (bool, bool, u64) {
+        self.settle();
+        self.uut.outputs()
+    }
+    fn edge(&mut self) {
+        self.cycle();
+    }
+}
+
+/// Runs `plan` on the native model of `cfg`'s stream top, with the monitor
+/// and the scoreboard, recording every cycle.
+pub fn run_native(cfg: &Config, plan: &Plan) -> Run {
+    run_native_with(cfg, plan, true)
+}
+
+/// [`run_native`]; `record` keeps every cycle in [`Run::cycles`].
+pub fn run_native_with(cfg: &Config, plan: &Plan, record: bool) -> Run {
+    let top = StreamTop::new(cfg);
+    raytri_rtl::with_stream!(top, s => drive(&mut super::native::Clocked::new(s), cfg, plan, record))
+}
+
+/// Runs `plan` on `side`, a stream top of configuration `cfg`, with the
+/// monitor and the scoreboard; `record` keeps every cycle in [`Run::cycles`]
+/// (for a replay; off for a long soak).
+pub fn drive(sim: &mut impl Side, cfg: &Config, plan: &Plan, record: bool) -> Run {
     let w = cfg.stream.words as usize;
     let beats = cfg.stream.beats() as usize;
     let mut rng = StdRng::seed_from_u64(plan.seed);
@@ -116,9 +150,8 @@ fn drive<B: StreamPorts + super::native::ClockedBlock>(mut sim: super::native::C
         }
         let beat: Vec<u32> = if offering { plan.reqs[r][b * w..(b + 1) * w].to_vec() } else { vec![0; w] };
         let m_tready = plan.stall <= 0.0 || !rng.gen_bool(plan.stall);
-        sim.uut.drive(rst, offering, &beat, m_tready);
-        sim.settle();
-        let (s_tready, m_tvalid, m_tdata) = sim.uut.outputs();
+        sim.inputs(rst, offering, &beat, m_tready);
+        let (s_tready, m_tvalid, m_tdata) = sim.outputs();
         let c = Cycle { rst, s_tvalid: offering, beat, m_tready, s_tready, m_tvalid, m_tdata };
         // The monitor.
         if rst && (s_tready || m_tvalid) {
@@ -177,9 +210,12 @@ fn drive<B: StreamPorts + super::native::ClockedBlock>(mut sim: super::native::C
                 prev = Some(c.clone());
             }
         }
-        run.cycles.push(c);
-        sim.cycle();
+        if record {
+            run.cycles.push(c);
+        }
+        sim.edge();
         cycle += 1;
+        run.cycles_run = cycle;
         if r == plan.reqs.len() && b == 0 && !offering {
             if in_flight.is_empty() {
                 // A few idle cycles: nothing may come out now.
@@ -297,4 +333,94 @@ pub fn replay(sim: super::verilog::Simulator, cfg: &Config, cycles: &[Cycle], wo
     let _ = std::fs::remove_file(&out);
     compiled.run(&[format!("vectors={}", stim.display()), format!("out={}", out.display())], workdir)?;
     std::fs::read_to_string(&out).with_context(|| format!("{} wrote no log {}", sim.name(), out.display()))
+}
+
+/// The stream top of `cfg` under Verilator, in process. Verilator's binding
+/// takes ports of at most 64 bits, so the model is a wrapper
+/// (`stream_words`, written here) that takes the beat as W ports of one
+/// word each, `s_w0` (bits 31:0) to `s_w{W-1}`, and concatenates them.
+pub struct Verilated {
+    m: super::verilated::Model,
+    clk: super::verilated::PortId,
+    /// `rst`, `s_axis_tvalid`, `m_axis_tready`, then the W words.
+    ins: Vec<super::verilated::PortId>,
+    /// `s_axis_tready`, `m_axis_tvalid`, `m_axis_tdata`.
+    outs: [super::verilated::PortId; 3],
+}
+
+/// The wrapper module `stream_words` around `ray_triangle_stream` of W words a beat.
+pub fn words_wrapper(w: u32) -> String {
+    let ports: Vec<String> = (0..w).map(|k| format!("s_w{k}")).collect();
+    let decl: String = ports.iter().map(|p| format!("    input  wire [31:0] {p},\n")).collect();
+    let cat: Vec<&str> = ports.iter().rev().map(|p| p.as_str()).collect();
+    format!(
+        "// stream_words: ray_triangle_stream with its beat as {w} ports of 32 bits\n\
+// (for Verilator's in-process binding, which takes at most 64 bits a port).\n\
+module stream_words (\n    input  wire clk,\n    input  wire rst,\n    input  wire s_axis_tvalid,\n\
+    output wire s_axis_tready,\n{decl}    output wire m_axis_tvalid,\n    input  wire m_axis_tready,\n\
+    output wire [63:0] m_axis_tdata\n);\n\
+    ray_triangle_stream dut (\n        .clk(clk), .rst(rst), .s_axis_tvalid(s_axis_tvalid), .s_axis_tready(s_axis_tready),\n\
+        .s_axis_tdata({{{}}}), .m_axis_tvalid(m_axis_tvalid), .m_axis_tready(m_axis_tready),\n\
+        .m_axis_tdata(m_axis_tdata)\n    );\nendmodule\n",
+        cat.join(", ")
+    )
+}
+
+/// The in-process Verilator build of `cfg`'s stream top (memoised).
+pub fn verilated_library(cfg: &Config) -> anyhow::Result<std::sync::Arc<super::verilated::Library>> {
+    static LIBS: super::memo::Memo<Config, std::sync::Arc<super::verilated::Library>> = super::memo::Memo::new();
+    LIBS.get_or(cfg.clone(), || {
+        super::verilated::build(&Bench {
+            name: super::rti_driver::cache_name(cfg, "stream_words"),
+            top: "stream_words".into(),
+            sources: vec![
+                ("stream_words.v".into(), words_wrapper(cfg.stream.words)),
+                ("ray_triangle_stream.v".into(), raytri_rtl::emit::stream_verilog_for(cfg)),
+            ],
+            includes: vec![],
+            verilator_config: super::verilated::emitted_config(),
+            defines: vec![],
+            trace: false,
+        })
+    })
+}
+
+impl Verilated {
+    /// A fresh model of `cfg`'s stream top.
+    pub fn new(cfg: &Config) -> anyhow::Result<Verilated> {
+        let lib = verilated_library(cfg)?;
+        let m = lib.model();
+        let mut ins = vec![m.port("rst")?, m.port("s_axis_tvalid")?, m.port("m_axis_tready")?];
+        for k in 0..cfg.stream.words {
+            ins.push(m.port(&format!("s_w{k}"))?);
+        }
+        let outs = [m.port("s_axis_tready")?, m.port("m_axis_tvalid")?, m.port("m_axis_tdata")?];
+        Ok(Verilated { clk: m.port("clk")?, m, ins, outs })
+    }
+}
+
+impl Side for Verilated {
+    fn inputs(&mut self, rst: bool, s_tvalid: bool, beat: &[u32], m_tready: bool) {
+        self.m.set(self.ins[0], rst as u64);
+        self.m.set(self.ins[1], s_tvalid as u64);
+        self.m.set(self.ins[2], m_tready as u64);
+        for (k, w) in beat.iter().enumerate() {
+            self.m.set(self.ins[3 + k], *w as u64);
+        }
+    }
+    fn outputs(&mut self) -> (bool, bool, u64) {
+        self.m.set(self.clk, 0);
+        self.m.eval();
+        (self.m.get(self.outs[0]) != 0, self.m.get(self.outs[1]) != 0, self.m.get(self.outs[2]))
+    }
+    fn edge(&mut self) {
+        self.m.cycle(self.clk);
+    }
+}
+
+/// Runs `plan` on `cfg`'s stream top under Verilator in process, with the
+/// monitor and the scoreboard (`record`: keep every cycle).
+pub fn run_verilated(cfg: &Config, plan: &Plan, record: bool) -> anyhow::Result<Run> {
+    let mut v = Verilated::new(cfg)?;
+    Ok(drive(&mut v, cfg, plan, record))
 }

@@ -108,3 +108,27 @@ fn the_emitted_verilog_agrees_cycle_for_cycle_under_icarus_and_verilator() {
         }
     }
 }
+
+#[test]
+fn verilator_in_process_matches_the_native_model_cycle_for_cycle() {
+    use raytri_sim::verilog::{self, Simulator};
+    if !common::tool_present("verilator", verilog::require(Simulator::Verilator)) {
+        return;
+    }
+    let mut rng = StdRng::seed_from_u64(common::seed(29));
+    let reqs = rti_cases::random_mix(&mut rng, 40);
+    // Three builds (each takes a while): the presets' shape, several lanes
+    // at one word a beat, two at fifteen; the others replay under Verilator
+    // above.
+    let picked = configurations().into_iter().filter(|c| ["default", "w1-l3", "w15-l2"].contains(&c.name.as_ref()));
+    for cfg in picked {
+        let plan = Plan { reqs: reqs.clone(), seed: 9, gap: 0.25, stall: 0.4, reset: 0.002 };
+        let native = axis::run_native(&cfg, &plan);
+        let v = axis::run_verilated(&cfg, &plan, true).unwrap_or_else(|e| panic!("{}: {e:#}", cfg.name));
+        assert!(v.violations.is_empty(), "{}: {}", cfg.name, v.violations.join("\n"));
+        assert_eq!(v.results, native.results, "{}: results", cfg.name);
+        if let Some(k) = (0..native.cycles.len().max(v.cycles.len())).find(|&k| native.cycles.get(k) != v.cycles.get(k)) {
+            panic!("{}: cycle {k} differs:\n  native    {:?}\n  verilator {:?}", cfg.name, native.cycles.get(k), v.cycles.get(k));
+        }
+    }
+}

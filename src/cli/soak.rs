@@ -44,6 +44,11 @@ pub struct Args {
     /// Worker threads [default: one per core]
     #[arg(long)]
     pub threads: Option<usize>,
+    /// Which top: `serial` (SPEC §3, ray_triangle_intersection) or `stream` (SPEC §3a,
+    /// ray_triangle_stream: random s_axis_tvalid gaps, m_axis_tready stalls and resets;
+    /// native or verilator)
+    #[arg(long, default_value = "serial", value_parser = ["serial", "stream"])]
+    pub port: String,
     #[command(flatten)]
     pub config: super::ConfigArg,
     #[command(flatten)]
@@ -74,6 +79,9 @@ pub fn run(a: Args) -> Result<()> {
         bail!("--simulator {}: the soak checks cycles; choose native, icarus or verilator", a.backend);
     }
     a.backend.available()?;
+    if a.port == "stream" {
+        return run_stream(a);
+    }
     let cfg = a.config.config;
     raytri_rtl::accel::try_latency_table(&cfg)?;
     let dut_opt = DutOptions { config: cfg.clone(), ..Default::default() };
@@ -207,4 +215,118 @@ pub fn run(a: Args) -> Result<()> {
         bail!("{} mismatches", sum.failures);
     }
     Ok(())
+}
+
+/// `raytri soak --port stream`: chunks of random requests through the stream
+/// top (SPEC §3a) with the host driver, AXI4-Stream monitor and golden
+/// scoreboard of `sim/axis.rs`, on every core.
+fn run_stream(a: Args) -> Result<()> {
+    use raytri_sim::axis::{self, Plan};
+    let cfg = a.config.config;
+    raytri_rtl::accel::try_latency_table(&cfg)?;
+    let run_chunk = |plan: &Plan| -> Result<axis::Run> {
+        match a.backend {
+            Backend::Native => Ok(axis::run_native_with(&cfg, plan, false)),
+            Backend::Verilator => axis::run_verilated(&cfg, plan, false),
+            b => bail!("--port stream soaks on native or verilator, not {b}"),
+        }
+    };
+    let t_build = Instant::now();
+    run_chunk(&Plan::unbroken(vec![]))?; // builds (or takes from the cache) before the clock starts
+    eprintln!("{} build of the stream top of {}: {:.1} s", a.backend, cfg.name, t_build.elapsed().as_secs_f64());
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(a.threads.unwrap_or(0)).build()?;
+    let chunks = a.transactions.div_ceil(a.chunk);
+    let shard = a.campaign.shard();
+    let mine = shard.chunks(chunks);
+    let in_shard: u64 = mine.iter().map(|&k| a.chunk.min(a.transactions - k * a.chunk)).sum();
+    let bar = ProgressBar::new(in_shard);
+    bar.set_style(ProgressStyle::with_template("{bar:40} {pos}/{len} requests, {per_sec}, ETA {eta} {msg}").unwrap());
+    let (gap, stall, reset) = if a.plain { (0.0, 0.0, 0.0) } else { (0.2, 0.3, 0.0005) };
+    let failures_so_far = std::sync::atomic::AtomicUsize::new(0);
+    let t = Instant::now();
+    let tallies: Vec<Result<(u64, Tally, u64)>> = pool.install(|| {
+        mine.par_iter()
+            .map(|&k| -> Result<(u64, Tally, u64)> {
+                let first = k * a.chunk;
+                let n = a.chunk.min(a.transactions - first) as usize;
+                let mut rng = chunk_rng(a.seed, k);
+                let reqs = rti_cases::random_mix(&mut rng, n);
+                let plan = Plan { reqs, seed: a.seed ^ k, gap, stall, reset };
+                let run = run_chunk(&plan)?;
+                let mut tally = Tally { cycles: run.cycles_run, completed: run.results.len() as u64, failures: run.violations.len(), ..Default::default() };
+                for m in &run.results {
+                    *tally.exits.entry(model_exit(&plan.reqs[m.req])).or_insert(0) += 1;
+                }
+                for v in run.violations.iter().take(20) {
+                    let line = format!("MISMATCH chunk {k} (requests from {first}): {v}");
+                    bar.println(&line);
+                    tally.findings.push(line);
+                }
+                let total = failures_so_far.fetch_add(tally.failures, std::sync::atomic::Ordering::Relaxed) + tally.failures;
+                bar.inc(n as u64);
+                bar.set_message(format!("{total} mismatches"));
+                Ok((k, tally, run.dropped as u64))
+            })
+            .collect()
+    });
+    bar.finish();
+    let secs = t.elapsed().as_secs_f64();
+    let mut sum = Tally::default();
+    let mut dropped = 0;
+    let mut findings = Vec::new();
+    for t in tallies {
+        let (k, r, d) = t?;
+        sum.cycles += r.cycles;
+        sum.completed += r.completed;
+        sum.failures += r.failures;
+        dropped += d;
+        for (e, n) in r.exits {
+            *sum.exits.entry(e).or_insert(0) += n;
+        }
+        findings.extend(r.findings.into_iter().map(|what| campaign::Finding { chunk: k, what }));
+    }
+    let mut counts = std::collections::BTreeMap::new();
+    campaign::add(&mut counts, "transactions", in_shard);
+    campaign::add(&mut counts, "completed", sum.completed);
+    campaign::add(&mut counts, "dropped by rst", dropped);
+    campaign::add(&mut counts, "cycles", sum.cycles);
+    campaign::add(&mut counts, "mismatches", sum.failures as u64);
+    for (e, n) in &sum.exits {
+        campaign::add(&mut counts, &format!("exit {e}"), *n);
+    }
+    let parameters = [
+        ("seed", a.seed.to_string()),
+        ("transactions", a.transactions.to_string()),
+        ("chunk", a.chunk.to_string()),
+        ("protocol", if a.plain { "stream plain" } else { "stream gaps, stalls, resets" }.to_string()),
+        ("simulator", a.backend.to_string()),
+        ("configuration", serde_json::to_string(&cfg)?),
+    ];
+    a.campaign.write(&campaign::Campaign::of("soak", &parameters, chunks, shard, counts, findings, sum.failures as u64, secs))?;
+    println!(
+        "soak --port stream: {in_shard} requests ({} answered, {dropped} dropped by rst), seed {}, {}, {} cycles through {} \
+         (configuration {}, {} word(s) a beat, {} lane(s)) on {} thread(s) in {secs:.1} s ({:.0} requests/s, {:.2} M cycles/s)",
+        sum.completed,
+        a.seed,
+        if a.plain { "unbroken stream" } else { "random gaps (p 0.2), stalls (p 0.3) and resets (p 0.0005 a cycle)" },
+        sum.cycles,
+        a.backend,
+        cfg.label(),
+        cfg.stream.words,
+        cfg.stream.lanes,
+        pool.current_num_threads(),
+        in_shard as f64 / secs,
+        sum.cycles as f64 / secs / 1e6
+    );
+    println!("exits of the answered requests: {:?}", sum.exits);
+    println!("mismatches: {}", sum.failures);
+    if sum.failures > 0 {
+        bail!("{} mismatches", sum.failures);
+    }
+    Ok(())
+}
+
+/// The golden model's exit of request `w`, as the soak's tallies name it.
+fn model_exit(w: &Request) -> &'static str {
+    raytri_golden::model::intersect_words(w).exit.name()
 }
