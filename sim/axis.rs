@@ -65,6 +65,9 @@ pub struct Moved {
     pub req: usize,
     pub tdata: u64,
     pub cycle: u64,
+    /// The first cycle its `m_axis_tvalid` was high (its latency, SPEC §3a:
+    /// this minus the cycle of its last beat).
+    pub first_valid: u64,
 }
 
 /// What a run saw.
@@ -141,6 +144,7 @@ pub fn drive(sim: &mut impl Side, cfg: &Config, plan: &Plan, record: bool) -> Ru
     let mut offering = false; // s_axis_tvalid was high and the beat has not moved
     let mut in_flight: VecDeque<usize> = VecDeque::new();
     let mut prev: Option<Cycle> = None; // the last cycle, if its m_tvalid result did not move
+    let mut valid_since: Option<u64> = None; // the first cycle the offered result was valid
     let mut idle_since: Option<u64> = None;
     let mut cycle = 0u64;
     loop {
@@ -171,6 +175,9 @@ pub fn drive(sim: &mut impl Side, cfg: &Config, plan: &Plan, record: bool) -> Ru
         if m_tvalid && m_tdata >> 33 != 0 {
             run.violations.push(format!("cycle {cycle}: m_axis_tdata bits 63:33 are {:x}, not 0", m_tdata >> 33));
         }
+        if m_tvalid && !rst {
+            valid_since.get_or_insert(cycle);
+        }
         // The edge.
         prev = None;
         if rst {
@@ -182,6 +189,7 @@ pub fn drive(sim: &mut impl Side, cfg: &Config, plan: &Plan, record: bool) -> Ru
                 b = 0;
             }
             offering = false;
+            valid_since = None;
         } else {
             if offering && s_tready {
                 offering = false;
@@ -202,7 +210,7 @@ pub fn drive(sim: &mut impl Side, cfg: &Config, plan: &Plan, record: bool) -> Ru
                                 "cycle {cycle}: request {q}: m_axis_tdata {m_tdata:016x}, golden {want:016x}"
                             ));
                         }
-                        run.results.push(Moved { req: q, tdata: m_tdata, cycle });
+                        run.results.push(Moved { req: q, tdata: m_tdata, cycle, first_valid: valid_since.take().unwrap_or(cycle) });
                     }
                     None => run.violations.push(format!("cycle {cycle}: a result moved with no request in flight")),
                 }
@@ -423,4 +431,86 @@ impl Side for Verilated {
 pub fn run_verilated(cfg: &Config, plan: &Plan, record: bool) -> anyhow::Result<Run> {
     let mut v = Verilated::new(cfg)?;
     Ok(drive(&mut v, cfg, plan, record))
+}
+
+/// The answers to `reqs` through the stream top of `cfg` on an unbroken
+/// stream, in request order, each with its latency (SPEC §3a: from its last
+/// beat to its first cycle of `m_axis_tvalid`), checked by the monitor and
+/// the scoreboard on the way.
+pub fn responses(run: &Run, reqs: &[Request]) -> anyhow::Result<Vec<raytri_spec::Response>> {
+    if !run.violations.is_empty() {
+        anyhow::bail!("the stream top broke its contract:\n  {}", run.violations.join("\n  "));
+    }
+    if run.results.len() != reqs.len() {
+        anyhow::bail!("{} results for {} requests", run.results.len(), reqs.len());
+    }
+    run.results
+        .iter()
+        .map(|m| {
+            let last = run.last_beat[m.req].ok_or_else(|| anyhow::anyhow!("request {} has no last beat", m.req))?;
+            Ok(raytri_spec::Response { collision: m.tdata >> 32 & 1 == 1, data: m.tdata as u32, latency: (m.first_valid - last) as u32 })
+        })
+        .collect()
+}
+
+/// Answers `cases` through the stream top of `cfg` (SPEC §3a) on an
+/// unbroken stream, on `backend`: native, Verilator in process, or Icarus,
+/// which replays the native run's inputs on the emitted Verilog and must log
+/// the same outputs in every cycle (the answers are then the native run's).
+pub fn run_stream(backend: super::backend::Backend, cfg: &Config, cases: &[Request]) -> anyhow::Result<Vec<raytri_spec::Response>> {
+    use super::backend::Backend;
+    backend.available()?;
+    let plan = Plan::unbroken(cases.to_vec());
+    let run = match backend {
+        Backend::Native => run_native_with(cfg, &plan, false),
+        Backend::Verilator => run_verilated(cfg, &plan, false)?,
+        Backend::Icarus => {
+            let native = run_native(cfg, &plan);
+            let dir = super::verilog::target_dir().join("stream-runs").join(format!("icarus-{}-{}", cfg.name, std::process::id()));
+            let log = replay(super::verilog::Simulator::Icarus, cfg, &native.cycles, &dir)?;
+            let _ = std::fs::remove_dir_all(&dir);
+            if log != log_of(&native.cycles) {
+                anyhow::bail!("Icarus's log of the stream top differs from the native model's");
+            }
+            native
+        }
+        b => anyhow::bail!("the stream top runs on native, verilator or icarus, not {b}"),
+    };
+    responses(&run, cases)
+}
+
+/// Opens DUTs that answer through the stream top of a configuration on a
+/// back end ([`run_stream`]): what `raytri render --port stream` renders with.
+pub struct StreamOpener {
+    pub backend: super::backend::Backend,
+    pub config: Config,
+}
+
+struct StreamDut {
+    backend: super::backend::Backend,
+    config: Config,
+}
+
+impl super::dut::Dut for StreamDut {
+    fn name(&self) -> String {
+        format!("{} (stream top)", self.backend)
+    }
+    fn run(&mut self, reqs: &[Request]) -> anyhow::Result<Vec<raytri_spec::Response>> {
+        run_stream(self.backend, &self.config, reqs)
+    }
+}
+
+impl super::dut::OpenDut for StreamOpener {
+    fn name(&self) -> String {
+        format!("{} (stream top)", self.backend)
+    }
+    fn available(&self) -> anyhow::Result<()> {
+        self.backend.available()
+    }
+    fn open(&self) -> anyhow::Result<Box<dyn super::dut::Dut>> {
+        if self.backend == super::backend::Backend::Verilator {
+            verilated_library(&self.config)?;
+        }
+        Ok(Box::new(StreamDut { backend: self.backend, config: self.config.clone() }))
+    }
 }

@@ -132,3 +132,64 @@ fn verilator_in_process_matches_the_native_model_cycle_for_cycle() {
         }
     }
 }
+
+/// `raytri sim --port stream` answers a vector file as the golden model does,
+/// each latency the stream top's for the golden exit; `raytri soak --port
+/// stream` finds no mismatch; `raytri render --port stream` draws the golden
+/// engine's image byte for byte.
+#[test]
+fn the_command_line_runs_the_stream_port() {
+    use raytri_sim::verilog::{self, Simulator};
+    let have_verilator = common::tool_present("verilator", verilog::require(Simulator::Verilator));
+    let dir = verilog::target_dir().join("stream-cli").join(std::process::id().to_string());
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut rng = StdRng::seed_from_u64(common::seed(31));
+    let cases = rti_cases::random_mix(&mut rng, 25);
+    let file = dir.join("cases.txt");
+    let text: Vec<String> = cases.iter().map(|c| c.iter().map(|w| format!("{w:08x}")).collect::<Vec<_>>().join(" ")).collect();
+    std::fs::write(&file, text.join("\n") + "\n").unwrap();
+    let w15 = dir.join("w15l2.toml");
+    std::fs::write(&w15, "[stream]\nwords = 15\nlanes = 2\n").unwrap();
+    let sims: &[&str] = if have_verilator { &["native", "verilator"] } else { &["native"] };
+    for &sim in sims {
+        for cfg_arg in ["default", w15.to_str().unwrap()] {
+            let out = common::run_raytri(&["sim", "--port", "stream", "--simulator", sim, "--config", cfg_arg, "--vectors", file.to_str().unwrap()]);
+            assert!(out.status.success(), "sim --port stream {sim} {cfg_arg}: {}", String::from_utf8_lossy(&out.stderr));
+            let cfg = config::resolve(cfg_arg).unwrap();
+            let f = StreamFigures::new(&cfg, &raytri_rtl::accel::latency_table(&cfg));
+            let lines: Vec<String> = String::from_utf8(out.stdout).unwrap().lines().map(String::from).collect();
+            assert_eq!(lines.len(), cases.len());
+            for (line, c) in lines.iter().zip(&cases) {
+                let g = model::intersect_words(c);
+                let head = format!("{} {:08x} ", g.collision() as u8, g.data_o);
+                assert!(line.starts_with(&head), "{sim} {cfg_arg}: `{line}`, golden `{head}…`");
+                let lat: u32 = line[head.len()..].trim().parse().unwrap();
+                // One lane: exactly the exit's latency; two: never sooner
+                // (a result may wait behind the one before it).
+                if cfg.stream.lanes == 1 {
+                    assert_eq!(lat, f.latency.of(g.exit), "{sim} {cfg_arg}: {line}");
+                } else {
+                    assert!(lat >= f.latency.of(g.exit), "{sim} {cfg_arg}: {line}");
+                }
+            }
+        }
+    }
+    if !have_verilator {
+        return;
+    }
+    let out = common::run_raytri(&["soak", "--port", "stream", "--transactions", "3000", "--chunk", "1000", "--config", w15.to_str().unwrap()]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success() && text.contains("mismatches: 0"), "soak --port stream: {text}\n{}", String::from_utf8_lossy(&out.stderr));
+    let golden = dir.join("golden.png");
+    let stream = dir.join("stream.png");
+    for (engine, port, png) in [("golden", None, &golden), ("verilator", Some("stream"), &stream)] {
+        let mut args = vec!["render", "--scene", "cube", "--width", "48", "--height", "36", "--quiet", "--engine", engine, "--config", w15.to_str().unwrap(), "--out", png.to_str().unwrap()];
+        if let Some(p) = port {
+            args.extend(["--port", p]);
+        }
+        let out = common::run_raytri(&args);
+        assert!(out.status.success(), "render {engine}: {}", String::from_utf8_lossy(&out.stderr));
+    }
+    assert!(std::fs::read(&golden).unwrap() == std::fs::read(&stream).unwrap(), "the stream top's render differs from the golden engine's");
+    let _ = std::fs::remove_dir_all(&dir);
+}

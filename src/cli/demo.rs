@@ -24,7 +24,7 @@ pub fn run(_: Args) -> Result<()> {
     verilog::run(verilog::Args { out: out.join("verilog"), board: false, baud: raytri_rtl::board::DEFAULT_BAUD, config: super::ConfigArg::default_preset() })?;
 
     println!("\n== 2. The built-in transaction, native simulation");
-    sim::run(sim::Args { vectors: None, vcd: None, simulator: Backend::Native, config: super::ConfigArg::default_preset() })?;
+    sim::run(sim::Args { vectors: None, vcd: None, simulator: Backend::Native, port: "serial".into(), config: super::ConfigArg::default_preset() })?;
     let case = sim::default_case();
     let g = raytri_golden::model::intersect_words(&case);
     for s in [Backend::Icarus, Backend::Verilator] {

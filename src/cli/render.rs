@@ -83,7 +83,9 @@ pub struct Args {
     /// they were run (forces one thread)
     #[arg(long, value_name = "FILE")]
     pub dump_vectors: Option<PathBuf>,
-    /// The board's serial port (engine fpga), e.g. /dev/ttyUSB1 (the FT2232H's channel B)
+    /// The board's serial port (engine fpga), e.g. /dev/ttyUSB1 (the FT2232H's channel B); for the
+    /// other simulating engines `serial` (SPEC §3, the default) or `stream` (SPEC §3a: every test
+    /// through ray_triangle_stream; engines native, icarus, verilator)
     #[arg(long, value_name = "PORT")]
     pub port: Option<String>,
     /// The link's baud rate (engines fpga and uart-sim) [default: 115200 for fpga, 1000000 for uart-sim]
@@ -135,8 +137,9 @@ impl OpenDut for Recorder<'_> {
 
 pub fn run(a: Args) -> Result<()> {
     let scene = scene::load(&a.scene, a.meshes.as_deref())?;
-    if a.port.is_some() && a.engine != Engine::Fpga {
-        anyhow::bail!("--port is for --engine fpga");
+    let stream = a.engine != Engine::Fpga && a.port.as_deref() == Some("stream");
+    if a.engine != Engine::Fpga && !matches!(a.port.as_deref(), None | Some("serial") | Some("stream")) {
+        anyhow::bail!("--port {}: a device is for --engine fpga; the simulating engines take --port serial or --port stream", a.port.as_deref().unwrap_or(""));
     }
     let default_baud = if a.engine == Engine::UartSim { engines::UART_SIM_BAUD } else { raytri_rtl::board::DEFAULT_BAUD };
     let baud = a.baud.unwrap_or(default_baud);
@@ -146,6 +149,13 @@ pub fn run(a: Args) -> Result<()> {
     }
     raytri_rtl::accel::try_latency_table(&cfg)?;
     let factory: Box<dyn OpenDut> = match a.engine.backend() {
+        Some(b) if stream => {
+            if !b.simulates() || b == Backend::Netlist {
+                anyhow::bail!("--port stream renders on the native, icarus or verilator engine, not {:?}", a.engine);
+            }
+            b.available()?;
+            Box::new(raytri_sim::axis::StreamOpener { backend: b, config: cfg.clone() })
+        }
         Some(b) => {
             b.available()?;
             Box::new(raytri_sim::dut::WithOptions(b, raytri_sim::dut::Options { config: cfg.clone(), ..Default::default() }))
@@ -169,6 +179,7 @@ pub fn run(a: Args) -> Result<()> {
         threads: if a.dump_vectors.is_some() { Some(1) } else { a.threads },
         progress: !a.quiet,
         config: cfg.clone(),
+        stream,
     };
     let recorder = Recorder {
         inner: factory.as_ref(),
@@ -253,11 +264,18 @@ pub fn run(a: Args) -> Result<()> {
         s.total_rays() as f64 / secs,
         s.total_tests() as f64 / secs
     );
-    println!(
-        "accelerator          {} cycles ({} of latency + {} per test for the load, SPEC §3)",
-        s.accelerator_cycles(),
-        s.latency_cycles,
-        raytri_spec::latency::LOAD_CYCLES
-    );
+    if stream {
+        println!(
+            "accelerator          {} cycles of latency (SPEC §3a: last beat to m_axis_tvalid), through ray_triangle_stream",
+            s.latency_cycles
+        );
+    } else {
+        println!(
+            "accelerator          {} cycles ({} of latency + {} per test for the load, SPEC §3)",
+            s.accelerator_cycles(),
+            s.latency_cycles,
+            raytri_spec::latency::LOAD_CYCLES
+        );
+    }
     Ok(())
 }

@@ -32,6 +32,11 @@ pub struct Args {
     /// Which simulation runs the accelerator
     #[arg(long, default_value = "native", value_parser = super::backend_parser())]
     pub simulator: Backend,
+    /// Which top: `serial` (SPEC §3) or `stream` (SPEC §3a, ray_triangle_stream: the cases as an
+    /// unbroken stream; latency from a request's last beat to its m_axis_tvalid; native, verilator
+    /// or icarus, which replays the native run's inputs and must log the same outputs)
+    #[arg(long, default_value = "serial", value_parser = ["serial", "stream"])]
+    pub port: String,
     #[command(flatten)]
     pub config: super::ConfigArg,
 }
@@ -117,7 +122,14 @@ pub fn run(a: Args) -> Result<()> {
     if cases.is_empty() {
         eprintln!("raytri: warning: {name} has no cases");
     }
-    let responses = run_on(a.simulator, &a.config.config, &cases, a.vcd.as_deref())?;
+    let responses = if a.port == "stream" {
+        if a.vcd.is_some() {
+            anyhow::bail!("--vcd is for the serial port; the stream port's waveform: `raytri sim --port stream` without --vectors");
+        }
+        raytri_sim::axis::run_stream(a.simulator, &a.config.config, &cases)?
+    } else {
+        run_on(a.simulator, &a.config.config, &cases, a.vcd.as_deref())?
+    };
     let stdout = std::io::stdout();
     let mut out = std::io::BufWriter::new(stdout.lock());
     for r in &responses {

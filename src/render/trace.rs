@@ -55,6 +55,9 @@ pub struct Settings {
     /// The accelerator's configuration (the engine's): its cycle model
     /// tells the exits apart by latency.
     pub config: Config,
+    /// The engine answers through the stream top (SPEC §3a): its latencies
+    /// are the stream's (`raytri_spec::latency::StreamFigures`).
+    pub stream: bool,
 }
 
 impl Default for Settings {
@@ -67,6 +70,7 @@ impl Default for Settings {
             threads: None,
             progress: false,
             config: raytri_spec::config::DEFAULT,
+            stream: false,
         }
     }
 }
@@ -272,7 +276,7 @@ pub fn render(scene: &Scene, factory: &dyn OpenDut, settings: &Settings) -> Resu
     );
     anyhow::ensure!(settings.tile > 0, "tile size must be at least 1");
     let t0 = Instant::now();
-    let prep = Prepared::new(scene, settings.accel, settings.config.clone());
+    let prep = Prepared::new(scene, settings.accel, settings.config.clone(), settings.stream);
     let build = t0.elapsed();
     let (w, h, ts) = (settings.width, settings.height, settings.tile);
     let tiles: Vec<(u32, u32)> = (0..h.div_ceil(ts))

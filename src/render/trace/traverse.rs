@@ -33,8 +33,11 @@ pub(super) struct Prepared<'a> {
     pub(super) normals: Vec<Vec3>,
     /// The engine's configuration: its cycle model names the exits.
     pub(super) config: Config,
-    /// Its latency per exit (`raytri_rtl::accel::latency_table`).
+    /// Its latency per exit (`raytri_rtl::accel::latency_table`; the
+    /// stream top's with `Settings::stream`).
     pub(super) latency: raytri_spec::latency::LatencyTable,
+    /// The engine answers through the stream top.
+    pub(super) stream: bool,
 }
 
 pub(super) const NO_TRIANGLE: u32 = u32::MAX;
@@ -64,7 +67,7 @@ struct Traversal {
 }
 
 impl<'a> Prepared<'a> {
-    pub(super) fn new(scene: &'a Scene, accel: Accel, config: Config) -> Prepared<'a> {
+    pub(super) fn new(scene: &'a Scene, accel: Accel, config: Config, stream: bool) -> Prepared<'a> {
         let words = scene
             .triangles
             .iter()
@@ -102,8 +105,13 @@ impl<'a> Prepared<'a> {
             bvh,
             words,
             normals,
-            latency: raytri_rtl::accel::latency_table(&config),
+            latency: if stream {
+                raytri_spec::latency::StreamFigures::new(&config, &raytri_rtl::accel::latency_table(&config)).latency
+            } else {
+                raytri_rtl::accel::latency_table(&config)
+            },
             config,
+            stream,
         }
     }
 
@@ -226,7 +234,22 @@ impl<'a> Prepared<'a> {
             stats.batches += 1;
             stats.tests[kind as usize] += batch.len() as u64;
             for ((o, &(ray, tri)), w) in out.iter().zip(&owner).zip(&batch) {
-                stats.exits[exit_of(&self.config, &self.latency, w, o.collision, o.latency)? as usize] += 1;
+                let exit = if self.stream && self.config.stream.lanes > 1 {
+                    // Through several lanes a result may wait behind an
+                    // earlier request's (results leave in request order):
+                    // never sooner than its exit's latency.
+                    let e = raytri_golden::model::intersect_words(w).exit;
+                    anyhow::ensure!(
+                        o.latency >= self.latency.of(e),
+                        "the stream top answered a {e:?} exit after {} cycles, before its latency {}",
+                        o.latency,
+                        self.latency.of(e)
+                    );
+                    e
+                } else {
+                    exit_of(&self.config, &self.latency, w, o.collision, o.latency)?
+                };
+                stats.exits[exit as usize] += 1;
                 stats.latency_cycles += o.latency as u64;
                 if !o.collision {
                     continue;
