@@ -35,12 +35,14 @@ pub struct Plan {
     pub stall: f64,
     /// Probability of a reset cycle (0: only cycle 0 resets).
     pub reset: f64,
+    /// Cycles in which `m_axis_tready` is held low, whatever `stall` draws.
+    pub stalled: Vec<std::ops::Range<u64>>,
 }
 
 impl Plan {
     /// `reqs` on an unbroken stream: no gap, no stall, no reset after cycle 0.
     pub fn unbroken(reqs: Vec<Request>) -> Plan {
-        Plan { reqs, seed: 0, gap: 0.0, stall: 0.0, reset: 0.0 }
+        Plan { reqs, seed: 0, gap: 0.0, stall: 0.0, reset: 0.0, stalled: vec![] }
     }
 }
 
@@ -132,6 +134,35 @@ pub fn run_native_with(cfg: &Config, plan: &Plan, record: bool) -> Run {
     raytri_rtl::with_stream!(top, s => drive(&mut super::native::Clocked::new(s), cfg, plan, record))
 }
 
+/// [`run_native`] with every signal traced to the VCD file `vcd` (scope
+/// `uut`, 10 ns a cycle).
+pub fn run_native_traced(cfg: &Config, plan: &Plan, vcd: &std::path::Path) -> anyhow::Result<Run> {
+    use anyhow::Context;
+    let f = std::fs::File::create(vcd).with_context(|| format!("cannot create {}", vcd.display()))?;
+    let top = StreamTop::new(cfg);
+    let run = raytri_rtl::with_stream!(top, s => {
+        let mut c = super::native::Clocked::new(s);
+        c.trace_to(Box::new(std::io::BufWriter::new(f)));
+        let run = drive(&mut c, cfg, plan, true);
+        c.finish_trace();
+        run
+    });
+    Ok(run)
+}
+
+/// The scenario of the stream's timing picture: two requests back to back,
+/// the host stalling the first result for `stall` cycles from the cycle it
+/// is offered (found by a first run), so the picture shows `m_axis_tvalid`
+/// and `m_axis_tdata` held while stalled and the second request's first
+/// beat waiting (`s_axis_tready` low) until the lane is free.
+pub fn stall_plan(cfg: &Config, reqs: [Request; 2], stall: u64) -> (Plan, u64) {
+    let probe = run_native(cfg, &Plan::unbroken(reqs.to_vec()));
+    let offered = probe.results.first().map_or(0, |m| m.first_valid);
+    let mut plan = Plan::unbroken(reqs.to_vec());
+    plan.stalled = vec![offered..offered + stall];
+    (plan, offered)
+}
+
 /// Runs `plan` on `side`, a stream top of configuration `cfg`, with the
 /// monitor and the scoreboard; `record` keeps every cycle in [`Run::cycles`]
 /// (for a replay; off for a long soak).
@@ -153,7 +184,7 @@ pub fn drive(sim: &mut impl Side, cfg: &Config, plan: &Plan, record: bool) -> Ru
             offering = plan.gap <= 0.0 || !rng.gen_bool(plan.gap);
         }
         let beat: Vec<u32> = if offering { plan.reqs[r][b * w..(b + 1) * w].to_vec() } else { vec![0; w] };
-        let m_tready = plan.stall <= 0.0 || !rng.gen_bool(plan.stall);
+        let m_tready = (plan.stall <= 0.0 || !rng.gen_bool(plan.stall)) && !plan.stalled.iter().any(|r| r.contains(&cycle));
         sim.inputs(rst, offering, &beat, m_tready);
         let (s_tready, m_tvalid, m_tdata) = sim.outputs();
         let c = Cycle { rst, s_tvalid: offering, beat, m_tready, s_tready, m_tvalid, m_tdata };

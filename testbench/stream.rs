@@ -40,7 +40,7 @@ fn every_configuration_answers_in_order_under_gaps_stalls_and_resets() {
     let reqs = rti_cases::random_mix(&mut rng, 60);
     for cfg in configurations() {
         for (k, (gap, stall, reset)) in [(0.0, 0.0, 0.0), (0.3, 0.5, 0.0), (0.2, 0.7, 0.002)].into_iter().enumerate() {
-            let plan = Plan { reqs: reqs.clone(), seed: 100 + k as u64, gap, stall, reset };
+            let plan = Plan { reqs: reqs.clone(), seed: 100 + k as u64, gap, stall, reset, stalled: vec![] };
             let run = axis::run_native(&cfg, &plan);
             assert!(run.violations.is_empty(), "{} plan {k}: {}", cfg.name, run.violations.join("\n"));
             let answered: Vec<usize> = run.results.iter().map(|m| m.req).collect();
@@ -86,7 +86,7 @@ fn the_emitted_verilog_agrees_cycle_for_cycle_under_icarus_and_verilator() {
             continue;
         }
         for cfg in &picked {
-            let plan = Plan { reqs: reqs.clone(), seed: 5, gap: 0.3, stall: 0.5, reset: 0.003 };
+            let plan = Plan { reqs: reqs.clone(), seed: 5, gap: 0.3, stall: 0.5, reset: 0.003, stalled: vec![] };
             let run = axis::run_native(cfg, &plan);
             assert!(run.violations.is_empty(), "{}: {}", cfg.name, run.violations.join("\n"));
             assert!(run.results.len() >= 8, "{}: only {} results", cfg.name, run.results.len());
@@ -122,7 +122,7 @@ fn verilator_in_process_matches_the_native_model_cycle_for_cycle() {
     // above.
     let picked = configurations().into_iter().filter(|c| ["default", "w1-l3", "w15-l2"].contains(&c.name.as_ref()));
     for cfg in picked {
-        let plan = Plan { reqs: reqs.clone(), seed: 9, gap: 0.25, stall: 0.4, reset: 0.002 };
+        let plan = Plan { reqs: reqs.clone(), seed: 9, gap: 0.25, stall: 0.4, reset: 0.002, stalled: vec![] };
         let native = axis::run_native(&cfg, &plan);
         let v = axis::run_verilated(&cfg, &plan, true).unwrap_or_else(|e| panic!("{}: {e:#}", cfg.name));
         assert!(v.violations.is_empty(), "{}: {}", cfg.name, v.violations.join("\n"));

@@ -108,6 +108,9 @@ fn run_overlapped(dut: &mut dyn raytri_sim::dut::Dut, cfg: &Config, cases: &[Req
 
 pub fn run(a: Args) -> Result<()> {
     let Some(path) = &a.vectors else {
+        if a.port == "stream" {
+            return run_default_stream(&a);
+        }
         return run_default(&a);
     };
     let name = path.display().to_string();
@@ -124,7 +127,7 @@ pub fn run(a: Args) -> Result<()> {
     }
     let responses = if a.port == "stream" {
         if a.vcd.is_some() {
-            anyhow::bail!("--vcd is for the serial port; the stream port's waveform: `raytri sim --port stream` without --vectors");
+            anyhow::bail!("--vcd with --port stream traces the built-in scenario: leave out --vectors");
         }
         raytri_sim::axis::run_stream(a.simulator, &a.config.config, &cases)?
     } else {
@@ -157,6 +160,50 @@ fn save_file(backend: Backend, vcd: &Path) -> Result<Option<PathBuf>> {
         return Ok(None);
     }
     raytri_sim::gtkw::write_for(vcd).map(Some)
+}
+
+/// `raytri sim --port stream` without vectors: the built-in case twice
+/// through the stream top, the first result stalled for 4 cycles
+/// (`raytri_sim::axis::stall_plan`), natively; a VCD and a picture of the
+/// stall.
+fn run_default_stream(a: &Args) -> Result<()> {
+    use raytri_sim::axis;
+    if a.simulator != Backend::Native {
+        anyhow::bail!("the built-in stream scenario runs natively; give --vectors FILE for {}", a.simulator);
+    }
+    let cfg = a.config.config.clone();
+    let dir = raytri_sim::verilog::target_dir().join("raytri");
+    std::fs::create_dir_all(&dir)?;
+    let vcd = a.vcd.clone().unwrap_or_else(|| dir.join("stream-stall.vcd"));
+    let case = default_case();
+    let mut second = case;
+    second[0] = (f32::from_bits(case[0]) + 0.01).to_bits(); // another ray, the same triangle
+    let (plan, offered) = axis::stall_plan(&cfg, [case, second], 4);
+    let run = axis::run_native_traced(&cfg, &plan, &vcd)?;
+    let r = axis::responses(&run, &plan.reqs)?;
+    for (k, (resp, req)) in r.iter().zip(&plan.reqs).enumerate() {
+        let g = raytri_golden::model::intersect_words(req);
+        println!(
+            "request {k}: collision {}, data {:08x}, latency {} cycles (last beat to m_axis_tvalid) — golden {} {:08x}: {}",
+            resp.collision as u8,
+            resp.data,
+            resp.latency,
+            g.collision() as u8,
+            g.data_o,
+            if resp.collision == g.collision() && resp.data == g.data_o { "agree" } else { "DISAGREE" }
+        );
+    }
+    println!("m_axis_tready held low in cycles {offered}..{} (the first result offered in cycle {offered})", offered + 4);
+    let svg = vcd.with_extension("svg");
+    axis_picture(&vcd, &svg, offered)?;
+    println!("VCD: {}\nwaveform: {}", vcd.display(), svg.display());
+    Ok(())
+}
+
+/// The stream picture's window: from 6 cycles before the first result to 14 after.
+fn axis_picture(vcd: &Path, svg: &Path, offered: u64) -> Result<()> {
+    raytri::figures::wave::stream_svg(vcd, svg, offered.saturating_sub(6), offered + 14)?;
+    Ok(())
 }
 
 fn run_default(a: &Args) -> Result<()> {

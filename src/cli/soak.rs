@@ -251,7 +251,7 @@ fn run_stream(a: Args) -> Result<()> {
                 let n = a.chunk.min(a.transactions - first) as usize;
                 let mut rng = chunk_rng(a.seed, k);
                 let reqs = rti_cases::random_mix(&mut rng, n);
-                let plan = Plan { reqs, seed: a.seed ^ k, gap, stall, reset };
+                let plan = Plan { reqs, seed: a.seed ^ k, gap, stall, reset, stalled: vec![] };
                 let run = run_chunk(&plan)?;
                 let mut tally = Tally { cycles: run.cycles_run, completed: run.results.len() as u64, failures: run.violations.len(), ..Default::default() };
                 for m in &run.results {

@@ -50,6 +50,31 @@ pub const SIGNALS: &[&str] = &[
     "uut.data_o",
 ];
 
+/// The stream top's signals drawn (`stream_svg`), top to bottom.
+pub const STREAM_SIGNALS: &[&str] = &[
+    "uut.clk",
+    "uut.rst",
+    "uut.s_axis_tvalid",
+    "uut.s_axis_tready",
+    "uut.s_axis_tdata",
+    "uut.lanes$0.got.q",
+    "uut.lanes$0.busy.q",
+    "uut.m_axis_tvalid",
+    "uut.m_axis_tready",
+    "uut.m_axis_tdata",
+];
+
+/// Draws cycles `from` to `to` of a VCD of the stream top
+/// (`raytri_sim::axis::run_native_traced`) into `svg`.
+pub fn stream_svg(vcd: &Path, svg: &Path, from: u64, to: u64) -> Result<PathBuf> {
+    let waves = Waves::open(vcd, STREAM_SIGNALS)?;
+    let px_per_ns = px_per_cycle((to - from) as f64) / (CYCLE_PS as f64 / 1000.0);
+    let text = render_svg(&waves, from * CYCLE_PS, to * CYCLE_PS, px_per_ns, Some(CLOCK))
+        .with_context(|| format!("cannot draw {} from {}", svg.display(), vcd.display()))?;
+    std::fs::write(svg, text).with_context(|| format!("cannot write {}", svg.display()))?;
+    Ok(svg.to_path_buf())
+}
+
 /// Picoseconds per clock cycle in the native VCD (`sim/native.rs`).
 pub const CYCLE_PS: u64 = 10_000;
 
