@@ -110,9 +110,16 @@ impl StreamFigures {
     /// so one request per 16 − W + latency cycles per lane. The stream runs
     /// at the slower of the two.
     pub fn interval(&self, cfg: &Config, exit: Exit) -> f64 {
-        let w = cfg.stream.words as f64;
-        let port = 16.0 - w;
-        let lane = (16.0 - w + self.latency.of(exit) as f64) / cfg.stream.lanes as f64;
-        port.max(lane)
+        stream_interval(cfg, self.latency.of(exit) as f64)
     }
+}
+
+/// [`StreamFigures::interval`] of requests whose stream latency is
+/// `latency` (for a mix of exits, its mean: then an estimate, the lanes
+/// taking turns whatever each request's latency).
+pub fn stream_interval(cfg: &Config, latency: f64) -> f64 {
+    let w = cfg.stream.words as f64;
+    let port = 16.0 - w;
+    let lane = (16.0 - w + latency) / cfg.stream.lanes as f64;
+    port.max(lane)
 }

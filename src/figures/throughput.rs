@@ -58,6 +58,9 @@ pub struct Clock {
     pub source: String,
     /// The synthesis figures, when the clock came from a synth report.
     pub synth: Option<SynthSummary>,
+    /// The stream top's own post-route Fmax and its source, when the synth
+    /// report has `ray_triangle_stream` with one.
+    pub stream: Option<(f64, String)>,
 }
 
 impl Clock {
@@ -70,6 +73,7 @@ impl Clock {
             mhz,
             source: format!("{mhz} MHz, given with --fmax-mhz (not measured here)"),
             synth: None,
+            stream: None,
         })
     }
 
@@ -94,9 +98,20 @@ impl Clock {
                 s.invocation
             ),
             synth: Some(s),
+            stream: SynthSummary::read(path, STREAM)
+                .ok()
+                .and_then(|t| t.fmax_mhz.map(|f| (f, format!("{f:.2} MHz, post-route Fmax of `{STREAM}` from the same report")))),
         })
     }
+
+    /// The clock of the stream top's rate: its own Fmax where known, else this one.
+    pub fn stream_mhz(&self) -> f64 {
+        self.stream.as_ref().map_or(self.mhz, |s| s.0)
+    }
 }
+
+/// The stream top's module, as `raytri synth` names the design.
+pub const STREAM: &str = "ray_triangle_stream";
 
 /// The accelerator's top module, as `raytri synth` names the design.
 pub const ACCELERATOR: &str = "ray_triangle_intersection";
@@ -247,6 +262,9 @@ pub struct Row {
     /// (`raytri_spec::latency::stream_cycles`: load + latency, or latency + 1 with the
     /// overlapped load).
     pub stream: f64,
+    /// The stream top's (SPEC §3a) cycles per request of an unbroken
+    /// stream of these (`raytri_spec::latency::StreamFigures`).
+    pub stream_top_ii: f64,
 }
 
 impl Row {
@@ -257,6 +275,10 @@ impl Row {
     /// Intersections/s at `mhz`, load + latency.
     pub fn stream_per_s(&self, mhz: f64) -> f64 {
         mhz * 1e6 / self.stream
+    }
+    /// Intersections/s of the stream top at `mhz`: Fmax / II.
+    pub fn stream_top_per_s(&self, mhz: f64) -> f64 {
+        mhz * 1e6 / self.stream_top_ii
     }
 }
 
@@ -275,12 +297,17 @@ fn names(v: &[Exit]) -> String {
 /// Best, worst, the mean over each scene workload, then every exit, on `cfg`.
 pub fn rows(cfg: &Config, mixes: &[ExitMix]) -> Vec<Row> {
     let (best, worst) = extremes(cfg);
+    let top = raytri_spec::latency::StreamFigures::new(cfg, &raytri_rtl::accel::latency_table(cfg));
+    let ii = |e: Exit| top.interval(cfg, e);
+    // A mean latency on the serial core, as the stream top's: + W + 2.
+    let ii_of_mean = |l: f64| raytri_spec::latency::stream_interval(cfg, l + cfg.stream.words as f64 + 2.0);
     let mut out = vec![
         Row {
             case: "best".into(),
             what: format!("earliest exit ({})", names(&best)),
             latency: raytri_rtl::accel::latency(cfg, best[0]) as f64,
             stream: raytri_rtl::accel::transaction_cycles(cfg, best[0]) as f64,
+            stream_top_ii: ii(best[0]),
         },
         Row {
             case: "worst".into(),
@@ -292,6 +319,7 @@ pub fn rows(cfg: &Config, mixes: &[ExitMix]) -> Vec<Row> {
             },
             latency: raytri_rtl::accel::latency(cfg, worst[0]) as f64,
             stream: raytri_rtl::accel::transaction_cycles(cfg, worst[0]) as f64,
+            stream_top_ii: ii(worst[0]),
         },
     ];
     for m in mixes {
@@ -300,6 +328,7 @@ pub fn rows(cfg: &Config, mixes: &[ExitMix]) -> Vec<Row> {
             what: format!("mean over the {} ray–triangle tests of {}", m.tests(), m.label),
             latency: m.mean_latency(cfg),
             stream: raytri_spec::latency::stream_cycles(cfg, m.mean_latency(cfg)),
+            stream_top_ii: ii_of_mean(m.mean_latency(cfg)),
         });
     }
     for e in Exit::ALL {
@@ -308,6 +337,7 @@ pub fn rows(cfg: &Config, mixes: &[ExitMix]) -> Vec<Row> {
             what: exit_text(e).into(),
             latency: raytri_rtl::accel::latency(cfg, e) as f64,
             stream: raytri_rtl::accel::transaction_cycles(cfg, e) as f64,
+            stream_top_ii: ii(e),
         });
     }
     out

@@ -64,6 +64,12 @@ pub struct Row {
     pub compute_bound_per_s: f64,
     pub stream_bound_per_s: f64,
     pub stream_bound_per_s_at_thesis_clock: f64,
+    /// The stream top's (SPEC §3a) cycles per request of an unbroken stream.
+    #[serde(default)]
+    pub stream_top_ii: f64,
+    /// Its rate at the clock: Fmax / II.
+    #[serde(default)]
+    pub stream_top_per_s: f64,
 }
 
 #[derive(Clone, Debug, Serialize, Deserialize)]

@@ -15,10 +15,13 @@ impl Throughput {
         let _ = writeln!(
             o,
             "| case | exit | latency (cycles) | compute-bound: Fmax / latency | load + latency (cycles) | \
-             **stream-bound: Fmax / (load + latency)** | time per intersection, stream | stream-bound at the thesis' {} MHz |",
-            thesis_asic::MHZ
+             **stream-bound: Fmax / (load + latency)** | time per intersection, stream | stream-bound at the thesis' {} MHz | \
+             stream top (§3a, {} word(s) a beat, {} lane(s)): II (cycles) | stream top: Fmax / II |",
+            thesis_asic::MHZ,
+            self.config.stream.words,
+            self.config.stream.lanes
         );
-        let _ = writeln!(o, "|---|---|---:|---:|---:|---:|---:|---:|");
+        let _ = writeln!(o, "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|");
         for r in &self.rows {
             let lat = if r.latency.fract() == 0.0 {
                 format!("{:.0}", r.latency)
@@ -34,13 +37,15 @@ impl Throughput {
             let b = if bold { "**" } else { "" };
             let _ = writeln!(
                 o,
-                "| {b}{}{b} | {} | {lat} | {}/s | {st} | {b}{}/s{b} | {:.3} µs | {}/s |",
+                "| {b}{}{b} | {} | {lat} | {}/s | {st} | {b}{}/s{b} | {:.3} µs | {}/s | {} | {}/s |",
                 r.case,
                 r.what,
                 si(r.compute_per_s(f)),
                 si(r.stream_per_s(f)),
                 r.stream / f,
                 si(r.stream_per_s(thesis_asic::MHZ)),
+                raytri_rtl::emit::fmt_ii(r.stream_top_ii),
+                si(r.stream_top_per_s(self.clock.stream_mhz())),
             );
         }
         let _ = writeln!(o);
@@ -179,7 +184,10 @@ impl Throughput {
              15 words one per cycle plus the start strobe, and the next request's first word may come in the cycle \
              after `done_o`, so these {} load cycles bound one unit's stream of back-to-back intersections; with the \
              overlapped load (a protocol extension, `raytri info --config NAME`) the next request's words come while \
-             the unit computes and a stream takes latency + 1 cycles an intersection.",
+             the unit computes and a stream takes latency + 1 cycles an intersection. **Stream top** (SPEC §3a, \
+             `ray_triangle_stream`, {} word(s) a beat, {} lane(s)) = its Fmax / II, II the cycles per request of an \
+             unbroken stream (`raytri_spec::latency::StreamFigures`, measured by testbench/stream.rs; for a scene's \
+             mean, of its mean latency); its clock: {}.",
             self.clock.source,
             lat.parallel,
             lat.u,
@@ -187,7 +195,13 @@ impl Throughput {
             lat.t,
             lat.hit,
             raytri_spec::latency::LOAD_CYCLES,
-            raytri_spec::latency::LOAD_CYCLES
+            raytri_spec::latency::LOAD_CYCLES,
+            self.config.stream.words,
+            self.config.stream.lanes,
+            match &self.clock.stream {
+                Some((_, src)) => src.clone(),
+                None => "the clock above (the synthesis report has no Fmax of the stream top)".into(),
+            }
         );
         for m in &self.mixes {
             let parts: Vec<String> = Exit::ALL
@@ -264,6 +278,8 @@ impl Throughput {
                     compute_bound_per_s: r.compute_per_s(f),
                     stream_bound_per_s: r.stream_per_s(f),
                     stream_bound_per_s_at_thesis_clock: r.stream_per_s(thesis_asic::MHZ),
+                    stream_top_ii: r.stream_top_ii,
+                    stream_top_per_s: r.stream_top_per_s(self.clock.stream_mhz()),
                 })
                 .collect(),
             thesis: json::Thesis {
