@@ -266,6 +266,7 @@ fn small_table() -> Table {
             energy_rel: None,
             fom_rel: None,
             stale: None,
+            targets: vec![],
         };
         rows.push(Row {
             config: name.into(),
@@ -299,6 +300,7 @@ fn small_table() -> Table {
         scene: explore::Scene { label: "scene".into(), command: "c".into(), rays: 1, tests_by_exit: Default::default() },
         sample: explore::Sample { requests: 25, by_exit: Default::default(), seed: 10, categories: vec![] },
         reference,
+        targets: explore::default_targets(),
         rows,
         method: "method text".into(),
     }
@@ -414,8 +416,11 @@ fn table_json_markdown_and_picture_agree() {
     let dir = workdir("writers");
     std::fs::create_dir_all(&dir).unwrap();
     let [json, md, svg] = t.write(&dir).unwrap();
-    // The JSON reads back into the same table.
+    // The JSON reads back into the same table; a table of the HX8K alone
+    // has no field of `--targets` (its files are as before the option).
     assert_eq!(Table::read(&json).unwrap(), t);
+    let text = std::fs::read_to_string(&json).unwrap();
+    assert!(!text.contains("\"targets\""), "a one-target table wrote per-target fields");
     // The Markdown has every row, the failed one with its reason, and each measured figure.
     let md = std::fs::read_to_string(md).unwrap();
     for (r, f) in t.measured() {
@@ -491,6 +496,8 @@ fn the_command_refuses_bad_options_before_running_anything() {
         (vec!["--seeds", "0"], "--seeds must be at least 1"),
         (vec!["--configs", "default,huge"], "the presets are: default, small, fast, thesis"),
         (vec!["--per-exit", "0"], "--per-exit must be at least 1"),
+        (vec!["--targets", "ice40-hx8k,ecp5-85f,ice40-hx8k"], "--targets names ice40-hx8k twice"),
+        (vec!["--targets", "ecp5-45f"], "unknown target `ecp5-45f`"),
     ] {
         let o = Command::new(env!("CARGO_BIN_EXE_raytri"))
             .arg("explore")
@@ -504,4 +511,95 @@ fn the_command_refuses_bad_options_before_running_anything() {
         assert!(err.contains(says), "{args:?}: {err}");
     }
     assert!(!out.join("explore.json").exists(), "a refused run wrote a table");
+}
+
+/// `raytri explore --targets ice40-hx8k,ecp5-25f,ice40-hx1k` on `default`,
+/// with the fewest seeds and samples the command takes (one nextpnr seed,
+/// one request per exit, the scene at 40×30): both families' columns have
+/// figures (logic cells, DSP blocks on ECP5, Fmax, throughput at that Fmax,
+/// FoM), the row's main figures are the first target's, and the iCE40
+/// HX1K (1,280 LCs) is a cell that says the design does not fit, with
+/// nextpnr's own count: the LCs the HX8K run packed the same netlist into.
+/// Not a failure: the command exits 0. (About 4 minutes on two loaded cores.)
+#[test]
+fn explore_gives_every_target_its_columns_and_says_what_does_not_fit() {
+    use explore::Fit;
+    use raytri_flow::synth::{self, Target};
+    let test = "explore_gives_every_target_its_columns_and_says_what_does_not_fit";
+    let targets = [Target::Ice40Hx8k, Target::Ecp5_25f, Target::Ice40Hx1k];
+    for t in targets {
+        for tool in ["yosys", t.yosys(), t.nextpnr()] {
+            if !common::tool_present(test, synth::require_tool(tool).map(|_| ())) {
+                return;
+            }
+        }
+    }
+    if !common::tool_present(test, Backend::Netlist.available()) {
+        return;
+    }
+    let names: Vec<String> = targets.iter().map(|t| t.name().to_string()).collect();
+    let out = workdir("targets");
+    let _ = std::fs::remove_dir_all(&out);
+    let t0 = std::time::Instant::now();
+    let o = Command::new(env!("CARGO_BIN_EXE_raytri"))
+        .args(["explore", "--configs", "default", "--seeds", "1", "--per-exit", "1", "--width", "40", "--height", "30"])
+        .args(["--targets", &names.join(",")])
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .expect("raytri runs");
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "explore --targets failed:\n{stdout}\n{}", String::from_utf8_lossy(&o.stderr));
+    println!("{stdout}\nexplore on {} targets: {:.0} s", names.len(), t0.elapsed().as_secs_f64());
+
+    let t = Table::read(&out.join("explore.json")).expect("explore.json of this version");
+    assert_eq!(t.targets, names);
+    assert!(explore::problems(&t).is_empty(), "{:?}", explore::problems(&t));
+    let (_, f) = t.claimed().next().expect("default is measured and claimed");
+    assert_eq!(f.targets.iter().map(|o| o.target.clone()).collect::<Vec<_>>(), names);
+    let fits = |name: &str| f.on(name).and_then(|o| o.figures()).unwrap_or_else(|| panic!("{name}: {:?}", f.on(name)));
+    let (hx8k, ecp5) = (fits("ice40-hx8k"), fits("ecp5-25f"));
+    for (name, x, cell) in [("ice40-hx8k", hx8k, "ICESTORM_LC"), ("ecp5-25f", ecp5, "TRELLIS_COMB")] {
+        assert_eq!(x.logic_cell, cell, "{name}");
+        assert!(x.logic_cells > 0 && x.logic_cells <= x.logic_cells_available, "{name}: {x:?}");
+        assert!(x.fmax_mhz.is_finite() && x.fmax_mhz > 1.0, "{name}: Fmax {}", x.fmax_mhz);
+        assert_eq!(x.fmax_by_seed.len(), 1, "{name}");
+        for r in [&x.best, &x.worst, &x.scene_mean] {
+            assert!((r.per_s - x.fmax_mhz * 1e6 / r.cycles).abs() <= 1e-6 * r.per_s, "{name}: {r:?} not at its Fmax");
+        }
+        // The reference's FoM on every target it fits is 1.
+        assert!(x.fom_rel.is_some_and(|v| (v - 1.0).abs() < 1e-12), "{name}: FoM {:?}", x.fom_rel);
+    }
+    assert_eq!(hx8k.dsp_blocks, None, "an iCE40 has no DSP block");
+    let dsp = ecp5.dsp_blocks.expect("ECP5 counts its MULT18X18D");
+    assert!(dsp > 0 && ecp5.dsp_blocks_available.is_some_and(|a| dsp <= a), "{ecp5:?}");
+    // The row's main figures are the first target's.
+    assert_eq!((f.fmax_mhz, f.ice40_lcs, f.worst.per_s), (hx8k.fmax_mhz, hx8k.logic_cells, hx8k.worst.per_s));
+
+    // The HX1K: does not fit, by nextpnr's count of the same LCs.
+    let hx1k = f.on("ice40-hx1k").expect("the HX1K cell");
+    let Fit::DoesNotFit { over } = &hx1k.fit else { panic!("the HX1K: {:?}", hx1k.fit) };
+    let lc = over.iter().find(|l| l.starts_with("ICESTORM_LC ")).unwrap_or_else(|| panic!("{over:?}"));
+    let (used, avail) = lc["ICESTORM_LC ".len()..].split_once(' ').unwrap().0.split_once('/').unwrap();
+    let (used, avail): (u64, u64) = (used.parse().unwrap(), avail.parse().unwrap());
+    assert_eq!(used, hx8k.logic_cells, "the HX1K's nextpnr packed another LC count than the HX8K's: {lc}");
+    assert!(used > avail, "{lc}");
+    let log = std::fs::read_to_string(Path::new(&hx1k.synth_dir).join(explore::TOP).join("nextpnr_seed1.log")).unwrap();
+    assert!(log.contains(&format!("ICESTORM_LC:  {used}/ {avail}")), "nextpnr's log says otherwise");
+
+    // The page and the pictures.
+    let md = std::fs::read_to_string(out.join("explore.md")).unwrap();
+    assert!(md.contains("### Per FPGA target"), "{md}");
+    let line = |target: &str| md.lines().find(|l| l.starts_with(&format!("| **default** | `{target}` |"))).unwrap_or_else(|| panic!("no {target} row:\n{md}"));
+    for (target, x) in [("ice40-hx8k", hx8k), ("ecp5-25f", ecp5)] {
+        let l = line(target);
+        for cell in [format!("{:.2} MHz", x.fmax_mhz), format!("{}/s", raytri::figures::si(x.worst.per_s)), "1.000".to_string()] {
+            assert!(l.contains(&cell), "{l} lacks {cell}");
+        }
+    }
+    assert!(line("ice40-hx1k").contains(&format!("**does not fit**: {lc}")), "{}", line("ice40-hx1k"));
+    for (target, points) in [("ecp5-25f", 1), ("ice40-hx1k", 0)] {
+        let svg = std::fs::read_to_string(out.join(format!("explore-{target}.svg"))).unwrap();
+        assert_eq!(svg.matches("<circle class=\"point").count(), points, "explore-{target}.svg");
+    }
 }

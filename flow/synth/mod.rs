@@ -31,7 +31,7 @@ use exec::*;
 pub(crate) use exec::run_cmd;
 pub use exec::{CommandRun, Progress};
 pub use options::Options;
-pub use parse::liberty_areas;
+pub use parse::{device_utilisation, liberty_areas};
 pub use parse::condense;
 use parse::*;
 pub use report::*;
@@ -229,6 +229,98 @@ pub fn run_designs(
     Ok(report)
 }
 
+/// The files a target's mapping step leaves in a design's folder: its
+/// netlist for nextpnr, its `stat`, its log (and on ECP5 the products).
+fn mapping_outputs(design: &str, target: Target) -> Vec<String> {
+    let step = target.step();
+    let mut v = vec![format!("{design}_{step}.json"), format!("{step}_stat.json"), format!("{step}.log")];
+    if target.family() == Family::Ecp5 {
+        v.push("ecp5_products.txt".into());
+    }
+    v
+}
+
+/// The target's own steps alone on designs given as (top module name,
+/// Verilog text), into `opts.out`: its mapping ([`Target::step`]) and
+/// nextpnr with every seed, for a run whose target-independent figures
+/// (NAND2 area, the netlist) come from another run of the flow (`raytri
+/// explore`'s further targets). `mapped`: the folder of an earlier run of
+/// the same family on these designs, whose mapping is copied instead of
+/// made again (the script is the family's, not the device's). Returns each
+/// design's FPGA figures (its other fields empty) and the commands run; no
+/// report file is written. A nextpnr that fails is an error
+/// ([`over_capacity`] tells whether the design did not fit).
+pub fn run_fpga(
+    opts: &Options,
+    designs: &[(String, String)],
+    mapped: Option<&Path>,
+    progress: &Progress,
+) -> Result<(Vec<DesignReport>, Vec<CommandRun>)> {
+    let (out, target) = (&opts.out, opts.target);
+    write_inputs(out, designs, target)?;
+    let mut commands = Vec::new();
+    for (name, _) in designs {
+        match mapped {
+            Some(from) => {
+                for f in mapping_outputs(name, target) {
+                    let (a, b) = (from.join(name).join(&f), out.join(name).join(&f));
+                    std::fs::copy(&a, &b).with_context(|| format!("cannot copy {} to {}", a.display(), b.display()))?;
+                }
+                progress.line(&format!("{name}/{}: the mapping of {} reused", target.step(), from.display()));
+            }
+            None => commands.push(yosys_step(out, name, target.step(), target, progress)?),
+        }
+    }
+    let jobs: Vec<(String, u64)> =
+        designs.iter().flat_map(|(n, _)| opts.seeds.iter().map(move |&s| (n.clone(), s))).collect();
+    let runs = pool(opts.jobs, &jobs, |(d, seed)| pnr_step(out, d, *seed, opts.freq_mhz, target, progress))?;
+    let mut reports = Vec::new();
+    for (name, _) in designs {
+        let mut d = parse::design_report(&out.join(name), name, target)?;
+        parse::collect_fpga(&out.join(name), name, target, &mut d)?;
+        reports.push(d);
+    }
+    for (job, r) in jobs.iter().zip(runs) {
+        let (c, run) = r?;
+        commands.push(c);
+        if let Some(d) = reports.iter_mut().find(|d| d.name == job.0) {
+            d.pnr.push(run);
+        }
+    }
+    Ok((reports, commands))
+}
+
+/// The nextpnr log of each seed of `design` in `out`.
+fn pnr_log(out: &Path, design: &str, seed: u64) -> PathBuf {
+    out.join(design).join(format!("nextpnr_seed{seed}.log"))
+}
+
+/// Removes the nextpnr logs an earlier run left in `out`, so that
+/// [`over_capacity`] reads only this run's.
+pub fn clear_pnr_logs(out: &Path, design: &str, seeds: &[u64]) {
+    for &s in seeds {
+        let _ = std::fs::remove_file(pnr_log(out, design, s));
+    }
+}
+
+/// What of the device a design placed on `target` in `out` over-fills:
+/// every cell type whose use exceeds the device's in the "Device
+/// utilisation" of a nextpnr log of `seeds` (as `TYPE used/available (N %)`),
+/// empty when the design fits or nextpnr did not get so far.
+pub fn over_capacity(out: &Path, design: &str, seeds: &[u64]) -> Vec<String> {
+    let mut v: Vec<String> = Vec::new();
+    for &s in seeds {
+        let log = std::fs::read_to_string(pnr_log(out, design, s)).unwrap_or_default();
+        for (cell, used, avail) in parse::device_utilisation(&log) {
+            let line = format!("{cell} {used}/{avail} ({:.0} %)", used as f64 * 100.0 / avail.max(1) as f64);
+            if used > avail && !v.contains(&line) {
+                v.push(line);
+            }
+        }
+    }
+    v
+}
+
 /// Writes what the flow reads into `out`: the cell library and its models,
 /// and for each design (top module name, Verilog text) `out/<design>/`
 /// with its Verilog and the scripts of `target`.
@@ -319,6 +411,19 @@ mod tests {
             assert!(e.contains(&p.display().to_string()) && e.contains(&format!("field `{field}`")), "{e}");
         }
         let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    /// nextpnr's device utilisation, over 100 % as well (HX1K's 1,280
+    /// LCs): every row read, and nothing after the block.
+    #[test]
+    fn device_utilisation_reads_every_row() {
+        let log = "Info: Packing done.\nInfo: Device utilisation:\nInfo: \t         ICESTORM_LC:  5794/ 1280   452%\n\
+                   Info: \t               SB_IO:    69/  112    61%\n\nInfo: Placed 0 cells based on constraints.\n";
+        assert_eq!(
+            device_utilisation(log),
+            [("ICESTORM_LC".to_string(), 5794, 1280), ("SB_IO".to_string(), 69, 112)]
+        );
+        assert!(device_utilisation("Info: no such block\n").is_empty());
     }
 
     #[test]

@@ -201,21 +201,26 @@ pub fn condense(net: &str) -> String {
     }
 }
 
+/// `stat -json` file `file` of the folder `dir` ([`stat_cells`]).
+fn stat_file(dir: &Path, file: &str) -> Result<BTreeMap<String, BTreeMap<String, u64>>> {
+    let p = dir.join(file);
+    stat_cells(&p, &read_json(&p)?)
+}
+
+/// An empty report of design `name` in folder `dir` on `target`, with the
+/// hash of its Verilog there.
+pub(crate) fn design_report(dir: &Path, name: &str, target: Target) -> Result<DesignReport> {
+    let v = dir.join(format!("{name}.v"));
+    let text = std::fs::read_to_string(&v).with_context(|| format!("cannot read {}", v.display()))?;
+    Ok(DesignReport { name: name.to_string(), target, verilog_hash: design_hash(&text), ..Default::default() })
+}
+
 /// Reads the outputs of the Yosys steps of one design.
 pub(crate) fn collect(out: &Path, name: &str, areas: &BTreeMap<String, f64>, target: Target) -> Result<DesignReport> {
     let dir = out.join(name);
-    let mut d = DesignReport {
-        name: name.to_string(),
-        target,
-        ..Default::default()
-    };
-    let v = dir.join(format!("{name}.v"));
-    d.verilog_hash = design_hash(&std::fs::read_to_string(&v).with_context(|| format!("cannot read {}", v.display()))?);
+    let mut d = design_report(&dir, name, target)?;
     // generic
-    let stat = |file: &str| -> Result<BTreeMap<String, BTreeMap<String, u64>>> {
-        let p = dir.join(file);
-        stat_cells(&p, &read_json(&p)?)
-    };
+    let stat = |file: &str| stat_file(&dir, file);
     let g = stat("generic_stat.json")?;
     d.generic_cells = g
         .get(name)
@@ -260,7 +265,15 @@ pub(crate) fn collect(out: &Path, name: &str, areas: &BTreeMap<String, f64>, tar
     let harea = stat_areas(&read_text(&dir.join("hier_stat.txt"))?);
     d.blocks = breakdown(name, &h, &harea, areas)?;
     d.hier_total = d.blocks.first().map(|b| b.total).unwrap_or(0.0);
-    // ice40 or ecp5
+    collect_fpga(&dir, name, target, &mut d)?;
+    Ok(d)
+}
+
+/// A design's figures of the target's own mapping step ([`Target::step`]),
+/// read from its folder `dir` into `d`: Yosys' cells, the port bits, on
+/// ECP5 the products and their DSP blocks.
+pub(crate) fn collect_fpga(dir: &Path, name: &str, target: Target, d: &mut DesignReport) -> Result<()> {
+    let stat = |file: &str| stat_file(dir, file);
     let step = target.step();
     let stat_name = format!("{step}_stat.json");
     let i = stat(&stat_name)?;
@@ -287,7 +300,26 @@ pub(crate) fn collect(out: &Path, name: &str, areas: &BTreeMap<String, f64>, tar
             bail!("{name}: {blocks} MULT18X18D cells in ecp5_stat.json, {} in the netlist", d.dsp_blocks());
         }
     }
-    Ok(d)
+    Ok(())
+}
+
+/// The "Device utilisation" nextpnr prints after packing (before it places
+/// anything, so also when the design does not fit): cell type → (used,
+/// available), in the log's order.
+pub fn device_utilisation(log: &str) -> Vec<(String, u64, u64)> {
+    let mut out = Vec::new();
+    let Some(i) = log.find("Device utilisation:") else { return out };
+    for l in log[i..].lines().skip(1) {
+        let Some(rest) = l.trim().strip_prefix("Info:") else { break };
+        let Some((cell, figs)) = rest.split_once(':') else { break };
+        let Some((used, avail)) = figs.split_once('/') else { break };
+        let avail = avail.split_whitespace().next().unwrap_or("");
+        match (used.trim().parse(), avail.parse()) {
+            (Ok(u), Ok(a)) => out.push((cell.trim().to_string(), u, a)),
+            _ => break,
+        }
+    }
+    out
 }
 
 /// The products of a design and their DSP blocks: `listed` is

@@ -24,6 +24,10 @@ pub enum Target {
     /// iCE40 HX8K, ct256 (the iCE40-HX8K Breakout Board): no multiplier blocks.
     #[default]
     Ice40Hx8k,
+    /// iCE40 HX1K, tq144 (the iCEstick): 1,280 logic cells, far fewer than
+    /// any configuration takes; nextpnr says so (`raytri explore`'s
+    /// "does not fit", measured).
+    Ice40Hx1k,
     /// ECP5 LFE5U-25F, CABGA381 (ULX3S 25F): 24,288 LUT4s, 28 MULT18X18D.
     Ecp5_25f,
     /// ECP5 LFE5U-85F, CABGA381 (ULX3S 85F): 83,640 LUT4s, 156 MULT18X18D.
@@ -31,12 +35,13 @@ pub enum Target {
 }
 
 impl Target {
-    pub const ALL: [Target; 3] = [Target::Ice40Hx8k, Target::Ecp5_25f, Target::Ecp5_85f];
+    pub const ALL: [Target; 4] = [Target::Ice40Hx8k, Target::Ice40Hx1k, Target::Ecp5_25f, Target::Ecp5_85f];
 
     /// The name `--target` takes.
     pub fn name(self) -> &'static str {
         match self {
             Target::Ice40Hx8k => "ice40-hx8k",
+            Target::Ice40Hx1k => "ice40-hx1k",
             Target::Ecp5_25f => "ecp5-25f",
             Target::Ecp5_85f => "ecp5-85f",
         }
@@ -55,7 +60,7 @@ impl Target {
 
     pub fn family(self) -> Family {
         match self {
-            Target::Ice40Hx8k => Family::Ice40,
+            Target::Ice40Hx8k | Target::Ice40Hx1k => Family::Ice40,
             Target::Ecp5_25f | Target::Ecp5_85f => Family::Ecp5,
         }
     }
@@ -64,6 +69,7 @@ impl Target {
     pub fn short(self) -> &'static str {
         match self {
             Target::Ice40Hx8k => "HX8K",
+            Target::Ice40Hx1k => "HX1K",
             Target::Ecp5_25f => "ECP5-25F",
             Target::Ecp5_85f => "ECP5-85F",
         }
@@ -73,6 +79,7 @@ impl Target {
     pub fn part(self) -> &'static str {
         match self {
             Target::Ice40Hx8k => "iCE40 HX8K",
+            Target::Ice40Hx1k => "iCE40 HX1K",
             Target::Ecp5_25f => "ECP5 LFE5U-25F",
             Target::Ecp5_85f => "ECP5 LFE5U-85F",
         }
@@ -82,15 +89,17 @@ impl Target {
     pub fn device(self) -> &'static str {
         match self {
             Target::Ice40Hx8k => DEVICE,
+            Target::Ice40Hx1k => "hx1k",
             Target::Ecp5_25f => "25k",
             Target::Ecp5_85f => "85k",
         }
     }
 
     pub fn package(self) -> &'static str {
-        match self.family() {
-            Family::Ice40 => PACKAGE,
-            Family::Ecp5 => "CABGA381",
+        match self {
+            Target::Ice40Hx8k => PACKAGE,
+            Target::Ice40Hx1k => "tq144",
+            Target::Ecp5_25f | Target::Ecp5_85f => "CABGA381",
         }
     }
 
@@ -170,7 +179,7 @@ mod tests {
         }
         assert_eq!(Target::default(), Target::Ice40Hx8k);
         let e = Target::parse("ecp5-45f").unwrap_err().to_string();
-        assert!(e.contains("ice40-hx8k, ecp5-25f, ecp5-85f"), "{e}");
+        assert!(e.contains("ice40-hx8k, ice40-hx1k, ecp5-25f, ecp5-85f"), "{e}");
         for t in Target::ALL {
             raytri_tools::entry(t.yosys());
             raytri_tools::entry(t.nextpnr());

@@ -36,7 +36,7 @@ pub struct Args {
     pub no_bars: bool,
     #[command(flatten)]
     pub config: super::ConfigArg,
-    /// The FPGA to place and route on: ice40-hx8k, ecp5-25f or ecp5-85f
+    /// The FPGA to place and route on: ice40-hx8k, ice40-hx1k (too small for any configuration), ecp5-25f or ecp5-85f
     #[arg(long, value_name = "NAME", default_value = "ice40-hx8k")]
     pub target: synth::Target,
 }

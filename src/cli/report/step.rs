@@ -135,6 +135,11 @@ pub(super) fn explore_step(json: &Path, out: &Path) -> Result<Step> {
     let img = out.join("img");
     std::fs::create_dir_all(&img).with_context(|| format!("cannot create {}", img.display()))?;
     std::fs::write(img.join("explore.svg"), t.to_svg()).with_context(|| format!("cannot write {}", img.display()))?;
+    let mut pictures = String::new();
+    for (name, svg) in t.further_svgs() {
+        std::fs::write(img.join(&name), svg).with_context(|| format!("cannot write {}", img.join(&name).display()))?;
+        pictures += &format!("![area against worst-case time per intersection, {}](img/{name})\n\n", name.trim_start_matches("explore-").trim_end_matches(".svg"));
+    }
     let problems = raytri::figures::explore::problems(&t);
     Ok(Step {
         title: "Design space (existing explore run)".into(),
@@ -144,7 +149,7 @@ pub(super) fn explore_step(json: &Path, out: &Path) -> Result<Step> {
         ok: problems.is_empty(),
         markdown: format!(
             "Taken from `{}` (given with --explore-json; not rerun by this report).\n\n\
-             ![area against worst-case time per intersection](img/explore.svg)\n\n{}",
+             ![area against worst-case time per intersection](img/explore.svg)\n\n{pictures}{}",
             s(json),
             t.to_markdown().replacen("## Design space: the generator's configurations\n\n", "", 1)
         ),

@@ -90,6 +90,9 @@ pub struct Options {
     /// nextpnr seeds (at least one).
     pub seeds: Vec<u64>,
     pub freq_mhz: f64,
+    /// The FPGAs placed on (`--targets`, at least one): the first gives the
+    /// rows' main figures; with two or more every row has each one's.
+    pub targets: Vec<synth::Target>,
     /// Tool runs at once.
     pub jobs: usize,
     /// Netlist sample: requests per exit, and the generator's seed.
@@ -177,13 +180,160 @@ fn rate(cfg: &Config, what: String, latency: f64, fmax_mhz: f64) -> Rate {
     Rate { what, latency, cycles, time_us: cycles / fmax_mhz, per_s: fmax_mhz * 1e6 / cycles }
 }
 
+/// A configuration's figures on the target of the flow's report `d` of its
+/// accelerator: the target's cells, the median Fmax and its path, the
+/// rates and area × time at that Fmax (area: `nand2`). `Err`: what nextpnr
+/// did not give.
+fn target_figures(cfg: &Config, d: &synth::DesignReport, lat: &LatencyTable, mix: &ExitMix, nand2: f64) -> std::result::Result<TargetFigures, String> {
+    let t = d.target;
+    let med = d.fmax_median().ok_or_else(|| "nextpnr gave no Fmax".to_string())?;
+    let (lcs, lcs_avail) = d.lc().ok_or_else(|| format!("nextpnr reported no {} utilization", t.logic_cell()))?;
+    let dsp = (t.family() == synth::Family::Ecp5).then(|| d.used("MULT18X18D")).flatten();
+    let fmax = med.fmax_mhz;
+    let lats: Vec<(Exit, u32)> = Exit::ALL.iter().map(|&e| (e, lat.of(e))).collect();
+    let lo = lats.iter().map(|x| x.1).min().unwrap_or(0);
+    let hi = lats.iter().map(|x| x.1).max().unwrap_or(0);
+    let names = |l: u32| lats.iter().filter(|x| x.1 == l).map(|x| x.0.name()).collect::<Vec<_>>().join(", ");
+    let best = rate(cfg, format!("earliest exit ({})", names(lo)), lo as f64, fmax);
+    let worst = rate(cfg, format!("longest exit ({})", names(hi)), hi as f64, fmax);
+    let scene_mean = rate(cfg, format!("mean over {}", mix.label), mean_latency(mix, lat), fmax);
+    Ok(TargetFigures {
+        logic_cell: t.logic_cell().to_string(),
+        logic_cells: lcs,
+        logic_cells_available: lcs_avail,
+        dsp_blocks: dsp.map(|x| x.0),
+        dsp_blocks_available: dsp.map(|x| x.1),
+        fmax_by_seed: d.pnr.iter().map(|r| SeedFmax { seed: r.seed, mhz: r.fmax_mhz }).collect(),
+        fmax_mhz: fmax,
+        critical_path: CriticalPath {
+            seed: med.seed,
+            from: synth::condense(&med.path_from),
+            to: med.path_to.clone(),
+            ns: med.path_ns,
+        },
+        area_time_worst: nand2 * worst.time_us,
+        area_time_mean: nand2 * scene_mean.time_us,
+        best,
+        worst,
+        scene_mean,
+        fom_rel: None,
+    })
+}
+
+/// The flow's outcome `run` on `target` in `out` as a [`Fit`]: does not fit
+/// when a nextpnr log's device utilisation exceeds the device
+/// ([`synth::over_capacity`], whether nextpnr then failed or not), failed
+/// when the flow failed otherwise, else the figures.
+fn fit_of(
+    run: Result<synth::DesignReport>,
+    out: &std::path::Path,
+    cfg: &Config,
+    opts: &Options,
+    lat: &LatencyTable,
+    mix: &ExitMix,
+    nand2: f64,
+) -> Fit {
+    let over = synth::over_capacity(out, TOP, &opts.seeds);
+    if !over.is_empty() {
+        return Fit::DoesNotFit { over };
+    }
+    match run.map_err(|e| format!("{e:#}")).and_then(|d| target_figures(cfg, &d, lat, mix, nand2)) {
+        Ok(f) => Fit::Fits(Box::new(f)),
+        Err(reason) => Fit::Failed { reason },
+    }
+}
+
+/// The targets of `opts.targets` after the first, on `cfg`'s accelerator
+/// (`verilog`): each one's own steps ([`synth::run_fpga`]) into
+/// `dir/synth-<target>/`, a family's mapping made once (the first target's
+/// in `dir/synth/` included, once its flow is done: `handoff`, which also
+/// gives the area).
+#[allow(clippy::too_many_arguments)]
+fn further_targets(
+    cfg: &Config,
+    opts: &Options,
+    dir: &std::path::Path,
+    verilog: &str,
+    lat: &LatencyTable,
+    mix: &ExitMix,
+    handoff: &Handoff,
+    progress: &Progress,
+) -> Vec<OnTarget> {
+    let mut mapped: Vec<(synth::Target, PathBuf)> = vec![(opts.targets[0], dir.join("synth"))];
+    let mut out = Vec::new();
+    for &t in &opts.targets[1..] {
+        let sopts = synth::Options {
+            out: dir.join(format!("synth-{t}")),
+            designs: vec![TOP.into()],
+            seeds: opts.seeds.clone(),
+            freq_mhz: opts.freq_mhz,
+            jobs: opts.jobs,
+            config: cfg.clone(),
+            target: t,
+        };
+        if t.family() == opts.targets[0].family() {
+            handoff.wait();
+        }
+        let from = mapped
+            .iter()
+            .find(|(m, p)| m.family() == t.family() && p.join(TOP).join(format!("{TOP}_{}.json", t.step())).is_file())
+            .map(|(_, p)| p.clone());
+        progress.line(&format!("{}: {t} into {}", cfg.name, sopts.out.display()));
+        synth::clear_pnr_logs(&sopts.out, TOP, &opts.seeds);
+        let run = synth::required_tools(&sopts)
+            .and_then(|_| synth::run_fpga(&sopts, &[(TOP.to_string(), verilog.to_string())], from.as_deref(), progress))
+            .and_then(|(mut ds, _)| ds.pop().context("no design in the run"));
+        let nand2 = handoff.wait().unwrap_or(f64::NAN);
+        let fit = fit_of(run, &sopts.out, cfg, opts, lat, mix, nand2);
+        let o = OnTarget { target: t.name().to_string(), synth_dir: sopts.out.display().to_string(), fit };
+        progress.line(&format!("{}: {t}: {}", cfg.name, fit_line(&o)));
+        mapped.push((t, sopts.out.clone()));
+        out.push(o);
+    }
+    out
+}
+
 /// Mean latency of a scene's tests under `lat`.
 pub fn mean_latency(mix: &ExitMix, lat: &LatencyTable) -> f64 {
     let cycles: u64 = Exit::ALL.iter().zip(mix.counts).map(|(&e, n)| n * lat.of(e) as u64).sum();
     cycles as f64 / mix.tests() as f64
 }
 
-/// Figures of one configuration, or the stage that failed and why.
+fn fail(stage: &'static str) -> impl Fn(anyhow::Error) -> (String, String) {
+    move |e| (stage.to_string(), format!("{e:#}"))
+}
+
+/// The first target's NAND2 area, handed from its flow to the further
+/// targets' thread ([`further_targets`]), which waits for it before it
+/// reuses the first target's mapping or figures an area × time: `None`
+/// when that flow failed.
+#[derive(Default)]
+struct Handoff {
+    nand2: std::sync::Mutex<Option<Option<f64>>>,
+    ready: std::sync::Condvar,
+}
+
+impl Handoff {
+    /// Sets the area, unless it is set already.
+    fn set(&self, v: Option<f64>) {
+        let mut g = self.nand2.lock().unwrap_or_else(|e| e.into_inner());
+        if g.is_none() {
+            *g = Some(v);
+            self.ready.notify_all();
+        }
+    }
+    fn wait(&self) -> Option<f64> {
+        let mut g = self.nand2.lock().unwrap_or_else(|e| e.into_inner());
+        while g.is_none() {
+            g = self.ready.wait(g).unwrap_or_else(|e| e.into_inner());
+        }
+        g.unwrap_or(None)
+    }
+}
+
+/// Figures of one configuration, or the stage that failed and why: the
+/// first target's flow and the netlist ([`measure_first`]), and the further
+/// targets' flows in a thread of their own beside them.
 fn measure(
     cfg: &Config,
     opts: &Options,
@@ -193,13 +343,43 @@ fn measure(
     invocation: &str,
     progress: &Progress,
 ) -> std::result::Result<Figures, (String, String)> {
-    fn fail(stage: &'static str) -> impl Fn(anyhow::Error) -> (String, String) {
-        move |e| (stage.to_string(), format!("{e:#}"))
-    }
     cfg.validate().map_err(fail("configuration"))?;
     let verilog = emit_verilog(cfg).map_err(fail("verilog"))?;
     let lat = latency_table(cfg).map_err(fail("cycle model"))?;
     let dir = opts.out.join(cfg.name.as_ref());
+    let handoff = Handoff::default();
+    let (first, further) = std::thread::scope(|s| {
+        let further = (opts.targets.len() > 1)
+            .then(|| s.spawn(|| further_targets(cfg, opts, &dir, &verilog, &lat, mix, &handoff, progress)));
+        let first = measure_first(cfg, opts, mix, reqs, tools, invocation, progress, &verilog, &lat, &dir, &handoff);
+        handoff.set(None);
+        (first, further.map(|h| h.join()))
+    });
+    let (mut f, on_first) = first?;
+    if let Some(further) = further {
+        let further = further.map_err(|_| ("synthesis".to_string(), "the further targets' thread panicked".to_string()))?;
+        f.targets = std::iter::once(on_first).chain(further).collect();
+    }
+    Ok(f)
+}
+
+/// The first target's flow and the netlist check of [`measure`]: the
+/// row's figures and its first target's.
+#[allow(clippy::too_many_arguments)]
+fn measure_first(
+    cfg: &Config,
+    opts: &Options,
+    mix: &ExitMix,
+    reqs: &[Request],
+    tools: &[synth::Tool],
+    invocation: &str,
+    progress: &Progress,
+    verilog: &str,
+    lat: &LatencyTable,
+    dir: &std::path::Path,
+    handoff: &Handoff,
+) -> std::result::Result<(Figures, OnTarget), (String, String)> {
+    let lat = *lat;
     let sopts = synth::Options {
         out: dir.join("synth"),
         designs: vec![TOP.into()],
@@ -207,19 +387,26 @@ fn measure(
         freq_mhz: opts.freq_mhz,
         jobs: opts.jobs,
         config: cfg.clone(),
-        target: synth::Target::default(),
+        target: opts.targets[0],
     };
     progress.line(&format!("{}: synthesis into {}", cfg.name, sopts.out.display()));
-    let report = synth::run_designs(&sopts, &[(TOP.to_string(), verilog)], tools.to_vec(), invocation, progress)
-        .map_err(fail("synthesis"))?;
+    synth::clear_pnr_logs(&sopts.out, TOP, &opts.seeds);
+    let report = synth::run_designs(&sopts, &[(TOP.to_string(), verilog.to_string())], tools.to_vec(), invocation, progress);
+    let d = match &report {
+        Ok(r) => r.designs.first().cloned().context("no design in the report"),
+        Err(e) => Err(anyhow::anyhow!("{e:#}")),
+    };
+    let nand2 = d.as_ref().map_or(0.0, |d| d.nand2);
+    handoff.set(d.as_ref().ok().map(|d| d.nand2));
+    let main = match fit_of(d, &sopts.out, cfg, opts, &lat, mix, nand2) {
+        Fit::Fits(f) => f,
+        Fit::DoesNotFit { over } => {
+            return Err(("fit".into(), format!("does not fit {}: {}", sopts.target, over.join(", "))))
+        }
+        Fit::Failed { reason } => return Err(("synthesis".into(), reason)),
+    };
+    let report = report.map_err(fail("synthesis"))?;
     let d = report.designs.first().ok_or_else(|| ("synthesis".to_string(), "no design in the report".to_string()))?;
-    let med = d
-        .fmax_median()
-        .ok_or_else(|| ("synthesis".to_string(), "nextpnr gave no Fmax".to_string()))?;
-    let (lcs, lcs_avail) = d
-        .lc()
-        .ok_or_else(|| ("synthesis".to_string(), "nextpnr reported no ICESTORM_LC utilization".to_string()))?;
-    let fmax = med.fmax_mhz;
 
     // The netlist.
     let nl_path = synth::netlist_path(&sopts.out, TOP);
@@ -271,35 +458,29 @@ fn measure(
     }
     let toggles_scene = ts / mix.tests() as f64;
 
-    let lats: Vec<(Exit, u32)> = Exit::ALL.iter().map(|&e| (e, lat.of(e))).collect();
-    let lo = lats.iter().map(|x| x.1).min().unwrap_or(0);
-    let hi = lats.iter().map(|x| x.1).max().unwrap_or(0);
-    let names = |l: u32| lats.iter().filter(|x| x.1 == l).map(|x| x.0.name()).collect::<Vec<_>>().join(", ");
-    let best = rate(cfg, format!("earliest exit ({})", names(lo)), lo as f64, fmax);
-    let worst = rate(cfg, format!("longest exit ({})", names(hi)), hi as f64, fmax);
-    let scene_mean = rate(cfg, format!("mean over {}", mix.label), mean_latency(mix, &lat), fmax);
-    Ok(Figures {
+    let on_first = OnTarget {
+        target: opts.targets[0].name().to_string(),
+        synth_dir: sopts.out.display().to_string(),
+        fit: Fit::Fits(main.clone()),
+    };
+    let main = *main;
+    let f = Figures {
         verilog_fnv1a64: d.verilog_hash.clone(),
         synth_report: sopts.out.join("report.md").display().to_string(),
         nand2: d.nand2,
         cmos_nand2: d.cmos_nand2(),
         flops: d.asic_cells.get("DFF").copied().unwrap_or(0),
-        ice40_lcs: lcs,
-        ice40_lcs_available: lcs_avail,
-        fmax_by_seed: d.pnr.iter().map(|r| SeedFmax { seed: r.seed, mhz: r.fmax_mhz }).collect(),
-        fmax_mhz: fmax,
-        critical_path: CriticalPath {
-            seed: med.seed,
-            from: synth::condense(&med.path_from),
-            to: med.path_to.clone(),
-            ns: med.path_ns,
-        },
+        ice40_lcs: main.logic_cells,
+        ice40_lcs_available: main.logic_cells_available,
+        fmax_by_seed: main.fmax_by_seed,
+        fmax_mhz: main.fmax_mhz,
+        critical_path: main.critical_path,
         latency: lat,
-        area_time_worst: d.nand2 * worst.time_us,
-        area_time_mean: d.nand2 * scene_mean.time_us,
-        best,
-        worst,
-        scene_mean,
+        area_time_worst: main.area_time_worst,
+        area_time_mean: main.area_time_mean,
+        best: main.best,
+        worst: main.worst,
+        scene_mean: main.scene_mean,
         netlist: NetlistCheck {
             netlist: nl_path.display().to_string(),
             simulator: format!("icarus ({})", raytri_sim::verilog::version_of("iverilog", "-V")),
@@ -318,7 +499,9 @@ fn measure(
         energy_rel: None,
         fom_rel: None,
         stale: None,
-    })
+        targets: Vec::new(),
+    };
+    Ok((f, on_first))
 }
 
 /// Fills in the energies and FoMs relative to the reference row (`default`),
@@ -329,18 +512,30 @@ pub fn relate(rows: &mut [Row], reference: &str) -> Option<String> {
         if let Outcome::Measured(f) = &mut row.outcome {
             f.energy_rel = None;
             f.fom_rel = None;
+            for t in f.targets.iter_mut() {
+                if let Fit::Fits(tf) = &mut t.fit {
+                    tf.fom_rel = None;
+                }
+            }
         }
     }
     let r = rows.iter().find_map(|r| match &r.outcome {
         Outcome::Measured(f) if r.config == reference && f.doubt().is_none() => Some(f.as_ref().clone()),
         _ => None,
     })?;
-    let aet = |f: &Figures| f.nand2 * f.netlist.toggles_scene * f.scene_mean.time_us;
+    let aet = |f: &Figures, time_us: f64| f.nand2 * f.netlist.toggles_scene * time_us;
     for row in rows.iter_mut() {
         if let Outcome::Measured(f) = &mut row.outcome {
             if f.doubt().is_none() {
                 f.energy_rel = Some(f.netlist.toggles_scene / r.netlist.toggles_scene);
-                f.fom_rel = Some(aet(&r) / aet(f));
+                f.fom_rel = Some(aet(&r, r.scene_mean.time_us) / aet(f, f.scene_mean.time_us));
+                let mine = aet(f, 1.0);
+                for t in f.targets.iter_mut() {
+                    let theirs = r.on(&t.target).and_then(|o| o.figures()).map(|rt| aet(&r, rt.scene_mean.time_us));
+                    if let (Fit::Fits(tf), Some(theirs)) = (&mut t.fit, theirs) {
+                        tf.fom_rel = Some(theirs / (mine * tf.scene_mean.time_us));
+                    }
+                }
             }
         }
     }
@@ -366,14 +561,60 @@ impl Table {
     }
 }
 
+/// One target's cell of a row in words: its cells and Fmax, "does not
+/// fit" with nextpnr's count, or the failure.
+pub fn fit_line(o: &OnTarget) -> String {
+    match &o.fit {
+        Fit::Fits(f) => format!(
+            "{} {}/{}{}, {:.2} MHz, worst {}/s{}",
+            f.logic_cell,
+            f.logic_cells,
+            f.logic_cells_available,
+            f.dsp_blocks.map_or(String::new(), |d| format!(", MULT18X18D {d}/{}", f.dsp_blocks_available.unwrap_or(0))),
+            f.fmax_mhz,
+            si(f.worst.per_s),
+            f.fom_rel.map_or(String::new(), |x| format!(", FoM {x:.3}")),
+        ),
+        Fit::DoesNotFit { over } => format!("does not fit: {}", over.join(", ")),
+        Fit::Failed { reason } => format!("failed: {}", reason.lines().next().unwrap_or("")),
+    }
+}
+
+/// The main table's logic-cell column: iCE40 LCs, or the target's LUT4s.
+pub fn lcs_label(t: synth::Target) -> String {
+    match t.family() {
+        synth::Family::Ice40 => "iCE40 LCs".to_string(),
+        synth::Family::Ecp5 => format!("{} LUT4s", t.short()),
+    }
+}
+
 /// The method paragraph.
 pub fn method(opts: &Options, mix: &ExitMix) -> String {
+    let first = opts.targets[0];
+    let further = if opts.targets.len() > 1 {
+        let each: Vec<String> = opts.targets[1..]
+            .iter()
+            .map(|t| format!("{t} ({} --{} --package {})", t.nextpnr(), t.device(), t.package()))
+            .collect();
+        format!(
+            " **Further targets** ({}; `--targets`): each one's mapping (Yosys `synth/<family>.ys`, made once a family \
+             and reused for its other devices) and nextpnr with the same seeds and clock into \
+             DIR/<configuration>/synth-<target>/; its logic cells, DSP blocks, Fmax, and the throughput, area × time \
+             and FoM at that Fmax (area and energy are the target-independent NAND2 and toggles), the FoM relative to \
+             the reference on the same target. A configuration whose nextpnr log's device utilisation exceeds a \
+             device (nextpnr then stops before placing) **does not fit** it: its cell says so with nextpnr's count; \
+             a row that does not fit the first target ({first}) is a failed row (stage `fit`).",
+            each.join(", ")
+        )
+    } else {
+        String::new()
+    };
     format!(
         "Each configuration's accelerator (Verilog from `figures::explore::emit_verilog`) goes through the flow of \
          `raytri synth` (synth/README.md) into DIR/<configuration>/synth/: **area** = NAND2 equivalents of the flat \
-         netlist on synth/cells.lib (Yosys `abc -liberty`, `stat -liberty`); **iCE40 LCs** and **Fmax** from \
-         nextpnr-ice40 --hx8k --package ct256 --freq {} with seeds {:?} (run in parallel), Fmax the post-route \
-         register-to-register figure of `clk`, the median over the seeds, and the critical path of the median run. \
+         netlist on synth/cells.lib (Yosys `abc -liberty`, `stat -liberty`); **{}** and **Fmax** from \
+         {} --{} --package {} --freq {} with seeds {:?} (run in parallel), Fmax the post-route \
+         register-to-register figure of `clk`, the median over the seeds, and the critical path of the median run.{} \
          **Latency** per exit from the configuration's schedule (`raytri_rtl::accel::latency_table`). \
          **Throughput** at the configuration's own Fmax, counting the load: Fmax / ({} + latency) (SPEC §3: 15 words \
          and the start strobe, the next request's first word in the cycle after `done_o`), or Fmax / (latency + 1) \
@@ -401,8 +642,13 @@ pub fn method(opts: &Options, mix: &ExitMix) -> String {
          energy · time) with time = the scene mean time per intersection, relative to the reference: \
          (A·E·T)_reference / (A·E·T). Toggle counts are a proxy for dynamic energy (equal weight per net, no \
          capacitance, no clock tree, no leakage), so the FoM is a relative figure only.",
+        lcs_label(first),
+        first.nextpnr(),
+        first.device(),
+        first.package(),
         opts.freq_mhz,
         opts.seeds,
+        further,
         raytri_spec::latency::LOAD_CYCLES,
         mix.tests(),
         mix.label,
@@ -426,7 +672,22 @@ pub fn run(opts: &Options, invocation: &str, progress: &Progress) -> Result<Tabl
     }
     let t0 = std::time::Instant::now();
     let started = super::machine::utc_now();
-    let tools = vec![synth::require_tool("yosys")?, synth::require_tool("nextpnr-ice40")?];
+    if opts.targets.is_empty() {
+        bail!("explore needs at least one target");
+    }
+    let first = synth::Options {
+        out: opts.out.clone(),
+        designs: vec![],
+        seeds: opts.seeds.clone(),
+        freq_mhz: opts.freq_mhz,
+        jobs: opts.jobs,
+        config: raytri_spec::config::DEFAULT,
+        target: opts.targets[0],
+    };
+    let tools = synth::required_tools(&first)?;
+    for &t in &opts.targets[1..] {
+        synth::required_tools(&synth::Options { target: t, ..first.clone() })?;
+    }
     raytri_sim::verilog::require(raytri_sim::verilog::Simulator::Icarus)?;
     std::fs::create_dir_all(&opts.out).with_context(|| format!("cannot create {}", opts.out.display()))?;
     progress.line(&format!(
@@ -501,6 +762,7 @@ pub fn run(opts: &Options, invocation: &str, progress: &Progress) -> Result<Tabl
             categories: raytri_sim::rti_cases::CATEGORIES.iter().map(|s| s.to_string()).collect(),
         },
         reference,
+        targets: opts.targets.iter().map(|t| t.name().to_string()).collect(),
         rows,
         method: method(opts, &mix)
             + &opts.plant_wrong_answer.as_ref().map_or(String::new(), |c| {
@@ -567,9 +829,10 @@ pub fn merge(parts: &[(String, Table)], invocation: &str) -> Result<Table> {
                 && a.method == b.method
                 && a.commit == b.commit
                 && a.tools == b.tools
+                && a.targets == b.targets
         };
         if !same(p, first) || p.shard.count != n {
-            bail!("{name} and {first_name} are not shards of one exploration (seeds, clock, scene, sample, commit, tools and shard count must agree)");
+            bail!("{name} and {first_name} are not shards of one exploration (seeds, clock, targets, scene, sample, commit, tools and shard count must agree)");
         }
         if by.insert(p.shard.index, p).is_some() {
             bail!("shard {} is given twice", p.shard);

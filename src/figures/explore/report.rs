@@ -6,6 +6,7 @@ use super::table::*;
 use crate::figures::{si, thousands};
 use anyhow::{Context, Result};
 use raytri_flow::synth;
+use super::Fit;
 use raytri_golden::model::Exit;
 use raytri_spec::thesis;
 use std::fmt::Write as _;
@@ -38,23 +39,125 @@ impl Table {
             .collect()
     }
 
-    /// The SVG picture.
+    /// The points of target `name`: one per claimed row that fits it, its
+    /// worst-case time at that target's Fmax.
+    pub fn points_on(&self, name: &str) -> Vec<picture::Point> {
+        self.claimed()
+            .filter_map(|(r, f)| {
+                let t = f.on(name)?.figures()?;
+                Some(picture::Point { label: r.config.clone(), time_us: t.worst.time_us, area: f.nand2 })
+            })
+            .collect()
+    }
+
+    /// The first target (the rows' main figures).
+    pub fn first_target(&self) -> synth::Target {
+        self.targets.first().and_then(|t| synth::Target::parse(t).ok()).unwrap_or_default()
+    }
+
+    /// The SVG picture (of the first target).
     pub fn to_svg(&self) -> String {
+        self.svg_of(self.first_target(), &self.points())
+    }
+
+    fn svg_of(&self, t: synth::Target, points: &[picture::Point]) -> String {
         picture::svg(
-            &self.points(),
+            points,
             "raytri explore: area against worst-case time per intersection",
-            &format!("iCE40 HX8K post-route Fmax, median of {} seed(s); NAND2 eq. on synth/cells.lib", self.seeds.len()),
+            &format!("{} post-route Fmax, median of {} seed(s); NAND2 eq. on synth/cells.lib", t.part(), self.seeds.len()),
         )
     }
 
-    /// Writes `explore.json`, `explore.md` and `explore.svg` into `dir`.
+    /// The pictures of the targets after the first: (file name
+    /// `explore-<target>.svg`, SVG) each.
+    pub fn further_svgs(&self) -> Vec<(String, String)> {
+        self.targets
+            .iter()
+            .skip(1)
+            .filter_map(|n| synth::Target::parse(n).ok())
+            .map(|t| (format!("explore-{t}.svg"), self.svg_of(t, &self.points_on(t.name()))))
+            .collect()
+    }
+
+    /// Writes `explore.json`, `explore.md` and `explore.svg` into `dir`
+    /// (and `explore-<target>.svg` for each target after the first).
     pub fn write(&self, dir: &Path) -> Result<[PathBuf; 3]> {
         let paths = [dir.join("explore.json"), dir.join("explore.md"), dir.join("explore.svg")];
         std::fs::write(&paths[0], serde_json::to_string_pretty(self)? + "\n")
             .with_context(|| format!("cannot write {}", paths[0].display()))?;
         std::fs::write(&paths[1], self.to_markdown()).with_context(|| format!("cannot write {}", paths[1].display()))?;
         std::fs::write(&paths[2], self.to_svg()).with_context(|| format!("cannot write {}", paths[2].display()))?;
+        for (name, svg) in self.further_svgs() {
+            std::fs::write(dir.join(&name), svg).with_context(|| format!("cannot write {}", dir.join(&name).display()))?;
+        }
         Ok(paths)
+    }
+
+    /// The table per target (two or more targets; empty otherwise): each
+    /// configuration's cells, DSP blocks, Fmax, throughput, area × time and
+    /// FoM on every target, or that it does not fit, or why it failed.
+    pub fn per_target(&self) -> String {
+        let mut o = String::new();
+        if self.targets.len() < 2 {
+            return o;
+        }
+        let refname = self.reference.as_deref().unwrap_or("–");
+        let _ = writeln!(o, "### Per FPGA target (`--targets {}`)\n", self.targets.join(","));
+        let _ = writeln!(
+            o,
+            "| configuration | target | logic cells | DSP blocks (MULT18X18D) | Fmax (median of {}) | critical path | best | worst | \
+             scene mean | area × time, scene (NAND2·µs) | FoM rel. to {refname} on the target |",
+            self.seeds.len()
+        );
+        let _ = writeln!(o, "|---|---|---:|---:|---:|---|---:|---:|---:|---:|---:|");
+        for (r, f) in self.measured() {
+            let name = match f.doubt() {
+                Some(_) => format!("**{}** (not claimed)", r.config),
+                None => format!("**{}**", r.config),
+            };
+            for t in &f.targets {
+                let _ = match &t.fit {
+                    Fit::Fits(x) => writeln!(
+                        o,
+                        "| {name} | `{}` | {} {} / {} | {} | {:.2} MHz | {} → {} ({:.1} ns) | {}/s | {}/s | {}/s | {} | {} |",
+                        t.target,
+                        x.logic_cell,
+                        x.logic_cells,
+                        x.logic_cells_available,
+                        x.dsp_blocks.map_or("–".into(), |d| format!("{d} / {}", x.dsp_blocks_available.unwrap_or(0))),
+                        x.fmax_mhz,
+                        x.critical_path.from,
+                        x.critical_path.to,
+                        x.critical_path.ns,
+                        si(x.best.per_s),
+                        si(x.worst.per_s),
+                        si(x.scene_mean.per_s),
+                        thousands(x.area_time_mean),
+                        x.fom_rel.map_or("–".into(), |e| format!("{e:.3}")),
+                    ),
+                    Fit::DoesNotFit { over } => writeln!(
+                        o,
+                        "| {name} | `{}` | **does not fit**: {} (nextpnr's device utilisation) | – | – | – | – | – | – | – | – |",
+                        t.target,
+                        over.join(", ")
+                    ),
+                    Fit::Failed { reason } => writeln!(
+                        o,
+                        "| {name} | `{}` | failed: {} | – | – | – | – | – | – | – | – |",
+                        t.target,
+                        reason.lines().next().unwrap_or("").replace('|', "\\|")
+                    ),
+                };
+            }
+        }
+        let pics: Vec<String> = self.further_svgs().into_iter().map(|(n, _)| format!("`{n}`")).collect();
+        let _ = writeln!(
+            o,
+            "\nThroughput, area × time and FoM at each target's own Fmax (area and energy: the row's NAND2 and toggles). \
+             The Pareto picture of the first target is `explore.svg`; of the others {}.\n",
+            pics.join(", ")
+        );
+        o
     }
 
     /// The Markdown page: the table, the netlist and FoM table, the
@@ -81,8 +184,9 @@ impl Table {
         let n = self.seeds.len();
         let _ = writeln!(
             o,
-            "| configuration | parameters | NAND2 eq. | iCE40 LCs | Fmax (median of {n}) | critical path | latency parallel/u/v/t/hit | \
-             best | worst | scene mean | area × time, worst (NAND2·µs) | area × time, scene |"
+            "| configuration | parameters | NAND2 eq. | {} | Fmax (median of {n}) | critical path | latency parallel/u/v/t/hit | \
+             best | worst | scene mean | area × time, worst (NAND2·µs) | area × time, scene |",
+            super::lcs_label(self.first_target())
         );
         let _ = writeln!(o, "|---|---|---:|---:|---:|---|---|---:|---:|---:|---:|---:|");
         for r in &self.rows {
@@ -134,6 +238,7 @@ impl Table {
              Scene mean: {} (`{}`).\n",
             self.load_cycles, self.scene.label, self.scene.command
         );
+        o.push_str(&self.per_target());
 
         // The netlist, energy and FoM.
         let refname = self.reference.as_deref().unwrap_or("–");
@@ -222,7 +327,9 @@ impl Table {
         let targets: [Target; 3] = [
             Target {
                 what: format!(
-                    "post-route Fmax ≥ 50 MHz, HX8K ct256, median of {n} seed(s){}",
+                    "post-route Fmax ≥ 50 MHz, {} {}, median of {n} seed(s){}",
+                    self.first_target().short(),
+                    self.first_target().package(),
                     if n == 3 { "" } else { " (the target asks for 3)" }
                 ),
                 key: |f| f.fmax_mhz,

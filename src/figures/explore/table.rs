@@ -36,9 +36,24 @@ pub struct Table {
     /// The configuration energies and FoMs are relative to (`default`), if
     /// it was measured in this run.
     pub reference: Option<String>,
+    /// The FPGAs placed on (`--targets`), by name: the first gives every
+    /// row's main figures (LCs, Fmax, throughput, FoM, the picture), each
+    /// row's `targets` all of them. Absent (read: `ice40-hx8k` alone) for a
+    /// run of that target alone, as before `--targets`.
+    #[serde(default = "default_targets", skip_serializing_if = "is_default_targets")]
+    pub targets: Vec<String>,
     pub rows: Vec<Row>,
     /// The method, in words (also under the Markdown table).
     pub method: String,
+}
+
+/// What a table of no `targets` field was placed on: the HX8K alone.
+pub fn default_targets() -> Vec<String> {
+    vec![raytri_flow::synth::Target::default().name().to_string()]
+}
+
+fn is_default_targets(t: &Vec<String>) -> bool {
+    *t == default_targets()
 }
 
 /// A scene's ray–triangle tests by exit.
@@ -129,9 +144,79 @@ pub struct Figures {
     /// (`verilog_fnv1a64`) is not what the generator emits today for its
     /// configuration: what today's hash is.
     pub stale: Option<String>,
+    /// Every target of `--targets` when there are two or more (empty, and
+    /// absent from the JSON, for one): the first one's figures are also the
+    /// fields above.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub targets: Vec<OnTarget>,
+}
+
+/// One configuration on one FPGA target.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct OnTarget {
+    /// `--targets`' name, e.g. `ecp5-85f`.
+    pub target: String,
+    /// The folder of its synthesis and nextpnr runs (logs, reports).
+    pub synth_dir: String,
+    #[serde(flatten)]
+    pub fit: Fit,
+}
+
+/// Whether the configuration fits the target, and its figures there.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(tag = "fit", rename_all = "snake_case")]
+pub enum Fit {
+    Fits(Box<TargetFigures>),
+    /// nextpnr's device utilisation over 100 %: each over-filled cell type
+    /// as `TYPE used/available (N %)`, as nextpnr counted it.
+    DoesNotFit { over: Vec<String> },
+    /// The flow failed for another reason.
+    Failed { reason: String },
+}
+
+/// A configuration's figures on one target: its cells, Fmax, throughput at
+/// that Fmax, area × time and FoM (the area and energy are the
+/// target-independent NAND2 and toggles of the row).
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct TargetFigures {
+    /// nextpnr's logic cell (`ICESTORM_LC`, `TRELLIS_COMB`), used and available (median run).
+    pub logic_cell: String,
+    pub logic_cells: u64,
+    pub logic_cells_available: u64,
+    /// MULT18X18D blocks used and available (ECP5; `None`: the family has none).
+    pub dsp_blocks: Option<u64>,
+    pub dsp_blocks_available: Option<u64>,
+    pub fmax_by_seed: Vec<SeedFmax>,
+    /// Median over the seeds (the lower middle one for an even count).
+    pub fmax_mhz: f64,
+    pub critical_path: CriticalPath,
+    pub best: Rate,
+    pub worst: Rate,
+    pub scene_mean: Rate,
+    pub area_time_worst: f64,
+    pub area_time_mean: f64,
+    /// (A·E·T)_reference / (A·E·T), T at this target's Fmax, against the
+    /// reference on this target; `None` without a claimed reference that
+    /// fits it, and for a row that is not claimed.
+    pub fom_rel: Option<f64>,
+}
+
+impl OnTarget {
+    /// The figures, when the configuration fits the target.
+    pub fn figures(&self) -> Option<&TargetFigures> {
+        match &self.fit {
+            Fit::Fits(f) => Some(f),
+            _ => None,
+        }
+    }
 }
 
 impl Figures {
+    /// The row on target `name` (of a table of two or more targets).
+    pub fn on(&self, name: &str) -> Option<&OnTarget> {
+        self.targets.iter().find(|t| t.target == name)
+    }
+
     /// Why this row's figures claim nothing (no FoM, no target met), or
     /// `None` when its netlist agreed with the golden model and with its
     /// latency table and its Verilog is today's.
