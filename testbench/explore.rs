@@ -11,7 +11,10 @@
 //! table and agree with it; a row whose netlist disagrees (a stuck
 //! flip-flop's answers planted into it) or whose Verilog is stale claims
 //! nothing, and the command that reads it fails; shards merge into the
-//! whole table. The long explore runs are `raytri explore`, not tests.
+//! whole table; `--targets ice40-hx8k,ecp5-25f,ice40-hx1k` gives each
+//! target its columns and says, with nextpnr's count, which one the design
+//! does not fit (one configuration, one seed: about 4 minutes). The long
+//! explore runs are `raytri explore`, not tests.
 mod common;
 
 use raytri_spec::config;

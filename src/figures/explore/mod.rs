@@ -331,18 +331,23 @@ impl Handoff {
     }
 }
 
+/// What the measurement of one configuration reads.
+#[derive(Clone, Copy)]
+struct Measure<'a> {
+    cfg: &'a Config,
+    opts: &'a Options,
+    mix: &'a ExitMix,
+    reqs: &'a [Request],
+    tools: &'a [synth::Tool],
+    invocation: &'a str,
+    progress: &'a Progress,
+}
+
 /// Figures of one configuration, or the stage that failed and why: the
 /// first target's flow and the netlist ([`measure_first`]), and the further
 /// targets' flows in a thread of their own beside them.
-fn measure(
-    cfg: &Config,
-    opts: &Options,
-    mix: &ExitMix,
-    reqs: &[Request],
-    tools: &[synth::Tool],
-    invocation: &str,
-    progress: &Progress,
-) -> std::result::Result<Figures, (String, String)> {
+fn measure(m: Measure) -> std::result::Result<Figures, (String, String)> {
+    let Measure { cfg, opts, mix, progress, .. } = m;
     cfg.validate().map_err(fail("configuration"))?;
     let verilog = emit_verilog(cfg).map_err(fail("verilog"))?;
     let lat = latency_table(cfg).map_err(fail("cycle model"))?;
@@ -351,7 +356,7 @@ fn measure(
     let (first, further) = std::thread::scope(|s| {
         let further = (opts.targets.len() > 1)
             .then(|| s.spawn(|| further_targets(cfg, opts, &dir, &verilog, &lat, mix, &handoff, progress)));
-        let first = measure_first(cfg, opts, mix, reqs, tools, invocation, progress, &verilog, &lat, &dir, &handoff);
+        let first = measure_first(m, &verilog, &lat, &dir, &handoff);
         handoff.set(None);
         (first, further.map(|h| h.join()))
     });
@@ -365,20 +370,14 @@ fn measure(
 
 /// The first target's flow and the netlist check of [`measure`]: the
 /// row's figures and its first target's.
-#[allow(clippy::too_many_arguments)]
 fn measure_first(
-    cfg: &Config,
-    opts: &Options,
-    mix: &ExitMix,
-    reqs: &[Request],
-    tools: &[synth::Tool],
-    invocation: &str,
-    progress: &Progress,
+    m: Measure,
     verilog: &str,
     lat: &LatencyTable,
     dir: &std::path::Path,
     handoff: &Handoff,
 ) -> std::result::Result<(Figures, OnTarget), (String, String)> {
+    let Measure { cfg, opts, mix, reqs, tools, invocation, progress } = m;
     let lat = *lat;
     let sopts = synth::Options {
         out: dir.join("synth"),
@@ -707,7 +706,7 @@ pub fn run(opts: &Options, invocation: &str, progress: &Progress) -> Result<Tabl
     let mine = opts.shard.chunks(opts.configs.len() as u64);
     for (k, cfg) in opts.configs.iter().enumerate().filter(|(k, _)| mine.contains(&(*k as u64))) {
         progress.line(&format!("== {} ({} of {}): {}", cfg.name, k + 1, opts.configs.len(), cfg.summary));
-        let outcome = match measure(cfg, opts, &mix, &reqs, &tools, invocation, progress) {
+        let outcome = match measure(Measure { cfg, opts, mix: &mix, reqs: &reqs, tools: &tools, invocation, progress }) {
             Ok(f) => {
                 progress.line(&format!(
                     "{}: {} NAND2 eq., {:.2} MHz, worst {}/s, netlist {}",
