@@ -1,7 +1,8 @@
 //! `raytri explore`: the design-space table of the generator's
-//! configurations. (About 600 lines: the run, from a configuration to its
+//! configurations. (About 700 lines: the run, from a configuration to its
 //! row, in one place; the table's types are in `table.rs`, its files in
-//! `report.rs`, the netlist sample in `netlist.rs`.)
+//! `report.rs`, the netlist sample in `netlist.rs`, the targets of
+//! `--targets` in `targets.rs`.)
 //!
 //! For each configuration ([`raytri_spec::config::PRESETS`] by default):
 //!
@@ -38,9 +39,12 @@ pub mod netlist;
 pub mod picture;
 mod report;
 mod table;
+mod targets;
 
 pub use report::thesis_xtensa_markdown;
 pub use table::*;
+pub use targets::{fit_line, lcs_label};
+use targets::{fit_of, further_targets, Handoff};
 
 use raytri_spec::config::Config;
 use raytri_golden::cycle;
@@ -90,6 +94,9 @@ pub struct Options {
     /// nextpnr seeds (at least one).
     pub seeds: Vec<u64>,
     pub freq_mhz: f64,
+    /// The FPGAs placed on (`--targets`, at least one): the first gives the
+    /// rows' main figures; with two or more every row has each one's.
+    pub targets: Vec<synth::Target>,
     /// Tool runs at once.
     pub jobs: usize,
     /// Netlist sample: requests per exit, and the generator's seed.
@@ -172,34 +179,64 @@ fn parameters(c: &Config) -> String {
     p
 }
 
-fn rate(cfg: &Config, what: String, latency: f64, fmax_mhz: f64) -> Rate {
-    let cycles = raytri_spec::latency::stream_cycles(cfg, latency);
-    Rate { what, latency, cycles, time_us: cycles / fmax_mhz, per_s: fmax_mhz * 1e6 / cycles }
-}
-
 /// Mean latency of a scene's tests under `lat`.
 pub fn mean_latency(mix: &ExitMix, lat: &LatencyTable) -> f64 {
     let cycles: u64 = Exit::ALL.iter().zip(mix.counts).map(|(&e, n)| n * lat.of(e) as u64).sum();
     cycles as f64 / mix.tests() as f64
 }
 
-/// Figures of one configuration, or the stage that failed and why.
-fn measure(
-    cfg: &Config,
-    opts: &Options,
-    mix: &ExitMix,
-    reqs: &[Request],
-    tools: &[synth::Tool],
-    invocation: &str,
-    progress: &Progress,
-) -> std::result::Result<Figures, (String, String)> {
-    fn fail(stage: &'static str) -> impl Fn(anyhow::Error) -> (String, String) {
-        move |e| (stage.to_string(), format!("{e:#}"))
-    }
+fn fail(stage: &'static str) -> impl Fn(anyhow::Error) -> (String, String) {
+    move |e| (stage.to_string(), format!("{e:#}"))
+}
+
+/// What the measurement of one configuration reads.
+#[derive(Clone, Copy)]
+struct Measure<'a> {
+    cfg: &'a Config,
+    opts: &'a Options,
+    mix: &'a ExitMix,
+    reqs: &'a [Request],
+    tools: &'a [synth::Tool],
+    invocation: &'a str,
+    progress: &'a Progress,
+}
+
+/// Figures of one configuration, or the stage that failed and why: the
+/// first target's flow and the netlist ([`measure_first`]), and the further
+/// targets' flows in a thread of their own beside them.
+fn measure(m: Measure) -> std::result::Result<Figures, (String, String)> {
+    let Measure { cfg, opts, mix, progress, .. } = m;
     cfg.validate().map_err(fail("configuration"))?;
     let verilog = emit_verilog(cfg).map_err(fail("verilog"))?;
     let lat = latency_table(cfg).map_err(fail("cycle model"))?;
     let dir = opts.out.join(cfg.name.as_ref());
+    let handoff = Handoff::default();
+    let (first, further) = std::thread::scope(|s| {
+        let further = (opts.targets.len() > 1)
+            .then(|| s.spawn(|| further_targets(cfg, opts, &dir, &verilog, &lat, mix, &handoff, progress)));
+        let first = measure_first(m, &verilog, &lat, &dir, &handoff);
+        handoff.set(None);
+        (first, further.map(|h| h.join()))
+    });
+    let (mut f, on_first) = first?;
+    if let Some(further) = further {
+        let further = further.map_err(|_| ("synthesis".to_string(), "the further targets' thread panicked".to_string()))?;
+        f.targets = std::iter::once(on_first).chain(further).collect();
+    }
+    Ok(f)
+}
+
+/// The first target's flow and the netlist check of [`measure`]: the
+/// row's figures and its first target's.
+fn measure_first(
+    m: Measure,
+    verilog: &str,
+    lat: &LatencyTable,
+    dir: &std::path::Path,
+    handoff: &Handoff,
+) -> std::result::Result<(Figures, OnTarget), (String, String)> {
+    let Measure { cfg, opts, mix, reqs, tools, invocation, progress } = m;
+    let lat = *lat;
     let sopts = synth::Options {
         out: dir.join("synth"),
         designs: vec![TOP.into()],
@@ -207,19 +244,26 @@ fn measure(
         freq_mhz: opts.freq_mhz,
         jobs: opts.jobs,
         config: cfg.clone(),
-        target: synth::Target::default(),
+        target: opts.targets[0],
     };
     progress.line(&format!("{}: synthesis into {}", cfg.name, sopts.out.display()));
-    let report = synth::run_designs(&sopts, &[(TOP.to_string(), verilog)], tools.to_vec(), invocation, progress)
-        .map_err(fail("synthesis"))?;
+    synth::clear_pnr_logs(&sopts.out, TOP, &opts.seeds);
+    let report = synth::run_designs(&sopts, &[(TOP.to_string(), verilog.to_string())], tools.to_vec(), invocation, progress);
+    let d = match &report {
+        Ok(r) => r.designs.first().cloned().context("no design in the report"),
+        Err(e) => Err(anyhow::anyhow!("{e:#}")),
+    };
+    let nand2 = d.as_ref().map_or(0.0, |d| d.nand2);
+    handoff.set(d.as_ref().ok().map(|d| d.nand2));
+    let main = match fit_of(d, &sopts.out, cfg, opts, &lat, mix, nand2) {
+        Fit::Fits(f) => f,
+        Fit::DoesNotFit { over } => {
+            return Err(("fit".into(), format!("does not fit {}: {}", sopts.target, over.join(", "))))
+        }
+        Fit::Failed { reason } => return Err(("synthesis".into(), reason)),
+    };
+    let report = report.map_err(fail("synthesis"))?;
     let d = report.designs.first().ok_or_else(|| ("synthesis".to_string(), "no design in the report".to_string()))?;
-    let med = d
-        .fmax_median()
-        .ok_or_else(|| ("synthesis".to_string(), "nextpnr gave no Fmax".to_string()))?;
-    let (lcs, lcs_avail) = d
-        .lc()
-        .ok_or_else(|| ("synthesis".to_string(), "nextpnr reported no ICESTORM_LC utilization".to_string()))?;
-    let fmax = med.fmax_mhz;
 
     // The netlist.
     let nl_path = synth::netlist_path(&sopts.out, TOP);
@@ -271,35 +315,29 @@ fn measure(
     }
     let toggles_scene = ts / mix.tests() as f64;
 
-    let lats: Vec<(Exit, u32)> = Exit::ALL.iter().map(|&e| (e, lat.of(e))).collect();
-    let lo = lats.iter().map(|x| x.1).min().unwrap_or(0);
-    let hi = lats.iter().map(|x| x.1).max().unwrap_or(0);
-    let names = |l: u32| lats.iter().filter(|x| x.1 == l).map(|x| x.0.name()).collect::<Vec<_>>().join(", ");
-    let best = rate(cfg, format!("earliest exit ({})", names(lo)), lo as f64, fmax);
-    let worst = rate(cfg, format!("longest exit ({})", names(hi)), hi as f64, fmax);
-    let scene_mean = rate(cfg, format!("mean over {}", mix.label), mean_latency(mix, &lat), fmax);
-    Ok(Figures {
+    let on_first = OnTarget {
+        target: opts.targets[0].name().to_string(),
+        synth_dir: sopts.out.display().to_string(),
+        fit: Fit::Fits(main.clone()),
+    };
+    let main = *main;
+    let f = Figures {
         verilog_fnv1a64: d.verilog_hash.clone(),
         synth_report: sopts.out.join("report.md").display().to_string(),
         nand2: d.nand2,
         cmos_nand2: d.cmos_nand2(),
         flops: d.asic_cells.get("DFF").copied().unwrap_or(0),
-        ice40_lcs: lcs,
-        ice40_lcs_available: lcs_avail,
-        fmax_by_seed: d.pnr.iter().map(|r| SeedFmax { seed: r.seed, mhz: r.fmax_mhz }).collect(),
-        fmax_mhz: fmax,
-        critical_path: CriticalPath {
-            seed: med.seed,
-            from: synth::condense(&med.path_from),
-            to: med.path_to.clone(),
-            ns: med.path_ns,
-        },
+        ice40_lcs: main.logic_cells,
+        ice40_lcs_available: main.logic_cells_available,
+        fmax_by_seed: main.fmax_by_seed,
+        fmax_mhz: main.fmax_mhz,
+        critical_path: main.critical_path,
         latency: lat,
-        area_time_worst: d.nand2 * worst.time_us,
-        area_time_mean: d.nand2 * scene_mean.time_us,
-        best,
-        worst,
-        scene_mean,
+        area_time_worst: main.area_time_worst,
+        area_time_mean: main.area_time_mean,
+        best: main.best,
+        worst: main.worst,
+        scene_mean: main.scene_mean,
         netlist: NetlistCheck {
             netlist: nl_path.display().to_string(),
             simulator: format!("icarus ({})", raytri_sim::verilog::version_of("iverilog", "-V")),
@@ -318,7 +356,9 @@ fn measure(
         energy_rel: None,
         fom_rel: None,
         stale: None,
-    })
+        targets: Vec::new(),
+    };
+    Ok((f, on_first))
 }
 
 /// Fills in the energies and FoMs relative to the reference row (`default`),
@@ -329,18 +369,30 @@ pub fn relate(rows: &mut [Row], reference: &str) -> Option<String> {
         if let Outcome::Measured(f) = &mut row.outcome {
             f.energy_rel = None;
             f.fom_rel = None;
+            for t in f.targets.iter_mut() {
+                if let Fit::Fits(tf) = &mut t.fit {
+                    tf.fom_rel = None;
+                }
+            }
         }
     }
     let r = rows.iter().find_map(|r| match &r.outcome {
         Outcome::Measured(f) if r.config == reference && f.doubt().is_none() => Some(f.as_ref().clone()),
         _ => None,
     })?;
-    let aet = |f: &Figures| f.nand2 * f.netlist.toggles_scene * f.scene_mean.time_us;
+    let aet = |f: &Figures, time_us: f64| f.nand2 * f.netlist.toggles_scene * time_us;
     for row in rows.iter_mut() {
         if let Outcome::Measured(f) = &mut row.outcome {
             if f.doubt().is_none() {
                 f.energy_rel = Some(f.netlist.toggles_scene / r.netlist.toggles_scene);
-                f.fom_rel = Some(aet(&r) / aet(f));
+                f.fom_rel = Some(aet(&r, r.scene_mean.time_us) / aet(f, f.scene_mean.time_us));
+                let mine = aet(f, 1.0);
+                for t in f.targets.iter_mut() {
+                    let theirs = r.on(&t.target).and_then(|o| o.figures()).map(|rt| aet(&r, rt.scene_mean.time_us));
+                    if let (Fit::Fits(tf), Some(theirs)) = (&mut t.fit, theirs) {
+                        tf.fom_rel = Some(theirs / (mine * tf.scene_mean.time_us));
+                    }
+                }
             }
         }
     }
@@ -368,12 +420,31 @@ impl Table {
 
 /// The method paragraph.
 pub fn method(opts: &Options, mix: &ExitMix) -> String {
+    let first = opts.targets[0];
+    let further = if opts.targets.len() > 1 {
+        let each: Vec<String> = opts.targets[1..]
+            .iter()
+            .map(|t| format!("{t} ({} --{} --package {})", t.nextpnr(), t.device(), t.package()))
+            .collect();
+        format!(
+            " **Further targets** ({}; `--targets`): each one's mapping (Yosys `synth/<family>.ys`, made once a family \
+             and reused for its other devices) and nextpnr with the same seeds and clock into \
+             DIR/<configuration>/synth-<target>/; its logic cells, DSP blocks, Fmax, and the throughput, area × time \
+             and FoM at that Fmax (area and energy are the target-independent NAND2 and toggles), the FoM relative to \
+             the reference on the same target. A configuration whose nextpnr log's device utilisation exceeds a \
+             device (nextpnr then stops before placing) **does not fit** it: its cell says so with nextpnr's count; \
+             a row that does not fit the first target ({first}) is a failed row (stage `fit`).",
+            each.join(", ")
+        )
+    } else {
+        String::new()
+    };
     format!(
         "Each configuration's accelerator (Verilog from `figures::explore::emit_verilog`) goes through the flow of \
          `raytri synth` (synth/README.md) into DIR/<configuration>/synth/: **area** = NAND2 equivalents of the flat \
-         netlist on synth/cells.lib (Yosys `abc -liberty`, `stat -liberty`); **iCE40 LCs** and **Fmax** from \
-         nextpnr-ice40 --hx8k --package ct256 --freq {} with seeds {:?} (run in parallel), Fmax the post-route \
-         register-to-register figure of `clk`, the median over the seeds, and the critical path of the median run. \
+         netlist on synth/cells.lib (Yosys `abc -liberty`, `stat -liberty`); **{}** and **Fmax** from \
+         {} --{} --package {} --freq {} with seeds {:?} (run in parallel), Fmax the post-route \
+         register-to-register figure of `clk`, the median over the seeds, and the critical path of the median run.{} \
          **Latency** per exit from the configuration's schedule (`raytri_rtl::accel::latency_table`). \
          **Throughput** at the configuration's own Fmax, counting the load: Fmax / ({} + latency) (SPEC §3: 15 words \
          and the start strobe, the next request's first word in the cycle after `done_o`), or Fmax / (latency + 1) \
@@ -401,8 +472,13 @@ pub fn method(opts: &Options, mix: &ExitMix) -> String {
          energy · time) with time = the scene mean time per intersection, relative to the reference: \
          (A·E·T)_reference / (A·E·T). Toggle counts are a proxy for dynamic energy (equal weight per net, no \
          capacitance, no clock tree, no leakage), so the FoM is a relative figure only.",
+        lcs_label(first),
+        first.nextpnr(),
+        first.device(),
+        first.package(),
         opts.freq_mhz,
         opts.seeds,
+        further,
         raytri_spec::latency::LOAD_CYCLES,
         mix.tests(),
         mix.label,
@@ -426,7 +502,22 @@ pub fn run(opts: &Options, invocation: &str, progress: &Progress) -> Result<Tabl
     }
     let t0 = std::time::Instant::now();
     let started = super::machine::utc_now();
-    let tools = vec![synth::require_tool("yosys")?, synth::require_tool("nextpnr-ice40")?];
+    if opts.targets.is_empty() {
+        bail!("explore needs at least one target");
+    }
+    let first = synth::Options {
+        out: opts.out.clone(),
+        designs: vec![],
+        seeds: opts.seeds.clone(),
+        freq_mhz: opts.freq_mhz,
+        jobs: opts.jobs,
+        config: raytri_spec::config::DEFAULT,
+        target: opts.targets[0],
+    };
+    let tools = synth::required_tools(&first)?;
+    for &t in &opts.targets[1..] {
+        synth::required_tools(&synth::Options { target: t, ..first.clone() })?;
+    }
     raytri_sim::verilog::require(raytri_sim::verilog::Simulator::Icarus)?;
     std::fs::create_dir_all(&opts.out).with_context(|| format!("cannot create {}", opts.out.display()))?;
     progress.line(&format!(
@@ -446,7 +537,7 @@ pub fn run(opts: &Options, invocation: &str, progress: &Progress) -> Result<Tabl
     let mine = opts.shard.chunks(opts.configs.len() as u64);
     for (k, cfg) in opts.configs.iter().enumerate().filter(|(k, _)| mine.contains(&(*k as u64))) {
         progress.line(&format!("== {} ({} of {}): {}", cfg.name, k + 1, opts.configs.len(), cfg.summary));
-        let outcome = match measure(cfg, opts, &mix, &reqs, &tools, invocation, progress) {
+        let outcome = match measure(Measure { cfg, opts, mix: &mix, reqs: &reqs, tools: &tools, invocation, progress }) {
             Ok(f) => {
                 progress.line(&format!(
                     "{}: {} NAND2 eq., {:.2} MHz, worst {}/s, netlist {}",
@@ -501,6 +592,7 @@ pub fn run(opts: &Options, invocation: &str, progress: &Progress) -> Result<Tabl
             categories: raytri_sim::rti_cases::CATEGORIES.iter().map(|s| s.to_string()).collect(),
         },
         reference,
+        targets: opts.targets.iter().map(|t| t.name().to_string()).collect(),
         rows,
         method: method(opts, &mix)
             + &opts.plant_wrong_answer.as_ref().map_or(String::new(), |c| {
@@ -567,9 +659,10 @@ pub fn merge(parts: &[(String, Table)], invocation: &str) -> Result<Table> {
                 && a.method == b.method
                 && a.commit == b.commit
                 && a.tools == b.tools
+                && a.targets == b.targets
         };
         if !same(p, first) || p.shard.count != n {
-            bail!("{name} and {first_name} are not shards of one exploration (seeds, clock, scene, sample, commit, tools and shard count must agree)");
+            bail!("{name} and {first_name} are not shards of one exploration (seeds, clock, targets, scene, sample, commit, tools and shard count must agree)");
         }
         if by.insert(p.shard.index, p).is_some() {
             bail!("shard {} is given twice", p.shard);
