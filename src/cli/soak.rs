@@ -69,6 +69,85 @@ struct Tally {
     exits: std::collections::BTreeMap<&'static str, u64>,
     /// Its first findings (mismatches, invariant violations), in order.
     findings: Vec<String>,
+    /// Requests a reset dropped (the stream port's count).
+    dropped: u64,
+}
+
+/// Runs `chunk(k, first, n)` for each chunk `k` of `mine` (its first
+/// transaction `first`, `n` of them) on the pool, with the progress bar and
+/// the running count of mismatches; the tallies in chunk order, and the
+/// seconds it took.
+fn run_chunks(
+    a: &Args,
+    pool: &rayon::ThreadPool,
+    mine: &[u64],
+    bar: &ProgressBar,
+    chunk: impl Fn(u64, u64, usize) -> Result<Tally> + Sync,
+) -> (Vec<Result<(u64, Tally)>>, f64) {
+    let failures_so_far = std::sync::atomic::AtomicUsize::new(0);
+    let t = Instant::now();
+    let tallies = pool.install(|| {
+        mine.par_iter()
+            .map(|&k| -> Result<(u64, Tally)> {
+                let first = k * a.chunk;
+                let n = a.chunk.min(a.transactions - first) as usize;
+                let tally = chunk(k, first, n)?;
+                let total = failures_so_far.fetch_add(tally.failures, std::sync::atomic::Ordering::Relaxed) + tally.failures;
+                bar.inc(n as u64);
+                bar.set_message(format!("{total} mismatches"));
+                Ok((k, tally))
+            })
+            .collect()
+    });
+    bar.finish();
+    (tallies, t.elapsed().as_secs_f64())
+}
+
+/// Sums the chunks' tallies (in chunk order) and writes the campaign
+/// report of the run (`--json`): `protocol` names it; `(chunks, shard,
+/// in_shard)` as the run split it.
+fn summarise(
+    a: &Args,
+    cfg: &raytri_spec::config::Config,
+    protocol: &str,
+    (chunks, shard, in_shard): (u64, campaign::Shard, u64),
+    tallies: Vec<Result<(u64, Tally)>>,
+    secs: f64,
+) -> Result<Tally> {
+    let mut sum = Tally::default();
+    let mut findings = Vec::new();
+    for t in tallies {
+        let (k, r) = t?;
+        sum.cycles += r.cycles;
+        sum.completed += r.completed;
+        sum.failures += r.failures;
+        sum.dropped += r.dropped;
+        for (e, n) in r.exits {
+            *sum.exits.entry(e).or_insert(0) += n;
+        }
+        findings.extend(r.findings.into_iter().map(|what| campaign::Finding { chunk: k, what }));
+    }
+    let mut counts = std::collections::BTreeMap::new();
+    campaign::add(&mut counts, "transactions", in_shard);
+    campaign::add(&mut counts, "completed", sum.completed);
+    if a.port == "stream" {
+        campaign::add(&mut counts, "dropped by rst", sum.dropped);
+    }
+    campaign::add(&mut counts, "cycles", sum.cycles);
+    campaign::add(&mut counts, "mismatches", sum.failures as u64);
+    for (e, n) in &sum.exits {
+        campaign::add(&mut counts, &format!("exit {e}"), *n);
+    }
+    let parameters = [
+        ("seed", a.seed.to_string()),
+        ("transactions", a.transactions.to_string()),
+        ("chunk", a.chunk.to_string()),
+        ("protocol", protocol.to_string()),
+        ("simulator", a.backend.to_string()),
+        ("configuration", serde_json::to_string(cfg)?),
+    ];
+    a.campaign.write(&campaign::Campaign::of("soak", &parameters, chunks, shard, counts, findings, sum.failures as u64, secs))?;
+    Ok(sum)
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -82,7 +161,7 @@ pub fn run(a: Args) -> Result<()> {
     if a.port == "stream" {
         return run_stream(a);
     }
-    let cfg = a.config.config;
+    let cfg = a.config.config.clone();
     raytri_rtl::accel::try_latency_table(&cfg)?;
     let dut_opt = DutOptions { config: cfg.clone(), ..Default::default() };
     let t_build = Instant::now();
@@ -105,88 +184,46 @@ pub fn run(a: Args) -> Result<()> {
     let in_shard: u64 = mine.iter().map(|&k| a.chunk.min(a.transactions - k * a.chunk)).sum();
     bar.set_length(in_shard);
     let shown = Mutex::new(0usize);
-    let failures_so_far = std::sync::atomic::AtomicUsize::new(0);
-    let t = Instant::now();
-    let tallies: Vec<Result<(u64, Tally)>> = pool.install(|| {
-        mine.par_iter()
-            .map(|&k| -> Result<(u64, Tally)> {
-                let first = k * a.chunk;
-                let n = a.chunk.min(a.transactions - first) as usize;
-                let mut rng = chunk_rng(a.seed, k);
-                let txns = rti_cases::random_mix(&mut rng, n);
-                let plan = rti_plan::plan(&txns, &|w: &Request| Expected::golden(&cfg, w), &opt, &mut rng);
-                let played = a.backend.open_with(&dut_opt)?.play(&plan.trace)?;
-                let fails = rti_plan::score(&plan, &played.log, 20);
-                let mut tally = Tally { cycles: plan.trace.cycles(), failures: fails.len(), ..Default::default() };
-                for v in &played.violations {
-                    let line = format!("INVARIANT chunk {k} (seed {}), cycle {}: {}", a.seed, v.cycle, v.what);
-                    bar.println(&line);
-                    tally.findings.push(line);
-                }
-                tally.failures += played.violations.len();
-                for f in &fails {
-                    let mut line = format!("MISMATCH chunk {k} (transactions from {first}), cycle {}: {}", f.cycle, f.what);
-                    if let Some(i) = f.txn {
-                        let w: Vec<String> = plan.txns[i].words.iter().map(|x| format!("{x:08x}")).collect();
-                        line += &format!("; case: {}", w.join(" "));
-                    }
-                    tally.findings.push(line);
-                    let mut s = shown.lock().unwrap_or_else(|e| e.into_inner());
-                    if *s < 20 {
-                        bar.println(format!("MISMATCH chunk {k} (transactions from {first}), cycle {}: {}", f.cycle, f.what));
-                        if let Some(i) = f.txn {
-                            let w: Vec<String> = plan.txns[i].words.iter().map(|x| format!("{x:08x}")).collect();
-                            bar.println(format!("  case: {}", w.join(" ")));
-                        }
-                        *s += 1;
-                    }
-                }
-                for p in &plan.txns {
-                    if p.done.is_some() {
-                        tally.completed += 1;
-                        *tally.exits.entry(p.expected.exit).or_insert(0) += 1;
-                    }
-                }
-                let total = failures_so_far.fetch_add(tally.failures, std::sync::atomic::Ordering::Relaxed) + tally.failures;
-                bar.inc(n as u64);
-                bar.set_message(format!("{total} mismatches"));
-                Ok((k, tally))
-            })
-            .collect()
-    });
-    bar.finish();
-    let secs = t.elapsed().as_secs_f64();
-    let mut sum = Tally::default();
-    let mut findings = Vec::new();
-    // In chunk order (`mine` is ascending, and so is the parallel collect).
-    for t in tallies {
-        let (k, r) = t?;
-        sum.cycles += r.cycles;
-        sum.completed += r.completed;
-        sum.failures += r.failures;
-        for (e, n) in r.exits {
-            *sum.exits.entry(e).or_insert(0) += n;
+    let (tallies, secs) = run_chunks(&a, &pool, &mine, &bar, |k, first, n| -> Result<Tally> {
+        let mut rng = chunk_rng(a.seed, k);
+        let txns = rti_cases::random_mix(&mut rng, n);
+        let plan = rti_plan::plan(&txns, &|w: &Request| Expected::golden(&cfg, w), &opt, &mut rng);
+        let played = a.backend.open_with(&dut_opt)?.play(&plan.trace)?;
+        let fails = rti_plan::score(&plan, &played.log, 20);
+        let mut tally = Tally { cycles: plan.trace.cycles(), failures: fails.len(), ..Default::default() };
+        for v in &played.violations {
+            let line = format!("INVARIANT chunk {k} (seed {}), cycle {}: {}", a.seed, v.cycle, v.what);
+            bar.println(&line);
+            tally.findings.push(line);
         }
-        findings.extend(r.findings.into_iter().map(|what| campaign::Finding { chunk: k, what }));
-    }
+        tally.failures += played.violations.len();
+        for f in &fails {
+            let mut line = format!("MISMATCH chunk {k} (transactions from {first}), cycle {}: {}", f.cycle, f.what);
+            if let Some(i) = f.txn {
+                let w: Vec<String> = plan.txns[i].words.iter().map(|x| format!("{x:08x}")).collect();
+                line += &format!("; case: {}", w.join(" "));
+            }
+            tally.findings.push(line);
+            let mut s = shown.lock().unwrap_or_else(|e| e.into_inner());
+            if *s < 20 {
+                bar.println(format!("MISMATCH chunk {k} (transactions from {first}), cycle {}: {}", f.cycle, f.what));
+                if let Some(i) = f.txn {
+                    let w: Vec<String> = plan.txns[i].words.iter().map(|x| format!("{x:08x}")).collect();
+                    bar.println(format!("  case: {}", w.join(" ")));
+                }
+                *s += 1;
+            }
+        }
+        for p in &plan.txns {
+            if p.done.is_some() {
+                tally.completed += 1;
+                *tally.exits.entry(p.expected.exit).or_insert(0) += 1;
+            }
+        }
+        Ok(tally)
+    });
+    let sum = summarise(&a, &cfg, if a.plain { "plain" } else { "stressed" }, (chunks, shard, in_shard), tallies, secs)?;
     let done = in_shard;
-    let mut counts = std::collections::BTreeMap::new();
-    campaign::add(&mut counts, "transactions", done);
-    campaign::add(&mut counts, "completed", sum.completed);
-    campaign::add(&mut counts, "cycles", sum.cycles);
-    campaign::add(&mut counts, "mismatches", sum.failures as u64);
-    for (e, n) in &sum.exits {
-        campaign::add(&mut counts, &format!("exit {e}"), *n);
-    }
-    let parameters = [
-        ("seed", a.seed.to_string()),
-        ("transactions", a.transactions.to_string()),
-        ("chunk", a.chunk.to_string()),
-        ("protocol", if a.plain { "plain" } else { "stressed" }.to_string()),
-        ("simulator", a.backend.to_string()),
-        ("configuration", serde_json::to_string(&cfg)?),
-    ];
-    a.campaign.write(&campaign::Campaign::of("soak", &parameters, chunks, shard, counts, findings, sum.failures as u64, secs))?;
     if shard != campaign::Shard::WHOLE {
         println!("shard {shard}: chunks {} of {chunks}, {done} of {} transactions", mine.len(), a.transactions);
     }
@@ -209,12 +246,7 @@ pub fn run(a: Args) -> Result<()> {
         done as f64 / secs,
         sum.cycles as f64 / secs / 1e6
     );
-    println!("exits of the completed transactions: {:?}", sum.exits);
-    println!("mismatches: {}", sum.failures);
-    if sum.failures > 0 {
-        bail!("{} mismatches", sum.failures);
-    }
-    Ok(())
+    verdict(&sum, "completed transactions")
 }
 
 /// `raytri soak --port stream`: chunks of random requests through the stream
@@ -222,7 +254,7 @@ pub fn run(a: Args) -> Result<()> {
 /// scoreboard of `sim/axis.rs`, on every core.
 fn run_stream(a: Args) -> Result<()> {
     use raytri_sim::axis::{self, Plan};
-    let cfg = a.config.config;
+    let cfg = a.config.config.clone();
     raytri_rtl::accel::try_latency_table(&cfg)?;
     let run_chunk = |plan: &Plan| -> Result<axis::Run> {
         match a.backend {
@@ -242,67 +274,30 @@ fn run_stream(a: Args) -> Result<()> {
     let bar = ProgressBar::new(in_shard);
     bar.set_style(ProgressStyle::with_template("{bar:40} {pos}/{len} requests, {per_sec}, ETA {eta} {msg}").unwrap());
     let (gap, stall, reset) = if a.plain { (0.0, 0.0, 0.0) } else { (0.2, 0.3, 0.0005) };
-    let failures_so_far = std::sync::atomic::AtomicUsize::new(0);
-    let t = Instant::now();
-    let tallies: Vec<Result<(u64, Tally, u64)>> = pool.install(|| {
-        mine.par_iter()
-            .map(|&k| -> Result<(u64, Tally, u64)> {
-                let first = k * a.chunk;
-                let n = a.chunk.min(a.transactions - first) as usize;
-                let mut rng = chunk_rng(a.seed, k);
-                let reqs = rti_cases::random_mix(&mut rng, n);
-                let plan = Plan { reqs, seed: a.seed ^ k, gap, stall, reset, stalled: vec![] };
-                let run = run_chunk(&plan)?;
-                let mut tally = Tally { cycles: run.cycles_run, completed: run.results.len() as u64, failures: run.violations.len(), ..Default::default() };
-                for m in &run.results {
-                    *tally.exits.entry(model_exit(&plan.reqs[m.req])).or_insert(0) += 1;
-                }
-                for v in run.violations.iter().take(20) {
-                    let line = format!("MISMATCH chunk {k} (requests from {first}): {v}");
-                    bar.println(&line);
-                    tally.findings.push(line);
-                }
-                let total = failures_so_far.fetch_add(tally.failures, std::sync::atomic::Ordering::Relaxed) + tally.failures;
-                bar.inc(n as u64);
-                bar.set_message(format!("{total} mismatches"));
-                Ok((k, tally, run.dropped as u64))
-            })
-            .collect()
-    });
-    bar.finish();
-    let secs = t.elapsed().as_secs_f64();
-    let mut sum = Tally::default();
-    let mut dropped = 0;
-    let mut findings = Vec::new();
-    for t in tallies {
-        let (k, r, d) = t?;
-        sum.cycles += r.cycles;
-        sum.completed += r.completed;
-        sum.failures += r.failures;
-        dropped += d;
-        for (e, n) in r.exits {
-            *sum.exits.entry(e).or_insert(0) += n;
+    let (tallies, secs) = run_chunks(&a, &pool, &mine, &bar, |k, first, n| -> Result<Tally> {
+        let mut rng = chunk_rng(a.seed, k);
+        let reqs = rti_cases::random_mix(&mut rng, n);
+        let plan = Plan { reqs, seed: a.seed ^ k, gap, stall, reset, stalled: vec![] };
+        let run = run_chunk(&plan)?;
+        let mut tally = Tally {
+            cycles: run.cycles_run,
+            completed: run.results.len() as u64,
+            failures: run.violations.len(),
+            dropped: run.dropped as u64,
+            ..Default::default()
+        };
+        for m in &run.results {
+            *tally.exits.entry(model_exit(&plan.reqs[m.req])).or_insert(0) += 1;
         }
-        findings.extend(r.findings.into_iter().map(|what| campaign::Finding { chunk: k, what }));
-    }
-    let mut counts = std::collections::BTreeMap::new();
-    campaign::add(&mut counts, "transactions", in_shard);
-    campaign::add(&mut counts, "completed", sum.completed);
-    campaign::add(&mut counts, "dropped by rst", dropped);
-    campaign::add(&mut counts, "cycles", sum.cycles);
-    campaign::add(&mut counts, "mismatches", sum.failures as u64);
-    for (e, n) in &sum.exits {
-        campaign::add(&mut counts, &format!("exit {e}"), *n);
-    }
-    let parameters = [
-        ("seed", a.seed.to_string()),
-        ("transactions", a.transactions.to_string()),
-        ("chunk", a.chunk.to_string()),
-        ("protocol", if a.plain { "stream plain" } else { "stream gaps, stalls, resets" }.to_string()),
-        ("simulator", a.backend.to_string()),
-        ("configuration", serde_json::to_string(&cfg)?),
-    ];
-    a.campaign.write(&campaign::Campaign::of("soak", &parameters, chunks, shard, counts, findings, sum.failures as u64, secs))?;
+        for v in run.violations.iter().take(20) {
+            let line = format!("MISMATCH chunk {k} (requests from {first}): {v}");
+            bar.println(&line);
+            tally.findings.push(line);
+        }
+        Ok(tally)
+    });
+    let sum = summarise(&a, &cfg, if a.plain { "stream plain" } else { "stream gaps, stalls, resets" }, (chunks, shard, in_shard), tallies, secs)?;
+    let dropped = sum.dropped;
     println!(
         "soak --port stream: {in_shard} requests ({} answered, {dropped} dropped by rst), seed {}, {}, {} cycles through {} \
          (configuration {}, {} word(s) a beat, {} lane(s)) on {} thread(s) in {secs:.1} s ({:.0} requests/s, {:.2} M cycles/s)",
@@ -318,15 +313,20 @@ fn run_stream(a: Args) -> Result<()> {
         in_shard as f64 / secs,
         sum.cycles as f64 / secs / 1e6
     );
-    println!("exits of the answered requests: {:?}", sum.exits);
-    println!("mismatches: {}", sum.failures);
-    if sum.failures > 0 {
-        bail!("{} mismatches", sum.failures);
-    }
-    Ok(())
+    verdict(&sum, "answered requests")
 }
 
 /// The golden model's exit of request `w`, as the soak's tallies name it.
 fn model_exit(w: &Request) -> &'static str {
     raytri_golden::model::intersect_words(w).exit.name()
+}
+
+/// Prints the exits of the `what` and the mismatches; an error if any.
+fn verdict(sum: &Tally, what: &str) -> Result<()> {
+    println!("exits of the {what}: {:?}", sum.exits);
+    println!("mismatches: {}", sum.failures);
+    if sum.failures > 0 {
+        bail!("{} mismatches", sum.failures);
+    }
+    Ok(())
 }
