@@ -365,13 +365,20 @@ pub fn stimulus_of(cycles: &[Cycle]) -> String {
 pub fn replay(sim: super::verilog::Simulator, cfg: &Config, cycles: &[Cycle], workdir: &std::path::Path) -> anyhow::Result<String> {
     use anyhow::Context;
     let compiled = super::verilog::build(sim, &bench(cfg))?;
+    play_compiled(&compiled, cycles, workdir).with_context(|| format!("{} of the stream top", sim.name()))
+}
+
+/// Plays the inputs of `cycles` on a built stream testbench in `workdir`
+/// and returns its log.
+fn play_compiled(compiled: &super::verilog::Compiled, cycles: &[Cycle], workdir: &std::path::Path) -> anyhow::Result<String> {
+    use anyhow::Context;
     std::fs::create_dir_all(workdir).with_context(|| format!("cannot create {}", workdir.display()))?;
     let stim = workdir.join("stimulus.txt");
     let out = workdir.join("log.txt");
     std::fs::write(&stim, stimulus_of(cycles)).with_context(|| format!("cannot write {}", stim.display()))?;
     let _ = std::fs::remove_file(&out);
     compiled.run(&[format!("vectors={}", stim.display()), format!("out={}", out.display())], workdir)?;
-    std::fs::read_to_string(&out).with_context(|| format!("{} wrote no log {}", sim.name(), out.display()))
+    std::fs::read_to_string(&out).with_context(|| format!("the bench wrote no log {}", out.display()))
 }
 
 /// The stream top of `cfg` under Verilator, in process. Verilator's binding
@@ -485,9 +492,10 @@ pub fn responses(run: &Run, reqs: &[Request]) -> anyhow::Result<Vec<raytri_spec:
 }
 
 /// Answers `cases` through the stream top of `cfg` (SPEC §3a) on an
-/// unbroken stream, on `backend`: native, Verilator in process, or Icarus,
-/// which replays the native run's inputs on the emitted Verilog and must log
-/// the same outputs in every cycle (the answers are then the native run's).
+/// unbroken stream, on `backend`: native, Verilator in process, or Icarus
+/// (the emitted Verilog) or the gate-level netlist (under Icarus), which
+/// replay the native run's inputs and must log the same outputs in every
+/// cycle (the answers are then the native run's).
 pub fn run_stream(backend: super::backend::Backend, cfg: &Config, cases: &[Request]) -> anyhow::Result<Vec<raytri_spec::Response>> {
     use super::backend::Backend;
     backend.available()?;
@@ -495,17 +503,21 @@ pub fn run_stream(backend: super::backend::Backend, cfg: &Config, cases: &[Reque
     let run = match backend {
         Backend::Native => run_native_with(cfg, &plan, false),
         Backend::Verilator => run_verilated(cfg, &plan, false)?,
-        Backend::Icarus => {
+        Backend::Icarus | Backend::Netlist => {
             let native = run_native(cfg, &plan);
-            let dir = super::verilog::target_dir().join("stream-runs").join(format!("icarus-{}-{}", cfg.name, std::process::id()));
-            let log = replay(super::verilog::Simulator::Icarus, cfg, &native.cycles, &dir)?;
+            let dir = super::verilog::target_dir().join("stream-runs").join(format!("{backend}-{}-{}", cfg.name, std::process::id()));
+            let log = if backend == Backend::Icarus {
+                replay(super::verilog::Simulator::Icarus, cfg, &native.cycles, &dir)?
+            } else {
+                replay_netlist(cfg, &native.cycles, &dir)?
+            };
             let _ = std::fs::remove_dir_all(&dir);
             if log != log_of(&native.cycles) {
-                anyhow::bail!("Icarus's log of the stream top differs from the native model's");
+                anyhow::bail!("the {backend} log of the stream top differs from the native model's");
             }
             native
         }
-        b => anyhow::bail!("the stream top runs on native, verilator or icarus, not {b}"),
+        b => anyhow::bail!("the stream top runs on native, verilator, icarus or netlist, not {b}"),
     };
     responses(&run, cases)
 }
@@ -544,4 +556,20 @@ impl super::dut::OpenDut for StreamOpener {
         }
         Ok(Box::new(StreamDut { backend: self.backend, config: self.config.clone() }))
     }
+}
+
+/// Replays the inputs of a native run on the gate-level netlist of `cfg`'s
+/// stream top (`synth/asic.ys` on `synth/cells.lib`, cached; the netlist
+/// back end's power-on reset) under Icarus, and returns its log
+/// ([`log_of`] of the native run is what it must be).
+pub fn replay_netlist(cfg: &Config, cycles: &[Cycle], workdir: &std::path::Path) -> anyhow::Result<String> {
+    use anyhow::Context;
+    let top = "ray_triangle_stream";
+    let (netlist, _) = super::netlist::synthesize_top(cfg, top, &raytri_rtl::emit::stream_verilog_for(cfg), false)?;
+    let text = std::fs::read_to_string(&netlist).with_context(|| format!("cannot read {}", netlist.display()))?;
+    let mut b = super::netlist::bench_of(top, "stream_tb", STREAM_TB, &text, None);
+    b.name = super::rti_driver::cache_name(cfg, "netlist_tb-stream_tb");
+    b.defines = vec![format!("STREAM_W={}", cfg.stream.words)];
+    let compiled = super::verilog::build(super::verilog::Simulator::Icarus, &b)?;
+    play_compiled(&compiled, cycles, workdir).context("the stream top's netlist")
 }

@@ -3,7 +3,8 @@
 //! stalls and resets, with the AXI4-Stream monitor of `sim/axis.rs`; its
 //! latency and initiation interval measured against the figures `raytri
 //! info` prints (`raytri_spec::latency::StreamFigures`); the emitted Verilog
-//! under Icarus and Verilator, cycle for cycle against the native model.
+//! under Icarus and Verilator and its gate-level netlist, cycle for cycle
+//! against the native model.
 mod common;
 
 use raytri_golden::model;
@@ -191,5 +192,31 @@ fn the_command_line_runs_the_stream_port() {
         assert!(out.status.success(), "render {engine}: {}", String::from_utf8_lossy(&out.stderr));
     }
     assert!(std::fs::read(&golden).unwrap() == std::fs::read(&stream).unwrap(), "the stream top's render differs from the golden engine's");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn the_gate_level_netlist_agrees_cycle_for_cycle() {
+    if !common::tool_present("the netlist back end", raytri_sim::netlist::available()) {
+        return;
+    }
+    let mut rng = StdRng::seed_from_u64(common::seed(37));
+    let reqs = rti_cases::random_mix(&mut rng, 20);
+    let cfg = config::DEFAULT;
+    let plan = Plan { reqs, seed: 11, gap: 0.3, stall: 0.5, reset: 0.003, stalled: vec![] };
+    let run = axis::run_native(&cfg, &plan);
+    assert!(run.violations.is_empty(), "{}", run.violations.join("\n"));
+    assert!(run.results.len() >= 8, "only {} results", run.results.len());
+    let dir = raytri_sim::verilog::target_dir().join("stream-runs").join(format!("netlist-{}", std::process::id()));
+    let got = axis::replay_netlist(&cfg, &run.cycles, &dir).unwrap_or_else(|e| panic!("netlist: {e:#}"));
+    let want = axis::log_of(&run.cycles);
+    let line = got.lines().zip(want.lines()).position(|(a, b)| a != b);
+    assert!(
+        got == want,
+        "the netlist's log differs from the native model's at line {}:\n  netlist: {}\n  native:  {}",
+        line.map_or(0, |l| l + 1),
+        line.and_then(|l| got.lines().nth(l)).unwrap_or("<end>"),
+        line.and_then(|l| want.lines().nth(l)).unwrap_or("<end>")
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }

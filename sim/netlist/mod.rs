@@ -71,20 +71,25 @@ pub struct Features {
 /// by `asic.ys` alone into the cache (a fresh entry if `cold`); returns the
 /// netlist's path and the cache entry.
 pub fn synthesize(cfg: &Config, cold: bool) -> Result<(PathBuf, PathBuf)> {
-    let verilog = raytri_rtl::emit::accelerator_verilog_for(cfg);
+    synthesize_top(cfg, TOP, &raytri_rtl::emit::accelerator_verilog_for(cfg), cold)
+}
+
+/// [`synthesize`] of top module `top` of `verilog` (one of `cfg`'s designs:
+/// the serial top, or the stream top `ray_triangle_stream`).
+pub fn synthesize_top(cfg: &Config, top: &str, verilog: &str, cold: bool) -> Result<(PathBuf, PathBuf)> {
     let asic = synth::SCRIPTS.iter().find(|(s, _)| *s == "asic").expect("the flow has asic.ys").1;
     let mut key = BuildKey::default();
     key.add(verilog::version_of("yosys", "-V").as_bytes())
         .add(verilog.as_bytes())
         .add(asic.as_bytes())
         .add(synth::CELLS_LIB.as_bytes());
-    let mut name = rti_driver::cache_name(cfg, "ray_triangle_intersection_cells");
+    let mut name = rti_driver::cache_name(cfg, &format!("{top}_cells"));
     if cold {
         name = dut::cold_name(&name);
     }
-    let dir = verilog::cached_build("netlist", &name, key, |tmp| synth::asic_netlist(tmp, TOP, &verilog).map(|_| ()))
-        .with_context(|| format!("synthesizing configuration {} onto synth/cells.lib", cfg.name))?;
-    Ok((synth::netlist_path(&dir, TOP), dir))
+    let dir = verilog::cached_build("netlist", &name, key, |tmp| synth::asic_netlist(tmp, top, verilog).map(|_| ()))
+        .with_context(|| format!("synthesizing {top} of configuration {} onto synth/cells.lib", cfg.name))?;
+    Ok((synth::netlist_path(&dir, top), dir))
 }
 
 /// The testbench `tb` (module `tb_top`, source `tb_src`: `rti_req_tb` or
@@ -97,6 +102,11 @@ pub fn synthesize(cfg: &Config, cold: bool) -> Result<(PathBuf, PathBuf)> {
 /// the edge the RTL meets with its initial values; from cycle 0 on the
 /// testbench drives it (`rti_req_tb` holds it high there anyway).
 pub fn bench(tb_top: &str, tb_src: &str, netlist: &str, stuck: Option<&Stuck>) -> Bench {
+    bench_of(TOP, tb_top, tb_src, netlist, stuck)
+}
+
+/// [`bench`] around the netlist of top module `top`.
+pub fn bench_of(top: &str, tb_top: &str, tb_src: &str, netlist: &str, stuck: Option<&Stuck>) -> Bench {
     let force = match stuck {
         Some(s) => format!("    initial force tb.dut.{} = 1'b{};\n", s.path, s.value as u8),
         None => String::new(),
@@ -121,7 +131,7 @@ pub fn bench(tb_top: &str, tb_src: &str, netlist: &str, stuck: Option<&Stuck>) -
             (format!("{WRAPPER}.v"), wrapper),
             (format!("{tb_top}.v"), tb_src.into()),
             ("cells.v".into(), synth::CELLS_V.into()),
-            (format!("{TOP}_cells.v"), netlist.into()),
+            (format!("{top}_cells.v"), netlist.into()),
         ],
         includes: verilog::includes(&[verilog::TB_FILES_VH, verilog::RTI_DUT_VH]),
         ..Default::default()

@@ -34,7 +34,7 @@ pub struct Args {
     pub simulator: Backend,
     /// Which top: `serial` (SPEC §3) or `stream` (SPEC §3a, ray_triangle_stream: the cases as an
     /// unbroken stream; latency from a request's last beat to its m_axis_tvalid; native, verilator
-    /// or icarus, which replays the native run's inputs and must log the same outputs)
+    /// or icarus and netlist, which replay the native run's inputs and must log the same outputs)
     #[arg(long, default_value = "serial", value_parser = ["serial", "stream"])]
     pub port: String,
     #[command(flatten)]
