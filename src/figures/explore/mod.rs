@@ -39,10 +39,12 @@ pub mod netlist;
 pub mod picture;
 mod report;
 mod table;
+mod options;
 mod targets;
 
 pub use report::thesis_xtensa_markdown;
 pub use table::*;
+pub use options::{mean_latency, Options, TOP};
 pub use targets::{fit_line, lcs_label};
 use targets::{fit_of, further_targets, Handoff};
 
@@ -54,14 +56,10 @@ use raytri_spec::Request;
 use raytri_flow::synth::{self, Progress};
 use anyhow::{bail, Context, Result};
 use std::collections::BTreeMap;
-use std::path::PathBuf;
 
 use super::throughput::{self, ExitMix};
 use super::{si, thousands};
 
-/// The synthesized design's top module (SPEC §3), the one the netlist back
-/// end simulates.
-pub const TOP: &str = raytri_sim::netlist::TOP;
 
 // ---------------------------------------------------------------------------
 // The two hooks the generator's other parts fill in
@@ -84,37 +82,6 @@ pub fn verilog_hash_today(cfg: &Config) -> Result<String> {
 /// (`raytri_rtl::accel::latency`).
 pub fn latency_table(cfg: &Config) -> Result<LatencyTable> {
     raytri_rtl::accel::try_latency_table(cfg)
-}
-
-/// What `raytri explore` runs.
-#[derive(Clone, Debug)]
-pub struct Options {
-    pub out: PathBuf,
-    pub configs: Vec<Config>,
-    /// nextpnr seeds (at least one).
-    pub seeds: Vec<u64>,
-    pub freq_mhz: f64,
-    /// The FPGAs placed on (`--targets`, at least one): the first gives the
-    /// rows' main figures; with two or more every row has each one's.
-    pub targets: Vec<synth::Target>,
-    /// Tool runs at once.
-    pub jobs: usize,
-    /// Netlist sample: requests per exit, and the generator's seed.
-    pub per_exit: usize,
-    pub sample_seed: u64,
-    /// The scene of the mean rows.
-    pub scene: String,
-    pub width: u32,
-    pub height: u32,
-    pub meshes: Option<PathBuf>,
-    /// Keep each netlist run's VCD (DIR/<config>/netlist/nets.vcd, tens of MB).
-    pub keep_vcd: bool,
-    /// Explore only the configurations `I`, `I + N`, … of `configs`.
-    pub shard: crate::campaign::Shard,
-    /// A negative control of the netlist check (a test hook): the first
-    /// answer of this configuration's netlist gets bit 0 of `data_o`
-    /// flipped before it is compared; the method says so.
-    pub plant_wrong_answer: Option<String>,
 }
 
 /// The sample: `per_exit` requests of every exit (golden model), drawn
@@ -179,11 +146,6 @@ fn parameters(c: &Config) -> String {
     p
 }
 
-/// Mean latency of a scene's tests under `lat`.
-pub fn mean_latency(mix: &ExitMix, lat: &LatencyTable) -> f64 {
-    let cycles: u64 = Exit::ALL.iter().zip(mix.counts).map(|(&e, n)| n * lat.of(e) as u64).sum();
-    cycles as f64 / mix.tests() as f64
-}
 
 fn fail(stage: &'static str) -> impl Fn(anyhow::Error) -> (String, String) {
     move |e| (stage.to_string(), format!("{e:#}"))

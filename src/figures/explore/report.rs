@@ -6,7 +6,6 @@ use super::table::*;
 use crate::figures::{si, thousands};
 use anyhow::{Context, Result};
 use raytri_flow::synth;
-use super::Fit;
 use raytri_golden::model::Exit;
 use raytri_spec::thesis;
 use std::fmt::Write as _;
@@ -186,7 +185,7 @@ impl Table {
             o,
             "| configuration | parameters | NAND2 eq. | {} | Fmax (median of {n}) | critical path | latency parallel/u/v/t/hit | \
              best | worst | scene mean | area × time, worst (NAND2·µs) | area × time, scene |",
-            super::lcs_label(self.first_target())
+            super::targets::lcs_label(self.first_target())
         );
         let _ = writeln!(o, "|---|---|---:|---:|---:|---|---|---:|---:|---:|---:|---:|");
         for r in &self.rows {

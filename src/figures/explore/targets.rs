@@ -3,7 +3,17 @@
 //! ([`fit_of`]: nextpnr's device utilisation), the targets after the first
 //! in a thread of their own ([`further_targets`], handed the first target's
 //! area and mapping by [`Handoff`]), and a target's cell in words.
-use super::*;
+use super::options::{mean_latency, Options, TOP};
+use super::table::*;
+use raytri_golden::model::Exit;
+use crate::figures::si;
+use anyhow::{Context, Result};
+use raytri_flow::synth::Progress;
+use std::path::PathBuf;
+use crate::figures::throughput::ExitMix;
+use raytri_flow::synth;
+use raytri_spec::config::Config;
+use raytri_spec::latency::LatencyTable;
 
 pub(super) fn rate(cfg: &Config, what: String, latency: f64, fmax_mhz: f64) -> Rate {
     let cycles = raytri_spec::latency::stream_cycles(cfg, latency);
