@@ -193,5 +193,6 @@ fn unknown_target_is_a_clear_error() {
     let out = common::run_raytri(&["synth", "--target", "ecp5-45f", "--out", "/nonexistent/never-written"]);
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!out.status.success());
-    assert!(err.contains("unknown target `ecp5-45f`") && err.contains("ice40-hx8k, ecp5-25f, ecp5-85f"), "unclear error: {err}");
+    let all: Vec<&str> = raytri_flow::synth::Target::ALL.iter().map(|t| t.name()).collect();
+    assert!(err.contains("unknown target `ecp5-45f`") && err.contains(&all.join(", ")), "unclear error: {err}");
 }
