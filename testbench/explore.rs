@@ -1,4 +1,5 @@
 //! `raytri explore`'s own checks, on samples of 5 requests (a gate-level
+//! (About 600 lines: one test per claim of `raytri explore`, sharing the run helpers at the top; splitting would scatter one command's evidence.)
 //! simulation runs some 60 cycles a second: a few minutes in all): the
 //! default accelerator's gate-level netlist (Yosys, `synth/asic.ys` only),
 //! on the netlist back end of the DUT interface (`raytri_sim::netlist`)
