@@ -1,5 +1,4 @@
 //! `raytri explore`'s own checks, on samples of 5 requests (a gate-level
-//! (About 600 lines: one test per claim of `raytri explore`, sharing the run helpers at the top; splitting would scatter one command's evidence.)
 //! simulation runs some 60 cycles a second: a few minutes in all): the
 //! default accelerator's gate-level netlist (Yosys, `synth/asic.ys` only),
 //! on the netlist back end of the DUT interface (`raytri_sim::netlist`)
@@ -16,6 +15,8 @@
 //! target its columns and says, with nextpnr's count, which one the design
 //! does not fit (one configuration, one seed: about 4 minutes). The long
 //! explore runs are `raytri explore`, not tests.
+//!
+//! (About 600 lines: one test per claim of `raytri explore`, sharing the run helpers at the top; splitting would scatter one command's evidence.)
 mod common;
 
 use raytri_spec::config;
