@@ -21,13 +21,8 @@ fn out_dir(name: &str) -> PathBuf {
 }
 
 fn run(name: &str, design: Design, groups: Vec<Group>, props: Vec<String>) -> Report {
-    run_with(name, design, groups, props, false)
-}
-
-/// [`run`], with BMC before PDR if `bmc_first` (for planted bugs).
-fn run_with(name: &str, design: Design, groups: Vec<Group>, props: Vec<String>, bmc_first: bool) -> Report {
     let depth = design.cover_depth();
-    let opts = Options { out: out_dir(name), design, groups, props, depth, pdr_timeout: 300, bmc_first };
+    let opts = Options { out: out_dir(name), design, groups, props, depth, pdr_timeout: 300, bmc_first: false };
     let t = Instant::now();
     let r = formal::run(&opts, &format!("cargo test --test formal {name}"), &|l| println!("formal {name}: {l}"))
         .unwrap_or_else(|e| panic!("formal {name}: the flow failed: {e:#}"));
@@ -162,7 +157,9 @@ fn every_property_has_a_planted_bug() {
 /// Each planted bug makes its property fail with a counterexample: on the
 /// default design every one, on `small` the busy rules', on `fast` the
 /// overlapped load's (the properties the default has are planted there).
-/// Two at a time.
+/// Two at a time, PDR first like `raytri formal`: it finds each bug's
+/// counterexample in seconds where BMC to the same depth took minutes on the
+/// two-copy models (`p_noise_ignored` 44 s against 508 s, measured).
 #[test]
 fn every_planted_bug_fails_its_property() {
     if !tools() {
@@ -190,7 +187,7 @@ fn every_planted_bug_fails_its_property() {
             s.spawn(|| loop {
                 let Some((name, d, prop)) = jobs.lock().unwrap().pop() else { break };
                 let what = d.name.clone();
-                let r = run_with(&name, d, vec![], vec![prop.to_string()], true);
+                let r = run(&name, d, vec![], vec![prop.to_string()]);
                 let x = r.get(prop).unwrap_or_else(|| panic!("{prop} not run"));
                 if !matches!(x.outcome, Outcome::Failed { .. }) {
                     failures.lock().unwrap().push(format!("{prop} on {what}: {}", x.outcome.text()));
