@@ -563,9 +563,16 @@ impl super::dut::OpenDut for StreamOpener {
 /// back end's power-on reset) under Icarus, and returns its log
 /// ([`log_of`] of the native run is what it must be).
 pub fn replay_netlist(cfg: &Config, cycles: &[Cycle], workdir: &std::path::Path) -> anyhow::Result<String> {
-    use anyhow::Context;
-    let top = "ray_triangle_stream";
+    let top = super::netlist::STREAM_TOP;
     let (netlist, _) = super::netlist::synthesize_top(cfg, top, &raytri_rtl::emit::stream_verilog_for(cfg), false)?;
+    replay_netlist_file(cfg, &netlist, cycles, workdir)
+}
+
+/// [`replay_netlist`] on the cells.lib netlist in file `netlist` (one
+/// `raytri synth` wrote, say).
+pub fn replay_netlist_file(cfg: &Config, netlist: &std::path::Path, cycles: &[Cycle], workdir: &std::path::Path) -> anyhow::Result<String> {
+    use anyhow::Context;
+    let top = super::netlist::STREAM_TOP;
     let text = std::fs::read_to_string(&netlist).with_context(|| format!("cannot read {}", netlist.display()))?;
     let mut b = super::netlist::bench_of(top, "stream_tb", STREAM_TB, &text, None);
     b.name = super::rti_driver::cache_name(cfg, "netlist_tb-stream_tb");

@@ -95,7 +95,7 @@ impl StreamFigures {
     /// The figures of the stream top of `cfg` on a core of latencies `core`.
     pub fn new(cfg: &Config, core: &LatencyTable) -> StreamFigures {
         let w = cfg.stream.words;
-        let latency = LatencyTable::from_fn(|e| core.of(e) + w + 2);
+        let latency = LatencyTable::from_fn(|e| core.of(e) + w + 2); // as stream_top_cycles
         let mut f = StreamFigures { latency, ii: 0.0 };
         f.ii = f.interval(cfg, Exit::Hit);
         f
@@ -112,6 +112,13 @@ impl StreamFigures {
     pub fn interval(&self, cfg: &Config, exit: Exit) -> f64 {
         stream_interval(cfg, self.latency.of(exit) as f64)
     }
+}
+
+/// [`stream_interval`] of requests whose serial core's latency is
+/// `core_latency` (the stream latency is that + W + 2, as
+/// [`StreamFigures::latency`]).
+pub fn stream_top_cycles(cfg: &Config, core_latency: f64) -> f64 {
+    stream_interval(cfg, core_latency + cfg.stream.words as f64 + 2.0)
 }
 
 /// [`StreamFigures::interval`] of requests whose stream latency is

@@ -272,6 +272,7 @@ fn small_table() -> Table {
             fom_rel: None,
             stale: None,
             targets: vec![],
+            stream: None,
         };
         rows.push(Row {
             config: name.into(),
@@ -525,7 +526,10 @@ fn the_command_refuses_bad_options_before_running_anything() {
 /// FoM), the row's main figures are the first target's, and the iCE40
 /// HX1K (1,280 LCs) is a cell that says the design does not fit, with
 /// nextpnr's own count: the LCs the HX8K run packed the same netlist into.
-/// Not a failure: the command exits 0. (About 4 minutes on two loaded cores.)
+/// Not a failure: the command exits 0. With `--stream`, the stream top's
+/// row too: its II computed and measured alike, its netlist replaying the
+/// native run cycle for cycle, its rate Fmax / II on the HX8K. (About 4
+/// minutes on two loaded cores.)
 #[test]
 fn explore_gives_every_target_its_columns_and_says_what_does_not_fit() {
     use explore::Fit;
@@ -548,7 +552,7 @@ fn explore_gives_every_target_its_columns_and_says_what_does_not_fit() {
     let t0 = std::time::Instant::now();
     let o = Command::new(env!("CARGO_BIN_EXE_raytri"))
         .args(["explore", "--configs", "default", "--seeds", "1", "--per-exit", "1", "--width", "40", "--height", "30"])
-        .args(["--targets", &names.join(",")])
+        .args(["--targets", &names.join(","), "--stream"])
         .arg("--out")
         .arg(&out)
         .output()
@@ -606,5 +610,90 @@ fn explore_gives_every_target_its_columns_and_says_what_does_not_fit() {
     for (target, points) in [("ecp5-25f", 1), ("ice40-hx1k", 0)] {
         let svg = std::fs::read_to_string(out.join(format!("explore-{target}.svg"))).unwrap();
         assert_eq!(svg.matches("<circle class=\"point").count(), points, "explore-{target}.svg");
+    }
+
+    // The stream top (--stream) on the first target.
+    let s = f.stream.as_deref().expect("--stream gave the stream top's row");
+    let cfg = config::DEFAULT;
+    let figs = raytri_spec::latency::StreamFigures::new(&cfg, &raytri_rtl::accel::latency_table(&cfg));
+    assert_eq!((s.words, s.lanes), (cfg.stream.words, cfg.stream.lanes));
+    assert_eq!((s.latency, s.ii), (figs.latency, figs.ii));
+    assert_eq!(s.ii_measured, Ok(figs.ii), "the II measured on the native model");
+    assert!(s.netlist.agrees && s.netlist.results == s.netlist.requests, "{:?}", s.netlist);
+    assert_eq!(s.doubt(), None);
+    assert_eq!(s.on_target.target, "ice40-hx8k");
+    let x = s.on_target.figures().unwrap_or_else(|| panic!("the stream top on the HX8K: {:?}", s.on_target.fit));
+    assert!(x.logic_cells > hx8k.logic_cells, "the stream top ({}) holds the serial core ({}) and more", x.logic_cells, hx8k.logic_cells);
+    assert_eq!(x.worst.cycles, figs.ii);
+    assert!((x.worst.per_s - x.fmax_mhz * 1e6 / figs.ii).abs() <= 1e-6 * x.worst.per_s, "{:?}", x.worst);
+    let l = md.lines().find(|l| l.starts_with("| **default** | 1 × 1 |")).unwrap_or_else(|| panic!("no stream row:\n{md}"));
+    assert!(md.contains("### The stream port (SPEC §3a) on `ice40-hx8k`"), "{md}");
+    for cell in [format!("{:.2} MHz", x.fmax_mhz), format!("{}/s", raytri::figures::si(x.worst.per_s))] {
+        assert!(l.contains(&cell), "{l} lacks {cell}");
+    }
+}
+
+/// A stream row whose netlist disagrees (or whose II is not the measured
+/// one) claims nothing: the stream table says so and it is a problem of
+/// the table (what makes the command exit 1). The figures are made up; what
+/// is checked is what the table says of them.
+#[test]
+fn a_stream_row_that_disagrees_claims_nothing() {
+    let mut t = small_table();
+    let Outcome::Measured(f) = &mut t.rows[0].outcome else { panic!() };
+    let lat = f.latency;
+    let x = explore::TargetFigures {
+        logic_cell: "ICESTORM_LC".into(),
+        logic_cells: 6000,
+        logic_cells_available: 7680,
+        dsp_blocks: None,
+        dsp_blocks_available: None,
+        fmax_by_seed: vec![],
+        fmax_mhz: 30.0,
+        critical_path: explore::CriticalPath { seed: 1, from: "a".into(), to: "b".into(), ns: 33.3 },
+        best: f.best.clone(),
+        worst: f.worst.clone(),
+        scene_mean: f.scene_mean.clone(),
+        area_time_worst: 1.0,
+        area_time_mean: 1.0,
+        fom_rel: None,
+    };
+    let good = explore::StreamRow {
+        words: 1,
+        lanes: 1,
+        verilog_fnv1a64: "h".into(),
+        synth_dir: "d".into(),
+        nand2: Some(21_000.0),
+        latency: lat,
+        ii: 83.0,
+        ii_measured: Ok(83.0),
+        netlist: explore::StreamNetlist {
+            requests: 25,
+            gap: 0.2,
+            stall: 0.3,
+            cycles: 3000,
+            results: 25,
+            seconds: 1.0,
+            agrees: true,
+            problems: vec![],
+        },
+        on_target: explore::OnTarget { target: "ice40-hx8k".into(), synth_dir: "d".into(), fit: explore::Fit::Fits(Box::new(x)) },
+        stale: None,
+    };
+    f.stream = Some(Box::new(good.clone()));
+    assert!(explore::problems(&t).iter().all(|p| !p.contains("stream")), "{:?}", explore::problems(&t));
+    assert!(t.stream_markdown().lines().any(|l| l.starts_with("| **default** | 1 × 1 |")), "{}", t.stream_markdown());
+    let mut wrong = good.clone();
+    wrong.netlist.agrees = false;
+    wrong.netlist.problems = vec!["cycle 7: the netlist shows `x`, the native model `y`".into()];
+    let mut slow = good;
+    slow.ii_measured = Ok(84.0);
+    for (bad, why) in [(wrong, "stream netlist disagrees"), (slow, "II measured 84, figured 83")] {
+        let Outcome::Measured(f) = &mut t.rows[0].outcome else { panic!() };
+        f.stream = Some(Box::new(bad));
+        let p = explore::problems(&t);
+        assert!(p.iter().any(|p| p.starts_with("default: stream top not claimed") && p.contains(why)), "{p:?}");
+        let md = t.stream_markdown();
+        assert!(md.lines().any(|l| l.starts_with("| **default** (**not claimed**: ") && l.contains(why)), "{md}");
     }
 }

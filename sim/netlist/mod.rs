@@ -35,6 +35,8 @@ pub use toggles::Toggles;
 
 /// The synthesized design's top module (SPEC §3).
 pub const TOP: &str = "ray_triangle_intersection";
+/// The stream top's module (SPEC §3a).
+pub const STREAM_TOP: &str = "ray_triangle_stream";
 /// The testbench top around the accelerator's testbench (instance `tb`).
 const WRAPPER: &str = "netlist_tb";
 

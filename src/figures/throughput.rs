@@ -111,7 +111,7 @@ impl Clock {
 }
 
 /// The stream top's module, as `raytri synth` names the design.
-pub const STREAM: &str = "ray_triangle_stream";
+pub const STREAM: &str = raytri_sim::netlist::STREAM_TOP;
 
 /// The accelerator's top module, as `raytri synth` names the design.
 pub const ACCELERATOR: &str = "ray_triangle_intersection";
@@ -299,8 +299,7 @@ pub fn rows(cfg: &Config, mixes: &[ExitMix]) -> Vec<Row> {
     let (best, worst) = extremes(cfg);
     let top = raytri_spec::latency::StreamFigures::new(cfg, &raytri_rtl::accel::latency_table(cfg));
     let ii = |e: Exit| top.interval(cfg, e);
-    // A mean latency on the serial core, as the stream top's: + W + 2.
-    let ii_of_mean = |l: f64| raytri_spec::latency::stream_interval(cfg, l + cfg.stream.words as f64 + 2.0);
+    let ii_of_mean = |l: f64| raytri_spec::latency::stream_top_cycles(cfg, l);
     let mut out = vec![
         Row {
             case: "best".into(),

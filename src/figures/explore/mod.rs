@@ -40,11 +40,12 @@ pub mod picture;
 mod report;
 mod table;
 mod options;
+mod stream;
 mod targets;
 
 pub use report::thesis_xtensa_markdown;
 pub use table::*;
-pub use options::{mean_latency, Options, TOP};
+pub use options::{mean_latency, Options, Port, TOP};
 pub use targets::{fit_line, lcs_label};
 use targets::{fit_of, further_targets, Handoff};
 
@@ -173,14 +174,21 @@ fn measure(m: Measure) -> std::result::Result<Figures, (String, String)> {
     let lat = latency_table(cfg).map_err(fail("cycle model"))?;
     let dir = opts.out.join(cfg.name.as_ref());
     let handoff = Handoff::default();
-    let (first, further) = std::thread::scope(|s| {
+    let (first, further, stream) = std::thread::scope(|s| {
         let further = (opts.targets.len() > 1)
             .then(|| s.spawn(|| further_targets(cfg, opts, &dir, &verilog, &lat, mix, &handoff, progress)));
+        let stream = opts
+            .stream
+            .then(|| s.spawn(|| stream::stream_row(cfg, opts, &dir, &lat, mix, m.reqs, m.tools, m.invocation, progress)));
         let first = measure_first(m, &verilog, &lat, &dir, &handoff);
         handoff.set(None);
-        (first, further.map(|h| h.join()))
+        (first, further.map(|h| h.join()), stream.map(|h| h.join()))
     });
     let (mut f, on_first) = first?;
+    if let Some(stream) = stream {
+        let stream = stream.map_err(|_| ("stream".to_string(), "the stream top's thread panicked".to_string()))?;
+        f.stream = Some(Box::new(stream));
+    }
     if let Some(further) = further {
         let further = further.map_err(|_| ("synthesis".to_string(), "the further targets' thread panicked".to_string()))?;
         f.targets = std::iter::once(on_first).chain(further).collect();
@@ -217,7 +225,7 @@ fn measure_first(
     };
     let nand2 = d.as_ref().map_or(0.0, |d| d.nand2);
     handoff.set(d.as_ref().ok().map(|d| d.nand2));
-    let main = match fit_of(d, &sopts.out, cfg, opts, &lat, mix, nand2) {
+    let main = match fit_of(d, &sopts.out, Port::Serial, cfg, opts, &lat, mix, nand2) {
         Fit::Fits(f) => f,
         Fit::DoesNotFit { over } => {
             return Err(("fit".into(), format!("does not fit {}: {}", sopts.target, over.join(", "))))
@@ -319,6 +327,7 @@ fn measure_first(
         fom_rel: None,
         stale: None,
         targets: Vec::new(),
+        stream: None,
     };
     Ok((f, on_first))
 }
@@ -373,6 +382,10 @@ impl Table {
                 let today = verilog_hash_today(&row.design)
                     .with_context(|| format!("row `{}`: its configuration no longer emits Verilog", row.config))?;
                 f.stale = (today != f.verilog_fnv1a64).then_some(today);
+                if let Some(s) = f.stream.as_deref_mut() {
+                    let today = synth::design_hash(&raytri_rtl::emit::stream_verilog_for(&row.design));
+                    s.stale = (today != s.verilog_fnv1a64).then_some(today);
+                }
             }
         }
         self.reference = relate(&mut self.rows, &raytri_spec::config::DEFAULT.name);
@@ -450,7 +463,7 @@ pub fn method(opts: &Options, mix: &ExitMix) -> String {
         opts.sample_seed,
         opts.per_exit * Exit::ALL.len(),
         raytri_spec::latency::LOAD_CYCLES,
-    )
+    ) + &stream::method(opts)
 }
 
 /// Runs the whole exploration and writes the table, its Markdown and its
@@ -578,6 +591,9 @@ pub fn problems(t: &Table) -> Vec<String> {
                 if let Some(why) = f.doubt() {
                     v.push(format!("{}: not claimed: {why}", r.config))
                 }
+                if let Some(why) = f.stream.as_ref().and_then(|s| s.doubt()) {
+                    v.push(format!("{}: stream top not claimed: {why}", r.config))
+                }
             }
         }
     }
@@ -597,6 +613,9 @@ impl Table {
         for r in t.rows.iter_mut() {
             if let Outcome::Measured(f) = &mut r.outcome {
                 f.netlist.seconds = 0.0;
+                if let Some(s) = f.stream.as_deref_mut() {
+                    s.netlist.seconds = 0.0;
+                }
             }
         }
         t

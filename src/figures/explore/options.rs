@@ -11,6 +11,34 @@ use std::path::PathBuf;
 /// end simulates.
 pub const TOP: &str = raytri_sim::netlist::TOP;
 
+/// Which top a row's figures are of: SPEC §3's serial top ([`TOP`]) or
+/// §3a's stream top (`--stream`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Port {
+    Serial,
+    Stream,
+}
+
+impl Port {
+    /// The top module synthesized.
+    pub fn design(self) -> &'static str {
+        match self {
+            Port::Serial => TOP,
+            Port::Stream => raytri_sim::netlist::STREAM_TOP,
+        }
+    }
+
+    /// Cycles a request of an unbroken stream of requests whose serial core
+    /// takes `latency` cycles: load + latency (SPEC §3, or latency + 1 with
+    /// the overlapped load), or the stream top's II (SPEC §3a).
+    pub fn cycles(self, cfg: &Config, latency: f64) -> f64 {
+        match self {
+            Port::Serial => raytri_spec::latency::stream_cycles(cfg, latency),
+            Port::Stream => raytri_spec::latency::stream_top_cycles(cfg, latency),
+        }
+    }
+}
+
 /// What `raytri explore` runs.
 #[derive(Clone, Debug)]
 pub struct Options {
@@ -40,6 +68,9 @@ pub struct Options {
     /// answer of this configuration's netlist gets bit 0 of `data_o`
     /// flipped before it is compared; the method says so.
     pub plant_wrong_answer: Option<String>,
+    /// Also each configuration's stream top (SPEC §3a) on the first target:
+    /// its area, Fmax, II, sustained rate and netlist ([`super::stream`]).
+    pub stream: bool,
 }
 
 /// Mean latency of a scene's tests under `lat`.

@@ -238,6 +238,7 @@ impl Table {
             self.load_cycles, self.scene.label, self.scene.command
         );
         o.push_str(&self.per_target());
+        o.push_str(&self.stream_markdown());
 
         // The netlist, energy and FoM.
         let refname = self.reference.as_deref().unwrap_or("–");

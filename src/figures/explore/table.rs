@@ -149,6 +149,81 @@ pub struct Figures {
     /// fields above.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub targets: Vec<OnTarget>,
+    /// The configuration's stream top (SPEC §3a) on the first target, with
+    /// `--stream` (absent from the JSON without it).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stream: Option<Box<StreamRow>>,
+}
+
+/// A configuration's stream top (SPEC §3a, `ray_triangle_stream`:
+/// `stream.lanes` copies of its serial core behind a W-word AXI4-Stream
+/// port) beside its serial top: its area and its figures on the first
+/// target, at its own Fmax, with the stream's cycles per request (II) for
+/// `Rate::cycles`.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct StreamRow {
+    /// W (words a beat) and the lanes.
+    pub words: u32,
+    pub lanes: u32,
+    /// FNV-1a 64 of the stream top's Verilog synthesized.
+    pub verilog_fnv1a64: String,
+    /// The folder of its synthesis (reports, logs, netlist).
+    pub synth_dir: String,
+    /// NAND2 equivalents (`synth/cells.lib`); `None` when the synthesis failed.
+    pub nand2: Option<f64>,
+    /// Stream latency per exit (last beat to `m_axis_tvalid`) and the II of
+    /// an unbroken stream of hits, from [`raytri_spec::latency::StreamFigures`].
+    pub latency: LatencyTable,
+    pub ii: f64,
+    /// The II measured on the native model (an unbroken stream of hits),
+    /// or why it could not be.
+    pub ii_measured: std::result::Result<f64, String>,
+    /// The gate-level netlist replaying the native model's run of the
+    /// sample with gaps and stalls, cycle for cycle.
+    pub netlist: StreamNetlist,
+    /// On the first target: fits (its figures; best/worst/scene rates at
+    /// II cycles a request), does not fit, or failed.
+    pub on_target: OnTarget,
+    /// Set by [`Table::recheck`] when `verilog_fnv1a64` is not what the
+    /// generator emits today: today's hash.
+    pub stale: Option<String>,
+}
+
+/// The stream top's netlist check of [`StreamRow`].
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct StreamNetlist {
+    pub requests: usize,
+    /// The host's gap and stall probabilities a cycle.
+    pub gap: f64,
+    pub stall: f64,
+    /// Cycles run, results that moved, wall-clock seconds of the netlist.
+    pub cycles: u64,
+    pub results: usize,
+    pub seconds: f64,
+    /// The native run's monitor and scoreboard (against the golden model)
+    /// found nothing, and the netlist's outputs equal the native run's in
+    /// every cycle.
+    pub agrees: bool,
+    /// What disagreed (at most 10 lines).
+    pub problems: Vec<String>,
+}
+
+impl StreamRow {
+    /// Why the stream figures claim nothing, or `None` when its netlist
+    /// agreed, its II is the measured one and its Verilog is today's.
+    pub fn doubt(&self) -> Option<String> {
+        if !self.netlist.agrees {
+            return Some(format!("stream netlist disagrees: {}", self.netlist.problems.first().map_or("", |s| s.as_str())));
+        }
+        match &self.ii_measured {
+            Err(e) => return Some(format!("II not measured: {e}")),
+            Ok(m) if (m - self.ii).abs() > 1e-9 => return Some(format!("II measured {m}, figured {}", self.ii)),
+            Ok(_) => {}
+        }
+        self.stale.as_ref().map(|today| {
+            format!("stream Verilog is not today's (synthesized {}, the generator emits {today})", self.verilog_fnv1a64)
+        })
+    }
 }
 
 /// One configuration on one FPGA target.
@@ -256,7 +331,8 @@ pub struct Rate {
     pub what: String,
     /// Latency, cycles (a mean for the scene).
     pub latency: f64,
-    /// Load + latency, cycles.
+    /// Cycles a request: load + latency (SPEC §3; latency + 1 with the
+    /// overlapped load), or the stream top's II (a [`StreamRow`]'s).
     pub cycles: f64,
     /// Time per intersection at the row's Fmax, µs.
     pub time_us: f64,

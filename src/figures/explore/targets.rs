@@ -3,7 +3,7 @@
 //! ([`fit_of`]: nextpnr's device utilisation), the targets after the first
 //! in a thread of their own ([`further_targets`], handed the first target's
 //! area and mapping by [`Handoff`]), and a target's cell in words.
-use super::options::{mean_latency, Options, TOP};
+use super::options::{mean_latency, Options, Port, TOP};
 use super::table::*;
 use raytri_golden::model::Exit;
 use crate::figures::si;
@@ -15,16 +15,23 @@ use raytri_flow::synth;
 use raytri_spec::config::Config;
 use raytri_spec::latency::LatencyTable;
 
-pub(super) fn rate(cfg: &Config, what: String, latency: f64, fmax_mhz: f64) -> Rate {
-    let cycles = raytri_spec::latency::stream_cycles(cfg, latency);
+pub(super) fn rate(cfg: &Config, port: Port, what: String, latency: f64, fmax_mhz: f64) -> Rate {
+    let cycles = port.cycles(cfg, latency);
     Rate { what, latency, cycles, time_us: cycles / fmax_mhz, per_s: fmax_mhz * 1e6 / cycles }
 }
 
 /// A configuration's figures on the target of the flow's report `d` of its
-/// accelerator: the target's cells, the median Fmax and its path, the
-/// rates and area × time at that Fmax (area: `nand2`). `Err`: what nextpnr
-/// did not give.
-pub(super) fn target_figures(cfg: &Config, d: &synth::DesignReport, lat: &LatencyTable, mix: &ExitMix, nand2: f64) -> std::result::Result<TargetFigures, String> {
+/// accelerator (`port`'s top): the target's cells, the median Fmax and its
+/// path, the rates and area × time at that Fmax (area: `nand2`). `Err`:
+/// what nextpnr did not give.
+pub(super) fn target_figures(
+    cfg: &Config,
+    port: Port,
+    d: &synth::DesignReport,
+    lat: &LatencyTable,
+    mix: &ExitMix,
+    nand2: f64,
+) -> std::result::Result<TargetFigures, String> {
     let t = d.target;
     let med = d.fmax_median().ok_or_else(|| "nextpnr gave no Fmax".to_string())?;
     let (lcs, lcs_avail) = d.lc().ok_or_else(|| format!("nextpnr reported no {} utilization", t.logic_cell()))?;
@@ -34,9 +41,9 @@ pub(super) fn target_figures(cfg: &Config, d: &synth::DesignReport, lat: &Latenc
     let lo = lats.iter().map(|x| x.1).min().unwrap_or(0);
     let hi = lats.iter().map(|x| x.1).max().unwrap_or(0);
     let names = |l: u32| lats.iter().filter(|x| x.1 == l).map(|x| x.0.name()).collect::<Vec<_>>().join(", ");
-    let best = rate(cfg, format!("earliest exit ({})", names(lo)), lo as f64, fmax);
-    let worst = rate(cfg, format!("longest exit ({})", names(hi)), hi as f64, fmax);
-    let scene_mean = rate(cfg, format!("mean over {}", mix.label), mean_latency(mix, lat), fmax);
+    let best = rate(cfg, port, format!("earliest exit ({})", names(lo)), lo as f64, fmax);
+    let worst = rate(cfg, port, format!("longest exit ({})", names(hi)), hi as f64, fmax);
+    let scene_mean = rate(cfg, port, format!("mean over {}", mix.label), mean_latency(mix, lat), fmax);
     Ok(TargetFigures {
         logic_cell: t.logic_cell().to_string(),
         logic_cells: lcs,
@@ -60,24 +67,26 @@ pub(super) fn target_figures(cfg: &Config, d: &synth::DesignReport, lat: &Latenc
     })
 }
 
-/// The flow's outcome `run` on `target` in `out` as a [`Fit`]: does not fit
-/// when a nextpnr log's device utilisation exceeds the device
-/// ([`synth::over_capacity`], whether nextpnr then failed or not), failed
-/// when the flow failed otherwise, else the figures.
+/// The flow's outcome `run` on `target` in `out` (of `port`'s top) as a
+/// [`Fit`]: does not fit when a nextpnr log's device utilisation exceeds
+/// the device ([`synth::over_capacity`], whether nextpnr then failed or
+/// not), failed when the flow failed otherwise, else the figures.
+#[allow(clippy::too_many_arguments)]
 pub(super) fn fit_of(
     run: Result<synth::DesignReport>,
     out: &std::path::Path,
+    port: Port,
     cfg: &Config,
     opts: &Options,
     lat: &LatencyTable,
     mix: &ExitMix,
     nand2: f64,
 ) -> Fit {
-    let over = synth::over_capacity(out, TOP, &opts.seeds);
+    let over = synth::over_capacity(out, port.design(), &opts.seeds);
     if !over.is_empty() {
         return Fit::DoesNotFit { over };
     }
-    match run.map_err(|e| format!("{e:#}")).and_then(|d| target_figures(cfg, &d, lat, mix, nand2)) {
+    match run.map_err(|e| format!("{e:#}")).and_then(|d| target_figures(cfg, port, &d, lat, mix, nand2)) {
         Ok(f) => Fit::Fits(Box::new(f)),
         Err(reason) => Fit::Failed { reason },
     }
@@ -124,7 +133,7 @@ pub(super) fn further_targets(
             .and_then(|_| synth::run_fpga(&sopts, &[(TOP.to_string(), verilog.to_string())], from.as_deref(), progress))
             .and_then(|(mut ds, _)| ds.pop().context("no design in the run"));
         let nand2 = handoff.wait().unwrap_or(f64::NAN);
-        let fit = fit_of(run, &sopts.out, cfg, opts, lat, mix, nand2);
+        let fit = fit_of(run, &sopts.out, Port::Serial, cfg, opts, lat, mix, nand2);
         let o = OnTarget { target: t.name().to_string(), synth_dir: sopts.out.display().to_string(), fit };
         progress.line(&format!("{}: {t}: {}", cfg.name, fit_line(&o)));
         mapped.push((t, sopts.out.clone()));
