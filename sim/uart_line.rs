@@ -170,9 +170,15 @@ pub fn bench(module: &str, verilog: String, trace: bool) -> Bench {
     }
 }
 
-/// The board top's pin testbench for `link`.
+/// The HX8K board top's pin testbench for `link`.
 pub fn board_bench(link: &LinkConfig, trace: bool) -> Bench {
     bench(board::board_top::MODULE, board::board_verilog(link), trace)
+}
+
+/// The pin testbench of `board`'s board top at `clock_hz` (on the ULX3S the
+/// PLL's clock: the bench's clock is the board top's) for `link`.
+pub fn board_bench_for(board: board::Board, clock_hz: u32, link: &LinkConfig, trace: bool) -> Bench {
+    bench(board.core_module(), board::board_core_verilog(board, clock_hz, link), trace)
 }
 
 /// The loopback fixture's pin testbench.

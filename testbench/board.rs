@@ -374,7 +374,8 @@ fn the_bitstream_is_produced_and_meets_timing() {
     let bin = std::fs::read(out.join("raytri.bin")).expect("DIR/raytri.bin");
     // iCE40 bitstreams start (after 0xFF padding) with the preamble 7EAA997E.
     assert!(bin.windows(4).take(16).any(|w| w == [0x7E, 0xAA, 0x99, 0x7E]), "no iCE40 preamble in raytri.bin");
-    assert!(b.fmax_nextpnr_mhz >= 12.0 && b.fmax_icetime_mhz >= 12.0, "{b:?}");
+    let icetime = b.fmax_icetime_mhz.expect("icetime's Fmax on the HX8K");
+    assert!(b.fmax_nextpnr_mhz >= 12.0 && icetime >= 12.0, "{b:?}");
     assert!(b.lcs.0 > 5000 && b.lcs.0 <= b.lcs.1, "LCs {:?}: the accelerator alone is ~5900", b.lcs);
     assert_eq!(b.link.clocks_per_bit, 104);
     let md = std::fs::read_to_string(out.join("timing.md")).expect("timing.md");
@@ -392,7 +393,7 @@ fn the_bitstream_is_produced_and_meets_timing() {
         b.lcs.0,
         b.lcs.1,
         b.fmax_nextpnr_mhz,
-        b.fmax_icetime_mhz,
+        icetime,
         t.elapsed().as_secs_f64()
     );
 }

@@ -29,6 +29,7 @@ mod target;
 mod tool;
 use exec::*;
 pub(crate) use exec::run_cmd;
+pub(crate) use parse::parse_pnr;
 pub use exec::{CommandRun, Progress};
 pub use options::Options;
 pub use parse::{device_utilisation, liberty_areas};

@@ -4,7 +4,7 @@
 //! a serial port). Both go through the same host driver ([`super::driver`]).
 use super::driver::{Answer, Driver};
 use super::line::{PortLine, SimLine};
-use raytri_rtl::board::{LinkConfig, BOARD_CLOCK_HZ};
+use raytri_rtl::board::{Board, LinkConfig, BOARD_CLOCK_HZ};
 use crate::dut::{Dut, OpenDut, Request, Response};
 use crate::verilog::{self, Bench, Simulator};
 use anyhow::Result;
@@ -32,23 +32,31 @@ type SimBoard = Driver<SimLine<crate::uart_line::Verilog>>;
 /// serial line (one simulated board per DUT).
 pub struct UartSim {
     link: LinkConfig,
+    clock_hz: u32,
     bench: Bench,
 }
 
 impl UartSim {
+    /// The HX8K Breakout's board top at `baud`.
     pub fn new(baud: u32) -> Result<Self> {
-        let link = LinkConfig::for_baud(BOARD_CLOCK_HZ, baud)?;
-        let bench = crate::uart_line::board_bench(&link, false);
+        Self::for_board(Board::Hx8kBreakout, BOARD_CLOCK_HZ, baud)
+    }
+
+    /// `board`'s board top at `clock_hz` (on a board with a PLL, the clock
+    /// the PLL makes: the PLL is modelled as that clock) and `baud`.
+    pub fn for_board(board: Board, clock_hz: u32, baud: u32) -> Result<Self> {
+        let link = LinkConfig::for_baud(clock_hz, baud)?;
+        let bench = crate::uart_line::board_bench_for(board, clock_hz, &link, false);
         // Build once now (cached), so that a missing tool fails here.
         verilog::build(Simulator::Verilator, &bench)?;
-        Ok(UartSim { link, bench })
+        Ok(UartSim { link, clock_hz, bench })
     }
 
     /// A simulated board with its driver (no slack: the simulated line has no USB).
     pub fn board(&self) -> Result<SimBoard> {
         let dir = verilog::target_dir().join("raytri").join("uart-sim");
         let v = crate::uart_line::Verilog::start(Simulator::Verilator, &self.bench, &dir, None)?;
-        let line = SimLine::new(v, self.link, BOARD_CLOCK_HZ);
+        let line = SimLine::new(v, self.link, self.clock_hz);
         Ok(Driver::new(line, Duration::ZERO))
     }
 }
@@ -69,7 +77,7 @@ impl OpenDut for UartSim {
         "uart-sim".into()
     }
     fn what(&self) -> String {
-        format!("board top under Verilator, simulated UART at {:.0} baud", self.link.baud(BOARD_CLOCK_HZ))
+        format!("board top under Verilator, simulated UART at {:.0} baud", self.link.baud(self.clock_hz))
     }
     fn available(&self) -> Result<()> {
         verilog::require(Simulator::Verilator)

@@ -6,7 +6,7 @@ use raytri_sim::host::driver::{Answer, Driver, Stats};
 use raytri_sim::host::line::SerialLine;
 use raytri_sim::host::engines;
 use raytri_spec::Request;
-use raytri_rtl::board::{self, LinkConfig};
+use raytri_rtl::board::{self, Board, LinkConfig};
 use raytri_spec::vectors::{self, OutputLine};
 use std::path::PathBuf;
 use std::time::Instant;
@@ -14,18 +14,28 @@ use std::time::Instant;
 #[derive(clap::Args)]
 #[command(
     about = "Send a vector file's tests to the board over its UART and check them against the golden model",
-    long_about = "Sends each case of a vector file (SPEC §5) to the iCE40-HX8K board running the bitstream of \
-`raytri bitstream` (one 62-byte frame per test, framing in rtl/board/bridge.rs), prints the board's answer \
+    long_about = "Sends each case of a vector file (SPEC §5) to the board (--board: the iCE40-HX8K Breakout or the \
+ULX3S) running the bitstream of `raytri bitstream` (one 62-byte frame per test, framing in rtl/board/bridge.rs), prints the board's answer \
 per case (`<collision> <data_o> <latency>`, the `raytri golden` format; latency as the board's bridge \
 measured it), checks every answer against the golden model, and reports the throughput beside the link's \
 limit (bytes per test ÷ baud) and the accelerator's. Exit status 1 on any mismatch.\n\n\
---port sim runs the same against the board top under Verilator, through a simulated serial line at the \
-same baud (bit for bit, in simulated time)."
+--port sim runs the same against the board's board top under Verilator, through a simulated serial line at \
+the same baud (bit for bit, in simulated time); on the ULX3S the PLL is modelled as the clock it makes \
+(--clock-mhz, default 40)."
 )]
 pub struct Args {
     /// The board's serial port (the FT2232H's channel B, usually /dev/ttyUSB1), or `sim`
     #[arg(long, value_name = "PORT")]
     pub port: String,
+    /// The board the bitstream was built for (`raytri bitstream --board`):
+    /// hx8k-breakout, ulx3s-25f or ulx3s-85f
+    #[arg(long, default_value = "hx8k-breakout", value_parser = clap::builder::PossibleValuesParser::new(Board::names()))]
+    pub board: String,
+    /// The board top's clock on a board with a PLL, in MHz (the bitstream's:
+    /// `raytri bitstream --clock-mhz`; default 40 on the ULX3S). With --port
+    /// sim the PLL is modelled as this clock
+    #[arg(long, value_name = "MHZ")]
+    pub clock_mhz: Option<f64>,
     /// The link's baud rate (the bitstream's: `raytri bitstream --baud`)
     #[arg(long, default_value_t = board::DEFAULT_BAUD)]
     pub baud: u32,
@@ -59,10 +69,12 @@ pub fn run(a: Args) -> Result<()> {
         std::fs::read(&a.vectors).with_context(|| format!("cannot read {name}"))?
     };
     let cases = vectors::parse(&bytes).map_err(|e| anyhow::anyhow!("{name}: {e}"))?;
-    let link = LinkConfig::for_baud(board::BOARD_CLOCK_HZ, a.baud)?;
+    let board = Board::parse(&a.board)?;
+    let clock_hz = board.clock_hz(super::bitstream::clock_hz(a.clock_mhz)?)?;
+    let link = LinkConfig::for_baud(clock_hz, a.baud)?;
     let t0 = Instant::now();
     let (answers, stats, line) = if a.port == "sim" {
-        let mut d = engines::UartSim::new(a.baud)?.board()?;
+        let mut d = engines::UartSim::for_board(board, clock_hz, a.baud)?.board()?;
         let (ans, st) = drive(&mut d, &cases, a.quiet)?;
         (ans, st, d.line.describe())
     } else {
@@ -90,11 +102,12 @@ pub fn run(a: Args) -> Result<()> {
     }
     let secs = stats.line_time.as_secs_f64();
     let rate = cases.len() as f64 / secs.max(1e-12);
-    let baud = link.baud(board::BOARD_CLOCK_HZ);
-    let tp = raytri_flow::bitstream::throughput(baud, board::BOARD_CLOCK_HZ as f64);
+    let baud = link.baud(clock_hz);
+    let tp = raytri_flow::bitstream::throughput(baud, clock_hz as f64);
     eprintln!(
-        "raytri fpga: {} tests on {line}: {} = golden, {mismatches} mismatches; {} resets after link problems",
+        "raytri fpga: {} tests on {line} ({board}, {} MHz): {} = golden, {mismatches} mismatches; {} resets after link problems",
         cases.len(),
+        clock_hz as f64 / 1e6,
         cases.len() - mismatches,
         stats.retries
     );
@@ -103,7 +116,7 @@ pub fn run(a: Args) -> Result<()> {
         secs,
         if a.port == "sim" { ", simulated" } else { "" }
     );
-    eprintln!("raytri fpga: {}", tp.describe(baud, board::BOARD_CLOCK_HZ as f64 / 1e6).replace('\n', "\nraytri fpga: "));
+    eprintln!("raytri fpga: {}", tp.describe(baud, clock_hz as f64 / 1e6).replace('\n', "\nraytri fpga: "));
     if mismatches > 0 {
         anyhow::bail!("{mismatches} of {} answers differ from the golden model", cases.len());
     }
