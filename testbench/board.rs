@@ -2,12 +2,15 @@
 //! as emitted Verilog, event for event; the host driver against the
 //! golden model through a simulated serial line (bit-accurate UART frames
 //! at the simulated baud into the board top under Verilator); bad frames,
-//! a break mid-frame, the host's errors; the uart-sim render. The fixtures
-//! these tests share: `board/fixtures.rs`.
+//! a break mid-frame, the host's errors; the uart-sim render; the bitstreams
+//! (the ULX3S's in `board/ulx3s.rs`). The fixtures these tests share:
+//! `board/fixtures.rs`.
 
 mod common;
 #[path = "board/fixtures.rs"]
 mod fixtures;
+#[path = "board/ulx3s.rs"]
+mod ulx3s;
 
 use fixtures::*;
 use raytri_golden::model;
