@@ -222,6 +222,15 @@ fn run_steps(out: &Path, steps: &[(&str, Vec<String>, &str)], progress: &Progres
     Ok(commands)
 }
 
+/// A nextpnr command line: `args`, then what every run here ends with —
+/// timing failures reported, not fatal (the run checks them itself), the
+/// report `nextpnr.json` and the log `nextpnr.log`.
+fn nextpnr_argv(args: &[&str]) -> Vec<String> {
+    let mut v = strs(args);
+    v.extend(strs(&["--timing-allow-fail", "--report", "nextpnr.json", "-l", "nextpnr.log"]));
+    v
+}
+
 fn strs(v: &[&str]) -> Vec<String> {
     v.iter().map(|x| x.to_string()).collect()
 }
@@ -264,7 +273,7 @@ fn build_ice40(baud: u32, out: &Path, progress: &Progress) -> Result<Bitstream> 
         ("yosys", strs(&["yosys", "-q", "-l", "yosys.log", "-s", "synth.ys"]), "yosys.log"),
         (
             "nextpnr",
-            strs(&[
+            nextpnr_argv(&[
                 "nextpnr-ice40",
                 &format!("--{}", synth::DEVICE),
                 "--package",
@@ -277,11 +286,6 @@ fn build_ice40(baud: u32, out: &Path, progress: &Progress) -> Result<Bitstream> 
                 "raytri.asc",
                 "--freq",
                 &clock_mhz.to_string(),
-                "--timing-allow-fail",
-                "--report",
-                "nextpnr.json",
-                "-l",
-                "nextpnr.log",
             ]),
             "nextpnr.log",
         ),
@@ -386,7 +390,7 @@ fn build_ecp5(board: Board, clock_hz: u32, baud: u32, out: &Path, progress: &Pro
         ("yosys", strs(&[target.yosys(), "-q", "-l", "yosys.log", "-s", "synth.ys"]), "yosys.log"),
         (
             "nextpnr",
-            strs(&[
+            nextpnr_argv(&[
                 target.nextpnr(),
                 &format!("--{}", target.device()),
                 "--package",
@@ -399,11 +403,6 @@ fn build_ecp5(board: Board, clock_hz: u32, baud: u32, out: &Path, progress: &Pro
                 "raytri.config",
                 "--seed",
                 "1",
-                "--timing-allow-fail",
-                "--report",
-                "nextpnr.json",
-                "-l",
-                "nextpnr.log",
             ]),
             "nextpnr.log",
         ),
@@ -591,4 +590,35 @@ fn report_json(b: &Bitstream) -> Value {
         "accel_tests_per_s_worst": b.throughput.accel_worst,
         "commands": b.commands.iter().map(|c| c.argv.join(" ")).collect::<Vec<_>>(),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The dividers of an `ecppll` output (its Verilog for 25 → 40 MHz)
+    /// give its frequency; a PLL fed back from another output is refused.
+    #[test]
+    fn the_pll_frequency_is_read_from_its_dividers() {
+        let v = "EHXPLLL #(\n        .CLKI_DIV(5),\n        .CLKOP_ENABLE(\"ENABLED\"),\n        .CLKOP_DIV(15),\n        \
+                 .CLKOP_CPHASE(7),\n        .FEEDBK_PATH(\"CLKOP\"),\n        .CLKFB_DIV(8)\n    ) pll_i (";
+        let p = Pll::parse(v, 25.0, 40.0).unwrap();
+        assert_eq!((p.clki_div, p.clkfb_div, p.clkop_div), (5, 8, 15));
+        assert_eq!((p.output_mhz(), p.vco_mhz()), (40.0, 600.0));
+        let e = Pll::parse(&v.replace("\"CLKOP\"", "\"CLKOS\""), 25.0, 40.0).unwrap_err().to_string();
+        assert!(e.contains("CLKOS"), "{e}");
+        let e = Pll::parse(&v.replace(".CLKFB_DIV(8)", ""), 25.0, 40.0).unwrap_err().to_string();
+        assert!(e.contains("no CLKFB_DIV"), "{e}");
+        assert_eq!((fmt_mhz(40.0), fmt_mhz(47.5)), ("40".to_string(), "47.5".to_string()));
+    }
+
+    #[test]
+    fn every_board_has_its_target_and_listed_tools() {
+        for b in Board::ALL {
+            assert_eq!(target(b).family() == synth::Family::Ecp5, b.has_pll(), "{b}");
+            for t in tools(b) {
+                raytri_tools::entry(t);
+            }
+        }
+    }
 }

@@ -316,10 +316,7 @@ use common::run_raytri as raytri;
 #[test]
 fn the_fpga_command_checks_the_simulated_board_and_names_a_missing_port() {
     let dir = work("cli");
-    std::fs::create_dir_all(&dir).unwrap();
-    let vec = dir.join("v.txt");
-    let cases: Vec<String> = requests(12, 5).iter().map(|r| r.iter().map(|w| format!("{w:08x}")).collect::<Vec<_>>().join(" ")).collect();
-    std::fs::write(&vec, cases.join("\n") + "\n").unwrap();
+    let vec = vector_file(&dir, 12, 5);
     let v = vec.to_str().unwrap();
 
     let o = raytri(&["fpga", "--port", "/dev/ttyRAYTRI-missing", "--vectors", v]);

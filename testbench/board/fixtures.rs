@@ -86,6 +86,15 @@ pub fn requests(n: usize, seed: u64) -> Vec<Request> {
     raytri_sim::rti_cases::random_mix(&mut rng, n)
 }
 
+/// A vector file (SPEC §5) of `n` random requests (seed `seed`) in `dir`.
+pub fn vector_file(dir: &std::path::Path, n: usize, seed: u64) -> std::path::PathBuf {
+    std::fs::create_dir_all(dir).unwrap();
+    let path = dir.join("v.txt");
+    let cases: Vec<String> = requests(n, seed).iter().map(|r| r.iter().map(|w| format!("{w:08x}")).collect::<Vec<_>>().join(" ")).collect();
+    std::fs::write(&path, cases.join("\n") + "\n").unwrap();
+    path
+}
+
 /// A hit and a miss of the default scene's triangle.
 pub fn two_requests() -> Vec<Request> {
     use glam::Vec3;
