@@ -12,6 +12,8 @@
 //! the PLL's clock); `rtl/board/raytri_ulx3s.v` wires it to the pins and the
 //! PLL (wiring only: the PLL is a vendor primitive, so a simulation of the
 //! board top models it as the clock it makes).
+use super::board_top::MODULE as HX8K_MODULE;
+use super::link::BOARD_CLOCK_HZ;
 use anyhow::{bail, Result};
 
 /// The ULX3S's oscillator (pin G2, `clk_25mhz`).
@@ -71,7 +73,7 @@ impl Board {
     /// The board's oscillator.
     pub fn oscillator_hz(self) -> u32 {
         match self {
-            Board::Hx8kBreakout => super::BOARD_CLOCK_HZ,
+            Board::Hx8kBreakout => BOARD_CLOCK_HZ,
             Board::Ulx3s25f | Board::Ulx3s85f => ULX3S_OSC_HZ,
         }
     }
@@ -110,16 +112,16 @@ impl Board {
     /// The module of the bitstream's top: the pins.
     pub fn top_module(self) -> &'static str {
         match self {
-            Board::Hx8kBreakout => super::board_top::MODULE,
+            Board::Hx8kBreakout => HX8K_MODULE,
             Board::Ulx3s25f | Board::Ulx3s85f => ULX3S_MODULE,
         }
     }
 
-    /// The module of the Rust-HDL board top ([`super::BoardTop`]): what a
+    /// The module of the Rust-HDL board top (`board_top.rs`): what a
     /// simulation of the board runs.
     pub fn core_module(self) -> &'static str {
         match self {
-            Board::Hx8kBreakout => super::board_top::MODULE,
+            Board::Hx8kBreakout => HX8K_MODULE,
             Board::Ulx3s25f | Board::Ulx3s85f => ULX3S_CORE_MODULE,
         }
     }
