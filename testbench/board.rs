@@ -2,12 +2,15 @@
 //! as emitted Verilog, event for event; the host driver against the
 //! golden model through a simulated serial line (bit-accurate UART frames
 //! at the simulated baud into the board top under Verilator); bad frames,
-//! a break mid-frame, the host's errors; the uart-sim render. The fixtures
-//! these tests share: `board/fixtures.rs`.
+//! a break mid-frame, the host's errors; the uart-sim render; the bitstreams
+//! (the ULX3S's in `board/ulx3s.rs`). The fixtures these tests share:
+//! `board/fixtures.rs`.
 
 mod common;
 #[path = "board/fixtures.rs"]
 mod fixtures;
+#[path = "board/ulx3s.rs"]
+mod ulx3s;
 
 use fixtures::*;
 use raytri_golden::model;
@@ -313,10 +316,7 @@ use common::run_raytri as raytri;
 #[test]
 fn the_fpga_command_checks_the_simulated_board_and_names_a_missing_port() {
     let dir = work("cli");
-    std::fs::create_dir_all(&dir).unwrap();
-    let vec = dir.join("v.txt");
-    let cases: Vec<String> = requests(12, 5).iter().map(|r| r.iter().map(|w| format!("{w:08x}")).collect::<Vec<_>>().join(" ")).collect();
-    std::fs::write(&vec, cases.join("\n") + "\n").unwrap();
+    let vec = vector_file(&dir, 12, 5);
     let v = vec.to_str().unwrap();
 
     let o = raytri(&["fpga", "--port", "/dev/ttyRAYTRI-missing", "--vectors", v]);
@@ -374,7 +374,8 @@ fn the_bitstream_is_produced_and_meets_timing() {
     let bin = std::fs::read(out.join("raytri.bin")).expect("DIR/raytri.bin");
     // iCE40 bitstreams start (after 0xFF padding) with the preamble 7EAA997E.
     assert!(bin.windows(4).take(16).any(|w| w == [0x7E, 0xAA, 0x99, 0x7E]), "no iCE40 preamble in raytri.bin");
-    assert!(b.fmax_nextpnr_mhz >= 12.0 && b.fmax_icetime_mhz >= 12.0, "{b:?}");
+    let icetime = b.fmax_icetime_mhz.expect("icetime's Fmax on the HX8K");
+    assert!(b.fmax_nextpnr_mhz >= 12.0 && icetime >= 12.0, "{b:?}");
     assert!(b.lcs.0 > 5000 && b.lcs.0 <= b.lcs.1, "LCs {:?}: the accelerator alone is ~5900", b.lcs);
     assert_eq!(b.link.clocks_per_bit, 104);
     let md = std::fs::read_to_string(out.join("timing.md")).expect("timing.md");
@@ -392,7 +393,7 @@ fn the_bitstream_is_produced_and_meets_timing() {
         b.lcs.0,
         b.lcs.1,
         b.fmax_nextpnr_mhz,
-        b.fmax_icetime_mhz,
+        icetime,
         t.elapsed().as_secs_f64()
     );
 }
