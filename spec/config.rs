@@ -336,8 +336,22 @@ pub const THESIS: Config = Config {
     stream: StreamConfig::ONE,
 };
 
+/// The stream port's bound (SPEC §3a): six of the default's cores behind a
+/// one-word port. A lane is busy 16 − W + latency cycles a request (15 +
+/// the hit's 68), so six lanes keep up with the port's 15 cycles a request
+/// (`raytri_spec::latency::StreamFigures`); five would take 16.6. Its
+/// serial top is the default's. It does not fit the iCE40 HX8K (one lane's
+/// stream top takes 5,878 of its 7,680 logic cells): its figures are the
+/// ECP5's (`raytri synth --target ecp5-85f --config lanes`).
+pub const LANES: Config = Config {
+    name: Cow::Borrowed("lanes"),
+    summary: Cow::Borrowed("the stream port's bound: six default cores behind a one-word AXI4-Stream port, a request every 15 cycles (ECP5; does not fit the HX8K)"),
+    stream: StreamConfig { words: 1, lanes: 6 },
+    ..DEFAULT
+};
+
 /// Every preset, `default` first.
-pub const PRESETS: [Config; 4] = [DEFAULT, SMALL, FAST, THESIS];
+pub const PRESETS: [Config; 5] = [DEFAULT, SMALL, FAST, THESIS, LANES];
 
 /// The preset called `name` (case-insensitive).
 pub fn preset(name: &str) -> Result<Config> {
@@ -402,6 +416,20 @@ pub const FIELDS: [(&str, &str); 14] = [
 ];
 
 impl Config {
+    /// The design of its serial top (SPEC §3): the configuration without
+    /// what does not shape that top (its name, summary and origin, and the
+    /// stream top's `stream`). Two configurations whose serial designs are
+    /// equal have the same serial top (the `lanes` preset's is `default`'s).
+    pub fn serial_design(&self) -> Config {
+        Config {
+            name: Cow::Borrowed(""),
+            summary: Cow::Borrowed(""),
+            origin: Origin::Preset,
+            stream: StreamConfig::ONE,
+            ..self.clone()
+        }
+    }
+
     /// Every problem of this combination of parameters, one sentence each;
     /// empty when the generator can build it. Nothing below the command
     /// line panics for a configuration that passes.

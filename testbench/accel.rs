@@ -119,14 +119,20 @@ fn preset_sample(cfg: &Config, per_category: usize, random: usize, rng: &mut Std
 /// Verilator in full and on Icarus every third transaction, every output
 /// bit and every latency checked against the golden model and the preset's
 /// cycle model, the simulators' logs compared. `raytri soak --config NAME`
-/// is the long version.
+/// is the long version. A preset whose serial top is an earlier one's (`lanes`: `default`'s
+/// core behind its stream top, which `testbench/stream.rs` verifies) is
+/// not verified twice.
 #[test]
 fn every_preset_all_simulators() {
-    for cfg in config::PRESETS {
+    for (k, cfg) in config::PRESETS.iter().enumerate() {
+        if let Some(same) = config::PRESETS[..k].iter().find(|p| p.serial_design() == cfg.serial_design()) {
+            println!("preset {}: its serial top is {}'s, verified above", cfg.name, same.name);
+            continue;
+        }
         let mut rng = StdRng::seed_from_u64(seed(21));
-        let (txns, plan, sample) = preset_sample(&cfg, 25, 200, &mut rng);
-        println!("preset {}: {} transactions, exits {:?}, latency per exit {:?}", cfg.name, txns.len(), exits(&txns), raytri_rtl::accel::latency_table(&cfg));
-        verify_on(&cfg, &format!("preset-{}", cfg.name), &plan, &sample, true);
+        let (txns, plan, sample) = preset_sample(cfg, 25, 200, &mut rng);
+        println!("preset {}: {} transactions, exits {:?}, latency per exit {:?}", cfg.name, txns.len(), exits(&txns), raytri_rtl::accel::latency_table(cfg));
+        verify_on(cfg, &format!("preset-{}", cfg.name), &plan, &sample, true);
     }
     println!("presets verified: all {}", config::PRESETS.len());
 }

@@ -216,7 +216,7 @@ fn config_flag_selects_a_preset_on_every_command() {
         let o = raytri().args(&cmd).args(["--config", "huge"]).output().unwrap();
         let err = String::from_utf8_lossy(&o.stderr);
         assert!(!o.status.success(), "raytri {cmd:?} --config huge succeeded");
-        assert!(err.contains("unknown configuration `huge`; the presets are: default, small, fast, thesis"), "{cmd:?}: {err}");
+        assert!(err.contains("unknown configuration `huge`; the presets are: default, small, fast, thesis, lanes"), "{cmd:?}: {err}");
     }
     // `raytri info --config NAME` prints the preset's parameters and its
     // latency per exit (the schedule's).

@@ -500,7 +500,7 @@ fn the_command_refuses_bad_options_before_running_anything() {
     let out = workdir("cli-refused");
     for (args, says) in [
         (vec!["--seeds", "0"], "--seeds must be at least 1"),
-        (vec!["--configs", "default,huge"], "the presets are: default, small, fast, thesis"),
+        (vec!["--configs", "default,huge"], "the presets are: default, small, fast, thesis, lanes"),
         (vec!["--per-exit", "0"], "--per-exit must be at least 1"),
         (vec!["--targets", "ice40-hx8k,ecp5-85f,ice40-hx8k"], "--targets names ice40-hx8k twice"),
         (vec!["--targets", "ecp5-45f"], "unknown target `ecp5-45f`"),

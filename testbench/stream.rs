@@ -16,10 +16,11 @@ use raytri_spec::Exit;
 use rand::rngs::StdRng;
 use rand::SeedableRng;
 
-/// The presets, and lane configurations of the default's core at every W.
+/// The presets (`lanes`: six lanes at one word a beat), and lane
+/// configurations of the default's core at every W.
 fn configurations() -> Vec<Config> {
     let mut v: Vec<Config> = config::PRESETS.to_vec();
-    for (words, lanes) in [(1, 3), (1, 6), (3, 2), (5, 1), (15, 2), (15, 8)] {
+    for (words, lanes) in [(1, 3), (3, 2), (5, 1), (15, 2), (15, 8)] {
         v.push(Config { name: format!("w{words}-l{lanes}").into(), stream: StreamConfig { words, lanes }, ..config::DEFAULT });
     }
     v
@@ -70,8 +71,8 @@ fn latency_and_interval_are_the_figures() {
         let ii = axis::measure_interval(&cfg, hit, n).unwrap_or_else(|e| panic!("{}: {e}", cfg.name));
         assert!((ii - f.ii).abs() < 1e-9, "{}: measured II {ii}, figure {}", cfg.name, f.ii);
         // Enough lanes at one word a beat: the port's bound, 15 cycles a request.
-        if cfg.name == "w1-l6" {
-            assert_eq!(ii, 15.0, "w1-l6 does not reach the port's bound");
+        if cfg.name == config::LANES.name {
+            assert_eq!(ii, 15.0, "the `lanes` preset does not reach the port's bound");
         }
     }
 }

@@ -177,17 +177,25 @@ pub struct Report {
 }
 
 impl Report {
-    /// The bars every design must clear: NAND2 ≤ 44,389 (the thesis' area), no latch,
-    /// `check -assert` clean, Fmax (median) ≥ 25 MHz when nextpnr ran.
+    /// The bars every design must clear: NAND2 ≤ 44,389 (the thesis' area;
+    /// a lane each for the stream top, SPEC §3a, whose `stream.lanes` cores
+    /// are each the thesis' unit), no latch, `check -assert` clean, Fmax
+    /// (median) ≥ 25 MHz when nextpnr ran.
     pub fn bars(&self) -> Vec<Bar> {
         let mut out = Vec::new();
         for d in &self.designs {
+            let lanes = if d.name == "ray_triangle_stream" { self.options.config.stream.lanes } else { 1 };
+            let limit = NAND2_BAR * lanes as f64;
             out.push(Bar {
                 design: d.name.clone(),
-                what: "area, NAND2 equivalents (cells.lib, flat) ≤".into(),
+                what: if lanes == 1 {
+                    "area, NAND2 equivalents (cells.lib, flat) ≤".into()
+                } else {
+                    format!("area, NAND2 equivalents (cells.lib, flat), the thesis' area a lane × {lanes} lanes ≤")
+                },
                 value: d.nand2,
-                limit: NAND2_BAR,
-                pass: d.nand2 <= NAND2_BAR,
+                limit,
+                pass: d.nand2 <= limit,
             });
             out.push(Bar {
                 design: d.name.clone(),

@@ -54,7 +54,7 @@ fn presets_are_found_by_name_and_unknown_names_are_refused() {
         assert_eq!(preset(&c.name).unwrap(), c);
     }
     let err = preset("huge").unwrap_err().to_string();
-    assert!(err.contains("default, small, fast, thesis"), "{err}");
+    assert!(err.contains("default, small, fast, thesis, lanes"), "{err}");
 }
 
 #[test]

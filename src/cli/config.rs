@@ -6,7 +6,7 @@ use std::path::PathBuf;
 #[derive(clap::Args)]
 #[command(
     about = "Print a configuration (a preset or a file) as a complete configuration file (TOML)",
-    long_about = "Prints the configuration given with --config (a preset: default, small, fast, thesis; or a \
+    long_about = "Prints the configuration given with --config (a preset: default, small, fast, thesis, lanes; or a \
 configuration file) as a TOML file with every field and a comment on each, which --config FILE.toml \
 reads back to the same design (the same Verilog). Every field of a file is optional: a field it leaves \
 out takes the `default` preset's value, and a file without `name` is named after its stem. An unknown \

@@ -12,7 +12,7 @@ use raytri_spec::config::{Origin, Scheduling};
     long_about = "Prints the FPU's operations, latencies and overlap rules, and the accelerator's latency \
 per exit of the algorithm (from the static schedule it is built with, rtl/accel/latency.rs; for a sequential schedule \
 the golden cycle model's own count, golden/cycle.rs, must agree). --schedule also prints the microprogram, one line per cycle.\n\n\
---config NAME describes one of the generator's presets (default, small, fast, thesis): its parameters, \
+--config NAME describes one of the generator's presets (default, small, fast, thesis, lanes): its parameters, \
 its FPU's rules and its latency per exit."
 )]
 pub struct Args {

@@ -107,7 +107,7 @@ impl PnrArg {
 /// or a configuration file (TOML, see `raytri config`), validated.
 #[derive(clap::Args, Clone, Debug)]
 pub struct ConfigArg {
-    /// The generator's configuration: a preset (default, small, fast, thesis) or a configuration file FILE.toml (`raytri config` writes one; `raytri info --config NAME|FILE` describes it)
+    /// The generator's configuration: a preset (default, small, fast, thesis, lanes) or a configuration file FILE.toml (`raytri config` writes one; `raytri info --config NAME|FILE` describes it)
     #[arg(long = "config", value_name = "NAME|FILE", default_value = "default", value_parser = parse_config)]
     pub config: raytri_spec::config::Config,
 }
