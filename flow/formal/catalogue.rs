@@ -50,6 +50,17 @@ pub struct Design {
     pub overlap: bool,
     /// Words per transaction (SPEC §3).
     pub words: u32,
+    /// The stream top (SPEC §3a) instead of the serial one: its shape. Its
+    /// harness (`stream.rs`) cuts every lane's core and puts an abstract
+    /// core of SPEC §3's protocol in its place.
+    pub stream: Option<StreamShape>,
+}
+
+/// The stream top's shape (`Config::stream`): W words a beat, N lanes.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub struct StreamShape {
+    pub words: u32,
+    pub lanes: u32,
 }
 
 impl Design {
@@ -103,6 +114,19 @@ impl Design {
             fpu_busy,
             overlap: cfg.overlap_load,
             words: raytri_spec::latency::LOAD_CYCLES - 1,
+            stream: None,
+        }
+    }
+
+    /// The stream top `ray_triangle_stream` of configuration `cfg` (SPEC
+    /// §3a): its emitted Verilog, and the serial core's exits, which its
+    /// lanes' abstract cores take.
+    pub fn stream_for_config(cfg: &raytri_spec::config::Config) -> Design {
+        Design {
+            verilog: raytri_rtl::emit::stream_verilog_for(cfg),
+            top: "ray_triangle_stream".into(),
+            stream: Some(StreamShape { words: cfg.stream.words, lanes: cfg.stream.lanes }),
+            ..Design::for_config(cfg)
         }
     }
 
@@ -128,6 +152,9 @@ impl Design {
     /// and the longest exit, and with the overlapped load a second
     /// transaction after it; with a margin, and at least 100 cycles.
     pub fn cover_depth(&self) -> u32 {
+        if let Some(sh) = self.stream {
+            return super::stream::cover_depth(sh);
+        }
         let max_exit = self.exits.iter().map(|e| e.latency).max().unwrap_or(0);
         let one = 1 + self.words + 1 + max_exit;
         let all = if self.overlap { one + 1 + max_exit } else { one };
@@ -179,6 +206,8 @@ pub enum Harness {
     /// Two copies whose inputs differ while they compute (the overlapped load).
     Overlap,
     Fpu,
+    /// The stream top, every lane's core abstracted (`stream.rs`).
+    Stream,
 }
 
 impl Harness {
@@ -188,6 +217,7 @@ impl Harness {
             Harness::Noise => "formal_noise",
             Harness::Overlap => "formal_overlap",
             Harness::Fpu => "formal_fpu",
+            Harness::Stream => "formal_stream",
         }
     }
     /// What the FPU is in this harness.
@@ -197,6 +227,7 @@ impl Harness {
             Harness::Noise => "abstract model, two copies sharing the free values",
             Harness::Overlap => "abstract model, two copies sharing the free values",
             Harness::Fpu => "real FPU (not cut)",
+            Harness::Stream => "every lane's core cut: an abstract core of SPEC §3's protocol (any latency, a result made of the request's tags)",
         }
     }
 }
@@ -214,6 +245,9 @@ pub struct Prop {
 
 /// Every property and cover of `d`, in report order.
 pub fn properties(d: &Design) -> Vec<Prop> {
+    if let Some(sh) = d.stream {
+        return super::stream::properties(d, sh);
+    }
     let lat: Vec<String> = d.exits.iter().map(|e| format!("{} {}", e.name, e.latency)).collect();
     let mut v = vec![];
     let mut add = |name: &str, group, harness, cover, statement: String| {

@@ -42,6 +42,9 @@ const PC: &str = "ucode$pc_o";
 /// registers are brought out as `state_o`, `pc_o`, `word_o`. The rest of the
 /// module is the emitted text, unchanged; its submodules stay in `d.verilog`.
 pub fn cut_top(d: &Design) -> Result<String> {
+    if let Some(sh) = d.stream {
+        return super::stream::cut(d, sh);
+    }
     let v = &d.verilog;
     let top = &d.top;
     let head = format!("module {top}(");
@@ -121,6 +124,16 @@ pub fn cut_top(d: &Design) -> Result<String> {
     Ok(out)
 }
 
+/// The cut's file and module name: [`CUT_TOP`], or for the stream top
+/// [`super::stream::CUT`] (the design with its lanes' cores abstracted).
+pub fn cut_name(d: &Design) -> &'static str {
+    if d.stream.is_some() {
+        super::stream::CUT
+    } else {
+        CUT_TOP
+    }
+}
+
 /// Width of the emitted `pc` register (`wire  [N-1:0] ucode$pc_o;`: the step
 /// register lives in the microcode block).
 fn pc_bits(d: &Design) -> Result<usize> {
@@ -147,7 +160,7 @@ fn state_code(d: &Design, name: &str) -> Result<u32> {
 }
 
 /// Replaces each `${KEY}` of `t` (one pass: a value may hold variables).
-fn fill_some(t: &str, vars: &[(&str, String)]) -> String {
+pub(super) fn fill_some(t: &str, vars: &[(&str, String)]) -> String {
     let mut s = t.to_string();
     for (k, v) in vars {
         s = s.replace(&format!("${{{k}}}"), v);
@@ -156,7 +169,7 @@ fn fill_some(t: &str, vars: &[(&str, String)]) -> String {
 }
 
 /// Replaces each `${KEY}` of `t`; every one must be known.
-fn fill(t: &str, vars: &[(&str, String)]) -> String {
+pub(super) fn fill(t: &str, vars: &[(&str, String)]) -> String {
     let s = fill_some(t, vars);
     assert!(!s.contains("${"), "unfilled template variable in {}", &s[s.find("${").unwrap()..][..20]);
     s
@@ -164,6 +177,9 @@ fn fill(t: &str, vars: &[(&str, String)]) -> String {
 
 /// The harness file: the abstract FPU and the three harness tops.
 pub fn harness_sv(d: &Design) -> Result<String> {
+    if let Some(sh) = d.stream {
+        return super::stream::harness_sv(d, sh);
+    }
     let max_lat = *d.fpu_latency.iter().max().unwrap();
     let lat_case: String = d
         .fpu_latency

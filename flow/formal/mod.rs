@@ -38,8 +38,9 @@ pub mod mutants;
 mod replay;
 mod report;
 mod run;
+mod stream;
 
-pub use catalogue::{properties, Design, ExitSpec, Group, Harness, Prop};
+pub use catalogue::{properties, Design, ExitSpec, Group, Harness, Prop, StreamShape};
 pub use exec::require_tools;
 pub use report::{markdown, to_json, HarnessRun, Outcome, PropResult, Report};
 pub use run::{run, Options};

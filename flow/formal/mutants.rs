@@ -18,7 +18,7 @@ pub struct Mutant {
 
 /// Replaces the one occurrence of `from` inside module `module` of `d`'s
 /// Verilog by `to`.
-fn edit_module(d: &mut Design, module: &str, from: &str, to: &str) -> Result<()> {
+pub(super) fn edit_module(d: &mut Design, module: &str, from: &str, to: &str) -> Result<()> {
     let head = format!("module {module}(");
     let start = d.verilog.find(&head).ok_or_else(|| anyhow!("no module {module}"))?;
     let end = start
@@ -153,6 +153,9 @@ pub fn all() -> Vec<Mutant> {
             edit: |d| top(d, "rf$copy_i = 1'b0;", "rf$copy_i = data_av_i;"),
         },
     ]
+    .into_iter()
+    .chain(super::stream::mutants())
+    .collect()
 }
 
 /// The planted bugs for the properties `d` has.

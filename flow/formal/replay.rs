@@ -32,6 +32,9 @@ impl Harness {
             Harness::Fpu => ["fpu.clk", "fpu.rst", "fpu.start_i", "fpu.op_i[2:0]", "fpu.a_i[31:0]", "fpu.b_i[31:0]", "fpu.ready_o", "fpu.result_o[31:0]", "fpu.flags_o[4:0]", "m_ready"]
                 .map(String::from)
                 .to_vec(),
+            Harness::Stream => ["dut.clk", "dut.rst", "dut.s_axis_tvalid", "dut.s_axis_tready", "first_word[31:0]", "dut.m_axis_tvalid", "dut.m_axis_tready", "dut.m_axis_tdata[63:0]"]
+                .map(String::from)
+                .to_vec(),
         }
     }
 }

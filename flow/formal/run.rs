@@ -33,9 +33,12 @@ pub struct Options {
 /// The Yosys script that turns harness `h` into one AIGER model per property.
 fn prep_script(d: &Design, h: Harness, props: &[&Prop]) -> String {
     let top = &d.top;
+    let cut = harness::cut_name(d);
+    // The stream's cut is the whole design with its lanes' cores replaced.
+    let design_files = if d.stream.is_some() { format!("../../rtl/{cut}.v") } else { format!("../../rtl/{top}.v ../../rtl/{cut}.v") };
     let mut s = format!(
         "# raytri formal: harness {ht} -> one AIGER model per property\n\
-         read_verilog -formal -sv -DRAYTRI_COVER_AS_BAD ../../rtl/{top}.v ../../rtl/{cut}.v ../../rtl/formal_harness.sv\n\
+         read_verilog -formal -sv -DRAYTRI_COVER_AS_BAD {design_files} ../../rtl/formal_harness.sv\n\
          hierarchy -check -top {ht}\n\
          proc\n\
          # the design's registers start from any value (only rst initialises them)\n\
@@ -55,7 +58,6 @@ fn prep_script(d: &Design, h: Harness, props: &[&Prop]) -> String {
          write_rtlil {ht}.il\n\
          design -save base\n",
         ht = h.top(),
-        cut = harness::CUT_TOP,
     );
     for p in props {
         writeln!(
@@ -111,7 +113,7 @@ pub fn run(opts: &Options, invocation: &str, progress: &dyn Fn(&str)) -> Result<
     std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
     let rtl = out.join("rtl");
     write(&rtl.join(format!("{}.v", d.top)), &d.verilog)?;
-    write(&rtl.join(format!("{}.v", harness::CUT_TOP)), &harness::cut_top(d)?)?;
+    write(&rtl.join(format!("{}.v", harness::cut_name(d))), &harness::cut_top(d)?)?;
     write(&rtl.join("formal_harness.sv"), &harness::harness_sv(d)?)?;
     let traces = out.join("traces");
     std::fs::create_dir_all(&traces)?;

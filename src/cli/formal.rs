@@ -22,6 +22,10 @@ real FPU), cover.\n\n--config NAME|FILE proves that configuration's design: its 
 latencies, division interval and busy rules (the iterative product, the blocking divider: the abstract FPU flags a \
 start in a busy cycle, `i_busy_rules`, and the real FPU's harness keeps them), and for a configuration with the \
 overlapped load that protocol's monitor and its own properties (`p_overlap_isolated`, the `c_overlap_*` covers).\n\n\
+--port stream proves the stream top (SPEC section 3a) instead: every lane's core cut and replaced by an abstract \
+core of SPEC section 3's protocol (its exit latencies, a result made of the request's tags), a host with free \
+tvalid/tready and a reference count of requests; the properties s_* (no result without a request, none lost, none \
+twice, request order, tvalid/tdata held while stalled, no beat without room, reset clears all) and the covers c_stream_*.\n\n\
 Example: raytri formal --out target/formal --group port --config fast"
 )]
 pub struct Args {
@@ -42,12 +46,17 @@ pub struct Args {
     /// PDR time limit per property, seconds
     #[arg(long, value_name = "SECS", default_value_t = 300)]
     pub timeout: u32,
+    /// Which top: `serial` (ray_triangle_intersection, SPEC §3) or `stream` (ray_triangle_stream,
+    /// SPEC §3a: each lane's core cut and replaced by an abstract core; the configuration's
+    /// [stream] lanes and words shape it)
+    #[arg(long, default_value = "serial", value_parser = ["serial", "stream"])]
+    pub port: String,
     #[command(flatten)]
     pub config: super::ConfigArg,
 }
 
 pub fn run(a: Args) -> Result<()> {
-    let design = Design::for_config(&a.config.config);
+    let design = if a.port == "stream" { Design::stream_for_config(&a.config.config) } else { Design::for_config(&a.config.config) };
     let depth = a.depth.unwrap_or_else(|| design.cover_depth());
     if depth == 0 {
         bail!("--depth must be at least 1 cycle");
