@@ -1,0 +1,167 @@
+//! Formal proofs of the stream top (SPEC §3a, `raytri formal --port
+//! stream`, `flow/formal/stream.rs`): every lane's core cut and replaced by
+//! an abstract core, a host with free handshakes and a reference count of
+//! requests. The default (one lane) proved unbounded, and every cover
+//! reached; the default with two lanes checked by BMC to 50 cycles (PDR does
+//! not finish on it in minutes); the planted bugs, each caught by its
+//! property with a counterexample, on the default with two lanes (the
+//! order bug needs two).
+//!
+//! Run time, measured on the 2-core machine under a load average of 8:
+//! `one_lane_proved_unbounded` about 80 s of PDR (two at a time),
+//! `every_stream_bug_fails_its_property` about 20 s (BMC, two at a time).
+mod common;
+
+use raytri_flow::formal::{self, mutants, Design, Group, Options, Outcome, Report};
+use raytri_spec::config::{self, Config, StreamConfig};
+use std::time::Instant;
+
+fn tools() -> bool {
+    common::tool_present("yosys + yosys-abc (formal flow)", formal::require_tools().map(|_| ()))
+}
+
+/// The stream properties (harness `formal_stream`).
+const STREAM: [&str; 7] = ["s_no_spurious", "s_none_lost", "s_none_twice", "s_order", "s_hold", "s_no_drop", "s_reset"];
+
+fn lanes(n: u32) -> Config {
+    Config { name: format!("default-l{n}").into(), stream: StreamConfig { lanes: n, ..config::DEFAULT.stream }, ..config::DEFAULT }
+}
+
+/// Runs `props` of `d` in `name`'s directory, two properties at a time.
+fn run(name: &str, d: Design, props: Vec<String>, bmc_first: bool) -> Vec<Report> {
+    let depth = d.cover_depth();
+    run_to(name, d, props, bmc_first, depth)
+}
+
+/// [`run`] with BMC to `depth`.
+fn run_to(name: &str, d: Design, props: Vec<String>, bmc_first: bool, depth: u32) -> Vec<Report> {
+    let jobs = std::sync::Mutex::new(props);
+    let reports = std::sync::Mutex::new(vec![]);
+    std::thread::scope(|s| {
+        for k in 0..2 {
+            let (d, jobs, reports) = (&d, &jobs, &reports);
+            s.spawn(move || loop {
+                let Some(p) = jobs.lock().unwrap().pop() else { break };
+                let out = raytri_sim::verilog::target_dir().join("formal-test").join(format!("{name}-{k}-{p}"));
+                let _ = std::fs::remove_dir_all(&out);
+                let opts = Options { out, design: d.clone(), groups: vec![], props: vec![p.clone()], depth, pdr_timeout: 300, bmc_first };
+                let t = Instant::now();
+                let r = formal::run(&opts, &format!("cargo test --test formal_stream {name}"), &|l| println!("formal {name}: {l}"))
+                    .unwrap_or_else(|e| panic!("formal {name} {p}: the flow failed: {e:#}"));
+                println!("formal {name} {p}: {:.1} s", t.elapsed().as_secs_f64());
+                reports.lock().unwrap().push(r);
+            });
+        }
+    });
+    reports.into_inner().unwrap()
+}
+
+#[test]
+fn one_lane_proved_unbounded() {
+    if !tools() {
+        return;
+    }
+    let d = Design::stream_for_config(&config::DEFAULT);
+    let names: Vec<String> = formal::properties(&d).into_iter().map(|p| p.name).collect();
+    let props: Vec<String> = names.iter().filter(|n| n.starts_with("s_")).cloned().collect();
+    assert_eq!(props, STREAM.map(String::from), "the stream properties");
+    let t = Instant::now();
+    let mut all = run("stream-l1", d.clone(), props, false);
+    // The covers: each reached, so nothing above holds vacuously.
+    let covers: Vec<String> = formal::properties(&d).into_iter().filter(|p| p.cover).map(|p| p.name).collect();
+    assert!(!covers.is_empty());
+    let depth = d.cover_depth();
+    let out = raytri_sim::verilog::target_dir().join("formal-test").join("stream-l1-covers");
+    let _ = std::fs::remove_dir_all(&out);
+    let opts = Options { out, design: d, groups: vec![Group::Cover], props: vec![], depth, pdr_timeout: 300, bmc_first: false };
+    all.push(formal::run(&opts, "cargo test --test formal_stream", &|l| println!("formal covers: {l}")).unwrap());
+    println!("stream, one lane: {:.1} s", t.elapsed().as_secs_f64());
+    let results: Vec<_> = all.iter().flat_map(|r| r.results.iter()).collect();
+    for n in STREAM.iter().chain(covers.iter().map(|c| c.as_str()).collect::<Vec<_>>().iter()) {
+        let x = results.iter().find(|x| x.prop.name == *n).unwrap_or_else(|| panic!("{n} not run"));
+        if x.prop.cover {
+            assert!(matches!(x.outcome, Outcome::Reached { .. }), "{n}: {}", x.outcome.text());
+        } else {
+            assert_eq!(x.outcome, Outcome::Proved, "{n}: {} ({})", x.outcome.text(), x.prop.statement);
+            assert_eq!(x.engine, "abc pdr");
+        }
+    }
+}
+
+/// BMC depth of the two-lane check: the forced reset, two requests (one a
+/// lane, 30 beats), their results in either order of finishing, and a
+/// third request taken into lane 0 again (the turn pointers wrap).
+const TWO_LANE_DEPTH: u32 = 50;
+
+/// The default with two lanes: PDR does not finish on it within minutes
+/// (measured: `s_no_spurious` undecided after 120 s, BMC to 71 cycles takes
+/// 260 s), so it is checked bounded, every property to
+/// [`TWO_LANE_DEPTH`] cycles with BMC.
+#[test]
+fn two_lanes_bounded() {
+    if !tools() {
+        return;
+    }
+    let d = Design::stream_for_config(&lanes(2));
+    let t = Instant::now();
+    let all = run_to("stream-l2", d, STREAM.map(String::from).to_vec(), true, TWO_LANE_DEPTH);
+    println!("stream, two lanes, BMC to {TWO_LANE_DEPTH}: {:.1} s", t.elapsed().as_secs_f64());
+    for n in STREAM {
+        let x = all.iter().find_map(|r| r.get(n)).unwrap_or_else(|| panic!("{n} not run"));
+        assert_eq!(x.outcome, Outcome::Bounded { depth: TWO_LANE_DEPTH }, "{n}: {}", x.outcome.text());
+    }
+}
+
+/// Every stream property has a planted bug, and each applies to the
+/// default with one lane and with two (no tool needed).
+#[test]
+fn every_stream_property_has_a_planted_bug() {
+    for n in [1, 2] {
+        let d = Design::stream_for_config(&lanes(n));
+        assert!(mutants::uncovered(&d).is_empty(), "{n} lane(s): no planted bug for {:?}", mutants::uncovered(&d));
+        let ms = mutants::for_design(&d);
+        assert!(ms.iter().all(|m| m.prop.starts_with("s_")), "a serial bug planted in the stream top");
+        for m in ms {
+            let mut x = d.clone();
+            (m.edit)(&mut x).unwrap_or_else(|e| panic!("{n} lane(s): the bug for {} does not apply: {e:#}", m.prop));
+            assert_ne!(x.verilog, d.verilog);
+            formal::harness::cut_top(&x).unwrap_or_else(|e| panic!("{n} lane(s), bug for {}: no cut: {e:#}", m.prop));
+        }
+    }
+    // The serial designs get none of them.
+    assert!(mutants::for_design(&Design::default_design()).iter().all(|m| !m.prop.starts_with("s_")));
+}
+
+/// Each planted bug, in the default with two lanes, makes its property
+/// fail with a counterexample (BMC), replayed into a VCD.
+#[test]
+fn every_stream_bug_fails_its_property() {
+    if !tools() {
+        return;
+    }
+    let d = Design::stream_for_config(&lanes(2));
+    let t = Instant::now();
+    let ms = mutants::for_design(&d);
+    assert!(ms.len() >= STREAM.len());
+    let failures = std::sync::Mutex::new(vec![]);
+    let jobs = std::sync::Mutex::new(ms.into_iter().enumerate().collect::<Vec<_>>());
+    std::thread::scope(|s| {
+        for _ in 0..2 {
+            s.spawn(|| loop {
+                let Some((i, m)) = jobs.lock().unwrap().pop() else { break };
+                let mut x = d.clone();
+                (m.edit)(&mut x).unwrap();
+                x.name = format!("default-l2 with a planted bug: {}", m.what);
+                let r = run(&format!("stream-bug{i}"), x, vec![m.prop.to_string()], true).pop().unwrap();
+                let res = r.get(m.prop).unwrap_or_else(|| panic!("{} not run", m.prop));
+                match res.outcome {
+                    Outcome::Failed { .. } if res.vcd.as_ref().is_some_and(|v| v.exists()) => {}
+                    ref o => failures.lock().unwrap().push(format!("{} ({}): {}", m.prop, m.what, o.text())),
+                }
+            });
+        }
+    });
+    let failures = failures.into_inner().unwrap();
+    assert!(failures.is_empty(), "planted bugs not caught:\n  {}", failures.join("\n  "));
+    println!("stream bugs, each caught, in {:.1} s", t.elapsed().as_secs_f64());
+}
