@@ -2,14 +2,15 @@
 //! stream`, `flow/formal/stream.rs`): every lane's core cut and replaced by
 //! an abstract core, a host with free handshakes and a reference count of
 //! requests. The default (one lane) proved unbounded, and every cover
-//! reached; the default with two lanes checked by BMC to 50 cycles (PDR does
-//! not finish on it in minutes); the planted bugs, each caught by its
-//! property with a counterexample, on the default with two lanes (the
-//! order bug needs two).
+//! reached; the planted bugs, each caught by its property with a
+//! counterexample, on the default with two lanes (the order bug needs two);
+//! the default with two lanes checked by BMC to 50 cycles (PDR does not
+//! finish on it in minutes) only with `--ignored`.
 //!
-//! Run time, measured on the 2-core machine under a load average of 8:
-//! `one_lane_proved_unbounded` about 80 s of PDR (two at a time),
-//! `every_stream_bug_fails_its_property` about 20 s (BMC, two at a time).
+//! Run time, measured on the 2-core machine under a load average of 5–8,
+//! each test alone: `one_lane_proved_unbounded` 44 s (PDR, two properties
+//! at a time; `s_order` the longest, 37 s), `every_stream_bug_fails_its_property`
+//! 23 s (BMC, two at a time); `two_lanes_bounded` (ignored) minutes.
 mod common;
 
 use raytri_flow::formal::{self, mutants, Design, Group, Options, Outcome, Report};
@@ -94,10 +95,14 @@ fn one_lane_proved_unbounded() {
 const TWO_LANE_DEPTH: u32 = 50;
 
 /// The default with two lanes: PDR does not finish on it within minutes
-/// (measured: `s_no_spurious` undecided after 120 s, BMC to 71 cycles takes
-/// 260 s), so it is checked bounded, every property to
-/// [`TWO_LANE_DEPTH`] cycles with BMC.
+/// (measured: `s_no_spurious` undecided after 120 s, BMC of `s_order` to 71
+/// cycles takes 260 s), so it is checked bounded, every property to
+/// [`TWO_LANE_DEPTH`] cycles with BMC. Too long for the default run (BMC
+/// of `s_no_drop` alone passes 60 s at 40 cycles; the whole file took 748 s
+/// with it): `cargo test --release --features softfloat --test formal_stream
+/// -- --ignored` runs it.
 #[test]
+#[ignore = "minutes of BMC: run with --ignored"]
 fn two_lanes_bounded() {
     if !tools() {
         return;
