@@ -10,7 +10,8 @@
 //! Run time, measured on the 2-core machine under a load average of 5–8,
 //! each test alone: `one_lane_proved_unbounded` 44 s (PDR, two properties
 //! at a time; `s_order` the longest, 37 s), `every_stream_bug_fails_its_property`
-//! 23 s (BMC, two at a time); `two_lanes_bounded` (ignored) minutes.
+//! 23 s (BMC, two at a time), the file 57 s (tests side by side);
+//! `two_lanes_bounded` (ignored) minutes.
 mod common;
 
 use raytri_flow::formal::{self, mutants, Design, Group, Options, Outcome, Report};

@@ -302,6 +302,7 @@ pub(super) fn harness_sv(d: &Design, sh: StreamShape) -> Result<String> {
         .collect::<Vec<_>>()
         .join(" || ");
     let mut vars = field_vars(d, sh);
+    vars.push(("COVER_MACRO", super::harness::COVER_MACRO.to_string()));
     vars.push(("STAMP", stamp));
     vars.push(("SEEN", seen));
     let once = fill_some(HARNESS, &vars);
@@ -312,12 +313,7 @@ const HARNESS: &str = r#"// Formal harness of ray_triangle_stream, design `${DES
 // `raytri formal --port stream`): ${LANES} lane(s), ${W} word(s) a beat; each lane's
 // core is the abstract core of rts_cut.v. Properties s_* (SPEC section 3a), covers
 // c_*; with RAYTRI_COVER_AS_BAD a cover is the assertion of its negation.
-`ifdef RAYTRI_COVER_AS_BAD
-`define RAYTRI_COVER(name, cond) name: assert (!(cond));
-`else
-`define RAYTRI_COVER(name, cond) name: cover (cond);
-`endif
-
+${COVER_MACRO}
 // The host: s_tvalid, m_tready and the data bits above the stamped fields are
 // free; word j of a beat carries {free, epoch, tag = acc, index = wsent + j}.
 module formal_stream(
