@@ -30,7 +30,8 @@
 //! accelerator), `run.rs` (Yosys and ABC on every property), `replay.rs`
 //! (traces into VCD and GTKWave files), `report.rs` (the results, Markdown
 //! and JSON), `exec.rs` (running the tools), `mutants.rs` (a planted bug for
-//! every property).
+//! every property), `stream.rs` (the stream top's cut, harness, properties
+//! and planted bugs: `raytri formal --port stream`).
 mod catalogue;
 mod exec;
 pub mod harness;
