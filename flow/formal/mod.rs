@@ -30,7 +30,8 @@
 //! accelerator), `run.rs` (Yosys and ABC on every property), `replay.rs`
 //! (traces into VCD and GTKWave files), `report.rs` (the results, Markdown
 //! and JSON), `exec.rs` (running the tools), `mutants.rs` (a planted bug for
-//! every property).
+//! every property), `stream.rs` (the stream top's cut, harness, properties
+//! and planted bugs: `raytri formal --port stream`).
 mod catalogue;
 mod exec;
 pub mod harness;
@@ -38,8 +39,9 @@ pub mod mutants;
 mod replay;
 mod report;
 mod run;
+mod stream;
 
-pub use catalogue::{properties, Design, ExitSpec, Group, Harness, Prop};
+pub use catalogue::{properties, Design, ExitSpec, Group, Harness, Prop, StreamShape};
 pub use exec::require_tools;
 pub use report::{markdown, to_json, HarnessRun, Outcome, PropResult, Report};
 pub use run::{run, Options};
