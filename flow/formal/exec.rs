@@ -66,3 +66,24 @@ pub(super) fn write(path: &Path, text: &str) -> Result<()> {
     }
     std::fs::write(path, text).with_context(|| format!("cannot write {}", path.display()))
 }
+
+/// Replaces each `${KEY}` of `t` (one pass: a value may hold variables).
+pub(super) fn fill_some(t: &str, vars: &[(&str, String)]) -> String {
+    let mut s = t.to_string();
+    for (k, v) in vars {
+        s = s.replace(&format!("${{{k}}}"), v);
+    }
+    s
+}
+
+/// Replaces each `${KEY}` of `t`; every one must be known.
+pub(super) fn fill(t: &str, vars: &[(&str, String)]) -> String {
+    let s = fill_some(t, vars);
+    assert!(!s.contains("${"), "unfilled template variable in {}", &s[s.find("${").unwrap()..][..20]);
+    s
+}
+
+/// The `RAYTRI_COVER` macro every harness file opens with: a cover, or with
+/// `RAYTRI_COVER_AS_BAD` (as `raytri formal` reads the file) the assertion of
+/// its negation, whose counterexample is the witness.
+pub(super) const COVER_MACRO: &str = "`ifdef RAYTRI_COVER_AS_BAD\n`define RAYTRI_COVER(name, cond) name: assert (!(cond));\n`else\n`define RAYTRI_COVER(name, cond) name: cover (cond);\n`endif\n";

@@ -33,6 +33,7 @@
 //! every property), `stream.rs` (the stream top's cut, harness, properties
 //! and planted bugs: `raytri formal --port stream`).
 mod catalogue;
+mod design;
 mod exec;
 pub mod harness;
 pub mod mutants;
@@ -40,8 +41,10 @@ mod replay;
 mod report;
 mod run;
 mod stream;
+mod stream_props;
 
-pub use catalogue::{properties, Design, ExitSpec, Group, Harness, Prop, StreamShape};
+pub use catalogue::properties;
+pub use design::{Design, ExitSpec, Group, Harness, Prop, StreamShape};
 pub use exec::require_tools;
 pub use report::{markdown, to_json, HarnessRun, Outcome, PropResult, Report};
 pub use run::{run, Options};

@@ -5,33 +5,11 @@
 //! each and requires a counterexample, and checks that every property of
 //! the default design, of `small` and of `fast` has one, so a property that
 //! cannot fail (a lost label, a vacuous assertion) is an error.
-use super::catalogue::{properties, Design};
-use anyhow::{anyhow, bail, Result};
-
-/// One planted bug: the property it must make fail, what it does, and the
-/// edit.
-pub struct Mutant {
-    pub prop: &'static str,
-    pub what: &'static str,
-    pub edit: fn(&mut Design) -> Result<()>,
-}
-
-/// Replaces the one occurrence of `from` inside module `module` of `d`'s
-/// Verilog by `to`.
-pub(super) fn edit_module(d: &mut Design, module: &str, from: &str, to: &str) -> Result<()> {
-    let head = format!("module {module}(");
-    let start = d.verilog.find(&head).ok_or_else(|| anyhow!("no module {module}"))?;
-    let end = start
-        + d.verilog[start..].find(&format!("endmodule // {module}\n")).ok_or_else(|| anyhow!("module {module} not closed"))?;
-    let body = &d.verilog[start..end];
-    match body.matches(from).count() {
-        1 => {}
-        n => bail!("module {module}: `{}` occurs {n} times, not once", from.trim()),
-    }
-    let new = body.replacen(from, to, 1);
-    d.verilog.replace_range(start..end, &new);
-    Ok(())
-}
+use super::catalogue::properties;
+pub use super::design::Mutant;
+use super::design::edit_module;
+use super::design::Design;
+use anyhow::{anyhow, Result};
 
 fn top(d: &mut Design, from: &str, to: &str) -> Result<()> {
     let t = d.top.clone();

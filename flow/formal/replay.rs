@@ -2,7 +2,7 @@
 //! turned into an AIGER witness ([`cex_to_aiw`]), replayed by Yosys' `sim`
 //! into a VCD (checked to make its property fail), and given a GTKWave save
 //! file opening it on the design's ports.
-use super::catalogue::Harness;
+use super::design::Harness;
 use super::exec::{rel, run_tool, write};
 use super::report::PropResult;
 use anyhow::{bail, Result};

@@ -1,7 +1,7 @@
 //! What a run found ([`Report`]: one [`PropResult`] a property, the Yosys
 //! work per harness) and its two forms, `report.md` ([`markdown`]) and
 //! `report.json` ([`to_json`]).
-use super::catalogue::{Harness, Prop};
+use super::design::{Harness, Prop};
 use super::exec::rel;
 use serde_json::{json, Value};
 use std::fmt::Write as _;

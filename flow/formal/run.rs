@@ -1,7 +1,8 @@
 //! The runner: writes the design and its harness, has Yosys make one AIGER
 //! model per property, and has ABC prove each assertion (PDR, then BMC if
 //! PDR gives up) and search each cover (BMC); traces go to [`super::replay`].
-use super::catalogue::{properties, Design, Group, Harness, Prop};
+use super::catalogue::properties;
+use super::design::{Design, Group, Harness, Prop};
 use super::exec::{rel, require_tools, run_tool, write};
 use super::harness;
 use super::replay::{self, cex_to_aiw};

@@ -1,0 +1,95 @@
+//! The stream top's properties and covers (SPEC §3a, harness
+//! `formal_stream`), its BMC depth and the harness' widths: what the
+//! catalogue (`catalogue.rs`) lists and the stream harness (`stream.rs`)
+//! builds on.
+use super::design::{Design, Group, Harness, Prop, StreamShape};
+
+/// The cut stream top's file (`rtl/rts_cut.v`): the design with every
+/// lane's core abstracted; its module names are the emitted ones.
+pub const CUT: &str = "rts_cut";
+
+/// Bits of the request tag: requests in flight (one per lane, and one
+/// arriving) must have distinct tags.
+pub(super) fn tag_bits(sh: StreamShape) -> u32 {
+    u32::BITS - (sh.lanes + 1).leading_zeros()
+}
+
+/// The bound of `s_none_lost`: the cycles a request waits for its result
+/// to be offered, from the edge that takes its last beat (or moves the
+/// result before it), not counting those in which a core computes: W words
+/// to the core, the strobe, the core's `done_o` cycle (the lane holds the
+/// result at that edge): W + 2, SPEC §3a's latency L + W + 2 less the core's
+/// L.
+pub(super) fn lost_bound(sh: StreamShape) -> u32 {
+    sh.words + 2
+}
+
+/// Bits enough for `n`.
+pub(super) fn bits_for(n: u32) -> u32 {
+    (u32::BITS - n.leading_zeros()).max(1)
+}
+
+/// The BMC depth that reaches every cover: the forced reset and a request
+/// more than there are lanes (the abstract core finishes as soon as it
+/// may), with a margin; at least 60.
+pub(super) fn cover_depth(sh: StreamShape) -> u32 {
+    let one = 15 + sh.words + 4;
+    (1 + (sh.lanes + 1) * one + 10).max(60)
+}
+
+/// The stream top's properties and covers (harness `formal_stream`).
+pub(super) fn properties(_d: &Design, sh: StreamShape) -> Vec<Prop> {
+    let mut v = vec![];
+    let mut add = |name: &str, group, cover, statement: String| {
+        v.push(Prop { name: name.into(), group, harness: Harness::Stream, cover, statement })
+    };
+    use Group::*;
+    add("s_no_spurious", Port, false, "`m_axis_tvalid` only while a request whose last beat moved has not had its result moved: no result without a request".into());
+    add(
+        "s_none_lost",
+        Port,
+        false,
+        format!(
+            "none lost: the oldest request's result is offered within {} cycles in which no core computes, from the edge its last beat \
+             moved or the result before it moved (SPEC §3a's latency L + W + 2 less the core's L; W = {})",
+            lost_bound(sh),
+            sh.words
+        ),
+    );
+    add(
+        "s_none_twice",
+        Port,
+        false,
+        format!("none twice: a result that moves carries none of the tags of the {} result(s) moved before it since the reset", sh.lanes),
+    );
+    add(
+        "s_order",
+        Port,
+        false,
+        "request order: the k-th result that moves since the reset carries the k-th request's tag (and its `collision_o` is that request's exit)".into(),
+    );
+    add("s_hold", Port, false, "`m_axis_tvalid` and `m_axis_tdata` hold while `m_axis_tready` is low (AXI4-Stream), until a cycle with `rst` (which drops the result)".into());
+    add(
+        "s_no_drop",
+        Port,
+        false,
+        format!(
+            "no beat without room: none moves while all {} lane(s) hold a request, and each result's core got its request's 15 words in order (none dropped or doubled)",
+            sh.lanes
+        ),
+    );
+    add(
+        "s_reset",
+        Port,
+        false,
+        "reset clears all: in a cycle with `rst` no handshake is offered (`s_axis_tready` = `m_axis_tvalid` = 0), from the edge that samples it \
+         `m_axis_tvalid` = 0, and no result offered after a reset is of a request from before it"
+            .into(),
+    );
+    add("c_stream_hit", Cover, true, "a hit's result moves".into());
+    add("c_stream_stall", Cover, true, "a result moves after a cycle stalled by `m_axis_tready` low".into());
+    add("c_stream_second", Cover, true, "two results move since the reset, in order".into());
+    add("c_stream_full", Cover, true, format!("every lane holds a request ({})", sh.lanes));
+    add("c_stream_reset_in_flight", Cover, true, "`rst` while a request is in flight".into());
+    v
+}
