@@ -207,15 +207,7 @@ fn measure_first(
 ) -> std::result::Result<(Figures, OnTarget), (String, String)> {
     let Measure { cfg, opts, mix, reqs, tools, invocation, progress } = m;
     let lat = *lat;
-    let sopts = synth::Options {
-        out: dir.join("synth"),
-        designs: vec![TOP.into()],
-        seeds: opts.seeds.clone(),
-        freq_mhz: opts.freq_mhz,
-        jobs: opts.jobs,
-        config: cfg.clone(),
-        target: opts.targets[0],
-    };
+    let sopts = opts.synth(cfg, Port::Serial, opts.targets[0], dir.join("synth"));
     progress.line(&format!("{}: synthesis into {}", cfg.name, sopts.out.display()));
     synth::clear_pnr_logs(&sopts.out, TOP, &opts.seeds);
     let report = synth::run_designs(&sopts, &[(TOP.to_string(), verilog.to_string())], tools.to_vec(), invocation, progress);

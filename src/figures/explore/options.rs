@@ -73,6 +73,22 @@ pub struct Options {
     pub stream: bool,
 }
 
+impl Options {
+    /// The synthesis flow's options for `port`'s top of `cfg` on `target`,
+    /// into `out`, with this run's seeds, clock and jobs.
+    pub fn synth(&self, cfg: &Config, port: Port, target: synth::Target, out: PathBuf) -> synth::Options {
+        synth::Options {
+            out,
+            designs: vec![port.design().into()],
+            seeds: self.seeds.clone(),
+            freq_mhz: self.freq_mhz,
+            jobs: self.jobs,
+            config: cfg.clone(),
+            target,
+        }
+    }
+}
+
 /// Mean latency of a scene's tests under `lat`.
 pub fn mean_latency(mix: &ExitMix, lat: &LatencyTable) -> f64 {
     let cycles: u64 = Exit::ALL.iter().zip(mix.counts).map(|(&e, n)| n * lat.of(e) as u64).sum();

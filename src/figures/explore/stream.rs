@@ -44,15 +44,7 @@ pub(super) fn stream_row(
     let design = Port::Stream.design();
     let verilog = raytri_rtl::emit::stream_verilog_for(cfg);
     let target = opts.targets[0];
-    let sopts = synth::Options {
-        out: dir.join("synth-stream"),
-        designs: vec![design.into()],
-        seeds: opts.seeds.clone(),
-        freq_mhz: opts.freq_mhz,
-        jobs: opts.jobs,
-        config: cfg.clone(),
-        target,
-    };
+    let sopts = opts.synth(cfg, Port::Stream, target, dir.join("synth-stream"));
     progress.line(&format!("{}: the stream top into {}", cfg.name, sopts.out.display()));
     synth::clear_pnr_logs(&sopts.out, design, &opts.seeds);
     let report = synth::run_designs(&sopts, &[(design.to_string(), verilog.clone())], tools.to_vec(), invocation, progress);

@@ -111,15 +111,7 @@ pub(super) fn further_targets(
     let mut mapped: Vec<(synth::Target, PathBuf)> = vec![(opts.targets[0], dir.join("synth"))];
     let mut out = Vec::new();
     for &t in &opts.targets[1..] {
-        let sopts = synth::Options {
-            out: dir.join(format!("synth-{t}")),
-            designs: vec![TOP.into()],
-            seeds: opts.seeds.clone(),
-            freq_mhz: opts.freq_mhz,
-            jobs: opts.jobs,
-            config: cfg.clone(),
-            target: t,
-        };
+        let sopts = opts.synth(cfg, Port::Serial, t, dir.join(format!("synth-{t}")));
         if t.family() == opts.targets[0].family() {
             handoff.wait();
         }
