@@ -21,6 +21,10 @@
 //! `DIR/work/`, and fail, naming both figures, when the routed Fmax (or, on
 //! the HX8K, icetime's) is below the board top's clock; on the ULX3S no
 //! `.bit` is packed then.
+//!
+//! (About 620 lines: the two boards' flows share the timing check, the
+//! report and the command log, so they stay in one file; the ULX3S's PLL
+//! and pins are the next piece to move out if it grows.)
 use raytri_golden::model::Exit;
 use raytri_rtl::board::{self, boards, bridge, Board, LinkConfig, BOARD_CLOCK_HZ};
 use crate::synth::{self, CommandRun, Progress, Target};
