@@ -251,7 +251,7 @@ struct Routed {
 
 fn routed(work: &Path, target: Target) -> Result<Routed> {
     let path = work.join("nextpnr.json");
-    let run = synth::parse_pnr(&path, 1, "nextpnr.log", target.family())?;
+    let run = synth::parse_pnr(&path, 1, "nextpnr.log", target.family(), None)?;
     let rep = read_json(&path)?;
     let constraint_mhz = rep["fmax"][run.clock.as_str()]["constraint"]
         .as_f64()

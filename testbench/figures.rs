@@ -172,6 +172,7 @@ fn design(name: &str, nand2: f64, cmos: f64, median: Option<u64>, runs: &[(u64, 
                     fmax_mhz,
                     utilization: [("ICESTORM_LC".to_string(), synth_json::Used { used, available: 7680 })].into(),
                     critical_path: synth_json::CriticalPath { from: String::new(), to: String::new(), delay_ns: 0.0, steps: vec![] },
+                    over_constraint: vec![],
                     log: String::new(),
                 })
                 .collect(),

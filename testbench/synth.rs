@@ -54,6 +54,20 @@ fn synthesis_meets_the_bars() {
     // The report files are there and the JSON is the same report.
     let md = std::fs::read_to_string(out.join("report.md")).expect("report.md written");
     assert!(md.contains("## Bars"), "report.md has no Bars section");
+    // The registers slower than the constraint (nextpnr's detailed timing):
+    // none when it is met; read again with a period a fifth of the
+    // critical path's, they are the slowest first, the worst no later than
+    // the critical path's end.
+    let run = report.designs[0].fmax_median().expect("a median run");
+    assert!(run.fmax_mhz >= opts.freq_mhz, "Fmax {} below the constraint", run.fmax_mhz);
+    assert!(run.over_constraint.is_empty(), "{:?} over a met constraint", run.over_constraint);
+    assert!(md.contains(&format!("meets the {} MHz constraint", opts.freq_mhz)), "report.md does not say the constraint is met");
+    let pnr_json = out.join(ACCEL).join("nextpnr_seed1.json");
+    let strict = synth::parse_pnr(&pnr_json, 1, "", synth::Family::Ice40, Some(run.path_ns / 5.0)).expect("the detailed timing report");
+    let over = &strict.over_constraint;
+    assert!(over.len() > 3, "only {over:?} slower than a fifth of the critical path");
+    assert!(over.windows(2).all(|w| w[0].1 >= w[1].1), "not slowest first: {over:?}");
+    assert!(over[0].1 <= run.path_ns + 1e-6 && over[0].1 > run.path_ns / 2.0, "worst arrival {} against the critical path's {} ns", over[0].1, run.path_ns);
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("report.json")).expect("report.json written"))
             .expect("report.json is JSON");

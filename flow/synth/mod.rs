@@ -29,7 +29,7 @@ mod target;
 mod tool;
 use exec::*;
 pub(crate) use exec::run_cmd;
-pub(crate) use parse::parse_pnr;
+pub use parse::parse_pnr;
 pub use exec::{CommandRun, Progress};
 pub use options::Options;
 pub use parse::{device_utilisation, liberty_areas};
@@ -104,6 +104,7 @@ fn pnr_step(out: &Path, design: &str, seed: u64, freq: f64, target: Target, prog
         "--timing-allow-fail".into(),
         "--report".into(),
         report.clone(),
+        "--detailed-timing-report".into(),
         "-l".into(),
         log.clone(),
     ];
@@ -115,7 +116,7 @@ fn pnr_step(out: &Path, design: &str, seed: u64, freq: f64, target: Target, prog
             return Err(e);
         }
     };
-    let run = parse_pnr(&out.join(design).join(&report), seed, &log, target.family())?;
+    let run = parse_pnr(&out.join(design).join(&report), seed, &log, target.family(), Some(1000.0 / freq))?;
     progress.done(
         &label,
         &format!("done in {:.1} s, Fmax {:.2} MHz", c.seconds, run.fmax_mhz),
@@ -408,9 +409,48 @@ mod tests {
                 j["utilization"] = util;
             }
             std::fs::write(&p, j.to_string()).unwrap();
-            let e = format!("{:#}", parse::parse_pnr(&p, 1, "", Family::Ice40).unwrap_err());
+            let e = format!("{:#}", parse::parse_pnr(&p, 1, "", Family::Ice40, None).unwrap_err());
             assert!(e.contains(&p.display().to_string()) && e.contains(&format!("field `{field}`")), "{e}");
         }
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    /// The register groups over the constraint: both nextpnr formats of an
+    /// arrival (a number, a [min, max] pair), bits of one register together
+    /// at their worst, other clocks and groups within the period left out,
+    /// slowest first; a report without the detailed timing is an error.
+    #[test]
+    fn over_constraint_groups_the_slow_registers() {
+        let dir = std::env::temp_dir().join(format!("raytri-over-test-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let p = dir.join("pnr.json");
+        let ep = |cell: &str, delay: serde_json::Value, event: &str| serde_json::json!({"cell": cell, "port": "DI", "event": event, "delay": delay});
+        let clk = "posedge clk";
+        let j = serde_json::json!({
+            "fmax": {"clk": {"achieved": 80.0}},
+            "utilization": {"TRELLIS_COMB": {"used": 10, "available": 100}},
+            "critical_paths": [{"from": clk, "to": clk, "path": [{"type": "routing", "net": "a", "delay": 12.5}]}],
+            "detailed_net_timings": [
+                {"event": clk, "net": "n1", "endpoints": [
+                    ep("round.r_pack_n_TRELLIS_FF_Q", serde_json::json!([4.0, 12.5]), clk),
+                    ep("round.r_pack_n_TRELLIS_FF_Q_1", serde_json::json!(11.0), clk),
+                    ep("adds.aligned_i_TRELLIS_FF_Q", serde_json::json!(10.5), clk),
+                    ep("slow.other_clock", serde_json::json!(50.0), "posedge clk2"),
+                ]},
+                {"event": "posedge clk2", "net": "n2", "endpoints": [ep("launched.elsewhere", serde_json::json!(40.0), clk)]},
+                {"event": clk, "net": "n3", "endpoints": [ep("fast.q_TRELLIS_FF_Q", serde_json::json!(9.9), clk)]},
+            ],
+        });
+        std::fs::write(&p, j.to_string()).unwrap();
+        let r = parse::parse_pnr(&p, 1, "", Family::Ecp5, Some(10.0)).unwrap();
+        assert_eq!(r.over_constraint, vec![("round.r_pack_n…".to_string(), 12.5), ("adds.aligned_i…".to_string(), 10.5)]);
+        assert!(parse::parse_pnr(&p, 1, "", Family::Ecp5, Some(20.0)).unwrap().over_constraint.is_empty());
+        let mut bare = j.clone();
+        bare.as_object_mut().unwrap().remove("detailed_net_timings");
+        std::fs::write(&p, bare.to_string()).unwrap();
+        let e = format!("{:#}", parse::parse_pnr(&p, 1, "", Family::Ecp5, Some(10.0)).unwrap_err());
+        assert!(e.contains("detailed_net_timings"), "{e}");
+        assert!(parse::parse_pnr(&p, 1, "", Family::Ecp5, None).unwrap().over_constraint.is_empty());
         let _ = std::fs::remove_dir_all(&dir);
     }
 

@@ -90,8 +90,11 @@ pub(crate) fn is_latch(cell_type: &str) -> bool {
     t.contains("DLATCH") || t.starts_with("$_SR_") || t == "$SR" || t.contains("LATCH")
 }
 
-/// Reads a nextpnr `--report` file of a `family` device.
-pub(crate) fn parse_pnr(path: &Path, seed: u64, log: &str, family: Family) -> Result<PnrRun> {
+/// Reads a nextpnr `--report` file of a `family` device. With `period_ns`
+/// (the run's `--freq` constraint as a period) the report must hold
+/// nextpnr's `--detailed-timing-report`, whose register groups slower than
+/// that period become [`PnrRun::over_constraint`].
+pub fn parse_pnr(path: &Path, seed: u64, log: &str, family: Family, period_ns: Option<f64>) -> Result<PnrRun> {
     let v = read_json(path)?;
     let fmax = v["fmax"]
         .as_object()
@@ -154,6 +157,10 @@ pub(crate) fn parse_pnr(path: &Path, seed: u64, log: &str, family: Family) -> Re
             _ => groups.push((t, sig, 1, kind.to_string())),
         }
     }
+    let over_constraint = match period_ns {
+        Some(p) => over_period(&v, &clk_edge, p).with_context(|| format!("{f}: the detailed timing report"))?,
+        None => Vec::new(),
+    };
     Ok(PnrRun {
         seed,
         fmax_mhz,
@@ -163,8 +170,40 @@ pub(crate) fn parse_pnr(path: &Path, seed: u64, log: &str, family: Family) -> Re
         path_ns: t,
         path_from,
         path_to: condense(&path_to),
+        over_constraint,
         log: log.to_string(),
     })
+}
+
+/// From nextpnr's `detailed_net_timings` (each net's sinks with their
+/// arrival times, launched and captured on `clk_edge`): the endpoint cells,
+/// condensed to their register group ([`condense`]), whose worst arrival
+/// exceeds `period_ns`, slowest first. An arrival is a number (nextpnr 0.4)
+/// or a `[min, max]` pair (later versions): its max counts.
+fn over_period(v: &Value, clk_edge: &str, period_ns: f64) -> Result<Vec<(String, f64)>> {
+    let nets = v["detailed_net_timings"]
+        .as_array()
+        .ok_or_else(|| anyhow!("field `detailed_net_timings` missing or not a list (nextpnr run without --detailed-timing-report?)"))?;
+    let mut worst: BTreeMap<String, f64> = BTreeMap::new();
+    for (k, n) in nets.iter().enumerate() {
+        if n["event"] != clk_edge {
+            continue;
+        }
+        let ends = n["endpoints"].as_array().ok_or_else(|| anyhow!("field `endpoints` of net {k} missing or not a list"))?;
+        for e in ends.iter().filter(|e| e["event"] == clk_edge) {
+            let cell = e["cell"].as_str().ok_or_else(|| anyhow!("field `cell` of an endpoint of net {k} missing"))?;
+            let d = &e["delay"];
+            let ns = d
+                .as_f64()
+                .or_else(|| d.as_array().and_then(|a| a.iter().filter_map(Value::as_f64).reduce(f64::max)))
+                .ok_or_else(|| anyhow!("field `delay` of endpoint {cell} of net {k} missing or not a number"))?;
+            let w = worst.entry(condense(cell)).or_insert(ns);
+            *w = w.max(ns);
+        }
+    }
+    let mut over: Vec<(String, f64)> = worst.into_iter().filter(|(_, ns)| *ns > period_ns).collect();
+    over.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(&b.0)));
+    Ok(over)
 }
 
 /// What a routing hop `st` of the critical path through `net` feeds: a

@@ -43,6 +43,11 @@ pub struct PnrRun {
     pub path_ns: f64,
     pub path_from: String,
     pub path_to: String,
+    /// The register groups (endpoint cells condensed, [`super::condense`])
+    /// whose worst register-to-register arrival time exceeds the period of
+    /// the `--freq` constraint, slowest first: (name, arrival in ns), from
+    /// nextpnr's `--detailed-timing-report`. Empty when the constraint is met.
+    pub over_constraint: Vec<(String, f64)>,
     pub log: String,
 }
 
@@ -273,6 +278,11 @@ impl Report {
                             .map(|(t, s, n, k)| json::Step { at_ns: *t, signal: s.clone(), hops: *n, kind: k.clone() })
                             .collect(),
                     },
+                    over_constraint: r
+                        .over_constraint
+                        .iter()
+                        .map(|(e, ns)| json::Endpoint { endpoint: e.clone(), arrival_ns: *ns })
+                        .collect(),
                     log: r.log.clone(),
                 })
                 .collect(),

@@ -165,7 +165,16 @@ pub struct Run {
     pub fmax_mhz: f64,
     pub utilization: BTreeMap<String, Used>,
     pub critical_path: CriticalPath,
+    /// Register groups slower than the `--freq` constraint, slowest first.
+    pub over_constraint: Vec<Endpoint>,
     pub log: String,
+}
+
+/// A register group and its worst register-to-register arrival time.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Endpoint {
+    pub endpoint: String,
+    pub arrival_ns: f64,
 }
 
 

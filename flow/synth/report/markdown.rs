@@ -301,6 +301,30 @@ impl Report {
                 let _ = writeln!(s, "| {t:.2} | `{sig}` | {n} | {k} |");
             }
             let _ = writeln!(s);
+            let period = 1000.0 / self.options.freq_mhz;
+            if m.over_constraint.is_empty() {
+                let _ = writeln!(
+                    s,
+                    "Every register-to-register path of seed {} meets the {} MHz constraint ({period:.2} ns).\n",
+                    m.seed,
+                    fmt_num(self.options.freq_mhz)
+                );
+            } else {
+                let _ = writeln!(
+                    s,
+                    "Register groups slower than the {} MHz constraint ({period:.2} ns) in seed {}, slowest first: \
+                    each endpoint cell condensed to its register (all bits together), with the worst arrival time \
+                    of a register-to-register path at its input, from nextpnr's `--detailed-timing-report` (the \
+                    cells and stages to cut for that clock; rerun with `--freq MHZ` for another).\n",
+                    fmt_num(self.options.freq_mhz),
+                    m.seed
+                );
+                let _ = writeln!(s, "| arrival (ns) | endpoint |\n|---:|---|");
+                for (e, ns) in &m.over_constraint {
+                    let _ = writeln!(s, "| {ns:.2} | `{e}` |");
+                }
+                let _ = writeln!(s);
+            }
         }
     }
 
