@@ -5,6 +5,7 @@
 pub mod latency;
 pub mod microcode;
 pub mod microcode_rom;
+pub mod modulo;
 pub mod program;
 pub mod ray_triangle_intersection;
 pub mod regfile;
