@@ -75,15 +75,20 @@ pub fn stream_cycles(cfg: &Config, latency: f64) -> f64 {
 /// The stream top's figures (SPEC §3a) for a configuration whose serial
 /// core has latency table `core` (start strobe to `done_o`, SPEC §3): the
 /// design of `rtl/accel/stream.rs` — each lane takes a request's beats into
-/// a buffer of one beat, sends them to its core a word a cycle, then the
-/// start strobe, and holds the result in a register until it moves out; the
-/// lanes take requests and give results in turn.
+/// its buffer (one beat at W = 1 and 15, the whole request at W = 3 and 5:
+/// either way a beat a cycle), sends the words to its core a word a cycle
+/// from the cycle after the first beat, then the start strobe, and holds
+/// the result in a register until it moves out; the lanes take requests and
+/// give results in turn.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct StreamFigures {
     /// Per exit: edges from the one that takes a request's last beat to the
     /// first that samples its `m_axis_tvalid` high, with nothing else in
-    /// flight and `m_axis_tready` high: the core's latency + W (the last
-    /// beat's words) + 1 (the start strobe) + 1 (the result register).
+    /// flight and `m_axis_tready` high: the core's latency + 18 − 15 / W.
+    /// The first beat's edge is 15 / W − 1 before the last's; from it, 15
+    /// edges send the words, one the start strobe, the core's latency to
+    /// `done_o`, one sets the result register, and the next edge samples it:
+    /// 17 + latency. At W = 1 that is the core's latency + 3, at W = 15 + 17.
     pub latency: LatencyTable,
     /// Cycles per request of an unbroken stream of requests that all leave
     /// by the hit (the longest exit), `s_axis_tvalid` and `m_axis_tready`
@@ -94,39 +99,44 @@ pub struct StreamFigures {
 impl StreamFigures {
     /// The figures of the stream top of `cfg` on a core of latencies `core`.
     pub fn new(cfg: &Config, core: &LatencyTable) -> StreamFigures {
-        let w = cfg.stream.words;
-        let latency = LatencyTable::from_fn(|e| core.of(e) + w + 2); // as stream_top_cycles
+        let latency = LatencyTable::from_fn(|e| core.of(e) + stream_tail(cfg)); // as stream_top_cycles
         let mut f = StreamFigures { latency, ii: 0.0 };
         f.ii = f.interval(cfg, Exit::Hit);
         f
     }
 
     /// Cycles per request of an unbroken stream whose requests all leave by
-    /// `exit`. The port: a lane takes a beat every W cycles (its buffer
-    /// holds one beat and sends a word a cycle), so a request's beats span
-    /// 15 − W + 1 cycles and the next lane takes the next request's first
-    /// beat in the cycle after. A lane: busy from its first beat to the edge
-    /// its result moves (15 − W + latency edges), free from the cycle after,
-    /// so one request per 16 − W + latency cycles per lane. The stream runs
-    /// at the slower of the two.
+    /// `exit`. The port: a free lane takes a beat a cycle, so a request's
+    /// beats span 15 / W cycles and the next lane takes the next request's
+    /// first beat in the cycle after. A lane: busy from its first beat to
+    /// the edge its result moves (15 / W − 1 + latency edges), free from the
+    /// cycle after, so one request per 15 / W + latency cycles per lane (the
+    /// core's latency + 18, whatever W). The stream runs at the slower of
+    /// the two.
     pub fn interval(&self, cfg: &Config, exit: Exit) -> f64 {
         stream_interval(cfg, self.latency.of(exit) as f64)
     }
 }
 
 /// [`stream_interval`] of requests whose serial core's latency is
-/// `core_latency` (the stream latency is that + W + 2, as
+/// `core_latency` (the stream latency is that + [`stream_tail`], as
 /// [`StreamFigures::latency`]).
 pub fn stream_top_cycles(cfg: &Config, core_latency: f64) -> f64 {
-    stream_interval(cfg, core_latency + cfg.stream.words as f64 + 2.0)
+    stream_interval(cfg, core_latency + stream_tail(cfg) as f64)
+}
+
+/// The stream latency less the serial core's (SPEC §3a, from the edge that
+/// takes a request's last beat to the first that samples its
+/// `m_axis_tvalid`): 18 − 15 / W ([`StreamFigures::latency`]).
+pub fn stream_tail(cfg: &Config) -> u32 {
+    18 - cfg.stream.beats()
 }
 
 /// [`StreamFigures::interval`] of requests whose stream latency is
 /// `latency` (for a mix of exits, its mean: then an estimate, the lanes
 /// taking turns whatever each request's latency).
 pub fn stream_interval(cfg: &Config, latency: f64) -> f64 {
-    let w = cfg.stream.words as f64;
-    let port = 16.0 - w;
-    let lane = (16.0 - w + latency) / cfg.stream.lanes as f64;
+    let port = cfg.stream.beats() as f64;
+    let lane = (port + latency) / cfg.stream.lanes as f64;
     port.max(lane)
 }

@@ -17,10 +17,11 @@ use rand::rngs::StdRng;
 use rand::SeedableRng;
 
 /// The presets (`lanes`: six lanes at one word a beat), and lane
-/// configurations of the default's core at every W.
+/// configurations of the default's core at every W (at 3 and 5 with the
+/// lane's request buffer: one, a few and the most lanes).
 fn configurations() -> Vec<Config> {
     let mut v: Vec<Config> = config::PRESETS.to_vec();
-    for (words, lanes) in [(1, 3), (3, 2), (5, 1), (15, 2), (15, 8)] {
+    for (words, lanes) in [(1, 3), (3, 2), (3, 8), (5, 1), (5, 3), (5, 8), (15, 2), (15, 8)] {
         v.push(Config { name: format!("w{words}-l{lanes}").into(), stream: StreamConfig { words, lanes }, ..config::DEFAULT });
     }
     v

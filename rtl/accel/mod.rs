@@ -11,6 +11,7 @@ pub mod regfile;
 pub mod schedule;
 pub mod stream;
 pub mod stream_lane;
+pub mod stream_request;
 
 pub use latency::{latency, latency_table, transaction_cycles, try_latency_table};
 pub use stream::{RayTriangleStream, StreamPorts, StreamTop};

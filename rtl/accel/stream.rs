@@ -29,13 +29,18 @@
 //! `m_axis_tvalid` is 0 until a new result.
 //!
 //! Latency (SPEC §3a: from the edge that takes a request's last beat to the
-//! first that samples its `m_axis_tvalid` high, nothing else in flight):
-//! W cycles to send the last beat's words, one for the start strobe, the
-//! core's latency L for the exit, one to set the held result: L + W + 2.
-//! Initiation interval of an unbroken stream: a lane is busy from its
-//! first beat to the edge its result moves, and the next request's beats
-//! come to it the cycle after; `raytri_rtl::accel::stream_figures` computes
-//! both from the schedule, and the tests measure them.
+//! first that samples its `m_axis_tvalid` high, nothing else in flight): a
+//! free lane takes a beat a cycle (its buffer holds a beat at W = 1 and 15,
+//! the request at W = 3 and 5) and sends its core a word a cycle from the
+//! cycle after the first beat, so 15 edges from the first beat send the
+//! words, one the start strobe, the core's latency L for the exit, one sets
+//! the held result: L + 17 from the first beat, L + 18 − 15 / W from the
+//! last. Initiation interval of an unbroken stream: the port takes a
+//! request every 15 / W cycles while the lane in turn is free; a lane is
+//! busy from its first beat to the edge its result moves, and the next
+//! request's beats come to it the cycle after (L + 18 cycles a request per
+//! lane). `raytri_spec::latency::StreamFigures` computes both from the
+//! schedule's latencies, and the tests measure them.
 use super::stream_lane::StreamLane;
 use crate::bits::HdlBits;
 use crate::prelude::*;

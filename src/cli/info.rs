@@ -158,7 +158,7 @@ pub fn run(a: Args) -> Result<()> {
     println!(
         "  II, an unbroken stream of hits: {} cycles a request (the port alone allows one every {}; measured by testbench/stream.rs)",
         raytri_rtl::emit::fmt_ii(st.ii),
-        16 - cfg.stream.words
+        cfg.stream.beats()
     );
     if a.schedule {
         println!();
