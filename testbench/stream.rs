@@ -78,6 +78,58 @@ fn latency_and_interval_are_the_figures() {
     }
 }
 
+/// The cycles in which a beat moved (`s_axis_tvalid` and `s_axis_tready`
+/// high, `rst` low).
+fn beat_cycles(run: &axis::Run) -> Vec<u64> {
+    run.cycles.iter().enumerate().filter(|(_, c)| !c.rst && c.s_tvalid && c.s_tready).map(|(k, _)| k as u64).collect()
+}
+
+/// W = 3 and 5 (the lanes' request buffer): on an unbroken stream of hits
+/// the first `lanes` requests move a beat a cycle, so they come 15 / W
+/// cycles apart (the port's bound, `StreamConfig::beats`); with that many
+/// lanes of the default's core the stream is lane-bound, and its II, as
+/// `latency_and_interval_are_the_figures` measures it, is the lanes' figure
+/// (core + 18) / lanes. The same runs replayed on the emitted Verilog under
+/// Icarus (two lanes, W = 3) and Verilator (three lanes, W = 5) log the
+/// same outputs in every cycle, so their beats and results move in the same
+/// cycles. About 30 s (the two simulator builds).
+#[test]
+fn a_free_lane_takes_a_request_every_15_over_w_cycles() {
+    use raytri_sim::verilog::{self, Simulator};
+    let cases = one_per_exit();
+    let hit = cases.iter().find(|(e, _)| *e == Exit::Hit).unwrap().1;
+    for cfg in configurations().into_iter().filter(|c| matches!(c.stream.words, 3 | 5)) {
+        let lanes = cfg.stream.lanes as usize;
+        let beats = cfg.stream.beats() as u64;
+        let n = 1 + lanes + 4 * lanes;
+        let run = axis::run_native(&cfg, &Plan::unbroken(vec![hit; n]));
+        assert!(run.violations.is_empty(), "{}: {}", cfg.name, run.violations.join("\n"));
+        assert_eq!(run.results.len(), n, "{}: results", cfg.name);
+        // The first `lanes` requests: every beat in the cycle after the one before.
+        let moved = beat_cycles(&run);
+        let first = &moved[..lanes * beats as usize];
+        assert!(first.windows(2).all(|p| p[1] == p[0] + 1), "{}: the first {lanes} requests' beats moved in cycles {first:?}", cfg.name);
+        let last: Vec<u64> = run.last_beat[..lanes].iter().map(|c| c.expect("a last beat")).collect();
+        assert!(last.windows(2).all(|p| p[1] - p[0] == beats), "{}: last beats in cycles {last:?}, not {beats} apart", cfg.name);
+        // Then the lanes bind: request `lanes` waits for lane 0's result.
+        let f = StreamFigures::new(&cfg, &raytri_rtl::accel::latency_table(&cfg));
+        let core = raytri_rtl::accel::latency_table(&cfg).hit as f64;
+        assert_eq!(f.ii, (core + 18.0) / lanes as f64, "{}: the figure is not the lanes' bound", cfg.name);
+        assert!(f.ii > beats as f64, "{}: the default's core at {lanes} lanes is lane-bound", cfg.name);
+        let ii = axis::measure_interval(&cfg, &hit, n).unwrap_or_else(|e| panic!("{}: {e}", cfg.name));
+        assert!((ii - f.ii).abs() < 1e-9, "{}: measured II {ii}, figure {}", cfg.name, f.ii);
+        println!("{}: first {lanes} requests {beats} cycles apart; II {ii} (figure {})", cfg.name, f.ii);
+        for (sim, name) in [(Simulator::Icarus, "w3-l2"), (Simulator::Verilator, "w5-l3")] {
+            if cfg.name != name || !common::tool_present(sim.name(), verilog::require(sim)) {
+                continue;
+            }
+            let dir = verilog::target_dir().join("stream-runs").join(format!("unbroken-{}-{}", sim.name(), cfg.name));
+            let got = axis::replay(sim, &cfg, &run.cycles, &dir).unwrap_or_else(|e| panic!("{} {}: {e:#}", sim.name(), cfg.name));
+            assert!(got == axis::log_of(&run.cycles), "{} {}: the Verilog's log differs from the native model's", sim.name(), cfg.name);
+        }
+    }
+}
+
 #[test]
 fn the_emitted_verilog_agrees_cycle_for_cycle_under_icarus_and_verilator() {
     use raytri_sim::verilog::{self, Simulator};
