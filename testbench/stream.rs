@@ -90,9 +90,10 @@ fn beat_cycles(run: &axis::Run) -> Vec<u64> {
 /// lanes of the default's core the stream is lane-bound, and its II, as
 /// `latency_and_interval_are_the_figures` measures it, is the lanes' figure
 /// (core + 18) / lanes. The same runs replayed on the emitted Verilog under
-/// Icarus (two lanes, W = 3) and Verilator (three lanes, W = 5) log the
+/// Icarus (two lanes at W = 3, one at W = 5) and Verilator (two at W = 3) log the
 /// same outputs in every cycle, so their beats and results move in the same
-/// cycles. About 30 s (the two simulator builds).
+/// cycles. About 10 s: the native runs, and an Icarus build of `w5-l1`
+/// (`w3-l2`'s builds are the next test's).
 #[test]
 fn a_free_lane_takes_a_request_every_15_over_w_cycles() {
     use raytri_sim::verilog::{self, Simulator};
@@ -119,7 +120,7 @@ fn a_free_lane_takes_a_request_every_15_over_w_cycles() {
         let ii = axis::measure_interval(&cfg, &hit, n).unwrap_or_else(|e| panic!("{}: {e}", cfg.name));
         assert!((ii - f.ii).abs() < 1e-9, "{}: measured II {ii}, figure {}", cfg.name, f.ii);
         println!("{}: first {lanes} requests {beats} cycles apart; II {ii} (figure {})", cfg.name, f.ii);
-        for (sim, name) in [(Simulator::Icarus, "w3-l2"), (Simulator::Verilator, "w5-l3")] {
+        for (sim, name) in [(Simulator::Icarus, "w3-l2"), (Simulator::Verilator, "w3-l2"), (Simulator::Icarus, "w5-l1")] {
             if cfg.name != name || !common::tool_present(sim.name(), verilog::require(sim)) {
                 continue;
             }
@@ -176,10 +177,10 @@ fn verilator_in_process_matches_the_native_model_cycle_for_cycle() {
     }
     let mut rng = StdRng::seed_from_u64(common::seed(29));
     let reqs = rti_cases::random_mix(&mut rng, 40);
-    // Three builds (each takes a while): the presets' shape, several lanes
-    // at one word a beat, two at fifteen; the others replay under Verilator
-    // above.
-    let picked = configurations().into_iter().filter(|c| ["default", "w1-l3", "w15-l2"].contains(&c.name.as_ref()));
+    // Four builds (each takes a while): the presets' shape, several lanes
+    // at one word a beat, two with the request buffer at three, two at
+    // fifteen; the others replay under Verilator above.
+    let picked = configurations().into_iter().filter(|c| ["default", "w1-l3", "w3-l2", "w15-l2"].contains(&c.name.as_ref()));
     for cfg in picked {
         let plan = Plan { reqs: reqs.clone(), seed: 9, gap: 0.25, stall: 0.4, reset: 0.002, stalled: vec![] };
         let native = axis::run_native(&cfg, &plan);
