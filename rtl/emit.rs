@@ -321,7 +321,7 @@ pub fn stream_header_for(cfg: &raytri_spec::config::Config) -> String {
 // are both 1; m_axis_tvalid and m_axis_tdata hold until the result moves. One\n\
 // result per request, in request order. rst drops everything in flight.\n\
 //\n\
-// {} lane(s): copies of the serial core, each with a one-beat buffer, taking\n\
+// {} lane(s): copies of the serial core, each with a {}, taking\n\
 // requests in turn; results leave in the same turn.\n\
 // Latency, edge taking the last beat to the first edge sampling m_axis_tvalid:\n\
 //   a in (-eps, eps)     {:>3}\n\
@@ -334,6 +334,7 @@ pub fn stream_header_for(cfg: &raytri_spec::config::Config) -> String {
         32 * w - 1,
         cfg.stream.beats(),
         cfg.stream.lanes,
+        if crate::accel::stream_lane::request_buffer(w) { "request buffer (15 words)" } else { "one-beat buffer" },
         f.latency.of(Exit::Parallel),
         f.latency.of(Exit::U),
         f.latency.of(Exit::V),

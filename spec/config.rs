@@ -337,7 +337,7 @@ pub const THESIS: Config = Config {
 };
 
 /// The stream port's bound (SPEC §3a): six of the default's cores behind a
-/// one-word port. A lane is busy 16 − W + latency cycles a request (15 +
+/// one-word port. A lane is busy 15 / W + latency cycles a request (15 +
 /// the hit's 68), so six lanes keep up with the port's 15 cycles a request
 /// (`raytri_spec::latency::StreamFigures`); five would take 16.6. Its
 /// serial top is the default's. It does not fit the iCE40 HX8K (one lane's

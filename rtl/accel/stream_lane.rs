@@ -33,6 +33,13 @@ use crate::bits::HdlBits;
 use crate::prelude::*;
 use raytri_spec::config::Config;
 
+/// A lane of W words a beat buffers the whole request (`RequestBuffer`)
+/// where a beat is neither a word nor the request, W = 3 and 5; else one
+/// beat.
+pub fn request_buffer(words: u32) -> bool {
+    matches!(words, 3 | 5)
+}
+
 #[derive(LogicBlock)]
 pub struct StreamLane<const TD: usize> {
     pub clk: Signal<In, Clock>,
@@ -81,8 +88,7 @@ impl<const TD: usize> StreamLane<TD> {
     pub fn new(cfg: &Config) -> Self {
         let w = cfg.stream.words as usize;
         assert_eq!(TD, 32 * w, "a lane of {w} words a beat has a {}-bit beat", 32 * w);
-        // The request buffer where a beat is neither a word nor the request.
-        let request = matches!(w, 3 | 5);
+        let request = request_buffer(cfg.stream.words);
         let (bw, req) = if request { (0, 1) } else { (w, 0) };
         Self {
             clk: Default::default(),

@@ -202,7 +202,7 @@ impl Table {
         let _ = writeln!(
             o,
             "\nII: cycles a request of an unbroken stream of hits (`StreamFigures`, measured on the native model); the \
-             port's bound is 16 − W cycles (a lane buffers one beat). SPEC §3 worst: the serial top's worst case at its \
+             port's bound is 15 / W cycles (a free lane takes a beat a cycle). SPEC §3 worst: the serial top's worst case at its \
              own Fmax (the main table).\n"
         );
         o
