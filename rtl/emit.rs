@@ -334,7 +334,7 @@ pub fn stream_header_for(cfg: &raytri_spec::config::Config) -> String {
         32 * w - 1,
         cfg.stream.beats(),
         cfg.stream.lanes,
-        if crate::accel::stream_lane::request_buffer(w) { "request buffer (15 words)" } else { "one-beat buffer" },
+        crate::accel::stream_lane::buffer_name(w),
         f.latency.of(Exit::Parallel),
         f.latency.of(Exit::U),
         f.latency.of(Exit::V),

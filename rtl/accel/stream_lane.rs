@@ -40,6 +40,16 @@ pub fn request_buffer(words: u32) -> bool {
     matches!(words, 3 | 5)
 }
 
+/// The lane's buffer at W = `words`, in words (the emitted header and
+/// `raytri info` name it).
+pub fn buffer_name(words: u32) -> &'static str {
+    if request_buffer(words) {
+        "request buffer (15 words)"
+    } else {
+        "one-beat buffer"
+    }
+}
+
 #[derive(LogicBlock)]
 pub struct StreamLane<const TD: usize> {
     pub clk: Signal<In, Clock>,

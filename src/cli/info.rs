@@ -149,8 +149,9 @@ pub fn run(a: Args) -> Result<()> {
         cfg.stream.beats()
     );
     println!(
-        "{} lane(s); latency from the edge taking the last beat to the first sampling m_axis_tvalid:",
-        cfg.stream.lanes
+        "{} lane(s), each with a {}, so a free lane takes a beat a cycle; latency from the edge taking the last beat to the first sampling m_axis_tvalid:",
+        cfg.stream.lanes,
+        raytri_rtl::accel::stream_lane::buffer_name(cfg.stream.words)
     );
     for (name, e) in EXITS {
         println!("  {name:<30} {:>3} cycles   (II of a stream of these: {} cycles)", st.latency.of(e), raytri_rtl::emit::fmt_ii(st.interval(&cfg, e)));
