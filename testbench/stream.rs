@@ -17,10 +17,11 @@ use rand::rngs::StdRng;
 use rand::SeedableRng;
 
 /// The presets (`lanes`: six lanes at one word a beat), and lane
-/// configurations of the default's core at every W.
+/// configurations of the default's core at every W (at 3 and 5 with the
+/// lane's request buffer: one, a few and the most lanes).
 fn configurations() -> Vec<Config> {
     let mut v: Vec<Config> = config::PRESETS.to_vec();
-    for (words, lanes) in [(1, 3), (3, 2), (5, 1), (15, 2), (15, 8)] {
+    for (words, lanes) in [(1, 3), (3, 2), (3, 8), (5, 1), (5, 3), (5, 8), (15, 2), (15, 8)] {
         v.push(Config { name: format!("w{words}-l{lanes}").into(), stream: StreamConfig { words, lanes }, ..config::DEFAULT });
     }
     v
@@ -77,6 +78,59 @@ fn latency_and_interval_are_the_figures() {
     }
 }
 
+/// The cycles in which a beat moved (`s_axis_tvalid` and `s_axis_tready`
+/// high, `rst` low).
+fn beat_cycles(run: &axis::Run) -> Vec<u64> {
+    run.cycles.iter().enumerate().filter(|(_, c)| !c.rst && c.s_tvalid && c.s_tready).map(|(k, _)| k as u64).collect()
+}
+
+/// W = 3 and 5 (the lanes' request buffer): on an unbroken stream of hits
+/// the first `lanes` requests move a beat a cycle, so they come 15 / W
+/// cycles apart (the port's bound, `StreamConfig::beats`); with that many
+/// lanes of the default's core the stream is lane-bound, and its II, as
+/// `latency_and_interval_are_the_figures` measures it, is the lanes' figure
+/// (core + 18) / lanes. The same runs replayed on the emitted Verilog under
+/// Icarus (two lanes at W = 3, one at W = 5) and Verilator (two at W = 3) log the
+/// same outputs in every cycle, so their beats and results move in the same
+/// cycles. About 10 s: the native runs, and an Icarus build of `w5-l1`
+/// (`w3-l2`'s builds are the next test's).
+#[test]
+fn a_free_lane_takes_a_request_every_15_over_w_cycles() {
+    use raytri_sim::verilog::{self, Simulator};
+    let cases = one_per_exit();
+    let hit = cases.iter().find(|(e, _)| *e == Exit::Hit).unwrap().1;
+    for cfg in configurations().into_iter().filter(|c| matches!(c.stream.words, 3 | 5)) {
+        let lanes = cfg.stream.lanes as usize;
+        let beats = cfg.stream.beats() as u64;
+        let n = 1 + lanes + 4 * lanes;
+        let run = axis::run_native(&cfg, &Plan::unbroken(vec![hit; n]));
+        assert!(run.violations.is_empty(), "{}: {}", cfg.name, run.violations.join("\n"));
+        assert_eq!(run.results.len(), n, "{}: results", cfg.name);
+        // The first `lanes` requests: every beat in the cycle after the one before.
+        let moved = beat_cycles(&run);
+        let first = &moved[..lanes * beats as usize];
+        assert!(first.windows(2).all(|p| p[1] == p[0] + 1), "{}: the first {lanes} requests' beats moved in cycles {first:?}", cfg.name);
+        let last: Vec<u64> = run.last_beat[..lanes].iter().map(|c| c.expect("a last beat")).collect();
+        assert!(last.windows(2).all(|p| p[1] - p[0] == beats), "{}: last beats in cycles {last:?}, not {beats} apart", cfg.name);
+        // Then the lanes bind: request `lanes` waits for lane 0's result.
+        let f = StreamFigures::new(&cfg, &raytri_rtl::accel::latency_table(&cfg));
+        let core = raytri_rtl::accel::latency_table(&cfg).hit as f64;
+        assert_eq!(f.ii, (core + 18.0) / lanes as f64, "{}: the figure is not the lanes' bound", cfg.name);
+        assert!(f.ii > beats as f64, "{}: the default's core at {lanes} lanes is lane-bound", cfg.name);
+        let ii = axis::measure_interval(&cfg, &hit, n).unwrap_or_else(|e| panic!("{}: {e}", cfg.name));
+        assert!((ii - f.ii).abs() < 1e-9, "{}: measured II {ii}, figure {}", cfg.name, f.ii);
+        println!("{}: first {lanes} requests {beats} cycles apart; II {ii} (figure {})", cfg.name, f.ii);
+        for (sim, name) in [(Simulator::Icarus, "w3-l2"), (Simulator::Verilator, "w3-l2"), (Simulator::Icarus, "w5-l1")] {
+            if cfg.name != name || !common::tool_present(sim.name(), verilog::require(sim)) {
+                continue;
+            }
+            let dir = verilog::target_dir().join("stream-runs").join(format!("unbroken-{}-{}", sim.name(), cfg.name));
+            let got = axis::replay(sim, &cfg, &run.cycles, &dir).unwrap_or_else(|e| panic!("{} {}: {e:#}", sim.name(), cfg.name));
+            assert!(got == axis::log_of(&run.cycles), "{} {}: the Verilog's log differs from the native model's", sim.name(), cfg.name);
+        }
+    }
+}
+
 #[test]
 fn the_emitted_verilog_agrees_cycle_for_cycle_under_icarus_and_verilator() {
     use raytri_sim::verilog::{self, Simulator};
@@ -123,10 +177,10 @@ fn verilator_in_process_matches_the_native_model_cycle_for_cycle() {
     }
     let mut rng = StdRng::seed_from_u64(common::seed(29));
     let reqs = rti_cases::random_mix(&mut rng, 40);
-    // Three builds (each takes a while): the presets' shape, several lanes
-    // at one word a beat, two at fifteen; the others replay under Verilator
-    // above.
-    let picked = configurations().into_iter().filter(|c| ["default", "w1-l3", "w15-l2"].contains(&c.name.as_ref()));
+    // Four builds (each takes a while): the presets' shape, several lanes
+    // at one word a beat, two with the request buffer at three, two at
+    // fifteen; the others replay under Verilator above.
+    let picked = configurations().into_iter().filter(|c| ["default", "w1-l3", "w3-l2", "w15-l2"].contains(&c.name.as_ref()));
     for cfg in picked {
         let plan = Plan { reqs: reqs.clone(), seed: 9, gap: 0.25, stall: 0.4, reset: 0.002, stalled: vec![] };
         let native = axis::run_native(&cfg, &plan);
