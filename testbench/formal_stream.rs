@@ -29,28 +29,25 @@ fn lanes(n: u32) -> Config {
     Config { name: format!("default-l{n}").into(), stream: StreamConfig { lanes: n, ..config::DEFAULT.stream }, ..config::DEFAULT }
 }
 
-/// Runs `props` of `d` in `name`'s directory, two properties at a time.
+/// Runs `props` of `d` in `name`'s directory (BMC to the covers' depth):
+/// two flows side by side, each one Yosys run for its half of them.
 fn run(name: &str, d: Design, props: Vec<String>, bmc_first: bool) -> Vec<Report> {
     let depth = d.cover_depth();
-    run_to(name, d, props, bmc_first, depth)
-}
-
-/// [`run`] with BMC to `depth`.
-fn run_to(name: &str, d: Design, props: Vec<String>, bmc_first: bool, depth: u32) -> Vec<Report> {
-    let jobs = std::sync::Mutex::new(props);
+    let half = props.len().div_ceil(2);
+    let jobs = std::sync::Mutex::new(props.chunks(half.max(1)).map(|c| c.to_vec()).collect::<Vec<_>>());
     let reports = std::sync::Mutex::new(vec![]);
     std::thread::scope(|s| {
         for k in 0..2 {
             let (d, jobs, reports) = (&d, &jobs, &reports);
             s.spawn(move || loop {
                 let Some(p) = jobs.lock().unwrap().pop() else { break };
-                let out = raytri_sim::verilog::target_dir().join("formal-test").join(format!("{name}-{k}-{p}"));
+                let out = raytri_sim::verilog::target_dir().join("formal-test").join(format!("{name}-{k}-{}", p[0]));
                 let _ = std::fs::remove_dir_all(&out);
-                let opts = Options { out, design: d.clone(), groups: vec![], props: vec![p.clone()], depth, pdr_timeout: 300, bmc_first };
+                let opts = Options { out, design: d.clone(), groups: vec![], props: p.clone(), depth, pdr_timeout: 300, bmc_first };
                 let t = Instant::now();
                 let r = formal::run(&opts, &format!("cargo test --test formal_stream {name}"), &|l| println!("formal {name}: {l}"))
-                    .unwrap_or_else(|e| panic!("formal {name} {p}: the flow failed: {e:#}"));
-                println!("formal {name} {p}: {:.1} s", t.elapsed().as_secs_f64());
+                    .unwrap_or_else(|e| panic!("formal {name} {p:?}: the flow failed: {e:#}"));
+                println!("formal {name} {}: {:.1} s", p.join(", "), t.elapsed().as_secs_f64());
                 reports.lock().unwrap().push(r);
             });
         }
@@ -85,37 +82,39 @@ fn one_lane_proved_unbounded() {
             assert!(matches!(x.outcome, Outcome::Reached { .. }), "{n}: {}", x.outcome.text());
         } else {
             assert_eq!(x.outcome, Outcome::Proved, "{n}: {} ({})", x.outcome.text(), x.prop.statement);
-            assert_eq!(x.engine, "abc pdr");
+            assert_eq!(x.engine, "abc dprove");
         }
     }
 }
 
-/// BMC depth of the two-lane check: the forced reset, two requests (one a
-/// lane, 30 beats), their results in either order of finishing, and a
-/// third request taken into lane 0 again (the turn pointers wrap).
-const TWO_LANE_DEPTH: u32 = 50;
-
-/// The default with two lanes: PDR does not finish on it within minutes
-/// (measured: `s_no_spurious` undecided after 120 s, BMC of `s_order` to 71
-/// cycles takes 260 s), so it is checked bounded, every property to
-/// [`TWO_LANE_DEPTH`] cycles with BMC. Too long for the default run (BMC
-/// of `s_no_drop` alone passes 60 s at 40 cycles; the whole file took 748 s
-/// with it): `cargo test --release --features softfloat --test formal_stream
-/// -- --ignored` runs it.
+/// The default with two lanes (`[stream] lanes = 2`, W = 1): every stream
+/// property proved unbounded by the stream prover (ABC's `dprove -j`,
+/// `stream_props::PROVER`; PDR alone leaves `s_no_spurious` undecided after
+/// 120 s), and the prover is no rubber stamp: on the planted order bug
+/// (the result pointer reset to the last lane) it finds the counterexample.
 #[test]
-#[ignore = "minutes of BMC: run with --ignored"]
-fn two_lanes_bounded() {
+fn two_lanes_proved_unbounded() {
     if !tools() {
         return;
     }
     let d = Design::stream_for_config(&lanes(2));
     let t = Instant::now();
-    let all = run_to("stream-l2", d, STREAM.map(String::from).to_vec(), true, TWO_LANE_DEPTH);
-    println!("stream, two lanes, BMC to {TWO_LANE_DEPTH}: {:.1} s", t.elapsed().as_secs_f64());
+    let all = run("stream-l2", d.clone(), STREAM.map(String::from).to_vec(), false);
+    println!("stream, two lanes, proved: {:.1} s", t.elapsed().as_secs_f64());
     for n in STREAM {
         let x = all.iter().find_map(|r| r.get(n)).unwrap_or_else(|| panic!("{n} not run"));
-        assert_eq!(x.outcome, Outcome::Bounded { depth: TWO_LANE_DEPTH }, "{n}: {}", x.outcome.text());
+        assert_eq!(x.outcome, Outcome::Proved, "{n}: {} ({})", x.outcome.text(), x.prop.statement);
+        assert_eq!(x.engine, "abc dprove", "{n}");
     }
+    let m = mutants::for_design(&d).into_iter().find(|m| m.prop == "s_order").expect("the order bug");
+    let mut x = d;
+    (m.edit)(&mut x).unwrap();
+    x.name = format!("default-l2 with a planted bug: {}", m.what);
+    let r = run("stream-l2-bug", x, vec![m.prop.to_string()], false).pop().unwrap();
+    let res = r.get(m.prop).unwrap();
+    assert!(matches!(res.outcome, Outcome::Failed { .. }), "the prover on the order bug: {}", res.outcome.text());
+    assert_eq!(res.engine, "abc dprove");
+    assert!(res.vcd.as_ref().is_some_and(|v| v.exists()), "its counterexample replayed");
 }
 
 /// Every stream property has a planted bug, and each applies to the

@@ -6,6 +6,7 @@ use super::design::{Design, Group, Harness, Prop};
 use super::exec::{rel, require_tools, run_tool, write};
 use super::harness;
 use super::replay::{self, cex_to_aiw};
+use super::stream_props::PROVER;
 use super::report::{markdown, to_json, HarnessRun, Outcome, PropResult, Report};
 use anyhow::{bail, Context, Result};
 use std::fmt::Write as _;
@@ -92,7 +93,8 @@ struct AbcVerdict {
 }
 
 fn parse_abc(text: &str) -> AbcVerdict {
-    let proved = text.contains("Property proved");
+    // PDR's word, and `dprove`'s (its miter is the property's bad state).
+    let proved = text.contains("Property proved") || text.contains("Networks are equivalent");
     let frame = text.lines().find_map(|l| {
         let i = l.find("was asserted in frame ")?;
         l[i + 22..].trim_end_matches(|c: char| !c.is_ascii_digit()).split(|c: char| !c.is_ascii_digit()).next()?.parse().ok()
@@ -212,17 +214,23 @@ fn prove(opts: &Options, work: &Path, p: &Prop, commands: &mut Vec<String>) -> R
             None => ("abc bmc3".to_string(), Outcome::Bounded { depth: v.bmc_frames.unwrap_or(opts.depth) }, s),
         }
     } else {
-        let (s, v) = abc(format!("read_aiger {n}.aig; pdr -T {}; write_cex -a {cex}", opts.pdr_timeout), &format!("{n}.pdr.log"))?;
+        // The prover: PDR, or the harness' own (the stream top's: `stream_props::PROVER`).
+        let (name, script) = match p.harness {
+            Harness::Stream => PROVER,
+            _ => ("pdr", "pdr -T {T}"),
+        };
+        let script = script.replace("{T}", &opts.pdr_timeout.to_string());
+        let (s, v) = abc(format!("read_aiger {n}.aig; {script}; write_cex -a {cex}"), &format!("{n}.{name}.log"))?;
         if v.proved {
-            ("abc pdr".to_string(), Outcome::Proved, s)
+            (format!("abc {name}"), Outcome::Proved, s)
         } else if let Some(f) = v.frame {
-            ("abc pdr".to_string(), Outcome::Failed { cycles: f + 1 }, s)
+            (format!("abc {name}"), Outcome::Failed { cycles: f + 1 }, s)
         } else {
             let (s2, b) = abc(bmc, &format!("{n}.bmc.log"))?;
             match b.frame {
-                Some(f) => ("abc pdr, bmc3".to_string(), Outcome::Failed { cycles: f + 1 }, s + s2),
+                Some(f) => (format!("abc {name}, bmc3"), Outcome::Failed { cycles: f + 1 }, s + s2),
                 None => (
-                    "abc pdr (undecided), bmc3".to_string(),
+                    format!("abc {name} (undecided), bmc3"),
                     Outcome::Bounded { depth: b.bmc_frames.unwrap_or(opts.depth) },
                     s + s2,
                 ),

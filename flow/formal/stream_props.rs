@@ -8,6 +8,17 @@ use super::design::{Design, Group, Harness, Prop, StreamShape};
 /// lane's core abstracted; its module names are the emitted ones.
 pub const CUT: &str = "rts_cut";
 
+/// The stream top's prover: (its name in the report, the ABC script after
+/// `read_aiger`; `{T}` is `--timeout`). ABC's `dprove` without
+/// interpolation (`-j`): sequential cleanup, retiming, latch
+/// correspondence and k-step induction shrink the model, BDD-based
+/// reachability (models of up to 150 latches left) or else PDR (`-T`)
+/// decides it, unbounded; a counterexample is mapped back to the model's
+/// inputs. With two lanes PDR alone leaves `s_no_spurious` undecided after
+/// 120 s; `dprove -j` proves every property in seconds (measured:
+/// `testbench/formal_stream.rs`).
+pub const PROVER: (&str, &str) = ("dprove", "dprove -j -T {T}");
+
 /// Bits of the request tag: requests in flight (one per lane, and one
 /// arriving) must have distinct tags.
 pub(super) fn tag_bits(sh: StreamShape) -> u32 {
