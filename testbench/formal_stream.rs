@@ -66,23 +66,32 @@ fn one_lane_proved_unbounded() {
     assert_eq!(props, STREAM.map(String::from), "the stream properties");
     let t = Instant::now();
     let mut all = run("stream-l1", d.clone(), props, false);
-    // The covers: each reached, so nothing above holds vacuously.
-    let covers: Vec<String> = formal::properties(&d).into_iter().filter(|p| p.cover).map(|p| p.name).collect();
-    assert!(!covers.is_empty());
-    let depth = d.cover_depth();
-    let out = raytri_sim::verilog::target_dir().join("formal-test").join("stream-l1-covers");
-    let _ = std::fs::remove_dir_all(&out);
-    let opts = Options { out, design: d, groups: vec![Group::Cover], props: vec![], depth, pdr_timeout: 300, bmc_first: false };
-    all.push(formal::run(&opts, "cargo test --test formal_stream", &|l| println!("formal covers: {l}")).unwrap());
+    all.push(covers(&d, "stream-l1-covers"));
     println!("stream, one lane: {:.1} s", t.elapsed().as_secs_f64());
+    check(&all, &d);
+}
+
+/// Every cover of `d`, searched with BMC in `name`'s directory.
+fn covers(d: &Design, name: &str) -> Report {
+    let out = raytri_sim::verilog::target_dir().join("formal-test").join(name);
+    let _ = std::fs::remove_dir_all(&out);
+    let opts = Options { out, design: d.clone(), groups: vec![Group::Cover], props: vec![], depth: d.cover_depth(), pdr_timeout: 300, bmc_first: false };
+    formal::run(&opts, "cargo test --test formal_stream", &|l| println!("formal {name}: {l}")).unwrap()
+}
+
+/// Each stream property of `all` proved by the stream prover, and each
+/// cover of `d` reached, so nothing holds vacuously.
+fn check(all: &[Report], d: &Design) {
+    let covers: Vec<String> = formal::properties(d).into_iter().filter(|p| p.cover).map(|p| p.name).collect();
+    assert!(!covers.is_empty());
     let results: Vec<_> = all.iter().flat_map(|r| r.results.iter()).collect();
-    for n in STREAM.iter().chain(covers.iter().map(|c| c.as_str()).collect::<Vec<_>>().iter()) {
-        let x = results.iter().find(|x| x.prop.name == *n).unwrap_or_else(|| panic!("{n} not run"));
+    for n in STREAM.iter().copied().chain(covers.iter().map(|c| c.as_str())) {
+        let x = results.iter().find(|x| x.prop.name == n).unwrap_or_else(|| panic!("{n} not run"));
         if x.prop.cover {
             assert!(matches!(x.outcome, Outcome::Reached { .. }), "{n}: {}", x.outcome.text());
         } else {
             assert_eq!(x.outcome, Outcome::Proved, "{n}: {} ({})", x.outcome.text(), x.prop.statement);
-            assert_eq!(x.engine, "abc dprove");
+            assert_eq!(x.engine, "abc dprove", "{n}");
         }
     }
 }
@@ -99,13 +108,10 @@ fn two_lanes_proved_unbounded() {
     }
     let d = Design::stream_for_config(&lanes(2));
     let t = Instant::now();
-    let all = run("stream-l2", d.clone(), STREAM.map(String::from).to_vec(), false);
+    let mut all = run("stream-l2", d.clone(), STREAM.map(String::from).to_vec(), false);
+    all.push(covers(&d, "stream-l2-covers"));
     println!("stream, two lanes, proved: {:.1} s", t.elapsed().as_secs_f64());
-    for n in STREAM {
-        let x = all.iter().find_map(|r| r.get(n)).unwrap_or_else(|| panic!("{n} not run"));
-        assert_eq!(x.outcome, Outcome::Proved, "{n}: {} ({})", x.outcome.text(), x.prop.statement);
-        assert_eq!(x.engine, "abc dprove", "{n}");
-    }
+    check(&all, &d);
     let m = mutants::for_design(&d).into_iter().find(|m| m.prop == "s_order").expect("the order bug");
     let mut x = d;
     (m.edit)(&mut x).unwrap();

@@ -25,7 +25,8 @@ overlapped load that protocol's monitor and its own properties (`p_overlap_isola
 --port stream proves the stream top (SPEC section 3a) instead: every lane's core cut and replaced by an abstract \
 core of SPEC section 3's protocol (its exit latencies, a result made of the request's tags), a host with free \
 tvalid/tready and a reference count of requests; the properties s_* (no result without a request, none lost, none \
-twice, request order, tvalid/tdata held while stalled, no beat without room, reset clears all) and the covers c_stream_*.\n\n\
+twice, request order, tvalid/tdata held while stalled, no beat without room, reset clears all), each proved with ABC's `dprove -j` (sequential reductions, then BDD reachability or PDR; \
+unbounded), and the covers c_stream_*.\n\n\
 Example: raytri formal --out target/formal --group port --config fast"
 )]
 pub struct Args {
