@@ -1,17 +1,17 @@
 //! Formal proofs of the stream top (SPEC §3a, `raytri formal --port
 //! stream`, `flow/formal/stream.rs`): every lane's core cut and replaced by
 //! an abstract core, a host with free handshakes and a reference count of
-//! requests. The default (one lane) proved unbounded, and every cover
-//! reached; the planted bugs, each caught by its property with a
-//! counterexample, on the default with two lanes (the order bug needs two);
-//! the default with two lanes checked by BMC to 50 cycles (PDR does not
-//! finish on it in minutes) only with `--ignored`.
+//! requests. The default with one lane and with two, each proved unbounded
+//! (ABC's `dprove -j`, `stream_props::PROVER`) and every cover reached; the
+//! planted bugs, each caught by its property with a counterexample, on the
+//! default with two lanes (the order bug needs two).
 //!
-//! Run time, measured on the 2-core machine under a load average of 5–8,
-//! each test alone: `one_lane_proved_unbounded` 44 s (PDR, two properties
-//! at a time; `s_order` the longest, 37 s), `every_stream_bug_fails_its_property`
-//! 23 s (BMC, two at a time), the file 57 s (tests side by side);
-//! `two_lanes_bounded` (ignored) minutes.
+//! Run time, measured on the 2-core machine under a load average of 6–10,
+//! each test alone: `one_lane_proved_unbounded` 35 s (two flows side by
+//! side; `s_hold` the longest, 7 s), `two_lanes_proved_unbounded` 69 s (the
+//! seven proofs 59 s, `s_hold` 29 s; the covers 5 s; the order bug under
+//! the prover 5 s), `every_stream_bug_fails_its_property` 23–63 s (BMC, two
+//! at a time).
 mod common;
 
 use raytri_flow::formal::{self, mutants, Design, Group, Options, Outcome, Report};
