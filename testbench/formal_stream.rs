@@ -2,7 +2,7 @@
 //! stream`, `flow/formal/stream.rs`): every lane's core cut and replaced by
 //! an abstract core, a host with free handshakes and a reference count of
 //! requests. The default with one lane and with two, each proved unbounded
-//! (ABC's `dprove -j`, `stream_props::PROVER`) and every cover reached; the
+//! (ABC's `dprove -j`, `stream_props::prover`) and every cover reached; the
 //! planted bugs, each caught by its property with a counterexample, on the
 //! default with two lanes (the order bug needs two).
 //!
@@ -98,7 +98,7 @@ fn check(all: &[Report], d: &Design) {
 
 /// The default with two lanes (`[stream] lanes = 2`, W = 1): every stream
 /// property proved unbounded by the stream prover (ABC's `dprove -j`,
-/// `stream_props::PROVER`; PDR alone leaves `s_no_spurious` undecided after
+/// `stream_props::prover`; PDR alone leaves `s_no_spurious` undecided after
 /// 120 s), and the prover is no rubber stamp: on the planted order bug
 /// (the result pointer reset to the last lane) it finds the counterexample.
 #[test]

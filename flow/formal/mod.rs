@@ -14,7 +14,7 @@
 //!    with `pdr` (IC3: an unbounded proof, no solver to install). If PDR
 //!    gives up within the time limit, `bmc3` checks it to `--depth` cycles
 //!    and the report says "bounded"; the stream top's assertions go to
-//!    ABC's `dprove -j` instead (`stream_props::PROVER`: it shrinks the
+//!    ABC's `dprove -j` instead (`stream_props::prover`: it shrinks the
 //!    model, then BDD reachability or PDR; PDR alone does not finish on two
 //!    lanes), with the same fallback. Each cover (written as the assertion of
 //!    its negation) is searched with `bmc3` to `--depth` cycles;

@@ -6,7 +6,7 @@ use super::design::{Design, Group, Harness, Prop};
 use super::exec::{rel, require_tools, run_tool, write};
 use super::harness;
 use super::replay::{self, cex_to_aiw};
-use super::stream_props::PROVER;
+use super::stream_props::prover;
 use super::report::{markdown, to_json, HarnessRun, Outcome, PropResult, Report};
 use anyhow::{bail, Context, Result};
 use std::fmt::Write as _;
@@ -214,9 +214,9 @@ fn prove(opts: &Options, work: &Path, p: &Prop, commands: &mut Vec<String>) -> R
             None => ("abc bmc3".to_string(), Outcome::Bounded { depth: v.bmc_frames.unwrap_or(opts.depth) }, s),
         }
     } else {
-        // The prover: PDR, or the harness' own (the stream top's: `stream_props::PROVER`).
+        // The prover: PDR, or the harness' own (the stream top's: `stream_props::prover`).
         let (name, script) = match p.harness {
-            Harness::Stream => PROVER,
+            Harness::Stream => prover(n),
             _ => ("pdr", "pdr -T {T}"),
         };
         let script = script.replace("{T}", &opts.pdr_timeout.to_string());

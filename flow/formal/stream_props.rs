@@ -8,16 +8,23 @@ use super::design::{Design, Group, Harness, Prop, StreamShape};
 /// lane's core abstracted; its module names are the emitted ones.
 pub const CUT: &str = "rts_cut";
 
-/// The stream top's prover: (its name in the report, the ABC script after
-/// `read_aiger`; `{T}` is `--timeout`). ABC's `dprove` without
-/// interpolation (`-j`): sequential cleanup, retiming, latch
-/// correspondence and k-step induction shrink the model, BDD-based
-/// reachability (models of up to 150 latches left) or else PDR (`-T`)
-/// decides it, unbounded; a counterexample is mapped back to the model's
-/// inputs. With two lanes PDR alone leaves `s_no_spurious` undecided after
-/// 120 s; `dprove -j` proves every property in seconds (measured:
-/// `testbench/formal_stream.rs`).
-pub const PROVER: (&str, &str) = ("dprove", "dprove -j -T {T}");
+/// The stream top's prover for property `prop`: (its name in the report,
+/// the ABC script after `read_aiger`; `{T}` is `--timeout`). ABC's `dprove`
+/// without interpolation (`-j`): sequential cleanup, retiming, latch
+/// correspondence and k-step induction shrink the model, then BDD-based
+/// reachability (BDDs of up to 2·10⁶ nodes, `-B`) decides it, or if the
+/// BDDs blow up PDR (`-T`), unbounded; a counterexample is mapped back to
+/// the model's inputs. `s_hold` (the 64-bit result compared with the last
+/// cycle's) goes straight to PDR after the reductions (`-V 0`): its BDDs
+/// take 19 s to blow up with two lanes, PDR then 0.4 s. With two lanes PDR
+/// alone leaves `s_no_spurious` undecided after 120 s; this proves every
+/// property in seconds (measured: `testbench/formal_stream.rs`).
+pub fn prover(prop: &str) -> (&'static str, &'static str) {
+    match prop {
+        "s_hold" => ("dprove", "dprove -j -V 0 -T {T}"),
+        _ => ("dprove", "dprove -j -B 2000000 -T {T}"),
+    }
+}
 
 /// Bits of the request tag: requests in flight (one per lane, and one
 /// arriving) must have distinct tags.
