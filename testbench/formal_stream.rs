@@ -123,6 +123,22 @@ fn two_lanes_proved_unbounded() {
     assert!(res.vcd.as_ref().is_some_and(|v| v.exists()), "its counterexample replayed");
 }
 
+/// Two lanes of three words a beat (`[stream] lanes = 2`, `words = 3`):
+/// every stream property proved unbounded, every cover reached.
+#[test]
+fn two_lanes_three_words_proved_unbounded() {
+    if !tools() {
+        return;
+    }
+    let cfg = Config { name: "default-l2-w3".into(), stream: StreamConfig { lanes: 2, words: 3 }, ..config::DEFAULT };
+    let d = Design::stream_for_config(&cfg);
+    let t = Instant::now();
+    let mut all = run("stream-l2w3", d.clone(), STREAM.map(String::from).to_vec(), false);
+    all.push(covers(&d, "stream-l2w3-covers"));
+    println!("stream, two lanes, W = 3, proved: {:.1} s", t.elapsed().as_secs_f64());
+    check(&all, &d);
+}
+
 /// Every stream property has a planted bug, and each applies to the
 /// default with one lane and with two (no tool needed).
 #[test]
