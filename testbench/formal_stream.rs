@@ -1,17 +1,18 @@
 //! Formal proofs of the stream top (SPEC §3a, `raytri formal --port
 //! stream`, `flow/formal/stream.rs`): every lane's core cut and replaced by
 //! an abstract core, a host with free handshakes and a reference count of
-//! requests. The default with one lane and with two, each proved unbounded
-//! (ABC's `dprove -j`, `stream_props::prover`) and every cover reached; the
-//! planted bugs, each caught by its property with a counterexample, on the
-//! default with two lanes (the order bug needs two).
+//! requests. The default with one lane, with two, and with two of three
+//! words a beat, each proved unbounded (ABC's `dprove -j`,
+//! `stream_props::prover`) and every cover reached; the planted bugs, each
+//! caught by its property with a counterexample, on the default with two
+//! lanes (the order bug needs two).
 //!
-//! Run time, measured on the 2-core machine under a load average of 6–10,
+//! Run time, measured on the 2-core machine under a load average of 8–10,
 //! each test alone: `one_lane_proved_unbounded` 35 s (two flows side by
-//! side; `s_hold` the longest, 7 s), `two_lanes_proved_unbounded` 69 s (the
-//! seven proofs 59 s, `s_hold` 29 s; the covers 5 s; the order bug under
-//! the prover 5 s), `every_stream_bug_fails_its_property` 23–63 s (BMC, two
-//! at a time).
+//! side), `two_lanes_proved_unbounded` 25 s (the seven proofs 21 s, the
+//! covers and the order bug under the prover the rest),
+//! `two_lanes_three_words_proved_unbounded` 63 s (`s_no_drop` 41 s),
+//! `every_stream_bug_fails_its_property` 23–63 s (BMC, two at a time).
 mod common;
 
 use raytri_flow::formal::{self, mutants, Design, Group, Options, Outcome, Report};
