@@ -8,11 +8,12 @@
 //! lanes (the order bug needs two).
 //!
 //! Run time, measured on the 2-core machine under a load average of 8–10,
-//! each test alone: `one_lane_proved_unbounded` 35 s (two flows side by
+//! each test alone: `one_lane_proved_unbounded` 4.4 s (two flows side by
 //! side), `two_lanes_proved_unbounded` 25 s (the seven proofs 21 s, the
 //! covers and the order bug under the prover the rest),
 //! `two_lanes_three_words_proved_unbounded` 63 s (`s_no_drop` 41 s),
-//! `every_stream_bug_fails_its_property` 23–63 s (BMC, two at a time).
+//! `every_stream_bug_fails_its_property` 23–63 s (BMC, two at a time); the
+//! file, tests side by side, 87 s under a load average of 5–8.
 mod common;
 
 use raytri_flow::formal::{self, mutants, Design, Group, Options, Outcome, Report};
