@@ -1,17 +1,19 @@
 //! Formal proofs of the stream top (SPEC §3a, `raytri formal --port
 //! stream`, `flow/formal/stream.rs`): every lane's core cut and replaced by
 //! an abstract core, a host with free handshakes and a reference count of
-//! requests. The default (one lane) proved unbounded, and every cover
-//! reached; the planted bugs, each caught by its property with a
-//! counterexample, on the default with two lanes (the order bug needs two);
-//! the default with two lanes checked by BMC to 50 cycles (PDR does not
-//! finish on it in minutes) only with `--ignored`.
+//! requests. The default with one lane, with two, and with two of three
+//! words a beat, each proved unbounded (ABC's `dprove -j`,
+//! `stream_props::prover`) and every cover reached; the planted bugs, each
+//! caught by its property with a counterexample, on the default with two
+//! lanes (the order bug needs two).
 //!
-//! Run time, measured on the 2-core machine under a load average of 5–8,
-//! each test alone: `one_lane_proved_unbounded` 44 s (PDR, two properties
-//! at a time; `s_order` the longest, 37 s), `every_stream_bug_fails_its_property`
-//! 23 s (BMC, two at a time), the file 57 s (tests side by side);
-//! `two_lanes_bounded` (ignored) minutes.
+//! Run time, measured on the 2-core machine under a load average of 8–10,
+//! each test alone: `one_lane_proved_unbounded` 4.4 s (two flows side by
+//! side), `two_lanes_proved_unbounded` 25 s (the seven proofs 21 s, the
+//! covers and the order bug under the prover the rest),
+//! `two_lanes_three_words_proved_unbounded` 63 s (`s_no_drop` 41 s),
+//! `every_stream_bug_fails_its_property` 23–63 s (BMC, two at a time); the
+//! file, tests side by side, 87 s under a load average of 5–8.
 mod common;
 
 use raytri_flow::formal::{self, mutants, Design, Group, Options, Outcome, Report};
@@ -29,28 +31,25 @@ fn lanes(n: u32) -> Config {
     Config { name: format!("default-l{n}").into(), stream: StreamConfig { lanes: n, ..config::DEFAULT.stream }, ..config::DEFAULT }
 }
 
-/// Runs `props` of `d` in `name`'s directory, two properties at a time.
+/// Runs `props` of `d` in `name`'s directory (BMC to the covers' depth):
+/// two flows side by side, each one Yosys run for its half of them.
 fn run(name: &str, d: Design, props: Vec<String>, bmc_first: bool) -> Vec<Report> {
     let depth = d.cover_depth();
-    run_to(name, d, props, bmc_first, depth)
-}
-
-/// [`run`] with BMC to `depth`.
-fn run_to(name: &str, d: Design, props: Vec<String>, bmc_first: bool, depth: u32) -> Vec<Report> {
-    let jobs = std::sync::Mutex::new(props);
+    let half = props.len().div_ceil(2);
+    let jobs = std::sync::Mutex::new(props.chunks(half.max(1)).map(|c| c.to_vec()).collect::<Vec<_>>());
     let reports = std::sync::Mutex::new(vec![]);
     std::thread::scope(|s| {
         for k in 0..2 {
             let (d, jobs, reports) = (&d, &jobs, &reports);
             s.spawn(move || loop {
                 let Some(p) = jobs.lock().unwrap().pop() else { break };
-                let out = raytri_sim::verilog::target_dir().join("formal-test").join(format!("{name}-{k}-{p}"));
+                let out = raytri_sim::verilog::target_dir().join("formal-test").join(format!("{name}-{k}-{}", p[0]));
                 let _ = std::fs::remove_dir_all(&out);
-                let opts = Options { out, design: d.clone(), groups: vec![], props: vec![p.clone()], depth, pdr_timeout: 300, bmc_first };
+                let opts = Options { out, design: d.clone(), groups: vec![], props: p.clone(), depth, pdr_timeout: 300, bmc_first };
                 let t = Instant::now();
                 let r = formal::run(&opts, &format!("cargo test --test formal_stream {name}"), &|l| println!("formal {name}: {l}"))
-                    .unwrap_or_else(|e| panic!("formal {name} {p}: the flow failed: {e:#}"));
-                println!("formal {name} {p}: {:.1} s", t.elapsed().as_secs_f64());
+                    .unwrap_or_else(|e| panic!("formal {name} {p:?}: the flow failed: {e:#}"));
+                println!("formal {name} {}: {:.1} s", p.join(", "), t.elapsed().as_secs_f64());
                 reports.lock().unwrap().push(r);
             });
         }
@@ -69,53 +68,77 @@ fn one_lane_proved_unbounded() {
     assert_eq!(props, STREAM.map(String::from), "the stream properties");
     let t = Instant::now();
     let mut all = run("stream-l1", d.clone(), props, false);
-    // The covers: each reached, so nothing above holds vacuously.
-    let covers: Vec<String> = formal::properties(&d).into_iter().filter(|p| p.cover).map(|p| p.name).collect();
-    assert!(!covers.is_empty());
-    let depth = d.cover_depth();
-    let out = raytri_sim::verilog::target_dir().join("formal-test").join("stream-l1-covers");
-    let _ = std::fs::remove_dir_all(&out);
-    let opts = Options { out, design: d, groups: vec![Group::Cover], props: vec![], depth, pdr_timeout: 300, bmc_first: false };
-    all.push(formal::run(&opts, "cargo test --test formal_stream", &|l| println!("formal covers: {l}")).unwrap());
+    all.push(covers(&d, "stream-l1-covers"));
     println!("stream, one lane: {:.1} s", t.elapsed().as_secs_f64());
+    check(&all, &d);
+}
+
+/// Every cover of `d`, searched with BMC in `name`'s directory.
+fn covers(d: &Design, name: &str) -> Report {
+    let out = raytri_sim::verilog::target_dir().join("formal-test").join(name);
+    let _ = std::fs::remove_dir_all(&out);
+    let opts = Options { out, design: d.clone(), groups: vec![Group::Cover], props: vec![], depth: d.cover_depth(), pdr_timeout: 300, bmc_first: false };
+    formal::run(&opts, "cargo test --test formal_stream", &|l| println!("formal {name}: {l}")).unwrap()
+}
+
+/// Each stream property of `all` proved by the stream prover, and each
+/// cover of `d` reached, so nothing holds vacuously.
+fn check(all: &[Report], d: &Design) {
+    let covers: Vec<String> = formal::properties(d).into_iter().filter(|p| p.cover).map(|p| p.name).collect();
+    assert!(!covers.is_empty());
     let results: Vec<_> = all.iter().flat_map(|r| r.results.iter()).collect();
-    for n in STREAM.iter().chain(covers.iter().map(|c| c.as_str()).collect::<Vec<_>>().iter()) {
-        let x = results.iter().find(|x| x.prop.name == *n).unwrap_or_else(|| panic!("{n} not run"));
+    for n in STREAM.iter().copied().chain(covers.iter().map(|c| c.as_str())) {
+        let x = results.iter().find(|x| x.prop.name == n).unwrap_or_else(|| panic!("{n} not run"));
         if x.prop.cover {
             assert!(matches!(x.outcome, Outcome::Reached { .. }), "{n}: {}", x.outcome.text());
         } else {
             assert_eq!(x.outcome, Outcome::Proved, "{n}: {} ({})", x.outcome.text(), x.prop.statement);
-            assert_eq!(x.engine, "abc pdr");
+            assert_eq!(x.engine, "abc dprove", "{n}");
         }
     }
 }
 
-/// BMC depth of the two-lane check: the forced reset, two requests (one a
-/// lane, 30 beats), their results in either order of finishing, and a
-/// third request taken into lane 0 again (the turn pointers wrap).
-const TWO_LANE_DEPTH: u32 = 50;
-
-/// The default with two lanes: PDR does not finish on it within minutes
-/// (measured: `s_no_spurious` undecided after 120 s, BMC of `s_order` to 71
-/// cycles takes 260 s), so it is checked bounded, every property to
-/// [`TWO_LANE_DEPTH`] cycles with BMC. Too long for the default run (BMC
-/// of `s_no_drop` alone passes 60 s at 40 cycles; the whole file took 748 s
-/// with it): `cargo test --release --features softfloat --test formal_stream
-/// -- --ignored` runs it.
+/// The default with two lanes (`[stream] lanes = 2`, W = 1): every stream
+/// property proved unbounded by the stream prover (ABC's `dprove -j`,
+/// `stream_props::prover`; PDR alone leaves `s_no_spurious` undecided after
+/// 120 s), and the prover is no rubber stamp: on the planted order bug
+/// (the result pointer reset to the last lane) it finds the counterexample.
 #[test]
-#[ignore = "minutes of BMC: run with --ignored"]
-fn two_lanes_bounded() {
+fn two_lanes_proved_unbounded() {
     if !tools() {
         return;
     }
     let d = Design::stream_for_config(&lanes(2));
     let t = Instant::now();
-    let all = run_to("stream-l2", d, STREAM.map(String::from).to_vec(), true, TWO_LANE_DEPTH);
-    println!("stream, two lanes, BMC to {TWO_LANE_DEPTH}: {:.1} s", t.elapsed().as_secs_f64());
-    for n in STREAM {
-        let x = all.iter().find_map(|r| r.get(n)).unwrap_or_else(|| panic!("{n} not run"));
-        assert_eq!(x.outcome, Outcome::Bounded { depth: TWO_LANE_DEPTH }, "{n}: {}", x.outcome.text());
+    let mut all = run("stream-l2", d.clone(), STREAM.map(String::from).to_vec(), false);
+    all.push(covers(&d, "stream-l2-covers"));
+    println!("stream, two lanes, proved: {:.1} s", t.elapsed().as_secs_f64());
+    check(&all, &d);
+    let m = mutants::for_design(&d).into_iter().find(|m| m.prop == "s_order").expect("the order bug");
+    let mut x = d;
+    (m.edit)(&mut x).unwrap();
+    x.name = format!("default-l2 with a planted bug: {}", m.what);
+    let r = run("stream-l2-bug", x, vec![m.prop.to_string()], false).pop().unwrap();
+    let res = r.get(m.prop).unwrap();
+    assert!(matches!(res.outcome, Outcome::Failed { .. }), "the prover on the order bug: {}", res.outcome.text());
+    assert_eq!(res.engine, "abc dprove");
+    assert!(res.vcd.as_ref().is_some_and(|v| v.exists()), "its counterexample replayed");
+}
+
+/// Two lanes of three words a beat (`[stream] lanes = 2`, `words = 3`):
+/// every stream property proved unbounded, every cover reached.
+#[test]
+fn two_lanes_three_words_proved_unbounded() {
+    if !tools() {
+        return;
     }
+    let cfg = Config { name: "default-l2-w3".into(), stream: StreamConfig { lanes: 2, words: 3 }, ..config::DEFAULT };
+    let d = Design::stream_for_config(&cfg);
+    let t = Instant::now();
+    let mut all = run("stream-l2w3", d.clone(), STREAM.map(String::from).to_vec(), false);
+    all.push(covers(&d, "stream-l2w3-covers"));
+    println!("stream, two lanes, W = 3, proved: {:.1} s", t.elapsed().as_secs_f64());
+    check(&all, &d);
 }
 
 /// Every stream property has a planted bug, and each applies to the
