@@ -549,9 +549,16 @@ fn explore_gives_every_target_its_columns_and_says_what_does_not_fit() {
     let names: Vec<String> = targets.iter().map(|t| t.name().to_string()).collect();
     let out = workdir("targets");
     let _ = std::fs::remove_dir_all(&out);
+    // A second configuration of the default's design: its row repeats the
+    // default's measurement instead of running the flow again.
+    std::fs::create_dir_all(&out).unwrap();
+    let twin_file = out.join("twin.toml");
+    let twin = config::Config { name: "twin".into(), summary: "the default's design under another name".into(), ..config::DEFAULT };
+    std::fs::write(&twin_file, twin.to_toml()).unwrap();
+    let configs = format!("default,{}", twin_file.display());
     let t0 = std::time::Instant::now();
     let o = Command::new(env!("CARGO_BIN_EXE_raytri"))
-        .args(["explore", "--configs", "default", "--seeds", "1", "--per-exit", "1", "--width", "40", "--height", "30"])
+        .args(["explore", "--configs", &configs, "--seeds", "1", "--per-exit", "1", "--width", "40", "--height", "30"])
         .args(["--targets", &names.join(","), "--stream"])
         .arg("--out")
         .arg(&out)
@@ -565,6 +572,12 @@ fn explore_gives_every_target_its_columns_and_says_what_does_not_fit() {
     assert_eq!(t.targets, names);
     assert!(explore::problems(&t).is_empty(), "{:?}", explore::problems(&t));
     let (_, f) = t.claimed().next().expect("default is measured and claimed");
+    let twin_row = t.rows.iter().find(|r| r.config == "twin").expect("the twin's row");
+    let Outcome::Measured(tf) = &twin_row.outcome else { panic!("the twin: {:?}", twin_row.outcome) };
+    assert_eq!(serde_json::to_value(tf.as_ref()).unwrap(), serde_json::to_value(f).unwrap(), "the twin's figures are not the default's");
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(stderr.contains("twin: its serial top is `default`'s design"), "{stderr}");
+    assert!(!out.join("twin").exists(), "the flow ran again for the twin");
     assert_eq!(f.targets.iter().map(|o| o.target.clone()).collect::<Vec<_>>(), names);
     let fits = |name: &str| f.on(name).and_then(|o| o.figures()).unwrap_or_else(|| panic!("{name}: {:?}", f.on(name)));
     let (hx8k, ecp5) = (fits("ice40-hx8k"), fits("ecp5-25f"));
@@ -599,6 +612,7 @@ fn explore_gives_every_target_its_columns_and_says_what_does_not_fit() {
     // The page and the pictures.
     let md = std::fs::read_to_string(out.join("explore.md")).unwrap();
     assert!(md.contains("### Per FPGA target"), "{md}");
+    assert!(md.contains("`twin`'s serial top is `default`'s design"), "{md}");
     let line = |target: &str| md.lines().find(|l| l.starts_with(&format!("| **default** | `{target}` |"))).unwrap_or_else(|| panic!("no {target} row:\n{md}"));
     for (target, x) in [("ice40-hx8k", hx8k), ("ecp5-25f", ecp5)] {
         let l = line(target);
@@ -607,7 +621,7 @@ fn explore_gives_every_target_its_columns_and_says_what_does_not_fit() {
         }
     }
     assert!(line("ice40-hx1k").contains(&format!("**does not fit**: {lc}")), "{}", line("ice40-hx1k"));
-    for (target, points) in [("ecp5-25f", 1), ("ice40-hx1k", 0)] {
+    for (target, points) in [("ecp5-25f", 2), ("ice40-hx1k", 0)] {
         let svg = std::fs::read_to_string(out.join(format!("explore-{target}.svg"))).unwrap();
         assert_eq!(svg.matches("<circle class=\"point").count(), points, "explore-{target}.svg");
     }

@@ -167,12 +167,21 @@ struct Measure<'a> {
 /// Figures of one configuration, or the stage that failed and why: the
 /// first target's flow and the netlist ([`measure_first`]), and the further
 /// targets' flows in a thread of their own beside them.
-fn measure(m: Measure) -> std::result::Result<Figures, (String, String)> {
+fn measure(m: Measure, twin: Option<&Figures>) -> std::result::Result<Figures, (String, String)> {
     let Measure { cfg, opts, mix, progress, .. } = m;
     cfg.validate().map_err(fail("configuration"))?;
     let verilog = emit_verilog(cfg).map_err(fail("verilog"))?;
     let lat = latency_table(cfg).map_err(fail("cycle model"))?;
     let dir = opts.out.join(cfg.name.as_ref());
+    if let Some(twin) = twin {
+        // The stream top too, if the twin's is this one's (the same words
+        // and lanes) and was measured.
+        let mut f = twin.clone();
+        if opts.stream && (f.stream.is_none() || twin_design(cfg) != twin_design(&twin_cfg(twin, cfg))) {
+            f.stream = Some(Box::new(stream::stream_row(cfg, opts, &dir, &lat, mix, m.reqs, m.tools, m.invocation, progress)));
+        }
+        return Ok(f);
+    }
     let handoff = Handoff::default();
     let (first, further, stream) = std::thread::scope(|s| {
         let further = (opts.targets.len() > 1)
@@ -504,7 +513,12 @@ pub fn run(opts: &Options, invocation: &str, progress: &Progress) -> Result<Tabl
     let mine = opts.shard.chunks(opts.configs.len() as u64);
     for (k, cfg) in opts.configs.iter().enumerate().filter(|(k, _)| mine.contains(&(*k as u64))) {
         progress.line(&format!("== {} ({} of {}): {}", cfg.name, k + 1, opts.configs.len(), cfg.summary));
-        let outcome = match measure(Measure { cfg, opts, mix: &mix, reqs: &reqs, tools: &tools, invocation, progress }) {
+        let reuse = serial_twin(&rows, cfg);
+        if let Some((twin, _)) = reuse {
+            progress.line(&format!("{}: its serial top is `{twin}`'s design: that row's figures (and its stream top's, if the same)", cfg.name));
+        }
+        let m = Measure { cfg, opts, mix: &mix, reqs: &reqs, tools: &tools, invocation, progress };
+        let outcome = match measure(m, reuse.map(|(_, f)| f)) {
             Ok(f) => {
                 progress.line(&format!(
                     "{}: {} NAND2 eq., {:.2} MHz, worst {}/s, netlist {}",
@@ -568,6 +582,33 @@ pub fn run(opts: &Options, invocation: &str, progress: &Progress) -> Result<Tabl
     };
     table.write(&opts.out)?;
     Ok(table)
+}
+
+/// An earlier row of `rows` measured on the same serial top as `cfg`
+/// (`Config::serial_design`: they differ only in the stream top, e.g.
+/// `lanes` and `default`): its name and figures, which are `cfg`'s too (the
+/// flow is deterministic: the same Verilog, seeds and sample give the same
+/// figures), so only `cfg`'s stream top is measured.
+fn serial_twin<'a>(rows: &'a [Row], cfg: &Config) -> Option<(&'a str, &'a Figures)> {
+    rows.iter().find_map(|r| match &r.outcome {
+        Outcome::Measured(f) if r.design.serial_design() == cfg.serial_design() => Some((r.config.as_str(), f.as_ref())),
+        _ => None,
+    })
+}
+
+/// `cfg` without its name, summary and origin: what its two tops are made of.
+fn twin_design(cfg: &Config) -> Config {
+    Config { name: "".into(), summary: "".into(), ..cfg.clone() }
+}
+
+/// The configuration whose stream row `twin` holds: `cfg` with that row's
+/// words and lanes (`twin` has the same serial design).
+fn twin_cfg(twin: &Figures, cfg: &Config) -> Config {
+    let mut c = cfg.clone();
+    if let Some(s) = &twin.stream {
+        c.stream = raytri_spec::config::StreamConfig { words: s.words, lanes: s.lanes };
+    }
+    c
 }
 
 /// Failed rows and rows that claim nothing ([`Figures::doubt`]: a netlist

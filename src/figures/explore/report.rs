@@ -230,6 +230,16 @@ impl Table {
         for r in self.rows.iter().filter(|r| r.origin != "preset") {
             let _ = writeln!(o, "`{}` is read from {}.\n", r.config, r.origin.trim_start_matches("file "));
         }
+        for (k, r) in self.rows.iter().enumerate() {
+            let measured = |t: &&super::Row| matches!(t.outcome, Outcome::Measured(_));
+            if let Some(twin) = self.rows[..k].iter().filter(measured).find(|t| measured(&r) && t.design.serial_design() == r.design.serial_design()) {
+                let _ = writeln!(
+                    o,
+                    "`{}`'s serial top is `{}`'s design (they differ in the stream top only): its row repeats that measurement.\n",
+                    r.config, twin.config
+                );
+            }
+        }
         let _ = writeln!(
             o,
             "Throughput: intersections/s at the configuration's own Fmax, counting the load: Fmax / ({} + latency), \
