@@ -34,12 +34,15 @@ pub(super) fn tag_bits(sh: StreamShape) -> u32 {
 
 /// The bound of `s_none_lost`: the cycles a request waits for its result
 /// to be offered, from the edge that takes its last beat (or moves the
-/// result before it), not counting those in which a core computes: W words
-/// to the core, the strobe, the core's `done_o` cycle (the lane holds the
-/// result at that edge): W + 2, SPEC §3a's latency L + W + 2 less the core's
-/// L.
+/// result before it), not counting those in which a core computes: the
+/// words still to go to the core (W with a one-beat buffer, 15 − 15 / W + 1
+/// with the request buffer of W = 3 and 5), the strobe, the core's `done_o`
+/// cycle (the lane holds the result at that edge): SPEC §3a's latency less
+/// the core's, `raytri_spec::latency::stream_tail` (18 − 15 / W; W + 2 at
+/// W = 1 and 15).
 pub(super) fn lost_bound(sh: StreamShape) -> u32 {
-    sh.words + 2
+    use raytri_spec::config::{Config, StreamConfig, DEFAULT};
+    raytri_spec::latency::stream_tail(&Config { stream: StreamConfig { words: sh.words, lanes: sh.lanes }, ..DEFAULT })
 }
 
 /// Bits enough for `n`.
@@ -69,7 +72,7 @@ pub(super) fn properties(_d: &Design, sh: StreamShape) -> Vec<Prop> {
         false,
         format!(
             "none lost: the oldest request's result is offered within {} cycles in which no core computes, from the edge its last beat \
-             moved or the result before it moved (SPEC §3a's latency L + W + 2 less the core's L; W = {})",
+             moved or the result before it moved (SPEC §3a's latency less the core's L, 18 − 15 / W; W = {})",
             lost_bound(sh),
             sh.words
         ),
