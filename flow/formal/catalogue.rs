@@ -20,6 +20,8 @@ impl Design {
         let coded = m.coded();
         let idle = raytri_rtl::accel::schedule::Step::default();
         let entries: Vec<_> = s.steps.iter().filter(|st| !coded || **st != idle).collect();
+        let entry_steps =
+            (0..s.steps.len()).filter(|&i| !coded || s.steps[i] != idle).map(|i| i as u32).collect();
         let consumes = entries
             .iter()
             .map(|st| {
@@ -51,6 +53,7 @@ impl Design {
             steps: entries.len(),
             consumes,
             coded,
+            entry_steps,
             fpu_latency: cfg.fpu.latencies(),
             div_interval: cfg.fpu.div_interval(),
             fpu_busy,
@@ -282,4 +285,36 @@ pub fn properties(d: &Design) -> Vec<Prop> {
     add("c_fpu_back_to_back", Cover, Harness::Fpu, true, "the real FPU gives results in two consecutive cycles".into());
     add("c_fpu_reset_in_div", Cover, Harness::Fpu, true, "`rst` while a division is in flight".into());
     v
+}
+
+/// A helper assertion: a fact about the design's own state that the
+/// harness states beside a property and that is proved together with it (in
+/// the same model, one more bad-state output), so that PDR need not find it.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Helper {
+    /// The label in `formal_harness.sv`.
+    pub name: &'static str,
+    pub statement: &'static str,
+}
+
+/// `h_lockstep`: in `Run`, the monitor's cycles since the start strobe are
+/// the schedule's step of `pc` (less the hold counter of a coded ROM).
+pub const LOCKSTEP: Helper = Helper {
+    name: "h_lockstep",
+    statement: "in `Run` a transaction is under way (the monitor's `m_busy`) and its cycles since the start strobe \
+                are the schedule's step of the entry `pc` holds, less the ROM's hold counter",
+};
+
+/// The properties whose models hold [`LOCKSTEP`] too: the ones whose proof
+/// needs the monitor's cycle counter and the sequencer in step (PDR alone
+/// took minutes on the long schedules of `small` and `thesis`).
+const LOCKSTEP_USERS: [&str; 1] = ["p_exit_latency"];
+
+/// The helpers proved together with property `p` of design `d`.
+pub fn helpers(d: &Design, p: &Prop) -> Vec<Helper> {
+    if d.stream.is_none() && p.harness == Harness::Port && LOCKSTEP_USERS.contains(&p.name.as_str()) {
+        vec![LOCKSTEP]
+    } else {
+        vec![]
+    }
 }

@@ -39,6 +39,11 @@ pub struct Design {
     /// The ROM is run-length coded (`Microcode::coded`): while it holds, its
     /// words are 0 and `pc` stays.
     pub coded: bool,
+    /// Per entry: the step (cycles after the start strobe) in which its word
+    /// acts, from the schedule; for a coded ROM the idle steps before it are
+    /// its hold (`pc` stays, the hold counter counts down to 0). The helper
+    /// `h_lockstep` ties the monitor's cycle counter to `pc` with it.
+    pub entry_steps: Vec<u32>,
     /// FPU latency per `op_i` code, and the division interval (`rtl/fpu`).
     pub fpu_latency: [u32; 8],
     pub div_interval: u32,

@@ -246,9 +246,29 @@ pub fn harness_sv(d: &Design) -> Result<String> {
         ""
     };
     let overlap_top = if d.overlap { OVERLAP_TOP } else { "" };
+    let hold_bits = hold_bits(d)?;
+    let hold_src = if hold_bits.is_some() {
+        "    // driven by the ROM's hold counter: `connect -set ucode_hold dut.ucode.hold_q` after `flatten`\n"
+    } else {
+        "    assign ucode_hold = 1'b0;  // the ROM is not run-length coded: it never holds\n"
+    };
+    let hb = hold_bits.unwrap_or(1);
+    if hb > t_bits(d) {
+        bail!("the ROM's hold counter ({hb} bits) is wider than the monitor's cycle counter");
+    }
+    let step_case: String = d
+        .entry_steps
+        .iter()
+        .enumerate()
+        .map(|(e, st)| format!("            {pcb}'d{e}: step_of_pc = {sb}'d{st};\n", sb = t_bits(d) + 1))
+        .collect();
     let vars = [
         ("COVER_MACRO", COVER_MACRO.to_string()),
         ("OVERLAP_TOP", overlap_top.to_string()),
+        ("HB", hb.to_string()),
+        ("HPAD", (t_bits(d) + 1 - hb).to_string()),
+        ("HOLD_SRC", hold_src.to_string()),
+        ("STEP_CASE", step_case),
         ("TWO_COPIES", TWO_COPIES.to_string()),
         ("MONITOR", MONITOR.to_string()),
         ("ROM_WORD", if d.coded { "rom_word".to_string() } else { "1'b1".to_string() }),
@@ -294,6 +314,22 @@ pub fn harness_sv(d: &Design) -> Result<String> {
 fn t_bits(d: &Design) -> u32 {
     let max_exit = d.exits.iter().map(|e| e.latency).max().unwrap_or(1);
     (u32::BITS - (max_exit + 1).leading_zeros()).max(8)
+}
+
+/// Width of the run-length coded ROM's hold counter (`reg [N-1:0] hold_q;`
+/// in the microcode module), or None for a ROM that does not hold.
+pub(super) fn hold_bits(d: &Design) -> Result<Option<u32>> {
+    if !d.coded {
+        return Ok(None);
+    }
+    let head = format!("module {}__ucode(", d.top);
+    let at = d.verilog.find(&head).ok_or_else(|| anyhow!("no `{head}` in the Verilog"))?;
+    let decl = d.verilog[at..]
+        .lines()
+        .find(|l| l.trim_start().starts_with("reg [") && l.trim_end().ends_with("] hold_q;"))
+        .ok_or_else(|| anyhow!("module {}__ucode: no `reg [..] hold_q;` (the coded ROM's hold counter)", d.top))?;
+    let msb = decl.split('[').nth(1).and_then(|r| r.split(':').next()).and_then(|n| n.trim().parse::<u32>().ok());
+    Ok(Some(msb.ok_or_else(|| anyhow!("cannot read the width of `{}`", decl.trim()))? + 1))
 }
 
 /// Bits of an FPU latency in the abstract model.
@@ -571,6 +607,15 @@ module formal_port(
     );
     wire mon_done = done_o;
 ${MONITOR}
+    // The helper h_lockstep's table: the schedule's step of each microcode
+    // entry (for a coded ROM the step its word acts in, after its hold).
+    wire [${HB}-1:0] ucode_hold;
+${HOLD_SRC}    reg [${TB}:0] step_of_pc;
+    always @* begin
+        case (pc)
+${STEP_CASE}            default: step_of_pc = 0;
+        endcase
+    end
     reg past_rst = 1'b1, past_done = 1'b0, past_collision = 1'b0;
     reg [31:0] past_data = 0;
     always @(posedge clk) begin
@@ -597,6 +642,9 @@ ${MONITOR}
             p_result_hold: assert (past_rst || done_o || ((collision_o == past_collision) && (data_o == past_data)));
             // a miss reports +Inf
             p_miss_inf: assert (!(done_o && !collision_o) || (data_o == 32'h7f800000));
+            // --- helpers (proved together with the properties that need them) ---
+            // in Run a transaction is under way and its cycles since the strobe are pc's step less the hold
+            h_lockstep: assert (!(state == S_RUN) || (m_busy && ({1'b0, m_t} == (step_of_pc - {${HPAD}'d0, ucode_hold}))));
             // --- inside ---
             // the sequencer starts the FPU only in Run or on the start strobe
             i_start_in_run: assert (!fpu_start || ${START_OK});

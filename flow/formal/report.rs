@@ -62,6 +62,29 @@ pub struct PropResult {
     /// AIGER size: latches, AND gates.
     pub latches: u64,
     pub ands: u64,
+    /// The helper assertions proved together with it (in its model).
+    pub helpers: Vec<String>,
+    /// For a failed property: which assertion the trace fails, the property
+    /// itself or (named) a helper of its model.
+    pub failed: Option<String>,
+}
+
+impl PropResult {
+    /// The engine, and the helpers proved with it.
+    pub fn engine_text(&self) -> String {
+        if self.helpers.is_empty() {
+            self.engine.clone()
+        } else {
+            format!("{}, with helper {}", self.engine, self.helpers.iter().map(|h| format!("`{h}`")).collect::<Vec<_>>().join(", "))
+        }
+    }
+    /// The outcome, and for a failure which assertion failed.
+    pub fn outcome_text(&self) -> String {
+        match &self.failed {
+            Some(f) if f != &self.prop.name => format!("{}: the helper {f} fails", self.outcome.text()),
+            _ => self.outcome.text(),
+        }
+    }
 }
 
 /// Yosys' work on one harness.
@@ -117,8 +140,8 @@ pub fn markdown(r: &Report, invocation: &str) -> String {
             x.prop.group.name(),
             x.prop.statement,
             x.prop.harness.fpu(),
-            x.engine,
-            x.outcome.text(),
+            x.engine_text(),
+            x.outcome_text(),
             x.seconds,
             x.latches,
             x.ands,
@@ -159,8 +182,10 @@ pub fn to_json(r: &Report, invocation: &str) -> Value {
             "fpu": x.prop.harness.fpu(),
             "statement": x.prop.statement,
             "engine": x.engine,
+            "helpers": x.helpers,
+            "failed_assertion": x.failed,
             "result": x.outcome.key(),
-            "result_text": x.outcome.text(),
+            "result_text": x.outcome_text(),
             "cycles": match x.outcome { Outcome::Failed { cycles } | Outcome::Reached { cycles } => Some(cycles), _ => None },
             "depth": match x.outcome { Outcome::Bounded { depth } | Outcome::NotReached { depth } => Some(depth), _ => None },
             "seconds": x.seconds,

@@ -1,7 +1,7 @@
 //! The runner: writes the design and its harness, has Yosys make one AIGER
 //! model per property, and has ABC prove each assertion (PDR, then BMC if
 //! PDR gives up) and search each cover (BMC); traces go to [`super::replay`].
-use super::catalogue::properties;
+use super::catalogue::{helpers, properties};
 use super::design::{Design, Group, Harness, Prop};
 use super::exec::{rel, require_tools, run_tool, write};
 use super::harness;
@@ -37,6 +37,12 @@ fn prep_script(d: &Design, h: Harness, props: &[&Prop]) -> String {
     let cut = harness::cut_name(d);
     // The stream's cut is the whole design with its lanes' cores replaced.
     let design_files = if d.stream.is_some() { format!("../../rtl/{cut}.v") } else { format!("../../rtl/{top}.v ../../rtl/{cut}.v") };
+    // The coded ROM's hold counter, for the helper `h_lockstep`.
+    let hold = if h == Harness::Port && d.stream.is_none() && d.coded {
+        "# the helper h_lockstep reads the ROM's hold counter\nconnect -set ucode_hold dut.ucode.hold_q\n"
+    } else {
+        ""
+    };
     let mut s = format!(
         "# raytri formal: harness {ht} -> one AIGER model per property\n\
          read_verilog -formal -sv -DRAYTRI_COVER_AS_BAD {design_files} ../../rtl/formal_harness.sv\n\
@@ -45,6 +51,7 @@ fn prep_script(d: &Design, h: Harness, props: &[&Prop]) -> String {
          # the design's registers start from any value (only rst initialises them)\n\
          setattr -unset init {top}*/w:* {cut}/w:*\n\
          flatten\n\
+         {hold}\
          opt_clean\n\
          memory -nomap\n\
          memory_map\n\
@@ -61,12 +68,22 @@ fn prep_script(d: &Design, h: Harness, props: &[&Prop]) -> String {
         ht = h.top(),
     );
     for p in props {
-        writeln!(
-            s,
-            "design -load base\nchformal -assert -remove t:$assert c:{n} %d\nopt_clean\nwrite_aiger -zinit -map {n}.aim {n}.aig",
-            n = p.name
-        )
-        .unwrap();
+        // The property with its helpers (the model PDR proves), and with
+        // helpers also the property alone (to tell which one a trace fails).
+        let hs = helpers(d, p);
+        let keep: String = hs.iter().map(|x| format!(" c:{} %u", x.name)).collect();
+        let mut write = |file: &str, keep: &str| {
+            writeln!(
+                s,
+                "design -load base\nchformal -assert -remove t:$assert c:{n}{keep} %d\nopt_clean\nwrite_aiger -zinit -map {file}.aim {file}.aig",
+                n = p.name
+            )
+            .unwrap()
+        };
+        write(&p.name, &keep);
+        if !hs.is_empty() {
+            write(&format!("{}.alone", p.name), "");
+        }
     }
     s
 }
@@ -152,7 +169,7 @@ pub fn run(opts: &Options, invocation: &str, progress: &dyn Fn(&str)) -> Result<
         let mut traced = vec![];
         for p in props {
             let r = prove(opts, &work, p, &mut commands)?;
-            progress(&format!("{}: {} ({}, {:.2} s)", p.name, r.outcome.text(), r.engine, r.seconds));
+            progress(&format!("{}: {} ({}, {:.2} s)", p.name, r.outcome_text(), r.engine_text(), r.seconds));
             if r.vcd.is_some() {
                 traced.push(results.len());
             }
@@ -181,14 +198,23 @@ pub fn run(opts: &Options, invocation: &str, progress: &dyn Fn(&str)) -> Result<
 /// Runs the engines on one property's model in `work`.
 fn prove(opts: &Options, work: &Path, p: &Prop, commands: &mut Vec<String>) -> Result<PropResult> {
     let n = &p.name;
+    let hs = helpers(&opts.design, p);
     let (latches, ands, checked) = aiger_size(&work.join(format!("{n}.aig")));
-    // The model was cut for this one property: it must hold exactly it (a
-    // label lost from the harness would leave a model that checks nothing).
-    if checked != 1 {
-        bail!(
-            "{n}: its model {}/{n}.aig checks {checked} properties, not 1: is the label `{n}` still in formal_harness.sv?",
-            rel(&opts.out, work)
-        );
+    // The model was cut for this one property (and its helpers): it must hold
+    // exactly them (a label lost from the harness would leave a model that
+    // checks nothing, or less than it says).
+    let mut models = vec![(format!("{n}.aig"), checked, 1 + hs.len() as u64)];
+    if !hs.is_empty() {
+        models.push((format!("{n}.alone.aig"), aiger_size(&work.join(format!("{n}.alone.aig"))).2, 1));
+    }
+    for (file, checked, want) in models {
+        if checked != want {
+            let labels: Vec<&str> = std::iter::once(n.as_str()).chain(hs.iter().map(|x| x.name)).collect();
+            bail!(
+                "{n}: its model {}/{file} checks {checked} properties, not {want}: are the labels {labels:?} still in formal_harness.sv?",
+                rel(&opts.out, work)
+            );
+        }
     }
     let out = &opts.out;
     let mut abc = |script: String, log: &str| -> Result<(f64, AbcVerdict)> {
@@ -229,6 +255,20 @@ fn prove(opts: &Options, work: &Path, p: &Prop, commands: &mut Vec<String>) -> R
             }
         }
     };
+    // With helpers in the model, a trace fails the property or a helper:
+    // BMC on the property alone, to the trace's length, tells which.
+    let mut failed = None;
+    let mut seconds = seconds;
+    if let Outcome::Failed { cycles } = outcome {
+        failed = Some(n.clone());
+        if !hs.is_empty() {
+            let (s, v) = abc(format!("read_aiger {n}.alone.aig; bmc3 -F {cycles}"), &format!("{n}.alone.bmc.log"))?;
+            seconds += s;
+            if v.frame.is_none() {
+                failed = Some(hs.iter().map(|x| x.name).collect::<Vec<_>>().join(" or "));
+            }
+        }
+    }
     let has_trace = matches!(outcome, Outcome::Failed { .. } | Outcome::Reached { .. });
     if has_trace {
         let text = std::fs::read_to_string(work.join(&cex))
@@ -244,5 +284,7 @@ fn prove(opts: &Options, work: &Path, p: &Prop, commands: &mut Vec<String>) -> R
         gtkw: None,
         latches,
         ands,
+        helpers: hs.iter().map(|x| x.name.to_string()).collect(),
+        failed,
     })
 }

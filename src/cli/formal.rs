@@ -74,7 +74,7 @@ pub fn run(a: Args) -> Result<()> {
         .filter(|r| !r.outcome.ok())
         .map(|r| {
             let trace = r.vcd.as_ref().map(|p| format!(", trace {}", p.display())).unwrap_or_default();
-            format!("{}: {}{trace}", r.prop.name, r.outcome.text())
+            format!("{}: {}{trace}", r.prop.name, r.outcome_text())
         })
         .collect();
     println!(
