@@ -69,6 +69,61 @@ fn port_properties_proved_unbounded() {
     }
 }
 
+/// What CI proves of the other presets, and what it leaves to `raytri
+/// formal --config NAME` run by hand (each with why): the two-copy
+/// `p_noise_ignored` of the long schedules takes PDR 10+ minutes even with
+/// its helper `h_copies` (thesis: 720 s, measured), and BMC to one
+/// transaction's depth is no faster (56 of the 251 frames in 8.5 s, growing).
+const PRESET_LEFT_TO_HAND: [(&str, &str); 2] = [("small", "p_noise_ignored"), ("thesis", "p_noise_ignored")];
+
+/// The port group (SPEC §3, and with the overlapped load `p_overlap_isolated`)
+/// of `small`, `fast` and `thesis`, each property proved unbounded by PDR
+/// (and with its helpers, which the report names), but for
+/// [`PRESET_LEFT_TO_HAND`]. The presets run two at a time.
+/// Measured: see the doc of `PRESET_PORT_SECONDS`.
+#[test]
+fn preset_port_properties_proved_unbounded() {
+    if !tools() {
+        return;
+    }
+    let t = Instant::now();
+    let jobs: Vec<Config> = vec![config::SMALL, config::FAST, config::THESIS];
+    let jobs = std::sync::Mutex::new(jobs);
+    let bad = std::sync::Mutex::new(vec![]);
+    std::thread::scope(|s| {
+        for _ in 0..2 {
+            s.spawn(|| loop {
+                let Some(c) = jobs.lock().unwrap().pop() else { break };
+                let d = Design::for_config(&c);
+                let mut want: Vec<String> = PORT.iter().map(|n| n.to_string()).collect();
+                if d.overlap {
+                    want.push("p_overlap_isolated".into());
+                }
+                let all: Vec<String> =
+                    formal::properties(&d).into_iter().filter(|p| p.group == Group::Port).map(|p| p.name).collect();
+                assert_eq!(sorted(all), sorted(want.clone()), "{}: the port group", c.name);
+                let props: Vec<String> =
+                    want.into_iter().filter(|n| !PRESET_LEFT_TO_HAND.contains(&(c.name.as_ref(), n.as_str()))).collect();
+                let r = run(&format!("port-{}", c.name), d, vec![Group::Port], props.clone());
+                for n in &props {
+                    let x = r.get(n).unwrap_or_else(|| panic!("{}: {n} not run", c.name));
+                    if x.outcome != Outcome::Proved || !x.engine.starts_with("abc pdr") || x.engine.contains("undecided") {
+                        bad.lock().unwrap().push(format!("{}: {n}: {} ({})", c.name, x.outcome_text(), x.engine_text()));
+                    }
+                }
+            });
+        }
+    });
+    let bad = bad.into_inner().unwrap();
+    assert!(bad.is_empty(), "not proved unbounded:\n  {}", bad.join("\n  "));
+    println!("small, fast, thesis: port group proved in {:.1} s", t.elapsed().as_secs_f64());
+}
+
+fn sorted(mut v: Vec<String>) -> Vec<String> {
+    v.sort();
+    v
+}
+
 /// Values of the 1-bit VCD variable `name` at each rising edge of `clk`
 /// (dotted paths; read by the project's VCD reader, `raytri_sim::vcd_read`):
 /// the value after that time step's changes.

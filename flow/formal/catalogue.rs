@@ -301,8 +301,17 @@ pub struct Helper {
 /// the schedule's step of `pc` (less the hold counter of a coded ROM).
 pub const LOCKSTEP: Helper = Helper {
     name: "h_lockstep",
-    statement: "in `Run` a transaction is under way (the monitor's `m_busy`) and its cycles since the start strobe \
-                are the schedule's step of the entry `pc` holds, less the ROM's hold counter",
+    statement: "in `Run` a transaction is under way (the monitor's `m_busy`), `done_o` is low and the cycles since \
+                its start strobe are the schedule's step of the entry `pc` holds, less the ROM's hold counter; in `Done` \
+                `done_o` is high and the transaction under way; elsewhere `done_o` is low (and without the overlapped \
+                load no transaction is under way and the monitor counts the design's words)",
+};
+
+/// `h_copies`: the two copies of a two-copy harness run in step.
+pub const COPIES: Helper = Helper {
+    name: "h_copies",
+    statement: "the two copies' sequencer state and `pc` and their FPU models' outputs are equal (in `formal_noise` \
+                their word counters too; in `formal_overlap` until the compared transaction ends)",
 };
 
 /// The properties whose models hold [`LOCKSTEP`] too: the ones whose proof
@@ -312,9 +321,12 @@ const LOCKSTEP_USERS: [&str; 1] = ["p_exit_latency"];
 
 /// The helpers proved together with property `p` of design `d`.
 pub fn helpers(d: &Design, p: &Prop) -> Vec<Helper> {
-    if d.stream.is_none() && p.harness == Harness::Port && LOCKSTEP_USERS.contains(&p.name.as_str()) {
-        vec![LOCKSTEP]
-    } else {
-        vec![]
+    if d.stream.is_some() || p.cover {
+        return vec![];
+    }
+    match p.harness {
+        Harness::Port if LOCKSTEP_USERS.contains(&p.name.as_str()) => vec![LOCKSTEP],
+        Harness::Noise | Harness::Overlap => vec![COPIES],
+        _ => vec![],
     }
 }

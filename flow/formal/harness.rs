@@ -253,6 +253,13 @@ pub fn harness_sv(d: &Design) -> Result<String> {
         "    assign ucode_hold = 1'b0;  // the ROM is not run-length coded: it never holds\n"
     };
     let hb = hold_bits.unwrap_or(1);
+    // h_lockstep outside Run and Done: with the overlapped load the monitor's
+    // word count is the next transaction's, so only done_o is tied.
+    let lock_idle = if d.overlap {
+        "!done_o"
+    } else {
+        "(!m_busy && !done_o && ((state == S_WAITSTART) ? (m_words == 5'd${WORDS}) : (m_words == {1'b0, word})))"
+    };
     if hb > t_bits(d) {
         bail!("the ROM's hold counter ({hb} bits) is wider than the monitor's cycle counter");
     }
@@ -265,10 +272,12 @@ pub fn harness_sv(d: &Design) -> Result<String> {
     let vars = [
         ("COVER_MACRO", COVER_MACRO.to_string()),
         ("OVERLAP_TOP", overlap_top.to_string()),
+        ("COPIES_EQUAL", COPIES_EQUAL.to_string()),
         ("HB", hb.to_string()),
         ("HPAD", (t_bits(d) + 1 - hb).to_string()),
         ("HOLD_SRC", hold_src.to_string()),
         ("STEP_CASE", step_case),
+        ("LOCK_IDLE", lock_idle.to_string()),
         ("TWO_COPIES", TWO_COPIES.to_string()),
         ("MONITOR", MONITOR.to_string()),
         ("ROM_WORD", if d.coded { "rom_word".to_string() } else { "1'b1".to_string() }),
@@ -644,7 +653,10 @@ ${STEP_CASE}            default: step_of_pc = 0;
             p_miss_inf: assert (!(done_o && !collision_o) || (data_o == 32'h7f800000));
             // --- helpers (proved together with the properties that need them) ---
             // in Run a transaction is under way and its cycles since the strobe are pc's step less the hold
-            h_lockstep: assert (!(state == S_RUN) || (m_busy && ({1'b0, m_t} == (step_of_pc - {${HPAD}'d0, ucode_hold}))));
+            // (and done_o in Done alone; outside a transaction the word counters agree)
+            h_lockstep: assert ((state == S_RUN) ? (m_busy && !done_o && ({1'b0, m_t} == (step_of_pc - {${HPAD}'d0, ucode_hold})))
+                                : (state == S_DONE) ? (m_busy && done_o)
+                                : ${LOCK_IDLE});
             // --- inside ---
             // the sequencer starts the FPU only in Run or on the start strobe
             i_start_in_run: assert (!fpu_start || ${START_OK});
@@ -712,6 +724,8 @@ ${TWO_COPIES}
         if (!init) begin
             // data_av_i (and data_i) where they are ignored change nothing
             p_noise_ignored: assert ((done_a == done_b) && (collision_a == collision_b) && (data_o_a == data_o_b));
+            // helper: the copies' sequencers and FPUs in step (the noise never gets in)
+            h_copies: assert (${COPIES_EQUAL} && (word_a == word_b));
         end
         // the copies saw different noise and still finished a transaction
         `RAYTRI_COVER(c_noise_done, !init && done_a && noise_seen && (noise_av_a != noise_av_b))
@@ -787,6 +801,11 @@ const MONITOR: &str = r#"    wire [4:0] m_words;
         .m_pend(m_pend), .m_start_next(m_start_next), .m_from_pending(m_from_pending), .m_from_straddle(m_from_straddle)
     );
 "#;
+
+/// The helper `h_copies`: the two copies' sequencer state and `pc`, and
+/// their FPU models' outputs, are equal.
+const COPIES_EQUAL: &str =
+    "(state_a == state_b) && (pc_a == pc_b) && (ready_a == ready_b) && (res_a == res_b) && (fl_a == fl_b)";
 
 /// Two accelerators (`dut_a`, `dut_b`) with their abstract FPUs sharing the
 /// free results: copy a reads `av_a`/`di_a`, copy b `copy_av_b`/`copy_di_b`;
@@ -878,6 +897,8 @@ ${TWO_COPIES}
         if (!init && !split) begin
             // the next transaction's words while computing do not disturb the running result
             p_overlap_isolated: assert ((done_a == done_b) && (collision_a == collision_b) && (data_o_a == data_o_b));
+            // helper: the copies' sequencers and FPUs in step (their word counters may differ: the next words)
+            h_copies: assert (${COPIES_EQUAL});
         end
         // the copies got different words while computing and finished the transaction
         `RAYTRI_COVER(c_overlap_isolated_done, !init && !split && done_a && (diverged || differ_now) && (av_b != data_av_i || diverged))

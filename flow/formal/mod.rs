@@ -43,7 +43,7 @@ mod run;
 mod stream;
 mod stream_props;
 
-pub use catalogue::{helpers, properties, Helper, LOCKSTEP};
+pub use catalogue::{helpers, properties, Helper, COPIES, LOCKSTEP};
 pub use design::{Design, ExitSpec, Group, Harness, Prop, StreamShape};
 pub use exec::require_tools;
 pub use report::{markdown, to_json, HarnessRun, Outcome, PropResult, Report};
