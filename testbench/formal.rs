@@ -70,11 +70,16 @@ fn port_properties_proved_unbounded() {
 }
 
 /// What CI proves of the other presets, and what it leaves to `raytri
-/// formal --config NAME` run by hand (each with why): the two-copy
-/// `p_noise_ignored` of the long schedules takes PDR 10+ minutes even with
-/// its helper `h_copies` (thesis: 720 s, measured), and BMC to one
-/// transaction's depth is no faster (56 of the 251 frames in 8.5 s, growing).
-const PRESET_LEFT_TO_HAND: [(&str, &str); 2] = [("small", "p_noise_ignored"), ("thesis", "p_noise_ignored")];
+/// formal --config NAME` run by hand, with why (PDR wall times measured on
+/// this machine under load, load average 4–6 on 2 cores):
+/// - `small`'s `p_exit_latency`: its 436-cycle schedule; PDR took 579 s even
+///   with an earlier form of its helper `h_lockstep` (`thesis`' takes 37 s);
+/// - the two-copy `p_noise_ignored` of the long schedules and of the
+///   overlapped load: PDR 10+ minutes even with `h_copies` (`thesis` 720 s
+///   proved; `fast` undecided after 600 s), and BMC to one transaction's
+///   depth is no faster (`thesis`: 56 of its 251 frames in 8.5 s, growing).
+const PRESET_LEFT_TO_HAND: [(&str, &str); 4] =
+    [("small", "p_exit_latency"), ("small", "p_noise_ignored"), ("thesis", "p_noise_ignored"), ("fast", "p_noise_ignored")];
 
 /// The port group (SPEC §3, and with the overlapped load `p_overlap_isolated`)
 /// of `small`, `fast` and `thesis`, each property proved unbounded by PDR
@@ -221,10 +226,15 @@ fn every_planted_bug_fails_its_property() {
         return;
     }
     let default_props: Vec<String> = formal::properties(&Design::default_design()).into_iter().map(|p| p.name).collect();
+    // RAYTRI_MUTANT_PROPS=p_a,p_b: only those properties' bugs (to re-check a few by hand).
+    let only: Option<Vec<String>> = std::env::var("RAYTRI_MUTANT_PROPS").ok().map(|v| v.split(',').map(String::from).collect());
     let mut jobs = vec![];
     for (c, d) in mutant_designs() {
         for m in mutants::for_design(&d) {
             if c.name != "default" && default_props.iter().any(|p| p == m.prop) {
+                continue;
+            }
+            if only.as_ref().is_some_and(|o| !o.iter().any(|p| p == m.prop)) {
                 continue;
             }
             let mut x = d.clone();
@@ -244,8 +254,10 @@ fn every_planted_bug_fails_its_property() {
                 let what = d.name.clone();
                 let r = run(&name, d, vec![], vec![prop.to_string()]);
                 let x = r.get(prop).unwrap_or_else(|| panic!("{prop} not run"));
-                if !matches!(x.outcome, Outcome::Failed { .. }) {
-                    failures.lock().unwrap().push(format!("{prop} on {what}: {}", x.outcome.text()));
+                match (&x.outcome, &x.failed) {
+                    // the property or a helper of its model (the report says which)
+                    (Outcome::Failed { .. }, Some(f)) => println!("{prop} on {what}: {} fails", f),
+                    _ => failures.lock().unwrap().push(format!("{prop} on {what}: {}", x.outcome_text())),
                 }
             });
         }
