@@ -100,12 +100,20 @@ pub(super) fn replay_traces(
         commands.push(format!("(cd {} && {})", rel(out, work), argv.join(" ")));
         let log = std::fs::read_to_string(work.join("traces.log")).unwrap_or_default();
         for &i in traced {
-            let n = &results[i].prop.name;
-            if !replay_fails(&log, h.top(), n) {
+            // The trace fails the property, or (a model with helpers) one of
+            // them: the simulation says which.
+            let r = &mut results[i];
+            let n = &r.prop.name;
+            let failed = std::iter::once(n).chain(r.helpers.iter()).find(|x| replay_fails(&log, h.top(), x));
+            let Some(failed) = failed else {
                 bail!(
-                    "the trace ABC found for {n} does not make Yosys' simulation fail {n} (see {}): a flow error",
+                    "the trace ABC found for {n} does not make Yosys' simulation fail {n}{} (see {}): a flow error",
+                    r.helpers.iter().map(|x| format!(" or {x}")).collect::<String>(),
                     work.join("traces.log").display()
                 );
+            };
+            if !r.prop.cover {
+                r.failed = Some(failed.clone());
             }
         }
         for &i in traced {

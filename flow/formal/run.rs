@@ -68,22 +68,16 @@ fn prep_script(d: &Design, h: Harness, props: &[&Prop]) -> String {
         ht = h.top(),
     );
     for p in props {
-        // The property with its helpers (the model PDR proves), and with
-        // helpers also the property alone (to tell which one a trace fails).
+        // The property with its helpers: the model PDR proves (a trace's
+        // replay tells which of them it fails).
         let hs = helpers(d, p);
         let keep: String = hs.iter().map(|x| format!(" c:{} %u", x.name)).collect();
-        let mut write = |file: &str, keep: &str| {
-            writeln!(
-                s,
-                "design -load base\nchformal -assert -remove t:$assert c:{n}{keep} %d\nopt_clean\nwrite_aiger -zinit -map {file}.aim {file}.aig",
-                n = p.name
-            )
-            .unwrap()
-        };
-        write(&p.name, &keep);
-        if !hs.is_empty() {
-            write(&format!("{}.alone", p.name), "");
-        }
+        writeln!(
+            s,
+            "design -load base\nchformal -assert -remove t:$assert c:{n}{keep} %d\nopt_clean\nwrite_aiger -zinit -map {n}.aim {n}.aig",
+            n = p.name
+        )
+        .unwrap();
     }
     s
 }
@@ -203,18 +197,13 @@ fn prove(opts: &Options, work: &Path, p: &Prop, commands: &mut Vec<String>) -> R
     // The model was cut for this one property (and its helpers): it must hold
     // exactly them (a label lost from the harness would leave a model that
     // checks nothing, or less than it says).
-    let mut models = vec![(format!("{n}.aig"), checked, 1 + hs.len() as u64)];
-    if !hs.is_empty() {
-        models.push((format!("{n}.alone.aig"), aiger_size(&work.join(format!("{n}.alone.aig"))).2, 1));
-    }
-    for (file, checked, want) in models {
-        if checked != want {
-            let labels: Vec<&str> = std::iter::once(n.as_str()).chain(hs.iter().map(|x| x.name)).collect();
-            bail!(
-                "{n}: its model {}/{file} checks {checked} properties, not {want}: are the labels {labels:?} still in formal_harness.sv?",
-                rel(&opts.out, work)
-            );
-        }
+    let want = 1 + hs.len() as u64;
+    if checked != want {
+        let labels: Vec<&str> = std::iter::once(n.as_str()).chain(hs.iter().map(|x| x.name)).collect();
+        bail!(
+            "{n}: its model {}/{n}.aig checks {checked} properties, not {want}: are the labels {labels:?} still in formal_harness.sv?",
+            rel(&opts.out, work)
+        );
     }
     let out = &opts.out;
     let mut abc = |script: String, log: &str| -> Result<(f64, AbcVerdict)> {
@@ -256,19 +245,8 @@ fn prove(opts: &Options, work: &Path, p: &Prop, commands: &mut Vec<String>) -> R
         }
     };
     // With helpers in the model, a trace fails the property or a helper:
-    // BMC on the property alone, to the trace's length, tells which.
-    let mut failed = None;
-    let mut seconds = seconds;
-    if let Outcome::Failed { cycles } = outcome {
-        failed = Some(n.clone());
-        if !hs.is_empty() {
-            let (s, v) = abc(format!("read_aiger {n}.alone.aig; bmc3 -F {cycles}"), &format!("{n}.alone.bmc.log"))?;
-            seconds += s;
-            if v.frame.is_none() {
-                failed = Some(hs.iter().map(|x| x.name).collect::<Vec<_>>().join(" or "));
-            }
-        }
-    }
+    // the replay of the trace (`replay.rs`) tells which.
+    let failed = if let Outcome::Failed { .. } = outcome { Some(n.clone()) } else { None };
     let has_trace = matches!(outcome, Outcome::Failed { .. } | Outcome::Reached { .. });
     if has_trace {
         let text = std::fs::read_to_string(work.join(&cex))
