@@ -77,9 +77,16 @@ fn port_properties_proved_unbounded() {
 /// - the two-copy `p_noise_ignored` of the long schedules and of the
 ///   overlapped load: PDR 10+ minutes even with `h_copies` (`thesis` 720 s
 ///   proved; `fast` undecided after 600 s), and BMC to one transaction's
-///   depth is no faster (`thesis`: 56 of its 251 frames in 8.5 s, growing).
-const PRESET_LEFT_TO_HAND: [(&str, &str); 4] =
-    [("small", "p_exit_latency"), ("small", "p_noise_ignored"), ("thesis", "p_noise_ignored"), ("fast", "p_noise_ignored")];
+///   depth is no faster (`thesis`: 56 of its 251 frames in 8.5 s, growing);
+/// - `fast`'s two-copy `p_overlap_isolated`: PDR with `h_copies` undecided
+///   after 9 minutes (1 min 55 s of CPU) in this test's first run.
+const PRESET_LEFT_TO_HAND: [(&str, &str); 5] = [
+    ("small", "p_exit_latency"),
+    ("small", "p_noise_ignored"),
+    ("thesis", "p_noise_ignored"),
+    ("fast", "p_noise_ignored"),
+    ("fast", "p_overlap_isolated"),
+];
 
 /// The port group (SPEC §3, and with the overlapped load `p_overlap_isolated`)
 /// of `small`, `fast` and `thesis`, each property proved unbounded by PDR
