@@ -20,10 +20,14 @@
 //!    it on the design's ports.
 //!
 //! Why PDR: it needs nothing beyond what `test.sh` already installs (Debian's
-//! yosys package carries `yosys-abc`), it proves properties unbounded
-//! without hand-written strengthening invariants (k-induction with
-//! `yosys-smtbmc` would need them for the two-copy property and the latency
-//! counters), and on these models it takes well under a second per property.
+//! yosys package carries `yosys-abc`), it proves properties unbounded and
+//! finds most of the strengthening itself (k-induction with `yosys-smtbmc`
+//! would need all of it written out). Where it did not within minutes — the
+//! monitor's cycle counter in step with the sequencer on the long schedules,
+//! the two copies of the two-copy harnesses — the harness states that fact
+//! as a helper assertion (`h_lockstep`, `h_copies`: `catalogue::helpers`),
+//! and the property's model holds it as one more output, proved with it; a
+//! failed trace's replay says which of them it fails.
 //!
 //! Files: `catalogue.rs` (the design as the properties see it, the
 //! properties and covers), `harness.rs` (the harness tops and the cut
