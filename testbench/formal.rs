@@ -91,7 +91,9 @@ const PRESET_LEFT_TO_HAND: [(&str, &str); 5] = [
 /// The port group (SPEC §3, and with the overlapped load `p_overlap_isolated`)
 /// of `small`, `fast` and `thesis`, each property proved unbounded by PDR
 /// (and with its helpers, which the report names), but for
-/// [`PRESET_LEFT_TO_HAND`]. The presets run two at a time.
+/// [`PRESET_LEFT_TO_HAND`]. The presets run two at a time. Run time: 148 s
+/// measured (`small` 50 s, `fast` 96 s, `thesis` 108 s, Yosys included), on
+/// 2 cores under load (other proofs running beside it).
 /// Measured: see the doc of `PRESET_PORT_SECONDS`.
 #[test]
 fn preset_port_properties_proved_unbounded() {
@@ -224,6 +226,10 @@ fn every_property_has_a_planted_bug() {
 /// Each planted bug makes its property fail with a counterexample: on the
 /// default design every one, on `small` the busy rules', on `fast` the
 /// overlapped load's (the properties the default has are planted there).
+/// A bug may fail a helper of its property's model instead of the property
+/// (the run says which; either catches it). `RAYTRI_MUTANT_PROPS=p_a,p_b`
+/// runs only those properties' bugs (the three whose models hold helpers:
+/// 439 s measured under load, `fast`'s `p_overlap_isolated` 378 s of it).
 /// Two at a time, PDR first like `raytri formal`: it finds each bug's
 /// counterexample in seconds where BMC to the same depth took minutes on the
 /// two-copy models (`p_noise_ignored` 44 s against 508 s, measured).
