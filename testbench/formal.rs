@@ -72,14 +72,15 @@ fn port_properties_proved_unbounded() {
 /// What CI proves of the other presets, and what it leaves to `raytri
 /// formal --config NAME` run by hand, with why (PDR wall times measured on
 /// this machine under load, load average 4–6 on 2 cores):
-/// - `small`'s `p_exit_latency`: its 436-cycle schedule; PDR took 579 s even
-///   with an earlier form of its helper `h_lockstep` (`thesis`' takes 37 s);
+/// - `small`'s `p_exit_latency`: its 436-cycle schedule; PDR with its helper
+///   `h_lockstep` proved it in 358 s (`raytri formal --config small --prop
+///   p_exit_latency`; `thesis`' takes 37 s);
 /// - the two-copy `p_noise_ignored` of the long schedules and of the
 ///   overlapped load: PDR 10+ minutes even with `h_copies` (`thesis` 720 s
 ///   proved; `fast` undecided after 600 s), and BMC to one transaction's
 ///   depth is no faster (`thesis`: 56 of its 251 frames in 8.5 s, growing);
-/// - `fast`'s two-copy `p_overlap_isolated`: PDR with `h_copies` undecided
-///   after 9 minutes (1 min 55 s of CPU) in this test's first run.
+/// - `fast`'s two-copy `p_overlap_isolated`: PDR with `h_copies` proved it in
+///   471 s (`raytri formal --config fast --prop p_overlap_isolated`).
 const PRESET_LEFT_TO_HAND: [(&str, &str); 5] = [
     ("small", "p_exit_latency"),
     ("small", "p_noise_ignored"),
