@@ -69,6 +69,76 @@ fn port_properties_proved_unbounded() {
     }
 }
 
+/// What CI proves of the other presets, and what it leaves to `raytri
+/// formal --config NAME` run by hand, with why (PDR wall times measured on
+/// this machine under load, load average 4–6 on 2 cores):
+/// - `small`'s `p_exit_latency`: its 436-cycle schedule; PDR with its helper
+///   `h_lockstep` proved it in 358 s (`raytri formal --config small --prop
+///   p_exit_latency`; `thesis`' takes 37 s);
+/// - the two-copy `p_noise_ignored` of the long schedules and of the
+///   overlapped load: PDR 10+ minutes even with `h_copies` (`thesis` 720 s
+///   proved; `fast` undecided after 600 s), and BMC to one transaction's
+///   depth is no faster (`thesis`: 56 of its 251 frames in 8.5 s, growing);
+/// - `fast`'s two-copy `p_overlap_isolated`: PDR with `h_copies` proved it in
+///   471 s (`raytri formal --config fast --prop p_overlap_isolated`).
+const PRESET_LEFT_TO_HAND: [(&str, &str); 5] = [
+    ("small", "p_exit_latency"),
+    ("small", "p_noise_ignored"),
+    ("thesis", "p_noise_ignored"),
+    ("fast", "p_noise_ignored"),
+    ("fast", "p_overlap_isolated"),
+];
+
+/// The port group (SPEC §3, and with the overlapped load `p_overlap_isolated`)
+/// of `small`, `fast` and `thesis`, each property proved unbounded by PDR
+/// (and with its helpers, which the report names), but for
+/// [`PRESET_LEFT_TO_HAND`]. The presets run two at a time. Run time: 148 s
+/// measured (`small` 50 s, `fast` 96 s, `thesis` 108 s, Yosys included), on
+/// 2 cores under load (other proofs running beside it).
+/// Measured: see the doc of `PRESET_PORT_SECONDS`.
+#[test]
+fn preset_port_properties_proved_unbounded() {
+    if !tools() {
+        return;
+    }
+    let t = Instant::now();
+    let jobs: Vec<Config> = vec![config::SMALL, config::FAST, config::THESIS];
+    let jobs = std::sync::Mutex::new(jobs);
+    let bad = std::sync::Mutex::new(vec![]);
+    std::thread::scope(|s| {
+        for _ in 0..2 {
+            s.spawn(|| loop {
+                let Some(c) = jobs.lock().unwrap().pop() else { break };
+                let d = Design::for_config(&c);
+                let mut want: Vec<String> = PORT.iter().map(|n| n.to_string()).collect();
+                if d.overlap {
+                    want.push("p_overlap_isolated".into());
+                }
+                let all: Vec<String> =
+                    formal::properties(&d).into_iter().filter(|p| p.group == Group::Port).map(|p| p.name).collect();
+                assert_eq!(sorted(all), sorted(want.clone()), "{}: the port group", c.name);
+                let props: Vec<String> =
+                    want.into_iter().filter(|n| !PRESET_LEFT_TO_HAND.contains(&(c.name.as_ref(), n.as_str()))).collect();
+                let r = run(&format!("port-{}", c.name), d, vec![Group::Port], props.clone());
+                for n in &props {
+                    let x = r.get(n).unwrap_or_else(|| panic!("{}: {n} not run", c.name));
+                    if x.outcome != Outcome::Proved || !x.engine.starts_with("abc pdr") || x.engine.contains("undecided") {
+                        bad.lock().unwrap().push(format!("{}: {n}: {} ({})", c.name, x.outcome_text(), x.engine_text()));
+                    }
+                }
+            });
+        }
+    });
+    let bad = bad.into_inner().unwrap();
+    assert!(bad.is_empty(), "not proved unbounded:\n  {}", bad.join("\n  "));
+    println!("small, fast, thesis: port group proved in {:.1} s", t.elapsed().as_secs_f64());
+}
+
+fn sorted(mut v: Vec<String>) -> Vec<String> {
+    v.sort();
+    v
+}
+
 /// Values of the 1-bit VCD variable `name` at each rising edge of `clk`
 /// (dotted paths; read by the project's VCD reader, `raytri_sim::vcd_read`):
 /// the value after that time step's changes.
@@ -157,6 +227,10 @@ fn every_property_has_a_planted_bug() {
 /// Each planted bug makes its property fail with a counterexample: on the
 /// default design every one, on `small` the busy rules', on `fast` the
 /// overlapped load's (the properties the default has are planted there).
+/// A bug may fail a helper of its property's model instead of the property
+/// (the run says which; either catches it). `RAYTRI_MUTANT_PROPS=p_a,p_b`
+/// runs only those properties' bugs (the three whose models hold helpers:
+/// 439 s measured under load, `fast`'s `p_overlap_isolated` 378 s of it).
 /// Two at a time, PDR first like `raytri formal`: it finds each bug's
 /// counterexample in seconds where BMC to the same depth took minutes on the
 /// two-copy models (`p_noise_ignored` 44 s against 508 s, measured).
@@ -166,10 +240,15 @@ fn every_planted_bug_fails_its_property() {
         return;
     }
     let default_props: Vec<String> = formal::properties(&Design::default_design()).into_iter().map(|p| p.name).collect();
+    // RAYTRI_MUTANT_PROPS=p_a,p_b: only those properties' bugs (to re-check a few by hand).
+    let only: Option<Vec<String>> = std::env::var("RAYTRI_MUTANT_PROPS").ok().map(|v| v.split(',').map(String::from).collect());
     let mut jobs = vec![];
     for (c, d) in mutant_designs() {
         for m in mutants::for_design(&d) {
             if c.name != "default" && default_props.iter().any(|p| p == m.prop) {
+                continue;
+            }
+            if only.as_ref().is_some_and(|o| !o.iter().any(|p| p == m.prop)) {
                 continue;
             }
             let mut x = d.clone();
@@ -189,8 +268,10 @@ fn every_planted_bug_fails_its_property() {
                 let what = d.name.clone();
                 let r = run(&name, d, vec![], vec![prop.to_string()]);
                 let x = r.get(prop).unwrap_or_else(|| panic!("{prop} not run"));
-                if !matches!(x.outcome, Outcome::Failed { .. }) {
-                    failures.lock().unwrap().push(format!("{prop} on {what}: {}", x.outcome.text()));
+                match (&x.outcome, &x.failed) {
+                    // the property or a helper of its model (the report says which)
+                    (Outcome::Failed { .. }, Some(f)) => println!("{prop} on {what}: {} fails", f),
+                    _ => failures.lock().unwrap().push(format!("{prop} on {what}: {}", x.outcome_text())),
                 }
             });
         }

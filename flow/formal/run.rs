@@ -1,7 +1,7 @@
 //! The runner: writes the design and its harness, has Yosys make one AIGER
 //! model per property, and has ABC prove each assertion (PDR, then BMC if
 //! PDR gives up) and search each cover (BMC); traces go to [`super::replay`].
-use super::catalogue::properties;
+use super::catalogue::{helpers, properties};
 use super::design::{Design, Group, Harness, Prop};
 use super::exec::{rel, require_tools, run_tool, write};
 use super::harness;
@@ -38,6 +38,12 @@ fn prep_script(d: &Design, h: Harness, props: &[&Prop]) -> String {
     let cut = harness::cut_name(d);
     // The stream's cut is the whole design with its lanes' cores replaced.
     let design_files = if d.stream.is_some() { format!("../../rtl/{cut}.v") } else { format!("../../rtl/{top}.v ../../rtl/{cut}.v") };
+    // The coded ROM's hold counter, for the helper `h_lockstep`.
+    let hold = if h == Harness::Port && d.stream.is_none() && d.coded {
+        "# the helper h_lockstep reads the ROM's hold counter\nconnect -set ucode_hold dut.ucode.hold_q\n"
+    } else {
+        ""
+    };
     let mut s = format!(
         "# raytri formal: harness {ht} -> one AIGER model per property\n\
          read_verilog -formal -sv -DRAYTRI_COVER_AS_BAD {design_files} ../../rtl/formal_harness.sv\n\
@@ -46,6 +52,7 @@ fn prep_script(d: &Design, h: Harness, props: &[&Prop]) -> String {
          # the design's registers start from any value (only rst initialises them)\n\
          setattr -unset init {top}*/w:* {cut}/w:*\n\
          flatten\n\
+         {hold}\
          opt_clean\n\
          memory -nomap\n\
          memory_map\n\
@@ -62,9 +69,13 @@ fn prep_script(d: &Design, h: Harness, props: &[&Prop]) -> String {
         ht = h.top(),
     );
     for p in props {
+        // The property with its helpers: the model PDR proves (a trace's
+        // replay tells which of them it fails).
+        let hs = helpers(d, p);
+        let keep: String = hs.iter().map(|x| format!(" c:{} %u", x.name)).collect();
         writeln!(
             s,
-            "design -load base\nchformal -assert -remove t:$assert c:{n} %d\nopt_clean\nwrite_aiger -zinit -map {n}.aim {n}.aig",
+            "design -load base\nchformal -assert -remove t:$assert c:{n}{keep} %d\nopt_clean\nwrite_aiger -zinit -map {n}.aim {n}.aig",
             n = p.name
         )
         .unwrap();
@@ -154,7 +165,7 @@ pub fn run(opts: &Options, invocation: &str, progress: &dyn Fn(&str)) -> Result<
         let mut traced = vec![];
         for p in props {
             let r = prove(opts, &work, p, &mut commands)?;
-            progress(&format!("{}: {} ({}, {:.2} s)", p.name, r.outcome.text(), r.engine, r.seconds));
+            progress(&format!("{}: {} ({}, {:.2} s)", p.name, r.outcome_text(), r.engine_text(), r.seconds));
             if r.vcd.is_some() {
                 traced.push(results.len());
             }
@@ -183,12 +194,16 @@ pub fn run(opts: &Options, invocation: &str, progress: &dyn Fn(&str)) -> Result<
 /// Runs the engines on one property's model in `work`.
 fn prove(opts: &Options, work: &Path, p: &Prop, commands: &mut Vec<String>) -> Result<PropResult> {
     let n = &p.name;
+    let hs = helpers(&opts.design, p);
     let (latches, ands, checked) = aiger_size(&work.join(format!("{n}.aig")));
-    // The model was cut for this one property: it must hold exactly it (a
-    // label lost from the harness would leave a model that checks nothing).
-    if checked != 1 {
+    // The model was cut for this one property (and its helpers): it must hold
+    // exactly them (a label lost from the harness would leave a model that
+    // checks nothing, or less than it says).
+    let want = 1 + hs.len() as u64;
+    if checked != want {
+        let labels: Vec<&str> = std::iter::once(n.as_str()).chain(hs.iter().map(|x| x.name)).collect();
         bail!(
-            "{n}: its model {}/{n}.aig checks {checked} properties, not 1: is the label `{n}` still in formal_harness.sv?",
+            "{n}: its model {}/{n}.aig checks {checked} properties, not {want}: are the labels {labels:?} still in formal_harness.sv?",
             rel(&opts.out, work)
         );
     }
@@ -237,6 +252,9 @@ fn prove(opts: &Options, work: &Path, p: &Prop, commands: &mut Vec<String>) -> R
             }
         }
     };
+    // With helpers in the model, a trace fails the property or a helper:
+    // the replay of the trace (`replay.rs`) tells which.
+    let failed = if let Outcome::Failed { .. } = outcome { Some(n.clone()) } else { None };
     let has_trace = matches!(outcome, Outcome::Failed { .. } | Outcome::Reached { .. });
     if has_trace {
         let text = std::fs::read_to_string(work.join(&cex))
@@ -252,5 +270,7 @@ fn prove(opts: &Options, work: &Path, p: &Prop, commands: &mut Vec<String>) -> R
         gtkw: None,
         latches,
         ands,
+        helpers: hs.iter().map(|x| x.name.to_string()).collect(),
+        failed,
     })
 }
