@@ -21,8 +21,13 @@ fn out_dir(name: &str) -> PathBuf {
 }
 
 fn run(name: &str, design: Design, groups: Vec<Group>, props: Vec<String>) -> Report {
+    run_with(name, design, groups, props, true)
+}
+
+/// [`run`], with the helper assertions in the models or not.
+fn run_with(name: &str, design: Design, groups: Vec<Group>, props: Vec<String>, helpers: bool) -> Report {
     let depth = design.cover_depth();
-    let opts = Options { out: out_dir(name), design, groups, props, depth, pdr_timeout: 300, bmc_first: false };
+    let opts = Options { out: out_dir(name), design, groups, props, depth, pdr_timeout: 300, bmc_first: false, helpers };
     let t = Instant::now();
     let r = formal::run(&opts, &format!("cargo test --test formal {name}"), &|l| println!("formal {name}: {l}"))
         .unwrap_or_else(|e| panic!("formal {name}: the flow failed: {e:#}"));
@@ -227,10 +232,13 @@ fn every_property_has_a_planted_bug() {
 /// Each planted bug makes its property fail with a counterexample: on the
 /// default design every one, on `small` the busy rules', on `fast` the
 /// overlapped load's (the properties the default has are planted there).
-/// A bug may fail a helper of its property's model instead of the property
-/// (the run says which; either catches it). `RAYTRI_MUTANT_PROPS=p_a,p_b`
-/// runs only those properties' bugs (the three whose models hold helpers:
-/// 439 s measured under load, `fast`'s `p_overlap_isolated` 378 s of it).
+/// Each model holds its property alone (`Options::helpers` off): the
+/// helpers are asserted beside a property, never assumed, so the property
+/// is the same without them, and the bug must fail the property itself.
+/// With them PDR's search for a counterexample took far longer (the three
+/// models with helpers: 439 s under load, `fast`'s `p_overlap_isolated` 378
+/// s of it, where it took 26 s alone). `RAYTRI_MUTANT_PROPS=p_a,p_b` runs
+/// only those properties' bugs.
 /// Two at a time, PDR first like `raytri formal`: it finds each bug's
 /// counterexample in seconds where BMC to the same depth took minutes on the
 /// two-copy models (`p_noise_ignored` 44 s against 508 s, measured).
@@ -266,11 +274,11 @@ fn every_planted_bug_fails_its_property() {
             s.spawn(|| loop {
                 let Some((name, d, prop)) = jobs.lock().unwrap().pop() else { break };
                 let what = d.name.clone();
-                let r = run(&name, d, vec![], vec![prop.to_string()]);
+                let r = run_with(&name, d, vec![], vec![prop.to_string()], false);
                 let x = r.get(prop).unwrap_or_else(|| panic!("{prop} not run"));
                 match (&x.outcome, &x.failed) {
-                    // the property or a helper of its model (the report says which)
-                    (Outcome::Failed { .. }, Some(f)) => println!("{prop} on {what}: {} fails", f),
+                    // the property itself (the replay of its trace says so)
+                    (Outcome::Failed { .. }, Some(f)) if f == prop => println!("{prop} on {what}: {f} fails"),
                     _ => failures.lock().unwrap().push(format!("{prop} on {what}: {}", x.outcome_text())),
                 }
             });

@@ -45,7 +45,7 @@ fn run(name: &str, d: Design, props: Vec<String>, bmc_first: bool) -> Vec<Report
                 let Some(p) = jobs.lock().unwrap().pop() else { break };
                 let out = raytri_sim::verilog::target_dir().join("formal-test").join(format!("{name}-{k}-{}", p[0]));
                 let _ = std::fs::remove_dir_all(&out);
-                let opts = Options { out, design: d.clone(), groups: vec![], props: p.clone(), depth, pdr_timeout: 300, bmc_first };
+                let opts = Options { out, design: d.clone(), groups: vec![], props: p.clone(), depth, pdr_timeout: 300, bmc_first, helpers: true };
                 let t = Instant::now();
                 let r = formal::run(&opts, &format!("cargo test --test formal_stream {name}"), &|l| println!("formal {name}: {l}"))
                     .unwrap_or_else(|e| panic!("formal {name} {p:?}: the flow failed: {e:#}"));
@@ -77,7 +77,7 @@ fn one_lane_proved_unbounded() {
 fn covers(d: &Design, name: &str) -> Report {
     let out = raytri_sim::verilog::target_dir().join("formal-test").join(name);
     let _ = std::fs::remove_dir_all(&out);
-    let opts = Options { out, design: d.clone(), groups: vec![Group::Cover], props: vec![], depth: d.cover_depth(), pdr_timeout: 300, bmc_first: false };
+    let opts = Options { out, design: d.clone(), groups: vec![Group::Cover], props: vec![], depth: d.cover_depth(), pdr_timeout: 300, bmc_first: false, helpers: true };
     formal::run(&opts, "cargo test --test formal_stream", &|l| println!("formal {name}: {l}")).unwrap()
 }
 
@@ -125,20 +125,37 @@ fn two_lanes_proved_unbounded() {
     assert!(res.vcd.as_ref().is_some_and(|v| v.exists()), "its counterexample replayed");
 }
 
-/// Two lanes of three words a beat (`[stream] lanes = 2`, `words = 3`):
-/// every stream property proved unbounded, every cover reached.
-#[test]
-fn two_lanes_three_words_proved_unbounded() {
+/// `lanes` lanes of three words a beat (`[stream] words = 3`: each lane's
+/// 15-word request buffer): every stream property proved unbounded, every
+/// cover reached.
+fn three_words_proved_unbounded(lanes: u32) {
     if !tools() {
         return;
     }
-    let cfg = Config { name: "default-l2-w3".into(), stream: StreamConfig { lanes: 2, words: 3 }, ..config::DEFAULT };
+    let cfg = Config { name: format!("default-l{lanes}-w3").into(), stream: StreamConfig { lanes, words: 3 }, ..config::DEFAULT };
     let d = Design::stream_for_config(&cfg);
     let t = Instant::now();
-    let mut all = run("stream-l2w3", d.clone(), STREAM.map(String::from).to_vec(), false);
-    all.push(covers(&d, "stream-l2w3-covers"));
-    println!("stream, two lanes, W = 3, proved: {:.1} s", t.elapsed().as_secs_f64());
+    let mut all = run(&format!("stream-l{lanes}w3"), d.clone(), STREAM.map(String::from).to_vec(), false);
+    all.push(covers(&d, &format!("stream-l{lanes}w3-covers")));
+    println!("stream, {lanes} lane(s), W = 3, proved: {:.1} s", t.elapsed().as_secs_f64());
     check(&all, &d);
+}
+
+/// One lane of three words a beat: the request buffer proved in CI.
+#[test]
+fn one_lane_three_words_proved_unbounded() {
+    three_words_proved_unbounded(1);
+}
+
+/// Two lanes of three words a beat. Run by hand (`cargo test --release
+/// --features softfloat --test formal_stream two_lanes_three_words --
+/// --ignored`): with the 15-word request buffers the seven proofs took
+/// 383 s on two loaded cores, past CI's budget (63 s with the one-beat
+/// buffer they replaced).
+#[test]
+#[ignore]
+fn two_lanes_three_words_proved_unbounded() {
+    three_words_proved_unbounded(2);
 }
 
 /// Every stream property has a planted bug, and each applies to the

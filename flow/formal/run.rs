@@ -30,10 +30,16 @@ pub struct Options {
     /// finds no counterexample: for planted bugs, whose counterexample is
     /// what is wanted.
     pub bmc_first: bool,
+    /// Prove each property together with its helper assertions
+    /// ([`helpers`]): the models PDR proves fastest. Off, a model holds its
+    /// property alone: what a planted bug is run on (helpers are asserted,
+    /// never assumed, so the property is the same; they only lengthen the
+    /// search for its counterexample).
+    pub helpers: bool,
 }
 
 /// The Yosys script that turns harness `h` into one AIGER model per property.
-fn prep_script(d: &Design, h: Harness, props: &[&Prop]) -> String {
+fn prep_script(d: &Design, h: Harness, props: &[&Prop], with_helpers: bool) -> String {
     let top = &d.top;
     let cut = harness::cut_name(d);
     // The stream's cut is the whole design with its lanes' cores replaced.
@@ -71,7 +77,7 @@ fn prep_script(d: &Design, h: Harness, props: &[&Prop]) -> String {
     for p in props {
         // The property with its helpers: the model PDR proves (a trace's
         // replay tells which of them it fails).
-        let hs = helpers(d, p);
+        let hs = if with_helpers { helpers(d, p) } else { vec![] };
         let keep: String = hs.iter().map(|x| format!(" c:{} %u", x.name)).collect();
         writeln!(
             s,
@@ -157,7 +163,7 @@ pub fn run(opts: &Options, invocation: &str, progress: &dyn Fn(&str)) -> Result<
         let props: Vec<&Prop> = selected.iter().copied().filter(|p| p.harness == h).collect();
         let work = out.join("work").join(h.top());
         std::fs::create_dir_all(&work)?;
-        write(&work.join("prep.ys"), &prep_script(d, h, &props))?;
+        write(&work.join("prep.ys"), &prep_script(d, h, &props, opts.helpers))?;
         progress(&format!("{}: yosys: {} model(s)", h.top(), props.len()));
         let argv: Vec<String> = ["yosys", "-q", "-l", "prep.log", "prep.ys"].map(String::from).to_vec();
         let (secs, _) = run_tool(&work, &argv, &work.join("prep.stdout"))?;
@@ -194,7 +200,7 @@ pub fn run(opts: &Options, invocation: &str, progress: &dyn Fn(&str)) -> Result<
 /// Runs the engines on one property's model in `work`.
 fn prove(opts: &Options, work: &Path, p: &Prop, commands: &mut Vec<String>) -> Result<PropResult> {
     let n = &p.name;
-    let hs = helpers(&opts.design, p);
+    let hs = if opts.helpers { helpers(&opts.design, p) } else { vec![] };
     let (latches, ands, checked) = aiger_size(&work.join(format!("{n}.aig")));
     // The model was cut for this one property (and its helpers): it must hold
     // exactly them (a label lost from the harness would leave a model that

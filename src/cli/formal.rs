@@ -66,7 +66,7 @@ pub fn run(a: Args) -> Result<()> {
         bail!("--timeout must be at least 1 second");
     }
     let groups = a.group.iter().map(|g| Group::parse(g)).collect::<Result<Vec<_>>>()?;
-    let opts = Options { out: a.out.clone(), design, groups, props: a.prop.clone(), depth, pdr_timeout: a.timeout, bmc_first: false };
+    let opts = Options { out: a.out.clone(), design, groups, props: a.prop.clone(), depth, pdr_timeout: a.timeout, bmc_first: false, helpers: true };
     let invocation = std::iter::once("raytri".to_string()).chain(std::env::args().skip(1)).collect::<Vec<_>>().join(" ");
     let report = formal::run(&opts, &invocation, &|l| eprintln!("raytri formal: {l}"))?;
     let bad: Vec<String> = report
