@@ -231,7 +231,7 @@ impl Table {
             let _ = writeln!(o, "`{}` is read from {}.\n", r.config, r.origin.trim_start_matches("file "));
         }
         for (k, r) in self.rows.iter().enumerate() {
-            let measured = |t: &&super::Row| matches!(t.outcome, Outcome::Measured(_));
+            let measured = |t: &&super::table::Row| matches!(t.outcome, Outcome::Measured(_));
             if let Some(twin) = self.rows[..k].iter().filter(measured).find(|t| measured(&r) && t.design.serial_design() == r.design.serial_design()) {
                 let _ = writeln!(
                     o,
