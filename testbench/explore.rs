@@ -16,7 +16,7 @@
 //! does not fit (one configuration, one seed: about 4 minutes). The long
 //! explore runs are `raytri explore`, not tests.
 //!
-//! (About 600 lines: one test per claim of `raytri explore`, sharing the run helpers at the top; splitting would scatter one command's evidence.)
+//! (About 700 lines: one test per claim of `raytri explore`, sharing the run helpers at the top; splitting would scatter one command's evidence.)
 mod common;
 
 use raytri_spec::config;

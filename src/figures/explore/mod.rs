@@ -177,7 +177,8 @@ fn measure(m: Measure, twin: Option<&Figures>) -> std::result::Result<Figures, (
         // The stream top too, if the twin's is this one's (the same words
         // and lanes) and was measured.
         let mut f = twin.clone();
-        if opts.stream && (f.stream.is_none() || twin_design(cfg) != twin_design(&twin_cfg(twin, cfg))) {
+        let same_stream = f.stream.as_ref().is_some_and(|s| (s.words, s.lanes) == (cfg.stream.words, cfg.stream.lanes));
+        if opts.stream && !same_stream {
             f.stream = Some(Box::new(stream::stream_row(cfg, opts, &dir, &lat, mix, m.reqs, m.tools, m.invocation, progress)));
         }
         return Ok(f);
@@ -594,21 +595,6 @@ fn serial_twin<'a>(rows: &'a [Row], cfg: &Config) -> Option<(&'a str, &'a Figure
         Outcome::Measured(f) if r.design.serial_design() == cfg.serial_design() => Some((r.config.as_str(), f.as_ref())),
         _ => None,
     })
-}
-
-/// `cfg` without its name, summary and origin: what its two tops are made of.
-fn twin_design(cfg: &Config) -> Config {
-    Config { name: "".into(), summary: "".into(), ..cfg.clone() }
-}
-
-/// The configuration whose stream row `twin` holds: `cfg` with that row's
-/// words and lanes (`twin` has the same serial design).
-fn twin_cfg(twin: &Figures, cfg: &Config) -> Config {
-    let mut c = cfg.clone();
-    if let Some(s) = &twin.stream {
-        c.stream = raytri_spec::config::StreamConfig { words: s.words, lanes: s.lanes };
-    }
-    c
 }
 
 /// Failed rows and rows that claim nothing ([`Figures::doubt`]: a netlist
